@@ -1,0 +1,62 @@
+"""One exception tree for the whole workbench.
+
+Every error a user can cause is a `KejiaError`; the CLI catches the root once,
+prints the message and exits 2. Each layer has its own class.
+"""
+
+from __future__ import annotations
+
+
+class KejiaError(Exception):
+    """Root of every error caused by bad input (sentences, rule modules, files, options)."""
+
+
+class LsnlSyntaxError(KejiaError, ValueError):
+    """A sentence is not in the LSNL: bad structure or an unknown word.
+
+    Attributes:
+        line: 1-based line of the offending token in the input text.
+        column: 1-based column.
+        context: the input line with a caret under the offending token.
+        expected: human words for what could come next (may be empty).
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        line: int = 0,
+        column: int = 0,
+        context: str = "",
+        expected: tuple[str, ...] = (),
+        hint: str = "",
+    ) -> None:
+        self.line = line
+        self.column = column
+        self.context = context
+        self.expected = expected
+        self.hint = hint
+        self.reason = message
+        super().__init__(self._render())
+
+    def _render(self) -> str:
+        parts = [f"{self.line}:{self.column}: {self.reason}" if self.line else self.reason]
+        if self.context:
+            parts.append(self.context.rstrip("\n"))
+        if self.expected:
+            parts.append("expected " + ", ".join(self.expected))
+        if self.hint:
+            parts.append(self.hint)
+        return "\n".join(parts)
+
+
+class UnknownWordError(LsnlSyntaxError):
+    """A word that no lexicon file defines."""
+
+
+class SemanticError(LsnlSyntaxError):
+    """A well-formed sentence that cannot be given a meaning (e.g. 'it' with no antecedent)."""
+
+
+class RuleModuleError(KejiaError):
+    """A lexicon or transformation module on disk is malformed; the message names file:line."""

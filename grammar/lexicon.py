@@ -1,0 +1,356 @@
+"""The LSNL vocabulary: words, their categories and their interpretation rules.
+
+A lexicon is data (``rules/lexicon/*.yaml`` and the user's own files). The grammar
+uses the categories (which words are verbs, prepositions, numbers); the rule engine
+uses the interpretations (sorts, attributes, fluents, verb definitions). Every
+entry remembers its source as ``file:line`` so errors and provenance can point at it.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from kejia.grammar._yaml import LineDict
+from kejia.grammar.errors import RuleModuleError
+
+IDENTIFIER = re.compile(r"[a-z][a-z0-9_]*\Z")
+WORD_FORM = re.compile(r"[a-z][a-z'-]*( [a-z][a-z'-]*)*\Z")
+ROLE_NAMES = ("theme", "recipient", "place", "subject")
+
+
+def identifier(word: str) -> str:
+    """The snake_case identifier of a word: ``end table`` → ``end_table``."""
+    return re.sub(r"[\s-]+", "_", word.strip().lower()).replace("'", "")
+
+
+@dataclass(frozen=True)
+class Noun:
+    """A noun: a sort of the world model, a relational noun, or a term (things to say)."""
+
+    word: str
+    sort: str | None
+    source: str
+    of: str | None = None
+    term: str | None = None
+    person: bool = False
+
+
+@dataclass(frozen=True)
+class Adjective:
+    """An adjective: a static attribute, or a fluent when actions change it (open, closed)."""
+
+    word: str
+    predicate: str
+    source: str
+    fluent: bool = False
+
+
+@dataclass(frozen=True)
+class Name:
+    """A proper name: a sort with one member, as in the paper's ``jim(X)``."""
+
+    word: str
+    sort: str
+    source: str
+    gender: str | None = None
+
+
+@dataclass(frozen=True)
+class Preposition:
+    """A preposition: its exact fluent, and what it asserts in a description at time 0."""
+
+    word: str
+    fluent: str
+    locative: str
+    source: str
+
+
+@dataclass(frozen=True)
+class Pronoun:
+    """A pronoun: a fixed term (me → user) or an anaphor resolved in the sentence."""
+
+    word: str
+    source: str
+    term: str | None = None
+    anaphor: str | None = None
+
+
+@dataclass(frozen=True)
+class Slot:
+    """One place in a verb frame: an object NP (prep None) or a phrase ``prep NP``."""
+
+    role: str
+    prep: str | None = None
+
+    def __str__(self) -> str:
+        return f"{self.prep} {self.role.upper()}" if self.prep else self.role.upper()
+
+
+@dataclass(frozen=True)
+class Sense:
+    """One meaning of a verb: its frame and its definition in the substrate language."""
+
+    frame: tuple[Slot, ...]
+    source: str
+    goals: tuple[str, ...] = ()
+    time: str = "last"
+    action: str | None = None
+    defaults: tuple[tuple[str, str], ...] = ()
+    state: str | None = None
+
+
+@dataclass(frozen=True)
+class Verb:
+    """A verb (possibly several words, ``pick up``) with its senses, tried in order."""
+
+    lemma: str
+    senses: tuple[Sense, ...]
+    source: str
+
+
+@dataclass
+class Lexicon:
+    """All words of the LSNL, keyed by lower-case surface form."""
+
+    nouns: dict[str, Noun] = field(default_factory=dict)
+    adjectives: dict[str, Adjective] = field(default_factory=dict)
+    names: dict[str, Name] = field(default_factory=dict)
+    prepositions: dict[str, Preposition] = field(default_factory=dict)
+    pronouns: dict[str, Pronoun] = field(default_factory=dict)
+    numbers: dict[str, int] = field(default_factory=dict)
+    quantifiers: dict[str, str] = field(default_factory=dict)
+    verbs: dict[str, Verb] = field(default_factory=dict)
+    plurals: dict[str, str] = field(default_factory=dict)
+
+    def noun(self, form: str) -> Noun | None:
+        """The noun with this surface form (singular or plural)."""
+        return self.nouns.get(self.plurals.get(form, form))
+
+    def multiword(self) -> dict[str, list[tuple[tuple[str, ...], str]]]:
+        """Verbs and prepositions of several words, by first word, longest first."""
+        table: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+        for category, words in (("VERB", self.verbs), ("PREP", self.prepositions)):
+            for word in words:
+                parts = tuple(word.split())
+                if len(parts) > 1:
+                    table.setdefault(parts[0], []).append((parts, category))
+        for entries in table.values():
+            entries.sort(key=lambda entry: -len(entry[0]))
+        return table
+
+    def vocabulary(self) -> set[str]:
+        """Every single word the lexicon knows, for the unknown-word check and suggestions."""
+        words: set[str] = set(self.numbers) | set(self.quantifiers)
+        for table in (self.nouns, self.plurals, self.adjectives, self.names, self.prepositions,
+                      self.pronouns, self.verbs):
+            for key in table:
+                words.update(key.split())
+        return words
+
+
+_ENTRY_KEYS: dict[str, tuple[str, ...]] = {
+    "nouns": ("sort", "plural", "of", "term", "person"),
+    "adjectives": ("predicate", "fluent"),
+    "names": ("sort", "gender"),
+    "prepositions": ("fluent", "locative"),
+    "pronouns": ("term", "anaphor"),
+}
+_SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state")
+SECTIONS = ("lexicon", "nouns", "adjectives", "names", "prepositions", "pronouns", "numbers",
+            "quantifiers", "verbs")
+
+
+class _Reader:
+    """Turns one parsed lexicon document into entries, with errors at file:line."""
+
+    def __init__(self, document: LineDict, source: str) -> None:
+        self.document = document
+        self.source = source
+
+    def where(self, line: int) -> str:
+        return f"{self.source}:{line}"
+
+    def fail(self, line: int, message: str) -> RuleModuleError:
+        return RuleModuleError(f"{self.where(line)}: {message}")
+
+    def section(self, name: str) -> Iterable[tuple[str, Any, int]]:
+        table = self.document.get(name)
+        if table is None:
+            return
+        if not isinstance(table, LineDict):
+            raise self.fail(self.document.line_of(name), f"'{name}' must be a mapping of words")
+        for word, value in table.items():
+            line = table.line_of(word)
+            form = word.lower().strip() if name != "names" else word.strip().lower()
+            if not WORD_FORM.match(form):
+                raise self.fail(line, f"{word!r} is not a word (letters, hyphens, spaces)")
+            yield form, value, line
+
+    def entry(self, section: str, word: str, value: Any, line: int) -> dict[str, Any]:
+        if value is None:
+            return {}
+        if not isinstance(value, Mapping):
+            raise self.fail(line, f"entry for {word!r} must be a mapping like {{}}")
+        allowed = _ENTRY_KEYS[section]
+        for key in value:
+            if key not in allowed:
+                raise self.fail(
+                    line, f"unknown key {key!r} for {section[:-1]} {word!r}; known keys: "
+                    + ", ".join(allowed))
+        return dict(value)
+
+    def ident(self, value: Any, line: int, what: str) -> str:
+        if not isinstance(value, str) or not IDENTIFIER.match(value):
+            raise self.fail(line, f"{what} must be a lower-case identifier, got {value!r}")
+        return value
+
+
+def check_lexicon(lexicon: Lexicon) -> None:
+    """Cross-entry checks, once every file is read: frames name known prepositions."""
+    for verb in lexicon.verbs.values():
+        for sense in verb.senses:
+            for slot in sense.frame:
+                if slot.prep and slot.prep not in lexicon.prepositions:
+                    raise RuleModuleError(
+                        f"{sense.source}: verb {verb.lemma!r} uses preposition {slot.prep!r}, "
+                        "which no lexicon defines (add it under 'prepositions')")
+            for role, word in sense.defaults:
+                if word not in lexicon.pronouns and word not in lexicon.names:
+                    raise RuleModuleError(
+                        f"{sense.source}: default {role}: {word!r} must be a pronoun or a name")
+
+
+def read_lexicon(document: LineDict, source: str, into: Lexicon) -> None:
+    """Add the entries of one lexicon document to `into`; later documents override."""
+    reader = _Reader(document, source)
+    for key in document:
+        if key not in SECTIONS:
+            raise reader.fail(document.line_of(key), f"unknown section {key!r}; known: "
+                              + ", ".join(SECTIONS))
+    _read_nouns(reader, into)
+    _read_simple(reader, into)
+    _read_verbs(reader, into)
+
+
+def _read_nouns(reader: _Reader, into: Lexicon) -> None:
+    for word, value, line in reader.section("nouns"):
+        spec = reader.entry("nouns", word, value, line)
+        sort = spec.get("sort", identifier(word))
+        if sort is not None:
+            sort = reader.ident(sort, line, "sort")
+        of = reader.ident(spec["of"], line, "'of'") if spec.get("of") else None
+        term = spec.get("term")
+        if term is not None and not isinstance(term, str):
+            raise reader.fail(line, "'term' must be an ASP term such as name(Of)")
+        into.nouns[word] = Noun(word, None if term else sort, reader.where(line), of, term,
+                                bool(spec.get("person", False)))
+        plural = spec.get("plural") or _plural(word)
+        if plural != word:
+            into.plurals[str(plural).lower()] = word
+
+
+def _plural(word: str) -> str:
+    if re.search(r"(s|x|z|ch|sh)\Z", word):
+        return word + "es"
+    if re.search(r"[^aeiou]y\Z", word):
+        return word[:-1] + "ies"
+    return word + "s"
+
+
+def _read_simple(reader: _Reader, into: Lexicon) -> None:
+    for word, value, line in reader.section("adjectives"):
+        spec = reader.entry("adjectives", word, value, line)
+        fluent = spec.get("fluent")
+        predicate = reader.ident(fluent or spec.get("predicate", identifier(word)), line,
+                                 "predicate")
+        into.adjectives[word] = Adjective(word, predicate, reader.where(line), bool(fluent))
+    for word, value, line in reader.section("names"):
+        spec = reader.entry("names", word, value, line)
+        sort = reader.ident(spec.get("sort", identifier(word)), line, "sort")
+        into.names[word] = Name(word, sort, reader.where(line), spec.get("gender"))
+    for word, value, line in reader.section("prepositions"):
+        spec = reader.entry("prepositions", word, value, line)
+        fluent = reader.ident(spec.get("fluent", identifier(word)), line, "fluent")
+        locative = reader.ident(spec.get("locative", fluent), line, "locative")
+        into.prepositions[word] = Preposition(word, fluent, locative, reader.where(line))
+    for word, value, line in reader.section("pronouns"):
+        spec = reader.entry("pronouns", word, value, line)
+        if ("term" in spec) == ("anaphor" in spec):
+            raise reader.fail(line, f"pronoun {word!r} needs exactly one of 'term', 'anaphor'")
+        if "anaphor" in spec and spec["anaphor"] not in ("thing", "person"):
+            raise reader.fail(line, "'anaphor' is 'thing' or 'person'")
+        into.pronouns[word] = Pronoun(word, reader.where(line), spec.get("term"),
+                                      spec.get("anaphor"))
+    for word, value, line in reader.section("numbers"):
+        if not isinstance(value, int) or isinstance(value, bool) or not 0 < value <= 100:
+            raise reader.fail(line, f"number {word!r} must be a whole number from 1 to 100")
+        into.numbers[word] = value
+    for word, value, line in reader.section("quantifiers"):
+        if value not in ("none", "some"):
+            raise reader.fail(line, f"quantifier {word!r} is 'none' (nothing) or 'some' (something)")
+        into.quantifiers[word] = value
+
+
+def _read_verbs(reader: _Reader, into: Lexicon) -> None:
+    pending: list[tuple[str, str, int]] = []
+    for word, value, line in reader.section("verbs"):
+        if not isinstance(value, LineDict):
+            raise reader.fail(line, f"verb {word!r} needs 'senses' or 'same_as'")
+        if "same_as" in value:
+            if set(value) != {"same_as"}:
+                raise reader.fail(line, "'same_as' stands alone in a verb entry")
+            pending.append((word, str(value["same_as"]).lower(), line))
+            continue
+        senses = value.get("senses")
+        if set(value) != {"senses"} or not isinstance(senses, list) or not senses:
+            raise reader.fail(line, f"verb {word!r} needs a non-empty list 'senses'")
+        into.verbs[word] = Verb(word, tuple(
+            _read_sense(reader, sense, senses.item_lines[i]) for i, sense in enumerate(senses)
+        ), reader.where(line))
+    for word, target, line in pending:
+        if target not in into.verbs:
+            raise reader.fail(line, f"'same_as: {target}': no such verb (define it first)")
+        into.verbs[word] = Verb(word, into.verbs[target].senses, reader.where(line))
+
+
+def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
+    if not isinstance(sense, Mapping):
+        raise reader.fail(line, "a sense is a mapping with 'frame' and 'goal' or 'state'")
+    for key in sense:
+        if key not in _SENSE_KEYS:
+            raise reader.fail(line, f"unknown key {key!r} in a sense; known keys: "
+                              + ", ".join(_SENSE_KEYS))
+    frame = tuple(_read_slot(reader, slot, line) for slot in (sense.get("frame") or []))
+    goals = sense.get("goal") or []
+    if isinstance(goals, str) or not all(isinstance(goal, str) for goal in goals):
+        raise reader.fail(line, "'goal' is a list of fluents, e.g. [\"holding(Theme)\"]")
+    if not goals and not sense.get("state"):
+        raise reader.fail(line, "a sense needs a 'goal' (a task) or a 'state' (a happening)")
+    time = sense.get("time", "last")
+    if time not in ("last", "any"):
+        raise reader.fail(line, "'time' is 'last' or 'any'")
+    defaults = sense.get("defaults") or {}
+    if not isinstance(defaults, Mapping):
+        raise reader.fail(line, "'defaults' maps a role to a word, e.g. {recipient: me}")
+    for role in defaults:
+        if role not in ROLE_NAMES:
+            raise reader.fail(line, f"unknown role {role!r}; roles are " + ", ".join(ROLE_NAMES))
+    return Sense(frame, reader.where(line), tuple(goals), time, sense.get("action"),
+                 tuple((str(role), str(word).lower()) for role, word in defaults.items()),
+                 sense.get("state"))
+
+
+def _read_slot(reader: _Reader, slot: Any, line: int) -> Slot:
+    if isinstance(slot, str):
+        role, prep = slot, None
+    elif isinstance(slot, Mapping) and len(slot) == 1:
+        prep, role = next(iter(slot.items()))
+        prep = str(prep).lower()
+    else:
+        raise reader.fail(line, f"frame slot {slot!r} must be a role or {{preposition: role}}")
+    if role not in ROLE_NAMES:
+        raise reader.fail(line, f"unknown role {role!r}; roles are " + ", ".join(ROLE_NAMES))
+    return Slot(str(role), prep)

@@ -1,0 +1,206 @@
+"""Loading the LSNL grammar and parsing text into lark trees.
+
+The grammar (``lsnl.lark``) fixes the structure; the lexicon decides which words
+are verbs, prepositions, numbers, pronouns and quantifiers through a postlexer,
+so a new word is a YAML edit. Unknown words are caught before parsing, with
+spelling suggestions, as Attempto's APE does.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterator
+from functools import cached_property
+from importlib import resources
+
+from lark import Lark, Token, Tree
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from kejia.grammar.errors import LsnlSyntaxError, UnknownWordError
+from kejia.grammar.lexicon import Lexicon
+
+MAX_TEXT = 10_000
+MAX_WORDS = 120
+
+_RETAG = (
+    ("verbs", "VERB"),
+    ("prepositions", "PREP"),
+    ("pronouns", "PRONOUN"),
+)
+
+
+class LexiconPostlex:
+    """Retags WORD tokens by the lexicon and merges several-word verbs and prepositions."""
+
+    always_accept: tuple[str, ...] = ()
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+        self.multiword = lexicon.multiword()
+        self.vocabulary = lexicon.vocabulary()
+
+    def process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        """Yield the tokens of `stream` with lexicon categories; raise on unknown words."""
+        tokens = list(stream)
+        if len(tokens) > MAX_WORDS * 4:
+            raise LsnlSyntaxError(f"the text has {len(tokens)} words and signs; the limit is "
+                                  f"{MAX_WORDS * 4}: split it into shorter sentences")
+        index = 0
+        while index < len(tokens):
+            token = tokens[index]
+            if token.type == "INT":
+                yield Token.new_borrow_pos("NUMBER", token.value, token)
+            elif token.type != "WORD":
+                yield token
+            else:
+                merged, used = self._merge(tokens, index)
+                if merged is not None:
+                    yield merged
+                    index += used
+                    continue
+                yield self._retag(token, tokens[index + 1] if index + 1 < len(tokens) else None)
+            index += 1
+
+    def _merge(self, tokens: list[Token], index: int) -> tuple[Token | None, int]:
+        first = tokens[index]
+        for parts, category in self.multiword.get(first.value.lower(), ()):
+            window = tokens[index:index + len(parts)]
+            if len(window) == len(parts) and all(
+                tok.type == "WORD" and tok.value.lower() == part for tok, part in zip(window, parts)
+            ):
+                last = window[-1]
+                token = Token(category, " ".join(parts), first.start_pos, first.line,
+                              first.column, last.end_line, last.end_column, last.end_pos)
+                return token, len(parts)
+        return None, 0
+
+    def _retag(self, token: Token, following: Token | None) -> Token:
+        word = token.value.lower()
+        for table, category in _RETAG:
+            if word in getattr(self.lexicon, table):
+                return Token.new_borrow_pos(category, word, token)
+        if word in self.lexicon.quantifiers:
+            kind = "NOTHING" if self.lexicon.quantifiers[word] == "none" else "SOMETHING"
+            return Token.new_borrow_pos(kind, word, token)
+        if word in self.lexicon.numbers and (
+            following is not None and following.type == "WORD" or word != "one"
+        ):
+            return Token.new_borrow_pos("NUMBER", word, token)
+        self._check_known(token)
+        return token
+
+    def _check_known(self, token: Token) -> None:
+        word = token.value.lower()
+        stem = word[:-2] if word.endswith("'s") else word
+        if stem in self.vocabulary:
+            return
+        suggestions = difflib.get_close_matches(stem, sorted(self.vocabulary), n=3, cutoff=0.6)
+        hint = ("did you mean " + " or ".join(f"'{s}'" for s in suggestions) + "?"
+                if suggestions else
+                "add it to a lexicon file (nouns:, adjectives:, names:, verbs:) under --rules DIR")
+        raise UnknownWordError(f"unknown word '{token.value}'", line=token.line or 0,
+                               column=token.column or 0, context=str(token.value), hint=hint)
+
+
+def _caret(text: str, token: Token | UnexpectedInput) -> str:
+    line_no = getattr(token, "line", 1) or 1
+    column = getattr(token, "column", 1) or 1
+    lines = text.splitlines() or [""]
+    line = lines[min(line_no, len(lines)) - 1] if lines else ""
+    width = max(1, len(str(getattr(token, "value", " ") or " "))) if isinstance(token, Token) else 1
+    return f"  {line}\n  {' ' * (column - 1)}{'^' * width}"
+
+
+# What the user sees instead of terminal names.
+_TERMINAL_WORDS = {
+    "VERB": "a verb (give, bring, put, go, …)",
+    "PREP": "a preposition (on, in, to, from, …)",
+    "WORD": "a noun, adjective or name",
+    "NUMBER": "a number",
+    "PRONOUN": "a pronoun (me, it, him, her)",
+    "NOTHING": "'nothing'",
+    "SOMETHING": "'something'",
+    "_END": "'.'",
+    "_COMMA": "','",
+    "$END": "the end of the sentence",
+}
+
+
+def describe_terminal(name: str) -> str:
+    """Human words for a grammar terminal."""
+    if name in _TERMINAL_WORDS:
+        return _TERMINAL_WORDS[name]
+    return "'" + name.lstrip("_").lower().replace("dont", "don't").replace("doesnt", "doesn't") + "'"
+
+
+_DETERMINERS = {"THE", "A", "AN", "ANY", "NO", "SOME", "YOUR", "MY", "EVERY", "ANOTHER"}
+
+
+def describe_expected(names: set[str]) -> tuple[str, ...]:
+    """What could come next, in words, determiners folded into one item."""
+    words = []
+    if names & _DETERMINERS:
+        words.append("a determiner (the, a, …)")
+    words.extend(describe_terminal(name) for name in sorted(names - _DETERMINERS))
+    return tuple(dict.fromkeys(words))
+
+
+class LsnlParser:
+    """The LALR parser for one lexicon. Build once, parse many sentences."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+        self.postlex = LexiconPostlex(lexicon)
+
+    @cached_property
+    def lark(self) -> Lark:
+        """The lark LALR parser (grammar analysis cached on disk by lark)."""
+        grammar = resources.files("kejia.grammar").joinpath("lsnl.lark").read_text("utf-8")
+        return Lark(grammar, parser="lalr", lexer="basic", postlex=self.postlex,
+                    propagate_positions=True, maybe_placeholders=False, cache=True)
+
+    def parse(self, text: str) -> Tree:
+        """Parse a text of one or more sentences; raise LsnlSyntaxError with a caret."""
+        if len(text) > MAX_TEXT:
+            raise LsnlSyntaxError(f"the text is {len(text)} characters long; the limit is "
+                                  f"{MAX_TEXT}: split it into sentences, one per line")
+        if not text.strip():
+            raise LsnlSyntaxError("the text is empty: type a sentence such as "
+                                  "'The book is on the table.'")
+        try:
+            return self.lark.parse(text)
+        except UnknownWordError as error:
+            token = Token("WORD", error.context, line=error.line, column=error.column)
+            raise UnknownWordError(error.reason, line=error.line, column=error.column,
+                                   context=_caret(text, token), hint=error.hint) from None
+        except UnexpectedInput as error:
+            raise self._explain(text, error) from None
+
+    def _explain(self, text: str, error: UnexpectedInput) -> LsnlSyntaxError:
+        from kejia.grammar.mistakes import known_mistake
+
+        context = _caret(text, error.token if isinstance(error, UnexpectedToken) else error)
+        line, column = getattr(error, "line", 0) or 0, getattr(error, "column", 0) or 0
+        if isinstance(error, UnexpectedCharacters):
+            char = text[error.pos_in_stream] if error.pos_in_stream < len(text) else "?"
+            shown = repr(char) if not char.isprintable() or char == " " else f"'{char}'"
+            return LsnlSyntaxError(
+                f"unexpected character {shown}", line=line, column=column, context=context,
+                hint="a sentence holds only words, numbers and the signs . , ? ! '")
+        assert isinstance(error, UnexpectedToken)
+        token = error.token
+        if token.type == "$END":
+            line, column = _end_position(text)
+            context = _caret(text, Token("$END", " ", line=line, column=column))
+            found = "the end of the sentence"
+        else:
+            found = f"'{token.value}'"
+        expected = describe_expected(error.accepts or error.expected)
+        reason = known_mistake(self, error) or f"unexpected {found}"
+        return LsnlSyntaxError(reason, line=line, column=column, context=context,
+                               expected=expected)
+
+
+def _end_position(text: str) -> tuple[int, int]:
+    lines = text.rstrip().splitlines() or [""]
+    return len(lines), len(lines[-1]) + 1

@@ -1,0 +1,648 @@
+"""From LSNL parse trees to DRSs: KeJia's semantic analysis.
+
+The builder walks a sentence left to right, introducing a discourse referent for
+each noun phrase and resolving, within the sentence, pronouns (``it`` → the last
+thing named as an object) and definite descriptions (``the board`` → the board
+already mentioned). ``not``, ``nothing`` and ``if`` open sub-boxes. Verbs fill
+their roles by the frames in the lexicon.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+
+from lark import Token, Tree
+
+from kejia.grammar.drs import DRS, Atom, Box, Condition, Happening, Implication, Negation, Referent
+from kejia.grammar.drs import Task as TaskCondition
+from kejia.grammar.errors import SemanticError
+from kejia.grammar.lexicon import Lexicon, Noun, Sense, Verb
+
+_DEFINITE = {"the", "your", "my"}
+_NP_RULES = {"np", "counted", "other", "bare", "pronoun", "nothing", "something", "how_many",
+             "what_is", "about"}
+
+
+@dataclass
+class _Info:
+    """What the builder knows of a referent, for anaphora and attachment."""
+
+    name: str
+    head: str | None
+    person: bool = False
+    core: bool = False
+    term: bool = False
+    adjectives: frozenset[str] = frozenset()
+    of: str | None = None
+
+
+@dataclass
+class _Scope:
+    referents: list[Referent] = field(default_factory=list)
+    conditions: list[Condition] = field(default_factory=list)
+
+    def box(self) -> Box:
+        return Box(tuple(self.referents), tuple(self.conditions))
+
+
+@dataclass
+class _Mention:
+    """The referents one noun phrase denotes (several for "two cans")."""
+
+    names: list[str]
+    negative: bool = False  # "nothing", "no can"
+    trailing: list[Token] = field(default_factory=list)
+
+
+class SentenceBuilder:
+    """Builds the DRS of one sentence."""
+
+    def __init__(self, lexicon: Lexicon, text: str, tree: Tree, start: int = 0) -> None:
+        self.lexicon = lexicon
+        self.text = text
+        self.tree = tree
+        self.infos: dict[str, _Info] = {}
+        self.order: list[str] = []
+        self.scopes: list[_Scope] = [_Scope()]
+        self.referent_index: dict[str, Referent] = {}
+        self.start = start
+        self.new: list[str] = []
+
+    # --- scopes -------------------------------------------------------------------
+    @property
+    def scope(self) -> _Scope:
+        return self.scopes[-1]
+
+    @contextmanager
+    def sub_box(self) -> Iterator[_Scope]:
+        """Collect what is built inside into a new box (for not / nothing / if)."""
+        self.scopes.append(_Scope())
+        try:
+            yield self.scope
+        finally:
+            self.scopes.pop()
+
+    def add(self, condition: Condition) -> None:
+        self.scope.conditions.append(condition)
+
+    def new_referent(self, phrase: str, head: str | None, **info: object) -> str:
+        name = f"x{len(self.order) + 1}"
+        referent = Referent(name, phrase)
+        self.scope.referents.append(referent)
+        self.referent_index[name] = referent
+        self.infos[name] = _Info(name, head, **info)  # type: ignore[arg-type]
+        self.order.append(name)
+        return name
+
+    # --- errors -------------------------------------------------------------------
+    def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError:
+        line, column, width = _position(node)
+        lines = self.text.splitlines() or [""]
+        source_line = lines[min(line, len(lines)) - 1] if line else ""
+        caret = f"  {source_line}\n  {' ' * (column - 1)}{'^' * max(1, width)}" if line else ""
+        return SemanticError(message, line=line, column=column, context=caret, hint=hint)
+
+    def words_of(self, node: Tree | Token) -> str:
+        if isinstance(node, Token):
+            return str(node.value)
+        meta = node.meta
+        if getattr(meta, "empty", True):
+            return ""
+        return " ".join(self.text[meta.start_pos:meta.end_pos].split())
+
+    # --- sentences ------------------------------------------------------------------
+    def build(self) -> DRS:
+        node = self.tree
+        kind, mood, questioned = "state", "assertion", None
+        if node.data == "statement":
+            clause = node.children[0]
+            self.clause(clause, claim=True)
+            if clause.data == "existential":
+                kind = "existence"
+        elif node.data in ("rule_after", "rule_before"):
+            mood, kind = "conditional", "rule"
+            self.conditional(node)
+        elif node.data == "commands":
+            mood, kind = "command", "task"
+            self.commands(node)
+        else:
+            mood = "question"
+            kind, questioned = self.question(node)
+        line, column, _ = _position(node)
+        return DRS(_sentence_text(self.text, node), mood, kind, self.scopes[0].box(),  # type: ignore[arg-type]
+                   line, column, questioned, tuple(self.new), dict(self.referent_index))
+
+    def conditional(self, node: Tree) -> None:
+        main, condition = node.children if node.data == "rule_after" else node.children[::-1]
+        order = ("main", "condition") if node.data == "rule_after" else ("condition", "main")
+        built: dict[str, _Scope] = {}
+        for part in order:
+            with self.sub_box() as scope:
+                if part == "main":
+                    self.clause(main, claim=True)
+                else:
+                    for clause in condition.children:
+                        self.clause(clause, claim=False)
+            built[part] = scope
+        # DRT: the referents of a conditional, and what restricts them, live in the
+        # antecedent; the consequent keeps only what the rule concludes.
+        referents = built["condition"].referents + built["main"].referents
+        main = built["main"].conditions
+        restrictions = [c for c in main if isinstance(c, Atom) and not c.claim]
+        concluded = [c for c in main if not (isinstance(c, Atom) and not c.claim)]
+        antecedent = Box(tuple(referents), tuple(restrictions + built["condition"].conditions))
+        self.add(Implication(antecedent, Box((), tuple(concluded))))
+
+    # --- clauses --------------------------------------------------------------------
+    def clause(self, node: Tree, claim: bool) -> None:
+        handler = getattr(self, f"clause_{node.data}")
+        handler(node, claim)
+
+    def clause_copular(self, node: Tree, claim: bool) -> None:
+        subject, *rest = node.children
+        negated = _has(rest, "negation")
+        predicate = rest[-1]
+        mention = self.noun_phrase(subject, core=True)
+        if mention.negative:
+            raise self.fail(subject, "'nothing' cannot be the subject here",
+                            "say 'there is nothing on …'")
+        scope = self.sub_box() if negated else _same_scope()
+        with scope as inner:
+            self.predicate(predicate, mention.names, claim)
+        if negated:
+            self.add(Negation(inner.box()))
+
+    def predicate(self, node: Tree, subjects: list[str], claim: bool) -> None:
+        if node.data == "pred_pp":
+            prep, landmark = self.prepositional(node.children[0])
+            for subject in subjects:
+                for target in landmark:
+                    self.add(Atom("relation", prep, (subject, target),
+                                  self.lexicon.prepositions[prep].source, claim))
+        elif node.data == "pred_adj":
+            for token in node.children:
+                self.adjective_claim(token, subjects, claim)
+        else:
+            words = [child for child in node.children if isinstance(child, Token)]
+            *adjectives, head = words
+            noun = self.lexicon.noun(head.value.lower())
+            if noun is None or noun.sort is None:
+                raise self.fail(head, f"'{head.value}' is not a sort of thing",
+                                "say what it is: 'Jim is a person'")
+            for subject in subjects:
+                self.add(Atom("noun", noun.word, (subject,), noun.source, claim))
+            for token in adjectives:
+                self.adjective_claim(token, subjects, claim)
+
+    def adjective_claim(self, token: Token, subjects: list[str], claim: bool) -> None:
+        word = token.value.lower()
+        adjective = self.lexicon.adjectives.get(word)
+        if adjective is None:
+            kind = "a noun" if self.lexicon.noun(word) else "not an adjective"
+            raise self.fail(token, f"'{token.value}' is {kind} here",
+                            f"say 'is a {word}'" if kind == "a noun" else "")
+        for subject in subjects:
+            self.add(Atom("adjective", word, (subject,), adjective.source, claim))
+
+    def clause_existential(self, node: Tree, claim: bool) -> None:
+        rest = list(node.children)
+        negated = _has(rest, "negation")
+        noun_phrase = next(c for c in rest if isinstance(c, Tree) and c.data in _NP_RULES)
+        pps = [c for c in rest if isinstance(c, Tree) and c.data == "pp"]
+        if not pps:
+            raise self.fail(node, "'there is …' needs a place", "say 'there is a can on the table'")
+        # Landmarks belong outside the negation: "nothing on the other end OF THE BOARD".
+        landmarks = [self.prepositional(pp) for pp in pps]
+        with self.sub_box() as inner:
+            mention = self.noun_phrase(noun_phrase, core=True)
+            for prep, targets in landmarks:
+                for subject in mention.names:
+                    for target in targets:
+                        self.add(Atom("relation", prep, (subject, target),
+                                      self.lexicon.prepositions[prep].source, claim))
+        if negated or mention.negative:
+            self.add(Negation(inner.box()))
+        else:
+            self.new.extend(mention.names)
+            self.scope.referents.extend(inner.referents)
+            self.scope.conditions.extend(inner.conditions)
+
+    def clause_happening(self, node: Tree, claim: bool, negated: bool | None = None) -> None:
+        subject, *rest = node.children
+        negated = _has(rest, "negation") if negated is None else negated
+        verb_token = rest[-1]
+        mention = self.noun_phrase(subject, core=True)
+        verb = self.lexicon.verbs[verb_token.value]
+        index, sense = _state_sense(verb)
+        if sense is None:
+            raise self.fail(verb_token, f"'{verb.lemma}' is a task, not something that happens",
+                            "a rule's main clause says what happens: 'an object will fall'")
+        with self.sub_box() if negated else _same_scope() as inner:
+            for name in mention.names:
+                self.add(Happening(verb.lemma, index, name, sense.source, claim))
+        if negated:
+            self.add(Negation(inner.box()))
+
+    def clause_happening_not(self, node: Tree, claim: bool) -> None:
+        self.clause_happening(node, claim, negated=True)
+
+    # --- tasks ----------------------------------------------------------------------
+    def commands(self, node: Tree) -> None:
+        groups: list[tuple[Tree, list[Tree]]] = []
+        for child in node.children:
+            if child.data == "command":
+                groups.append((child, []))
+            else:
+                groups[-1][1].append(child)
+        for command, extra in groups:
+            self.command(command, extra)
+
+    def command(self, node: Tree, coordinated: list[Tree]) -> None:
+        negated = _has(node.children, "prohibition")
+        verb_token = next(c for c in node.children if isinstance(c, Token) and c.type == "VERB")
+        verb = self.lexicon.verbs[verb_token.value]
+        objects = [c for c in node.children if isinstance(c, Tree) and c.data in _NP_RULES]
+        pps = [c for c in node.children if isinstance(c, Tree) and c.data == "pp"]
+        mentions = [self.noun_phrase(obj, core=True) for obj in objects]
+        if coordinated:
+            if not mentions:
+                raise self.fail(coordinated[0], f"'{verb.lemma}' has no object to add this to")
+            for extra in coordinated:
+                mentions[-1].names.extend(self.noun_phrase(extra, core=True).names)
+        phrases = [(self.prepositional(pp), pp) for pp in pps]
+        index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
+        for (prep, landmark), _pp in modifiers:
+            self.describe(mentions, prep, landmark)
+        phrase = self.words_of(node)
+        self.add(TaskCondition(verb.lemma, index, roles, sense.source, negated, phrase))
+
+    def choose_sense(
+        self, verb: Verb, token: Token, mentions: list[_Mention],
+        phrases: list[tuple[tuple[str, list[str]], Tree]],
+    ) -> tuple[int, Sense, tuple[tuple[str, tuple[str, ...]], ...], list]:
+        for index, sense in enumerate(verb.senses):
+            if not sense.goals:
+                continue
+            slots = [slot for slot in sense.frame if not slot.prep]
+            if len(slots) != len(mentions):
+                continue
+            unused = list(phrases)
+            roles: dict[str, tuple[str, ...]] = {
+                slot.role: tuple(m.names) for slot, m in zip(slots, mentions)}
+            for slot in (s for s in sense.frame if s.prep):
+                match = next((p for p in unused if p[0][0] == slot.prep), None)
+                if match is None:
+                    break
+                unused.remove(match)
+                roles[slot.role] = tuple(match[0][1])
+            else:
+                for role, word in sense.defaults:
+                    if role not in roles:
+                        roles[role] = (self.fixed_referent(word),)
+                return index, sense, tuple(roles.items()), unused
+        frames = "; ".join(
+            " ".join([verb.lemma, *(str(slot) for slot in s.frame)]) for s in verb.senses
+            if s.goals) or "none (it is not a task)"
+        raise self.fail(token, f"'{verb.lemma}' does not fit here: {len(mentions)} object(s)"
+                        + (f" and {', '.join(p[0][0] for p in phrases)}" if phrases else ""),
+                        f"the lexicon gives: {frames}")
+
+    def describe(self, mentions: list[_Mention], prep: str, landmark: list[str]) -> None:
+        """A phrase the frame does not name says where the last object is, at time 0."""
+        if not mentions:
+            return
+        for name in mentions[-1].names:
+            target = self.attachment(name)
+            for place in landmark:
+                self.add(Atom("relation", prep, (target, place),
+                              self.lexicon.prepositions[prep].source))
+
+    def attachment(self, name: str) -> str:
+        info = self.infos[name]
+        while info.term and info.of:
+            info = self.infos[info.of]
+        return info.name
+
+    def fixed_referent(self, word: str) -> str:
+        """The referent of a default role such as ``me``; shared within the sentence."""
+        for name in self.order:
+            if self.infos[name].head == word and self.infos[name].term:
+                return name
+        pronoun = self.lexicon.pronouns.get(word)
+        if pronoun is not None:
+            name = self.new_referent(word, word, term=True)
+            self.add(Atom("pronoun", word, (name,), pronoun.source))
+            return name
+        entry = self.lexicon.names[word]
+        name = self.new_referent(entry.word, word, person=True)
+        self.add(Atom("name", word, (name,), entry.source))
+        return name
+
+    # --- questions --------------------------------------------------------------------
+    def question(self, node: Tree) -> tuple[str, str | None]:
+        children = list(node.children)
+        if node.data == "where_q":
+            subject = self.noun_phrase(children[0], core=True)
+            place = self.new_referent("where", None)
+            for name in subject.names:
+                self.add(Atom("relation", "at", (name, place),
+                              self.lexicon.prepositions["at"].source, True))
+            return "where", place
+        if node.data == "what_q":
+            wh = children[0]
+            person = wh.type == "WHO"
+            asked = self.new_referent(str(wh.value).lower(), None, person=person, core=True)
+            if person and "person" in self.lexicon.nouns:
+                self.add(Atom("noun", "person", (asked,), self.lexicon.nouns["person"].source))
+            negated = _has(children, "negation")
+            prep, landmark = self.prepositional(children[-1])
+            with self.sub_box() if negated else _same_scope() as inner:
+                for target in landmark:
+                    self.add(Atom("relation", prep, (asked, target),
+                                  self.lexicon.prepositions[prep].source, True))
+            if negated:
+                self.add(Negation(inner.box()))
+            return "what", asked
+        # yes/no: "Is the door open?" "Is the book on the table?"
+        negated = _has(children, "negation")
+        pps = [c for c in children if isinstance(c, Tree) and c.data == "pp"]
+        subject = self.noun_phrase(children[0], core=True, trailing_adjectives=not pps)
+        with self.sub_box() if negated else _same_scope() as inner:
+            if pps:
+                prep, landmark = self.prepositional(pps[0])
+                for name in subject.names:
+                    for target in landmark:
+                        self.add(Atom("relation", prep, (name, target),
+                                      self.lexicon.prepositions[prep].source, True))
+            elif subject.trailing:
+                for token in subject.trailing:
+                    self.adjective_claim(token, subject.names, True)
+            else:
+                raise self.fail(children[0], "a yes/no question needs what to check",
+                                "ask 'Is the door open?' or 'Is the book on the table?'")
+        if negated:
+            self.add(Negation(inner.box()))
+        return "yesno", None
+
+    # --- noun phrases -----------------------------------------------------------------
+    def prepositional(self, node: Tree) -> tuple[str, list[str]]:
+        prep_token, noun_phrase = node.children
+        mention = self.noun_phrase(noun_phrase, core=False)
+        if mention.negative:
+            raise self.fail(noun_phrase, "'nothing' cannot follow a preposition here")
+        return str(prep_token.value), mention.names
+
+    def noun_phrase(self, node: Tree, core: bool, trailing_adjectives: bool = False) -> _Mention:
+        handler = getattr(self, f"np_{node.data}")
+        if node.data in ("np", "counted", "other", "bare"):
+            return handler(node, core, trailing_adjectives)
+        return handler(node, core)
+
+    def np_pronoun(self, node: Tree, core: bool) -> _Mention:
+        token = node.children[0]
+        pronoun = self.lexicon.pronouns[token.value.lower()]
+        if pronoun.term is not None:
+            return _Mention([self.fixed_referent(pronoun.word)])
+        person = pronoun.anaphor == "person"
+        candidates = [self.infos[n] for n in reversed(self.order)
+                      if not self.infos[n].term and self.infos[n].person == person]
+        candidates.sort(key=lambda info: not info.core)  # stable: objects first, latest first
+        if not candidates:
+            raise self.fail(token, f"'{token.value}' has nothing to refer to in this sentence",
+                            "name the " + ("person, e.g. 'Jim'" if person else
+                                           "thing, e.g. 'the book'"))
+        return _Mention([candidates[0].name])
+
+    def np_nothing(self, node: Tree, core: bool) -> _Mention:
+        token = node.children[0]
+        person = token.value.lower() in ("nobody", "anybody")
+        name = self.new_referent(token.value.lower(), None, person=person, core=core)
+        if person:
+            self.add(Atom("noun", "person", (name,), self.lexicon.nouns["person"].source))
+        return _Mention([name], negative=True)
+
+    def np_something(self, node: Tree, core: bool) -> _Mention:
+        token = node.children[0]
+        person = token.value.lower() in ("someone", "somebody")
+        name = self.new_referent(token.value.lower(), None, person=person, core=core)
+        if person and "person" in self.lexicon.nouns:
+            self.add(Atom("noun", "person", (name,), self.lexicon.nouns["person"].source))
+        return _Mention([name])
+
+    def np_about(self, node: Tree, core: bool) -> _Mention:
+        _something, pronoun_token = node.children
+        target = self.np_pronoun(Tree("pronoun", [pronoun_token]), core=False).names[0]
+        name = self.new_referent(self.words_of(node), "about", term=True, core=core, of=target)
+        self.add(Atom("about", "about", (name, target)))
+        return _Mention([name])
+
+    def np_what_is(self, node: Tree, core: bool) -> _Mention:
+        _what, head_token, of_token = node.children
+        of = self.simple_noun(of_token, core=False)
+        name = self.simple_noun(head_token, core=core, of=of)
+        return _Mention([name])
+
+    def np_how_many(self, node: Tree, core: bool) -> _Mention:
+        *word_tokens, pp = node.children
+        words = " ".join(t.value.lower() for t in word_tokens)
+        noun = self.lexicon.noun(words)
+        if noun is None or noun.sort is None:
+            raise self.fail(word_tokens[0], f"'how many {words}': '{words}' is not a sort of thing")
+        prep, landmark = self.prepositional(pp)
+        name = self.new_referent(self.words_of(node), "count", term=True, core=core)
+        for place in landmark:
+            self.add(Atom("count", noun.word, (name, place), noun.source, extra=prep))
+        return _Mention([name])
+
+    def simple_noun(self, token: Token, core: bool, of: str | None = None) -> str:
+        noun = self.lexicon.noun(token.value.lower())
+        if noun is None:
+            raise self.fail(token, f"'{token.value}' is not a noun")
+        name = self.new_referent(token.value.lower(), noun.word, term=noun.term is not None,
+                                 core=core, of=of)
+        self.add(Atom("noun", noun.word, (name,), noun.source))
+        if of is not None:
+            self.add(Atom("of", noun.word, (name, of), noun.source))
+        return name
+
+    def np_np(self, node: Tree, core: bool, trailing: bool = False) -> _Mention:
+        return self.described(node, core, trailing)
+
+    np_counted = np_other = np_bare = np_np
+
+    def described(self, node: Tree, core: bool, trailing: bool) -> _Mention:
+        """A noun phrase with determiner, number, 'other', adjectives, head and 'of'."""
+        determiner, count, other = "", 1, False
+        words: list[Token] = []
+        of_node: Tree | None = None
+        for child in node.children:
+            if isinstance(child, Tree) and child.data == "determiner":
+                determiner = child.children[0].value.lower()
+            elif isinstance(child, Tree) and child.data == "of":
+                of_node = child.children[0]
+            elif child.type == "NUMBER":
+                count = _number(self.lexicon, child)
+            elif child.type in ("OTHER", "ANOTHER"):
+                other = True
+                determiner = determiner or "a"
+            else:
+                words.append(child)
+        if node.data == "bare" and not determiner:
+            determiner = "the"  # names and bare plurals are definite
+        negative = determiner == "no"
+        adjectives, head, trailing_words = self.split_words(words, node, trailing)
+        of = None
+        possessor = _possessor(words)
+        if possessor is not None:
+            of = self.possessor_referent(possessor)
+        if of_node is not None:
+            of_mention = self.noun_phrase(of_node, core=False)
+            of = of_mention.names[0]
+        names = self.introduce(node, head, adjectives, determiner, count, other, core, of)
+        return _Mention(names, negative=negative, trailing=trailing_words)
+
+    def possessor_referent(self, token: Token) -> str:
+        word = token.value.lower()[:-2]
+        return self.simple_noun(Token.new_borrow_pos("WORD", word, token), core=False)
+
+    def split_words(
+        self, words: list[Token], node: Tree, trailing: bool
+    ) -> tuple[list[Token], tuple[str, object, Token], list[Token]]:
+        """Adjectives, the head (a noun or name, maybe several words), trailing adjectives."""
+        words = [w for w in words if not w.value.lower().endswith("'s")]
+        if not words:
+            raise self.fail(node, "a noun is missing here")
+        ends = [len(words)]
+        if trailing:
+            ends = list(range(len(words), 0, -1))
+        for end in ends:
+            for start in range(max(0, end - 3), end):
+                phrase = " ".join(w.value.lower() for w in words[start:end])
+                entry: object = self.lexicon.noun(phrase) or self.lexicon.names.get(phrase)
+                if entry is not None:
+                    adjectives, rest = words[:start], words[end:]
+                    if rest and not all(w.value.lower() in self.lexicon.adjectives for w in rest):
+                        continue
+                    return adjectives, (phrase, entry, words[start]), rest
+        last = words[-1]
+        kind = ("an adjective" if last.value.lower() in self.lexicon.adjectives else
+                "a verb" if last.value.lower() in self.lexicon.verbs else "not a noun")
+        raise self.fail(last, f"'{last.value}' is {kind}; a noun phrase ends with a noun",
+                        "e.g. 'the red can', 'Jim', 'the living room'")
+
+    def introduce(
+        self, node: Tree, head: tuple[str, object, Token], adjectives: list[Token],
+        determiner: str, count: int, other: bool, core: bool, of: str | None,
+    ) -> list[str]:
+        phrase_text, entry, head_token = head
+        adjective_words = []
+        for token in adjectives:
+            word = token.value.lower()
+            if word not in self.lexicon.adjectives:
+                what = "a noun" if self.lexicon.noun(word) else "not an adjective"
+                raise self.fail(token, f"'{token.value}' is {what}; it cannot describe "
+                                f"'{phrase_text}'", f"add '{word} {phrase_text}' as a noun, or "
+                                f"say 'the {phrase_text} in the {word}'")
+            adjective_words.append(word)
+        is_noun = isinstance(entry, Noun)
+        key = entry.word if is_noun else entry.word  # type: ignore[attr-defined]
+        person = (entry.person if is_noun else True)  # type: ignore[attr-defined]
+        term = is_noun and entry.term is not None  # type: ignore[attr-defined]
+        if determiner in _DEFINITE and count == 1 and not other:
+            existing = self.antecedent(key, adjective_words, of)
+            if existing is not None:
+                return [existing]
+        antecedent = None
+        if other:
+            antecedent = self.antecedent(key, [], None, any_of=True)
+            if antecedent is None:
+                raise self.fail(node, f"'other {phrase_text}': no {phrase_text} was named "
+                                "before it in this sentence")
+        phrase = self.words_of(node)
+        names = []
+        for _ in range(count):
+            name = self.new_referent(phrase, key, person=person, core=core, term=term,
+                                     adjectives=frozenset(adjective_words), of=of)
+            names.append(name)
+            kind = "noun" if is_noun else "name"
+            self.add(Atom(kind, key, (name,), entry.source))  # type: ignore[attr-defined]
+            for word in adjective_words:
+                self.add(Atom("adjective", word, (name,), self.lexicon.adjectives[word].source))
+            if of is not None:
+                self.add(Atom("of", key, (name, of), entry.source))  # type: ignore[attr-defined]
+            if antecedent is not None:
+                self.add(Atom("distinct", "other", (name, antecedent)))
+        if len(names) > 1:
+            self.add(Atom("ordered", str(count), tuple(names)))
+        return names
+
+    def antecedent(self, key: str, adjectives: list[str], of: str | None,
+                   any_of: bool = False) -> str | None:
+        """The latest referent with this head (and these adjectives) in the sentence."""
+        for name in reversed(self.order):
+            info = self.infos[name]
+            if info.head != key or not set(adjectives) <= info.adjectives:
+                continue
+            if any_of or of is None or info.of == of:
+                return name
+        return None
+
+
+class _same_scope:  # noqa: N801 - used like contextlib.nullcontext, returning the scope
+    """A context that keeps building in the current box."""
+
+    def __enter__(self) -> _Scope:
+        return _Scope()
+
+    def __exit__(self, *_: object) -> None:
+        return None
+
+
+def _has(children: list, rule: str) -> bool:
+    return any(isinstance(c, Tree) and c.data == rule for c in children)
+
+
+def _state_sense(verb: Verb) -> tuple[int, Sense | None]:
+    for index, sense in enumerate(verb.senses):
+        if sense.state:
+            return index, sense
+    return -1, None
+
+
+def _number(lexicon: Lexicon, token: Token) -> int:
+    value = token.value.lower()
+    return int(value) if value.isdigit() else lexicon.numbers[value]
+
+
+def _possessor(words: list[Token]) -> Token | None:
+    for token in words:
+        if token.value.lower().endswith("'s"):
+            return token
+    return None
+
+
+def _position(node: Tree | Token) -> tuple[int, int, int]:
+    if isinstance(node, Token):
+        return node.line or 0, node.column or 0, len(str(node.value))
+    meta = node.meta
+    if getattr(meta, "empty", True):
+        return 0, 0, 0
+    width = meta.end_column - meta.column if meta.end_line == meta.line else 1
+    return meta.line, meta.column, width
+
+
+def _sentence_text(text: str, node: Tree) -> str:
+    meta = node.meta
+    if getattr(meta, "empty", True):
+        return text.strip()
+    end = meta.end_pos
+    rest = text[end:].lstrip()
+    tail = rest[0] if rest[:1] in (".", "?", "!") else ""
+    return " ".join(text[meta.start_pos:end].split()) + tail
+
+
+def build_drs(lexicon: Lexicon, text: str, tree: Tree) -> list[DRS]:
+    """The DRS of every sentence in a parsed text."""
+    return [SentenceBuilder(lexicon, text, sentence).build() for sentence in tree.children]

@@ -1,0 +1,1 @@
+"""The knowledge base: world model, taught sentences with provenance, persistence (later issues)."""

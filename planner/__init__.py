@@ -1,0 +1,1 @@
+"""The task planner: program composition and incremental multi-shot planning (later issues)."""

@@ -1,0 +1,1 @@
+"""Lexicon, interpretation and transformation rule modules: data only, read with importlib.resources."""

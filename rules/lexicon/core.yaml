@@ -1,0 +1,126 @@
+# Core vocabulary of the LSNL and its interpretation rules (paper, section 3.1).
+#
+# Sort 1 (nouns, names, pronouns, adjectives) links words to the world model:
+#   a noun is a sort (a unary predicate over objects), an adjective an attribute
+#   value, a name a sort with one member; `sort` defaults to the word in snake_case.
+# Sort 2 (verbs) lives in verbs.yaml. Sort 3 (if, not, nothing) is built into the
+# grammar and the transformation modules under rules/transform/.
+#
+# Keys: nouns.<word>: {sort, plural, of, term, person}; adjectives.<word>: {predicate,
+# fluent}; names.<Name>: {sort, gender}; prepositions.<word>: {fluent, locative};
+# pronouns.<word>: {term | anaphor}; numbers.<word>: N.
+lexicon: 1
+
+nouns:
+  object: {sort: null}          # the top sort: "an object" restricts nothing (paper's falling rule)
+  thing: {sort: null}
+  one: {sort: null}             # "the red one"
+  book: {}
+  table: {}
+  bottle: {}
+  can: {}
+  beer: {}
+  cup: {}
+  box: {plural: boxes}
+  door: {}
+  kitchen door: {}
+  button: {}
+  fridge: {}
+  board: {}
+  end: {sort: null, of: endof}  # relational: "the end of the board" → endof(Y,Z), board(Z)
+  room: {}
+  living room: {}
+  dining room: {}
+  kitchen: {}
+  bedroom: {}
+  hallway: {}
+  person: {plural: people, person: true}
+  man: {plural: men, person: true}
+  woman: {plural: women, person: true}
+  robot: {term: agent}
+  # Things to say or ask about are terms, not objects in the world.
+  question: {}
+  name: {term: "name(Of)"}
+  time: {term: time}
+  joke: {term: joke}
+  day: {term: "day(Of)"}
+  week: {term: week}
+  month: {term: month}
+  today: {term: today}
+  tomorrow: {term: tomorrow}
+  team: {term: team}
+  country: {term: "country(Of)"}
+  affiliation: {term: "affiliation(Of)"}
+
+adjectives:
+  red: {}
+  green: {}
+  blue: {}
+  yellow: {}
+  white: {}
+  black: {}
+  orange: {}
+  small: {}
+  large: {}
+  big: {predicate: large}
+  heavy: {}
+  light: {}
+  sticking-out: {}              # sticking_out/1, a built-in identifier of the substrate
+  open: {fluent: open}          # a state that actions change: holds(open(X),T)
+  closed: {fluent: closed}
+  empty: {fluent: empty}
+  full: {fluent: full}
+  broken: {fluent: broken}
+
+names:
+  Jim: {gender: male}
+  Tom: {gender: male}
+  Lucy: {gender: female}
+  Ann: {gender: female}
+
+prepositions:
+  # fluent: the exact relation (goals, conditions); locative: what an information
+  # sentence or a description at time 0 asserts. The paper reads "is on the table"
+  # as samelocation: where the robot should look for the thing.
+  "on": {fluent: "on", locative: samelocation}
+  onto: {fluent: "on", locative: samelocation}
+  in: {fluent: in, locative: samelocation}
+  into: {fluent: in, locative: samelocation}
+  inside: {fluent: in, locative: samelocation}
+  at: {fluent: samelocation, locative: samelocation}
+  near: {fluent: samelocation, locative: samelocation}
+  next to: {fluent: samelocation, locative: samelocation}
+  from: {fluent: samelocation, locative: samelocation}
+  to: {fluent: samelocation, locative: samelocation}
+  under: {fluent: under, locative: samelocation}
+  for: {fluent: samelocation, locative: samelocation}
+
+pronouns:
+  me: {term: user}              # the person who speaks
+  yourself: {term: agent}
+  it: {anaphor: thing}
+  him: {anaphor: person}
+  her: {anaphor: person}
+  them: {anaphor: thing}
+
+# "there is nothing on ...": quantifier words, retagged by the postlexer.
+quantifiers:
+  nothing: none
+  anything: none               # only after "not": "there is not anything on ..."
+  nobody: none
+  anybody: none
+  something: some
+  someone: some
+  somebody: some
+
+numbers:
+  one: 1
+  two: 2
+  three: 3
+  four: 4
+  five: 5
+  six: 6
+  seven: 7
+  eight: 8
+  nine: 9
+  ten: 10

@@ -1,0 +1,104 @@
+# Verbs: interpretation rules of the paper's second sort (section 3.1). A verb is
+# defined in the substrate symbolic language: the fluents its task achieves (goal),
+# the primitive action a prohibition forbids (action), and the frames that say which
+# words fill its roles.
+#
+#   frame:    roles in the order they follow the verb; `to: recipient` is a phrase
+#             "to X" filling that role. Phrases the frame does not name ("from the
+#             table", "in the kitchen") describe where the last object is at time 0.
+#   goal:     fluents over the roles (capitalised); "not F" is negation as failure;
+#             `agent` is the robot, `user` the person who speaks.
+#   time:     last (default): the goal holds at lasttime; any: at some time
+#             (means to an end: going, finding, picking up).
+#   action:   the primitive action, for "Do not ..." (omit: the goal state is forbidden).
+#   defaults: a role the sentence may leave out, e.g. {recipient: me}.
+#   state:    for verbs of happening ("will fall"): the fluent of the subject.
+#   same_as:  reuse another verb's senses.
+lexicon: 1
+
+verbs:
+  give:
+    senses:
+      - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty],
+         action: "hand_over(Theme,Recipient)"}
+      - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty],
+         action: "hand_over(Theme,Recipient)"}
+      - {frame: [theme], defaults: {recipient: me},
+         goal: ["samelocation(Recipient,Theme)", handempty], action: "hand_over(Theme,Recipient)"}
+  bring: {same_as: give}
+  fetch: {same_as: give}
+  deliver: {same_as: give}
+  hand: {same_as: give}
+  take:
+    senses:
+      - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty]}
+      - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty]}
+      - {frame: [theme], goal: ["holding(Theme)"], time: any, action: "pick_up(Theme)"}
+  get: {same_as: take}
+  grasp: {same_as: take}
+  grab: {same_as: take}
+  pick up:
+    senses:
+      - {frame: [theme], goal: ["holding(Theme)"], time: any, action: "pick_up(Theme)"}
+  put:
+    senses:
+      - {frame: [theme, "on": place], goal: ["on(Theme,Place)"], action: "put_on(Theme,Place)"}
+      - {frame: [theme, onto: place], goal: ["on(Theme,Place)"], action: "put_on(Theme,Place)"}
+      - {frame: [theme, in: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
+      - {frame: [theme, into: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
+      - {frame: [theme, inside: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
+      - {frame: [theme, next to: place], goal: ["samelocation(Theme,Place)", handempty]}
+  place: {same_as: put}
+  put down:
+    senses:
+      - {frame: [theme], goal: ["not holding(Theme)"], action: "put_down(Theme)"}
+  drop: {same_as: put down}
+  move:
+    senses:
+      - {frame: [theme, "on": place], goal: ["on(Theme,Place)"]}
+      - {frame: [theme, onto: place], goal: ["on(Theme,Place)"]}
+      - {frame: [theme, in: place], goal: ["in(Theme,Place)"]}
+      - {frame: [theme, into: place], goal: ["in(Theme,Place)"]}
+      - {frame: [theme, to: place], goal: ["samelocation(Theme,Place)", handempty]}
+  go:
+    senses:
+      - {frame: [to: place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
+      - {frame: [into: place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
+  navigate: {same_as: go}
+  walk: {same_as: go}
+  drive: {same_as: go}
+  enter:
+    senses:
+      - {frame: [place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
+  open:
+    senses:
+      - {frame: [theme], goal: ["open(Theme)"], action: "open(Theme)"}
+  close:
+    senses:
+      - {frame: [theme], goal: ["closed(Theme)"], action: "close(Theme)"}
+  shut: {same_as: close}
+  push:
+    senses:
+      - {frame: [theme], goal: ["pushed(Theme)"], action: "push(Theme)"}
+  press: {same_as: push}
+  find:
+    senses:
+      - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
+  locate: {same_as: find}
+  look for: {same_as: find}
+  search for: {same_as: find}
+  tell:
+    senses:
+      - {frame: [recipient, theme], goal: ["told(Recipient,Theme)"]}
+      - {frame: [theme, to: recipient], goal: ["told(Recipient,Theme)"]}
+      - {frame: [theme], defaults: {recipient: me}, goal: ["told(Recipient,Theme)"]}
+  say: {same_as: tell}
+  answer:
+    senses:
+      - {frame: [theme], goal: ["answered(Theme)"]}
+  fall:
+    senses:
+      - {frame: [], state: "falling(Subject)"}
+  break:
+    senses:
+      - {frame: [], state: "broken(Subject)"}

@@ -1,0 +1,1 @@
+"""The rule engine: loads rule modules, matches DRS shapes, instantiates ASP templates as clingo AST."""

@@ -1,0 +1,271 @@
+"""The rule engine: DRS → matching template rule → ASP rules as clingo AST, validated.
+
+For each part of a sentence (its *unit*: the claims of an assertion, the positive
+tasks of a command, each prohibition, a conditional, a question) the engine finds
+the first template rule whose match fits the DRS shape, fills the template's slots
+from the interpretation, names variables X, Y, Z … in order of appearance, and
+grounds the result with clingo to prove it valid before anyone sees it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import clingo
+from clingo import ast
+from clingo.ast import AST, ASTType
+
+from kejia.grammar.drs import DRS, Atom, Implication, Negation, Task
+from kejia.grammar.semantics import build_drs
+from kejia.transform import _ast
+from kejia.transform.errors import CompileError
+from kejia.transform.interpret import Interpretation, Unit
+from kejia.transform.modules import TemplateRule
+from kejia.transform.printing import order_body, rename_variables, rule_text
+from kejia.transform.ruleset import RuleSet
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """Where an emitted rule came from: sentence, template rule, its file:line, the words."""
+
+    sentence: str
+    rule: str
+    source: str
+    words: tuple[tuple[str, str], ...] = ()
+    auxiliary: bool = False
+
+    def to_json(self) -> dict[str, Any]:
+        return {"sentence": self.sentence, "rule": self.rule, "source": self.source,
+                "auxiliary": self.auxiliary,
+                "words": [{"word": w, "source": s} for w, s in self.words]}
+
+
+@dataclass(frozen=True)
+class EmittedRule:
+    """One ASP rule with its provenance."""
+
+    ast: AST
+    text: str
+    provenance: Provenance
+
+
+@dataclass(frozen=True)
+class Translation:
+    """A sentence, its DRS and the ASP the transformation emitted for it."""
+
+    drs: DRS
+    rules: tuple[EmittedRule, ...]
+
+    @property
+    def asp(self) -> str:
+        """The rules alone, one per line."""
+        return "\n".join(rule.text for rule in self.rules)
+
+    def text(self) -> str:
+        """The rules with provenance as % comments (the standalone text form)."""
+        lines = [f"% {self.drs.text}"]
+        current = None
+        for rule in self.rules:
+            origin = (rule.provenance.rule, rule.provenance.source)
+            if origin != current:
+                lines.append(f"% {rule.provenance.rule}  {rule.provenance.source}")
+                current = origin
+            lines.append(rule.text)
+        return "\n".join(lines)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"sentence": self.drs.text, "ok": True, "shape": self.drs.shape,
+                "asp": self.asp,
+                "rules": [{"asp": r.text, **r.provenance.to_json()} for r in self.rules]}
+
+
+class Transformer:
+    """Turns LSNL text into validated ASP with one rule set."""
+
+    def __init__(self, rules: RuleSet) -> None:
+        self.rules = rules
+
+    def drs(self, text: str) -> list[DRS]:
+        """Parse a text of one or more sentences into their DRSs."""
+        tree = self.rules.parser.parse(text)
+        return build_drs(self.rules.lexicon, text, tree)
+
+    def translate(self, text: str) -> list[Translation]:
+        """The translation of every sentence in `text`."""
+        return [self.compile(drs) for drs in self.drs(text)]
+
+    def compile(self, drs: DRS) -> Translation:
+        """The validated ASP of one DRS."""
+        emitted: list[EmittedRule] = []
+        for unit in units(drs):
+            template = self.match(unit, drs)
+            interpretation = Interpretation(drs, unit, self.rules.lexicon, self.rules.compiled,
+                                            template.prepositions, template.skolem)
+            statements = [r for s in template.statements for r in expand(s, interpretation,
+                                                                          template)]
+            if not statements:
+                raise CompileError(f"{drs.text}: {template.name} ({template.source}) produced "
+                                   "no ASP for this sentence")
+            words = tuple(sorted(interpretation.words.items()))
+            for statement in statements:
+                emitted.append(_emit(statement, drs, template, words, auxiliary=False))
+            for statement in interpretation.aux_rules:
+                emitted.append(_emit(statement, drs, template, words, auxiliary=True))
+        validate(drs, emitted)
+        return Translation(drs, tuple(emitted))
+
+    def match(self, unit: Unit, drs: DRS) -> TemplateRule:
+        for module in self.rules.modules:
+            for template in module.rules:
+                if template.matches(unit.shape, unit.polarity):
+                    return template
+        raise CompileError(
+            f"{drs.text}: no transformation rule handles a {unit.polarity} {unit.shape} "
+            f"sentence (modules: {', '.join(m.name for m in self.rules.modules)}); add a rule "
+            f"with match: {{shape: {unit.shape}, polarity: {unit.polarity}}}")
+
+
+def _emit(statement: AST, drs: DRS, template: TemplateRule,
+          words: tuple[tuple[str, str], ...], auxiliary: bool) -> EmittedRule:
+    renamed = rename_variables(order_body(statement))
+    label = template.name + (" (auxiliary for 'not'/'nothing')" if auxiliary else "")
+    return EmittedRule(renamed, rule_text(renamed),
+                       Provenance(drs.text, label, template.source, words, auxiliary))
+
+
+def units(drs: DRS) -> list[Unit]:
+    """The parts of a sentence that template rules handle one at a time."""
+    if drs.mood == "command":
+        tasks = [c for c in drs.box.conditions if isinstance(c, Task)]
+        positive = tuple(t for t in tasks if not t.negated)
+        result = []
+        if positive:
+            result.append(Unit(drs.shape, "positive", positive, _component(drs, positive)))
+        result.extend(Unit(drs.shape, "negative", (t,), _component(drs, (t,)))
+                      for t in tasks if t.negated)
+        return result
+    return [Unit(drs.shape, _polarity(drs))]
+
+
+def _polarity(drs: DRS) -> str:
+    conditions = drs.box.conditions
+    if drs.mood == "conditional":
+        implication = next(c for c in conditions if isinstance(c, Implication))
+        conditions = implication.consequent.conditions
+    negated = any(isinstance(c, Negation) for c in conditions)
+    claimed = any(isinstance(c, Atom) and c.claim for c in conditions)
+    return "negative" if negated and not claimed else "positive"
+
+
+def _component(drs: DRS, tasks: tuple[Task, ...]) -> frozenset[str]:
+    """The referents a group of tasks is about, and those linked to them."""
+    reached = {r for t in tasks for _, refs in t.roles for r in refs}
+    links = [set(c.args) for c in drs.box.conditions if isinstance(c, Atom) and len(c.args) > 1]
+    changed = True
+    while changed:
+        changed = False
+        for link in links:
+            if link & reached and not link <= reached:
+                reached |= link
+                changed = True
+    return frozenset(reached)
+
+
+# --- slot expansion -------------------------------------------------------------------
+def _slot(node: AST) -> tuple[str, AST | None] | None:
+    """(name, argument) when `node` is a slot literal such as ``_goals(lasttime)``."""
+    if node.ast_type != ASTType.Literal or node.atom.ast_type != ASTType.SymbolicAtom:
+        return None
+    symbol = node.atom.symbol
+    if symbol.ast_type == ASTType.Function and symbol.name.startswith("_"):
+        return symbol.name, (symbol.arguments[0] if symbol.arguments else None)
+    return None
+
+
+def _fill(name: str, time: AST | None, interpretation: Interpretation) -> list[AST]:
+    fillers = {
+        "_restrictions": lambda: interpretation.restrictions(),
+        "_fact": lambda: interpretation.facts(time),
+        "_conditions": lambda: interpretation.conditions(time),
+        "_effect": lambda: interpretation.effects(time),
+        "_goals": lambda: interpretation.goals(time),
+        "_actions": lambda: interpretation.actions(time),
+        "_describe": lambda: interpretation.described(),
+    }
+    return fillers[name]()
+
+
+class _TermSlots(ast.Transformer):
+    def __init__(self, interpretation: Interpretation) -> None:
+        self.interpretation = interpretation
+
+    def visit_SymbolicTerm(self, node: AST) -> AST:  # noqa: N802 - clingo's visitor naming
+        symbol = node.symbol
+        if symbol.type == clingo.SymbolType.Function and symbol.name == "_answer":
+            return self.interpretation.answer()
+        return node
+
+
+def expand(statement: AST, interpretation: Interpretation, template: TemplateRule) -> list[AST]:
+    """Fill a template statement's slots; a head slot gives one rule per literal."""
+    body: list[AST] = []
+    for item in statement.body:
+        slot = _slot(item)
+        if slot is None:
+            body.append(_TermSlots(interpretation)(item))
+            continue
+        filled = _fill(slot[0], slot[1], interpretation)
+        if item.sign != ast.Sign.NoSign:
+            if len(filled) != 1:
+                raise CompileError(f"{interpretation.drs.text}: {template.name}: 'not "
+                                   f"{slot[0]}' needs exactly one literal, got {len(filled)}")
+            filled = [filled[0].update(sign=item.sign)]
+        body.extend(filled)
+    head_slot = _slot(statement.head)
+    if head_slot is None:
+        heads = [_TermSlots(interpretation)(statement.head)]
+    else:
+        heads = _fill(head_slot[0], head_slot[1], interpretation)
+        for head in heads:
+            if head.ast_type != ASTType.Literal or head.sign != ast.Sign.NoSign:
+                raise CompileError(f"{interpretation.drs.text}: {template.name} "
+                                   f"({template.source}) would put '{head}' in a rule head")
+    return [_ast.rule(head, body) for head in heads]
+
+
+# --- validation -----------------------------------------------------------------------
+def validate(drs: DRS, rules: list[EmittedRule]) -> None:
+    """Ground the sentence's rules with clingo; an error names the rule that caused it."""
+    messages: list[str] = []
+    control = clingo.Control(["--warn=none"],
+                             logger=lambda _code, message: messages.append(message),
+                             message_limit=10)
+    try:
+        with ast.ProgramBuilder(control) as builder:
+            for index, rule in enumerate(rules):
+                builder.add(rule.ast.update(location=_ast.located(f"kejia-rule-{index}")))
+        control.ground([("base", [])])
+    except RuntimeError:
+        raise CompileError(_explain(drs, rules, messages)) from None
+
+
+def _explain(drs: DRS, rules: list[EmittedRule], messages: list[str]) -> str:
+    lines = [f"{drs.text}: the ASP is not valid clingo"]
+    for index, rule in enumerate(rules):
+        mine = [m for m in messages if f"kejia-rule-{index}:" in m]
+        if not mine:
+            continue
+        lines.append(f"  {rule.text}")
+        lines.append(f"  from {rule.provenance.rule} ({rule.provenance.source})")
+        for message in mine:
+            for part in message.strip().splitlines():
+                if "is unsafe" in part:
+                    name = part.split("'")[1]
+                    lines.append(f"  variable {name} is unsafe: no positive literal in the body "
+                                 "binds it (a variable under 'not', in the head or in a "
+                                 "comparison must also occur in a positive body literal)")
+                elif "error:" in part and "unsafe variables" not in part:
+                    lines.append("  " + part.split("error:", 1)[1].strip())
+    return "\n".join(lines)

@@ -1,0 +1,349 @@
+"""Interpretation: a DRS's words, read through the lexicon, as substrate literals.
+
+This applies the paper's interpretation rules: nouns, names and adjectives become
+sorts and attributes of the world model; prepositions become fluents; verbs the
+goals and actions the lexicon defines for them in the substrate language;
+``not``/``nothing`` negation as failure. What it produces fills a template's slots.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+from clingo.ast import AST, ASTType, ComparisonOperator
+
+from kejia.grammar.drs import DRS, Atom, Box, Condition, Happening, Implication, Negation, Task
+from kejia.grammar.lexicon import Lexicon
+from kejia.transform import _ast
+from kejia.transform.errors import CompileError
+from kejia.transform.lexicon_terms import CompiledLexicon
+
+@dataclass
+class Unit:
+    """The part of a sentence one template rule turns into ASP."""
+
+    shape: str
+    polarity: str
+    tasks: tuple[Task, ...] = ()
+    referents: frozenset[str] | None = None  # None: all of the sentence's
+
+
+@dataclass
+class Interpretation:
+    """Everything a template's slots can draw on, for one unit of one sentence."""
+
+    drs: DRS
+    unit: Unit
+    lexicon: Lexicon
+    compiled: CompiledLexicon
+    mode: str = "fluent"
+    skolem: bool = False
+    aux_rules: list[AST] = field(default_factory=list)
+    words: dict[str, str] = field(default_factory=dict)
+    _terms: dict[str, AST] = field(default_factory=dict)
+    _fresh_time: int = 0
+    _atoms_about: dict[str, list[Atom]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for atom in _all_atoms(self.drs.box):
+            self._atoms_about.setdefault(atom.args[0], []).append(atom)
+
+    # --- referents as terms -----------------------------------------------------
+    def term(self, referent: str) -> AST:
+        """The ASP term of a referent: a variable, or a fixed term (me → user)."""
+        if referent not in self._terms:
+            self._terms[referent] = self._make_term(referent)
+        return self._terms[referent]
+
+    def _make_term(self, referent: str) -> AST:
+        for atom in self._atoms_about.get(referent, ()):
+            if atom.kind == "pronoun":
+                pronoun = self.lexicon.pronouns[atom.word]
+                self.words[atom.word] = pronoun.source
+                return self.compiled.pronoun_term(atom.word)
+            if atom.kind == "about":
+                return _ast.fun("about", [self.term(atom.args[1])])
+            if atom.kind == "count":
+                sort = self.lexicon.nouns[atom.word].sort or atom.word
+                fluent = self.lexicon.prepositions[atom.extra].fluent
+                return _ast.fun("how_many", [_ast.const(sort), _ast.const(fluent),
+                                             self.term(atom.args[1])])
+            if atom.kind == "noun" and self.lexicon.nouns[atom.word].term is not None:
+                return self._noun_term(referent, atom)
+        if self.skolem and referent in self.drs.new:
+            return _ast.const(self._skolem_name(referent))
+        return _ast.var(f"R__{referent[1:]}")
+
+    def _noun_term(self, referent: str, atom: Atom) -> AST:
+        noun = self.lexicon.nouns[atom.word]
+        self.words[noun.word] = noun.source
+        of = next((a.args[1] for a in self._atoms_about.get(referent, ()) if a.kind == "of"),
+                  None)
+        template = self.compiled.noun_term(noun.word)
+        needs_of = "Of" in _ast.variables(template)
+        if needs_of and of is None:
+            raise CompileError(f"{self.drs.text}: '{noun.word}' needs 'of …' (the {noun.word} "
+                               f"of what?) [{noun.source}]")
+        return _ast.substitute(template, {"Of": self.term(of)} if of else {})
+
+    def _skolem_name(self, referent: str) -> str:
+        sorts = [a.word for a in self._atoms_about.get(referent, ()) if a.kind == "noun"]
+        sort = self.lexicon.nouns[sorts[0]].sort if sorts else None
+        digest = hashlib.sha1(f"{self.drs.text.lower()}#{referent}".encode()).hexdigest()[:4]
+        return f"{sort or 'thing'}_{digest}"
+
+    # --- literals -----------------------------------------------------------------
+    def literals(self, atom: Atom, time: AST, mode: str | None = None) -> list[AST]:
+        """The literals one DRS atom stands for (none for atoms that only make terms)."""
+        mode = mode or self.mode
+        t = [self.term(arg) for arg in atom.args]
+        if atom.kind in ("pronoun", "about", "count"):
+            return []
+        if atom.kind == "noun":
+            noun = self.lexicon.nouns[atom.word]
+            self.words[noun.word] = noun.source
+            return [] if noun.sort is None or noun.term else [_ast.literal(noun.sort, t)]
+        if atom.kind == "name":
+            name = self.lexicon.names[atom.word]
+            self.words[name.word] = name.source
+            return [_ast.literal(name.sort, t)]
+        if atom.kind == "adjective":
+            adjective = self.lexicon.adjectives[atom.word]
+            self.words[adjective.word] = adjective.source
+            if adjective.fluent:
+                return [_ast.holds(_ast.fun(adjective.predicate, t), time)]
+            return [_ast.literal(adjective.predicate, t)]
+        if atom.kind == "of":
+            noun = self.lexicon.nouns[atom.word]
+            if noun.term is not None:
+                return []
+            if noun.of is None:
+                raise CompileError(f"{self.drs.text}: '{noun.word} of …': the lexicon gives "
+                                   f"'{noun.word}' no 'of' relation [{noun.source}]")
+            return [_ast.literal(noun.of, t)]
+        if atom.kind == "relation":
+            prep = self.lexicon.prepositions[atom.word]
+            self.words[prep.word] = prep.source
+            name = prep.locative if mode == "locative" else prep.fluent
+            return [_ast.holds(_ast.fun(name, t), time)]
+        if atom.kind == "distinct":
+            return [_ast.compare(t[0], ComparisonOperator.NotEqual, t[1])]
+        if atom.kind == "ordered":
+            return [_ast.compare(a, ComparisonOperator.LessThan, b) for a, b in zip(t, t[1:])]
+        raise CompileError(f"{self.drs.text}: no interpretation for {atom}")
+
+    def happening(self, happening: Happening, time: AST) -> AST:
+        verb = self.lexicon.verbs[happening.verb]
+        self.words[verb.lemma] = happening.source
+        state = self.compiled.state(verb.lemma, happening.sense)
+        fluent = _ast.substitute(state, {"Subject": self.term(happening.subject)})
+        return _ast.holds(fluent, time)
+
+    def is_static(self, atom: Atom) -> bool:
+        """True for atoms no action changes (sorts, attributes, parts); false for fluents."""
+        if atom.kind == "relation":
+            return False
+        if atom.kind == "adjective":
+            return not self.lexicon.adjectives[atom.word].fluent
+        return True
+
+    # --- slots ----------------------------------------------------------------------
+    def in_unit(self, atom: Atom) -> bool:
+        return self.unit.referents is None or set(atom.args) <= self.unit.referents
+
+    def restrictions(self) -> list[AST]:
+        """Static literals of the unit's referents, and time-0 descriptions."""
+        result: list[AST] = []
+        for atom in self._restriction_atoms():
+            if not self.in_unit(atom):
+                continue
+            if self.skolem and set(atom.args) <= set(self.drs.new):
+                continue
+            mode = "locative" if atom.kind == "relation" else None
+            result.extend(self.literals(atom, _ast.number(0), mode))
+        return _dedupe(result)
+
+    def _restriction_atoms(self) -> Iterable[Atom]:
+        box = self.drs.box
+        for condition in box.conditions:
+            if isinstance(condition, Atom) and not condition.claim:
+                yield condition
+            elif isinstance(condition, Implication):
+                yield from (c for c in condition.antecedent.conditions
+                            if isinstance(c, Atom) and self.is_static(c))
+            elif isinstance(condition, Negation) and self.unit.polarity == "negative" \
+                    and self.drs.mood != "conditional":
+                yield from (c for c in condition.box.conditions
+                            if isinstance(c, Atom) and not c.claim)
+
+    def described(self) -> list[AST]:
+        """Facts about the individuals an existential introduces (Skolem constants)."""
+        facts = []
+        for atom in _all_atoms(self.drs.box):
+            if not atom.claim and set(atom.args) <= set(self.drs.new):
+                facts.extend(self.literals(atom, _ast.number(0)))
+        return facts
+
+    def facts(self, time: AST) -> list[AST]:
+        """What the sentence claims: for a negative sentence, what it denies."""
+        conditions = self.drs.box.conditions
+        if self.unit.polarity == "negative":
+            conditions = tuple(c for n in conditions if isinstance(n, Negation)
+                               for c in n.box.conditions)
+        result: list[AST] = []
+        for condition in conditions:
+            if isinstance(condition, Atom) and condition.claim:
+                result.extend(self.literals(condition, time))
+            elif isinstance(condition, Happening):
+                result.append(self.happening(condition, time))
+        return result
+
+    def conditions(self, time: AST) -> list[AST]:
+        """The if-clause: fluents at `time`, negation as failure for 'not'/'nothing'."""
+        antecedent = _implication(self.drs).antecedent
+        result: list[AST] = []
+        for condition in antecedent.conditions:
+            if isinstance(condition, Atom) and not self.is_static(condition):
+                result.extend(self.literals(condition, time))
+            elif isinstance(condition, Happening):
+                result.append(self.happening(condition, time))
+            elif isinstance(condition, Negation):
+                result.append(self.negation(condition.box, time))
+        return result
+
+    def effects(self, time: AST) -> list[AST]:
+        """What a conditional concludes (for a negative one, what must not hold)."""
+        consequent = _implication(self.drs).consequent
+        conditions: Iterable[Condition] = consequent.conditions
+        if self.unit.polarity == "negative":
+            conditions = [c for n in consequent.conditions if isinstance(n, Negation)
+                          for c in n.box.conditions]
+        result: list[AST] = []
+        for condition in conditions:
+            if isinstance(condition, Happening):
+                result.append(self.happening(condition, time))
+            elif isinstance(condition, Atom):
+                result.extend(self.literals(condition, time))
+        return result
+
+    def goals(self, time: AST) -> list[AST]:
+        """Each positive task's goal fluents, with its roles filled."""
+        result: list[AST] = []
+        for task in self.unit.tasks:
+            sense = self.lexicon.verbs[task.verb].senses[task.sense]
+            self.words[task.verb] = task.source
+            own_time = time
+            if sense.time == "any":
+                self._fresh_time += 1
+                own_time = _ast.var(f"T__{self._fresh_time}")
+            for fluent, negated in self._role_instances(task, self.compiled.goals(task)):
+                result.append(_ast.holds(fluent, time if negated else own_time, negated))
+        return _dedupe(result)
+
+    def actions(self, time: AST) -> list[AST]:
+        """The primitive action a prohibition forbids; the goal state when there is none."""
+        result: list[AST] = []
+        for task in self.unit.tasks:
+            action = self.compiled.action(task)
+            self.words[task.verb] = task.source
+            if action is None:
+                result.extend(_ast.holds(fluent, time, negated)
+                              for fluent, negated in self._role_instances(
+                                  task, self.compiled.goals(task)))
+                continue
+            for term, _negated in self._role_instances(task, [(action, False)]):
+                result.append(_ast.literal("occurs", [term, time]))
+        return _dedupe(result)
+
+    def _role_instances(self, task: Task, templates: list[tuple[AST, bool]]):  # noqa: ANN202
+        combos: list[dict[str, AST]] = [{}]
+        for role, referents in task.roles:
+            combos = [{**c, role.capitalize(): self.term(r)} for c in combos for r in referents]
+        for template, negated in templates:
+            for combo in combos:
+                yield _ast.substitute(template, combo), negated
+
+    def answer(self) -> AST:
+        if self.drs.questioned is None:
+            return _ast.const("yes")
+        return self.term(self.drs.questioned)
+
+    # --- negation as failure ------------------------------------------------------
+    def negation(self, box: Box, time: AST) -> AST:
+        """``not`` over a sub-box; an auxiliary predicate keeps local variables safe."""
+        literals: list[AST] = []
+        fluent_names: list[str] = []
+        for condition in box.conditions:
+            if isinstance(condition, Atom):
+                literals.extend(self.literals(condition, time))
+                if condition.kind == "relation":
+                    fluent_names.append(self.lexicon.prepositions[condition.word].fluent)
+                elif condition.kind == "adjective":
+                    fluent_names.append(self.lexicon.adjectives[condition.word].predicate)
+            elif isinstance(condition, Happening):
+                literals.append(self.happening(condition, time))
+                fluent_names.append(condition.verb)
+            else:
+                raise CompileError(f"{self.drs.text}: a nested 'not' or 'if' under 'not' is not "
+                                   "supported")
+        if not box.referents and len(literals) == 1:
+            return _negate(literals[0])
+        local = {self.term(r.name).name for r in box.referents
+                 if self.term(r.name).ast_type == ASTType.Variable}
+        shared = [v for v in _ast.variables(_ast.rule(None, literals)) if v not in local]
+        args = [_ast.var(v) for v in shared]
+        name = self._aux_name(box, fluent_names)
+        self.aux_rules.append(_ast.rule(_ast.literal(name, args), literals))
+        return _ast.literal(name, args, negated=True)
+
+    def _aux_name(self, box: Box, fluents: list[str]) -> str:
+        sorts = [a.word for a in box.conditions if isinstance(a, Atom) and a.kind == "noun"
+                 and a.args[0] in {r.name for r in box.referents}]
+        subject = "_".join(self.lexicon.nouns[s].sort or "something" for s in sorts)
+        if not subject:
+            people = any(r.phrase in ("nobody", "anybody") for r in box.referents)
+            subject = "someone" if people else "something"
+        base = f"{subject}_{'_'.join(dict.fromkeys(fluents)) or 'holds'}"
+        taken = {r.head.atom.symbol.name for r in self.aux_rules}
+        name, index = base, 1
+        while name in taken:
+            index += 1
+            name = f"{base}_{index}"
+        return name
+
+
+def _negate(literal: AST) -> AST:
+    if literal.ast_type != ASTType.Literal:
+        raise CompileError("cannot negate a comparison")
+    return literal.update(sign=1)  # Sign.Negation
+
+
+def _implication(drs: DRS) -> Implication:
+    for condition in drs.box.conditions:
+        if isinstance(condition, Implication):
+            return condition
+    raise CompileError(f"{drs.text}: this sentence has no 'if'")
+
+
+def _all_atoms(box: Box) -> Iterable[Atom]:
+    for condition in box.conditions:
+        if isinstance(condition, Atom):
+            yield condition
+        elif isinstance(condition, Negation):
+            yield from _all_atoms(condition.box)
+        elif isinstance(condition, Implication):
+            yield from _all_atoms(condition.antecedent)
+            yield from _all_atoms(condition.consequent)
+
+
+def _dedupe(literals: list[AST]) -> list[AST]:
+    seen: set[str] = set()
+    result = []
+    for literal in literals:
+        key = str(literal)
+        if key not in seen:
+            seen.add(key)
+            result.append(literal)
+    return result

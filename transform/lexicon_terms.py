@@ -1,0 +1,83 @@
+"""The lexicon's ASP fragments (verb goals, actions, states; noun and pronoun terms),
+parsed once into clingo AST and checked, with file:line of the entry on failure."""
+
+from __future__ import annotations
+
+import re
+
+from clingo.ast import AST
+
+from kejia.grammar.drs import Task
+from kejia.grammar.lexicon import Lexicon, Sense
+from kejia.transform import _ast
+from kejia.transform.errors import CompileError, RuleModuleError
+
+# A lexicon term is a plain ASP term: no directives, strings, operators or statements.
+_TERM_TEXT = re.compile(r"[A-Za-z0-9_(), ]+\Z")
+_ROLE_VARIABLES = {"Theme": "theme", "Recipient": "recipient", "Place": "place",
+                   "Subject": "subject"}
+
+
+def parse_term(text: str, source: str, allowed: set[str]) -> AST:
+    """Parse an ASP term written in a lexicon entry; only `allowed` variables may occur."""
+    if not _TERM_TEXT.match(text):
+        raise RuleModuleError(f"{source}: {text!r} is not a plain ASP term (letters, digits, _, "
+                              "parentheses and commas only)")
+    try:
+        statements = _ast.parse_statements(f"kejia_term({text}).", source)
+    except CompileError:
+        raise RuleModuleError(f"{source}: {text!r} is not a valid ASP term") from None
+    if len(statements) != 1 or len(statements[0].head.atom.symbol.arguments) != 1:
+        raise RuleModuleError(f"{source}: {text!r} must be one ASP term")
+    term = statements[0].head.atom.symbol.arguments[0]
+    unknown = [v for v in _ast.variables(term) if v not in allowed]
+    if unknown:
+        raise RuleModuleError(f"{source}: {text!r} uses {', '.join(unknown)}; allowed here: "
+                              + (", ".join(sorted(allowed)) or "no variables"))
+    return term
+
+
+class CompiledLexicon:
+    """Parsed ASP fragments of a lexicon, keyed by word (and verb sense)."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+        self._pronouns = {word: parse_term(p.term, p.source, set())
+                          for word, p in lexicon.pronouns.items() if p.term}
+        self._nouns = {word: parse_term(n.term, n.source, {"Of"})
+                       for word, n in lexicon.nouns.items() if n.term}
+        self._goals: dict[tuple[str, int], list[tuple[AST, bool]]] = {}
+        self._actions: dict[tuple[str, int], AST | None] = {}
+        self._states: dict[tuple[str, int], AST] = {}
+        for lemma, verb in lexicon.verbs.items():
+            for index, sense in enumerate(verb.senses):
+                self._compile_sense(lemma, index, sense)
+
+    def _compile_sense(self, lemma: str, index: int, sense: Sense) -> None:
+        roles = {slot.role for slot in sense.frame} | {role for role, _ in sense.defaults}
+        allowed = {name for name, role in _ROLE_VARIABLES.items() if role in roles}
+        goals = []
+        for text in sense.goals:
+            negated = text.startswith("not ")
+            goals.append((parse_term(text[4:] if negated else text, sense.source, allowed),
+                          negated))
+        self._goals[(lemma, index)] = goals
+        self._actions[(lemma, index)] = (parse_term(sense.action, sense.source, allowed)
+                                         if sense.action else None)
+        if sense.state:
+            self._states[(lemma, index)] = parse_term(sense.state, sense.source, {"Subject"})
+
+    def pronoun_term(self, word: str) -> AST:
+        return self._pronouns[word]
+
+    def noun_term(self, word: str) -> AST:
+        return self._nouns[word]
+
+    def goals(self, task: Task) -> list[tuple[AST, bool]]:
+        return self._goals[(task.verb, task.sense)]
+
+    def action(self, task: Task) -> AST | None:
+        return self._actions[(task.verb, task.sense)]
+
+    def state(self, lemma: str, sense: int) -> AST:
+        return self._states[(lemma, sense)]

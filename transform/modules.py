@@ -1,0 +1,209 @@
+"""Transformation rule modules: YAML files whose rules map DRS shapes to ASP templates.
+
+A template is ordinary ASP in which slot atoms, all starting with ``_``, stand for
+what the sentence contributes (see SLOTS). Templates are parsed with clingo at load
+time and checked against an allow-list, so a malformed module fails at its
+file:line before any sentence reaches it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from clingo.ast import AST, ASTType
+
+from kejia.grammar._yaml import LineDict, LineList
+from kejia.transform import _ast
+from kejia.transform.errors import CompileError, RuleModuleError
+
+# slot name → (number of arguments, where it may stand, what it expands to)
+SLOTS: dict[str, tuple[int, str, str]] = {
+    "_restrictions": (0, "body", "the static description of the referents: sorts, attributes, "
+                      "parts, 'other', and where command objects are at time 0"),
+    "_fact": (1, "any", "what an assertion or question claims, at the given time"),
+    "_conditions": (1, "body", "the if-clause at the given time; 'not' and 'nothing' as "
+                    "negation as failure"),
+    "_effect": (1, "any", "what a conditional concludes, at the given time"),
+    "_goals": (1, "body", "the fluents the tasks achieve (each verb's goal), at the given time "
+               "or, for verbs with 'time: any', at some time of their own"),
+    "_actions": (1, "body", "the primitive action of a task (occurs(A,T)); without one, its goal"),
+    "_describe": (1, "head", "the description of the individuals an existential introduces, "
+                  "as facts"),
+}
+TERM_SLOTS = {"_answer": "the questioned referent of a where/what question"}
+SHAPES = ("assertion/state", "assertion/existence", "command/task", "conditional/rule",
+          "question/where", "question/what", "question/yesno")
+POLARITIES = ("positive", "negative")
+_RULE_KEYS = ("id", "match", "asp", "prepositions", "skolem", "note")
+_MODULE_KEYS = ("module", "description", "rules")
+
+
+@dataclass(frozen=True)
+class TemplateRule:
+    """One rule of a module: which DRS shapes it handles and the ASP it emits."""
+
+    module: str
+    id: str
+    shapes: frozenset[str]
+    polarity: str | None
+    statements: tuple[AST, ...]
+    source: str
+    prepositions: str = "fluent"
+    skolem: bool = False
+
+    @property
+    def name(self) -> str:
+        return f"{self.module}/{self.id}"
+
+    def matches(self, shape: str, polarity: str) -> bool:
+        return shape in self.shapes and self.polarity in (None, polarity)
+
+
+@dataclass(frozen=True)
+class Module:
+    """A transformation module: a named, ordered list of template rules."""
+
+    name: str
+    rules: tuple[TemplateRule, ...]
+    source: str
+    description: str = ""
+
+
+def read_module(document: LineDict, source: str) -> Module:
+    """Validate and compile one module document."""
+    def fail(line: int, message: str) -> RuleModuleError:
+        return RuleModuleError(f"{source}:{line}: {message}")
+
+    for key in document:
+        if key not in _MODULE_KEYS:
+            raise fail(document.line_of(key), f"unknown key {key!r}; a module has "
+                       + ", ".join(_MODULE_KEYS))
+    name = document.get("module")
+    if not isinstance(name, str) or not _ast_identifier(name):
+        raise fail(document.line_of("module"), "'module' must be a name such as 'tasks'")
+    rules = document.get("rules")
+    if not isinstance(rules, LineList) or not rules:
+        raise fail(document.line_of("rules"), "'rules' must be a non-empty list")
+    compiled = []
+    seen: set[str] = set()
+    for index, spec in enumerate(rules):
+        line = rules.item_lines[index]
+        template = _read_rule(name, spec, source, line, fail)
+        if template.id in seen:
+            raise fail(line, f"rule id {template.id!r} is used twice in this module")
+        seen.add(template.id)
+        compiled.append(template)
+    return Module(name, tuple(compiled), f"{source}:{document.line}",
+                  str(document.get("description", "")))
+
+
+def _ast_identifier(name: str) -> bool:
+    return name.replace("_", "a").replace("-", "a").isalnum() and name[:1].isalpha()
+
+
+def _read_rule(module: str, spec: object, source: str, line: int, fail) -> TemplateRule:  # noqa: ANN001
+    if not isinstance(spec, LineDict):
+        raise fail(line, "a rule is a mapping with id, match and asp")
+    for key in spec:
+        if key not in _RULE_KEYS:
+            raise fail(spec.line_of(key), f"unknown key {key!r}; a rule has "
+                       + ", ".join(_RULE_KEYS))
+    rule_id = spec.get("id")
+    if not isinstance(rule_id, str) or not _ast_identifier(rule_id):
+        raise fail(spec.line_of("id"), "'id' must be a short name such as 'goal'")
+    shapes, polarity = _read_match(spec, fail)
+    prepositions = spec.get("prepositions", "fluent")
+    if prepositions not in ("fluent", "locative"):
+        raise fail(spec.line_of("prepositions"), "'prepositions' is 'fluent' or 'locative'")
+    text = spec.get("asp")
+    if not isinstance(text, str) or not text.strip():
+        raise fail(spec.line_of("asp"), "'asp' must hold the template, e.g. |\n  goal :- ...")
+    # A block scalar starts on the line after its key.
+    first_line = spec.line_of("asp") + (1 if "\n" in text.rstrip("\n") or text.endswith("\n")
+                                        else 0)
+    statements = _compile_template(text, source, first_line, fail)
+    return TemplateRule(module, rule_id, shapes, polarity, statements,
+                        f"{source}:{spec.line}", prepositions, bool(spec.get("skolem", False)))
+
+
+def _read_match(spec: LineDict, fail) -> tuple[frozenset[str], str | None]:  # noqa: ANN001
+    match = spec.get("match")
+    line = spec.line_of("match")
+    if not isinstance(match, LineDict) or "shape" not in match:
+        raise fail(line, "'match' needs a 'shape', e.g. {shape: command/task}")
+    for key in match:
+        if key not in ("shape", "polarity"):
+            raise fail(match.line_of(key), f"unknown match key {key!r}; use shape, polarity")
+    shapes = match["shape"]
+    shapes = [shapes] if isinstance(shapes, str) else shapes
+    if not isinstance(shapes, list) or not shapes:
+        raise fail(match.line_of("shape"), "'shape' is a DRS shape or a list of them")
+    for shape in shapes:
+        if shape not in SHAPES:
+            raise fail(match.line_of("shape"), f"unknown DRS shape {shape!r}; known shapes: "
+                       + ", ".join(SHAPES))
+    polarity = match.get("polarity")
+    if polarity is not None and polarity not in POLARITIES:
+        raise fail(match.line_of("polarity"), "'polarity' is 'positive' or 'negative'")
+    return frozenset(shapes), polarity
+
+
+def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[AST, ...]:  # noqa: ANN001
+    for directive in ("#include", "#script"):
+        if directive in text:
+            offset = text[: text.index(directive)].count("\n")
+            raise fail(first_line + offset, f"'{directive}' is not allowed in a template")
+    try:
+        statements = _ast.parse_statements(text, source)
+    except CompileError as error:
+        raise RuleModuleError(_shift_lines(str(error), first_line)) from None
+    kept = []
+    for statement in statements:
+        line = first_line + statement.location.begin.line - 1
+        if statement.ast_type == ASTType.Comment:
+            continue
+        if statement.ast_type != ASTType.Rule:
+            raise fail(line, f"a template may hold only rules, not {statement.ast_type.name}")
+        if _ast.has_external_call(statement):
+            raise fail(line, "'@' calls are not allowed in a template")
+        _check_slots(statement, line, fail)
+        kept.append(statement)
+    if not kept:
+        raise fail(first_line, "the template holds no rule")
+    return tuple(kept)
+
+
+def _shift_lines(message: str, first_line: int) -> str:
+    import re
+
+    def shift(match: re.Match[str]) -> str:
+        return f"line {first_line + int(match.group(1)) - 1}"
+
+    return re.sub(r"line (\d+)", shift, message)
+
+
+def _check_slots(statement: AST, line: int, fail) -> None:  # noqa: ANN001
+    head = statement.head
+
+    def check(node: AST, where: str) -> None:
+        def visit(item: AST) -> None:
+            if item.ast_type == ASTType.SymbolicAtom:
+                term = item.symbol
+                name = getattr(term, "name", "")
+                if not name.startswith("_"):
+                    return
+                if name not in SLOTS:
+                    raise fail(line, f"unknown slot {name!r}; slots are "
+                               + ", ".join([*SLOTS, *TERM_SLOTS]))
+                arity, allowed, _ = SLOTS[name]
+                args = getattr(term, "arguments", [])
+                if len(args) != arity:
+                    raise fail(line, f"slot {name} takes {arity} argument(s)")
+                if allowed not in ("any", where):
+                    raise fail(line, f"slot {name} may stand only in the {allowed}")
+
+        _ast.walk(node, visit)
+
+    check(head, "head")
+    for item in statement.body:
+        check(item, "body")

@@ -1,0 +1,99 @@
+"""A rule set: the lexicon and transformation modules from the defaults plus user folders.
+
+Every YAML file says what it is by its first key: ``lexicon: 1`` (words and their
+interpretation rules) or ``module: NAME`` (transformation rules). Files with
+``cases:`` are golden suites and are skipped. ``--rules DIR`` folders come on top
+of the defaults: their words override, and a module of the same name replaces the
+default one.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import kejia.rules
+from kejia.grammar._yaml import LineDict, load_yaml_file
+from kejia.grammar.lexicon import Lexicon, check_lexicon, read_lexicon
+from kejia.grammar.parser import LsnlParser
+from kejia.transform.errors import RuleModuleError
+from kejia.transform.lexicon_terms import CompiledLexicon
+from kejia.transform.modules import Module, read_module
+
+DEFAULT_RULES = Path(kejia.rules.__file__).parent
+
+
+def display_path(path: Path) -> str:
+    """``rules/…`` for the built-in rules, the path as given otherwise."""
+    try:
+        return "rules/" + path.resolve().relative_to(DEFAULT_RULES.resolve()).as_posix()
+    except ValueError:
+        return str(path)
+
+
+@dataclass
+class RuleSet:
+    """The words, interpretations and transformation modules in force."""
+
+    lexicon: Lexicon
+    modules: tuple[Module, ...]
+    folders: tuple[str, ...]
+
+    @cached_property
+    def parser(self) -> LsnlParser:
+        return LsnlParser(self.lexicon)
+
+    @cached_property
+    def compiled(self) -> CompiledLexicon:
+        return CompiledLexicon(self.lexicon)
+
+
+def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
+    """Load the default rules and then each folder in `extra`, in order."""
+    folders = [DEFAULT_RULES, *(Path(p) for p in extra)]
+    lexicon = Lexicon()
+    modules: dict[str, Module] = {}
+    for folder in folders:
+        if not folder.is_dir():
+            raise RuleModuleError(f"{folder}: no such rules folder")
+        files = sorted(p for p in folder.rglob("*.yaml") if p.is_file())
+        if folder != DEFAULT_RULES and not files:
+            raise RuleModuleError(f"{folder}: holds no .yaml rule files")
+        layer: dict[str, Module] = {}
+        for path in files:
+            source = display_path(path)
+            document = load_yaml_file(path)
+            kind = _kind(document, source)
+            if kind == "lexicon":
+                read_lexicon(document, source, lexicon)
+            elif kind == "module":
+                module = read_module(document, source)
+                if module.name in layer:
+                    raise RuleModuleError(f"{source}: module {module.name!r} is defined twice "
+                                          f"(also {layer[module.name].source})")
+                layer[module.name] = module
+        # A user folder's modules come first, so its rules take precedence.
+        modules = {**layer, **{k: v for k, v in modules.items() if k not in layer}}
+    check_lexicon(lexicon)
+    ruleset = RuleSet(lexicon, tuple(modules.values()), tuple(display_path(f) for f in folders))
+    ruleset.compiled  # noqa: B018 - compile the lexicon's ASP now, so errors show at load
+    return ruleset
+
+
+def _kind(document: object, source: str) -> str:
+    if not isinstance(document, LineDict):
+        raise RuleModuleError(f"{source}:1: a rule file is a mapping starting with "
+                              "'lexicon: 1' or 'module: NAME'")
+    if "lexicon" in document:
+        if document["lexicon"] != 1:
+            raise RuleModuleError(f"{source}:{document.line_of('lexicon')}: unknown lexicon "
+                                  "format; this version reads 'lexicon: 1'")
+        return "lexicon"
+    if "module" in document:
+        return "module"
+    if "cases" in document:
+        return "golden"
+    raise RuleModuleError(f"{source}:{document.line}: not a rule file: start it with "
+                          "'lexicon: 1' (words) or 'module: NAME' (transformation rules)")
