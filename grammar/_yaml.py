@@ -15,6 +15,8 @@ class LineDict(dict[str, Any]):
 
     line: int = 0
     key_lines: dict[str, int]
+    # key → (first line of the key, last line of its value, column of the key), 1-based
+    spans: dict[str, tuple[int, int, int]]
 
     def line_of(self, key: str) -> int:
         """Line of `key`, or of the mapping itself when the key is absent."""
@@ -37,6 +39,7 @@ def _construct_mapping(loader: _Loader, node: yaml.MappingNode) -> LineDict:
     result = LineDict()
     result.line = node.start_mark.line + 1
     result.key_lines = {}
+    result.spans = {}
     for key_node, value_node in node.value:
         key = loader.construct_object(key_node, deep=True)
         if not isinstance(key, str | int | float | bool) or key is None:
@@ -50,6 +53,10 @@ def _construct_mapping(loader: _Loader, node: yaml.MappingNode) -> LineDict:
             )
         result[key] = loader.construct_object(value_node, deep=True)
         result.key_lines[key] = key_node.start_mark.line + 1
+        end = value_node.end_mark
+        last = end.line if end.column == 0 else end.line + 1
+        result.spans[key] = (key_node.start_mark.line + 1, max(last, key_node.start_mark.line + 1),
+                             key_node.start_mark.column)
     return result
 
 

@@ -94,12 +94,19 @@ class LexiconPostlex:
         stem = word[:-2] if word.endswith("'s") else word
         if stem in self.vocabulary:
             return
-        suggestions = difflib.get_close_matches(stem, sorted(self.vocabulary), n=3, cutoff=0.6)
+        suggestions = _suggest(stem, self.vocabulary, self.lexicon)
         hint = ("did you mean " + " or ".join(f"'{s}'" for s in suggestions) + "?"
                 if suggestions else
                 "add it to a lexicon file (nouns:, adjectives:, names:, verbs:) under --rules DIR")
         raise UnknownWordError(f"unknown word '{token.value}'", line=token.line or 0,
                                column=token.column or 0, context=str(token.value), hint=hint)
+
+
+def _suggest(word: str, vocabulary: set[str], lexicon: Lexicon) -> list[str]:
+    """Close words, plurals folded into their singular, at most three."""
+    close = difflib.get_close_matches(word, sorted(vocabulary), n=8, cutoff=0.6)
+    folded = dict.fromkeys(lexicon.plurals.get(w, w) for w in close)
+    return [w for w in folded if " " not in w][:3]
 
 
 def _caret(text: str, token: Token | UnexpectedInput) -> str:

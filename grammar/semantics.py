@@ -164,10 +164,16 @@ class SentenceBuilder:
         subject, *rest = node.children
         negated = _has(rest, "negation")
         predicate = rest[-1]
+        if _negative_np(subject):  # "nobody is near it" = there is nobody near it
+            if negated:
+                raise self.fail(subject, "'not' after 'nothing'/'nobody' is a double negation",
+                                "say it without 'not'")
+            with self.sub_box() as inner:
+                mention = self.noun_phrase(subject, core=True)
+                self.predicate(predicate, mention.names, claim)
+            self.add(Negation(inner.box()))
+            return
         mention = self.noun_phrase(subject, core=True)
-        if mention.negative:
-            raise self.fail(subject, "'nothing' cannot be the subject here",
-                            "say 'there is nothing on …'")
         scope = self.sub_box() if negated else _same_scope()
         with scope as inner:
             self.predicate(predicate, mention.names, claim)
@@ -204,7 +210,8 @@ class SentenceBuilder:
             raise self.fail(token, f"'{token.value}' is {kind} here",
                             f"say 'is a {word}'" if kind == "a noun" else "")
         for subject in subjects:
-            self.add(Atom("adjective", word, (subject,), adjective.source, claim))
+            self.add(Atom("adjective", word, (subject,), adjective.source, claim,
+                          "fluent" if adjective.fluent else ""))
 
     def clause_existential(self, node: Tree, claim: bool) -> None:
         rest = list(node.children)
@@ -263,18 +270,26 @@ class SentenceBuilder:
         negated = _has(node.children, "prohibition")
         verb_token = next(c for c in node.children if isinstance(c, Token) and c.type == "VERB")
         verb = self.lexicon.verbs[verb_token.value]
-        objects = [c for c in node.children if isinstance(c, Tree) and c.data in _NP_RULES]
-        pps = [c for c in node.children if isinstance(c, Tree) and c.data == "pp"]
-        mentions = [self.noun_phrase(obj, core=True) for obj in objects]
+        mentions: list[_Mention] = []
+        phrases: list[tuple[tuple[str, list[str]], Tree]] = []
+        preceding: dict[int, list[str]] = {}  # phrase index → the NP just before it
+        last: list[str] = []
+        for child in node.children:
+            if isinstance(child, Tree) and child.data in _NP_RULES:
+                mentions.append(self.noun_phrase(child, core=True))
+                last = mentions[-1].names
+            elif isinstance(child, Tree) and child.data == "pp":
+                preceding[len(phrases)] = last
+                phrases.append((self.prepositional(child), child))
+                last = phrases[-1][0][1]
         if coordinated:
             if not mentions:
                 raise self.fail(coordinated[0], f"'{verb.lemma}' has no object to add this to")
             for extra in coordinated:
                 mentions[-1].names.extend(self.noun_phrase(extra, core=True).names)
-        phrases = [(self.prepositional(pp), pp) for pp in pps]
         index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
-        for (prep, landmark), _pp in modifiers:
-            self.describe(mentions, prep, landmark)
+        for modifier in modifiers:
+            self.describe(preceding[phrases.index(modifier)], *modifier[0])
         phrase = self.words_of(node)
         self.add(TaskCondition(verb.lemma, index, roles, sense.source, negated, phrase))
 
@@ -309,11 +324,9 @@ class SentenceBuilder:
                         + (f" and {', '.join(p[0][0] for p in phrases)}" if phrases else ""),
                         f"the lexicon gives: {frames}")
 
-    def describe(self, mentions: list[_Mention], prep: str, landmark: list[str]) -> None:
-        """A phrase the frame does not name says where the last object is, at time 0."""
-        if not mentions:
-            return
-        for name in mentions[-1].names:
+    def describe(self, described: list[str], prep: str, landmark: list[str]) -> None:
+        """A phrase the frame does not name says where the NP before it is, at time 0."""
+        for name in described:
             target = self.attachment(name)
             for place in landmark:
                 self.add(Atom("relation", prep, (target, place),
@@ -569,7 +582,9 @@ class SentenceBuilder:
             kind = "noun" if is_noun else "name"
             self.add(Atom(kind, key, (name,), entry.source))  # type: ignore[attr-defined]
             for word in adjective_words:
-                self.add(Atom("adjective", word, (name,), self.lexicon.adjectives[word].source))
+                adjective = self.lexicon.adjectives[word]
+                self.add(Atom("adjective", word, (name,), adjective.source,
+                              extra="fluent" if adjective.fluent else ""))
             if of is not None:
                 self.add(Atom("of", key, (name, of), entry.source))  # type: ignore[attr-defined]
             if antecedent is not None:
@@ -598,6 +613,13 @@ class _same_scope:  # noqa: N801 - used like contextlib.nullcontext, returning t
 
     def __exit__(self, *_: object) -> None:
         return None
+
+
+def _negative_np(node: Tree) -> bool:
+    if node.data == "nothing":
+        return True
+    return any(isinstance(c, Tree) and c.data == "determiner" and c.children[0].value.lower()
+               == "no" for c in node.children)
 
 
 def _has(children: list, rule: str) -> bool:

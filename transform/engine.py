@@ -12,18 +12,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-import clingo
-from clingo import ast
-from clingo.ast import AST, ASTType
 
-from kejia.grammar.drs import DRS, Atom, Implication, Negation, Task
+from kejia.grammar.drs import DRS, Atom, Happening, Implication, Negation, Task
 from kejia.grammar.semantics import build_drs
-from kejia.transform import _ast
 from kejia.transform.errors import CompileError
 from kejia.transform.interpret import Interpretation, Unit
-from kejia.transform.modules import TemplateRule
-from kejia.transform.printing import order_body, rename_variables, rule_text
+from kejia.transform.modules import ANSWER, TemplateRule
+from kejia.transform.printing import order_body, rename_variables
 from kejia.transform.ruleset import RuleSet
+from kejia.transform.terms import Lit, Rule, Term, substitute, variables
+from kejia.transform.validation import Validator
 
 
 @dataclass(frozen=True)
@@ -44,9 +42,9 @@ class Provenance:
 
 @dataclass(frozen=True)
 class EmittedRule:
-    """One ASP rule with its provenance."""
+    """One ASP rule (the engine's term model and its text) with its provenance."""
 
-    ast: AST
+    rule: Rule
     text: str
     provenance: Provenance
 
@@ -86,6 +84,7 @@ class Transformer:
 
     def __init__(self, rules: RuleSet) -> None:
         self.rules = rules
+        self.validator = Validator()
 
     def drs(self, text: str) -> list[DRS]:
         """Parse a text of one or more sentences into their DRSs."""
@@ -113,13 +112,12 @@ class Transformer:
                 emitted.append(_emit(statement, drs, template, words, auxiliary=False))
             for statement in interpretation.aux_rules:
                 emitted.append(_emit(statement, drs, template, words, auxiliary=True))
-        validate(drs, emitted)
-        return Translation(drs, tuple(emitted))
+        return Translation(drs, tuple(validate(drs, emitted, self.validator)))
 
     def match(self, unit: Unit, drs: DRS) -> TemplateRule:
         for module in self.rules.modules:
             for template in module.rules:
-                if template.matches(unit.shape, unit.polarity):
+                if template.matches(unit.shape, unit.polarity, unit.anchored):
                     return template
         raise CompileError(
             f"{drs.text}: no transformation rule handles a {unit.polarity} {unit.shape} "
@@ -127,11 +125,11 @@ class Transformer:
             f"with match: {{shape: {unit.shape}, polarity: {unit.polarity}}}")
 
 
-def _emit(statement: AST, drs: DRS, template: TemplateRule,
+def _emit(statement: Rule, drs: DRS, template: TemplateRule,
           words: tuple[tuple[str, str], ...], auxiliary: bool) -> EmittedRule:
     renamed = rename_variables(order_body(statement))
     label = template.name + (" (auxiliary for 'not'/'nothing')" if auxiliary else "")
-    return EmittedRule(renamed, rule_text(renamed),
+    return EmittedRule(renamed, str(renamed),
                        Provenance(drs.text, label, template.source, words, auxiliary))
 
 
@@ -146,7 +144,7 @@ def units(drs: DRS) -> list[Unit]:
         result.extend(Unit(drs.shape, "negative", (t,), _component(drs, (t,)))
                       for t in tasks if t.negated)
         return result
-    return [Unit(drs.shape, _polarity(drs))]
+    return [Unit(drs.shape, _polarity(drs), anchored=_anchored(drs))]
 
 
 def _polarity(drs: DRS) -> str:
@@ -157,6 +155,17 @@ def _polarity(drs: DRS) -> str:
     negated = any(isinstance(c, Negation) for c in conditions)
     claimed = any(isinstance(c, Atom) and c.claim for c in conditions)
     return "negative" if negated and not claimed else "positive"
+
+
+def _anchored(drs: DRS) -> bool:
+    """True unless the sentence is a conditional whose if-clause states nothing positive
+    that changes over time (then nothing in the body binds the rule's time)."""
+    if drs.mood != "conditional":
+        return True
+    implication = next(c for c in drs.box.conditions if isinstance(c, Implication))
+    return any(isinstance(c, Happening) or isinstance(c, Atom) and c.kind == "relation"
+               or isinstance(c, Atom) and c.kind == "adjective" and c.extra == "fluent"
+               for c in implication.antecedent.conditions)
 
 
 def _component(drs: DRS, tasks: tuple[Task, ...]) -> frozenset[str]:
@@ -174,17 +183,14 @@ def _component(drs: DRS, tasks: tuple[Task, ...]) -> frozenset[str]:
 
 
 # --- slot expansion -------------------------------------------------------------------
-def _slot(node: AST) -> tuple[str, AST | None] | None:
-    """(name, argument) when `node` is a slot literal such as ``_goals(lasttime)``."""
-    if node.ast_type != ASTType.Literal or node.atom.ast_type != ASTType.SymbolicAtom:
-        return None
-    symbol = node.atom.symbol
-    if symbol.ast_type == ASTType.Function and symbol.name.startswith("_"):
-        return symbol.name, (symbol.arguments[0] if symbol.arguments else None)
+def _slot(item: object) -> tuple[str, Term | None] | None:
+    """(name, argument) when `item` is a slot literal such as ``_goals(lasttime)``."""
+    if isinstance(item, Lit) and item.atom.name.startswith("_"):
+        return item.atom.name, (item.atom.args[0] if item.atom.args else None)
     return None
 
 
-def _fill(name: str, time: AST | None, interpretation: Interpretation) -> list[AST]:
+def _fill(name: str, time: Term | None, interpretation: Interpretation) -> list:
     fillers = {
         "_restrictions": lambda: interpretation.restrictions(),
         "_fact": lambda: interpretation.facts(time),
@@ -197,64 +203,47 @@ def _fill(name: str, time: AST | None, interpretation: Interpretation) -> list[A
     return fillers[name]()
 
 
-class _TermSlots(ast.Transformer):
-    def __init__(self, interpretation: Interpretation) -> None:
-        self.interpretation = interpretation
-
-    def visit_SymbolicTerm(self, node: AST) -> AST:  # noqa: N802 - clingo's visitor naming
-        symbol = node.symbol
-        if symbol.type == clingo.SymbolType.Function and symbol.name == "_answer":
-            return self.interpretation.answer()
-        return node
-
-
-def expand(statement: AST, interpretation: Interpretation, template: TemplateRule) -> list[AST]:
+def expand(statement: Rule, interpretation: Interpretation, template: TemplateRule) -> list[Rule]:
     """Fill a template statement's slots; a head slot gives one rule per literal."""
-    body: list[AST] = []
+    if ANSWER in variables(statement):
+        statement = substitute(statement, {ANSWER: interpretation.answer()})
+    body: list = []
     for item in statement.body:
         slot = _slot(item)
         if slot is None:
-            body.append(_TermSlots(interpretation)(item))
+            body.append(item)
             continue
         filled = _fill(slot[0], slot[1], interpretation)
-        if item.sign != ast.Sign.NoSign:
-            if len(filled) != 1:
+        if item.negated:
+            if len(filled) != 1 or not isinstance(filled[0], Lit) or filled[0].negated:
                 raise CompileError(f"{interpretation.drs.text}: {template.name}: 'not "
-                                   f"{slot[0]}' needs exactly one literal, got {len(filled)}")
-            filled = [filled[0].update(sign=item.sign)]
+                                   f"{slot[0]}' needs exactly one positive literal")
+            filled = [Lit(filled[0].atom, True)]
         body.extend(filled)
     head_slot = _slot(statement.head)
     if head_slot is None:
-        heads = [_TermSlots(interpretation)(statement.head)]
-    else:
-        heads = _fill(head_slot[0], head_slot[1], interpretation)
-        for head in heads:
-            if head.ast_type != ASTType.Literal or head.sign != ast.Sign.NoSign:
-                raise CompileError(f"{interpretation.drs.text}: {template.name} "
-                                   f"({template.source}) would put '{head}' in a rule head")
-    return [_ast.rule(head, body) for head in heads]
+        return [Rule(statement.head, tuple(body))]
+    heads = _fill(head_slot[0], head_slot[1], interpretation)
+    for head in heads:
+        if not isinstance(head, Lit) or head.negated:
+            raise CompileError(f"{interpretation.drs.text}: {template.name} "
+                               f"({template.source}) would put '{head}' in a rule head")
+    return [Rule(head, tuple(body)) for head in heads]
 
 
 # --- validation -----------------------------------------------------------------------
-def validate(drs: DRS, rules: list[EmittedRule]) -> None:
-    """Ground the sentence's rules with clingo; an error names the rule that caused it."""
-    messages: list[str] = []
-    control = clingo.Control(["--warn=none"],
-                             logger=lambda _code, message: messages.append(message),
-                             message_limit=10)
-    try:
-        with ast.ProgramBuilder(control) as builder:
-            for index, rule in enumerate(rules):
-                builder.add(rule.ast.update(location=_ast.located(f"kejia-rule-{index}")))
-        control.ground([("base", [])])
-    except RuntimeError:
-        raise CompileError(_explain(drs, rules, messages)) from None
+def validate(drs: DRS, rules: list[EmittedRule], validator: Validator) -> list[EmittedRule]:
+    """Parse and ground the rules with clingo; an error names the rule that caused it."""
+    messages = validator.check("\n".join(rule.text for rule in rules), drs.text)
+    if messages:
+        raise CompileError(_explain(drs, rules, messages))
+    return rules
 
 
 def _explain(drs: DRS, rules: list[EmittedRule], messages: list[str]) -> str:
     lines = [f"{drs.text}: the ASP is not valid clingo"]
     for index, rule in enumerate(rules):
-        mine = [m for m in messages if f"kejia-rule-{index}:" in m]
+        mine = [m for m in messages if m.startswith(f"<block>:{index + 1}:")]
         if not mine:
             continue
         lines.append(f"  {rule.text}")

@@ -12,13 +12,12 @@ import hashlib
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from clingo.ast import AST, ASTType, ComparisonOperator
-
 from kejia.grammar.drs import DRS, Atom, Box, Condition, Happening, Implication, Negation, Task
 from kejia.grammar.lexicon import Lexicon
-from kejia.transform import _ast
+from kejia.transform import terms as _ast
 from kejia.transform.errors import CompileError
 from kejia.transform.lexicon_terms import CompiledLexicon
+from kejia.transform.terms import Lit, Rule, Term, Var
 
 @dataclass
 class Unit:
@@ -28,6 +27,7 @@ class Unit:
     polarity: str
     tasks: tuple[Task, ...] = ()
     referents: frozenset[str] | None = None  # None: all of the sentence's
+    anchored: bool = True  # the if-clause names a positive state, which binds its time
 
 
 @dataclass
@@ -40,9 +40,9 @@ class Interpretation:
     compiled: CompiledLexicon
     mode: str = "fluent"
     skolem: bool = False
-    aux_rules: list[AST] = field(default_factory=list)
+    aux_rules: list[Rule] = field(default_factory=list)
     words: dict[str, str] = field(default_factory=dict)
-    _terms: dict[str, AST] = field(default_factory=dict)
+    _terms: dict[str, Term] = field(default_factory=dict)
     _fresh_time: int = 0
     _atoms_about: dict[str, list[Atom]] = field(default_factory=dict)
 
@@ -51,13 +51,13 @@ class Interpretation:
             self._atoms_about.setdefault(atom.args[0], []).append(atom)
 
     # --- referents as terms -----------------------------------------------------
-    def term(self, referent: str) -> AST:
+    def term(self, referent: str) -> Term:
         """The ASP term of a referent: a variable, or a fixed term (me → user)."""
         if referent not in self._terms:
             self._terms[referent] = self._make_term(referent)
         return self._terms[referent]
 
-    def _make_term(self, referent: str) -> AST:
+    def _make_term(self, referent: str) -> Term:
         for atom in self._atoms_about.get(referent, ()):
             if atom.kind == "pronoun":
                 pronoun = self.lexicon.pronouns[atom.word]
@@ -76,7 +76,7 @@ class Interpretation:
             return _ast.const(self._skolem_name(referent))
         return _ast.var(f"R__{referent[1:]}")
 
-    def _noun_term(self, referent: str, atom: Atom) -> AST:
+    def _noun_term(self, referent: str, atom: Atom) -> Term:
         noun = self.lexicon.nouns[atom.word]
         self.words[noun.word] = noun.source
         of = next((a.args[1] for a in self._atoms_about.get(referent, ()) if a.kind == "of"),
@@ -95,7 +95,7 @@ class Interpretation:
         return f"{sort or 'thing'}_{digest}"
 
     # --- literals -----------------------------------------------------------------
-    def literals(self, atom: Atom, time: AST, mode: str | None = None) -> list[AST]:
+    def literals(self, atom: Atom, time: Term, mode: str | None = None) -> list[Term]:
         """The literals one DRS atom stands for (none for atoms that only make terms)."""
         mode = mode or self.mode
         t = [self.term(arg) for arg in atom.args]
@@ -129,12 +129,12 @@ class Interpretation:
             name = prep.locative if mode == "locative" else prep.fluent
             return [_ast.holds(_ast.fun(name, t), time)]
         if atom.kind == "distinct":
-            return [_ast.compare(t[0], ComparisonOperator.NotEqual, t[1])]
+            return [_ast.compare(t[0], "!=", t[1])]
         if atom.kind == "ordered":
-            return [_ast.compare(a, ComparisonOperator.LessThan, b) for a, b in zip(t, t[1:])]
+            return [_ast.compare(a, "<", b) for a, b in zip(t, t[1:])]
         raise CompileError(f"{self.drs.text}: no interpretation for {atom}")
 
-    def happening(self, happening: Happening, time: AST) -> AST:
+    def happening(self, happening: Happening, time: Term) -> Term:
         verb = self.lexicon.verbs[happening.verb]
         self.words[verb.lemma] = happening.source
         state = self.compiled.state(verb.lemma, happening.sense)
@@ -153,9 +153,9 @@ class Interpretation:
     def in_unit(self, atom: Atom) -> bool:
         return self.unit.referents is None or set(atom.args) <= self.unit.referents
 
-    def restrictions(self) -> list[AST]:
+    def restrictions(self) -> list[Term]:
         """Static literals of the unit's referents, and time-0 descriptions."""
-        result: list[AST] = []
+        result: list[Term] = []
         for atom in self._restriction_atoms():
             if not self.in_unit(atom):
                 continue
@@ -178,7 +178,7 @@ class Interpretation:
                 yield from (c for c in condition.box.conditions
                             if isinstance(c, Atom) and not c.claim)
 
-    def described(self) -> list[AST]:
+    def described(self) -> list[Term]:
         """Facts about the individuals an existential introduces (Skolem constants)."""
         facts = []
         for atom in _all_atoms(self.drs.box):
@@ -186,13 +186,13 @@ class Interpretation:
                 facts.extend(self.literals(atom, _ast.number(0)))
         return facts
 
-    def facts(self, time: AST) -> list[AST]:
+    def facts(self, time: Term) -> list[Term]:
         """What the sentence claims: for a negative sentence, what it denies."""
         conditions = self.drs.box.conditions
         if self.unit.polarity == "negative":
             conditions = tuple(c for n in conditions if isinstance(n, Negation)
                                for c in n.box.conditions)
-        result: list[AST] = []
+        result: list[Term] = []
         for condition in conditions:
             if isinstance(condition, Atom) and condition.claim:
                 result.extend(self.literals(condition, time))
@@ -200,10 +200,10 @@ class Interpretation:
                 result.append(self.happening(condition, time))
         return result
 
-    def conditions(self, time: AST) -> list[AST]:
+    def conditions(self, time: Term) -> list[Term]:
         """The if-clause: fluents at `time`, negation as failure for 'not'/'nothing'."""
         antecedent = _implication(self.drs).antecedent
-        result: list[AST] = []
+        result: list[Term] = []
         for condition in antecedent.conditions:
             if isinstance(condition, Atom) and not self.is_static(condition):
                 result.extend(self.literals(condition, time))
@@ -213,14 +213,14 @@ class Interpretation:
                 result.append(self.negation(condition.box, time))
         return result
 
-    def effects(self, time: AST) -> list[AST]:
+    def effects(self, time: Term) -> list[Term]:
         """What a conditional concludes (for a negative one, what must not hold)."""
         consequent = _implication(self.drs).consequent
         conditions: Iterable[Condition] = consequent.conditions
         if self.unit.polarity == "negative":
             conditions = [c for n in consequent.conditions if isinstance(n, Negation)
                           for c in n.box.conditions]
-        result: list[AST] = []
+        result: list[Term] = []
         for condition in conditions:
             if isinstance(condition, Happening):
                 result.append(self.happening(condition, time))
@@ -228,9 +228,9 @@ class Interpretation:
                 result.extend(self.literals(condition, time))
         return result
 
-    def goals(self, time: AST) -> list[AST]:
+    def goals(self, time: Term) -> list[Term]:
         """Each positive task's goal fluents, with its roles filled."""
-        result: list[AST] = []
+        result: list[Term] = []
         for task in self.unit.tasks:
             sense = self.lexicon.verbs[task.verb].senses[task.sense]
             self.words[task.verb] = task.source
@@ -242,9 +242,9 @@ class Interpretation:
                 result.append(_ast.holds(fluent, time if negated else own_time, negated))
         return _dedupe(result)
 
-    def actions(self, time: AST) -> list[AST]:
+    def actions(self, time: Term) -> list[Term]:
         """The primitive action a prohibition forbids; the goal state when there is none."""
-        result: list[AST] = []
+        result: list[Term] = []
         for task in self.unit.tasks:
             action = self.compiled.action(task)
             self.words[task.verb] = task.source
@@ -257,23 +257,23 @@ class Interpretation:
                 result.append(_ast.literal("occurs", [term, time]))
         return _dedupe(result)
 
-    def _role_instances(self, task: Task, templates: list[tuple[AST, bool]]):  # noqa: ANN202
-        combos: list[dict[str, AST]] = [{}]
+    def _role_instances(self, task: Task, templates: list[tuple[Term, bool]]):  # noqa: ANN202
+        combos: list[dict[str, Term]] = [{}]
         for role, referents in task.roles:
             combos = [{**c, role.capitalize(): self.term(r)} for c in combos for r in referents]
         for template, negated in templates:
             for combo in combos:
                 yield _ast.substitute(template, combo), negated
 
-    def answer(self) -> AST:
+    def answer(self) -> Term:
         if self.drs.questioned is None:
             return _ast.const("yes")
         return self.term(self.drs.questioned)
 
     # --- negation as failure ------------------------------------------------------
-    def negation(self, box: Box, time: AST) -> AST:
+    def negation(self, box: Box, time: Term) -> Term:
         """``not`` over a sub-box; an auxiliary predicate keeps local variables safe."""
-        literals: list[AST] = []
+        literals: list[Term] = []
         fluent_names: list[str] = []
         for condition in box.conditions:
             if isinstance(condition, Atom):
@@ -290,8 +290,7 @@ class Interpretation:
                                    "supported")
         if not box.referents and len(literals) == 1:
             return _negate(literals[0])
-        local = {self.term(r.name).name for r in box.referents
-                 if self.term(r.name).ast_type == ASTType.Variable}
+        local = {term.name for r in box.referents if isinstance(term := self.term(r.name), Var)}
         shared = [v for v in _ast.variables(_ast.rule(None, literals)) if v not in local]
         args = [_ast.var(v) for v in shared]
         name = self._aux_name(box, fluent_names)
@@ -299,14 +298,29 @@ class Interpretation:
         return _ast.literal(name, args, negated=True)
 
     def _aux_name(self, box: Box, fluents: list[str]) -> str:
-        sorts = [a.word for a in box.conditions if isinstance(a, Atom) and a.kind == "noun"
-                 and a.args[0] in {r.name for r in box.referents}]
-        subject = "_".join(self.lexicon.nouns[s].sort or "something" for s in sorts)
-        if not subject:
-            people = any(r.phrase in ("nobody", "anybody") for r in box.referents)
-            subject = "someone" if people else "something"
-        base = f"{subject}_{'_'.join(dict.fromkeys(fluents)) or 'holds'}"
-        taken = {r.head.atom.symbol.name for r in self.aux_rules}
+        """A readable name: ``something_on(U,T)`` (something is on U), ``on_table(X,T)``."""
+        local = {r.name: r for r in box.referents}
+        sorts = {a.args[0]: self.lexicon.nouns[a.word].sort for a in box.conditions
+                 if isinstance(a, Atom) and a.kind == "noun" and a.args[0] in local}
+
+        def label(referent: str) -> str:
+            if sorts.get(referent):
+                return str(sorts[referent])
+            return "someone" if local[referent].phrase in ("nobody", "anybody") else "something"
+
+        parts = []
+        for atom in box.conditions:
+            if isinstance(atom, Atom) and atom.kind == "relation":
+                fluent = self.lexicon.prepositions[atom.word].fluent
+                first, second = atom.args
+                if first in local:
+                    parts.append(f"{label(first)}_{fluent}")
+                elif second in local:
+                    parts.append(f"{fluent}_{label(second)}")
+                else:
+                    parts.append(fluent)
+        base = "_and_".join(dict.fromkeys(parts)) or "_".join(dict.fromkeys(fluents)) or "holds"
+        taken = {r.head.atom.name for r in self.aux_rules if r.head}
         name, index = base, 1
         while name in taken:
             index += 1
@@ -314,10 +328,10 @@ class Interpretation:
         return name
 
 
-def _negate(literal: AST) -> AST:
-    if literal.ast_type != ASTType.Literal:
+def _negate(literal: Term) -> Lit:
+    if not isinstance(literal, Lit):
         raise CompileError("cannot negate a comparison")
-    return literal.update(sign=1)  # Sign.Negation
+    return Lit(literal.atom, True)
 
 
 def _implication(drs: DRS) -> Implication:
@@ -338,7 +352,7 @@ def _all_atoms(box: Box) -> Iterable[Atom]:
             yield from _all_atoms(condition.consequent)
 
 
-def _dedupe(literals: list[AST]) -> list[AST]:
+def _dedupe(literals: list[Term]) -> list[Term]:
     seen: set[str] = set()
     result = []
     for literal in literals:

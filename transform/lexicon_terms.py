@@ -1,16 +1,15 @@
 """The lexicon's ASP fragments (verb goals, actions, states; noun and pronoun terms),
-parsed once into clingo AST and checked, with file:line of the entry on failure."""
+parsed once into clingo Term and checked, with file:line of the entry on failure."""
 
 from __future__ import annotations
 
 import re
 
-from clingo.ast import AST
-
 from kejia.grammar.drs import Task
 from kejia.grammar.lexicon import Lexicon, Sense
 from kejia.transform import _ast
 from kejia.transform.errors import CompileError, RuleModuleError
+from kejia.transform.terms import Term, term_from_ast, variables
 
 # A lexicon term is a plain ASP term: no directives, strings, operators or statements.
 _TERM_TEXT = re.compile(r"[A-Za-z0-9_(), ]+\Z")
@@ -18,7 +17,7 @@ _ROLE_VARIABLES = {"Theme": "theme", "Recipient": "recipient", "Place": "place",
                    "Subject": "subject"}
 
 
-def parse_term(text: str, source: str, allowed: set[str]) -> AST:
+def parse_term(text: str, source: str, allowed: set[str]) -> Term:
     """Parse an ASP term written in a lexicon entry; only `allowed` variables may occur."""
     if not _TERM_TEXT.match(text):
         raise RuleModuleError(f"{source}: {text!r} is not a plain ASP term (letters, digits, _, "
@@ -29,8 +28,11 @@ def parse_term(text: str, source: str, allowed: set[str]) -> AST:
         raise RuleModuleError(f"{source}: {text!r} is not a valid ASP term") from None
     if len(statements) != 1 or len(statements[0].head.atom.symbol.arguments) != 1:
         raise RuleModuleError(f"{source}: {text!r} must be one ASP term")
-    term = statements[0].head.atom.symbol.arguments[0]
-    unknown = [v for v in _ast.variables(term) if v not in allowed]
+    try:
+        term = term_from_ast(statements[0].head.atom.symbol.arguments[0])
+    except CompileError as error:
+        raise RuleModuleError(f"{source}: {text!r}: {error}") from None
+    unknown = [v for v in variables(term) if v not in allowed]
     if unknown:
         raise RuleModuleError(f"{source}: {text!r} uses {', '.join(unknown)}; allowed here: "
                               + (", ".join(sorted(allowed)) or "no variables"))
@@ -46,9 +48,9 @@ class CompiledLexicon:
                           for word, p in lexicon.pronouns.items() if p.term}
         self._nouns = {word: parse_term(n.term, n.source, {"Of"})
                        for word, n in lexicon.nouns.items() if n.term}
-        self._goals: dict[tuple[str, int], list[tuple[AST, bool]]] = {}
-        self._actions: dict[tuple[str, int], AST | None] = {}
-        self._states: dict[tuple[str, int], AST] = {}
+        self._goals: dict[tuple[str, int], list[tuple[Term, bool]]] = {}
+        self._actions: dict[tuple[str, int], Term | None] = {}
+        self._states: dict[tuple[str, int], Term] = {}
         for lemma, verb in lexicon.verbs.items():
             for index, sense in enumerate(verb.senses):
                 self._compile_sense(lemma, index, sense)
@@ -67,17 +69,17 @@ class CompiledLexicon:
         if sense.state:
             self._states[(lemma, index)] = parse_term(sense.state, sense.source, {"Subject"})
 
-    def pronoun_term(self, word: str) -> AST:
+    def pronoun_term(self, word: str) -> Term:
         return self._pronouns[word]
 
-    def noun_term(self, word: str) -> AST:
+    def noun_term(self, word: str) -> Term:
         return self._nouns[word]
 
-    def goals(self, task: Task) -> list[tuple[AST, bool]]:
+    def goals(self, task: Task) -> list[tuple[Term, bool]]:
         return self._goals[(task.verb, task.sense)]
 
-    def action(self, task: Task) -> AST | None:
+    def action(self, task: Task) -> Term | None:
         return self._actions[(task.verb, task.sense)]
 
-    def state(self, lemma: str, sense: int) -> AST:
+    def state(self, lemma: str, sense: int) -> Term:
         return self._states[(lemma, sense)]

@@ -15,6 +15,7 @@ from clingo.ast import AST, ASTType
 from kejia.grammar._yaml import LineDict, LineList
 from kejia.transform import _ast
 from kejia.transform.errors import CompileError, RuleModuleError
+from kejia.transform.terms import Fn, Lit, Rule, rule_from_ast
 
 # slot name → (number of arguments, where it may stand, what it expands to)
 SLOTS: dict[str, tuple[int, str, str]] = {
@@ -46,17 +47,19 @@ class TemplateRule:
     id: str
     shapes: frozenset[str]
     polarity: str | None
-    statements: tuple[AST, ...]
+    statements: tuple[Rule, ...]
     source: str
     prepositions: str = "fluent"
     skolem: bool = False
+    anchored: bool | None = None
 
     @property
     def name(self) -> str:
         return f"{self.module}/{self.id}"
 
-    def matches(self, shape: str, polarity: str) -> bool:
-        return shape in self.shapes and self.polarity in (None, polarity)
+    def matches(self, shape: str, polarity: str, anchored: bool) -> bool:
+        return (shape in self.shapes and self.polarity in (None, polarity)
+                and self.anchored in (None, anchored))
 
 
 @dataclass(frozen=True)
@@ -111,7 +114,7 @@ def _read_rule(module: str, spec: object, source: str, line: int, fail) -> Templ
     rule_id = spec.get("id")
     if not isinstance(rule_id, str) or not _ast_identifier(rule_id):
         raise fail(spec.line_of("id"), "'id' must be a short name such as 'goal'")
-    shapes, polarity = _read_match(spec, fail)
+    shapes, polarity, anchored = _read_match(spec, fail)
     prepositions = spec.get("prepositions", "fluent")
     if prepositions not in ("fluent", "locative"):
         raise fail(spec.line_of("prepositions"), "'prepositions' is 'fluent' or 'locative'")
@@ -123,17 +126,19 @@ def _read_rule(module: str, spec: object, source: str, line: int, fail) -> Templ
                                         else 0)
     statements = _compile_template(text, source, first_line, fail)
     return TemplateRule(module, rule_id, shapes, polarity, statements,
-                        f"{source}:{spec.line}", prepositions, bool(spec.get("skolem", False)))
+                        f"{source}:{spec.line}", prepositions, bool(spec.get("skolem", False)),
+                        anchored)
 
 
-def _read_match(spec: LineDict, fail) -> tuple[frozenset[str], str | None]:  # noqa: ANN001
+def _read_match(spec: LineDict, fail) -> tuple[frozenset[str], str | None, bool | None]:  # noqa: ANN001
     match = spec.get("match")
     line = spec.line_of("match")
     if not isinstance(match, LineDict) or "shape" not in match:
         raise fail(line, "'match' needs a 'shape', e.g. {shape: command/task}")
     for key in match:
-        if key not in ("shape", "polarity"):
-            raise fail(match.line_of(key), f"unknown match key {key!r}; use shape, polarity")
+        if key not in ("shape", "polarity", "anchored"):
+            raise fail(match.line_of(key), f"unknown match key {key!r}; use shape, polarity, "
+                       "anchored")
     shapes = match["shape"]
     shapes = [shapes] if isinstance(shapes, str) else shapes
     if not isinstance(shapes, list) or not shapes:
@@ -145,10 +150,13 @@ def _read_match(spec: LineDict, fail) -> tuple[frozenset[str], str | None]:  # n
     polarity = match.get("polarity")
     if polarity is not None and polarity not in POLARITIES:
         raise fail(match.line_of("polarity"), "'polarity' is 'positive' or 'negative'")
-    return frozenset(shapes), polarity
+    anchored = match.get("anchored")
+    if anchored is not None and not isinstance(anchored, bool):
+        raise fail(match.line_of("anchored"), "'anchored' is true or false")
+    return frozenset(shapes), polarity, anchored
 
 
-def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[AST, ...]:  # noqa: ANN001
+def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[Rule, ...]:  # noqa: ANN001
     for directive in ("#include", "#script"):
         if directive in text:
             offset = text[: text.index(directive)].count("\n")
@@ -167,10 +175,34 @@ def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[AS
         if _ast.has_external_call(statement):
             raise fail(line, "'@' calls are not allowed in a template")
         _check_slots(statement, line, fail)
-        kept.append(statement)
+        try:
+            kept.append(_answer_slot(rule_from_ast(statement)))
+        except CompileError as error:
+            raise fail(line, str(error)) from None
     if not kept:
         raise fail(first_line, "the template holds no rule")
     return tuple(kept)
+
+
+ANSWER = "__answer"
+
+
+def _answer_slot(rule: Rule) -> Rule:
+    """The term slot ``_answer`` becomes a variable, so plain substitution fills it."""
+    from kejia.transform.terms import Var
+
+    def convert(term):  # noqa: ANN001, ANN202
+        if isinstance(term, Fn):
+            if term.name == "_answer" and not term.args:
+                return Var(ANSWER)
+            return Fn(term.name, tuple(convert(a) for a in term.args))
+        return term
+
+    def literal(item):  # noqa: ANN001, ANN202
+        return Lit(convert(item.atom), item.negated) if isinstance(item, Lit) else item
+
+    head = literal(rule.head) if rule.head is not None else None
+    return Rule(head, tuple(literal(b) for b in rule.body))
 
 
 def _shift_lines(message: str, first_line: int) -> str:

@@ -5,9 +5,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Iterator
 
-from clingo.ast import AST, ASTType
-
-from kejia.transform import _ast
+from kejia.transform.terms import Cmp, Lit, Rule, Term, Var, substitute, variables
 
 _LETTERS = ("X", "Y", "Z", "U", "V", "W")
 
@@ -19,44 +17,30 @@ def _names() -> Iterator[str]:
             yield f"{letter}{index}"
 
 
-def rename_variables(rule: AST) -> AST:
+def rename_variables(rule: Rule) -> Rule:
     """Name the engine's referent variables X, Y, Z …, its time variables T1, T2 …."""
-    names = _ast.variables(rule)
+    names = variables(rule)
     taken = {n for n in names if "__" not in n}
     fresh = (n for n in _names() if n not in taken)
-    mapping: dict[str, AST] = {}
+    mapping: dict[str, Term] = {}
     time_index = 0
     for name in names:
         if name.startswith("R__"):
-            mapping[name] = _ast.var(next(fresh))
+            mapping[name] = Var(next(fresh))
         elif name.startswith("T__"):
             time_index += 1
             while f"T{time_index}" in taken:
                 time_index += 1
-            mapping[name] = _ast.var(f"T{time_index}")
-    return _ast.substitute(rule, mapping) if mapping else rule
+            mapping[name] = Var(f"T{time_index}")
+    return substitute(rule, mapping) if mapping else rule
 
 
-def is_constraint(rule: AST) -> bool:
-    head = rule.head
-    return (head.ast_type == ASTType.Literal and head.atom.ast_type == ASTType.BooleanConstant
-            and not head.atom.value)
-
-
-def _body_rank(item: AST) -> int:
-    if item.ast_type == ASTType.Literal and item.atom.ast_type == ASTType.Comparison:
+def _body_rank(item: Lit | Cmp) -> int:
+    if isinstance(item, Cmp):
         return 1
-    return 2 if item.ast_type == ASTType.Literal and item.sign != 0 else 0
+    return 2 if item.negated else 0
 
 
-def order_body(rule: AST) -> AST:
+def order_body(rule: Rule) -> Rule:
     """Positive literals first, then comparisons, then negation as failure (stable)."""
-    return rule.update(body=sorted(rule.body, key=_body_rank))
-
-
-def rule_text(rule: AST) -> str:
-    """One rule in the paper's notation: ``head :- a, b.`` or ``:- a, b.``."""
-    body = ", ".join(str(item) for item in rule.body)
-    if is_constraint(rule):
-        return f":- {body}."
-    return f"{rule.head} :- {body}." if body else f"{rule.head}."
+    return Rule(rule.head, tuple(sorted(rule.body, key=_body_rank)))

@@ -1,2 +1,106 @@
-def main():
-    print("hi")
+"""The ``kejia`` command line.
+
+Exit codes: 0 success; 1 a negative answer (test failures, a benchmark below its
+target); 2 bad input or usage, with a message on stderr and never a traceback.
+Modules are imported inside the commands so that a call stays fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+EXIT_OK, EXIT_NEGATIVE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+def _add_rules_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--rules", metavar="DIR", action="append", default=[], type=Path,
+                        help="a folder of lexicon/transformation modules on top of the "
+                             "defaults (repeatable)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every verb."""
+    parser = argparse.ArgumentParser(prog="kejia", description="KeJia Workbench: sentences of a limited "
+                     "segment of English → DRS → Answer Set Programs.")
+    parser.add_argument("--version", action="version", version=f"kejia {_version()}")
+    verbs = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
+
+    demo = verbs.add_parser("demo", help="run the paper's sentences and show DRS and ASP")
+    _add_rules_option(demo)
+
+    parse = verbs.add_parser("parse", help="show the DRS of sentences")
+    parse.add_argument("text", nargs="?", help="one or more sentences")
+    parse.add_argument("--file", type=Path, help="read sentences from a file, one per line "
+                       "('-' for standard input)")
+    parse.add_argument("--json", action="store_true", help="print JSON (one line per sentence)")
+    _add_rules_option(parse)
+
+    transform = verbs.add_parser("transform", help="turn sentences into ASP with provenance")
+    transform.add_argument("text", nargs="?", help="one or more sentences")
+    transform.add_argument("--file", type=Path, help="one sentence per line ('-' for standard "
+                           "input); bad lines are reported and skipped")
+    transform.add_argument("--json", action="store_true",
+                           help="print one JSON line per sentence (its ASP or its error)")
+    _add_rules_option(transform)
+
+    test = verbs.add_parser("test", help="run golden suites (sentence → expected ASP)")
+    test.add_argument("paths", nargs="*", type=Path, help="golden files or folders "
+                      "(default: tests/golden)")
+    test.add_argument("--update", action="store_true",
+                      help="after showing the differences, write the new outputs into the files")
+    test.add_argument("-q", "--quiet", action="store_true", help="show failures only")
+    _add_rules_option(test)
+
+    bench = verbs.add_parser("bench", help="measure speed and coverage")
+    bench.add_argument("what", choices=["transform", "gpsr", "cli"])
+    bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
+    bench.add_argument("--gpsr", type=Path, metavar="DIR",
+                       help="the GPSR generator folder (default: ../shared/gpsr when present)")
+    bench.add_argument("--json", action="store_true", help="print the figures as JSON")
+    _add_rules_option(bench)
+    return parser
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("kejia")
+    except PackageNotFoundError:
+        return "unknown"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; returns (and exits with) the exit code."""
+    arguments = build_parser().parse_args(argv)
+    from kejia.grammar.errors import KejiaError
+
+    try:
+        code = _dispatch(arguments)
+    except KejiaError as error:
+        print(f"kejia {arguments.verb}: {error}", file=sys.stderr)
+        code = EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("kejia: interrupted", file=sys.stderr)
+        code = 130
+    except BrokenPipeError:
+        sys.stderr.close()
+        code = EXIT_OK
+    except Exception as error:  # noqa: BLE001 - a bug must not show the user a traceback
+        if os.environ.get("KEJIA_DEBUG"):
+            raise
+        print(f"kejia {arguments.verb}: internal error: {type(error).__name__}: {error}\n"
+              "This is a bug in kejia; run again with KEJIA_DEBUG=1 for the traceback and "
+              "report it.", file=sys.stderr)
+        code = EXIT_INTERNAL
+    sys.exit(code)
+
+
+def _dispatch(arguments: argparse.Namespace) -> int:
+    from kejia.workbench import commands
+
+    return int(getattr(commands, f"run_{arguments.verb}")(arguments))

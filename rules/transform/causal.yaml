@@ -11,12 +11,19 @@ module: causal
 description: causal knowledge → rules over holds(F,T) with negation as failure
 rules:
   - id: rule
-    match: {shape: conditional/rule, polarity: positive}
+    match: {shape: conditional/rule, polarity: positive, anchored: true}
     asp: |
       _effect(T) :- _conditions(T), _restrictions.
 
+  - id: unanchored
+    # "If a can is not on a table, it will fall.": the if-clause names no state that
+    # holds at T, so nothing would bind T; it ranges over the planner's time steps.
+    match: {shape: conditional/rule, polarity: positive, anchored: false}
+    asp: |
+      _effect(T) :- _conditions(T), _restrictions, time(T).
+
   - id: negative
-    # "A door is not open if it is locked.": the conclusion is a constraint.
+    # "A can will not fall if it is on a table.": the conclusion is a constraint.
     match: {shape: conditional/rule, polarity: negative}
     asp: |
       :- _effect(T), _conditions(T), _restrictions.

@@ -1,0 +1,83 @@
+# The RoboCup@Home GPSR arena vocabulary (objects, categories, rooms, placements,
+# beacons and names), written from ../shared/gpsr/data (GPSRCmdGen entity lists, MIT).
+# Objects named in the plural (crackers, noodles) are the names of one object each.
+lexicon: 1
+
+nouns:
+  # categories
+  cleaning stuff: {plural: "cleaning stuff"}
+  container: {}
+  cutlery: {plural: "cutlery"}
+  drink: {}
+  food: {plural: "food"}
+  fruit: {}
+  snack: {}
+  tableware: {plural: "tableware"}
+  # objects
+  cloth: {}
+  scrubby: {}
+  sponge: {}
+  cascade pod: {}
+  tray: {}
+  basket: {}
+  bag: {}
+  fork: {}
+  knife: {}
+  spoon: {}
+  chocolate drink: {}
+  coke: {}
+  grape juice: {}
+  orange juice: {}
+  sprite: {}
+  cereal: {}
+  noodles: {plural: "noodles"}
+  sausages: {plural: "sausages"}
+  apple: {}
+  orange: {}
+  paprika: {}
+  pringles: {plural: "pringles"}
+  crackers: {plural: "crackers"}
+  potato chips: {plural: "potato chips"}
+  dish: {}
+  bowl: {}
+  cup: {}
+  # rooms and places
+  corridor: {}
+  entrance: {}
+  bedroom: {}
+  bed: {}
+  side table: {}
+  desk: {}
+  dining room: {}
+  dining table: {}
+  living room: {}
+  exit: {}
+  couch: {}
+  end table: {}
+  bookcase: {}
+  kitchen: {}
+  cupboard: {}
+  storage table: {}
+  sink: {}
+  counter: {}
+  dishwasher: {}
+  # people
+  girl: {person: true}
+  boy: {person: true}
+
+names:
+  Alex: {}
+  Charlie: {}
+  Elizabeth: {gender: female}
+  Francis: {}
+  James: {gender: male}
+  Jennifer: {gender: female}
+  John: {gender: male}
+  Linda: {gender: female}
+  Mary: {gender: female}
+  Michael: {gender: male}
+  Patricia: {gender: female}
+  Robert: {gender: male}
+  Robin: {}
+  Skyler: {}
+  William: {gender: male}

@@ -1,0 +1,201 @@
+"""Golden suites: sentence → expected ASP (or expected error), in YAML a person writes.
+
+    cases:
+      - sentence: The book is on the table.
+        asp: |
+          holds(samelocation(X,Y),0) :- book(X), table(Y).
+      - sentence: Give Jim a rde bottle.
+        error: unknown word 'rde'
+
+ASP compares up to variable names and literal order; ``error`` is a part of the
+message. A file may name extra rule folders (``rules: [my_rules]``, relative to
+the file). ``update`` rewrites only the values that changed, keeping comments.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar.errors import KejiaError, RuleModuleError
+from kejia.transform.canonical import canonical_program
+from kejia.transform.engine import Transformer
+from kejia.transform.ruleset import RuleSet, load_rules
+
+_CASE_KEYS = ("sentence", "asp", "error", "note")
+
+
+@dataclass(frozen=True)
+class Case:
+    """One golden case."""
+
+    file: Path
+    line: int
+    sentence: str
+    asp: str | None = None
+    error: str | None = None
+    note: str = ""
+
+    @property
+    def id(self) -> str:
+        return f"{self.file.name}:{self.line}"
+
+
+@dataclass(frozen=True)
+class Suite:
+    """The cases of one golden file and the rule folders they run with."""
+
+    file: Path
+    cases: tuple[Case, ...]
+    rules: tuple[Path, ...] = ()
+
+
+@dataclass
+class Outcome:
+    """What running one case gave."""
+
+    case: Case
+    passed: bool
+    actual_asp: str | None = None
+    actual_error: str | None = None
+    missing: list[str] = field(default_factory=list)
+    unexpected: list[str] = field(default_factory=list)
+
+
+def golden_files(paths: Sequence[Path]) -> list[Path]:
+    """The golden files named, folders searched for *.yaml holding 'cases'."""
+    files: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files.extend(sorted(path.rglob("*.yaml")))
+        elif path.is_file():
+            files.append(path)
+        else:
+            raise RuleModuleError(f"{path}: no such golden file or folder")
+    return files
+
+
+def load_suite(path: Path) -> Suite | None:
+    """Read one golden file; None when the YAML file is not a golden suite."""
+    document = load_yaml_file(path)
+    if not isinstance(document, LineDict) or "cases" not in document:
+        return None
+    cases = document["cases"]
+    if not isinstance(cases, LineList):
+        raise RuleModuleError(f"{path}:{document.line_of('cases')}: 'cases' must be a list")
+    rules = document.get("rules") or []
+    if not isinstance(rules, list) or not all(isinstance(r, str) for r in rules):
+        raise RuleModuleError(f"{path}:{document.line_of('rules')}: 'rules' is a list of folders")
+    return Suite(path, tuple(_read_case(path, c, cases.item_lines[i]) for i, c in enumerate(cases)),
+                 tuple((path.parent / r) for r in rules))
+
+
+def _read_case(path: Path, spec: object, line: int) -> Case:
+    if not isinstance(spec, LineDict) or not isinstance(spec.get("sentence"), str):
+        raise RuleModuleError(f"{path}:{line}: a case needs 'sentence: …'")
+    for key in spec:
+        if key not in _CASE_KEYS:
+            raise RuleModuleError(f"{path}:{spec.line_of(key)}: unknown key {key!r}; a case has "
+                                  + ", ".join(_CASE_KEYS))
+    if "asp" in spec and "error" in spec:
+        raise RuleModuleError(f"{path}:{line}: a case expects 'asp' or 'error', not both")
+    for key in ("asp", "error"):
+        if key in spec and not isinstance(spec[key], str):
+            raise RuleModuleError(f"{path}:{spec.line_of(key)}: '{key}' must be text")
+    return Case(path, line, spec["sentence"], spec.get("asp"), spec.get("error"),
+                str(spec.get("note", "")))
+
+
+class GoldenRunner:
+    """Runs golden cases, keeping one transformer per rule-folder combination."""
+
+    def __init__(self, extra_rules: Sequence[Path] = ()) -> None:
+        self.extra_rules = tuple(extra_rules)
+        self._transformers: dict[tuple[Path, ...], Transformer] = {}
+
+    def transformer(self, suite_rules: Iterable[Path]) -> Transformer:
+        key = (*self.extra_rules, *suite_rules)
+        if key not in self._transformers:
+            ruleset: RuleSet = load_rules(key)
+            self._transformers[key] = Transformer(ruleset)
+        return self._transformers[key]
+
+    def run_case(self, case: Case, transformer: Transformer) -> Outcome:
+        try:
+            translations = transformer.translate(case.sentence)
+        except KejiaError as error:
+            message = str(error)
+            passed = case.error is not None and case.error in message
+            return Outcome(case, passed, actual_error=message)
+        actual = "\n".join(r.text for t in translations for r in t.rules)
+        if case.asp is None:
+            return Outcome(case, False, actual_asp=actual)
+        expected = canonical_program(case.asp, f"{case.file}:{case.line}")
+        produced = canonical_program(actual, case.sentence)
+        missing = sorted((expected - produced).elements())
+        unexpected = sorted((produced - expected).elements())
+        return Outcome(case, not missing and not unexpected, actual_asp=actual,
+                       missing=missing, unexpected=unexpected)
+
+    def run_suite(self, suite: Suite) -> list[Outcome]:
+        transformer = self.transformer(suite.rules)
+        return [self.run_case(case, transformer) for case in suite.cases]
+
+
+def update_file(path: Path, outcomes: Sequence[Outcome]) -> int:
+    """Write the actual results of failed cases into the golden file; returns how many."""
+    text = path.read_text(encoding="utf-8")
+    lines = text.splitlines(keepends=True)
+    document = load_yaml_file(path)
+    cases = document["cases"]
+    by_line = {o.case.line: o for o in outcomes if not o.passed}
+    edits = []
+    for index, spec in enumerate(cases):
+        outcome = by_line.get(cases.item_lines[index])
+        if outcome is not None:
+            edits.append(_edit(spec, outcome))
+    for first, last, replacement in sorted(edits, reverse=True):
+        lines[first - 1:last] = replacement
+    _atomic_write(path, "".join(lines))
+    return len(edits)
+
+
+def _edit(spec: LineDict, outcome: Outcome) -> tuple[int, int, list[str]]:
+    key = "asp" if outcome.actual_asp is not None else "error"
+    old = "error" if key == "asp" else "asp"
+    indent = " " * spec.spans["sentence"][2]
+    if key == "asp":
+        body = outcome.actual_asp or ""
+        new = [f"{indent}asp: |\n", *(f"{indent}  {line}\n" for line in body.splitlines())]
+    else:
+        first_line = (outcome.actual_error or "").splitlines()[0]
+        reason = first_line.split(": ", 1)[1] if first_line[:1].isdigit() else first_line
+        new = [f"{indent}error: {_yaml_scalar(reason)}\n"]
+    for existing in (key, old):
+        if existing in spec.spans:
+            first, last, _ = spec.spans[existing]
+            return first, last, new
+    _, last, _ = max(spec.spans.values(), key=lambda span: span[1])
+    return last + 1, last, new
+
+
+def _yaml_scalar(text: str) -> str:
+    escaped = text.replace("\\", "\\\\").replace('"', '\\"')
+    return f'"{escaped}"'
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    handle, temp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            out.write(text)
+            out.flush()
+            os.fsync(out.fileno())
+        os.replace(temp, path)
+    except BaseException:
+        Path(temp).unlink(missing_ok=True)
+        raise

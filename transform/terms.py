@@ -1,0 +1,248 @@
+"""The engine's own immutable ASP terms, literals and rules.
+
+Walking clingo's AST from Python crosses the C boundary at every attribute, which
+made renaming and substitution the slowest part of the engine. So the engine works
+on these small values, built only from validated identifiers, and hands the result
+to clingo's parser and grounder (``engine.validate``) before anyone sees it.
+Templates and lexicon terms are parsed with clingo at load time and converted here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Union
+
+from clingo import SymbolType
+from clingo.ast import AST, ASTType, ComparisonOperator
+
+from kejia.transform.errors import CompileError
+
+
+@dataclass(frozen=True, slots=True)
+class Var:
+    """A variable."""
+
+    name: str
+
+    def __str__(self) -> str:
+        return self.name
+
+
+@dataclass(frozen=True, slots=True)
+class Fn:
+    """A function term, or a constant when it has no arguments."""
+
+    name: str
+    args: tuple[Term, ...] = ()
+
+    def __str__(self) -> str:
+        if not self.args:
+            return self.name
+        return f"{self.name}({','.join(str(a) for a in self.args)})"
+
+
+@dataclass(frozen=True, slots=True)
+class Num:
+    """An integer."""
+
+    value: int
+
+    def __str__(self) -> str:
+        return str(self.value)
+
+
+@dataclass(frozen=True, slots=True)
+class BinOp:
+    """Arithmetic: ``T+1``."""
+
+    left: Term
+    op: str
+    right: Term
+
+    def __str__(self) -> str:
+        return f"{self.left}{self.op}{self.right}"
+
+
+Term = Union[Var, Fn, Num, BinOp]
+
+
+@dataclass(frozen=True, slots=True)
+class Lit:
+    """An atom, possibly under negation as failure."""
+
+    atom: Fn
+    negated: bool = False
+
+    def __str__(self) -> str:
+        return f"not {self.atom}" if self.negated else str(self.atom)
+
+
+@dataclass(frozen=True, slots=True)
+class Cmp:
+    """A comparison such as ``U != Y``."""
+
+    left: Term
+    op: str
+    right: Term
+
+    def __str__(self) -> str:
+        return f"{self.left} {self.op} {self.right}"
+
+
+BodyItem = Union[Lit, Cmp]
+
+
+@dataclass(frozen=True, slots=True)
+class Rule:
+    """``head :- body.``; no head makes an integrity constraint."""
+
+    head: Lit | None
+    body: tuple[BodyItem, ...] = ()
+
+    def __str__(self) -> str:
+        body = ", ".join(str(item) for item in self.body)
+        if self.head is None:
+            return f":- {body}."
+        return f"{self.head} :- {body}." if body else f"{self.head}."
+
+
+# --- constructors (the names the interpreter uses) ------------------------------------
+def const(name: str) -> Fn:
+    return Fn(name)
+
+
+def number(value: int) -> Num:
+    return Num(value)
+
+
+def var(name: str) -> Var:
+    return Var(name)
+
+
+def fun(name: str, args: Iterable[Term]) -> Fn:
+    return Fn(name, tuple(args))
+
+
+def literal(name: str, args: Iterable[Term], negated: bool = False) -> Lit:
+    return Lit(Fn(name, tuple(args)), negated)
+
+
+def holds(fluent: Term, time: Term, negated: bool = False) -> Lit:
+    """``holds(F,T)``, the substrate's fluent literal."""
+    return Lit(Fn("holds", (fluent, time)), negated)
+
+
+def compare(left: Term, op: str, right: Term) -> Cmp:
+    return Cmp(left, op, right)
+
+
+def rule(head: Lit | None, body: Iterable[BodyItem]) -> Rule:
+    return Rule(head, tuple(body))
+
+
+# --- operations -------------------------------------------------------------------------
+def substitute(node, mapping: Mapping[str, Term]):  # noqa: ANN001, ANN201 - any node type
+    """Replace variables by terms, in a term, literal, comparison or rule."""
+    if isinstance(node, Var):
+        return mapping.get(node.name, node)
+    if isinstance(node, Fn):
+        return Fn(node.name, tuple(substitute(a, mapping) for a in node.args)) if node.args \
+            else node
+    if isinstance(node, Lit):
+        return Lit(substitute(node.atom, mapping), node.negated)
+    if isinstance(node, Cmp | BinOp):
+        return type(node)(substitute(node.left, mapping), node.op,
+                          substitute(node.right, mapping))
+    if isinstance(node, Rule):
+        head = substitute(node.head, mapping) if node.head is not None else None
+        return Rule(head, tuple(substitute(b, mapping) for b in node.body))
+    return node
+
+
+def variables(node, into: list[str] | None = None) -> list[str]:  # noqa: ANN001
+    """Variable names in order of first appearance."""
+    names = [] if into is None else into
+    if isinstance(node, Var):
+        if node.name not in names:
+            names.append(node.name)
+    elif isinstance(node, Fn):
+        for arg in node.args:
+            variables(arg, names)
+    elif isinstance(node, Lit):
+        variables(node.atom, names)
+    elif isinstance(node, Cmp | BinOp):
+        variables(node.left, names)
+        variables(node.right, names)
+    elif isinstance(node, Rule):
+        if node.head is not None:
+            variables(node.head, names)
+        for item in node.body:
+            variables(item, names)
+    return names
+
+
+# --- from clingo's AST (load time only) -------------------------------------------------
+_COMPARISONS = {ComparisonOperator.Equal: "=", ComparisonOperator.NotEqual: "!=",
+                ComparisonOperator.LessThan: "<", ComparisonOperator.LessEqual: "<=",
+                ComparisonOperator.GreaterThan: ">", ComparisonOperator.GreaterEqual: ">="}
+_OPERATORS = {0: "^", 1: "?", 2: "&", 3: "+", 4: "-", 5: "*", 6: "/", 7: "\\", 8: "**"}
+
+
+def term_from_ast(node: AST) -> Term:
+    """A clingo AST term as an engine term; anything outside plain terms is refused."""
+    kind = node.ast_type
+    if kind == ASTType.Variable:
+        return Var(node.name)
+    if kind == ASTType.SymbolicTerm:
+        symbol = node.symbol
+        if symbol.type == SymbolType.Number:
+            return Num(symbol.number)
+        if symbol.type == SymbolType.Function and not symbol.arguments:
+            return Fn(symbol.name)
+        raise CompileError(f"only plain terms are allowed here, not {symbol}")
+    if kind == ASTType.Function:
+        if node.external:
+            raise CompileError("'@' calls are not allowed")
+        return Fn(node.name, tuple(term_from_ast(a) for a in node.arguments))
+    if kind == ASTType.BinaryOperation and node.operator_type in (3, 4):
+        return BinOp(term_from_ast(node.left), _OPERATORS[node.operator_type],
+                     term_from_ast(node.right))
+    raise CompileError(f"only plain terms are allowed here, not '{node}'")
+
+
+def body_from_ast(node: AST) -> BodyItem:
+    """A body literal or comparison from clingo's AST."""
+    if node.ast_type != ASTType.Literal:
+        raise CompileError(f"only literals and comparisons are allowed here, not '{node}'")
+    atom = node.atom
+    negated = node.sign != 0
+    if node.sign == 2:
+        raise CompileError(f"double negation is not allowed: '{node}'")
+    if atom.ast_type == ASTType.Comparison:
+        if len(atom.guards) != 1 or negated:
+            raise CompileError(f"write one comparison at a time: '{node}'")
+        guard = atom.guards[0]
+        return Cmp(term_from_ast(atom.term), _COMPARISONS[guard.comparison],
+                   term_from_ast(guard.term))
+    if atom.ast_type == ASTType.SymbolicAtom:
+        term = term_from_ast(atom.symbol)
+        if not isinstance(term, Fn):
+            raise CompileError(f"'{node}' is not an atom")
+        return Lit(term, negated)
+    raise CompileError(f"only literals and comparisons are allowed here, not '{node}'")
+
+
+def rule_from_ast(node: AST) -> Rule:
+    """A normal rule or integrity constraint from clingo's AST."""
+    head = node.head
+    body = tuple(body_from_ast(item) for item in node.body)
+    if head.ast_type == ASTType.Literal and head.atom.ast_type == ASTType.BooleanConstant:
+        if head.atom.value:
+            raise CompileError(f"'#true' heads are not allowed: '{node}'")
+        return Rule(None, body)
+    item = body_from_ast(head)
+    if not isinstance(item, Lit) or item.negated:
+        raise CompileError(f"a rule head must be one atom (no choices, disjunctions or "
+                           f"aggregates): '{node}'")
+    return Rule(item, body)

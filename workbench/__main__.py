@@ -1,0 +1,5 @@
+"""Run the CLI as ``python -m kejia.workbench``."""
+
+from kejia.workbench.cli import main
+
+main()

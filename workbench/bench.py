@@ -1,0 +1,156 @@
+"""``kejia bench``: speed and coverage figures, medians of several runs.
+
+- ``transform``: sentences per second through parse → DRS → ASP → clingo validation,
+  warm, over the golden corpus and generated GPSR commands;
+- ``gpsr``: the share of 500 GPSR Category I commands (100 each over 5 seeds) that
+  parse and transform into a goal program, with the failures listed;
+- ``cli``: wall time of a whole ``kejia transform "…"`` process.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar.errors import KejiaError
+from kejia.transform.engine import Transformer
+from kejia.transform.golden import golden_files, load_suite
+from kejia.transform.ruleset import load_rules
+
+GPSR_SEEDS = (1, 2, 3, 4, 5)
+GPSR_PER_SEED = 100
+TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5}
+
+
+def find_gpsr(explicit: Path | None) -> Path | None:
+    """The GPSR generator folder: --gpsr, else ../shared/gpsr beside the checkout."""
+    if explicit is not None:
+        if not (explicit / "gpsr_gen.py").is_file():
+            raise KejiaError(f"{explicit}: no gpsr_gen.py there")
+        return explicit
+    here = Path(__file__).resolve()
+    for base in (Path.cwd(), *here.parents):
+        candidate = base.parent / "shared" / "gpsr"
+        if (candidate / "gpsr_gen.py").is_file():
+            return candidate
+    return None
+
+
+def gpsr_commands(folder: Path, grammar: str = "category1",
+                  seeds: tuple[int, ...] = GPSR_SEEDS, n: int = GPSR_PER_SEED) -> list[str]:
+    """Commands from the GPSR generator (a plain Python script, run as a child process)."""
+    commands: list[str] = []
+    for seed in seeds:
+        result = subprocess.run(
+            [sys.executable, str(folder / "gpsr_gen.py"), "--grammar", grammar, "--n", str(n),
+             "--seed", str(seed)], capture_output=True, text=True, check=False, timeout=120)
+        if result.returncode != 0:
+            raise KejiaError(f"gpsr_gen.py failed: {result.stderr.strip()[:300]}")
+        commands.extend(line for line in result.stdout.splitlines() if line.strip())
+    return commands
+
+
+def golden_sentences(root: Path = Path("tests/golden")) -> list[str]:
+    """The sentences of the golden cases that expect ASP."""
+    if not root.exists():
+        return []
+    sentences = []
+    for path in golden_files([root]):
+        suite = load_suite(path)
+        if suite is not None and not suite.rules:
+            sentences.extend(c.sentence for c in suite.cases if c.asp is not None)
+    return sentences
+
+
+def bench_transform(transformer: Transformer, sentences: list[str], runs: int) -> dict[str, Any]:
+    for sentence in sentences:  # warm up: lark's tables, clingo, caches
+        transformer.translate(sentence)
+    rates = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        for sentence in sentences:
+            transformer.translate(sentence)
+        rates.append(len(sentences) / (time.perf_counter() - start))
+    return {"sentences": len(sentences), "runs": runs, "median_per_s": statistics.median(rates),
+            "min_per_s": min(rates), "max_per_s": max(rates)}
+
+
+def bench_gpsr(transformer: Transformer, commands: list[str]) -> dict[str, Any]:
+    failures = []
+    for command in commands:
+        try:
+            translations = transformer.translate(command)
+        except KejiaError as error:
+            failures.append({"command": command, "error": str(error).splitlines()[0]})
+            continue
+        heads = {r.text.split(" :-")[0] for t in translations for r in t.rules}
+        if "goal" not in heads:
+            failures.append({"command": command, "error": "no goal rule"})
+    share = 1 - len(failures) / len(commands) if commands else 0.0
+    return {"commands": len(commands), "transformed": len(commands) - len(failures),
+            "share": share, "failures": failures}
+
+
+def bench_cli(runs: int) -> dict[str, Any]:
+    command = [sys.executable, "-m", "kejia.workbench", "transform", "The book is on the table."]
+    times = []
+    for _ in range(runs + 1):
+        start = time.perf_counter()
+        subprocess.run(command, capture_output=True, check=True, timeout=60)
+        times.append(time.perf_counter() - start)
+    times = times[1:]  # the first run fills the OS file cache
+    return {"runs": runs, "median_s": statistics.median(times), "min_s": min(times),
+            "max_s": max(times)}
+
+
+def run(arguments: argparse.Namespace) -> int:
+    """Run one benchmark and print its figure; exit 1 when it misses its target."""
+    if arguments.runs < 1:
+        raise KejiaError("--runs must be at least 1")
+    if arguments.what == "cli":
+        result = bench_cli(arguments.runs)
+        ok = result["median_s"] < TARGETS["cli"]
+        text = (f"kejia transform as a process: median {result['median_s'] * 1000:.0f} ms over "
+                f"{result['runs']} runs (min {result['min_s'] * 1000:.0f}, max "
+                f"{result['max_s'] * 1000:.0f}); target < {TARGETS['cli'] * 1000:.0f} ms")
+        return _report(arguments, result, text, ok)
+    transformer = Transformer(load_rules(arguments.rules))
+    folder = find_gpsr(arguments.gpsr)
+    if arguments.what == "gpsr":
+        if folder is None:
+            raise KejiaError("the GPSR generator was not found: pass --gpsr DIR (the folder "
+                             "holding gpsr_gen.py, e.g. ../shared/gpsr)")
+        result = bench_gpsr(transformer, gpsr_commands(folder))
+        ok = result["share"] >= TARGETS["gpsr"]
+        lines = [f"GPSR Category I: {result['transformed']} of {result['commands']} commands "
+                 f"({result['share']:.1%}) parse and transform into a goal program; target "
+                 f"{TARGETS['gpsr']:.0%}"]
+        lines += [f"  FAIL {f['command']}: {f['error']}" for f in result["failures"]]
+        return _report(arguments, result, "\n".join(lines), ok)
+    sentences = golden_sentences()
+    if folder is not None:
+        sentences += gpsr_commands(folder)
+    if not sentences:
+        raise KejiaError("no sentences to measure: run from the project folder (tests/golden) "
+                         "or pass --gpsr DIR")
+    result = bench_transform(transformer, sentences, arguments.runs)
+    ok = result["median_per_s"] >= TARGETS["transform"]
+    text = (f"transform: {result['median_per_s']:,.0f} sentences/s (median of {result['runs']} "
+            f"runs over {result['sentences']} sentences, warm; min {result['min_per_s']:,.0f}, "
+            f"max {result['max_per_s']:,.0f}); target {TARGETS['transform']:,.0f}/s")
+    return _report(arguments, result, text, ok)
+
+
+def _report(arguments: argparse.Namespace, result: dict[str, Any], text: str, ok: bool) -> int:
+    if arguments.json:
+        print(json.dumps({"benchmark": arguments.what, "target_met": ok, **result}))
+    else:
+        print(text)
+        print("target met" if ok else "TARGET MISSED")
+    return 0 if ok else 1

@@ -1,0 +1,167 @@
+"""The verbs of the ``kejia`` CLI; each returns its exit code."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+
+from kejia.grammar.errors import KejiaError, LsnlSyntaxError, SemanticError, UnknownWordError
+from kejia.transform.engine import Transformer
+from kejia.transform.ruleset import load_rules
+
+EXIT_OK, EXIT_NEGATIVE, EXIT_BAD_INPUT = 0, 1, 2
+
+# The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
+PAPER_SENTENCES = (
+    "The book is on the table.",
+    "Give Jim a red bottle.",
+    "An object will fall if it is on the sticking-out end of a board and there is nothing "
+    "on the other end of the board.",
+    "Do not open the door.",
+    "Fetch two cans from the dining room.",
+    "Put the green can on the table.",
+)
+
+
+def _console(stderr: bool = False, wrap: bool = False) -> Console:
+    return Console(stderr=stderr, highlight=False, soft_wrap=not wrap)
+
+
+def _transformer(arguments: argparse.Namespace) -> Transformer:
+    return Transformer(load_rules(arguments.rules))
+
+
+def _lines(arguments: argparse.Namespace) -> Iterator[tuple[str, int, str]]:
+    """(origin, line number, sentence) from the text argument or --file."""
+    if arguments.file is None:
+        if not arguments.text:
+            raise KejiaError("give a sentence, e.g. kejia transform \"The book is on the "
+                             "table.\", or --file FILE")
+        yield "<text>", 1, arguments.text
+        return
+    if arguments.text:
+        raise KejiaError("give either a sentence or --file, not both")
+    origin = "<stdin>" if str(arguments.file) == "-" else str(arguments.file)
+    try:
+        raw = sys.stdin.buffer.read() if origin == "<stdin>" else arguments.file.read_bytes()
+        content = raw.decode("utf-8")
+    except OSError as error:
+        raise KejiaError(f"{origin}: cannot read: {error.strerror or error}") from None
+    except UnicodeDecodeError as error:
+        raise KejiaError(f"{origin}: not UTF-8 text (byte {error.start})") from None
+    for number, line in enumerate(content.splitlines(), start=1):
+        if line.strip() and not line.lstrip().startswith("#"):
+            yield origin, number, line
+
+
+def _error_json(error: KejiaError) -> dict[str, Any]:
+    kind = ("unknown_word" if isinstance(error, UnknownWordError) else
+            "semantic" if isinstance(error, SemanticError) else
+            "syntax" if isinstance(error, LsnlSyntaxError) else
+            "compile")
+    data: dict[str, Any] = {"kind": kind, "message": str(error)}
+    if isinstance(error, LsnlSyntaxError):
+        data.update(reason=error.reason, column=error.column, expected=list(error.expected),
+                    hint=error.hint)
+    return data
+
+
+def _where(origin: str, number: int, error: KejiaError) -> str:
+    if isinstance(error, LsnlSyntaxError) and error.line:
+        column = error.column
+        text = str(error).split("\n", 1)
+        rest = text[0].split(": ", 1)[1] if ": " in text[0] else text[0]
+        tail = ("\n" + text[1]) if len(text) > 1 else ""
+        return f"{origin}:{number + error.line - 1}:{column}: {rest}{tail}"
+    return f"{origin}:{number}: {error}"
+
+
+def run_transform(arguments: argparse.Namespace) -> int:
+    transformer = _transformer(arguments)
+    out, err = _console(), _console(stderr=True)
+    failed = total = 0
+    for origin, number, sentence in _lines(arguments):
+        total += 1
+        try:
+            translations = transformer.translate(sentence)
+        except KejiaError as error:
+            failed += 1
+            if arguments.json:
+                print(json.dumps({"line": number, "sentence": sentence, "ok": False,
+                                  "error": _error_json(error)}), flush=False)
+            else:
+                err.print(_where(origin, number, error), markup=False)
+            continue
+        for translation in translations:
+            if arguments.json:
+                print(json.dumps({"line": number, **translation.to_json()}))
+            else:
+                out.print(translation.text(), markup=False)
+                out.print()
+    if arguments.file is not None and failed:
+        err.print(f"{failed} of {total} sentences failed", markup=False)
+    return EXIT_BAD_INPUT if failed else EXIT_OK
+
+
+def run_parse(arguments: argparse.Namespace) -> int:
+    from kejia.workbench.render import drs_panel
+
+    transformer = _transformer(arguments)
+    out, err = _console(wrap=True), _console(stderr=True)
+    failed = 0
+    for origin, number, sentence in _lines(arguments):
+        try:
+            structures = transformer.drs(sentence)
+        except KejiaError as error:
+            failed += 1
+            if arguments.json:
+                print(json.dumps({"line": number, "sentence": sentence, "ok": False,
+                                  "error": _error_json(error)}))
+            else:
+                err.print(_where(origin, number, error), markup=False)
+            continue
+        for drs in structures:
+            if arguments.json:
+                print(json.dumps({"line": number, "ok": True, **drs.to_json()}))
+            else:
+                out.print(drs_panel(drs))
+    return EXIT_BAD_INPUT if failed else EXIT_OK
+
+
+def run_demo(arguments: argparse.Namespace) -> int:
+    from rich.rule import Rule
+
+    from kejia.workbench.render import asp_syntax, drs_panel
+
+    transformer = _transformer(arguments)
+    out = _console(wrap=True)
+    out.print(Rule("KeJia Workbench: the paper's sentences, through DRS to ASP"))
+    for sentence in PAPER_SENTENCES:
+        for translation in transformer.translate(sentence):
+            out.print()
+            out.print(f"[bold]» {sentence}[/bold]")
+            out.print(drs_panel(translation.drs))
+            out.print(asp_syntax(translation.text()))
+    out.print()
+    out.print("Try: kejia transform \"Bring me the book and give Jim a red bottle.\"  ·  "
+              "kejia parse --json \"…\"  ·  kejia test", markup=False)
+    return EXIT_OK
+
+
+def run_test(arguments: argparse.Namespace) -> int:
+    from kejia.workbench.golden_report import run_golden
+
+    paths = arguments.paths or [Path("tests/golden")]
+    return run_golden(paths, arguments.rules, update=arguments.update, quiet=arguments.quiet)
+
+
+def run_bench(arguments: argparse.Namespace) -> int:
+    from kejia.workbench import bench
+
+    return bench.run(arguments)
