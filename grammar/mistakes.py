@@ -48,6 +48,12 @@ MISTAKES: dict[str, list[str]] = {
         "Bring me the book and.",
         "Open the door,.",
     ],
+    "a rule's main clause says what happens ('… the can will fall'); a task cannot stand "
+    "under 'if': say the task on its own": [
+        "If the door is open, open the door.",
+        "If the book is on the table, bring me the book.",
+        "If the door is open then close the door.",
+    ],
     "a determiner (the, a) needs a noun after it": [
         "Bring me the.",
         "Give Jim a.",

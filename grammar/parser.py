@@ -48,9 +48,7 @@ class LexiconPostlex:
         index = 0
         while index < len(tokens):
             token = tokens[index]
-            if token.type == "INT":
-                yield Token.new_borrow_pos("NUMBER", token.value, token)
-            elif token.type != "WORD":
+            if token.type != "WORD":
                 yield token
             else:
                 merged, used = self._merge(tokens, index)

@@ -36,6 +36,7 @@ class _Info:
     term: bool = False
     adjectives: frozenset[str] = frozenset()
     of: str | None = None
+    accessible: bool = True  # False under 'not'/'nothing' (DRT accessibility)
 
 
 @dataclass
@@ -69,6 +70,7 @@ class SentenceBuilder:
         self.referent_index: dict[str, Referent] = {}
         self.start = start
         self.new: list[str] = []
+        self.clause_start = 0  # referents from here on belong to the clause being built
 
     # --- scopes -------------------------------------------------------------------
     @property
@@ -76,13 +78,20 @@ class SentenceBuilder:
         return self.scopes[-1]
 
     @contextmanager
-    def sub_box(self) -> Iterator[_Scope]:
-        """Collect what is built inside into a new box (for not / nothing / if)."""
+    def sub_box(self, negated: bool = True) -> Iterator[_Scope]:
+        """Collect what is built inside into a new box (for not / nothing / if).
+
+        Referents introduced under a negation are not accessible to later pronouns.
+        """
         self.scopes.append(_Scope())
+        first = len(self.order)
         try:
             yield self.scope
         finally:
             self.scopes.pop()
+            if negated:
+                for name in self.order[first:]:
+                    self.infos[name].accessible = False
 
     def add(self, condition: Condition) -> None:
         self.scope.conditions.append(condition)
@@ -139,7 +148,7 @@ class SentenceBuilder:
         order = ("main", "condition") if node.data == "rule_after" else ("condition", "main")
         built: dict[str, _Scope] = {}
         for part in order:
-            with self.sub_box() as scope:
+            with self.sub_box(negated=False) as scope:
                 if part == "main":
                     self.clause(main, claim=True)
                 else:
@@ -157,6 +166,7 @@ class SentenceBuilder:
 
     # --- clauses --------------------------------------------------------------------
     def clause(self, node: Tree, claim: bool) -> None:
+        self.clause_start = len(self.order)
         handler = getattr(self, f"clause_{node.data}")
         handler(node, claim)
 
@@ -222,7 +232,8 @@ class SentenceBuilder:
             raise self.fail(node, "'there is …' needs a place", "say 'there is a can on the table'")
         # Landmarks belong outside the negation: "nothing on the other end OF THE BOARD".
         landmarks = [self.prepositional(pp) for pp in pps]
-        with self.sub_box() as inner:
+        negative = negated or _negative_np(noun_phrase)
+        with self.sub_box(negated=negative) as inner:
             mention = self.noun_phrase(noun_phrase, core=True)
             for prep, targets in landmarks:
                 for subject in mention.names:
@@ -267,6 +278,7 @@ class SentenceBuilder:
             self.command(command, extra)
 
     def command(self, node: Tree, coordinated: list[Tree]) -> None:
+        self.clause_start = len(self.order)
         negated = _has(node.children, "prohibition")
         verb_token = next(c for c in node.children if isinstance(c, Token) and c.type == "VERB")
         verb = self.lexicon.verbs[verb_token.value]
@@ -382,6 +394,9 @@ class SentenceBuilder:
         negated = _has(children, "negation")
         pps = [c for c in children if isinstance(c, Tree) and c.data == "pp"]
         subject = self.noun_phrase(children[0], core=True, trailing_adjectives=not pps)
+        after_not = [c for c in children if isinstance(c, Token)]
+        if after_not:  # "Is the door not open?"
+            subject.trailing = after_not
         with self.sub_box() if negated else _same_scope() as inner:
             if pps:
                 prep, landmark = self.prepositional(pps[0])
@@ -419,9 +434,13 @@ class SentenceBuilder:
         if pronoun.term is not None:
             return _Mention([self.fixed_referent(pronoun.word)])
         person = pronoun.anaphor == "person"
+        earlier = set(self.order[:self.clause_start])
         candidates = [self.infos[n] for n in reversed(self.order)
-                      if not self.infos[n].term and self.infos[n].person == person]
-        candidates.sort(key=lambda info: not info.core)  # stable: objects first, latest first
+                      if not self.infos[n].term and self.infos[n].person == person
+                      and self.infos[n].accessible]
+        # Prefer earlier clauses (a pronoun is not an argument of its own clause: "the box
+        # is on it"), then objects over places, then the latest; sort is stable.
+        candidates.sort(key=lambda info: (info.name not in earlier, not info.core))
         if not candidates:
             raise self.fail(token, f"'{token.value}' has nothing to refer to in this sentence",
                             "name the " + ("person, e.g. 'Jim'" if person else
@@ -495,7 +514,7 @@ class SentenceBuilder:
                 determiner = child.children[0].value.lower()
             elif isinstance(child, Tree) and child.data == "of":
                 of_node = child.children[0]
-            elif child.type == "NUMBER":
+            elif child.type in ("NUMBER", "INT"):
                 count = _number(self.lexicon, child)
             elif child.type in ("OTHER", "ANOTHER"):
                 other = True

@@ -8,7 +8,6 @@ goals and actions the lexicon defines for them in the substrate language;
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
@@ -89,10 +88,21 @@ class Interpretation:
         return _ast.substitute(template, {"Of": self.term(of)} if of else {})
 
     def _skolem_name(self, referent: str) -> str:
-        sorts = [a.word for a in self._atoms_about.get(referent, ()) if a.kind == "noun"]
-        sort = self.lexicon.nouns[sorts[0]].sort if sorts else None
-        digest = hashlib.sha1(f"{self.drs.text.lower()}#{referent}".encode()).hexdigest()[:4]
-        return f"{sort or 'thing'}_{digest}"
+        """``red_can_1``: the description and the referent's place among the new ones.
+
+        Predictable, so a person can write it in a golden file; two sentences that each
+        introduce "a red can" name it alike, and the knowledge base tells them apart.
+        """
+        stem = self._skolem_stem(referent)
+        same = [r for r in self.drs.new if self._skolem_stem(r) == stem]
+        return f"{stem}_{same.index(referent) + 1}"
+
+    def _skolem_stem(self, referent: str) -> str:
+        atoms = self._atoms_about.get(referent, ())
+        words = [self.lexicon.adjectives[a.word].predicate for a in atoms
+                 if a.kind == "adjective"]
+        words += [self.lexicon.nouns[a.word].sort or "thing" for a in atoms if a.kind == "noun"]
+        return "_".join(words) or "thing"
 
     # --- literals -----------------------------------------------------------------
     def literals(self, atom: Atom, time: Term, mode: str | None = None) -> list[Term]:
@@ -182,7 +192,8 @@ class Interpretation:
         """Facts about the individuals an existential introduces (Skolem constants)."""
         facts = []
         for atom in _all_atoms(self.drs.box):
-            if not atom.claim and set(atom.args) <= set(self.drs.new):
+            if not atom.claim and set(atom.args) <= set(self.drs.new) \
+                    and atom.kind not in ("ordered", "distinct"):
                 facts.extend(self.literals(atom, _ast.number(0)))
         return facts
 

@@ -23,6 +23,8 @@ verbs:
          action: "hand_over(Theme,Recipient)"}
       - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty],
          action: "hand_over(Theme,Recipient)"}
+      - {frame: [theme, for: recipient], goal: ["samelocation(Recipient,Theme)", handempty],
+         action: "hand_over(Theme,Recipient)"}
       - {frame: [theme], defaults: {recipient: me},
          goal: ["samelocation(Recipient,Theme)", handempty], action: "hand_over(Theme,Recipient)"}
   bring: {same_as: give}

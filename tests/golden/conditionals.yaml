@@ -1,0 +1,39 @@
+# (c) Causal knowledge → rules over holds(F,T).
+cases:
+  - sentence: A cup will break if it is in the sink.
+    asp: |
+      holds(broken(X),T) :- holds(in(X,Y),T), cup(X), sink(Y).
+
+  - sentence: If the door is open, the can will fall.
+    asp: |
+      holds(falling(X),T) :- holds(open(Y),T), door(Y), can(X).
+
+  - sentence: If the door is open then the can will fall.
+    asp: |
+      holds(falling(X),T) :- holds(open(Y),T), door(Y), can(X).
+
+  - sentence: An object will fall if it is on a board and the board is not on a table.
+    note: the second 'board' is the board of the first clause
+    asp: |
+      holds(falling(X),T) :- holds(on(X,Y),T), board(Y), not on_table(Y,T).
+      on_table(X,T) :- holds(on(X,Y),T), table(Y).
+
+  - sentence: A red can will fall if it is on a board.
+    asp: |
+      holds(falling(X),T) :- holds(on(X,Y),T), red(X), can(X), board(Y).
+
+  - sentence: A bottle will break if it will fall.
+    asp: |
+      holds(broken(X),T) :- holds(falling(X),T), bottle(X).
+
+  - sentence: The can will fall if the box is on it.
+    asp: |
+      holds(falling(X),T) :- holds(on(Y,X),T), can(X), box(Y).
+
+  - sentence: If there is nothing on the board, the board will fall.
+    asp: |
+      holds(falling(X),T) :- board(X), time(T), not something_on(X,T).
+      something_on(U,T) :- holds(on(V,U),T).
+
+  - sentence: If the door is open, open the door.
+    error: "a task cannot stand under 'if'"

@@ -1,0 +1,89 @@
+# The command forms of RoboCup@home GPSR Category I (../shared/gpsr), with the arena
+# vocabulary of rules/lexicon/gpsr.yaml. Places named in a command say where things
+# and people are now (time 0).
+cases:
+  - sentence: Bring me the sprite from the side table
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), sprite(X), side_table(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Give to Skyler at the dining table the crackers from the side table
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), skyler(X), dining_table(Z), holds(samelocation(X,Z),0), crackers(Y), side_table(U), holds(samelocation(Y,U),0).
+      :- not goal.
+
+  - sentence: Pick up the noodles from the cupboard and put it on the dining table
+    asp: |
+      goal :- holds(holding(X),T), holds(on(X,Y),lasttime), noodles(X), cupboard(Z), holds(samelocation(X,Z),0), dining_table(Y).
+      :- not goal.
+
+  - sentence: Navigate to the cupboard, locate the pringles, and deliver it to me
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), cupboard(X), pringles(Y).
+      :- not goal.
+
+  - sentence: Tell me the name of the person at the exit
+    asp: |
+      goal :- holds(told(user,name(X)),lasttime), person(X), exit(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Tell me how many crackers there are on the counter
+    asp: |
+      goal :- holds(told(user,how_many(crackers,on,X)),lasttime), counter(X).
+      :- not goal.
+
+  - sentence: Find the grape juice in the kitchen
+    asp: |
+      goal :- holds(samelocation(agent,X),T), grape_juice(X), kitchen(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Look for a person in the bedroom and say the time
+    asp: |
+      goal :- holds(samelocation(agent,X),T), person(X), bedroom(Y), holds(samelocation(X,Y),0), holds(told(user,time),lasttime).
+      :- not goal.
+
+  - sentence: Locate a person in the kitchen and tell your team's country
+    asp: |
+      goal :- holds(samelocation(agent,X),T), person(X), kitchen(Y), holds(samelocation(X,Y),0), holds(told(user,country(team)),lasttime).
+      :- not goal.
+
+  - sentence: Navigate to the corridor, locate Robin, and answer a question
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), corridor(X), holds(samelocation(agent,Y),T2), robin(Y), holds(answered(Z),lasttime), question(Z).
+      :- not goal.
+
+  - sentence: Grasp the cereal from the dining table and deliver it to Mary at the bed
+    asp: |
+      goal :- holds(holding(X),T), cereal(X), dining_table(Z), holds(samelocation(X,Z),0), holds(samelocation(Y,X),lasttime), holds(handempty,lasttime), mary(Y), bed(U), holds(samelocation(Y,U),0).
+      :- not goal.
+
+  - sentence: Say what day is tomorrow
+    asp: |
+      goal :- holds(told(user,day(tomorrow)),lasttime).
+      :- not goal.
+
+  - sentence: Tell the day of the week
+    asp: |
+      goal :- holds(told(user,day(week)),lasttime).
+      :- not goal.
+
+  - sentence: Tell something about yourself
+    asp: |
+      goal :- holds(told(user,about(agent)),lasttime).
+      :- not goal.
+
+  - sentence: Get the chocolate drink and put it on the end table
+    asp: |
+      goal :- holds(holding(X),T), chocolate_drink(X), holds(on(X,Y),lasttime), end_table(Y).
+      :- not goal.
+
+  - sentence: Robot please bring me the coke
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), coke(X).
+      :- not goal.
+
+  - sentence: Find the drinks in the corridor
+    note: a category, in the plural
+    asp: |
+      goal :- holds(samelocation(agent,X),T), drink(X), corridor(Y), holds(samelocation(X,Y),0).
+      :- not goal.

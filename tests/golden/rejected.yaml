@@ -1,0 +1,57 @@
+# Sentences the LSNL rejects, with (a part of) the message the user sees.
+cases:
+  - sentence: Give Jim a rde bottle.
+    error: "unknown word 'rde'"
+  - sentence: Give Jim a rde bottle.
+    error: "did you mean 'red'"
+  - sentence: Bob is in the kitchen.
+    error: "unknown word 'Bob'"
+  - sentence: Put the book on.
+    error: "a preposition needs a noun phrase after it"
+  - sentence: The book the table.
+    error: "two noun phrases in a row"
+  - sentence: Then open the door.
+    error: "'then' needs an 'if' before it"
+  - sentence: Bring me the.
+    error: "a determiner (the, a) needs a noun after it"
+  - sentence: The book is.
+    error: "'is' needs something after it"
+  - sentence: If the book is on the table.
+    error: "'if' needs a condition, and the condition a main clause"
+  - sentence: Put the book.
+    error: "'put' does not fit here"
+  - sentence: Give it to Jim.
+    error: "'it' has nothing to refer to in this sentence"
+  - sentence: Open the red.
+    error: "'red' is an adjective; a noun phrase ends with a noun"
+  - sentence: The kitchen book is on the table.
+    error: "'kitchen' is a noun; it cannot describe 'book'"
+  - sentence: Fall.
+    error: "'fall' does not fit here"
+  - sentence: The book will give.
+    error: "'give' is a task, not something that happens"
+  - sentence: Is the book?
+    error: "a yes/no question needs what to check"
+  - sentence: Tell me the name.
+    error: "'name' needs 'of …'"
+  - sentence: ""
+    error: "the text is empty"
+  # Text never becomes code: directives, '@'-calls, quotes, '.' or ':-' inside words.
+  - sentence: "Open the door #script (python) import os #end."
+    error: "unexpected character '#'"
+  - sentence: 'Bring me the book. #include "secrets.lp".'
+    error: "unexpected character '#'"
+  - sentence: Open @door.
+    error: "unexpected character '@'"
+  - sentence: Bring me the "book".
+    error: "unexpected character '\"'"
+  - sentence: "Bring me the book :- true."
+    error: "unexpected character ':'"
+  - sentence: holds(X) is on the table.
+    error: "unexpected character '('"
+  - sentence: Holds is on the table.
+    error: "unknown word 'Holds'"
+  - sentence: Bring me the bo.ok
+    error: "unknown word 'bo'"
+  - sentence: "Open the door\u0007."
+    error: "unexpected character '\\x07'"

@@ -1,0 +1,170 @@
+# (b) Tasks → a goal over lasttime plus ":- not goal."; one goal for all the tasks of
+# a sentence, so they are planned jointly. Verbs with "time: any" in the lexicon (go,
+# find, pick up) need their goal at some time of their own (T, T1, ...).
+cases:
+  - sentence: Bring me the book.
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X).
+      :- not goal.
+
+  - sentence: Bring the book to Jim.
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), jim(X), book(Y).
+      :- not goal.
+
+  - sentence: Fetch the book.
+    note: fetch defaults its recipient to the speaker
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X).
+      :- not goal.
+
+  - sentence: Fetch a can for Jim.
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), jim(X), can(Y).
+      :- not goal.
+
+  - sentence: Deliver the cup to Lucy.
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), lucy(X), cup(Y).
+      :- not goal.
+
+  - sentence: Take the book to the kitchen.
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), kitchen(X), book(Y).
+      :- not goal.
+
+  - sentence: Take the book.
+    asp: |
+      goal :- holds(holding(X),T), book(X).
+      :- not goal.
+
+  - sentence: Pick up the red can.
+    asp: |
+      goal :- holds(holding(X),T), red(X), can(X).
+      :- not goal.
+
+  - sentence: Put the book on the table.
+    asp: |
+      goal :- holds(on(X,Y),lasttime), book(X), table(Y).
+      :- not goal.
+
+  - sentence: Place the cup in the box.
+    asp: |
+      goal :- holds(in(X,Y),lasttime), cup(X), box(Y).
+      :- not goal.
+
+  - sentence: Put the green can on the table.
+    note: the balance-board task
+    asp: |
+      goal :- holds(on(X,Y),lasttime), green(X), can(X), table(Y).
+      :- not goal.
+
+  - sentence: Put down the book.
+    asp: |
+      goal :- book(X), not holds(holding(X),lasttime).
+      :- not goal.
+
+  - sentence: Move the can to the kitchen.
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), can(X), kitchen(Y).
+      :- not goal.
+
+  - sentence: Go to the kitchen.
+    asp: |
+      goal :- holds(samelocation(agent,X),T), kitchen(X).
+      :- not goal.
+
+  - sentence: Open the door.
+    asp: |
+      goal :- holds(open(X),lasttime), door(X).
+      :- not goal.
+
+  - sentence: Close the kitchen door.
+    asp: |
+      goal :- holds(closed(X),lasttime), kitchen_door(X).
+      :- not goal.
+
+  - sentence: Push the button.
+    asp: |
+      goal :- holds(pushed(X),lasttime), button(X).
+      :- not goal.
+
+  - sentence: Press the button.
+    asp: |
+      goal :- holds(pushed(X),lasttime), button(X).
+      :- not goal.
+
+  - sentence: Find the book.
+    asp: |
+      goal :- holds(samelocation(agent,X),T), book(X).
+      :- not goal.
+
+  - sentence: Look for Jim in the kitchen.
+    note: the phrase 'in the kitchen' is not in the frame, so it says where Jim is now
+    asp: |
+      goal :- holds(samelocation(agent,X),T), jim(X), kitchen(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Tell me the time.
+    asp: |
+      goal :- holds(told(user,time),lasttime).
+      :- not goal.
+
+  - sentence: Say a joke to Jim.
+    asp: |
+      goal :- holds(told(X,joke),lasttime), jim(X).
+      :- not goal.
+
+  - sentence: Bring me the book and give Jim a red bottle.
+    note: related goals planned jointly
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X), holds(samelocation(Y,Z),lasttime), jim(Y), red(Z), bottle(Z).
+      :- not goal.
+
+  - sentence: Pick up the book and put it on the table.
+    note: it is the book (the last thing named as an object), not a place
+    asp: |
+      goal :- holds(holding(X),T), holds(on(X,Y),lasttime), book(X), table(Y).
+      :- not goal.
+
+  - sentence: Go to the kitchen, find the cup, and bring it to me.
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), kitchen(X), cup(Y).
+      :- not goal.
+
+  - sentence: Bring me the book and the cup.
+    note: coordinated objects, one goal each
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), book(X), cup(Y).
+      :- not goal.
+
+  - sentence: Find Jim and give him the book.
+    asp: |
+      goal :- holds(samelocation(agent,X),T), holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), jim(X), book(Y).
+      :- not goal.
+
+  - sentence: Bring three cups to Jim.
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(samelocation(X,Z),lasttime), holds(samelocation(X,U),lasttime), holds(handempty,lasttime), jim(X), cup(Y), cup(Z), cup(U), Y < Z, Z < U.
+      :- not goal.
+
+  - sentence: Fetch 2 beers.
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), beer(X), beer(Y), X < Y.
+      :- not goal.
+
+  - sentence: Please open the door.
+    asp: |
+      goal :- holds(open(X),lasttime), door(X).
+      :- not goal.
+
+  - sentence: Could you please bring me the book?
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X).
+      :- not goal.
+
+  - sentence: Put the book on the table in the kitchen.
+    note: the phrase after 'on the table' describes the table (the noun phrase just before it)
+    asp: |
+      goal :- holds(on(X,Y),lasttime), book(X), table(Y), kitchen(Z), holds(samelocation(Y,Z),0).
+      :- not goal.
