@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Sequence
 
 import clingo
@@ -65,16 +66,28 @@ def rule(head: AST | None, body: Sequence[AST], location: ast.Location = LOCATIO
     return ast.Rule(location, head, list(body))
 
 
+class AspSyntaxError(CompileError):
+    """clingo could not parse a piece of ASP; `line` is 1-based within that piece."""
+
+    def __init__(self, origin: str, line: int, detail: str) -> None:
+        self.line = line
+        self.detail = detail
+        super().__init__(f"{origin}: ASP syntax error: {detail}")
+
+
 def parse_statements(text: str, origin: str) -> list[AST]:
-    """Parse ASP text into statements; syntax errors (with clingo's message) raise CompileError."""
+    """Parse ASP text into statements; a syntax error raises AspSyntaxError."""
     messages: list[str] = []
     statements: list[AST] = []
     try:
         ast.parse_string(text, statements.append, logger=lambda _code, msg: messages.append(msg),
                          message_limit=5)
     except RuntimeError:
-        detail = "; ".join(m.strip().replace("<string>:", "line ") for m in messages)
-        raise CompileError(f"{origin}: ASP syntax error: {detail or 'parsing failed'}") from None
+        first = messages[0].strip() if messages else "parsing failed"
+        match = re.match(r"<string>:(\d+):[\d-]+: (?:error: )?(.*)", first, re.S)
+        line, detail = (int(match.group(1)), match.group(2)) if match else (1, first)
+        last = max(1, len(text.rstrip().splitlines()))
+        raise AspSyntaxError(origin, min(line, last), detail.splitlines()[0]) from None
     return [s for s in statements if s.ast_type != ASTType.Program]
 
 

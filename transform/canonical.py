@@ -68,6 +68,33 @@ def canonical_program(text_or_rules: str | list[AST], origin: str = "<asp>") -> 
     return Counter(canonical_rule(s) for s in statements if s.ast_type == ASTType.Rule)
 
 
-def same_program(expected: str, actual: list[AST]) -> bool:
-    """True when the two programs are equal up to variable names and literal order."""
-    return canonical_program(expected) == canonical_program(actual)
+def display(rule: AST) -> str:
+    """A rule as a person writes it: ``, `` between body literals, ``:-`` for constraints."""
+    body = ", ".join(str(item) for item in rule.body)
+    if _is_constraint(rule):
+        return f":- {body}."
+    return f"{rule.head} :- {body}." if body else f"{rule.head}."
+
+
+def difference(expected: str, actual: str, origin: str = "<asp>") -> tuple[list[str], list[str]]:
+    """(missing, unexpected): rules of one program with no counterpart in the other, as written."""
+    def keyed(text: str, where: str) -> list[tuple[str, str]]:
+        statements = _ast.parse_statements(text, where)
+        return [(canonical_rule(s), display(s)) for s in statements if s.ast_type == ASTType.Rule]
+
+    wanted, produced = keyed(expected, origin), keyed(actual, "output")
+    remaining = Counter(key for key, _ in produced)
+    missing = []
+    for key, shown in wanted:
+        if remaining[key]:
+            remaining[key] -= 1
+        else:
+            missing.append(shown)
+    available = Counter(key for key, _ in wanted)
+    unexpected = []
+    for key, shown in produced:
+        if available[key]:
+            available[key] -= 1
+        else:
+            unexpected.append(shown)
+    return missing, unexpected

@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-
 from kejia.grammar.drs import DRS, Atom, Happening, Implication, Negation, Task
 from kejia.grammar.semantics import build_drs
 from kejia.transform.errors import CompileError
@@ -159,7 +158,8 @@ def _polarity(drs: DRS) -> str:
 
 def _anchored(drs: DRS) -> bool:
     """True unless the sentence is a conditional whose if-clause states nothing positive
-    that changes over time (then nothing in the body binds the rule's time)."""
+    that changes over time (then nothing in the body binds the rule's time).
+    """
     if drs.mood != "conditional":
         return True
     implication = next(c for c in drs.box.conditions if isinstance(c, Implication))

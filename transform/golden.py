@@ -22,7 +22,7 @@ from pathlib import Path
 
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError, RuleModuleError
-from kejia.transform.canonical import canonical_program
+from kejia.transform.canonical import difference
 from kejia.transform.engine import Transformer
 from kejia.transform.ruleset import RuleSet, load_rules
 
@@ -134,10 +134,7 @@ class GoldenRunner:
         actual = "\n".join(r.text for t in translations for r in t.rules)
         if case.asp is None:
             return Outcome(case, False, actual_asp=actual)
-        expected = canonical_program(case.asp, f"{case.file}:{case.line}")
-        produced = canonical_program(actual, case.sentence)
-        missing = sorted((expected - produced).elements())
-        unexpected = sorted((produced - expected).elements())
+        missing, unexpected = difference(case.asp, actual, f"{case.file}:{case.line}")
         return Outcome(case, not missing and not unexpected, actual_asp=actual,
                        missing=missing, unexpected=unexpected)
 

@@ -18,6 +18,7 @@ from kejia.transform.errors import CompileError
 from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.terms import Lit, Rule, Term, Var
 
+
 @dataclass
 class Unit:
     """The part of a sentence one template rule turns into ASP."""

@@ -1,5 +1,6 @@
 """The lexicon's ASP fragments (verb goals, actions, states; noun and pronoun terms),
-parsed once into clingo Term and checked, with file:line of the entry on failure."""
+parsed once into clingo Term and checked, with file:line of the entry on failure.
+"""
 
 from __future__ import annotations
 

@@ -163,8 +163,8 @@ def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[Ru
             raise fail(first_line + offset, f"'{directive}' is not allowed in a template")
     try:
         statements = _ast.parse_statements(text, source)
-    except CompileError as error:
-        raise RuleModuleError(_shift_lines(str(error), first_line)) from None
+    except _ast.AspSyntaxError as error:
+        raise fail(first_line + error.line - 1, f"ASP syntax error: {error.detail}") from None
     kept = []
     for statement in statements:
         line = first_line + statement.location.begin.line - 1
@@ -203,15 +203,6 @@ def _answer_slot(rule: Rule) -> Rule:
 
     head = literal(rule.head) if rule.head is not None else None
     return Rule(head, tuple(literal(b) for b in rule.body))
-
-
-def _shift_lines(message: str, first_line: int) -> str:
-    import re
-
-    def shift(match: re.Match[str]) -> str:
-        return f"line {first_line + int(match.group(1)) - 1}"
-
-    return re.sub(r"line (\d+)", shift, message)
 
 
 def _check_slots(statement: AST, line: int, fail) -> None:  # noqa: ANN001

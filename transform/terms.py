@@ -236,8 +236,11 @@ def body_from_ast(node: AST) -> BodyItem:
 def rule_from_ast(node: AST) -> Rule:
     """A normal rule or integrity constraint from clingo's AST."""
     head = node.head
+    if head.ast_type != ASTType.Literal:
+        raise CompileError(f"a rule head must be one atom (no choices, disjunctions or "
+                           f"aggregates): '{node}'")
     body = tuple(body_from_ast(item) for item in node.body)
-    if head.ast_type == ASTType.Literal and head.atom.ast_type == ASTType.BooleanConstant:
+    if head.atom.ast_type == ASTType.BooleanConstant:
         if head.atom.value:
             raise CompileError(f"'#true' heads are not allowed: '{node}'")
         return Rule(None, body)
