@@ -11,7 +11,7 @@ All types are small immutable values; ``to_json`` gives the ``--json`` form.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Literal, Union
+from typing import Any, Literal
 
 Mood = Literal["assertion", "command", "conditional", "question"]
 
@@ -105,7 +105,7 @@ class Implication:
         return f"{self.antecedent} => {self.consequent}"
 
 
-Condition = Union[Atom, Task, Happening, Negation, Implication]
+Condition = Atom | Task | Happening | Negation | Implication
 
 
 @dataclass(frozen=True)

@@ -290,7 +290,8 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
         into.numbers[word] = value
     for word, value, line in reader.section("quantifiers"):
         if value not in ("none", "some"):
-            raise reader.fail(line, f"quantifier {word!r} is 'none' (nothing) or 'some' (something)")
+            raise reader.fail(line, f"quantifier {word!r} is 'none' (nothing) or 'some' "
+                                    "(something)")
         into.quantifiers[word] = value
 
 

@@ -64,7 +64,8 @@ class LexiconPostlex:
         for parts, category in self.multiword.get(first.value.lower(), ()):
             window = tokens[index:index + len(parts)]
             if len(window) == len(parts) and all(
-                tok.type == "WORD" and tok.value.lower() == part for tok, part in zip(window, parts)
+                tok.type == "WORD" and tok.value.lower() == part
+                for tok, part in zip(window, parts, strict=True)
             ):
                 last = window[-1]
                 token = Token(category, " ".join(parts), first.start_pos, first.line,
@@ -135,7 +136,8 @@ def describe_terminal(name: str) -> str:
     """Human words for a grammar terminal."""
     if name in _TERMINAL_WORDS:
         return _TERMINAL_WORDS[name]
-    return "'" + name.lstrip("_").lower().replace("dont", "don't").replace("doesnt", "doesn't") + "'"
+    return ("'" + name.lstrip("_").lower().replace("dont", "don't").replace("doesnt", "doesn't")
+            + "'")
 
 
 _DETERMINERS = {"THE", "A", "AN", "ANY", "NO", "SOME", "YOUR", "MY", "EVERY", "ANOTHER"}

@@ -75,6 +75,7 @@ class SentenceBuilder:
     # --- scopes -------------------------------------------------------------------
     @property
     def scope(self) -> _Scope:
+        """The scope being built: the innermost open box."""
         return self.scopes[-1]
 
     @contextmanager
@@ -94,9 +95,11 @@ class SentenceBuilder:
                     self.infos[name].accessible = False
 
     def add(self, condition: Condition) -> None:
+        """Add a condition to the box being built."""
         self.scope.conditions.append(condition)
 
     def new_referent(self, phrase: str, head: str | None, **info: object) -> str:
+        """Introduce a fresh referent ``xN`` in the current box; return its name."""
         name = f"x{len(self.order) + 1}"
         referent = Referent(name, phrase)
         self.scope.referents.append(referent)
@@ -107,6 +110,7 @@ class SentenceBuilder:
 
     # --- errors -------------------------------------------------------------------
     def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError:
+        """A semantic error at the node, with its source line and a caret under its words."""
         line, column, width = _position(node)
         lines = self.text.splitlines() or [""]
         source_line = lines[min(line, len(lines)) - 1] if line else ""
@@ -114,6 +118,7 @@ class SentenceBuilder:
         return SemanticError(message, line=line, column=column, context=caret, hint=hint)
 
     def words_of(self, node: Tree | Token) -> str:
+        """The words of the sentence a node covers, with spacing normalised."""
         if isinstance(node, Token):
             return str(node.value)
         meta = node.meta
@@ -123,6 +128,7 @@ class SentenceBuilder:
 
     # --- sentences ------------------------------------------------------------------
     def build(self) -> DRS:
+        """The DRS of the sentence: its mood, kind, box and questioned referent."""
         node = self.tree
         kind, mood, questioned = "state", "assertion", None
         if node.data == "statement":
@@ -144,6 +150,7 @@ class SentenceBuilder:
                    line, column, questioned, tuple(self.new), dict(self.referent_index))
 
     def conditional(self, node: Tree) -> None:
+        """Build a rule as an implication from its if-clause to its main clause."""
         main, condition = node.children if node.data == "rule_after" else node.children[::-1]
         order = ("main", "condition") if node.data == "rule_after" else ("condition", "main")
         built: dict[str, _Scope] = {}
@@ -166,11 +173,13 @@ class SentenceBuilder:
 
     # --- clauses --------------------------------------------------------------------
     def clause(self, node: Tree, claim: bool) -> None:
+        """Build a clause by its kind; referents from here on belong to it."""
         self.clause_start = len(self.order)
         handler = getattr(self, f"clause_{node.data}")
         handler(node, claim)
 
     def clause_copular(self, node: Tree, claim: bool) -> None:
+        """Build ``X is …``; negated, or with ``nothing`` as subject, in a negated box."""
         subject, *rest = node.children
         negated = _has(rest, "negation")
         predicate = rest[-1]
@@ -191,6 +200,7 @@ class SentenceBuilder:
             self.add(Negation(inner.box()))
 
     def predicate(self, node: Tree, subjects: list[str], claim: bool) -> None:
+        """Claim a copular predicate of each subject: a place, adjectives or a sort."""
         if node.data == "pred_pp":
             prep, landmark = self.prepositional(node.children[0])
             for subject in subjects:
@@ -213,6 +223,7 @@ class SentenceBuilder:
                 self.adjective_claim(token, subjects, claim)
 
     def adjective_claim(self, token: Token, subjects: list[str], claim: bool) -> None:
+        """Claim an adjective of each subject; an error if the word is no adjective."""
         word = token.value.lower()
         adjective = self.lexicon.adjectives.get(word)
         if adjective is None:
@@ -224,6 +235,7 @@ class SentenceBuilder:
                           "fluent" if adjective.fluent else ""))
 
     def clause_existential(self, node: Tree, claim: bool) -> None:
+        """Build ``there is … <place>``; a negated one goes in a negated box."""
         rest = list(node.children)
         negated = _has(rest, "negation")
         noun_phrase = next(c for c in rest if isinstance(c, Tree) and c.data in _NP_RULES)
@@ -248,6 +260,7 @@ class SentenceBuilder:
             self.scope.conditions.extend(inner.conditions)
 
     def clause_happening(self, node: Tree, claim: bool, negated: bool | None = None) -> None:
+        """Build ``X will (not) <verb>`` with the verb's state sense."""
         subject, *rest = node.children
         negated = _has(rest, "negation") if negated is None else negated
         verb_token = rest[-1]
@@ -264,10 +277,12 @@ class SentenceBuilder:
             self.add(Negation(inner.box()))
 
     def clause_happening_not(self, node: Tree, claim: bool) -> None:
+        """Build ``X does not <verb>``, a negated happening."""
         self.clause_happening(node, claim, negated=True)
 
     # --- tasks ----------------------------------------------------------------------
     def commands(self, node: Tree) -> None:
+        """Build each command with the noun phrases coordinated to it (``and …``)."""
         groups: list[tuple[Tree, list[Tree]]] = []
         for child in node.children:
             if child.data == "command":
@@ -278,6 +293,7 @@ class SentenceBuilder:
             self.command(command, extra)
 
     def command(self, node: Tree, coordinated: list[Tree]) -> None:
+        """Build a task: the verb sense whose frame the command's phrases fill."""
         self.clause_start = len(self.order)
         negated = _has(node.children, "prohibition")
         verb_token = next(c for c in node.children if isinstance(c, Token) and c.type == "VERB")
@@ -309,6 +325,7 @@ class SentenceBuilder:
         self, verb: Verb, token: Token, mentions: list[_Mention],
         phrases: list[tuple[tuple[str, list[str]], Tree]],
     ) -> tuple[int, Sense, tuple[tuple[str, tuple[str, ...]], ...], list]:
+        """The first task sense whose frame the phrases fill, its roles and leftover phrases."""
         for index, sense in enumerate(verb.senses):
             if not sense.goals:
                 continue
@@ -317,7 +334,7 @@ class SentenceBuilder:
                 continue
             unused = list(phrases)
             roles: dict[str, tuple[str, ...]] = {
-                slot.role: tuple(m.names) for slot, m in zip(slots, mentions)}
+                slot.role: tuple(m.names) for slot, m in zip(slots, mentions, strict=True)}
             for slot in (s for s in sense.frame if s.prep):
                 match = next((p for p in unused if p[0][0] == slot.prep), None)
                 if match is None:
@@ -345,6 +362,7 @@ class SentenceBuilder:
                               self.lexicon.prepositions[prep].source))
 
     def attachment(self, name: str) -> str:
+        """The referent a modifier attaches to, following term referents to what they are of."""
         info = self.infos[name]
         while info.term and info.of:
             info = self.infos[info.of]
@@ -367,6 +385,7 @@ class SentenceBuilder:
 
     # --- questions --------------------------------------------------------------------
     def question(self, node: Tree) -> tuple[str, str | None]:
+        """Build a where, what/who or yes/no question; return its kind and asked referent."""
         children = list(node.children)
         if node.data == "where_q":
             subject = self.noun_phrase(children[0], core=True)
@@ -416,6 +435,7 @@ class SentenceBuilder:
 
     # --- noun phrases -----------------------------------------------------------------
     def prepositional(self, node: Tree) -> tuple[str, list[str]]:
+        """The preposition of a prepositional phrase and its noun phrase's referents."""
         prep_token, noun_phrase = node.children
         mention = self.noun_phrase(noun_phrase, core=False)
         if mention.negative:
@@ -423,12 +443,14 @@ class SentenceBuilder:
         return str(prep_token.value), mention.names
 
     def noun_phrase(self, node: Tree, core: bool, trailing_adjectives: bool = False) -> _Mention:
+        """The mention of a noun phrase, built by the handler for its kind."""
         handler = getattr(self, f"np_{node.data}")
         if node.data in ("np", "counted", "other", "bare"):
             return handler(node, core, trailing_adjectives)
         return handler(node, core)
 
     def np_pronoun(self, node: Tree, core: bool) -> _Mention:
+        """Resolve a pronoun: its fixed term, or the best accessible earlier referent."""
         token = node.children[0]
         pronoun = self.lexicon.pronouns[token.value.lower()]
         if pronoun.term is not None:
@@ -448,6 +470,7 @@ class SentenceBuilder:
         return _Mention([candidates[0].name])
 
     def np_nothing(self, node: Tree, core: bool) -> _Mention:
+        """A referent for ``nothing``/``nobody``, negative so its box is negated."""
         token = node.children[0]
         person = token.value.lower() in ("nobody", "anybody")
         name = self.new_referent(token.value.lower(), None, person=person, core=core)
@@ -456,6 +479,7 @@ class SentenceBuilder:
         return _Mention([name], negative=True)
 
     def np_something(self, node: Tree, core: bool) -> _Mention:
+        """A referent for ``something``/``someone`` (a person for the latter)."""
         token = node.children[0]
         person = token.value.lower() in ("someone", "somebody")
         name = self.new_referent(token.value.lower(), None, person=person, core=core)
@@ -464,6 +488,7 @@ class SentenceBuilder:
         return _Mention([name])
 
     def np_about(self, node: Tree, core: bool) -> _Mention:
+        """A term referent for ``something about <pronoun>``, of the pronoun's referent."""
         _something, pronoun_token = node.children
         target = self.np_pronoun(Tree("pronoun", [pronoun_token]), core=False).names[0]
         name = self.new_referent(self.words_of(node), "about", term=True, core=core, of=target)
@@ -471,12 +496,14 @@ class SentenceBuilder:
         return _Mention([name])
 
     def np_what_is(self, node: Tree, core: bool) -> _Mention:
+        """``what X is Y``: a referent for the noun X, of a referent for Y."""
         _what, head_token, of_token = node.children
         of = self.simple_noun(of_token, core=False)
         name = self.simple_noun(head_token, core=core, of=of)
         return _Mention([name])
 
     def np_how_many(self, node: Tree, core: bool) -> _Mention:
+        """A count term for ``how many <noun> are there <place>``, counted at each landmark."""
         *word_tokens, pp = node.children
         words = " ".join(t.value.lower() for t in word_tokens)
         noun = self.lexicon.noun(words)
@@ -489,6 +516,7 @@ class SentenceBuilder:
         return _Mention([name])
 
     def simple_noun(self, token: Token, core: bool, of: str | None = None) -> str:
+        """Introduce a referent for a one-word noun, maybe of another; return its name."""
         noun = self.lexicon.noun(token.value.lower())
         if noun is None:
             raise self.fail(token, f"'{token.value}' is not a noun")
@@ -500,6 +528,7 @@ class SentenceBuilder:
         return name
 
     def np_np(self, node: Tree, core: bool, trailing: bool = False) -> _Mention:
+        """A described noun phrase (also its counted, ``other`` and bare forms)."""
         return self.described(node, core, trailing)
 
     np_counted = np_other = np_bare = np_np
@@ -536,6 +565,7 @@ class SentenceBuilder:
         return _Mention(names, negative=negative, trailing=trailing_words)
 
     def possessor_referent(self, token: Token) -> str:
+        """A referent for the possessor in ``X's``, read as a simple noun."""
         word = token.value.lower()[:-2]
         return self.simple_noun(Token.new_borrow_pos("WORD", word, token), core=False)
 
@@ -568,6 +598,7 @@ class SentenceBuilder:
         self, node: Tree, head: tuple[str, object, Token], adjectives: list[Token],
         determiner: str, count: int, other: bool, core: bool, of: str | None,
     ) -> list[str]:
+        """The referents of a described noun phrase: a definite antecedent, or new ones."""
         phrase_text, entry, head_token = head
         adjective_words = []
         for token in adjectives:

@@ -1,1 +1,4 @@
-"""The thin pybullet bridge that checks plans in simulation (later issues; pybullet is imported lazily)."""
+"""The thin pybullet bridge that checks plans in simulation.
+
+It comes in later issues; pybullet is imported lazily.
+"""

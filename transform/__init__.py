@@ -1,1 +1,4 @@
-"""The rule engine: loads rule modules, matches DRS shapes, instantiates ASP templates as clingo AST."""
+"""The rule engine: loads rule modules, matches DRS shapes and instantiates ASP templates.
+
+The instantiated templates are clingo AST.
+"""

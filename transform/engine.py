@@ -34,6 +34,7 @@ class Provenance:
     auxiliary: bool = False
 
     def to_json(self) -> dict[str, Any]:
+        """The provenance as a JSON object, for ``--json`` output."""
         return {"sentence": self.sentence, "rule": self.rule, "source": self.source,
                 "auxiliary": self.auxiliary,
                 "words": [{"word": w, "source": s} for w, s in self.words]}
@@ -73,6 +74,7 @@ class Translation:
         return "\n".join(lines)
 
     def to_json(self) -> dict[str, Any]:
+        """The sentence, its shape and its rules with provenance, for ``--json`` output."""
         return {"sentence": self.drs.text, "ok": True, "shape": self.drs.shape,
                 "asp": self.asp,
                 "rules": [{"asp": r.text, **r.provenance.to_json()} for r in self.rules]}
@@ -114,6 +116,7 @@ class Transformer:
         return Translation(drs, tuple(validate(drs, emitted, self.validator)))
 
     def match(self, unit: Unit, drs: DRS) -> TemplateRule:
+        """The first template rule, in module order, whose match fits the unit."""
         for module in self.rules.modules:
             for template in module.rules:
                 if template.matches(unit.shape, unit.polarity, unit.anchored):
@@ -157,7 +160,9 @@ def _polarity(drs: DRS) -> str:
 
 
 def _anchored(drs: DRS) -> bool:
-    """True unless the sentence is a conditional whose if-clause states nothing positive
+    """Whether something in the rule's body binds its time.
+
+    True unless the sentence is a conditional whose if-clause states nothing positive
     that changes over time (then nothing in the body binds the rule's time).
     """
     if drs.mood != "conditional":

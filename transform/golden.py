@@ -42,6 +42,7 @@ class Case:
 
     @property
     def id(self) -> str:
+        """``file:line``, naming the case in reports."""
         return f"{self.file.name}:{self.line}"
 
 
@@ -118,6 +119,7 @@ class GoldenRunner:
         self._transformers: dict[tuple[Path, ...], Transformer] = {}
 
     def transformer(self, suite_rules: Iterable[Path]) -> Transformer:
+        """The transformer for the extra rule folders plus a suite's, built once."""
         key = (*self.extra_rules, *suite_rules)
         if key not in self._transformers:
             ruleset: RuleSet = load_rules(key)
@@ -125,6 +127,7 @@ class GoldenRunner:
         return self._transformers[key]
 
     def run_case(self, case: Case, transformer: Transformer) -> Outcome:
+        """Translate the case's sentence and compare it with the expected ASP or error."""
         try:
             translations = transformer.translate(case.sentence)
         except KejiaError as error:
@@ -139,6 +142,7 @@ class GoldenRunner:
                        missing=missing, unexpected=unexpected)
 
     def run_suite(self, suite: Suite) -> list[Outcome]:
+        """Run every case of a suite with the suite's rule folders."""
         transformer = self.transformer(suite.rules)
         return [self.run_case(case, transformer) for case in suite.cases]
 

@@ -142,10 +142,11 @@ class Interpretation:
         if atom.kind == "distinct":
             return [_ast.compare(t[0], "!=", t[1])]
         if atom.kind == "ordered":
-            return [_ast.compare(a, "<", b) for a, b in zip(t, t[1:])]
+            return [_ast.compare(a, "<", b) for a, b in zip(t, t[1:], strict=False)]
         raise CompileError(f"{self.drs.text}: no interpretation for {atom}")
 
     def happening(self, happening: Happening, time: Term) -> Term:
+        """The ``holds`` literal of a verb's state for the happening's subject at `time`."""
         verb = self.lexicon.verbs[happening.verb]
         self.words[verb.lemma] = happening.source
         state = self.compiled.state(verb.lemma, happening.sense)
@@ -162,6 +163,7 @@ class Interpretation:
 
     # --- slots ----------------------------------------------------------------------
     def in_unit(self, atom: Atom) -> bool:
+        """Whether all the atom's referents belong to the unit (all do in a whole sentence)."""
         return self.unit.referents is None or set(atom.args) <= self.unit.referents
 
     def restrictions(self) -> list[Term]:
@@ -278,6 +280,7 @@ class Interpretation:
                 yield _ast.substitute(template, combo), negated
 
     def answer(self) -> Term:
+        """The term an answer names: the questioned referent, or ``yes`` for yes/no."""
         if self.drs.questioned is None:
             return _ast.const("yes")
         return self.term(self.drs.questioned)

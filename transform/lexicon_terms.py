@@ -1,5 +1,7 @@
-"""The lexicon's ASP fragments (verb goals, actions, states; noun and pronoun terms),
-parsed once into clingo Term and checked, with file:line of the entry on failure.
+"""The lexicon's ASP fragments, parsed once into clingo Term and checked.
+
+The fragments are verb goals, actions and states, and noun and pronoun terms; a failure
+names the file:line of the entry.
 """
 
 from __future__ import annotations
@@ -71,16 +73,21 @@ class CompiledLexicon:
             self._states[(lemma, index)] = parse_term(sense.state, sense.source, {"Subject"})
 
     def pronoun_term(self, word: str) -> Term:
+        """The parsed term a pronoun stands for (me → user)."""
         return self._pronouns[word]
 
     def noun_term(self, word: str) -> Term:
+        """The parsed term a term noun stands for; it may use ``Of``."""
         return self._nouns[word]
 
     def goals(self, task: Task) -> list[tuple[Term, bool]]:
+        """The parsed goals of a task's verb sense, each with whether it is negated."""
         return self._goals[(task.verb, task.sense)]
 
     def action(self, task: Task) -> Term | None:
+        """The parsed primitive action of a task's verb sense, or None."""
         return self._actions[(task.verb, task.sense)]
 
     def state(self, lemma: str, sense: int) -> Term:
+        """The parsed state of a verb sense, over ``Subject``, for happenings."""
         return self._states[(lemma, sense)]

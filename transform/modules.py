@@ -55,9 +55,11 @@ class TemplateRule:
 
     @property
     def name(self) -> str:
+        """``module/id``, the rule's name in provenance and messages."""
         return f"{self.module}/{self.id}"
 
     def matches(self, shape: str, polarity: str, anchored: bool) -> bool:
+        """Whether the rule handles this shape, polarity and anchoring (None: any)."""
         return (shape in self.shapes and self.polarity in (None, polarity)
                 and self.anchored in (None, anchored))
 

@@ -43,10 +43,12 @@ class RuleSet:
 
     @cached_property
     def parser(self) -> LsnlParser:
+        """The LSNL parser for the rule set's lexicon, built on first use."""
         return LsnlParser(self.lexicon)
 
     @cached_property
     def compiled(self) -> CompiledLexicon:
+        """The lexicon's ASP fragments, parsed on first use."""
         return CompiledLexicon(self.lexicon)
 
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import Union
 
 from clingo import SymbolType
 from clingo.ast import AST, ASTType, ComparisonOperator
@@ -64,7 +63,7 @@ class BinOp:
         return f"{self.left}{self.op}{self.right}"
 
 
-Term = Union[Var, Fn, Num, BinOp]
+Term = Var | Fn | Num | BinOp
 
 
 @dataclass(frozen=True, slots=True)
@@ -90,7 +89,7 @@ class Cmp:
         return f"{self.left} {self.op} {self.right}"
 
 
-BodyItem = Union[Lit, Cmp]
+BodyItem = Lit | Cmp
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,22 +108,27 @@ class Rule:
 
 # --- constructors (the names the interpreter uses) ------------------------------------
 def const(name: str) -> Fn:
+    """The constant ``name``."""
     return Fn(name)
 
 
 def number(value: int) -> Num:
+    """The integer term `value`."""
     return Num(value)
 
 
 def var(name: str) -> Var:
+    """The variable ``name``."""
     return Var(name)
 
 
 def fun(name: str, args: Iterable[Term]) -> Fn:
+    """The function term ``name(args)``."""
     return Fn(name, tuple(args))
 
 
 def literal(name: str, args: Iterable[Term], negated: bool = False) -> Lit:
+    """The literal ``name(args)``, under negation as failure when `negated`."""
     return Lit(Fn(name, tuple(args)), negated)
 
 
@@ -134,10 +138,12 @@ def holds(fluent: Term, time: Term, negated: bool = False) -> Lit:
 
 
 def compare(left: Term, op: str, right: Term) -> Cmp:
+    """The comparison ``left op right``."""
     return Cmp(left, op, right)
 
 
 def rule(head: Lit | None, body: Iterable[BodyItem]) -> Rule:
+    """The rule ``head :- body.``; no head makes an integrity constraint."""
     return Rule(head, tuple(body))
 
 

@@ -69,6 +69,7 @@ def golden_sentences(root: Path = Path("tests/golden")) -> list[str]:
 
 
 def bench_transform(transformer: Transformer, sentences: list[str], runs: int) -> dict[str, Any]:
+    """Sentences per second through the whole transformation, warm, over several runs."""
     for sentence in sentences:  # warm up: lark's tables, clingo, caches
         transformer.translate(sentence)
     rates = []
@@ -82,6 +83,7 @@ def bench_transform(transformer: Transformer, sentences: list[str], runs: int) -
 
 
 def bench_gpsr(transformer: Transformer, commands: list[str]) -> dict[str, Any]:
+    """How many GPSR commands transform into a program with a goal rule; the failures."""
     failures = []
     for command in commands:
         try:
@@ -98,6 +100,7 @@ def bench_gpsr(transformer: Transformer, commands: list[str]) -> dict[str, Any]:
 
 
 def bench_cli(runs: int) -> dict[str, Any]:
+    """Wall time of a whole ``kejia transform`` process, after a run to warm the file cache."""
     command = [sys.executable, "-m", "kejia.workbench", "transform", "The book is on the table."]
     times = []
     for _ in range(runs + 1):

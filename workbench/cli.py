@@ -24,8 +24,8 @@ def _add_rules_option(parser: argparse.ArgumentParser) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every verb."""
-    parser = argparse.ArgumentParser(prog="kejia", description="KeJia Workbench: sentences of a limited "
-                     "segment of English → DRS → Answer Set Programs.")
+    parser = argparse.ArgumentParser(prog="kejia", description="KeJia Workbench: sentences of a "
+                                     "limited segment of English → DRS → Answer Set Programs.")
     parser.add_argument("--version", action="version", version=f"kejia {_version()}")
     verbs = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
 

@@ -83,6 +83,7 @@ def _where(origin: str, number: int, error: KejiaError) -> str:
 
 
 def run_transform(arguments: argparse.Namespace) -> int:
+    """Print the ASP of each sentence (or its error); exit 2 when any sentence failed."""
     transformer = _transformer(arguments)
     out, err = _console(), _console(stderr=True)
     failed = total = 0
@@ -110,6 +111,7 @@ def run_transform(arguments: argparse.Namespace) -> int:
 
 
 def run_parse(arguments: argparse.Namespace) -> int:
+    """Print the DRS of each sentence (or its error); exit 2 when any sentence failed."""
     from kejia.workbench.render import drs_panel
 
     transformer = _transformer(arguments)
@@ -135,6 +137,7 @@ def run_parse(arguments: argparse.Namespace) -> int:
 
 
 def run_demo(arguments: argparse.Namespace) -> int:
+    """Show the DRS and ASP of the paper's sentences."""
     from rich.rule import Rule
 
     from kejia.workbench.render import asp_syntax, drs_panel
@@ -155,6 +158,7 @@ def run_demo(arguments: argparse.Namespace) -> int:
 
 
 def run_test(arguments: argparse.Namespace) -> int:
+    """Run the golden suites (tests/golden by default), optionally updating failed cases."""
     from kejia.workbench.golden_report import run_golden
 
     paths = arguments.paths or [Path("tests/golden")]
@@ -162,6 +166,7 @@ def run_test(arguments: argparse.Namespace) -> int:
 
 
 def run_bench(arguments: argparse.Namespace) -> int:
+    """Run the benchmark named on the command line."""
     from kejia.workbench import bench
 
     return bench.run(arguments)

@@ -68,4 +68,5 @@ def asp_syntax(text: str) -> Syntax:
 
 
 def print_translation(console: Console, translation: Translation) -> None:
+    """Print a translation's ASP, with its provenance comments, highlighted."""
     console.print(asp_syntax(translation.text()))
