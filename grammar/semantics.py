@@ -21,6 +21,7 @@ from kejia.grammar.errors import SemanticError
 from kejia.grammar.lexicon import Lexicon, Noun, Sense, Verb
 
 _DEFINITE = {"the", "your", "my"}
+MAX_COUNT = 20  # "two cans" makes a referent per can; a sentence must not make millions
 _NP_RULES = {"np", "counted", "other", "bare", "pronoun", "nothing", "something", "how_many",
              "what_is", "about"}
 
@@ -545,6 +546,9 @@ class SentenceBuilder:
                 of_node = child.children[0]
             elif child.type in ("NUMBER", "INT"):
                 count = _number(self.lexicon, child)
+                if not 1 <= count <= MAX_COUNT:
+                    raise self.fail(child, f"'{child.value}': a number of things must be from 1 "
+                                    f"to {MAX_COUNT}", "name fewer things at a time")
             elif child.type in ("OTHER", "ANOTHER"):
                 other = True
                 determiner = determiner or "a"

@@ -1,1 +1,4 @@
-"""Lexicon, interpretation and transformation rule modules: data only, read with importlib.resources."""
+"""Lexicon, interpretation and transformation rule modules: data only.
+
+Read with importlib.resources.
+"""

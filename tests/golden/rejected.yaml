@@ -34,6 +34,10 @@ cases:
     error: "a yes/no question needs what to check"
   - sentence: Tell me the name.
     error: "'name' needs 'of …'"
+  - sentence: Fetch 1000000 cans.
+    error: "'1000000': a number of things must be from 1 to 20"
+  - sentence: Fetch 0 cans.
+    error: "a number of things must be from 1 to 20"
   - sentence: ""
     error: "the text is empty"
   # Text never becomes code: directives, '@'-calls, quotes, '.' or ':-' inside words.
