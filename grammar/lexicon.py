@@ -13,7 +13,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from kejia.grammar._yaml import LineDict
+from kejia.grammar._yaml import LineDict, LineList
 from kejia.grammar.errors import RuleModuleError
 
 IDENTIFIER = re.compile(r"[a-z][a-z0-9_]*\Z")
@@ -306,7 +306,7 @@ def _read_verbs(reader: _Reader, into: Lexicon) -> None:
             pending.append((word, str(value["same_as"]).lower(), line))
             continue
         senses = value.get("senses")
-        if set(value) != {"senses"} or not isinstance(senses, list) or not senses:
+        if set(value) != {"senses"} or not isinstance(senses, LineList) or not senses:
             raise reader.fail(line, f"verb {word!r} needs a non-empty list 'senses'")
         into.verbs[word] = Verb(word, tuple(
             _read_sense(reader, sense, senses.item_lines[i]) for i, sense in enumerate(senses)

@@ -189,7 +189,8 @@ class LsnlParser:
         context = _caret(text, error.token if isinstance(error, UnexpectedToken) else error)
         line, column = getattr(error, "line", 0) or 0, getattr(error, "column", 0) or 0
         if isinstance(error, UnexpectedCharacters):
-            char = text[error.pos_in_stream] if error.pos_in_stream < len(text) else "?"
+            position = error.pos_in_stream or 0
+            char = text[position] if position < len(text) else "?"
             shown = repr(char) if not char.isprintable() or char == " " else f"'{char}'"
             return LsnlSyntaxError(
                 f"unexpected character {shown}", line=line, column=column, context=context,

@@ -15,7 +15,17 @@ from dataclasses import dataclass, field
 
 from lark import Token, Tree
 
-from kejia.grammar.drs import DRS, Atom, Box, Condition, Happening, Implication, Negation, Referent
+from kejia.grammar.drs import (
+    DRS,
+    Atom,
+    AtomKind,
+    Box,
+    Condition,
+    Happening,
+    Implication,
+    Negation,
+    Referent,
+)
 from kejia.grammar.drs import Task as TaskCondition
 from kejia.grammar.errors import SemanticError
 from kejia.grammar.lexicon import Lexicon, Noun, Sense, Verb
@@ -209,7 +219,7 @@ class SentenceBuilder:
                     self.add(Atom("relation", prep, (subject, target),
                                   self.lexicon.prepositions[prep].source, claim))
         elif node.data == "pred_adj":
-            for token in node.children:
+            for token in _tokens(node.children):
                 self.adjective_claim(token, subjects, claim)
         else:
             words = [child for child in node.children if isinstance(child, Token)]
@@ -264,7 +274,7 @@ class SentenceBuilder:
         """Build ``X will (not) <verb>`` with the verb's state sense."""
         subject, *rest = node.children
         negated = _has(rest, "negation") if negated is None else negated
-        verb_token = rest[-1]
+        verb_token = _token(rest[-1])
         mention = self.noun_phrase(subject, core=True)
         verb = self.lexicon.verbs[verb_token.value]
         index, sense = _state_sense(verb)
@@ -297,7 +307,7 @@ class SentenceBuilder:
         """Build a task: the verb sense whose frame the command's phrases fill."""
         self.clause_start = len(self.order)
         negated = _has(node.children, "prohibition")
-        verb_token = next(c for c in node.children if isinstance(c, Token) and c.type == "VERB")
+        verb_token = next(c for c in _tokens(node.children, strict=False) if c.type == "VERB")
         verb = self.lexicon.verbs[verb_token.value]
         mentions: list[_Mention] = []
         phrases: list[tuple[tuple[str, list[str]], Tree]] = []
@@ -396,7 +406,7 @@ class SentenceBuilder:
                               self.lexicon.prepositions["at"].source, True))
             return "where", place
         if node.data == "what_q":
-            wh = children[0]
+            wh = _token(children[0])
             person = wh.type == "WHO"
             asked = self.new_referent(str(wh.value).lower(), None, person=person, core=True)
             if person and "person" in self.lexicon.nouns:
@@ -437,7 +447,7 @@ class SentenceBuilder:
     # --- noun phrases -----------------------------------------------------------------
     def prepositional(self, node: Tree) -> tuple[str, list[str]]:
         """The preposition of a prepositional phrase and its noun phrase's referents."""
-        prep_token, noun_phrase = node.children
+        prep_token, noun_phrase = _token(node.children[0]), node.children[1]
         mention = self.noun_phrase(noun_phrase, core=False)
         if mention.negative:
             raise self.fail(noun_phrase, "'nothing' cannot follow a preposition here")
@@ -452,7 +462,7 @@ class SentenceBuilder:
 
     def np_pronoun(self, node: Tree, core: bool) -> _Mention:
         """Resolve a pronoun: its fixed term, or the best accessible earlier referent."""
-        token = node.children[0]
+        token = _token(node.children[0])
         pronoun = self.lexicon.pronouns[token.value.lower()]
         if pronoun.term is not None:
             return _Mention([self.fixed_referent(pronoun.word)])
@@ -472,7 +482,7 @@ class SentenceBuilder:
 
     def np_nothing(self, node: Tree, core: bool) -> _Mention:
         """A referent for ``nothing``/``nobody``, negative so its box is negated."""
-        token = node.children[0]
+        token = _token(node.children[0])
         person = token.value.lower() in ("nobody", "anybody")
         name = self.new_referent(token.value.lower(), None, person=person, core=core)
         if person:
@@ -481,7 +491,7 @@ class SentenceBuilder:
 
     def np_something(self, node: Tree, core: bool) -> _Mention:
         """A referent for ``something``/``someone`` (a person for the latter)."""
-        token = node.children[0]
+        token = _token(node.children[0])
         person = token.value.lower() in ("someone", "somebody")
         name = self.new_referent(token.value.lower(), None, person=person, core=core)
         if person and "person" in self.lexicon.nouns:
@@ -490,7 +500,7 @@ class SentenceBuilder:
 
     def np_about(self, node: Tree, core: bool) -> _Mention:
         """A term referent for ``something about <pronoun>``, of the pronoun's referent."""
-        _something, pronoun_token = node.children
+        _something, pronoun_token = _tokens(node.children)
         target = self.np_pronoun(Tree("pronoun", [pronoun_token]), core=False).names[0]
         name = self.new_referent(self.words_of(node), "about", term=True, core=core, of=target)
         self.add(Atom("about", "about", (name, target)))
@@ -498,14 +508,15 @@ class SentenceBuilder:
 
     def np_what_is(self, node: Tree, core: bool) -> _Mention:
         """``what X is Y``: a referent for the noun X, of a referent for Y."""
-        _what, head_token, of_token = node.children
+        _what, head_token, of_token = _tokens(node.children)
         of = self.simple_noun(of_token, core=False)
         name = self.simple_noun(head_token, core=core, of=of)
         return _Mention([name])
 
     def np_how_many(self, node: Tree, core: bool) -> _Mention:
         """A count term for ``how many <noun> are there <place>``, counted at each landmark."""
-        *word_tokens, pp = node.children
+        *children, pp = node.children
+        word_tokens = _tokens(children)
         words = " ".join(t.value.lower() for t in word_tokens)
         noun = self.lexicon.noun(words)
         if noun is None or noun.sort is None:
@@ -541,9 +552,11 @@ class SentenceBuilder:
         of_node: Tree | None = None
         for child in node.children:
             if isinstance(child, Tree) and child.data == "determiner":
-                determiner = child.children[0].value.lower()
+                determiner = _token(child.children[0]).value.lower()
             elif isinstance(child, Tree) and child.data == "of":
                 of_node = child.children[0]
+            elif not isinstance(child, Token):
+                continue
             elif child.type in ("NUMBER", "INT"):
                 count = _number(self.lexicon, child)
                 if not 1 <= count <= MAX_COUNT:
@@ -633,7 +646,7 @@ class SentenceBuilder:
             name = self.new_referent(phrase, key, person=person, core=core, term=term,
                                      adjectives=frozenset(adjective_words), of=of)
             names.append(name)
-            kind = "noun" if is_noun else "name"
+            kind: AtomKind = "noun" if is_noun else "name"
             self.add(Atom(kind, key, (name,), entry.source))  # type: ignore[attr-defined]
             for word in adjective_words:
                 adjective = self.lexicon.adjectives[word]
@@ -669,11 +682,24 @@ class _same_scope:  # noqa: N801 - used like contextlib.nullcontext, returning t
         return None
 
 
+def _token(node: Tree | Token) -> Token:
+    """A parse-tree child the grammar guarantees to be a token."""
+    assert isinstance(node, Token), node
+    return node
+
+
+def _tokens(nodes: list, strict: bool = True) -> list[Token]:
+    """The token children (all of them must be tokens unless `strict` is False)."""
+    if strict:
+        return [_token(node) for node in nodes]
+    return [node for node in nodes if isinstance(node, Token)]
+
+
 def _negative_np(node: Tree) -> bool:
     if node.data == "nothing":
         return True
-    return any(isinstance(c, Tree) and c.data == "determiner" and c.children[0].value.lower()
-               == "no" for c in node.children)
+    return any(isinstance(c, Tree) and c.data == "determiner"
+               and _token(c.children[0]).value.lower() == "no" for c in node.children)
 
 
 def _has(children: list, rule: str) -> bool:

@@ -19,7 +19,7 @@ from kejia.transform.interpret import Interpretation, Unit
 from kejia.transform.modules import ANSWER, TemplateRule
 from kejia.transform.printing import order_body, rename_variables
 from kejia.transform.ruleset import RuleSet
-from kejia.transform.terms import Lit, Rule, Term, substitute, variables
+from kejia.transform.terms import BodyItem, Lit, Rule, Term, substitute, variables
 from kejia.transform.validation import Validator
 
 
@@ -188,34 +188,33 @@ def _component(drs: DRS, tasks: tuple[Task, ...]) -> frozenset[str]:
 
 
 # --- slot expansion -------------------------------------------------------------------
-def _slot(item: object) -> tuple[str, Term | None] | None:
+def _slot(item: BodyItem | Lit) -> tuple[str, Term | None] | None:
     """(name, argument) when `item` is a slot literal such as ``_goals(lasttime)``."""
     if isinstance(item, Lit) and item.atom.name.startswith("_"):
         return item.atom.name, (item.atom.args[0] if item.atom.args else None)
     return None
 
 
-def _fill(name: str, time: Term | None, interpretation: Interpretation) -> list:
-    fillers = {
-        "_restrictions": lambda: interpretation.restrictions(),
-        "_fact": lambda: interpretation.facts(time),
-        "_conditions": lambda: interpretation.conditions(time),
-        "_effect": lambda: interpretation.effects(time),
-        "_goals": lambda: interpretation.goals(time),
-        "_actions": lambda: interpretation.actions(time),
-        "_describe": lambda: interpretation.described(),
-    }
-    return fillers[name]()
+def _fill(name: str, time: Term | None, interpretation: Interpretation) -> list[BodyItem]:
+    if name == "_restrictions":
+        return interpretation.restrictions()
+    if name == "_describe":
+        return interpretation.described()
+    assert time is not None, "slot arity is checked when the module loads"
+    timed = {"_fact": interpretation.facts, "_conditions": interpretation.conditions,
+             "_effect": interpretation.effects, "_goals": interpretation.goals,
+             "_actions": interpretation.actions}
+    return timed[name](time)
 
 
 def expand(statement: Rule, interpretation: Interpretation, template: TemplateRule) -> list[Rule]:
     """Fill a template statement's slots; a head slot gives one rule per literal."""
     if ANSWER in variables(statement):
         statement = substitute(statement, {ANSWER: interpretation.answer()})
-    body: list = []
+    body: list[BodyItem] = []
     for item in statement.body:
         slot = _slot(item)
-        if slot is None:
+        if slot is None or not isinstance(item, Lit):
             body.append(item)
             continue
         filled = _fill(slot[0], slot[1], interpretation)
@@ -225,15 +224,16 @@ def expand(statement: Rule, interpretation: Interpretation, template: TemplateRu
                                    f"{slot[0]}' needs exactly one positive literal")
             filled = [Lit(filled[0].atom, True)]
         body.extend(filled)
-    head_slot = _slot(statement.head)
+    head_slot = _slot(statement.head) if statement.head is not None else None
     if head_slot is None:
         return [Rule(statement.head, tuple(body))]
-    heads = _fill(head_slot[0], head_slot[1], interpretation)
-    for head in heads:
+    rules = []
+    for head in _fill(head_slot[0], head_slot[1], interpretation):
         if not isinstance(head, Lit) or head.negated:
             raise CompileError(f"{interpretation.drs.text}: {template.name} "
                                f"({template.source}) would put '{head}' in a rule head")
-    return [Rule(head, tuple(body)) for head in heads]
+        rules.append(Rule(head, tuple(body)))
+    return rules
 
 
 # --- validation -----------------------------------------------------------------------

@@ -16,7 +16,7 @@ from kejia.grammar.lexicon import Lexicon
 from kejia.transform import terms as _ast
 from kejia.transform.errors import CompileError
 from kejia.transform.lexicon_terms import CompiledLexicon
-from kejia.transform.terms import Lit, Rule, Term, Var
+from kejia.transform.terms import BodyItem, Lit, Rule, Term, Var
 
 
 @dataclass
@@ -106,7 +106,7 @@ class Interpretation:
         return "_".join(words) or "thing"
 
     # --- literals -----------------------------------------------------------------
-    def literals(self, atom: Atom, time: Term, mode: str | None = None) -> list[Term]:
+    def literals(self, atom: Atom, time: Term, mode: str | None = None) -> list[BodyItem]:
         """The literals one DRS atom stands for (none for atoms that only make terms)."""
         mode = mode or self.mode
         t = [self.term(arg) for arg in atom.args]
@@ -137,15 +137,15 @@ class Interpretation:
         if atom.kind == "relation":
             prep = self.lexicon.prepositions[atom.word]
             self.words[prep.word] = prep.source
-            name = prep.locative if mode == "locative" else prep.fluent
-            return [_ast.holds(_ast.fun(name, t), time)]
+            fluent = prep.locative if mode == "locative" else prep.fluent
+            return [_ast.holds(_ast.fun(fluent, t), time)]
         if atom.kind == "distinct":
             return [_ast.compare(t[0], "!=", t[1])]
         if atom.kind == "ordered":
             return [_ast.compare(a, "<", b) for a, b in zip(t, t[1:], strict=False)]
         raise CompileError(f"{self.drs.text}: no interpretation for {atom}")
 
-    def happening(self, happening: Happening, time: Term) -> Term:
+    def happening(self, happening: Happening, time: Term) -> Lit:
         """The ``holds`` literal of a verb's state for the happening's subject at `time`."""
         verb = self.lexicon.verbs[happening.verb]
         self.words[verb.lemma] = happening.source
@@ -166,9 +166,9 @@ class Interpretation:
         """Whether all the atom's referents belong to the unit (all do in a whole sentence)."""
         return self.unit.referents is None or set(atom.args) <= self.unit.referents
 
-    def restrictions(self) -> list[Term]:
+    def restrictions(self) -> list[BodyItem]:
         """Static literals of the unit's referents, and time-0 descriptions."""
-        result: list[Term] = []
+        result: list[BodyItem] = []
         for atom in self._restriction_atoms():
             if not self.in_unit(atom):
                 continue
@@ -191,22 +191,22 @@ class Interpretation:
                 yield from (c for c in condition.box.conditions
                             if isinstance(c, Atom) and not c.claim)
 
-    def described(self) -> list[Term]:
+    def described(self) -> list[BodyItem]:
         """Facts about the individuals an existential introduces (Skolem constants)."""
-        facts = []
+        facts: list[BodyItem] = []
         for atom in _all_atoms(self.drs.box):
             if not atom.claim and set(atom.args) <= set(self.drs.new) \
                     and atom.kind not in ("ordered", "distinct"):
                 facts.extend(self.literals(atom, _ast.number(0)))
         return facts
 
-    def facts(self, time: Term) -> list[Term]:
+    def facts(self, time: Term) -> list[BodyItem]:
         """What the sentence claims: for a negative sentence, what it denies."""
         conditions = self.drs.box.conditions
         if self.unit.polarity == "negative":
             conditions = tuple(c for n in conditions if isinstance(n, Negation)
                                for c in n.box.conditions)
-        result: list[Term] = []
+        result: list[BodyItem] = []
         for condition in conditions:
             if isinstance(condition, Atom) and condition.claim:
                 result.extend(self.literals(condition, time))
@@ -214,10 +214,10 @@ class Interpretation:
                 result.append(self.happening(condition, time))
         return result
 
-    def conditions(self, time: Term) -> list[Term]:
+    def conditions(self, time: Term) -> list[BodyItem]:
         """The if-clause: fluents at `time`, negation as failure for 'not'/'nothing'."""
         antecedent = _implication(self.drs).antecedent
-        result: list[Term] = []
+        result: list[BodyItem] = []
         for condition in antecedent.conditions:
             if isinstance(condition, Atom) and not self.is_static(condition):
                 result.extend(self.literals(condition, time))
@@ -227,14 +227,14 @@ class Interpretation:
                 result.append(self.negation(condition.box, time))
         return result
 
-    def effects(self, time: Term) -> list[Term]:
+    def effects(self, time: Term) -> list[BodyItem]:
         """What a conditional concludes (for a negative one, what must not hold)."""
         consequent = _implication(self.drs).consequent
         conditions: Iterable[Condition] = consequent.conditions
         if self.unit.polarity == "negative":
             conditions = [c for n in consequent.conditions if isinstance(n, Negation)
                           for c in n.box.conditions]
-        result: list[Term] = []
+        result: list[BodyItem] = []
         for condition in conditions:
             if isinstance(condition, Happening):
                 result.append(self.happening(condition, time))
@@ -242,9 +242,9 @@ class Interpretation:
                 result.extend(self.literals(condition, time))
         return result
 
-    def goals(self, time: Term) -> list[Term]:
+    def goals(self, time: Term) -> list[BodyItem]:
         """Each positive task's goal fluents, with its roles filled."""
-        result: list[Term] = []
+        result: list[BodyItem] = []
         for task in self.unit.tasks:
             sense = self.lexicon.verbs[task.verb].senses[task.sense]
             self.words[task.verb] = task.source
@@ -256,9 +256,9 @@ class Interpretation:
                 result.append(_ast.holds(fluent, time if negated else own_time, negated))
         return _dedupe(result)
 
-    def actions(self, time: Term) -> list[Term]:
+    def actions(self, time: Term) -> list[BodyItem]:
         """The primitive action a prohibition forbids; the goal state when there is none."""
-        result: list[Term] = []
+        result: list[BodyItem] = []
         for task in self.unit.tasks:
             action = self.compiled.action(task)
             self.words[task.verb] = task.source
@@ -286,9 +286,9 @@ class Interpretation:
         return self.term(self.drs.questioned)
 
     # --- negation as failure ------------------------------------------------------
-    def negation(self, box: Box, time: Term) -> Term:
+    def negation(self, box: Box, time: Term) -> Lit:
         """``not`` over a sub-box; an auxiliary predicate keeps local variables safe."""
-        literals: list[Term] = []
+        literals: list[BodyItem] = []
         fluent_names: list[str] = []
         for condition in box.conditions:
             if isinstance(condition, Atom):
@@ -343,7 +343,7 @@ class Interpretation:
         return name
 
 
-def _negate(literal: Term) -> Lit:
+def _negate(literal: BodyItem) -> Lit:
     if not isinstance(literal, Lit):
         raise CompileError("cannot negate a comparison")
     return Lit(literal.atom, True)
@@ -367,7 +367,7 @@ def _all_atoms(box: Box) -> Iterable[Atom]:
             yield from _all_atoms(condition.consequent)
 
 
-def _dedupe(literals: list[Term]) -> list[Term]:
+def _dedupe(literals: list[BodyItem]) -> list[BodyItem]:
     seen: set[str] = set()
     result = []
     for literal in literals:

@@ -60,7 +60,7 @@ def golden_sentences(root: Path = Path("tests/golden")) -> list[str]:
     """The sentences of the golden cases that expect ASP."""
     if not root.exists():
         return []
-    sentences = []
+    sentences: list[str] = []
     for path in golden_files([root]):
         suite = load_suite(path)
         if suite is not None and not suite.rules:
