@@ -19,6 +19,8 @@ from kejia.grammar.errors import RuleModuleError
 IDENTIFIER = re.compile(r"[a-z][a-z0-9_]*\Z")
 WORD_FORM = re.compile(r"[a-z][a-z'-]*( [a-z][a-z'-]*)*\Z")
 ROLE_NAMES = ("theme", "recipient", "place", "subject")
+# Predicates the engine and the planner define; a word must not become one of them.
+RESERVED = frozenset({"not", "holds", "occurs", "goal", "answer", "time", "lasttime"})
 
 
 def identifier(word: str) -> str:
@@ -36,6 +38,7 @@ class Noun:
     of: str | None = None
     term: str | None = None
     person: bool = False
+    gender: str | None = None
 
 
 @dataclass(frozen=True)
@@ -76,6 +79,7 @@ class Pronoun:
     source: str
     term: str | None = None
     anaphor: str | None = None
+    gender: str | None = None
 
 
 @dataclass(frozen=True)
@@ -152,11 +156,11 @@ class Lexicon:
 
 
 _ENTRY_KEYS: dict[str, tuple[str, ...]] = {
-    "nouns": ("sort", "plural", "of", "term", "person"),
+    "nouns": ("sort", "plural", "of", "term", "person", "gender"),
     "adjectives": ("predicate", "fluent"),
     "names": ("sort", "gender"),
     "prepositions": ("fluent", "locative"),
-    "pronouns": ("term", "anaphor"),
+    "pronouns": ("term", "anaphor", "gender"),
 }
 _SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state")
 SECTIONS = ("lexicon", "nouns", "adjectives", "names", "prepositions", "pronouns", "numbers",
@@ -202,9 +206,21 @@ class _Reader:
                     + ", ".join(allowed))
         return dict(value)
 
-    def ident(self, value: Any, line: int, what: str) -> str:
+    def ident(self, value: Any, line: int, what: str, predicate: bool = False) -> str:
+        """A checked identifier; `predicate` ones must not be the engine's own."""
         if not isinstance(value, str) or not IDENTIFIER.match(value):
             raise self.fail(line, f"{what} must be a lower-case identifier, got {value!r}")
+        if predicate and (value in RESERVED or value.startswith("kejia_")):
+            raise self.fail(line, f"{what} {value!r} is reserved for the engine and planner; "
+                            "give the word a 'sort' or 'predicate' of its own")
+        return value
+
+    def text(self, value: Any, line: int, what: str) -> str | None:
+        """An optional text value (an ASP term); None when absent."""
+        if value is None:
+            return None
+        if not isinstance(value, str):
+            raise self.fail(line, f"{what} must be text such as \"open(Theme)\", got {value!r}")
         return value
 
 
@@ -218,9 +234,11 @@ def check_lexicon(lexicon: Lexicon) -> None:
                         f"{sense.source}: verb {verb.lemma!r} uses preposition {slot.prep!r}, "
                         "which no lexicon defines (add it under 'prepositions')")
             for role, word in sense.defaults:
-                if word not in lexicon.pronouns and word not in lexicon.names:
+                pronoun = lexicon.pronouns.get(word)
+                if (pronoun is None or pronoun.term is None) and word not in lexicon.names:
                     raise RuleModuleError(
-                        f"{sense.source}: default {role}: {word!r} must be a pronoun or a name")
+                        f"{sense.source}: default {role}: {word!r} must be a name or a pronoun "
+                        "with a fixed term (like 'me'); 'it' refers back and cannot be a default")
 
 
 def read_lexicon(document: LineDict, source: str, into: Lexicon) -> None:
@@ -238,15 +256,18 @@ def read_lexicon(document: LineDict, source: str, into: Lexicon) -> None:
 def _read_nouns(reader: _Reader, into: Lexicon) -> None:
     for word, value, line in reader.section("nouns"):
         spec = reader.entry("nouns", word, value, line)
-        sort = spec.get("sort", identifier(word))
+        sort = None if spec.get("term") else spec.get("sort", identifier(word))
         if sort is not None:
-            sort = reader.ident(sort, line, "sort")
-        of = reader.ident(spec["of"], line, "'of'") if spec.get("of") else None
+            sort = reader.ident(sort, line, "sort", predicate=True)
+        of = reader.ident(spec["of"], line, "'of'", predicate=True) if spec.get("of") else None
         term = spec.get("term")
         if term is not None and not isinstance(term, str):
             raise reader.fail(line, "'term' must be an ASP term such as name(Of)")
+        gender = spec.get("gender")
+        if gender not in (None, "male", "female"):
+            raise reader.fail(line, "'gender' is male or female")
         into.nouns[word] = Noun(word, None if term else sort, reader.where(line), of, term,
-                                bool(spec.get("person", False)))
+                                bool(spec.get("person", False)) or gender is not None, gender)
         plural = spec.get("plural") or _plural(word)
         if plural != word:
             into.plurals[str(plural).lower()] = word
@@ -265,11 +286,11 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
         spec = reader.entry("adjectives", word, value, line)
         fluent = spec.get("fluent")
         predicate = reader.ident(fluent or spec.get("predicate", identifier(word)), line,
-                                 "predicate")
+                                 "predicate", predicate=not fluent)
         into.adjectives[word] = Adjective(word, predicate, reader.where(line), bool(fluent))
     for word, value, line in reader.section("names"):
         spec = reader.entry("names", word, value, line)
-        sort = reader.ident(spec.get("sort", identifier(word)), line, "sort")
+        sort = reader.ident(spec.get("sort", identifier(word)), line, "sort", predicate=True)
         into.names[word] = Name(word, sort, reader.where(line), spec.get("gender"))
     for word, value, line in reader.section("prepositions"):
         spec = reader.entry("prepositions", word, value, line)
@@ -282,8 +303,9 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
             raise reader.fail(line, f"pronoun {word!r} needs exactly one of 'term', 'anaphor'")
         if "anaphor" in spec and spec["anaphor"] not in ("thing", "person"):
             raise reader.fail(line, "'anaphor' is 'thing' or 'person'")
-        into.pronouns[word] = Pronoun(word, reader.where(line), spec.get("term"),
-                                      spec.get("anaphor"))
+        into.pronouns[word] = Pronoun(word, reader.where(line),
+                                      reader.text(spec.get("term"), line, "'term'"),
+                                      spec.get("anaphor"), spec.get("gender"))
     for word, value, line in reader.section("numbers"):
         if not isinstance(value, int) or isinstance(value, bool) or not 0 < value <= 100:
             raise reader.fail(line, f"number {word!r} must be a whole number from 1 to 100")
@@ -324,9 +346,12 @@ def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
         if key not in _SENSE_KEYS:
             raise reader.fail(line, f"unknown key {key!r} in a sense; known keys: "
                               + ", ".join(_SENSE_KEYS))
-    frame = tuple(_read_slot(reader, slot, line) for slot in (sense.get("frame") or []))
+    frame_spec = sense.get("frame") or []
+    if not isinstance(frame_spec, list):
+        raise reader.fail(line, "'frame' is a list of roles, e.g. [theme, to: recipient]")
+    frame = tuple(_read_slot(reader, slot, line) for slot in frame_spec)
     goals = sense.get("goal") or []
-    if isinstance(goals, str) or not all(isinstance(goal, str) for goal in goals):
+    if not isinstance(goals, list) or not all(isinstance(goal, str) for goal in goals):
         raise reader.fail(line, "'goal' is a list of fluents, e.g. [\"holding(Theme)\"]")
     if not goals and not sense.get("state"):
         raise reader.fail(line, "a sense needs a 'goal' (a task) or a 'state' (a happening)")
@@ -339,9 +364,10 @@ def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
     for role in defaults:
         if role not in ROLE_NAMES:
             raise reader.fail(line, f"unknown role {role!r}; roles are " + ", ".join(ROLE_NAMES))
-    return Sense(frame, reader.where(line), tuple(goals), time, sense.get("action"),
+    return Sense(frame, reader.where(line), tuple(goals), time,
+                 reader.text(sense.get("action"), line, "'action'"),
                  tuple((str(role), str(word).lower()) for role, word in defaults.items()),
-                 sense.get("state"))
+                 reader.text(sense.get("state"), line, "'state'"))
 
 
 def _read_slot(reader: _Reader, slot: Any, line: int) -> Slot:

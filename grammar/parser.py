@@ -9,6 +9,7 @@ spelling suggestions, as Attempto's APE does.
 from __future__ import annotations
 
 import difflib
+import re
 from collections.abc import Iterator
 from functools import cached_property
 from importlib import resources
@@ -16,7 +17,7 @@ from importlib import resources
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
-from kejia.grammar.errors import LsnlSyntaxError, UnknownWordError
+from kejia.grammar.errors import LsnlSyntaxError, RuleModuleError, UnknownWordError
 from kejia.grammar.lexicon import Lexicon
 
 MAX_TEXT = 10_000
@@ -152,6 +153,25 @@ def describe_expected(names: set[str]) -> tuple[str, ...]:
     return tuple(dict.fromkeys(words))
 
 
+def grammar_text() -> str:
+    """The LSNL grammar, as shipped."""
+    return resources.files("kejia.grammar").joinpath("lsnl.lark").read_text("utf-8")
+
+
+def check_keywords(lexicon: Lexicon) -> None:
+    """Refuse lexicon words that are words of the grammar (``then``, ``is``): the lexer
+    reserves those, so such an entry could never be reached."""
+    keywords = {m.group(1).lower() for m in
+                re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}
+    for category in ("nouns", "adjectives", "names", "prepositions", "pronouns", "verbs"):
+        for word, entry in getattr(lexicon, category).items():
+            clash = next((part for part in word.split() if part in keywords), None)
+            if clash is not None:
+                raise RuleModuleError(
+                    f"{entry.source}: {word!r} cannot be one of the {category}: '{clash}' is a "
+                    "word of the LSNL grammar itself")
+
+
 class LsnlParser:
     """The LALR parser for one lexicon. Build once, parse many sentences."""
 
@@ -161,10 +181,11 @@ class LsnlParser:
 
     @cached_property
     def lark(self) -> Lark:
-        """The lark LALR parser (grammar analysis cached on disk by lark)."""
-        grammar = resources.files("kejia.grammar").joinpath("lsnl.lark").read_text("utf-8")
+        """The lark LALR parser; its tables are cached in the user's own cache folder."""
+        grammar = grammar_text()
         return Lark(grammar, parser="lalr", lexer="basic", postlex=self.postlex,
-                    propagate_positions=True, maybe_placeholders=False, cache=True)
+                    propagate_positions=True, maybe_placeholders=False,
+                    cache=_cache_file(grammar))
 
     def parse(self, text: str) -> Tree:
         """Parse a text of one or more sentences; raise LsnlSyntaxError with a caret."""
@@ -207,6 +228,25 @@ class LsnlParser:
         reason = known_mistake(self, error) or f"unexpected {found}"
         return LsnlSyntaxError(reason, line=line, column=column, context=context,
                                expected=expected)
+
+
+def _cache_file(grammar: str) -> str | bool:
+    """A cache path only this user can write (lark's cache is a pickle: never in shared /tmp)."""
+    import hashlib
+    import os
+    from pathlib import Path
+
+    import lark
+
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "kejia"
+    try:
+        base.mkdir(mode=0o700, parents=True, exist_ok=True)
+        if base.stat().st_uid != os.getuid() or base.stat().st_mode & 0o022:
+            return False
+    except OSError:
+        return False
+    digest = hashlib.sha256(f"{lark.__version__}\n{grammar}".encode()).hexdigest()[:16]
+    return str(base / f"lsnl-{digest}.lark")
 
 
 def _end_position(text: str) -> tuple[int, int]:

@@ -176,3 +176,37 @@ def test_readme_commands_are_two_and_first(tmp_path):
     block = readme.split("```")[1]
     commands = [line for line in block.splitlines()[1:] if line.strip()]
     assert len(commands) == 2 and "kejia demo" in commands[0] and "pytest" in commands[1]
+
+
+def test_user_text_is_not_read_as_markup(tmp_path, capsys):
+    suite = tmp_path / "m.yaml"
+    suite.write_text('cases:\n  - sentence: "Open the door [/x]."\n    error: unexpected\n',
+                     encoding="utf-8")
+    code, out, _ = run(capsys, "test", str(suite))
+    assert code == 0 and "[/x]" in out
+
+
+def test_update_refuses_flow_style_cases_and_writes_nothing(tmp_path, capsys):
+    suite = tmp_path / "u.yaml"
+    text = 'cases:\n  - {sentence: The book is on the table., asp: "b."}\n'
+    suite.write_text(text, encoding="utf-8")
+    code, _, err = run(capsys, "test", "--update", str(suite))
+    assert code == 2 and "block style" in err and suite.read_text(encoding="utf-8") == text
+
+
+def test_a_broken_expectation_fails_its_case_only(tmp_path, capsys):
+    suite = tmp_path / "b.yaml"
+    suite.write_text("cases:\n  - sentence: Open the door.\n    asp: 'goal :- '\n"
+                     "  - sentence: The book is on the table.\n    asp: |\n"
+                     "      holds(samelocation(X,Y),0) :- book(X), table(Y).\n"
+                     "  - sentence: Close the door.\n", encoding="utf-8")
+    code, out, _ = run(capsys, "test", str(suite))
+    assert code == 1 and out.splitlines()[-1] == "1 passed, 2 failed"
+    assert "the expected ASP is not valid" in out and "no expectation yet" in out
+
+
+def test_empty_error_expectation_is_refused(tmp_path, capsys):
+    suite = tmp_path / "e.yaml"
+    suite.write_text('cases:\n  - sentence: Open the door.\n    error: ""\n', encoding="utf-8")
+    code, _, err = run(capsys, "test", str(suite))
+    assert code == 2 and "e.yaml:3" in err

@@ -90,10 +90,34 @@ def test_unsafe_template_fails_at_compile_naming_the_module(tmp_path):
     ("verbs:\n  wipe:\n    senses:\n      - {frame: [theme, beneath: place], goal: [a]}\n",
      "preposition 'beneath', which no lexicon defines"),
     ("adverbs:\n  quickly: {}\n", "unknown section 'adverbs'"),
+    ("pronouns:\n  thou: {term: 5}\n", "'term' must be text"),
+    ('pronouns:\n  thou: {term: "a), b(c"}\n', "not a plain ASP term"),
+    ("verbs:\n  zap:\n    senses:\n      - {frame: [theme], goal: [\"z(Theme)\"], action: 5}\n",
+     "'action' must be text"),
+    ("verbs:\n  zap:\n    senses:\n      - {frame: [], state: [a]}\n", "'state' must be text"),
+    ("verbs:\n  zap:\n    senses:\n      - {frame: 5, goal: [\"z(Theme)\"]}\n",
+     "'frame' is a list"),
+    ("verbs:\n  zap:\n    senses:\n      - {frame: [theme], goal: 5}\n", "'goal' is a list"),
+    ("verbs:\n  zap:\n    senses:\n      - {frame: [theme], goal: [\"Theme\"]}\n",
+     "must be a constant or a function term"),
+    ("verbs:\n  zap:\n    senses:\n      - {frame: [theme], goal: [\"5\"]}\n",
+     "must be a constant or a function term"),
+    ("verbs:\n  zap:\n    senses:\n      - {frame: [theme], defaults: {recipient: it}, "
+     "goal: [\"z(Recipient,Theme)\"]}\n", "'it' refers back"),
+    ("nouns:\n  gizmo: {sort: holds}\n", "reserved for the engine"),
+    ("nouns:\n  gizmo: {sort: not}\n", "reserved for the engine"),
+    ("nouns:\n  then: {}\n", "'then' is a word of the LSNL grammar"),
 ])
 def test_malformed_lexicon_entries_name_file_and_line(tmp_path, lexicon, expected):
     message = _load_error(tmp_path, **{"words.yaml": "lexicon: 1\n" + lexicon})
     assert expected in message and "words.yaml:" in message
+
+
+def test_yaml_on_and_off_are_words_not_booleans(tmp_path):
+    folder = _folder(tmp_path, **{"w.yaml": "lexicon: 1\nprepositions:\n  off: {fluent: off}\n"
+                                  "adjectives:\n  yes: {}\n"})
+    rules = load_rules([folder])
+    assert "off" in rules.lexicon.prepositions and "yes" in rules.lexicon.adjectives
 
 
 def test_a_file_that_is_no_rule_module(tmp_path):

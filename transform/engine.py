@@ -63,12 +63,13 @@ class Translation:
 
     def text(self) -> str:
         """The rules with provenance as % comments (the standalone text form)."""
-        lines = [f"% {self.drs.text}"]
+        lines = [f"% {_comment(self.drs.text)}"]
         current = None
         for rule in self.rules:
             origin = (rule.provenance.rule, rule.provenance.source)
             if origin != current:
-                lines.append(f"% {rule.provenance.rule}  {rule.provenance.source}")
+                lines.append(f"% {_comment(rule.provenance.rule)}  "
+                             f"{_comment(rule.provenance.source)}")
                 current = origin
             lines.append(rule.text)
         return "\n".join(lines)
@@ -78,6 +79,12 @@ class Translation:
         return {"sentence": self.drs.text, "ok": True, "shape": self.drs.shape,
                 "asp": self.asp,
                 "rules": [{"asp": r.text, **r.provenance.to_json()} for r in self.rules]}
+
+
+def _comment(text: str) -> str:
+    """Text safe inside a % comment: no line breaks or control characters (a folder name
+    with a newline must not put a directive into a saved program)."""
+    return "".join(c if c.isprintable() else "?" for c in text)
 
 
 class Transformer:

@@ -23,6 +23,7 @@ from pathlib import Path
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError, RuleModuleError
 from kejia.transform.canonical import difference
+from kejia.transform.errors import CompileError
 from kejia.transform.engine import Transformer
 from kejia.transform.ruleset import RuleSet, load_rules
 
@@ -65,6 +66,7 @@ class Outcome:
     actual_error: str | None = None
     missing: list[str] = field(default_factory=list)
     unexpected: list[str] = field(default_factory=list)
+    problem: str = ""  # what is wrong with the case itself
 
 
 def golden_files(paths: Sequence[Path]) -> list[Path]:
@@ -107,6 +109,9 @@ def _read_case(path: Path, spec: object, line: int) -> Case:
     for key in ("asp", "error"):
         if key in spec and not isinstance(spec[key], str):
             raise RuleModuleError(f"{path}:{spec.line_of(key)}: '{key}' must be text")
+    if "error" in spec and not spec["error"].strip():
+        raise RuleModuleError(f"{path}:{spec.line_of('error')}: 'error' must name a part of "
+                              "the message; an empty one would match any error")
     return Case(path, line, spec["sentence"], spec.get("asp"), spec.get("error"),
                 str(spec.get("note", "")))
 
@@ -136,8 +141,14 @@ class GoldenRunner:
             return Outcome(case, passed, actual_error=message)
         actual = "\n".join(r.text for t in translations for r in t.rules)
         if case.asp is None:
-            return Outcome(case, False, actual_asp=actual)
-        missing, unexpected = difference(case.asp, actual, f"{case.file}:{case.line}")
+            problem = ("" if case.error else
+                       "no expectation yet: run kejia test --update to record this output")
+            return Outcome(case, False, actual_asp=actual, problem=problem)
+        try:
+            missing, unexpected = difference(case.asp, actual, f"{case.file}:{case.line}")
+        except CompileError as error:
+            return Outcome(case, False, actual_asp=actual,
+                           problem=f"the expected ASP is not valid: {error}")
         return Outcome(case, not missing and not unexpected, actual_asp=actual,
                        missing=missing, unexpected=unexpected)
 
@@ -158,6 +169,10 @@ def update_file(path: Path, outcomes: Sequence[Outcome]) -> int:
     for index, spec in enumerate(cases):
         outcome = by_line.get(cases.item_lines[index])
         if outcome is not None:
+            if spec.flow:
+                raise RuleModuleError(
+                    f"{path}:{cases.item_lines[index]}: --update rewrites cases written in "
+                    "block style only (- sentence: … / asp: |); nothing was written")
             edits.append(_edit(spec, outcome))
     for first, last, replacement in sorted(edits, reverse=True):
         lines[first - 1:last] = replacement

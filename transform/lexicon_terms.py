@@ -12,7 +12,7 @@ from kejia.grammar.drs import Task
 from kejia.grammar.lexicon import Lexicon, Sense
 from kejia.transform import _ast
 from kejia.transform.errors import CompileError, RuleModuleError
-from kejia.transform.terms import Term, term_from_ast, variables
+from kejia.transform.terms import Fn, Term, term_from_ast, variables
 
 # A lexicon term is a plain ASP term: no directives, strings, operators or statements.
 _TERM_TEXT = re.compile(r"[A-Za-z0-9_(), ]+\Z")
@@ -20,26 +20,41 @@ _ROLE_VARIABLES = {"Theme": "theme", "Recipient": "recipient", "Place": "place",
                    "Subject": "subject"}
 
 
-def parse_term(text: str, source: str, allowed: set[str]) -> Term:
-    """Parse an ASP term written in a lexicon entry; only `allowed` variables may occur."""
-    if not _TERM_TEXT.match(text):
+def parse_term(text: str, source: str, allowed: set[str], *, function: bool = True) -> Term:
+    """Parse an ASP term written in a lexicon entry; only `allowed` variables may occur.
+
+    With `function`, the term must be a constant or a function term (a fluent, an action).
+    """
+    if not _TERM_TEXT.match(text) or not _balanced(text):
         raise RuleModuleError(f"{source}: {text!r} is not a plain ASP term (letters, digits, _, "
-                              "parentheses and commas only)")
+                              "balanced parentheses and commas only)")
     try:
         statements = _ast.parse_statements(f"kejia_term({text}).", source)
-    except CompileError:
-        raise RuleModuleError(f"{source}: {text!r} is not a valid ASP term") from None
-    if len(statements) != 1 or len(statements[0].head.atom.symbol.arguments) != 1:
-        raise RuleModuleError(f"{source}: {text!r} must be one ASP term")
-    try:
-        term = term_from_ast(statements[0].head.atom.symbol.arguments[0])
-    except CompileError as error:
-        raise RuleModuleError(f"{source}: {text!r}: {error}") from None
+        [statement] = statements
+        symbol = statement.head.atom.symbol
+        [argument] = symbol.arguments
+        if symbol.name != "kejia_term" or list(statement.body):
+            raise ValueError(text)
+        term = term_from_ast(argument)
+    except (CompileError, ValueError, AttributeError, RuntimeError):
+        raise RuleModuleError(f"{source}: {text!r} is not one valid ASP term") from None
+    if function and not isinstance(term, Fn):
+        raise RuleModuleError(f"{source}: {text!r} must be a constant or a function term such "
+                              "as holding(Theme), not a variable or a number")
     unknown = [v for v in variables(term) if v not in allowed]
     if unknown:
         raise RuleModuleError(f"{source}: {text!r} uses {', '.join(unknown)}; allowed here: "
                               + (", ".join(sorted(allowed)) or "no variables"))
     return term
+
+
+def _balanced(text: str) -> bool:
+    depth = 0
+    for char in text:
+        depth += {"(": 1, ")": -1}.get(char, 0)
+        if depth < 0:
+            return False
+    return depth == 0
 
 
 class CompiledLexicon:

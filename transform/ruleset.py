@@ -17,7 +17,7 @@ from pathlib import Path
 import kejia.rules
 from kejia.grammar._yaml import LineDict, load_yaml_file
 from kejia.grammar.lexicon import Lexicon, check_lexicon, read_lexicon
-from kejia.grammar.parser import LsnlParser
+from kejia.grammar.parser import LsnlParser, check_keywords
 from kejia.transform.errors import RuleModuleError
 from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.modules import Module, read_module
@@ -79,6 +79,7 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
         # A user folder's modules come first, so its rules take precedence.
         modules = {**layer, **{k: v for k, v in modules.items() if k not in layer}}
     check_lexicon(lexicon)
+    check_keywords(lexicon)
     ruleset = RuleSet(lexicon, tuple(modules.values()), tuple(display_path(f) for f in folders))
     ruleset.compiled  # noqa: B018 - compile the lexicon's ASP now, so errors show at load
     return ruleset

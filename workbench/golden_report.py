@@ -6,34 +6,40 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from rich.console import Console
+from rich.text import Text
 
 from kejia.grammar.errors import RuleModuleError
 from kejia.transform.golden import GoldenRunner, Outcome, golden_files, load_suite, update_file
 
 
+def _line(console: Console, *parts: tuple[str, str] | str) -> None:
+    """Print user text literally (never as rich markup), one line, unwrapped."""
+    console.print(Text.assemble(*parts), soft_wrap=True)
+
+
 def _show_failure(console: Console, outcome: Outcome) -> None:
     case = outcome.case
-    console.print(f"[red]FAIL[/red] {case.file}:{case.line}  [bold]{case.sentence}[/bold]",
-                  highlight=False)
+    _line(console, ("FAIL ", "red"), f"{case.file}:{case.line}  ", (case.sentence, "bold"))
+    if outcome.problem:
+        _line(console, ("  ! ", "yellow"), outcome.problem)
     if outcome.actual_error is not None:
         if case.error is not None:
-            console.print(f"  [red]- error containing:[/red] {case.error}", markup=True,
-                          highlight=False)
+            _line(console, ("  - error containing: ", "red"), case.error)
         else:
-            console.print("  [red]- expected ASP, but the sentence was rejected:[/red]")
+            _line(console, ("  - expected ASP, but the sentence was rejected:", "red"))
         for line in outcome.actual_error.splitlines():
-            console.print(f"  [green]+[/green] {line}", highlight=False)
+            _line(console, ("  + ", "green"), line)
         return
-    if case.asp is None:
-        console.print(f"  [red]- error containing:[/red] {case.error}", highlight=False)
-        console.print("  [green]+ but the sentence was accepted:[/green]")
+    if case.error is not None:
+        _line(console, ("  - error containing: ", "red"), case.error)
+        _line(console, ("  + but the sentence was accepted:", "green"))
     for rule in outcome.missing:
-        console.print(f"  [red]- {rule}[/red]", highlight=False, markup=True)
+        _line(console, (f"  - {rule}", "red"))
     for rule in outcome.unexpected:
-        console.print(f"  [green]+ {rule}[/green]", highlight=False, markup=True)
-    console.print("  [dim]actual output:[/dim]")
+        _line(console, (f"  + {rule}", "green"))
+    _line(console, ("  actual output:", "dim"))
     for line in (outcome.actual_asp or "").splitlines():
-        console.print(f"    {line}", highlight=False, markup=False)
+        _line(console, f"    {line}")
 
 
 def run_golden(paths: Sequence[Path], rules: Sequence[Path], *, update: bool,
@@ -41,10 +47,8 @@ def run_golden(paths: Sequence[Path], rules: Sequence[Path], *, update: bool,
     """Run every suite under `paths`; 0 when all pass, 1 otherwise."""
     console = Console(highlight=False)
     runner = GoldenRunner(rules)
-    files = golden_files(paths)
-    passed = failed = 0
-    updated = 0
-    for path in files:
+    passed = failed = updated = 0
+    for path in golden_files(paths):
         suite = load_suite(path)
         if suite is None:
             continue
@@ -53,17 +57,17 @@ def run_golden(paths: Sequence[Path], rules: Sequence[Path], *, update: bool,
             if outcome.passed:
                 passed += 1
                 if not quiet:
-                    console.print(f"[green]ok[/green]   {outcome.case.id}  "
-                                  f"{outcome.case.sentence}", highlight=False, markup=True)
+                    _line(console, ("ok   ", "green"), f"{outcome.case.id}  ",
+                          outcome.case.sentence)
             else:
                 failed += 1
                 _show_failure(console, outcome)
         if update and any(not o.passed for o in outcomes):
             updated += update_file(path, outcomes)
-            console.print(f"[yellow]updated[/yellow] {path}", highlight=False)
+            _line(console, ("updated ", "yellow"), str(path))
     if passed + failed == 0:
         raise RuleModuleError("no golden cases found in " + ", ".join(map(str, paths)))
     if updated:
-        console.print(f"wrote {updated} new output(s); run kejia test again to check them")
+        print(f"wrote {updated} new output(s); run kejia test again to check them")
     print(f"{passed} passed, {failed} failed")
     return 0 if failed == 0 or updated else 1
