@@ -83,6 +83,16 @@ class Pronoun:
 
 
 @dataclass(frozen=True)
+class Quantifier:
+    """nothing (none), anything (any: after 'not' or in a question), something (some)."""
+
+    word: str
+    kind: str
+    source: str
+    person: bool = False
+
+
+@dataclass(frozen=True)
 class Slot:
     """One place in a verb frame: an object NP (prep None) or a phrase ``prep NP``."""
 
@@ -125,7 +135,7 @@ class Lexicon:
     prepositions: dict[str, Preposition] = field(default_factory=dict)
     pronouns: dict[str, Pronoun] = field(default_factory=dict)
     numbers: dict[str, int] = field(default_factory=dict)
-    quantifiers: dict[str, str] = field(default_factory=dict)
+    quantifiers: dict[str, Quantifier] = field(default_factory=dict)
     verbs: dict[str, Verb] = field(default_factory=dict)
     plurals: dict[str, str] = field(default_factory=dict)
 
@@ -301,8 +311,10 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
         spec = reader.entry("pronouns", word, value, line)
         if ("term" in spec) == ("anaphor" in spec):
             raise reader.fail(line, f"pronoun {word!r} needs exactly one of 'term', 'anaphor'")
-        if "anaphor" in spec and spec["anaphor"] not in ("thing", "person"):
-            raise reader.fail(line, "'anaphor' is 'thing' or 'person'")
+        if "anaphor" in spec and spec["anaphor"] not in ("thing", "person", "things"):
+            raise reader.fail(line, "'anaphor' is 'thing', 'person' or 'things'")
+        if spec.get("gender") not in (None, "male", "female"):
+            raise reader.fail(line, "'gender' is male or female")
         into.pronouns[word] = Pronoun(word, reader.where(line),
                                       reader.text(spec.get("term"), line, "'term'"),
                                       spec.get("anaphor"), spec.get("gender"))
@@ -311,10 +323,12 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
             raise reader.fail(line, f"number {word!r} must be a whole number from 1 to 100")
         into.numbers[word] = value
     for word, value, line in reader.section("quantifiers"):
-        if value not in ("none", "some"):
-            raise reader.fail(line, f"quantifier {word!r} is 'none' (nothing) or 'some' "
-                                    "(something)")
-        into.quantifiers[word] = value
+        if not isinstance(value, Mapping) or value.get("kind") not in ("none", "any", "some") \
+                or set(value) - {"kind", "person"}:
+            raise reader.fail(line, f"quantifier {word!r} is {{kind: none|any|some, person: "
+                              "true|false}}")
+        into.quantifiers[word] = Quantifier(word, value["kind"], reader.where(line),
+                                            bool(value.get("person", False)))
 
 
 def _read_verbs(reader: _Reader, into: Lexicon) -> None:

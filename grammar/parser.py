@@ -80,11 +80,9 @@ class LexiconPostlex:
             if word in getattr(self.lexicon, table):
                 return Token.new_borrow_pos(category, word, token)
         if word in self.lexicon.quantifiers:
-            kind = "NOTHING" if self.lexicon.quantifiers[word] == "none" else "SOMETHING"
+            kind = "SOMETHING" if self.lexicon.quantifiers[word].kind == "some" else "NOTHING"
             return Token.new_borrow_pos(kind, word, token)
-        if word in self.lexicon.numbers and (
-            following is not None and following.type == "WORD" or word != "one"
-        ):
+        if word in self.lexicon.numbers and (word != "one" or _counts(following, self.lexicon)):
             return Token.new_borrow_pos("NUMBER", word, token)
         self._check_known(token)
         return token
@@ -100,6 +98,16 @@ class LexiconPostlex:
                 "add it to a lexicon file (nouns:, adjectives:, names:, verbs:) under --rules DIR")
         raise UnknownWordError(f"unknown word '{token.value}'", line=token.line or 0,
                                column=token.column or 0, context=str(token.value), hint=hint)
+
+
+def _counts(following: Token | None, lexicon: Lexicon) -> bool:
+    """'one' is a number before a noun or adjective ("one can"), a noun otherwise
+    ("the red one", "the red one on the table").
+    """
+    if following is None or following.type != "WORD":
+        return False
+    word = following.value.lower()
+    return word not in lexicon.prepositions and word not in lexicon.verbs
 
 
 def _suggest(word: str, vocabulary: set[str], lexicon: Lexicon) -> list[str]:
@@ -160,7 +168,8 @@ def grammar_text() -> str:
 
 def check_keywords(lexicon: Lexicon) -> None:
     """Refuse lexicon words that are words of the grammar (``then``, ``is``): the lexer
-    reserves those, so such an entry could never be reached."""
+    reserves those, so such an entry could never be reached.
+    """
     keywords = {m.group(1).lower() for m in
                 re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}
     for category in ("nouns", "adjectives", "names", "prepositions", "pronouns", "verbs"):

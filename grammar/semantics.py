@@ -28,9 +28,10 @@ from kejia.grammar.drs import (
 )
 from kejia.grammar.drs import Task as TaskCondition
 from kejia.grammar.errors import SemanticError
-from kejia.grammar.lexicon import Lexicon, Noun, Sense, Verb
+from kejia.grammar.lexicon import Lexicon, Name, Noun, Sense, Verb
 
 _DEFINITE = {"the", "your", "my"}
+MAX_REFERENTS = 60  # and a sentence must not make thousands of them by coordination
 MAX_COUNT = 20  # "two cans" makes a referent per can; a sentence must not make millions
 _NP_RULES = {"np", "counted", "other", "bare", "pronoun", "nothing", "something", "how_many",
              "what_is", "about"}
@@ -48,6 +49,7 @@ class _Info:
     adjectives: frozenset[str] = frozenset()
     of: str | None = None
     accessible: bool = True  # False under 'not'/'nothing' (DRT accessibility)
+    gender: str | None = None
 
 
 @dataclass
@@ -66,6 +68,7 @@ class _Mention:
     names: list[str]
     negative: bool = False  # "nothing", "no can"
     trailing: list[Token] = field(default_factory=list)
+    definite: bool = True  # "the can", "Jim" (not "a can", "two cans": those are new)
 
 
 class SentenceBuilder:
@@ -82,6 +85,8 @@ class SentenceBuilder:
         self.start = start
         self.new: list[str] = []
         self.clause_start = 0  # referents from here on belong to the clause being built
+        self.groups: list[list[str]] = []  # things named together: "two cans", "X and Y"
+        self.siblings: set[str] = set()  # conjuncts a definite must not resolve to
 
     # --- scopes -------------------------------------------------------------------
     @property
@@ -105,12 +110,32 @@ class SentenceBuilder:
                 for name in self.order[first:]:
                     self.infos[name].accessible = False
 
+    @contextmanager
+    def negation(self, negated: bool) -> Iterator[None]:
+        """Build inside ``not`` when `negated` (the box becomes a Negation), else in place."""
+        if not negated:
+            yield
+            return
+        with self.sub_box() as inner:
+            yield
+        self.add(Negation(inner.box()))
+
+    def relate(self, prep: str, subjects: list[str], targets: list[str], claim: bool) -> None:
+        """``prep(subject, target)`` for each pair, e.g. on(can, table)."""
+        source = self.lexicon.prepositions[prep].source
+        for subject in subjects:
+            for target in targets:
+                self.add(Atom("relation", prep, (subject, target), source, claim))
+
     def add(self, condition: Condition) -> None:
         """Add a condition to the box being built."""
         self.scope.conditions.append(condition)
 
     def new_referent(self, phrase: str, head: str | None, **info: object) -> str:
         """Introduce a fresh referent ``xN`` in the current box; return its name."""
+        if len(self.order) >= MAX_REFERENTS:
+            raise self.fail(self.tree, f"this sentence names more than {MAX_REFERENTS} things",
+                            "split it into several sentences")
         name = f"x{len(self.order) + 1}"
         referent = Referent(name, phrase)
         self.scope.referents.append(referent)
@@ -194,30 +219,20 @@ class SentenceBuilder:
         subject, *rest = node.children
         negated = _has(rest, "negation")
         predicate = rest[-1]
-        if _negative_np(subject):  # "nobody is near it" = there is nobody near it
-            if negated:
-                raise self.fail(subject, "'not' after 'nothing'/'nobody' is a double negation",
-                                "say it without 'not'")
-            with self.sub_box() as inner:
+        if self.negative_np(subject, negated):  # "nobody is near it": there is nobody near it
+            with self.negation(True):
                 mention = self.noun_phrase(subject, core=True)
                 self.predicate(predicate, mention.names, claim)
-            self.add(Negation(inner.box()))
             return
         mention = self.noun_phrase(subject, core=True)
-        scope = self.sub_box() if negated else _same_scope()
-        with scope as inner:
+        with self.negation(negated):
             self.predicate(predicate, mention.names, claim)
-        if negated:
-            self.add(Negation(inner.box()))
 
     def predicate(self, node: Tree, subjects: list[str], claim: bool) -> None:
         """Claim a copular predicate of each subject: a place, adjectives or a sort."""
         if node.data == "pred_pp":
             prep, landmark = self.prepositional(node.children[0])
-            for subject in subjects:
-                for target in landmark:
-                    self.add(Atom("relation", prep, (subject, target),
-                                  self.lexicon.prepositions[prep].source, claim))
+            self.relate(prep, subjects, landmark, claim)
         elif node.data == "pred_adj":
             for token in _tokens(node.children):
                 self.adjective_claim(token, subjects, claim)
@@ -255,37 +270,31 @@ class SentenceBuilder:
             raise self.fail(node, "'there is …' needs a place", "say 'there is a can on the table'")
         # Landmarks belong outside the negation: "nothing on the other end OF THE BOARD".
         landmarks = [self.prepositional(pp) for pp in pps]
-        negative = negated or _negative_np(noun_phrase)
-        with self.sub_box(negated=negative) as inner:
+        negative = self.negative_np(noun_phrase, negated)  # may refuse "not … nothing"
+        with self.negation(negated or negative):
             mention = self.noun_phrase(noun_phrase, core=True)
             for prep, targets in landmarks:
-                for subject in mention.names:
-                    for target in targets:
-                        self.add(Atom("relation", prep, (subject, target),
-                                      self.lexicon.prepositions[prep].source, claim))
-        if negated or mention.negative:
-            self.add(Negation(inner.box()))
-        else:
-            self.new.extend(mention.names)
-            self.scope.referents.extend(inner.referents)
-            self.scope.conditions.extend(inner.conditions)
+                self.relate(prep, mention.names, targets, claim)
+        if not (negated or mention.negative) and not mention.definite:
+            self.new.extend(mention.names)  # "there is a can …" introduces a new can
 
     def clause_happening(self, node: Tree, claim: bool, negated: bool | None = None) -> None:
         """Build ``X will (not) <verb>`` with the verb's state sense."""
         subject, *rest = node.children
         negated = _has(rest, "negation") if negated is None else negated
         verb_token = _token(rest[-1])
+        if self.negative_np(subject, negated):
+            raise self.fail(subject, "'no …' or 'nothing' cannot be the subject of what happens",
+                            "say it of any one: 'A can will not fall if …'")
         mention = self.noun_phrase(subject, core=True)
         verb = self.lexicon.verbs[verb_token.value]
         index, sense = _state_sense(verb)
         if sense is None:
             raise self.fail(verb_token, f"'{verb.lemma}' is a task, not something that happens",
                             "a rule's main clause says what happens: 'an object will fall'")
-        with self.sub_box() if negated else _same_scope() as inner:
+        with self.negation(negated):
             for name in mention.names:
-                self.add(Happening(verb.lemma, index, name, sense.source, claim))
-        if negated:
-            self.add(Negation(inner.box()))
+                self.add(Happening(verb.lemma, index, name, sense.source))
 
     def clause_happening_not(self, node: Tree, claim: bool) -> None:
         """Build ``X does not <verb>``, a negated happening."""
@@ -324,8 +333,13 @@ class SentenceBuilder:
         if coordinated:
             if not mentions:
                 raise self.fail(coordinated[0], f"'{verb.lemma}' has no object to add this to")
+            self.siblings = set(mentions[-1].names)  # "the red can and the can": two cans
             for extra in coordinated:
-                mentions[-1].names.extend(self.noun_phrase(extra, core=True).names)
+                names = self.noun_phrase(extra, core=True).names
+                mentions[-1].names.extend(names)
+                self.siblings.update(names)
+            self.siblings = set()
+            self.groups.append(list(mentions[-1].names))
         index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
         for modifier in modifiers:
             self.describe(preceding[phrases.index(modifier)], *modifier[0])
@@ -336,27 +350,37 @@ class SentenceBuilder:
         self, verb: Verb, token: Token, mentions: list[_Mention],
         phrases: list[tuple[tuple[str, list[str]], Tree]],
     ) -> tuple[int, Sense, tuple[tuple[str, tuple[str, ...]], ...], list]:
-        """The first task sense whose frame the phrases fill, its roles and leftover phrases."""
+        """The task sense whose frame the phrases fill, its roles and leftover phrases.
+
+        When several senses fit, the one that uses most phrases wins, then the one whose
+        phrases come first ("put the book in the box on the table": into the box, and the
+        box is on the table).
+        """
+        fits = []
         for index, sense in enumerate(verb.senses):
-            if not sense.goals:
-                continue
             slots = [slot for slot in sense.frame if not slot.prep]
-            if len(slots) != len(mentions):
+            if not sense.goals or len(slots) != len(mentions):
                 continue
             unused = list(phrases)
             roles: dict[str, tuple[str, ...]] = {
                 slot.role: tuple(m.names) for slot, m in zip(slots, mentions, strict=True)}
+            used = []
             for slot in (s for s in sense.frame if s.prep):
                 match = next((p for p in unused if p[0][0] == slot.prep), None)
                 if match is None:
                     break
+                used.append(phrases.index(match))
                 unused.remove(match)
                 roles[slot.role] = tuple(match[0][1])
             else:
-                for role, word in sense.defaults:
-                    if role not in roles:
-                        roles[role] = (self.fixed_referent(word),)
-                return index, sense, tuple(roles.items()), unused
+                fits.append((sorted(used), index, sense, roles, unused))
+        if fits:
+            # Most phrases used, then the earliest ones, then the lexicon's order.
+            _, index, sense, roles, unused = min(fits, key=lambda f: (-len(f[0]), f[0], f[1]))
+            for role, word in sense.defaults:
+                if role not in roles:
+                    roles[role] = (self.fixed_referent(word),)
+            return index, sense, tuple(roles.items()), unused
         frames = "; ".join(
             " ".join([verb.lemma, *(str(slot) for slot in s.frame)]) for s in verb.senses
             if s.goals) or "none (it is not a task)"
@@ -397,13 +421,17 @@ class SentenceBuilder:
     # --- questions --------------------------------------------------------------------
     def question(self, node: Tree) -> tuple[str, str | None]:
         """Build a where, what/who or yes/no question; return its kind and asked referent."""
+        self.clause_start = 0  # a question is one clause: "What is on it?" has no antecedent
         children = list(node.children)
+        if node.data != "what_q" and self.negative_np(children[0], False, question=True):
+            raise self.fail(children[0], "a question cannot ask about 'nothing' or 'no …'",
+                            "ask 'What is on the table?' or 'Is anything on the table?'")
         if node.data == "where_q":
             subject = self.noun_phrase(children[0], core=True)
+            if "at" not in self.lexicon.prepositions:
+                raise self.fail(node, "'where' needs the preposition 'at' in the lexicon")
             place = self.new_referent("where", None)
-            for name in subject.names:
-                self.add(Atom("relation", "at", (name, place),
-                              self.lexicon.prepositions["at"].source, True))
+            self.relate("at", subject.names, [place], True)
             return "where", place
         if node.data == "what_q":
             wh = _token(children[0])
@@ -411,37 +439,26 @@ class SentenceBuilder:
             asked = self.new_referent(str(wh.value).lower(), None, person=person, core=True)
             if person and "person" in self.lexicon.nouns:
                 self.add(Atom("noun", "person", (asked,), self.lexicon.nouns["person"].source))
-            negated = _has(children, "negation")
             prep, landmark = self.prepositional(children[-1])
-            with self.sub_box() if negated else _same_scope() as inner:
-                for target in landmark:
-                    self.add(Atom("relation", prep, (asked, target),
-                                  self.lexicon.prepositions[prep].source, True))
-            if negated:
-                self.add(Negation(inner.box()))
+            with self.negation(_has(children, "negation")):
+                self.relate(prep, [asked], landmark, True)
             return "what", asked
-        # yes/no: "Is the door open?" "Is the book on the table?"
-        negated = _has(children, "negation")
+        # yes/no: "Is the door open?" "Is the book on the table?" "Is anything on it?"
         pps = [c for c in children if isinstance(c, Tree) and c.data == "pp"]
         subject = self.noun_phrase(children[0], core=True, trailing_adjectives=not pps)
         after_not = [c for c in children if isinstance(c, Token)]
         if after_not:  # "Is the door not open?"
             subject.trailing = after_not
-        with self.sub_box() if negated else _same_scope() as inner:
+        with self.negation(_has(children, "negation")):
             if pps:
                 prep, landmark = self.prepositional(pps[0])
-                for name in subject.names:
-                    for target in landmark:
-                        self.add(Atom("relation", prep, (name, target),
-                                      self.lexicon.prepositions[prep].source, True))
+                self.relate(prep, subject.names, landmark, True)
             elif subject.trailing:
                 for token in subject.trailing:
                     self.adjective_claim(token, subject.names, True)
             else:
                 raise self.fail(children[0], "a yes/no question needs what to check",
                                 "ask 'Is the door open?' or 'Is the book on the table?'")
-        if negated:
-            self.add(Negation(inner.box()))
         return "yesno", None
 
     # --- noun phrases -----------------------------------------------------------------
@@ -461,42 +478,67 @@ class SentenceBuilder:
         return handler(node, core)
 
     def np_pronoun(self, node: Tree, core: bool) -> _Mention:
-        """Resolve a pronoun: its fixed term, or the best accessible earlier referent."""
+        """Resolve a pronoun: its fixed term, or the best accessible referent named before.
+
+        A pronoun is never an argument of its own clause ("the box is on it"), agrees in
+        gender where that is known, and 'them' takes the last things named together.
+        """
         token = _token(node.children[0])
         pronoun = self.lexicon.pronouns[token.value.lower()]
         if pronoun.term is not None:
             return _Mention([self.fixed_referent(pronoun.word)])
+        earlier = self.order[:self.clause_start]
+        if pronoun.anaphor == "things":
+            for group in reversed(self.groups):
+                if all(n in earlier and self.infos[n].accessible for n in group):
+                    return _Mention(list(group))
+            raise self.fail(token, f"'{token.value}' needs several things named before it",
+                            "name them, e.g. 'two cans' or 'the book and the cup'")
         person = pronoun.anaphor == "person"
-        earlier = set(self.order[:self.clause_start])
-        candidates = [self.infos[n] for n in reversed(self.order)
+        candidates = [self.infos[n] for n in reversed(earlier)
                       if not self.infos[n].term and self.infos[n].person == person
-                      and self.infos[n].accessible]
-        # Prefer earlier clauses (a pronoun is not an argument of its own clause: "the box
-        # is on it"), then objects over places, then the latest; sort is stable.
-        candidates.sort(key=lambda info: (info.name not in earlier, not info.core))
+                      and self.infos[n].accessible
+                      and self.infos[n].gender in (None, pronoun.gender)]
+        candidates.sort(key=lambda info: not info.core)  # objects before places, then latest
         if not candidates:
-            raise self.fail(token, f"'{token.value}' has nothing to refer to in this sentence",
-                            "name the " + ("person, e.g. 'Jim'" if person else
-                                           "thing, e.g. 'the book'"))
+            raise self.fail(token, f"'{token.value}' has nothing to refer to before it in "
+                            "this sentence", "name the " + (
+                                "person, e.g. 'Jim'" if person else "thing, e.g. 'the book'"))
         return _Mention([candidates[0].name])
 
     def np_nothing(self, node: Tree, core: bool) -> _Mention:
-        """A referent for ``nothing``/``nobody``, negative so its box is negated."""
-        token = _token(node.children[0])
-        person = token.value.lower() in ("nobody", "anybody")
-        name = self.new_referent(token.value.lower(), None, person=person, core=core)
-        if person:
-            self.add(Atom("noun", "person", (name,), self.lexicon.nouns["person"].source))
-        return _Mention([name], negative=True)
+        """A referent for ``nothing``/``nobody`` (negative: its box is negated)."""
+        return self.quantified(node, core, negative=True)
 
     def np_something(self, node: Tree, core: bool) -> _Mention:
-        """A referent for ``something``/``someone`` (a person for the latter)."""
+        """A referent for ``something``/``someone``."""
+        return self.quantified(node, core, negative=False)
+
+    def quantified(self, node: Tree, core: bool, negative: bool) -> _Mention:
+        """A referent for a quantifier word; a person when the lexicon says so."""
         token = _token(node.children[0])
-        person = token.value.lower() in ("someone", "somebody")
-        name = self.new_referent(token.value.lower(), None, person=person, core=core)
-        if person and "person" in self.lexicon.nouns:
+        quantifier = self.lexicon.quantifiers[token.value.lower()]
+        name = self.new_referent(quantifier.word, None, person=quantifier.person, core=core)
+        if quantifier.person and "person" in self.lexicon.nouns:
             self.add(Atom("noun", "person", (name,), self.lexicon.nouns["person"].source))
-        return _Mention([name])
+        return _Mention([name], negative=negative, definite=False)
+
+    def negative_np(self, node: Tree, negated: bool, question: bool = False) -> bool:
+        """Whether a noun phrase says 'none': nothing, nobody, no can, not … anything.
+
+        'anything' asks for 'not' before it (or a question, where it means something).
+        """
+        if node.data == "nothing":
+            token = _token(node.children[0])
+            kind = self.lexicon.quantifiers[token.value.lower()].kind
+            if kind == "any" and not negated and not question:
+                raise self.fail(token, f"'{token.value}' needs 'not' before it",
+                                f"say 'there is not {token.value} …' or 'there is something …'")
+            if kind == "none" and negated:
+                raise self.fail(token, f"'not' with '{token.value}' is a double negation",
+                                "say it without 'not'")
+            return kind == "none" or negated
+        return _negative_np(node)
 
     def np_about(self, node: Tree, core: bool) -> _Mention:
         """A term referent for ``something about <pronoun>``, of the pronoun's referent."""
@@ -579,7 +621,10 @@ class SentenceBuilder:
             of_mention = self.noun_phrase(of_node, core=False)
             of = of_mention.names[0]
         names = self.introduce(node, head, adjectives, determiner, count, other, core, of)
-        return _Mention(names, negative=negative, trailing=trailing_words)
+        if len(names) > 1:
+            self.groups.append(list(names))
+        definite = determiner in _DEFINITE and count == 1 and not other
+        return _Mention(names, negative=negative, trailing=trailing_words, definite=definite)
 
     def possessor_referent(self, token: Token) -> str:
         """A referent for the possessor in ``X's``, read as a simple noun."""
@@ -626,10 +671,13 @@ class SentenceBuilder:
                                 f"'{phrase_text}'", f"add '{word} {phrase_text}' as a noun, or "
                                 f"say 'the {phrase_text} in the {word}'")
             adjective_words.append(word)
+        assert isinstance(entry, Noun | Name)
         is_noun = isinstance(entry, Noun)
-        key = entry.word if is_noun else entry.word  # type: ignore[attr-defined]
-        person = (entry.person if is_noun else True)  # type: ignore[attr-defined]
-        term = is_noun and entry.term is not None  # type: ignore[attr-defined]
+        key = entry.word
+        person = entry.person if isinstance(entry, Noun) else True
+        term = isinstance(entry, Noun) and entry.term is not None
+        if of is not None and not is_noun:
+            raise self.fail(node, f"'{phrase_text} of …': a name takes no 'of'")
         if determiner in _DEFINITE and count == 1 and not other:
             existing = self.antecedent(key, adjective_words, of)
             if existing is not None:
@@ -644,16 +692,17 @@ class SentenceBuilder:
         names = []
         for _ in range(count):
             name = self.new_referent(phrase, key, person=person, core=core, term=term,
-                                     adjectives=frozenset(adjective_words), of=of)
+                                     adjectives=frozenset(adjective_words), of=of,
+                                     gender=entry.gender)
             names.append(name)
             kind: AtomKind = "noun" if is_noun else "name"
-            self.add(Atom(kind, key, (name,), entry.source))  # type: ignore[attr-defined]
+            self.add(Atom(kind, key, (name,), entry.source))
             for word in adjective_words:
                 adjective = self.lexicon.adjectives[word]
                 self.add(Atom("adjective", word, (name,), adjective.source,
                               extra="fluent" if adjective.fluent else ""))
             if of is not None:
-                self.add(Atom("of", key, (name, of), entry.source))  # type: ignore[attr-defined]
+                self.add(Atom("of", key, (name, of), entry.source))
             if antecedent is not None:
                 self.add(Atom("distinct", "other", (name, antecedent)))
         if len(names) > 1:
@@ -662,23 +711,15 @@ class SentenceBuilder:
 
     def antecedent(self, key: str, adjectives: list[str], of: str | None,
                    any_of: bool = False) -> str | None:
-        """The latest referent with this head (and these adjectives) in the sentence."""
+        """The latest accessible referent with this head (and these adjectives)."""
         for name in reversed(self.order):
             info = self.infos[name]
             if info.head != key or not set(adjectives) <= info.adjectives:
                 continue
+            if not info.accessible or name in self.siblings:
+                continue
             if any_of or of is None or info.of == of:
                 return name
-        return None
-
-
-class _same_scope:  # noqa: N801 - used like contextlib.nullcontext, returning the scope
-    """A context that keeps building in the current box."""
-
-    def __enter__(self) -> _Scope:
-        return _Scope()
-
-    def __exit__(self, *_: object) -> None:
         return None
 
 
@@ -715,7 +756,9 @@ def _state_sense(verb: Verb) -> tuple[int, Sense | None]:
 
 def _number(lexicon: Lexicon, token: Token) -> int:
     value = token.value.lower()
-    return int(value) if value.isdigit() else lexicon.numbers[value]
+    if value.isdigit():
+        return int(value) if len(value) <= 6 else MAX_COUNT + 1  # not a count anyone means
+    return lexicon.numbers[value]
 
 
 def _possessor(words: list[Token]) -> Token | None:

@@ -67,3 +67,19 @@ def test_many_words_are_refused_with_the_limit(rules):
 
 def test_empty_text(rules):
     assert "empty" in _error(rules, "   ").reason
+
+
+def test_a_huge_number_is_refused_quickly(rules):
+    error = _error(rules, "Fetch " + "9" * 4400 + " cans.")
+    assert "a number of things must be from 1 to 20" in error.reason
+
+
+def test_coordination_cannot_multiply_referents_without_bound(rules):
+    text = "Give 20 men 20 cans" + " and 20 cans" * 20 + "."
+    error = _error(rules, text)
+    assert "names more than 60 things" in error.reason
+
+
+def test_sixty_things_still_transform(transformer):
+    text = "Bring me " + " and ".join(["the book", "the cup"] * 2) + " and three cans."
+    assert transformer.translate(text)

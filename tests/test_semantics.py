@@ -86,7 +86,7 @@ def test_prohibition_rules_out_plans_that_open_the_door(asp):
 
 def test_nothing_on_the_table_contradicts_a_book_on_it(asp):
     constraint = asp("There is nothing on the table.") + "\ntable(t).\n"
-    _check(constraint + "holds(on(b,t),0).", Exact(0), Contains("table(t)"))
+    _check(constraint + "holds(samelocation(b,t),0).", Exact(0), Contains("table(t)"))
     _check(constraint, Exact(1), Contains("table(t)"))
 
 

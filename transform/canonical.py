@@ -55,7 +55,8 @@ def display(rule: AST) -> str:
 
 def checked_rules(text: str, origin: str) -> list[AST]:
     """The rules of a hand-written program (a golden 'asp'); directives are refused before
-    clingo's parser could follow an #include."""
+    clingo's parser could follow an #include.
+    """
     for directive in ("#include", "#script"):
         if directive in text:
             raise CompileError(f"{origin}: '{directive}' is not allowed in expected ASP")

@@ -83,7 +83,8 @@ class Translation:
 
 def _comment(text: str) -> str:
     """Text safe inside a % comment: no line breaks or control characters (a folder name
-    with a newline must not put a directive into a saved program)."""
+    with a newline must not put a directive into a saved program).
+    """
     return "".join(c if c.isprintable() else "?" for c in text)
 
 

@@ -23,8 +23,8 @@ from pathlib import Path
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError, RuleModuleError
 from kejia.transform.canonical import difference
-from kejia.transform.errors import CompileError
 from kejia.transform.engine import Transformer
+from kejia.transform.errors import CompileError
 from kejia.transform.ruleset import RuleSet, load_rules
 
 _CASE_KEYS = ("sentence", "asp", "error", "note")

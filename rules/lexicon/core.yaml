@@ -8,7 +8,8 @@
 #
 # Keys: nouns.<word>: {sort, plural, of, term, person}; adjectives.<word>: {predicate,
 # fluent}; names.<Name>: {sort, gender}; prepositions.<word>: {fluent, locative};
-# pronouns.<word>: {term | anaphor}; numbers.<word>: N.
+# pronouns.<word>: {term | anaphor: thing|person|things, gender}; numbers.<word>: N;
+# quantifiers.<word>: {kind: none|any|some, person}.
 lexicon: 1
 
 nouns:
@@ -35,8 +36,8 @@ nouns:
   bedroom: {}
   hallway: {}
   person: {plural: people, person: true}
-  man: {plural: men, person: true}
-  woman: {plural: women, person: true}
+  man: {plural: men, gender: male}
+  woman: {plural: women, gender: female}
   robot: {term: agent}
   # Things to say or ask about are terms, not objects in the world.
   question: {}
@@ -99,19 +100,20 @@ pronouns:
   me: {term: user}              # the person who speaks
   yourself: {term: agent}
   it: {anaphor: thing}
-  him: {anaphor: person}
-  her: {anaphor: person}
-  them: {anaphor: thing}
+  him: {anaphor: person, gender: male}
+  her: {anaphor: person, gender: female}
+  them: {anaphor: things}        # the things named together before: "two cans", "X and Y"
 
 # "there is nothing on ...": quantifier words, retagged by the postlexer.
+# kind: none (nothing), any (only after 'not', or in a question), some (something).
 quantifiers:
-  nothing: none
-  anything: none               # only after "not": "there is not anything on ..."
-  nobody: none
-  anybody: none
-  something: some
-  someone: some
-  somebody: some
+  nothing: {kind: none}
+  anything: {kind: any}         # "there is not anything on ...", "Is anything on ...?"
+  nobody: {kind: none, person: true}
+  anybody: {kind: any, person: true}
+  something: {kind: some}
+  someone: {kind: some, person: true}
+  somebody: {kind: some, person: true}
 
 numbers:
   one: 1

@@ -62,8 +62,8 @@ nouns:
   counter: {}
   dishwasher: {}
   # people
-  girl: {person: true}
-  boy: {person: true}
+  girl: {gender: female}
+  boy: {gender: male}
 
 names:
   Alex: {}

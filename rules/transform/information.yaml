@@ -23,7 +23,10 @@ rules:
 
   - id: negative
     # The paper's case (ii): a 'not' on the main verb is handled like a negative
-    # imperative, as a constraint: the state must not hold at time 0.
+    # imperative, as a constraint: the state must not hold at time 0. Places read as
+    # in positive information, so "Jim is in the kitchen." and "Jim is not in the
+    # kitchen." contradict each other.
     match: {shape: [assertion/state, assertion/existence], polarity: negative}
+    prepositions: locative
     asp: |
       :- _fact(0), _restrictions.

@@ -70,3 +70,8 @@ cases:
   - sentence: Tom is at the fridge.
     asp: |
       holds(samelocation(X,Y),0) :- tom(X), fridge(Y).
+
+  - sentence: There is Jim in the kitchen.
+    note: a name is no new individual, so this is information about Jim
+    asp: |
+      holds(samelocation(X,Y),0) :- jim(X), kitchen(Y).

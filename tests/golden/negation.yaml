@@ -31,25 +31,38 @@ cases:
       :- holds(open(X),0), door(X).
 
   - sentence: Jim is not in the kitchen.
+    note: places read as in "Jim is in the kitchen." so the two contradict each other
     asp: |
-      :- holds(in(X,Y),0), jim(X), kitchen(Y).
+      :- holds(samelocation(X,Y),0), jim(X), kitchen(Y).
 
   - sentence: There is nothing on the table.
     note: (iii)
     asp: |
-      :- holds(on(X,Y),0), table(Y).
+      :- holds(samelocation(X,Y),0), table(Y).
 
   - sentence: There is not anything on the table.
     asp: |
-      :- holds(on(X,Y),0), table(Y).
+      :- holds(samelocation(X,Y),0), table(Y).
 
   - sentence: There is no can on the table.
     asp: |
-      :- holds(on(X,Y),0), can(X), table(Y).
+      :- holds(samelocation(X,Y),0), can(X), table(Y).
 
   - sentence: No can is on the table.
     asp: |
-      :- holds(on(X,Y),0), can(X), table(Y).
+      :- holds(samelocation(X,Y),0), can(X), table(Y).
+
+  - sentence: There is anything on the table.
+    error: "'anything' needs 'not' before it"
+
+  - sentence: There is not nothing on the table.
+    error: "'not' with 'nothing' is a double negation"
+
+  - sentence: No can will fall if it is on a table.
+    error: "'no …' or 'nothing' cannot be the subject of what happens"
+
+  - sentence: Nobody will fall if the door is open.
+    error: "cannot be the subject of what happens"
 
   - sentence: A can will not fall if it is on a table.
     asp: |

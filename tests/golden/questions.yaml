@@ -22,3 +22,7 @@ cases:
 
   - sentence: Is the door not open?
     error: "no transformation rule handles a negative question/yesno sentence"
+
+  - sentence: Is anything on the table?
+    asp: |
+      answer(yes) :- holds(samelocation(X,Y),0), table(Y).

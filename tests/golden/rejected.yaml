@@ -21,7 +21,19 @@ cases:
   - sentence: Put the book.
     error: "'put' does not fit here"
   - sentence: Give it to Jim.
-    error: "'it' has nothing to refer to in this sentence"
+    error: "'it' has nothing to refer to before it in this sentence"
+  - sentence: Put the book on it.
+    error: "'it' has nothing to refer to before it"
+  - sentence: What is on it?
+    error: "'it' has nothing to refer to before it"
+  - sentence: Fetch the can and put them on the table.
+    error: "'them' needs several things named before it"
+  - sentence: Jim of thing is in the living room.
+    error: "a name takes no 'of'"
+  - sentence: Is nothing on the table?
+    error: "a question cannot ask about 'nothing' or 'no …'"
+  - sentence: Where is no book?
+    error: "a question cannot ask about 'nothing'"
   - sentence: Open the red.
     error: "'red' is an adjective; a noun phrase ends with a noun"
   - sentence: The kitchen book is on the table.

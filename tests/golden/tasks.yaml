@@ -168,3 +168,32 @@ cases:
     asp: |
       goal :- holds(on(X,Y),lasttime), book(X), table(Y), kitchen(Z), holds(samelocation(Y,Z),0).
       :- not goal.
+
+  - sentence: Find Lucy and give Jim the book and tell her the time.
+    note: her agrees with Lucy (female in the lexicon), not with Jim
+    asp: |
+      goal :- holds(samelocation(agent,X),T), holds(samelocation(Y,Z),lasttime), holds(handempty,lasttime), holds(told(X,time),lasttime), lucy(X), jim(Y), book(Z).
+      :- not goal.
+
+  - sentence: Fetch two cans and put them on the table.
+    note: them is both cans
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), holds(on(X,Z),lasttime), holds(on(Y,Z),lasttime), can(X), can(Y), X < Y, table(Z).
+      :- not goal.
+
+  - sentence: Bring me the red can and the can.
+    note: a conjunct is not the antecedent of its sibling, so two cans are meant
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), red(X), can(X), can(Y).
+      :- not goal.
+
+  - sentence: Put the book in the box on the table.
+    note: the first phrase is the destination; the second says where the box is
+    asp: |
+      goal :- holds(in(X,Y),lasttime), book(X), box(Y), table(Z), holds(samelocation(Y,Z),0).
+      :- not goal.
+
+  - sentence: Put the red one on the table.
+    asp: |
+      goal :- holds(on(X,Y),lasttime), red(X), table(Y).
+      :- not goal.
