@@ -38,7 +38,6 @@ MISTAKES: dict[str, list[str]] = {
     ],
     "'then' needs an 'if' before it": [
         "Then open the door.",
-        "The book is on the table then open the door.",
     ],
     "two noun phrases in a row: is a verb, 'is' or 'and' missing?": [
         "The book the table.",
@@ -53,6 +52,15 @@ MISTAKES: dict[str, list[str]] = {
         "If the door is open, open the door.",
         "If the book is on the table, bring me the book.",
         "If the door is open then close the door.",
+    ],
+    "after 'is …', 'and' cannot join more: say it in two sentences, 'The book is red. The book "
+    "is heavy.'": [
+        "The book is red and heavy.",
+        "The can is small and red.",
+    ],
+    "a statement is about one thing: say 'The book is on the table. The cup is on the table.'": [
+        "The book and the cup are on the table.",
+        "Jim and Tom are in the kitchen.",
     ],
     "a determiner (the, a) needs a noun after it": [
         "Bring me the.",

@@ -101,8 +101,9 @@ class LexiconPostlex:
 
 
 def _counts(following: Token | None, lexicon: Lexicon) -> bool:
-    """'one' is a number before a noun or adjective ("one can"), a noun otherwise
-    ("the red one", "the red one on the table").
+    """Whether 'one' counts: before a noun or adjective ("one can"), not otherwise.
+
+    Otherwise it is a noun: "the red one", "the red one on the table".
     """
     if following is None or following.type != "WORD":
         return False
@@ -132,6 +133,7 @@ _TERMINAL_WORDS = {
     "PREP": "a preposition (on, in, to, from, …)",
     "WORD": "a noun, adjective or name",
     "NUMBER": "a number",
+    "INT": "a number",
     "PRONOUN": "a pronoun (me, it, him, her)",
     "NOTHING": "'nothing'",
     "SOMETHING": "'something'",
@@ -167,8 +169,9 @@ def grammar_text() -> str:
 
 
 def check_keywords(lexicon: Lexicon) -> None:
-    """Refuse lexicon words that are words of the grammar (``then``, ``is``): the lexer
-    reserves those, so such an entry could never be reached.
+    """Refuse lexicon words that are words of the grammar itself (``then``, ``is``).
+
+    The lexer reserves those, so such an entry could never be reached.
     """
     keywords = {m.group(1).lower() for m in
                 re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}

@@ -210,3 +210,15 @@ def test_empty_error_expectation_is_refused(tmp_path, capsys):
     suite.write_text('cases:\n  - sentence: Open the door.\n    error: ""\n', encoding="utf-8")
     code, _, err = run(capsys, "test", str(suite))
     assert code == 2 and "e.yaml:3" in err
+
+
+def test_a_closed_pipe_is_not_an_error(tmp_path):
+    corpus = tmp_path / "many.txt"
+    corpus.write_text("The book is on the table.\n" * 3000, encoding="utf-8")
+    process = subprocess.Popen([sys.executable, "-m", "kejia.workbench", "transform", "--file",
+                                str(corpus)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert process.stdout is not None and process.stderr is not None
+    process.stdout.readline()
+    process.stdout.close()  # like `| head -1`
+    stderr = process.stderr.read().decode()
+    assert process.wait(timeout=60) == 0 and "Traceback" not in stderr

@@ -160,3 +160,25 @@ def test_a_user_module_replaces_the_default_module_of_the_same_name(tmp_path):
 def test_missing_rules_folder(tmp_path):
     with pytest.raises(RuleModuleError, match="no such rules folder"):
         load_rules([tmp_path / "nowhere"])
+
+
+def test_engine_variable_names_are_refused_in_templates(tmp_path):
+    message = _load_error(tmp_path, **{"m.yaml": _module(asp="_fact(0) :- _restrictions, "
+                                                         "marked(R__1).")})
+    assert "has '__'" in message
+
+
+def test_arithmetic_in_templates_keeps_its_parentheses(tmp_path):
+    folder = _folder(tmp_path, **{"m.yaml": _module(
+        shape="conditional/rule", asp="_effect(T-(T-1)) :- _conditions(T), _restrictions.")})
+    [translation] = Transformer(load_rules([folder])).translate(
+        "A can will fall if it is on a table.")
+    assert "holds(falling(X),T-(T-1))" in translation.asp
+
+
+def test_auxiliary_names_differ_when_the_negated_content_differs(transformer):
+    texts = ["A box will fall if there is no red can on it.",
+             "A box will fall if there is no can on it."]
+    heads = [r.text.split(" :-")[0] for text in texts for t in transformer.translate(text)
+             for r in t.rules if r.provenance.auxiliary]
+    assert heads == ["red_can_on(X,T)", "can_on(X,T)"]

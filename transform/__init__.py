@@ -1,4 +1,1 @@
-"""The rule engine: loads rule modules, matches DRS shapes and instantiates ASP templates.
-
-The instantiated templates are clingo AST.
-"""
+"""The rule engine: loads rule modules, matches DRS shapes, fills ASP templates, validates."""

@@ -1,69 +1,17 @@
-"""Small constructors over clingo.ast, so the engine never builds ASP as strings."""
+"""clingo's parser and AST walking, for ASP read from disk.
+
+Templates, lexicon terms and the expected ASP of golden files are parsed here.
+"""
 
 from __future__ import annotations
 
 import re
 from collections.abc import Callable, Sequence
 
-import clingo
 from clingo import ast
 from clingo.ast import AST, ASTType
 
 from kejia.transform.errors import CompileError
-
-LOCATION = ast.Location(ast.Position("<lsnl>", 1, 1), ast.Position("<lsnl>", 1, 1))
-
-
-def located(name: str, line: int = 1) -> ast.Location:
-    """A location clingo reports in its messages (we use it to find the emitting rule)."""
-    position = ast.Position(name, line, 1)
-    return ast.Location(position, position)
-
-
-def const(name: str) -> AST:
-    """A constant term such as ``user``."""
-    return ast.SymbolicTerm(LOCATION, clingo.Function(name))
-
-
-def number(value: int) -> AST:
-    return ast.SymbolicTerm(LOCATION, clingo.Number(value))
-
-
-def var(name: str) -> AST:
-    return ast.Variable(LOCATION, name)
-
-
-def fun(name: str, args: Sequence[AST]) -> AST:
-    """A function term ``name(args)``; a constant when there are no arguments."""
-    if not args:
-        return const(name)
-    return ast.Function(LOCATION, name, list(args), 0)
-
-
-def atom(name: str, args: Sequence[AST]) -> AST:
-    return ast.SymbolicAtom(fun(name, args))
-
-
-def literal(name: str, args: Sequence[AST], negated: bool = False) -> AST:
-    sign = ast.Sign.Negation if negated else ast.Sign.NoSign
-    return ast.Literal(LOCATION, sign, atom(name, args))
-
-
-def holds(fluent: AST, time: AST, negated: bool = False) -> AST:
-    """``holds(F,T)``, the substrate's fluent literal."""
-    return literal("holds", [fluent, time], negated)
-
-
-def compare(left: AST, operator: int, right: AST) -> AST:
-    comparison = ast.Comparison(left, [ast.Guard(operator, right)])
-    return ast.Literal(LOCATION, ast.Sign.NoSign, comparison)
-
-
-def rule(head: AST | None, body: Sequence[AST], location: ast.Location = LOCATION) -> AST:
-    """A rule; a head of None makes an integrity constraint."""
-    if head is None:
-        head = ast.Literal(location, ast.Sign.NoSign, ast.BooleanConstant(False))
-    return ast.Rule(location, head, list(body))
 
 
 class AspSyntaxError(CompileError):
@@ -114,28 +62,3 @@ def has_external_call(node: AST) -> bool:
 
     walk(node, visit)
     return bool(found)
-
-
-def variables(node: AST) -> list[str]:
-    """Variable names in `node`, in order of first appearance."""
-    names: list[str] = []
-
-    def visit(item: AST) -> None:
-        if item.ast_type == ASTType.Variable and item.name not in names and item.name != "_":
-            names.append(item.name)
-
-    walk(node, visit)
-    return names
-
-
-class _Substitute(ast.Transformer):
-    def __init__(self, mapping: dict[str, AST]) -> None:
-        self.mapping = mapping
-
-    def visit_Variable(self, node: AST) -> AST:  # noqa: N802 - clingo's visitor naming
-        return self.mapping.get(node.name, node)
-
-
-def substitute(node: AST, mapping: dict[str, AST]) -> AST:
-    """Replace variables by terms."""
-    return _Substitute(mapping)(node)

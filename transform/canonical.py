@@ -54,8 +54,9 @@ def display(rule: AST) -> str:
 
 
 def checked_rules(text: str, origin: str) -> list[AST]:
-    """The rules of a hand-written program (a golden 'asp'); directives are refused before
-    clingo's parser could follow an #include.
+    """The rules of a hand-written program (a golden 'asp').
+
+    Directives are refused before clingo's parser could follow an #include.
     """
     for directive in ("#include", "#script"):
         if directive in text:

@@ -82,8 +82,9 @@ class Translation:
 
 
 def _comment(text: str) -> str:
-    """Text safe inside a % comment: no line breaks or control characters (a folder name
-    with a newline must not put a directive into a saved program).
+    """Text safe inside a % comment: no line breaks or control characters.
+
+    A folder name with a newline must not put a directive into a saved program.
     """
     return "".join(c if c.isprintable() else "?" for c in text)
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from kejia.grammar.drs import DRS, Atom, Box, Condition, Happening, Implication, Negation, Task
 from kejia.grammar.lexicon import Lexicon
-from kejia.transform import terms as _ast
+from kejia.transform import terms
 from kejia.transform.errors import CompileError
 from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.terms import BodyItem, Lit, Rule, Term, Var
@@ -64,17 +64,17 @@ class Interpretation:
                 self.words[atom.word] = pronoun.source
                 return self.compiled.pronoun_term(atom.word)
             if atom.kind == "about":
-                return _ast.fun("about", [self.term(atom.args[1])])
+                return terms.fun("about", [self.term(atom.args[1])])
             if atom.kind == "count":
                 sort = self.lexicon.nouns[atom.word].sort or atom.word
                 fluent = self.lexicon.prepositions[atom.extra].fluent
-                return _ast.fun("how_many", [_ast.const(sort), _ast.const(fluent),
+                return terms.fun("how_many", [terms.const(sort), terms.const(fluent),
                                              self.term(atom.args[1])])
             if atom.kind == "noun" and self.lexicon.nouns[atom.word].term is not None:
                 return self._noun_term(referent, atom)
         if self.skolem and referent in self.drs.new:
-            return _ast.const(self._skolem_name(referent))
-        return _ast.var(f"R__{referent[1:]}")
+            return terms.const(self._skolem_name(referent))
+        return terms.var(f"R__{referent[1:]}")
 
     def _noun_term(self, referent: str, atom: Atom) -> Term:
         noun = self.lexicon.nouns[atom.word]
@@ -82,11 +82,11 @@ class Interpretation:
         of = next((a.args[1] for a in self._atoms_about.get(referent, ()) if a.kind == "of"),
                   None)
         template = self.compiled.noun_term(noun.word)
-        needs_of = "Of" in _ast.variables(template)
+        needs_of = "Of" in terms.variables(template)
         if needs_of and of is None:
             raise CompileError(f"{self.drs.text}: '{noun.word}' needs 'of …' (the {noun.word} "
                                f"of what?) [{noun.source}]")
-        return _ast.substitute(template, {"Of": self.term(of)} if of else {})
+        return terms.substitute(template, {"Of": self.term(of)} if of else {})
 
     def _skolem_name(self, referent: str) -> str:
         """``red_can_1``: the description and the referent's place among the new ones.
@@ -115,17 +115,17 @@ class Interpretation:
         if atom.kind == "noun":
             noun = self.lexicon.nouns[atom.word]
             self.words[noun.word] = noun.source
-            return [] if noun.sort is None or noun.term else [_ast.literal(noun.sort, t)]
+            return [] if noun.sort is None or noun.term else [terms.literal(noun.sort, t)]
         if atom.kind == "name":
             name = self.lexicon.names[atom.word]
             self.words[name.word] = name.source
-            return [_ast.literal(name.sort, t)]
+            return [terms.literal(name.sort, t)]
         if atom.kind == "adjective":
             adjective = self.lexicon.adjectives[atom.word]
             self.words[adjective.word] = adjective.source
             if adjective.fluent:
-                return [_ast.holds(_ast.fun(adjective.predicate, t), time)]
-            return [_ast.literal(adjective.predicate, t)]
+                return [terms.holds(terms.fun(adjective.predicate, t), time)]
+            return [terms.literal(adjective.predicate, t)]
         if atom.kind == "of":
             noun = self.lexicon.nouns[atom.word]
             if noun.term is not None:
@@ -133,16 +133,16 @@ class Interpretation:
             if noun.of is None:
                 raise CompileError(f"{self.drs.text}: '{noun.word} of …': the lexicon gives "
                                    f"'{noun.word}' no 'of' relation [{noun.source}]")
-            return [_ast.literal(noun.of, t)]
+            return [terms.literal(noun.of, t)]
         if atom.kind == "relation":
             prep = self.lexicon.prepositions[atom.word]
             self.words[prep.word] = prep.source
             fluent = prep.locative if mode == "locative" else prep.fluent
-            return [_ast.holds(_ast.fun(fluent, t), time)]
+            return [terms.holds(terms.fun(fluent, t), time)]
         if atom.kind == "distinct":
-            return [_ast.compare(t[0], "!=", t[1])]
+            return [terms.compare(t[0], "!=", t[1])]
         if atom.kind == "ordered":
-            return [_ast.compare(a, "<", b) for a, b in zip(t, t[1:], strict=False)]
+            return [terms.compare(a, "<", b) for a, b in zip(t, t[1:], strict=False)]
         raise CompileError(f"{self.drs.text}: no interpretation for {atom}")
 
     def happening(self, happening: Happening, time: Term) -> Lit:
@@ -150,8 +150,8 @@ class Interpretation:
         verb = self.lexicon.verbs[happening.verb]
         self.words[verb.lemma] = happening.source
         state = self.compiled.state(verb.lemma, happening.sense)
-        fluent = _ast.substitute(state, {"Subject": self.term(happening.subject)})
-        return _ast.holds(fluent, time)
+        fluent = terms.substitute(state, {"Subject": self.term(happening.subject)})
+        return terms.holds(fluent, time)
 
     def is_static(self, atom: Atom) -> bool:
         """True for atoms no action changes (sorts, attributes, parts); false for fluents."""
@@ -175,7 +175,7 @@ class Interpretation:
             if self.skolem and set(atom.args) <= set(self.drs.new):
                 continue
             mode = "locative" if atom.kind == "relation" else None
-            result.extend(self.literals(atom, _ast.number(0), mode))
+            result.extend(self.literals(atom, terms.number(0), mode))
         return _dedupe(result)
 
     def _restriction_atoms(self) -> Iterable[Atom]:
@@ -197,7 +197,7 @@ class Interpretation:
         for atom in _all_atoms(self.drs.box):
             if not atom.claim and set(atom.args) <= set(self.drs.new) \
                     and atom.kind not in ("ordered", "distinct"):
-                facts.extend(self.literals(atom, _ast.number(0)))
+                facts.extend(self.literals(atom, terms.number(0)))
         return facts
 
     def facts(self, time: Term) -> list[BodyItem]:
@@ -251,9 +251,9 @@ class Interpretation:
             own_time = time
             if sense.time == "any":
                 self._fresh_time += 1
-                own_time = _ast.var(f"T__{self._fresh_time}")
+                own_time = terms.var(f"T__{self._fresh_time}")
             for fluent, negated in self._role_instances(task, self.compiled.goals(task)):
-                result.append(_ast.holds(fluent, time if negated else own_time, negated))
+                result.append(terms.holds(fluent, time if negated else own_time, negated))
         return _dedupe(result)
 
     def actions(self, time: Term) -> list[BodyItem]:
@@ -263,12 +263,12 @@ class Interpretation:
             action = self.compiled.action(task)
             self.words[task.verb] = task.source
             if action is None:
-                result.extend(_ast.holds(fluent, time, negated)
+                result.extend(terms.holds(fluent, time, negated)
                               for fluent, negated in self._role_instances(
                                   task, self.compiled.goals(task)))
                 continue
             for term, _negated in self._role_instances(task, [(action, False)]):
-                result.append(_ast.literal("occurs", [term, time]))
+                result.append(terms.literal("occurs", [term, time]))
         return _dedupe(result)
 
     def _role_instances(self, task: Task, templates: list[tuple[Term, bool]]):  # noqa: ANN202
@@ -277,12 +277,12 @@ class Interpretation:
             combos = [{**c, role.capitalize(): self.term(r)} for c in combos for r in referents]
         for template, negated in templates:
             for combo in combos:
-                yield _ast.substitute(template, combo), negated
+                yield terms.substitute(template, combo), negated
 
     def answer(self) -> Term:
         """The term an answer names: the questioned referent, or ``yes`` for yes/no."""
         if self.drs.questioned is None:
-            return _ast.const("yes")
+            return terms.const("yes")
         return self.term(self.drs.questioned)
 
     # --- negation as failure ------------------------------------------------------
@@ -306,26 +306,33 @@ class Interpretation:
         if not box.referents and len(literals) == 1:
             return _negate(literals[0])
         local = {term.name for r in box.referents if isinstance(term := self.term(r.name), Var)}
-        shared = [v for v in _ast.variables(_ast.rule(None, literals)) if v not in local]
-        args = [_ast.var(v) for v in shared]
+        shared = [v for v in terms.variables(terms.rule(None, literals)) if v not in local]
+        args = [terms.var(v) for v in shared]
         name = self._aux_name(box, fluent_names)
-        self.aux_rules.append(_ast.rule(_ast.literal(name, args), literals))
-        return _ast.literal(name, args, negated=True)
+        self.aux_rules.append(terms.rule(terms.literal(name, args), literals))
+        return terms.literal(name, args, negated=True)
 
     def _aux_name(self, box: Box, fluents: list[str]) -> str:
-        """A readable name: ``something_on(U,T)`` (something is on U), ``on_table(X,T)``."""
+        """A name read off the negated content: ``something_on(U,T)``, ``on_table(X,T)``.
+
+        Different content never shares a name, across sentences too (``red_can_on``).
+        """
         local = {r.name: r for r in box.referents}
-        sorts = {a.args[0]: self.lexicon.nouns[a.word].sort for a in box.conditions
-                 if isinstance(a, Atom) and a.kind == "noun" and a.args[0] in local}
+        atoms = [a for a in box.conditions if isinstance(a, Atom)]
 
         def label(referent: str) -> str:
-            if sorts.get(referent):
-                return str(sorts[referent])
-            return "someone" if local[referent].phrase in ("nobody", "anybody") else "something"
+            words = [self.lexicon.adjectives[a.word].predicate for a in atoms
+                     if a.kind == "adjective" and a.args[0] == referent]
+            words += [self.lexicon.nouns[a.word].sort or "thing" for a in atoms
+                      if a.kind == "noun" and a.args[0] == referent]
+            quantifier = self.lexicon.quantifiers.get(local[referent].phrase)
+            if not words:
+                words = ["someone" if quantifier and quantifier.person else "something"]
+            return "_".join(words)
 
         parts = []
-        for atom in box.conditions:
-            if isinstance(atom, Atom) and atom.kind == "relation":
+        for atom in atoms:
+            if atom.kind == "relation":
                 fluent = self.lexicon.prepositions[atom.word].fluent
                 first, second = atom.args
                 if first in local:
@@ -334,6 +341,9 @@ class Interpretation:
                     parts.append(f"{fluent}_{label(second)}")
                 else:
                     parts.append(fluent)
+            elif atom.kind == "adjective" and atom.args[0] not in local:
+                parts.append(self.lexicon.adjectives[atom.word].predicate)
+        parts += [c.verb for c in box.conditions if isinstance(c, Happening)]
         base = "_and_".join(dict.fromkeys(parts)) or "_".join(dict.fromkeys(fluents)) or "holds"
         taken = {r.head.atom.name for r in self.aux_rules if r.head}
         name, index = base, 1

@@ -15,7 +15,7 @@ from clingo.ast import AST, ASTType
 from kejia.grammar._yaml import LineDict, LineList
 from kejia.transform import _ast
 from kejia.transform.errors import CompileError, RuleModuleError
-from kejia.transform.terms import Fn, Lit, Rule, rule_from_ast
+from kejia.transform.terms import Cmp, Fn, Lit, Rule, rule_from_ast, variables
 
 # slot name → (number of arguments, where it may stand, what it expands to)
 SLOTS: dict[str, tuple[int, str, str]] = {
@@ -178,9 +178,14 @@ def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[Ru
             raise fail(line, "'@' calls are not allowed in a template")
         _check_slots(statement, line, fail)
         try:
-            kept.append(_answer_slot(rule_from_ast(statement)))
+            rule = rule_from_ast(statement)
         except CompileError as error:
             raise fail(line, str(error)) from None
+        reserved = [name for name in variables(rule) if "__" in name]
+        if reserved:
+            raise fail(line, f"variable {reserved[0]} has '__', which the engine keeps for its "
+                       "own variables")
+        kept.append(_answer_slot(rule))
     if not kept:
         raise fail(first_line, "the template holds no rule")
     return tuple(kept)
@@ -201,7 +206,9 @@ def _answer_slot(rule: Rule) -> Rule:
         return term
 
     def literal(item):  # noqa: ANN001, ANN202
-        return Lit(convert(item.atom), item.negated) if isinstance(item, Lit) else item
+        if isinstance(item, Cmp):
+            return Cmp(convert(item.left), item.op, convert(item.right))
+        return Lit(convert(item.atom), item.negated)
 
     head = literal(rule.head) if rule.head is not None else None
     return Rule(head, tuple(literal(b) for b in rule.body))

@@ -60,7 +60,10 @@ class BinOp:
     right: Term
 
     def __str__(self) -> str:
-        return f"{self.left}{self.op}{self.right}"
+        def operand(term: Term) -> str:
+            return f"({term})" if isinstance(term, BinOp) else str(term)
+
+        return f"{operand(self.left)}{self.op}{operand(self.right)}"
 
 
 Term = Var | Fn | Num | BinOp
@@ -210,6 +213,8 @@ def term_from_ast(node: AST) -> Term:
     if kind == ASTType.Function:
         if node.external:
             raise CompileError("'@' calls are not allowed")
+        if not node.name:
+            raise CompileError(f"tuples are not allowed here: '{node}'")
         return Fn(node.name, tuple(term_from_ast(a) for a in node.arguments))
     if kind == ASTType.BinaryOperation and node.operator_type in (3, 4):
         return BinOp(term_from_ast(node.left), _OPERATORS[node.operator_type],

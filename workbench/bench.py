@@ -91,7 +91,7 @@ def bench_gpsr(transformer: Transformer, commands: list[str]) -> dict[str, Any]:
         except KejiaError as error:
             failures.append({"command": command, "error": str(error).splitlines()[0]})
             continue
-        heads = {r.text.split(" :-")[0] for t in translations for r in t.rules}
+        heads = {str(r.rule.head) for t in translations for r in t.rules if r.rule.head}
         if "goal" not in heads:
             failures.append({"command": command, "error": "no goal rule"})
     share = 1 - len(failures) / len(commands) if commands else 0.0

@@ -12,8 +12,9 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import NoReturn
 
-EXIT_OK, EXIT_NEGATIVE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, quiet_stdout
 
 
 def _add_rules_option(parser: argparse.ArgumentParser) -> None:
@@ -74,8 +75,8 @@ def _version() -> str:
         return "unknown"
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the CLI; returns (and exits with) the exit code."""
+def main(argv: Sequence[str] | None = None) -> NoReturn:
+    """Run the CLI and exit with its exit code (this function does not return)."""
     arguments = build_parser().parse_args(argv)
     from kejia.grammar.errors import KejiaError
 
@@ -87,8 +88,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("kejia: interrupted", file=sys.stderr)
         code = 130
-    except BrokenPipeError:
-        sys.stderr.close()
+    except BrokenPipeError:  # the reader of our output went away (| head): not an error
+        quiet_stdout()
         code = EXIT_OK
     except Exception as error:  # noqa: BLE001 - a bug must not show the user a traceback
         if os.environ.get("KEJIA_DEBUG"):

@@ -5,17 +5,16 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 from rich.console import Console
 
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError, SemanticError, UnknownWordError
-from kejia.transform.engine import Transformer
+from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
-
-EXIT_OK, EXIT_NEGATIVE, EXIT_BAD_INPUT = 0, 1, 2
+from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_OK, quiet_stdout
 
 # The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
 PAPER_SENTENCES = (
@@ -29,8 +28,17 @@ PAPER_SENTENCES = (
 )
 
 
+class _Console(Console):
+    """A rich console that leaves quietly when the reader of a pipe goes away (``| head``)."""
+
+    def on_broken_pipe(self) -> None:
+        """Stop writing and exit 0: a closed pipe is not a negative answer."""
+        quiet_stdout()
+        raise SystemExit(EXIT_OK)
+
+
 def _console(stderr: bool = False, wrap: bool = False) -> Console:
-    return Console(stderr=stderr, highlight=False, soft_wrap=not wrap)
+    return _Console(stderr=stderr, highlight=False, soft_wrap=not wrap)
 
 
 def _transformer(arguments: argparse.Namespace) -> Transformer:
@@ -82,32 +90,41 @@ def _where(origin: str, number: int, error: KejiaError) -> str:
     return f"{origin}:{number}: {error}"
 
 
-def run_transform(arguments: argparse.Namespace) -> int:
-    """Print the ASP of each sentence (or its error); exit 2 when any sentence failed."""
-    transformer = _transformer(arguments)
-    out, err = _console(), _console(stderr=True)
+def _each_sentence(arguments: argparse.Namespace, convert: Callable[[str], list[Any]],
+                   show: Callable[[Any], None], as_json: Callable[[Any], dict[str, Any]]) -> int:
+    """Convert every sentence, printing each result or error; 2 when any sentence failed."""
+    err = _console(stderr=True)
     failed = total = 0
     for origin, number, sentence in _lines(arguments):
         total += 1
         try:
-            translations = transformer.translate(sentence)
+            results = convert(sentence)
         except KejiaError as error:
             failed += 1
             if arguments.json:
                 print(json.dumps({"line": number, "sentence": sentence, "ok": False,
-                                  "error": _error_json(error)}), flush=False)
+                                  "error": _error_json(error)}))
             else:
-                err.print(_where(origin, number, error), markup=False)
+                err.print(_where(origin, number, error), markup=False, soft_wrap=True)
             continue
-        for translation in translations:
+        for result in results:
             if arguments.json:
-                print(json.dumps({"line": number, **translation.to_json()}))
+                print(json.dumps({"line": number, **as_json(result)}))
             else:
-                out.print(translation.text(), markup=False)
-                out.print()
+                show(result)
     if arguments.file is not None and failed:
         err.print(f"{failed} of {total} sentences failed", markup=False)
     return EXIT_BAD_INPUT if failed else EXIT_OK
+
+
+def run_transform(arguments: argparse.Namespace) -> int:
+    """Print the ASP of each sentence (or its error); exit 2 when any sentence failed."""
+    transformer = _transformer(arguments)
+
+    def show(translation: Translation) -> None:
+        print(translation.text(), end="\n\n")
+
+    return _each_sentence(arguments, transformer.translate, show, Translation.to_json)
 
 
 def run_parse(arguments: argparse.Namespace) -> int:
@@ -115,25 +132,9 @@ def run_parse(arguments: argparse.Namespace) -> int:
     from kejia.workbench.render import drs_panel
 
     transformer = _transformer(arguments)
-    out, err = _console(wrap=True), _console(stderr=True)
-    failed = 0
-    for origin, number, sentence in _lines(arguments):
-        try:
-            structures = transformer.drs(sentence)
-        except KejiaError as error:
-            failed += 1
-            if arguments.json:
-                print(json.dumps({"line": number, "sentence": sentence, "ok": False,
-                                  "error": _error_json(error)}))
-            else:
-                err.print(_where(origin, number, error), markup=False)
-            continue
-        for drs in structures:
-            if arguments.json:
-                print(json.dumps({"line": number, "ok": True, **drs.to_json()}))
-            else:
-                out.print(drs_panel(drs))
-    return EXIT_BAD_INPUT if failed else EXIT_OK
+    out = _console(wrap=True)
+    return _each_sentence(arguments, transformer.drs, lambda drs: out.print(drs_panel(drs)),
+                          lambda drs: {"ok": True, **drs.to_json()})
 
 
 def run_demo(arguments: argparse.Namespace) -> int:

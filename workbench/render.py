@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-from rich.console import Console, Group, RenderableType
+from rich.console import Group, RenderableType
 from rich.panel import Panel
 from rich.syntax import Syntax
 from rich.text import Text
 
 from kejia.grammar.drs import DRS, Atom, Box, Happening, Implication, Negation, Task
-from kejia.transform.engine import Translation
 
 
 def drs_panel(drs: DRS) -> Panel:
@@ -65,8 +64,3 @@ def _condition(condition: object, drs: DRS) -> RenderableType:
 def asp_syntax(text: str) -> Syntax:
     """ASP with Prolog highlighting (close enough: %, :-, variables)."""
     return Syntax(text, "prolog", theme="ansi_dark", background_color="default", word_wrap=True)
-
-
-def print_translation(console: Console, translation: Translation) -> None:
-    """Print a translation's ASP, with its provenance comments, highlighted."""
-    console.print(asp_syntax(translation.text()))
