@@ -78,7 +78,6 @@ class Happening:
     sense: int
     subject: str
     source: str
-    claim: bool = True
 
     def __str__(self) -> str:
         return f"{self.verb}({self.subject})"

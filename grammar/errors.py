@@ -30,14 +30,22 @@ class LsnlSyntaxError(KejiaError, ValueError):
         context: str = "",
         expected: tuple[str, ...] = (),
         hint: str = "",
+        width: int = 1,
     ) -> None:
         self.line = line
         self.column = column
         self.context = context
         self.expected = expected
         self.hint = hint
+        self.width = width
         self.reason = message
         super().__init__(self._render())
+
+    def with_context(self, text: str) -> LsnlSyntaxError:
+        """The same error with the caret context drawn from the whole input `text`."""
+        return type(self)(self.reason, line=self.line, column=self.column,
+                          context=caret(text, self.line, self.column, self.width),
+                          expected=self.expected, hint=self.hint, width=self.width)
 
     def _render(self) -> str:
         parts = [f"{self.line}:{self.column}: {self.reason}" if self.line else self.reason]
@@ -48,6 +56,15 @@ class LsnlSyntaxError(KejiaError, ValueError):
         if self.hint:
             parts.append(self.hint)
         return "\n".join(parts)
+
+
+def caret(text: str, line: int, column: int, width: int = 1) -> str:
+    """The input line `line` with a caret under columns `column` … `column + width - 1`."""
+    if not line:
+        return ""
+    lines = text.splitlines() or [""]
+    shown = lines[min(line, len(lines)) - 1]
+    return f"  {shown}\n  {' ' * (column - 1)}{'^' * max(1, width)}"
 
 
 class UnknownWordError(LsnlSyntaxError):

@@ -17,7 +17,7 @@ from importlib import resources
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
-from kejia.grammar.errors import LsnlSyntaxError, RuleModuleError, UnknownWordError
+from kejia.grammar.errors import LsnlSyntaxError, RuleModuleError, UnknownWordError, caret
 from kejia.grammar.lexicon import Lexicon
 
 MAX_TEXT = 10_000
@@ -97,7 +97,8 @@ class LexiconPostlex:
                 if suggestions else
                 "add it to a lexicon file (nouns:, adjectives:, names:, verbs:) under --rules DIR")
         raise UnknownWordError(f"unknown word '{token.value}'", line=token.line or 0,
-                               column=token.column or 0, context=str(token.value), hint=hint)
+                               column=token.column or 0, hint=hint, width=len(token.value))
+
 
 
 def _counts(following: Token | None, lexicon: Lexicon) -> bool:
@@ -119,12 +120,10 @@ def _suggest(word: str, vocabulary: set[str], lexicon: Lexicon) -> list[str]:
 
 
 def _caret(text: str, token: Token | UnexpectedInput) -> str:
-    line_no = getattr(token, "line", 1) or 1
+    line = getattr(token, "line", 1) or 1
     column = getattr(token, "column", 1) or 1
-    lines = text.splitlines() or [""]
-    line = lines[min(line_no, len(lines)) - 1] if lines else ""
-    width = max(1, len(str(getattr(token, "value", " ") or " "))) if isinstance(token, Token) else 1
-    return f"  {line}\n  {' ' * (column - 1)}{'^' * width}"
+    width = len(str(token.value)) if isinstance(token, Token) else 1
+    return caret(text, line, column, width)
 
 
 # What the user sees instead of terminal names.
@@ -210,9 +209,7 @@ class LsnlParser:
         try:
             return self.lark.parse(text)
         except UnknownWordError as error:
-            token = Token("WORD", error.context, line=error.line, column=error.column)
-            raise UnknownWordError(error.reason, line=error.line, column=error.column,
-                                   context=_caret(text, token), hint=error.hint) from None
+            raise error.with_context(text) from None
         except UnexpectedInput as error:
             raise self._explain(text, error) from None
 

@@ -27,7 +27,7 @@ from kejia.grammar.drs import (
     Referent,
 )
 from kejia.grammar.drs import Task as TaskCondition
-from kejia.grammar.errors import SemanticError
+from kejia.grammar.errors import SemanticError, caret
 from kejia.grammar.lexicon import Lexicon, Name, Noun, Sense, Verb
 
 _DEFINITE = {"the", "your", "my"}
@@ -148,10 +148,8 @@ class SentenceBuilder:
     def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError:
         """A semantic error at the node, with its source line and a caret under its words."""
         line, column, width = _position(node)
-        lines = self.text.splitlines() or [""]
-        source_line = lines[min(line, len(lines)) - 1] if line else ""
-        caret = f"  {source_line}\n  {' ' * (column - 1)}{'^' * max(1, width)}" if line else ""
-        return SemanticError(message, line=line, column=column, context=caret, hint=hint)
+        return SemanticError(message, line=line, column=column, hint=hint, width=width,
+                             context=caret(self.text, line, column, width))
 
     def words_of(self, node: Tree | Token) -> str:
         """The words of the sentence a node covers, with spacing normalised."""

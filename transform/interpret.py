@@ -92,7 +92,7 @@ class Interpretation:
         """``red_can_1``: the description and the referent's place among the new ones.
 
         Predictable, so a person can write it in a golden file; two sentences that each
-        introduce "a red can" name it alike, and the knowledge base tells them apart.
+        introduce "a red can" name it alike (a knowledge base that gathers sentences must rename).
         """
         stem = self._skolem_stem(referent)
         same = [r for r in self.drs.new if self._skolem_stem(r) == stem]
@@ -202,10 +202,7 @@ class Interpretation:
 
     def facts(self, time: Term) -> list[BodyItem]:
         """What the sentence claims: for a negative sentence, what it denies."""
-        conditions = self.drs.box.conditions
-        if self.unit.polarity == "negative":
-            conditions = tuple(c for n in conditions if isinstance(n, Negation)
-                               for c in n.box.conditions)
+        conditions = self._denied_or_claimed(self.drs.box.conditions)
         result: list[BodyItem] = []
         for condition in conditions:
             if isinstance(condition, Atom) and condition.claim:
@@ -229,11 +226,7 @@ class Interpretation:
 
     def effects(self, time: Term) -> list[BodyItem]:
         """What a conditional concludes (for a negative one, what must not hold)."""
-        consequent = _implication(self.drs).consequent
-        conditions: Iterable[Condition] = consequent.conditions
-        if self.unit.polarity == "negative":
-            conditions = [c for n in consequent.conditions if isinstance(n, Negation)
-                          for c in n.box.conditions]
+        conditions = self._denied_or_claimed(_implication(self.drs).consequent.conditions)
         result: list[BodyItem] = []
         for condition in conditions:
             if isinstance(condition, Happening):
@@ -241,6 +234,12 @@ class Interpretation:
             elif isinstance(condition, Atom):
                 result.extend(self.literals(condition, time))
         return result
+
+    def _denied_or_claimed(self, conditions: Iterable[Condition]) -> list[Condition]:
+        """The conditions themselves, or for a negative unit those under its 'not'."""
+        if self.unit.polarity != "negative":
+            return list(conditions)
+        return [c for n in conditions if isinstance(n, Negation) for c in n.box.conditions]
 
     def goals(self, time: Term) -> list[BodyItem]:
         """Each positive task's goal fluents, with its roles filled."""

@@ -39,7 +39,6 @@ class RuleSet:
 
     lexicon: Lexicon
     modules: tuple[Module, ...]
-    folders: tuple[str, ...]
 
     @cached_property
     def parser(self) -> LsnlParser:
@@ -80,7 +79,7 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
         modules = {**layer, **{k: v for k, v in modules.items() if k not in layer}}
     check_lexicon(lexicon)
     check_keywords(lexicon)
-    ruleset = RuleSet(lexicon, tuple(modules.values()), tuple(display_path(f) for f in folders))
+    ruleset = RuleSet(lexicon, tuple(modules.values()))
     ruleset.compiled  # noqa: B018 - compile the lexicon's ASP now, so errors show at load
     return ruleset
 
