@@ -56,6 +56,22 @@ def build_parser() -> argparse.ArgumentParser:
     test.add_argument("-q", "--quiet", action="store_true", help="show failures only")
     _add_rules_option(test)
 
+    plan = verbs.add_parser("plan", help="plan a task in a world (shortest sequential plan)")
+    plan.add_argument("task", help="the task, e.g. \"Fetch two beers from the dining room.\"")
+    plan.add_argument("--world", type=Path, required=True,
+                      help="a world file, or an example folder holding world.yaml")
+    plan.add_argument("--teach", action="append", default=[], metavar="SENTENCE",
+                      help="knowledge to use (repeatable), e.g. a causal rule")
+    plan.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
+    plan.add_argument("--time-limit", type=float, default=10.0, help="seconds of solving (10)")
+    plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
+    _add_rules_option(plan)
+
+    world = verbs.add_parser("world", help="show a world file as ASP facts")
+    world.add_argument("action", choices=["show"])
+    world.add_argument("path", type=Path, help="a world file or an example folder")
+    world.add_argument("--json", action="store_true", help="print the world as JSON")
+
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli"])
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")

@@ -14,7 +14,7 @@ from rich.console import Console
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError, SemanticError, UnknownWordError
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
-from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_OK, quiet_stdout
+from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK, quiet_stdout
 
 # The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
 PAPER_SENTENCES = (
@@ -171,3 +171,49 @@ def run_bench(arguments: argparse.Namespace) -> int:
     from kejia.workbench import bench
 
     return bench.run(arguments)
+
+
+def run_plan(arguments: argparse.Namespace) -> int:
+    """Plan the task in the world with the taught sentences; 0 plan, 1 none, 2 bad input."""
+    from kejia.kb.world import load_world
+    from kejia.planner.compose import compose
+    from kejia.planner.incremental import IncrementalPlanner
+
+    if not 0 <= arguments.max_steps <= 200:
+        raise KejiaError("--max-steps is a whole number from 0 to 200")
+    if not 0 < arguments.time_limit <= 3600:
+        raise KejiaError("--time-limit is a number of seconds from 0 to 3600")
+    transformer = _transformer(arguments)
+    world = load_world(arguments.world)
+    taught = [t for sentence in arguments.teach for t in transformer.translate(sentence)]
+    task = transformer.translate(arguments.task)
+    if not any(t.drs.mood == "command" for t in task):
+        raise KejiaError(f"{arguments.task!r} is not a task: give a command such as "
+                         "\"Bring me the book.\" (knowledge goes in --teach)")
+    planner = IncrementalPlanner(world, compose([*taught, *task]), arguments.max_steps,
+                                 arguments.time_limit)
+    result = planner.plan()
+    if arguments.json:
+        print(json.dumps(result.to_json()))
+    elif result.status == "plan":
+        print(f"plan of {len(result.steps)} steps ({result.time_s * 1000:.0f} ms):")
+        for step in result.steps:
+            print(f"  {step.t:>2}. {step.action}")
+        print("final state: " + " ".join(result.final_state))
+    else:
+        print(f"no plan: {result.reason}")
+    return EXIT_OK if result.status == "plan" else EXIT_NEGATIVE
+
+
+def run_world(arguments: argparse.Namespace) -> int:
+    """Print a world's facts (or its data as JSON)."""
+    from kejia.kb.world import load_world
+
+    world = load_world(arguments.path)
+    if arguments.json:
+        print(json.dumps({"schema": 1, "source": world.source, "rooms": world.rooms,
+                          "things": world.things, "facts": world.asp().splitlines()}))
+    else:
+        print(f"% {world.source}")
+        print(world.asp())
+    return EXIT_OK

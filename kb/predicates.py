@@ -1,0 +1,134 @@
+"""The world model's predicates: the Python ↔ ASP interface, declared once with clorm.
+
+Nowhere else does Python spell these predicate names. Sorts (``can(c1)``) and
+attributes (``red(c1)``) come from the world file's words and are simple predicates.
+"""
+
+from __future__ import annotations
+
+import clingo
+from clorm import ConstantField, IntegerField, Predicate, RawField, simple_predicate
+
+
+class Room(Predicate):
+    """``room(R)``: a room of the home."""
+
+    name = ConstantField
+
+    class Meta:
+        name = "room"
+
+
+class Door(Predicate):
+    """``door(D)``: a door; whether it is open is the fluent ``open(D)``."""
+
+    name = ConstantField
+
+    class Meta:
+        name = "door"
+
+
+class Connects(Predicate):
+    """``connects(D,A,B)``: door D leads from room A to room B (both directions are facts)."""
+
+    door = ConstantField
+    source = ConstantField
+    target = ConstantField
+
+    class Meta:
+        name = "connects"
+
+
+class Located(Predicate):
+    """``located(X,R)``: a thing that never moves (furniture, a board's ends) stands in R."""
+
+    thing = ConstantField
+    room = ConstantField
+
+    class Meta:
+        name = "located"
+
+
+class Surface(Predicate):
+    """``surface(S)``: objects can be put on S."""
+
+    name = ConstantField
+
+    class Meta:
+        name = "surface"
+
+
+class Container(Predicate):
+    """``container(C)``: objects can be put in C."""
+
+    name = ConstantField
+
+    class Meta:
+        name = "container"
+
+
+class Portable(Predicate):
+    """``object(O)``: a thing the robot may move."""
+
+    name = ConstantField
+
+    class Meta:
+        name = "object"
+
+
+class Person(Predicate):
+    """``person(P)``: someone things can be handed to (the user is one)."""
+
+    name = ConstantField
+
+    class Meta:
+        name = "person"
+
+
+class Size(Predicate):
+    """``size(O,S)``: small things can be picked up (the paper's size(A, small))."""
+
+    thing = ConstantField
+    size = ConstantField
+
+    class Meta:
+        name = "size"
+
+
+class EndOf(Predicate):
+    """``endof(E,B)``: E is an end of board B (the substrate's built-in identifier)."""
+
+    end = ConstantField
+    board = ConstantField
+
+    class Meta:
+        name = "endof"
+
+
+class Hands(Predicate):
+    """``hands(N)``: how many things the robot can hold at once."""
+
+    count = IntegerField
+
+    class Meta:
+        name = "hands"
+
+
+class Holds(Predicate):
+    """``holds(F,T)``: fluent F holds at time T; the world file gives time 0."""
+
+    fluent = RawField
+    time = IntegerField
+
+    class Meta:
+        name = "holds"
+
+
+def sort(name: str, thing: str) -> Predicate:
+    """``name(thing)``: a sort or attribute from the world file (``can(c1)``, ``red(c1)``)."""
+    return simple_predicate(name, 1)(clingo.Function(thing))
+
+
+def fluent(name: str, *args: str) -> clingo.Symbol:
+    """A fluent term such as ``on(can1,table1)``."""
+    return clingo.Function(name, [clingo.Function(a) for a in args])

@@ -1,0 +1,254 @@
+"""The world model: a home described in a YAML world file (schema 1), as ASP facts.
+
+    schema: 1
+    rooms: [living_room, dining_room, kitchen]
+    doors:
+      - {between: [living_room, dining_room]}
+      - {id: kitchen_door, between: [dining_room, kitchen], closed: true}
+    robot: {at: living_room, hands: 2}
+    user: {at: living_room}                 # the person who speaks: "me"
+    people: [{id: jim, at: living_room}]
+    furniture:
+      - {id: table1, sort: table, at: dining_room}
+      - {id: board1, sort: board, at: dining_room,
+         ends: [{id: end1, sticking_out: true}, {id: end2}]}
+    objects:
+      - {id: can1, sort: can, color: red, size: small, on: table1}   # or in: C, at: ROOM
+    facts: ""                               # extra ASP facts (not read yet)
+
+Every thing also has its id as a sort (``kitchen_door(kitchen_door)``, as ``jim(jim)``),
+so "the kitchen door" finds the door with that id.
+
+A bad file (unknown room, an object in two places, a duplicate id, a YAML error)
+is a WorldError naming file:line.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from clorm import FactBase, Predicate
+
+from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar.errors import KejiaError
+from kejia.kb.predicates import (
+    Connects,
+    Container,
+    Door,
+    EndOf,
+    Hands,
+    Holds,
+    Located,
+    Person,
+    Portable,
+    Room,
+    Size,
+    Surface,
+    fluent,
+    sort,
+)
+
+_ID = re.compile(r"[a-z][a-z0-9_]*\Z")
+_KEYS = {
+    "world": ("schema", "rooms", "doors", "robot", "user", "people", "furniture", "objects",
+              "facts"),
+    "door": ("id", "between", "closed"),
+    "robot": ("at", "hands"),
+    "user": ("at",),
+    "person": ("id", "sort", "at"),
+    "furniture": ("id", "sort", "at", "container", "ends"),
+    "end": ("id", "sticking_out"),
+    "object": ("id", "sort", "color", "size", "on", "in", "at", "container"),
+}
+
+
+class WorldError(KejiaError):
+    """A world file that cannot be used; the message names file:line."""
+
+
+@dataclass
+class World:
+    """A loaded world: its facts, and what the file named, for messages and `world show`."""
+
+    source: str
+    facts: FactBase
+    rooms: list[str] = field(default_factory=list)
+    things: dict[str, str] = field(default_factory=dict)  # id → what it is
+    data: dict[str, Any] = field(default_factory=dict)
+
+    def asp(self) -> str:
+        """The facts as ASP text (sorted), e.g. for ``kejia world show``."""
+        return self.facts.asp_str(sorted=True)
+
+
+def world_path(path: Path) -> Path:
+    """A world file, or the world.yaml of an example folder."""
+    return path / "world.yaml" if path.is_dir() else path
+
+
+def load_world(path: Path) -> World:
+    """Read and check a world file (or an example folder holding world.yaml)."""
+    file = world_path(path)
+    if not file.is_file():
+        raise WorldError(f"{file}: no such world file (give a world.yaml or a folder with one)")
+    try:
+        document = load_yaml_file(file)
+    except KejiaError as error:
+        raise WorldError(str(error)) from None
+    return _Reader(str(file), document).read()
+
+
+class _Reader:
+    def __init__(self, source: str, document: Any) -> None:
+        self.source = source
+        self.document = document
+        self.facts: list[Predicate] = []
+        self.things: dict[str, str] = {}
+        self.rooms: list[str] = []
+
+    def fail(self, line: int, message: str) -> WorldError:
+        return WorldError(f"{self.source}:{line}: {message}")
+
+    def mapping(self, value: Any, line: int, kind: str) -> LineDict:
+        if not isinstance(value, LineDict):
+            raise self.fail(line, f"a {kind} is a mapping such as {{id: …, at: …}}")
+        for key in value:
+            if key not in _KEYS[kind]:
+                raise self.fail(value.line_of(key), f"unknown key {key!r} for a {kind}; known: "
+                                + ", ".join(_KEYS[kind]))
+        return value
+
+    def items(self, key: str) -> list[tuple[Any, int]]:
+        value = self.document.get(key)
+        if value is None:
+            return []
+        if not isinstance(value, LineList):
+            raise self.fail(self.document.line_of(key), f"'{key}' must be a list")
+        return list(zip(value, value.item_lines, strict=True))
+
+    def ident(self, value: Any, line: int, what: str) -> str:
+        if not isinstance(value, str) or not _ID.match(value):
+            raise self.fail(line, f"{what} must be a snake_case identifier (end_table), got "
+                            f"{value!r}")
+        return value
+
+    def new(self, value: Any, line: int, kind: str) -> str:
+        name = self.ident(value, line, f"a {kind} id")
+        if name in self.things:
+            raise self.fail(line, f"duplicate id {name!r} (already a {self.things[name]})")
+        self.things[name] = kind
+        return name
+
+    def room(self, value: Any, line: int) -> str:
+        name = self.ident(value, line, "a room")
+        if name not in self.rooms:
+            raise self.fail(line, f"unknown room {name!r}; rooms: {', '.join(self.rooms)}")
+        return name
+
+    def read(self) -> World:
+        document = self.mapping(self.document, 1, "world")
+        if document.get("schema") != 1:
+            raise self.fail(document.line_of("schema"), "this version reads 'schema: 1'")
+        for value, line in self.items("rooms"):
+            self.rooms.append(self.new(value, line, "room"))
+            self.facts += [Room(name=value), sort(value, value)]
+        if not self.rooms:
+            raise self.fail(document.line_of("rooms"), "a world needs at least one room")
+        self.read_doors()
+        self.read_agents(document)
+        self.read_furniture()
+        self.read_objects()
+        if document.get("facts"):
+            raise self.fail(document.line_of("facts"), "'facts' is not read yet: describe the "
+                            "world with the keys above")
+        return World(self.source, FactBase(self.facts), self.rooms, self.things, dict(document))
+
+    def read_doors(self) -> None:
+        for value, line in self.items("doors"):
+            spec = self.mapping(value, line, "door")
+            between = spec.get("between")
+            if not isinstance(between, list) or len(between) != 2:
+                raise self.fail(line, "'between' names two rooms: [living_room, kitchen]")
+            a, b = (self.room(r, line) for r in between)
+            name = self.new(spec.get("id", f"door_{a}_{b}"), line, "door")
+            self.facts += [Door(name=name), sort("door", name), sort(name, name),
+                           Connects(name, a, b), Connects(name, b, a)]
+            if not spec.get("closed", False):
+                self.facts.append(Holds(fluent=fluent("open", name), time=0))
+
+    def read_agents(self, document: LineDict) -> None:
+        robot = self.mapping(document.get("robot"), document.line_of("robot"), "robot")
+        self.facts.append(Holds(fluent=fluent("at", "agent", self.room(robot.get("at"),
+                                                                       robot.line)), time=0))
+        hands = robot.get("hands", 1)
+        if hands not in (1, 2):
+            raise self.fail(robot.line_of("hands"), "'hands' is 1 or 2")
+        self.facts.append(Hands(count=hands))
+        user = self.mapping(document.get("user"), document.line_of("user"), "user")
+        self.things["user"] = "person"
+        self.facts += [Person(name="user"), Holds(fluent=fluent("at", "user", self.room(
+            user.get("at"), user.line)), time=0)]
+        for value, line in self.items("people"):
+            spec = self.mapping(value, line, "person")
+            name = self.new(spec.get("id"), line, "person")
+            self.facts += [Person(name=name), sort(name, name), sort("person", name),
+                           Holds(fluent=fluent("at", name, self.room(spec.get("at"), line)),
+                                 time=0)]
+            if spec.get("sort"):
+                self.facts.append(sort(self.ident(spec["sort"], line, "a sort"), name))
+
+    def read_furniture(self) -> None:
+        for value, line in self.items("furniture"):
+            spec = self.mapping(value, line, "furniture")
+            name = self.new(spec.get("id"), line, "furniture")
+            room = self.room(spec.get("at"), line)
+            kind = self.ident(spec.get("sort", name), line, "a sort")
+            self.facts += [sort(kind, name), sort(name, name), Located(name, room)]
+            self.facts.append(Container(name=name) if spec.get("container") else
+                              Surface(name=name))
+            ends = spec.get("ends") or []
+            for end, end_line in zip(ends, _lines(ends), strict=True):
+                end_spec = self.mapping(end, end_line, "end")
+                end_name = self.new(end_spec.get("id"), end_line, "end")
+                self.facts += [sort("end", end_name), EndOf(end_name, name),
+                               Located(end_name, room), Surface(name=end_name)]
+                if end_spec.get("sticking_out"):
+                    self.facts.append(sort("sticking_out", end_name))
+
+    def read_objects(self) -> None:
+        placed: list[tuple[str, str, str, int]] = []
+        for value, line in self.items("objects"):
+            spec = self.mapping(value, line, "object")
+            name = self.new(spec.get("id"), line, "object")
+            kind = self.ident(spec.get("sort", name), line, "a sort")
+            size = self.ident(spec.get("size", "small"), line, "a size")
+            self.facts += [Portable(name=name), sort(kind, name), sort(name, name),
+                           Size(name, size), sort(size, name)]
+            if spec.get("color"):
+                self.facts.append(sort(self.ident(spec["color"], line, "a colour"), name))
+            if spec.get("container"):
+                self.facts.append(Container(name=name))
+            places = [key for key in ("on", "in", "at") if key in spec]
+            if len(places) != 1:
+                raise self.fail(line, f"object {name!r} must be in exactly one place (on: …, "
+                                f"in: … or at: ROOM), not {len(places)}")
+            how = places[0]
+            if how == "at":
+                self.facts.append(Holds(fluent=fluent("at", name, self.room(spec[how], line)),
+                                        time=0))
+                continue
+            target = self.ident(spec[how], line, "a place")
+            self.facts.append(Holds(fluent=fluent(how, name, target), time=0))
+            placed.append((name, how, target, line))
+        kinds = {"on": ("furniture", "end", "object"), "in": ("furniture", "object")}
+        for name, how, target, line in placed:  # places may be listed after the object
+            if self.things.get(target) not in kinds[how]:
+                raise self.fail(line, f"{name!r} is {how} {target!r}, which is no "
+                                f"{' or '.join(kinds[how])} of this world")
+
+
+def _lines(value: Any) -> list[int]:
+    return list(value.item_lines) if isinstance(value, LineList) else [0] * len(value)

@@ -1,0 +1,85 @@
+"""Composing taught knowledge and a task into the parts of an incremental program.
+
+The language pipeline emits the standalone form (``lasttime``, ``holds(F,T)``); the
+planner grounds one step at a time, so each rule goes where its time lives:
+
+- ``base``: information at time 0;
+- ``state(t)``: causal knowledge over ``holds(F,T)`` (and its auxiliaries), T := t;
+- ``step(t)``: prohibitions over ``occurs(A,T)``, T := t;
+- ``check(t)``: the goal, ``lasttime`` := t, ``goal`` := ``goal(t)``, and
+  ``:- query(t), not goal(t).`` in place of ``:- not goal.``
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from kejia.transform.engine import Translation
+from kejia.transform.terms import BodyItem, Cmp, Fn, Lit, Rule, Term, Var, substitute, variables
+
+STEP = Fn("t")
+
+
+@dataclass
+class Parts:
+    """Rules (as text) for each program part, and where each came from."""
+
+    base: list[str] = field(default_factory=list)
+    state: list[str] = field(default_factory=list)
+    step: list[str] = field(default_factory=list)
+    check: list[str] = field(default_factory=list)
+
+
+def _replace(term: Term, name: str, value: Term) -> Term:
+    if isinstance(term, Fn):
+        if term.name == name and not term.args:
+            return value
+        return Fn(term.name, tuple(_replace(a, name, value) for a in term.args))
+    return term
+
+
+def _item(item: BodyItem, name: str, value: Term) -> BodyItem:
+    if isinstance(item, Cmp):
+        return Cmp(_replace(item.left, name, value), item.op, _replace(item.right, name, value))
+    atom = _replace(item.atom, name, value)
+    assert isinstance(atom, Fn)
+    return Lit(atom, item.negated)
+
+
+def replace_constant(rule: Rule, name: str, value: Term) -> Rule:
+    """The rule with every constant `name` replaced by `value`."""
+    head = _item(rule.head, name, value) if rule.head is not None else None
+    assert head is None or isinstance(head, Lit)
+    return Rule(head, tuple(_item(b, name, value) for b in rule.body))
+
+
+def _mentions(rule: Rule, predicate: str) -> bool:
+    items = ([rule.head] if rule.head else []) + list(rule.body)
+    return any(isinstance(i, Lit) and i.atom.name == predicate for i in items)
+
+
+def _goal_rule(rule: Rule) -> Rule:
+    rule = replace_constant(rule, "lasttime", STEP)
+    rule = replace_constant(rule, "goal", Fn("goal", (STEP,)))
+    if rule.head is None:  # ":- not goal." → ":- query(t), not goal(t)."
+        return Rule(None, (Lit(Fn("query", (STEP,))), *rule.body))
+    return rule
+
+
+def compose(translations: list[Translation]) -> Parts:
+    """Place every rule of the translations into its program part."""
+    parts = Parts()
+    for translation in translations:
+        for emitted in translation.rules:
+            rule = emitted.rule
+            if _mentions(rule, "goal"):
+                parts.check.append(str(_goal_rule(rule)))
+            elif "T" in variables(rule):
+                timed = substitute(rule, {"T": STEP})
+                (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))
+            else:
+                parts.base.append(str(rule))
+    return parts
+
+
+__all__ = ["Parts", "compose", "replace_constant", "Var"]

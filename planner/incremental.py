@@ -1,0 +1,158 @@
+"""Incremental ASP planning with one long-lived clingo Control (multi-shot).
+
+As in clingo's ``examples/clingo/multishot/inc.py``: ground ``base`` and the state at
+time 0, then add one step at a time (``step(t)``, ``state(t)``, ``check(t)``) and solve
+with ``query(t)`` assumed true; the first horizon with an answer set gives a shortest
+sequential plan. Each solve is bounded in time and can be cancelled.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass, field
+from importlib import resources
+from typing import Any
+
+import clingo
+from clingo import ast
+
+from kejia.kb.world import World
+from kejia.planner.compose import Parts
+from kejia.transform.errors import CompileError
+
+INERTIAL = ("at", "on", "in", "holding", "with", "open", "pushed")
+
+
+class PlanningError(CompileError):
+    """The composed program could not be grounded or solved."""
+
+
+@dataclass(frozen=True)
+class Step:
+    """One action of a plan and the state after it."""
+
+    t: int
+    action: str
+    state: tuple[str, ...]
+
+
+@dataclass
+class PlanResult:
+    """A shortest plan, or why there is none within the horizon."""
+
+    status: str  # plan | unknown
+    steps: list[Step] = field(default_factory=list)
+    initial_state: tuple[str, ...] = ()
+    reason: str = ""
+    time_s: float = 0.0
+
+    @property
+    def final_state(self) -> tuple[str, ...]:
+        """The state after the last step (the initial state for an empty plan)."""
+        return self.steps[-1].state if self.steps else self.initial_state
+
+    def to_json(self) -> dict[str, Any]:
+        """The plan as schema-1 JSON (see the README)."""
+        return {"schema": 1, "status": self.status,
+                "steps": [{"t": s.t, "action": s.action} for s in self.steps],
+                "length": len(self.steps), "final_state": list(self.final_state),
+                "reason": self.reason or None, "time_s": round(self.time_s, 4)}
+
+
+def substrate_text() -> str:
+    """The substrate action descriptions shipped in rules/substrate/."""
+    return resources.files("kejia.rules").joinpath("substrate/household.lp").read_text("utf-8")
+
+
+class IncrementalPlanner:
+    """Plans for one world and one composed program, one horizon at a time."""
+
+    def __init__(self, world: World, parts: Parts, max_steps: int = 30,
+                 time_limit: float = 10.0) -> None:
+        self.max_steps = max_steps
+        self.time_limit = time_limit
+        self.messages: list[str] = []
+        self.control = clingo.Control(["--warn=none"], logger=self._log, message_limit=20)
+        self._cancel = threading.Event()
+        self._handle: clingo.SolveHandle | None = None
+        self._add(world, parts)
+
+    def _log(self, _code: clingo.MessageCode, message: str) -> None:
+        self.messages.append(message)
+
+    def _add(self, world: World, parts: Parts) -> None:
+        with ast.ProgramBuilder(self.control) as builder:
+            ast.parse_string(substrate_text(), builder.add)
+        self.control.add("base", [], world.asp())
+        self.control.add("base", [], "\n".join(parts.base))
+        self.control.add("state", ["t"], "\n".join(parts.state))
+        self.control.add("step", ["t"], "\n".join(parts.step))
+        self.control.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
+
+    def cancel(self) -> None:
+        """Stop the running solve (from another thread)."""
+        self._cancel.set()
+        if self._handle is not None:
+            self._handle.cancel()
+
+    def _ground(self, parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
+        try:
+            self.control.ground(parts)
+        except RuntimeError:
+            raise PlanningError("the planning program could not be grounded: "
+                                + "; ".join(m.strip() for m in self.messages)) from None
+
+    def plan(self) -> PlanResult:
+        """The shortest plan up to max_steps, or status unknown."""
+        start = time.perf_counter()
+        self._ground([("base", []), ("state", [clingo.Number(0)]),
+                      ("check", [clingo.Number(0)])])
+        for t in range(self.max_steps + 1):
+            if t > 0:
+                number = clingo.Number(t)
+                self._ground([("step", [number]), ("state", [number]), ("check", [number])])
+            query = clingo.Function("query", [clingo.Number(t)])
+            self.control.assign_external(query, True)
+            symbols = self._solve(start)
+            if symbols is not None:
+                return _result(symbols, t, time.perf_counter() - start)
+            if self._cancel.is_set() or time.perf_counter() - start > self.time_limit:
+                break
+            self.control.release_external(query)
+        elapsed = time.perf_counter() - start
+        horizon = t
+        why = ("cancelled" if self._cancel.is_set() else
+               f"no plan within {horizon} steps" if elapsed <= self.time_limit else
+               f"no plan found within the time limit of {self.time_limit:g} s "
+               f"({horizon} steps tried)")
+        return PlanResult("unknown", reason=why, time_s=elapsed)
+
+    def _solve(self, start: float) -> list[clingo.Symbol] | None:
+        remaining = max(0.01, self.time_limit - (time.perf_counter() - start))
+        with self.control.solve(yield_=True, async_=True) as handle:
+            self._handle = handle
+            if not handle.wait(remaining):
+                handle.cancel()
+                self._handle = None
+                return None
+            model = handle.model()
+            symbols = list(model.symbols(atoms=True)) if model is not None else None
+            self._handle = None
+            return symbols
+
+
+def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> PlanResult:
+    actions: dict[int, str] = {}
+    states: dict[int, list[str]] = {t: [] for t in range(length + 1)}
+    for symbol in symbols:
+        if symbol.name == "occurs" and len(symbol.arguments) == 2:
+            actions[symbol.arguments[1].number] = str(symbol.arguments[0])
+        elif (symbol.name == "holds" and len(symbol.arguments) == 2
+              and symbol.arguments[1].type == clingo.SymbolType.Number
+              and symbol.arguments[0].name in INERTIAL):
+            when = symbol.arguments[1].number
+            if when in states:
+                states[when].append(f"holds({symbol.arguments[0]})")
+    steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
+    return PlanResult("plan", steps, tuple(sorted(states[0])), time_s=elapsed)

@@ -1,0 +1,91 @@
+% The substrate symbolic language of a household robot: primitive actions with
+% preconditions, effects and inertia (after the paper's pick_up listing, section 3.2),
+% in a choice-rule encoding for incremental planning with clingo's multi-shot solving:
+%   state(t): what follows from the fluents at time t (where things are, samelocation,
+%             handempty, closed); grounded for t = 0 and for every step;
+%   step(t):  one action at step t, its preconditions at t-1, its effects and inertia.
+% World facts come from the world file (kb/world.py); goals from the task sentence.
+
+#program base.
+action(goto(R))         :- room(R).
+action(pick_up(O))      :- object(O).
+action(put_down(O))     :- object(O).
+action(put_on(O,S))     :- object(O), surface(S), O != S.
+action(put_in(O,C))     :- object(O), container(C), O != C.
+action(hand_over(O,P))  :- object(O), person(P).
+action(open(D))         :- door(D).
+action(close(D))        :- door(D).
+action(push(B))         :- button(B).
+
+#program state(t).
+time(t).
+place_of(X,R,t) :- holds(at(X,R),t).
+place_of(O,R,t) :- holds(on(O,S),t), located(S,R).
+place_of(O,R,t) :- holds(on(O,S),t), object(S), place_of(S,R,t).
+place_of(O,R,t) :- holds(in(O,C),t), located(C,R).
+place_of(O,R,t) :- holds(in(O,C),t), object(C), place_of(C,R,t).
+place_of(O,R,t) :- holds(holding(O),t), holds(at(agent,R),t).
+place_of(O,R,t) :- holds(with(O,P),t), holds(at(P,R),t).
+place_of(F,R,t) :- located(F,R).
+place_of(R,R,t) :- room(R).
+% samelocation: the paper's built-in identifier, here on the grid of rooms.
+holds(samelocation(X,Y),t) :- place_of(X,R,t), place_of(Y,R,t).
+busy(t) :- holds(holding(O),t).
+holds(handempty,t) :- not busy(t).
+holds(closed(D),t) :- door(D), not holds(open(D),t).
+
+#program step(t).
+1 { occurs(A,t) : action(A) } 1.
+
+% preconditions, on the state before the step
+:- occurs(goto(R),t), holds(at(agent,R),t-1).
+:- occurs(goto(R),t), holds(at(agent,Q),t-1), not open_way(Q,R,t-1).
+open_way(Q,R,t-1) :- connects(D,Q,R), holds(open(D),t-1).
+:- occurs(pick_up(O),t), not size(O,small).
+:- occurs(pick_up(O),t), holds(holding(O),t-1).
+:- occurs(pick_up(O),t), not holds(samelocation(agent,O),t-1).
+:- occurs(pick_up(O),t), holds(on(P,O),t-1).
+:- occurs(pick_up(O),t), hands(N), #count{ P : holds(holding(P),t-1) } >= N.
+:- occurs(put_down(O),t), not holds(holding(O),t-1).
+:- occurs(put_on(O,S),t), not holds(holding(O),t-1).
+:- occurs(put_on(O,S),t), not holds(samelocation(agent,S),t-1).
+:- occurs(put_in(O,C),t), not holds(holding(O),t-1).
+:- occurs(put_in(O,C),t), not holds(samelocation(agent,C),t-1).
+:- occurs(hand_over(O,P),t), not holds(holding(O),t-1).
+:- occurs(hand_over(O,P),t), not holds(samelocation(agent,P),t-1).
+:- occurs(open(D),t), holds(open(D),t-1).
+:- occurs(open(D),t), holds(at(agent,R),t-1), not connects(D,R,_).
+:- occurs(close(D),t), not holds(open(D),t-1).
+:- occurs(close(D),t), holds(at(agent,R),t-1), not connects(D,R,_).
+:- occurs(push(B),t), not holds(samelocation(agent,B),t-1).
+
+% effects
+holds(at(agent,R),t)   :- occurs(goto(R),t).
+holds(holding(O),t)    :- occurs(pick_up(O),t).
+holds(at(O,R),t)       :- occurs(put_down(O),t), holds(at(agent,R),t-1).
+holds(on(O,S),t)       :- occurs(put_on(O,S),t).
+holds(in(O,C),t)       :- occurs(put_in(O,C),t).
+holds(with(O,P),t)     :- occurs(hand_over(O,P),t).
+holds(open(D),t)       :- occurs(open(D),t).
+holds(pushed(B),t)     :- occurs(push(B),t).
+
+% what an action ends
+ends(at(agent,R),t)  :- occurs(goto(_),t), holds(at(agent,R),t-1).
+ends(on(O,S),t)      :- occurs(pick_up(O),t), holds(on(O,S),t-1).
+ends(in(O,C),t)      :- occurs(pick_up(O),t), holds(in(O,C),t-1).
+ends(at(O,R),t)      :- occurs(pick_up(O),t), holds(at(O,R),t-1).
+ends(with(O,P),t)    :- occurs(pick_up(O),t), holds(with(O,P),t-1).
+ends(holding(O),t)   :- occurs(put_down(O),t).
+ends(holding(O),t)   :- occurs(put_on(O,_),t).
+ends(holding(O),t)   :- occurs(put_in(O,_),t).
+ends(holding(O),t)   :- occurs(hand_over(O,_),t).
+ends(open(D),t)      :- occurs(close(D),t).
+
+% inertia: a fluent that no action ends goes on holding
+holds(at(X,R),t)    :- holds(at(X,R),t-1),    not ends(at(X,R),t).
+holds(on(O,S),t)    :- holds(on(O,S),t-1),    not ends(on(O,S),t).
+holds(in(O,C),t)    :- holds(in(O,C),t-1),    not ends(in(O,C),t).
+holds(holding(O),t) :- holds(holding(O),t-1), not ends(holding(O),t).
+holds(with(O,P),t)  :- holds(with(O,P),t-1),  not ends(with(O,P),t).
+holds(open(D),t)    :- holds(open(D),t-1),    not ends(open(D),t).
+holds(pushed(B),t)  :- holds(pushed(B),t-1).

@@ -1,0 +1,91 @@
+"""Incremental planning: shortest plans, one trip for related goals, doors and hands."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+from kejia.kb.world import load_world
+from kejia.planner.compose import compose
+from kejia.planner.incremental import IncrementalPlanner
+from kejia.workbench.cli import main
+
+EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "two_beers"
+
+
+def plan(transformer, world, task: str, teach: tuple[str, ...] = (), max_steps: int = 14):
+    translations = [t for s in (*teach, task) for t in transformer.translate(s)]
+    return IncrementalPlanner(world, compose(translations), max_steps).plan()
+
+
+def room_of(state: tuple[str, ...], thing: str) -> str | None:
+    """Where a thing is in a final state: on the floor, held, or with a person."""
+    facts = " ".join(state)
+    if found := re.search(rf"holds\(at\({thing},(\w+)\)\)", facts):
+        return found.group(1)
+    if found := re.search(rf"holds\(with\({thing},(\w+)\)\)", facts):
+        return room_of(state, found.group(1))
+    if f"holds(holding({thing}))" in facts:
+        return room_of(state, "agent")
+    return None
+
+
+def test_two_beers_in_one_trip(transformer):
+    world = load_world(EXAMPLE)
+    result = plan(transformer, world, "Fetch two beers from the dining room.")
+    actions = [s.action for s in result.steps]
+    assert result.status == "plan"
+    assert actions.count("goto(dining_room)") == 1  # one trip: both cans at once
+    assert room_of(result.final_state, "beer1") == room_of(result.final_state, "beer2") \
+        == "living_room"
+
+
+def test_the_plan_is_shortest(transformer):
+    world = load_world(EXAMPLE)
+    best = plan(transformer, world, "Fetch two beers from the dining room.")
+    shorter = plan(transformer, world, "Fetch two beers from the dining room.",
+                   max_steps=len(best.steps) - 1)
+    assert shorter.status == "unknown" and "no plan within" in shorter.reason
+
+
+def test_one_hand_means_two_trips(transformer, tmp_path):
+    text = (EXAMPLE / "world.yaml").read_text(encoding="utf-8").replace("hands: 2", "hands: 1")
+    (tmp_path / "world.yaml").write_text(text, encoding="utf-8")
+    result = plan(transformer, load_world(tmp_path), "Fetch two beers from the dining room.")
+    actions = [s.action for s in result.steps]
+    assert result.status == "plan" and actions.count("goto(dining_room)") == 2
+
+
+def test_a_closed_door_is_opened_on_the_way(transformer):
+    result = plan(transformer, load_world(EXAMPLE), "Go to the kitchen.")
+    actions = [s.action for s in result.steps]
+    assert actions.index("open(kitchen_door)") < actions.index("goto(kitchen)")
+
+
+def test_a_prohibition_shapes_the_plan(transformer):
+    result = plan(transformer, load_world(EXAMPLE), "Go to the kitchen.",
+                  teach=("Do not open the kitchen door.",), max_steps=8)
+    assert result.status == "unknown"
+
+
+def test_only_small_things_can_be_carried(transformer):
+    result = plan(transformer, load_world(EXAMPLE), "Bring me the fridge.", max_steps=8)
+    assert result.status == "unknown"
+
+
+def test_plan_cli_json_and_exit_codes(capsys):
+    with pytest.raises(SystemExit) as exited:
+        main(["plan", "--world", str(EXAMPLE), "--json", "Fetch two beers from the dining room."])
+    data = json.loads(capsys.readouterr().out)
+    assert exited.value.code == 0
+    assert data["schema"] == 1 and data["status"] == "plan" and data["length"] == 6
+    assert data["steps"][0] == {"t": 1, "action": "goto(dining_room)"}
+    with pytest.raises(SystemExit) as exited:
+        main(["plan", "--world", str(EXAMPLE), "--max-steps", "4", "Bring me the fridge."])
+    assert exited.value.code == 1 and "no plan" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as exited:
+        main(["plan", "--world", str(EXAMPLE), "The book is on the table."])
+    assert exited.value.code == 2 and "is not a task" in capsys.readouterr().err
