@@ -165,7 +165,10 @@ class SentenceBuilder:
         """The DRS of the sentence: its mood, kind, box and questioned referent."""
         node = self.tree
         kind, mood, questioned = "state", "assertion", None
-        if node.data == "statement":
+        if node.data == "statement" and node.children[0].data == "norm":
+            mood, kind = "conditional", "rule"  # a rule without 'if': at every time
+            self.norm(node.children[0])
+        elif node.data == "statement":
             clause = node.children[0]
             self.clause(clause, claim=True)
             if clause.data == "existential":
@@ -204,6 +207,32 @@ class SentenceBuilder:
         concluded = [c for c in main if not (isinstance(c, Atom) and not c.claim)]
         antecedent = Box(tuple(referents), tuple(restrictions + built["condition"].conditions))
         self.add(Implication(antecedent, Box((), tuple(concluded))))
+
+    def norm(self, node: Tree) -> None:
+        """``Nothing may fall.`` / ``The can may not fall.``: it must never happen.
+
+        Built as a conditional with an empty if-clause whose conclusion is negated, so
+        the causal module's negative rule makes it a constraint over every time.
+        """
+        subject, *rest = node.children
+        negated = _has(rest, "negation")
+        verb_token = _token(rest[-1])
+        verb = self.lexicon.verbs[verb_token.value]
+        index, sense = _state_sense(verb)
+        if sense is None:
+            raise self.fail(verb_token, f"'{verb.lemma}' is a task, not something that happens",
+                            "say 'Do not …' to forbid a task")
+        negative = self.negative_np(subject, negated)
+        if negative == negated:
+            raise self.fail(node, "'may' is understood in 'may not' and 'nothing may' only",
+                            "say what must never happen: 'Nothing may fall.'")
+        self.clause_start = len(self.order)
+        with self.sub_box(negated=False) as scope:
+            mention = self.noun_phrase(subject, core=True)
+        restrictions = [c for c in scope.conditions if isinstance(c, Atom)]
+        happenings = tuple(Happening(verb.lemma, index, n, sense.source) for n in mention.names)
+        never = Negation(Box((), happenings))
+        self.add(Implication(Box(tuple(scope.referents), tuple(restrictions)), Box((), (never,))))
 
     # --- clauses --------------------------------------------------------------------
     def clause(self, node: Tree, claim: bool) -> None:

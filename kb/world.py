@@ -207,9 +207,11 @@ class _Reader:
             room = self.room(spec.get("at"), line)
             kind = self.ident(spec.get("sort", name), line, "a sort")
             self.facts += [sort(kind, name), sort(name, name), Located(name, room)]
-            self.facts.append(Container(name=name) if spec.get("container") else
-                              Surface(name=name))
             ends = spec.get("ends") or []
+            if spec.get("container"):
+                self.facts.append(Container(name=name))
+            elif not ends:  # a board's places are its ends, not the board itself
+                self.facts.append(Surface(name=name))
             for end, end_line in zip(ends, _lines(ends), strict=True):
                 end_spec = self.mapping(end, end_line, "end")
                 end_name = self.new(end_spec.get("id"), end_line, "end")

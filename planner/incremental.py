@@ -129,17 +129,22 @@ class IncrementalPlanner:
         return PlanResult("unknown", reason=why, time_s=elapsed)
 
     def _solve(self, start: float) -> list[clingo.Symbol] | None:
+        """Solve the current horizon; the best model found in time, or None."""
         remaining = max(0.01, self.time_limit - (time.perf_counter() - start))
-        with self.control.solve(yield_=True, async_=True) as handle:
-            self._handle = handle
+        best: list[list[clingo.Symbol]] = []
+
+        def keep(model: clingo.Model) -> None:
+            best[:] = [list(model.symbols(atoms=True))]
+
+        handle = self.control.solve(on_model=keep, async_=True)
+        self._handle = handle
+        try:
             if not handle.wait(remaining):
                 handle.cancel()
-                self._handle = None
-                return None
-            model = handle.model()
-            symbols = list(model.symbols(atoms=True)) if model is not None else None
+            handle.get()
+        finally:
             self._handle = None
-            return symbols
+        return best[0] if best else None
 
 
 def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> PlanResult:

@@ -89,3 +89,28 @@ def test_plan_cli_json_and_exit_codes(capsys):
     with pytest.raises(SystemExit) as exited:
         main(["plan", "--world", str(EXAMPLE), "The book is on the table."])
     assert exited.value.code == 2 and "is not a task" in capsys.readouterr().err
+
+
+BALANCE = EXAMPLE.parent / "balance"
+FALLING = ("An object will fall if it is on the sticking-out end of a board and there is "
+           "nothing on the other end of the board.")
+
+
+def test_balance_board_without_the_taught_rule_takes_the_green_can_at_once(transformer):
+    result = plan(transformer, load_world(BALANCE), "Put the green can on the table.")
+    assert [s.action for s in result.steps] == ["pick_up(green_can)",
+                                                 "put_on(green_can,table1)"]
+
+
+def test_balance_board_after_teaching_moves_the_red_can_first(transformer):
+    result = plan(transformer, load_world(BALANCE), "Put the green can on the table.",
+                  teach=(FALLING, "Nothing may fall."))
+    assert [s.action for s in result.steps] == [
+        "pick_up(red_can)", "put_on(red_can,table1)", "pick_up(green_can)",
+        "put_on(green_can,table1)"]
+
+
+def test_the_falling_rule_alone_does_not_forbid_falling(transformer):
+    result = plan(transformer, load_world(BALANCE), "Put the green can on the table.",
+                  teach=(FALLING,))
+    assert len(result.steps) == 2  # the red can falls: nobody said it must not

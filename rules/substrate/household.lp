@@ -89,3 +89,12 @@ holds(holding(O),t) :- holds(holding(O),t-1), not ends(holding(O),t).
 holds(with(O,P),t)  :- holds(with(O,P),t-1),  not ends(with(O,P),t).
 holds(open(D),t)    :- holds(open(D),t-1),    not ends(open(D),t).
 holds(pushed(B),t)  :- holds(pushed(B),t-1).
+
+% Among the shortest plans, prefer putting things on surfaces to leaving them on the
+% floor or in someone's hands (the paper: give = "put down … at the location or hand
+% it over"); a low priority, so it never makes a plan longer.
+#minimize { 1@1,O,t : occurs(put_down(O),t) ; 1@1,O,P,t : occurs(hand_over(O,P),t) }.
+
+#program state(t).
+% An end of a board has room for one thing.
+:- holds(on(O1,E),t), holds(on(O2,E),t), endof(E,_), O1 < O2.

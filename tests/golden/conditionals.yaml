@@ -37,3 +37,19 @@ cases:
 
   - sentence: If the door is open, open the door.
     error: "a task cannot stand under 'if'"
+
+  - sentence: Nothing may fall.
+    note: a norm, a rule without 'if' whose conclusion is negated; at every time
+    asp: |
+      :- holds(falling(X),T).
+
+  - sentence: The red can may not fall.
+    asp: |
+      :- holds(falling(X),T), red(X), can(X).
+
+  - sentence: No can may fall.
+    asp: |
+      :- holds(falling(X),T), can(X).
+
+  - sentence: A can may fall.
+    error: "'may' is understood in 'may not' and 'nothing may' only"
