@@ -32,6 +32,7 @@ class Referent:
 
     name: str
     phrase: str
+    definite: bool = False  # "the can", "Jim": one thing the hearer can tell apart
 
 
 @dataclass(frozen=True)
@@ -145,7 +146,8 @@ class DRS:
 
 
 def _box_json(box: Box) -> dict[str, Any]:
-    return {"referents": [{"name": r.name, "phrase": r.phrase} for r in box.referents],
+    return {"referents": [{"name": r.name, "phrase": r.phrase, "definite": r.definite}
+                          for r in box.referents],
             "conditions": [_condition_json(c) for c in box.conditions]}
 
 

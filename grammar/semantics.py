@@ -131,13 +131,14 @@ class SentenceBuilder:
         """Add a condition to the box being built."""
         self.scope.conditions.append(condition)
 
-    def new_referent(self, phrase: str, head: str | None, **info: object) -> str:
+    def new_referent(self, phrase: str, head: str | None, definite: bool = False,
+                     **info: object) -> str:
         """Introduce a fresh referent ``xN`` in the current box; return its name."""
         if len(self.order) >= MAX_REFERENTS:
             raise self.fail(self.tree, f"this sentence names more than {MAX_REFERENTS} things",
                             "split it into several sentences")
         name = f"x{len(self.order) + 1}"
-        referent = Referent(name, phrase)
+        referent = Referent(name, phrase, definite)
         self.scope.referents.append(referent)
         self.referent_index[name] = referent
         self.infos[name] = _Info(name, head, **info)  # type: ignore[arg-type]
@@ -716,10 +717,11 @@ class SentenceBuilder:
                 raise self.fail(node, f"'other {phrase_text}': no {phrase_text} was named "
                                 "before it in this sentence")
         phrase = self.words_of(node)
+        definite = determiner in _DEFINITE and count == 1 and not other
         names = []
         for _ in range(count):
-            name = self.new_referent(phrase, key, person=person, core=core, term=term,
-                                     adjectives=frozenset(adjective_words), of=of,
+            name = self.new_referent(phrase, key, definite=definite, person=person, core=core,
+                                     term=term, adjectives=frozenset(adjective_words), of=of,
                                      gender=entry.gender)
             names.append(name)
             kind: AtomKind = "noun" if is_noun else "name"

@@ -52,6 +52,7 @@ from kejia.kb.predicates import (
 )
 
 _ID = re.compile(r"[a-z][a-z0-9_]*\Z")
+_UNARY = re.compile(r"([a-z][a-z0-9_]*)\(([a-z][a-z0-9_]*)\)\Z")
 _KEYS = {
     "world": ("schema", "rooms", "doors", "robot", "user", "people", "furniture", "objects",
               "facts"),
@@ -77,6 +78,12 @@ class World:
     facts: FactBase
     rooms: list[str] = field(default_factory=list)
     things: dict[str, str] = field(default_factory=dict)  # id → what it is
+    unary: set[tuple[str, str]] = field(default_factory=set)  # (sort or attribute, id)
+    lines: dict[str, int] = field(default_factory=dict)  # id → line in the world file
+
+    def has(self, predicate: str, thing: str) -> bool:
+        """Whether ``predicate(thing)`` is a fact of the world (``red(can1)``)."""
+        return (predicate, thing) in self.unary
     data: dict[str, Any] = field(default_factory=dict)
 
     def asp(self) -> str:
@@ -107,6 +114,7 @@ class _Reader:
         self.document = document
         self.facts: list[Predicate] = []
         self.things: dict[str, str] = {}
+        self.lines: dict[str, int] = {}
         self.rooms: list[str] = []
 
     def fail(self, line: int, message: str) -> WorldError:
@@ -140,6 +148,7 @@ class _Reader:
         if name in self.things:
             raise self.fail(line, f"duplicate id {name!r} (already a {self.things[name]})")
         self.things[name] = kind
+        self.lines[name] = line
         return name
 
     def room(self, value: Any, line: int) -> str:
@@ -164,7 +173,10 @@ class _Reader:
         if document.get("facts"):
             raise self.fail(document.line_of("facts"), "'facts' is not read yet: describe the "
                             "world with the keys above")
-        return World(self.source, FactBase(self.facts), self.rooms, self.things, dict(document))
+        unary = {(m.group(1), m.group(2)) for f in self.facts
+                 if (m := _UNARY.match(str(f))) is not None}
+        return World(self.source, FactBase(self.facts), rooms=self.rooms, things=self.things,
+                     unary=unary, lines=self.lines, data=dict(document))
 
     def read_doors(self) -> None:
         for value, line in self.items("doors"):

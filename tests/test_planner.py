@@ -85,7 +85,8 @@ def test_plan_cli_json_and_exit_codes(capsys):
     assert data["steps"][0] == {"t": 1, "action": "goto(dining_room)"}
     with pytest.raises(SystemExit) as exited:
         main(["plan", "--world", str(EXAMPLE), "--max-steps", "4", "Bring me the fridge."])
-    assert exited.value.code == 1 and "no plan" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert exited.value.code == 1 and "I cannot bring you the fridge" in out
     with pytest.raises(SystemExit) as exited:
         main(["plan", "--world", str(EXAMPLE), "The book is on the table."])
     assert exited.value.code == 2 and "is not a task" in capsys.readouterr().err

@@ -105,13 +105,14 @@ class Transformer:
         """The translation of every sentence in `text`."""
         return [self.compile(drs) for drs in self.drs(text)]
 
-    def compile(self, drs: DRS) -> Translation:
-        """The validated ASP of one DRS."""
+    def compile(self, drs: DRS, bindings: dict[str, str] | None = None) -> Translation:
+        """The validated ASP of one DRS; `bindings` fix referents to world ids."""
         emitted: list[EmittedRule] = []
         for unit in units(drs):
             template = self.match(unit, drs)
             interpretation = Interpretation(drs, unit, self.rules.lexicon, self.rules.compiled,
-                                            template.prepositions, template.skolem)
+                                            template.prepositions, template.skolem,
+                                            dict(bindings or {}))
             statements = [r for s in template.statements for r in expand(s, interpretation,
                                                                           template)]
             if not statements:

@@ -40,6 +40,7 @@ class Interpretation:
     compiled: CompiledLexicon
     mode: str = "fluent"
     skolem: bool = False
+    bindings: dict[str, str] = field(default_factory=dict)  # referent → world id
     aux_rules: list[Rule] = field(default_factory=list)
     words: dict[str, str] = field(default_factory=dict)
     _terms: dict[str, Term] = field(default_factory=dict)
@@ -58,6 +59,8 @@ class Interpretation:
         return self._terms[referent]
 
     def _make_term(self, referent: str) -> Term:
+        if referent in self.bindings:  # the user said which one ("the red one")
+            return terms.const(self.bindings[referent])
         for atom in self._atoms_about.get(referent, ()):
             if atom.kind == "pronoun":
                 pronoun = self.lexicon.pronouns[atom.word]

@@ -62,6 +62,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="a world file, or an example folder holding world.yaml")
     plan.add_argument("--teach", action="append", default=[], metavar="SENTENCE",
                       help="knowledge to use (repeatable), e.g. a causal rule")
+    plan.add_argument("--answer", metavar="ANSWER",
+                      help="the answer to the question back, e.g. \"the red one\" or an id")
     plan.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
     plan.add_argument("--time-limit", type=float, default=10.0, help="seconds of solving (10)")
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")

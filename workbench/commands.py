@@ -174,35 +174,37 @@ def run_bench(arguments: argparse.Namespace) -> int:
 
 
 def run_plan(arguments: argparse.Namespace) -> int:
-    """Plan the task in the world with the taught sentences; 0 plan, 1 none, 2 bad input."""
+    """Plan the task in the world with the taught sentences.
+
+    Exit 0 for a plan; 1 for a question back, an unknown referent, an impossible task or no
+    plan within the horizon; 2 for bad input.
+    """
     from kejia.kb.world import load_world
-    from kejia.planner.compose import compose
-    from kejia.planner.incremental import IncrementalPlanner
+    from kejia.planner.request import plan_request
 
     if not 0 <= arguments.max_steps <= 200:
         raise KejiaError("--max-steps is a whole number from 0 to 200")
     if not 0 < arguments.time_limit <= 3600:
         raise KejiaError("--time-limit is a number of seconds from 0 to 3600")
-    transformer = _transformer(arguments)
-    world = load_world(arguments.world)
-    taught = [t for sentence in arguments.teach for t in transformer.translate(sentence)]
-    task = transformer.translate(arguments.task)
-    if not any(t.drs.mood == "command" for t in task):
-        raise KejiaError(f"{arguments.task!r} is not a task: give a command such as "
-                         "\"Bring me the book.\" (knowledge goes in --teach)")
-    planner = IncrementalPlanner(world, compose([*taught, *task]), arguments.max_steps,
-                                 arguments.time_limit)
-    result = planner.plan()
+    outcome = plan_request(_transformer(arguments), load_world(arguments.world), arguments.task,
+                           arguments.teach, arguments.answer, arguments.max_steps,
+                           arguments.time_limit)
     if arguments.json:
-        print(json.dumps(result.to_json()))
-    elif result.status == "plan":
-        print(f"plan of {len(result.steps)} steps ({result.time_s * 1000:.0f} ms):")
-        for step in result.steps:
+        print(json.dumps(outcome.to_json()))
+    elif outcome.status == "plan" and outcome.plan is not None:
+        plan = outcome.plan
+        print(f"plan of {len(plan.steps)} steps ({plan.time_s * 1000:.0f} ms):")
+        for step in plan.steps:
             print(f"  {step.t:>2}. {step.action}")
-        print("final state: " + " ".join(result.final_state))
+        print("final state: " + " ".join(plan.final_state))
+    elif outcome.status == "clarify":
+        print(outcome.question)
+        print("answer with --answer \"the red one\" or an id: " + ", ".join(outcome.candidates))
     else:
-        print(f"no plan: {result.reason}")
-    return EXIT_OK if result.status == "plan" else EXIT_NEGATIVE
+        print(f"{outcome.status.replace('_', ' ')}: {outcome.reason}")
+        for culprit in outcome.culprits:
+            print(f"  because of {culprit['sentence'] or culprit['fact']}  ({culprit['source']})")
+    return EXIT_OK if outcome.status == "plan" else EXIT_NEGATIVE
 
 
 def run_world(arguments: argparse.Namespace) -> int:

@@ -1,0 +1,146 @@
+"""What a task's noun phrases refer to in the world, and asking back when that is unclear.
+
+The paper's general-purpose-service case study: a definite description with several
+matches ("Bring me the can." with a red and a green can) makes the robot ask which
+one; a description with no match ("the blue can") is reported, not planned around.
+Candidates are found by clingo over the world at time 0, with the description's own
+literals (sorts, attributes, where it is now).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib import resources
+
+import clingo
+from clingo import ast
+
+from kejia.grammar.drs import DRS, Atom, Referent, Task
+from kejia.grammar.lexicon import Lexicon
+from kejia.kb.world import World
+from kejia.transform.interpret import Interpretation, Unit
+from kejia.transform.ruleset import RuleSet
+from kejia.transform.terms import Fn, Lit, Num, Rule, Var
+
+_DESCRIBING = ("noun", "name", "adjective", "relation")
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A noun phrase of the task and the world things it may mean."""
+
+    referent: Referent
+    candidates: tuple[str, ...]
+    needed: int = 1  # "two cans" needs two
+
+
+@dataclass(frozen=True)
+class Question:
+    """Which of several things a definite description means."""
+
+    referent: str
+    text: str
+    candidates: tuple[str, ...]
+
+
+def _substrate() -> str:
+    return resources.files("kejia.rules").joinpath("substrate/household.lp").read_text("utf-8")
+
+
+def _task_referents(drs: DRS) -> list[str]:
+    """Referents the tasks are about, and the places that describe them."""
+    names: list[str] = []
+    for condition in drs.box.conditions:
+        if isinstance(condition, Task):
+            names += [r for _, refs in condition.roles for r in refs]
+    for condition in drs.box.conditions:
+        if isinstance(condition, Atom) and condition.kind == "relation" and not condition.claim \
+                and condition.args[0] in names:
+            names.append(condition.args[1])
+    return list(dict.fromkeys(names))
+
+
+def _description(drs: DRS, referent: str) -> list[Atom]:
+    """The atoms that describe one referent (and the places it is said to be at)."""
+    atoms = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind in _DESCRIBING
+             and not c.claim]
+    own = [a for a in atoms if a.args == (referent,)]
+    places = [a for a in atoms if a.kind == "relation" and a.args[0] == referent]
+    landmarks = {a.args[1] for a in places}
+    return own + places + [a for a in atoms if len(a.args) == 1 and a.args[0] in landmarks]
+
+
+def find_references(rules: RuleSet, drs: DRS, world: World) -> list[Reference]:
+    """The candidates in `world` of every noun phrase the task of `drs` is about."""
+    interpretation = Interpretation(drs, Unit(drs.shape, "positive"), rules.lexicon,
+                                    rules.compiled)
+    group_size = {name: len(c.args) for c in drs.box.conditions
+                  if isinstance(c, Atom) and c.kind == "ordered" for name in c.args}
+    queries: dict[str, Rule] = {}
+    for name in _task_referents(drs):
+        term = interpretation.term(name)
+        atoms = _description(drs, name)
+        if not isinstance(term, Var) or not any(a.kind in ("noun", "name") for a in atoms):
+            continue
+        body = [lit for a in atoms for lit in interpretation.literals(a, Num(0), "locative")]
+        if body:
+            queries[name] = Rule(Lit(Fn("kejia_candidate", (Fn(name), term))), tuple(body))
+    if not queries:
+        return []
+    found = _solve(world, [str(rule) for rule in queries.values()])
+    return [Reference(drs.referents[name], tuple(sorted(found.get(name, ()))),
+                      group_size.get(name, 1)) for name in queries]
+
+
+def _solve(world: World, rules: list[str]) -> dict[str, set[str]]:
+    control = clingo.Control(["--warn=none"])
+    with ast.ProgramBuilder(control) as builder:
+        ast.parse_string(_substrate(), builder.add)
+    control.add("base", [], world.asp())
+    control.add("base", [], "\n".join(rules))
+    control.ground([("base", []), ("state", [clingo.Number(0)])])
+    found: dict[str, set[str]] = {}
+    with control.solve(yield_=True) as handle:
+        for model in handle:
+            for symbol in model.symbols(atoms=True):
+                if symbol.name == "kejia_candidate":
+                    referent, thing = symbol.arguments
+                    found.setdefault(referent.name, set()).add(str(thing))
+            break
+    return found
+
+
+def describe(world: World, thing: str, others: tuple[str, ...]) -> str:
+    """A thing by its id and what tells it apart from the others: ``can1 (red)``."""
+    own = {p for p, t in world.unary if t == thing and p != thing}
+    shared = set.intersection(*({p for p, t in world.unary if t == other and p != other}
+                                for other in others)) if others else set()
+    telling = sorted(own - shared - {"small", "large"}) or sorted(own - {"small"})[:1]
+    return f"{thing} ({', '.join(telling)})" if telling else thing
+
+
+def question(world: World, reference: Reference) -> Question:
+    """The question that names the candidates of an ambiguous description."""
+    names = reference.candidates
+    options = [describe(world, c, tuple(o for o in names if o != c)) for c in names]
+    text = (f"Which one do you mean by '{reference.referent.phrase}': "
+            + ", ".join(options[:-1]) + f" or {options[-1]}?")
+    return Question(reference.referent.name, text, names)
+
+
+def answer_matches(answer: str, candidates: tuple[str, ...], world: World,
+                   lexicon: Lexicon) -> list[str]:
+    """The candidates an answer picks: an id ("can1"), or words ("the red one")."""
+    words = answer.lower().replace(",", " ").replace(".", " ").split()
+    exact = [c for c in candidates if c in words or c == "_".join(words)]
+    if exact:
+        return exact
+    chosen = list(candidates)
+    for word in words:
+        adjective = lexicon.adjectives.get(word)
+        noun = lexicon.noun(word)
+        if adjective is not None:
+            chosen = [c for c in chosen if world.has(adjective.predicate, c)]
+        elif noun is not None and noun.sort:
+            chosen = [c for c in chosen if world.has(noun.sort, c)]
+    return chosen

@@ -1,0 +1,91 @@
+"""A task request end to end: find what it refers to, ask back or report, then plan.
+
+The outcome is one of the paper's dialogue results: a plan; a clarification question
+naming the candidates; an unknown referent; or no plan within the horizon.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from kejia.grammar.errors import KejiaError
+from kejia.kb.world import World
+from kejia.planner import feasibility
+from kejia.planner.compose import compose
+from kejia.planner.incremental import IncrementalPlanner, PlanResult
+from kejia.planner.referents import answer_matches, find_references, question
+from kejia.transform.engine import Transformer, Translation
+
+
+@dataclass
+class Outcome:
+    """What the robot answers to a task request (JSON schema 1)."""
+
+    status: str  # plan | clarify | unknown_referent | unknown
+    plan: PlanResult | None = None
+    question: str | None = None
+    candidates: list[str] = field(default_factory=list)
+    reason: str = ""
+    culprits: list[dict[str, Any]] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        """The outcome as the plan JSON of the README (schema 1)."""
+        data = self.plan.to_json() if self.plan is not None else {
+            "schema": 1, "steps": [], "length": 0, "final_state": [], "time_s": 0.0}
+        data.update(status=self.status, question=self.question, candidates=self.candidates,
+                    reason=self.reason or data.get("reason"), culprits=self.culprits)
+        return data
+
+
+def plan_request(transformer: Transformer, world: World, task: str,
+                 teach: list[str] | tuple[str, ...] = (), answer: str | None = None,
+                 max_steps: int = 30, time_limit: float = 10.0) -> Outcome:
+    """Understand `task` in `world` with the taught sentences, and plan it."""
+    taught = [t for sentence in teach for t in transformer.translate(sentence)]
+    structures = transformer.drs(task)
+    if not any(drs.mood == "command" for drs in structures):
+        raise KejiaError(f"{task!r} is not a task: give a command such as \"Bring me the "
+                         "book.\" (knowledge goes in --teach)")
+    translations: list[Translation] = []
+    for drs in structures:
+        bindings: dict[str, str] = {}
+        if drs.mood == "command":
+            outcome = _resolve(transformer, world, drs, answer, bindings)
+            if outcome is not None:
+                return outcome
+        translations.append(transformer.compile(drs, bindings))
+    impossible = feasibility.check(world, taught, translations)
+    if impossible is not None:
+        return Outcome("infeasible", reason=impossible.reason,
+                       culprits=[c.to_json() for c in impossible.culprits])
+    planner = IncrementalPlanner(world, compose([*taught, *translations]), max_steps,
+                                 time_limit)
+    result = planner.plan()
+    return Outcome(result.status, result, reason=result.reason)
+
+
+def _resolve(transformer: Transformer, world: World, drs: Any, answer: str | None,
+             bindings: dict[str, str]) -> Outcome | None:
+    for reference in find_references(transformer.rules, drs, world):
+        phrase = reference.referent.phrase
+        bare = " ".join(w for w in phrase.split() if w.lower() not in ("the", "a", "an", "my",
+                                                                        "your", "some"))
+        if len(reference.candidates) < reference.needed:
+            found = len(reference.candidates)
+            reason = (f"there is no {bare} here" if not found else
+                      f"'{phrase}' asks for {reference.needed}, but there are only {found}: "
+                      + ", ".join(reference.candidates))
+            return Outcome("unknown_referent", reason=reason,
+                           candidates=list(reference.candidates))
+        if reference.referent.definite and len(reference.candidates) > 1:
+            asked = question(world, reference)
+            if answer is None:
+                return Outcome("clarify", question=asked.text, candidates=list(asked.candidates))
+            chosen = answer_matches(answer, asked.candidates, world, transformer.rules.lexicon)
+            if len(chosen) != 1:
+                why = "none of them" if not chosen else "still " + " or ".join(chosen)
+                return Outcome("clarify", question=f"{asked.text} ('{answer}' means {why})",
+                               candidates=list(chosen or asked.candidates))
+            bindings[reference.referent.name] = chosen[0]
+    return None

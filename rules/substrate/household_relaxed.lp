@@ -1,0 +1,34 @@
+% The delete relaxation of household.lp: what could ever become true if no effect
+% were ever undone (reach/1). Used only to prove a task impossible: when the goal is
+% out of reach even here, no plan of any length exists. Preconditions that are
+% constraints in household.lp are positive conditions here; constraints on states
+% (norms such as "Nothing may fall.") are left out, which keeps the proof sound.
+% forbidden/1 holds the actions a prohibition rules out at every step.
+
+#program base.
+reach(F) :- holds(F,0).
+rplace(X,R) :- reach(at(X,R)).
+rplace(O,R) :- reach(on(O,S)), located(S,R).
+rplace(O,R) :- reach(on(O,S)), object(S), rplace(S,R).
+rplace(O,R) :- reach(in(O,C)), located(C,R).
+rplace(O,R) :- reach(in(O,C)), object(C), rplace(C,R).
+rplace(O,R) :- reach(holding(O)), rplace(agent,R).
+rplace(O,R) :- reach(with(O,P)), rplace(P,R).
+rplace(F,R) :- located(F,R).
+rplace(R,R) :- room(R).
+reach(samelocation(X,Y)) :- rplace(X,R), rplace(Y,R).
+reach(handempty).
+reach(closed(D)) :- door(D).
+
+reach(at(agent,R))  :- rplace(agent,Q), connects(D,Q,R), reach(open(D)).
+reach(open(D))      :- door(D), rplace(agent,R), connects(D,R,_), not forbidden(open(D)).
+reach(holding(O))   :- object(O), size(O,small), reach(samelocation(agent,O)),
+                       not forbidden(pick_up(O)).
+reach(at(O,R))      :- reach(holding(O)), rplace(agent,R), not forbidden(put_down(O)).
+reach(on(O,S))      :- reach(holding(O)), surface(S), O != S, reach(samelocation(agent,S)),
+                       not forbidden(put_on(O,S)).
+reach(in(O,C))      :- reach(holding(O)), container(C), O != C, reach(samelocation(agent,C)),
+                       not forbidden(put_in(O,C)).
+reach(with(O,P))    :- reach(holding(O)), person(P), reach(samelocation(agent,P)),
+                       not forbidden(hand_over(O,P)).
+reach(pushed(B))    :- button(B), reach(samelocation(agent,B)), not forbidden(push(B)).

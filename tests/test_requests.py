@@ -1,0 +1,84 @@
+"""The paper's dialogue outcomes: ask back, report an unknown referent, explain why not."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from kejia.kb.world import load_world
+from kejia.planner.request import plan_request
+from kejia.workbench.cli import main
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+SERVICE = EXAMPLES / "general_service"
+
+
+def request(transformer, task, answer=None, teach=(), world=SERVICE):
+    return plan_request(transformer, load_world(world), task, teach, answer, max_steps=10)
+
+
+def test_a_definite_with_two_matches_is_asked_back(transformer):
+    outcome = request(transformer, "Bring me the can.")
+    assert outcome.status == "clarify" and outcome.candidates == ["can1", "can2"]
+    assert "can1 (red)" in outcome.question and "can2 (green)" in outcome.question
+
+
+@pytest.mark.parametrize(("answer", "can"), [("the red one", "can1"), ("green", "can2"),
+                                             ("can2", "can2")])
+def test_the_answer_picks_the_can_that_is_brought(transformer, answer, can):
+    outcome = request(transformer, "Bring me the can.", answer)
+    assert outcome.status == "plan"
+    assert f"pick_up({can})" in [s.action for s in outcome.plan.steps]
+
+
+def test_an_answer_that_fits_none_asks_again(transformer):
+    outcome = request(transformer, "Bring me the can.", "the blue one")
+    assert outcome.status == "clarify" and "means none of them" in outcome.question
+
+
+def test_an_indefinite_takes_any_match(transformer):
+    assert request(transformer, "Bring me a can.").status == "plan"
+
+
+def test_a_description_with_no_match_is_reported(transformer):
+    outcome = request(transformer, "Bring me the blue can.")
+    assert outcome.status == "unknown_referent" and outcome.reason == "there is no blue can here"
+
+
+def test_too_few_for_a_number(transformer):
+    outcome = request(transformer, "Fetch three cans.")
+    assert outcome.status == "unknown_referent" and "only 2" in outcome.reason
+
+
+def test_an_impossible_task_is_explained_with_its_culprit(transformer):
+    outcome = request(transformer, "Give Jim the fridge.")
+    assert outcome.status == "infeasible"
+    assert outcome.reason == ("I cannot give Jim the fridge: only small objects can be picked "
+                              "up, and the fridge is large.")
+    assert outcome.culprits == [{"sentence": None, "fact": "size(fridge1,large)",
+                                 "source": f"{SERVICE / 'world.yaml'}:16"}]
+
+
+def test_a_prohibition_that_blocks_the_way_is_named(transformer):
+    outcome = request(transformer, "Go to the kitchen.", teach=("Do not open the kitchen door.",),
+                      world=EXAMPLES / "two_beers")
+    assert outcome.status == "infeasible" and "kitchen door is closed" in outcome.reason
+    assert {"sentence": "Do not open the kitchen door.", "source": "--teach",
+            "fact": None} in outcome.culprits
+
+
+def test_no_plan_within_the_horizon_is_not_called_impossible(transformer):
+    outcome = plan_request(transformer, load_world(EXAMPLES / "two_beers"),
+                           "Fetch two beers from the dining room.", max_steps=3)
+    assert outcome.status == "unknown" and outcome.reason == "no plan within 3 steps"
+
+
+def test_plan_json_carries_question_and_candidates(capsys):
+    with pytest.raises(SystemExit) as exited:
+        main(["plan", "--world", str(SERVICE), "--json", "Bring me the can."])
+    data = json.loads(capsys.readouterr().out)
+    assert exited.value.code == 1
+    assert data["schema"] == 1 and data["status"] == "clarify"
+    assert data["candidates"] == ["can1", "can2"] and data["question"].startswith("Which")
