@@ -69,6 +69,10 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
 
+    run = verbs.add_parser("run", help="run an example folder's scenario and check it")
+    run.add_argument("folder", type=Path, help="e.g. examples/balance")
+    _add_rules_option(run)
+
     world = verbs.add_parser("world", help="show a world file as ASP facts")
     world.add_argument("action", choices=["show"])
     world.add_argument("path", type=Path, help="a world file or an example folder")

@@ -219,3 +219,26 @@ def run_world(arguments: argparse.Namespace) -> int:
         print(f"% {world.source}")
         print(world.asp())
     return EXIT_OK
+
+
+def run_run(arguments: argparse.Namespace) -> int:
+    """Run an example's scenario: each task, its outcome, and whether it is as expected."""
+    from kejia.planner.scenarios import differences, load_scenario, run_case
+
+    transformer = _transformer(arguments)
+    world_file, cases = load_scenario(arguments.folder)
+    failed = 0
+    for case in cases:
+        outcome = run_case(transformer, world_file, case)
+        problems = differences(case, outcome)
+        failed += bool(problems)
+        taught = "".join(f"\n    taught: {t}" for t in case.teach)
+        print(f"{'ok  ' if not problems else 'FAIL'} {case.task}{taught}")
+        if outcome.plan is not None and outcome.plan.steps:
+            print("    plan: " + ", ".join(s.action for s in outcome.plan.steps))
+        elif outcome.status != "plan":
+            print(f"    {outcome.status}: {outcome.question or outcome.reason}")
+        for problem in problems:
+            print(f"    ! {problem}")
+    print(f"{len(cases) - failed} passed, {failed} failed")
+    return EXIT_OK if not failed else EXIT_NEGATIVE

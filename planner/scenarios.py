@@ -1,0 +1,85 @@
+"""Example scenarios: a world, tasks with taught sentences, and the outcome to expect.
+
+    world: world.yaml
+    cases:
+      - task: Put the green can on the table.
+        teach: [Nothing may fall.]
+        answer: the red one                 # to a question back (optional)
+        expect: {status: plan, actions: [...], actions_include: [...], length: 4,
+                 reason: "a part of the explanation", question: "a part of it"}
+
+`kejia run examples/NAME` runs one; tests/test_examples.py runs every one in CI.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar.errors import KejiaError
+from kejia.kb.world import load_world
+from kejia.planner.request import Outcome, plan_request
+from kejia.transform.engine import Transformer
+
+_EXPECT = ("status", "actions", "actions_include", "length", "reason", "question")
+
+
+@dataclass(frozen=True)
+class Case:
+    """One task of a scenario and what it should give."""
+
+    source: str
+    task: str
+    teach: tuple[str, ...]
+    answer: str | None
+    expect: dict[str, Any]
+    note: str = ""
+
+
+def load_scenario(folder: Path) -> tuple[Path, list[Case]]:
+    """The world file and the cases of an example folder's scenario.yaml."""
+    path = folder / "scenario.yaml"
+    document = load_yaml_file(path)
+    if not isinstance(document, LineDict) or not isinstance(document.get("cases"), LineList):
+        raise KejiaError(f"{path}:1: a scenario has 'world' and a list of 'cases'")
+    cases = []
+    for spec, line in zip(document["cases"], document["cases"].item_lines, strict=True):
+        if not isinstance(spec, LineDict) or not isinstance(spec.get("task"), str):
+            raise KejiaError(f"{path}:{line}: a case needs 'task: …'")
+        expect = spec.get("expect") or {}
+        unknown = [k for k in expect if k not in _EXPECT]
+        if unknown:
+            raise KejiaError(f"{path}:{line}: unknown expectation {unknown[0]!r}; known: "
+                             + ", ".join(_EXPECT))
+        cases.append(Case(f"{path}:{line}", spec["task"], tuple(spec.get("teach") or ()),
+                          spec.get("answer"), dict(expect), str(spec.get("note", ""))))
+    return folder / str(document.get("world", "world.yaml")), cases
+
+
+def differences(case: Case, outcome: Outcome) -> list[str]:
+    """What the outcome gets wrong against the case's expectations (empty: all met)."""
+    expect = case.expect
+    actions = [s.action for s in outcome.plan.steps] if outcome.plan else []
+    found = []
+    if "status" in expect and outcome.status != expect["status"]:
+        found.append(f"status {outcome.status} ({outcome.reason or outcome.question}), "
+                     f"expected {expect['status']}")
+    if "actions" in expect and actions != list(expect["actions"]):
+        found.append(f"actions {actions}, expected {list(expect['actions'])}")
+    missing = [a for a in expect.get("actions_include", []) if a not in actions]
+    if missing:
+        found.append(f"actions {actions} lack {missing}")
+    if "length" in expect and len(actions) != expect["length"]:
+        found.append(f"length {len(actions)}, expected {expect['length']}")
+    for key in ("reason", "question"):
+        if key in expect and expect[key] not in (getattr(outcome, key) or ""):
+            found.append(f"{key} {getattr(outcome, key)!r} lacks {expect[key]!r}")
+    return found
+
+
+def run_case(transformer: Transformer, world_file: Path, case: Case) -> Outcome:
+    """The outcome of one case."""
+    return plan_request(transformer, load_world(world_file), case.task, case.teach,
+                        case.answer, max_steps=20)
