@@ -6,6 +6,8 @@ attributes (``red(c1)``) come from the world file's words and are simple predica
 
 from __future__ import annotations
 
+import functools
+
 import clingo
 from clorm import ConstantField, IntegerField, Predicate, RawField, simple_predicate
 
@@ -124,9 +126,15 @@ class Holds(Predicate):
         name = "holds"
 
 
+@functools.cache
+def _unary(name: str) -> type[Predicate]:
+    # clorm generates (exec) a class per call: make each one once.
+    return simple_predicate(name, 1)
+
+
 def sort(name: str, thing: str) -> Predicate:
     """``name(thing)``: a sort or attribute from the world file (``can(c1)``, ``red(c1)``)."""
-    return simple_predicate(name, 1)(clingo.Function(thing))
+    return _unary(name)(clingo.Function(thing))
 
 
 def fluent(name: str, *args: str) -> clingo.Symbol:

@@ -85,10 +85,13 @@ class World:
         """Whether ``predicate(thing)`` is a fact of the world (``red(can1)``)."""
         return (predicate, thing) in self.unary
     data: dict[str, Any] = field(default_factory=dict)
+    _asp: str = field(default="", repr=False)
 
     def asp(self) -> str:
-        """The facts as ASP text (sorted), e.g. for ``kejia world show``."""
-        return self.facts.asp_str(sorted=True)
+        """The facts as ASP text (sorted), e.g. for ``kejia world show``; made once."""
+        if not self._asp:
+            self._asp = self.facts.asp_str(sorted=True)
+        return self._asp
 
 
 def world_path(path: Path) -> Path:

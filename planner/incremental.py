@@ -22,6 +22,8 @@ from kejia.planner.compose import Parts
 from kejia.transform.errors import CompileError
 
 INERTIAL = ("at", "on", "in", "holding", "with", "open", "pushed")
+_BINARY = ("at", "on", "in", "with")
+_UNARY = ("holding", "open", "pushed")
 
 
 class PlanningError(CompileError):
@@ -89,6 +91,11 @@ class IncrementalPlanner:
         self.control.add("state", ["t"], "\n".join(parts.state))
         self.control.add("step", ["t"], "\n".join(parts.step))
         self.control.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
+        # Read back only the actions and the inertial fluents (the plan and its states).
+        self.control.add("base", [], "#show occurs/2.")
+        self.control.add("state", ["t"], "\n".join(
+            [f"#show holds({name}(X,Y),t) : holds({name}(X,Y),t)." for name in _BINARY]
+            + [f"#show holds({name}(X),t) : holds({name}(X),t)." for name in _UNARY]))
 
     def cancel(self) -> None:
         """Stop the running solve (from another thread)."""
@@ -134,7 +141,7 @@ class IncrementalPlanner:
         best: list[list[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> None:
-            best[:] = [list(model.symbols(atoms=True))]
+            best[:] = [list(model.symbols(shown=True))]
 
         handle = self.control.solve(on_model=keep, async_=True)
         self._handle = handle

@@ -25,7 +25,7 @@ from kejia.transform.ruleset import load_rules
 
 GPSR_SEEDS = (1, 2, 3, 4, 5)
 GPSR_PER_SEED = 100
-TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5}
+TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05}
 
 
 def find_gpsr(explicit: Path | None) -> Path | None:
@@ -112,10 +112,43 @@ def bench_cli(runs: int) -> dict[str, Any]:
             "max_s": max(times)}
 
 
+def bench_plan(transformer: Transformer, runs: int) -> dict[str, Any]:
+    """Median time of each example case, from sentences to outcome (teach, ground, solve)."""
+    from kejia.planner.scenarios import load_scenario, run_case
+
+    examples = Path("examples")
+    if not examples.is_dir():
+        raise KejiaError("no examples/ folder here: run from the project folder")
+    cases = []
+    for folder in sorted(examples.iterdir()):
+        if (folder / "scenario.yaml").is_file():
+            world_file, scenario = load_scenario(folder)
+            for case in scenario:
+                times = []
+                for _ in range(runs + 1):
+                    start = time.perf_counter()
+                    outcome = run_case(transformer, world_file, case)
+                    times.append(time.perf_counter() - start)
+                cases.append({"example": folder.name, "task": case.task,
+                              "taught": len(case.teach), "status": outcome.status,
+                              "median_s": statistics.median(times[1:])})
+    return {"runs": runs, "cases": cases,
+            "slowest_s": max((c["median_s"] for c in cases), default=0.0)}
+
+
 def run(arguments: argparse.Namespace) -> int:
     """Run one benchmark and print its figure; exit 1 when it misses its target."""
     if arguments.runs < 1:
         raise KejiaError("--runs must be at least 1")
+    if arguments.what == "plan":
+        result = bench_plan(Transformer(load_rules(arguments.rules)), arguments.runs)
+        ok = result["slowest_s"] < TARGETS["plan"]
+        lines = [f"{c['median_s'] * 1000:6.1f} ms  {c['example']}: {c['task']}"
+                 + (f" (+{c['taught']} taught)" if c["taught"] else "") + f" → {c['status']}"
+                 for c in result["cases"]]
+        lines.append(f"median of {result['runs']} runs each, in process, sentences to outcome; "
+                     f"target < {TARGETS['plan'] * 1000:.0f} ms each")
+        return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "cli":
         result = bench_cli(arguments.runs)
         ok = result["median_s"] < TARGETS["cli"]
