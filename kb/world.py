@@ -14,6 +14,7 @@
          ends: [{id: end1, sticking_out: true}, {id: end2}]}
     objects:
       - {id: can1, sort: can, color: red, size: small, on: table1}   # or in: C, at: ROOM
+      # also: category: drink (a second sort), container: true (things can be put in it)
     facts: ""                               # extra ASP facts (not read yet)
 
 Every thing also has its id as a sort (``kitchen_door(kitchen_door)``, as ``jim(jim)``),
@@ -26,7 +27,7 @@ is a WorldError naming file:line.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -62,7 +63,7 @@ _KEYS = {
     "person": ("id", "sort", "at"),
     "furniture": ("id", "sort", "at", "container", "ends"),
     "end": ("id", "sticking_out"),
-    "object": ("id", "sort", "color", "size", "on", "in", "at", "container"),
+    "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container"),
 }
 
 
@@ -80,12 +81,34 @@ class World:
     things: dict[str, str] = field(default_factory=dict)  # id → what it is
     unary: set[tuple[str, str]] = field(default_factory=set)  # (sort or attribute, id)
     lines: dict[str, int] = field(default_factory=dict)  # id → line in the world file
+    located: dict[str, str] = field(default_factory=dict)  # furniture, ends → room
 
     def has(self, predicate: str, thing: str) -> bool:
         """Whether ``predicate(thing)`` is a fact of the world (``red(can1)``)."""
         return (predicate, thing) in self.unary
     data: dict[str, Any] = field(default_factory=dict)
     _asp: str = field(default="", repr=False)
+
+    def placement(self, thing: str, place: str) -> tuple[str, str]:
+        """How `thing` would stand at `place`: (on|in|at, target)."""
+        if self.things.get(thing) == "person":
+            return "at", self.located.get(place, place)
+        if place in self.rooms:
+            return "at", place
+        return ("in" if self.has("container", place) else "on"), place
+
+    def relocated(self, thing: str, place: str) -> World:
+        """This world with `thing` at `place` at time 0: on/in furniture, or at a room.
+
+        A person goes to the place's room. What a command says ("the sprite from the side
+        table") overrides where the world file put things.
+        """
+        relation, target = self.placement(thing, place)
+        kept = [f for f in self.facts if not (isinstance(f, Holds) and f.time == 0
+                                              and f.fluent.name in ("at", "on", "in")
+                                              and str(f.fluent.arguments[0]) == thing)]
+        facts = FactBase([*kept, Holds(fluent=fluent(relation, thing, target), time=0)])
+        return replace(self, facts=facts, _asp="")
 
     def asp(self) -> str:
         """The facts as ASP text (sorted), e.g. for ``kejia world show``; made once."""
@@ -118,6 +141,7 @@ class _Reader:
         self.facts: list[Predicate] = []
         self.things: dict[str, str] = {}
         self.lines: dict[str, int] = {}
+        self.located: dict[str, str] = {}
         self.rooms: list[str] = []
 
     def fail(self, line: int, message: str) -> WorldError:
@@ -179,7 +203,7 @@ class _Reader:
         unary = {(m.group(1), m.group(2)) for f in self.facts
                  if (m := _UNARY.match(str(f))) is not None}
         return World(self.source, FactBase(self.facts), rooms=self.rooms, things=self.things,
-                     unary=unary, lines=self.lines, data=dict(document))
+                     unary=unary, lines=self.lines, located=self.located, data=dict(document))
 
     def read_doors(self) -> None:
         for value, line in self.items("doors"):
@@ -222,6 +246,7 @@ class _Reader:
             room = self.room(spec.get("at"), line)
             kind = self.ident(spec.get("sort", name), line, "a sort")
             self.facts += [sort(kind, name), sort(name, name), Located(name, room)]
+            self.located[name] = room
             ends = spec.get("ends") or []
             if spec.get("container"):
                 self.facts.append(Container(name=name))
@@ -232,6 +257,7 @@ class _Reader:
                 end_name = self.new(end_spec.get("id"), end_line, "end")
                 self.facts += [sort("end", end_name), EndOf(end_name, name),
                                Located(end_name, room), Surface(name=end_name)]
+                self.located[end_name] = room
                 if end_spec.get("sticking_out"):
                     self.facts.append(sort("sticking_out", end_name))
 
@@ -246,6 +272,8 @@ class _Reader:
                            Size(name, size), sort(size, name)]
             if spec.get("color"):
                 self.facts.append(sort(self.ident(spec["color"], line, "a colour"), name))
+            if spec.get("category"):  # "the drinks": a category is a sort too
+                self.facts.append(sort(self.ident(spec["category"], line, "a category"), name))
             if spec.get("container"):
                 self.facts.append(Container(name=name))
             places = [key for key in ("on", "in", "at") if key in spec]

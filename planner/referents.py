@@ -60,18 +60,30 @@ def _task_referents(drs: DRS) -> list[str]:
     return list(dict.fromkeys(names))
 
 
-def _description(drs: DRS, referent: str) -> list[Atom]:
+def _description(drs: DRS, referent: str, places_too: bool = True) -> list[Atom]:
     """The atoms that describe one referent (and the places it is said to be at)."""
     atoms = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind in _DESCRIBING
              and not c.claim]
     own = [a for a in atoms if a.args == (referent,)]
+    if not places_too:
+        return own
     places = [a for a in atoms if a.kind == "relation" and a.args[0] == referent]
     landmarks = {a.args[1] for a in places}
     return own + places + [a for a in atoms if len(a.args) == 1 and a.args[0] in landmarks]
 
 
-def find_references(rules: RuleSet, drs: DRS, world: World) -> list[Reference]:
-    """The candidates in `world` of every noun phrase the task of `drs` is about."""
+def said_places(drs: DRS, referent: str) -> list[tuple[str, str]]:
+    """(preposition, place referent) for each "where it is now" phrase of a referent."""
+    return [(c.word, c.args[1]) for c in drs.box.conditions if isinstance(c, Atom)
+            and c.kind == "relation" and not c.claim and c.args[0] == referent]
+
+
+def find_references(rules: RuleSet, drs: DRS, world: World,
+                    places_too: bool = True) -> list[Reference]:
+    """The candidates in `world` of every noun phrase the task of `drs` is about.
+
+    With `places_too` False, phrases that say where a thing is now are left out.
+    """
     interpretation = Interpretation(drs, Unit(drs.shape, "positive"), rules.lexicon,
                                     rules.compiled)
     group_size = {name: len(c.args) for c in drs.box.conditions
@@ -79,7 +91,7 @@ def find_references(rules: RuleSet, drs: DRS, world: World) -> list[Reference]:
     queries: dict[str, Rule] = {}
     for name in _task_referents(drs):
         term = interpretation.term(name)
-        atoms = _description(drs, name)
+        atoms = _description(drs, name, places_too)
         if not isinstance(term, Var) or not any(a.kind in ("noun", "name") for a in atoms):
             continue
         body = [lit for a in atoms for lit in interpretation.literals(a, Num(0), "locative")]

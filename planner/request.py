@@ -14,7 +14,7 @@ from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.compose import compose
 from kejia.planner.incremental import IncrementalPlanner, PlanResult
-from kejia.planner.referents import answer_matches, find_references, question
+from kejia.planner.referents import answer_matches, find_references, question, said_places
 from kejia.transform.engine import Transformer, Translation
 
 
@@ -28,13 +28,15 @@ class Outcome:
     candidates: list[str] = field(default_factory=list)
     reason: str = ""
     culprits: list[dict[str, Any]] = field(default_factory=list)
+    assumed: list[str] = field(default_factory=list)  # what the command said, taken as true
 
     def to_json(self) -> dict[str, Any]:
         """The outcome as the plan JSON of the README (schema 1)."""
         data = self.plan.to_json() if self.plan is not None else {
             "schema": 1, "steps": [], "length": 0, "final_state": [], "time_s": 0.0}
         data.update(status=self.status, question=self.question, candidates=self.candidates,
-                    reason=self.reason or data.get("reason"), culprits=self.culprits)
+                    reason=self.reason or data.get("reason"), culprits=self.culprits,
+                    assumed=self.assumed)
         return data
 
 
@@ -48,9 +50,11 @@ def plan_request(transformer: Transformer, world: World, task: str,
         raise KejiaError(f"{task!r} is not a task: give a command such as \"Bring me the "
                          "book.\" (knowledge goes in --teach)")
     translations: list[Translation] = []
+    assumed: list[str] = []
     for drs in structures:
         bindings: dict[str, str] = {}
         if drs.mood == "command":
+            world = _take_as_said(transformer, world, drs, assumed)
             outcome = _resolve(transformer, world, drs, answer, bindings)
             if outcome is not None:
                 return outcome
@@ -62,15 +66,44 @@ def plan_request(transformer: Transformer, world: World, task: str,
     planner = IncrementalPlanner(world, compose([*taught, *translations]), max_steps,
                                  time_limit)
     result = planner.plan()
-    return Outcome(result.status, result, reason=result.reason)
+    return Outcome(result.status, result, reason=result.reason, assumed=assumed)
+
+
+def _take_as_said(transformer: Transformer, world: World, drs: Any,
+                  assumed: list[str]) -> World:
+    """Where the command says a thing is now ("the sprite from the side table") overrides
+    the world's default, when the thing itself is clear; each override is reported.
+    """
+    described = {r.referent.name: r for r in find_references(transformer.rules, drs, world)}
+    plain = {r.referent.name: r for r in find_references(transformer.rules, drs, world,
+                                                         places_too=False)}
+    for name, reference in described.items():
+        if reference.candidates or len(plain.get(name, reference).candidates) != 1:
+            continue
+        thing = plain[name].candidates[0]
+        for prep, place in said_places(drs, name):
+            spots = plain.get(place)
+            if spots is None or len(spots.candidates) != 1:
+                continue
+            relation, _ = world.placement(thing, spots.candidates[0])
+            world = world.relocated(thing, spots.candidates[0])
+            assumed.append(f"taking it, as you said, that {_named(reference)} is {relation} "
+                           f"{_named(spots)}")
+    return world
+
+
+def _named(reference: Any) -> str:
+    """A referent in words: "the sprite", "Mary" (names take no article)."""
+    words = reference.referent.phrase.split()
+    bare = [w for w in words if w.lower() not in ("the", "a", "an", "my", "your", "some")]
+    return ("the " if len(bare) < len(words) else "") + " ".join(bare)
 
 
 def _resolve(transformer: Transformer, world: World, drs: Any, answer: str | None,
              bindings: dict[str, str]) -> Outcome | None:
     for reference in find_references(transformer.rules, drs, world):
         phrase = reference.referent.phrase
-        bare = " ".join(w for w in phrase.split() if w.lower() not in ("the", "a", "an", "my",
-                                                                        "your", "some"))
+        bare = _named(reference).removeprefix("the ")
         if len(reference.candidates) < reference.needed:
             found = len(reference.candidates)
             reason = (f"there is no {bare} here" if not found else

@@ -193,10 +193,14 @@ def run_plan(arguments: argparse.Namespace) -> int:
         print(json.dumps(outcome.to_json()))
     elif outcome.status == "plan" and outcome.plan is not None:
         plan = outcome.plan
+        for assumption in outcome.assumed:
+            print(assumption[:1].upper() + assumption[1:] + ".")
         print(f"plan of {len(plan.steps)} steps ({plan.time_s * 1000:.0f} ms):")
         for step in plan.steps:
             print(f"  {step.t:>2}. {step.action}")
-        print("final state: " + " ".join(plan.final_state))
+        before, after = set(plan.initial_state), set(plan.final_state)
+        print("changes: " + " ".join([*(f"+{f}" for f in sorted(after - before)),
+                                      *(f"-{f}" for f in sorted(before - after))]))
     elif outcome.status == "clarify":
         print(outcome.question)
         print("answer with --answer \"the red one\" or an id: " + ", ".join(outcome.candidates))
