@@ -71,8 +71,10 @@ def plan_request(transformer: Transformer, world: World, task: str,
 
 def _take_as_said(transformer: Transformer, world: World, drs: Any,
                   assumed: list[str]) -> World:
-    """Where the command says a thing is now ("the sprite from the side table") overrides
-    the world's default, when the thing itself is clear; each override is reported.
+    """Take where the command says a thing is now as true, over the world's default.
+
+    "The sprite from the side table": when the thing itself is clear, it is moved there at
+    time 0, and each such override is reported.
     """
     described = {r.referent.name: r for r in find_references(transformer.rules, drs, world)}
     plain = {r.referent.name: r for r in find_references(transformer.rules, drs, world,
@@ -81,7 +83,7 @@ def _take_as_said(transformer: Transformer, world: World, drs: Any,
         if reference.candidates or len(plain.get(name, reference).candidates) != 1:
             continue
         thing = plain[name].candidates[0]
-        for prep, place in said_places(drs, name):
+        for _preposition, place in said_places(drs, name):
             spots = plain.get(place)
             if spots is None or len(spots.candidates) != 1:
                 continue
