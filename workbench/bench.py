@@ -25,7 +25,7 @@ from kejia.transform.ruleset import load_rules
 
 GPSR_SEEDS = (1, 2, 3, 4, 5)
 GPSR_PER_SEED = 100
-TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05}
+TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05, "gpsr-plan": 0.9}
 
 
 def find_gpsr(explicit: Path | None) -> Path | None:
@@ -158,6 +158,18 @@ def run(arguments: argparse.Namespace) -> int:
         return _report(arguments, result, text, ok)
     transformer = Transformer(load_rules(arguments.rules))
     folder = find_gpsr(arguments.gpsr)
+    if arguments.what == "gpsr-plan":
+        from kejia.workbench import gpsr_plan
+
+        if folder is None:
+            raise KejiaError("the GPSR generator was not found: pass --gpsr DIR")
+        result = gpsr_plan.run(folder, transformer, GPSR_SEEDS, GPSR_PER_SEED)
+        ok = result["share"] >= TARGETS["gpsr-plan"]
+        lines = [f"GPSR Category I manipulation: {result['right']} of {result['manipulation']} "
+                 f"commands ({result['share']:.1%}) planned with the object where the command "
+                 f"says (of {result['generated']} generated); target {TARGETS['gpsr-plan']:.0%}"]
+        lines += [f"  FAIL {f['command']}: {f['problem']}" for f in result["failures"]]
+        return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "gpsr":
         if folder is None:
             raise KejiaError("the GPSR generator was not found: pass --gpsr DIR (the folder "
