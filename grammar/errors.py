@@ -75,5 +75,15 @@ class SemanticError(LsnlSyntaxError):
     """A well-formed sentence that cannot be given a meaning (e.g. 'it' with no antecedent)."""
 
 
+class MissingRoleError(SemanticError):
+    """A task that leaves out a part its verb needs ("Go and find the can.": go where?).
+
+    Attributes:
+        question: what to ask back, e.g. "Where should I go?".
+    """
+
+    question = ""
+
+
 class RuleModuleError(KejiaError):
     """A lexicon or transformation module on disk is malformed; the message names file:line."""

@@ -27,7 +27,7 @@ from kejia.grammar.drs import (
     Referent,
 )
 from kejia.grammar.drs import Task as TaskCondition
-from kejia.grammar.errors import SemanticError, caret
+from kejia.grammar.errors import MissingRoleError, SemanticError, caret
 from kejia.grammar.lexicon import Lexicon, Name, Noun, Sense, Verb
 
 _DEFINITE = {"the", "your", "my"}
@@ -409,12 +409,43 @@ class SentenceBuilder:
                 if role not in roles:
                     roles[role] = (self.fixed_referent(word),)
             return index, sense, tuple(roles.items()), unused
+        missing = self.missing_role(verb, mentions, phrases)
+        if missing is not None:
+            error = MissingRoleError(
+                f"'{verb.lemma}' needs {missing[0]}: {missing[1]}", line=token.line or 0,
+                column=token.column or 0, width=len(token.value),
+                context=caret(self.text, token.line or 0, token.column or 0, len(token.value)),
+                hint="say it in the sentence, or answer the question")
+            error.question = missing[1]
+            raise error
         frames = "; ".join(
             " ".join([verb.lemma, *(str(slot) for slot in s.frame)]) for s in verb.senses
             if s.goals) or "none (it is not a task)"
         raise self.fail(token, f"'{verb.lemma}' does not fit here: {len(mentions)} object(s)"
                         + (f" and {', '.join(p[0][0] for p in phrases)}" if phrases else ""),
                         f"the lexicon gives: {frames}")
+
+    def missing_role(self, verb: Verb, mentions: list[_Mention],
+                     phrases: list[tuple[tuple[str, list[str]], Tree]]
+                     ) -> tuple[str, str] | None:
+        """(what is missing, the question to ask) when a sense would fit with one more part."""
+        given = {p[0][0] for p in phrases}
+        for sense in verb.senses:
+            objects = [slot for slot in sense.frame if not slot.prep]
+            preps = [slot for slot in sense.frame if slot.prep]
+            if not sense.goals or len(objects) < len(mentions):
+                continue
+            lacking = objects[len(mentions):] + [s for s in preps if s.prep not in given]
+            if len(lacking) == 1:
+                slot = lacking[0]
+                it = " it" if mentions else ""
+                ask = {"place": f"Where should I {verb.lemma}{it}?",
+                       "recipient": f"Who should I {verb.lemma} it to?",
+                       "theme": f"What should I {verb.lemma}?"}.get(slot.role, "")
+                needed = {"place": "a place", "recipient": "someone to give it to",
+                          "theme": "a thing"}.get(slot.role, slot.role)
+                return needed, ask or f"What is the {slot.role}?"
+        return None
 
     def describe(self, described: list[str], prep: str, landmark: list[str]) -> None:
         """A phrase the frame does not name says where the NP before it is, at time 0."""

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from kejia.grammar.errors import KejiaError
+from kejia.grammar.errors import KejiaError, MissingRoleError
 from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.compose import compose
@@ -45,7 +45,10 @@ def plan_request(transformer: Transformer, world: World, task: str,
                  max_steps: int = 30, time_limit: float = 10.0) -> Outcome:
     """Understand `task` in `world` with the taught sentences, and plan it."""
     taught = [t for sentence in teach for t in transformer.translate(sentence)]
-    structures = transformer.drs(task)
+    try:
+        structures = transformer.drs(task)
+    except MissingRoleError as missing:  # "Go and find the fruits": go where?
+        return Outcome("clarify", question=missing.question, reason=missing.reason)
     if not any(drs.mood == "command" for drs in structures):
         raise KejiaError(f"{task!r} is not a task: give a command such as \"Bring me the "
                          "book.\" (knowledge goes in --teach)")

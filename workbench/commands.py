@@ -203,7 +203,9 @@ def run_plan(arguments: argparse.Namespace) -> int:
                                       *(f"-{f}" for f in sorted(before - after))]))
     elif outcome.status == "clarify":
         print(outcome.question)
-        print("answer with --answer \"the red one\" or an id: " + ", ".join(outcome.candidates))
+        if outcome.candidates:
+            print("answer with --answer \"the red one\" or an id: "
+                  + ", ".join(outcome.candidates))
     else:
         print(f"{outcome.status.replace('_', ' ')}: {outcome.reason}")
         for culprit in outcome.culprits:

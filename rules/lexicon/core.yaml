@@ -40,7 +40,7 @@ nouns:
   woman: {plural: women, gender: female}
   robot: {term: agent}
   # Things to say or ask about are terms, not objects in the world.
-  question: {}
+  question: {term: question}    # "answer a question": asked by the person, not a thing here
   name: {term: "name(Of)"}
   time: {term: time}
   joke: {term: joke}

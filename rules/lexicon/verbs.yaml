@@ -28,6 +28,7 @@ verbs:
       - {frame: [theme], defaults: {recipient: me},
          goal: ["samelocation(Recipient,Theme)", handempty], action: "hand_over(Theme,Recipient)"}
   bring: {same_as: give}
+  carry: {same_as: give}
   fetch: {same_as: give}
   deliver: {same_as: give}
   hand: {same_as: give}
@@ -72,6 +73,8 @@ verbs:
   enter:
     senses:
       - {frame: [place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
+  reach: {same_as: enter}
+  get into: {same_as: enter}
   open:
     senses:
       - {frame: [theme], goal: ["open(Theme)"], action: "open(Theme)"}
@@ -95,6 +98,7 @@ verbs:
       - {frame: [theme, to: recipient], goal: ["told(Recipient,Theme)"]}
       - {frame: [theme], defaults: {recipient: me}, goal: ["told(Recipient,Theme)"]}
   say: {same_as: tell}
+  speak: {same_as: tell}
   answer:
     senses:
       - {frame: [theme], goal: ["answered(Theme)"]}

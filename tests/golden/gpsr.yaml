@@ -48,8 +48,9 @@ cases:
       :- not goal.
 
   - sentence: Navigate to the corridor, locate Robin, and answer a question
+    note: the question is asked by the person; it is a term, not a thing in the world
     asp: |
-      goal :- holds(samelocation(agent,X),T1), corridor(X), holds(samelocation(agent,Y),T2), robin(Y), holds(answered(Z),lasttime), question(Z).
+      goal :- holds(samelocation(agent,X),T1), corridor(X), holds(samelocation(agent,Y),T2), robin(Y), holds(answered(question),lasttime).
       :- not goal.
 
   - sentence: Grasp the cereal from the dining table and deliver it to Mary at the bed

@@ -19,7 +19,11 @@ cases:
   - sentence: If the book is on the table.
     error: "'if' needs a condition, and the condition a main clause"
   - sentence: Put the book.
-    error: "'put' does not fit here"
+    error: "'put' needs a place: Where should I put it?"
+  - sentence: Go and find the fruits
+    error: "'go' needs a place: Where should I go?"
+  - sentence: Give the book to.
+    error: "a preposition needs a noun phrase after it"
   - sentence: Give it to Jim.
     error: "'it' has nothing to refer to before it in this sentence"
   - sentence: Put the book on it.
