@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from kejia.grammar._yaml import LineDict, LineList
@@ -114,6 +114,11 @@ class Sense:
     action: str | None = None
     defaults: tuple[tuple[str, str], ...] = ()
     state: str | None = None
+    kinds: tuple[tuple[str, tuple[str, ...]], ...] = ()  # role → kinds of world things
+
+    def kinds_of(self, role: str) -> tuple[str, ...]:
+        """The kinds of world things that may fill `role` (empty: any)."""
+        return dict(self.kinds).get(role, ())
 
 
 @dataclass(frozen=True)
@@ -342,15 +347,37 @@ def _read_verbs(reader: _Reader, into: Lexicon) -> None:
             pending.append((word, str(value["same_as"]).lower(), line))
             continue
         senses = value.get("senses")
-        if set(value) != {"senses"} or not isinstance(senses, LineList) or not senses:
-            raise reader.fail(line, f"verb {word!r} needs a non-empty list 'senses'")
+        if set(value) - {"kinds"} != {"senses"} or not isinstance(senses, LineList) \
+                or not senses:
+            raise reader.fail(line, f"verb {word!r} needs a non-empty list 'senses' (and "
+                              "maybe 'kinds')")
+        kinds = _read_kinds(reader, value.get("kinds"), value.line_of("kinds"))
         into.verbs[word] = Verb(word, tuple(
-            _read_sense(reader, sense, senses.item_lines[i]) for i, sense in enumerate(senses)
-        ), reader.where(line))
+            replace(_read_sense(reader, sense, senses.item_lines[i]), kinds=kinds)
+            for i, sense in enumerate(senses)), reader.where(line))
     for word, target, line in pending:
         if target not in into.verbs:
             raise reader.fail(line, f"'same_as: {target}': no such verb (define it first)")
         into.verbs[word] = Verb(word, into.verbs[target].senses, reader.where(line))
+
+
+KINDS = ("object", "person", "place")
+
+
+def _read_kinds(reader: _Reader, value: Any, line: int) -> tuple[tuple[str, tuple[str, ...]], ...]:
+    """``{theme: object, recipient: [person, place]}``: what may fill each role."""
+    if value is None:
+        return ()
+    if not isinstance(value, Mapping):
+        raise reader.fail(line, "'kinds' maps roles to kinds, e.g. {theme: object}")
+    result = []
+    for role, kinds in value.items():
+        listed = (kinds,) if isinstance(kinds, str) else tuple(kinds or ())
+        if role not in ROLE_NAMES or not listed or any(k not in KINDS for k in listed):
+            raise reader.fail(line, f"'kinds' of {role!r}: roles are {', '.join(ROLE_NAMES)}, "
+                              f"kinds {', '.join(KINDS)}")
+        result.append((str(role), listed))
+    return tuple(result)
 
 
 def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:

@@ -358,6 +358,11 @@ class SentenceBuilder:
                 preceding[len(phrases)] = last
                 phrases.append((self.prepositional(child), child))
                 last = phrases[-1][0][1]
+            elif isinstance(child, Tree) and child.data == "relative":
+                if not last:
+                    raise self.fail(child, "'which is …' needs a noun phrase before it")
+                prep, landmark = self.prepositional(_tree(child.children[-1]))
+                self.describe(last, prep, landmark)
         if coordinated:
             if not mentions:
                 raise self.fail(coordinated[0], f"'{verb.lemma}' has no object to add this to")
@@ -786,6 +791,12 @@ class SentenceBuilder:
 def _token(node: Tree | Token) -> Token:
     """A parse-tree child the grammar guarantees to be a token."""
     assert isinstance(node, Token), node
+    return node
+
+
+def _tree(node: Tree | Token) -> Tree:
+    """A parse-tree child the grammar guarantees to be a subtree."""
+    assert isinstance(node, Tree), node
     return node
 
 

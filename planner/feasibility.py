@@ -105,13 +105,18 @@ def check(world: World, taught: list[Translation], task: list[Translation]
         return None
     prohibitions = {str(a.arguments[1]): sentences[int(a.arguments[0].name[1:])]
                     for a in atoms if a.name == "kejia_forbids"}
-    return _explain(world, task, atoms, prohibitions)
+    goal_fluents = [str(item.atom.args[0]) for t in task for r in t.rules
+                    if r.rule.head is not None and r.rule.head.atom.name == "goal"
+                    for item in r.rule.body if isinstance(item, Lit)
+                    and item.atom.name == "holds" and not item.negated]
+    return _explain(world, task, atoms, prohibitions, goal_fluents)
 
 
 def _explain(world: World, task: list[Translation], atoms: set[clingo.Symbol],
-             prohibitions: dict[str, str]) -> Infeasibility:
-    phrase = next((c.phrase for t in task for c in t.drs.box.conditions
-                   if isinstance(c, Task) and c.phrase), "do that")
+             prohibitions: dict[str, str], goal_fluents: list[str]) -> Infeasibility:
+    tasks = [c for t in task for c in t.drs.box.conditions if isinstance(c, Task)]
+    whole = next((t.drs.text.rstrip(".!?") for t in task if t.drs.mood == "command"), "")
+    phrase = tasks[0].phrase if len(tasks) == 1 else (whole or "do that")
     # The robot speaks to the user: "Bring me the fridge" → "I cannot bring you the fridge".
     words = {"me": "you", "my": "your", "myself": "yourself"}
     doing = " ".join(words.get(w.lower(), w) for w in (phrase[:1].lower() + phrase[1:]).split())
@@ -144,6 +149,11 @@ def _explain(world: World, task: list[Translation], atoms: set[clingo.Symbol],
             if blocked:
                 reasons[-1] += (" and '" + prohibitions[f"open({blocked[0]})"]
                                 + "' forbids opening it")
+    if not reasons:  # a goal fluent that no action ever makes true
+        wanted = {str(f) for f in goal_fluents}
+        unreached = sorted(w for w in wanted if w.split("(")[0] not in
+                           {r.split("(")[0] for r in reached})
+        reasons = [f"no action of mine makes {u} true" for u in unreached[:2]]
     reason = "; ".join(dict.fromkeys(reasons)) or ("the goal cannot be reached even if no "
                                                     "effect were ever undone")
     return Infeasibility(f"I cannot {doing}: {reason}.", culprits)

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from kejia.grammar.drs import Task
 from kejia.grammar.errors import KejiaError, MissingRoleError
 from kejia.kb.world import World
 from kejia.planner import feasibility
@@ -104,9 +105,45 @@ def _named(reference: Any) -> str:
     return ("the " if len(bare) < len(words) else "") + " ".join(bare)
 
 
+_KIND_OF = {"object": "object", "person": "person", "furniture": "place", "end": "place",
+            "room": "place"}
+_WORDS = {"object": "a thing", "person": "a person", "place": "a place"}
+
+
+def _incongruent(transformer: Transformer, world: World, drs: Any,
+                 references: dict[str, Any]) -> Outcome | None:
+    """A role filled by the wrong kind of thing ("Grasp the kitchen."), named."""
+    for task in (c for c in drs.box.conditions if isinstance(c, Task)):
+        sense = transformer.rules.lexicon.verbs[task.verb].senses[task.sense]
+        for role, names in task.roles:
+            allowed = sense.kinds_of(role)
+            for name in names:
+                reference = references.get(name)
+                if not allowed or reference is None or not reference.candidates:
+                    continue
+                kinds = {_KIND_OF.get(world.things.get(c, ""), "thing")
+                         for c in reference.candidates}
+                if not kinds & set(allowed):
+                    kind = _WORDS.get(sorted(kinds)[0], sorted(kinds)[0])
+                    need = " or ".join(_WORDS[k] for k in allowed)
+                    return Outcome("error", reason=(
+                        f"'{reference.referent.phrase}' is {kind}, but '{task.verb}' needs "
+                        f"{need} as its {role}"), candidates=list(reference.candidates))
+    return None
+
+
 def _resolve(transformer: Transformer, world: World, drs: Any, answer: str | None,
              bindings: dict[str, str]) -> Outcome | None:
+    found = {r.referent.name: r for r in find_references(transformer.rules, drs, world)}
+    mismatch = _incongruent(transformer, world, drs, found)
+    if mismatch is not None:
+        return mismatch
+    plain = {r.referent.name: r for r in find_references(transformer.rules, drs, world,
+                                                         places_too=False)}
     for reference in find_references(transformer.rules, drs, world):
+        without_place = plain.get(reference.referent.name)
+        if not reference.candidates and without_place and len(without_place.candidates) > 1:
+            reference = without_place  # "the fruits from the table": none there, so which?
         phrase = reference.referent.phrase
         bare = _named(reference).removeprefix("the ")
         if len(reference.candidates) < reference.needed:

@@ -210,6 +210,8 @@ def run_plan(arguments: argparse.Namespace) -> int:
         print(f"{outcome.status.replace('_', ' ')}: {outcome.reason}")
         for culprit in outcome.culprits:
             print(f"  because of {culprit['sentence'] or culprit['fact']}  ({culprit['source']})")
+    if outcome.status == "error":
+        return EXIT_BAD_INPUT
     return EXIT_OK if outcome.status == "plan" else EXIT_NEGATIVE
 
 

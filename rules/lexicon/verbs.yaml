@@ -14,10 +14,14 @@
 #   defaults: a role the sentence may leave out, e.g. {recipient: me}.
 #   state:    for verbs of happening ("will fall"): the fluent of the subject.
 #   same_as:  reuse another verb's senses.
+#   kinds:    (per verb) what may fill each role in the world: object, person, place
+#             (furniture, a board's end, a room). "Grasp the kitchen." is then an error
+#             that names the mismatch.
 lexicon: 1
 
 verbs:
   give:
+    kinds: {theme: object, recipient: [person, place]}
     senses:
       - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty],
          action: "hand_over(Theme,Recipient)"}
@@ -33,6 +37,7 @@ verbs:
   deliver: {same_as: give}
   hand: {same_as: give}
   take:
+    kinds: {theme: object, recipient: [person, place]}
     senses:
       - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty]}
       - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty]}
@@ -41,9 +46,11 @@ verbs:
   grasp: {same_as: take}
   grab: {same_as: take}
   pick up:
+    kinds: {theme: object}
     senses:
       - {frame: [theme], goal: ["holding(Theme)"], time: any, action: "pick_up(Theme)"}
   put:
+    kinds: {theme: object, place: place}
     senses:
       - {frame: [theme, "on": place], goal: ["on(Theme,Place)"], action: "put_on(Theme,Place)"}
       - {frame: [theme, onto: place], goal: ["on(Theme,Place)"], action: "put_on(Theme,Place)"}
@@ -53,10 +60,12 @@ verbs:
       - {frame: [theme, next to: place], goal: ["samelocation(Theme,Place)", handempty]}
   place: {same_as: put}
   put down:
+    kinds: {theme: object}
     senses:
       - {frame: [theme], goal: ["not holding(Theme)"], action: "put_down(Theme)"}
   drop: {same_as: put down}
   move:
+    kinds: {theme: object, place: place}
     senses:
       - {frame: [theme, "on": place], goal: ["on(Theme,Place)"]}
       - {frame: [theme, onto: place], goal: ["on(Theme,Place)"]}
@@ -64,6 +73,7 @@ verbs:
       - {frame: [theme, into: place], goal: ["in(Theme,Place)"]}
       - {frame: [theme, to: place], goal: ["samelocation(Theme,Place)", handempty]}
   go:
+    kinds: {place: place}
     senses:
       - {frame: [to: place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
       - {frame: [into: place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
@@ -71,6 +81,7 @@ verbs:
   walk: {same_as: go}
   drive: {same_as: go}
   enter:
+    kinds: {place: place}
     senses:
       - {frame: [place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
   reach: {same_as: enter}
@@ -93,6 +104,7 @@ verbs:
   look for: {same_as: find}
   search for: {same_as: find}
   tell:
+    kinds: {recipient: person}
     senses:
       - {frame: [recipient, theme], goal: ["told(Recipient,Theme)"]}
       - {frame: [theme, to: recipient], goal: ["told(Recipient,Theme)"]}

@@ -88,3 +88,19 @@ cases:
     asp: |
       goal :- holds(samelocation(agent,X),T), drink(X), corridor(Y), holds(samelocation(X,Y),0).
       :- not goal.
+
+  - sentence: Take the fruits from the side table and bring it to Francis which is in the bedroom
+    note: a relative clause says where Francis is now
+    asp: |
+      goal :- holds(holding(X),T), fruit(X), side_table(Y), holds(samelocation(X,Y),0), holds(samelocation(Z,X),lasttime), holds(handempty,lasttime), francis(Z), bedroom(U), holds(samelocation(Z,U),0).
+      :- not goal.
+
+  - sentence: Carry the coke to the kitchen
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), kitchen(X), coke(Y).
+      :- not goal.
+
+  - sentence: Reach the kitchen and speak the time
+    asp: |
+      goal :- holds(samelocation(agent,X),T), kitchen(X), holds(told(user,time),lasttime).
+      :- not goal.
