@@ -29,8 +29,9 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
+import clingo
 from clorm import FactBase, Predicate
 
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
@@ -104,9 +105,13 @@ class World:
         table") overrides where the world file put things.
         """
         relation, target = self.placement(thing, place)
-        kept = [f for f in self.facts if not (isinstance(f, Holds) and f.time == 0
-                                              and f.fluent.name in ("at", "on", "in")
-                                              and str(f.fluent.arguments[0]) == thing)]
+        def placing(fact: Predicate) -> bool:
+            if not isinstance(fact, Holds) or fact.time != 0:
+                return False
+            symbol = cast(clingo.Symbol, fact.fluent)
+            return symbol.name in ("at", "on", "in") and str(symbol.arguments[0]) == thing
+
+        kept = [f for f in self.facts if not placing(f)]
         facts = FactBase([*kept, Holds(fluent=fluent(relation, thing, target), time=0)])
         return replace(self, facts=facts, _asp="")
 

@@ -147,9 +147,9 @@ def _resolve(transformer: Transformer, world: World, drs: Any, answer: str | Non
         phrase = reference.referent.phrase
         bare = _named(reference).removeprefix("the ")
         if len(reference.candidates) < reference.needed:
-            found = len(reference.candidates)
-            reason = (f"there is no {bare} here" if not found else
-                      f"'{phrase}' asks for {reference.needed}, but there are only {found}: "
+            count = len(reference.candidates)
+            reason = (f"there is no {bare} here" if not count else
+                      f"'{phrase}' asks for {reference.needed}, but there are only {count}: "
                       + ", ".join(reference.candidates))
             return Outcome("unknown_referent", reason=reason,
                            candidates=list(reference.candidates))
