@@ -119,7 +119,7 @@ def bench_plan(transformer: Transformer, runs: int) -> dict[str, Any]:
     examples = Path("examples")
     if not examples.is_dir():
         raise KejiaError("no examples/ folder here: run from the project folder")
-    cases = []
+    cases: list[dict[str, Any]] = []
     for folder in sorted(examples.iterdir()):
         if (folder / "scenario.yaml").is_file():
             world_file, scenario = load_scenario(folder)
@@ -133,7 +133,7 @@ def bench_plan(transformer: Transformer, runs: int) -> dict[str, Any]:
                               "taught": len(case.teach), "status": outcome.status,
                               "median_s": statistics.median(times[1:])})
     return {"runs": runs, "cases": cases,
-            "slowest_s": max((float(c["median_s"]) for c in cases), default=0.0)}
+            "slowest_s": max((c["median_s"] for c in cases), default=0.0)}
 
 
 def run(arguments: argparse.Namespace) -> int:
