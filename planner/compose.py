@@ -66,6 +66,44 @@ def _goal_rule(rule: Rule) -> Rule:
     return rule
 
 
+def _static(item: BodyItem) -> bool:
+    """A body item that is no fluent, or a fluent at time 0 (a description of now)."""
+    if isinstance(item, Lit) and item.atom.name == "holds":
+        return len(item.atom.args) == 2 and str(item.atom.args[1]) == "0"
+    return True
+
+
+def _topics(rule: Rule) -> list[str]:
+    """``topic(C) :- …`` for each ``holds(told(P,C),…)`` a goal wants: what to say."""
+    static = [item for item in rule.body if _static(item)]
+    result = []
+    for item in rule.body:
+        if isinstance(item, Lit) and item.atom.name == "holds" and not item.negated:
+            fluent = item.atom.args[0]
+            if isinstance(fluent, Fn) and fluent.name == "told" and len(fluent.args) == 2:
+                topic = fluent.args[1]
+                body = _binding(static, set(variables(topic)))
+                if set(variables(topic)) <= set(variables(Rule(None, tuple(body)))):
+                    result.append(str(Rule(Lit(Fn("topic", (topic,))), tuple(body))))
+    return result
+
+
+def _binding(items: list[BodyItem], wanted: set[str]) -> list[BodyItem]:
+    """The items connected to the `wanted` variables (and nothing about other things)."""
+    chosen: list[BodyItem] = []
+    reached = set(wanted)
+    changed = True
+    while changed:
+        changed = False
+        for item in items:
+            names = set(variables(item))
+            if item not in chosen and names & reached:
+                chosen.append(item)
+                reached |= names
+                changed = True
+    return chosen
+
+
 def compose(translations: list[Translation]) -> Parts:
     """Place every rule of the translations into its program part."""
     parts = Parts()
@@ -74,6 +112,7 @@ def compose(translations: list[Translation]) -> Parts:
             rule = emitted.rule
             if _mentions(rule, "goal"):
                 parts.check.append(str(_goal_rule(rule)))
+                parts.base.extend(_topics(rule))
             elif "T" in variables(rule):
                 timed = substitute(rule, {"T": STEP})
                 (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))

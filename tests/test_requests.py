@@ -82,3 +82,49 @@ def test_plan_json_carries_question_and_candidates(capsys):
     assert exited.value.code == 1
     assert data["schema"] == 1 and data["status"] == "clarify"
     assert data["candidates"] == ["can1", "can2"] and data["question"].startswith("Which")
+
+
+ARENA = EXAMPLES / "gpsr_arena"
+
+
+def test_telling_goes_to_the_listener_and_tells_the_topic(transformer):
+    outcome = request(transformer, "Tell me how many crackers there are on the counter",
+                      world=ARENA)
+    actions = [s.action for s in outcome.plan.steps]
+    assert outcome.status == "plan"
+    assert actions[-1] == "tell(user,how_many(crackers,on,counter))"
+
+
+def test_answering_a_question_needs_a_person_nearby(transformer):
+    outcome = request(transformer, "Look for Skyler in the corridor and answer a question",
+                      world=ARENA)
+    assert outcome.status == "plan" and outcome.plan.steps[-1].action == "answer(skyler)"
+    assert any("Skyler is at the corridor" in a for a in outcome.assumed)
+
+
+def test_a_commands_place_overrides_the_world_and_is_said(transformer):
+    outcome = request(transformer, "Bring me the sprite from the side table", world=ARENA)
+    assert outcome.status == "plan"
+    assert outcome.assumed == ["taking it, as you said, that the sprite is on the side table"]
+    assert outcome.plan.steps[0].action == "goto(bedroom)"  # where the side table is
+
+
+@pytest.mark.parametrize(("task", "message"), [
+    ("Grasp the kitchen and deliver it to me", "'the kitchen' is a place, but 'grasp' needs "
+     "a thing as its theme"),
+    ("Take the cloth to cup", "'cup' is a thing, but 'take' needs a person or a place"),
+    ("Get James from the side table and bring it to the sink", "'James' is a person"),
+])
+def test_incongruent_commands_name_the_mismatch(transformer, task, message):
+    outcome = request(transformer, task, world=ARENA)
+    assert outcome.status == "error" and message in outcome.reason
+
+
+@pytest.mark.parametrize(("task", "asked"), [
+    ("Go and find the fruits", "Where should I go?"),
+    ("Take the fruits from the dining table and carry it to Jennifer at the corridor",
+     "Which one do you mean by 'the fruits'"),
+])
+def test_incomplete_commands_ask_what_is_missing(transformer, task, asked):
+    outcome = request(transformer, task, world=ARENA)
+    assert outcome.status == "clarify" and outcome.question.startswith(asked)

@@ -16,6 +16,8 @@ action(hand_over(O,P))  :- object(O), person(P).
 action(open(D))         :- door(D).
 action(close(D))        :- door(D).
 action(push(B))         :- button(B).
+action(tell(P,C))       :- person(P), topic(C).   % topic/1: what the task wants told
+action(answer(P))       :- person(P).
 
 #program state(t).
 time(t).
@@ -59,7 +61,12 @@ open_way(Q,R,t-1) :- connects(D,Q,R), holds(open(D),t-1).
 :- occurs(close(D),t), holds(at(agent,R),t-1), not connects(D,R,_).
 :- occurs(push(B),t), not holds(samelocation(agent,B),t-1).
 
+:- occurs(tell(P,C),t), not holds(samelocation(agent,P),t-1).
+:- occurs(answer(P),t), not holds(samelocation(agent,P),t-1).
+
 % effects
+holds(told(P,C),t)     :- occurs(tell(P,C),t).
+holds(answered(question),t) :- occurs(answer(P),t).
 holds(at(agent,R),t)   :- occurs(goto(R),t).
 holds(holding(O),t)    :- occurs(pick_up(O),t).
 holds(at(O,R),t)       :- occurs(put_down(O),t), holds(at(agent,R),t-1).
@@ -89,6 +96,8 @@ holds(holding(O),t) :- holds(holding(O),t-1), not ends(holding(O),t).
 holds(with(O,P),t)  :- holds(with(O,P),t-1),  not ends(with(O,P),t).
 holds(open(D),t)    :- holds(open(D),t-1),    not ends(open(D),t).
 holds(pushed(B),t)  :- holds(pushed(B),t-1).
+holds(told(P,C),t)  :- holds(told(P,C),t-1).
+holds(answered(Q),t) :- holds(answered(Q),t-1).
 
 % Among the shortest plans, prefer putting things on surfaces to leaving them on the
 % floor or in someone's hands (the paper: give = "put down … at the location or hand

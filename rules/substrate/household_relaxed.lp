@@ -32,3 +32,7 @@ reach(in(O,C))      :- reach(holding(O)), container(C), O != C, reach(samelocati
 reach(with(O,P))    :- reach(holding(O)), person(P), reach(samelocation(agent,P)),
                        not forbidden(hand_over(O,P)).
 reach(pushed(B))    :- button(B), reach(samelocation(agent,B)), not forbidden(push(B)).
+reach(told(P,C))    :- person(P), topic(C), reach(samelocation(agent,P)),
+                       not forbidden(tell(P,C)).
+reach(answered(question)) :- person(P), reach(samelocation(agent,P)),
+                       not forbidden(answer(P)).
