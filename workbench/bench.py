@@ -25,7 +25,8 @@ from kejia.transform.ruleset import load_rules
 
 GPSR_SEEDS = (1, 2, 3, 4, 5)
 GPSR_PER_SEED = 100
-TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05, "gpsr-plan": 0.9}
+TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05, "gpsr-plan": 0.9,
+           "gpsr-dialogue": 0.9}
 
 
 def find_gpsr(explicit: Path | None) -> Path | None:
@@ -169,6 +170,20 @@ def run(arguments: argparse.Namespace) -> int:
                  f"commands ({result['share']:.1%}) planned with the object where the command "
                  f"says (of {result['generated']} generated); target {TARGETS['gpsr-plan']:.0%}"]
         lines += [f"  FAIL {f['command']}: {f['problem']}" for f in result["failures"]]
+        return _report(arguments, result, "\n".join(lines), ok)
+    if arguments.what == "gpsr-dialogue":
+        from kejia.workbench import gpsr_plan
+
+        if folder is None:
+            raise KejiaError("the GPSR generator was not found: pass --gpsr DIR")
+        result = gpsr_plan.dialogue(folder, transformer, GPSR_SEEDS, GPSR_PER_SEED)
+        lines = []
+        for grammar, figures in result.items():
+            lines.append(f"GPSR {grammar}: {figures['right']} of {figures['commands']} "
+                         f"({figures['share']:.1%}) get {figures['wanted']}; target "
+                         f"{TARGETS['gpsr-dialogue']:.0%}")
+            lines += [f"  {o['status']}: {o['command']} | {o['said']}" for o in figures["others"]]
+        ok = all(f["share"] >= TARGETS["gpsr-dialogue"] for f in result.values())
         return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "gpsr":
         if folder is None:

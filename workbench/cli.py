@@ -79,7 +79,8 @@ def build_parser() -> argparse.ArgumentParser:
     world.add_argument("--json", action="store_true", help="print the world as JSON")
 
     bench = verbs.add_parser("bench", help="measure speed and coverage")
-    bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan"])
+    bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
+                                        "gpsr-dialogue"])
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")

@@ -102,3 +102,37 @@ def run(folder: Path, transformer: Transformer, seeds: tuple[int, ...], n: int
     share = 1 - len(failures) / len(items) if items else 0.0
     return {"generated": len(seeds) * n, "manipulation": len(items),
             "right": len(items) - len(failures), "share": share, "failures": failures}
+
+
+def dialogue(folder: Path, transformer: Transformer, seeds: tuple[int, ...], n: int
+             ) -> dict[str, Any]:
+    """Shares of incomplete commands asked back, and of incongruent ones refused.
+
+    Incongruent ones count when the error names the mismatch (the role and the wrong kind
+    of thing); the other outcomes are listed.
+    """
+    world = load_world(Path("examples") / "gpsr_arena")
+    result: dict[str, Any] = {}
+    for grammar, wanted in (("incomplete", "clarify"), ("incongruent", "error")):
+        items = []
+        for seed in seeds:
+            out = subprocess.run([sys.executable, str(folder / "gpsr_gen.py"), "--grammar",
+                                  grammar, "--n", str(n), "--seed", str(seed), "--json"],
+                                 capture_output=True, text=True, check=False, timeout=120)
+            items += [json.loads(line) for line in out.stdout.splitlines() if line.strip()]
+        others: list[dict[str, str]] = []
+        right = 0
+        for item in items:
+            try:
+                outcome = plan_request(transformer, world, item["command"], max_steps=10,
+                                       time_limit=3.0)
+                status, said = outcome.status, outcome.question or outcome.reason
+            except KejiaError as error:
+                status, said = "rejected", str(error).splitlines()[0]
+            if status == wanted:
+                right += 1
+            else:
+                others.append({"command": item["command"], "status": status, "said": said})
+        result[grammar] = {"commands": len(items), "right": right, "wanted": wanted,
+                           "share": right / len(items) if items else 0.0, "others": others}
+    return result
