@@ -74,7 +74,7 @@ def _static(item: BodyItem) -> bool:
 
 
 def _topics(rule: Rule) -> list[str]:
-    """``topic(C) :- …`` for each ``holds(told(P,C),…)`` a goal wants: what to say."""
+    """What a goal wants said: ``topic(C) :- …`` per ``told(P,C)``; ``asked.`` to answer."""
     static = [item for item in rule.body if _static(item)]
     result = []
     for item in rule.body:
@@ -85,6 +85,8 @@ def _topics(rule: Rule) -> list[str]:
                 body = _binding(static, set(variables(topic)))
                 if set(variables(topic)) <= set(variables(Rule(None, tuple(body)))):
                     result.append(str(Rule(Lit(Fn("topic", (topic,))), tuple(body))))
+            if isinstance(fluent, Fn) and fluent.name == "answered":
+                result.append("asked.")
     return result
 
 

@@ -17,7 +17,7 @@ action(open(D))         :- door(D).
 action(close(D))        :- door(D).
 action(push(B))         :- button(B).
 action(tell(P,C))       :- person(P), topic(C).   % topic/1: what the task wants told
-action(answer(P))       :- person(P).
+action(answer(P))       :- person(P), asked.   % asked: the task wants a question answered
 
 #program state(t).
 time(t).

@@ -34,5 +34,5 @@ reach(with(O,P))    :- reach(holding(O)), person(P), reach(samelocation(agent,P)
 reach(pushed(B))    :- button(B), reach(samelocation(agent,B)), not forbidden(push(B)).
 reach(told(P,C))    :- person(P), topic(C), reach(samelocation(agent,P)),
                        not forbidden(tell(P,C)).
-reach(answered(question)) :- person(P), reach(samelocation(agent,P)),
+reach(answered(question)) :- asked, person(P), reach(samelocation(agent,P)),
                        not forbidden(answer(P)).
