@@ -73,7 +73,7 @@ def _static(item: BodyItem) -> bool:
     return True
 
 
-def _topics(rule: Rule) -> list[str]:
+def goal_topics(rule: Rule) -> list[str]:
     """What a goal wants said: ``topic(C) :- …`` per ``told(P,C)``; ``asked.`` to answer."""
     static = [item for item in rule.body if _static(item)]
     result = []
@@ -114,7 +114,7 @@ def compose(translations: list[Translation]) -> Parts:
             rule = emitted.rule
             if _mentions(rule, "goal"):
                 parts.check.append(str(_goal_rule(rule)))
-                parts.base.extend(_topics(rule))
+                parts.base.extend(goal_topics(rule))
             elif "T" in variables(rule):
                 timed = substitute(rule, {"T": STEP})
                 (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))

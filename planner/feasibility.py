@@ -17,7 +17,7 @@ from clingo import ast
 
 from kejia.grammar.drs import Task
 from kejia.kb.world import World
-from kejia.planner.compose import _topics
+from kejia.planner.compose import goal_topics
 from kejia.transform.engine import Translation
 from kejia.transform.terms import Cmp, Fn, Lit, Rule
 
@@ -85,7 +85,7 @@ def check(world: World, taught: list[Translation], task: list[Translation]
         for emitted in translation.rules:
             if (goal := _relaxed_goal(emitted.rule)) is not None:
                 goals.append(str(goal))
-                facts.extend(_topics(emitted.rule))
+                facts.extend(goal_topics(emitted.rule))
             elif (ban := _forbidden(emitted.rule)) is not None and ban.head is not None:
                 action = ban.head.atom.args[0]
                 head = Lit(Fn("kejia_forbids", (Fn(f"p{len(sentences)}"), action)))

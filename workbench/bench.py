@@ -162,9 +162,7 @@ def run(arguments: argparse.Namespace) -> int:
     if arguments.what == "gpsr-plan":
         from kejia.workbench import gpsr_plan
 
-        if folder is None:
-            raise KejiaError("the GPSR generator was not found: pass --gpsr DIR")
-        result = gpsr_plan.run(folder, transformer, GPSR_SEEDS, GPSR_PER_SEED)
+        result = gpsr_plan.run(_need(folder), transformer, GPSR_SEEDS, GPSR_PER_SEED)
         ok = result["share"] >= TARGETS["gpsr-plan"]
         lines = [f"GPSR Category I manipulation: {result['right']} of {result['manipulation']} "
                  f"commands ({result['share']:.1%}) planned with the object where the command "
@@ -174,9 +172,7 @@ def run(arguments: argparse.Namespace) -> int:
     if arguments.what == "gpsr-dialogue":
         from kejia.workbench import gpsr_plan
 
-        if folder is None:
-            raise KejiaError("the GPSR generator was not found: pass --gpsr DIR")
-        result = gpsr_plan.dialogue(folder, transformer, GPSR_SEEDS, GPSR_PER_SEED)
+        result = gpsr_plan.dialogue(_need(folder), transformer, GPSR_SEEDS, GPSR_PER_SEED)
         lines = []
         for grammar, figures in result.items():
             lines.append(f"GPSR {grammar}: {figures['right']} of {figures['commands']} "
@@ -186,10 +182,7 @@ def run(arguments: argparse.Namespace) -> int:
         ok = all(f["share"] >= TARGETS["gpsr-dialogue"] for f in result.values())
         return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "gpsr":
-        if folder is None:
-            raise KejiaError("the GPSR generator was not found: pass --gpsr DIR (the folder "
-                             "holding gpsr_gen.py, e.g. ../shared/gpsr)")
-        result = bench_gpsr(transformer, gpsr_commands(folder))
+        result = bench_gpsr(transformer, gpsr_commands(_need(folder)))
         ok = result["share"] >= TARGETS["gpsr"]
         lines = [f"GPSR Category I: {result['transformed']} of {result['commands']} commands "
                  f"({result['share']:.1%}) parse and transform into a goal program; target "
@@ -208,6 +201,14 @@ def run(arguments: argparse.Namespace) -> int:
             f"runs over {result['sentences']} sentences, warm; min {result['min_per_s']:,.0f}, "
             f"max {result['max_per_s']:,.0f}); target {TARGETS['transform']:,.0f}/s")
     return _report(arguments, result, text, ok)
+
+
+def _need(folder: Path | None) -> Path:
+    """The GPSR generator folder, or a clear error."""
+    if folder is None:
+        raise KejiaError("the GPSR generator was not found: pass --gpsr DIR (the folder "
+                         "holding gpsr_gen.py, e.g. ../shared/gpsr)")
+    return folder
 
 
 def _report(arguments: argparse.Namespace, result: dict[str, Any], text: str, ok: bool) -> int:
