@@ -87,6 +87,8 @@ class SentenceBuilder:
         self.clause_start = 0  # referents from here on belong to the clause being built
         self.groups: list[list[str]] = []  # things named together: "two cans", "X and Y"
         self.siblings: set[str] = set()  # conjuncts a definite must not resolve to
+        self.indefinites: dict[str, list[str]] = {}  # head noun → its indefinite referents
+        self.mood = "command" if tree.data == "commands" else "other"
 
     # --- scopes -------------------------------------------------------------------
     @property
@@ -770,6 +772,12 @@ class SentenceBuilder:
                 self.add(Atom("of", key, (name, of), entry.source))
             if antecedent is not None:
                 self.add(Atom("distinct", "other", (name, antecedent)))
+            if not definite and self.mood == "command":
+                # "Give Jim a beer and bring me a beer": two indefinites are two things.
+                for earlier in self.indefinites.get(key, []):
+                    self.add(Atom("distinct", "another", (name, earlier)))
+        if not definite and self.mood == "command":
+            self.indefinites.setdefault(key, []).extend(names)
         if len(names) > 1:
             self.add(Atom("ordered", str(count), tuple(names)))
         return names

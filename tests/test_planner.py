@@ -115,3 +115,23 @@ def test_the_falling_rule_alone_does_not_forbid_falling(transformer):
     result = plan(transformer, load_world(BALANCE), "Put the green can on the table.",
                   teach=(FALLING,))
     assert len(result.steps) == 2  # the red can falls: nobody said it must not
+
+
+def test_two_indefinites_are_two_beers(transformer):
+    result = plan(transformer, load_world(EXAMPLE), "Give Jim a beer and bring me a beer.")
+    picked = [s.action for s in result.steps if s.action.startswith("pick_up")]
+    assert sorted(picked) == ["pick_up(beer1)", "pick_up(beer2)"]
+
+
+def test_planning_can_be_cancelled_from_another_thread(transformer):
+    import threading
+    import time
+
+    translations = transformer.translate("Bring me the fridge.")  # unreachable: no plan
+    planner = IncrementalPlanner(load_world(EXAMPLE), compose(translations), max_steps=200,
+                                 time_limit=60)
+    threading.Timer(0.2, planner.cancel).start()
+    start = time.perf_counter()
+    result = planner.plan()
+    assert result.status == "unknown" and result.reason == "cancelled"
+    assert time.perf_counter() - start < 10

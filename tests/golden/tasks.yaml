@@ -197,3 +197,9 @@ cases:
     asp: |
       goal :- holds(on(X,Y),lasttime), red(X), table(Y).
       :- not goal.
+
+  - sentence: Give Jim a beer and bring me a beer.
+    note: two indefinites of one sort in a command are two things
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), holds(samelocation(user,Z),lasttime), jim(X), beer(Y), beer(Z), Z != Y.
+      :- not goal.
