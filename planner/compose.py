@@ -74,7 +74,11 @@ def _static(item: BodyItem) -> bool:
 
 
 def goal_topics(rule: Rule) -> list[str]:
-    """What a goal wants said: ``topic(C) :- …`` per ``told(P,C)``; ``asked.`` to answer."""
+    """What a goal needs the substrate to offer.
+
+    ``topic(C) :- …`` per ``told(P,C)`` (what to say), ``asked.`` to answer a question,
+    ``led.`` to guide or follow someone.
+    """
     static = [item for item in rule.body if _static(item)]
     result = []
     for item in rule.body:
@@ -87,6 +91,8 @@ def goal_topics(rule: Rule) -> list[str]:
                     result.append(str(Rule(Lit(Fn("topic", (topic,))), tuple(body))))
             if isinstance(fluent, Fn) and fluent.name == "answered":
                 result.append("asked.")
+            if isinstance(fluent, Fn) and fluent.name == "accompanied":
+                result.append("led.")  # only guiding and following tasks move people
     return result
 
 

@@ -128,3 +128,15 @@ def test_incongruent_commands_name_the_mismatch(transformer, task, message):
 def test_incomplete_commands_ask_what_is_missing(transformer, task, asked):
     outcome = request(transformer, task, world=ARENA)
     assert outcome.status == "clarify" and outcome.question.startswith(asked)
+
+
+def test_guiding_takes_the_person_along(transformer):
+    outcome = request(transformer, "Guide Mary to the kitchen", world=ARENA)
+    assert outcome.status == "plan"
+    assert "holds(at(mary,kitchen))" in outcome.plan.final_state
+    assert all(s.action.startswith(("goto", "accompany")) for s in outcome.plan.steps)
+
+
+def test_only_guiding_tasks_move_people(transformer):
+    outcome = request(transformer, "Give Jim a beer.", world=EXAMPLES / "two_beers")
+    assert not any(s.action.startswith("accompany") for s in outcome.plan.steps)

@@ -84,6 +84,20 @@ verbs:
     kinds: {place: place}
     senses:
       - {frame: [place], goal: ["samelocation(agent,Place)"], time: any, action: "goto(Place)"}
+  follow:
+    kinds: {theme: person, place: place}
+    senses:
+      - {frame: [theme, to: place], goal: ["samelocation(Theme,Place)", "accompanied(Theme)"],
+         action: "accompany(Theme,Place)"}
+      - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
+  guide:
+    kinds: {theme: person, place: place}
+    senses:
+      - {frame: [theme, to: place], goal: ["samelocation(Theme,Place)", "accompanied(Theme)"],
+         action: "accompany(Theme,Place)"}
+  escort: {same_as: guide}
+  lead: {same_as: guide}
+  accompany: {same_as: guide}
   reach: {same_as: enter}
   get into: {same_as: enter}
   open:

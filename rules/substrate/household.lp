@@ -18,6 +18,7 @@ action(close(D))        :- door(D).
 action(push(B))         :- button(B).
 action(tell(P,C))       :- person(P), topic(C).   % topic/1: what the task wants told
 action(answer(P))       :- person(P), asked.   % asked: the task wants a question answered
+action(accompany(P,R))  :- person(P), room(R), P != user, led.  % led: a task guides or follows
 
 #program state(t).
 time(t).
@@ -63,11 +64,17 @@ open_way(Q,R,t-1) :- connects(D,Q,R), holds(open(D),t-1).
 
 :- occurs(tell(P,C),t), not holds(samelocation(agent,P),t-1).
 :- occurs(answer(P),t), not holds(samelocation(agent,P),t-1).
+:- occurs(accompany(P,R),t), not holds(samelocation(agent,P),t-1).
+:- occurs(accompany(P,R),t), holds(at(P,R),t-1).
+:- occurs(accompany(P,R),t), holds(at(agent,Q),t-1), not open_way(Q,R,t-1).
 
 % effects
 holds(told(P,C),t)     :- occurs(tell(P,C),t).
 holds(answered(question),t) :- occurs(answer(P),t).
 holds(at(agent,R),t)   :- occurs(goto(R),t).
+holds(at(agent,R),t)   :- occurs(accompany(P,R),t).
+holds(at(P,R),t)       :- occurs(accompany(P,R),t).
+holds(accompanied(P),t) :- occurs(accompany(P,_),t).
 holds(holding(O),t)    :- occurs(pick_up(O),t).
 holds(at(O,R),t)       :- occurs(put_down(O),t), holds(at(agent,R),t-1).
 holds(on(O,S),t)       :- occurs(put_on(O,S),t).
@@ -78,6 +85,8 @@ holds(pushed(B),t)     :- occurs(push(B),t).
 
 % what an action ends
 ends(at(agent,R),t)  :- occurs(goto(_),t), holds(at(agent,R),t-1).
+ends(at(agent,R),t)  :- occurs(accompany(_,_),t), holds(at(agent,R),t-1).
+ends(at(P,R),t)      :- occurs(accompany(P,_),t), holds(at(P,R),t-1).
 ends(on(O,S),t)      :- occurs(pick_up(O),t), holds(on(O,S),t-1).
 ends(in(O,C),t)      :- occurs(pick_up(O),t), holds(in(O,C),t-1).
 ends(at(O,R),t)      :- occurs(pick_up(O),t), holds(at(O,R),t-1).
@@ -98,6 +107,7 @@ holds(open(D),t)    :- holds(open(D),t-1),    not ends(open(D),t).
 holds(pushed(B),t)  :- holds(pushed(B),t-1).
 holds(told(P,C),t)  :- holds(told(P,C),t-1).
 holds(answered(Q),t) :- holds(answered(Q),t-1).
+holds(accompanied(P),t) :- holds(accompanied(P),t-1).
 
 % Among the shortest plans, prefer putting things on surfaces to leaving them on the
 % floor or in someone's hands (the paper: give = "put down … at the location or hand

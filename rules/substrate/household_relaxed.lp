@@ -36,3 +36,9 @@ reach(told(P,C))    :- person(P), topic(C), reach(samelocation(agent,P)),
                        not forbidden(tell(P,C)).
 reach(answered(question)) :- asked, person(P), reach(samelocation(agent,P)),
                        not forbidden(answer(P)).
+reach(at(P,R))      :- led, person(P), P != user, reach(samelocation(agent,P)),
+                       rplace(agent,Q), connects(D,Q,R), reach(open(D)),
+                       not forbidden(accompany(P,R)).
+reach(at(agent,R))  :- led, person(P), P != user, reach(samelocation(agent,P)),
+                       rplace(agent,Q), connects(D,Q,R), reach(open(D)).
+reach(accompanied(P)) :- led, person(P), P != user, reach(samelocation(agent,P)).

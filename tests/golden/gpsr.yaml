@@ -104,3 +104,14 @@ cases:
     asp: |
       goal :- holds(samelocation(agent,X),T), kitchen(X), holds(told(user,time),lasttime).
       :- not goal.
+
+  - sentence: Guide Mary to the kitchen
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), mary(X), kitchen(Y).
+      :- not goal.
+
+  - sentence: Follow Skyler from the bed to the kitchen
+    note: the phrase 'from the bed' says where Skyler is now
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), skyler(X), bed(Z), holds(samelocation(X,Z),0), kitchen(Y).
+      :- not goal.
