@@ -85,5 +85,9 @@ class MissingRoleError(SemanticError):
     question = ""
 
 
+class KindMismatchError(SemanticError):
+    """A role filled by the wrong kind of thing ("find the waving": a gesture, no thing)."""
+
+
 class RuleModuleError(KejiaError):
     """A lexicon or transformation module on disk is malformed; the message names file:line."""

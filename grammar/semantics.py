@@ -27,14 +27,14 @@ from kejia.grammar.drs import (
     Referent,
 )
 from kejia.grammar.drs import Task as TaskCondition
-from kejia.grammar.errors import MissingRoleError, SemanticError, caret
+from kejia.grammar.errors import KindMismatchError, MissingRoleError, SemanticError, caret
 from kejia.grammar.lexicon import Lexicon, Name, Noun, Sense, Verb
 
 _DEFINITE = {"the", "your", "my"}
 MAX_REFERENTS = 60  # and a sentence must not make thousands of them by coordination
 MAX_COUNT = 20  # "two cans" makes a referent per can; a sentence must not make millions
 _NP_RULES = {"np", "counted", "other", "bare", "pronoun", "nothing", "something", "how_many",
-             "what_is", "about"}
+             "what_is", "what_it", "about"}
 
 
 @dataclass
@@ -376,6 +376,7 @@ class SentenceBuilder:
             self.siblings = set()
             self.groups.append(list(mentions[-1].names))
         index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
+        self.check_kinds(verb, sense, roles, node)
         for modifier in modifiers:
             self.describe(preceding[phrases.index(modifier)], *modifier[0])
         phrase = self.words_of(node)
@@ -431,6 +432,27 @@ class SentenceBuilder:
         raise self.fail(token, f"'{verb.lemma}' does not fit here: {len(mentions)} object(s)"
                         + (f" and {', '.join(p[0][0] for p in phrases)}" if phrases else ""),
                         f"the lexicon gives: {frames}")
+
+    def check_kinds(self, verb: Verb, sense: Sense,
+                    roles: tuple[tuple[str, tuple[str, ...]], ...], node: Tree) -> None:
+        """Refuse a term where a role needs a thing in the world, naming the mismatch.
+
+        "Find the waving": a gesture is no thing to find.
+        """
+        for role, names in roles:
+            kinds = sense.kinds_of(role)
+            for name in names:
+                info = self.infos[name]
+                if kinds and info.term and info.head not in self.lexicon.pronouns:
+                    noun = self.lexicon.nouns.get(info.head or "")
+                    what = (noun.term or "").split("(")[0] if noun else "a word"
+                    need = " or ".join({"object": "a thing", "person": "a person",
+                                        "place": "a place"}[k] for k in kinds)
+                    line, column, width = _position(node)
+                    raise KindMismatchError(
+                        f"'{self.referent_index[name].phrase}' is a {what}, but "
+                        f"'{verb.lemma}' needs {need} as its {role}", line=line, column=column,
+                        width=width, context=caret(self.text, line, column, width))
 
     def missing_role(self, verb: Verb, mentions: list[_Mention],
                      phrases: list[tuple[tuple[str, list[str]], Tree]]
@@ -621,6 +643,11 @@ class SentenceBuilder:
         name = self.simple_noun(head_token, core=core, of=of)
         return _Mention([name])
 
+    def np_what_it(self, node: Tree, core: bool) -> _Mention:
+        """``what time is it``: the noun's term ("the time")."""
+        _what, head_token, _it = _tokens(node.children)
+        return _Mention([self.simple_noun(head_token, core=core)])
+
     def np_how_many(self, node: Tree, core: bool) -> _Mention:
         """A count term for ``how many <noun> are there <place>``, counted at each landmark."""
         *children, pp = node.children
@@ -686,11 +713,21 @@ class SentenceBuilder:
         if of_node is not None:
             of_mention = self.noun_phrase(of_node, core=False)
             of = of_mention.names[0]
+        elif determiner in ("your", "my") and possessor is None:
+            of = self.owner(words, determiner)
         names = self.introduce(node, head, adjectives, determiner, count, other, core, of)
         if len(names) > 1:
             self.groups.append(list(names))
         definite = determiner in _DEFINITE and count == 1 and not other
         return _Mention(names, negative=negative, trailing=trailing_words, definite=definite)
+
+    def owner(self, words: list[Token], determiner: str) -> str | None:
+        """``your name`` is the name of you, ``my name`` of me, for nouns that need 'of'."""
+        noun = self.lexicon.noun(" ".join(w.value.lower() for w in words))
+        if noun is None or noun.term is None or "Of" not in noun.term:
+            return None
+        pronoun = "yourself" if determiner == "your" else "me"
+        return self.fixed_referent(pronoun) if pronoun in self.lexicon.pronouns else None
 
     def possessor_referent(self, token: Token) -> str:
         """A referent for the possessor in ``X's``, read as a simple noun."""
@@ -708,7 +745,7 @@ class SentenceBuilder:
         if trailing:
             ends = list(range(len(words), 0, -1))
         for end in ends:
-            for start in range(max(0, end - 3), end):
+            for start in range(max(0, end - 4), end):
                 phrase = " ".join(w.value.lower() for w in words[start:end])
                 entry: object = self.lexicon.noun(phrase) or self.lexicon.names.get(phrase)
                 if entry is not None:

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from kejia.grammar.drs import Task
-from kejia.grammar.errors import KejiaError, MissingRoleError
+from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
 from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.compose import compose
@@ -50,6 +50,8 @@ def plan_request(transformer: Transformer, world: World, task: str,
         structures = transformer.drs(task)
     except MissingRoleError as missing:  # "Go and find the fruits": go where?
         return Outcome("clarify", question=missing.question, reason=missing.reason)
+    except KindMismatchError as mismatch:  # "Find the waving": a gesture, no thing
+        return Outcome("error", reason=mismatch.reason)
     if not any(drs.mood == "command" for drs in structures):
         raise KejiaError(f"{task!r} is not a task: give a command such as \"Bring me the "
                          "book.\" (knowledge goes in --teach)")

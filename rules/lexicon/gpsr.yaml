@@ -61,6 +61,14 @@ nouns:
   sink: {}
   counter: {}
   dishwasher: {}
+  # gestures (Gestures.xml): things one sees people do, not things in the world
+  waving: {term: gesture(waving)}
+  raising their left arm: {term: gesture(raising_left_arm)}
+  raising their right arm: {term: gesture(raising_right_arm)}
+  pointing: {term: gesture(pointing)}
+  left: {term: left}
+  right: {term: right}
+  date: {term: date}
   # people
   girl: {gender: female}
   boy: {gender: male}

@@ -112,6 +112,7 @@ verbs:
       - {frame: [theme], goal: ["pushed(Theme)"], action: "push(Theme)"}
   press: {same_as: push}
   find:
+    kinds: {theme: [object, person]}
     senses:
       - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
   locate: {same_as: find}

@@ -115,3 +115,17 @@ cases:
     asp: |
       goal :- holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), skyler(X), bed(Z), holds(samelocation(X,Z),0), kitchen(Y).
       :- not goal.
+
+  - sentence: Get into the dining room and find the waving
+    error: "'the waving' is a gesture, but 'find' needs a thing or a person as its theme"
+
+  - sentence: Look for a person and say your name
+    note: your name is the robot's name
+    asp: |
+      goal :- holds(samelocation(agent,X),T), person(X), holds(told(user,name(agent)),lasttime).
+      :- not goal.
+
+  - sentence: Navigate to the living room, find coke and say what time is it
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), living_room(X), holds(samelocation(agent,Y),T2), coke(Y), holds(told(user,time),lasttime).
+      :- not goal.
