@@ -589,6 +589,16 @@ class SentenceBuilder:
                       and self.infos[n].gender in (None, pronoun.gender)]
         candidates.sort(key=lambda info: not info.core)  # objects before places, then latest
         if not candidates:
+            things = [self.infos[n] for n in reversed(earlier) if not self.infos[n].term
+                      and self.infos[n].accessible and self.infos[n].person != person]
+            things.sort(key=lambda info: not info.core)  # objects before places
+            if things and person:  # "find a can and follow her": a can is no person
+                line, column, width = _position(token)
+                raise KindMismatchError(
+                    f"'{token.value}' needs a person, but "
+                    f"'{self.referent_index[things[0].name].phrase}' is a thing",
+                    line=line, column=column, width=width,
+                    context=caret(self.text, line, column, width))
             raise self.fail(token, f"'{token.value}' has nothing to refer to before it in "
                             "this sentence", "name the " + (
                                 "person, e.g. 'Jim'" if person else "thing, e.g. 'the book'"))

@@ -32,7 +32,11 @@ verbs:
       - {frame: [theme], defaults: {recipient: me},
          goal: ["samelocation(Recipient,Theme)", handempty], action: "hand_over(Theme,Recipient)"}
   bring: {same_as: give}
-  carry: {same_as: give}
+  carry:                          # unlike bring, carry says nothing of whom to: ask
+    kinds: {theme: object, recipient: [person, place]}
+    senses:
+      - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty]}
+      - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty]}
   fetch: {same_as: give}
   deliver: {same_as: give}
   hand: {same_as: give}

@@ -129,3 +129,9 @@ cases:
     asp: |
       goal :- holds(samelocation(agent,X),T1), living_room(X), holds(samelocation(agent,Y),T2), coke(Y), holds(told(user,time),lasttime).
       :- not goal.
+
+  - sentence: Look for a orange in the living room and follow her to the corridor
+    error: "'her' needs a person, but 'a orange' is a thing"
+
+  - sentence: Get the orange from the counter and carry it
+    error: "'carry' needs someone to give it to: Who should I carry it to?"
