@@ -87,6 +87,15 @@ class Person(Predicate):
         name = "person"
 
 
+class Speaker(Predicate):
+    """``speaker(user)``: the person who speaks ("me"); no "person" of a description."""
+
+    name = ConstantField
+
+    class Meta:
+        name = "speaker"
+
+
 class Size(Predicate):
     """``size(O,S)``: small things can be picked up (the paper's size(A, small))."""
 

@@ -7,7 +7,7 @@
       - {id: kitchen_door, between: [dining_room, kitchen], closed: true}
     robot: {at: living_room, hands: 2}
     user: {at: living_room}                 # the person who speaks: "me"
-    people: [{id: jim, at: living_room}]
+    people: [{id: jim, at: living_room}]     # without 'at': whereabouts unknown
     furniture:
       - {id: table1, sort: table, at: dining_room}
       - {id: board1, sort: board, at: dining_room,
@@ -48,6 +48,7 @@ from kejia.kb.predicates import (
     Portable,
     Room,
     Size,
+    Speaker,
     Surface,
     fluent,
     sort,
@@ -83,6 +84,7 @@ class World:
     unary: set[tuple[str, str]] = field(default_factory=set)  # (sort or attribute, id)
     lines: dict[str, int] = field(default_factory=dict)  # id → line in the world file
     located: dict[str, str] = field(default_factory=dict)  # furniture, ends → room
+    unplaced: set[str] = field(default_factory=set)  # people of unknown whereabouts
 
     def has(self, predicate: str, thing: str) -> bool:
         """Whether ``predicate(thing)`` is a fact of the world (``red(can1)``)."""
@@ -113,7 +115,14 @@ class World:
 
         kept = [f for f in self.facts if not placing(f)]
         facts = FactBase([*kept, Holds(fluent=fluent(relation, thing, target), time=0)])
-        return replace(self, facts=facts, _asp="")
+        return replace(self, facts=facts, unplaced=self.unplaced - {thing}, _asp="")
+
+    def with_someone(self, name: str, place: str) -> World:
+        """This world with a new, unnamed person at `place` ("the person at the exit")."""
+        facts = FactBase([*self.facts, Person(name=name), sort("person", name)])
+        world = replace(self, facts=facts, things={**self.things, name: "person"},
+                        unary=self.unary | {("person", name), (name, name)}, _asp="")
+        return world.relocated(name, place)
 
     def asp(self) -> str:
         """The facts as ASP text (sorted), e.g. for ``kejia world show``; made once."""
@@ -147,6 +156,7 @@ class _Reader:
         self.things: dict[str, str] = {}
         self.lines: dict[str, int] = {}
         self.located: dict[str, str] = {}
+        self.unplaced: set[str] = set()
         self.rooms: list[str] = []
 
     def fail(self, line: int, message: str) -> WorldError:
@@ -208,7 +218,8 @@ class _Reader:
         unary = {(m.group(1), m.group(2)) for f in self.facts
                  if (m := _UNARY.match(str(f))) is not None}
         return World(self.source, FactBase(self.facts), rooms=self.rooms, things=self.things,
-                     unary=unary, lines=self.lines, located=self.located, data=dict(document))
+                     unary=unary, lines=self.lines, located=self.located,
+                     unplaced=self.unplaced, data=dict(document))
 
     def read_doors(self) -> None:
         for value, line in self.items("doors"):
@@ -233,14 +244,17 @@ class _Reader:
         self.facts.append(Hands(count=hands))
         user = self.mapping(document.get("user"), document.line_of("user"), "user")
         self.things["user"] = "person"
-        self.facts += [Person(name="user"), Holds(fluent=fluent("at", "user", self.room(
+        self.facts += [Speaker(name="user"), Holds(fluent=fluent("at", "user", self.room(
             user.get("at"), user.line)), time=0)]
         for value, line in self.items("people"):
             spec = self.mapping(value, line, "person")
             name = self.new(spec.get("id"), line, "person")
-            self.facts += [Person(name=name), sort(name, name), sort("person", name),
-                           Holds(fluent=fluent("at", name, self.room(spec.get("at"), line)),
-                                 time=0)]
+            self.facts += [Person(name=name), sort(name, name), sort("person", name)]
+            if "at" in spec:  # without 'at', nobody knows where the person is
+                self.facts.append(Holds(fluent=fluent("at", name, self.room(spec["at"], line)),
+                                        time=0))
+            else:
+                self.unplaced.add(name)
             if spec.get("sort"):
                 self.facts.append(sort(self.ident(spec["sort"], line, "a sort"), name))
 

@@ -9,14 +9,13 @@ the taught sentences (prohibitions) responsible.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from importlib import resources
 from typing import Any
 
 import clingo
-from clingo import ast
 
 from kejia.grammar.drs import Task
 from kejia.kb.world import World
+from kejia.planner import substrate
 from kejia.planner.compose import goal_topics
 from kejia.transform.engine import Translation
 from kejia.transform.terms import Cmp, Fn, Lit, Rule
@@ -72,10 +71,6 @@ def _forbidden(rule: Rule) -> Rule | None:
     return Rule(Lit(Fn("forbidden", (actions[0].atom.args[0],))), rest)
 
 
-def _program(path: str) -> str:
-    return resources.files("kejia.rules").joinpath(path).read_text("utf-8")
-
-
 def check(world: World, taught: list[Translation], task: list[Translation]
           ) -> Infeasibility | None:
     """An Infeasibility when the task's goal is out of reach even in the relaxation."""
@@ -97,10 +92,10 @@ def check(world: World, taught: list[Translation], task: list[Translation]
     if not goals:
         return None
     control = clingo.Control(["--warn=none"])
-    with ast.ProgramBuilder(control) as builder:
-        ast.parse_string(_program("substrate/household_relaxed.lp"), builder.add)
+    # The real substrate's state(0) gives what holds now (samelocation at 0, …).
+    substrate.add(control, "household.lp", "household_relaxed.lp")
     control.add("base", [], "\n".join([world.asp(), *facts, *forbidding, *goals]))
-    control.ground([("base", [])])
+    control.ground([("base", []), ("state", [clingo.Number(0)])])
     atoms: set[clingo.Symbol] = set()
     control.solve(on_model=lambda m: atoms.update(m.symbols(atoms=True)))
     if clingo.Function(_GOAL) in atoms:

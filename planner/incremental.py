@@ -11,13 +11,12 @@ from __future__ import annotations
 import threading
 import time
 from dataclasses import dataclass, field
-from importlib import resources
 from typing import Any
 
 import clingo
-from clingo import ast
 
 from kejia.kb.world import World
+from kejia.planner import substrate
 from kejia.planner.compose import Parts
 from kejia.transform.errors import CompileError
 
@@ -62,11 +61,6 @@ class PlanResult:
                 "reason": self.reason or None, "time_s": round(self.time_s, 4)}
 
 
-def substrate_text() -> str:
-    """The substrate action descriptions shipped in rules/substrate/."""
-    return resources.files("kejia.rules").joinpath("substrate/household.lp").read_text("utf-8")
-
-
 class IncrementalPlanner:
     """Plans for one world and one composed program, one horizon at a time."""
 
@@ -84,8 +78,7 @@ class IncrementalPlanner:
         self.messages.append(message)
 
     def _add(self, world: World, parts: Parts) -> None:
-        with ast.ProgramBuilder(self.control) as builder:
-            ast.parse_string(substrate_text(), builder.add)
+        substrate.add(self.control, "household.lp")
         self.control.add("base", [], world.asp())
         self.control.add("base", [], "\n".join(parts.base))
         self.control.add("state", ["t"], "\n".join(parts.state))

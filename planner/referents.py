@@ -10,14 +10,13 @@ literals (sorts, attributes, where it is now).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from importlib import resources
 
 import clingo
-from clingo import ast
 
 from kejia.grammar.drs import DRS, Atom, Referent, Task
 from kejia.grammar.lexicon import Lexicon
 from kejia.kb.world import World
+from kejia.planner import substrate
 from kejia.transform.interpret import Interpretation, Unit
 from kejia.transform.ruleset import RuleSet
 from kejia.transform.terms import Fn, Lit, Num, Rule, Var
@@ -43,16 +42,15 @@ class Question:
     candidates: tuple[str, ...]
 
 
-def _substrate() -> str:
-    return resources.files("kejia.rules").joinpath("substrate/household.lp").read_text("utf-8")
-
-
 def _task_referents(drs: DRS) -> list[str]:
     """Referents the tasks are about, and the places that describe them."""
     names: list[str] = []
     for condition in drs.box.conditions:
         if isinstance(condition, Task):
             names += [r for _, refs in condition.roles for r in refs]
+    for condition in drs.box.conditions:  # "the name of the person": the person too
+        if isinstance(condition, Atom) and condition.kind == "of" and condition.args[0] in names:
+            names.append(condition.args[1])
     for condition in drs.box.conditions:
         if isinstance(condition, Atom) and condition.kind == "relation" and not condition.claim \
                 and condition.args[0] in names:
@@ -106,8 +104,7 @@ def find_references(rules: RuleSet, drs: DRS, world: World,
 
 def _solve(world: World, rules: list[str]) -> dict[str, set[str]]:
     control = clingo.Control(["--warn=none"])
-    with ast.ProgramBuilder(control) as builder:
-        ast.parse_string(_substrate(), builder.add)
+    substrate.add(control, "household.lp")
     control.add("base", [], world.asp())
     control.add("base", [], "\n".join(rules))
     control.ground([("base", []), ("state", [clingo.Number(0)])])

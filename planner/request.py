@@ -19,6 +19,20 @@ from kejia.planner.referents import answer_matches, find_references, question, s
 from kejia.transform.engine import Transformer, Translation
 
 
+class _References:
+    """find_references, computed once per request for each DRS, world and mode."""
+
+    def __init__(self, rules: Any) -> None:
+        self.rules = rules
+        self._seen: dict[tuple[int, int, bool], tuple[Any, Any, list[Any]]] = {}
+
+    def __call__(self, drs: Any, world: World, places_too: bool = True) -> list[Any]:
+        key = (id(drs), id(world), places_too)
+        if key not in self._seen:  # the objects are kept, so their ids stay theirs
+            self._seen[key] = (drs, world, find_references(self.rules, drs, world, places_too))
+        return self._seen[key][2]
+
+
 @dataclass
 class Outcome:
     """What the robot answers to a task request (JSON schema 1)."""
@@ -57,11 +71,15 @@ def plan_request(transformer: Transformer, world: World, task: str,
                          "book.\" (knowledge goes in --teach)")
     translations: list[Translation] = []
     assumed: list[str] = []
+    references = _References(transformer.rules)
     for drs in structures:
         bindings: dict[str, str] = {}
         if drs.mood == "command":
-            world = _take_as_said(transformer, world, drs, assumed)
-            outcome = _resolve(transformer, world, drs, answer, bindings)
+            world = _take_as_said(references, world, drs, assumed)
+            world, asked = _place_people(references, world, drs, assumed, bindings)
+            if asked is not None:
+                return asked
+            outcome = _resolve(transformer, references, world, drs, answer, bindings)
             if outcome is not None:
                 return outcome
         translations.append(transformer.compile(drs, bindings))
@@ -75,16 +93,15 @@ def plan_request(transformer: Transformer, world: World, task: str,
     return Outcome(result.status, result, reason=result.reason, assumed=assumed)
 
 
-def _take_as_said(transformer: Transformer, world: World, drs: Any,
+def _take_as_said(references: _References, world: World, drs: Any,
                   assumed: list[str]) -> World:
     """Take where the command says a thing is now as true, over the world's default.
 
     "The sprite from the side table": when the thing itself is clear, it is moved there at
     time 0, and each such override is reported.
     """
-    described = {r.referent.name: r for r in find_references(transformer.rules, drs, world)}
-    plain = {r.referent.name: r for r in find_references(transformer.rules, drs, world,
-                                                         places_too=False)}
+    described = {r.referent.name: r for r in references(drs, world)}
+    plain = {r.referent.name: r for r in references(drs, world, False)}
     for name, reference in described.items():
         if reference.candidates or len(plain.get(name, reference).candidates) != 1:
             continue
@@ -98,6 +115,39 @@ def _take_as_said(transformer: Transformer, world: World, drs: Any,
             assumed.append(f"taking it, as you said, that {_named(reference)} is {relation} "
                            f"{_named(spots)}")
     return world
+
+
+def _place_people(references: _References, world: World, drs: Any, assumed: list[str],
+                  bindings: dict[str, str]) -> tuple[World, Outcome | None]:
+    """People the task is about whose whereabouts nobody knows (no 'at' in the world).
+
+    "The person at the exit": someone is there, so an unnamed person is added there (and
+    said so); "Find a person": where should the robot look? is asked back.
+    """
+    described = {r.referent.name: r for r in references(drs, world)}
+    plain = references(drs, world, False)
+    for reference in plain:
+        people = reference.candidates
+        if not people or any(world.things.get(c) != "person" for c in people):
+            continue
+        name = reference.referent.name
+        located = [c for c in people if c not in world.unplaced and c != "user"]
+        places = said_places(drs, name)
+        if places and not described[name].candidates:
+            spots = {r.referent.name: r for r in plain}.get(places[0][1])
+            if spots is None or len(spots.candidates) != 1:
+                continue
+            someone = f"someone_{len([t for t in world.things if t.startswith('someone_')]) + 1}"
+            world = world.with_someone(someone, spots.candidates[0])
+            bindings[name] = someone
+            assumed.append(f"taking it, as you said, that someone is {places[0][0]} "
+                           f"{_named(spots)}")
+        elif not places and not located:
+            whom = _named(reference)
+            question = (f"Where is {whom}?" if reference.referent.definite else
+                        f"Where should I look for {reference.referent.phrase}?")
+            return world, Outcome("clarify", question=question, candidates=[])
+    return world, None
 
 
 def _named(reference: Any) -> str:
@@ -134,15 +184,14 @@ def _incongruent(transformer: Transformer, world: World, drs: Any,
     return None
 
 
-def _resolve(transformer: Transformer, world: World, drs: Any, answer: str | None,
-             bindings: dict[str, str]) -> Outcome | None:
-    found = {r.referent.name: r for r in find_references(transformer.rules, drs, world)}
+def _resolve(transformer: Transformer, references: _References, world: World, drs: Any,
+             answer: str | None, bindings: dict[str, str]) -> Outcome | None:
+    found = {r.referent.name: r for r in references(drs, world)}
     mismatch = _incongruent(transformer, world, drs, found)
     if mismatch is not None:
         return mismatch
-    plain = {r.referent.name: r for r in find_references(transformer.rules, drs, world,
-                                                         places_too=False)}
-    for reference in find_references(transformer.rules, drs, world):
+    plain = {r.referent.name: r for r in references(drs, world, False)}
+    for reference in references(drs, world):
         without_place = plain.get(reference.referent.name)
         if not reference.candidates and without_place and len(without_place.candidates) > 1:
             reference = without_place  # "the fruits from the table": none there, so which?

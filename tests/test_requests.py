@@ -131,7 +131,7 @@ def test_incomplete_commands_ask_what_is_missing(transformer, task, asked):
 
 
 def test_guiding_takes_the_person_along(transformer):
-    outcome = request(transformer, "Guide Mary to the kitchen", world=ARENA)
+    outcome = request(transformer, "Guide Mary from the couch to the kitchen", world=ARENA)
     assert outcome.status == "plan"
     assert "holds(at(mary,kitchen))" in outcome.plan.final_state
     assert all(s.action.startswith(("goto", "accompany")) for s in outcome.plan.steps)
@@ -140,3 +140,16 @@ def test_guiding_takes_the_person_along(transformer):
 def test_only_guiding_tasks_move_people(transformer):
     outcome = request(transformer, "Give Jim a beer.", world=EXAMPLES / "two_beers")
     assert not any(s.action.startswith("accompany") for s in outcome.plan.steps)
+
+
+def test_people_of_unknown_whereabouts_are_asked_for(transformer):
+    assert request(transformer, "Find Mary", world=ARENA).question == "Where is Mary?"
+    outcome = request(transformer, "Find a person and answer a question", world=ARENA)
+    assert outcome.question == "Where should I look for a person?"
+
+
+def test_a_person_said_to_be_somewhere_is_someone_there(transformer):
+    outcome = request(transformer, "Look for a person in the bedroom and say the time",
+                      world=ARENA)
+    assert outcome.status == "plan"
+    assert outcome.assumed == ["taking it, as you said, that someone is in the bedroom"]

@@ -1,7 +1,7 @@
 # The RoboCup@Home GPSR arena (Montreal 2018 test data), written from the entity lists in
 # ../shared/gpsr/data (Locations.xml, Objects.xml, Names.xml; GPSRCmdGen, MIT). Facts only.
 # The lists give no doors: every room opens onto the corridor. Objects stand at their
-# category's default location; people wait in the living room. A command's own
+# category's default location; where people are is not known (GPSR), except the user. A command's own
 # information ("from the counter", "James at the desk") overrides these defaults.
 schema: 1
 rooms: [corridor, bedroom, dining_room, living_room, kitchen]
@@ -13,21 +13,21 @@ doors:
 robot: {at: corridor, hands: 2}
 user: {at: living_room}
 people:
-  - {id: alex, at: living_room}
-  - {id: charlie, at: living_room}
-  - {id: elizabeth, at: living_room}
-  - {id: francis, at: living_room}
-  - {id: jennifer, at: living_room}
-  - {id: linda, at: living_room}
-  - {id: mary, at: living_room}
-  - {id: patricia, at: living_room}
-  - {id: robin, at: living_room}
-  - {id: skyler, at: living_room}
-  - {id: james, at: living_room}
-  - {id: john, at: living_room}
-  - {id: michael, at: living_room}
-  - {id: robert, at: living_room}
-  - {id: william, at: living_room}
+  - {id: alex}
+  - {id: charlie}
+  - {id: elizabeth}
+  - {id: francis}
+  - {id: jennifer}
+  - {id: linda}
+  - {id: mary}
+  - {id: patricia}
+  - {id: robin}
+  - {id: skyler}
+  - {id: james}
+  - {id: john}
+  - {id: michael}
+  - {id: robert}
+  - {id: william}
 furniture:
   - {id: entrance, sort: entrance, at: corridor}
   - {id: bed, sort: bed, at: bedroom}

@@ -12,13 +12,15 @@ action(pick_up(O))      :- object(O).
 action(put_down(O))     :- object(O).
 action(put_on(O,S))     :- object(O), surface(S), O != S.
 action(put_in(O,C))     :- object(O), container(C), O != C.
-action(hand_over(O,P))  :- object(O), person(P).
+addressee(P)            :- person(P).            % someone to hand to, tell, answer
+addressee(P)            :- speaker(P).
+action(hand_over(O,P))  :- object(O), addressee(P).
 action(open(D))         :- door(D).
 action(close(D))        :- door(D).
 action(push(B))         :- button(B).
-action(tell(P,C))       :- person(P), topic(C).   % topic/1: what the task wants told
-action(answer(P))       :- person(P), asked.   % asked: the task wants a question answered
-action(accompany(P,R))  :- person(P), room(R), P != user, led.  % led: a task guides or follows
+action(tell(P,C))       :- addressee(P), topic(C).   % topic/1: what the task wants told
+action(answer(P))       :- addressee(P), asked.   % asked: the task wants a question answered
+action(accompany(P,R))  :- person(P), room(R), led.  % led: a task guides or follows
 
 #program state(t).
 time(t).

@@ -29,16 +29,16 @@ reach(on(O,S))      :- reach(holding(O)), surface(S), O != S, reach(samelocation
                        not forbidden(put_on(O,S)).
 reach(in(O,C))      :- reach(holding(O)), container(C), O != C, reach(samelocation(agent,C)),
                        not forbidden(put_in(O,C)).
-reach(with(O,P))    :- reach(holding(O)), person(P), reach(samelocation(agent,P)),
+reach(with(O,P))    :- reach(holding(O)), addressee(P), reach(samelocation(agent,P)),
                        not forbidden(hand_over(O,P)).
 reach(pushed(B))    :- button(B), reach(samelocation(agent,B)), not forbidden(push(B)).
-reach(told(P,C))    :- person(P), topic(C), reach(samelocation(agent,P)),
+reach(told(P,C))    :- addressee(P), topic(C), reach(samelocation(agent,P)),
                        not forbidden(tell(P,C)).
-reach(answered(question)) :- asked, person(P), reach(samelocation(agent,P)),
+reach(answered(question)) :- asked, addressee(P), reach(samelocation(agent,P)),
                        not forbidden(answer(P)).
-reach(at(P,R))      :- led, person(P), P != user, reach(samelocation(agent,P)),
+reach(at(P,R))      :- led, person(P), reach(samelocation(agent,P)),
                        rplace(agent,Q), connects(D,Q,R), reach(open(D)),
                        not forbidden(accompany(P,R)).
-reach(at(agent,R))  :- led, person(P), P != user, reach(samelocation(agent,P)),
+reach(at(agent,R))  :- led, person(P), reach(samelocation(agent,P)),
                        rplace(agent,Q), connects(D,Q,R), reach(open(D)).
-reach(accompanied(P)) :- led, person(P), P != user, reach(samelocation(agent,P)).
+reach(accompanied(P)) :- led, person(P), reach(samelocation(agent,P)).
