@@ -248,9 +248,12 @@ def check_lexicon(lexicon: Lexicon) -> None:
                     raise RuleModuleError(
                         f"{sense.source}: verb {verb.lemma!r} uses preposition {slot.prep!r}, "
                         "which no lexicon defines (add it under 'prepositions')")
-            for role, word in sense.defaults:
+            for role, words in sense.defaults:
+                word = words.split("|")[-1]  # the last choice must always be there
                 pronoun = lexicon.pronouns.get(word)
-                if (pronoun is None or pronoun.term is None) and word not in lexicon.names:
+                if any(w != "previous" and w not in lexicon.pronouns and w not in lexicon.names
+                       for w in words.split("|")) or \
+                        (pronoun is None or pronoun.term is None) and word not in lexicon.names:
                     raise RuleModuleError(
                         f"{sense.source}: default {role}: {word!r} must be a name or a pronoun "
                         "with a fixed term (like 'me'); 'it' refers back and cannot be a default")
@@ -407,7 +410,9 @@ def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
             raise reader.fail(line, f"unknown role {role!r}; roles are " + ", ".join(ROLE_NAMES))
     return Sense(frame, reader.where(line), tuple(goals), time,
                  reader.text(sense.get("action"), line, "'action'"),
-                 tuple((str(role), str(word).lower()) for role, word in defaults.items()),
+                 tuple((str(role), "|".join(w.lower() for w in
+                                            ([word] if isinstance(word, str) else word)))
+                       for role, word in defaults.items()),
                  reader.text(sense.get("state"), line, "'state'"))
 
 

@@ -88,6 +88,7 @@ class SentenceBuilder:
         self.groups: list[list[str]] = []  # things named together: "two cans", "X and Y"
         self.siblings: set[str] = set()  # conjuncts a definite must not resolve to
         self.indefinites: dict[str, list[str]] = {}  # head noun → its indefinite referents
+        self.previous_theme: tuple[str, ...] = ()  # the theme of the task before
         self.mood = "command" if tree.data == "commands" else "other"
 
     # --- scopes -------------------------------------------------------------------
@@ -381,6 +382,9 @@ class SentenceBuilder:
             self.describe(preceding[phrases.index(modifier)], *modifier[0])
         phrase = self.words_of(node)
         self.add(TaskCondition(verb.lemma, index, roles, sense.source, negated, phrase))
+        theme = dict(roles).get("theme", ())
+        if theme and all(self.infos[n].core and not self.infos[n].term for n in theme):
+            self.previous_theme = theme
 
     def choose_sense(
         self, verb: Verb, token: Token, mentions: list[_Mention],
@@ -413,9 +417,9 @@ class SentenceBuilder:
         if fits:
             # Most phrases used, then the earliest ones, then the lexicon's order.
             _, index, sense, roles, unused = min(fits, key=lambda f: (-len(f[0]), f[0], f[1]))
-            for role, word in sense.defaults:
+            for role, words in sense.defaults:
                 if role not in roles:
-                    roles[role] = (self.fixed_referent(word),)
+                    roles[role] = self.default_filler(words.split("|"))
             return index, sense, tuple(roles.items()), unused
         missing = self.missing_role(verb, mentions, phrases)
         if missing is not None:
@@ -490,6 +494,16 @@ class SentenceBuilder:
         while info.term and info.of:
             info = self.infos[info.of]
         return info.name
+
+    def default_filler(self, choices: list[str]) -> tuple[str, ...]:
+        """A left-out role: "previous" is the theme of the task before, else a fixed word."""
+        for choice in choices:
+            if choice == "previous":
+                if self.previous_theme:
+                    return self.previous_theme
+                continue
+            return (self.fixed_referent(choice),)
+        return (self.fixed_referent(choices[-1]),)
 
     def fixed_referent(self, word: str) -> str:
         """The referent of a default role such as ``me``; shared within the sentence."""

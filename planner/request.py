@@ -137,17 +137,48 @@ def _place_people(references: _References, world: World, drs: Any, assumed: list
             spots = {r.referent.name: r for r in plain}.get(places[0][1])
             if spots is None or len(spots.candidates) != 1:
                 continue
-            someone = f"someone_{len([t for t in world.things if t.startswith('someone_')]) + 1}"
+            someone = _someone(world)
             world = world.with_someone(someone, spots.candidates[0])
             bindings[name] = someone
             assumed.append(f"taking it, as you said, that someone is {places[0][0]} "
                            f"{_named(spots)}")
+        elif not places and not located and (sent := _sent_to(drs, plain, name)) is not None:
+            # "Navigate to the corridor, locate Robin": Robin is where I am sent.
+            room, spots = sent
+            if len(people) == 1:
+                world = world.relocated(people[0], room)
+                assumed.append(f"taking it that {_named(reference)} is in {_named(spots)}, "
+                               "where you sent me")
+            else:
+                someone = _someone(world)
+                world = world.with_someone(someone, room)
+                bindings[name] = someone
+                assumed.append(f"taking it that someone is in {_named(spots)}, where you sent me")
         elif not places and not located:
             whom = _named(reference)
             question = (f"Where is {whom}?" if reference.referent.definite else
                         f"Where should I look for {reference.referent.phrase}?")
             return world, Outcome("clarify", question=question, candidates=[])
     return world, None
+
+
+def _someone(world: World) -> str:
+    """A fresh id for an unnamed person: someone_1, someone_2, …."""
+    return f"someone_{sum(t.startswith('someone_') for t in world.things) + 1}"
+
+
+def _sent_to(drs: Any, plain: list[Any], referent: str) -> tuple[str, Any] | None:
+    """The room an earlier task of the sentence sends the robot to, before `referent`."""
+    by_name = {r.referent.name: r for r in plain}
+    room = None
+    for task in (c for c in drs.box.conditions if isinstance(c, Task)):
+        if referent in {r for _, refs in task.roles for r in refs}:
+            return room
+        for role, refs in task.roles:
+            spots = by_name.get(refs[0]) if role == "place" and refs else None
+            if spots is not None and len(spots.candidates) == 1:
+                room = (spots.candidates[0], spots)
+    return None
 
 
 def _named(reference: Any) -> str:

@@ -153,3 +153,17 @@ def test_a_person_said_to_be_somewhere_is_someone_there(transformer):
                       world=ARENA)
     assert outcome.status == "plan"
     assert outcome.assumed == ["taking it, as you said, that someone is in the bedroom"]
+
+
+def test_telling_after_a_search_goes_to_the_one_found(transformer):
+    outcome = request(transformer, "Go to the kitchen, find a person and tell the time",
+                      world=ARENA)
+    assert outcome.plan.steps[-1].action == "tell(someone_1,time)"
+    assert outcome.assumed == ["taking it that someone is in the kitchen, where you sent me"]
+
+
+def test_talking_to_a_thing_is_a_mismatch(transformer):
+    outcome = request(transformer, "Look for a paprika in the dining room and speak what day "
+                      "is today", world=ARENA)
+    assert outcome.status == "error"
+    assert outcome.reason == "'a paprika' is a thing, but 'speak' needs a person as its recipient"

@@ -11,7 +11,9 @@
 #   time:     last (default): the goal holds at lasttime; any: at some time
 #             (means to an end: going, finding, picking up).
 #   action:   the primitive action, for "Do not ..." (omit: the goal state is forbidden).
-#   defaults: a role the sentence may leave out, e.g. {recipient: me}.
+#   defaults: a role the sentence may leave out, e.g. {recipient: me}; a list is tried in
+#             order, and "previous" is the theme of the task before ("find Mary and
+#             tell the time": to Mary).
 #   state:    for verbs of happening ("will fall"): the fluent of the subject.
 #   same_as:  reuse another verb's senses.
 #   kinds:    (per verb) what may fill each role in the world: object, person, place
@@ -127,12 +129,15 @@ verbs:
     senses:
       - {frame: [recipient, theme], goal: ["told(Recipient,Theme)"]}
       - {frame: [theme, to: recipient], goal: ["told(Recipient,Theme)"]}
-      - {frame: [theme], defaults: {recipient: me}, goal: ["told(Recipient,Theme)"]}
+      # "Look for Mary and tell the time": told to the one found before, else to me.
+      - {frame: [theme], defaults: {recipient: [previous, me]}, goal: ["told(Recipient,Theme)"]}
   say: {same_as: tell}
   speak: {same_as: tell}
   answer:
+    kinds: {recipient: person}
     senses:
-      - {frame: [theme], goal: ["answered(Theme)"]}
+      - {frame: [theme], defaults: {recipient: [previous, me]},
+         goal: ["answered(Theme,Recipient)"]}
   fall:
     senses:
       - {frame: [], state: "falling(Subject)"}

@@ -72,7 +72,7 @@ open_way(Q,R,t-1) :- connects(D,Q,R), holds(open(D),t-1).
 
 % effects
 holds(told(P,C),t)     :- occurs(tell(P,C),t).
-holds(answered(question),t) :- occurs(answer(P),t).
+holds(answered(question,P),t) :- occurs(answer(P),t).
 holds(at(agent,R),t)   :- occurs(goto(R),t).
 holds(at(agent,R),t)   :- occurs(accompany(P,R),t).
 holds(at(P,R),t)       :- occurs(accompany(P,R),t).
@@ -108,7 +108,7 @@ holds(with(O,P),t)  :- holds(with(O,P),t-1),  not ends(with(O,P),t).
 holds(open(D),t)    :- holds(open(D),t-1),    not ends(open(D),t).
 holds(pushed(B),t)  :- holds(pushed(B),t-1).
 holds(told(P,C),t)  :- holds(told(P,C),t-1).
-holds(answered(Q),t) :- holds(answered(Q),t-1).
+holds(answered(Q,P),t) :- holds(answered(Q,P),t-1).
 holds(accompanied(P),t) :- holds(accompanied(P),t-1).
 
 % Among the shortest plans, prefer putting things on surfaces to leaving them on the

@@ -34,7 +34,7 @@ reach(with(O,P))    :- reach(holding(O)), addressee(P), reach(samelocation(agent
 reach(pushed(B))    :- button(B), reach(samelocation(agent,B)), not forbidden(push(B)).
 reach(told(P,C))    :- addressee(P), topic(C), reach(samelocation(agent,P)),
                        not forbidden(tell(P,C)).
-reach(answered(question)) :- asked, addressee(P), reach(samelocation(agent,P)),
+reach(answered(question,P)) :- asked, addressee(P), reach(samelocation(agent,P)),
                        not forbidden(answer(P)).
 reach(at(P,R))      :- led, person(P), reach(samelocation(agent,P)),
                        rplace(agent,Q), connects(D,Q,R), reach(open(D)),

@@ -38,19 +38,20 @@ cases:
       :- not goal.
 
   - sentence: Look for a person in the bedroom and say the time
+    note: told to the one found before (the lexicon default [previous, me])
     asp: |
-      goal :- holds(samelocation(agent,X),T), person(X), bedroom(Y), holds(samelocation(X,Y),0), holds(told(user,time),lasttime).
+      goal :- holds(samelocation(agent,X),T), person(X), bedroom(Y), holds(samelocation(X,Y),0), holds(told(X,time),lasttime).
       :- not goal.
 
   - sentence: Locate a person in the kitchen and tell your team's country
     asp: |
-      goal :- holds(samelocation(agent,X),T), person(X), kitchen(Y), holds(samelocation(X,Y),0), holds(told(user,country(team)),lasttime).
+      goal :- holds(samelocation(agent,X),T), person(X), kitchen(Y), holds(samelocation(X,Y),0), holds(told(X,country(team)),lasttime).
       :- not goal.
 
   - sentence: Navigate to the corridor, locate Robin, and answer a question
     note: the question is asked by the person; it is a term, not a thing in the world
     asp: |
-      goal :- holds(samelocation(agent,X),T1), corridor(X), holds(samelocation(agent,Y),T2), robin(Y), holds(answered(question),lasttime).
+      goal :- holds(samelocation(agent,X),T1), corridor(X), holds(samelocation(agent,Y),T2), robin(Y), holds(answered(question,Y),lasttime).
       :- not goal.
 
   - sentence: Grasp the cereal from the dining table and deliver it to Mary at the bed
@@ -122,12 +123,13 @@ cases:
   - sentence: Look for a person and say your name
     note: your name is the robot's name
     asp: |
-      goal :- holds(samelocation(agent,X),T), person(X), holds(told(user,name(agent)),lasttime).
+      goal :- holds(samelocation(agent,X),T), person(X), holds(told(X,name(agent)),lasttime).
       :- not goal.
 
   - sentence: Navigate to the living room, find coke and say what time is it
+    note: told to the coke, which planning refuses as a mismatch (a GPSR incongruent command)
     asp: |
-      goal :- holds(samelocation(agent,X),T1), living_room(X), holds(samelocation(agent,Y),T2), coke(Y), holds(told(user,time),lasttime).
+      goal :- holds(samelocation(agent,X),T1), living_room(X), holds(samelocation(agent,Y),T2), coke(Y), holds(told(Y,time),lasttime).
       :- not goal.
 
   - sentence: Look for a orange in the living room and follow her to the corridor
