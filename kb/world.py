@@ -14,7 +14,8 @@
          ends: [{id: end1, sticking_out: true}, {id: end2}]}
     objects:
       - {id: can1, sort: can, color: red, size: small, on: table1}   # or in: C, at: ROOM
-      # also: category: drink (a second sort), container: true (things can be put in it)
+      # also: category: drink (a second sort), container: true (things can be put in it);
+      # furniture with surface: false is a place to be at, not to put things on (a door, a bed)
     facts: ""                               # extra ASP facts (not read yet)
 
 Every thing also has its id as a sort (``kitchen_door(kitchen_door)``, as ``jim(jim)``),
@@ -63,7 +64,7 @@ _KEYS = {
     "robot": ("at", "hands"),
     "user": ("at",),
     "person": ("id", "sort", "at"),
-    "furniture": ("id", "sort", "at", "container", "ends"),
+    "furniture": ("id", "sort", "at", "container", "ends", "surface"),
     "end": ("id", "sticking_out"),
     "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container"),
 }
@@ -269,7 +270,7 @@ class _Reader:
             ends = spec.get("ends") or []
             if spec.get("container"):
                 self.facts.append(Container(name=name))
-            elif not ends:  # a board's places are its ends, not the board itself
+            elif not ends and spec.get("surface", True):  # a board's places are its ends
                 self.facts.append(Surface(name=name))
             for end, end_line in zip(ends, _lines(ends), strict=True):
                 end_spec = self.mapping(end, end_line, "end")

@@ -215,12 +215,40 @@ def _incongruent(transformer: Transformer, world: World, drs: Any,
     return None
 
 
+def _which_spot(world: World, drs: Any, found: dict[str, Any]) -> Outcome | None:
+    """An object taken to a room with several places in it: where in the room?"""
+    for task in (c for c in drs.box.conditions if isinstance(c, Task)):
+        roles = dict(task.roles)
+        themes = [found.get(n) for n in roles.get("theme", ())]
+        if not themes or not all(t and t.candidates and all(
+                world.things.get(c) == "object" for c in t.candidates) for t in themes):
+            continue
+        for role in ("recipient", "place"):
+            for name in roles.get(role, ()):
+                target = found.get(name)
+                if target is None or len(target.candidates) != 1 \
+                        or target.candidates[0] not in world.rooms:
+                    continue
+                room = target.candidates[0]
+                spots = sorted(f for f, r in world.located.items()
+                               if r == room and world.has("surface", f))
+                if len(spots) > 1:
+                    options = ", ".join(s.replace("_", " ") for s in spots[:-1])
+                    return Outcome("clarify", candidates=spots, question=(
+                        f"Where in {_named(target)} should I put it: on the {options} or "
+                        f"the {spots[-1].replace('_', ' ')}?"))
+    return None
+
+
 def _resolve(transformer: Transformer, references: _References, world: World, drs: Any,
              answer: str | None, bindings: dict[str, str]) -> Outcome | None:
     found = {r.referent.name: r for r in references(drs, world)}
     mismatch = _incongruent(transformer, world, drs, found)
     if mismatch is not None:
         return mismatch
+    spot = _which_spot(world, drs, found) if answer is None else None
+    if spot is not None:
+        return spot
     plain = {r.referent.name: r for r in references(drs, world, False)}
     for reference in references(drs, world):
         without_place = plain.get(reference.referent.name)

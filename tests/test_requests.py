@@ -167,3 +167,12 @@ def test_talking_to_a_thing_is_a_mismatch(transformer):
                       "is today", world=ARENA)
     assert outcome.status == "error"
     assert outcome.reason == "'a paprika' is a thing, but 'speak' needs a person as its recipient"
+
+
+def test_a_room_as_destination_asks_where_in_it(transformer):
+    outcome = request(transformer, "Get the orange from the dining table and take it to the "
+                      "living room", world=ARENA)
+    assert outcome.status == "clarify"
+    assert outcome.question == ("Where in the living room should I put it: on the bookcase "
+                                "or the end table?")
+    assert outcome.candidates == ["bookcase", "end_table"]

@@ -1,6 +1,7 @@
 # The RoboCup@Home GPSR arena (Montreal 2018 test data), written from the entity lists in
 # ../shared/gpsr/data (Locations.xml, Objects.xml, Names.xml; GPSRCmdGen, MIT). Facts only.
-# The lists give no doors: every room opens onto the corridor. Objects stand at their
+# The lists give no doors: every room opens onto the corridor. Beacons that are no
+# placements (exit, couch, bed, …) have surface: false. Objects stand at their
 # category's default location; where people are is not known (GPSR), except the user. A command's own
 # information ("from the counter", "James at the desk") overrides these defaults.
 schema: 1
@@ -29,20 +30,20 @@ people:
   - {id: robert}
   - {id: william}
 furniture:
-  - {id: entrance, sort: entrance, at: corridor}
-  - {id: bed, sort: bed, at: bedroom}
+  - {id: entrance, sort: entrance, surface: false, at: corridor}
+  - {id: bed, sort: bed, surface: false, at: bedroom}
   - {id: side_table, sort: side_table, at: bedroom}
   - {id: desk, sort: desk, at: bedroom}
   - {id: dining_table, sort: dining_table, at: dining_room}
-  - {id: exit, sort: exit, at: living_room}
-  - {id: couch, sort: couch, at: living_room}
+  - {id: exit, sort: exit, surface: false, at: living_room}
+  - {id: couch, sort: couch, surface: false, at: living_room}
   - {id: end_table, sort: end_table, at: living_room}
   - {id: bookcase, sort: bookcase, at: living_room}
   - {id: cupboard, sort: cupboard, at: kitchen}
   - {id: storage_table, sort: storage_table, at: kitchen}
   - {id: sink, sort: sink, at: kitchen}
   - {id: counter, sort: counter, at: kitchen}
-  - {id: dishwasher, sort: dishwasher, at: kitchen}
+  - {id: dishwasher, sort: dishwasher, surface: false, at: kitchen}
 objects:
   - {id: cloth, sort: cloth, category: cleaning_stuff, on: side_table}
   - {id: scrubby, sort: scrubby, category: cleaning_stuff, on: side_table}
