@@ -16,7 +16,8 @@
       - {id: can1, sort: can, color: red, size: small, on: table1}   # or in: C, at: ROOM
       # also: category: drink (a second sort), container: true (things can be put in it);
       # furniture with surface: false is a place to be at, not to put things on (a door, a bed)
-    facts: ""                               # extra ASP facts (not read yet)
+    facts: |                                # extra ASP facts, checked: ground facts only
+      heavy(can1).
 
 Every thing also has its id as a sort (``kitchen_door(kitchen_door)``, as ``jim(jim)``),
 so "the kitchen door" finds the door with that id.
@@ -33,6 +34,7 @@ from pathlib import Path
 from typing import Any, cast
 
 import clingo
+from clingo.ast import AST, ASTType
 from clorm import FactBase, Predicate
 
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
@@ -54,6 +56,7 @@ from kejia.kb.predicates import (
     fluent,
     sort,
 )
+from kejia.transform._ast import AspSyntaxError, parse_statements, walk
 
 _ID = re.compile(r"[a-z][a-z0-9_]*\Z")
 _UNARY = re.compile(r"([a-z][a-z0-9_]*)\(([a-z][a-z0-9_]*)\)\Z")
@@ -91,6 +94,7 @@ class World:
         """Whether ``predicate(thing)`` is a fact of the world (``red(can1)``)."""
         return (predicate, thing) in self.unary
     data: dict[str, Any] = field(default_factory=dict)
+    extra: tuple[str, ...] = ()  # the file's own 'facts:', checked
     _asp: str = field(default="", repr=False)
 
     def placement(self, thing: str, place: str) -> tuple[str, str]:
@@ -128,7 +132,7 @@ class World:
     def asp(self) -> str:
         """The facts as ASP text (sorted), e.g. for ``kejia world show``; made once."""
         if not self._asp:
-            self._asp = self.facts.asp_str(sorted=True)
+            self._asp = self.facts.asp_str(sorted=True) + "".join(f"{f}\n" for f in self.extra)
         return self._asp
 
 
@@ -213,14 +217,43 @@ class _Reader:
         self.read_agents(document)
         self.read_furniture()
         self.read_objects()
-        if document.get("facts"):
-            raise self.fail(document.line_of("facts"), "'facts' is not read yet: describe the "
-                            "world with the keys above")
+        extra = self.read_facts(document)
         unary = {(m.group(1), m.group(2)) for f in self.facts
                  if (m := _UNARY.match(str(f))) is not None}
         return World(self.source, FactBase(self.facts), rooms=self.rooms, things=self.things,
                      unary=unary, lines=self.lines, located=self.located,
-                     unplaced=self.unplaced, data=dict(document))
+                     unplaced=self.unplaced, data=dict(document), extra=extra)
+
+    def read_facts(self, document: LineDict) -> tuple[str, ...]:
+        """``facts:``: extra ASP facts, checked like any text that reaches clingo.
+
+        Only ground facts pass (no rules, variables, directives, strings or '@' calls).
+        """
+        text = document.get("facts") or ""
+        if not isinstance(text, str):
+            raise self.fail(document.line_of("facts"), "'facts' is ASP text, e.g. \"heavy(box1).\"")
+        first = document.line_of("facts") + (1 if "\n" in text else 0)
+        if any(sign in text for sign in ("#", "@", '"')):
+            offset = next(i for i, row in enumerate(text.splitlines())
+                          if any(sign in row for sign in ("#", "@", '"')))
+            raise self.fail(first + offset, "'facts' may hold only facts: no directives ('#'), "
+                            "'@' calls or strings")
+        try:
+            statements = parse_statements(text, self.source)
+        except AspSyntaxError as error:
+            raise self.fail(first + error.line - 1, f"ASP syntax error: {error.detail}") from None
+        facts = []
+        for statement in statements:
+            line = first + statement.location.begin.line - 1
+            if statement.ast_type == ASTType.Comment:
+                continue
+            if statement.ast_type != ASTType.Rule or list(statement.body) \
+                    or statement.head.ast_type != ASTType.Literal \
+                    or statement.head.atom.ast_type != ASTType.SymbolicAtom \
+                    or variables_of(statement):
+                raise self.fail(line, f"'facts' may hold only ground facts, not '{statement}'")
+            facts.append(str(statement))
+        return tuple(facts)
 
     def read_doors(self) -> None:
         for value, line in self.items("doors"):
@@ -313,6 +346,14 @@ class _Reader:
             if self.things.get(target) not in kinds[how]:
                 raise self.fail(line, f"{name!r} is {how} {target!r}, which is no "
                                 f"{' or '.join(kinds[how])} of this world")
+
+
+def variables_of(node: AST) -> list[str]:
+    """The variables in a statement (a fact has none)."""
+    found: list[str] = []
+    walk(node, lambda item: found.append(item.name) if item.ast_type == ASTType.Variable
+         else None)
+    return found
 
 
 def _lines(value: Any) -> list[int]:

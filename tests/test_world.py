@@ -67,3 +67,22 @@ def test_bad_world_files_name_file_and_line(tmp_path, change, expected):
 def test_missing_world(tmp_path):
     with pytest.raises(WorldError, match="no such world file"):
         load_world(tmp_path / "nowhere")
+
+
+def test_extra_facts_are_read(tmp_path):
+    world = _load(tmp_path, BASE + 'facts: |\n  heavy(cup1).\n  fragile(cup1).\n')
+    assert "heavy(cup1)." in world.asp() and "fragile(cup1)." in world.asp()
+
+
+@pytest.mark.parametrize(("facts", "expected"), [
+    ('#include "x.lp".', "world.yaml:12: 'facts' may hold only facts: no directives"),
+    ("#script (python) import os #end.", "no directives ('#')"),
+    ("p(@f(1)).", "'@' calls"),
+    ("heavy(X).", "world.yaml:12: 'facts' may hold only ground facts"),
+    ("heavy(cup1) :- red(cup1).", "may hold only ground facts"),
+    ("heavy(cup1)", "world.yaml:12: ASP syntax error"),
+])
+def test_bad_extra_facts_name_file_and_line(tmp_path, facts, expected):
+    with pytest.raises(WorldError) as caught:
+        _load(tmp_path, BASE + f"facts: |\n  {facts}\n")
+    assert expected in str(caught.value)
