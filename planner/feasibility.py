@@ -73,7 +73,26 @@ def _forbidden(rule: Rule) -> Rule | None:
 
 def check(world: World, taught: list[Translation], task: list[Translation]
           ) -> Infeasibility | None:
-    """An Infeasibility when the task's goal is out of reach even in the relaxation."""
+    """An Infeasibility when the task's goal is out of reach even in the relaxation.
+
+    The taught sentences responsible are a minimal core, found by deletion: each is one
+    without which the task would no longer be provably impossible.
+    """
+    found = _check(world, taught, task)
+    if found is None or not taught:
+        return found
+    needed = list(taught)
+    for sentence in list(needed):
+        if _check(world, [t for t in needed if t is not sentence], task) is not None:
+            needed.remove(sentence)  # still impossible without it: not a culprit
+    known = {c.sentence for c in found.culprits if c.sentence}
+    found.culprits += [Culprit("--teach", sentence=t.drs.text) for t in needed
+                       if t.drs.text not in known]
+    return found
+
+
+def _check(world: World, taught: list[Translation], task: list[Translation]
+           ) -> Infeasibility | None:
     goals, forbidding, facts = [], [], []
     sentences: list[str] = []  # index → the prohibition's sentence
     for translation in [*taught, *task]:

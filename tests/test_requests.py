@@ -176,3 +176,11 @@ def test_a_room_as_destination_asks_where_in_it(transformer):
     assert outcome.question == ("Where in the living room should I put it: on the bookcase "
                                 "or the end table?")
     assert outcome.candidates == ["bookcase", "end_table"]
+
+
+def test_culprits_are_a_minimal_core_of_the_taught_sentences(transformer):
+    outcome = request(transformer, "Go to the kitchen.", world=EXAMPLES / "two_beers",
+                      teach=("Do not push the button.", "Do not open the kitchen door.",
+                             "Nothing may fall."))
+    taught = [c["sentence"] for c in outcome.culprits if c["sentence"]]
+    assert outcome.status == "infeasible" and taught == ["Do not open the kitchen door."]
