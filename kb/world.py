@@ -129,6 +129,10 @@ class World:
                         unary=self.unary | {("person", name), (name, name)}, _asp="")
         return world.relocated(name, place)
 
+    def without(self, fact: Predicate) -> World:
+        """This world without one of its facts (to find the facts a contradiction needs)."""
+        return replace(self, facts=FactBase([f for f in self.facts if f != fact]), _asp="")
+
     def asp(self) -> str:
         """The facts as ASP text (sorted), e.g. for ``kejia world show``; made once."""
         if not self._asp:

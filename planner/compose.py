@@ -15,7 +15,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from kejia.transform.engine import Translation
-from kejia.transform.terms import BodyItem, Cmp, Fn, Lit, Rule, Term, Var, substitute, variables
+from kejia.transform.terms import (
+    BodyItem,
+    Fn,
+    Lit,
+    Rule,
+    Term,
+    Var,
+    rename_constants,
+    substitute,
+    variables,
+)
 
 STEP = Fn("t")
 
@@ -30,27 +40,10 @@ class Parts:
     check: list[str] = field(default_factory=list)
 
 
-def _replace(term: Term, name: str, value: Term) -> Term:
-    if isinstance(term, Fn):
-        if term.name == name and not term.args:
-            return value
-        return Fn(term.name, tuple(_replace(a, name, value) for a in term.args))
-    return term
-
-
-def _item(item: BodyItem, name: str, value: Term) -> BodyItem:
-    if isinstance(item, Cmp):
-        return Cmp(_replace(item.left, name, value), item.op, _replace(item.right, name, value))
-    atom = _replace(item.atom, name, value)
-    assert isinstance(atom, Fn)
-    return Lit(atom, item.negated)
-
-
 def replace_constant(rule: Rule, name: str, value: Term) -> Rule:
     """The rule with every constant `name` replaced by `value`."""
-    head = _item(rule.head, name, value) if rule.head is not None else None
-    assert head is None or isinstance(head, Lit)
-    return Rule(head, tuple(_item(b, name, value) for b in rule.body))
+    renamed: Rule = rename_constants(rule, {name: value})
+    return renamed
 
 
 def _mentions(rule: Rule, predicate: str) -> bool:

@@ -82,12 +82,20 @@ def find_references(rules: RuleSet, drs: DRS, world: World,
 
     With `places_too` False, phrases that say where a thing is now are left out.
     """
-    interpretation = Interpretation(drs, Unit(drs.shape, "positive"), rules.lexicon,
-                                    rules.compiled)
     group_size = {name: len(c.args) for c in drs.box.conditions
                   if isinstance(c, Atom) and c.kind == "ordered" for name in c.args}
+    found = candidates(rules, drs, world, _task_referents(drs), places_too)
+    return [Reference(drs.referents[name], tuple(sorted(things)), group_size.get(name, 1))
+            for name, things in found.items()]
+
+
+def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
+                places_too: bool) -> dict[str, set[str]]:
+    """The world things each named referent's description fits (described ones only)."""
+    interpretation = Interpretation(drs, Unit(drs.shape, "positive"), rules.lexicon,
+                                    rules.compiled)
     queries: dict[str, Rule] = {}
-    for name in _task_referents(drs):
+    for name in names:
         term = interpretation.term(name)
         atoms = _description(drs, name, places_too)
         if not isinstance(term, Var) or not any(a.kind in ("noun", "name") for a in atoms):
@@ -96,10 +104,28 @@ def find_references(rules: RuleSet, drs: DRS, world: World,
         if body:
             queries[name] = Rule(Lit(Fn("kejia_candidate", (Fn(name), term))), tuple(body))
     if not queries:
-        return []
+        return {}
     found = _solve(world, [str(rule) for rule in queries.values()])
-    return [Reference(drs.referents[name], tuple(sorted(found.get(name, ()))),
-                      group_size.get(name, 1)) for name in queries]
+    return {name: found.get(name, set()) for name in queries}
+
+
+def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, str]]:
+    """(thing, place) for each "X is on/in/at Y" a sentence claims of definite world things.
+
+    "The green can is on the table.": the green can and the table are each one thing of
+    the world, so the sentence says where that can is now. Indefinites ("A cup is on the
+    table.") and descriptions that fit several things or none place nothing.
+    """
+    claims = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "relation"
+              and c.claim and len(c.args) == 2]
+    names = [n for c in claims for n in c.args if drs.referents[n].definite]
+    found = candidates(rules, drs, world, list(dict.fromkeys(names)), False)
+    placed = []
+    for claim in claims:
+        thing, place = (found.get(n, set()) for n in claim.args)
+        if len(thing) == 1 and len(place) == 1:
+            placed.append((next(iter(thing)), next(iter(place))))
+    return placed
 
 
 def _solve(world: World, rules: list[str]) -> dict[str, set[str]]:

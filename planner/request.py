@@ -6,6 +6,7 @@ naming the candidates; an unknown referent; or no plan within the horizon.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -56,10 +57,16 @@ class Outcome:
 
 
 def plan_request(transformer: Transformer, world: World, task: str,
-                 teach: list[str] | tuple[str, ...] = (), answer: str | None = None,
-                 max_steps: int = 30, time_limit: float = 10.0) -> Outcome:
-    """Understand `task` in `world` with the taught sentences, and plan it."""
-    taught = [t for sentence in teach for t in transformer.translate(sentence)]
+                 teach: Sequence[str] = (), answer: str | None = None,
+                 max_steps: int = 30, time_limit: float = 10.0,
+                 knowledge: Sequence[Translation] = (),
+                 on_planner: Callable[[IncrementalPlanner], None] | None = None) -> Outcome:
+    """Understand `task` in `world` with the taught sentences, and plan it.
+
+    `teach` are sentences to translate first, `knowledge` sentences already translated
+    (a KB's); `on_planner` is given the planner before it solves, so a caller can cancel.
+    """
+    taught = [*knowledge, *(t for sentence in teach for t in transformer.translate(sentence))]
     try:
         structures = transformer.drs(task)
     except MissingRoleError as missing:  # "Go and find the fruits": go where?
@@ -89,6 +96,8 @@ def plan_request(transformer: Transformer, world: World, task: str,
                        culprits=[c.to_json() for c in impossible.culprits])
     planner = IncrementalPlanner(world, compose([*taught, *translations]), max_steps,
                                  time_limit)
+    if on_planner is not None:
+        on_planner(planner)
     result = planner.plan()
     return Outcome(result.status, result, reason=result.reason, assumed=assumed)
 

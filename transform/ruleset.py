@@ -2,9 +2,9 @@
 
 Every YAML file says what it is by its first key: ``lexicon: 1`` (words and their
 interpretation rules) or ``module: NAME`` (transformation rules). Files with
-``cases:`` are golden suites and are skipped. ``--rules DIR`` folders come on top
-of the defaults: their words override, and a module of the same name replaces the
-default one.
+``cases:`` are golden suites and are skipped; world files in a ``worlds/`` folder are
+not rules. ``--rules DIR`` folders come on top of the defaults: their words override,
+and a module of the same name replaces the default one.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.modules import Module, read_module
 
 DEFAULT_RULES = Path(kejia.rules.__file__).parent
+_WORLDS = "worlds"  # rules/worlds/*.yaml are world files (built-in worlds), not rules
 
 
 def display_path(path: Path) -> str:
@@ -59,7 +60,8 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
     for folder in folders:
         if not folder.is_dir():
             raise RuleModuleError(f"{folder}: no such rules folder")
-        files = sorted(p for p in folder.rglob("*.yaml") if p.is_file())
+        files = sorted(p for p in folder.rglob("*.yaml") if p.is_file()
+                       and _WORLDS not in p.relative_to(folder).parts)
         if folder != DEFAULT_RULES and not files:
             raise RuleModuleError(f"{folder}: holds no .yaml rule files")
         layer: dict[str, Module] = {}

@@ -169,6 +169,23 @@ def substitute(node, mapping: Mapping[str, Term]):  # noqa: ANN001, ANN201 - any
     return node
 
 
+def rename_constants(node, mapping: Mapping[str, Term]):  # noqa: ANN001, ANN201 - any node
+    """Replace constants (functions without arguments) by terms, like `substitute`."""
+    if isinstance(node, Fn):
+        if not node.args:
+            return mapping.get(node.name, node)
+        return Fn(node.name, tuple(rename_constants(a, mapping) for a in node.args))
+    if isinstance(node, Lit):
+        return Lit(rename_constants(node.atom, mapping), node.negated)
+    if isinstance(node, Cmp | BinOp):
+        return type(node)(rename_constants(node.left, mapping), node.op,
+                          rename_constants(node.right, mapping))
+    if isinstance(node, Rule):
+        head = rename_constants(node.head, mapping) if node.head is not None else None
+        return Rule(head, tuple(rename_constants(b, mapping) for b in node.body))
+    return node
+
+
 def variables(node, into: list[str] | None = None) -> list[str]:  # noqa: ANN001
     """Variable names in order of first appearance."""
     names = [] if into is None else into

@@ -12,7 +12,7 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, quiet_stdout
 
@@ -69,6 +69,8 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
 
+    _add_dialogue_verbs(verbs)
+
     run = verbs.add_parser("run", help="run an example folder's scenario and check it")
     run.add_argument("folder", type=Path, help="e.g. examples/balance")
     _add_rules_option(run)
@@ -80,13 +82,52 @@ def build_parser() -> argparse.ArgumentParser:
 
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
-                                        "gpsr-dialogue"])
+                                        "gpsr-dialogue", "session"])
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
     _add_rules_option(bench)
     return parser
+
+
+def _add_kb_options(parser: argparse.ArgumentParser, world: bool = True) -> None:
+    parser.add_argument("--kb", metavar="DIR", type=Path,
+                        help="the knowledge base folder (default: ./.kejia/kb, or $KEJIA_KB)")
+    if world:
+        parser.add_argument("--world", type=Path, help="the world a new KB starts with: a "
+                            "world file, an example folder or a built-in world (balance, the "
+                            "default); a KB keeps the world it was started with")
+    _add_rules_option(parser)
+
+
+def _add_dialogue_verbs(verbs: Any) -> None:
+    teach = verbs.add_parser("teach", help="teach the KB knowledge (or take it back)")
+    teach.add_argument("text", nargs="+", help="sentences, e.g. \"Nothing may fall.\"; each "
+                       "argument is one turn (also \"Forget that …\", \"Undo.\")")
+    teach.add_argument("--json", action="store_true", help="print one JSON line per turn")
+    _add_kb_options(teach)
+
+    ask = verbs.add_parser("ask", help="ask a question, give a task, or ask \"Why?\"")
+    ask.add_argument("text", nargs="+", help="e.g. \"Where is the red can?\" or \"Put the "
+                     "green can on the table.\"; each argument is one turn")
+    ask.add_argument("--json", action="store_true", help="print one JSON line per turn")
+    ask.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
+    ask.add_argument("--time-limit", type=float, default=10.0, help="seconds of solving (10)")
+    _add_kb_options(ask)
+
+    kb = verbs.add_parser("kb", help="show, change or export the knowledge base")
+    kb.add_argument("action", choices=["show", "history", "forget", "undo", "on", "off",
+                                       "export"])
+    kb.add_argument("what", nargs="?", help="forget/on/off: a sentence id or its words")
+    kb.add_argument("--all", action="store_true", help="show: forgotten sentences too")
+    kb.add_argument("-o", "--output", type=Path, help="export: the .lp file to write "
+                    "(default: standard output)")
+    kb.add_argument("--json", action="store_true", help="print JSON")
+    _add_kb_options(kb, world=False)
+
+    tui = verbs.add_parser("tui", help="open the workbench in the terminal")
+    _add_kb_options(tui)
 
 
 def _version() -> str:

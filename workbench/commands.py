@@ -250,3 +250,8 @@ def run_run(arguments: argparse.Namespace) -> int:
             print(f"    ! {problem}")
     print(f"{len(cases) - failed} passed, {failed} failed")
     return EXIT_OK if not failed else EXIT_NEGATIVE
+
+
+from kejia.workbench.kb_commands import run_ask, run_kb, run_teach, run_tui  # noqa: E402
+
+__all__ = ["run_ask", "run_kb", "run_teach", "run_tui"]

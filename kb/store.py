@@ -1,0 +1,425 @@
+"""The knowledge base folder: what was taught, the ASP it became, and where it came from.
+
+    KB/
+      knowledge.yaml   format_version, the world, every taught sentence with its rules,
+                       their provenance (template rule, file:line, rule-file versions,
+                       time) and status (active | off | forgotten); the undo stack
+      world.yaml       a copy of the world the KB was started with
+      history.jsonl    append-only: one line per change, never rewritten
+      dialogue.yaml    the dialogue's state (a question waiting for its answer)
+
+knowledge.yaml is replaced atomically on every change (kb/atomic.py), so a crash keeps
+the previous state. Nothing is ever deleted: forgetting marks a sentence forgotten, and
+undo gives it back. One process holds a KB at a time (a lock on KB/.lock).
+"""
+
+from __future__ import annotations
+
+import fcntl
+import json
+import os
+import re
+import shutil
+from dataclasses import dataclass, field, replace
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import IO, Any
+
+import yaml
+
+from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar.errors import KejiaError
+from kejia.kb import atomic
+from kejia.kb.world import World, load_world, world_path
+
+FORMAT_VERSION = 1
+KNOWLEDGE = "knowledge.yaml"
+WORLD = "world.yaml"
+HISTORY = "history.jsonl"
+DIALOGUE = "dialogue.yaml"
+STATUSES = ("active", "off", "forgotten")
+_HEADER = ("# KeJia knowledge base: each taught sentence, the ASP it became and where that\n"
+           "# came from. Written by kejia (kejia kb show|history|forget|undo|export).\n")
+
+
+class KnowledgeBaseError(KejiaError):
+    """A knowledge base folder that cannot be used; the message says where and why."""
+
+
+@dataclass(frozen=True)
+class Placement:
+    """Where a sentence put a world thing at time 0 ("The green can is on the table.")."""
+
+    thing: str
+    relation: str  # on | in | at
+    place: str
+
+    def to_json(self) -> dict[str, str]:
+        """The placement as plain data."""
+        return {"thing": self.thing, "relation": self.relation, "place": self.place}
+
+
+@dataclass(frozen=True)
+class TaughtRule:
+    """One ASP rule of a taught sentence and the template rule that made it."""
+
+    asp: str
+    rule: str
+    source: str
+    auxiliary: bool = False
+
+    def to_json(self) -> dict[str, Any]:
+        """The rule and its provenance as plain data."""
+        data: dict[str, Any] = {"asp": self.asp, "rule": self.rule, "source": self.source}
+        if self.auxiliary:
+            data["auxiliary"] = True
+        return data
+
+
+@dataclass(frozen=True)
+class Entry:
+    """A taught sentence in the KB."""
+
+    id: int
+    text: str
+    shape: str
+    rules: tuple[TaughtRule, ...]
+    taught: str  # ISO time
+    status: str = "active"
+    versions: dict[str, str] = field(default_factory=dict)  # rule file → content hash
+    placements: tuple[Placement, ...] = ()
+
+    @property
+    def active(self) -> bool:
+        """Whether the sentence is in force (not switched off, not forgotten)."""
+        return self.status == "active"
+
+    @property
+    def asp(self) -> str:
+        """The rules alone, one per line."""
+        return "\n".join(rule.asp for rule in self.rules)
+
+    def to_json(self) -> dict[str, Any]:
+        """The entry as plain data (also its form in knowledge.yaml)."""
+        data: dict[str, Any] = {"id": self.id, "text": self.text, "status": self.status,
+                                "taught": self.taught, "shape": self.shape,
+                                "rules": [r.to_json() for r in self.rules],
+                                "versions": dict(self.versions)}
+        if self.placements:
+            data["placements"] = [p.to_json() for p in self.placements]
+        return data
+
+
+@dataclass(frozen=True)
+class Change:
+    """One undoable change: an entry's status before and after (before "new": taught)."""
+
+    id: int
+    before: str
+    after: str
+
+
+def now() -> str:
+    """The current time, as stored in the KB."""
+    return datetime.now(UTC).isoformat(timespec="seconds")
+
+
+class KnowledgeBase:
+    """An open knowledge base folder (see the module docstring)."""
+
+    def __init__(self, folder: Path, origin: str, entries: list[Entry], changes: list[Change],
+                 next_id: int, lock: IO[str]) -> None:
+        self.folder = folder
+        self.origin = origin  # the world file the KB was started with
+        self.entries = entries
+        self.changes = changes
+        self.next_id = next_id
+        self._lock = lock
+        self.base_world = load_world(folder / WORLD)
+        self._world: World | None = None
+
+    # --- reading -----------------------------------------------------------------------
+    def entry(self, ident: int) -> Entry:
+        """The entry with this id."""
+        for entry in self.entries:
+            if entry.id == ident:
+                return entry
+        known = ", ".join(str(e.id) for e in self.entries if e.status != "forgotten")
+        raise KnowledgeBaseError(f"{self.folder}: no taught sentence {ident} "
+                                 f"(known: {known or 'none'})")
+
+    @property
+    def active(self) -> list[Entry]:
+        """The sentences in force, in the order taught."""
+        return [e for e in self.entries if e.active]
+
+    @property
+    def shown(self) -> list[Entry]:
+        """The sentences a listing shows: in force or switched off."""
+        return [e for e in self.entries if e.status != "forgotten"]
+
+    def world(self) -> World:
+        """The world now: the world file with the active sentences' placements applied."""
+        if self._world is None:
+            world = self.base_world
+            for entry in self.active:
+                for placement in entry.placements:
+                    world = world.relocated(placement.thing, placement.place)
+            self._world = world
+        return self._world
+
+    def constants(self) -> set[str]:
+        """Every constant name in any taught rule (forgotten ones too: ids stay unique)."""
+        text = " ".join(r.asp for e in self.entries for r in e.rules)
+        return set(_CONSTANT.findall(text))
+
+    # --- changing ----------------------------------------------------------------------
+    def add(self, text: str, shape: str, rules: list[TaughtRule], versions: dict[str, str],
+            placements: tuple[Placement, ...] = ()) -> Entry:
+        """Teach a sentence: a new active entry, saved before this returns."""
+        entry = Entry(self.next_id, text, shape, tuple(rules), now(), "active", versions,
+                      placements)
+        self.entries.append(entry)
+        self.next_id += 1
+        self._record(Change(entry.id, "new", "active"), "teach", entry)
+        return entry
+
+    def set_status(self, ident: int, status: str, event: str) -> Entry:
+        """Switch a sentence off or on, or forget it; saved before this returns."""
+        entry = self.entry(ident)
+        if entry.status == status:
+            return entry
+        changed = replace(entry, status=status)
+        self.entries[self.entries.index(entry)] = changed
+        self._record(Change(ident, entry.status, status), event, changed)
+        return changed
+
+    def undo(self) -> tuple[Change, Entry] | None:
+        """Take back the last change (teaching, forgetting, switching); None if none left."""
+        if not self.changes:
+            return None
+        change = self.changes.pop()
+        entry = self.entry(change.id)
+        status = "forgotten" if change.before == "new" else change.before
+        restored = replace(entry, status=status)
+        self.entries[self.entries.index(entry)] = restored
+        self._world = None
+        self.save()
+        self._log("undo", restored, undid=change.after)
+        return change, restored
+
+    def _record(self, change: Change, event: str, entry: Entry) -> None:
+        self.changes.append(change)
+        self._world = None
+        self.save()
+        self._log(event, entry)
+
+    def _log(self, event: str, entry: Entry, **extra: str) -> None:
+        line = {"time": now(), "event": event, "id": entry.id, "text": entry.text,
+                "status": entry.status, **extra}
+        atomic.append_line(self.folder / HISTORY, json.dumps(line, ensure_ascii=False))
+
+    # --- persistence -------------------------------------------------------------------
+    def save(self) -> None:
+        """Write knowledge.yaml atomically."""
+        document = {"format_version": FORMAT_VERSION,
+                    "world": {"file": WORLD, "origin": self.origin},
+                    "next_id": self.next_id,
+                    "sentences": [e.to_json() for e in self.entries],
+                    "changes": [{"id": c.id, "before": c.before, "after": c.after}
+                                for c in self.changes]}
+        text = yaml.dump(document, Dumper=_Dumper, sort_keys=False, allow_unicode=True,
+                         width=100)
+        atomic.write_atomic(self.folder / KNOWLEDGE, _HEADER + text)
+
+    def history(self) -> list[dict[str, Any]]:
+        """The history log, oldest first; a line torn by a crash is skipped."""
+        path = self.folder / HISTORY
+        if not path.exists():
+            return []
+        events = []
+        for line in path.read_text("utf-8").splitlines():
+            try:
+                event = json.loads(line)
+            except json.JSONDecodeError:
+                continue  # the last line of a crash mid-append
+            if isinstance(event, dict):
+                events.append(event)
+        return events
+
+    def read_dialogue(self) -> dict[str, Any]:
+        """The saved dialogue state ({} when there is none or it is unreadable)."""
+        path = self.folder / DIALOGUE
+        try:
+            data = yaml.safe_load(path.read_text("utf-8")) if path.exists() else {}
+        except (OSError, yaml.YAMLError):
+            return {}  # only a pending question is lost; the knowledge is elsewhere
+        return data if isinstance(data, dict) else {}
+
+    def write_dialogue(self, state: dict[str, Any]) -> None:
+        """Save the dialogue state atomically."""
+        atomic.write_atomic(self.folder / DIALOGUE, yaml.safe_dump(state, sort_keys=False,
+                                                                  allow_unicode=True))
+
+    def close(self) -> None:
+        """Release the folder for other processes."""
+        if not self._lock.closed:
+            self._lock.close()
+
+
+class _Dumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):  # type: ignore[misc]
+    """Safe YAML output."""
+
+
+_CONSTANT = re.compile(r"\b[a-z][A-Za-z0-9_]*\b")
+
+
+# --- opening ---------------------------------------------------------------------------
+def default_folder() -> Path:
+    """The KB of the current project: ./.kejia/kb (or $KEJIA_KB)."""
+    return Path(os.environ.get("KEJIA_KB") or Path(".kejia") / "kb")
+
+
+def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
+    """Open the KB in `folder`, creating it with `world` (or `builtin`) if it is new.
+
+    A KB remembers its world: naming another one for an existing KB is an error.
+    """
+    exists = (folder / KNOWLEDGE).exists()
+    if not exists and folder.exists() and not folder.is_dir():
+        raise KnowledgeBaseError(f"{folder}: not a folder; --kb names a folder for the KB")
+    folder.mkdir(parents=True, exist_ok=True)
+    lock = _lock(folder)
+    try:
+        atomic.sweep(folder)
+        if not exists:
+            return _create(folder, world, builtin, lock)
+        kb = _read(folder, lock)
+    except BaseException:
+        lock.close()
+        raise
+    if world is not None and Path(kb.origin).resolve() != world_path(world).resolve():
+        lock.close()
+        raise KnowledgeBaseError(
+            f"{folder} was started with the world {kb.origin}; a KB keeps its world, so "
+            f"use another --kb for {world_path(world)} (or leave out --world)")
+    return kb
+
+
+def _lock(folder: Path) -> IO[str]:
+    handle = open(folder / ".lock", "a+", encoding="utf-8")  # noqa: SIM115 - held open
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        handle.close()
+        raise KnowledgeBaseError(f"{folder}: this knowledge base is open in another kejia "
+                                 "(close it there first)") from None
+    return handle
+
+
+def _create(folder: Path, world: Path | None, builtin: Path, lock: IO[str]) -> KnowledgeBase:
+    source = world_path(world) if world is not None else builtin
+    load_world(source)  # a bad world file is reported before anything is written
+    shutil.copyfile(source, folder / WORLD)
+    atomic.fsync_folder(folder)
+    kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock)
+    kb.save()
+    atomic.append_line(folder / HISTORY, json.dumps(
+        {"time": now(), "event": "create", "world": str(source)}, ensure_ascii=False))
+    return kb
+
+
+def _read(folder: Path, lock: IO[str]) -> KnowledgeBase:
+    path = folder / KNOWLEDGE
+    try:
+        document = load_yaml_file(path)
+    except KejiaError as error:
+        raise KnowledgeBaseError(str(error)) from None
+    reader = _Reader(str(path), document)
+    return KnowledgeBase(folder, reader.origin(), reader.entries(), reader.changes(),
+                         reader.next_id(), lock)
+
+
+class _Reader:
+    """Checks knowledge.yaml field by field, naming file:line for anything wrong."""
+
+    def __init__(self, source: str, document: Any) -> None:
+        self.source = source
+        if not isinstance(document, LineDict):
+            raise self.fail(1, "not a knowledge base file (a mapping with format_version)")
+        self.document = document
+        version = document.get("format_version")
+        if version != FORMAT_VERSION:
+            newer = isinstance(version, int) and version > FORMAT_VERSION
+            raise self.fail(document.line_of("format_version"),
+                            f"format_version {version!r}: " + (
+                                "written by a newer kejia; upgrade kejia to read it" if newer
+                                else f"this kejia reads format_version {FORMAT_VERSION}"))
+
+    def fail(self, line: int, message: str) -> KnowledgeBaseError:
+        return KnowledgeBaseError(f"{self.source}:{line}: {message}")
+
+    def origin(self) -> str:
+        world = self.document.get("world")
+        if not isinstance(world, dict) or not isinstance(world.get("origin"), str):
+            raise self.fail(self.document.line_of("world"), "'world' needs 'origin: PATH'")
+        return world["origin"]
+
+    def next_id(self) -> int:
+        value = self.document.get("next_id")
+        if not isinstance(value, int) or value < 1:
+            raise self.fail(self.document.line_of("next_id"), "'next_id' is a positive number")
+        return value
+
+    def _items(self, key: str) -> list[tuple[Any, int]]:
+        items = self.document.get(key) or LineList()
+        if not isinstance(items, list):
+            raise self.fail(self.document.line_of(key), f"'{key}' is a list")
+        lines = getattr(items, "item_lines", [self.document.line_of(key)] * len(items))
+        return list(zip(items, lines, strict=True))
+
+    def entries(self) -> list[Entry]:
+        found: list[Entry] = []
+        for item, line in self._items("sentences"):
+            entry = self.entry(item, line)
+            if any(e.id == entry.id for e in found):
+                raise self.fail(line, f"sentence id {entry.id} is used twice")
+            found.append(entry)
+        return found
+
+    def entry(self, item: Any, line: int) -> Entry:
+        if not isinstance(item, dict):
+            raise self.fail(line, "a sentence is a mapping with id, text, status and rules")
+        ident, text, status = item.get("id"), item.get("text"), item.get("status")
+        if not isinstance(ident, int) or not isinstance(text, str) or status not in STATUSES:
+            raise self.fail(line, "a sentence needs 'id' (a number), 'text' and 'status' "
+                            f"({' | '.join(STATUSES)})")
+        rules = [self.rule(r, line) for r in item.get("rules") or []]
+        placements = tuple(self.placement(p, line) for p in item.get("placements") or [])
+        versions = item.get("versions") or {}
+        if not isinstance(versions, dict):
+            raise self.fail(line, "'versions' maps rule files to their hashes")
+        return Entry(ident, text, str(item.get("shape", "assertion/state")), tuple(rules),
+                     str(item.get("taught", "")), status,
+                     {str(k): str(v) for k, v in versions.items()}, placements)
+
+    def rule(self, item: Any, line: int) -> TaughtRule:
+        if not isinstance(item, dict) or not isinstance(item.get("asp"), str):
+            raise self.fail(getattr(item, "line", line), "a rule needs 'asp: …'")
+        return TaughtRule(item["asp"], str(item.get("rule", "")), str(item.get("source", "")),
+                          bool(item.get("auxiliary", False)))
+
+    def placement(self, item: Any, line: int) -> Placement:
+        if not isinstance(item, dict) or not all(isinstance(item.get(k), str)
+                                                 for k in ("thing", "relation", "place")):
+            raise self.fail(getattr(item, "line", line),
+                            "a placement needs 'thing', 'relation' and 'place'")
+        return Placement(item["thing"], item["relation"], item["place"])
+
+    def changes(self) -> list[Change]:
+        found = []
+        for item, line in self._items("changes"):
+            if not isinstance(item, dict) or not isinstance(item.get("id"), int):
+                raise self.fail(line, "a change needs 'id', 'before' and 'after'")
+            found.append(Change(item["id"], str(item.get("before")), str(item.get("after"))))
+        return found

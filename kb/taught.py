@@ -1,0 +1,107 @@
+"""Taught sentences between the rule engine and the KB store.
+
+A sentence enters the KB as the ASP the engine emitted, with its provenance and the
+versions (content hashes) of the rule files that made it; from then on the stored ASP
+is what the KB means, whatever later edits to the rule files do. Read back, every
+stored rule is parsed by clingo and must be a plain rule (no directives, no '@').
+
+Constants a sentence invents ("There is a red can on the table." → ``red_can_1``) are
+named per sentence, so a second red can would clash with the first: the KB renumbers
+them to fresh names when the sentence is taught.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import re
+from pathlib import Path
+
+from clingo.ast import ASTType
+
+from kejia.grammar.drs import DRS, Box
+from kejia.kb.store import Entry, KnowledgeBase, KnowledgeBaseError, TaughtRule
+from kejia.transform._ast import parse_statements
+from kejia.transform.engine import EmittedRule, Provenance, Translation
+from kejia.transform.errors import CompileError
+from kejia.transform.ruleset import DEFAULT_RULES
+from kejia.transform.terms import Fn, Rule, rename_constants, rule_from_ast
+
+_INVENTED = re.compile(r"^([a-z][a-z0-9_]*?)_(\d+)$")
+
+
+def taught_rules(translation: Translation) -> list[TaughtRule]:
+    """The translation's rules as the KB stores them."""
+    return [TaughtRule(r.text, r.provenance.rule, r.provenance.source, r.provenance.auxiliary)
+            for r in translation.rules]
+
+
+def versions(translation: Translation) -> dict[str, str]:
+    """Each rule file the translation came from (templates, words) → a hash of its content."""
+    files = {r.provenance.source for r in translation.rules}
+    files |= {source for r in translation.rules for _, source in r.provenance.words}
+    found = {}
+    for source in sorted(files):
+        name = source.rsplit(":", 1)[0] if re.search(r":\d+$", source) else source
+        digest = _hash(name)
+        if digest:
+            found[name] = digest
+    return found
+
+
+@functools.cache
+def _hash(name: str) -> str:
+    path = DEFAULT_RULES / name.removeprefix("rules/") if name.startswith("rules/") else Path(name)
+    try:
+        return hashlib.sha256(path.read_bytes()).hexdigest()[:12]
+    except OSError:
+        return ""
+
+
+def fresh_constants(translation: Translation, kb: KnowledgeBase) -> Translation:
+    """The translation with invented constants renumbered away from those already taught."""
+    taken = kb.constants() | set(kb.base_world.things) | set(kb.base_world.rooms)
+    mine = {m for r in translation.rules for m in re.findall(r"\b[a-z][a-z0-9_]*_\d+\b", r.text)}
+    clashing = sorted(c for c in mine if c in taken and c not in kb.base_world.things)
+    if not clashing:
+        return translation
+    mapping: dict[str, Fn] = {}
+    for name in clashing:
+        match = _INVENTED.match(name)
+        assert match is not None
+        stem, number = match.group(1), int(match.group(2))
+        while f"{stem}_{number}" in taken | mine:
+            number += 1
+        taken.add(f"{stem}_{number}")
+        mapping[name] = Fn(f"{stem}_{number}")
+    rules = []
+    for emitted in translation.rules:
+        renamed: Rule = rename_constants(emitted.rule, mapping)
+        rules.append(EmittedRule(renamed, str(renamed), emitted.provenance))
+    return Translation(translation.drs, tuple(rules))
+
+
+def translation(entry: Entry, kb: KnowledgeBase) -> Translation:
+    """The stored sentence as a Translation the planner can compose.
+
+    Its DRS is a placeholder holding the text and shape: the meaning is the stored ASP.
+    """
+    mood, _, kind = entry.shape.partition("/")
+    drs = DRS(entry.text, mood, kind or "state", Box())  # type: ignore[arg-type]
+    emitted = []
+    for taught in entry.rules:
+        emitted.append(EmittedRule(_parse(taught.asp, entry, kb), taught.asp, Provenance(
+            entry.text, taught.rule, taught.source, auxiliary=taught.auxiliary)))
+    return Translation(drs, tuple(emitted))
+
+
+def _parse(asp: str, entry: Entry, kb: KnowledgeBase) -> Rule:
+    where = f"{kb.folder / 'knowledge.yaml'}: sentence {entry.id} ({entry.text!r})"
+    try:
+        statements = parse_statements(asp, where)
+        if len(statements) != 1 or statements[0].ast_type != ASTType.Rule:
+            raise CompileError(f"each stored rule is one plain ASP rule, not {asp!r}")
+        return rule_from_ast(statements[0])
+    except CompileError as error:
+        detail = str(error).removeprefix(f"{where}: ")
+        raise KnowledgeBaseError(f"{where}: {detail}") from None

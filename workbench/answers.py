@@ -1,0 +1,106 @@
+"""Answers to questions, in words, from the knowledge at time 0.
+
+The question's ASP (``answer(X) :- holds(samelocation(Y,X),0), book(Y).``) reads places
+the paper's way, as "in the same place", so it answers with everything in the book's
+room. The user asked where the book is: the answer names the places the book stands
+on, in or at, and falls back to the room when the knowledge says no more.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import clingo
+
+from kejia.grammar.drs import DRS, Atom
+from kejia.kb.world import World
+
+_PLACING = ("on", "in", "at", "with")
+
+
+def placings(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str, str]]:
+    """(relation, thing, place) for each ``holds(on(T,P),0)`` and the like."""
+    found = set()
+    for atom in atoms:
+        if atom.name == "holds" and len(atom.arguments) == 2 \
+                and str(atom.arguments[1]) == "0":
+            fluent = atom.arguments[0]
+            if fluent.type == clingo.SymbolType.Function and fluent.name in _PLACING \
+                    and len(fluent.arguments) == 2:
+                found.add((fluent.name, str(fluent.arguments[0]), str(fluent.arguments[1])))
+    return found
+
+
+def in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
+             world: World, described: dict[str, set[str]]) -> str:
+    """What the robot answers; `described` maps the question's referents to world things."""
+    placed = placings(atoms or ())
+    parts = _parts(atoms or ())
+    if drs.kind == "yesno":
+        exact = _placed_exactly(drs, placed, parts, described)
+        yes = "yes" in answers if exact is None else exact
+        return "Yes." if yes else "Not as far as I know."
+    asked = drs.questioned or ""
+    others = [n for n in described if n != asked]
+    if drs.kind == "where":
+        subject = others[0] if others else ""
+        phrase = _phrase(drs, subject)
+        exact = sorted((r, p) for r, t, p in placed if t in described.get(subject, ())
+                       and p in answers)
+        if exact:
+            return f"{phrase} is " + " and ".join(f"{r} {_name(p)}" for r, p in exact) + "."
+        rooms = [a for a in answers if a in world.rooms]
+        if rooms:
+            return f"{phrase} is in " + " or ".join(_name(r) for r in rooms) + "."
+        return f"I do not know where {phrase[:1].lower() + phrase[1:]} is."
+    landmarks = {p for n in others for p in described.get(n, ())}
+    landmarks |= {part for part, whole in parts if whole in landmarks}  # a board's ends
+    relation = next((c.word for c in drs.box.conditions if isinstance(c, Atom)
+                     and c.kind == "relation" and c.args and c.args[0] == asked), "at")
+    exact = sorted({t for r, t, p in placed if p in landmarks and t in answers
+                    and t not in ("agent", "user") and (r == relation or relation == "at")})
+    place = _phrase(drs, others[0]).lower() if others else "there"
+    if not exact:
+        return f"Nothing that I know of is {relation} {place}."
+    return f"{relation.capitalize()} {place}: " + _listing(exact) + "."
+
+
+def _parts(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str]]:
+    """(part, whole) for each ``endof(E,B)``: a thing on an end is on the board."""
+    return {(str(a.arguments[0]), str(a.arguments[1])) for a in atoms
+            if a.name == "endof" and len(a.arguments) == 2}
+
+
+def _placed_exactly(drs: DRS, placed: set[tuple[str, str, str]], parts: set[tuple[str, str]],
+                    described: dict[str, set[str]]) -> bool | None:
+    """"Is the red can on the table?" about one thing and one place: is it there exactly?
+
+    None when the question is about something else (an attribute, an indefinite).
+    """
+    relations = [c for c in drs.box.conditions if isinstance(c, Atom)
+                 and c.kind == "relation" and len(c.args) == 2]
+    if not relations or not all(len(described.get(n, ())) == 1 for c in relations
+                                for n in c.args):
+        return None
+    for relation in relations:
+        thing, place = (next(iter(described[n])) for n in relation.args)
+        spots = {place} | {part for part, whole in parts if whole == place}
+        if not any(t == thing and p in spots and (r == relation.word or relation.word == "at")
+                   for r, t, p in placed):
+            return False
+    return True
+
+
+def _phrase(drs: DRS, name: str) -> str:
+    referent = drs.referents.get(name)
+    phrase = referent.phrase if referent is not None else "it"
+    return phrase[:1].upper() + phrase[1:]
+
+
+def _name(thing: str) -> str:
+    return thing.replace("_", " ")
+
+
+def _listing(things: list[str]) -> str:
+    names = [_name(t) for t in things]
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]

@@ -1,0 +1,46 @@
+"""Turns of the dialogue that speak about the dialogue itself, not about the world.
+
+"Why?", "Forget the last sentence." and "Forget that the book is on the table." are
+about what was said, so the session handles them before the LSNL grammar sees the
+text; everything else is a sentence of the LSNL.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+_UNDO = {"forget the last sentence", "forget the last thing", "forget that", "forget it",
+         "undo", "undo that", "take that back", "scratch that"}
+_WHY = {"why", "why not", "why so", "why is that", "why that", "explain", "explain that"}
+_FORGET = "forget that "
+
+
+@dataclass(frozen=True)
+class Act:
+    """What a turn asks for: say (an LSNL text), undo, why, or forget (a taught sentence)."""
+
+    kind: str
+    text: str
+
+
+def read_act(text: str) -> Act:
+    """The act of one turn of the dialogue."""
+    plain = " ".join(text.split())
+    key = plain.lower().rstrip(".!?").strip()
+    if key in _UNDO:
+        return Act("undo", "")
+    if key in _WHY:
+        return Act("why", "")
+    if key.startswith(_FORGET):
+        sentence = plain[len(_FORGET):].strip()
+        return Act("forget", sentence[:1].upper() + sentence[1:])
+    return Act("say", text)
+
+
+def same_sentence(one: str, other: str) -> bool:
+    """Whether two sentences are the same words (case, spacing, final stop aside)."""
+    return _key(one) == _key(other)
+
+
+def _key(text: str) -> str:
+    return " ".join(text.lower().rstrip(".!? ").split())

@@ -1,0 +1,163 @@
+"""Saying what happened and why: plans, refusals, questions back, impossible tasks.
+
+"Why?" re-derives the last result, then leaves out one taught sentence at a time: the
+sentences without which the result would change are the reasons, and the result
+without each of them is shown beside it (deletion, as for the other minimal cores).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from kejia.planner.request import Outcome
+from kejia.planner.snapshot import Contradiction
+from kejia.transform.engine import Translation
+
+if TYPE_CHECKING:
+    from kejia.workbench.session import Reply, Session
+
+
+def _reply(*args: Any, **kwargs: Any) -> Reply:
+    from kejia.workbench.session import Reply
+
+    return Reply(*args, **kwargs)
+
+
+def outcome_reply(session: Session, outcome: Outcome) -> Reply:
+    """A task's outcome as a turn of the dialogue."""
+    if outcome.status == "plan" and outcome.plan is not None:
+        lines = [a[:1].upper() + a[1:] + "." for a in outcome.assumed]
+        steps = outcome.plan.steps
+        lines.append(f"Plan of {len(steps)} step{'s' * (len(steps) != 1)}:" if steps else
+                     "Nothing to do: that holds already.")
+        lines += [f"  {s.t}. {s.action}" for s in steps]
+        return _reply("plan", "\n".join(lines), outcome=outcome)
+    if outcome.status == "clarify":
+        text = outcome.question or "What do you mean?"
+        if outcome.candidates:
+            text += "\n(answer with words such as \"the red one\", or an id: " \
+                    + ", ".join(outcome.candidates) + ")"
+        return _reply("clarify", text, outcome=outcome)
+    if outcome.status == "infeasible":
+        culprits = [_culprit(session, c) for c in outcome.culprits]
+        outcome.culprits = culprits
+        text = outcome.reason + "".join(f"\n  because of {c['sentence'] or c['fact']}  "
+                                        f"({c['source']})" for c in culprits)
+        return _reply("infeasible", text, outcome=outcome, conflicts=culprits)
+    kind = "error" if outcome.status == "error" else outcome.status
+    text = outcome.reason[:1].upper() + outcome.reason[1:]
+    return _reply(kind, text + ("" if text.endswith((".", "?")) else "."), outcome=outcome)
+
+
+def _culprit(session: Session, culprit: dict[str, Any]) -> dict[str, Any]:
+    """A taught culprit named by its KB entry instead of "--teach"."""
+    if culprit.get("sentence"):
+        for entry in session.kb.active:
+            if entry.text == culprit["sentence"]:
+                return {**culprit, "id": entry.id,
+                        "source": f"{session.kb.folder}/knowledge.yaml [{entry.id}]"}
+    return culprit
+
+
+def refusal(session: Session, new: list[Translation], conflict: Contradiction) -> Reply:
+    """Knowledge refused because it contradicts the KB or the world."""
+    ids = {id(t): e for e, t in session.knowledge()}
+    conflicts: list[dict[str, Any]] = []
+    for translation in conflict.sentences:
+        entry = ids.get(id(translation))
+        conflicts.append({"id": entry.id if entry else None, "sentence": translation.drs.text,
+                          "source": f"{session.kb.folder}/knowledge.yaml", "fact": None})
+    conflicts += [{"id": None, "sentence": None, "source": source, "fact": fact}
+                  for fact, source in conflict.facts]
+    said = " ".join(t.drs.text for t in new)
+    lines = ["I cannot accept that: it contradicts what I know. Nothing was changed."]
+    lines += [f"  [{c['id']}] {c['sentence']}" for c in conflicts if c["sentence"]]
+    lines += [f"  {c['fact']}  ({c['source']})" for c in conflicts if c["fact"]]
+    if not conflicts:
+        lines.append("  (it contradicts itself)")
+    session.remember({"kind": "refused", "text": said, "because": "\n".join(lines[1:])})
+    return _reply("refused", "\n".join(lines), translations=new, conflicts=conflicts)
+
+
+def why(session: Session) -> Reply:
+    """Explain the last result of the dialogue."""
+    last = session.state.get("last") or {}
+    kind = last.get("kind")
+    if kind == "task":
+        return _why_task(session, last["text"], last.get("answer"))
+    if kind == "question":
+        return _why_question(session, last["text"])
+    if kind == "refused":
+        return _reply("explanation", f"I refused '{last['text']}' because it contradicts:\n"
+                      + last.get("because", ""))
+    if kind == "learned":
+        return _reply("explanation", "Because you told me so: " + last.get("text", ""))
+    return _reply("nothing", "There is nothing to explain yet: give me a task or ask a "
+                  "question, then ask \"Why?\".")
+
+
+def _why_task(session: Session, task: str, answer: str | None) -> Reply:
+    outcome = session.plan(task, answer)
+    if outcome.status != "plan" or outcome.plan is None:
+        reply = outcome_reply(session, outcome)
+        if outcome.status == "clarify":
+            reply.text = ("I asked because I could not tell what you meant:\n"
+                          + reply.text)
+        reply.kind = "explanation"
+        return reply
+    actions = [s.action for s in outcome.plan.steps]
+    reasons = []
+    for entry, _ in session.knowledge():
+        other = session.plan(task, answer, without=entry.id)
+        others = [s.action for s in other.plan.steps] if other.plan else []
+        if other.status != "plan" or others != actions:
+            instead = (", ".join(others) if other.status == "plan" else
+                       (other.reason or other.question or other.status))
+            reasons.append(f"  [{entry.id}] {entry.text}\n      without it: {instead or 'nothing'}")
+    world = session.world()
+    mentioned = sorted({t for a in actions for t in _arguments(a) if t in world.things})
+    facts = [f"  {line}" for line in _placements(world, mentioned)]
+    text = f"The plan for '{task}' ({', '.join(actions) or 'nothing to do'})"
+    if reasons:
+        text += " follows from what you taught me:\n" + "\n".join(reasons)
+    else:
+        text += " needs none of the sentences you taught me."
+    if facts:
+        text += "\nand from the world:\n" + "\n".join(facts)
+    return _reply("explanation", text, outcome=outcome)
+
+
+def _why_question(session: Session, question: str) -> Reply:
+    drs = session.transformer.drs(question)[0]
+    first = session.ask(drs)
+    reasons = []
+    for entry, _ in session.knowledge():
+        session.hidden = entry.id
+        try:
+            other = session.ask(drs)
+        finally:
+            session.hidden = None
+        if other.text != first.text:
+            reasons.append(f"  [{entry.id}] {entry.text}  (without it: {other.text})")
+    text = f"{first.text} "
+    text += ("I know it from what you taught me:\n" + "\n".join(reasons) if reasons else
+             f"I know it from the world ({session.kb.base_world.source}).")
+    return _reply("explanation", text, answers=first.answers)
+
+
+def _arguments(action: str) -> list[str]:
+    inside = action.partition("(")[2].rstrip(")")
+    return [a.strip() for a in inside.split(",") if a.strip()]
+
+
+def _placements(world: Any, things: list[str]) -> list[str]:
+    """Where the world file puts the things a plan handles, with file:line."""
+    lines = []
+    for fact in world.facts:
+        fluent = getattr(fact, "fluent", None)
+        if fluent is not None and getattr(fact, "time", None) == 0 \
+                and fluent.name in ("on", "in") and str(fluent.arguments[0]) in things:
+            thing = str(fluent.arguments[0])
+            lines.append(f"{thing} is {fluent.name} {fluent.arguments[1]}  "
+                         f"({world.source}:{world.lines.get(thing, 1)})")
+    return sorted(lines)

@@ -1,0 +1,170 @@
+"""The dialogue and knowledge-base verbs: ``kejia teach|ask|kb|tui``.
+
+All of them drive one `Session` over the KB folder (``--kb``, default ./.kejia/kb).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from kejia.grammar.errors import KejiaError
+from kejia.workbench.exits import EXIT_OK
+
+_KNOWLEDGE_ONLY = ("teach takes knowledge: information, causal rules, norms (and "
+                   "\"Forget that …\", \"Undo.\"); for questions and tasks use kejia ask")
+
+
+def _session(arguments: argparse.Namespace) -> Any:
+    from kejia.workbench.session import open_session
+
+    return open_session(arguments.kb, getattr(arguments, "world", None), arguments.rules,
+                        getattr(arguments, "max_steps", 30), getattr(arguments, "time_limit", 10))
+
+
+def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
+    from kejia.workbench.dialogue_acts import read_act
+
+    session = _session(arguments)
+    code = EXIT_OK
+    try:
+        for text in arguments.text:
+            if knowledge_only and read_act(text).kind == "say":
+                moods = {d.mood for d in session.transformer.drs(text)}
+                if moods & {"command", "question"}:
+                    raise KejiaError(f"{text!r}: {_KNOWLEDGE_ONLY}")
+            reply = session.say(text)
+            if arguments.json:
+                print(json.dumps(reply.to_json(), ensure_ascii=False))
+            else:
+                stream = sys.stderr if reply.kind == "error" else sys.stdout
+                print(reply.text, file=stream)
+            code = max(code, reply.exit_code)
+    finally:
+        session.close()
+    return code
+
+
+def run_teach(arguments: argparse.Namespace) -> int:
+    """Teach sentences; exit 0 when taught, 1 when refused (a contradiction), 2 bad input."""
+    return _turns(arguments, knowledge_only=True)
+
+
+def run_ask(arguments: argparse.Namespace) -> int:
+    """Questions, tasks, "Why?" and answers to questions back; exit 0, 1 (negative) or 2."""
+    return _turns(arguments, knowledge_only=False)
+
+
+def run_kb(arguments: argparse.Namespace) -> int:
+    """Show, change or export the KB."""
+    session = _session(arguments)
+    try:
+        return _KB_ACTIONS[arguments.action](session, arguments)
+    finally:
+        session.close()
+
+
+def _show(session: Any, arguments: argparse.Namespace) -> int:
+    kb = session.kb
+    entries = kb.entries if arguments.all else kb.shown
+    if arguments.json:
+        print(json.dumps({"format_version": 1, "folder": str(kb.folder), "world": kb.origin,
+                          "sentences": [e.to_json() for e in entries]}, ensure_ascii=False))
+        return EXIT_OK
+    print(f"knowledge base {kb.folder}  (world: {kb.origin})")
+    if not entries:
+        print("nothing taught yet: kejia teach \"Nothing may fall.\"")
+    for entry in entries:
+        mark = {"active": " ", "off": "off ", "forgotten": "forgotten "}[entry.status]
+        print(f"[{entry.id}] {mark}{entry.text}")
+        for rule in entry.rules:
+            print(f"      {rule.asp}")
+        sources = sorted({r.source for r in entry.rules})
+        print(f"      % {entry.taught} · {', '.join(sources)}")
+        for placement in entry.placements:
+            print(f"      % {placement.thing} {placement.relation} {placement.place} at time 0")
+    return EXIT_OK
+
+
+def _history(session: Any, arguments: argparse.Namespace) -> int:
+    events = session.kb.history()
+    if arguments.json:
+        print(json.dumps(events, ensure_ascii=False))
+        return EXIT_OK
+    for event in events:
+        what = event.get("text") or event.get("world", "")
+        ident = f"[{event['id']}] " if "id" in event else ""
+        print(f"{event.get('time', '?')}  {event.get('event', '?'):<7} {ident}{what}")
+    return EXIT_OK
+
+
+def _which(session: Any, arguments: argparse.Namespace) -> int:
+    what = (arguments.what or "").strip()
+    if not what:
+        raise KejiaError(f"kb {arguments.action} needs a sentence id or its words "
+                         "(kejia kb show lists them)")
+    if what.isdigit():
+        return int(what)
+    from kejia.workbench.dialogue_acts import same_sentence
+
+    for entry in session.kb.shown:
+        if same_sentence(entry.text, what):
+            return int(entry.id)
+    raise KejiaError(f"no taught sentence reads {what!r} (kejia kb show lists them)")
+
+
+def _reply(reply: Any, arguments: argparse.Namespace) -> int:
+    if arguments.json:
+        print(json.dumps(reply.to_json(), ensure_ascii=False))
+    else:
+        print(reply.text)
+    return int(reply.exit_code)
+
+
+def _forget(session: Any, arguments: argparse.Namespace) -> int:
+    return _reply(session.forget(_which(session, arguments)), arguments)
+
+
+def _undo(session: Any, arguments: argparse.Namespace) -> int:
+    return _reply(session.undo(), arguments)
+
+
+def _on(session: Any, arguments: argparse.Namespace) -> int:
+    return _reply(session.switch(_which(session, arguments), True), arguments)
+
+
+def _off(session: Any, arguments: argparse.Namespace) -> int:
+    return _reply(session.switch(_which(session, arguments), False), arguments)
+
+
+def _export(session: Any, arguments: argparse.Namespace) -> int:
+    from kejia.kb.atomic import write_atomic
+    from kejia.planner.export import export
+
+    knowledge = [(f"[{e.id}] {e.text}", t) for e, t in session.knowledge()]
+    text = export(session.world(), knowledge, session.kb.origin)
+    if arguments.output is None:
+        sys.stdout.write(text)
+    else:
+        write_atomic(arguments.output, text)
+        print(f"wrote {arguments.output} ({len(knowledge)} taught sentences); "
+              f"run it with: clingo {arguments.output}", file=sys.stderr)
+    return EXIT_OK
+
+
+_KB_ACTIONS = {"show": _show, "history": _history, "forget": _forget, "undo": _undo,
+               "on": _on, "off": _off, "export": _export}
+
+
+def run_tui(arguments: argparse.Namespace) -> int:
+    """Open the Textual workbench on the KB."""
+    from kejia.workbench.tui.app import run
+
+    session = _session(arguments)
+    try:
+        run(session)
+    finally:
+        session.close()
+    return EXIT_OK

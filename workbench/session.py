@@ -1,0 +1,348 @@
+"""The dialogue manager: one `say(text)` for the CLI and the TUI alike.
+
+Each turn is one of the paper's dialogue results. Knowledge (information, causal rules,
+norms) is checked against the KB and taught, or refused with the sentences it
+contradicts; a question is answered from the KB; a command is planned, asked back about,
+or explained as impossible; "Why?" explains the last result; "Forget …" and undo take
+knowledge back. A question back waits in the KB folder, so the next turn (in this
+process or the next ``kejia ask``) can answer it.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar.drs import DRS
+from kejia.grammar.errors import KejiaError, LsnlSyntaxError
+from kejia.kb import taught as kb_taught
+from kejia.kb.store import Entry, KnowledgeBase, Placement, default_folder, open_kb
+from kejia.kb.world import World
+from kejia.planner import snapshot
+from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.referents import candidates, claimed_places
+from kejia.planner.request import Outcome, plan_request
+from kejia.transform.engine import Transformer, Translation
+from kejia.transform.ruleset import DEFAULT_RULES, load_rules
+from kejia.workbench import answers, explain
+from kejia.workbench.dialogue_acts import read_act, same_sentence
+
+# A turn's kind; the CLI's exit code follows from it.
+POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",
+            "switched")
+NEGATIVE = ("refused", "clarify", "infeasible", "unknown", "unknown_referent", "nothing")
+MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
+
+
+@dataclass
+class Reply:
+    """What happened in one turn of the dialogue (JSON: ``to_json``)."""
+
+    kind: str
+    text: str
+    said: str = ""
+    entries: list[Entry] = field(default_factory=list)
+    translations: list[Translation] = field(default_factory=list)
+    outcome: Outcome | None = None
+    answers: list[str] = field(default_factory=list)
+    conflicts: list[dict[str, Any]] = field(default_factory=list)
+    error: dict[str, Any] | None = None
+    time_s: float = 0.0
+
+    @property
+    def exit_code(self) -> int:
+        """0 for a positive result, 1 for a negative one, 2 for bad input."""
+        return 0 if self.kind in POSITIVE else 1 if self.kind in NEGATIVE else 2
+
+    def to_json(self) -> dict[str, Any]:
+        """The turn as JSON (schema 1); a plan's fields as in ``kejia plan --json``."""
+        return {"schema": 1, "kind": self.kind, "text": self.text, "said": self.said,
+                "entries": [e.to_json() for e in self.entries],
+                "translations": [t.to_json() for t in self.translations],
+                "outcome": self.outcome.to_json() if self.outcome else None,
+                "answers": self.answers, "conflicts": self.conflicts, "error": self.error,
+                "time_s": round(self.time_s, 4)}
+
+
+def error_reply(said: str, error: KejiaError) -> Reply:
+    """A turn that could not be understood, with where it went wrong."""
+    detail: dict[str, Any] = {"message": str(error)}
+    if isinstance(error, LsnlSyntaxError):
+        detail.update(line=error.line, column=error.column)
+    return Reply("error", str(error), said, error=detail)
+
+
+class Session:
+    """A dialogue over one knowledge base."""
+
+    def __init__(self, kb: KnowledgeBase, transformer: Transformer, max_steps: int = 30,
+                 time_limit: float = 10.0) -> None:
+        self.kb = kb
+        self.transformer = transformer
+        self.max_steps = max_steps
+        self.time_limit = time_limit
+        self.state = kb.read_dialogue()  # {"pending": {...}, "last": {...}}
+        self._planner: IncrementalPlanner | None = None
+        self._cancelled = threading.Event()
+        self._knowledge: list[tuple[Entry, Translation]] | None = None
+        self.hidden: int | None = None  # a sentence left out, to see what it changes
+
+    # --- what the KB knows -------------------------------------------------------------
+    def knowledge(self) -> list[tuple[Entry, Translation]]:
+        """The active taught sentences with their translations (cached until a change)."""
+        if self._knowledge is None:
+            self._knowledge = [(e, kb_taught.translation(e, self.kb)) for e in self.kb.active]
+        return [(e, t) for e, t in self._knowledge if e.id != self.hidden]
+
+    def world(self) -> World:
+        """The world now, with what was taught about where things are."""
+        return self.kb.world() if self.hidden is None else self._world_without(self.hidden)
+
+    def _changed(self) -> None:
+        self._knowledge = None
+
+    # --- one turn -----------------------------------------------------------------------
+    def check(self, text: str) -> KejiaError | None:
+        """Whether `text` parses (for feedback as the user types); the error if not."""
+        if read_act(text).kind != "say":
+            return None
+        try:
+            self.transformer.drs(text)
+        except KejiaError as error:
+            return error
+        return None
+
+    def say(self, text: str) -> Reply:
+        """Take one turn of the dialogue."""
+        start = time.perf_counter()
+        self._cancelled.clear()
+        try:
+            reply = self._turn(text)
+        except KejiaError as error:
+            reply = error_reply(text, error)
+        reply.said = text
+        reply.time_s = time.perf_counter() - start
+        return reply
+
+    def close(self) -> None:
+        """Release the KB folder."""
+        self.kb.close()
+
+    def cancel(self) -> None:
+        """Stop a running plan (from another thread, e.g. the TUI's Esc)."""
+        self._cancelled.set()
+        if self._planner is not None:
+            self._planner.cancel()
+
+    def _turn(self, text: str) -> Reply:
+        if not text.strip():
+            raise KejiaError("say a sentence, e.g. \"The book is on the table.\" or "
+                             "\"Bring me the book.\"")
+        if len(text) > MAX_TEXT:
+            raise KejiaError(f"that is {len(text)} characters; one turn takes at most "
+                             f"{MAX_TEXT} (say it in several turns)")
+        act = read_act(text)
+        if act.kind == "undo":
+            return self.undo()
+        if act.kind == "why":
+            return explain.why(self)
+        if act.kind == "forget":
+            return self.forget_sentence(act.text)
+        pending = self.state.get("pending")
+        try:
+            structures = self.transformer.drs(text)
+        except KejiaError as error:
+            if pending and len(text.split()) <= 6:  # "the red one": an answer, not a sentence
+                return self._task(pending["task"], answer=text)
+            raise error from None
+        return self._sentences(text, structures)
+
+    def _sentences(self, text: str, structures: list[DRS]) -> Reply:
+        knowledge = [d for d in structures if d.mood not in ("command", "question")]
+        questions = [d for d in structures if d.mood == "question"]
+        commands = [d for d in structures if d.mood == "command"]
+        replies = []
+        if knowledge:
+            replies.append(self.teach(knowledge))
+            if replies[-1].kind not in ("learned", "known"):
+                return replies[-1]
+        replies += [self.ask(q) for q in questions]
+        if commands:
+            replies.append(self._task(" ".join(d.text for d in commands)))
+        return _joined(replies)
+
+    # --- knowledge ----------------------------------------------------------------------
+    def teach(self, structures: Sequence[DRS]) -> Reply:
+        """Check sentences of knowledge against the KB and teach them, all or none."""
+        known = [e for e in self.kb.active for d in structures if same_sentence(e.text, d.text)]
+        fresh = [d for d in structures if not any(same_sentence(e.text, d.text) for e in known)]
+        if not fresh:
+            return Reply("known", "I know that already: " + "; ".join(
+                f"[{e.id}] {e.text}" for e in known), entries=known)
+        translations = [kb_taught.fresh_constants(self.transformer.compile(d), self.kb)
+                        for d in fresh]
+        world = self.world()
+        placements: list[tuple[Placement, ...]] = []
+        for drs in fresh:
+            placed = tuple(Placement(t, *world.placement(t, p))
+                           for t, p in claimed_places(self.transformer.rules, drs, world))
+            for placement in placed:
+                world = world.relocated(placement.thing, placement.place)
+            placements.append(placed)
+        taught = self.knowledge()
+        conflict = snapshot.contradiction(world, [t for _, t in taught], translations)
+        if conflict is not None:
+            return explain.refusal(self, translations, conflict)
+        entries = [self.kb.add(t.drs.text, t.drs.shape, kb_taught.taught_rules(t),
+                               kb_taught.versions(t), placed)
+                   for t, placed in zip(translations, placements, strict=True)]
+        self._changed()
+        self.remember({"kind": "learned", "text": "; ".join(f"[{e.id}] {e.text}"
+                                                             for e in entries)})
+        lines = [f"Learned [{e.id}] {e.text}" + "".join(
+            f"\n  {p.thing} is now {p.relation} {p.place}" for p in e.placements)
+            for e in entries]
+        return Reply("learned", "\n".join(lines), entries=entries, translations=translations)
+
+    def switch(self, ident: int, on: bool) -> Reply:
+        """Switch a taught sentence off (kept, not used) or back on (checked again)."""
+        entry = self.kb.entry(ident)
+        if on and entry.status == "off":
+            others = [t for e, t in self.knowledge() if e.id != ident]
+            mine = kb_taught.translation(entry, self.kb)
+            world = self.kb.base_world
+            for other in [e for e in self.kb.active] + [entry]:
+                for p in other.placements:
+                    world = world.relocated(p.thing, p.place)
+            conflict = snapshot.contradiction(world, others, [mine])
+            if conflict is not None:
+                return explain.refusal(self, [mine], conflict)
+        entry = self.kb.set_status(ident, "active" if on else "off", "on" if on else "off")
+        self._changed()
+        return Reply("switched", f"[{entry.id}] {entry.text} is now "
+                     + ("in force." if on else "switched off."), entries=[entry])
+
+    def forget(self, ident: int) -> Reply:
+        """Forget a taught sentence (undo gives it back)."""
+        entry = self.kb.entry(ident)
+        if entry.status == "forgotten":
+            return Reply("nothing", f"[{ident}] was already forgotten.", entries=[entry])
+        entry = self.kb.set_status(ident, "forgotten", "forget")
+        self._changed()
+        return Reply("forgotten", f"Forgot [{entry.id}] {entry.text}", entries=[entry])
+
+    def forget_sentence(self, sentence: str) -> Reply:
+        """Forget the taught sentence with these words ("Forget that the book is …")."""
+        matching = [e for e in self.kb.shown if same_sentence(e.text, sentence)]
+        if not matching:
+            taught = "; ".join(f"[{e.id}] {e.text}" for e in self.kb.shown) or "nothing yet"
+            return Reply("nothing", f"I was not told that {sentence[:1].lower()}"
+                         f"{sentence[1:].rstrip('.')}. Taught: {taught}")
+        return self.forget(matching[-1].id)
+
+    def undo(self) -> Reply:
+        """Take back the last change to the KB."""
+        undone = self.kb.undo()
+        self._changed()
+        if undone is None:
+            return Reply("nothing", "There is nothing to undo.")
+        change, entry = undone
+        if change.before == "new":
+            text = f"Took back [{entry.id}] {entry.text}"
+        elif entry.status == "active":
+            text = f"[{entry.id}] {entry.text} is in force again."
+        else:
+            text = f"[{entry.id}] {entry.text} is {entry.status} again."
+        return Reply("undone", text, entries=[entry])
+
+    # --- questions and tasks ------------------------------------------------------------
+    def ask(self, drs: DRS) -> Reply:
+        """Answer a question from the KB."""
+        question = self.transformer.compile(drs)
+        world = self.world()
+        atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question])
+        found = sorted(str(a.arguments[0]) for a in atoms or () if a.name == "answer"
+                       and len(a.arguments) == 1)
+        described = candidates(self.transformer.rules, drs, world, list(drs.referents), False)
+        if self.hidden is None:
+            self.remember({"kind": "question", "text": drs.text})
+        return Reply("answer", answers.in_words(drs, found, atoms, world, described),
+                     translations=[question], answers=found)
+
+    def _task(self, task: str, answer: str | None = None) -> Reply:
+        outcome = self.plan(task, answer)
+        pending = ({"task": task, "question": outcome.question}
+                   if outcome.status == "clarify" and outcome.candidates else None)
+        self.remember({"kind": "task", "text": task, "answer": answer}, pending)
+        return explain.outcome_reply(self, outcome)
+
+    def plan(self, task: str, answer: str | None = None,
+             without: int | None = None) -> Outcome:
+        """Plan a task with the KB (optionally leaving out one taught sentence)."""
+        knowledge = [(e, t) for e, t in self.knowledge() if e.id != without]
+        world = self._world_without(without) if without is not None else self.world()
+
+        def keep(planner: IncrementalPlanner) -> None:
+            self._planner = planner
+            if self._cancelled.is_set():
+                planner.cancel()
+
+        try:
+            return plan_request(self.transformer, world, task, answer=answer,
+                                max_steps=self.max_steps, time_limit=self.time_limit,
+                                knowledge=[t for _, t in knowledge], on_planner=keep)
+        finally:
+            self._planner = None
+
+    def _world_without(self, ident: int) -> World:
+        world = self.kb.base_world
+        for entry in self.kb.active:
+            if entry.id != ident:
+                for p in entry.placements:
+                    world = world.relocated(p.thing, p.place)
+        return world
+
+    def remember(self, last: dict[str, Any], pending: dict[str, Any] | None = None) -> None:
+        """Save what the last turn was (for "Why?") and a question waiting for its answer."""
+        self.state = {"last": last, **({"pending": pending} if pending else {})}
+        self.kb.write_dialogue(self.state)
+
+
+def _joined(replies: list[Reply]) -> Reply:
+    if len(replies) == 1:
+        return replies[0]
+    last = replies[-1]
+    return Reply(last.kind, "\n".join(r.text for r in replies),
+                 entries=[e for r in replies for e in r.entries],
+                 translations=[t for r in replies for t in r.translations],
+                 outcome=last.outcome, answers=last.answers, conflicts=last.conflicts)
+
+
+
+def builtin_world(name: str = "balance") -> Path:
+    """A world shipped with kejia (rules/worlds/NAME.yaml)."""
+    return DEFAULT_RULES / "worlds" / f"{name}.yaml"
+
+
+def world_argument(value: Path | None) -> Path | None:
+    """--world: a file, an example folder, or the name of a built-in world ("balance")."""
+    if value is None or value.exists() or value.suffix or len(value.parts) > 1:
+        return value
+    builtin = builtin_world(str(value))
+    return builtin if builtin.exists() else value
+
+
+def open_session(folder: Path | None = None, world: Path | None = None,
+                 rules: Sequence[Path] = (), max_steps: int = 30,
+                 time_limit: float = 10.0) -> Session:
+    """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new."""
+    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world())
+    try:
+        return Session(kb, Transformer(load_rules(rules)), max_steps, time_limit)
+    except BaseException:
+        kb.close()
+        raise
