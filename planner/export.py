@@ -9,6 +9,7 @@ steps one at a time, stays with ``kejia``.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 import clingo
@@ -67,7 +68,31 @@ def export(world: World, knowledge: Sequence[tuple[str, Translation]], origin: s
         for rule in translation.rules:
             out.append(f"{rule.text}  % {_comment(rule.provenance.rule)} "
                        f"({_comment(rule.provenance.source)})")
-    return "\n".join(out) + "\n"
+    text = "\n".join(out) + "\n"
+    undefined = _undefined(text)
+    if undefined:  # inputs of the substrate this world does not have (no doors, …)
+        text += ("\n% --- inputs this world leaves empty\n"
+                 + "".join(f"#defined {name}/{arity}.\n" for name, arity in undefined))
+    return text
+
+
+def _undefined(text: str) -> list[tuple[str, int]]:
+    """Predicates used in bodies that no rule defines (clingo would say so on stderr)."""
+    found: set[tuple[str, int]] = set()
+
+    def note(_code: clingo.MessageCode, message: str) -> None:
+        if "atom does not occur in any rule head" in message:
+            atom = re.sub(r"\b[A-Z_]\w*", "x", message.strip().splitlines()[-1].strip())
+            try:  # a logger must not raise: clingo calls it from C
+                symbol = clingo.parse_term(atom)
+            except RuntimeError:
+                return
+            found.add((symbol.name, len(symbol.arguments)))
+
+    control = clingo.Control(logger=note)
+    control.add("base", [], text)
+    control.ground([("base", [])])
+    return sorted(found)
 
 
 def _comment(text: str) -> str:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import cast
 
 import clingo
 
@@ -62,7 +63,8 @@ def _world_facts(world: World, knowledge: list[Translation]) -> list[tuple[str, 
     for fact in facts:
         without = world.without(fact)
         if model(without, knowledge) is not None:
-            thing = str(fact.fluent.arguments[0]) if fact.fluent.arguments else ""
+            symbol = cast(clingo.Symbol, fact.fluent)
+            thing = str(symbol.arguments[0]) if symbol.arguments else ""
             found.append((f"{fact}", f"{world.source}:{world.lines.get(thing, 1)}"))
     return found
 

@@ -37,8 +37,8 @@ def in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
     placed = placings(atoms or ())
     parts = _parts(atoms or ())
     if drs.kind == "yesno":
-        exact = _placed_exactly(drs, placed, parts, described)
-        yes = "yes" in answers if exact is None else exact
+        exactly = _placed_exactly(drs, placed, parts, described)
+        yes = "yes" in answers if exactly is None else exactly
         return "Yes." if yes else "Not as far as I know."
     asked = drs.questioned or ""
     others = [n for n in described if n != asked]
@@ -57,12 +57,12 @@ def in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
     landmarks |= {part for part, whole in parts if whole in landmarks}  # a board's ends
     relation = next((c.word for c in drs.box.conditions if isinstance(c, Atom)
                      and c.kind == "relation" and c.args and c.args[0] == asked), "at")
-    exact = sorted({t for r, t, p in placed if p in landmarks and t in answers
+    there = sorted({t for r, t, p in placed if p in landmarks and t in answers
                     and t not in ("agent", "user") and (r == relation or relation == "at")})
     place = _phrase(drs, others[0]).lower() if others else "there"
-    if not exact:
+    if not there:
         return f"Nothing that I know of is {relation} {place}."
-    return f"{relation.capitalize()} {place}: " + _listing(exact) + "."
+    return f"{relation.capitalize()} {place}: " + _listing(there) + "."
 
 
 def _parts(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str]]:

@@ -4,7 +4,9 @@
   warm, over the golden corpus and generated GPSR commands;
 - ``gpsr``: the share of 500 GPSR Category I commands (100 each over 5 seeds) that
   parse and transform into a goal program, with the failures listed;
-- ``cli``: wall time of a whole ``kejia transform "…"`` process.
+- ``cli``: wall time of a whole ``kejia transform "…"`` process;
+- ``session``: feedback as the user types, and a sentence taught into the KB
+  (``bench_session.py``).
 """
 
 from __future__ import annotations
@@ -150,6 +152,11 @@ def run(arguments: argparse.Namespace) -> int:
         lines.append(f"median of {result['runs']} runs each, in process, sentences to outcome; "
                      f"target < {TARGETS['plan'] * 1000:.0f} ms each")
         return _report(arguments, result, "\n".join(lines), ok)
+    if arguments.what == "session":
+        from kejia.workbench.bench_session import bench_session, report
+
+        result = bench_session(arguments.runs, arguments.rules)
+        return _report(arguments, result, *report(result))
     if arguments.what == "cli":
         result = bench_cli(arguments.runs)
         ok = result["median_s"] < TARGETS["cli"]

@@ -26,14 +26,14 @@ def _session(arguments: argparse.Namespace) -> Any:
 
 def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
     from kejia.workbench.dialogue_acts import read_act
+    from kejia.workbench.session import is_knowledge
 
     session = _session(arguments)
     code = EXIT_OK
     try:
         for text in arguments.text:
             if knowledge_only and read_act(text).kind == "say":
-                moods = {d.mood for d in session.transformer.drs(text)}
-                if moods & {"command", "question"}:
+                if not all(is_knowledge(d) for d in session.transformer.drs(text)):
                     raise KejiaError(f"{text!r}: {_KNOWLEDGE_ONLY}")
             reply = session.say(text)
             if arguments.json:
@@ -141,10 +141,9 @@ def _off(session: Any, arguments: argparse.Namespace) -> int:
 
 def _export(session: Any, arguments: argparse.Namespace) -> int:
     from kejia.kb.atomic import write_atomic
-    from kejia.planner.export import export
 
-    knowledge = [(f"[{e.id}] {e.text}", t) for e, t in session.knowledge()]
-    text = export(session.world(), knowledge, session.kb.origin)
+    knowledge = session.knowledge()
+    text = session.program()
     if arguments.output is None:
         sys.stdout.write(text)
     else:

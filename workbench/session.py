@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from kejia.grammar.drs import DRS
+from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError
 from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, KnowledgeBase, Placement, default_folder, open_kb
@@ -90,6 +90,7 @@ class Session:
         self._cancelled = threading.Event()
         self._knowledge: list[tuple[Entry, Translation]] | None = None
         self.hidden: int | None = None  # a sentence left out, to see what it changes
+        self.knowledge()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
     # --- what the KB knows -------------------------------------------------------------
     def knowledge(self) -> list[tuple[Entry, Translation]]:
@@ -101,6 +102,13 @@ class Session:
     def world(self) -> World:
         """The world now, with what was taught about where things are."""
         return self.kb.world() if self.hidden is None else self._world_without(self.hidden)
+
+    def program(self) -> str:
+        """The whole knowledge as one standalone ASP program (``kejia kb export``)."""
+        from kejia.planner.export import export
+
+        return export(self.world(), [(f"[{e.id}] {e.text}", t) for e, t in self.knowledge()],
+                      self.kb.origin)
 
     def _changed(self) -> None:
         self._knowledge = None
@@ -162,9 +170,9 @@ class Session:
         return self._sentences(text, structures)
 
     def _sentences(self, text: str, structures: list[DRS]) -> Reply:
-        knowledge = [d for d in structures if d.mood not in ("command", "question")]
+        knowledge = [d for d in structures if is_knowledge(d)]
         questions = [d for d in structures if d.mood == "question"]
-        commands = [d for d in structures if d.mood == "command"]
+        commands = [d for d in structures if d.mood == "command" and not is_knowledge(d)]
         replies = []
         if knowledge:
             replies.append(self.teach(knowledge))
@@ -310,6 +318,14 @@ class Session:
         """Save what the last turn was (for "Why?") and a question waiting for its answer."""
         self.state = {"last": last, **({"pending": pending} if pending else {})}
         self.kb.write_dialogue(self.state)
+
+
+def is_knowledge(drs: DRS) -> bool:
+    """Information, causal rules, norms, and prohibitions ("Do not open the door.")."""
+    if drs.mood == "question":
+        return False
+    tasks = [c for c in drs.box.conditions if isinstance(c, Task)]
+    return drs.mood != "command" or bool(tasks) and all(t.negated for t in tasks)
 
 
 def _joined(replies: list[Reply]) -> Reply:

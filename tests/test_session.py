@@ -1,0 +1,191 @@
+"""The dialogue session without the UI: teaching, planning, questions, Why, retraction."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from kejia.kb.store import open_kb
+from kejia.transform.engine import Transformer
+from kejia.workbench.session import Session, builtin_world
+
+RULE = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
+        "on the other end of the board.")
+NORM = "Nothing may fall."
+TASK = "Put the green can on the table."
+PAPER_PLAN = ["pick_up(red_can)", "put_on(red_can,table1)", "pick_up(green_can)",
+              "put_on(green_can,table1)"]
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+@pytest.fixture()
+def start(tmp_path: Path, transformer: Transformer):
+    """Open a session on a KB folder (created with a world the first time)."""
+    opened: list[Session] = []
+
+    def open_session(world: Path | None = None, name: str = "kb") -> Session:
+        for session in opened:
+            session.close()
+        session = Session(open_kb(tmp_path / name, world, builtin_world()), transformer)
+        opened.append(session)
+        return session
+
+    yield open_session
+    for session in opened:
+        session.close()
+
+
+def actions(reply) -> list[str]:
+    assert reply.kind == "plan", reply.text
+    return [step.action for step in reply.outcome.plan.steps]
+
+
+def test_the_paper_balance_session_survives_a_restart_and_undo(start) -> None:
+    session = start()
+    assert actions(session.say(TASK)) == PAPER_PLAN[2:]
+    assert session.say(RULE).kind == "learned"
+    assert session.say(NORM).kind == "learned"
+    assert actions(session.say(TASK)) == PAPER_PLAN
+    reopened = start()
+    assert [e.text for e in reopened.kb.active] == [RULE, NORM]
+    assert actions(reopened.say(TASK)) == PAPER_PLAN
+    undone = reopened.say("Forget the last sentence.")
+    assert undone.kind == "undone" and NORM in undone.text
+    assert actions(reopened.say(TASK)) == PAPER_PLAN[2:]
+    assert start().kb.active[0].text == RULE  # the undo was saved too
+
+
+def test_a_contradiction_is_refused_with_its_sentences_and_facts_and_loses_nothing(start) -> None:
+    session = start()
+    session.say(RULE)
+    session.say(NORM)
+    session.say("There is a red can on the table.")  # unrelated: not a culprit
+    refused = session.say("The green can is on the table.")
+    assert refused.kind == "refused" and refused.exit_code == 1
+    assert [c["id"] for c in refused.conflicts if c["sentence"]] == [1, 2]
+    facts = [c["fact"] for c in refused.conflicts if c["fact"]]
+    assert facts == ["holds(on(red_can,end1),0)"]
+    assert "world.yaml:15" in refused.text  # the red can's line in the world file
+    assert len(session.kb.active) == 3
+    assert "contradicts" in session.say("Why?").text
+    assert session.say("Where is the green can?").text == "The green can is on end2."
+
+
+def test_teaching_where_a_thing_is_moves_it_and_forgetting_moves_it_back(start) -> None:
+    session = start()
+    learned = session.say("The green can is on the table.")
+    assert learned.kind == "learned"
+    assert [(p.thing, p.relation, p.place) for p in learned.entries[0].placements] == [
+        ("green_can", "on", "table1")]
+    assert session.say("Where is the green can?").text == "The green can is on table1."
+    assert session.say("Is the green can on the table?").text == "Yes."
+    assert session.say("What is on the table?").text == "On the table: green can."
+    assert session.say("Forget that the green can is on the table.").kind == "forgotten"
+    assert session.say("Where is the green can?").text == "The green can is on end2."
+    assert session.say("Is the green can on the table?").text == "Not as far as I know."
+    assert session.say("What is on the board?").text == "On the board: green can and red can."
+    missing = session.say("Forget that the red can is on the table.")
+    assert missing.kind == "nothing" and "I was not told that" in missing.text
+
+
+def test_contradicting_an_earlier_sentence_names_it(start) -> None:
+    session = start(EXAMPLES / "two_beers")
+    assert session.say("The kitchen door is open.").kind == "learned"
+    refused = session.say("The kitchen door is not open.")
+    assert refused.kind == "refused"
+    assert [c["sentence"] for c in refused.conflicts] == ["The kitchen door is open."]
+
+
+def test_why_names_the_sentences_that_shape_the_plan_and_not_the_others(start) -> None:
+    session = start()
+    for sentence in (RULE, "There is a red can on the table.", NORM):
+        session.say(sentence)
+    session.say(TASK)
+    why = session.say("Why?")
+    assert why.kind == "explanation"
+    assert "[1]" in why.text and "[3]" in why.text and "[2]" not in why.text
+    assert "without it: pick_up(green_can), put_on(green_can,table1)" in why.text
+
+
+def test_a_question_back_is_answered_by_the_next_turn_even_after_a_restart(start) -> None:
+    session = start(EXAMPLES / "general_service")
+    asked = session.say("Bring me the can.")
+    assert asked.kind == "clarify" and "can1 (red) or can2 (green)" in asked.text
+    answered = start().say("the red one")
+    assert "pick_up(can1)" in actions(answered)
+
+
+def test_an_impossible_task_is_explained(start) -> None:
+    session = start(EXAMPLES / "general_service")
+    reply = session.say("Give Jim the fridge.")
+    assert reply.kind == "infeasible"
+    assert "only small objects can be picked up, and the fridge is large" in reply.text
+    assert "only small objects" in session.say("Why?").text
+
+
+def test_a_prohibition_that_makes_a_task_impossible_is_named_by_its_kb_id(start) -> None:
+    session = start(EXAMPLES / "two_beers")
+    assert session.say("Do not open the kitchen door.").kind == "learned"  # a prohibition
+    reply = session.say("Go to the kitchen.")
+    assert reply.kind == "infeasible"
+    assert [c.get("id") for c in reply.conflicts if c["sentence"]] == [1]
+    assert "closed(kitchen_door)" in [c["fact"] for c in reply.conflicts]
+    session.say("Forget that do not open the kitchen door.")
+    assert session.say("Go to the kitchen.").kind == "plan"
+
+
+def test_switching_a_sentence_off_and_on(start) -> None:
+    session = start()
+    session.say(RULE)
+    session.say(NORM)
+    assert session.switch(2, False).kind == "switched"
+    assert actions(session.say(TASK)) == PAPER_PLAN[2:]
+    assert session.switch(2, True).kind == "switched"
+    assert actions(session.say(TASK)) == PAPER_PLAN
+
+
+def test_switching_on_a_sentence_that_now_contradicts_is_refused(start) -> None:
+    session = start()
+    session.say(RULE)
+    session.say(NORM)
+    session.switch(2, False)
+    session.say("The green can is on the table.")
+    refused = session.switch(2, True)
+    assert refused.kind == "refused"
+    assert session.kb.entry(2).status == "off"
+
+
+def test_invented_constants_get_fresh_names_across_sentences(start) -> None:
+    session = start()
+    first = session.say("There is a red can on the table.")
+    second = session.say("There is a red can on the board.")
+    assert "red_can_1" in first.entries[0].asp
+    assert "red_can_2" in second.entries[0].asp and "red_can_1" not in second.entries[0].asp
+    assert session.say("There is a red can on the table.").kind == "known"
+
+
+@pytest.mark.parametrize("text, where", [
+    ("Put the tabel on it", "1:9: unknown word 'tabel'"),
+    ("#script (python) import os #end.", "unexpected character '#'"),
+    ("The can is", "1:"),
+    ("Nothing may fall.\x07", "1:"),
+    ("x " * 2500, "characters; one turn takes at most"),
+    ("   ", "say a sentence"),
+])
+def test_bad_input_is_an_error_that_teaches_nothing(start, text: str, where: str) -> None:
+    session = start()
+    reply = session.say(text)
+    assert reply.kind == "error" and reply.exit_code == 2
+    assert where in reply.text
+    assert session.kb.entries == []
+
+
+def test_undo_with_nothing_to_undo(start) -> None:
+    assert start().say("Undo.").kind == "nothing"
+
+
+def test_a_kb_keeps_its_world(start) -> None:
+    start(EXAMPLES / "two_beers")
+    with pytest.raises(Exception, match="keeps its world"):
+        start(EXAMPLES / "general_service")
