@@ -69,7 +69,7 @@ def test_a_contradiction_is_refused_with_its_sentences_and_facts_and_loses_nothi
     assert "world.yaml:15" in refused.text  # the red can's line in the world file
     assert len(session.kb.active) == 3
     assert "contradicts" in session.say("Why?").text
-    assert session.say("Where is the green can?").text == "The green can is on end2."
+    assert session.say("Where is the green can?").text == "The green can is on end2, an end of board1."
 
 
 def test_teaching_where_a_thing_is_moves_it_and_forgetting_moves_it_back(start) -> None:
@@ -78,15 +78,27 @@ def test_teaching_where_a_thing_is_moves_it_and_forgetting_moves_it_back(start) 
     assert learned.kind == "learned"
     assert [(p.thing, p.relation, p.place) for p in learned.entries[0].placements] == [
         ("green_can", "on", "table1")]
-    assert session.say("Where is the green can?").text == "The green can is on table1."
+    assert session.say("Where is the green can?").text == "The green can is on the table (table1)."
     assert session.say("Is the green can on the table?").text == "Yes."
     assert session.say("What is on the table?").text == "On the table: green can."
     assert session.say("Forget that the green can is on the table.").kind == "forgotten"
-    assert session.say("Where is the green can?").text == "The green can is on end2."
+    assert session.say("Where is the green can?").text == "The green can is on end2, an end of board1."
     assert session.say("Is the green can on the table?").text == "Not as far as I know."
     assert session.say("What is on the board?").text == "On the board: green can and red can."
+    assert session.say("Where is the red can?").text == (
+        "The red can is on end1, the sticking-out end of board1.")
     missing = session.say("Forget that the red can is on the table.")
     assert missing.kind == "nothing" and "I was not told that" in missing.text
+
+
+def test_questions_about_people_rooms_and_doors(start) -> None:
+    session = start(EXAMPLES / "two_beers")
+    assert session.say("Who is in the living room?").text == "In the living room: jim."
+    assert session.say("Where is Jim?").text == "Jim is in the living room."
+    assert session.say("Where is the beer?").text == "The beer is on the table (table1)."
+    assert session.say("Is the kitchen door open?").text == "Not as far as I know."
+    assert session.say("The kitchen door is open.").kind == "learned"
+    assert session.say("Is the kitchen door open?").text == "Yes."
 
 
 def test_contradicting_an_earlier_sentence_names_it(start) -> None:

@@ -13,6 +13,7 @@ from collections.abc import Iterable
 import clingo
 
 from kejia.grammar.drs import DRS, Atom
+from kejia.kb.predicates import EndOf
 from kejia.kb.world import World
 
 _PLACING = ("on", "in", "at", "with")
@@ -45,20 +46,22 @@ def in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
     if drs.kind == "where":
         subject = others[0] if others else ""
         phrase = _phrase(drs, subject)
-        exact = sorted((r, p) for r, t, p in placed if t in described.get(subject, ())
-                       and p in answers)
+        exact = sorted({(r, p) for r, t, p in placed if t in described.get(subject, ())
+                        and p in answers})
         if exact:
-            return f"{phrase} is " + " and ".join(f"{r} {_name(p)}" for r, p in exact) + "."
+            return f"{phrase} is " + " and ".join(_at(world, r, p) for r, p in exact) + "."
         rooms = [a for a in answers if a in world.rooms]
         if rooms:
-            return f"{phrase} is in " + " or ".join(_name(r) for r in rooms) + "."
+            return f"{phrase} is " + " or ".join(_at(world, "at", r) for r in rooms) + "."
         return f"I do not know where {phrase[:1].lower() + phrase[1:]} is."
     landmarks = {p for n in others for p in described.get(n, ())}
     landmarks |= {part for part, whole in parts if whole in landmarks}  # a board's ends
     relation = next((c.word for c in drs.box.conditions if isinstance(c, Atom)
                      and c.kind == "relation" and c.args and c.args[0] == asked), "at")
     there = sorted({t for r, t, p in placed if p in landmarks and t in answers
-                    and t not in ("agent", "user") and (r == relation or relation == "at")})
+                    and t not in ("agent", "user")
+                    and (r == relation or "at" in (r, relation) and p in world.rooms
+                         or relation == "at")})
     place = _phrase(drs, others[0]).lower() if others else "there"
     if not there:
         return f"Nothing that I know of is {relation} {place}."
@@ -95,6 +98,23 @@ def _phrase(drs: DRS, name: str) -> str:
     referent = drs.referents.get(name)
     phrase = referent.phrase if referent is not None else "it"
     return phrase[:1].upper() + phrase[1:]
+
+
+_GENERIC = {"object", "person", "surface", "container", "door", "end", "small", "medium",
+            "large", "furniture", "room"}
+
+
+def _at(world: World, relation: str, place: str) -> str:
+    """"in the living room", "on the table (table1)": a place in words, with its id."""
+    if place in world.rooms:
+        return f"in the {_name(place)}"
+    board = next((str(f.board) for f in world.facts if isinstance(f, EndOf)
+                  and str(f.end) == place), None)
+    if board is not None:  # "on end1, the sticking-out end of board1"
+        kind = "the sticking-out end" if world.has("sticking_out", place) else "an end"
+        return f"{relation} {place}, {kind} of {board}"
+    sorts = sorted(p for p, t in world.unary if t == place and p not in _GENERIC | {place})
+    return f"{relation} the {_name(sorts[0])} ({place})" if sorts else f"{relation} {place}"
 
 
 def _name(thing: str) -> str:
