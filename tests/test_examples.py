@@ -1,4 +1,4 @@
-"""Every examples/ folder with a scenario runs, and gives what its scenario expects."""
+"""Every examples/ folder with a scenario or a dialogue runs, and gives what it expects."""
 
 from __future__ import annotations
 
@@ -26,3 +26,18 @@ def test_every_example_folder_has_a_readme():
     for folder in EXAMPLES.iterdir():
         if folder.is_dir():
             assert (folder / "README.md").is_file(), folder
+
+
+DIALOGUES = [folder for folder in sorted(EXAMPLES.iterdir())
+             if (folder / "dialogue.yaml").is_file()]
+
+
+@pytest.mark.parametrize("folder", DIALOGUES, ids=[f.name for f in DIALOGUES])
+def test_example_dialogue(transformer, folder):
+    from kejia.workbench.dialogue_scenarios import differences, load_dialogue, run_dialogue
+
+    world_file, turns = load_dialogue(folder)
+    problems = [f"{turn.source}: {problem}" for turn, reply in
+                run_dialogue(transformer, world_file, turns) if reply is not None
+                for problem in differences(turn, reply)]
+    assert problems == []

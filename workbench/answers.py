@@ -88,10 +88,14 @@ def _placed_exactly(drs: DRS, placed: set[tuple[str, str, str]], parts: set[tupl
     for relation in relations:
         thing, place = (next(iter(described[n])) for n in relation.args)
         spots = {place} | {part for part, whole in parts if whole == place}
-        if not any(t == thing and p in spots and (r == relation.word or relation.word == "at")
-                   for r, t, p in placed):
+        if not any(t == thing and p in spots and _same(r, relation.word) for r, t, p in placed):
             return False
     return True
+
+
+def _same(placed: str, said: str) -> bool:
+    """Whether a placement fits the preposition said: at(jim,kitchen) is "in the kitchen"."""
+    return placed == said or said == "at" or (placed, said) == ("at", "in")
 
 
 def _phrase(drs: DRS, name: str) -> str:

@@ -230,11 +230,30 @@ def run_world(arguments: argparse.Namespace) -> int:
 
 
 def run_run(arguments: argparse.Namespace) -> int:
-    """Run an example's scenario: each task, its outcome, and whether it is as expected."""
+    """Run an example's scenario and dialogue: each outcome, and whether it is as expected."""
+    from kejia.workbench.dialogue_scenarios import DIALOGUE
+
+    folder = arguments.folder
+    has_scenario = (folder / "scenario.yaml").is_file()
+    has_dialogue = (folder / DIALOGUE).is_file()
+    if not has_scenario and not has_dialogue:
+        raise KejiaError(f"{folder}: no scenario.yaml or {DIALOGUE} there (an example folder "
+                         "such as examples/balance)")
+    transformer = _transformer(arguments)
+    passed = failed = 0
+    if has_scenario:
+        passed, failed = _run_scenario(transformer, folder)
+    if has_dialogue:
+        ok, bad = _run_dialogue(transformer, folder)
+        passed, failed = passed + ok, failed + bad
+    print(f"{passed} passed, {failed} failed")
+    return EXIT_OK if not failed else EXIT_NEGATIVE
+
+
+def _run_scenario(transformer: Transformer, folder: Path) -> tuple[int, int]:
     from kejia.planner.scenarios import differences, load_scenario, run_case
 
-    transformer = _transformer(arguments)
-    world_file, cases = load_scenario(arguments.folder)
+    world_file, cases = load_scenario(folder)
     failed = 0
     for case in cases:
         outcome = run_case(transformer, world_file, case)
@@ -248,8 +267,26 @@ def run_run(arguments: argparse.Namespace) -> int:
             print(f"    {outcome.status}: {outcome.question or outcome.reason}")
         for problem in problems:
             print(f"    ! {problem}")
-    print(f"{len(cases) - failed} passed, {failed} failed")
-    return EXIT_OK if not failed else EXIT_NEGATIVE
+    return len(cases) - failed, failed
+
+
+def _run_dialogue(transformer: Transformer, folder: Path) -> tuple[int, int]:
+    from kejia.workbench.dialogue_scenarios import differences, load_dialogue, run_dialogue
+
+    world_file, turns = load_dialogue(folder)
+    print(f"dialogue ({folder / 'dialogue.yaml'}):")
+    failed = 0
+    for turn, reply in run_dialogue(transformer, world_file, turns):
+        if reply is None:
+            print("  -- restart: the KB is closed and opened again")
+            continue
+        problems = differences(turn, reply)
+        failed += bool(problems)
+        print(f"{'ok  ' if not problems else 'FAIL'} > {turn.say}  [{reply.kind}]")
+        for problem in problems:
+            print(f"    ! {problem}")
+    said = sum(turn.say is not None for turn in turns)
+    return said - failed, failed
 
 
 from kejia.workbench.kb_commands import run_ask, run_kb, run_teach, run_tui  # noqa: E402
