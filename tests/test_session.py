@@ -16,6 +16,7 @@ NORM = "Nothing may fall."
 TASK = "Put the green can on the table."
 PAPER_PLAN = ["pick_up(red_can)", "put_on(red_can,table1)", "pick_up(green_can)",
               "put_on(green_can,table1)"]
+ON_END2 = "The green can is on end2, an end of board1."
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
@@ -69,7 +70,7 @@ def test_a_contradiction_is_refused_with_its_sentences_and_facts_and_loses_nothi
     assert "world.yaml:15" in refused.text  # the red can's line in the world file
     assert len(session.kb.active) == 3
     assert "contradicts" in session.say("Why?").text
-    assert session.say("Where is the green can?").text == "The green can is on end2, an end of board1."
+    assert session.say("Where is the green can?").text == ON_END2
 
 
 def test_teaching_where_a_thing_is_moves_it_and_forgetting_moves_it_back(start) -> None:
@@ -82,7 +83,7 @@ def test_teaching_where_a_thing_is_moves_it_and_forgetting_moves_it_back(start) 
     assert session.say("Is the green can on the table?").text == "Yes."
     assert session.say("What is on the table?").text == "On the table: green can."
     assert session.say("Forget that the green can is on the table.").kind == "forgotten"
-    assert session.say("Where is the green can?").text == "The green can is on end2, an end of board1."
+    assert session.say("Where is the green can?").text == ON_END2
     assert session.say("Is the green can on the table?").text == "Not as far as I know."
     assert session.say("What is on the board?").text == "On the board: green can and red can."
     assert session.say("Where is the red can?").text == (
