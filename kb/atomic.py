@@ -16,10 +16,20 @@ from pathlib import Path
 TEMP_SUFFIX = ".kejia-tmp"
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_MODE = 0o666 & ~_umask()
+
+
 def write_atomic(path: Path, text: str) -> None:
     """Replace `path` with `text` so that a crash leaves the old or the new file."""
     handle, temp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=TEMP_SUFFIX, dir=path.parent)
     try:
+        os.fchmod(handle, _MODE)  # mkstemp's 0600 would make the KB private by accident
         with os.fdopen(handle, "w", encoding="utf-8") as file:
             file.write(text)
             file.flush()
@@ -33,9 +43,17 @@ def write_atomic(path: Path, text: str) -> None:
 
 
 def append_line(path: Path, line: str) -> None:
-    """Append one line to a log and make it durable before returning."""
-    with open(path, "a", encoding="utf-8") as file:
-        file.write(line.rstrip("\n") + "\n")
+    """Append one line to a log and make it durable before returning.
+
+    A last line torn by a crash (no newline at its end) is ended first, so that the new
+    line stays a line of its own.
+    """
+    with open(path, "a+b") as file:
+        torn = False
+        if file.seek(0, os.SEEK_END) > 0:
+            file.seek(-1, os.SEEK_END)
+            torn = file.read(1) != b"\n"
+        file.write((b"\n" if torn else b"") + line.rstrip("\n").encode("utf-8") + b"\n")
         file.flush()
         os.fsync(file.fileno())
 

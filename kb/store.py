@@ -38,6 +38,8 @@ WORLD = "world.yaml"
 HISTORY = "history.jsonl"
 DIALOGUE = "dialogue.yaml"
 STATUSES = ("active", "off", "forgotten")
+RELATIONS = ("on", "in", "at")
+_IDENT = re.compile(r"[a-z][a-z0-9_]*")
 _HEADER = ("# KeJia knowledge base: each taught sentence, the ASP it became and where that\n"
            "# came from. Written by kejia (kejia kb show|history|forget|undo|export).\n")
 
@@ -217,7 +219,12 @@ class KnowledgeBase:
     def _log(self, event: str, entry: Entry, **extra: str) -> None:
         line = {"time": now(), "event": event, "id": entry.id, "text": entry.text,
                 "status": entry.status, **extra}
-        atomic.append_line(self.folder / HISTORY, json.dumps(line, ensure_ascii=False))
+        try:
+            atomic.append_line(self.folder / HISTORY, json.dumps(line, ensure_ascii=False))
+        except OSError as error:
+            raise KnowledgeBaseError(f"{self.folder / HISTORY}: the change was saved, but the "
+                                     f"history could not be written: {error.strerror or error}"
+                                     ) from None
 
     # --- persistence -------------------------------------------------------------------
     def save(self) -> None:
@@ -254,7 +261,7 @@ class KnowledgeBase:
             data = yaml.safe_load(path.read_text("utf-8")) if path.exists() else {}
         except (OSError, yaml.YAMLError):
             return {}  # only a pending question is lost; the knowledge is elsewhere
-        return data if isinstance(data, dict) else {}
+        return _dialogue_state(data)
 
     def write_dialogue(self, state: dict[str, Any]) -> None:
         """Save the dialogue state atomically."""
@@ -265,6 +272,22 @@ class KnowledgeBase:
         """Release the folder for other processes."""
         if not self._lock.closed:
             self._lock.close()
+
+
+def _dialogue_state(data: Any) -> dict[str, Any]:
+    """The parts of a saved dialogue state that have the right shape; the rest is dropped."""
+    state: dict[str, Any] = {}
+    if not isinstance(data, dict):
+        return state
+    last, pending = data.get("last"), data.get("pending")
+    if isinstance(last, dict) and isinstance(last.get("kind"), str) \
+            and isinstance(last.get("text"), str) \
+            and isinstance(last.get("because", ""), str) \
+            and (last.get("answer") is None or isinstance(last.get("answer"), str)):
+        state["last"] = last
+    if isinstance(pending, dict) and isinstance(pending.get("task"), str):
+        state["pending"] = pending
+    return state
 
 
 class _Dumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):  # type: ignore[misc]
@@ -288,7 +311,14 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
     exists = (folder / KNOWLEDGE).exists()
     if not exists and folder.exists() and not folder.is_dir():
         raise KnowledgeBaseError(f"{folder}: not a folder; --kb names a folder for the KB")
-    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise KnowledgeBaseError(f"{folder}: cannot make the KB folder: "
+                                 f"{error.strerror or error}") from None
+    for name in (KNOWLEDGE, WORLD, HISTORY, DIALOGUE):
+        if (folder / name).exists() and not (folder / name).is_file():
+            raise KnowledgeBaseError(f"{folder / name}: not a file; move it away")
     lock = _lock(folder)
     try:
         atomic.sweep(folder)
@@ -307,7 +337,11 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
 
 
 def _lock(folder: Path) -> IO[str]:
-    handle = open(folder / ".lock", "a+", encoding="utf-8")  # noqa: SIM115 - held open
+    try:
+        handle = open(folder / ".lock", "a+", encoding="utf-8")  # noqa: SIM115 - held open
+    except OSError as error:
+        raise KnowledgeBaseError(f"{folder}: cannot use this folder for a KB (kejia writes "
+                                 f"there on every change): {error.strerror or error}") from None
     try:
         fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
@@ -336,8 +370,13 @@ def _read(folder: Path, lock: IO[str]) -> KnowledgeBase:
     except KejiaError as error:
         raise KnowledgeBaseError(str(error)) from None
     reader = _Reader(str(path), document)
-    return KnowledgeBase(folder, reader.origin(), reader.entries(), reader.changes(),
-                         reader.next_id(), lock)
+    entries = reader.entries()
+    known = {e.id for e in entries}
+    # An id is never given twice, whatever next_id says.
+    next_id = max([reader.next_id(), *(i + 1 for i in known)])
+    kb = KnowledgeBase(folder, reader.origin(), entries, reader.changes(known), next_id, lock)
+    reader.check_placements(entries, kb.base_world)
+    return kb
 
 
 class _Reader:
@@ -394,6 +433,10 @@ class _Reader:
         if not isinstance(ident, int) or not isinstance(text, str) or status not in STATUSES:
             raise self.fail(line, "a sentence needs 'id' (a number), 'text' and 'status' "
                             f"({' | '.join(STATUSES)})")
+        for key in ("rules", "placements"):
+            if not isinstance(item.get(key) or [], list):
+                raise self.fail(getattr(item, "line_of", lambda _k: line)(key),
+                                f"'{key}' is a list")
         rules = [self.rule(r, line) for r in item.get("rules") or []]
         placements = tuple(self.placement(p, line) for p in item.get("placements") or [])
         versions = item.get("versions") or {}
@@ -410,16 +453,33 @@ class _Reader:
                           bool(item.get("auxiliary", False)))
 
     def placement(self, item: Any, line: int) -> Placement:
+        where = getattr(item, "line", line)
         if not isinstance(item, dict) or not all(isinstance(item.get(k), str)
                                                  for k in ("thing", "relation", "place")):
-            raise self.fail(getattr(item, "line", line),
-                            "a placement needs 'thing', 'relation' and 'place'")
+            raise self.fail(where, "a placement needs 'thing', 'relation' and 'place'")
+        if item["relation"] not in RELATIONS or not all(
+                _IDENT.fullmatch(item[k]) for k in ("thing", "place")):
+            raise self.fail(where, "a placement's thing and place are world ids (snake_case) "
+                            f"and its relation one of {', '.join(RELATIONS)}")
         return Placement(item["thing"], item["relation"], item["place"])
 
-    def changes(self) -> list[Change]:
+    def changes(self, known: set[int]) -> list[Change]:
         found = []
         for item, line in self._items("changes"):
-            if not isinstance(item, dict) or not isinstance(item.get("id"), int):
-                raise self.fail(line, "a change needs 'id', 'before' and 'after'")
-            found.append(Change(item["id"], str(item.get("before")), str(item.get("after"))))
+            if not isinstance(item, dict) or item.get("id") not in known \
+                    or item.get("before") not in ("new", *STATUSES) \
+                    or item.get("after") not in STATUSES:
+                raise self.fail(line, "a change needs the 'id' of a sentence, 'before' (new | "
+                                f"{' | '.join(STATUSES)}) and 'after' ({' | '.join(STATUSES)})")
+            found.append(Change(item["id"], item["before"], item["after"]))
         return found
+
+    def check_placements(self, entries: list[Entry], world: World) -> None:
+        """Placements name things and places of the world."""
+        for entry in entries:
+            for placement in entry.placements:
+                for name in (placement.thing, placement.place):
+                    if name not in world.things and name not in world.rooms:
+                        raise self.fail(self.document.line_of("sentences"),
+                                        f"sentence {entry.id} places {name!r}, which is not "
+                                        "in the KB's world.yaml")

@@ -27,6 +27,7 @@ from kejia.transform.errors import CompileError
 from kejia.transform.ruleset import DEFAULT_RULES
 from kejia.transform.terms import Fn, Rule, rename_constants, rule_from_ast
 
+_FORBIDDEN = ("#", '"', "@")
 _INVENTED = re.compile(r"^([a-z][a-z0-9_]*?)_(\d+)$")
 
 
@@ -58,10 +59,19 @@ def _hash(name: str) -> str:
         return ""
 
 
-def fresh_constants(translation: Translation, kb: KnowledgeBase) -> Translation:
-    """The translation with invented constants renumbered away from those already taught."""
-    taken = kb.constants() | set(kb.base_world.things) | set(kb.base_world.rooms)
-    mine = {m for r in translation.rules for m in re.findall(r"\b[a-z][a-z0-9_]*_\d+\b", r.text)}
+def invented(text: str) -> set[str]:
+    """The constants in ASP text that look invented (``red_can_1``)."""
+    return set(re.findall(r"\b[a-z][a-z0-9_]*_\d+\b", text))
+
+
+def fresh_constants(translation: Translation, kb: KnowledgeBase,
+                    also_taken: set[str] | frozenset[str] = frozenset()) -> Translation:
+    """The translation with invented constants renumbered away from those already taught.
+
+    `also_taken`: names the sentences before it in the same turn invented.
+    """
+    taken = kb.constants() | set(kb.base_world.things) | set(kb.base_world.rooms) | also_taken
+    mine = {m for r in translation.rules for m in invented(r.text)}
     clashing = sorted(c for c in mine if c in taken and c not in kb.base_world.things)
     if not clashing:
         return translation
@@ -90,7 +100,9 @@ def translation(entry: Entry, kb: KnowledgeBase) -> Translation:
     drs = DRS(entry.text, mood, kind or "state", Box())  # type: ignore[arg-type]
     emitted = []
     for taught in entry.rules:
-        emitted.append(EmittedRule(_parse(taught.asp, entry, kb), taught.asp, Provenance(
+        rule = _parse(taught.asp, entry, kb)
+        # The text is printed from the parsed rule: what reaches clingo is what was checked.
+        emitted.append(EmittedRule(rule, str(rule), Provenance(
             entry.text, taught.rule, taught.source, auxiliary=taught.auxiliary)))
     return Translation(drs, tuple(emitted))
 
@@ -98,6 +110,8 @@ def translation(entry: Entry, kb: KnowledgeBase) -> Translation:
 def _parse(asp: str, entry: Entry, kb: KnowledgeBase) -> Rule:
     where = f"{kb.folder / 'knowledge.yaml'}: sentence {entry.id} ({entry.text!r})"
     try:
+        if any(sign in asp for sign in _FORBIDDEN):  # clingo's parser would follow #include
+            raise CompileError(f"stored rules hold no directives, strings or '@' calls: {asp!r}")
         statements = parse_statements(asp, where)
         if len(statements) != 1 or statements[0].ast_type != ASTType.Rule:
             raise CompileError(f"each stored rule is one plain ASP rule, not {asp!r}")

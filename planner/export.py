@@ -82,7 +82,7 @@ def _undefined(text: str) -> list[tuple[str, int]]:
 
     def note(_code: clingo.MessageCode, message: str) -> None:
         if "atom does not occur in any rule head" in message:
-            atom = re.sub(r"\b[A-Z_]\w*", "x", message.strip().splitlines()[-1].strip())
+            atom = re.sub(r"#?\b[A-Z_]\w*", "x", message.strip().splitlines()[-1].strip())
             try:  # a logger must not raise: clingo calls it from C
                 symbol = clingo.parse_term(atom)
             except RuntimeError:

@@ -109,8 +109,8 @@ def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
     return {name: found.get(name, set()) for name in queries}
 
 
-def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, str]]:
-    """(thing, place) for each "X is on/in/at Y" a sentence claims of definite world things.
+def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, str, str]]:
+    """(thing, preposition, place) for each "X is on/in/at Y" claimed of definite world things.
 
     "The green can is on the table.": the green can and the table are each one thing of
     the world, so the sentence says where that can is now. Indefinites ("A cup is on the
@@ -124,7 +124,7 @@ def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, st
     for claim in claims:
         thing, place = (found.get(n, set()) for n in claim.args)
         if len(thing) == 1 and len(place) == 1:
-            placed.append((next(iter(thing)), next(iter(place))))
+            placed.append((next(iter(thing)), claim.word, next(iter(place))))
     return placed
 
 

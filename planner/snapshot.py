@@ -36,36 +36,65 @@ def model(world: World, translations: Sequence[Translation]) -> set[clingo.Symbo
     return atoms[0] if atoms else None
 
 
+@dataclass(frozen=True, eq=False)
+class Knowledge:
+    """A sentence of knowledge as the check sees it: its rules, and where it moves things."""
+
+    translation: Translation
+    placements: tuple[tuple[str, str], ...] = ()  # (thing, place) at time 0
+
+
+def world_of(base: World, items: Sequence[Knowledge]) -> World:
+    """The base world with the items' placements applied, in order."""
+    world = base
+    for item in items:
+        for thing, place in item.placements:
+            world = world.relocated(thing, place)
+    return world
+
+
+def consistent(base: World, items: Sequence[Knowledge]) -> bool:
+    """Whether the world and the items have an answer set at time 0."""
+    return model(world_of(base, items), [i.translation for i in items]) is not None
+
+
 @dataclass
 class Contradiction:
-    """Why new knowledge cannot be added: the sentences and world facts it conflicts with."""
+    """Why knowledge cannot stand: the sentences and world facts that conflict."""
 
-    sentences: list[Translation] = field(default_factory=list)
+    sentences: list[Knowledge] = field(default_factory=list)
     facts: list[tuple[str, str]] = field(default_factory=list)  # (fact, file:line)
 
 
-def contradiction(world: World, taught: Sequence[Translation], new: Sequence[Translation]
+def contradiction(base: World, taught: Sequence[Knowledge], new: Sequence[Knowledge] = ()
                   ) -> Contradiction | None:
-    """None when `new` fits the world and the taught sentences, else what it conflicts with."""
-    if model(world, [*taught, *new]) is not None:
+    """None when `new` fits the world and the taught sentences, else what conflicts.
+
+    The taught sentences named are a deletion-minimal core (a sentence that moved a thing
+    takes its move along when it is left out); the world facts named are those of the
+    world file without which the core would be consistent.
+    """
+    if consistent(base, [*taught, *new]):
         return None
     needed = list(taught)
     for sentence in list(needed):
-        if model(world, [t for t in needed if t is not sentence] + list(new)) is None:
+        if not consistent(base, [t for t in needed if t is not sentence] + list(new)):
             needed.remove(sentence)
-    return Contradiction(needed, _world_facts(world, [*needed, *new]))
+    return Contradiction(needed, _world_facts(base, [*needed, *new]))
 
 
-def _world_facts(world: World, knowledge: list[Translation]) -> list[tuple[str, str]]:
-    """The world's facts at time 0 without which the knowledge would be consistent."""
-    facts = [f for f in world.facts if isinstance(f, Holds) and f.time == 0]
+def _world_facts(base: World, items: list[Knowledge]) -> list[tuple[str, str]]:
+    """The world file's facts at time 0 without which the items would be consistent."""
+    world = world_of(base, items)
+    rules = [i.translation for i in items]
     found = []
-    for fact in facts:
-        without = world.without(fact)
-        if model(without, knowledge) is not None:
+    for fact in world.facts:
+        if not isinstance(fact, Holds) or fact.time != 0 or fact not in base.facts:
+            continue  # only what the world file says, not what a sentence moved
+        if model(world.without(fact), rules) is not None:
             symbol = cast(clingo.Symbol, fact.fluent)
             thing = str(symbol.arguments[0]) if symbol.arguments else ""
-            found.append((f"{fact}", f"{world.source}:{world.lines.get(thing, 1)}"))
+            found.append((f"{fact}", f"{base.source}:{base.lines.get(thing, 1)}"))
     return found
 
 

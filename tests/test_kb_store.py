@@ -67,9 +67,20 @@ def test_the_folder_is_held_by_one_process_at_a_time(tmp_path: Path) -> None:
      "knowledge.yaml:3: format_version 7: written by a newer kejia"),
     (lambda t: t.replace("status: active", "status: maybe"), "knowledge.yaml:9: a sentence"),
     (lambda t: t.replace("asp: :- holds(falling(X),T).", "asp: '#script (python) x #end.'"),
-     "sentence 1 ('Nothing may fall.'): each stored rule is one plain ASP rule"),
+     "sentence 1 ('Nothing may fall.'): stored rules hold no directives"),
+    (lambda t: t.replace("asp: :- holds(falling(X),T).", "asp: '#include \"/etc/x.lp\".'"),
+     "stored rules hold no directives"),
     (lambda t: t.replace("asp: :- holds(falling(X),T).", "asp: 'p(@f(1)).'"),
-     "'@' calls are not allowed"),
+     "stored rules hold no directives, strings or '@' calls"),
+    (lambda t: t.replace("asp: :- holds(falling(X),T).", "asp: 'p :- q(X). r.'"),
+     "each stored rule is one plain ASP rule"),
+    (lambda t: t.replace("  versions:", "  placements:\n  - {thing: 'red_can),0). #include \"x"
+                         ".lp\". p(a', relation: 'on', place: table1}\n  versions:"),
+     "a placement's thing and place are world ids"),
+    (lambda t: t.replace("  versions:", "  placements: [{thing: teapot, relation: 'on', "
+                         "place: table1}]\n  versions:"), "places 'teapot', which is not"),
+    (lambda t: t.replace("  rules:\n", "  rules: 5\n  old_rules:\n"), "'rules' is a list"),
+    (lambda t: t.replace("before: new", "before: bogus"), "a change needs the 'id'"),
     (lambda t: t + "\n  - [", "knowledge.yaml:"),
 ])
 def test_a_damaged_knowledge_file_is_reported_with_its_line(tmp_path: Path, edit, message) -> None:
@@ -80,6 +91,59 @@ def test_a_damaged_knowledge_file_is_reported_with_its_line(tmp_path: Path, edit
     result = kejia("ask", "Put the green can on the table.", kb=folder)
     assert result.returncode == 2, result.stderr
     assert message in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_damaged_dialogue_file_only_loses_the_pending_question(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    for damaged in ("last: 5\n", "last: {kind: task}\npending: 5\n", "[unclosed\n",
+                    "last: {kind: refused, because: 5}\n"):
+        (folder / "dialogue.yaml").write_text(damaged)
+        result = kejia("ask", "Why?", kb=folder)
+        assert result.returncode == 1 and "nothing to explain yet" in result.stdout, damaged
+
+
+def test_next_id_never_repeats_an_id(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    path = folder / "knowledge.yaml"
+    path.write_text(path.read_text().replace("next_id: 2", "next_id: 1"))
+    assert kejia("teach", "The door is not open.", kb=folder).returncode == 0
+    shown = json.loads(kejia("kb", "show", "--json", kb=folder).stdout)
+    assert [s["id"] for s in shown["sentences"]] == [1, 2]
+
+
+def test_an_event_after_a_torn_history_line_is_kept(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    with open(folder / "history.jsonl", "a") as log:
+        log.write('{"time": "2026-')
+    kejia("teach", "The door is not open.", kb=folder)
+    history = json.loads(kejia("kb", "history", "--json", kb=folder).stdout)
+    assert [e["event"] for e in history] == ["create", "teach", "teach"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["kb", "show", "--kb", "{tmp}/afile/sub"], "cannot make the KB folder"),
+    (["kb", "export", "-o", "{tmp}/no/such/dir/kb.lp"], "cannot write"),
+    (["kb", "export", "-o", "{tmp}"], "cannot write"),
+    (["kb", "forget", "²"], "no taught sentence reads"),
+    (["kb", "forget"], "needs a sentence id"),
+])
+def test_bad_paths_and_arguments_are_exit_2(tmp_path: Path, args: list[str], message: str) -> None:
+    (tmp_path / "afile").write_text("")
+    result = kejia(*(a.replace("{tmp}", str(tmp_path)) for a in args), kb=tmp_path / "kb")
+    assert result.returncode == 2, result.stderr
+    assert message in result.stderr and "Traceback" not in result.stderr
+
+
+def test_export_writes_through_a_symlink(tmp_path: Path) -> None:
+    target = tmp_path / "real.lp"
+    target.write_text("")
+    (tmp_path / "link.lp").symlink_to(target)
+    exported = kejia("kb", "export", "-o", str(tmp_path / "link.lp"), kb=tmp_path / "kb")
+    assert exported.returncode == 0
+    assert (tmp_path / "link.lp").is_symlink() and "% KeJia knowledge base" in target.read_text()
 
 
 def test_teach_ask_and_kb_verbs_from_the_shell(tmp_path: Path) -> None:
@@ -123,3 +187,13 @@ def test_export_is_a_program_plain_clingo_runs(tmp_path: Path) -> None:
     control = clingo.Control()
     control.load(str(out))
     control.ground([("base", [])])  # loads as a plain program too
+
+
+def test_export_of_a_world_without_a_board_runs_without_warnings(tmp_path: Path) -> None:
+    examples = Path(__file__).resolve().parent.parent / "examples"
+    kejia("teach", "--world", str(examples / "two_beers"), RULE, kb=tmp_path / "kb")
+    out = tmp_path / "kb.lp"
+    kejia("kb", "export", "-o", str(out), kb=tmp_path / "kb")
+    result = subprocess.run([sys.executable, "-m", "clingo", str(out)], capture_output=True,
+                            text=True, check=False, timeout=60)
+    assert "SATISFIABLE" in result.stdout and "info:" not in result.stderr, result.stderr

@@ -52,7 +52,7 @@ def test_the_paper_balance_session_survives_a_restart_and_undo(start) -> None:
     assert [e.text for e in reopened.kb.active] == [RULE, NORM]
     assert actions(reopened.say(TASK)) == PAPER_PLAN
     undone = reopened.say("Forget the last sentence.")
-    assert undone.kind == "undone" and NORM in undone.text
+    assert undone.kind == "forgotten" and NORM in undone.text
     assert actions(reopened.say(TASK)) == PAPER_PLAN[2:]
     assert start().kb.active[0].text == RULE  # the undo was saved too
 
@@ -202,3 +202,82 @@ def test_a_kb_keeps_its_world(start) -> None:
     start(EXAMPLES / "two_beers")
     with pytest.raises(Exception, match="keeps its world"):
         start(EXAMPLES / "general_service")
+
+
+def test_forgetting_what_keeps_the_knowledge_consistent_is_refused(start) -> None:
+    session = start()
+    for sentence in (RULE, NORM, "The red can is on the table.", "The green can is on the table."):
+        assert session.say(sentence).kind == "learned", sentence
+    refused = session.say("Forget that the red can is on the table.")
+    assert refused.kind == "refused"  # the red can would be back on the end, and fall
+    assert "I cannot forget [3]" in refused.text
+    assert [c["id"] for c in refused.conflicts if c["sentence"]] == [1, 2, 4]
+    assert session.kb.entry(3).active
+    assert session.switch(3, False).kind == "refused"
+
+
+def test_a_sentence_that_moved_a_thing_is_named_as_the_culprit(start) -> None:
+    session = start(EXAMPLES / "two_beers")
+    session.say("Jim is in the kitchen.")
+    refused = session.say("Jim is not in the kitchen.")
+    assert refused.kind == "refused"
+    assert [c["id"] for c in refused.conflicts if c["sentence"]] == [1]
+    assert not [c for c in refused.conflicts if c["fact"]]  # not the world file's line
+
+
+def test_one_turn_invents_distinct_names_and_teaches_a_sentence_once(start) -> None:
+    session = start()
+    two = session.say("There is a cup on the table. There is a cup on the board.")
+    assert [e.asp.split(")")[0] for e in two.entries] == ["cup(cup_1", "cup(cup_2"]
+    assert len(session.say("Nothing may fall. Nothing may fall.").entries) == 1
+
+
+def test_saying_a_switched_off_sentence_again_switches_it_on(start) -> None:
+    session = start()
+    session.say(NORM)
+    session.switch(1, False)
+    again = session.say(NORM)
+    assert again.kind == "switched" and [e.id for e in session.kb.active] == [1]
+
+
+def test_forget_the_last_sentence_forgets_and_undo_reverts_the_last_change(start) -> None:
+    session = start()
+    session.say(RULE)
+    session.say(NORM)
+    assert session.say("Forget that nothing may fall.").kind == "forgotten"
+    last = session.say("Forget the last sentence.")
+    assert last.kind == "forgotten" and RULE in last.text
+    assert session.say("Undo.").kind == "undone"
+    assert [e.id for e in session.kb.active] == [1]
+    assert "asked me to" in session.say("Why?").text
+    again = session.say("Forget that nothing may fall.")
+    assert again.kind == "nothing" and "already forgotten" in again.text
+
+
+def test_a_turn_is_taken_in_the_order_said(start) -> None:
+    session = start()
+    reply = session.say("Where is the green can? The green can is on the table.")
+    assert reply.text.splitlines()[0] == ON_END2
+    assert "Learned [1]" in reply.text
+
+
+def test_furniture_stays_and_a_thing_is_only_put_where_it_fits(start) -> None:
+    session = start(EXAMPLES / "general_service")
+    for sentence in ("The counter is in the living room.", "The red can is in the fridge.",
+                     "The red can is on the green can."):
+        reply = session.say(sentence)
+        assert reply.kind == "learned" and reply.entries[0].placements == (), sentence
+    assert session.say("Where is the red can?").text == "The red can is on the counter (counter1)."
+
+
+def test_a_negative_answer_exits_1(start) -> None:
+    session = start()
+    assert session.say("Is the green can on the table?").exit_code == 1
+    assert session.say("Is the green can on the board?").exit_code == 0
+    where = session.say("Where is the green can?")
+    assert where.answers == ["end2"]
+
+
+def test_information_about_nothing_in_the_world_says_so(start) -> None:
+    reply = start().say("The door is open.")
+    assert reply.kind == "learned" and "nothing in this world is the door" in reply.text

@@ -9,6 +9,7 @@ on, in or at, and falls back to the room when the knowledge says no more.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import dataclass
 
 import clingo
 
@@ -32,15 +33,30 @@ def placings(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str, str]]:
     return found
 
 
-def in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
-             world: World, described: dict[str, set[str]]) -> str:
+@dataclass(frozen=True)
+class Answer:
+    """The answer in words, the things it names, and whether it knew (not "no")."""
+
+    text: str
+    things: list[str]
+    known: bool = True
+
+
+def answer(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
+           world: World, described: dict[str, set[str]]) -> Answer:
     """What the robot answers; `described` maps the question's referents to world things."""
+    text, things = _in_words(drs, answers, atoms, world, described)
+    return Answer(text, things, bool(things))
+
+
+def _in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
+              world: World, described: dict[str, set[str]]) -> tuple[str, list[str]]:
     placed = placings(atoms or ())
     parts = _parts(atoms or ())
     if drs.kind == "yesno":
         exactly = _placed_exactly(drs, placed, parts, described)
         yes = "yes" in answers if exactly is None else exactly
-        return "Yes." if yes else "Not as far as I know."
+        return ("Yes.", ["yes"]) if yes else ("Not as far as I know.", [])
     asked = drs.questioned or ""
     others = [n for n in described if n != asked]
     if drs.kind == "where":
@@ -49,11 +65,12 @@ def in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
         exact = sorted({(r, p) for r, t, p in placed if t in described.get(subject, ())
                         and p in answers})
         if exact:
-            return f"{phrase} is " + " and ".join(_at(world, r, p) for r, p in exact) + "."
+            return (f"{phrase} is " + " and ".join(_at(world, r, p) for r, p in exact) + ".",
+                    [p for _, p in exact])
         rooms = [a for a in answers if a in world.rooms]
         if rooms:
-            return f"{phrase} is " + " or ".join(_at(world, "at", r) for r in rooms) + "."
-        return f"I do not know where {phrase[:1].lower() + phrase[1:]} is."
+            return f"{phrase} is " + " or ".join(_at(world, "at", r) for r in rooms) + ".", rooms
+        return f"I do not know where {phrase[:1].lower() + phrase[1:]} is.", []
     landmarks = {p for n in others for p in described.get(n, ())}
     landmarks |= {part for part, whole in parts if whole in landmarks}  # a board's ends
     relation = next((c.word for c in drs.box.conditions if isinstance(c, Atom)
@@ -62,10 +79,16 @@ def in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
                     and t not in ("agent", "user")
                     and (r == relation or "at" in (r, relation) and p in world.rooms
                          or relation == "at")})
+    # Things only taught to be there ("There is a cup on the table.": cup_1) are not in the
+    # world file, so only samelocation places them.
+    said = sorted(a for a in answers if a not in world.things and a not in world.rooms
+                  and a not in ("agent", "user") and landmarks)
     place = _phrase(drs, others[0]).lower() if others else "there"
-    if not there:
-        return f"Nothing that I know of is {relation} {place}."
-    return f"{relation.capitalize()} {place}: " + _listing(there) + "."
+    if not there and not said:
+        return f"Nothing that I know of is {relation} {place}.", []
+    listed = [*(_name(t) for t in there),
+              *(f"{_name(t)} (in the same place, as you told me)" for t in said)]
+    return f"{relation.capitalize()} {place}: " + _listing(listed) + ".", there + said
 
 
 def _parts(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str]]:
@@ -125,6 +148,5 @@ def _name(thing: str) -> str:
     return thing.replace("_", " ")
 
 
-def _listing(things: list[str]) -> str:
-    names = [_name(t) for t in things]
+def _listing(names: list[str]) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]

@@ -9,15 +9,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-_UNDO = {"forget the last sentence", "forget the last thing", "forget that", "forget it",
-         "undo", "undo that", "take that back", "scratch that"}
+_UNDO = {"undo", "undo that", "take that back", "scratch that"}
+_FORGET_LAST = {"forget the last sentence", "forget the last thing", "forget that", "forget it"}
 _WHY = {"why", "why not", "why so", "why is that", "why that", "explain", "explain that"}
 _FORGET = "forget that "
 
 
 @dataclass(frozen=True)
 class Act:
-    """What a turn asks for: say (an LSNL text), undo, why, or forget (a taught sentence)."""
+    """What a turn asks for: say (an LSNL text), undo, why, forget_last, or forget (words)."""
 
     kind: str
     text: str
@@ -29,6 +29,8 @@ def read_act(text: str) -> Act:
     key = plain.lower().rstrip(".!?").strip()
     if key in _UNDO:
         return Act("undo", "")
+    if key in _FORGET_LAST:
+        return Act("forget_last", "")
     if key in _WHY:
         return Act("why", "")
     if key.startswith(_FORGET):

@@ -61,11 +61,12 @@ def _culprit(session: Session, culprit: dict[str, Any]) -> dict[str, Any]:
 
 def refusal(session: Session, new: list[Translation], conflict: Contradiction) -> Reply:
     """Knowledge refused because it contradicts the KB or the world."""
-    ids = {id(t): e for e, t in session.knowledge()}
+    entries = {id(k): e for e, k in session.items()}
     conflicts: list[dict[str, Any]] = []
-    for translation in conflict.sentences:
-        entry = ids.get(id(translation))
-        conflicts.append({"id": entry.id if entry else None, "sentence": translation.drs.text,
+    for item in conflict.sentences:
+        entry = entries.get(id(item))
+        conflicts.append({"id": entry.id if entry else None,
+                          "sentence": item.translation.drs.text,
                           "source": f"{session.kb.folder}/knowledge.yaml", "fact": None})
     conflicts += [{"id": None, "sentence": None, "source": source, "fact": fact}
                   for fact, source in conflict.facts]
@@ -75,7 +76,8 @@ def refusal(session: Session, new: list[Translation], conflict: Contradiction) -
     lines += [f"  {c['fact']}  ({c['source']})" for c in conflicts if c["fact"]]
     if not conflicts:
         lines.append("  (it contradicts itself)")
-    session.remember({"kind": "refused", "text": said, "because": "\n".join(lines[1:])})
+    session.remember({"kind": "refused", "text": said or "that",
+                      "because": "\n".join(lines[1:])})
     return _reply("refused", "\n".join(lines), translations=new, conflicts=conflicts)
 
 
@@ -92,6 +94,8 @@ def why(session: Session) -> Reply:
                       + last.get("because", ""))
     if kind == "learned":
         return _reply("explanation", "Because you told me so: " + last.get("text", ""))
+    if kind == "changed":
+        return _reply("explanation", "Because you asked me to: " + last.get("text", ""))
     return _reply("nothing", "There is nothing to explain yet: give me a task or ask a "
                   "question, then ask \"Why?\".")
 
@@ -116,7 +120,8 @@ def _why_task(session: Session, task: str, answer: str | None) -> Reply:
             reasons.append(f"  [{entry.id}] {entry.text}\n      without it: {instead or 'nothing'}")
     world = session.world()
     mentioned = sorted({t for a in actions for t in _arguments(a) if t in world.things})
-    facts = [f"  {line}" for line in _placements(world, mentioned)]
+    moved = {p.thing: e for e in session.kb.active for p in e.placements}
+    facts = [f"  {line}" for line in _placements(world, mentioned, moved)]
     text = f"The plan for '{task}' ({', '.join(actions) or 'nothing to do'})"
     if reasons:
         text += " follows from what you taught me:\n" + "\n".join(reasons)
@@ -150,14 +155,16 @@ def _arguments(action: str) -> list[str]:
     return [a.strip() for a in inside.split(",") if a.strip()]
 
 
-def _placements(world: Any, things: list[str]) -> list[str]:
-    """Where the world file puts the things a plan handles, with file:line."""
+def _placements(world: Any, things: list[str], moved: dict[str, Any]) -> list[str]:
+    """Where the things a plan handles are: by the world file (file:line) or a sentence."""
     lines = []
     for fact in world.facts:
         fluent = getattr(fact, "fluent", None)
         if fluent is not None and getattr(fact, "time", None) == 0 \
                 and fluent.name in ("on", "in") and str(fluent.arguments[0]) in things:
             thing = str(fluent.arguments[0])
-            lines.append(f"{thing} is {fluent.name} {fluent.arguments[1]}  "
-                         f"({world.source}:{world.lines.get(thing, 1)})")
+            entry = moved.get(thing)
+            source = (f"you told me: [{entry.id}] {entry.text}" if entry is not None else
+                      f"{world.source}:{world.lines.get(thing, 1)}")
+            lines.append(f"{thing} is {fluent.name} {fluent.arguments[1]}  ({source})")
     return sorted(lines)

@@ -26,16 +26,20 @@ def _session(arguments: argparse.Namespace) -> Any:
 
 def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
     from kejia.workbench.dialogue_acts import read_act
-    from kejia.workbench.session import is_knowledge
+    from kejia.workbench.session import error_reply, is_knowledge
 
     session = _session(arguments)
     code = EXIT_OK
     try:
         for text in arguments.text:
-            if knowledge_only and read_act(text).kind == "say":
-                if not all(is_knowledge(d) for d in session.transformer.drs(text)):
+            try:
+                if knowledge_only and read_act(text).kind == "say" and not all(
+                        is_knowledge(d) for d in session.transformer.drs(text)):
                     raise KejiaError(f"{text!r}: {_KNOWLEDGE_ONLY}")
-            reply = session.say(text)
+            except KejiaError as error:
+                reply = error_reply(text, error)
+            else:
+                reply = session.say(text)
             if arguments.json:
                 print(json.dumps(reply.to_json(), ensure_ascii=False))
             else:
@@ -105,7 +109,7 @@ def _which(session: Any, arguments: argparse.Namespace) -> int:
     if not what:
         raise KejiaError(f"kb {arguments.action} needs a sentence id or its words "
                          "(kejia kb show lists them)")
-    if what.isdigit():
+    if what.isascii() and what.isdigit():
         return int(what)
     from kejia.workbench.dialogue_acts import same_sentence
 
@@ -144,12 +148,21 @@ def _export(session: Any, arguments: argparse.Namespace) -> int:
 
     knowledge = session.knowledge()
     text = session.program()
-    if arguments.output is None:
+    output = arguments.output
+    if output is None:
         sys.stdout.write(text)
+        return EXIT_OK
+    try:
+        if output.is_symlink() or (output.exists() and not output.is_file()):
+            output.write_text(text, encoding="utf-8")  # through a link or to a device
+        else:
+            write_atomic(output, text)
+    except OSError as error:
+        raise KejiaError(f"{output}: cannot write the export there: "
+                         f"{error.strerror or error}") from None
     else:
-        write_atomic(arguments.output, text)
-        print(f"wrote {arguments.output} ({len(knowledge)} taught sentences); "
-              f"run it with: clingo {arguments.output}", file=sys.stderr)
+        print(f"wrote {output} ({len(knowledge)} taught sentences); "
+              f"run it with: clingo {output}", file=sys.stderr)
     return EXIT_OK
 
 

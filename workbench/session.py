@@ -20,16 +20,16 @@ from typing import Any
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError
 from kejia.kb import taught as kb_taught
-from kejia.kb.store import Entry, KnowledgeBase, Placement, default_folder, open_kb
+from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import World
 from kejia.planner import snapshot
 from kejia.planner.incremental import IncrementalPlanner
-from kejia.planner.referents import candidates, claimed_places
+from kejia.planner.referents import candidates
 from kejia.planner.request import Outcome, plan_request
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import DEFAULT_RULES, load_rules
-from kejia.workbench import answers, explain
-from kejia.workbench.dialogue_acts import read_act, same_sentence
+from kejia.workbench import answers, explain, teaching
+from kejia.workbench.dialogue_acts import read_act
 
 # A turn's kind; the CLI's exit code follows from it.
 POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",
@@ -52,11 +52,14 @@ class Reply:
     conflicts: list[dict[str, Any]] = field(default_factory=list)
     error: dict[str, Any] | None = None
     time_s: float = 0.0
+    negative: bool = False  # an answer that is "no" or "I do not know"
 
     @property
     def exit_code(self) -> int:
         """0 for a positive result, 1 for a negative one, 2 for bad input."""
-        return 0 if self.kind in POSITIVE else 1 if self.kind in NEGATIVE else 2
+        if self.kind in POSITIVE:
+            return 1 if self.negative else 0
+        return 1 if self.kind in NEGATIVE else 2
 
     def to_json(self) -> dict[str, Any]:
         """The turn as JSON (schema 1); a plan's fields as in ``kejia plan --json``."""
@@ -64,7 +67,8 @@ class Reply:
                 "entries": [e.to_json() for e in self.entries],
                 "translations": [t.to_json() for t in self.translations],
                 "outcome": self.outcome.to_json() if self.outcome else None,
-                "answers": self.answers, "conflicts": self.conflicts, "error": self.error,
+                "answers": self.answers, "negative": self.negative,
+                "conflicts": self.conflicts, "error": self.error,
                 "time_s": round(self.time_s, 4)}
 
 
@@ -88,20 +92,26 @@ class Session:
         self.state = kb.read_dialogue()  # {"pending": {...}, "last": {...}}
         self._planner: IncrementalPlanner | None = None
         self._cancelled = threading.Event()
-        self._knowledge: list[tuple[Entry, Translation]] | None = None
+        self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
         self.hidden: int | None = None  # a sentence left out, to see what it changes
-        self.knowledge()  # a damaged knowledge.yaml is reported now, not mid-dialogue
+        self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
     # --- what the KB knows -------------------------------------------------------------
-    def knowledge(self) -> list[tuple[Entry, Translation]]:
-        """The active taught sentences with their translations (cached until a change)."""
+    def items(self) -> list[tuple[Entry, snapshot.Knowledge]]:
+        """The sentences in force, each with its rules and moves (cached until a change)."""
         if self._knowledge is None:
-            self._knowledge = [(e, kb_taught.translation(e, self.kb)) for e in self.kb.active]
-        return [(e, t) for e, t in self._knowledge if e.id != self.hidden]
+            self._knowledge = [(e, snapshot.Knowledge(
+                kb_taught.translation(e, self.kb),
+                tuple((p.thing, p.place) for p in e.placements))) for e in self.kb.active]
+        return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
+
+    def knowledge(self) -> list[tuple[Entry, Translation]]:
+        """The sentences in force with their translations."""
+        return [(e, k.translation) for e, k in self.items()]
 
     def world(self) -> World:
         """The world now, with what was taught about where things are."""
-        return self.kb.world() if self.hidden is None else self._world_without(self.hidden)
+        return snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
 
     def program(self) -> str:
         """The whole knowledge as one standalone ASP program (``kejia kb export``)."""
@@ -110,7 +120,8 @@ class Session:
         return export(self.world(), [(f"[{e.id}] {e.text}", t) for e, t in self.knowledge()],
                       self.kb.origin)
 
-    def _changed(self) -> None:
+    def changed(self) -> None:
+        """Forget cached knowledge after the KB changed."""
         self._knowledge = None
 
     # --- one turn -----------------------------------------------------------------------
@@ -154,12 +165,8 @@ class Session:
             raise KejiaError(f"that is {len(text)} characters; one turn takes at most "
                              f"{MAX_TEXT} (say it in several turns)")
         act = read_act(text)
-        if act.kind == "undo":
-            return self.undo()
-        if act.kind == "why":
-            return explain.why(self)
-        if act.kind == "forget":
-            return self.forget_sentence(act.text)
+        if act.kind in _ACTS:
+            return _ACTS[act.kind](self, act.text)
         pending = self.state.get("pending")
         try:
             structures = self.transformer.drs(text)
@@ -167,105 +174,42 @@ class Session:
             if pending and len(text.split()) <= 6:  # "the red one": an answer, not a sentence
                 return self._task(pending["task"], answer=text)
             raise error from None
-        return self._sentences(text, structures)
+        return self._sentences(structures)
 
-    def _sentences(self, text: str, structures: list[DRS]) -> Reply:
-        knowledge = [d for d in structures if is_knowledge(d)]
-        questions = [d for d in structures if d.mood == "question"]
-        commands = [d for d in structures if d.mood == "command" and not is_knowledge(d)]
-        replies = []
-        if knowledge:
-            replies.append(self.teach(knowledge))
-            if replies[-1].kind not in ("learned", "known"):
-                return replies[-1]
-        replies += [self.ask(q) for q in questions]
-        if commands:
-            replies.append(self._task(" ".join(d.text for d in commands)))
+    def _sentences(self, structures: list[DRS]) -> Reply:
+        """Each run of knowledge, each question and each run of commands, in the order said."""
+        replies: list[Reply] = []
+        groups: list[tuple[str, list[DRS]]] = []
+        for drs in structures:
+            kind = ("knowledge" if is_knowledge(drs) else
+                    "question" if drs.mood == "question" else "task")
+            if groups and groups[-1][0] == kind and kind != "question":
+                groups[-1][1].append(drs)
+            else:
+                groups.append((kind, [drs]))
+        for kind, group in groups:
+            if kind == "knowledge":
+                replies.append(teaching.teach(self, group))
+                if replies[-1].kind not in ("learned", "known"):
+                    break  # refused: the rest of the turn would build on it
+            elif kind == "question":
+                replies.append(self.ask(group[0]))
+            else:
+                replies.append(self._task(" ".join(d.text for d in group)))
         return _joined(replies)
 
-    # --- knowledge ----------------------------------------------------------------------
-    def teach(self, structures: Sequence[DRS]) -> Reply:
-        """Check sentences of knowledge against the KB and teach them, all or none."""
-        known = [e for e in self.kb.active for d in structures if same_sentence(e.text, d.text)]
-        fresh = [d for d in structures if not any(same_sentence(e.text, d.text) for e in known)]
-        if not fresh:
-            return Reply("known", "I know that already: " + "; ".join(
-                f"[{e.id}] {e.text}" for e in known), entries=known)
-        translations = [kb_taught.fresh_constants(self.transformer.compile(d), self.kb)
-                        for d in fresh]
-        world = self.world()
-        placements: list[tuple[Placement, ...]] = []
-        for drs in fresh:
-            placed = tuple(Placement(t, *world.placement(t, p))
-                           for t, p in claimed_places(self.transformer.rules, drs, world))
-            for placement in placed:
-                world = world.relocated(placement.thing, placement.place)
-            placements.append(placed)
-        taught = self.knowledge()
-        conflict = snapshot.contradiction(world, [t for _, t in taught], translations)
-        if conflict is not None:
-            return explain.refusal(self, translations, conflict)
-        entries = [self.kb.add(t.drs.text, t.drs.shape, kb_taught.taught_rules(t),
-                               kb_taught.versions(t), placed)
-                   for t, placed in zip(translations, placements, strict=True)]
-        self._changed()
-        self.remember({"kind": "learned", "text": "; ".join(f"[{e.id}] {e.text}"
-                                                             for e in entries)})
-        lines = [f"Learned [{e.id}] {e.text}" + "".join(
-            f"\n  {p.thing} is now {p.relation} {p.place}" for p in e.placements)
-            for e in entries]
-        return Reply("learned", "\n".join(lines), entries=entries, translations=translations)
-
+    # --- knowledge (workbench/teaching.py) ----------------------------------------------
     def switch(self, ident: int, on: bool) -> Reply:
         """Switch a taught sentence off (kept, not used) or back on (checked again)."""
-        entry = self.kb.entry(ident)
-        if on and entry.status == "off":
-            others = [t for e, t in self.knowledge() if e.id != ident]
-            mine = kb_taught.translation(entry, self.kb)
-            world = self.kb.base_world
-            for other in [e for e in self.kb.active] + [entry]:
-                for p in other.placements:
-                    world = world.relocated(p.thing, p.place)
-            conflict = snapshot.contradiction(world, others, [mine])
-            if conflict is not None:
-                return explain.refusal(self, [mine], conflict)
-        entry = self.kb.set_status(ident, "active" if on else "off", "on" if on else "off")
-        self._changed()
-        return Reply("switched", f"[{entry.id}] {entry.text} is now "
-                     + ("in force." if on else "switched off."), entries=[entry])
+        return teaching.switch(self, ident, on)
 
     def forget(self, ident: int) -> Reply:
         """Forget a taught sentence (undo gives it back)."""
-        entry = self.kb.entry(ident)
-        if entry.status == "forgotten":
-            return Reply("nothing", f"[{ident}] was already forgotten.", entries=[entry])
-        entry = self.kb.set_status(ident, "forgotten", "forget")
-        self._changed()
-        return Reply("forgotten", f"Forgot [{entry.id}] {entry.text}", entries=[entry])
-
-    def forget_sentence(self, sentence: str) -> Reply:
-        """Forget the taught sentence with these words ("Forget that the book is …")."""
-        matching = [e for e in self.kb.shown if same_sentence(e.text, sentence)]
-        if not matching:
-            taught = "; ".join(f"[{e.id}] {e.text}" for e in self.kb.shown) or "nothing yet"
-            return Reply("nothing", f"I was not told that {sentence[:1].lower()}"
-                         f"{sentence[1:].rstrip('.')}. Taught: {taught}")
-        return self.forget(matching[-1].id)
+        return teaching.forget(self, ident)
 
     def undo(self) -> Reply:
         """Take back the last change to the KB."""
-        undone = self.kb.undo()
-        self._changed()
-        if undone is None:
-            return Reply("nothing", "There is nothing to undo.")
-        change, entry = undone
-        if change.before == "new":
-            text = f"Took back [{entry.id}] {entry.text}"
-        elif entry.status == "active":
-            text = f"[{entry.id}] {entry.text} is in force again."
-        else:
-            text = f"[{entry.id}] {entry.text} is {entry.status} again."
-        return Reply("undone", text, entries=[entry])
+        return teaching.undo(self)
 
     # --- questions and tasks ------------------------------------------------------------
     def ask(self, drs: DRS) -> Reply:
@@ -278,8 +222,9 @@ class Session:
         described = candidates(self.transformer.rules, drs, world, list(drs.referents), False)
         if self.hidden is None:
             self.remember({"kind": "question", "text": drs.text})
-        return Reply("answer", answers.in_words(drs, found, atoms, world, described),
-                     translations=[question], answers=found)
+        answer = answers.answer(drs, found, atoms, world, described)
+        return Reply("answer", answer.text, translations=[question], answers=answer.things,
+                     negative=not answer.known)
 
     def _task(self, task: str, answer: str | None = None) -> Reply:
         outcome = self.plan(task, answer)
@@ -291,8 +236,8 @@ class Session:
     def plan(self, task: str, answer: str | None = None,
              without: int | None = None) -> Outcome:
         """Plan a task with the KB (optionally leaving out one taught sentence)."""
-        knowledge = [(e, t) for e, t in self.knowledge() if e.id != without]
-        world = self._world_without(without) if without is not None else self.world()
+        items = [k for e, k in self.items() if e.id != without]
+        world = snapshot.world_of(self.kb.base_world, items)
 
         def keep(planner: IncrementalPlanner) -> None:
             self._planner = planner
@@ -302,22 +247,20 @@ class Session:
         try:
             return plan_request(self.transformer, world, task, answer=answer,
                                 max_steps=self.max_steps, time_limit=self.time_limit,
-                                knowledge=[t for _, t in knowledge], on_planner=keep)
+                                knowledge=[k.translation for k in items], on_planner=keep)
         finally:
             self._planner = None
-
-    def _world_without(self, ident: int) -> World:
-        world = self.kb.base_world
-        for entry in self.kb.active:
-            if entry.id != ident:
-                for p in entry.placements:
-                    world = world.relocated(p.thing, p.place)
-        return world
 
     def remember(self, last: dict[str, Any], pending: dict[str, Any] | None = None) -> None:
         """Save what the last turn was (for "Why?") and a question waiting for its answer."""
         self.state = {"last": last, **({"pending": pending} if pending else {})}
         self.kb.write_dialogue(self.state)
+
+
+_ACTS = {"undo": lambda session, _text: teaching.undo(session),
+         "forget_last": lambda session, _text: teaching.forget_last(session),
+         "why": lambda session, _text: explain.why(session),
+         "forget": teaching.forget_sentence}
 
 
 def is_knowledge(drs: DRS) -> bool:

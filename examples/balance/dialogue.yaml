@@ -24,6 +24,6 @@ turns:
   - say: Put the green can on the table.
     expect: {kind: plan, text: "Plan of 4 steps"}
   - say: Forget the last sentence.
-    expect: {kind: undone, text: Nothing may fall.}
+    expect: {kind: forgotten, text: Nothing may fall.}
   - say: Put the green can on the table.
     expect: {kind: plan, actions: [pick_up(green_can), "put_on(green_can,table1)"]}

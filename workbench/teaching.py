@@ -1,0 +1,216 @@
+"""Changing what the KB knows: teaching, forgetting, switching off and on, undo.
+
+Every change is checked before it is saved: the world and the knowledge in force after
+the change must have an answer set at time 0. A change that would break that is refused,
+naming the sentences (a minimal core) and the world facts that conflict, and the KB is
+left as it was. Forgetting is checked too: without "The red can is on the table." the
+red can is back on the sticking-out end, and may fall.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+from kejia.grammar.drs import DRS
+from kejia.kb import taught as kb_taught
+from kejia.kb.store import Entry, Placement
+from kejia.kb.world import World
+from kejia.planner import snapshot
+from kejia.planner.referents import candidates, claimed_places
+from kejia.transform.engine import Translation
+from kejia.workbench import explain
+from kejia.workbench.dialogue_acts import same_sentence
+
+if TYPE_CHECKING:
+    from kejia.workbench.session import Reply, Session
+
+
+def _reply(*args: object, **kwargs: object) -> Reply:
+    from kejia.workbench.session import Reply
+
+    return Reply(*args, **kwargs)  # type: ignore[arg-type]
+
+
+def teach(session: Session, structures: Sequence[DRS]) -> Reply:
+    """Check sentences of knowledge against the KB and teach them, all or none."""
+    fresh: list[DRS] = []
+    known: list[Entry] = []
+    for drs in structures:
+        match = _matching(session, drs.text)
+        if match is not None and match.active:
+            known.append(match)
+        elif not any(same_sentence(d.text, drs.text) for d in fresh):
+            fresh.append(drs)
+    switched_off = [(d, e) for d in fresh if (e := _matching(session, d.text)) is not None
+                    and e.status == "off"]
+    if len(switched_off) == len(fresh) == 1:  # said again: switch it back on
+        return switch(session, switched_off[0][1].id, True)
+    if not fresh:
+        return _reply("known", "I know that already: " + "; ".join(
+            dict.fromkeys(f"[{e.id}] {e.text}" for e in known)), entries=known)
+    items, notes = _translate(session, fresh)
+    conflict = snapshot.contradiction(session.kb.base_world,
+                                      [k for _, k in session.items()], items)
+    if conflict is not None:
+        return explain.refusal(session, [i.translation for i in items], conflict)
+    entries = []
+    for item in items:
+        placed = tuple(Placement(t, *session.kb.base_world.placement(t, p))
+                       for t, p in item.placements)
+        entries.append(session.kb.add(item.translation.drs.text, item.translation.drs.shape,
+                                      kb_taught.taught_rules(item.translation),
+                                      kb_taught.versions(item.translation), placed))
+    session.changed()
+    session.remember({"kind": "learned", "text": "; ".join(f"[{e.id}] {e.text}"
+                                                         for e in entries)})
+    lines = [f"Learned [{e.id}] {e.text}" + "".join(
+        f"\n  {p.thing} is now {p.relation} {p.place}" for p in e.placements) for e in entries]
+    return _reply("learned", "\n".join(lines + notes), entries=entries,
+                  translations=[i.translation for i in items])
+
+
+def _matching(session: Session, text: str) -> Entry | None:
+    """The last entry, in force or switched off, with these words."""
+    found = [e for e in session.kb.shown if same_sentence(e.text, text)]
+    return found[-1] if found else None
+
+
+def _translate(session: Session, fresh: list[DRS]) -> tuple[list[snapshot.Knowledge], list[str]]:
+    """The new sentences as knowledge, with their moves; notes on words that fit nothing."""
+    world = session.world()
+    taken: set[str] = set()
+    items, notes = [], []
+    for drs in fresh:
+        translation = kb_taught.fresh_constants(session.transformer.compile(drs), session.kb,
+                                                taken)
+        taken |= _constants(translation)
+        placed = tuple((t, p) for t, word, p in claimed_places(session.transformer.rules, drs,
+                                                               world)
+                       if movable(world, t, word, p))
+        for thing, place in placed:
+            world = world.relocated(thing, place)
+        items.append(snapshot.Knowledge(translation, placed))
+        notes += _unmatched(session, drs, world)
+    return items, notes
+
+
+def _constants(translation: Translation) -> set[str]:
+    return {name for r in translation.rules for name in kb_taught.invented(r.text)}
+
+
+def movable(world: World, thing: str, word: str, place: str) -> bool:
+    """Whether "THING is WORD PLACE" says where a movable thing now is.
+
+    Objects stand on surfaces, in containers or in rooms; people are in rooms or at places.
+    Furniture stays where the world file puts it.
+    """
+    kind = world.things.get(thing)
+    if thing == place or kind not in ("object", "person"):
+        return False
+    if kind == "person" or place in world.rooms:
+        return word in ("in", "at") or kind == "person"
+    if word == "on":
+        return world.has("surface", place)
+    if word == "in":
+        return world.has("container", place)
+    return False
+
+
+def _unmatched(session: Session, drs: DRS, world: World) -> list[str]:
+    """"(there is no door here)": a definite description of information that fits nothing."""
+    if drs.mood != "assertion":
+        return []
+    names = [n for n, r in drs.referents.items() if r.definite]
+    found = candidates(session.transformer.rules, drs, world, names, False)
+    return [f"  (note: nothing in this world is {drs.referents[n].phrase.lower()}, so this "
+            "says nothing about it yet)" for n, things in found.items() if not things]
+
+
+def forget(session: Session, ident: int) -> Reply:
+    """Forget a taught sentence (undo gives it back), if the rest still stands without it."""
+    entry = session.kb.entry(ident)
+    if entry.status == "forgotten":
+        return _reply("nothing", f"I have already forgotten [{ident}] {entry.text} "
+                      "(\"Undo.\" brings back the last change).", entries=[entry])
+    refused = _without(session, entry, "forget")
+    if refused is not None:
+        return refused
+    entry = session.kb.set_status(ident, "forgotten", "forget")
+    return _changed(session, _reply("forgotten", f"Forgot [{entry.id}] {entry.text}",
+                                    entries=[entry]))
+
+
+def switch(session: Session, ident: int, on: bool) -> Reply:
+    """Switch a taught sentence off (kept, not used) or back on (checked again)."""
+    entry = session.kb.entry(ident)
+    if on and not entry.active:
+        mine = snapshot.Knowledge(kb_taught.translation(entry, session.kb),
+                                  tuple((p.thing, p.place) for p in entry.placements))
+        conflict = snapshot.contradiction(session.kb.base_world,
+                                          [k for _, k in session.items()], [mine])
+        if conflict is not None:
+            return explain.refusal(session, [mine.translation], conflict)
+    elif not on and entry.active:
+        refused = _without(session, entry, "switch off")
+        if refused is not None:
+            return refused
+    entry = session.kb.set_status(ident, "active" if on else "off", "on" if on else "off")
+    return _changed(session, _reply("switched", f"[{entry.id}] {entry.text} is now "
+                                    + ("in force." if on else "switched off."),
+                                    entries=[entry]))
+
+
+def _without(session: Session, entry: Entry, doing: str) -> Reply | None:
+    """A refusal when the knowledge left without `entry` would contradict itself."""
+    rest = [k for e, k in session.items() if e.id != entry.id]
+    conflict = snapshot.contradiction(session.kb.base_world, rest)
+    if conflict is None:
+        return None
+    reply = explain.refusal(session, [], conflict)
+    reply.text = (f"I cannot {doing} [{entry.id}] {entry.text}: without it, what I know "
+                  "contradicts itself. Nothing was changed.\n"
+                  + reply.text.split("\n", 1)[1])
+    return reply
+
+
+def forget_sentence(session: Session, sentence: str) -> Reply:
+    """Forget the taught sentence with these words ("Forget that the book is …")."""
+    match = _matching(session, sentence)
+    if match is None:
+        gone = [e for e in session.kb.entries if same_sentence(e.text, sentence)]
+        if gone:
+            return forget(session, gone[-1].id)
+        taught = "; ".join(f"[{e.id}] {e.text}" for e in session.kb.shown) or "nothing yet"
+        return _reply("nothing", f"I was not told that {sentence[:1].lower()}"
+                      f"{sentence[1:].rstrip('.')}. Taught: {taught}")
+    return forget(session, match.id)
+
+
+def forget_last(session: Session) -> Reply:
+    """Forget the sentence taught last that is still in force."""
+    active = session.kb.active
+    if not active:
+        return _reply("nothing", "There is nothing to forget: nothing taught is in force.")
+    return forget(session, max(active, key=lambda e: e.id).id)
+
+
+def undo(session: Session) -> Reply:
+    """Take back the last change to the KB (it gives back a state the KB had before)."""
+    undone = session.kb.undo()
+    if undone is None:
+        return _reply("nothing", "There is nothing to undo.")
+    change, entry = undone
+    if change.before == "new":
+        text = f"Took back [{entry.id}] {entry.text}"
+    elif entry.status == "active":
+        text = f"[{entry.id}] {entry.text} is in force again."
+    else:
+        text = f"[{entry.id}] {entry.text} is {entry.status} again."
+    return _changed(session, _reply("undone", text, entries=[entry]))
+
+
+def _changed(session: Session, reply: Reply) -> Reply:
+    session.changed()
+    session.remember({"kind": "changed", "text": reply.text})
+    return reply
