@@ -50,15 +50,30 @@ class KnowledgeBaseError(KejiaError):
 
 @dataclass(frozen=True)
 class Placement:
-    """Where a sentence put a world thing at time 0 ("The green can is on the table.")."""
+    """Where a sentence put a thing at time 0 ("The green can is on the table.").
+
+    With `sorts`, the thing is new: the sentence introduced it ("There is a red cup on the
+    table." → cup_1, sorts cup and red).
+    """
 
     thing: str
     relation: str  # on | in | at
     place: str
+    sorts: tuple[str, ...] = ()
 
-    def to_json(self) -> dict[str, str]:
+    def to_json(self) -> dict[str, Any]:
         """The placement as plain data."""
-        return {"thing": self.thing, "relation": self.relation, "place": self.place}
+        data: dict[str, Any] = {"thing": self.thing, "relation": self.relation,
+                                "place": self.place}
+        if self.sorts:
+            data["sorts"] = list(self.sorts)
+        return data
+
+    def applied(self, world: World) -> World:
+        """The world with this placement made."""
+        if self.sorts and self.thing not in world.things:
+            return world.with_object(self.thing, self.sorts, self.place)
+        return world.relocated(self.thing, self.place)
 
 
 @dataclass(frozen=True)
@@ -166,7 +181,7 @@ class KnowledgeBase:
             world = self.base_world
             for entry in self.active:
                 for placement in entry.placements:
-                    world = world.relocated(placement.thing, placement.place)
+                    world = placement.applied(world)
             self._world = world
         return self._world
 
@@ -457,11 +472,14 @@ class _Reader:
         if not isinstance(item, dict) or not all(isinstance(item.get(k), str)
                                                  for k in ("thing", "relation", "place")):
             raise self.fail(where, "a placement needs 'thing', 'relation' and 'place'")
+        sorts = item.get("sorts") or []
         if item["relation"] not in RELATIONS or not all(
-                _IDENT.fullmatch(item[k]) for k in ("thing", "place")):
-            raise self.fail(where, "a placement's thing and place are world ids (snake_case) "
+                _IDENT.fullmatch(item[k]) for k in ("thing", "place")) \
+                or not isinstance(sorts, list) \
+                or not all(isinstance(x, str) and _IDENT.fullmatch(x) for x in sorts):
+            raise self.fail(where, "a placement's thing, place and sorts are ids (snake_case) "
                             f"and its relation one of {', '.join(RELATIONS)}")
-        return Placement(item["thing"], item["relation"], item["place"])
+        return Placement(item["thing"], item["relation"], item["place"], tuple(sorts))
 
     def changes(self, known: set[int]) -> list[Change]:
         found = []
@@ -475,11 +493,12 @@ class _Reader:
         return found
 
     def check_placements(self, entries: list[Entry], world: World) -> None:
-        """Placements name things and places of the world."""
+        """Placements name things and places of the world (or things a sentence made)."""
+        made = {p.thing for e in entries for p in e.placements if p.sorts}
         for entry in entries:
             for placement in entry.placements:
                 for name in (placement.thing, placement.place):
-                    if name not in world.things and name not in world.rooms:
+                    if name not in world.things and name not in world.rooms and name not in made:
                         raise self.fail(self.document.line_of("sentences"),
                                         f"sentence {entry.id} places {name!r}, which is not "
                                         "in the KB's world.yaml")

@@ -129,6 +129,15 @@ class World:
                         unary=self.unary | {("person", name), (name, name)}, _asp="")
         return world.relocated(name, place)
 
+    def with_object(self, name: str, sorts: tuple[str, ...], place: str) -> World:
+        """This world with a new small object at `place` ("There is a red cup on the table.")."""
+        facts = FactBase([*self.facts, Portable(name=name), sort(name, name), Size(name, "small"),
+                          sort("small", name), *(sort(s, name) for s in sorts)])
+        unary = self.unary | {(name, name), ("small", name)} | {(s, name) for s in sorts}
+        world = replace(self, facts=facts, things={**self.things, name: "object"},
+                        unary=unary, _asp="")
+        return world.relocated(name, place)
+
     def without(self, fact: Predicate) -> World:
         """This world without one of its facts (to find the facts a contradiction needs)."""
         return replace(self, facts=FactBase([f for f in self.facts if f != fact]), _asp="")

@@ -16,6 +16,7 @@ from typing import cast
 import clingo
 
 from kejia.kb.predicates import Holds
+from kejia.kb.store import Placement
 from kejia.kb.world import World
 from kejia.planner import substrate
 from kejia.planner.compose import compose
@@ -41,15 +42,15 @@ class Knowledge:
     """A sentence of knowledge as the check sees it: its rules, and where it moves things."""
 
     translation: Translation
-    placements: tuple[tuple[str, str], ...] = ()  # (thing, place) at time 0
+    placements: tuple[Placement, ...] = ()  # where it puts things at time 0
 
 
 def world_of(base: World, items: Sequence[Knowledge]) -> World:
     """The base world with the items' placements applied, in order."""
     world = base
     for item in items:
-        for thing, place in item.placements:
-            world = world.relocated(thing, place)
+        for placement in item.placements:
+            world = placement.applied(world)
     return world
 
 

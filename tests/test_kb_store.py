@@ -76,7 +76,7 @@ def test_the_folder_is_held_by_one_process_at_a_time(tmp_path: Path) -> None:
      "each stored rule is one plain ASP rule"),
     (lambda t: t.replace("  versions:", "  placements:\n  - {thing: 'red_can),0). #include \"x"
                          ".lp\". p(a', relation: 'on', place: table1}\n  versions:"),
-     "a placement's thing and place are world ids"),
+     "a placement's thing, place and sorts are ids"),
     (lambda t: t.replace("  versions:", "  placements: [{thing: teapot, relation: 'on', "
                          "place: table1}]\n  versions:"), "places 'teapot', which is not"),
     (lambda t: t.replace("  rules:\n", "  rules: 5\n  old_rules:\n"), "'rules' is a list"),

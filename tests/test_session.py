@@ -281,3 +281,16 @@ def test_a_negative_answer_exits_1(start) -> None:
 def test_information_about_nothing_in_the_world_says_so(start) -> None:
     reply = start().say("The door is open.")
     assert reply.kind == "learned" and "nothing in this world is the door" in reply.text
+
+
+def test_a_thing_said_to_exist_can_be_found_and_fetched_until_forgotten(start) -> None:
+    session = start(EXAMPLES / "general_service")
+    learned = session.say("There is a red cup on the counter.")
+    assert learned.entries[0].placements[0].sorts == ("cup", "red")
+    assert session.say("Where is the cup?").text == "The cup is on the counter (counter1)."
+    assert "pick_up(red_cup_1)" in actions(session.say("Bring me the cup."))
+    start()  # a restart keeps it
+    session = start()
+    assert "pick_up(red_cup_1)" in actions(session.say("Bring me the cup."))
+    session.say("Forget that there is a red cup on the counter.")
+    assert session.say("Bring me the cup.").kind == "unknown_referent"

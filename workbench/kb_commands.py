@@ -88,7 +88,9 @@ def _show(session: Any, arguments: argparse.Namespace) -> int:
         sources = sorted({r.source for r in entry.rules})
         print(f"      % {entry.taught} · {', '.join(sources)}")
         for placement in entry.placements:
-            print(f"      % {placement.thing} {placement.relation} {placement.place} at time 0")
+            new = f"new object ({', '.join(placement.sorts)}) " if placement.sorts else ""
+            print(f"      % {placement.thing}: {new}{placement.relation} {placement.place} "
+                  "at time 0")
     return EXIT_OK
 
 

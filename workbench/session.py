@@ -100,9 +100,8 @@ class Session:
     def items(self) -> list[tuple[Entry, snapshot.Knowledge]]:
         """The sentences in force, each with its rules and moves (cached until a change)."""
         if self._knowledge is None:
-            self._knowledge = [(e, snapshot.Knowledge(
-                kb_taught.translation(e, self.kb),
-                tuple((p.thing, p.place) for p in e.placements))) for e in self.kb.active]
+            self._knowledge = [(e, snapshot.Knowledge(kb_taught.translation(e, self.kb),
+                                                      e.placements)) for e in self.kb.active]
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
 
     def knowledge(self) -> list[tuple[Entry, Translation]]:

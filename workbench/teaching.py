@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
-from kejia.grammar.drs import DRS
+from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, Placement
 from kejia.kb.world import World
@@ -54,18 +54,16 @@ def teach(session: Session, structures: Sequence[DRS]) -> Reply:
                                       [k for _, k in session.items()], items)
     if conflict is not None:
         return explain.refusal(session, [i.translation for i in items], conflict)
-    entries = []
-    for item in items:
-        placed = tuple(Placement(t, *session.kb.base_world.placement(t, p))
-                       for t, p in item.placements)
-        entries.append(session.kb.add(item.translation.drs.text, item.translation.drs.shape,
-                                      kb_taught.taught_rules(item.translation),
-                                      kb_taught.versions(item.translation), placed))
+    entries = [session.kb.add(item.translation.drs.text, item.translation.drs.shape,
+                              kb_taught.taught_rules(item.translation),
+                              kb_taught.versions(item.translation), item.placements)
+               for item in items]
     session.changed()
     session.remember({"kind": "learned", "text": "; ".join(f"[{e.id}] {e.text}"
                                                          for e in entries)})
     lines = [f"Learned [{e.id}] {e.text}" + "".join(
-        f"\n  {p.thing} is now {p.relation} {p.place}" for p in e.placements) for e in entries]
+        f"\n  {p.thing} {'is new, ' if p.sorts else 'is now '}{p.relation} {p.place}"
+        for p in e.placements) for e in entries]
     return _reply("learned", "\n".join(lines + notes), entries=entries,
                   translations=[i.translation for i in items])
 
@@ -85,14 +83,48 @@ def _translate(session: Session, fresh: list[DRS]) -> tuple[list[snapshot.Knowle
         translation = kb_taught.fresh_constants(session.transformer.compile(drs), session.kb,
                                                 taken)
         taken |= _constants(translation)
-        placed = tuple((t, p) for t, word, p in claimed_places(session.transformer.rules, drs,
-                                                               world)
-                       if movable(world, t, word, p))
-        for thing, place in placed:
-            world = world.relocated(thing, place)
-        items.append(snapshot.Knowledge(translation, placed))
+        placed = [Placement(t, *world.placement(t, p)) for t, word, p in
+                  claimed_places(session.transformer.rules, drs, world)
+                  if movable(world, t, word, p)]
+        placed += _introduced(session, drs, translation, world)
+        for placement in placed:
+            world = placement.applied(world)
+        items.append(snapshot.Knowledge(translation, tuple(placed)))
         notes += _unmatched(session, drs, world)
     return items, notes
+
+
+def _introduced(session: Session, drs: DRS, translation: Translation,
+                world: World) -> list[Placement]:
+    """The new thing of "There is a red cup on the table.", on a place of the world.
+
+    The sentence invents one constant (cup_1) with its sorts as facts (``cup(cup_1).``);
+    when the place it names is one thing of the world where a small object can stand,
+    the KB's world gets that object there, so tasks and questions can use it.
+    """
+    if drs.kind != "existence":
+        return []
+    sorts: dict[str, list[str]] = {}
+    for rule in translation.rules:
+        head = rule.rule.head
+        if not rule.rule.body and head is not None and len(head.atom.args) == 1:
+            name = str(head.atom.args[0])
+            if name in kb_taught.invented(rule.text) and name not in world.things:
+                sorts.setdefault(name, []).append(head.atom.name)
+    claims = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "relation"
+              and c.claim and len(c.args) == 2 and c.args[0] in drs.new]
+    if len(sorts) != 1 or len(claims) != 1:
+        return []
+    name, kinds = next(iter(sorts.items()))
+    place = candidates(session.transformer.rules, drs, world, [claims[0].args[1]], False)
+    spots = next(iter(place.values()), set())
+    if len(spots) != 1:
+        return []
+    spot = next(iter(spots))
+    made = world.with_object(name, tuple(kinds), spot)
+    if not movable(made, name, claims[0].word, spot):
+        return []
+    return [Placement(name, *made.placement(name, spot), tuple(kinds))]
 
 
 def _constants(translation: Translation) -> set[str]:
@@ -145,8 +177,7 @@ def switch(session: Session, ident: int, on: bool) -> Reply:
     """Switch a taught sentence off (kept, not used) or back on (checked again)."""
     entry = session.kb.entry(ident)
     if on and not entry.active:
-        mine = snapshot.Knowledge(kb_taught.translation(entry, session.kb),
-                                  tuple((p.thing, p.place) for p in entry.placements))
+        mine = snapshot.Knowledge(kb_taught.translation(entry, session.kb), entry.placements)
         conflict = snapshot.contradiction(session.kb.base_world,
                                           [k for _, k in session.items()], [mine])
         if conflict is not None:
