@@ -197,3 +197,12 @@ def test_export_of_a_world_without_a_board_runs_without_warnings(tmp_path: Path)
     result = subprocess.run([sys.executable, "-m", "clingo", str(out)], capture_output=True,
                             text=True, check=False, timeout=60)
     assert "SATISFIABLE" in result.stdout and "info:" not in result.stderr, result.stderr
+
+
+def test_teach_from_a_file_names_the_line_of_a_bad_sentence(tmp_path: Path) -> None:
+    lessons = tmp_path / "lessons.txt"
+    lessons.write_text("# the balance board\nNothing may fall.\n\nThe can is on teh table.\n")
+    result = kejia("teach", "--file", str(lessons), kb=tmp_path / "kb")
+    assert result.returncode == 2
+    assert "Learned [1] Nothing may fall." in result.stdout
+    assert f"{lessons}:4: 1:15: unknown word 'teh'" in result.stderr

@@ -103,8 +103,10 @@ def _add_kb_options(parser: argparse.ArgumentParser, world: bool = True) -> None
 
 def _add_dialogue_verbs(verbs: Any) -> None:
     teach = verbs.add_parser("teach", help="teach the KB knowledge (or take it back)")
-    teach.add_argument("text", nargs="+", help="sentences, e.g. \"Nothing may fall.\"; each "
+    teach.add_argument("text", nargs="*", help="sentences, e.g. \"Nothing may fall.\"; each "
                        "argument is one turn (also \"Forget that …\", \"Undo.\")")
+    teach.add_argument("--file", type=Path, help="one turn per line ('-' for standard input; "
+                       "blank lines and # lines are skipped)")
     teach.add_argument("--json", action="store_true", help="print one JSON line per turn")
     _add_kb_options(teach)
 

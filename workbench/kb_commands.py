@@ -28,10 +28,13 @@ def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
     from kejia.workbench.dialogue_acts import read_act
     from kejia.workbench.session import error_reply, is_knowledge
 
+    texts = [(t, "") for t in arguments.text] + _file_turns(getattr(arguments, "file", None))
+    if not texts:
+        raise KejiaError("say what to teach: kejia teach \"Nothing may fall.\" (or --file F)")
     session = _session(arguments)
     code = EXIT_OK
     try:
-        for text in arguments.text:
+        for text, origin in texts:
             try:
                 if knowledge_only and read_act(text).kind == "say" and not all(
                         is_knowledge(d) for d in session.transformer.drs(text)):
@@ -40,6 +43,8 @@ def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
                 reply = error_reply(text, error)
             else:
                 reply = session.say(text)
+            if origin and reply.kind == "error":
+                reply.text = f"{origin}: {reply.text}"
             if arguments.json:
                 print(json.dumps(reply.to_json(), ensure_ascii=False))
             else:
@@ -49,6 +54,18 @@ def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
     finally:
         session.close()
     return code
+
+
+def _file_turns(path: Any) -> list[tuple[str, str]]:
+    """(turn, file:line) for each line of a file, without blank and # lines."""
+    if path is None:
+        return []
+    try:
+        text = sys.stdin.read() if str(path) == "-" else path.read_text("utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise KejiaError(f"{path}: cannot read it: {error}") from None
+    return [(line.strip(), f"{path}:{number}") for number, line in enumerate(text.splitlines(), 1)
+            if line.strip() and not line.lstrip().startswith("#")]
 
 
 def run_teach(arguments: argparse.Namespace) -> int:
