@@ -1,0 +1,453 @@
+"""The Textual workbench, headless: a teaching session end to end, keys, errors, snapshots.
+
+Snapshots are SVG screenshots at 100×30 in tests/snapshots/; after looking at a change,
+rewrite them with ``KEJIA_SNAPSHOT_UPDATE=1 pytest tests/test_tui.py``.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import os
+import re
+import threading
+import time
+from collections.abc import Awaitable, Callable, Iterator
+from pathlib import Path
+
+import pytest
+from textual.pilot import Pilot
+from textual.widgets import OptionList, TabbedContent
+
+from kejia.workbench.session import Reply, Session, open_session
+from kejia.workbench.tui import app as tui_app
+from kejia.workbench.tui.app import KejiaApp
+from kejia.workbench.tui.screens.help import KEYS, HelpScreen
+from kejia.workbench.tui.widgets.asp_view import AspView
+from kejia.workbench.tui.widgets.drs_view import DrsView
+from kejia.workbench.tui.widgets.kb_tree import KbTree
+from kejia.workbench.tui.widgets.plan_view import PlanView
+from kejia.workbench.tui.widgets.prompt import ErrorLine, PromptInput, complete
+
+SIZE = (100, 30)
+SNAPSHOTS = Path(__file__).parent / "snapshots"
+FALL = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
+        "on the other end of the board.")
+NORM = "Nothing may fall."
+TASK = "Put the green can on the table."
+PAPER_PLAN = ["pick_up(red_can)", "put_on(red_can,table1)", "pick_up(green_can)",
+              "put_on(green_can,table1)"]
+
+
+@pytest.fixture()
+def sessions(tmp_path: Path) -> Iterator[Callable[[], Session]]:
+    """Open sessions on one KB folder (tmp_path/kb); each is closed at the end."""
+    opened: list[Session] = []
+
+    def new() -> Session:
+        opened.append(open_session(tmp_path / "kb"))
+        return opened[-1]
+
+    yield new
+    for session in opened:
+        session.close()
+
+
+def run(app: KejiaApp, body: Callable[[Pilot], Awaitable[None]]) -> None:
+    """Run `body` with a pilot on `app`, headless at 100×30."""
+
+    async def main() -> None:
+        async with app.run_test(size=SIZE) as pilot:
+            await pilot.pause()
+            await body(pilot)
+
+    asyncio.run(main())
+
+
+async def until(pilot: Pilot, condition: Callable[[], bool], timeout: float = 30) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, "timed out"
+        await pilot.pause(0.02)
+    await pilot.pause()
+
+
+async def type_in(pilot: Pilot, text: str, keys: bool = False) -> None:
+    """Put `text` in the prompt: key by key, or at once (long sentences)."""
+    app = pilot.app
+    assert isinstance(app, KejiaApp)
+    prompt = app.query_one("#prompt", PromptInput)
+    prompt.focus()
+    await pilot.pause()
+    if keys:
+        await pilot.press(*("space" if c == " " else c for c in text))
+    else:
+        prompt.value = text
+        prompt.cursor_position = len(text)
+    await pilot.pause()
+
+
+async def say(pilot: Pilot, text: str, keys: bool = False) -> Reply:
+    """Say `text` and wait for the reply."""
+    app = pilot.app
+    assert isinstance(app, KejiaApp)
+    await type_in(pilot, text, keys)
+    done = app.finished
+    await pilot.press("enter")
+    await until(pilot, lambda: app.finished > done)
+    return app.replies[-1]
+
+
+def snapshot(app: KejiaApp, name: str, tmp_path: Path) -> None:
+    """Compare the screen with tests/snapshots/NAME.svg (KEJIA_SNAPSHOT_UPDATE=1 writes it)."""
+    svg = app.export_screenshot(title="KeJia Workbench")
+    path = SNAPSHOTS / f"{name}.svg"
+    assert str(tmp_path) not in svg, "the temporary folder is on screen"
+    assert not re.search(r"\d{4}-\d\d-\d\dT\d\d:\d\d", svg), "a taught time is on screen"
+    if os.environ.get("KEJIA_SNAPSHOT_UPDATE") == "1":
+        SNAPSHOTS.mkdir(exist_ok=True)
+        path.write_text(svg, encoding="utf-8")
+        return
+    assert path.exists(), f"no {path}: write it with KEJIA_SNAPSHOT_UPDATE=1, then look at it"
+    if path.read_text(encoding="utf-8") != svg:
+        actual = tmp_path / f"{name}.actual.svg"
+        actual.write_text(svg, encoding="utf-8")
+        pytest.fail(f"screen differs from {path}; see {actual} "
+                    "(KEJIA_SNAPSHOT_UPDATE=1 rewrites it after looking)")
+
+
+def app_on(session: Session) -> KejiaApp:
+    return KejiaApp(session, cursor_blink=False)
+
+
+def kinds(app: KejiaApp) -> list[str]:
+    return [reply.kind for reply in app.replies]
+
+
+# --- the paper's balance session, end to end --------------------------------------------------
+def test_balance_session_end_to_end(sessions, tmp_path):
+    session = sessions()
+    app = app_on(session)
+
+    async def teach_and_plan(pilot: Pilot) -> None:
+        await say(pilot, FALL)
+        await say(pilot, NORM, keys=True)
+        reply = await say(pilot, TASK, keys=True)
+        assert kinds(app) == ["learned", "learned", "plan"]
+        assert reply.outcome is not None
+        view = app.query_one("#plan-view", PlanView)
+        assert view.steps == PAPER_PLAN
+        assert app.query_one("#panes", TabbedContent).active == "plan"
+        steps = app.query_one("#plan-steps", OptionList)
+        assert steps.option_count == 5  # the initial state and four steps
+        steps.focus()
+        await pilot.press("home", "down")  # step 1: the red can is picked up
+        await pilot.pause()
+        state = str(app.query_one("#plan-state").render())
+        assert "after step 1" in state and "+ holds(holding(red_can))" in state
+        assert "− holds(on(red_can,end1))" in state
+        assert [s.title for s in app.query_one("#kb-tree", KbTree).sentences] == [
+            f"[1] {FALL}", f"[2] {NORM}"]
+        drs = app.query_one("#drs-view", DrsView).structures
+        assert [d.shape for d in drs] == ["command/task"] and drs[0].text == TASK
+        await pilot.press("ctrl+q")
+
+    run(app, teach_and_plan)
+    session.close()
+
+    again = sessions()
+    second = app_on(again)
+
+    async def reopen_and_undo(pilot: Pilot) -> None:
+        tree = second.query_one("#kb-tree", KbTree)
+        assert [s.title for s in tree.sentences] == [f"[1] {FALL}", f"[2] {NORM}"]
+        done = second.finished
+        await pilot.press("ctrl+z")
+        await until(pilot, lambda: second.finished > done)
+        assert kinds(second) == ["undone"]
+        assert [s.title for s in tree.sentences] == [f"[1] {FALL}"]
+        assert [e.text for e in again.kb.active] == [FALL]
+
+    run(second, reopen_and_undo)
+
+
+def test_a_typo_is_shown_with_its_caret_and_teaches_nothing(sessions, tmp_path):
+    session = sessions()
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        await type_in(pilot, "Put the tabel ")
+        line = app.query_one("#error", ErrorLine)
+        assert line.has_class("-shown") and not line.incomplete
+        rows = line.message.splitlines()
+        assert "unknown word 'tabel'" in rows[0]
+        context, caret = next((rows[i - 1], row) for i, row in enumerate(rows) if "^" in row)
+        assert caret.index("^") == context.index("tabel") and caret.count("^") == 5
+        assert "did you mean 'table'" in line.message
+        snapshot(app, "typo", tmp_path)
+        reply = await say(pilot, "Put the tabel on it.")
+        assert reply.kind == "error" and reply.error and reply.error["column"] == 9
+        assert session.kb.entries == []
+        assert line.has_class("-shown")  # the reply's error stays until the next key
+        await type_in(pilot, "Nothing may fall.")
+        assert not line.has_class("-shown")
+
+    run(app, body)
+
+
+def test_an_unfinished_sentence_is_shown_as_incomplete(sessions):
+    session = sessions()
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        line = app.query_one("#error", ErrorLine)
+        await type_in(pilot, "Put the")
+        assert line.has_class("-shown") and line.incomplete
+        await type_in(pilot, "Put the gre")  # the word being typed
+        assert line.incomplete
+        await type_in(pilot, "Put the green can on the table.")
+        assert not line.has_class("-shown")
+
+    run(app, body)
+
+
+def test_feedback_as_you_type_is_fast(sessions):
+    session = sessions()
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        for text in ("Put the tabel on it", FALL, "the " * 1250, "Put\x00 the\x1b[2J can"):
+            best = min(_timed(lambda t=text: app._check(t)) for _ in range(5))
+            assert best < 0.05, f"{best * 1000:.0f} ms to check {text[:20]!r}"
+
+    run(app, body)
+
+
+def _timed(call: Callable[[], object]) -> float:
+    start = time.perf_counter()
+    call()
+    return time.perf_counter() - start
+
+
+# --- the busy state and Esc ---------------------------------------------------------------------
+def test_escape_cancels_a_running_solve(sessions, monkeypatch):
+    session = sessions()
+    started, stopped = threading.Event(), threading.Event()
+    cancel = session.cancel
+
+    def slow_say(text: str) -> Reply:
+        started.set()
+        assert stopped.wait(10), "never cancelled"
+        return Reply("unknown", "Cancelled.", said=text)
+
+    def cancelled() -> None:
+        stopped.set()
+        cancel()
+
+    monkeypatch.setattr(session, "say", slow_say)
+    monkeypatch.setattr(session, "cancel", cancelled)
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        await type_in(pilot, TASK)
+        await pilot.press("enter")
+        await until(pilot, started.is_set)
+        assert app.busy and app.query_one("#busy").has_class("-shown")
+        await type_in(pilot, NORM)
+        await pilot.press("enter")  # refused while busy: the line stays
+        assert app.query_one("#prompt", PromptInput).value == NORM
+        await pilot.press("ctrl+z")  # refused while busy too
+        await pilot.press("escape")
+        await until(pilot, lambda: app.finished == 1)
+        assert stopped.is_set() and not app.busy
+        assert not app.query_one("#busy").has_class("-shown")
+        assert kinds(app) == ["unknown"]
+
+    run(app, body)
+
+
+def test_a_failure_inside_a_turn_is_shown_not_raised(sessions, monkeypatch):
+    session = sessions()
+
+    def broken(text: str) -> Reply:
+        raise RuntimeError("the planner fell over")
+
+    monkeypatch.setattr(session, "say", broken)
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        await type_in(pilot, TASK)
+        await pilot.press("enter")
+        await until(pilot, lambda: app.finished == 1)
+        log = app.query_one("#dialogue").turns  # type: ignore[attr-defined]
+        assert log[-1][0] == "error" and "the planner fell over" in log[-1][1]
+
+    run(app, body)
+
+
+# --- the KB tree ---------------------------------------------------------------------------------
+def test_switching_a_sentence_off_and_on_from_the_tree(sessions):
+    session = sessions()
+    session.say(FALL)
+    session.say(NORM)
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        tree = app.query_one("#kb-tree", KbTree)
+        await pilot.press("f2")
+        assert app.focused is tree
+        taught = tree.root.children[1]
+        tree.move_cursor(taught.children[1])  # [2] Nothing may fall.
+        await pilot.pause()
+        for on in (False, True):
+            count = len(app.replies)
+            await pilot.press("t")
+            await until(pilot, lambda n=count: len(app.replies) > n)  # type: ignore[misc]
+            assert app.replies[-1].kind == "switched"
+            assert session.kb.entry(2).status == ("active" if on else "off")
+            assert tree.sentences[1].on is on
+        assert ":- holds(falling(X),T)." in app.query_one("#asp-view", AspView).asp
+        count = len(app.replies)
+        await pilot.press("delete")
+        await until(pilot, lambda: len(app.replies) > count)
+        assert kinds(app)[-1] == "forgotten" and len(tree.sentences) == 1
+        await pilot.press("ctrl+z")
+        await until(pilot, lambda: len(app.replies) > count + 1)
+        assert kinds(app)[-1] == "undone" and len(tree.sentences) == 2
+
+    run(app, body)
+
+
+# --- the prompt ----------------------------------------------------------------------------------
+def test_completion_comes_from_the_lexicon():
+    words = ["green", "grab", "table", "tables"]
+    assert complete("Put the gr", words) == "Put the green"
+    assert complete("Put the Ta", words) == "Put the Table"
+    assert complete("Put the table", words) is None  # a whole word stays as it is
+    assert complete("Put the ", words) is None
+
+
+def test_tab_takes_the_suggested_word_and_history_walks_back(sessions):
+    session = sessions()
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        prompt = app.query_one("#prompt", PromptInput)
+        await type_in(pilot, "Put the gr", keys=True)
+        await until(pilot, lambda: bool(prompt._suggestion))
+        await pilot.press("tab")
+        assert prompt.value == "Put the green"
+        await say(pilot, NORM)
+        await say(pilot, "Undo.")
+        await type_in(pilot, "draft")
+        await pilot.press("up")
+        assert prompt.value == "Undo."
+        await pilot.press("up", "up")
+        assert prompt.value == NORM
+        await pilot.press("down", "down")
+        assert prompt.value == "draft"
+
+    run(app, body)
+
+
+@pytest.mark.parametrize("text, kind", [
+    ("x" * 5000, "error"),
+    ("Put the green can on the table and " * 140, "error"),
+    ("Put\x00 the\x1b[2J green\x07 can.", "error"),
+    ("#script (python) import os #end.", "error"),
+    ("#include \"/etc/passwd\".", "error"),
+    ("[bold red]Nothing[/] may fall.", "error"),
+    ("Why?", None),
+    ("Undo.", "nothing"),
+    ("Put the", "error"),
+])
+def test_bad_input_is_a_reply_never_a_crash(sessions, text, kind):
+    session = sessions()
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        reply = await say(pilot, text)
+        assert kind is None or reply.kind == kind
+        assert app.is_running and session.kb.entries == []
+        shown = app.query_one("#dialogue").turns  # type: ignore[attr-defined]
+        assert shown[-1][0] == reply.kind
+
+    run(app, body)
+
+
+def test_run_opens_the_app_on_the_session(sessions, monkeypatch):
+    session = sessions()
+    seen: list[Session] = []
+    monkeypatch.setattr(KejiaApp, "run", lambda self: seen.append(self.session))
+    tui_app.run(session)
+    assert seen == [session]
+
+
+# --- help ----------------------------------------------------------------------------------------
+_KEY_NAMES = {"escape": "Esc", "delete": "Delete", "up": "↑", "down": "↓", "enter": "Enter",
+              "tab": "Tab"}
+
+
+def test_f1_lists_every_binding(sessions, tmp_path):
+    session = sessions()
+    app = app_on(session)
+    listed = " ".join(key for key, _, _ in KEYS)
+    bindings = [*KejiaApp.BINDINGS, *KbTree.BINDINGS, *PromptInput.BINDINGS, *HelpScreen.BINDINGS]
+    for binding in bindings:
+        for key in binding.key.split(","):  # type: ignore[union-attr]
+            if key != "q":
+                assert _KEY_NAMES.get(key, key.upper() if key[0] == "f" else key) in listed, key
+
+    async def body(pilot: Pilot) -> None:
+        await pilot.press("f1")
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        snapshot(app, "help", tmp_path)
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, HelpScreen)
+
+    run(app, body)
+
+
+# --- snapshots ---------------------------------------------------------------------------------
+def test_snapshot_a_fresh_kb(sessions, tmp_path):
+    app = app_on(sessions())
+
+    async def body(pilot: Pilot) -> None:
+        await type_in(pilot, "")
+        snapshot(app, "fresh", tmp_path)
+
+    run(app, body)
+
+
+def test_snapshot_the_paper_plan(sessions, tmp_path):
+    session = sessions()
+    session.say(FALL)
+    session.say(NORM)
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        await say(pilot, TASK)
+        await type_in(pilot, "")
+        snapshot(app, "plan", tmp_path)
+
+    run(app, body)
+
+
+def test_snapshot_the_kb_tree(sessions, tmp_path):
+    session = sessions()
+    session.say(FALL)
+    session.say(NORM)
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        tree = app.query_one("#kb-tree", KbTree)
+        await pilot.press("f2")
+        taught = tree.root.children[1]
+        taught.children[1].expand()
+        await pilot.pause()
+        tree.move_cursor(taught.children[1])
+        await pilot.pause()
+        snapshot(app, "kb_tree", tmp_path)
+
+    run(app, body)

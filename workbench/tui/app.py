@@ -1,0 +1,355 @@
+"""The workbench app: the dialogue on the left, what the robot knows and plans on the right.
+
+Every turn goes through the session (`say`, `switch`, `forget`, `undo`) in a worker
+thread, so a long plan never freezes the screen: the busy line shows it running, Esc
+cancels it, and anything that goes wrong is shown as a reply or a notification, never as
+a traceback. While the user types, `check` parses the line (parse only, a few ms) and the
+error line under the prompt shows where it goes wrong.
+"""
+
+from __future__ import annotations
+
+import re
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from textual import work
+from textual.app import App, ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.widgets import Footer, Header, Input, Static, TabbedContent, TabPane
+
+from kejia.grammar.drs import DRS
+from kejia.grammar.errors import KejiaError
+from kejia.kb.store import Entry
+from kejia.kb.world import World
+from kejia.workbench.render import asp_syntax
+from kejia.workbench.session import Reply, Session
+from kejia.workbench.tui.screens.help import HelpScreen
+from kejia.workbench.tui.widgets._text import plain, printable
+from kejia.workbench.tui.widgets.asp_view import AspView
+from kejia.workbench.tui.widgets.dialogue import BusyLine, DialogueLog
+from kejia.workbench.tui.widgets.drs_view import DrsView
+from kejia.workbench.tui.widgets.kb_tree import Item, KbTree
+from kejia.workbench.tui.widgets.plan_view import PlanView
+from kejia.workbench.tui.widgets.prompt import (
+    ErrorLine,
+    PromptInput,
+    being_typed,
+    world_words,
+)
+
+# Each pane on the right → the widget that takes the focus when it is shown.
+ANSWER_WORDS = 6  # what the session takes as an answer, not a sentence ("the red one")
+PANES = {"kb": "#kb-tree", "plan": "#plan-steps", "asp": "#asp-body", "drs": "#drs-box"}
+
+
+@dataclass
+class _Done:
+    """What a turn in the worker gave: the reply (or the failure) and the KB after it."""
+
+    said: str
+    task: str = ""  # the task the turn planned (for an answer: the task asked about)
+    reply: Reply | None = None
+    failure: BaseException | None = None
+    world: World | None = None
+    entries: list[Entry] | None = None
+    program: str = ""
+
+
+class KejiaApp(App[None]):
+    """The KeJia Workbench over one session (see the module docstring)."""
+
+    CSS_PATH = "app.tcss"
+    TITLE = "KeJia Workbench"
+    ENABLE_COMMAND_PALETTE = False
+    BINDINGS = [
+        Binding("f1", "help", "Keys"),
+        Binding("escape", "cancel", "Cancel"),
+        Binding("ctrl+z", "undo", "Undo"),
+        Binding("f2", "pane('kb')", "KB", show=False),
+        Binding("f3", "pane('plan')", "Plan", show=False),
+        Binding("f4", "pane('asp')", "ASP", show=False),
+        Binding("f5", "pane('drs')", "DRS", show=False),
+        Binding("f6", "focus_prompt", "Prompt", show=False),
+        Binding("ctrl+q", "quit", "Quit", priority=True),
+    ]
+
+    def __init__(self, session: Session, cursor_blink: bool = True) -> None:
+        super().__init__()
+        self.session = session
+        self.cursor_blink = cursor_blink  # off for screenshots that must not change
+        self.busy = ""  # what is running now ("" when idle)
+        self.idle = threading.Event()  # set while no turn runs (run() waits for it)
+        self.idle.set()
+        self.replies: list[Reply] = []
+        self.finished = 0  # turns finished so far (tests wait on it)
+
+    # --- layout --------------------------------------------------------------------------
+    def compose(self) -> ComposeResult:
+        """Header, the dialogue beside the panes, footer."""
+        yield Header()
+        with Horizontal(id="main"):
+            with Vertical(id="talk"):
+                yield DialogueLog(id="dialogue")
+                yield ErrorLine(id="error")
+                yield BusyLine(id="busy")
+                yield PromptInput(self.session.transformer.rules.lexicon.vocabulary(),
+                                  placeholder="Teach, ask or give a task …  (F1: keys)",
+                                  id="prompt")
+            with TabbedContent(id="panes", initial="kb"):
+                with TabPane("KB", id="kb"):
+                    yield KbTree(id="kb-tree")
+                    with VerticalScroll(id="kb-detail-box"):
+                        yield Static(plain("Move to a node to see its ASP.", "dim italic"),
+                                     id="kb-detail")
+                with TabPane("Plan", id="plan"):
+                    yield PlanView(id="plan-view")
+                with TabPane("ASP", id="asp"):
+                    yield AspView(id="asp-view")
+                with TabPane("DRS", id="drs"), VerticalScroll(id="drs-box"):
+                    yield DrsView(id="drs-view")
+        yield Footer()
+
+    def on_mount(self) -> None:
+        """Show the KB and put the cursor in the prompt."""
+        folder = self.session.kb.folder
+        world = _file_name(self.session.kb.origin)
+        self.sub_title = f"{printable(folder.name)} · {world}"
+        self.query_one("#dialogue", DialogueLog).border_title = "Dialogue"
+        self.query_one("#kb-detail-box").border_title = "ASP"
+        prompt = self.query_one("#prompt", PromptInput)
+        prompt.cursor_blink = self.cursor_blink
+        try:
+            prompt.words.prefer(world_words(self.session.transformer.rules.lexicon,
+                                            self.session.world()))
+            self._show_kb(self.session.world(), list(self.session.kb.shown),
+                          self.session.program())
+        except Exception as error:  # shown, never a traceback
+            self._internal(error)
+        taught = len(self.session.kb.active)
+        self.query_one("#dialogue", DialogueLog).add_note(
+            f"Knowledge base '{folder.name}' on the world {world}: {taught} sentence"
+            f"{'' if taught == 1 else 's'} in force. Teach, ask or give a task; F1 lists the "
+            "keys.")
+        prompt.focus()
+
+    # --- typing ----------------------------------------------------------------------------
+    def on_input_changed(self, event: Input.Changed) -> None:
+        """Parse what is typed so far and show where it goes wrong."""
+        if event.input.id == "prompt":
+            self._check(event.value)
+
+    def _check(self, text: str) -> None:
+        error_line = self.query_one("#error", ErrorLine)
+        if self.busy or not text.strip():  # the session is busy: checked when it is done
+            error_line.show("")
+            return
+        try:
+            problem = self.session.check(text)
+        except Exception as error:  # a bug in check must not end the app
+            problem = KejiaError(f"could not check the line: {error}")
+        if problem is not None and self._answering(text):
+            error_line.show("(an answer to the question back)", incomplete=True)
+            return
+        if problem is None:
+            error_line.show("")
+            return
+        column = getattr(problem, "column", None)
+        error_line.show(str(problem), isinstance(column, int) and being_typed(text, column))
+
+    def _answering(self, text: str) -> bool:
+        """Whether `text` may be the answer to a question back (the session takes it so)."""
+        pending = self.session.state.get("pending")
+        return bool(pending) and len(text.split()) <= ANSWER_WORDS
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        """Say the line to the robot."""
+        if event.input.id != "prompt":
+            return
+        text = event.value
+        if not text.strip():
+            return
+        if self.busy:
+            self.notify(f"Still {self.busy}; Esc cancels it.", severity="warning")
+            return
+        prompt = self.query_one("#prompt", PromptInput)
+        prompt.remember(text)
+        prompt.value = ""
+        self.query_one("#dialogue", DialogueLog).add_said(text)
+        self._run(_label(text), lambda: self.session.say(text), text)
+
+    # --- turns in a worker -----------------------------------------------------------------
+    def _run(self, label: str, call: Callable[[], Reply], said: str = "") -> None:
+        self.busy = label
+        self.idle.clear()
+        self.query_one("#busy", BusyLine).start(label)
+        self.query_one("#error", ErrorLine).show("")
+        self._turn(call, said)
+
+    @work(thread=True, group="turn", exit_on_error=False)
+    def _turn(self, call: Callable[[], Reply], said: str) -> None:
+        done = _Done(said)
+        try:
+            try:
+                done.reply = call()
+                done.task = _last_task(self.session.state)
+                done.world, done.entries = self.session.world(), list(self.session.kb.shown)
+                done.program = self.session.program()
+            except Exception as error:  # shown by _finish, never a traceback
+                done.failure = error
+        finally:
+            self.idle.set()
+        try:
+            self.call_from_thread(self._finish, done)
+        except RuntimeError:
+            pass  # the app closed while the turn ran
+
+    def _finish(self, done: _Done) -> None:
+        self.busy = ""
+        self.query_one("#busy", BusyLine).stop()
+        self._check(self.query_one("#prompt", PromptInput).value)
+        if done.reply is not None:
+            self._show_reply(done.reply, done.task or done.said)
+        else:
+            self.query_one("#dialogue", DialogueLog).add_reply(
+                "error", f"That went wrong inside the workbench: {done.failure}")
+        if done.failure is not None:
+            self._internal(done.failure)
+        if done.world is not None and done.entries is not None:
+            self._show_kb(done.world, done.entries, done.program)
+        self.finished += 1
+
+    def _show_reply(self, reply: Reply, task: str) -> None:
+        self.replies.append(reply)
+        self.query_one("#dialogue", DialogueLog).add_reply(reply.kind, reply.text)
+        if reply.kind == "error" and not self.query_one("#prompt", PromptInput).value:
+            self.query_one("#error", ErrorLine).show(reply.text)  # until the next key; ↑ mends
+        if reply.outcome is not None:
+            self.query_one("#plan-view", PlanView).show(task, reply.outcome)
+            if reply.kind == "plan":
+                self.query_one("#panes", TabbedContent).active = "plan"
+        structures = self._structures(reply)
+        if structures:
+            self.query_one("#drs-view", DrsView).show(structures)
+
+    def _structures(self, reply: Reply) -> list[DRS]:
+        if reply.kind == "error" or not reply.said:
+            return []
+        try:
+            return self.session.transformer.drs(reply.said)
+        except KejiaError:  # "Why?", an answer to a question back: no sentence of its own
+            return [t.drs for t in reply.translations]
+        except Exception as error:  # shown, never a traceback
+            self._internal(error)
+            return []
+
+    def _show_kb(self, world: World, entries: list[Entry], program: str) -> None:
+        self.query_one("#kb-tree", KbTree).populate(world, entries,
+                                                    _file_name(self.session.kb.origin))
+        view = self.query_one("#asp-view", AspView)
+        view.whole = program
+        if not view.title_text or view.title_text.startswith("the whole program"):
+            view.show_whole(program)
+
+    def _internal(self, error: BaseException | None) -> None:
+        message = f"{type(error).__name__}: {error}" if error else "no reply"
+        self.notify(printable(message), title="Internal error", severity="error", timeout=10)
+
+    def _refuse_busy(self) -> bool:
+        if self.busy:
+            self.notify(f"Still {self.busy}; Esc cancels it.", severity="warning")
+        return bool(self.busy)
+
+    # --- the KB tree -----------------------------------------------------------------------
+    def on_kb_tree_toggled(self, event: KbTree.Toggled) -> None:
+        """Switch a sentence off or on."""
+        if not self._refuse_busy():
+            label = f"switching [{event.ident}] {'on' if event.on else 'off'}"
+            self.query_one("#dialogue", DialogueLog).add_key(f"(t: {label})")
+            self._run(label, lambda: self.session.switch(event.ident, event.on))
+
+    def on_kb_tree_forgotten(self, event: KbTree.Forgotten) -> None:
+        """Forget a sentence."""
+        if not self._refuse_busy():
+            self.query_one("#dialogue", DialogueLog).add_key(f"(Delete: forget [{event.ident}])")
+            self._run(f"forgetting [{event.ident}]", lambda: self.session.forget(event.ident))
+
+    def on_kb_tree_shown(self, event: KbTree.Shown) -> None:
+        """Show the ASP of the highlighted node (in the KB pane and the ASP pane)."""
+        item: Item | None = event.item
+        view = self.query_one("#asp-view", AspView)
+        detail = self.query_one("#kb-detail", Static)
+        if item is None or item.kind == "taught":
+            view.show_whole()
+            detail.update(plain("the whole program: see the ASP pane (F4)", "dim italic"))
+            if item is None:
+                self.query_one("#panes", TabbedContent).active = "asp"
+            return
+        view.show(item.title, item.asp)
+        detail.update(asp_syntax(item.asp) if item.asp.strip()
+                      else plain("(no rules)", "dim italic"))
+
+    # --- actions ---------------------------------------------------------------------------
+    def action_help(self) -> None:
+        """Show the keys."""
+        if not isinstance(self.screen, HelpScreen):
+            self.push_screen(HelpScreen())
+
+    def action_cancel(self) -> None:
+        """Cancel the running plan."""
+        if self.busy:
+            self.session.cancel()
+            self.query_one("#busy", BusyLine).start(f"cancelling: {self.busy}")
+            self.notify("Cancelling …", timeout=2)
+
+    def action_undo(self) -> None:
+        """Take back the last change to the KB."""
+        if not self._refuse_busy():
+            self.query_one("#dialogue", DialogueLog).add_key("(ctrl+z: undo)")
+            self._run("undoing", self.session.undo)
+
+    def action_pane(self, name: str) -> None:
+        """Show one of the panes on the right, and move there."""
+        if name in PANES:
+            self.query_one("#panes", TabbedContent).active = name
+            self.query_one(PANES[name]).focus()
+
+    def action_focus_prompt(self) -> None:
+        """Put the cursor back in the prompt."""
+        self.query_one("#prompt", PromptInput).focus()
+
+    async def action_quit(self) -> None:
+        """Stop a running plan and leave."""
+        self.session.cancel()
+        self.exit()
+
+
+def _file_name(path: str) -> str:
+    """A world file's name; an example's world.yaml with its folder (gpsr_arena/world.yaml)."""
+    parts = re.split(r"[\\/]", path)
+    return printable("/".join(parts[-2:]) if parts[-1] == "world.yaml" else parts[-1])
+
+
+def _last_task(state: dict[str, Any]) -> str:
+    """The task the last turn planned, with the answer given to its question back."""
+    last = state.get("last")
+    if not isinstance(last, dict) or last.get("kind") != "task":
+        return ""
+    answer = f"  ({last['answer']})" if last.get("answer") else ""
+    return f"{last.get('text', '')}{answer}"
+
+
+def _label(text: str) -> str:
+    short = " ".join(text.split())
+    return f"working on “{short[:40]}{'…' if len(short) > 40 else ''}”"
+
+
+def run(session: Session) -> None:
+    """Run the workbench on `session` until the user quits."""
+    app = KejiaApp(session)
+    app.run()
+    session.cancel()
+    app.idle.wait(timeout=10)  # let a cancelled plan end before the session is closed

@@ -1,0 +1,1 @@
+"""Screens shown over the workbench (the key list, F1)."""

@@ -1,0 +1,94 @@
+"""The plan pane: the last task's steps, and the state of the world at the selected step.
+
+Step 0 is the initial state. At each step the state lists the fluents that hold after it,
+those the step made true marked +, those it ended marked − at the bottom.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Vertical, VerticalScroll
+from textual.widgets import OptionList, Static
+from textual.widgets.option_list import Option
+
+from kejia.planner.request import Outcome
+from kejia.workbench.tui.widgets._text import plain, printable
+
+
+def state_text(state: Sequence[str], before: Sequence[str] | None) -> Text:
+    """The fluents of `state`, new ones (not in `before`) marked +, ended ones marked −."""
+    text = Text()
+    previous = set(before) if before is not None else set(state)
+    for fluent in state:
+        new = fluent not in previous
+        text.append("+ " if new else "  ", style="bold green" if new else "")
+        text.append(printable(fluent) + "\n", style="green" if new else "")
+    for fluent in before or ():
+        if fluent not in state:
+            text.append("− " + printable(fluent) + "\n", style="red")
+    text.rstrip()
+    return text or Text("(nothing holds)", style="dim")
+
+
+class PlanView(Vertical):
+    """The steps of the last plan and the state at the highlighted one."""
+
+    def __init__(self, **options: str) -> None:
+        super().__init__(**options)  # type: ignore[arg-type]
+        self.outcome: Outcome | None = None
+        self.states: list[tuple[str, ...]] = []
+
+    def compose(self) -> ComposeResult:
+        """A title line, the steps, the state."""
+        yield Static(Text("No task yet: give one, such as \"Put the green can on the table.\"",
+                          style="dim italic"), id="plan-title")
+        yield OptionList(id="plan-steps")
+        with VerticalScroll(id="plan-state-box"):
+            yield Static("", id="plan-state")
+
+    @property
+    def steps(self) -> list[str]:
+        """The actions of the plan shown, in order."""
+        plan = self.outcome.plan if self.outcome else None
+        return [step.action for step in plan.steps] if plan else []
+
+    def show(self, task: str, outcome: Outcome | None) -> None:
+        """Show the outcome of planning `task` (its steps if there is a plan)."""
+        self.outcome = outcome
+        steps = self.query_one("#plan-steps", OptionList)
+        steps.clear_options()
+        self.states = []
+        plan = outcome.plan if outcome is not None else None
+        title = self.query_one("#plan-title", Static)
+        if outcome is None or plan is None or outcome.status != "plan":
+            why = (outcome.question or outcome.reason) if outcome else ""
+            status = outcome.status if outcome else "no plan"
+            title.update(Text.assemble((f"{status}: ", "bold yellow"), plain(task, "italic"),
+                                       "\n", plain(why or "")))
+            self.query_one("#plan-state", Static).update("")
+            return
+        title.update(Text.assemble((f"Plan of {len(plan.steps)} steps", "bold"), "  ",
+                                   plain(task, "italic")))
+        self.states = [plan.initial_state, *(step.state for step in plan.steps)]
+        options = [Option(Text.assemble(("  0  ", "dim"), ("initial state", "italic")))]
+        options += [Option(Text.assemble((f"{step.t:>3}  ", "dim"), plain(step.action, "bold")))
+                    for step in plan.steps]
+        steps.add_options(options)
+        steps.highlighted = len(options) - 1
+        self._show_state(len(options) - 1)
+
+    def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
+        """Show the state at the highlighted step."""
+        event.stop()
+        self._show_state(event.option_index)
+
+    def _show_state(self, index: int) -> None:
+        if not 0 <= index < len(self.states):
+            return
+        before = self.states[index - 1] if index else None
+        label = "the initial state" if index == 0 else f"after step {index}"
+        self.query_one("#plan-state", Static).update(
+            Text.assemble((f"State {label}\n", "bold"), state_text(self.states[index], before)))
