@@ -36,6 +36,7 @@ POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "u
             "switched")
 NEGATIVE = ("refused", "clarify", "infeasible", "unknown", "unknown_referent", "nothing")
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
+ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
 
 
 @dataclass
@@ -126,6 +127,8 @@ class Session:
     # --- one turn -----------------------------------------------------------------------
     def check(self, text: str) -> KejiaError | None:
         """Whether `text` parses (for feedback as the user types); the error if not."""
+        if len(text) > MAX_TEXT:
+            return _too_long(text)
         if read_act(text).kind != "say":
             return None
         try:
@@ -133,6 +136,10 @@ class Session:
         except KejiaError as error:
             return error
         return None
+
+    def awaits_answer(self, text: str) -> bool:
+        """Whether `text`, if it is no sentence, answers a question back ("the red one")."""
+        return bool(self.state.get("pending")) and len(text.split()) <= ANSWER_WORDS
 
     def say(self, text: str) -> Reply:
         """Take one turn of the dialogue."""
@@ -161,17 +168,15 @@ class Session:
             raise KejiaError("say a sentence, e.g. \"The book is on the table.\" or "
                              "\"Bring me the book.\"")
         if len(text) > MAX_TEXT:
-            raise KejiaError(f"that is {len(text)} characters; one turn takes at most "
-                             f"{MAX_TEXT} (say it in several turns)")
+            raise _too_long(text)
         act = read_act(text)
         if act.kind in _ACTS:
             return _ACTS[act.kind](self, act.text)
-        pending = self.state.get("pending")
         try:
             structures = self.transformer.drs(text)
         except KejiaError as error:
-            if pending and len(text.split()) <= 6:  # "the red one": an answer, not a sentence
-                return self._task(pending["task"], answer=text)
+            if self.awaits_answer(text):  # "the red one": an answer, not a sentence
+                return self._task(self.state["pending"]["task"], answer=text)
             raise error from None
         return self._sentences(structures)
 
@@ -260,6 +265,11 @@ _ACTS = {"undo": lambda session, _text: teaching.undo(session),
          "forget_last": lambda session, _text: teaching.forget_last(session),
          "why": lambda session, _text: explain.why(session),
          "forget": teaching.forget_sentence}
+
+
+def _too_long(text: str) -> KejiaError:
+    return KejiaError(f"that is {len(text)} characters; one turn takes at most {MAX_TEXT} "
+                      "(say it in several turns)")
 
 
 def is_knowledge(drs: DRS) -> bool:

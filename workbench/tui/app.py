@@ -42,7 +42,6 @@ from kejia.workbench.tui.widgets.prompt import (
 )
 
 # Each pane on the right → the widget that takes the focus when it is shown.
-ANSWER_WORDS = 6  # what the session takes as an answer, not a sentence ("the red one")
 PANES = {"kb": "#kb-tree", "plan": "#plan-steps", "asp": "#asp-body", "drs": "#drs-box"}
 
 
@@ -162,8 +161,7 @@ class KejiaApp(App[None]):
 
     def _answering(self, text: str) -> bool:
         """Whether `text` may be the answer to a question back (the session takes it so)."""
-        pending = self.session.state.get("pending")
-        return bool(pending) and len(text.split()) <= ANSWER_WORDS
+        return self.session.awaits_answer(text)
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         """Say the line to the robot."""
