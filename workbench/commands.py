@@ -153,8 +153,9 @@ def run_demo(arguments: argparse.Namespace) -> int:
             out.print(drs_panel(translation.drs))
             out.print(asp_syntax(translation.text()))
     out.print()
-    out.print("Try: kejia transform \"Bring me the book and give Jim a red bottle.\"  ·  "
-              "kejia parse --json \"…\"  ·  kejia test", markup=False)
+    out.print("Try: kejia tui (teach the robot in the terminal)  ·  kejia transform \"Bring me "
+              "the book and give Jim a red bottle.\"  ·  kejia parse --json \"…\"  ·  kejia test",
+              markup=False)
     return EXIT_OK
 
 
