@@ -326,6 +326,7 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
     exists = (folder / KNOWLEDGE).exists()
     if not exists and folder.exists() and not folder.is_dir():
         raise KnowledgeBaseError(f"{folder}: not a folder; --kb names a folder for the KB")
+    made = not folder.exists()
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as error:
@@ -342,6 +343,8 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
         kb = _read(folder, lock)
     except BaseException:
         lock.close()
+        if made:  # a KB that could not be started leaves no folder behind
+            shutil.rmtree(folder, ignore_errors=True)
         raise
     if world is not None and Path(kb.origin).resolve() != world_path(world).resolve():
         lock.close()

@@ -206,3 +206,9 @@ def test_teach_from_a_file_names_the_line_of_a_bad_sentence(tmp_path: Path) -> N
     assert result.returncode == 2
     assert "Learned [1] Nothing may fall." in result.stdout
     assert f"{lessons}:4: 1:15: unknown word 'teh'" in result.stderr
+
+
+def test_a_kb_that_cannot_start_leaves_no_folder(tmp_path: Path) -> None:
+    result = kejia("teach", "--world", "nosuch", "Nothing may fall.", kb=tmp_path / "kb")
+    assert result.returncode == 2 and "built in: balance" in result.stderr
+    assert not (tmp_path / "kb").exists()

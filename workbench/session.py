@@ -301,7 +301,11 @@ def world_argument(value: Path | None) -> Path | None:
     if value is None or value.exists() or value.suffix or len(value.parts) > 1:
         return value
     builtin = builtin_world(str(value))
-    return builtin if builtin.exists() else value
+    if not builtin.exists():
+        names = ", ".join(sorted(p.stem for p in (DEFAULT_RULES / "worlds").glob("*.yaml")))
+        raise KejiaError(f"{value}: no such world file or folder, and no built-in world of that "
+                         f"name (built in: {names})")
+    return builtin
 
 
 def open_session(folder: Path | None = None, world: Path | None = None,
