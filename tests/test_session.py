@@ -294,3 +294,21 @@ def test_a_thing_said_to_exist_can_be_found_and_fetched_until_forgotten(start) -
     assert "pick_up(red_cup_1)" in actions(session.say("Bring me the cup."))
     session.say("Forget that there is a red cup on the counter.")
     assert session.say("Bring me the cup.").kind == "unknown_referent"
+
+
+def test_a_cancelled_plan_is_said_so_and_why_does_not_plan_again(start) -> None:
+    import threading
+
+    session = start(EXAMPLES / "gpsr_arena")
+    replies = []
+    task = ("Put the cloth on the dining table and put the sponge on the bookcase and put the "
+            "fork on the side table and put the apple on the desk.")
+    worker = threading.Thread(target=lambda: replies.append(session.say(task)))
+    worker.start()
+    while session._planner is None and worker.is_alive():  # wait until it solves
+        threading.Event().wait(0.01)
+    session.cancel()
+    worker.join(timeout=30)
+    assert replies[0].kind == "unknown" and "ancelled" in replies[0].text
+    why = session.say("Why?")
+    assert why.kind == "explanation" and "You cancelled" in why.text and why.time_s < 1

@@ -349,6 +349,34 @@ def test_tab_takes_the_suggested_word_and_history_walks_back(sessions):
     run(app, body)
 
 
+def test_tab_with_nothing_to_complete_keeps_typing_in_the_prompt(sessions):
+    session = sessions()
+    session.say(NORM)
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        prompt = app.query_one("#prompt", PromptInput)
+        await type_in(pilot, "Where is the ", keys=True)
+        await pilot.press("tab", "tab", "t")  # 't' in the KB tree would switch [1] off
+        await pilot.pause()
+        assert app.focused is prompt and prompt.value == "Where is the t"
+        assert [e.status for e in session.kb.entries] == ["active"]
+
+    run(app, body)
+
+
+def test_the_plan_pane_says_when_the_knowledge_changed_since(sessions):
+    app = app_on(sessions())
+
+    async def body(pilot: Pilot) -> None:
+        await say(pilot, TASK)
+        await say(pilot, NORM)
+        title = app.query_one("#plan-title")
+        assert "the knowledge changed since" in str(title.render())
+
+    run(app, body)
+
+
 @pytest.mark.parametrize("text, kind", [
     ("x" * 5000, "error"),
     ("Put the green can on the table and " * 140, "error"),

@@ -94,6 +94,9 @@ def why(session: Session) -> Reply:
                       + last.get("because", ""))
     if kind == "learned":
         return _reply("explanation", "Because you told me so: " + last.get("text", ""))
+    if kind == "cancelled":
+        return _reply("explanation", f"You cancelled '{last['text']}' before I found a plan; "
+                      "give the task again to plan it.")
     if kind == "changed":
         return _reply("explanation", "Because you asked me to: " + last.get("text", ""))
     return _reply("nothing", "There is nothing to explain yet: give me a task or ask a "

@@ -234,7 +234,9 @@ class Session:
         outcome = self.plan(task, answer)
         pending = ({"task": task, "question": outcome.question}
                    if outcome.status == "clarify" and outcome.candidates else None)
-        self.remember({"kind": "task", "text": task, "answer": answer}, pending)
+        cancelled = outcome.status == "unknown" and outcome.reason == "cancelled"
+        self.remember({"kind": "cancelled" if cancelled else "task", "text": task,
+                       "answer": answer}, pending)
         return explain.outcome_reply(self, outcome)
 
     def plan(self, task: str, answer: str | None = None,

@@ -58,6 +58,9 @@ class _Done:
     program: str = ""
 
 
+_CHANGES_KB = ("learned", "forgotten", "undone", "switched")
+
+
 class KejiaApp(App[None]):
     """The KeJia Workbench over one session (see the module docstring)."""
 
@@ -225,6 +228,8 @@ class KejiaApp(App[None]):
         self.query_one("#dialogue", DialogueLog).add_reply(reply.kind, reply.text)
         if reply.kind == "error" and not self.query_one("#prompt", PromptInput).value:
             self.query_one("#error", ErrorLine).show(reply.text)  # until the next key; ↑ mends
+        if reply.kind in _CHANGES_KB:
+            self.query_one("#plan-view", PlanView).mark_stale()
         if reply.outcome is not None:
             self.query_one("#plan-view", PlanView).show(task, reply.outcome)
             if reply.kind == "plan":

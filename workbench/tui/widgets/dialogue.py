@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import time
 
+from rich.console import Group, RenderableType
 from rich.text import Text
 from textual.containers import VerticalScroll
 from textual.timer import Timer
 from textual.widgets import Static
 
 from kejia.workbench.tui.widgets._text import plain, printable
+from kejia.workbench.tui.widgets.prompt import with_caret
 
 # The badge colour of each kind of reply: green went through, yellow asks, red did not.
 KIND_STYLES = {
@@ -59,15 +61,24 @@ class DialogueLog(VerticalScroll):
     def add_reply(self, kind: str, text: str) -> None:
         """What the robot answered, after a badge with the kind of the reply."""
         self.turns.append((kind, text))
-        self._add(Text.assemble(badge(kind), " ", plain(shortened(text, 20 * SHOWN))), "reply",
-                  f"-{kind}")
+        text = shortened(text, 20 * SHOWN)
+        if kind == "error":  # the caret must stay under its word: cut, not wrapped
+            width = max(self.content_size.width - 2, 20)
+            self._add(Group(badge(kind), with_caret(printable(text), width, "bold red")),
+                      "reply", f"-{kind}")
+            return
+        self._add(Text.assemble(badge(kind), " ", plain(text)), "reply", f"-{kind}")
+
+    def on_resize(self) -> None:
+        """Keep the newest turn in view when the pane changes size (a resize, the error box)."""
+        self.call_after_refresh(self.scroll_end, animate=False)
 
     def add_note(self, text: str) -> None:
         """A line from the workbench itself (not the robot's)."""
         self.turns.append(("note", text))
         self._add(plain(text, "dim italic"), "note")
 
-    def _add(self, content: Text, *classes: str) -> None:
+    def _add(self, content: RenderableType, *classes: str) -> None:
         self.mount(Static(content, classes=" ".join(classes)))
         self.call_after_refresh(self.scroll_end, animate=False)
 

@@ -1,7 +1,8 @@
 """The plan pane: the last task's steps, and the state of the world at the selected step.
 
-Step 0 is the initial state. At each step the state lists the fluents that hold after it,
-those the step made true marked +, those it ended marked − at the bottom.
+Step 0 is the initial state. At each step the state lists what the step changed first
+(made true +, ended −), then the fluents that still hold. When the KB changes after a
+plan, the pane says the plan may be out of date.
 """
 
 from __future__ import annotations
@@ -19,16 +20,21 @@ from kejia.workbench.tui.widgets._text import plain, printable
 
 
 def state_text(state: Sequence[str], before: Sequence[str] | None) -> Text:
-    """The fluents of `state`, new ones (not in `before`) marked +, ended ones marked −."""
+    """The fluents of `state`: first the changes (new + and ended −), then the rest.
+
+    In a big world the step's few changes would be lost among dozens of unchanged facts.
+    """
     text = Text()
     previous = set(before) if before is not None else set(state)
     for fluent in state:
-        new = fluent not in previous
-        text.append("+ " if new else "  ", style="bold green" if new else "")
-        text.append(printable(fluent) + "\n", style="green" if new else "")
+        if fluent not in previous:
+            text.append("+ " + printable(fluent) + "\n", style="bold green")
     for fluent in before or ():
         if fluent not in state:
             text.append("− " + printable(fluent) + "\n", style="red")
+    for fluent in state:
+        if fluent in previous:
+            text.append("  " + printable(fluent) + "\n")
     text.rstrip()
     return text or Text("(nothing holds)", style="dim")
 
@@ -40,6 +46,7 @@ class PlanView(Vertical):
         super().__init__(**options)  # type: ignore[arg-type]
         self.outcome: Outcome | None = None
         self.states: list[tuple[str, ...]] = []
+        self._title = Text()
 
     def compose(self) -> ComposeResult:
         """A title line, the steps, the state."""
@@ -66,12 +73,14 @@ class PlanView(Vertical):
         if outcome is None or plan is None or outcome.status != "plan":
             why = (outcome.question or outcome.reason) if outcome else ""
             status = outcome.status if outcome else "no plan"
-            title.update(Text.assemble((f"{status}: ", "bold yellow"), plain(task, "italic"),
-                                       "\n", plain(why or "")))
+            self._title = Text.assemble((f"{status}: ", "bold yellow"), plain(task, "italic"),
+                                        "\n", plain(why or ""))
+            title.update(self._title)
             self.query_one("#plan-state", Static).update("")
             return
-        title.update(Text.assemble((f"Plan of {len(plan.steps)} steps", "bold"), "  ",
-                                   plain(task, "italic")))
+        self._title = Text.assemble((f"Plan of {len(plan.steps)} steps", "bold"), "  ",
+                                    plain(task, "italic"))
+        title.update(self._title)
         self.states = [plan.initial_state, *(step.state for step in plan.steps)]
         options = [Option(Text.assemble(("  0  ", "dim"), ("initial state", "italic")))]
         options += [Option(Text.assemble((f"{step.t:>3}  ", "dim"), plain(step.action, "bold")))
@@ -79,6 +88,14 @@ class PlanView(Vertical):
         steps.add_options(options)
         steps.highlighted = len(options) - 1
         self._show_state(len(options) - 1)
+
+    def mark_stale(self) -> None:
+        """Say that the KB changed since this plan was made (give the task again)."""
+        if self.outcome is None:
+            return
+        self.query_one("#plan-title", Static).update(Text.assemble(
+            self._title, ("\n(the knowledge changed since: give the task again for a new "
+                          "plan)", "italic yellow")))
 
     def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
         """Show the state at the highlighted step."""

@@ -142,12 +142,10 @@ class PromptInput(Input):
             self._show(self.history[self._index])
 
     def action_complete(self) -> None:
-        """Take the suggested word; with none, move to the next pane."""
+        """Take the suggested word; with none, stay (typing must not land in another pane)."""
         suggestion = self._suggestion
         if suggestion and self.cursor_at_end and len(suggestion) > len(self.value):
             self._show(suggestion)
-        else:
-            self.screen.focus_next()
 
 
 class ErrorLine(Widget):
@@ -173,21 +171,28 @@ class ErrorLine(Widget):
 
     def render(self) -> RenderableType:
         """The message; the sentence and its caret cut to the width, never wrapped."""
-        lines = self.message.splitlines()
-        width = max(self.content_size.width, 10)
-        caret = next((i for i, line in enumerate(lines) if i and _CARET.match(line)), None)
         style = "bold yellow" if self.incomplete else "bold red"
-        if caret is None:
-            return plain(self.message, style)
-        context, marks = _window(lines[caret - 1], lines[caret], width)
-        parts: list[RenderableType] = []
-        if caret > 1:
-            parts.append(plain("\n".join(lines[:caret - 1]), style))
-        parts.append(Text(context, no_wrap=True, overflow="crop"))
-        parts.append(Text(marks, style=style, no_wrap=True, overflow="crop"))
-        if lines[caret + 1:]:
-            parts.append(plain("\n".join(lines[caret + 1:]), "italic"))
-        return Group(*parts)
+        return with_caret(self.message, max(self.content_size.width, 10), style)
+
+
+def with_caret(message: str, width: int, style: str) -> RenderableType:
+    """An error message whose sentence and caret lines are cut alike to `width`, unwrapped.
+
+    Wrapped, the caret would no longer stand under the word it points at.
+    """
+    lines = message.splitlines()
+    caret = next((i for i, line in enumerate(lines) if i and _CARET.match(line)), None)
+    if caret is None:
+        return plain(message, style)
+    context, marks = _window(lines[caret - 1], lines[caret], width)
+    parts: list[RenderableType] = []
+    if caret > 1:
+        parts.append(plain("\n".join(lines[:caret - 1]), style))
+    parts.append(Text(context, no_wrap=True, overflow="crop"))
+    parts.append(Text(marks, style=style, no_wrap=True, overflow="crop"))
+    if lines[caret + 1:]:
+        parts.append(plain("\n".join(lines[caret + 1:]), "italic"))
+    return Group(*parts)
 
 
 def _window(context: str, marks: str, width: int) -> tuple[str, str]:
