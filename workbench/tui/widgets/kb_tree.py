@@ -21,7 +21,7 @@ from textual.message import Message
 from textual.widgets import Tree
 from textual.widgets.tree import TreeNode
 
-from kejia.kb.predicates import EndOf, Holds, Located
+from kejia.kb.predicates import EndOf, Hands, Holds, Located
 from kejia.kb.store import Entry, TaughtRule
 from kejia.kb.world import World
 from kejia.workbench.tui.widgets._text import plain, printable
@@ -173,7 +173,8 @@ def _places(world: World) -> dict[str, tuple[str, str]]:
         if isinstance(fact, Holds) and fact.time == 0:
             symbol = cast(clingo.Symbol, fact.fluent)
             arguments = symbol.arguments if symbol.type == clingo.SymbolType.Function else []
-            if len(arguments) == 2 and str(arguments[0]) in world.things:
+            if len(arguments) == 2 and (str(arguments[0]) in world.things
+                                        or str(arguments[0]) == ROBOT):
                 found[str(arguments[0])] = (symbol.name, str(arguments[1]))
         elif isinstance(fact, EndOf):
             found[str(fact.end)] = ("of", str(fact.board))
@@ -190,10 +191,14 @@ def _facts_of(world: World) -> dict[str, list[str]]:
     return lines
 
 
+ROBOT = "agent"  # the robot's name in the substrate: shown in its room like the things
+
+
 def _add_world(parent: TreeNode[Item], world: World) -> None:
     places = _places(world)
     inside: dict[str | None, list[str]] = {}
-    for thing in world.things:
+    things = [*world.things, *([ROBOT] if ROBOT in places else [])]
+    for thing in things:
         place = places.get(thing, ("", ""))[1]
         inside.setdefault(place if place in world.things and place != thing else None,
                           []).append(thing)
@@ -204,6 +209,9 @@ def _add_world(parent: TreeNode[Item], world: World) -> None:
         seen.add(thing)
         how = places.get(thing, ("", ""))[0]
         attributes = sorted(p for p, t in world.unary if t == thing and p != thing)
+        if thing == ROBOT:
+            hands = next((str(f.count) for f in world.facts if isinstance(f, Hands)), "?")
+            attributes = [f"the robot, {hands} hand{'s' * (hands != '1')}"]
         label = Text.assemble((f"{how} " if how in ("on", "in") else "", "dim"),
                               (printable(thing), "bold"),
                               ("  " + ", ".join(attributes), "dim"))
@@ -219,7 +227,7 @@ def _add_world(parent: TreeNode[Item], world: World) -> None:
 
     for thing in inside.get(None, []):
         add(parent, thing)
-    for thing in world.things:  # a cycle the file would not allow, shown all the same
+    for thing in things:  # a cycle the file would not allow, shown all the same
         if thing not in seen:
             add(parent, thing)
 
