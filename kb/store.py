@@ -154,6 +154,7 @@ class KnowledgeBase:
         self._lock = lock
         self.base_world = load_world(folder / WORLD)
         self._world: World | None = None
+        self._yaml: dict[int, tuple[Entry, str]] = {}  # id → (the entry, its YAML)
 
     # --- reading -----------------------------------------------------------------------
     def entry(self, ident: int) -> Entry:
@@ -243,16 +244,26 @@ class KnowledgeBase:
 
     # --- persistence -------------------------------------------------------------------
     def save(self) -> None:
-        """Write knowledge.yaml atomically."""
-        document = {"format_version": FORMAT_VERSION,
-                    "world": {"file": WORLD, "origin": self.origin},
-                    "next_id": self.next_id,
-                    "sentences": [e.to_json() for e in self.entries],
-                    "changes": [{"id": c.id, "before": c.before, "after": c.after}
-                                for c in self.changes]}
-        text = yaml.dump(document, Dumper=_Dumper, sort_keys=False, allow_unicode=True,
-                         width=100)
-        atomic.write_atomic(self.folder / KNOWLEDGE, _HEADER + text)
+        """Write knowledge.yaml atomically.
+
+        Entries never change in place (a change makes a new Entry), so each one's YAML is
+        made once and kept: saving a large KB costs the new entry, not all of them.
+        """
+        head = _dump({"format_version": FORMAT_VERSION,
+                      "world": {"file": WORLD, "origin": self.origin}, "next_id": self.next_id})
+        sentences = "".join(self._entry_yaml(e) for e in self.entries)
+        changes = "".join(f"- {{id: {c.id}, before: {c.before}, after: {c.after}}}\n"
+                          for c in self.changes)
+        atomic.write_atomic(self.folder / KNOWLEDGE, _HEADER + head
+                            + ("sentences:\n" + sentences if sentences else "sentences: []\n")
+                            + ("changes:\n" + changes if changes else "changes: []\n"))
+
+    def _entry_yaml(self, entry: Entry) -> str:
+        kept = self._yaml.get(entry.id)
+        if kept is None or kept[0] is not entry:
+            kept = (entry, _dump([entry.to_json()]))
+            self._yaml[entry.id] = kept
+        return kept[1]
 
     def history(self) -> list[dict[str, Any]]:
         """The history log, oldest first; a line torn by a crash is skipped."""
@@ -307,6 +318,10 @@ def _dialogue_state(data: Any) -> dict[str, Any]:
 
 class _Dumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):  # type: ignore[misc]
     """Safe YAML output."""
+
+
+def _dump(data: Any) -> str:
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=100)
 
 
 _CONSTANT = re.compile(r"\b[a-z][A-Za-z0-9_]*\b")
