@@ -16,7 +16,8 @@ from pathlib import Path
 from typing import Any
 
 from kejia.grammar.errors import KejiaError
-from kejia.workbench.session import open_session
+from kejia.kb.store import TaughtRule, open_kb
+from kejia.workbench.session import builtin_world, open_session
 
 KNOWLEDGE = (
     "An object will fall if it is on the sticking-out end of a board and there is nothing "
@@ -28,6 +29,7 @@ KNOWLEDGE = (
     "The door is not open.",
 )
 TARGETS = {"feedback": 0.05, "taught": 0.1}
+LARGE = 500  # sentences already in the KB for the second teaching figure
 
 
 def _percentile(values: list[float], share: float) -> float:
@@ -60,11 +62,34 @@ def bench_session(runs: int, rules: list[Path]) -> dict[str, Any]:
                     session.undo()
         finally:
             session.close()
+        large = _taught_into_large_kb(Path(folder) / "large", runs, rules)
     return {"runs": runs, "keystrokes": len(prefixes), "sentences": len(KNOWLEDGE),
+            "large_kb_sentences": LARGE, "large_taught_median_s": statistics.median(large),
             "feedback_median_s": statistics.median(feedback),
             "feedback_p95_s": _percentile(feedback, 0.95), "feedback_max_s": max(feedback),
             "taught_median_s": statistics.median(taught),
             "taught_p95_s": _percentile(taught, 0.95), "taught_max_s": max(taught)}
+
+
+def _taught_into_large_kb(folder: Path, runs: int, rules: list[Path]) -> list[float]:
+    """Teaching times into a KB that already holds LARGE sentences (stored facts)."""
+    kb = open_kb(folder, None, builtin_world())
+    for n in range(LARGE):
+        kb.add(f"Fact {n}.", "assertion/state", [TaughtRule(f"bench_fact({n}).", "bench", "")],
+               {})
+    kb.close()
+    session = open_session(folder, rules=rules)
+    times = []
+    try:
+        for _ in range(runs):
+            for sentence in KNOWLEDGE:
+                start = time.perf_counter()
+                session.say(sentence)
+                times.append(time.perf_counter() - start)
+                session.undo()
+    finally:
+        session.close()
+    return times
 
 
 def report(result: dict[str, Any]) -> tuple[str, bool]:
@@ -77,5 +102,7 @@ def report(result: dict[str, Any]) -> tuple[str, bool]:
             f"{result['keystrokes']} keystrokes × {result['runs']} runs; target < 50 ms\n"
             f"sentence taught into the KB (on disk): median {ms['taught_median_s']:.1f} ms, p95 "
             f"{ms['taught_p95_s']:.1f} ms, max {ms['taught_max_s']:.1f} ms over "
-            f"{result['sentences']} sentences × {result['runs']} runs; target < 100 ms")
+            f"{result['sentences']} sentences × {result['runs']} runs; target < 100 ms\n"
+            f"the same into a KB of {result['large_kb_sentences']} sentences: median "
+            f"{ms['large_taught_median_s']:.1f} ms")
     return text, ok

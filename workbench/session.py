@@ -94,6 +94,7 @@ class Session:
         self._planner: IncrementalPlanner | None = None
         self._cancelled = threading.Event()
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
+        self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
         self.hidden: int | None = None  # a sentence left out, to see what it changes
         self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
@@ -101,9 +102,17 @@ class Session:
     def items(self) -> list[tuple[Entry, snapshot.Knowledge]]:
         """The sentences in force, each with its rules and moves (cached until a change)."""
         if self._knowledge is None:
-            self._knowledge = [(e, snapshot.Knowledge(kb_taught.translation(e, self.kb),
-                                                      e.placements)) for e in self.kb.active]
+            self._knowledge = [(e, self._read(e)) for e in self.kb.active]
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
+
+    def _read(self, entry: Entry) -> snapshot.Knowledge:
+        """An entry's stored rules, parsed once (entries never change in place)."""
+        kept = self._parsed.get(entry.id)
+        if kept is None or kept[0] is not entry:
+            kept = (entry, snapshot.Knowledge(kb_taught.translation(entry, self.kb),
+                                              entry.placements))
+            self._parsed[entry.id] = kept
+        return kept[1]
 
     def knowledge(self) -> list[tuple[Entry, Translation]]:
         """The sentences in force with their translations."""
