@@ -313,6 +313,9 @@ def _dialogue_state(data: Any) -> dict[str, Any]:
         state["last"] = last
     if isinstance(pending, dict) and isinstance(pending.get("task"), str):
         state["pending"] = pending
+    said = data.get("said")
+    if isinstance(said, list):
+        state["said"] = [s for s in said if isinstance(s, str)]
     return state
 
 

@@ -479,3 +479,22 @@ def test_snapshot_the_kb_tree(sessions, tmp_path):
         snapshot(app, "kb_tree", tmp_path)
 
     run(app, body)
+
+
+def test_the_input_history_survives_a_restart(sessions):
+    first = sessions()
+    first.say(NORM)
+    first.say("Where is the red can?")
+    first.close()
+    app = app_on(sessions())
+
+    async def body(pilot: Pilot) -> None:
+        prompt = app.query_one("#prompt", PromptInput)
+        prompt.focus()
+        await pilot.pause()
+        await pilot.press("up")
+        assert prompt.value == "Where is the red can?"
+        await pilot.press("up")
+        assert prompt.value == NORM
+
+    run(app, body)

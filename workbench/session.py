@@ -37,6 +37,7 @@ POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "u
 NEGATIVE = ("refused", "clarify", "infeasible", "unknown", "unknown_referent", "nothing")
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
+SAID_KEPT = 100  # turns kept for the input history of the next session
 
 
 @dataclass
@@ -158,6 +159,7 @@ class Session:
             reply = self._turn(text)
         except KejiaError as error:
             reply = error_reply(text, error)
+        self._said(text)
         reply.said = text
         reply.time_s = time.perf_counter() - start
         return reply
@@ -268,8 +270,19 @@ class Session:
 
     def remember(self, last: dict[str, Any], pending: dict[str, Any] | None = None) -> None:
         """Save what the last turn was (for "Why?") and a question waiting for its answer."""
-        self.state = {"last": last, **({"pending": pending} if pending else {})}
+        self.state = {"last": last, **({"pending": pending} if pending else {}),
+                      "said": self.said}
         self.kb.write_dialogue(self.state)
+
+    @property
+    def said(self) -> list[str]:
+        """What was said in this KB's dialogue, oldest first (the last SAID_KEPT turns)."""
+        return list(self.state.get("said", []))
+
+    def _said(self, text: str) -> None:
+        if text.strip() and len(text) <= MAX_TEXT and self.said[-1:] != [text]:
+            self.state["said"] = (self.said + [text])[-SAID_KEPT:]
+            self.kb.write_dialogue(self.state)
 
 
 _ACTS = {"undo": lambda session, _text: teaching.undo(session),

@@ -124,6 +124,7 @@ class KejiaApp(App[None]):
         self.query_one("#kb-detail-box").border_title = "ASP"
         prompt = self.query_one("#prompt", PromptInput)
         prompt.cursor_blink = self.cursor_blink
+        prompt.history = self.session.said  # ↑ walks back into the last session too
         try:
             prompt.words.prefer(world_words(self.session.transformer.rules.lexicon,
                                             self.session.world()))
