@@ -313,6 +313,8 @@ def _dialogue_state(data: Any) -> dict[str, Any]:
         state["last"] = last
     if isinstance(pending, dict) and isinstance(pending.get("task"), str):
         state["pending"] = pending
+    if isinstance(data.get("context"), str):
+        state["context"] = data["context"]
     said = data.get("said")
     if isinstance(said, list):
         state["said"] = [s for s in said if isinstance(s, str)]

@@ -312,3 +312,25 @@ def test_a_cancelled_plan_is_said_so_and_why_does_not_plan_again(start) -> None:
     assert replies[0].kind == "unknown" and "ancelled" in replies[0].text
     why = session.say("Why?")
     assert why.kind == "explanation" and "You cancelled" in why.text and why.time_s < 1
+
+
+def test_a_pronoun_takes_its_meaning_from_the_turn_before(start) -> None:
+    session = start(EXAMPLES / "general_service")
+    session.say("There is a red cup on the counter.")
+    fetched = session.say("Bring it to me.")
+    assert fetched.text.startswith("(taking 'it' as the red cup)")
+    assert "pick_up(red_cup_1)" in actions(fetched)
+    session.say("Where is Jim?")
+    given = session.say("Bring him the green can.")
+    assert given.text.startswith("(taking 'him' as Jim)")
+    assert "pick_up(can2)" in actions(given)
+    taught = session.say("The red can is on the counter. It may not fall.")
+    assert [e.text for e in taught.entries] == ["The red can is on the counter.",
+                                                "The red can may not fall."]
+    again = session.say("Bring it to me.")  # the turn before, as understood
+    assert again.text.startswith("(taking 'it' as the red can)")
+
+
+def test_a_pronoun_with_nothing_before_it_stays_an_error(start) -> None:
+    reply = start().say("Bring it to me.")
+    assert reply.kind == "error" and "has nothing to refer to" in reply.text

@@ -13,9 +13,6 @@ from typing import Any
 from kejia.grammar.errors import KejiaError
 from kejia.workbench.exits import EXIT_OK
 
-_KNOWLEDGE_ONLY = ("teach takes knowledge: information, causal rules, norms (and "
-                   "\"Forget that …\", \"Undo.\"); for questions and tasks use kejia ask")
-
 
 def _session(arguments: argparse.Namespace) -> Any:
     from kejia.workbench.session import open_session
@@ -25,9 +22,6 @@ def _session(arguments: argparse.Namespace) -> Any:
 
 
 def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
-    from kejia.workbench.dialogue_acts import read_act
-    from kejia.workbench.session import error_reply, is_knowledge
-
     texts = [(t, "") for t in arguments.text] + _file_turns(getattr(arguments, "file", None))
     if not texts:
         raise KejiaError("say what to teach: kejia teach \"Nothing may fall.\" (or --file F)")
@@ -35,14 +29,7 @@ def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
     code = EXIT_OK
     try:
         for text, origin in texts:
-            try:
-                if knowledge_only and read_act(text).kind == "say" and not all(
-                        is_knowledge(d) for d in session.transformer.drs(text)):
-                    raise KejiaError(f"{text!r}: {_KNOWLEDGE_ONLY}")
-            except KejiaError as error:
-                reply = error_reply(text, error)
-            else:
-                reply = session.say(text)
+            reply = session.say(text, knowledge_only)
             if origin and reply.kind == "error":
                 reply.text = f"{origin}: {reply.text}"
             if arguments.json:

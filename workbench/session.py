@@ -28,7 +28,7 @@ from kejia.planner.referents import candidates
 from kejia.planner.request import Outcome, plan_request
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import DEFAULT_RULES, load_rules
-from kejia.workbench import answers, explain, teaching
+from kejia.workbench import anaphora, answers, explain, teaching
 from kejia.workbench.dialogue_acts import read_act
 
 # A turn's kind; the CLI's exit code follows from it.
@@ -37,6 +37,8 @@ POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "u
 NEGATIVE = ("refused", "clarify", "infeasible", "unknown", "unknown_referent", "nothing")
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
+KNOWLEDGE_ONLY = ("teach takes knowledge: information, causal rules, norms (and \"Forget "
+                  "that …\", \"Undo.\"); for questions and tasks use kejia ask")
 SAID_KEPT = 100  # turns kept for the input history of the next session
 
 
@@ -97,6 +99,7 @@ class Session:
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
         self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
         self.hidden: int | None = None  # a sentence left out, to see what it changes
+        self._knowledge_only = False
         self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
     # --- what the KB knows -------------------------------------------------------------
@@ -151,10 +154,14 @@ class Session:
         """Whether `text`, if it is no sentence, answers a question back ("the red one")."""
         return bool(self.state.get("pending")) and len(text.split()) <= ANSWER_WORDS
 
-    def say(self, text: str) -> Reply:
-        """Take one turn of the dialogue."""
+    def say(self, text: str, knowledge_only: bool = False) -> Reply:
+        """Take one turn of the dialogue.
+
+        With `knowledge_only` (``kejia teach``), questions and tasks are refused as bad input.
+        """
         start = time.perf_counter()
         self._cancelled.clear()
+        self._knowledge_only = knowledge_only
         try:
             reply = self._turn(text)
         except KejiaError as error:
@@ -183,16 +190,28 @@ class Session:
         act = read_act(text)
         if act.kind in _ACTS:
             return _ACTS[act.kind](self, act.text)
+        notes: list[str] = []
         try:
             structures = self.transformer.drs(text)
         except KejiaError as error:
             if self.awaits_answer(text):  # "the red one": an answer, not a sentence
                 return self._task(self.state["pending"]["task"], answer=text)
-            raise error from None
-        return self._sentences(structures)
+            resolved = anaphora.resolve(text, error, self.context, self.transformer.drs,
+                                        self.transformer.rules.lexicon)
+            if resolved is None:
+                raise error from None
+            _, structures, notes = resolved  # "Bring it to me.": it is the red cup
+        self.state["context"] = " ".join(d.text for d in structures)  # for the next 'it'
+        reply = self._sentences(structures)
+        if notes:
+            reply.text = " ".join(notes) + "\n" + reply.text
+        return reply
 
     def _sentences(self, structures: list[DRS]) -> Reply:
         """Each run of knowledge, each question and each run of commands, in the order said."""
+        if self._knowledge_only and not all(is_knowledge(d) for d in structures):
+            asked = next(d.text for d in structures if not is_knowledge(d))
+            raise KejiaError(f"{asked!r}: {KNOWLEDGE_ONLY}")
         replies: list[Reply] = []
         groups: list[tuple[str, list[DRS]]] = []
         for drs in structures:
@@ -271,8 +290,14 @@ class Session:
     def remember(self, last: dict[str, Any], pending: dict[str, Any] | None = None) -> None:
         """Save what the last turn was (for "Why?") and a question waiting for its answer."""
         self.state = {"last": last, **({"pending": pending} if pending else {}),
-                      "said": self.said}
+                      "said": self.said, "context": self.state.get("context")}
         self.kb.write_dialogue(self.state)
+
+    @property
+    def context(self) -> list[str]:
+        """Earlier turns a pronoun may refer back to: the last understood one first."""
+        last = self.state.get("context")
+        return [*self.said, *([last] if isinstance(last, str) else [])]
 
     @property
     def said(self) -> list[str]:
