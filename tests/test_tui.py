@@ -20,7 +20,7 @@ from textual.widgets import OptionList, TabbedContent
 
 from kejia.workbench.session import Reply, Session, open_session
 from kejia.workbench.tui import app as tui_app
-from kejia.workbench.tui.app import KejiaApp
+from kejia.workbench.tui.app import CHECK_PAUSE, KejiaApp
 from kejia.workbench.tui.screens.help import KEYS, HelpScreen
 from kejia.workbench.tui.widgets.asp_view import AspView
 from kejia.workbench.tui.widgets.drs_view import DrsView
@@ -83,7 +83,7 @@ async def type_in(pilot: Pilot, text: str, keys: bool = False) -> None:
     else:
         prompt.value = text
         prompt.cursor_position = len(text)
-    await pilot.pause()
+    await pilot.pause(CHECK_PAUSE + 0.05)  # the prompt is parsed once typing pauses
 
 
 async def say(pilot: Pilot, text: str, keys: bool = False) -> Reply:

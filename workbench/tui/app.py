@@ -19,6 +19,7 @@ from textual import work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.timer import Timer
 from textual.widgets import Footer, Header, Input, Static, TabbedContent, TabPane
 
 from kejia.grammar.drs import DRS
@@ -59,6 +60,7 @@ class _Done:
 
 
 _CHANGES_KB = ("learned", "forgotten", "undone", "switched")
+CHECK_PAUSE = 0.02  # seconds without a key before the prompt is parsed
 
 
 class KejiaApp(App[None]):
@@ -88,6 +90,7 @@ class KejiaApp(App[None]):
         self.idle.set()
         self.replies: list[Reply] = []
         self.finished = 0  # turns finished so far (tests wait on it)
+        self._check_timer: Timer | None = None
 
     # --- layout --------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -141,9 +144,20 @@ class KejiaApp(App[None]):
 
     # --- typing ----------------------------------------------------------------------------
     def on_input_changed(self, event: Input.Changed) -> None:
-        """Parse what is typed so far and show where it goes wrong."""
-        if event.input.id == "prompt":
+        """Parse what is typed so far (once typing pauses) and show where it goes wrong.
+
+        Keys that arrive faster than CHECK_PAUSE (a paste typed in key by key) are checked
+        once, at the end, so the prompt never lags behind a backlog of parses.
+        """
+        if event.input.id != "prompt":
+            return
+        if self._check_timer is not None:
+            self._check_timer.stop()
+        if not event.value.strip():  # nothing to parse: clear at once
             self._check(event.value)
+            return
+        self._check_timer = self.set_timer(
+            CHECK_PAUSE, lambda: self._check(self.query_one("#prompt", PromptInput).value))
 
     def _check(self, text: str) -> None:
         error_line = self.query_one("#error", ErrorLine)
