@@ -70,7 +70,8 @@ def goal_topics(rule: Rule) -> list[str]:
     """What a goal needs the substrate to offer.
 
     ``topic(C) :- …`` per ``told(P,C)`` (what to say), ``asked.`` to answer a question,
-    ``led.`` to guide or follow someone.
+    ``led.`` to guide or follow someone, ``recipient(P) :- …`` for whom a thing is brought
+    (the substrate prefers handing it to them).
     """
     static = [item for item in rule.body if _static(item)]
     result = []
@@ -82,6 +83,13 @@ def goal_topics(rule: Rule) -> list[str]:
                 body = _binding(static, set(variables(topic)))
                 if set(variables(topic)) <= set(variables(Rule(None, tuple(body)))):
                     result.append(str(Rule(Lit(Fn("topic", (topic,))), tuple(body))))
+            if isinstance(fluent, Fn) and fluent.name == "samelocation" \
+                    and len(item.atom.args) == 2 and str(item.atom.args[1]) == "lasttime":
+                # "Give Jim the can": Jim is whom to hand it to, not anyone near him.
+                whom = fluent.args[0]
+                body = _binding(static, set(variables(whom)))
+                if set(variables(whom)) <= set(variables(Rule(None, tuple(body)))):
+                    result.append(str(Rule(Lit(Fn("recipient", (whom,))), tuple(body))))
             if isinstance(fluent, Fn) and fluent.name == "answered":
                 result.append("asked.")
             if isinstance(fluent, Fn) and fluent.name == "accompanied":

@@ -334,3 +334,9 @@ def test_a_pronoun_takes_its_meaning_from_the_turn_before(start) -> None:
 def test_a_pronoun_with_nothing_before_it_stays_an_error(start) -> None:
     reply = start().say("Bring it to me.")
     assert reply.kind == "error" and "has nothing to refer to" in reply.text
+
+
+def test_a_thing_brought_to_someone_is_handed_to_them_not_to_whoever_is_near(start) -> None:
+    session = start(EXAMPLES / "general_service")
+    assert actions(session.say("Give Jim the green can."))[-1] == "hand_over(can2,jim)"
+    assert actions(session.say("Bring me the red can."))[-1] == "hand_over(can1,user)"

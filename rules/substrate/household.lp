@@ -111,10 +111,13 @@ holds(told(P,C),t)  :- holds(told(P,C),t-1).
 holds(answered(Q,P),t) :- holds(answered(Q,P),t-1).
 holds(accompanied(P),t) :- holds(accompanied(P),t-1).
 
-% Among the shortest plans, prefer putting things on surfaces to leaving them on the
-% floor or in someone's hands (the paper: give = "put down … at the location or hand
-% it over"); a low priority, so it never makes a plan longer.
-#minimize { 1@1,O,t : occurs(put_down(O),t) ; 1@1,O,P,t : occurs(hand_over(O,P),t) }.
+% Among the shortest plans, prefer putting things on surfaces, then handing them to
+% whom the task brings them (recipient/1, from the goal), then leaving them on the floor,
+% and last handing them to someone else (the paper: give = "put down … at the location
+% or hand it over"); a low priority, so it never makes a plan longer.
+#minimize { 2@1,O,t : occurs(put_down(O),t) ;
+            1@1,O,P,t : occurs(hand_over(O,P),t), recipient(P) ;
+            3@1,O,P,t : occurs(hand_over(O,P),t), not recipient(P) }.
 
 #program state(t).
 % An end of a board has room for one thing.
