@@ -61,9 +61,10 @@ def teach(session: Session, structures: Sequence[DRS]) -> Reply:
     session.changed()
     session.remember({"kind": "learned", "text": "; ".join(f"[{e.id}] {e.text}"
                                                          for e in entries)})
-    lines = [f"Learned [{e.id}] {e.text}" + "".join(
-        f"\n  {p.thing} {'is new, ' if p.sorts else 'is now '}{p.relation} {p.place}"
-        for p in e.placements) for e in entries]
+    lines = [f"Learned [{e.id}] {e.text}"
+             + "".join(f"\n    {r.asp}" for r in e.rules if not r.auxiliary)
+             + "".join(f"\n  {p.thing} {'is new, ' if p.sorts else 'is now '}{p.relation} "
+                       f"{p.place}" for p in e.placements) for e in entries]
     return _reply("learned", "\n".join(lines + notes), entries=entries,
                   translations=[i.translation for i in items])
 
