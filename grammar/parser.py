@@ -10,14 +10,21 @@ from __future__ import annotations
 
 import difflib
 import re
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from functools import cached_property
 from importlib import resources
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.lexer import PatternStr
 
-from kejia.grammar.errors import LsnlSyntaxError, RuleModuleError, UnknownWordError, caret
+from kejia.grammar.errors import (
+    KejiaError,
+    LsnlSyntaxError,
+    RuleModuleError,
+    UnknownWordError,
+    caret,
+)
 from kejia.grammar.lexicon import Lexicon
 
 MAX_TEXT = 10_000
@@ -212,6 +219,36 @@ class LsnlParser:
             raise error.with_context(text) from None
         except UnexpectedInput as error:
             raise self._explain(text, error) from None
+
+    def next_words(self, text: str) -> set[str] | None:
+        """The words the grammar lets come after `text` (None: `text` does not parse so far).
+
+        For completion as the user types: after "Nothing may" a verb ("fall"), not "for".
+        Words of several parts ("pick up") give their first part.
+        """
+        try:
+            interactive = self.lark.parse_interactive(text)
+            interactive.exhaust_lexer()
+            accepted = interactive.accepts()
+        except (UnexpectedInput, KejiaError):
+            return None
+        lexicon = self.lexicon
+        by_terminal: dict[str, Iterable[str]] = {
+            "VERB": lexicon.verbs, "PREP": lexicon.prepositions, "PRONOUN": lexicon.pronouns,
+            "NUMBER": lexicon.numbers,
+            "WORD": [*lexicon.nouns, *lexicon.plurals, *lexicon.adjectives, *lexicon.names]}
+        words: set[str] = set()
+        for name in accepted:
+            if name in by_terminal:
+                words |= {word.split()[0] for word in by_terminal[name]}
+                continue
+            try:
+                pattern = self.lark.get_terminal(name).pattern
+            except KeyError:
+                continue
+            if isinstance(pattern, PatternStr):  # a keyword: "the", "is", "don't"
+                words.add(pattern.value.lower())
+        return words
 
     def _explain(self, text: str, error: UnexpectedInput) -> LsnlSyntaxError:
         from kejia.grammar.mistakes import known_mistake

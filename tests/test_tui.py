@@ -349,6 +349,26 @@ def test_tab_takes_the_suggested_word_and_history_walks_back(sessions):
     run(app, body)
 
 
+def test_completion_offers_only_words_the_grammar_allows_there(sessions):
+    parser = sessions().transformer.rules.parser
+    after_may = parser.next_words("Nothing may ")
+    assert after_may is not None and "fall" in after_may and "for" not in after_may
+    assert "table" in (parser.next_words("Put the green can on the ") or set())
+    assert parser.next_words("Put teh ") is None  # not parsing so far: no grammar to ask
+
+
+def test_nothing_may_f_completes_to_fall(sessions):
+    app = app_on(sessions())
+
+    async def body(pilot: Pilot) -> None:
+        prompt = app.query_one("#prompt", PromptInput)
+        await type_in(pilot, "Nothing may f", keys=True)
+        await until(pilot, lambda: bool(prompt._suggestion))
+        assert prompt._suggestion == "Nothing may fall"
+
+    run(app, body)
+
+
 def test_tab_with_nothing_to_complete_keeps_typing_in_the_prompt(sessions):
     session = sessions()
     session.say(NORM)

@@ -101,7 +101,8 @@ class KejiaApp(App[None]):
                 yield DialogueLog(id="dialogue")
                 yield ErrorLine(id="error")
                 yield BusyLine(id="busy")
-                yield PromptInput(self.session.transformer.rules.lexicon.vocabulary(),
+                rules = self.session.transformer.rules
+                yield PromptInput(rules.lexicon.vocabulary(), rules.parser.next_words,
                                   placeholder="Teach, ask or give a task …  (F1: keys)",
                                   id="prompt")
             with TabbedContent(id="panes", initial="kb"):

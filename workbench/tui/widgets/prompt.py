@@ -1,14 +1,15 @@
 """The prompt: one line to say things to the robot, its history, word completion and errors.
 
 Completion offers the rest of the word under the cursor from the LSNL's vocabulary (the
-lexicon), shown dimmed after the cursor; Tab or → takes it. ↑ and ↓ walk through what was
+lexicon), among the words the grammar allows there ("Nothing may f" → "fall", not "for"),
+shown dimmed after the cursor; Tab or → takes it. ↑ and ↓ walk through what was
 said before. Under the prompt, the parse error of what is typed so far, with its caret.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 from rich.console import Group, RenderableType
 from rich.text import Text
@@ -74,9 +75,11 @@ class WordSuggester(Suggester):
     the shorter ones.
     """
 
-    def __init__(self, words: Iterable[str]) -> None:
+    def __init__(self, words: Iterable[str],
+                 next_words: Callable[[str], set[str] | None] | None = None) -> None:
         super().__init__(use_cache=False, case_sensitive=True)
         self.vocabulary = {w.lower() for w in words if w}
+        self.next_words = next_words  # what the grammar allows after a text, if known
         self.preferred: set[str] = set()
         self.words = self._ordered()
 
@@ -89,8 +92,13 @@ class WordSuggester(Suggester):
         return sorted(self.vocabulary, key=lambda w: (w not in self.preferred, len(w), w))
 
     async def get_suggestion(self, value: str) -> str | None:
-        """The value with its last word completed."""
-        return complete(value, self.words)
+        """The value with its last word completed, by a word the grammar allows there."""
+        match = _LAST_WORD.search(value)
+        allowed = (self.next_words(value[:match.start()])
+                   if match is not None and self.next_words is not None else None)
+        if allowed is None:  # the text before does not parse: any word of the lexicon
+            return complete(value, self.words)
+        return complete(value, [w for w in self.words if w in allowed])
 
 
 class PromptInput(Input):
@@ -102,8 +110,10 @@ class PromptInput(Input):
         Binding("tab", "complete", "Complete word", show=False),
     ]
 
-    def __init__(self, words: Iterable[str], **options: object) -> None:
-        self.words = WordSuggester(words)
+    def __init__(self, words: Iterable[str],
+                 next_words: Callable[[str], set[str] | None] | None = None,
+                 **options: object) -> None:
+        self.words = WordSuggester(words, next_words)
         super().__init__(suggester=self.words, **options)  # type: ignore[arg-type]
         self.history: list[str] = []
         self._index: int | None = None  # where in the history ↑/↓ are; None: the draft
