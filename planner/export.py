@@ -18,7 +18,7 @@ from clingo.ast import AST, ASTType
 
 from kejia.kb.world import World
 from kejia.planner import substrate
-from kejia.transform.engine import Translation
+from kejia.transform.engine import Translation, comment_text
 
 
 class _AtZero(ast.Transformer):
@@ -64,10 +64,10 @@ def export(world: World, knowledge: Sequence[tuple[str, Translation]], origin: s
            *_substrate_now(), ""]
     out.append("% --- taught sentences")
     for label, translation in knowledge:
-        out.append(f"% {_comment(label)}")
+        out.append(f"% {comment_text(label)}")
         for rule in translation.rules:
-            out.append(f"{rule.text}  % {_comment(rule.provenance.rule)} "
-                       f"({_comment(rule.provenance.source)})")
+            out.append(f"{rule.text}  % {comment_text(rule.provenance.rule)} "
+                       f"({comment_text(rule.provenance.source)})")
     text = "\n".join(out) + "\n"
     undefined = _undefined(text)
     if undefined:  # inputs of the substrate this world does not have (no doors, …)
@@ -93,7 +93,3 @@ def _undefined(text: str) -> list[tuple[str, int]]:
     control.add("base", [], text)
     control.ground([("base", [])])
     return sorted(found)
-
-
-def _comment(text: str) -> str:
-    return "".join(c if c.isprintable() else "?" for c in text)

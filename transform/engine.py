@@ -63,13 +63,13 @@ class Translation:
 
     def text(self) -> str:
         """The rules with provenance as % comments (the standalone text form)."""
-        lines = [f"% {_comment(self.drs.text)}"]
+        lines = [f"% {comment_text(self.drs.text)}"]
         current = None
         for rule in self.rules:
             origin = (rule.provenance.rule, rule.provenance.source)
             if origin != current:
-                lines.append(f"% {_comment(rule.provenance.rule)}  "
-                             f"{_comment(rule.provenance.source)}")
+                lines.append(f"% {comment_text(rule.provenance.rule)}  "
+                             f"{comment_text(rule.provenance.source)}")
                 current = origin
             lines.append(rule.text)
         return "\n".join(lines)
@@ -81,7 +81,7 @@ class Translation:
                 "rules": [{"asp": r.text, **r.provenance.to_json()} for r in self.rules]}
 
 
-def _comment(text: str) -> str:
+def comment_text(text: str) -> str:
     """Text safe inside a % comment: no line breaks or control characters.
 
     A folder name with a newline must not put a directive into a saved program.

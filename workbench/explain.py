@@ -12,15 +12,10 @@ from typing import TYPE_CHECKING, Any
 from kejia.planner.request import Outcome
 from kejia.planner.snapshot import Contradiction
 from kejia.transform.engine import Translation
+from kejia.workbench.reply import Reply
 
 if TYPE_CHECKING:
-    from kejia.workbench.session import Reply, Session
-
-
-def _reply(*args: Any, **kwargs: Any) -> Reply:
-    from kejia.workbench.session import Reply
-
-    return Reply(*args, **kwargs)
+    from kejia.workbench.session import Session
 
 
 def outcome_reply(session: Session, outcome: Outcome) -> Reply:
@@ -31,22 +26,22 @@ def outcome_reply(session: Session, outcome: Outcome) -> Reply:
         lines.append(f"Plan of {len(steps)} step{'s' * (len(steps) != 1)}:" if steps else
                      "Nothing to do: that holds already.")
         lines += [f"  {s.t}. {s.action}" for s in steps]
-        return _reply("plan", "\n".join(lines), outcome=outcome)
+        return Reply("plan", "\n".join(lines), outcome=outcome)
     if outcome.status == "clarify":
         text = outcome.question or "What do you mean?"
         if outcome.candidates:
             text += "\n(answer with words such as \"the red one\", or an id: " \
                     + ", ".join(outcome.candidates) + ")"
-        return _reply("clarify", text, outcome=outcome)
+        return Reply("clarify", text, outcome=outcome)
     if outcome.status == "infeasible":
         culprits = [_culprit(session, c) for c in outcome.culprits]
         outcome.culprits = culprits
         text = outcome.reason + "".join(f"\n  because of {c['sentence'] or c['fact']}  "
                                         f"({c['source']})" for c in culprits)
-        return _reply("infeasible", text, outcome=outcome, conflicts=culprits)
+        return Reply("infeasible", text, outcome=outcome, conflicts=culprits)
     kind = "error" if outcome.status == "error" else outcome.status
     text = outcome.reason[:1].upper() + outcome.reason[1:]
-    return _reply(kind, text + ("" if text.endswith((".", "?")) else "."), outcome=outcome)
+    return Reply(kind, text + ("" if text.endswith((".", "?")) else "."), outcome=outcome)
 
 
 def _culprit(session: Session, culprit: dict[str, Any]) -> dict[str, Any]:
@@ -78,7 +73,7 @@ def refusal(session: Session, new: list[Translation], conflict: Contradiction) -
         lines.append("  (it contradicts itself)")
     session.remember({"kind": "refused", "text": said or "that",
                       "because": "\n".join(lines[1:])})
-    return _reply("refused", "\n".join(lines), translations=new, conflicts=conflicts)
+    return Reply("refused", "\n".join(lines), translations=new, conflicts=conflicts)
 
 
 def why(session: Session) -> Reply:
@@ -90,16 +85,16 @@ def why(session: Session) -> Reply:
     if kind == "question":
         return _why_question(session, last["text"])
     if kind == "refused":
-        return _reply("explanation", f"I refused '{last['text']}' because it contradicts:\n"
+        return Reply("explanation", f"I refused '{last['text']}' because it contradicts:\n"
                       + last.get("because", ""))
     if kind == "learned":
-        return _reply("explanation", "Because you told me so: " + last.get("text", ""))
+        return Reply("explanation", "Because you told me so: " + last.get("text", ""))
     if kind == "cancelled":
-        return _reply("explanation", f"You cancelled '{last['text']}' before I found a plan; "
+        return Reply("explanation", f"You cancelled '{last['text']}' before I found a plan; "
                       "give the task again to plan it.")
     if kind == "changed":
-        return _reply("explanation", "Because you asked me to: " + last.get("text", ""))
-    return _reply("nothing", "There is nothing to explain yet: give me a task or ask a "
+        return Reply("explanation", "Because you asked me to: " + last.get("text", ""))
+    return Reply("nothing", "There is nothing to explain yet: give me a task or ask a "
                   "question, then ask \"Why?\".")
 
 
@@ -132,7 +127,7 @@ def _why_task(session: Session, task: str, answer: str | None) -> Reply:
         text += " needs none of the sentences you taught me."
     if facts:
         text += "\nand from the world:\n" + "\n".join(facts)
-    return _reply("explanation", text, outcome=outcome)
+    return Reply("explanation", text, outcome=outcome)
 
 
 def _why_question(session: Session, question: str) -> Reply:
@@ -150,7 +145,7 @@ def _why_question(session: Session, question: str) -> Reply:
     text = f"{first.text} "
     text += ("I know it from what you taught me:\n" + "\n".join(reasons) if reasons else
              f"I know it from the world ({session.kb.base_world.source}).")
-    return _reply("explanation", text, answers=first.answers)
+    return Reply("explanation", text, answers=first.answers)
 
 
 def _arguments(action: str) -> list[str]:

@@ -13,12 +13,11 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from kejia.grammar.drs import DRS, Task
-from kejia.grammar.errors import KejiaError, LsnlSyntaxError
+from kejia.grammar.errors import KejiaError
 from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import World
@@ -30,58 +29,13 @@ from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import DEFAULT_RULES, load_rules
 from kejia.workbench import anaphora, answers, explain, teaching
 from kejia.workbench.dialogue_acts import read_act
+from kejia.workbench.reply import Reply, error_reply
 
-# A turn's kind; the CLI's exit code follows from it.
-POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",
-            "switched")
-NEGATIVE = ("refused", "clarify", "infeasible", "unknown", "unknown_referent", "nothing")
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
 KNOWLEDGE_ONLY = ("teach takes knowledge: information, causal rules, norms (and \"Forget "
                   "that …\", \"Undo.\"); for questions and tasks use kejia ask")
 SAID_KEPT = 100  # turns kept for the input history of the next session
-
-
-@dataclass
-class Reply:
-    """What happened in one turn of the dialogue (JSON: ``to_json``)."""
-
-    kind: str
-    text: str
-    said: str = ""
-    entries: list[Entry] = field(default_factory=list)
-    translations: list[Translation] = field(default_factory=list)
-    outcome: Outcome | None = None
-    answers: list[str] = field(default_factory=list)
-    conflicts: list[dict[str, Any]] = field(default_factory=list)
-    error: dict[str, Any] | None = None
-    time_s: float = 0.0
-    negative: bool = False  # an answer that is "no" or "I do not know"
-
-    @property
-    def exit_code(self) -> int:
-        """0 for a positive result, 1 for a negative one, 2 for bad input."""
-        if self.kind in POSITIVE:
-            return 1 if self.negative else 0
-        return 1 if self.kind in NEGATIVE else 2
-
-    def to_json(self) -> dict[str, Any]:
-        """The turn as JSON (schema 1); a plan's fields as in ``kejia plan --json``."""
-        return {"schema": 1, "kind": self.kind, "text": self.text, "said": self.said,
-                "entries": [e.to_json() for e in self.entries],
-                "translations": [t.to_json() for t in self.translations],
-                "outcome": self.outcome.to_json() if self.outcome else None,
-                "answers": self.answers, "negative": self.negative,
-                "conflicts": self.conflicts, "error": self.error,
-                "time_s": round(self.time_s, 4)}
-
-
-def error_reply(said: str, error: KejiaError) -> Reply:
-    """A turn that could not be understood, with where it went wrong."""
-    detail: dict[str, Any] = {"message": str(error)}
-    if isinstance(error, LsnlSyntaxError):
-        detail.update(line=error.line, column=error.column)
-    return Reply("error", str(error), said, error=detail)
 
 
 class Session:

@@ -21,15 +21,10 @@ from kejia.planner.referents import candidates, claimed_places
 from kejia.transform.engine import Translation
 from kejia.workbench import explain
 from kejia.workbench.dialogue_acts import same_sentence
+from kejia.workbench.reply import Reply
 
 if TYPE_CHECKING:
-    from kejia.workbench.session import Reply, Session
-
-
-def _reply(*args: object, **kwargs: object) -> Reply:
-    from kejia.workbench.session import Reply
-
-    return Reply(*args, **kwargs)  # type: ignore[arg-type]
+    from kejia.workbench.session import Session
 
 
 def teach(session: Session, structures: Sequence[DRS]) -> Reply:
@@ -47,7 +42,7 @@ def teach(session: Session, structures: Sequence[DRS]) -> Reply:
     if len(switched_off) == len(fresh) == 1:  # said again: switch it back on
         return switch(session, switched_off[0][1].id, True)
     if not fresh:
-        return _reply("known", "I know that already: " + "; ".join(
+        return Reply("known", "I know that already: " + "; ".join(
             dict.fromkeys(f"[{e.id}] {e.text}" for e in known)), entries=known)
     items, notes = _translate(session, fresh)
     conflict = snapshot.contradiction(session.kb.base_world,
@@ -65,7 +60,7 @@ def teach(session: Session, structures: Sequence[DRS]) -> Reply:
              + "".join(f"\n    {r.asp}" for r in e.rules if not r.auxiliary)
              + "".join(f"\n  {p.thing} {'is new, ' if p.sorts else 'is now '}{p.relation} "
                        f"{p.place}" for p in e.placements) for e in entries]
-    return _reply("learned", "\n".join(lines + notes), entries=entries,
+    return Reply("learned", "\n".join(lines + notes), entries=entries,
                   translations=[i.translation for i in items])
 
 
@@ -164,13 +159,13 @@ def forget(session: Session, ident: int) -> Reply:
     """Forget a taught sentence (undo gives it back), if the rest still stands without it."""
     entry = session.kb.entry(ident)
     if entry.status == "forgotten":
-        return _reply("nothing", f"I have already forgotten [{ident}] {entry.text} "
+        return Reply("nothing", f"I have already forgotten [{ident}] {entry.text} "
                       "(\"Undo.\" brings back the last change).", entries=[entry])
     refused = _without(session, entry, "forget")
     if refused is not None:
         return refused
     entry = session.kb.set_status(ident, "forgotten", "forget")
-    return _changed(session, _reply("forgotten", f"Forgot [{entry.id}] {entry.text}",
+    return _changed(session, Reply("forgotten", f"Forgot [{entry.id}] {entry.text}",
                                     entries=[entry]))
 
 
@@ -188,7 +183,7 @@ def switch(session: Session, ident: int, on: bool) -> Reply:
         if refused is not None:
             return refused
     entry = session.kb.set_status(ident, "active" if on else "off", "on" if on else "off")
-    return _changed(session, _reply("switched", f"[{entry.id}] {entry.text} is now "
+    return _changed(session, Reply("switched", f"[{entry.id}] {entry.text} is now "
                                     + ("in force." if on else "switched off."),
                                     entries=[entry]))
 
@@ -214,7 +209,7 @@ def forget_sentence(session: Session, sentence: str) -> Reply:
         if gone:
             return forget(session, gone[-1].id)
         taught = "; ".join(f"[{e.id}] {e.text}" for e in session.kb.shown) or "nothing yet"
-        return _reply("nothing", f"I was not told that {sentence[:1].lower()}"
+        return Reply("nothing", f"I was not told that {sentence[:1].lower()}"
                       f"{sentence[1:].rstrip('.')}. Taught: {taught}")
     return forget(session, match.id)
 
@@ -223,7 +218,7 @@ def forget_last(session: Session) -> Reply:
     """Forget the sentence taught last that is still in force."""
     active = session.kb.active
     if not active:
-        return _reply("nothing", "There is nothing to forget: nothing taught is in force.")
+        return Reply("nothing", "There is nothing to forget: nothing taught is in force.")
     return forget(session, max(active, key=lambda e: e.id).id)
 
 
@@ -231,7 +226,7 @@ def undo(session: Session) -> Reply:
     """Take back the last change to the KB (it gives back a state the KB had before)."""
     undone = session.kb.undo()
     if undone is None:
-        return _reply("nothing", "There is nothing to undo.")
+        return Reply("nothing", "There is nothing to undo.")
     change, entry = undone
     if change.before == "new":
         text = f"Took back [{entry.id}] {entry.text}"
@@ -239,7 +234,7 @@ def undo(session: Session) -> Reply:
         text = f"[{entry.id}] {entry.text} is in force again."
     else:
         text = f"[{entry.id}] {entry.text} is {entry.status} again."
-    return _changed(session, _reply("undone", text, entries=[entry]))
+    return _changed(session, Reply("undone", text, entries=[entry]))
 
 
 def _changed(session: Session, reply: Reply) -> Reply:
