@@ -11,7 +11,7 @@ from pathlib import Path
 
 from kejia.kb.atomic import TEMP_SUFFIX
 from kejia.kb.store import TaughtRule, open_kb
-from kejia.workbench.session import builtin_world
+from kejia.workbench.dialogue.session import builtin_world
 
 # Teaches sentence after sentence as fast as it can, saying "taught N" once each is saved,
 # and "saving" at each fsync (then pausing a little), so the parent can kill it mid-save.
@@ -25,7 +25,7 @@ def fsync(fd):
     real_fsync(fd)
 os.fsync = fsync
 from kejia.kb.store import TaughtRule, open_kb
-from kejia.workbench.session import builtin_world
+from kejia.workbench.dialogue.session import builtin_world
 kb = open_kb(Path(sys.argv[1]), None, builtin_world())
 print("open", flush=True)
 while True:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from kejia.planner.scenarios import differences, load_scenario, run_case
+from kejia.workbench.runners.scenarios import differences, load_scenario, run_case
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 SCENARIOS = [(folder, case) for folder in sorted(EXAMPLES.iterdir())
@@ -34,7 +34,7 @@ DIALOGUES = [folder for folder in sorted(EXAMPLES.iterdir())
 
 @pytest.mark.parametrize("folder", DIALOGUES, ids=[f.name for f in DIALOGUES])
 def test_example_dialogue(transformer, folder):
-    from kejia.workbench.dialogue_scenarios import differences, load_dialogue, run_dialogue
+    from kejia.workbench.runners.dialogues import differences, load_dialogue, run_dialogue
 
     world_file, turns = load_dialogue(folder)
     problems = [f"{turn.source}: {problem}" for turn, reply in

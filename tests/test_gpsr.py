@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from kejia.workbench.bench import bench_gpsr, gpsr_commands
+from kejia.workbench.bench.suites import bench_gpsr, gpsr_commands
 
 GPSR = Path(__file__).resolve().parent.parent.parent / "shared" / "gpsr"
 

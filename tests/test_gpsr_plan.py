@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from kejia.kb.world import load_world
-from kejia.workbench import gpsr_plan
+from kejia.workbench.bench import gpsr_plan
 
 ROOT = Path(__file__).resolve().parent.parent
 GPSR = ROOT.parent / "shared" / "gpsr"

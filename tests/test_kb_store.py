@@ -13,7 +13,7 @@ import pytest
 
 from kejia.kb.atomic import TEMP_SUFFIX, write_atomic
 from kejia.kb.store import KnowledgeBaseError, open_kb
-from kejia.workbench.session import builtin_world
+from kejia.workbench.dialogue.session import builtin_world
 
 RULE = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
         "on the other end of the board.")

@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from kejia.kb.world import load_world
-from kejia.planner.request import plan_request
 from kejia.workbench.cli import main
+from kejia.workbench.dialogue.request import plan_request
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 SERVICE = EXAMPLES / "general_service"

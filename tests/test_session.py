@@ -8,7 +8,7 @@ import pytest
 
 from kejia.kb.store import open_kb
 from kejia.transform.engine import Transformer
-from kejia.workbench.session import Session, builtin_world
+from kejia.workbench.dialogue.session import Session, builtin_world
 
 RULE = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
         "on the other end of the board.")

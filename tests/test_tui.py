@@ -18,7 +18,7 @@ import pytest
 from textual.pilot import Pilot
 from textual.widgets import OptionList, TabbedContent
 
-from kejia.workbench.session import Reply, Session, open_session
+from kejia.workbench.dialogue.session import Reply, Session, open_session
 from kejia.workbench.tui import app as tui_app
 from kejia.workbench.tui.app import CHECK_PAUSE, KejiaApp
 from kejia.workbench.tui.screens.help import KEYS, HelpScreen

@@ -161,7 +161,7 @@ def run_demo(arguments: argparse.Namespace) -> int:
 
 def run_test(arguments: argparse.Namespace) -> int:
     """Run the golden suites (tests/golden by default), optionally updating failed cases."""
-    from kejia.workbench.golden_report import run_golden
+    from kejia.workbench.runners.golden_report import run_golden
 
     paths = arguments.paths or [Path("tests/golden")]
     return run_golden(paths, arguments.rules, update=arguments.update, quiet=arguments.quiet)
@@ -169,7 +169,7 @@ def run_test(arguments: argparse.Namespace) -> int:
 
 def run_bench(arguments: argparse.Namespace) -> int:
     """Run the benchmark named on the command line."""
-    from kejia.workbench import bench
+    from kejia.workbench.bench import suites as bench
 
     return bench.run(arguments)
 
@@ -181,7 +181,7 @@ def run_plan(arguments: argparse.Namespace) -> int:
     plan within the horizon; 2 for bad input.
     """
     from kejia.kb.world import load_world
-    from kejia.planner.request import plan_request
+    from kejia.workbench.dialogue.request import plan_request
 
     if not 0 <= arguments.max_steps <= 200:
         raise KejiaError("--max-steps is a whole number from 0 to 200")
@@ -232,7 +232,7 @@ def run_world(arguments: argparse.Namespace) -> int:
 
 def run_run(arguments: argparse.Namespace) -> int:
     """Run an example's scenario and dialogue: each outcome, and whether it is as expected."""
-    from kejia.workbench.dialogue_scenarios import DIALOGUE
+    from kejia.workbench.runners.dialogues import DIALOGUE
 
     folder = arguments.folder
     has_scenario = (folder / "scenario.yaml").is_file()
@@ -252,7 +252,7 @@ def run_run(arguments: argparse.Namespace) -> int:
 
 
 def _run_scenario(transformer: Transformer, folder: Path) -> tuple[int, int]:
-    from kejia.planner.scenarios import differences, load_scenario, run_case
+    from kejia.workbench.runners.scenarios import differences, load_scenario, run_case
 
     world_file, cases = load_scenario(folder)
     failed = 0
@@ -272,7 +272,7 @@ def _run_scenario(transformer: Transformer, folder: Path) -> tuple[int, int]:
 
 
 def _run_dialogue(transformer: Transformer, folder: Path) -> tuple[int, int]:
-    from kejia.workbench.dialogue_scenarios import differences, load_dialogue, run_dialogue
+    from kejia.workbench.runners.dialogues import differences, load_dialogue, run_dialogue
 
     world_file, turns = load_dialogue(folder)
     print(f"dialogue ({folder / 'dialogue.yaml'}):")

@@ -15,7 +15,7 @@ from kejia.workbench.exits import EXIT_OK
 
 
 def _session(arguments: argparse.Namespace) -> Any:
-    from kejia.workbench.session import open_session
+    from kejia.workbench.dialogue.session import open_session
 
     return open_session(arguments.kb, getattr(arguments, "world", None), arguments.rules,
                         getattr(arguments, "max_steps", 30), getattr(arguments, "time_limit", 10))
@@ -117,7 +117,7 @@ def _which(session: Any, arguments: argparse.Namespace) -> int:
                          "(kejia kb show lists them)")
     if what.isascii() and what.isdigit():
         return int(what)
-    from kejia.workbench.dialogue_acts import same_sentence
+    from kejia.workbench.dialogue.dialogue_acts import same_sentence
 
     for entry in session.kb.shown:
         if same_sentence(entry.text, what):

@@ -26,8 +26,8 @@ from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import Entry
 from kejia.kb.world import World
+from kejia.workbench.dialogue.session import Reply, Session
 from kejia.workbench.render import asp_syntax
-from kejia.workbench.session import Reply, Session
 from kejia.workbench.tui.screens.help import HelpScreen
 from kejia.workbench.tui.widgets._text import plain, printable
 from kejia.workbench.tui.widgets.asp_view import AspView

@@ -15,7 +15,7 @@ from textual.containers import Vertical, VerticalScroll
 from textual.widgets import OptionList, Static
 from textual.widgets.option_list import Option
 
-from kejia.planner.request import Outcome
+from kejia.workbench.dialogue.request import Outcome
 from kejia.workbench.tui.widgets._text import plain, printable
 
 

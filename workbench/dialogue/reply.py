@@ -11,8 +11,8 @@ from typing import Any
 
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError
 from kejia.kb.store import Entry
-from kejia.planner.request import Outcome
 from kejia.transform.engine import Translation
+from kejia.workbench.dialogue.request import Outcome
 
 # A turn's kind; the CLI's exit code follows from it.
 POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",

@@ -17,7 +17,7 @@ from typing import Any
 
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import TaughtRule, open_kb
-from kejia.workbench.session import builtin_world, open_session
+from kejia.workbench.dialogue.session import builtin_world, open_session
 
 KNOWLEDGE = (
     "An object will fall if it is on the sticking-out end of a board and there is nothing "

@@ -24,7 +24,7 @@ from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import open_kb
 from kejia.transform.engine import Transformer
-from kejia.workbench.session import Reply, Session, builtin_world
+from kejia.workbench.dialogue.session import Reply, Session, builtin_world
 
 DIALOGUE = "dialogue.yaml"
 _EXPECT = ("kind", "actions", "text", "conflicts")

@@ -117,7 +117,7 @@ def bench_cli(runs: int) -> dict[str, Any]:
 
 def bench_plan(transformer: Transformer, runs: int) -> dict[str, Any]:
     """Median time of each example case, from sentences to outcome (teach, ground, solve)."""
-    from kejia.planner.scenarios import load_scenario, run_case
+    from kejia.workbench.runners.scenarios import load_scenario, run_case
 
     examples = Path("examples")
     if not examples.is_dir():
@@ -153,7 +153,7 @@ def run(arguments: argparse.Namespace) -> int:
                      f"target < {TARGETS['plan'] * 1000:.0f} ms each")
         return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "session":
-        from kejia.workbench.bench_session import bench_session, report
+        from kejia.workbench.bench.session import bench_session, report
 
         result = bench_session(arguments.runs, arguments.rules)
         return _report(arguments, result, *report(result))
@@ -167,7 +167,7 @@ def run(arguments: argparse.Namespace) -> int:
     transformer = Transformer(load_rules(arguments.rules))
     folder = find_gpsr(arguments.gpsr)
     if arguments.what == "gpsr-plan":
-        from kejia.workbench import gpsr_plan
+        from kejia.workbench.bench import gpsr_plan
 
         result = gpsr_plan.run(_need(folder), transformer, GPSR_SEEDS, GPSR_PER_SEED)
         ok = result["share"] >= TARGETS["gpsr-plan"]
@@ -177,7 +177,7 @@ def run(arguments: argparse.Namespace) -> int:
         lines += [f"  FAIL {f['command']}: {f['problem']}" for f in result["failures"]]
         return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "gpsr-dialogue":
-        from kejia.workbench import gpsr_plan
+        from kejia.workbench.bench import gpsr_plan
 
         result = gpsr_plan.dialogue(_need(folder), transformer, GPSR_SEEDS, GPSR_PER_SEED)
         lines = []

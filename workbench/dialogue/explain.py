@@ -9,13 +9,13 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from kejia.planner.request import Outcome
-from kejia.planner.snapshot import Contradiction
 from kejia.transform.engine import Translation
-from kejia.workbench.reply import Reply
+from kejia.workbench.dialogue.reply import Reply
+from kejia.workbench.dialogue.request import Outcome
+from kejia.workbench.dialogue.snapshot import Contradiction
 
 if TYPE_CHECKING:
-    from kejia.workbench.session import Session
+    from kejia.workbench.dialogue.session import Session
 
 
 def outcome_reply(session: Session, outcome: Outcome) -> Reply:

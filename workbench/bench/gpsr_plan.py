@@ -17,8 +17,8 @@ from typing import Any
 
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import World, load_world
-from kejia.planner.request import plan_request
 from kejia.transform.engine import Transformer
+from kejia.workbench.dialogue.request import plan_request
 
 MANIPULATION = re.compile(r"\b(bring|give|deliver|put|place)\b", re.I)
 

@@ -16,8 +16,13 @@ from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.compose import compose
 from kejia.planner.incremental import IncrementalPlanner, PlanResult
-from kejia.planner.referents import answer_matches, find_references, question, said_places
 from kejia.transform.engine import Transformer, Translation
+from kejia.workbench.dialogue.referents import (
+    answer_matches,
+    find_references,
+    question,
+    said_places,
+)
 
 
 class _References:

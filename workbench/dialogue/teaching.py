@@ -16,15 +16,14 @@ from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, Placement
 from kejia.kb.world import World
-from kejia.planner import snapshot
-from kejia.planner.referents import candidates, claimed_places
 from kejia.transform.engine import Translation
-from kejia.workbench import explain
-from kejia.workbench.dialogue_acts import same_sentence
-from kejia.workbench.reply import Reply
+from kejia.workbench.dialogue import explain, snapshot
+from kejia.workbench.dialogue.dialogue_acts import same_sentence
+from kejia.workbench.dialogue.referents import candidates, claimed_places
+from kejia.workbench.dialogue.reply import Reply
 
 if TYPE_CHECKING:
-    from kejia.workbench.session import Session
+    from kejia.workbench.dialogue.session import Session
 
 
 def teach(session: Session, structures: Sequence[DRS]) -> Reply:

@@ -21,15 +21,14 @@ from kejia.grammar.errors import KejiaError
 from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import World
-from kejia.planner import snapshot
 from kejia.planner.incremental import IncrementalPlanner
-from kejia.planner.referents import candidates
-from kejia.planner.request import Outcome, plan_request
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import DEFAULT_RULES, load_rules
-from kejia.workbench import anaphora, answers, explain, teaching
-from kejia.workbench.dialogue_acts import read_act
-from kejia.workbench.reply import Reply, error_reply
+from kejia.workbench.dialogue import anaphora, answers, explain, snapshot, teaching
+from kejia.workbench.dialogue.dialogue_acts import read_act
+from kejia.workbench.dialogue.referents import candidates
+from kejia.workbench.dialogue.reply import Reply, error_reply
+from kejia.workbench.dialogue.request import Outcome, plan_request
 
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back

@@ -20,8 +20,8 @@ from typing import Any
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import load_world
-from kejia.planner.request import Outcome, plan_request
 from kejia.transform.engine import Transformer
+from kejia.workbench.dialogue.request import Outcome, plan_request
 
 _EXPECT = ("status", "actions", "actions_include", "length", "reason", "question")
 
