@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, Literal
 
 from kejia.grammar._yaml import LineDict, LineList
 from kejia.grammar.errors import RuleModuleError
@@ -71,15 +71,30 @@ class Preposition:
     source: str
 
 
+# What an anaphoric pronoun agrees with: one thing (it), one person (him, her: maybe with
+# a gender), or the things last named together (them).
+Anaphor = Literal["thing", "person", "things"]
+
+
 @dataclass(frozen=True)
 class Pronoun:
-    """A pronoun: a fixed term (me → user) or an anaphor resolved in the sentence."""
+    """A pronoun: a fixed term (me → user) or an anaphor, resolved by its agreement."""
 
     word: str
     source: str
     term: str | None = None
-    anaphor: str | None = None
+    anaphor: Anaphor | None = None
     gender: str | None = None
+
+    @property
+    def person(self) -> bool:
+        """Whether it refers to a person (him, her), not a thing."""
+        return self.anaphor == "person"
+
+    @property
+    def plural(self) -> bool:
+        """Whether it refers to several things named together (them)."""
+        return self.anaphor == "things"
 
 
 @dataclass(frozen=True)

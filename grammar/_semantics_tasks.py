@@ -1,0 +1,211 @@
+"""Tasks: a command's verb sense, chosen by the frame its phrases fill, and its roles.
+
+Methods named as the rules of ``lsnl.lark``: `Tasks.commands`, ``command`` (with its
+``prohibition``) and ``relative`` ("Francis which is in the bedroom"). The verb frames
+are lexicon data (``rules/lexicon/verbs.yaml``); a phrase no frame slot takes says where
+the thing before it is.
+"""
+
+from __future__ import annotations
+
+from lark import Token, Tree
+
+from kejia.grammar._semantics_boxes import Mention, as_tree, has_child, position, tokens_of
+from kejia.grammar._semantics_clauses import Sentence
+from kejia.grammar._semantics_nouns import NP_RULES, NounPhrases
+from kejia.grammar.drs import Atom
+from kejia.grammar.drs import Task as TaskCondition
+from kejia.grammar.errors import KindMismatchError, MissingRoleError, caret
+from kejia.grammar.lexicon import Sense, Verb
+
+# A prepositional phrase built: (preposition, its landmark referents), and its tree.
+Phrase = tuple[tuple[str, list[str]], Tree]
+Roles = tuple[tuple[str, tuple[str, ...]], ...]
+
+
+class Tasks(NounPhrases):
+    """Builds the tasks of a command sentence, one per verb."""
+
+    def commands(self, node: Tree) -> Sentence:
+        """Build each command with the noun phrases coordinated to it (``and …``)."""
+        groups: list[tuple[Tree, list[Tree]]] = []
+        for child in node.children:
+            if child.data == "command":
+                groups.append((child, []))
+            else:
+                groups[-1][1].append(child)
+        for command, extra in groups:
+            self.command(command, extra)
+        return "command", "task", None
+
+    def command(self, node: Tree, coordinated: list[Tree]) -> None:
+        """Build a task: the verb sense whose frame the command's phrases fill."""
+        self.clause_start = len(self.order)
+        negated = has_child(node.children, "prohibition")
+        verb_token = next(c for c in tokens_of(node.children, strict=False) if c.type == "VERB")
+        verb = self.lexicon.verbs[verb_token.value]
+        mentions: list[Mention] = []
+        phrases: list[Phrase] = []
+        preceding: dict[int, list[str]] = {}  # phrase index → the NP just before it
+        last: list[str] = []
+        for child in node.children:
+            if isinstance(child, Tree) and child.data in NP_RULES:
+                mentions.append(self.noun_phrase(child, core=True))
+                last = mentions[-1].names
+            elif isinstance(child, Tree) and child.data == "pp":
+                preceding[len(phrases)] = last
+                phrases.append((self.pp(child), child))
+                last = phrases[-1][0][1]
+            elif isinstance(child, Tree) and child.data == "relative":
+                self.relative(child, last)
+        if coordinated:
+            self.coordinate(verb, mentions, coordinated)
+        index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
+        self.check_kinds(verb, sense, roles, node)
+        for modifier in modifiers:
+            self.describe(preceding[phrases.index(modifier)], *modifier[0])
+        phrase = self.words_of(node)
+        self.add(TaskCondition(verb.lemma, index, roles, sense.source, negated, phrase))
+        theme = dict(roles).get("theme", ())
+        if theme and all(self.infos[n].core and not self.infos[n].term for n in theme):
+            self.previous_theme = theme
+
+    def relative(self, node: Tree, described: list[str]) -> None:
+        """``… which is in the bedroom``: where the thing just named is."""
+        if not described:
+            raise self.fail(node, "'which is …' needs a noun phrase before it")
+        prep, landmark = self.pp(as_tree(node.children[-1]))
+        self.describe(described, prep, landmark)
+
+    def coordinate(self, verb: Verb, mentions: list[Mention], coordinated: list[Tree]) -> None:
+        """Add the noun phrases after ``and`` to the last object: "the can and the cup"."""
+        if not mentions:
+            raise self.fail(coordinated[0], f"'{verb.lemma}' has no object to add this to")
+        self.siblings = set(mentions[-1].names)  # "the red can and the can": two cans
+        for extra in coordinated:
+            names = self.noun_phrase(extra, core=True).names
+            mentions[-1].names.extend(names)
+            self.siblings.update(names)
+        self.siblings = set()
+        self.groups.append(list(mentions[-1].names))
+
+    def choose_sense(
+        self, verb: Verb, token: Token, mentions: list[Mention], phrases: list[Phrase],
+    ) -> tuple[int, Sense, Roles, list[Phrase]]:
+        """The task sense whose frame the phrases fill, its roles and leftover phrases.
+
+        When several senses fit, the one that uses most phrases wins, then the one whose
+        phrases come first ("put the book in the box on the table": into the box, and the
+        box is on the table).
+        """
+        fits = []
+        for index, sense in enumerate(verb.senses):
+            slots = [slot for slot in sense.frame if not slot.prep]
+            if not sense.goals or len(slots) != len(mentions):
+                continue
+            unused = list(phrases)
+            roles: dict[str, tuple[str, ...]] = {
+                slot.role: tuple(m.names) for slot, m in zip(slots, mentions, strict=True)}
+            used = []
+            for slot in (s for s in sense.frame if s.prep):
+                match = next((p for p in unused if p[0][0] == slot.prep), None)
+                if match is None:
+                    break
+                used.append(phrases.index(match))
+                unused.remove(match)
+                roles[slot.role] = tuple(match[0][1])
+            else:
+                fits.append((sorted(used), index, sense, roles, unused))
+        if fits:
+            # Most phrases used, then the earliest ones, then the lexicon's order.
+            _, index, sense, roles, unused = min(fits, key=lambda f: (-len(f[0]), f[0], f[1]))
+            for role, words in sense.defaults:
+                if role not in roles:
+                    roles[role] = self.default_filler(words.split("|"))
+            return index, sense, tuple(roles.items()), unused
+        raise self.misfit(verb, token, mentions, phrases)
+
+    def misfit(self, verb: Verb, token: Token, mentions: list[Mention],
+               phrases: list[Phrase]) -> Exception:
+        """The error for a command no sense fits: a question back when one part is missing."""
+        missing = self.missing_role(verb, mentions, phrases)
+        if missing is not None:
+            error = MissingRoleError(
+                f"'{verb.lemma}' needs {missing[0]}: {missing[1]}", line=token.line or 0,
+                column=token.column or 0, width=len(token.value),
+                context=caret(self.text, token.line or 0, token.column or 0, len(token.value)),
+                hint="say it in the sentence, or answer the question")
+            error.question = missing[1]
+            return error
+        frames = "; ".join(
+            " ".join([verb.lemma, *(str(slot) for slot in s.frame)]) for s in verb.senses
+            if s.goals) or "none (it is not a task)"
+        return self.fail(token, f"'{verb.lemma}' does not fit here: {len(mentions)} object(s)"
+                         + (f" and {', '.join(p[0][0] for p in phrases)}" if phrases else ""),
+                         f"the lexicon gives: {frames}")
+
+    def check_kinds(self, verb: Verb, sense: Sense, roles: Roles, node: Tree) -> None:
+        """Refuse a term where a role needs a thing in the world, naming the mismatch.
+
+        "Find the waving": a gesture is no thing to find.
+        """
+        for role, names in roles:
+            kinds = sense.kinds_of(role)
+            for name in names:
+                info = self.infos[name]
+                if kinds and info.term and info.head not in self.lexicon.pronouns:
+                    noun = self.lexicon.nouns.get(info.head or "")
+                    what = (noun.term or "").split("(")[0] if noun else "a word"
+                    need = " or ".join({"object": "a thing", "person": "a person",
+                                        "place": "a place"}[k] for k in kinds)
+                    line, column, width = position(node)
+                    raise KindMismatchError(
+                        f"'{self.referent_index[name].phrase}' is a {what}, but "
+                        f"'{verb.lemma}' needs {need} as its {role}", line=line, column=column,
+                        width=width, context=caret(self.text, line, column, width))
+
+    def missing_role(self, verb: Verb, mentions: list[Mention],
+                     phrases: list[Phrase]) -> tuple[str, str] | None:
+        """(what is missing, the question to ask) when a sense would fit with one more part."""
+        given = {p[0][0] for p in phrases}
+        for sense in verb.senses:
+            objects = [slot for slot in sense.frame if not slot.prep]
+            preps = [slot for slot in sense.frame if slot.prep]
+            if not sense.goals or len(objects) < len(mentions):
+                continue
+            lacking = objects[len(mentions):] + [s for s in preps if s.prep not in given]
+            if len(lacking) == 1:
+                slot = lacking[0]
+                it = " it" if mentions else ""
+                ask = {"place": f"Where should I {verb.lemma}{it}?",
+                       "recipient": f"Who should I {verb.lemma} it to?",
+                       "theme": f"What should I {verb.lemma}?"}.get(slot.role, "")
+                needed = {"place": "a place", "recipient": "someone to give it to",
+                          "theme": "a thing"}.get(slot.role, slot.role)
+                return needed, ask or f"What is the {slot.role}?"
+        return None
+
+    def describe(self, described: list[str], prep: str, landmark: list[str]) -> None:
+        """A phrase the frame does not name says where the NP before it is, at time 0."""
+        for name in described:
+            target = self.attachment(name)
+            for place in landmark:
+                self.add(Atom("relation", prep, (target, place),
+                              self.lexicon.prepositions[prep].source))
+
+    def attachment(self, name: str) -> str:
+        """The referent a modifier attaches to, following term referents to what they are of."""
+        info = self.infos[name]
+        while info.term and info.of:
+            info = self.infos[info.of]
+        return info.name
+
+    def default_filler(self, choices: list[str]) -> tuple[str, ...]:
+        """A left-out role: "previous" is the theme of the task before, else a fixed word."""
+        for choice in choices:
+            if choice == "previous":
+                if self.previous_theme:
+                    return self.previous_theme
+                continue
+            return (self.fixed_referent(choice),)
+        return (self.fixed_referent(choices[-1]),)
