@@ -8,6 +8,7 @@ from clintest.quantifier import All, Exact
 from clintest.solver import Clingo
 from clintest.test import Assert
 
+from kejia.grammar.errors import SemanticError
 from kejia.transform.validation import Validator
 
 
@@ -109,3 +110,13 @@ def test_negative_if_clause_is_defeasible(asp):
 def test_task_programs_ground_and_solve_with_a_world(asp, sentence):
     program = asp(sentence) + "\nbook(b). jim(j). kitchen(k). cup(c). person(p). exit(e)."
     _check(program, Exact(0), Contains("goal"))  # no plan facts: the goal is unreachable
+
+
+@pytest.mark.parametrize("sentence", [
+    "The can will fall if nothing may fall.",
+    "If the can may not fall, the box will fall.",
+])
+def test_a_norm_under_if_is_refused_with_what_to_say_instead(transformer, sentence):
+    with pytest.raises(SemanticError) as caught:
+        transformer.drs(sentence)
+    assert "takes no 'if'" in str(caught.value) and "'Nothing may fall.'" in caught.value.hint

@@ -6,10 +6,21 @@
 # Sort 2 (verbs) lives in verbs.yaml. Sort 3 (if, not, nothing) is built into the
 # grammar and the transformation modules under rules/transform/.
 #
-# Keys: nouns.<word>: {sort, plural, of, term, person}; adjectives.<word>: {predicate,
-# fluent}; names.<Name>: {sort, gender}; prepositions.<word>: {fluent, locative};
-# pronouns.<word>: {term | anaphor: thing|person|things, gender}; numbers.<word>: N;
+# Keys: nouns.<word>: {sort, plural, of, term, person, gender}; adjectives.<word>:
+# {predicate, fluent}; names.<Name>: {sort, gender}; prepositions.<word>: {fluent,
+# locative}; pronouns.<word>: {term | anaphor, gender}; numbers.<word>: N;
 # quantifiers.<word>: {kind: none|any|some, person}.
+#
+# Pronouns are lexicon data only (here, or a --rules folder's module): the grammar, the
+# semantics and the dialogue all read them from the lexicon.
+# A pronoun has exactly one of
+#   term: T                 a fixed referent, the same in every sentence (me → user);
+#   anaphor: thing          one thing named before (it);
+#   anaphor: person         one person named before (him, her), of `gender` (male|female)
+#                           when given: 'him' never refers back to Lucy;
+#   anaphor: things         plural: the things last named together ("two cans", "X and Y").
+# The semantics resolves an anaphor within its sentence; the dialogue resolves a singular
+# one (thing, person) from the sentences or turns before.
 lexicon: 1
 
 nouns:

@@ -5,6 +5,10 @@ on the counter." followed by "Bring it to me." means the cup; the session finds 
 referent in the sentences before it in the same turn, else in the last turn that had
 one, and says the sentence again with its description ("Bring the red cup to me."), so
 what is taught or planned stands on its own. The reply says how the pronoun was taken.
+
+Which words are pronouns, and what each agrees with (a thing or a person, of a gender), is
+the lexicon's (``pronouns`` in ``rules/lexicon/core.yaml``); a plural one ('them') still
+refers within its sentence only.
 """
 
 from __future__ import annotations
@@ -13,14 +17,18 @@ from collections.abc import Callable
 
 from kejia.grammar.drs import DRS, Atom, Task
 from kejia.grammar.errors import KejiaError, SemanticError
-from kejia.grammar.lexicon import Lexicon
+from kejia.grammar.lexicon import Lexicon, Pronoun
 
-_PRONOUNS = {"it": False, "him": True, "her": True}  # pronoun → does it name a person?
 _UNRESOLVED = "has nothing to refer to before it"
+# Words outside the lexicon that begin a phrase naming no one thing ("some cans").
+_NOT_ONE = {"some", "all", "everything"}
 
 
-def unresolved_pronoun(text: str, error: KejiaError) -> tuple[int, str] | None:
-    """(offset, pronoun) when `error` is a pronoun with nothing before it in its sentence."""
+def unresolved_pronoun(text: str, error: KejiaError, lexicon: Lexicon) -> tuple[int, str] | None:
+    """(offset, pronoun) when `error` is a pronoun with nothing before it in its sentence.
+
+    Only a pronoun of the lexicon that refers to one thing or person qualifies.
+    """
     if not isinstance(error, SemanticError) or _UNRESOLVED not in error.reason:
         return None
     lines = text.splitlines() or [""]
@@ -28,39 +36,50 @@ def unresolved_pronoun(text: str, error: KejiaError) -> tuple[int, str] | None:
         return None
     offset = sum(len(line) + 1 for line in lines[:error.line - 1]) + error.column - 1
     word = text[offset:offset + max(error.width, 1)]
-    return (offset, word) if word.lower() in _PRONOUNS else None
+    pronoun = lexicon.pronouns.get(word.lower())
+    singular = pronoun is not None and pronoun.anaphor is not None and not pronoun.plural
+    return (offset, word) if singular else None
 
 
-def antecedent(structures: list[DRS], lexicon: Lexicon, person: bool) -> str | None:
-    """The description of what a pronoun means: the latest fitting referent, things first.
+def antecedent(structures: list[DRS], lexicon: Lexicon, pronoun: Pronoun) -> str | None:
+    """The description of what a pronoun means: the latest referent that agrees, things first.
 
-    What a task acts on or a sentence is about comes before the places it names.
+    It agrees as the lexicon says: a thing or a person, and the pronoun's gender where
+    both are known. What a task acts on or a sentence is about comes before the places
+    it names.
     """
     found = []
     for order, drs in enumerate(structures):
         landmarks = _landmarks(drs)
         for index, (name, referent) in enumerate(drs.referents.items()):
-            kind = _person(drs, name, lexicon)
+            kind = _agreement(drs, name, lexicon)
             phrase = referent.phrase
-            if kind is None or kind != person or phrase.split()[0].lower() in _COUNTED:
+            if kind is None or kind[0] != pronoun.person or _names_no_one(phrase, lexicon):
                 continue
+            if kind[1] not in (None, pronoun.gender):
+                continue  # "Where is Lucy?" … "Bring him the can": not Lucy
             found.append(((name not in landmarks, order, index), _definite(phrase)))
     return max(found)[1] if found else None
 
 
-_COUNTED = {"two", "three", "four", "five", "some", "all", "me", "you", "it", "him", "her",
-            "them", "everything", "anything", "nothing", "something"}
+def _names_no_one(phrase: str, lexicon: Lexicon) -> bool:
+    """Whether a phrase is no one thing to point back to: "two cans", "me", "nothing"."""
+    first = phrase.split()[0].lower()
+    count = int(first) if first.isdigit() else lexicon.numbers.get(first, 1)
+    return (count > 1 or first in lexicon.pronouns or first in lexicon.quantifiers
+            or first in _NOT_ONE)
 
 
-def _person(drs: DRS, name: str, lexicon: Lexicon) -> bool | None:
-    """Whether a referent is a person (None: neither thing nor person is known)."""
+def _agreement(drs: DRS, name: str, lexicon: Lexicon) -> tuple[bool, str | None] | None:
+    """Whether a referent is a person, and its gender (None: no noun or name says)."""
     for condition in drs.box.conditions:
         if isinstance(condition, Atom) and condition.args == (name,):
             if condition.kind == "name":
-                return True
+                entry = lexicon.names.get(condition.word)
+                return True, entry.gender if entry else None
             noun = lexicon.noun(condition.word) if condition.kind == "noun" else None
             if noun is not None:
-                return noun.person
+                return noun.person, noun.gender
     return None
 
 
@@ -88,7 +107,7 @@ def resolve(text: str, error: KejiaError, earlier: list[str],
     """
     notes: list[str] = []
     for _ in range(3):  # a few pronouns in one turn
-        found = unresolved_pronoun(text, error)
+        found = unresolved_pronoun(text, error, lexicon)
         if found is None:
             return None
         offset, pronoun = found
@@ -98,7 +117,7 @@ def resolve(text: str, error: KejiaError, earlier: list[str],
             or _last_parsed(earlier, parse)
         if previous is None:
             return None
-        phrase = antecedent(previous, lexicon, _PRONOUNS[pronoun.lower()])
+        phrase = antecedent(previous, lexicon, lexicon.pronouns[pronoun.lower()])
         if phrase is None:
             return None
         if offset == 0 or text[:offset].rstrip().endswith((".", "?", "!")):
