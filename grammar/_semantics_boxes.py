@@ -20,6 +20,8 @@ from kejia.grammar.errors import SemanticError, caret
 from kejia.grammar.lexicon import Lexicon
 
 MAX_REFERENTS = 60  # and a sentence must not make thousands of them by coordination
+# What a sentence method returns: the mood, the kind and the referent asked for (questions).
+Sentence = tuple[str, str, str | None]
 
 
 @dataclass

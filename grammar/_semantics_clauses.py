@@ -11,13 +11,10 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
-from kejia.grammar._semantics_boxes import Scope, as_token, has_child, tokens_of
+from kejia.grammar._semantics_boxes import Scope, Sentence, as_token, has_child, tokens_of
 from kejia.grammar._semantics_nouns import NP_RULES, NounPhrases
 from kejia.grammar.drs import Atom, Box, Happening, Implication, Negation
 from kejia.grammar.lexicon import Sense, Verb
-
-# A sentence's mood, its kind and the referent it asks for (questions only).
-Sentence = tuple[str, str, str | None]
 
 
 class Clauses(NounPhrases):

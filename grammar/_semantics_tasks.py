@@ -10,8 +10,14 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
-from kejia.grammar._semantics_boxes import Mention, as_tree, has_child, position, tokens_of
-from kejia.grammar._semantics_clauses import Sentence
+from kejia.grammar._semantics_boxes import (
+    Mention,
+    Sentence,
+    as_tree,
+    has_child,
+    position,
+    tokens_of,
+)
 from kejia.grammar._semantics_nouns import NP_RULES, NounPhrases
 from kejia.grammar.drs import Atom
 from kejia.grammar.drs import Task as TaskCondition

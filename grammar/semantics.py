@@ -31,11 +31,12 @@ from lark import Token, Tree
 from kejia.grammar._semantics_boxes import (
     MAX_REFERENTS,
     Mention,
+    Sentence,
     as_token,
     has_child,
     position,
 )
-from kejia.grammar._semantics_clauses import Clauses, Sentence
+from kejia.grammar._semantics_clauses import Clauses
 from kejia.grammar._semantics_nouns import MAX_COUNT
 from kejia.grammar._semantics_tasks import Tasks
 from kejia.grammar.drs import DRS, Atom
