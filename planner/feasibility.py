@@ -8,8 +8,7 @@ the taught sentences (prohibitions) responsible.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import replace
 
 import clingo
 
@@ -17,31 +16,11 @@ from kejia.grammar.drs import Task
 from kejia.kb.world import World
 from kejia.planner import substrate
 from kejia.planner.compose import goal_topics
+from kejia.planner.outcomes import Culprit, Infeasible
 from kejia.transform.engine import Translation
 from kejia.transform.terms import Cmp, Fn, Lit, Rule
 
 _GOAL = "kejia_goal_reachable"
-
-
-@dataclass(frozen=True)
-class Culprit:
-    """A sentence or a world fact that makes the task impossible."""
-
-    source: str
-    sentence: str | None = None
-    fact: str | None = None
-
-    def to_json(self) -> dict[str, Any]:
-        """The culprit as in the plan JSON's "culprits" list."""
-        return {"sentence": self.sentence, "source": self.source, "fact": self.fact}
-
-
-@dataclass
-class Infeasibility:
-    """Why a task cannot be done at all."""
-
-    reason: str
-    culprits: list[Culprit] = field(default_factory=list)
 
 
 def _relaxed_goal(rule: Rule) -> Rule | None:
@@ -72,8 +51,8 @@ def _forbidden(rule: Rule) -> Rule | None:
 
 
 def check(world: World, taught: list[Translation], task: list[Translation]
-          ) -> Infeasibility | None:
-    """An Infeasibility when the task's goal is out of reach even in the relaxation.
+          ) -> Infeasible | None:
+    """An Infeasible outcome when the task's goal is out of reach even in the relaxation.
 
     The taught sentences responsible are a minimal core, found by deletion: each is one
     without which the task would no longer be provably impossible.
@@ -86,13 +65,12 @@ def check(world: World, taught: list[Translation], task: list[Translation]
         if _check(world, [t for t in needed if t is not sentence], task) is not None:
             needed.remove(sentence)  # still impossible without it: not a culprit
     known = {c.sentence for c in found.culprits if c.sentence}
-    found.culprits += [Culprit("--teach", sentence=t.drs.text) for t in needed
-                       if t.drs.text not in known]
-    return found
+    return replace(found, culprits=found.culprits + tuple(
+        Culprit("--teach", sentence=t.drs.text) for t in needed if t.drs.text not in known))
 
 
 def _check(world: World, taught: list[Translation], task: list[Translation]
-           ) -> Infeasibility | None:
+           ) -> Infeasible | None:
     goals, forbidding, facts = [], [], []
     sentences: list[str] = []  # index → the prohibition's sentence
     for translation in [*taught, *task]:
@@ -129,7 +107,7 @@ def _check(world: World, taught: list[Translation], task: list[Translation]
 
 
 def _explain(world: World, task: list[Translation], atoms: set[clingo.Symbol],
-             prohibitions: dict[str, str], goal_fluents: list[str]) -> Infeasibility:
+             prohibitions: dict[str, str], goal_fluents: list[str]) -> Infeasible:
     tasks = [c for t in task for c in t.drs.box.conditions if isinstance(c, Task)]
     whole = next((t.drs.text.rstrip(".!?") for t in task if t.drs.mood == "command"), "")
     phrase = tasks[0].phrase if len(tasks) == 1 else (whole or "do that")
@@ -172,7 +150,7 @@ def _explain(world: World, task: list[Translation], atoms: set[clingo.Symbol],
         reasons = [f"no action of mine makes {u} true" for u in unreached[:2]]
     reason = "; ".join(dict.fromkeys(reasons)) or ("the goal cannot be reached even if no "
                                                     "effect were ever undone")
-    return Infeasibility(f"I cannot {doing}: {reason}.", culprits)
+    return Infeasible(f"I cannot {doing}: {reason}.", tuple(culprits))
 
 
 def _named(task: list[Translation], thing: str, world: World) -> bool:

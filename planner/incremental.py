@@ -10,14 +10,13 @@ from __future__ import annotations
 
 import threading
 import time
-from dataclasses import dataclass, field
-from typing import Any
 
 import clingo
 
 from kejia.kb.world import World
 from kejia.planner import substrate
 from kejia.planner.compose import Parts
+from kejia.planner.outcomes import NoPlanWithin, Plan, Step
 from kejia.transform.errors import CompileError
 
 INERTIAL = ("at", "on", "in", "holding", "with", "open", "pushed")
@@ -27,38 +26,6 @@ _UNARY = ("holding", "open", "pushed")
 
 class PlanningError(CompileError):
     """The composed program could not be grounded or solved."""
-
-
-@dataclass(frozen=True)
-class Step:
-    """One action of a plan and the state after it."""
-
-    t: int
-    action: str
-    state: tuple[str, ...]
-
-
-@dataclass
-class PlanResult:
-    """A shortest plan, or why there is none within the horizon."""
-
-    status: str  # plan | unknown
-    steps: list[Step] = field(default_factory=list)
-    initial_state: tuple[str, ...] = ()
-    reason: str = ""
-    time_s: float = 0.0
-
-    @property
-    def final_state(self) -> tuple[str, ...]:
-        """The state after the last step (the initial state for an empty plan)."""
-        return self.steps[-1].state if self.steps else self.initial_state
-
-    def to_json(self) -> dict[str, Any]:
-        """The plan as schema-1 JSON (see the README)."""
-        return {"schema": 1, "status": self.status,
-                "steps": [{"t": s.t, "action": s.action} for s in self.steps],
-                "length": len(self.steps), "final_state": list(self.final_state),
-                "reason": self.reason or None, "time_s": round(self.time_s, 4)}
 
 
 class IncrementalPlanner:
@@ -103,8 +70,8 @@ class IncrementalPlanner:
             raise PlanningError("the planning program could not be grounded: "
                                 + "; ".join(m.strip() for m in self.messages)) from None
 
-    def plan(self) -> PlanResult:
-        """The shortest plan up to max_steps, or status unknown."""
+    def plan(self) -> Plan | NoPlanWithin:
+        """The shortest plan up to max_steps, or why there is none within the limits."""
         start = time.perf_counter()
         self._ground([("base", []), ("state", [clingo.Number(0)]),
                       ("check", [clingo.Number(0)])])
@@ -126,7 +93,7 @@ class IncrementalPlanner:
                f"no plan within {horizon} steps" if elapsed <= self.time_limit else
                f"no plan found within the time limit of {self.time_limit:g} s "
                f"({horizon} steps tried)")
-        return PlanResult("unknown", reason=why, time_s=elapsed)
+        return NoPlanWithin(why, horizon, self.time_limit, elapsed, self._cancel.is_set())
 
     def _solve(self, start: float) -> list[clingo.Symbol] | None:
         """Solve the current horizon; the best model found in time, or None."""
@@ -147,7 +114,7 @@ class IncrementalPlanner:
         return best[0] if best else None
 
 
-def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> PlanResult:
+def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> Plan:
     actions: dict[int, str] = {}
     states: dict[int, list[str]] = {t: [] for t in range(length + 1)}
     for symbol in symbols:
@@ -160,4 +127,4 @@ def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> PlanRe
             if when in states:
                 states[when].append(f"holds({symbol.arguments[0]})")
     steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
-    return PlanResult("plan", steps, tuple(sorted(states[0])), time_s=elapsed)
+    return Plan(tuple(steps), tuple(sorted(states[0])), elapsed)

@@ -11,6 +11,7 @@ import pytest
 from kejia.kb.world import load_world
 from kejia.planner.compose import compose
 from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.outcomes import NoPlanWithin, Plan
 from kejia.workbench.cli import main
 
 EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "two_beers"
@@ -37,7 +38,7 @@ def test_two_beers_in_one_trip(transformer):
     world = load_world(EXAMPLE)
     result = plan(transformer, world, "Fetch two beers from the dining room.")
     actions = [s.action for s in result.steps]
-    assert result.status == "plan"
+    assert isinstance(result, Plan)
     assert actions.count("goto(dining_room)") == 1  # one trip: both cans at once
     assert room_of(result.final_state, "beer1") == room_of(result.final_state, "beer2") \
         == "living_room"
@@ -48,7 +49,7 @@ def test_the_plan_is_shortest(transformer):
     best = plan(transformer, world, "Fetch two beers from the dining room.")
     shorter = plan(transformer, world, "Fetch two beers from the dining room.",
                    max_steps=len(best.steps) - 1)
-    assert shorter.status == "unknown" and "no plan within" in shorter.reason
+    assert isinstance(shorter, NoPlanWithin) and "no plan within" in shorter.reason
 
 
 def test_one_hand_means_two_trips(transformer, tmp_path):
@@ -56,7 +57,7 @@ def test_one_hand_means_two_trips(transformer, tmp_path):
     (tmp_path / "world.yaml").write_text(text, encoding="utf-8")
     result = plan(transformer, load_world(tmp_path), "Fetch two beers from the dining room.")
     actions = [s.action for s in result.steps]
-    assert result.status == "plan" and actions.count("goto(dining_room)") == 2
+    assert isinstance(result, Plan) and actions.count("goto(dining_room)") == 2
 
 
 def test_a_closed_door_is_opened_on_the_way(transformer):
@@ -68,12 +69,12 @@ def test_a_closed_door_is_opened_on_the_way(transformer):
 def test_a_prohibition_shapes_the_plan(transformer):
     result = plan(transformer, load_world(EXAMPLE), "Go to the kitchen.",
                   teach=("Do not open the kitchen door.",), max_steps=8)
-    assert result.status == "unknown"
+    assert isinstance(result, NoPlanWithin)
 
 
 def test_only_small_things_can_be_carried(transformer):
     result = plan(transformer, load_world(EXAMPLE), "Bring me the fridge.", max_steps=8)
-    assert result.status == "unknown"
+    assert isinstance(result, NoPlanWithin)
 
 
 def test_plan_cli_json_and_exit_codes(capsys):
@@ -133,5 +134,5 @@ def test_planning_can_be_cancelled_from_another_thread(transformer):
     threading.Timer(0.2, planner.cancel).start()
     start = time.perf_counter()
     result = planner.plan()
-    assert result.status == "unknown" and result.reason == "cancelled"
+    assert isinstance(result, NoPlanWithin) and result.cancelled and result.reason == "cancelled"
     assert time.perf_counter() - start < 10

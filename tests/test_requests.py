@@ -8,7 +8,9 @@ from pathlib import Path
 import pytest
 
 from kejia.kb.world import load_world
+from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
 from kejia.workbench.cli import main
+from kejia.workbench.dialogue.outcomes import Clarification, RequestError, UnknownReferent
 from kejia.workbench.dialogue.request import plan_request
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
@@ -21,7 +23,7 @@ def request(transformer, task, answer=None, teach=(), world=SERVICE):
 
 def test_a_definite_with_two_matches_is_asked_back(transformer):
     outcome = request(transformer, "Bring me the can.")
-    assert outcome.status == "clarify" and outcome.candidates == ["can1", "can2"]
+    assert isinstance(outcome, Clarification) and outcome.candidates == ("can1", "can2")
     assert "can1 (red)" in outcome.question and "can2 (green)" in outcome.question
 
 
@@ -29,50 +31,49 @@ def test_a_definite_with_two_matches_is_asked_back(transformer):
                                              ("can2", "can2")])
 def test_the_answer_picks_the_can_that_is_brought(transformer, answer, can):
     outcome = request(transformer, "Bring me the can.", answer)
-    assert outcome.status == "plan"
-    assert f"pick_up({can})" in [s.action for s in outcome.plan.steps]
+    assert isinstance(outcome, Plan)
+    assert f"pick_up({can})" in [s.action for s in outcome.steps]
 
 
 def test_an_answer_that_fits_none_asks_again(transformer):
     outcome = request(transformer, "Bring me the can.", "the blue one")
-    assert outcome.status == "clarify" and "means none of them" in outcome.question
+    assert isinstance(outcome, Clarification) and "means none of them" in outcome.question
 
 
 def test_an_indefinite_takes_any_match(transformer):
-    assert request(transformer, "Bring me a can.").status == "plan"
+    assert isinstance(request(transformer, "Bring me a can."), Plan)
 
 
 def test_a_description_with_no_match_is_reported(transformer):
     outcome = request(transformer, "Bring me the blue can.")
-    assert outcome.status == "unknown_referent" and outcome.reason == "there is no blue can here"
+    assert isinstance(outcome, UnknownReferent) and outcome.reason == "there is no blue can here"
 
 
 def test_too_few_for_a_number(transformer):
     outcome = request(transformer, "Fetch three cans.")
-    assert outcome.status == "unknown_referent" and "only 2" in outcome.reason
+    assert isinstance(outcome, UnknownReferent) and "only 2" in outcome.reason
 
 
 def test_an_impossible_task_is_explained_with_its_culprit(transformer):
     outcome = request(transformer, "Give Jim the fridge.")
-    assert outcome.status == "infeasible"
+    assert isinstance(outcome, Infeasible)
     assert outcome.reason == ("I cannot give Jim the fridge: only small objects can be picked "
                               "up, and the fridge is large.")
-    assert outcome.culprits == [{"sentence": None, "fact": "size(fridge1,large)",
-                                 "source": f"{SERVICE / 'world.yaml'}:16"}]
+    assert outcome.culprits == (Culprit(f"{SERVICE / 'world.yaml'}:16",
+                                        fact="size(fridge1,large)"),)
 
 
 def test_a_prohibition_that_blocks_the_way_is_named(transformer):
     outcome = request(transformer, "Go to the kitchen.", teach=("Do not open the kitchen door.",),
                       world=EXAMPLES / "two_beers")
-    assert outcome.status == "infeasible" and "kitchen door is closed" in outcome.reason
-    assert {"sentence": "Do not open the kitchen door.", "source": "--teach",
-            "fact": None} in outcome.culprits
+    assert isinstance(outcome, Infeasible) and "kitchen door is closed" in outcome.reason
+    assert Culprit("--teach", sentence="Do not open the kitchen door.") in outcome.culprits
 
 
 def test_no_plan_within_the_horizon_is_not_called_impossible(transformer):
     outcome = plan_request(transformer, load_world(EXAMPLES / "two_beers"),
                            "Fetch two beers from the dining room.", max_steps=3)
-    assert outcome.status == "unknown" and outcome.reason == "no plan within 3 steps"
+    assert isinstance(outcome, NoPlanWithin) and outcome.reason == "no plan within 3 steps"
 
 
 def test_plan_json_carries_question_and_candidates(capsys):
@@ -90,23 +91,23 @@ ARENA = EXAMPLES / "gpsr_arena"
 def test_telling_goes_to_the_listener_and_tells_the_topic(transformer):
     outcome = request(transformer, "Tell me how many crackers there are on the counter",
                       world=ARENA)
-    actions = [s.action for s in outcome.plan.steps]
-    assert outcome.status == "plan"
+    actions = [s.action for s in outcome.steps]
+    assert isinstance(outcome, Plan)
     assert actions[-1] == "tell(user,how_many(crackers,on,counter))"
 
 
 def test_answering_a_question_needs_a_person_nearby(transformer):
     outcome = request(transformer, "Look for Skyler in the corridor and answer a question",
                       world=ARENA)
-    assert outcome.status == "plan" and outcome.plan.steps[-1].action == "answer(skyler)"
+    assert isinstance(outcome, Plan) and outcome.steps[-1].action == "answer(skyler)"
     assert any("Skyler is at the corridor" in a for a in outcome.assumed)
 
 
 def test_a_commands_place_overrides_the_world_and_is_said(transformer):
     outcome = request(transformer, "Bring me the sprite from the side table", world=ARENA)
-    assert outcome.status == "plan"
-    assert outcome.assumed == ["taking it, as you said, that the sprite is on the side table"]
-    assert outcome.plan.steps[0].action == "goto(bedroom)"  # where the side table is
+    assert isinstance(outcome, Plan)
+    assert outcome.assumed == ("taking it, as you said, that the sprite is on the side table",)
+    assert outcome.steps[0].action == "goto(bedroom)"  # where the side table is
 
 
 @pytest.mark.parametrize(("task", "message"), [
@@ -117,7 +118,7 @@ def test_a_commands_place_overrides_the_world_and_is_said(transformer):
 ])
 def test_incongruent_commands_name_the_mismatch(transformer, task, message):
     outcome = request(transformer, task, world=ARENA)
-    assert outcome.status == "error" and message in outcome.reason
+    assert isinstance(outcome, RequestError) and message in outcome.reason
 
 
 @pytest.mark.parametrize(("task", "asked"), [
@@ -127,19 +128,19 @@ def test_incongruent_commands_name_the_mismatch(transformer, task, message):
 ])
 def test_incomplete_commands_ask_what_is_missing(transformer, task, asked):
     outcome = request(transformer, task, world=ARENA)
-    assert outcome.status == "clarify" and outcome.question.startswith(asked)
+    assert isinstance(outcome, Clarification) and outcome.question.startswith(asked)
 
 
 def test_guiding_takes_the_person_along(transformer):
     outcome = request(transformer, "Guide Mary from the couch to the kitchen", world=ARENA)
-    assert outcome.status == "plan"
-    assert "holds(at(mary,kitchen))" in outcome.plan.final_state
-    assert all(s.action.startswith(("goto", "accompany")) for s in outcome.plan.steps)
+    assert isinstance(outcome, Plan)
+    assert "holds(at(mary,kitchen))" in outcome.final_state
+    assert all(s.action.startswith(("goto", "accompany")) for s in outcome.steps)
 
 
 def test_only_guiding_tasks_move_people(transformer):
     outcome = request(transformer, "Give Jim a beer.", world=EXAMPLES / "two_beers")
-    assert not any(s.action.startswith("accompany") for s in outcome.plan.steps)
+    assert not any(s.action.startswith("accompany") for s in outcome.steps)
 
 
 def test_people_of_unknown_whereabouts_are_asked_for(transformer):
@@ -151,36 +152,37 @@ def test_people_of_unknown_whereabouts_are_asked_for(transformer):
 def test_a_person_said_to_be_somewhere_is_someone_there(transformer):
     outcome = request(transformer, "Look for a person in the bedroom and say the time",
                       world=ARENA)
-    assert outcome.status == "plan"
-    assert outcome.assumed == ["taking it, as you said, that someone is in the bedroom"]
+    assert isinstance(outcome, Plan)
+    assert outcome.assumed == ("taking it, as you said, that someone is in the bedroom",)
 
 
 def test_telling_after_a_search_goes_to_the_one_found(transformer):
     outcome = request(transformer, "Go to the kitchen, find a person and tell the time",
                       world=ARENA)
-    assert outcome.plan.steps[-1].action == "tell(someone_1,time)"
-    assert outcome.assumed == ["taking it that someone is in the kitchen, where you sent me"]
+    assert outcome.steps[-1].action == "tell(someone_1,time)"
+    assert outcome.assumed == ("taking it that someone is in the kitchen, where you sent me",)
 
 
 def test_talking_to_a_thing_is_a_mismatch(transformer):
     outcome = request(transformer, "Look for a paprika in the dining room and speak what day "
                       "is today", world=ARENA)
-    assert outcome.status == "error"
+    assert isinstance(outcome, RequestError)
     assert outcome.reason == "'a paprika' is a thing, but 'speak' needs a person as its recipient"
 
 
 def test_a_room_as_destination_asks_where_in_it(transformer):
     outcome = request(transformer, "Get the orange from the dining table and take it to the "
                       "living room", world=ARENA)
-    assert outcome.status == "clarify"
+    assert isinstance(outcome, Clarification)
     assert outcome.question == ("Where in the living room should I put it: on the bookcase "
                                 "or the end table?")
-    assert outcome.candidates == ["bookcase", "end_table"]
+    assert outcome.candidates == ("bookcase", "end_table")
 
 
 def test_culprits_are_a_minimal_core_of_the_taught_sentences(transformer):
     outcome = request(transformer, "Go to the kitchen.", world=EXAMPLES / "two_beers",
                       teach=("Do not push the button.", "Do not open the kitchen door.",
                              "Nothing may fall."))
-    taught = [c["sentence"] for c in outcome.culprits if c["sentence"]]
-    assert outcome.status == "infeasible" and taught == ["Do not open the kitchen door."]
+    assert isinstance(outcome, Infeasible)
+    taught = [c.sentence for c in outcome.culprits if c.sentence]
+    assert taught == ["Do not open the kitchen door."]

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from kejia.kb.store import open_kb
+from kejia.planner.outcomes import Plan
 from kejia.transform.engine import Transformer
 from kejia.workbench.dialogue.session import Session, builtin_world
 
@@ -39,7 +40,8 @@ def start(tmp_path: Path, transformer: Transformer):
 
 def actions(reply) -> list[str]:
     assert reply.kind == "plan", reply.text
-    return [step.action for step in reply.outcome.plan.steps]
+    assert isinstance(reply.outcome, Plan)
+    return [step.action for step in reply.outcome.steps]
 
 
 def test_the_paper_balance_session_survives_a_restart_and_undo(start) -> None:

@@ -12,8 +12,10 @@ from typing import Any
 from rich.console import Console
 
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError, SemanticError, UnknownWordError
+from kejia.planner.outcomes import Infeasible, Plan
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
+from kejia.workbench.dialogue.outcomes import Clarification, RequestError, RequestOutcome
 from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK, quiet_stdout
 
 # The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
@@ -192,28 +194,34 @@ def run_plan(arguments: argparse.Namespace) -> int:
                            arguments.time_limit)
     if arguments.json:
         print(json.dumps(outcome.to_json()))
-    elif outcome.status == "plan" and outcome.plan is not None:
-        plan = outcome.plan
-        for assumption in outcome.assumed:
-            print(assumption[:1].upper() + assumption[1:] + ".")
-        print(f"plan of {len(plan.steps)} steps ({plan.time_s * 1000:.0f} ms):")
-        for step in plan.steps:
-            print(f"  {step.t:>2}. {step.action}")
-        before, after = set(plan.initial_state), set(plan.final_state)
-        print("changes: " + " ".join([*(f"+{f}" for f in sorted(after - before)),
-                                      *(f"-{f}" for f in sorted(before - after))]))
-    elif outcome.status == "clarify":
-        print(outcome.question)
-        if outcome.candidates:
-            print("answer with --answer \"the red one\" or an id: "
-                  + ", ".join(outcome.candidates))
     else:
-        print(f"{outcome.status.replace('_', ' ')}: {outcome.reason}")
-        for culprit in outcome.culprits:
-            print(f"  because of {culprit['sentence'] or culprit['fact']}  ({culprit['source']})")
-    if outcome.status == "error":
+        _print_outcome(outcome)
+    if isinstance(outcome, RequestError):
         return EXIT_BAD_INPUT
-    return EXIT_OK if outcome.status == "plan" else EXIT_NEGATIVE
+    return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE
+
+
+def _print_outcome(outcome: RequestOutcome) -> None:
+    """A task's outcome for a reader: the plan and what it changes, or the words instead."""
+    match outcome:
+        case Plan():
+            for assumption in outcome.assumed:
+                print(assumption[:1].upper() + assumption[1:] + ".")
+            print(f"plan of {len(outcome.steps)} steps ({outcome.time_s * 1000:.0f} ms):")
+            for step in outcome.steps:
+                print(f"  {step.t:>2}. {step.action}")
+            before, after = set(outcome.initial_state), set(outcome.final_state)
+            print("changes: " + " ".join([*(f"+{f}" for f in sorted(after - before)),
+                                          *(f"-{f}" for f in sorted(before - after))]))
+        case Clarification():
+            print(outcome.question)
+            if outcome.candidates:
+                print("answer with --answer \"the red one\" or an id: "
+                      + ", ".join(outcome.candidates))
+        case _:
+            print(f"{outcome.status.value.replace('_', ' ')}: {outcome.said}")
+            for culprit in outcome.culprits if isinstance(outcome, Infeasible) else ():
+                print(f"  because of {culprit.sentence or culprit.fact}  ({culprit.source})")
 
 
 def run_world(arguments: argparse.Namespace) -> int:
@@ -262,10 +270,11 @@ def _run_scenario(transformer: Transformer, folder: Path) -> tuple[int, int]:
         failed += bool(problems)
         taught = "".join(f"\n    taught: {t}" for t in case.teach)
         print(f"{'ok  ' if not problems else 'FAIL'} {case.task}{taught}")
-        if outcome.plan is not None and outcome.plan.steps:
-            print("    plan: " + ", ".join(s.action for s in outcome.plan.steps))
-        elif outcome.status != "plan":
-            print(f"    {outcome.status}: {outcome.question or outcome.reason}")
+        if isinstance(outcome, Plan):
+            if outcome.steps:
+                print("    plan: " + ", ".join(s.action for s in outcome.steps))
+        else:
+            print(f"    {outcome.status.value}: {outcome.said}")
         for problem in problems:
             print(f"    ! {problem}")
     return len(cases) - failed, failed

@@ -17,7 +17,9 @@ from typing import Any
 
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import World, load_world
+from kejia.planner.outcomes import Plan
 from kejia.transform.engine import Transformer
+from kejia.workbench.dialogue.outcomes import Clarification, RequestError
 from kejia.workbench.dialogue.request import plan_request
 
 MANIPULATION = re.compile(r"\b(bring|give|deliver|put|place)\b", re.I)
@@ -71,9 +73,9 @@ def check(item: dict[str, Any], transformer: Transformer, world: World) -> str |
     target = expected_place(item)
     thing = _ident(item["values"]["object"][0])
     outcome = plan_request(transformer, world, item["command"], max_steps=12, time_limit=5.0)
-    if outcome.status != "plan" or outcome.plan is None:
-        return f"{outcome.status}: {outcome.question or outcome.reason}"
-    state = set(outcome.plan.final_state)
+    if not isinstance(outcome, Plan):
+        return f"{outcome.status.value}: {outcome.said}"
+    state = set(outcome.final_state)
     if target is None:
         return "cannot tell where the object should go"
     kind, place = target
@@ -113,7 +115,9 @@ def dialogue(folder: Path, transformer: Transformer, seeds: tuple[int, ...], n: 
     """
     world = load_world(Path("examples") / "gpsr_arena")
     result: dict[str, Any] = {}
-    for grammar, wanted in (("incomplete", "clarify"), ("incongruent", "error")):
+    kinds: tuple[tuple[str, type[Clarification | RequestError]], ...] = (
+        ("incomplete", Clarification), ("incongruent", RequestError))
+    for grammar, wanted in kinds:
         items = []
         for seed in seeds:
             out = subprocess.run([sys.executable, str(folder / "gpsr_gen.py"), "--grammar",
@@ -126,13 +130,16 @@ def dialogue(folder: Path, transformer: Transformer, seeds: tuple[int, ...], n: 
             try:
                 outcome = plan_request(transformer, world, item["command"], max_steps=10,
                                        time_limit=3.0)
-                status, said = outcome.status, outcome.question or outcome.reason
             except KejiaError as error:
-                status, said = "rejected", str(error).splitlines()[0]
-            if status == wanted:
+                others.append({"command": item["command"], "status": "rejected",
+                               "said": str(error).splitlines()[0]})
+                continue
+            if isinstance(outcome, wanted):
                 right += 1
             else:
-                others.append({"command": item["command"], "status": status, "said": said})
-        result[grammar] = {"commands": len(items), "right": right, "wanted": wanted,
+                others.append({"command": item["command"], "status": outcome.status.value,
+                               "said": outcome.said})
+        result[grammar] = {"commands": len(items), "right": right,
+                           "wanted": wanted.status.value,
                            "share": right / len(items) if items else 0.0, "others": others}
     return result

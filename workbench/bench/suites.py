@@ -133,7 +133,7 @@ def bench_plan(transformer: Transformer, runs: int) -> dict[str, Any]:
                     outcome = run_case(transformer, world_file, case)
                     times.append(time.perf_counter() - start)
                 cases.append({"example": folder.name, "task": case.task,
-                              "taught": len(case.teach), "status": outcome.status,
+                              "taught": len(case.teach), "status": outcome.status.value,
                               "median_s": statistics.median(times[1:])})
     return {"runs": runs, "cases": cases,
             "slowest_s": max((c["median_s"] for c in cases), default=0.0)}

@@ -7,54 +7,65 @@ without each of them is shown beside it (deletion, as for the other minimal core
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from dataclasses import replace
+from typing import Any, assert_never
 
+from kejia.kb.store import Entry
+from kejia.kb.world import World
+from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
 from kejia.transform.engine import Translation
+from kejia.workbench.dialogue.conversation import Conversation
+from kejia.workbench.dialogue.outcomes import (
+    Clarification,
+    RequestError,
+    RequestOutcome,
+    UnknownReferent,
+)
 from kejia.workbench.dialogue.reply import Reply
-from kejia.workbench.dialogue.request import Outcome
 from kejia.workbench.dialogue.snapshot import Contradiction
-
-if TYPE_CHECKING:
-    from kejia.workbench.dialogue.session import Session
+from kejia.workbench.dialogue.state import LastTurn, TurnKind
 
 
-def outcome_reply(session: Session, outcome: Outcome) -> Reply:
+def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     """A task's outcome as a turn of the dialogue."""
-    if outcome.status == "plan" and outcome.plan is not None:
-        lines = [a[:1].upper() + a[1:] + "." for a in outcome.assumed]
-        steps = outcome.plan.steps
-        lines.append(f"Plan of {len(steps)} step{'s' * (len(steps) != 1)}:" if steps else
-                     "Nothing to do: that holds already.")
-        lines += [f"  {s.t}. {s.action}" for s in steps]
-        return Reply("plan", "\n".join(lines), outcome=outcome)
-    if outcome.status == "clarify":
-        text = outcome.question or "What do you mean?"
-        if outcome.candidates:
-            text += "\n(answer with words such as \"the red one\", or an id: " \
-                    + ", ".join(outcome.candidates) + ")"
-        return Reply("clarify", text, outcome=outcome)
-    if outcome.status == "infeasible":
-        culprits = [_culprit(session, c) for c in outcome.culprits]
-        outcome.culprits = culprits
-        text = outcome.reason + "".join(f"\n  because of {c['sentence'] or c['fact']}  "
-                                        f"({c['source']})" for c in culprits)
-        return Reply("infeasible", text, outcome=outcome, conflicts=culprits)
-    kind = "error" if outcome.status == "error" else outcome.status
-    text = outcome.reason[:1].upper() + outcome.reason[1:]
-    return Reply(kind, text + ("" if text.endswith((".", "?")) else "."), outcome=outcome)
+    match outcome:
+        case Plan(steps=steps, assumed=assumed):
+            lines = [a[:1].upper() + a[1:] + "." for a in assumed]
+            lines.append(f"Plan of {len(steps)} step{'s' * (len(steps) != 1)}:" if steps else
+                         "Nothing to do: that holds already.")
+            lines += [f"  {s.t}. {s.action}" for s in steps]
+            return Reply("plan", "\n".join(lines), outcome=outcome)
+        case Clarification(question=question, candidates=candidates):
+            text = question or "What do you mean?"
+            if candidates:
+                text += "\n(answer with words such as \"the red one\", or an id: " \
+                        + ", ".join(candidates) + ")"
+            return Reply("clarify", text, outcome=outcome)
+        case Infeasible(reason=reason, culprits=culprits):
+            named = tuple(_culprit(session, c) for c in culprits)
+            text = reason + "".join(f"\n  because of {c.sentence or c.fact}  ({c.source})"
+                                    for c in named)
+            return Reply("infeasible", text, outcome=replace(outcome, culprits=named),
+                         conflicts=[c.to_json() for c in named])
+        case UnknownReferent(reason=reason) | NoPlanWithin(reason=reason) \
+                | RequestError(reason=reason):
+            text = reason[:1].upper() + reason[1:]
+            return Reply(outcome.status.value, text + ("" if text.endswith((".", "?")) else "."),
+                         outcome=outcome)
+    assert_never(outcome)
 
 
-def _culprit(session: Session, culprit: dict[str, Any]) -> dict[str, Any]:
+def _culprit(session: Conversation, culprit: Culprit) -> Culprit:
     """A taught culprit named by its KB entry instead of "--teach"."""
-    if culprit.get("sentence"):
+    if culprit.sentence:
         for entry in session.kb.active:
-            if entry.text == culprit["sentence"]:
-                return {**culprit, "id": entry.id,
-                        "source": f"{session.kb.folder}/knowledge.yaml [{entry.id}]"}
+            if entry.text == culprit.sentence:
+                return replace(culprit, entry=entry.id,
+                               source=f"{session.kb.folder}/knowledge.yaml [{entry.id}]")
     return culprit
 
 
-def refusal(session: Session, new: list[Translation], conflict: Contradiction) -> Reply:
+def refusal(session: Conversation, new: list[Translation], conflict: Contradiction) -> Reply:
     """Knowledge refused because it contradicts the KB or the world."""
     entries = {id(k): e for e, k in session.items()}
     conflicts: list[dict[str, Any]] = []
@@ -71,50 +82,50 @@ def refusal(session: Session, new: list[Translation], conflict: Contradiction) -
     lines += [f"  {c['fact']}  ({c['source']})" for c in conflicts if c["fact"]]
     if not conflicts:
         lines.append("  (it contradicts itself)")
-    session.remember({"kind": "refused", "text": said or "that",
-                      "because": "\n".join(lines[1:])})
+    session.remember(LastTurn(TurnKind.REFUSED, said or "that", because="\n".join(lines[1:])))
     return Reply("refused", "\n".join(lines), translations=new, conflicts=conflicts)
 
 
-def why(session: Session) -> Reply:
+def why(session: Conversation) -> Reply:
     """Explain the last result of the dialogue."""
-    last = session.state.get("last") or {}
-    kind = last.get("kind")
-    if kind == "task":
-        return _why_task(session, last["text"], last.get("answer"))
-    if kind == "question":
-        return _why_question(session, last["text"])
-    if kind == "refused":
-        return Reply("explanation", f"I refused '{last['text']}' because it contradicts:\n"
-                      + last.get("because", ""))
-    if kind == "learned":
-        return Reply("explanation", "Because you told me so: " + last.get("text", ""))
-    if kind == "cancelled":
-        return Reply("explanation", f"You cancelled '{last['text']}' before I found a plan; "
-                      "give the task again to plan it.")
-    if kind == "changed":
-        return Reply("explanation", "Because you asked me to: " + last.get("text", ""))
-    return Reply("nothing", "There is nothing to explain yet: give me a task or ask a "
-                  "question, then ask \"Why?\".")
+    last = session.state.last
+    if last is None:
+        return Reply("nothing", "There is nothing to explain yet: give me a task or ask a "
+                     "question, then ask \"Why?\".")
+    match last.kind:
+        case TurnKind.TASK:
+            return _why_task(session, last.text, last.answer)
+        case TurnKind.QUESTION:
+            return _why_question(session, last.text)
+        case TurnKind.REFUSED:
+            return Reply("explanation", f"I refused '{last.text}' because it contradicts:\n"
+                         + last.because)
+        case TurnKind.LEARNED:
+            return Reply("explanation", "Because you told me so: " + last.text)
+        case TurnKind.CANCELLED:
+            return Reply("explanation", f"You cancelled '{last.text}' before I found a plan; "
+                         "give the task again to plan it.")
+        case TurnKind.CHANGED:
+            return Reply("explanation", "Because you asked me to: " + last.text)
+    assert_never(last.kind)
 
 
-def _why_task(session: Session, task: str, answer: str | None) -> Reply:
+def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
     outcome = session.plan(task, answer)
-    if outcome.status != "plan" or outcome.plan is None:
+    if not isinstance(outcome, Plan):
         reply = outcome_reply(session, outcome)
-        if outcome.status == "clarify":
+        if isinstance(outcome, Clarification):
             reply.text = ("I asked because I could not tell what you meant:\n"
                           + reply.text)
         reply.kind = "explanation"
         return reply
-    actions = [s.action for s in outcome.plan.steps]
+    actions = [s.action for s in outcome.steps]
     reasons = []
     for entry, _ in session.knowledge():
         other = session.plan(task, answer, without=entry.id)
-        others = [s.action for s in other.plan.steps] if other.plan else []
-        if other.status != "plan" or others != actions:
-            instead = (", ".join(others) if other.status == "plan" else
-                       (other.reason or other.question or other.status))
+        others = [s.action for s in other.steps] if isinstance(other, Plan) else []
+        if not isinstance(other, Plan) or others != actions:
+            instead = ", ".join(others) if isinstance(other, Plan) else _said(other)
             reasons.append(f"  [{entry.id}] {entry.text}\n      without it: {instead or 'nothing'}")
     world = session.world()
     mentioned = sorted({t for a in actions for t in _arguments(a) if t in world.things})
@@ -130,7 +141,7 @@ def _why_task(session: Session, task: str, answer: str | None) -> Reply:
     return Reply("explanation", text, outcome=outcome)
 
 
-def _why_question(session: Session, question: str) -> Reply:
+def _why_question(session: Conversation, question: str) -> Reply:
     drs = session.transformer.drs(question)[0]
     first = session.ask(drs)
     reasons = []
@@ -153,7 +164,16 @@ def _arguments(action: str) -> list[str]:
     return [a.strip() for a in inside.split(",") if a.strip()]
 
 
-def _placements(world: Any, things: list[str], moved: dict[str, Any]) -> list[str]:
+def _said(outcome: RequestOutcome) -> str:
+    """What an outcome other than a plan says: its question back, or why there is none."""
+    if isinstance(outcome, Clarification):
+        return outcome.reason or outcome.question or outcome.status.value
+    if isinstance(outcome, Plan):
+        return ""
+    return outcome.reason or outcome.status.value
+
+
+def _placements(world: World, things: list[str], moved: dict[str, Entry]) -> list[str]:
     """Where the things a plan handles are: by the world file (file:line) or a sentence."""
     lines = []
     for fact in world.facts:

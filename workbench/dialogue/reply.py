@@ -12,7 +12,7 @@ from typing import Any
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError
 from kejia.kb.store import Entry
 from kejia.transform.engine import Translation
-from kejia.workbench.dialogue.request import Outcome
+from kejia.workbench.dialogue.outcomes import RequestOutcome
 
 # A turn's kind; the CLI's exit code follows from it.
 POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",
@@ -28,7 +28,7 @@ class Reply:
     said: str = ""
     entries: list[Entry] = field(default_factory=list)
     translations: list[Translation] = field(default_factory=list)
-    outcome: Outcome | None = None
+    outcome: RequestOutcome | None = None
     answers: list[str] = field(default_factory=list)
     conflicts: list[dict[str, Any]] = field(default_factory=list)
     error: dict[str, Any] | None = None

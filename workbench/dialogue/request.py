@@ -1,23 +1,31 @@
 """A task request end to end: find what it refers to, ask back or report, then plan.
 
-The outcome is one of the paper's dialogue results: a plan; a clarification question
-naming the candidates; an unknown referent; or no plan within the horizon.
+The outcome is one of the paper's dialogue results (a `RequestOutcome`): a plan; a
+clarification question naming the candidates; an unknown referent; a request whose
+words do not fit together; a provably impossible task; or no plan within the limits.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import replace
 
-from kejia.grammar.drs import Task
+from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
 from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.compose import compose
-from kejia.planner.incremental import IncrementalPlanner, PlanResult
+from kejia.planner.incremental import IncrementalPlanner
 from kejia.transform.engine import Transformer, Translation
+from kejia.transform.ruleset import RuleSet
+from kejia.workbench.dialogue.outcomes import (
+    Clarification,
+    RequestError,
+    RequestOutcome,
+    UnknownReferent,
+)
 from kejia.workbench.dialogue.referents import (
+    Reference,
     answer_matches,
     find_references,
     question,
@@ -28,44 +36,23 @@ from kejia.workbench.dialogue.referents import (
 class _References:
     """find_references, computed once per request for each DRS, world and mode."""
 
-    def __init__(self, rules: Any) -> None:
+    def __init__(self, rules: RuleSet) -> None:
         self.rules = rules
-        self._seen: dict[tuple[int, int, bool], tuple[Any, Any, list[Any]]] = {}
+        self._seen: dict[tuple[int, int, bool], tuple[DRS, World, list[Reference]]] = {}
 
-    def __call__(self, drs: Any, world: World, places_too: bool = True) -> list[Any]:
+    def __call__(self, drs: DRS, world: World, places_too: bool = True) -> list[Reference]:
         key = (id(drs), id(world), places_too)
         if key not in self._seen:  # the objects are kept, so their ids stay theirs
             self._seen[key] = (drs, world, find_references(self.rules, drs, world, places_too))
         return self._seen[key][2]
 
 
-@dataclass
-class Outcome:
-    """What the robot answers to a task request (JSON schema 1)."""
-
-    status: str  # plan | clarify | unknown_referent | unknown
-    plan: PlanResult | None = None
-    question: str | None = None
-    candidates: list[str] = field(default_factory=list)
-    reason: str = ""
-    culprits: list[dict[str, Any]] = field(default_factory=list)
-    assumed: list[str] = field(default_factory=list)  # what the command said, taken as true
-
-    def to_json(self) -> dict[str, Any]:
-        """The outcome as the plan JSON of the README (schema 1)."""
-        data = self.plan.to_json() if self.plan is not None else {
-            "schema": 1, "steps": [], "length": 0, "final_state": [], "time_s": 0.0}
-        data.update(status=self.status, question=self.question, candidates=self.candidates,
-                    reason=self.reason or data.get("reason"), culprits=self.culprits,
-                    assumed=self.assumed)
-        return data
-
-
 def plan_request(transformer: Transformer, world: World, task: str,
                  teach: Sequence[str] = (), answer: str | None = None,
                  max_steps: int = 30, time_limit: float = 10.0,
                  knowledge: Sequence[Translation] = (),
-                 on_planner: Callable[[IncrementalPlanner], None] | None = None) -> Outcome:
+                 on_planner: Callable[[IncrementalPlanner], None] | None = None
+                 ) -> RequestOutcome:
     """Understand `task` in `world` with the taught sentences, and plan it.
 
     `teach` are sentences to translate first, `knowledge` sentences already translated
@@ -75,9 +62,9 @@ def plan_request(transformer: Transformer, world: World, task: str,
     try:
         structures = transformer.drs(task)
     except MissingRoleError as missing:  # "Go and find the fruits": go where?
-        return Outcome("clarify", question=missing.question, reason=missing.reason)
+        return Clarification(missing.question, reason=missing.reason)
     except KindMismatchError as mismatch:  # "Find the waving": a gesture, no thing
-        return Outcome("error", reason=mismatch.reason)
+        return RequestError(mismatch.reason)
     if not any(drs.mood == "command" for drs in structures):
         raise KejiaError(f"{task!r} is not a task: give a command such as \"Bring me the "
                          "book.\" (knowledge goes in --teach)")
@@ -97,17 +84,15 @@ def plan_request(transformer: Transformer, world: World, task: str,
         translations.append(transformer.compile(drs, bindings))
     impossible = feasibility.check(world, taught, translations)
     if impossible is not None:
-        return Outcome("infeasible", reason=impossible.reason,
-                       culprits=[c.to_json() for c in impossible.culprits])
+        return impossible
     planner = IncrementalPlanner(world, compose([*taught, *translations]), max_steps,
                                  time_limit)
     if on_planner is not None:
         on_planner(planner)
-    result = planner.plan()
-    return Outcome(result.status, result, reason=result.reason, assumed=assumed)
+    return replace(planner.plan(), assumed=tuple(assumed))
 
 
-def _take_as_said(references: _References, world: World, drs: Any,
+def _take_as_said(references: _References, world: World, drs: DRS,
                   assumed: list[str]) -> World:
     """Take where the command says a thing is now as true, over the world's default.
 
@@ -131,8 +116,8 @@ def _take_as_said(references: _References, world: World, drs: Any,
     return world
 
 
-def _place_people(references: _References, world: World, drs: Any, assumed: list[str],
-                  bindings: dict[str, str]) -> tuple[World, Outcome | None]:
+def _place_people(references: _References, world: World, drs: DRS, assumed: list[str],
+                  bindings: dict[str, str]) -> tuple[World, Clarification | None]:
     """People the task is about whose whereabouts nobody knows (no 'at' in the world).
 
     "The person at the exit": someone is there, so an unnamed person is added there (and
@@ -172,7 +157,7 @@ def _place_people(references: _References, world: World, drs: Any, assumed: list
             whom = _named(reference)
             question = (f"Where is {whom}?" if reference.referent.definite else
                         f"Where should I look for {reference.referent.phrase}?")
-            return world, Outcome("clarify", question=question, candidates=[])
+            return world, Clarification(question)
     return world, None
 
 
@@ -181,7 +166,8 @@ def _someone(world: World) -> str:
     return f"someone_{sum(t.startswith('someone_') for t in world.things) + 1}"
 
 
-def _sent_to(drs: Any, plain: list[Any], referent: str) -> tuple[str, Any] | None:
+def _sent_to(drs: DRS, plain: list[Reference], referent: str
+             ) -> tuple[str, Reference] | None:
     """The room an earlier task of the sentence sends the robot to, before `referent`."""
     by_name = {r.referent.name: r for r in plain}
     room = None
@@ -195,7 +181,7 @@ def _sent_to(drs: Any, plain: list[Any], referent: str) -> tuple[str, Any] | Non
     return None
 
 
-def _named(reference: Any) -> str:
+def _named(reference: Reference) -> str:
     """A referent in words: "the sprite", "Mary" (names take no article)."""
     words = reference.referent.phrase.split()
     bare = [w for w in words if w.lower() not in ("the", "a", "an", "my", "your", "some")]
@@ -207,8 +193,8 @@ _KIND_OF = {"object": "object", "person": "person", "furniture": "place", "end":
 _WORDS = {"object": "a thing", "person": "a person", "place": "a place"}
 
 
-def _incongruent(transformer: Transformer, world: World, drs: Any,
-                 references: dict[str, Any]) -> Outcome | None:
+def _incongruent(transformer: Transformer, world: World, drs: DRS,
+                 references: dict[str, Reference]) -> RequestError | None:
     """A role filled by the wrong kind of thing ("Grasp the kitchen."), named."""
     for task in (c for c in drs.box.conditions if isinstance(c, Task)):
         sense = transformer.rules.lexicon.verbs[task.verb].senses[task.sense]
@@ -223,13 +209,14 @@ def _incongruent(transformer: Transformer, world: World, drs: Any,
                 if not kinds & set(allowed):
                     kind = _WORDS.get(sorted(kinds)[0], sorted(kinds)[0])
                     need = " or ".join(_WORDS[k] for k in allowed)
-                    return Outcome("error", reason=(
+                    return RequestError(
                         f"'{reference.referent.phrase}' is {kind}, but '{task.verb}' needs "
-                        f"{need} as its {role}"), candidates=list(reference.candidates))
+                        f"{need} as its {role}", tuple(reference.candidates))
     return None
 
 
-def _which_spot(world: World, drs: Any, found: dict[str, Any]) -> Outcome | None:
+def _which_spot(world: World, drs: DRS, found: dict[str, Reference]
+                ) -> Clarification | None:
     """An object taken to a room with several places in it: where in the room?"""
     for task in (c for c in drs.box.conditions if isinstance(c, Task)):
         roles = dict(task.roles)
@@ -248,14 +235,15 @@ def _which_spot(world: World, drs: Any, found: dict[str, Any]) -> Outcome | None
                                if r == room and world.has("surface", f))
                 if len(spots) > 1:
                     options = ", ".join(s.replace("_", " ") for s in spots[:-1])
-                    return Outcome("clarify", candidates=spots, question=(
+                    return Clarification(
                         f"Where in {_named(target)} should I put it: on the {options} or "
-                        f"the {spots[-1].replace('_', ' ')}?"))
+                        f"the {spots[-1].replace('_', ' ')}?", tuple(spots))
     return None
 
 
-def _resolve(transformer: Transformer, references: _References, world: World, drs: Any,
-             answer: str | None, bindings: dict[str, str]) -> Outcome | None:
+def _resolve(transformer: Transformer, references: _References, world: World, drs: DRS,
+             answer: str | None, bindings: dict[str, str]
+             ) -> Clarification | UnknownReferent | RequestError | None:
     found = {r.referent.name: r for r in references(drs, world)}
     mismatch = _incongruent(transformer, world, drs, found)
     if mismatch is not None:
@@ -275,16 +263,15 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
             reason = (f"there is no {bare} here" if not count else
                       f"'{phrase}' asks for {reference.needed}, but there are only {count}: "
                       + ", ".join(reference.candidates))
-            return Outcome("unknown_referent", reason=reason,
-                           candidates=list(reference.candidates))
+            return UnknownReferent(reason, tuple(reference.candidates))
         if reference.referent.definite and len(reference.candidates) > 1:
             asked = question(world, reference)
             if answer is None:
-                return Outcome("clarify", question=asked.text, candidates=list(asked.candidates))
+                return Clarification(asked.text, tuple(asked.candidates))
             chosen = answer_matches(answer, asked.candidates, world, transformer.rules.lexicon)
             if len(chosen) != 1:
                 why = "none of them" if not chosen else "still " + " or ".join(chosen)
-                return Outcome("clarify", question=f"{asked.text} ('{answer}' means {why})",
-                               candidates=list(chosen or asked.candidates))
+                return Clarification(f"{asked.text} ('{answer}' means {why})",
+                                     tuple(chosen or asked.candidates))
             bindings[reference.referent.name] = chosen[0]
     return None

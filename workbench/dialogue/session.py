@@ -14,7 +14,6 @@ import threading
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError
@@ -22,13 +21,16 @@ from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import World
 from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.outcomes import NoPlanWithin
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import DEFAULT_RULES, load_rules
 from kejia.workbench.dialogue import anaphora, answers, explain, snapshot, teaching
 from kejia.workbench.dialogue.dialogue_acts import read_act
+from kejia.workbench.dialogue.outcomes import Clarification, RequestOutcome
 from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply, error_reply
-from kejia.workbench.dialogue.request import Outcome, plan_request
+from kejia.workbench.dialogue.request import plan_request
+from kejia.workbench.dialogue.state import DialogueState, LastTurn, Pending, TurnKind
 
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
@@ -46,7 +48,7 @@ class Session:
         self.transformer = transformer
         self.max_steps = max_steps
         self.time_limit = time_limit
-        self.state = kb.read_dialogue()  # {"pending": {...}, "last": {...}}
+        self.state = DialogueState.load(kb.read_dialogue())
         self._planner: IncrementalPlanner | None = None
         self._cancelled = threading.Event()
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
@@ -105,7 +107,7 @@ class Session:
 
     def awaits_answer(self, text: str) -> bool:
         """Whether `text`, if it is no sentence, answers a question back ("the red one")."""
-        return bool(self.state.get("pending")) and len(text.split()) <= ANSWER_WORDS
+        return self.state.pending is not None and len(text.split()) <= ANSWER_WORDS
 
     def say(self, text: str, knowledge_only: bool = False) -> Reply:
         """Take one turn of the dialogue.
@@ -147,14 +149,15 @@ class Session:
         try:
             structures = self.transformer.drs(text)
         except KejiaError as error:
-            if self.awaits_answer(text):  # "the red one": an answer, not a sentence
-                return self._task(self.state["pending"]["task"], answer=text)
+            pending = self.state.pending
+            if pending is not None and self.awaits_answer(text):  # "the red one": an answer
+                return self._task(pending.task, answer=text)
             resolved = anaphora.resolve(text, error, self.context, self.transformer.drs,
                                         self.transformer.rules.lexicon)
             if resolved is None:
                 raise error from None
             _, structures, notes = resolved  # "Bring it to me.": it is the red cup
-        self.state["context"] = " ".join(d.text for d in structures)  # for the next 'it'
+        self.state.context = " ".join(d.text for d in structures)  # for the next 'it'
         reply = self._sentences(structures)
         if notes:
             reply.text = " ".join(notes) + "\n" + reply.text
@@ -208,22 +211,22 @@ class Session:
                        and len(a.arguments) == 1)
         described = candidates(self.transformer.rules, drs, world, list(drs.referents), False)
         if self.hidden is None:
-            self.remember({"kind": "question", "text": drs.text})
+            self.remember(LastTurn(TurnKind.QUESTION, drs.text))
         answer = answers.answer(drs, found, atoms, world, described)
         return Reply("answer", answer.text, translations=[question], answers=answer.things,
                      negative=not answer.known)
 
     def _task(self, task: str, answer: str | None = None) -> Reply:
         outcome = self.plan(task, answer)
-        pending = ({"task": task, "question": outcome.question}
-                   if outcome.status == "clarify" and outcome.candidates else None)
-        cancelled = outcome.status == "unknown" and outcome.reason == "cancelled"
-        self.remember({"kind": "cancelled" if cancelled else "task", "text": task,
-                       "answer": answer}, pending)
+        pending = (Pending(task, outcome.question)
+                   if isinstance(outcome, Clarification) and outcome.candidates else None)
+        cancelled = isinstance(outcome, NoPlanWithin) and outcome.cancelled
+        self.remember(LastTurn(TurnKind.CANCELLED if cancelled else TurnKind.TASK, task,
+                               answer), pending)
         return explain.outcome_reply(self, outcome)
 
     def plan(self, task: str, answer: str | None = None,
-             without: int | None = None) -> Outcome:
+             without: int | None = None) -> RequestOutcome:
         """Plan a task with the KB (optionally leaving out one taught sentence)."""
         items = [k for e, k in self.items() if e.id != without]
         world = snapshot.world_of(self.kb.base_world, items)
@@ -240,27 +243,26 @@ class Session:
         finally:
             self._planner = None
 
-    def remember(self, last: dict[str, Any], pending: dict[str, Any] | None = None) -> None:
+    def remember(self, last: LastTurn, pending: Pending | None = None) -> None:
         """Save what the last turn was (for "Why?") and a question waiting for its answer."""
-        self.state = {"last": last, **({"pending": pending} if pending else {}),
-                      "said": self.said, "context": self.state.get("context")}
-        self.kb.write_dialogue(self.state)
+        self.state.last, self.state.pending = last, pending
+        self.kb.write_dialogue(self.state.dump())
 
     @property
     def context(self) -> list[str]:
         """Earlier turns a pronoun may refer back to: the last understood one first."""
-        last = self.state.get("context")
-        return [*self.said, *([last] if isinstance(last, str) else [])]
+        last = self.state.context
+        return [*self.said, *([last] if last is not None else [])]
 
     @property
     def said(self) -> list[str]:
         """What was said in this KB's dialogue, oldest first (the last SAID_KEPT turns)."""
-        return list(self.state.get("said", []))
+        return list(self.state.said)
 
     def _said(self, text: str) -> None:
         if text.strip() and len(text) <= MAX_TEXT and self.said[-1:] != [text]:
-            self.state["said"] = (self.said + [text])[-SAID_KEPT:]
-            self.kb.write_dialogue(self.state)
+            self.state.said = (self.said + [text])[-SAID_KEPT:]
+            self.kb.write_dialogue(self.state.dump())
 
 
 _ACTS = {"undo": lambda session, _text: teaching.undo(session),

@@ -10,7 +10,6 @@ red can is back on the sticking-out end, and may fall.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
 
 from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
@@ -18,15 +17,14 @@ from kejia.kb.store import Entry, Placement
 from kejia.kb.world import World
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import explain, snapshot
+from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.dialogue_acts import same_sentence
 from kejia.workbench.dialogue.referents import candidates, claimed_places
 from kejia.workbench.dialogue.reply import Reply
-
-if TYPE_CHECKING:
-    from kejia.workbench.dialogue.session import Session
+from kejia.workbench.dialogue.state import LastTurn, TurnKind
 
 
-def teach(session: Session, structures: Sequence[DRS]) -> Reply:
+def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
     """Check sentences of knowledge against the KB and teach them, all or none."""
     fresh: list[DRS] = []
     known: list[Entry] = []
@@ -53,8 +51,8 @@ def teach(session: Session, structures: Sequence[DRS]) -> Reply:
                               kb_taught.versions(item.translation), item.placements)
                for item in items]
     session.changed()
-    session.remember({"kind": "learned", "text": "; ".join(f"[{e.id}] {e.text}"
-                                                         for e in entries)})
+    session.remember(LastTurn(TurnKind.LEARNED, "; ".join(f"[{e.id}] {e.text}"
+                                                          for e in entries)))
     lines = [f"Learned [{e.id}] {e.text}"
              + "".join(f"\n    {r.asp}" for r in e.rules if not r.auxiliary)
              + "".join(f"\n  {p.thing} {'is new, ' if p.sorts else 'is now '}{p.relation} "
@@ -63,13 +61,14 @@ def teach(session: Session, structures: Sequence[DRS]) -> Reply:
                   translations=[i.translation for i in items])
 
 
-def _matching(session: Session, text: str) -> Entry | None:
+def _matching(session: Conversation, text: str) -> Entry | None:
     """The last entry, in force or switched off, with these words."""
     found = [e for e in session.kb.shown if same_sentence(e.text, text)]
     return found[-1] if found else None
 
 
-def _translate(session: Session, fresh: list[DRS]) -> tuple[list[snapshot.Knowledge], list[str]]:
+def _translate(session: Conversation, fresh: list[DRS]
+               ) -> tuple[list[snapshot.Knowledge], list[str]]:
     """The new sentences as knowledge, with their moves; notes on words that fit nothing."""
     world = session.world()
     taken: set[str] = set()
@@ -89,7 +88,7 @@ def _translate(session: Session, fresh: list[DRS]) -> tuple[list[snapshot.Knowle
     return items, notes
 
 
-def _introduced(session: Session, drs: DRS, translation: Translation,
+def _introduced(session: Conversation, drs: DRS, translation: Translation,
                 world: World) -> list[Placement]:
     """The new thing of "There is a red cup on the table.", on a place of the world.
 
@@ -144,7 +143,7 @@ def movable(world: World, thing: str, word: str, place: str) -> bool:
     return False
 
 
-def _unmatched(session: Session, drs: DRS, world: World) -> list[str]:
+def _unmatched(session: Conversation, drs: DRS, world: World) -> list[str]:
     """"(there is no door here)": a definite description of information that fits nothing."""
     if drs.mood != "assertion":
         return []
@@ -154,7 +153,7 @@ def _unmatched(session: Session, drs: DRS, world: World) -> list[str]:
             "says nothing about it yet)" for n, things in found.items() if not things]
 
 
-def forget(session: Session, ident: int) -> Reply:
+def forget(session: Conversation, ident: int) -> Reply:
     """Forget a taught sentence (undo gives it back), if the rest still stands without it."""
     entry = session.kb.entry(ident)
     if entry.status == "forgotten":
@@ -168,7 +167,7 @@ def forget(session: Session, ident: int) -> Reply:
                                     entries=[entry]))
 
 
-def switch(session: Session, ident: int, on: bool) -> Reply:
+def switch(session: Conversation, ident: int, on: bool) -> Reply:
     """Switch a taught sentence off (kept, not used) or back on (checked again)."""
     entry = session.kb.entry(ident)
     if on and not entry.active:
@@ -187,7 +186,7 @@ def switch(session: Session, ident: int, on: bool) -> Reply:
                                     entries=[entry]))
 
 
-def _without(session: Session, entry: Entry, doing: str) -> Reply | None:
+def _without(session: Conversation, entry: Entry, doing: str) -> Reply | None:
     """A refusal when the knowledge left without `entry` would contradict itself."""
     rest = [k for e, k in session.items() if e.id != entry.id]
     conflict = snapshot.contradiction(session.kb.base_world, rest)
@@ -200,7 +199,7 @@ def _without(session: Session, entry: Entry, doing: str) -> Reply | None:
     return reply
 
 
-def forget_sentence(session: Session, sentence: str) -> Reply:
+def forget_sentence(session: Conversation, sentence: str) -> Reply:
     """Forget the taught sentence with these words ("Forget that the book is …")."""
     match = _matching(session, sentence)
     if match is None:
@@ -213,7 +212,7 @@ def forget_sentence(session: Session, sentence: str) -> Reply:
     return forget(session, match.id)
 
 
-def forget_last(session: Session) -> Reply:
+def forget_last(session: Conversation) -> Reply:
     """Forget the sentence taught last that is still in force."""
     active = session.kb.active
     if not active:
@@ -221,7 +220,7 @@ def forget_last(session: Session) -> Reply:
     return forget(session, max(active, key=lambda e: e.id).id)
 
 
-def undo(session: Session) -> Reply:
+def undo(session: Conversation) -> Reply:
     """Take back the last change to the KB (it gives back a state the KB had before)."""
     undone = session.kb.undo()
     if undone is None:
@@ -236,7 +235,7 @@ def undo(session: Session) -> Reply:
     return _changed(session, Reply("undone", text, entries=[entry]))
 
 
-def _changed(session: Session, reply: Reply) -> Reply:
+def _changed(session: Conversation, reply: Reply) -> Reply:
     session.changed()
-    session.remember({"kind": "changed", "text": reply.text})
+    session.remember(LastTurn(TurnKind.CHANGED, reply.text))
     return reply

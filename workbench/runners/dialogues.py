@@ -23,6 +23,7 @@ from typing import Any
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import open_kb
+from kejia.planner.outcomes import Plan
 from kejia.transform.engine import Transformer
 from kejia.workbench.dialogue.session import Reply, Session, builtin_world
 
@@ -70,8 +71,8 @@ def differences(turn: Turn, reply: Reply) -> list[str]:
     if "kind" in expect and reply.kind != expect["kind"]:
         found.append(f"kind {reply.kind}, expected {expect['kind']}: {reply.text}")
     if "actions" in expect:
-        plan = reply.outcome.plan if reply.outcome else None
-        actions = [s.action for s in plan.steps] if plan else []
+        plan = reply.outcome
+        actions = [s.action for s in plan.steps] if isinstance(plan, Plan) else []
         if actions != list(expect["actions"]):
             found.append(f"actions {actions}, expected {list(expect['actions'])}")
     if "text" in expect and str(expect["text"]) not in reply.text:

@@ -20,8 +20,10 @@ from typing import Any
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import load_world
+from kejia.planner.outcomes import Plan
 from kejia.transform.engine import Transformer
-from kejia.workbench.dialogue.request import Outcome, plan_request
+from kejia.workbench.dialogue.outcomes import RequestOutcome
+from kejia.workbench.dialogue.request import plan_request
 
 _EXPECT = ("status", "actions", "actions_include", "length", "reason", "question")
 
@@ -58,13 +60,13 @@ def load_scenario(folder: Path) -> tuple[Path, list[Case]]:
     return folder / str(document.get("world", "world.yaml")), cases
 
 
-def differences(case: Case, outcome: Outcome) -> list[str]:
+def differences(case: Case, outcome: RequestOutcome) -> list[str]:
     """What the outcome gets wrong against the case's expectations (empty: all met)."""
     expect = case.expect
-    actions = [s.action for s in outcome.plan.steps] if outcome.plan else []
+    actions = [s.action for s in outcome.steps] if isinstance(outcome, Plan) else []
     found = []
-    if "status" in expect and outcome.status != expect["status"]:
-        found.append(f"status {outcome.status} ({outcome.reason or outcome.question}), "
+    if "status" in expect and outcome.status.value != expect["status"]:
+        found.append(f"status {outcome.status.value} ({_said(outcome)}), "
                      f"expected {expect['status']}")
     if "actions" in expect and actions != list(expect["actions"]):
         found.append(f"actions {actions}, expected {list(expect['actions'])}")
@@ -74,12 +76,18 @@ def differences(case: Case, outcome: Outcome) -> list[str]:
     if "length" in expect and len(actions) != expect["length"]:
         found.append(f"length {len(actions)}, expected {expect['length']}")
     for key in ("reason", "question"):
-        if key in expect and expect[key] not in (getattr(outcome, key) or ""):
-            found.append(f"{key} {getattr(outcome, key)!r} lacks {expect[key]!r}")
+        said = getattr(outcome, key, "")  # only some outcomes have a reason or a question
+        if key in expect and expect[key] not in (said or ""):
+            found.append(f"{key} {said!r} lacks {expect[key]!r}")
     return found
 
 
-def run_case(transformer: Transformer, world_file: Path, case: Case) -> Outcome:
+def _said(outcome: RequestOutcome) -> str | None:
+    """The reason first (a question back's missing role), else the question."""
+    return getattr(outcome, "reason", None) or getattr(outcome, "question", None)
+
+
+def run_case(transformer: Transformer, world_file: Path, case: Case) -> RequestOutcome:
     """The outcome of one case."""
     return plan_request(transformer, load_world(world_file), case.task, case.teach,
                         case.answer, max_steps=20)

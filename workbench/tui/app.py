@@ -13,7 +13,6 @@ import re
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 from textual import work
 from textual.app import App, ComposeResult
@@ -27,6 +26,7 @@ from kejia.grammar.errors import KejiaError
 from kejia.kb.store import Entry
 from kejia.kb.world import World
 from kejia.workbench.dialogue.session import Reply, Session
+from kejia.workbench.dialogue.state import DialogueState, TurnKind
 from kejia.workbench.render import asp_syntax
 from kejia.workbench.tui.screens.help import HelpScreen
 from kejia.workbench.tui.widgets._text import plain, printable
@@ -352,13 +352,13 @@ def _file_name(path: str) -> str:
     return printable("/".join(parts[-2:]) if parts[-1] == "world.yaml" else parts[-1])
 
 
-def _last_task(state: dict[str, Any]) -> str:
+def _last_task(state: DialogueState) -> str:
     """The task the last turn planned, with the answer given to its question back."""
-    last = state.get("last")
-    if not isinstance(last, dict) or last.get("kind") != "task":
+    last = state.last
+    if last is None or last.kind is not TurnKind.TASK:
         return ""
-    answer = f"  ({last['answer']})" if last.get("answer") else ""
-    return f"{last.get('text', '')}{answer}"
+    answer = f"  ({last.answer})" if last.answer else ""
+    return f"{last.text}{answer}"
 
 
 def _label(text: str) -> str:

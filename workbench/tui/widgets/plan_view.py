@@ -15,7 +15,8 @@ from textual.containers import Vertical, VerticalScroll
 from textual.widgets import OptionList, Static
 from textual.widgets.option_list import Option
 
-from kejia.workbench.dialogue.request import Outcome
+from kejia.planner.outcomes import Plan
+from kejia.workbench.dialogue.outcomes import RequestOutcome
 from kejia.workbench.tui.widgets._text import plain, printable
 
 
@@ -44,7 +45,7 @@ class PlanView(Vertical):
 
     def __init__(self, **options: str) -> None:
         super().__init__(**options)  # type: ignore[arg-type]
-        self.outcome: Outcome | None = None
+        self.outcome: RequestOutcome | None = None
         self.states: list[tuple[str, ...]] = []
         self._title = Text()
 
@@ -59,22 +60,22 @@ class PlanView(Vertical):
     @property
     def steps(self) -> list[str]:
         """The actions of the plan shown, in order."""
-        plan = self.outcome.plan if self.outcome else None
-        return [step.action for step in plan.steps] if plan else []
+        plan = self.outcome
+        return [step.action for step in plan.steps] if isinstance(plan, Plan) else []
 
-    def show(self, task: str, outcome: Outcome | None) -> None:
+    def show(self, task: str, outcome: RequestOutcome | None) -> None:
         """Show the outcome of planning `task` (its steps if there is a plan)."""
         self.outcome = outcome
         steps = self.query_one("#plan-steps", OptionList)
         steps.clear_options()
         self.states = []
-        plan = outcome.plan if outcome is not None else None
+        plan = outcome
         title = self.query_one("#plan-title", Static)
-        if outcome is None or plan is None or outcome.status != "plan":
-            why = (outcome.question or outcome.reason) if outcome else ""
-            status = outcome.status if outcome else "no plan"
+        if not isinstance(plan, Plan):
+            why = plan.said if plan is not None else ""
+            status = plan.status.value if plan is not None else "no plan"
             self._title = Text.assemble((f"{status}: ", "bold yellow"), plain(task, "italic"),
-                                        "\n", plain(why or ""))
+                                        "\n", plain(why))
             title.update(self._title)
             self.query_one("#plan-state", Static).update("")
             return

@@ -1,0 +1,151 @@
+"""What planning a task can come to, as types: a plan, no plan within the limits, impossible.
+
+As unified-planning's ``PlanGenerationResult``: each outcome is its own immutable value
+with only its own fields, its ``status`` one member of one enum, and callers match on the
+type. Every outcome gives the same schema-1 JSON (see the README) through one
+``to_json()``; the dialogue adds its own outcomes (a question back, an unknown referent, a
+request that cannot be understood) on the same base.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+
+class Status(enum.Enum):
+    """The status of an outcome in schema-1 JSON: one per outcome type."""
+
+    PLAN = "plan"
+    NO_PLAN_WITHIN = "unknown"  # not proven impossible: no plan within the horizon or time
+    INFEASIBLE = "infeasible"
+    CLARIFY = "clarify"
+    UNKNOWN_REFERENT = "unknown_referent"
+    ERROR = "error"
+
+
+# Schema 1 lists a planner's fields first and the dialogue's after them; an outcome that
+# never reached the planner starts with an empty plan (the order is part of the schema).
+PLANNED_KEYS = ("schema", "status", "steps", "length", "final_state", "reason", "time_s",
+                "question", "candidates", "culprits", "assumed")
+UNPLANNED_KEYS = ("schema", "steps", "length", "final_state", "time_s", "status", "question",
+                  "candidates", "reason", "culprits", "assumed")
+
+
+class Outcome:
+    """The base of every outcome of a task: one status and one schema-1 JSON."""
+
+    status: ClassVar[Status]
+    json_keys: ClassVar[tuple[str, ...]] = UNPLANNED_KEYS
+
+    @property
+    def said(self) -> str:
+        """What the robot says instead of a plan: the question back, or why not."""
+        return ""
+
+    def fields_json(self) -> dict[str, Any]:
+        """This outcome's own fields as JSON; the schema's other keys take their defaults."""
+        return {}
+
+    def to_json(self) -> dict[str, Any]:
+        """The outcome as the plan JSON of the README (schema 1)."""
+        values: dict[str, Any] = {
+            "schema": 1, "status": self.status.value, "steps": [], "length": 0,
+            "final_state": [], "reason": None, "time_s": 0.0, "question": None,
+            "candidates": [], "culprits": [], "assumed": [], **self.fields_json()}
+        return {key: values[key] for key in self.json_keys}
+
+
+@dataclass(frozen=True)
+class Step:
+    """One action of a plan and the state after it."""
+
+    t: int
+    action: str
+    state: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Plan(Outcome):
+    """A shortest plan: its steps from the initial state, and what was taken as said."""
+
+    status: ClassVar[Status] = Status.PLAN
+    json_keys: ClassVar[tuple[str, ...]] = PLANNED_KEYS
+
+    steps: tuple[Step, ...]
+    initial_state: tuple[str, ...]
+    time_s: float
+    assumed: tuple[str, ...] = ()  # what the command said, taken as true over the world
+
+    @property
+    def final_state(self) -> tuple[str, ...]:
+        """The state after the last step (the initial state for an empty plan)."""
+        return self.steps[-1].state if self.steps else self.initial_state
+
+    def fields_json(self) -> dict[str, Any]:
+        """The steps, the final state, the time and the assumptions."""
+        return {"steps": [{"t": s.t, "action": s.action} for s in self.steps],
+                "length": len(self.steps), "final_state": list(self.final_state),
+                "time_s": round(self.time_s, 4), "assumed": list(self.assumed)}
+
+
+@dataclass(frozen=True)
+class NoPlanWithin(Outcome):
+    """No plan up to the horizon or the time limit; not proven impossible."""
+
+    status: ClassVar[Status] = Status.NO_PLAN_WITHIN
+    json_keys: ClassVar[tuple[str, ...]] = PLANNED_KEYS
+
+    reason: str
+    horizon: int  # the last number of steps tried
+    time_limit: float
+    time_s: float
+    cancelled: bool = False
+    assumed: tuple[str, ...] = ()
+
+    @property
+    def said(self) -> str:
+        """Why there is no plan."""
+        return self.reason
+
+    def fields_json(self) -> dict[str, Any]:
+        """Why, the time and the assumptions."""
+        return {"reason": self.reason or None, "time_s": round(self.time_s, 4),
+                "assumed": list(self.assumed)}
+
+
+@dataclass(frozen=True)
+class Culprit:
+    """A sentence or a world fact that makes the task impossible."""
+
+    source: str
+    sentence: str | None = None
+    fact: str | None = None
+    entry: int | None = None  # the sentence's id in a knowledge base, when it is one
+
+    def to_json(self) -> dict[str, Any]:
+        """The culprit as in the plan JSON's "culprits" list."""
+        data: dict[str, Any] = {"sentence": self.sentence, "source": self.source,
+                                "fact": self.fact}
+        return data if self.entry is None else {**data, "id": self.entry}
+
+
+@dataclass(frozen=True)
+class Infeasible(Outcome):
+    """Provably impossible (even in the relaxation), with what makes it so."""
+
+    status: ClassVar[Status] = Status.INFEASIBLE
+
+    reason: str
+    culprits: tuple[Culprit, ...] = ()
+
+    @property
+    def said(self) -> str:
+        """Why the task is impossible."""
+        return self.reason
+
+    def fields_json(self) -> dict[str, Any]:
+        """Why, and the sentences and facts responsible."""
+        return {"reason": self.reason or None,
+                "culprits": [c.to_json() for c in self.culprits]}

@@ -1,0 +1,49 @@
+"""What teaching and explaining need of a dialogue, so they need not know the Session.
+
+The session (session.py) calls teaching.py and explain.py; they are given this protocol,
+which the session fulfils, and so import nothing of it.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from kejia.grammar.drs import DRS
+from kejia.kb.store import Entry, KnowledgeBase
+from kejia.kb.world import World
+from kejia.transform.engine import Transformer, Translation
+from kejia.workbench.dialogue.outcomes import RequestOutcome
+from kejia.workbench.dialogue.reply import Reply
+from kejia.workbench.dialogue.snapshot import Knowledge
+from kejia.workbench.dialogue.state import DialogueState, LastTurn
+
+
+class Conversation(Protocol):
+    """A dialogue over one knowledge base, as teaching and explaining see it."""
+
+    kb: KnowledgeBase
+    transformer: Transformer
+    state: DialogueState
+    hidden: int | None  # a sentence left out, to see what it changes
+
+    def items(self) -> list[tuple[Entry, Knowledge]]:
+        """The sentences in force, each with its rules and moves."""
+
+    def knowledge(self) -> list[tuple[Entry, Translation]]:
+        """The sentences in force with their translations."""
+
+    def world(self) -> World:
+        """The world now, with what was taught about where things are."""
+
+    def changed(self) -> None:
+        """Forget cached knowledge after the KB changed."""
+
+    def remember(self, last: LastTurn) -> None:
+        """Save what the last turn was, for "Why?"."""
+
+    def plan(self, task: str, answer: str | None = None,
+             without: int | None = None) -> RequestOutcome:
+        """Plan a task with the KB (optionally leaving out one taught sentence)."""
+
+    def ask(self, drs: DRS) -> Reply:
+        """Answer a question from the KB."""

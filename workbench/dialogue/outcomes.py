@@ -1,0 +1,76 @@
+"""What a task request can come to besides planning: the dialogue's own outcomes.
+
+The paper's dialogue results: a question back naming the candidates, a referent that
+nothing in the world fits, or a request whose words do not fit together. Each is a type
+on the planner's `Outcome` base, with the same schema-1 JSON; `RequestOutcome` is every
+outcome a request can have, to match on.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+from kejia.planner.outcomes import Infeasible, NoPlanWithin, Outcome, Plan, Status
+
+
+@dataclass(frozen=True)
+class Clarification(Outcome):
+    """A question back: which one is meant, or what the command leaves out."""
+
+    status: ClassVar[Status] = Status.CLARIFY
+
+    question: str
+    candidates: tuple[str, ...] = ()  # the ids an answer may name
+    reason: str = ""  # what is missing, when a role is ("'go' needs a place")
+
+    @property
+    def said(self) -> str:
+        """The question back."""
+        return self.question or self.reason
+
+    def fields_json(self) -> dict[str, Any]:
+        """The question, the candidates and what is missing."""
+        return {"question": self.question, "candidates": list(self.candidates),
+                "reason": self.reason or None}
+
+
+@dataclass(frozen=True)
+class UnknownReferent(Outcome):
+    """A description that nothing (or too few things) in the world fits."""
+
+    status: ClassVar[Status] = Status.UNKNOWN_REFERENT
+
+    reason: str
+    candidates: tuple[str, ...] = ()  # the too few that fit
+
+    @property
+    def said(self) -> str:
+        """Why nothing fits."""
+        return self.reason
+
+    def fields_json(self) -> dict[str, Any]:
+        """Why, and what fits."""
+        return {"reason": self.reason or None, "candidates": list(self.candidates)}
+
+
+@dataclass(frozen=True)
+class RequestError(Outcome):
+    """A request that cannot be meant: a role filled by the wrong kind of thing."""
+
+    status: ClassVar[Status] = Status.ERROR
+
+    reason: str
+    candidates: tuple[str, ...] = ()  # the things the wrong-kind phrase names
+
+    @property
+    def said(self) -> str:
+        """Why the request cannot be meant."""
+        return self.reason
+
+    def fields_json(self) -> dict[str, Any]:
+        """Why, and the things named."""
+        return {"reason": self.reason or None, "candidates": list(self.candidates)}
+
+
+RequestOutcome = Plan | NoPlanWithin | Infeasible | Clarification | UnknownReferent | RequestError
