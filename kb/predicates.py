@@ -135,6 +135,45 @@ class Holds(Predicate):
         name = "holds"
 
 
+class Occurs(Predicate):
+    """``occurs(A,T)``: the plan does action A at step T."""
+
+    action = RawField
+    time = IntegerField
+
+    class Meta:
+        name = "occurs"
+
+
+class Reach(Predicate):
+    """``reach(F)``: the relaxed model's fluent F could ever hold (no effect undone)."""
+
+    fluent = RawField
+
+    class Meta:
+        name = "reach"
+
+
+class Forbids(Predicate):
+    """``kejia_forbids(I,A)``: the prohibition of the I-th sentence (``p0``…) rules out A."""
+
+    sentence = ConstantField
+    action = RawField
+
+    class Meta:
+        name = "kejia_forbids"
+
+
+class Candidate(Predicate):
+    """``kejia_candidate(R,X)``: world thing X fits the description of referent R."""
+
+    referent = ConstantField
+    thing = RawField
+
+    class Meta:
+        name = "kejia_candidate"
+
+
 @functools.cache
 def _unary(name: str) -> type[Predicate]:
     # clorm generates (exec) a class per call: make each one once.

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from kejia.planner.substrate import GoalNeed, Substrate, default_substrate
 from kejia.transform.engine import Translation
 from kejia.transform.terms import (
     BodyItem,
@@ -66,35 +67,42 @@ def _static(item: BodyItem) -> bool:
     return True
 
 
-def goal_topics(rule: Rule) -> list[str]:
-    """What a goal needs the substrate to offer.
+def goal_topics(rule: Rule, substrate: Substrate | None = None) -> list[str]:
+    """What a goal needs the substrate to offer, as its declaration's ``goals`` say.
 
-    ``topic(C) :- …`` per ``told(P,C)`` (what to say), ``asked.`` to answer a question,
-    ``led.`` to guide or follow someone, ``recipient(P) :- …`` for whom a thing is brought
-    (the substrate prefers handing it to them).
+    In the household: ``topic(C) :- …`` per ``told(P,C)`` (what to say), ``asked.`` to
+    answer a question, ``led.`` to guide or follow someone, ``recipient(P) :- …`` for whom
+    a thing is brought (the substrate prefers handing it to them).
     """
+    needs = (substrate or default_substrate()).goals
     static = [item for item in rule.body if _static(item)]
     result = []
     for item in rule.body:
-        if isinstance(item, Lit) and item.atom.name == "holds" and not item.negated:
-            fluent = item.atom.args[0]
-            if isinstance(fluent, Fn) and fluent.name == "told" and len(fluent.args) == 2:
-                topic = fluent.args[1]
-                body = _binding(static, set(variables(topic)))
-                if set(variables(topic)) <= set(variables(Rule(None, tuple(body)))):
-                    result.append(str(Rule(Lit(Fn("topic", (topic,))), tuple(body))))
-            if isinstance(fluent, Fn) and fluent.name == "samelocation" \
-                    and len(item.atom.args) == 2 and str(item.atom.args[1]) == "lasttime":
-                # "Give Jim the can": Jim is whom to hand it to, not anyone near him.
-                whom = fluent.args[0]
-                body = _binding(static, set(variables(whom)))
-                if set(variables(whom)) <= set(variables(Rule(None, tuple(body)))):
-                    result.append(str(Rule(Lit(Fn("recipient", (whom,))), tuple(body))))
-            if isinstance(fluent, Fn) and fluent.name == "answered":
-                result.append("asked.")
-            if isinstance(fluent, Fn) and fluent.name == "accompanied":
-                result.append("led.")  # only guiding and following tasks move people
+        if not isinstance(item, Lit) or item.atom.name != "holds" or item.negated:
+            continue
+        fluent = item.atom.args[0]
+        for need in needs:
+            if isinstance(fluent, Fn) and fluent.name == need.fluent \
+                    and len(fluent.args) == need.arity and _when(item, need):
+                result.extend(_offer(need, fluent, static))
     return result
+
+
+def _when(item: Lit, need: GoalNeed) -> bool:
+    """Whether the goal literal is at the time the need is for (any, or the last step)."""
+    return not need.final or (len(item.atom.args) == 2
+                              and str(item.atom.args[1]) == "lasttime")
+
+
+def _offer(need: GoalNeed, fluent: Fn, static: list[BodyItem]) -> list[str]:
+    """``needs.``, or ``needs(A) :- …`` with what the goal says of A (if it binds A)."""
+    if not need.about:
+        return [f"{need.needs}."]
+    about = fluent.args[need.about - 1]
+    body = _binding(static, set(variables(about)))
+    if not set(variables(about)) <= set(variables(Rule(None, tuple(body)))):
+        return []
+    return [str(Rule(Lit(Fn(need.needs, (about,))), tuple(body)))]
 
 
 def _binding(items: list[BodyItem], wanted: set[str]) -> list[BodyItem]:
@@ -113,7 +121,7 @@ def _binding(items: list[BodyItem], wanted: set[str]) -> list[BodyItem]:
     return chosen
 
 
-def compose(translations: list[Translation]) -> Parts:
+def compose(translations: list[Translation], substrate: Substrate | None = None) -> Parts:
     """Place every rule of the translations into its program part."""
     parts = Parts()
     for translation in translations:
@@ -121,7 +129,7 @@ def compose(translations: list[Translation]) -> Parts:
             rule = emitted.rule
             if _mentions(rule, "goal"):
                 parts.check.append(str(_goal_rule(rule)))
-                parts.base.extend(goal_topics(rule))
+                parts.base.extend(goal_topics(rule, substrate))
             elif "T" in variables(rule):
                 timed = substitute(rule, {"T": STEP})
                 (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))

@@ -17,7 +17,8 @@ from clingo import ast
 from clingo.ast import AST, ASTType
 
 from kejia.kb.world import World
-from kejia.planner import substrate
+from kejia.planner.solving import Solver
+from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import Translation, comment_text
 
 
@@ -37,12 +38,12 @@ class _AtZero(ast.Transformer):
         return node.update(**self.visit_children(node))
 
 
-def _substrate_now() -> list[str]:
+def _substrate_now(substrate: Substrate) -> list[str]:
     """The substrate's base part and its state(t) part at t = 0, as text."""
     lines: list[str] = []
     part = "base"
     to_zero = _AtZero()
-    for statement in substrate.statements("household.lp"):
+    for statement in substrate.statements():
         if statement.ast_type == ASTType.Program:
             part = statement.name
             continue
@@ -55,13 +56,17 @@ def _substrate_now() -> list[str]:
     return lines
 
 
-def export(world: World, knowledge: Sequence[tuple[str, Translation]], origin: str) -> str:
+def export(world: World, knowledge: Sequence[tuple[str, Translation]], origin: str,
+           substrate: Substrate | None = None) -> str:
     """The standalone program; `knowledge` is (label, translation) per taught sentence."""
+    substrate = substrate or default_substrate()
+    programs = ", ".join(p.name for p in substrate.programs)
     out = [f"% KeJia knowledge base, exported: the world ({origin}), the substrate at time 0",
            "% and the taught sentences in force. Run it with: clingo THIS_FILE", "",
            "% --- the world", world.asp().rstrip(), "",
-           "% --- the substrate (rules/substrate/household.lp): actions, and the state at 0",
-           *_substrate_now(), ""]
+           f"% --- the substrate ({comment_text(substrate.folder.name)}: "
+           f"{comment_text(programs)}): actions, and the state at 0",
+           *_substrate_now(substrate), ""]
     out.append("% --- taught sentences")
     for label, translation in knowledge:
         out.append(f"% {comment_text(label)}")
@@ -79,17 +84,15 @@ def export(world: World, knowledge: Sequence[tuple[str, Translation]], origin: s
 def _undefined(text: str) -> list[tuple[str, int]]:
     """Predicates used in bodies that no rule defines (clingo would say so on stderr)."""
     found: set[tuple[str, int]] = set()
-
-    def note(_code: clingo.MessageCode, message: str) -> None:
-        if "atom does not occur in any rule head" in message:
-            atom = re.sub(r"#?\b[A-Z_]\w*", "x", message.strip().splitlines()[-1].strip())
-            try:  # a logger must not raise: clingo calls it from C
+    solver = Solver(warnings=True)
+    solver.add("base", [], text)
+    solver.ground([("base", [])])
+    for message in solver.messages:
+        if message.code == clingo.MessageCode.AtomUndefined:
+            atom = re.sub(r"#?\b[A-Z_]\w*", "x", message.text.strip().splitlines()[-1].strip())
+            try:
                 symbol = clingo.parse_term(atom)
             except RuntimeError:
-                return
+                continue
             found.add((symbol.name, len(symbol.arguments)))
-
-    control = clingo.Control(logger=note)
-    control.add("base", [], text)
-    control.ground([("base", [])])
     return sorted(found)

@@ -1,9 +1,10 @@
 """Telling "provably impossible" apart from "no plan within N steps", and saying why.
 
-The check solves the delete relaxation of the substrate (household_relaxed.lp): if the
-goal is out of reach even when no effect is ever undone, no plan of any length exists.
-The explanation names what blocks it, in words, with the world facts (file:line) and
-the taught sentences (prohibitions) responsible.
+The check solves the delete relaxation of the substrate (its declared relaxed model,
+which defines ``reach/1``): if the goal is out of reach even when no effect is ever
+undone, no plan of any length exists. The explanation names what blocks it, in the
+substrate's words, with the world facts (file:line) and the taught sentences
+(prohibitions) responsible. A substrate without a relaxed model proves nothing.
 """
 
 from __future__ import annotations
@@ -12,11 +13,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import clingo
+from clorm import unify
 
 from kejia.grammar.drs import Task
+from kejia.kb.predicates import Forbids, Reach
 from kejia.kb.world import World
-from kejia.planner import substrate
 from kejia.planner.compose import goal_topics
+from kejia.planner.solving import Limits, Solver
+from kejia.planner.substrate import Substrate, TooLarge, Unreachable, default_substrate
 from kejia.transform.engine import Translation
 from kejia.transform.terms import Cmp, Fn, Lit, Rule
 
@@ -71,19 +75,21 @@ def _forbidden(rule: Rule) -> Rule | None:
     return Rule(Lit(Fn("forbidden", (actions[0].atom.args[0],))), rest)
 
 
-def check(world: World, taught: list[Translation], task: list[Translation]
+def check(world: World, taught: list[Translation], task: list[Translation],
+          substrate: Substrate | None = None, limits: Limits | None = None
           ) -> Infeasibility | None:
     """An Infeasibility when the task's goal is out of reach even in the relaxation.
 
     The taught sentences responsible are a minimal core, found by deletion: each is one
     without which the task would no longer be provably impossible.
     """
-    found = _check(world, taught, task)
+    model = _Relaxed(world, substrate or default_substrate(), limits or Limits.none())
+    found = model.check(taught, task)
     if found is None or not taught:
         return found
     needed = list(taught)
     for sentence in list(needed):
-        if _check(world, [t for t in needed if t is not sentence], task) is not None:
+        if model.check([t for t in needed if t is not sentence], task) is not None:
             needed.remove(sentence)  # still impossible without it: not a culprit
     known = {c.sentence for c in found.culprits if c.sentence}
     found.culprits += [Culprit("--teach", sentence=t.drs.text) for t in needed
@@ -91,88 +97,131 @@ def check(world: World, taught: list[Translation], task: list[Translation]
     return found
 
 
-def _check(world: World, taught: list[Translation], task: list[Translation]
-           ) -> Infeasibility | None:
-    goals, forbidding, facts = [], [], []
-    sentences: list[str] = []  # index → the prohibition's sentence
-    for translation in [*taught, *task]:
-        for emitted in translation.rules:
-            if (goal := _relaxed_goal(emitted.rule)) is not None:
-                goals.append(str(goal))
-                facts.extend(goal_topics(emitted.rule))
-            elif (ban := _forbidden(emitted.rule)) is not None and ban.head is not None:
-                action = ban.head.atom.args[0]
-                head = Lit(Fn("kejia_forbids", (Fn(f"p{len(sentences)}"), action)))
-                forbidding.append(str(Rule(head, ban.body)))
-                sentences.append(translation.drs.text)
-            elif "T" not in str(emitted.rule) and emitted.rule.head is not None:
-                facts.append(emitted.text)  # information at time 0
-    forbidding.append("forbidden(A) :- kejia_forbids(I,A).")
-    if not goals:
-        return None
-    control = clingo.Control(["--warn=none"])
-    # The real substrate's state(0) gives what holds now (samelocation at 0, …).
-    substrate.add(control, "household.lp", "household_relaxed.lp")
-    control.add("base", [], "\n".join([world.asp(), *facts, *forbidding, *goals]))
-    control.ground([("base", []), ("state", [clingo.Number(0)])])
-    atoms: set[clingo.Symbol] = set()
-    control.solve(on_model=lambda m: atoms.update(m.symbols(atoms=True)))
-    if clingo.Function(_GOAL) in atoms:
-        return None
-    prohibitions = {str(a.arguments[1]): sentences[int(a.arguments[0].name[1:])]
-                    for a in atoms if a.name == "kejia_forbids"}
-    goal_fluents = [str(item.atom.args[0]) for t in task for r in t.rules
-                    if r.rule.head is not None and r.rule.head.atom.name == "goal"
-                    for item in r.rule.body if isinstance(item, Lit)
-                    and item.atom.name == "holds" and not item.negated]
-    return _explain(world, task, atoms, prohibitions, goal_fluents)
+@dataclass(frozen=True)
+class _Relaxed:
+    """The relaxed model of one substrate over one world, solved per set of sentences."""
+
+    world: World
+    substrate: Substrate
+    limits: Limits
+
+    def check(self, taught: list[Translation], task: list[Translation]
+              ) -> Infeasibility | None:
+        """An Infeasibility when the goal is out of reach even here."""
+        if self.substrate.relaxed is None:
+            return None
+        goals, forbidding, facts = [], [], []
+        sentences: list[str] = []  # index → the prohibition's sentence
+        for translation in [*taught, *task]:
+            for emitted in translation.rules:
+                if (goal := _relaxed_goal(emitted.rule)) is not None:
+                    goals.append(str(goal))
+                    facts.extend(goal_topics(emitted.rule, self.substrate))
+                elif (ban := _forbidden(emitted.rule)) is not None and ban.head is not None:
+                    action = ban.head.atom.args[0]
+                    head = Lit(Fn("kejia_forbids", (Fn(f"p{len(sentences)}"), action)))
+                    forbidding.append(str(Rule(head, ban.body)))
+                    sentences.append(translation.drs.text)
+                elif "T" not in str(emitted.rule) and emitted.rule.head is not None:
+                    facts.append(emitted.text)  # information at time 0
+        forbidding.append("forbidden(A) :- kejia_forbids(I,A).")
+        if not goals:
+            return None
+        atoms = self._solve([*facts, *forbidding, *goals])
+        if clingo.Function(_GOAL) in atoms:
+            return None
+        prohibitions = {str(a.action): sentences[int(a.sentence[1:])]
+                        for a in unify([Forbids], atoms).query(Forbids).all()}
+        goal_fluents = [str(item.atom.args[0]) for t in task for r in t.rules
+                        if r.rule.head is not None and r.rule.head.atom.name == "goal"
+                        for item in r.rule.body if isinstance(item, Lit)
+                        and item.atom.name == "holds" and not item.negated]
+        return _Explanation(self.world, self.substrate, task, atoms, prohibitions
+                            ).infeasibility(goal_fluents)
+
+    def _solve(self, rules: list[str]) -> set[clingo.Symbol]:
+        solver = Solver(self.limits)
+        # The real substrate's state(0) gives what holds now (samelocation at 0, …).
+        solver.add_substrate(self.substrate, relaxed=True)
+        solver.add("base", [], "\n".join([self.world.asp(), *rules]))
+        solver.ground([("base", []), ("state", [clingo.Number(0)])])
+        return solver.atoms()
 
 
-def _explain(world: World, task: list[Translation], atoms: set[clingo.Symbol],
-             prohibitions: dict[str, str], goal_fluents: list[str]) -> Infeasibility:
+@dataclass
+class _Explanation:
+    """Why a goal is out of reach, in the substrate's words."""
+
+    world: World
+    substrate: Substrate
+    task: list[Translation]
+    atoms: set[clingo.Symbol]
+    prohibitions: dict[str, str]
+    reasons: list[str] = field(default_factory=list)
+    culprits: list[Culprit] = field(default_factory=list)
+
+    def infeasibility(self, goal_fluents: list[str]) -> Infeasibility:
+        """The whole explanation: "I cannot …: reason; reason."."""
+        reached = {str(r.fluent) for r in unify([Reach], self.atoms).query(Reach).all()}
+        if self.substrate.too_large is not None:
+            self._too_large(self.substrate.too_large, reached)
+        if self.substrate.unreachable is not None:
+            self._unreachable(self.substrate.unreachable, reached)
+        reasons = self.reasons
+        if not reasons:  # a goal fluent that no action ever makes true
+            wanted = {str(f) for f in goal_fluents}
+            unreached = sorted(w for w in wanted if w.split("(")[0] not in
+                               {r.split("(")[0] for r in reached})
+            reasons = [f"no action of mine makes {u} true" for u in unreached[:2]]
+        reason = "; ".join(dict.fromkeys(reasons)) or ("the goal cannot be reached even if "
+                                                        "no effect were ever undone")
+        return Infeasibility(f"I cannot {_doing(self.task)}: {reason}.", self.culprits)
+
+    def _line(self, thing: str) -> str:
+        return f"{self.world.source}:{self.world.lines.get(thing, 1)}"
+
+    def _too_large(self, words: TooLarge, reached: set[str]) -> None:
+        world = self.world
+        for thing, kind in world.things.items():
+            if kind == words.kind and f"{words.fluent}({thing})" not in reached \
+                    and not world.has(words.allowed, thing) and _named(self.task, thing, world):
+                size = next((p for p, t in world.unary if t == thing and p in words.sizes),
+                            words.otherwise)
+                self.reasons.append(words.says.format(thing=_noun(world, thing, words.generic),
+                                                      size=size))
+                self.culprits.append(Culprit(self._line(thing), fact=f"size({thing},{size})"))
+
+    def _unreachable(self, words: Unreachable, reached: set[str]) -> None:
+        world, task = self.world, self.task
+        places = {(str(a.arguments[0]), str(a.arguments[1])) for a in self.atoms
+                  if a.name == words.place and len(a.arguments) == 2}
+        wanted_rooms = {r for r in world.rooms if _named(task, r, world)} | {
+            room for thing, room in places if _named(task, thing, world) and thing != words.agent}
+        opener = self.substrate.action(words.opener)
+        for room in sorted(wanted_rooms):
+            if (words.agent, room) in places:
+                continue
+            doors = [d for d, k in world.things.items() if k == words.door
+                     and f"{words.opened}({d})" not in reached]
+            blocked = [d for d in doors if f"{words.opener}({d})" in self.prohibitions]
+            closed = " and ".join(f"the {d.replace('_', ' ')}" for d in doors)
+            self.reasons.append(words.says.format(room=room.replace("_", " "))
+                                + (words.closed.format(doors=closed) if doors else ""))
+            self.culprits += [Culprit(self._line(d), fact=f"closed({d})") for d in doors]
+            self.culprits += [Culprit("--teach", sentence=self.prohibitions[
+                f"{words.opener}({d})"]) for d in blocked]
+            if blocked and opener is not None:
+                self.reasons[-1] += (" and '" + self.prohibitions[f"{words.opener}({blocked[0]})"]
+                                     + f"' forbids {opener.doing}")
+
+
+def _doing(task: list[Translation]) -> str:
+    """The task in the robot's words: "Bring me the fridge" → "bring you the fridge"."""
     tasks = [c for t in task for c in t.drs.box.conditions if isinstance(c, Task)]
     whole = next((t.drs.text.rstrip(".!?") for t in task if t.drs.mood == "command"), "")
     phrase = tasks[0].phrase if len(tasks) == 1 else (whole or "do that")
-    # The robot speaks to the user: "Bring me the fridge" → "I cannot bring you the fridge".
     words = {"me": "you", "my": "your", "myself": "yourself"}
-    doing = " ".join(words.get(w.lower(), w) for w in (phrase[:1].lower() + phrase[1:]).split())
-    reached = {str(a.arguments[0]) for a in atoms if a.name == "reach"}
-    places = {(str(a.arguments[0]), str(a.arguments[1])) for a in atoms if a.name == "rplace"}
-    reasons, culprits = [], []
-    for thing, kind in world.things.items():
-        if kind == "object" and f"holding({thing})" not in reached \
-                and not world.has("small", thing) and _named(task, thing, world):
-            size = next((p for p, t in world.unary if t == thing and p in ("large", "medium")),
-                        "not small")
-            reasons.append(f"only small objects can be picked up, and the "
-                           f"{_noun(world, thing)} is {size}")
-            culprits.append(Culprit(f"{world.source}:{world.lines.get(thing, 1)}",
-                                    fact=f"size({thing},{size})"))
-    wanted_rooms = {r for r in world.rooms if _named(task, r, world)} | {
-        room for thing, room in places if _named(task, thing, world) and thing != "agent"}
-    for room in sorted(wanted_rooms):
-        if ("agent", room) not in places:
-            doors = [d for d, k in world.things.items() if k == "door"
-                     and f"open({d})" not in reached]
-            blocked = [d for d in doors if f"open({d})" in prohibitions]
-            closed = " and ".join(f"the {d.replace('_', ' ')}" for d in doors)
-            reasons.append(f"the {room.replace('_', ' ')} cannot be reached"
-                           + (f": {closed} is closed" if doors else ""))
-            culprits += [Culprit(world.source + f":{world.lines.get(d, 1)}",
-                                 fact=f"closed({d})") for d in doors]
-            culprits += [Culprit("--teach", sentence=prohibitions[f"open({d})"])
-                         for d in blocked]
-            if blocked:
-                reasons[-1] += (" and '" + prohibitions[f"open({blocked[0]})"]
-                                + "' forbids opening it")
-    if not reasons:  # a goal fluent that no action ever makes true
-        wanted = {str(f) for f in goal_fluents}
-        unreached = sorted(w for w in wanted if w.split("(")[0] not in
-                           {r.split("(")[0] for r in reached})
-        reasons = [f"no action of mine makes {u} true" for u in unreached[:2]]
-    reason = "; ".join(dict.fromkeys(reasons)) or ("the goal cannot be reached even if no "
-                                                    "effect were ever undone")
-    return Infeasibility(f"I cannot {doing}: {reason}.", culprits)
+    return " ".join(words.get(w.lower(), w) for w in (phrase[:1].lower() + phrase[1:]).split())
 
 
 def _named(task: list[Translation], thing: str, world: World) -> bool:
@@ -181,10 +230,7 @@ def _named(task: list[Translation], thing: str, world: World) -> bool:
     return any(f"{p}(" in text for p, t in world.unary if t == thing)
 
 
-_GENERIC = {"object", "person", "surface", "container", "door", "small", "medium", "large"}
-
-
-def _noun(world: World, thing: str) -> str:
+def _noun(world: World, thing: str, generic: tuple[str, ...]) -> str:
     """The thing's own sort in words ("fridge"), not its kind or size."""
-    sorts = sorted(p for p, t in world.unary if t == thing and p not in _GENERIC | {thing})
+    sorts = sorted(p for p, t in world.unary if t == thing and p not in {*generic, thing})
     return sorts[0].replace("_", " ") if sorts else thing.replace("_", " ")

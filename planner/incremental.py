@@ -8,26 +8,20 @@ sequential plan. Each solve is bounded in time and can be cancelled.
 
 from __future__ import annotations
 
-import threading
 import time
 from dataclasses import dataclass, field
 from typing import Any
 
 import clingo
+from clorm import unify
 
+from kejia.kb.predicates import Holds, Occurs
 from kejia.kb.world import World
-from kejia.planner import substrate
 from kejia.planner.compose import Parts
-from kejia.transform.errors import CompileError
+from kejia.planner.solving import Limits, PlanningError, Solver
+from kejia.planner.substrate import Fluent, Substrate, default_substrate
 
-INERTIAL = ("at", "on", "in", "holding", "with", "open", "pushed")
-_BINARY = ("at", "on", "in", "with")
-_UNARY = ("holding", "open", "pushed")
-
-
-class PlanningError(CompileError):
-    """The composed program could not be grounded or solved."""
-
+__all__ = ["IncrementalPlanner", "PlanResult", "PlanningError", "Step"]
 
 @dataclass(frozen=True)
 class Step:
@@ -62,102 +56,92 @@ class PlanResult:
 
 
 class IncrementalPlanner:
-    """Plans for one world and one composed program, one horizon at a time."""
+    """Plans for one world and one composed program, one horizon at a time.
+
+    `limits`, when given, is the request's deadline (made when it arrived); otherwise
+    the planner has `time_limit` seconds from the start of `plan`.
+    """
 
     def __init__(self, world: World, parts: Parts, max_steps: int = 30,
-                 time_limit: float = 10.0) -> None:
+                 time_limit: float = 10.0, substrate: Substrate | None = None,
+                 limits: Limits | None = None) -> None:
         self.max_steps = max_steps
-        self.time_limit = time_limit
-        self.messages: list[str] = []
-        self.control = clingo.Control(["--warn=none"], logger=self._log, message_limit=20)
-        self._cancel = threading.Event()
-        self._handle: clingo.SolveHandle | None = None
+        self.time_limit = limits.seconds if limits is not None else time_limit
+        self.limits = limits
+        self.substrate = substrate or default_substrate()
+        self.solver = Solver(limits or Limits.within(time_limit))
         self._add(world, parts)
 
-    def _log(self, _code: clingo.MessageCode, message: str) -> None:
-        self.messages.append(message)
-
     def _add(self, world: World, parts: Parts) -> None:
-        substrate.add(self.control, "household.lp")
-        self.control.add("base", [], world.asp())
-        self.control.add("base", [], "\n".join(parts.base))
-        self.control.add("state", ["t"], "\n".join(parts.state))
-        self.control.add("step", ["t"], "\n".join(parts.step))
-        self.control.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
-        # Read back only the actions and the inertial fluents (the plan and its states).
-        self.control.add("base", [], "#show occurs/2.")
-        self.control.add("state", ["t"], "\n".join(
-            [f"#show holds({name}(X,Y),t) : holds({name}(X,Y),t)." for name in _BINARY]
-            + [f"#show holds({name}(X),t) : holds({name}(X),t)." for name in _UNARY]))
+        solver = self.solver
+        solver.add_substrate(self.substrate)
+        solver.add("base", [], world.asp())
+        solver.add("base", [], "\n".join(parts.base))
+        solver.add("state", ["t"], "\n".join(parts.state))
+        solver.add("step", ["t"], "\n".join(parts.step))
+        solver.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
+        # Read back only the actions and the shown fluents (the plan and its states).
+        solver.add("base", [], "#show occurs/2.")
+        solver.add("state", ["t"], "\n".join(_show(f) for f in self.substrate.shown))
 
     def cancel(self) -> None:
         """Stop the running solve (from another thread)."""
-        self._cancel.set()
-        if self._handle is not None:
-            self._handle.cancel()
-
-    def _ground(self, parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
-        try:
-            self.control.ground(parts)
-        except RuntimeError:
-            raise PlanningError("the planning program could not be grounded: "
-                                + "; ".join(m.strip() for m in self.messages)) from None
+        self.solver.cancel()
 
     def plan(self) -> PlanResult:
         """The shortest plan up to max_steps, or status unknown."""
         start = time.perf_counter()
-        self._ground([("base", []), ("state", [clingo.Number(0)]),
-                      ("check", [clingo.Number(0)])])
+        if self.limits is None:  # the time limit runs from here
+            self.solver.limits = Limits.within(self.time_limit)
+        limits = self.solver.limits
+        self.solver.ground([("base", []), ("state", [clingo.Number(0)]),
+                            ("check", [clingo.Number(0)])])
         for t in range(self.max_steps + 1):
             if t > 0:
                 number = clingo.Number(t)
-                self._ground([("step", [number]), ("state", [number]), ("check", [number])])
+                self.solver.ground([("step", [number]), ("state", [number]),
+                                    ("check", [number])])
             query = clingo.Function("query", [clingo.Number(t)])
-            self.control.assign_external(query, True)
-            symbols = self._solve(start)
+            self.solver.control.assign_external(query, True)
+            symbols = self._solve()
             if symbols is not None:
                 return _result(symbols, t, time.perf_counter() - start)
-            if self._cancel.is_set() or time.perf_counter() - start > self.time_limit:
+            if self.solver.cancelled or limits.expired():
                 break
-            self.control.release_external(query)
+            self.solver.control.release_external(query)
         elapsed = time.perf_counter() - start
         horizon = t
-        why = ("cancelled" if self._cancel.is_set() else
-               f"no plan within {horizon} steps" if elapsed <= self.time_limit else
+        why = ("cancelled" if self.solver.cancelled else
+               f"no plan within {horizon} steps" if not limits.expired() else
                f"no plan found within the time limit of {self.time_limit:g} s "
                f"({horizon} steps tried)")
         return PlanResult("unknown", reason=why, time_s=elapsed)
 
-    def _solve(self, start: float) -> list[clingo.Symbol] | None:
+    def _solve(self) -> list[clingo.Symbol] | None:
         """Solve the current horizon; the best model found in time, or None."""
-        remaining = max(0.01, self.time_limit - (time.perf_counter() - start))
         best: list[list[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> None:
             best[:] = [list(model.symbols(shown=True))]
 
-        handle = self.control.solve(on_model=keep, async_=True)
-        self._handle = handle
-        try:
-            if not handle.wait(remaining):
-                handle.cancel()
-            handle.get()
-        finally:
-            self._handle = None
+        self.solver.solve(keep)
         return best[0] if best else None
 
 
+def _show(fluent: Fluent) -> str:
+    """``#show holds(at(X1,X2),t) : holds(at(X1,X2),t).`` for a fluent of a plan's states."""
+    args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))
+    atom = f"holds({fluent.name}({args}),t)" if args else f"holds({fluent.name},t)"
+    return f"#show {atom} : {atom}."
+
+
 def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> PlanResult:
-    actions: dict[int, str] = {}
+    # The model shows only the actions and the fluents of a plan's states.
+    facts = unify([Occurs, Holds], symbols)
+    actions = {o.time: str(o.action) for o in facts.query(Occurs).all()}
     states: dict[int, list[str]] = {t: [] for t in range(length + 1)}
-    for symbol in symbols:
-        if symbol.name == "occurs" and len(symbol.arguments) == 2:
-            actions[symbol.arguments[1].number] = str(symbol.arguments[0])
-        elif (symbol.name == "holds" and len(symbol.arguments) == 2
-              and symbol.arguments[1].type == clingo.SymbolType.Number
-              and symbol.arguments[0].name in INERTIAL):
-            when = symbol.arguments[1].number
-            if when in states:
-                states[when].append(f"holds({symbol.arguments[0]})")
+    for holds in facts.query(Holds).all():
+        if holds.time in states:
+            states[holds.time].append(f"holds({holds.fluent})")
     steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
     return PlanResult("plan", steps, tuple(sorted(states[0])), time_s=elapsed)

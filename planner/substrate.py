@@ -1,31 +1,299 @@
-"""The substrate programs (rules/substrate/*.lp), parsed once per process.
+"""A substrate: the robot's primitive actions and built-in fluents, as a folder of data.
 
-Parsing into clingo AST objects is the slow part of setting up a Control; the parsed
-statements are immutable and can be added to any number of Controls.
+The folder holds the ASP programs and a declaration, ``substrate.yaml``: the programs
+and the relaxed model, the fluents (which are inertial, which are shown in plan
+states), the actions, what each goal fluent needs the actions to be offered, and the
+words of the infeasibility explanations (the keys are described at the top of
+``rules/substrate/household/substrate.yaml``). A substrate is loaded and checked once
+per folder; its programs are parsed once (parsing is the slow part of setting up a
+Control, and the parsed statements can be added to any number of Controls).
 """
 
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 from importlib import resources
+from pathlib import Path
+from typing import Any
 
-import clingo
 from clingo import ast
 from clingo.ast import AST
 
+from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar.errors import RuleModuleError
+
+DECLARATION = "substrate.yaml"
+
+
+class SubstrateError(RuleModuleError):
+    """A substrate folder is malformed; the message names file:line."""
+
+
+@dataclass(frozen=True)
+class Fluent:
+    """A fluent of the substrate: ``name/arity``; inertial ones persist until ended."""
+
+    name: str
+    arity: int
+    inertial: bool
+    shown: bool  # part of a plan's states
+
+
+@dataclass(frozen=True)
+class Action:
+    """A primitive action: its name, the sorts of its parameters, how it is said."""
+
+    name: str
+    parameters: tuple[str, ...]
+    doing: str  # "… forbids DOING": "opening it"
+
+
+@dataclass(frozen=True)
+class GoalNeed:
+    """What a goal fluent needs the substrate to offer: a guard atom of its actions.
+
+    ``needs`` alone is the fact ``needs.``; with ``about`` N, the rule
+    ``needs(A) :- …`` where A is the fluent's Nth argument and the body what the goal
+    says of it. ``final``: only for a goal fluent at the last time step.
+    """
+
+    fluent: str
+    arity: int
+    needs: str
+    about: int = 0
+    final: bool = False
+
+
+@dataclass(frozen=True)
+class TooLarge:
+    """An impossible task because a thing it names lacks the sort an action needs."""
+
+    kind: str  # the world kind of the things (object)
+    fluent: str  # the fluent of the thing that is never reached (holding)
+    allowed: str  # the sort that would allow it (small)
+    sizes: tuple[str, ...]  # the sorts that say why (large, medium)
+    otherwise: str  # said when none of sizes is known ("not small")
+    generic: tuple[str, ...]  # sorts that are no noun for the thing
+    says: str  # with {thing} and {size}
+
+
+@dataclass(frozen=True)
+class Unreachable:
+    """An impossible task because the agent never gets to a room it needs."""
+
+    agent: str
+    place: str  # place(X,R) of the relaxed model: X could ever be in room R
+    door: str  # the world kind of doors
+    opened: str  # the fluent of an open door
+    opener: str  # the action that opens one (a prohibition of it is named)
+    says: str  # with {room}
+    closed: str  # with {doors}
+
+
+@dataclass(frozen=True)
+class Substrate:
+    """A substrate as declared in its folder."""
+
+    folder: Path
+    programs: tuple[Path, ...]
+    relaxed: Path | None
+    fluents: tuple[Fluent, ...]
+    actions: tuple[Action, ...]
+    goals: tuple[GoalNeed, ...] = ()
+    too_large: TooLarge | None = None
+    unreachable: Unreachable | None = None
+
+    @property
+    def shown(self) -> tuple[Fluent, ...]:
+        """The fluents of a plan's states."""
+        return tuple(f for f in self.fluents if f.shown)
+
+    def action(self, name: str) -> Action | None:
+        """The action of that name, if declared."""
+        return next((a for a in self.actions if a.name == name), None)
+
+    def statements(self) -> tuple[AST, ...]:
+        """The parsed statements of the programs."""
+        return tuple(s for path in self.programs for s in _parsed(path))
+
+    def relaxed_statements(self) -> tuple[AST, ...]:
+        """The parsed statements of the relaxed model (none without one)."""
+        return _parsed(self.relaxed) if self.relaxed is not None else ()
+
 
 @functools.cache
-def statements(name: str) -> tuple[AST, ...]:
-    """The statements of rules/substrate/NAME (e.g. "household.lp")."""
-    text = resources.files("kejia.rules").joinpath(f"substrate/{name}").read_text("utf-8")
+def _parsed(path: Path) -> tuple[AST, ...]:
     parsed: list[AST] = []
-    ast.parse_string(text, parsed.append)
+    try:
+        ast.parse_string(path.read_text("utf-8"), parsed.append)
+    except (OSError, UnicodeDecodeError) as error:
+        raise SubstrateError(f"{path}: cannot read: {error}") from None
+    except RuntimeError:
+        raise SubstrateError(f"{path}: not a valid ASP program") from None
     return tuple(parsed)
 
 
-def add(control: clingo.Control, *names: str) -> None:
-    """Add the named substrate programs to a Control."""
-    with ast.ProgramBuilder(control) as builder:
-        for name in names:
-            for statement in statements(name):
-                builder.add(statement)
+def default_folder() -> Path:
+    """The household substrate shipped with the workbench."""
+    return Path(str(resources.files("kejia.rules").joinpath("substrate/household")))
+
+
+def default_substrate() -> Substrate:
+    """The household substrate."""
+    return load_substrate(default_folder())
+
+
+def load_substrate(folder: Path) -> Substrate:
+    """The substrate declared in `folder`/substrate.yaml, checked (cached per folder)."""
+    return _load(Path(folder).resolve())
+
+
+@functools.cache
+def _load(folder: Path) -> Substrate:
+    path = folder / DECLARATION
+    if not path.is_file():
+        raise SubstrateError(f"{folder}: not a substrate folder (no {DECLARATION} there)")
+    reader = _Reader(path)
+    substrate = reader.substrate(load_yaml_file(path))
+    for program in (*substrate.programs, *filter(None, [substrate.relaxed])):
+        _parsed(program)  # a bad program is an error now, not at the first plan
+    return substrate
+
+
+_TOP = ("substrate", "programs", "relaxed", "fluents", "actions", "goals", "explanations")
+
+
+class _Reader:
+    """Checks a declaration, naming file:line for each mistake."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+
+    def fail(self, line: int, message: str) -> SubstrateError:
+        return SubstrateError(f"{self.path}:{line}: {message}")
+
+    def mapping(self, value: Any, line: int, what: str, known: tuple[str, ...],
+                required: tuple[str, ...] = ()) -> LineDict:
+        if not isinstance(value, LineDict):
+            raise self.fail(line, f"{what} is a mapping")
+        for key in value:
+            if key not in known:
+                raise self.fail(value.line_of(key), f"unknown key {key!r} for {what}; "
+                                f"known: {', '.join(known)}")
+        for key in required:
+            if key not in value:
+                raise self.fail(value.line, f"{what} needs '{key}'")
+        return value
+
+    def word(self, value: Any, line: int, what: str) -> str:
+        if not isinstance(value, str) or not value.strip():
+            raise self.fail(line, f"{what} is a word or a phrase")
+        return value
+
+    def words(self, value: Any, line: int, what: str) -> tuple[str, ...]:
+        if not isinstance(value, LineList):
+            raise self.fail(line, f"{what} is a list")
+        return tuple(self.word(v, n, what) for v, n in zip(value, value.item_lines, strict=True))
+
+    def number(self, value: Any, line: int, what: str) -> int:
+        if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+            raise self.fail(line, f"{what} is a whole number")
+        return value
+
+    def file(self, value: Any, line: int) -> Path:
+        name = self.word(value, line, "a program")
+        path = self.path.parent / name
+        if not path.is_file():
+            raise self.fail(line, f"no file {name!r} in {self.path.parent}")
+        return path
+
+    def substrate(self, document: Any) -> Substrate:
+        top = self.mapping(document, 1, "a substrate", _TOP, ("substrate", "programs",
+                                                              "fluents", "actions"))
+        if top["substrate"] != 1:
+            raise self.fail(top.line_of("substrate"), "this version reads 'substrate: 1'")
+        programs = top["programs"]
+        if not isinstance(programs, LineList) or not programs:
+            raise self.fail(top.line_of("programs"), "'programs' is a list of .lp files")
+        relaxed = top.get("relaxed")
+        explanations = self.mapping(top.get("explanations", LineDict()),
+                                    top.line_of("explanations"), "explanations",
+                                    ("too_large", "unreachable"))
+        fluents = self.fluents(top["fluents"], top.line_of("fluents"))
+        return Substrate(
+            self.path.parent,
+            tuple(self.file(p, n) for p, n in zip(programs, programs.item_lines, strict=True)),
+            self.file(relaxed, top.line_of("relaxed")) if relaxed is not None else None,
+            fluents,
+            self.actions(top["actions"], top.line_of("actions")),
+            self.goals(top.get("goals", LineDict()), top.line_of("goals"), fluents),
+            self.too_large(explanations.get("too_large"), explanations.line_of("too_large")),
+            self.unreachable(explanations.get("unreachable"),
+                             explanations.line_of("unreachable")))
+
+    def entries(self, value: Any, line: int, what: str) -> list[tuple[str, int, Any]]:
+        if not isinstance(value, LineDict):
+            raise self.fail(line, f"'{what}' maps each name to its declaration")
+        return [(name, value.line_of(name), spec) for name, spec in value.items()]
+
+    def fluents(self, value: Any, line: int) -> tuple[Fluent, ...]:
+        found = []
+        for name, at, spec in self.entries(value, line, "fluents"):
+            spec = self.mapping(spec, at, f"fluent {name!r}", ("arity", "kind", "shown"),
+                                ("arity", "kind"))
+            if spec["kind"] not in ("inertial", "derived"):
+                raise self.fail(spec.line_of("kind"), "a fluent's kind is inertial or derived")
+            inertial = spec["kind"] == "inertial"
+            shown = spec.get("shown", inertial)
+            if not isinstance(shown, bool):
+                raise self.fail(spec.line_of("shown"), "'shown' is true or false")
+            found.append(Fluent(name, self.number(spec["arity"], spec.line_of("arity"),
+                                                  "an arity"), inertial, shown))
+        return tuple(found)
+
+    def actions(self, value: Any, line: int) -> tuple[Action, ...]:
+        found = []
+        for name, at, spec in self.entries(value, line, "actions"):
+            spec = self.mapping(spec, at, f"action {name!r}", ("parameters", "doing"),
+                                ("parameters", "doing"))
+            found.append(Action(name, self.words(spec["parameters"], spec.line_of("parameters"),
+                                                 "parameters"),
+                                self.word(spec["doing"], spec.line_of("doing"), "'doing'")))
+        return tuple(found)
+
+    def goals(self, value: Any, line: int, fluents: tuple[Fluent, ...]
+              ) -> tuple[GoalNeed, ...]:
+        found = []
+        arities = {f.name: f.arity for f in fluents}
+        for name, at, spec in self.entries(value, line, "goals"):
+            spec = self.mapping(spec, at, f"goal {name!r}", ("needs", "about", "final"),
+                                ("needs",))
+            if name not in arities:
+                raise self.fail(at, f"{name!r} is no fluent of this substrate")
+            about = self.number(spec.get("about", 0), spec.line_of("about"), "'about'")
+            if about > arities[name]:
+                raise self.fail(spec.line_of("about"), f"{name!r} has {arities[name]} "
+                                "arguments")
+            final = spec.get("final", False)
+            if not isinstance(final, bool):
+                raise self.fail(spec.line_of("final"), "'final' is true or false")
+            found.append(GoalNeed(name, arities[name],
+                                  self.word(spec["needs"], spec.line_of("needs"), "'needs'"),
+                                  about, final))
+        return tuple(found)
+
+    def too_large(self, value: Any, line: int) -> TooLarge | None:
+        if value is None:
+            return None
+        keys = ("kind", "fluent", "allowed", "sizes", "otherwise", "generic", "says")
+        spec = self.mapping(value, line, "too_large", keys, keys)
+        return TooLarge(*(self.words(spec[k], spec.line_of(k), k) if k in ("sizes", "generic")
+                          else self.word(spec[k], spec.line_of(k), k) for k in keys))
+
+    def unreachable(self, value: Any, line: int) -> Unreachable | None:
+        if value is None:
+            return None
+        keys = ("agent", "place", "door", "opened", "opener", "says", "closed")
+        spec = self.mapping(value, line, "unreachable", keys, keys)
+        return Unreachable(*(self.word(spec[k], spec.line_of(k), k) for k in keys))

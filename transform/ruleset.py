@@ -99,5 +99,7 @@ def _kind(document: object, source: str) -> str:
         return "module"
     if "cases" in document:
         return "golden"
+    if "substrate" in document:  # a substrate's declaration (read by the planner)
+        return "substrate"
     raise RuleModuleError(f"{source}:{document.line}: not a rule file: start it with "
                           "'lexicon: 1' (words) or 'module: NAME' (transformation rules)")

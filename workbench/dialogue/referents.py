@@ -11,12 +11,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import clingo
+from clorm import unify
 
 from kejia.grammar.drs import DRS, Atom, Referent, Task
 from kejia.grammar.lexicon import Lexicon
+from kejia.kb.predicates import Candidate
 from kejia.kb.world import World
-from kejia.planner import substrate
+from kejia.planner.solving import initial_model
+from kejia.planner.substrate import Substrate
 from kejia.transform.interpret import Interpretation, Unit
 from kejia.transform.ruleset import RuleSet
 from kejia.transform.terms import Fn, Lit, Num, Rule, Var
@@ -76,21 +78,21 @@ def said_places(drs: DRS, referent: str) -> list[tuple[str, str]]:
             and c.kind == "relation" and not c.claim and c.args[0] == referent]
 
 
-def find_references(rules: RuleSet, drs: DRS, world: World,
-                    places_too: bool = True) -> list[Reference]:
+def find_references(rules: RuleSet, drs: DRS, world: World, places_too: bool = True,
+                    substrate: Substrate | None = None) -> list[Reference]:
     """The candidates in `world` of every noun phrase the task of `drs` is about.
 
     With `places_too` False, phrases that say where a thing is now are left out.
     """
     group_size = {name: len(c.args) for c in drs.box.conditions
                   if isinstance(c, Atom) and c.kind == "ordered" for name in c.args}
-    found = candidates(rules, drs, world, _task_referents(drs), places_too)
+    found = candidates(rules, drs, world, _task_referents(drs), places_too, substrate)
     return [Reference(drs.referents[name], tuple(sorted(things)), group_size.get(name, 1))
             for name, things in found.items()]
 
 
 def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
-                places_too: bool) -> dict[str, set[str]]:
+               places_too: bool, substrate: Substrate | None = None) -> dict[str, set[str]]:
     """The world things each named referent's description fits (described ones only)."""
     interpretation = Interpretation(drs, Unit(drs.shape, "positive"), rules.lexicon,
                                     rules.compiled)
@@ -105,7 +107,7 @@ def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
             queries[name] = Rule(Lit(Fn("kejia_candidate", (Fn(name), term))), tuple(body))
     if not queries:
         return {}
-    found = _solve(world, [str(rule) for rule in queries.values()])
+    found = _solve(world, [str(rule) for rule in queries.values()], substrate)
     return {name: found.get(name, set()) for name in queries}
 
 
@@ -128,20 +130,12 @@ def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, st
     return placed
 
 
-def _solve(world: World, rules: list[str]) -> dict[str, set[str]]:
-    control = clingo.Control(["--warn=none"])
-    substrate.add(control, "household.lp")
-    control.add("base", [], world.asp())
-    control.add("base", [], "\n".join(rules))
-    control.ground([("base", []), ("state", [clingo.Number(0)])])
+def _solve(world: World, rules: list[str], substrate: Substrate | None = None
+           ) -> dict[str, set[str]]:
+    atoms = initial_model(world, rules, substrate=substrate) or set()
     found: dict[str, set[str]] = {}
-    with control.solve(yield_=True) as handle:
-        for model in handle:
-            for symbol in model.symbols(atoms=True):
-                if symbol.name == "kejia_candidate":
-                    referent, thing = symbol.arguments
-                    found.setdefault(referent.name, set()).add(str(thing))
-            break
+    for candidate in unify([Candidate], atoms).query(Candidate).all():
+        found.setdefault(candidate.referent, set()).add(str(candidate.thing))
     return found
 
 

@@ -18,23 +18,17 @@ import clingo
 from kejia.kb.predicates import Holds
 from kejia.kb.store import Placement
 from kejia.kb.world import World
-from kejia.planner import substrate
 from kejia.planner.compose import compose
+from kejia.planner.solving import initial_model
+from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Translation
 
 
-def model(world: World, translations: Sequence[Translation]) -> set[clingo.Symbol] | None:
+def model(world: World, translations: Sequence[Translation],
+          substrate: Substrate | None = None) -> set[clingo.Symbol] | None:
     """Every atom true at time 0, or None when the knowledge has no answer set."""
-    parts = compose(list(translations))
-    control = clingo.Control(["--warn=none"])
-    substrate.add(control, "household.lp")
-    control.add("base", [], world.asp())
-    control.add("base", [], "\n".join(parts.base))
-    control.add("state", ["t"], "\n".join(parts.state))
-    control.ground([("base", []), ("state", [clingo.Number(0)])])
-    atoms: list[set[clingo.Symbol]] = []
-    control.solve(on_model=lambda m: atoms.append(set(m.symbols(atoms=True))))
-    return atoms[0] if atoms else None
+    parts = compose(list(translations), substrate)
+    return initial_model(world, parts.base, parts.state, substrate)
 
 
 @dataclass(frozen=True, eq=False)

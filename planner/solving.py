@@ -1,0 +1,215 @@
+"""One place that talks to the solver: every clingo ``Control`` of the project is made here.
+
+A `Solver` is a Control with the project's options, a logger that keeps clingo's
+messages as readable text, a message limit, a deadline and cancellation. Grounding
+errors become a `PlanningError` that quotes those messages. A request's `Limits` are
+made once, when it arrives, and passed down, so grounding and every solve of the
+request share one deadline (grounding itself cannot be interrupted; it is checked
+before and after).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+
+import clingo
+from clingo import ast
+
+from kejia.grammar.errors import KejiaError
+from kejia.kb.world import World
+from kejia.planner.substrate import Substrate, default_substrate
+
+__all__ = ["Limits", "Message", "PlanningError", "Solver", "initial_model"]
+
+Part = tuple[str, Sequence[clingo.Symbol]]
+
+
+class PlanningError(KejiaError):
+    """A program could not be grounded or solved; the message quotes clingo."""
+
+
+@dataclass(frozen=True)
+class Limits:
+    """How long a request may run: one deadline (``time.monotonic()``) for all its work.
+
+    Attributes:
+        seconds: the budget the deadline was made from, for messages.
+        deadline: the monotonic time at which the request must stop.
+    """
+
+    seconds: float
+    deadline: float
+
+    @classmethod
+    def within(cls, seconds: float) -> Limits:
+        """Limits that end `seconds` from now."""
+        return cls(seconds, time.monotonic() + seconds)
+
+    @classmethod
+    def none(cls) -> Limits:
+        """No deadline (a query over the world at time 0, a consistency check)."""
+        return cls(float("inf"), float("inf"))
+
+    def remaining(self) -> float:
+        """Seconds left before the deadline (0 when it has passed)."""
+        return max(0.0, self.deadline - time.monotonic())
+
+    def expired(self) -> bool:
+        """Whether the deadline has passed."""
+        return time.monotonic() >= self.deadline
+
+
+# clingo's message codes in a user's words (the message itself says where and what).
+_KINDS = {
+    clingo.MessageCode.OperationUndefined: "undefined operation",
+    clingo.MessageCode.RuntimeError: "error",
+    clingo.MessageCode.AtomUndefined: "atom in no rule head",
+    clingo.MessageCode.FileIncluded: "file included twice",
+    clingo.MessageCode.VariableUnbounded: "unbounded variable",
+    clingo.MessageCode.GlobalVariable: "global variable in a tuple",
+    clingo.MessageCode.Other: "note",
+}
+
+
+@dataclass(frozen=True)
+class Message:
+    """One message of clingo: its code and its text."""
+
+    code: clingo.MessageCode
+    text: str
+
+    def __str__(self) -> str:
+        lines = [line.strip() for line in self.text.strip().splitlines() if line.strip()]
+        return f"{_KINDS.get(self.code, 'note')}: " + " ".join(lines)
+
+
+@dataclass
+class Solver:
+    """A clingo Control made the one way: options, logger, limits and cancellation.
+
+    Attributes:
+        limits: the request's deadline; solving stops there.
+        warnings: keep clingo's warnings too (by default only errors are reported).
+        message_limit: how many messages clingo passes on.
+    """
+
+    limits: Limits = field(default_factory=Limits.none)
+    warnings: bool = False
+    message_limit: int = 20
+    messages: list[Message] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        options = [] if self.warnings else ["--warn=none"]
+        self.control = clingo.Control(options, logger=self._log,
+                                      message_limit=self.message_limit)
+        self._cancel = threading.Event()
+        self._handle: clingo.SolveHandle | None = None
+        self._solving = False
+
+    def _log(self, code: clingo.MessageCode, text: str) -> None:
+        # clingo calls this from C: it must not raise.
+        self.messages.append(Message(code, text))
+
+    @property
+    def cancelled(self) -> bool:
+        """Whether `cancel` was called."""
+        return self._cancel.is_set()
+
+    def cancel(self) -> None:
+        """Stop the running solve and any later one (safe from another thread)."""
+        self._cancel.set()
+        if self._handle is not None:
+            self._handle.cancel()
+        elif self._solving:
+            self.control.interrupt()
+
+    def add(self, part: str, parameters: Sequence[str], text: str) -> None:
+        """Add program text to a part (``base``, ``state(t)``, …)."""
+        try:
+            self.control.add(part, list(parameters), text)
+        except RuntimeError:
+            raise self._error("the program could not be parsed") from None
+
+    def add_statements(self, statements: Iterable[ast.AST]) -> None:
+        """Add parsed statements (a substrate's programs)."""
+        with ast.ProgramBuilder(self.control) as builder:
+            for statement in statements:
+                builder.add(statement)
+
+    def add_substrate(self, substrate: Substrate, relaxed: bool = False) -> None:
+        """Add a substrate's programs, and its relaxed model when `relaxed`."""
+        self.add_statements(substrate.statements())
+        if relaxed:
+            self.add_statements(substrate.relaxed_statements())
+
+    def ground(self, parts: Sequence[Part]) -> None:
+        """Ground the parts; a clingo error becomes a PlanningError with its messages."""
+        try:
+            self.control.ground([(name, list(arguments)) for name, arguments in parts])
+        except RuntimeError:
+            raise self._error("the planning program could not be grounded") from None
+
+    def _error(self, what: str) -> PlanningError:
+        return PlanningError(f"{what}: " + "; ".join(str(m) for m in self.messages))
+
+    def solve(self, on_model: Callable[[clingo.Model], object] | None = None
+              ) -> clingo.SolveResult | None:
+        """Solve until done, the deadline or a cancel; None when it was stopped before."""
+        if self.cancelled or self.limits.expired():
+            return None
+        try:
+            if self.limits.deadline == float("inf"):  # no thread needed: cancel interrupts
+                self._solving = True
+                try:
+                    return self.control.solve(on_model=on_model)
+                finally:
+                    self._solving = False
+            handle = self.control.solve(on_model=on_model, async_=True)
+            self._handle = handle
+            if self.cancelled:  # cancelled while the solve was starting
+                handle.cancel()
+            try:
+                if not handle.wait(self.limits.remaining()):
+                    handle.cancel()
+                return handle.get()
+            finally:
+                self._handle = None
+        except RuntimeError:
+            raise self._error("the program could not be solved") from None
+
+    def first_model(self) -> set[clingo.Symbol] | None:
+        """Every atom of the first answer set, or None when there is none (or no time)."""
+        found: list[set[clingo.Symbol]] = []
+
+        def keep(model: clingo.Model) -> bool:
+            found.append(set(model.symbols(atoms=True)))
+            return False  # one model is enough
+
+        self.solve(keep)
+        return found[0] if found else None
+
+    def atoms(self) -> set[clingo.Symbol]:
+        """The atoms true in any answer set (none when there is none)."""
+        found: set[clingo.Symbol] = set()
+        self.solve(lambda model: found.update(model.symbols(atoms=True)))
+        return found
+
+
+def initial_model(world: World, base: Sequence[str], state: Sequence[str] = (),
+                  substrate: Substrate | None = None,
+                  limits: Limits | None = None) -> set[clingo.Symbol] | None:
+    """Every atom true at time 0 of the world, the substrate and the given rules.
+
+    `base` are rules over time 0, `state` rules of ``state(t)`` (grounded for t = 0).
+    None when they have no answer set.
+    """
+    solver = Solver(limits or Limits.none())
+    solver.add_substrate(substrate or default_substrate())
+    solver.add("base", [], world.asp())
+    solver.add("base", [], "\n".join(base))
+    solver.add("state", ["t"], "\n".join(state))
+    solver.ground([("base", []), ("state", [clingo.Number(0)])])
+    return solver.first_model()

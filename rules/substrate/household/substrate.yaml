@@ -1,0 +1,75 @@
+# The substrate of a household robot (the paper's section 3.2): the declaration the
+# planner reads. Keys:
+#   programs:  the ASP files of the substrate (#program base / state(t) / step(t)).
+#   relaxed:   the delete relaxation, used to prove a task impossible (optional); it
+#              defines reach/1 (what could ever hold) and reads forbidden/1.
+#   fluents:   name: {arity, kind: inertial | derived, shown}; shown fluents are the
+#              plan's states (default: the inertial ones).
+#   actions:   name: {parameters: [sort, ...], doing: how "… forbids DOING" says it}.
+#   goals:     what a goal fluent needs the substrate to offer, as a guard atom of its
+#              actions: {needs: NAME} is the fact NAME; with about: N, the rule
+#              NAME(Nth argument) :- what the goal says of it; final: only for a goal
+#              at the last time step.
+#   explanations: why a task is provably impossible, in words:
+#     too_large:   a thing of the kind the task names that the fluent never reaches,
+#                  lacking the allowed sort; {thing} (its own sort: none of generic)
+#                  and {size} (one of sizes, else otherwise).
+#     unreachable: a room the task needs where the agent is never placed (place/2 of
+#                  the relaxed model); the closed doors (kind door, whose opened fluent
+#                  is never reached) and the prohibitions of the opener action.
+substrate: 1
+programs: [household.lp]
+relaxed: household_relaxed.lp
+
+fluents:
+  at: {arity: 2, kind: inertial}
+  on: {arity: 2, kind: inertial}
+  in: {arity: 2, kind: inertial}
+  holding: {arity: 1, kind: inertial}
+  with: {arity: 2, kind: inertial}
+  open: {arity: 1, kind: inertial}
+  pushed: {arity: 1, kind: inertial}
+  told: {arity: 2, kind: inertial, shown: false}
+  answered: {arity: 2, kind: inertial, shown: false}
+  accompanied: {arity: 1, kind: inertial, shown: false}
+  samelocation: {arity: 2, kind: derived}
+  handempty: {arity: 0, kind: derived}
+  closed: {arity: 1, kind: derived}
+
+actions:
+  goto: {parameters: [room], doing: going there}
+  pick_up: {parameters: [object], doing: picking it up}
+  put_down: {parameters: [object], doing: putting it down}
+  put_on: {parameters: [object, surface], doing: putting it there}
+  put_in: {parameters: [object, container], doing: putting it in there}
+  hand_over: {parameters: [object, addressee], doing: handing it over}
+  open: {parameters: [door], doing: opening it}
+  close: {parameters: [door], doing: closing it}
+  push: {parameters: [button], doing: pushing it}
+  tell: {parameters: [addressee, topic], doing: telling it}
+  answer: {parameters: [addressee], doing: answering}
+  accompany: {parameters: [person, room], doing: leading them there}
+
+goals:
+  told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
+  samelocation: {needs: recipient, about: 1, final: true}  # "Give Jim the can": hand it to Jim
+  answered: {needs: asked}                 # answer(P) only when a question is asked
+  accompanied: {needs: led}                # only guiding and following tasks move people
+
+explanations:
+  too_large:
+    kind: object
+    fluent: holding
+    allowed: small
+    sizes: [large, medium]
+    otherwise: not small
+    generic: [object, person, surface, container, door, small, medium, large]
+    says: "only small objects can be picked up, and the {thing} is {size}"
+  unreachable:
+    agent: agent
+    place: rplace
+    door: door
+    opened: open
+    opener: open
+    says: "the {room} cannot be reached"
+    closed: ": {doors} is closed"
