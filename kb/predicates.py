@@ -9,7 +9,15 @@ from __future__ import annotations
 import functools
 
 import clingo
-from clorm import ConstantField, IntegerField, Predicate, RawField, simple_predicate
+from clorm import (
+    ConstantField,
+    ConstantStr,
+    IntegerField,
+    Predicate,
+    Raw,
+    RawField,
+    simple_predicate,
+)
 
 
 class Room(Predicate):
@@ -138,8 +146,8 @@ class Holds(Predicate):
 class Occurs(Predicate):
     """``occurs(A,T)``: the plan does action A at step T."""
 
-    action = RawField
-    time = IntegerField
+    action: Raw
+    time: int
 
     class Meta:
         name = "occurs"
@@ -148,7 +156,7 @@ class Occurs(Predicate):
 class Reach(Predicate):
     """``reach(F)``: the relaxed model's fluent F could ever hold (no effect undone)."""
 
-    fluent = RawField
+    fluent: Raw
 
     class Meta:
         name = "reach"
@@ -157,8 +165,8 @@ class Reach(Predicate):
 class Forbids(Predicate):
     """``kejia_forbids(I,A)``: the prohibition of the I-th sentence (``p0``…) rules out A."""
 
-    sentence = ConstantField
-    action = RawField
+    sentence: ConstantStr
+    action: Raw
 
     class Meta:
         name = "kejia_forbids"
@@ -167,8 +175,8 @@ class Forbids(Predicate):
 class Candidate(Predicate):
     """``kejia_candidate(R,X)``: world thing X fits the description of referent R."""
 
-    referent = ConstantField
-    thing = RawField
+    referent: ConstantStr
+    thing: Raw
 
     class Meta:
         name = "kejia_candidate"

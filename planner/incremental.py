@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import clingo
 from clorm import unify
@@ -141,7 +141,8 @@ def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> PlanRe
     actions = {o.time: str(o.action) for o in facts.query(Occurs).all()}
     states: dict[int, list[str]] = {t: [] for t in range(length + 1)}
     for holds in facts.query(Holds).all():
-        if holds.time in states:
-            states[holds.time].append(f"holds({holds.fluent})")
+        when = cast(int, holds.time)
+        if when in states:
+            states[when].append(f"holds({holds.fluent})")
     steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
     return PlanResult("plan", steps, tuple(sorted(states[0])), time_s=elapsed)

@@ -14,6 +14,7 @@ import threading
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import cast
 
 import clingo
 from clingo import ast
@@ -155,7 +156,7 @@ class Solver:
     def _error(self, what: str) -> PlanningError:
         return PlanningError(f"{what}: " + "; ".join(str(m) for m in self.messages))
 
-    def solve(self, on_model: Callable[[clingo.Model], object] | None = None
+    def solve(self, on_model: Callable[[clingo.Model], bool | None] | None = None
               ) -> clingo.SolveResult | None:
         """Solve until done, the deadline or a cancel; None when it was stopped before."""
         if self.cancelled or self.limits.expired():
@@ -164,10 +165,11 @@ class Solver:
             if self.limits.deadline == float("inf"):  # no thread needed: cancel interrupts
                 self._solving = True
                 try:
-                    return self.control.solve(on_model=on_model)
+                    return cast(clingo.SolveResult, self.control.solve(on_model=on_model))
                 finally:
                     self._solving = False
-            handle = self.control.solve(on_model=on_model, async_=True)
+            handle = cast(clingo.SolveHandle, self.control.solve(on_model=on_model,
+                                                                  async_=True))
             self._handle = handle
             if self.cancelled:  # cancelled while the solve was starting
                 handle.cancel()
@@ -194,7 +196,11 @@ class Solver:
     def atoms(self) -> set[clingo.Symbol]:
         """The atoms true in any answer set (none when there is none)."""
         found: set[clingo.Symbol] = set()
-        self.solve(lambda model: found.update(model.symbols(atoms=True)))
+
+        def gather(model: clingo.Model) -> None:
+            found.update(model.symbols(atoms=True))
+
+        self.solve(gather)
         return found
 
 

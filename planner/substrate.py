@@ -161,6 +161,13 @@ def _load(folder: Path) -> Substrate:
     return substrate
 
 
+def _empty() -> LineDict:
+    """An empty mapping, for a section the declaration leaves out."""
+    empty = LineDict()
+    empty.key_lines, empty.spans = {}, {}
+    return empty
+
+
 _TOP = ("substrate", "programs", "relaxed", "fluents", "actions", "goals", "explanations")
 
 
@@ -217,7 +224,7 @@ class _Reader:
         if not isinstance(programs, LineList) or not programs:
             raise self.fail(top.line_of("programs"), "'programs' is a list of .lp files")
         relaxed = top.get("relaxed")
-        explanations = self.mapping(top.get("explanations", LineDict()),
+        explanations = self.mapping(top.get("explanations", _empty()),
                                     top.line_of("explanations"), "explanations",
                                     ("too_large", "unreachable"))
         fluents = self.fluents(top["fluents"], top.line_of("fluents"))
@@ -227,7 +234,7 @@ class _Reader:
             self.file(relaxed, top.line_of("relaxed")) if relaxed is not None else None,
             fluents,
             self.actions(top["actions"], top.line_of("actions")),
-            self.goals(top.get("goals", LineDict()), top.line_of("goals"), fluents),
+            self.goals(top.get("goals", _empty()), top.line_of("goals"), fluents),
             self.too_large(explanations.get("too_large"), explanations.line_of("too_large")),
             self.unreachable(explanations.get("unreachable"),
                              explanations.line_of("unreachable")))
@@ -288,8 +295,10 @@ class _Reader:
             return None
         keys = ("kind", "fluent", "allowed", "sizes", "otherwise", "generic", "says")
         spec = self.mapping(value, line, "too_large", keys, keys)
-        return TooLarge(*(self.words(spec[k], spec.line_of(k), k) if k in ("sizes", "generic")
-                          else self.word(spec[k], spec.line_of(k), k) for k in keys))
+        word = {k: self.word(spec[k], spec.line_of(k), k) for k in keys
+                if k not in ("sizes", "generic")}
+        return TooLarge(**word, sizes=self.words(spec["sizes"], spec.line_of("sizes"), "sizes"),
+                        generic=self.words(spec["generic"], spec.line_of("generic"), "generic"))
 
     def unreachable(self, value: Any, line: int) -> Unreachable | None:
         if value is None:

@@ -23,6 +23,12 @@ def _add_rules_option(parser: argparse.ArgumentParser) -> None:
                              "defaults (repeatable)")
 
 
+def _add_substrate_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--substrate", metavar="DIR", type=Path,
+                        help="a substrate folder (its substrate.yaml and programs); "
+                             "default: the household robot's")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every verb."""
     parser = argparse.ArgumentParser(prog="kejia", description="KeJia Workbench: sentences of a "
@@ -68,12 +74,14 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--time-limit", type=float, default=10.0, help="seconds of solving (10)")
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
+    _add_substrate_option(plan)
 
     _add_dialogue_verbs(verbs)
 
     run = verbs.add_parser("run", help="run an example folder's scenario and check it")
     run.add_argument("folder", type=Path, help="e.g. examples/balance")
     _add_rules_option(run)
+    _add_substrate_option(run)
 
     world = verbs.add_parser("world", help="show a world file as ASP facts")
     world.add_argument("action", choices=["show"])

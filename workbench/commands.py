@@ -7,7 +7,7 @@ import json
 import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from rich.console import Console
 
@@ -15,6 +15,9 @@ from kejia.grammar.errors import KejiaError, LsnlSyntaxError, SemanticError, Unk
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
 from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK, quiet_stdout
+
+if TYPE_CHECKING:  # the planner is imported by the verbs that plan, when they run
+    from kejia.planner.substrate import Substrate
 
 # The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
 PAPER_SENTENCES = (
@@ -43,6 +46,13 @@ def _console(stderr: bool = False, wrap: bool = False) -> Console:
 
 def _transformer(arguments: argparse.Namespace) -> Transformer:
     return Transformer(load_rules(arguments.rules))
+
+
+def _substrate(arguments: argparse.Namespace) -> Substrate | None:
+    """The substrate of --substrate DIR (None: the default household one)."""
+    from kejia.planner.substrate import load_substrate
+
+    return None if arguments.substrate is None else load_substrate(arguments.substrate)
 
 
 def _lines(arguments: argparse.Namespace) -> Iterator[tuple[str, int, str]]:
@@ -187,9 +197,10 @@ def run_plan(arguments: argparse.Namespace) -> int:
         raise KejiaError("--max-steps is a whole number from 0 to 200")
     if not 0 < arguments.time_limit <= 3600:
         raise KejiaError("--time-limit is a number of seconds from 0 to 3600")
+    substrate = _substrate(arguments)
     outcome = plan_request(_transformer(arguments), load_world(arguments.world), arguments.task,
                            arguments.teach, arguments.answer, arguments.max_steps,
-                           arguments.time_limit)
+                           arguments.time_limit, substrate=substrate)
     if arguments.json:
         print(json.dumps(outcome.to_json()))
     elif outcome.status == "plan" and outcome.plan is not None:
@@ -241,9 +252,13 @@ def run_run(arguments: argparse.Namespace) -> int:
         raise KejiaError(f"{folder}: no scenario.yaml or {DIALOGUE} there (an example folder "
                          "such as examples/balance)")
     transformer = _transformer(arguments)
+    substrate = _substrate(arguments)
+    if substrate is not None and has_dialogue:
+        raise KejiaError(f"{folder}: --substrate applies to a scenario; a dialogue's KB "
+                         "plans with the household substrate")
     passed = failed = 0
     if has_scenario:
-        passed, failed = _run_scenario(transformer, folder)
+        passed, failed = _run_scenario(transformer, folder, substrate)
     if has_dialogue:
         ok, bad = _run_dialogue(transformer, folder)
         passed, failed = passed + ok, failed + bad
@@ -251,13 +266,14 @@ def run_run(arguments: argparse.Namespace) -> int:
     return EXIT_OK if not failed else EXIT_NEGATIVE
 
 
-def _run_scenario(transformer: Transformer, folder: Path) -> tuple[int, int]:
+def _run_scenario(transformer: Transformer, folder: Path, substrate: Substrate | None = None
+                  ) -> tuple[int, int]:
     from kejia.workbench.runners.scenarios import differences, load_scenario, run_case
 
     world_file, cases = load_scenario(folder)
     failed = 0
     for case in cases:
-        outcome = run_case(transformer, world_file, case)
+        outcome = run_case(transformer, world_file, case, substrate)
         problems = differences(case, outcome)
         failed += bool(problems)
         taught = "".join(f"\n    taught: {t}" for t in case.teach)

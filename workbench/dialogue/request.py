@@ -16,6 +16,8 @@ from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.compose import compose
 from kejia.planner.incremental import IncrementalPlanner, PlanResult
+from kejia.planner.solving import Limits
+from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.workbench.dialogue.referents import (
     answer_matches,
@@ -28,14 +30,16 @@ from kejia.workbench.dialogue.referents import (
 class _References:
     """find_references, computed once per request for each DRS, world and mode."""
 
-    def __init__(self, rules: Any) -> None:
+    def __init__(self, rules: Any, substrate: Substrate | None = None) -> None:
         self.rules = rules
+        self.substrate = substrate
         self._seen: dict[tuple[int, int, bool], tuple[Any, Any, list[Any]]] = {}
 
     def __call__(self, drs: Any, world: World, places_too: bool = True) -> list[Any]:
         key = (id(drs), id(world), places_too)
         if key not in self._seen:  # the objects are kept, so their ids stay theirs
-            self._seen[key] = (drs, world, find_references(self.rules, drs, world, places_too))
+            self._seen[key] = (drs, world, find_references(self.rules, drs, world, places_too,
+                                                           self.substrate))
         return self._seen[key][2]
 
 
@@ -65,11 +69,15 @@ def plan_request(transformer: Transformer, world: World, task: str,
                  teach: Sequence[str] = (), answer: str | None = None,
                  max_steps: int = 30, time_limit: float = 10.0,
                  knowledge: Sequence[Translation] = (),
-                 on_planner: Callable[[IncrementalPlanner], None] | None = None) -> Outcome:
+                 on_planner: Callable[[IncrementalPlanner], None] | None = None,
+                 substrate: Substrate | None = None, limits: Limits | None = None) -> Outcome:
     """Understand `task` in `world` with the taught sentences, and plan it.
 
     `teach` are sentences to translate first, `knowledge` sentences already translated
     (a KB's); `on_planner` is given the planner before it solves, so a caller can cancel.
+    `substrate` is the household one unless given; `limits`, the request's deadline (made
+    when it arrived), bounds the feasibility check and the planner (else `time_limit`
+    seconds of planning).
     """
     taught = [*knowledge, *(t for sentence in teach for t in transformer.translate(sentence))]
     try:
@@ -83,7 +91,7 @@ def plan_request(transformer: Transformer, world: World, task: str,
                          "book.\" (knowledge goes in --teach)")
     translations: list[Translation] = []
     assumed: list[str] = []
-    references = _References(transformer.rules)
+    references = _References(transformer.rules, substrate)
     for drs in structures:
         bindings: dict[str, str] = {}
         if drs.mood == "command":
@@ -95,12 +103,12 @@ def plan_request(transformer: Transformer, world: World, task: str,
             if outcome is not None:
                 return outcome
         translations.append(transformer.compile(drs, bindings))
-    impossible = feasibility.check(world, taught, translations)
+    impossible = feasibility.check(world, taught, translations, substrate, limits)
     if impossible is not None:
         return Outcome("infeasible", reason=impossible.reason,
                        culprits=[c.to_json() for c in impossible.culprits])
-    planner = IncrementalPlanner(world, compose([*taught, *translations]), max_steps,
-                                 time_limit)
+    planner = IncrementalPlanner(world, compose([*taught, *translations], substrate), max_steps,
+                                 time_limit, substrate, limits)
     if on_planner is not None:
         on_planner(planner)
     result = planner.plan()

@@ -20,6 +20,7 @@ from typing import Any
 from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import load_world
+from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Transformer
 from kejia.workbench.dialogue.request import Outcome, plan_request
 
@@ -79,7 +80,8 @@ def differences(case: Case, outcome: Outcome) -> list[str]:
     return found
 
 
-def run_case(transformer: Transformer, world_file: Path, case: Case) -> Outcome:
-    """The outcome of one case."""
+def run_case(transformer: Transformer, world_file: Path, case: Case,
+             substrate: Substrate | None = None) -> Outcome:
+    """The outcome of one case (in the household substrate unless another is given)."""
     return plan_request(transformer, load_world(world_file), case.task, case.teach,
-                        case.answer, max_steps=20)
+                        case.answer, max_steps=20, substrate=substrate)
