@@ -1,1 +1,1 @@
-"""The task planner: program composition and incremental multi-shot planning (later issues)."""
+"""The task planner: substrates (``substrate``), composing a task with taught knowledge (``compose``), solving (``solving``: every clingo Control), incremental planning, feasibility and export."""  # noqa: E501
