@@ -1,1 +1,7 @@
-"""The task planner: substrates (``substrate``), composing a task with taught knowledge (``compose``), solving (``solving``: every clingo Control), incremental planning, feasibility and export."""  # noqa: E501
+"""The task planner: planning only.
+
+``substrate`` (a substrate folder, declared as data), ``compose`` (a task and the taught
+knowledge as the parts of an incremental program), ``solving`` (every clingo Control of
+the project), ``incremental`` (shortest plans, one horizon at a time), ``feasibility``
+(proving a task impossible, and saying why) and ``export`` (a KB as one ASP program).
+"""
