@@ -19,7 +19,7 @@ from kejia.grammar.drs import Task
 from kejia.kb.predicates import Forbids, Reach
 from kejia.kb.world import World
 from kejia.planner.compose import goal_topics
-from kejia.planner.solving import Limits, Solver
+from kejia.planner.solving import Limits, OutOfTime, Solver
 from kejia.planner.substrate import Substrate, TooLarge, Unreachable, default_substrate
 from kejia.transform.engine import Translation
 from kejia.transform.terms import Cmp, Fn, Lit, Rule
@@ -127,7 +127,10 @@ class _Relaxed:
         forbidding.append("forbidden(A) :- kejia_forbids(I,A).")
         if not goals:
             return None
-        atoms = self._solve([*facts, *forbidding, *goals])
+        try:
+            atoms = self._solve([*facts, *forbidding, *goals])
+        except OutOfTime:
+            return None  # nothing proven: the planner says what it finds in the time left
         if clingo.Function(_GOAL) in atoms:
             return None
         prohibitions = {str(a.action): sentences[int(a.sentence[1:])]

@@ -23,13 +23,17 @@ from kejia.grammar.errors import KejiaError
 from kejia.kb.world import World
 from kejia.planner.substrate import Substrate, default_substrate
 
-__all__ = ["Limits", "Message", "PlanningError", "Solver", "initial_model"]
+__all__ = ["Limits", "Message", "OutOfTime", "PlanningError", "Solver", "initial_model"]
 
 Part = tuple[str, Sequence[clingo.Symbol]]
 
 
 class PlanningError(KejiaError):
     """A program could not be grounded or solved; the message quotes clingo."""
+
+
+class OutOfTime(PlanningError):
+    """A solve whose whole answer was needed stopped first (the deadline, or a cancel)."""
 
 
 @dataclass(frozen=True)
@@ -183,25 +187,38 @@ class Solver:
             raise self._error("the program could not be solved") from None
 
     def first_model(self) -> set[clingo.Symbol] | None:
-        """Every atom of the first answer set, or None when there is none (or no time)."""
+        """Every atom of the first answer set, or None when there is none.
+
+        Raises:
+            OutOfTime: the deadline passed or the solve was cancelled before an answer.
+        """
         found: list[set[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> bool:
             found.append(set(model.symbols(atoms=True)))
             return False  # one model is enough
 
-        self.solve(keep)
+        self._complete(self.solve(keep), bool(found))
         return found[0] if found else None
 
     def atoms(self) -> set[clingo.Symbol]:
-        """The atoms true in any answer set (none when there is none)."""
+        """The atoms true in any answer set (none when there is none).
+
+        Raises:
+            OutOfTime: the deadline passed or the solve was cancelled before the end.
+        """
         found: set[clingo.Symbol] = set()
 
         def gather(model: clingo.Model) -> None:
             found.update(model.symbols(atoms=True))
 
-        self.solve(gather)
+        self._complete(self.solve(gather))
         return found
+
+    def _complete(self, result: clingo.SolveResult | None, enough: bool = False) -> None:
+        if not enough and (result is None or result.interrupted):
+            raise OutOfTime("no answer within the time limit" if not self.cancelled
+                            else "cancelled")
 
 
 def initial_model(world: World, base: Sequence[str], state: Sequence[str] = (),

@@ -135,3 +135,21 @@ def test_the_initial_model_holds_the_substrate_state_at_zero():
     assert atoms is not None
     assert clingo.Function("bright", [clingo.Function("lamp2")]) in atoms
     assert clingo.Function("bright", [clingo.Function("lamp1")]) not in atoms
+
+
+def test_a_task_is_not_proven_impossible_when_the_time_is_up(transformer):
+    from kejia.planner import feasibility
+
+    world = load_world(Path("examples/general_service"))
+    task = transformer.translate("Give Jim the fridge.")
+    assert feasibility.check(world, [], task) is not None  # provably impossible in time
+    assert feasibility.check(world, [], task, limits=Limits.within(0.0)) is None
+
+
+def test_a_model_that_had_no_time_is_not_taken_for_no_model():
+    from kejia.planner.solving import OutOfTime
+
+    world = load_world(TOY / "world.yaml")
+    with pytest.raises(OutOfTime):
+        initial_model(world, [], substrate=load_substrate(TOY / "substrate"),
+                      limits=Limits.within(0.0))
