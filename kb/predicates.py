@@ -9,7 +9,15 @@ from __future__ import annotations
 import functools
 
 import clingo
-from clorm import ConstantField, IntegerField, Predicate, RawField, simple_predicate
+from clorm import (
+    ConstantField,
+    ConstantStr,
+    IntegerField,
+    Predicate,
+    Raw,
+    RawField,
+    simple_predicate,
+)
 
 
 class Room(Predicate):
@@ -133,6 +141,45 @@ class Holds(Predicate):
 
     class Meta:
         name = "holds"
+
+
+class Occurs(Predicate):
+    """``occurs(A,T)``: the plan does action A at step T."""
+
+    action: Raw
+    time: int
+
+    class Meta:
+        name = "occurs"
+
+
+class Reach(Predicate):
+    """``reach(F)``: the relaxed model's fluent F could ever hold (no effect undone)."""
+
+    fluent: Raw
+
+    class Meta:
+        name = "reach"
+
+
+class Forbids(Predicate):
+    """``kejia_forbids(I,A)``: the prohibition of the I-th sentence (``p0``…) rules out A."""
+
+    sentence: ConstantStr
+    action: Raw
+
+    class Meta:
+        name = "kejia_forbids"
+
+
+class Candidate(Predicate):
+    """``kejia_candidate(R,X)``: world thing X fits the description of referent R."""
+
+    referent: ConstantStr
+    thing: Raw
+
+    class Meta:
+        name = "kejia_candidate"
 
 
 @functools.cache

@@ -21,6 +21,7 @@ from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import load_world
 from kejia.planner.outcomes import Plan
+from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Transformer
 from kejia.workbench.dialogue.outcomes import RequestOutcome
 from kejia.workbench.dialogue.request import plan_request
@@ -87,7 +88,8 @@ def _said(outcome: RequestOutcome) -> str | None:
     return getattr(outcome, "reason", None) or getattr(outcome, "question", None)
 
 
-def run_case(transformer: Transformer, world_file: Path, case: Case) -> RequestOutcome:
-    """The outcome of one case."""
+def run_case(transformer: Transformer, world_file: Path, case: Case,
+             substrate: Substrate | None = None) -> RequestOutcome:
+    """The outcome of one case (in the household substrate unless another is given)."""
     return plan_request(transformer, load_world(world_file), case.task, case.teach,
-                        case.answer, max_steps=20)
+                        case.answer, max_steps=20, substrate=substrate)
