@@ -1,14 +1,21 @@
-"""Reading YAML rule files with the line of every key, so errors can say file:line."""
+"""Reading YAML files with the line of every key, and checking what they hold.
+
+Every YAML file the workbench reads (rules, lexicons, worlds, golden suites, scenarios,
+dialogues, the KB) goes through `load_yaml_file`, which refuses anchors and aliases, and
+is checked with a `Checker`, so a mistake is reported one way: ``file:line: what is
+wrong; what it should be``.
+"""
 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from kejia.grammar.errors import RuleModuleError
+from kejia.grammar.errors import KejiaError, RuleModuleError
 
 
 class LineDict(dict[str, Any]):
@@ -83,8 +90,14 @@ _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _constr
 
 
 def load_yaml_text(text: str, source: str) -> Any:
-    """Parse YAML text; a syntax error becomes a RuleModuleError naming source:line:column."""
+    """Parse YAML text; a syntax error becomes a RuleModuleError naming source:line:column.
+
+    Anchors and aliases are refused: a few lines of them can stand for a value of billions
+    of items (a "billion laughs"), and no file of the workbench needs them.
+    """
     try:
+        if "&" in text or "*" in text:  # the only signs that start an anchor or an alias
+            _refuse_aliases(text, source)
         return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader derives from SafeLoader
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
@@ -95,6 +108,16 @@ def load_yaml_text(text: str, source: str) -> Any:
         raise RuleModuleError(f"{source}: YAML error: {error}") from None
 
 
+def _refuse_aliases(text: str, source: str) -> None:
+    for event in yaml.parse(text, Loader=_Loader):
+        anchor = getattr(event, "anchor", None)  # set on an alias and on an anchored node
+        if anchor is not None:
+            mark = event.start_mark
+            where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
+            raise RuleModuleError(f"{where}: YAML anchors and aliases (&{anchor}, *{anchor}) "
+                                  "are not allowed; write the value out")
+
+
 def load_yaml_file(path: Path) -> Any:
     """Read and parse a YAML file (UTF-8)."""
     try:
@@ -102,3 +125,127 @@ def load_yaml_file(path: Path) -> Any:
     except (OSError, UnicodeDecodeError) as error:
         raise RuleModuleError(f"{path}: cannot read: {error}") from None
     return load_yaml_text(text, str(path))
+
+
+def plain(value: Any) -> Any:
+    """`value` with plain dicts and lists for LineDict and LineList (safe dumpers refuse those)."""
+    if isinstance(value, dict):
+        return {key: plain(item) for key, item in value.items()}
+    if isinstance(value, list):
+        return [plain(item) for item in value]
+    return value
+
+
+def _shown(value: Any) -> str:
+    """A value as a message quotes it: short scalars as written, containers by their kind."""
+    if value is None:
+        return "nothing"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    text = str(value).lower() if isinstance(value, bool) else repr(value)  # as YAML writes it
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+class Checker:
+    """Checks the values read from one YAML file; every refusal names file:line.
+
+    The messages have one form: ``unknown key 'x' for a rule; the keys are: a, b``,
+    ``a case needs 'sentence'`` and ``'hands' must be a whole number from 1 to 2; got 3``.
+
+    Args:
+        source: the file as messages name it.
+        error: the exception class of the reading layer (RuleModuleError, WorldError, …).
+    """
+
+    def __init__(self, source: str, error: Callable[[str], KejiaError] = RuleModuleError
+                 ) -> None:
+        self.source = source
+        self.error = error
+
+    def fail(self, line: int, message: str) -> KejiaError:
+        """The error to raise for `message` at `line`."""
+        return self.error(f"{self.source}:{line}: {message}")
+
+    def keys(self, mapping: LineDict, what: str, allowed: Sequence[str],
+             required: Sequence[str] = (), noun: str = "key") -> LineDict:
+        """`mapping`, after checking it has only `allowed` keys and all `required` ones.
+
+        `what` names the mapping in the message ("a rule", "noun 'cup'"); `noun` says what
+        its keys are ("key", "section", "expectation").
+        """
+        for key in mapping:
+            if key not in allowed:
+                raise self.fail(mapping.line_of(key), f"unknown {noun} {key!r} for {what}; the "
+                                f"{noun}s are: {', '.join(allowed)}")
+        missing = [key for key in required if key not in mapping]
+        if missing:
+            raise self.fail(mapping.line, f"{what} needs " + " and ".join(map(repr, missing)))
+        return mapping
+
+    def mapping(self, value: Any, line: int, what: str, allowed: Sequence[str] | None = None,
+                required: Sequence[str] = (), example: str = "", noun: str = "key"
+                ) -> LineDict:
+        """`value` as a mapping (its keys checked when `allowed` is given)."""
+        if not isinstance(value, LineDict):
+            raise self.wrong(value, line, what, "a mapping", example)
+        if allowed is not None:
+            self.keys(value, what, allowed, required, noun)
+        return value
+
+    def listing(self, value: Any, line: int, what: str, example: str = "",
+                nonempty: bool = False) -> LineList:
+        """`value` as a list (None, an absent key, is the empty list unless `nonempty`)."""
+        if value is None and not nonempty:
+            value = LineList()
+            value.line, value.item_lines = line, []
+        if not isinstance(value, LineList) or nonempty and not value:
+            raise self.wrong(value, line, what, "a non-empty list" if nonempty else "a list",
+                             example)
+        return value
+
+    def items(self, value: Any, line: int, what: str, example: str = "",
+              nonempty: bool = False) -> list[tuple[Any, int]]:
+        """The items of a list with their lines."""
+        checked = self.listing(value, line, what, example, nonempty)
+        return list(zip(checked, checked.item_lines, strict=True))
+
+    def text(self, value: Any, line: int, what: str, example: str = "",
+             nonempty: bool = False) -> str:
+        """`value` as a string (`nonempty`: not blank)."""
+        if not isinstance(value, str) or nonempty and not value.strip():
+            raise self.wrong(value, line, what, "non-empty text" if nonempty else "text",
+                             example)
+        return value
+
+    def integer(self, value: Any, line: int, what: str, low: int, high: int | None = None
+                ) -> int:
+        """`value` as a whole number from `low` to `high` (None: no upper bound)."""
+        if not isinstance(value, int) or isinstance(value, bool) or value < low \
+                or high is not None and value > high:
+            bounds = f"from {low} to {high}" if high is not None else f"from {low} up"
+            raise self.wrong(value, line, what, f"a whole number {bounds}")
+        return value
+
+    def flag(self, value: Any, line: int, what: str) -> bool:
+        """`value` as a boolean (true or false)."""
+        if not isinstance(value, bool):
+            raise self.wrong(value, line, what, "true or false")
+        return value
+
+    def choice(self, value: Any, line: int, what: str, choices: Sequence[Any]) -> Any:
+        """`value`, which must be one of `choices`."""
+        # True == 1 in Python; 'hands: true' is still no number of hands
+        if value not in choices or isinstance(value, bool) and all(c is not value
+                                                                   for c in choices):
+            shown = [_shown(choice) for choice in choices]
+            listed = ", ".join(shown[:-1]) + f" or {shown[-1]}" if len(shown) > 1 else shown[0]
+            raise self.wrong(value, line, what, listed)
+        return value
+
+    def wrong(self, value: Any, line: int, what: str, kind: str, example: str = ""
+              ) -> KejiaError:
+        """The error for a value of the wrong kind: ``what must be kind, e.g. …; got …``."""
+        hint = f", e.g. {example}" if example else ""
+        return self.fail(line, f"{what} must be {kind}{hint}; got {_shown(value)}")

@@ -13,7 +13,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from kejia.grammar._yaml import LineDict, LineList
+from kejia.grammar._yaml import Checker, LineDict
 from kejia.grammar.errors import RuleModuleError
 
 IDENTIFIER = re.compile(r"[a-z][a-z0-9_]*\Z")
@@ -188,6 +188,7 @@ class _Reader:
     def __init__(self, document: LineDict, source: str) -> None:
         self.document = document
         self.source = source
+        self.check = Checker(source)
 
     def where(self, line: int) -> str:
         return f"{self.source}:{line}"
@@ -199,8 +200,8 @@ class _Reader:
         table = self.document.get(name)
         if table is None:
             return
-        if not isinstance(table, LineDict):
-            raise self.fail(self.document.line_of(name), f"'{name}' must be a mapping of words")
+        table = self.check.mapping(table, self.document.line_of(name), f"'{name}'",
+                                   example="{cup: {}}")
         for word, value in table.items():
             line = table.line_of(word)
             form = word.lower().strip() if name != "names" else word.strip().lower()
@@ -211,20 +212,13 @@ class _Reader:
     def entry(self, section: str, word: str, value: Any, line: int) -> dict[str, Any]:
         if value is None:
             return {}
-        if not isinstance(value, Mapping):
-            raise self.fail(line, f"entry for {word!r} must be a mapping like {{}}")
-        allowed = _ENTRY_KEYS[section]
-        for key in value:
-            if key not in allowed:
-                raise self.fail(
-                    line, f"unknown key {key!r} for {section[:-1]} {word!r}; known keys: "
-                    + ", ".join(allowed))
-        return dict(value)
+        what = f"{section[:-1]} {word!r}"
+        return dict(self.check.mapping(value, line, what, _ENTRY_KEYS[section], example="{}"))
 
     def ident(self, value: Any, line: int, what: str, predicate: bool = False) -> str:
         """A checked identifier; `predicate` ones must not be the engine's own."""
         if not isinstance(value, str) or not IDENTIFIER.match(value):
-            raise self.fail(line, f"{what} must be a lower-case identifier, got {value!r}")
+            raise self.check.wrong(value, line, what, "a lower-case identifier", "end_table")
         if predicate and (value in RESERVED or value.startswith("kejia_")):
             raise self.fail(line, f"{what} {value!r} is reserved for the engine and planner; "
                             "give the word a 'sort' or 'predicate' of its own")
@@ -234,9 +228,7 @@ class _Reader:
         """An optional text value (an ASP term); None when absent."""
         if value is None:
             return None
-        if not isinstance(value, str):
-            raise self.fail(line, f"{what} must be text such as \"open(Theme)\", got {value!r}")
-        return value
+        return self.check.text(value, line, what, example='"open(Theme)"')
 
 
 def check_lexicon(lexicon: Lexicon) -> None:
@@ -262,10 +254,7 @@ def check_lexicon(lexicon: Lexicon) -> None:
 def read_lexicon(document: LineDict, source: str, into: Lexicon) -> None:
     """Add the entries of one lexicon document to `into`; later documents override."""
     reader = _Reader(document, source)
-    for key in document:
-        if key not in SECTIONS:
-            raise reader.fail(document.line_of(key), f"unknown section {key!r}; known: "
-                              + ", ".join(SECTIONS))
+    reader.check.keys(document, "a lexicon file", SECTIONS, noun="section")
     _read_nouns(reader, into)
     _read_simple(reader, into)
     _read_verbs(reader, into)
@@ -282,8 +271,8 @@ def _read_nouns(reader: _Reader, into: Lexicon) -> None:
         if term is not None and not isinstance(term, str):
             raise reader.fail(line, "'term' must be an ASP term such as name(Of)")
         gender = spec.get("gender")
-        if gender not in (None, "male", "female"):
-            raise reader.fail(line, "'gender' is male or female")
+        if gender is not None:
+            reader.check.choice(gender, line, "'gender'", ("male", "female"))
         into.nouns[word] = Noun(word, None if term else sort, reader.where(line), of, term,
                                 bool(spec.get("person", False)) or gender is not None, gender)
         plural = spec.get("plural") or _plural(word)
@@ -327,14 +316,14 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
                                       reader.text(spec.get("term"), line, "'term'"),
                                       spec.get("anaphor"), spec.get("gender"))
     for word, value, line in reader.section("numbers"):
-        if not isinstance(value, int) or isinstance(value, bool) or not 0 < value <= 100:
-            raise reader.fail(line, f"number {word!r} must be a whole number from 1 to 100")
-        into.numbers[word] = value
+        into.numbers[word] = reader.check.integer(value, line, f"number {word!r}", 1, 100)
     for word, value, line in reader.section("quantifiers"):
-        if not isinstance(value, Mapping) or value.get("kind") not in ("none", "any", "some") \
-                or set(value) - {"kind", "person"}:
-            raise reader.fail(line, f"quantifier {word!r} is {{kind: none|any|some, person: "
-                              "true|false}}")
+        what = f"quantifier {word!r}"
+        value = reader.check.mapping(value, line, what, ("kind", "person"), ("kind",),
+                                     example="{kind: none|any|some, person: true|false}")
+        reader.check.choice(value["kind"], value.line_of("kind"), f"the kind of {what}",
+                            ("none", "any", "some"))
+        reader.check.flag(value.get("person", False), value.line_of("person"), "'person'")
         into.quantifiers[word] = Quantifier(word, value["kind"], reader.where(line),
                                             bool(value.get("person", False)))
 
@@ -342,18 +331,17 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
 def _read_verbs(reader: _Reader, into: Lexicon) -> None:
     pending: list[tuple[str, str, int]] = []
     for word, value, line in reader.section("verbs"):
-        if not isinstance(value, LineDict):
-            raise reader.fail(line, f"verb {word!r} needs 'senses' or 'same_as'")
+        what = f"verb {word!r}"
+        value = reader.check.mapping(value, line, what, example="{senses: [...]} or {same_as: "
+                                     "VERB}")
         if "same_as" in value:
-            if set(value) != {"same_as"}:
-                raise reader.fail(line, "'same_as' stands alone in a verb entry")
-            pending.append((word, str(value["same_as"]).lower(), line))
+            reader.check.keys(value, f"{what} with 'same_as'", ("same_as",))
+            same_as = reader.check.text(value["same_as"], value.line_of("same_as"), "'same_as'")
+            pending.append((word, same_as.lower(), line))
             continue
-        senses = value.get("senses")
-        if set(value) - {"kinds"} != {"senses"} or not isinstance(senses, LineList) \
-                or not senses:
-            raise reader.fail(line, f"verb {word!r} needs a non-empty list 'senses' (and "
-                              "maybe 'kinds')")
+        reader.check.keys(value, what, ("senses", "kinds"), ("senses",))
+        senses = reader.check.listing(value["senses"], value.line_of("senses"), "'senses'",
+                                      nonempty=True)
         kinds = _read_kinds(reader, value.get("kinds"), value.line_of("kinds"))
         into.verbs[word] = Verb(word, tuple(
             replace(_read_sense(reader, sense, senses.item_lines[i]), kinds=kinds)
@@ -371,8 +359,7 @@ def _read_kinds(reader: _Reader, value: Any, line: int) -> tuple[tuple[str, tupl
     """``{theme: object, recipient: [person, place]}``: what may fill each role."""
     if value is None:
         return ()
-    if not isinstance(value, Mapping):
-        raise reader.fail(line, "'kinds' maps roles to kinds, e.g. {theme: object}")
+    value = reader.check.mapping(value, line, "'kinds'", example="{theme: object}")
     result = []
     for role, kinds in value.items():
         listed = (kinds,) if isinstance(kinds, str) else tuple(kinds or ())
@@ -384,27 +371,23 @@ def _read_kinds(reader: _Reader, value: Any, line: int) -> tuple[tuple[str, tupl
 
 
 def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
-    if not isinstance(sense, Mapping):
-        raise reader.fail(line, "a sense is a mapping with 'frame' and 'goal' or 'state'")
-    for key in sense:
-        if key not in _SENSE_KEYS:
-            raise reader.fail(line, f"unknown key {key!r} in a sense; known keys: "
-                              + ", ".join(_SENSE_KEYS))
-    frame_spec = sense.get("frame") or []
-    if not isinstance(frame_spec, list):
-        raise reader.fail(line, "'frame' is a list of roles, e.g. [theme, to: recipient]")
+    sense = reader.check.mapping(sense, line, "a sense", _SENSE_KEYS,
+                                 example="{frame: [theme], goal: [\"holding(Theme)\"]}")
+    frame_spec = reader.check.listing(sense.get("frame"), sense.line_of("frame"), "'frame'",
+                                      example="[theme, to: recipient]")
     frame = tuple(_read_slot(reader, slot, line) for slot in frame_spec)
-    goals = sense.get("goal") or []
-    if not isinstance(goals, list) or not all(isinstance(goal, str) for goal in goals):
-        raise reader.fail(line, "'goal' is a list of fluents, e.g. [\"holding(Theme)\"]")
+    goals = [reader.check.text(goal, goal_line, "a goal", example='"holding(Theme)"')
+             for goal, goal_line in reader.check.items(
+                 sense.get("goal"), sense.line_of("goal"), "'goal'",
+                 example='["holding(Theme)"]')]
     if not goals and not sense.get("state"):
         raise reader.fail(line, "a sense needs a 'goal' (a task) or a 'state' (a happening)")
-    time = sense.get("time", "last")
-    if time not in ("last", "any"):
-        raise reader.fail(line, "'time' is 'last' or 'any'")
+    time = reader.check.choice(sense.get("time", "last"), sense.line_of("time"), "'time'",
+                               ("last", "any"))
     defaults = sense.get("defaults") or {}
-    if not isinstance(defaults, Mapping):
-        raise reader.fail(line, "'defaults' maps a role to a word, e.g. {recipient: me}")
+    if defaults:
+        reader.check.mapping(defaults, sense.line_of("defaults"), "'defaults'",
+                             example="{recipient: me}")
     for role in defaults:
         if role not in ROLE_NAMES:
             raise reader.fail(line, f"unknown role {role!r}; roles are " + ", ".join(ROLE_NAMES))

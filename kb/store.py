@@ -27,7 +27,7 @@ from typing import IO, Any
 
 import yaml
 
-from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar._yaml import Checker, LineDict, load_yaml_file, load_yaml_text, plain
 from kejia.grammar.errors import KejiaError
 from kejia.kb import atomic
 from kejia.kb.world import World, load_world, world_path
@@ -284,10 +284,10 @@ class KnowledgeBase:
         """The saved dialogue state ({} when there is none or it is unreadable)."""
         path = self.folder / DIALOGUE
         try:
-            data = yaml.safe_load(path.read_text("utf-8")) if path.exists() else {}
-        except (OSError, yaml.YAMLError):
+            data = load_yaml_text(path.read_text("utf-8"), str(path)) if path.exists() else {}
+        except (OSError, UnicodeDecodeError, KejiaError):
             return {}  # only a pending question is lost; the knowledge is elsewhere
-        return _dialogue_state(data)
+        return _dialogue_state(plain(data))
 
     def write_dialogue(self, state: dict[str, Any]) -> None:
         """Save the dialogue state atomically."""
@@ -417,11 +417,11 @@ def _read(folder: Path, lock: IO[str]) -> KnowledgeBase:
     return kb
 
 
-class _Reader:
+class _Reader(Checker):
     """Checks knowledge.yaml field by field, naming file:line for anything wrong."""
 
     def __init__(self, source: str, document: Any) -> None:
-        self.source = source
+        super().__init__(source, KnowledgeBaseError)
         if not isinstance(document, LineDict):
             raise self.fail(1, "not a knowledge base file (a mapping with format_version)")
         self.document = document
@@ -433,9 +433,6 @@ class _Reader:
                                 "written by a newer kejia; upgrade kejia to read it" if newer
                                 else f"this kejia reads format_version {FORMAT_VERSION}"))
 
-    def fail(self, line: int, message: str) -> KnowledgeBaseError:
-        return KnowledgeBaseError(f"{self.source}:{line}: {message}")
-
     def origin(self) -> str:
         world = self.document.get("world")
         if not isinstance(world, dict) or not isinstance(world.get("origin"), str):
@@ -443,17 +440,11 @@ class _Reader:
         return world["origin"]
 
     def next_id(self) -> int:
-        value = self.document.get("next_id")
-        if not isinstance(value, int) or value < 1:
-            raise self.fail(self.document.line_of("next_id"), "'next_id' is a positive number")
-        return value
+        return self.integer(self.document.get("next_id"), self.document.line_of("next_id"),
+                            "'next_id'", 1)
 
     def _items(self, key: str) -> list[tuple[Any, int]]:
-        items = self.document.get(key) or LineList()
-        if not isinstance(items, list):
-            raise self.fail(self.document.line_of(key), f"'{key}' is a list")
-        lines = getattr(items, "item_lines", [self.document.line_of(key)] * len(items))
-        return list(zip(items, lines, strict=True))
+        return self.items(self.document.get(key), self.document.line_of(key), f"'{key}'")
 
     def entries(self) -> list[Entry]:
         found: list[Entry] = []
@@ -465,21 +456,19 @@ class _Reader:
         return found
 
     def entry(self, item: Any, line: int) -> Entry:
-        if not isinstance(item, dict):
+        if not isinstance(item, LineDict):
             raise self.fail(line, "a sentence is a mapping with id, text, status and rules")
         ident, text, status = item.get("id"), item.get("text"), item.get("status")
         if not isinstance(ident, int) or not isinstance(text, str) or status not in STATUSES:
             raise self.fail(line, "a sentence needs 'id' (a number), 'text' and 'status' "
                             f"({' | '.join(STATUSES)})")
-        for key in ("rules", "placements"):
-            if not isinstance(item.get(key) or [], list):
-                raise self.fail(getattr(item, "line_of", lambda _k: line)(key),
-                                f"'{key}' is a list")
-        rules = [self.rule(r, line) for r in item.get("rules") or []]
-        placements = tuple(self.placement(p, line) for p in item.get("placements") or [])
+        rules = [self.rule(r, at) for r, at in self.items(item.get("rules"), item.line_of("rules"),
+                                                          "'rules'")]
+        placements = tuple(self.placement(p, at) for p, at in self.items(
+            item.get("placements"), item.line_of("placements"), "'placements'"))
         versions = item.get("versions") or {}
-        if not isinstance(versions, dict):
-            raise self.fail(line, "'versions' maps rule files to their hashes")
+        if versions:
+            self.mapping(versions, item.line_of("versions"), "'versions' (rule file: hash)")
         return Entry(ident, text, str(item.get("shape", "assertion/state")), tuple(rules),
                      str(item.get("taught", "")), status,
                      {str(k): str(v) for k, v in versions.items()}, placements)

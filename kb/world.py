@@ -37,7 +37,7 @@ import clingo
 from clingo.ast import AST, ASTType
 from clorm import FactBase, Predicate
 
-from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.predicates import (
     Connects,
@@ -71,6 +71,9 @@ _KEYS = {
     "end": ("id", "sticking_out"),
     "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container"),
 }
+_NAMED = {"world": "a world file", "door": "a door", "robot": "'robot'", "user": "'user'",
+          "person": "a person", "furniture": "a piece of furniture", "end": "an end",
+          "object": "an object"}
 
 
 class WorldError(KejiaError):
@@ -166,9 +169,9 @@ def load_world(path: Path) -> World:
     return _Reader(str(file), document).read()
 
 
-class _Reader:
+class _Reader(Checker):
     def __init__(self, source: str, document: Any) -> None:
-        self.source = source
+        super().__init__(source, WorldError)
         self.document = document
         self.facts: list[Predicate] = []
         self.things: dict[str, str] = {}
@@ -177,25 +180,16 @@ class _Reader:
         self.unplaced: set[str] = set()
         self.rooms: list[str] = []
 
-    def fail(self, line: int, message: str) -> WorldError:
-        return WorldError(f"{self.source}:{line}: {message}")
+    def part(self, value: Any, line: int, kind: str) -> LineDict:
+        return self.mapping(value, line, _NAMED[kind], _KEYS[kind],
+                            example="{at: living_room}" if kind in ("robot", "user")
+                            else "{id: …, at: …}")
 
-    def mapping(self, value: Any, line: int, kind: str) -> LineDict:
-        if not isinstance(value, LineDict):
-            raise self.fail(line, f"a {kind} is a mapping such as {{id: …, at: …}}")
-        for key in value:
-            if key not in _KEYS[kind]:
-                raise self.fail(value.line_of(key), f"unknown key {key!r} for a {kind}; known: "
-                                + ", ".join(_KEYS[kind]))
-        return value
+    def listed(self, key: str) -> list[tuple[Any, int]]:
+        return self.items(self.document.get(key), self.document.line_of(key), f"'{key}'")
 
-    def items(self, key: str) -> list[tuple[Any, int]]:
-        value = self.document.get(key)
-        if value is None:
-            return []
-        if not isinstance(value, LineList):
-            raise self.fail(self.document.line_of(key), f"'{key}' must be a list")
-        return list(zip(value, value.item_lines, strict=True))
+    def option(self, spec: LineDict, key: str, default: bool) -> bool:
+        return self.flag(spec.get(key, default), spec.line_of(key), f"{key!r}")
 
     def ident(self, value: Any, line: int, what: str) -> str:
         if not isinstance(value, str) or not _ID.match(value):
@@ -218,10 +212,10 @@ class _Reader:
         return name
 
     def read(self) -> World:
-        document = self.mapping(self.document, 1, "world")
+        document = self.part(self.document, 1, "world")
         if document.get("schema") != 1:
             raise self.fail(document.line_of("schema"), "this version reads 'schema: 1'")
-        for value, line in self.items("rooms"):
+        for value, line in self.listed("rooms"):
             self.rooms.append(self.new(value, line, "room"))
             self.facts += [Room(name=value), sort(value, value)]
         if not self.rooms:
@@ -242,9 +236,8 @@ class _Reader:
 
         Only ground facts pass (no rules, variables, directives, strings or '@' calls).
         """
-        text = document.get("facts") or ""
-        if not isinstance(text, str):
-            raise self.fail(document.line_of("facts"), "'facts' is ASP text, e.g. \"heavy(box1).\"")
+        text = self.text(document.get("facts") or "", document.line_of("facts"), "'facts'",
+                         example="\"heavy(box1).\"")
         first = document.line_of("facts") + (1 if "\n" in text else 0)
         if any(sign in text for sign in ("#", "@", '"')):
             offset = next(i for i, row in enumerate(text.splitlines())
@@ -269,8 +262,8 @@ class _Reader:
         return tuple(facts)
 
     def read_doors(self) -> None:
-        for value, line in self.items("doors"):
-            spec = self.mapping(value, line, "door")
+        for value, line in self.listed("doors"):
+            spec = self.part(value, line, "door")
             between = spec.get("between")
             if not isinstance(between, list) or len(between) != 2:
                 raise self.fail(line, "'between' names two rooms: [living_room, kitchen]")
@@ -278,23 +271,21 @@ class _Reader:
             name = self.new(spec.get("id", f"door_{a}_{b}"), line, "door")
             self.facts += [Door(name=name), sort("door", name), sort(name, name),
                            Connects(name, a, b), Connects(name, b, a)]
-            if not spec.get("closed", False):
+            if not self.option(spec, "closed", False):
                 self.facts.append(Holds(fluent=fluent("open", name), time=0))
 
     def read_agents(self, document: LineDict) -> None:
-        robot = self.mapping(document.get("robot"), document.line_of("robot"), "robot")
+        robot = self.part(document.get("robot"), document.line_of("robot"), "robot")
         self.facts.append(Holds(fluent=fluent("at", "agent", self.room(robot.get("at"),
                                                                        robot.line)), time=0))
-        hands = robot.get("hands", 1)
-        if hands not in (1, 2):
-            raise self.fail(robot.line_of("hands"), "'hands' is 1 or 2")
+        hands = self.choice(robot.get("hands", 1), robot.line_of("hands"), "'hands'", (1, 2))
         self.facts.append(Hands(count=hands))
-        user = self.mapping(document.get("user"), document.line_of("user"), "user")
+        user = self.part(document.get("user"), document.line_of("user"), "user")
         self.things["user"] = "person"
         self.facts += [Speaker(name="user"), Holds(fluent=fluent("at", "user", self.room(
             user.get("at"), user.line)), time=0)]
-        for value, line in self.items("people"):
-            spec = self.mapping(value, line, "person")
+        for value, line in self.listed("people"):
+            spec = self.part(value, line, "person")
             name = self.new(spec.get("id"), line, "person")
             self.facts += [Person(name=name), sort(name, name), sort("person", name)]
             if "at" in spec:  # without 'at', nobody knows where the person is
@@ -306,31 +297,32 @@ class _Reader:
                 self.facts.append(sort(self.ident(spec["sort"], line, "a sort"), name))
 
     def read_furniture(self) -> None:
-        for value, line in self.items("furniture"):
-            spec = self.mapping(value, line, "furniture")
+        for value, line in self.listed("furniture"):
+            spec = self.part(value, line, "furniture")
             name = self.new(spec.get("id"), line, "furniture")
             room = self.room(spec.get("at"), line)
             kind = self.ident(spec.get("sort", name), line, "a sort")
             self.facts += [sort(kind, name), sort(name, name), Located(name, room)]
             self.located[name] = room
-            ends = spec.get("ends") or []
-            if spec.get("container"):
+            ends = self.items(spec.get("ends"), spec.line_of("ends"), "'ends'",
+                              example="[{id: end1}, {id: end2}]")
+            if self.option(spec, "container", False):
                 self.facts.append(Container(name=name))
-            elif not ends and spec.get("surface", True):  # a board's places are its ends
+            elif not ends and self.option(spec, "surface", True):  # a board's places: its ends
                 self.facts.append(Surface(name=name))
-            for end, end_line in zip(ends, _lines(ends), strict=True):
-                end_spec = self.mapping(end, end_line, "end")
+            for end, end_line in ends:
+                end_spec = self.part(end, end_line, "end")
                 end_name = self.new(end_spec.get("id"), end_line, "end")
                 self.facts += [sort("end", end_name), EndOf(end_name, name),
                                Located(end_name, room), Surface(name=end_name)]
                 self.located[end_name] = room
-                if end_spec.get("sticking_out"):
+                if self.option(end_spec, "sticking_out", False):
                     self.facts.append(sort("sticking_out", end_name))
 
     def read_objects(self) -> None:
         placed: list[tuple[str, str, str, int]] = []
-        for value, line in self.items("objects"):
-            spec = self.mapping(value, line, "object")
+        for value, line in self.listed("objects"):
+            spec = self.part(value, line, "object")
             name = self.new(spec.get("id"), line, "object")
             kind = self.ident(spec.get("sort", name), line, "a sort")
             size = self.ident(spec.get("size", "small"), line, "a size")
@@ -340,7 +332,7 @@ class _Reader:
                 self.facts.append(sort(self.ident(spec["color"], line, "a colour"), name))
             if spec.get("category"):  # "the drinks": a category is a sort too
                 self.facts.append(sort(self.ident(spec["category"], line, "a category"), name))
-            if spec.get("container"):
+            if self.option(spec, "container", False):
                 self.facts.append(Container(name=name))
             places = [key for key in ("on", "in", "at") if key in spec]
             if len(places) != 1:
@@ -367,7 +359,3 @@ def variables_of(node: AST) -> list[str]:
     walk(node, lambda item: found.append(item.name) if item.ast_type == ASTType.Variable
          else None)
     return found
-
-
-def _lines(value: Any) -> list[int]:
-    return list(value.item_lines) if isinstance(value, LineList) else [0] * len(value)

@@ -79,7 +79,7 @@ def test_the_folder_is_held_by_one_process_at_a_time(tmp_path: Path) -> None:
      "a placement's thing, place and sorts are ids"),
     (lambda t: t.replace("  versions:", "  placements: [{thing: teapot, relation: 'on', "
                          "place: table1}]\n  versions:"), "places 'teapot', which is not"),
-    (lambda t: t.replace("  rules:\n", "  rules: 5\n  old_rules:\n"), "'rules' is a list"),
+    (lambda t: t.replace("  rules:\n", "  rules: 5\n  old_rules:\n"), "'rules' must be a list"),
     (lambda t: t.replace("before: new", "before: bogus"), "a change needs the 'id'"),
     (lambda t: t + "\n  - [", "knowledge.yaml:"),
 ])

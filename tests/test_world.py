@@ -54,7 +54,7 @@ def test_a_world_file_or_its_folder(tmp_path):
      "duplicate id 'cup1'"),
     (("on: table1", "on: shelf9"), "world.yaml:10: 'cup1' is on 'shelf9', which is no"),
     (("schema: 1", "schema: 2"), "world.yaml:1: this version reads 'schema: 1'"),
-    (("color: red", "colour: red"), "unknown key 'colour' for a object"),
+    (("color: red", "colour: red"), "unknown key 'colour' for an object"),
     (("sort: cup", "sort: Cup"), "a sort must be a snake_case identifier"),
     (("[living_room, kitchen]\n", "[living_room, kitchen\n"), "YAML error"),
 ])

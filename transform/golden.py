@@ -20,7 +20,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
 from kejia.grammar.errors import KejiaError, RuleModuleError
 from kejia.transform.canonical import difference
 from kejia.transform.engine import Transformer
@@ -87,31 +87,29 @@ def load_suite(path: Path) -> Suite | None:
     document = load_yaml_file(path)
     if not isinstance(document, LineDict) or "cases" not in document:
         return None
-    cases = document["cases"]
-    if not isinstance(cases, LineList):
-        raise RuleModuleError(f"{path}:{document.line_of('cases')}: 'cases' must be a list")
-    rules = document.get("rules") or []
-    if not isinstance(rules, list) or not all(isinstance(r, str) for r in rules):
-        raise RuleModuleError(f"{path}:{document.line_of('rules')}: 'rules' is a list of folders")
-    return Suite(path, tuple(_read_case(path, c, cases.item_lines[i]) for i, c in enumerate(cases)),
+    check = Checker(str(path))
+    check.keys(document, "a golden file", ("cases", "rules"))
+    cases = check.items(document["cases"], document.line_of("cases"), "'cases'",
+                        example="[{sentence: …, asp: …}]")
+    rules = [check.text(r, line, "a rules folder")
+             for r, line in check.items(document.get("rules"), document.line_of("rules"),
+                                        "'rules'", example="[my_rules]")]
+    return Suite(path, tuple(_read_case(path, check, spec, line) for spec, line in cases),
                  tuple((path.parent / r) for r in rules))
 
 
-def _read_case(path: Path, spec: object, line: int) -> Case:
-    if not isinstance(spec, LineDict) or not isinstance(spec.get("sentence"), str):
-        raise RuleModuleError(f"{path}:{line}: a case needs 'sentence: …'")
-    for key in spec:
-        if key not in _CASE_KEYS:
-            raise RuleModuleError(f"{path}:{spec.line_of(key)}: unknown key {key!r}; a case has "
-                                  + ", ".join(_CASE_KEYS))
+def _read_case(path: Path, check: Checker, spec: object, line: int) -> Case:
+    spec = check.mapping(spec, line, "a case", _CASE_KEYS, ("sentence",),
+                         example="{sentence: …, asp: …}")
+    check.text(spec["sentence"], spec.line_of("sentence"), "'sentence'")
     if "asp" in spec and "error" in spec:
-        raise RuleModuleError(f"{path}:{line}: a case expects 'asp' or 'error', not both")
+        raise check.fail(line, "a case expects 'asp' or 'error', not both")
     for key in ("asp", "error"):
-        if key in spec and not isinstance(spec[key], str):
-            raise RuleModuleError(f"{path}:{spec.line_of(key)}: '{key}' must be text")
+        if key in spec:
+            check.text(spec[key], spec.line_of(key), f"{key!r}")
     if "error" in spec and not spec["error"].strip():
-        raise RuleModuleError(f"{path}:{spec.line_of('error')}: 'error' must name a part of "
-                              "the message; an empty one would match any error")
+        raise check.fail(spec.line_of("error"), "'error' must name a part of the message; an "
+                         "empty one would match any error")
     return Case(path, line, spec["sentence"], spec.get("asp"), spec.get("error"),
                 str(spec.get("note", "")))
 

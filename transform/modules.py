@@ -12,9 +12,9 @@ from dataclasses import dataclass
 
 from clingo.ast import AST, ASTType
 
-from kejia.grammar._yaml import LineDict, LineList
+from kejia.grammar._yaml import Checker, LineDict
 from kejia.transform import _ast
-from kejia.transform.errors import CompileError, RuleModuleError
+from kejia.transform.errors import CompileError
 from kejia.transform.terms import Cmp, Fn, Lit, Rule, rule_from_ast, variables
 
 # slot name → (number of arguments, where it may stand, what it expands to)
@@ -76,26 +76,18 @@ class Module:
 
 def read_module(document: LineDict, source: str) -> Module:
     """Validate and compile one module document."""
-    def fail(line: int, message: str) -> RuleModuleError:
-        return RuleModuleError(f"{source}:{line}: {message}")
-
-    for key in document:
-        if key not in _MODULE_KEYS:
-            raise fail(document.line_of(key), f"unknown key {key!r}; a module has "
-                       + ", ".join(_MODULE_KEYS))
+    check = Checker(source)
+    check.keys(document, "a module", _MODULE_KEYS)
     name = document.get("module")
     if not isinstance(name, str) or not _ast_identifier(name):
-        raise fail(document.line_of("module"), "'module' must be a name such as 'tasks'")
-    rules = document.get("rules")
-    if not isinstance(rules, LineList) or not rules:
-        raise fail(document.line_of("rules"), "'rules' must be a non-empty list")
+        raise check.wrong(name, document.line_of("module"), "'module'", "a name", "tasks")
     compiled = []
     seen: set[str] = set()
-    for index, spec in enumerate(rules):
-        line = rules.item_lines[index]
-        template = _read_rule(name, spec, source, line, fail)
+    for spec, line in check.items(document.get("rules"), document.line_of("rules"), "'rules'",
+                                  nonempty=True):
+        template = _read_rule(name, spec, check, line)
         if template.id in seen:
-            raise fail(line, f"rule id {template.id!r} is used twice in this module")
+            raise check.fail(line, f"rule id {template.id!r} is used twice in this module")
         seen.add(template.id)
         compiled.append(template)
     return Module(name, tuple(compiled), f"{source}:{document.line}",
@@ -106,59 +98,52 @@ def _ast_identifier(name: str) -> bool:
     return name.replace("_", "a").replace("-", "a").isalnum() and name[:1].isalpha()
 
 
-def _read_rule(module: str, spec: object, source: str, line: int, fail) -> TemplateRule:  # noqa: ANN001
-    if not isinstance(spec, LineDict):
-        raise fail(line, "a rule is a mapping with id, match and asp")
-    for key in spec:
-        if key not in _RULE_KEYS:
-            raise fail(spec.line_of(key), f"unknown key {key!r}; a rule has "
-                       + ", ".join(_RULE_KEYS))
+def _read_rule(module: str, spec: object, check: Checker, line: int) -> TemplateRule:
+    spec = check.mapping(spec, line, "a rule", _RULE_KEYS, ("id", "match", "asp"),
+                         example="{id: goal, match: {shape: command/task}, asp: …}")
     rule_id = spec.get("id")
     if not isinstance(rule_id, str) or not _ast_identifier(rule_id):
-        raise fail(spec.line_of("id"), "'id' must be a short name such as 'goal'")
-    shapes, polarity, anchored = _read_match(spec, fail)
-    prepositions = spec.get("prepositions", "fluent")
-    if prepositions not in ("fluent", "locative"):
-        raise fail(spec.line_of("prepositions"), "'prepositions' is 'fluent' or 'locative'")
-    text = spec.get("asp")
-    if not isinstance(text, str) or not text.strip():
-        raise fail(spec.line_of("asp"), "'asp' must hold the template, e.g. |\n  goal :- ...")
+        raise check.wrong(rule_id, spec.line_of("id"), "'id'", "a short name", "goal")
+    shapes, polarity, anchored = _read_match(spec, check)
+    prepositions = check.choice(spec.get("prepositions", "fluent"), spec.line_of("prepositions"),
+                                "'prepositions'", ("fluent", "locative"))
+    text = check.text(spec.get("asp"), spec.line_of("asp"), "'asp'", nonempty=True,
+                      example="|\n  goal :- ...")
     # A block scalar starts on the line after its key.
     first_line = spec.line_of("asp") + (1 if "\n" in text.rstrip("\n") or text.endswith("\n")
                                         else 0)
-    statements = _compile_template(text, source, first_line, fail)
+    statements = _compile_template(text, check, first_line)
+    skolem = check.flag(spec.get("skolem", False), spec.line_of("skolem"), "'skolem'")
     return TemplateRule(module, rule_id, shapes, polarity, statements,
-                        f"{source}:{spec.line}", prepositions, bool(spec.get("skolem", False)),
-                        anchored)
+                        f"{check.source}:{spec.line}", prepositions, skolem, anchored)
 
 
-def _read_match(spec: LineDict, fail) -> tuple[frozenset[str], str | None, bool | None]:  # noqa: ANN001
-    match = spec.get("match")
-    line = spec.line_of("match")
-    if not isinstance(match, LineDict) or "shape" not in match:
-        raise fail(line, "'match' needs a 'shape', e.g. {shape: command/task}")
-    for key in match:
-        if key not in ("shape", "polarity", "anchored"):
-            raise fail(match.line_of(key), f"unknown match key {key!r}; use shape, polarity, "
-                       "anchored")
+def _read_match(spec: LineDict, check: Checker
+                ) -> tuple[frozenset[str], str | None, bool | None]:
+    match = check.mapping(spec.get("match"), spec.line_of("match"), "'match'",
+                          ("shape", "polarity", "anchored"), ("shape",),
+                          example="{shape: command/task}")
     shapes = match["shape"]
     shapes = [shapes] if isinstance(shapes, str) else shapes
     if not isinstance(shapes, list) or not shapes:
-        raise fail(match.line_of("shape"), "'shape' is a DRS shape or a list of them")
+        raise check.wrong(shapes, match.line_of("shape"), "'shape'",
+                          "a DRS shape or a list of them", "command/task")
     for shape in shapes:
         if shape not in SHAPES:
-            raise fail(match.line_of("shape"), f"unknown DRS shape {shape!r}; known shapes: "
-                       + ", ".join(SHAPES))
+            raise check.fail(match.line_of("shape"), f"unknown DRS shape {shape!r}; known "
+                             "shapes: " + ", ".join(SHAPES))
     polarity = match.get("polarity")
-    if polarity is not None and polarity not in POLARITIES:
-        raise fail(match.line_of("polarity"), "'polarity' is 'positive' or 'negative'")
+    if polarity is not None:
+        check.choice(polarity, match.line_of("polarity"), "'polarity'", POLARITIES)
     anchored = match.get("anchored")
-    if anchored is not None and not isinstance(anchored, bool):
-        raise fail(match.line_of("anchored"), "'anchored' is true or false")
+    if anchored is not None:
+        check.flag(anchored, match.line_of("anchored"), "'anchored'")
     return frozenset(shapes), polarity, anchored
 
 
-def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[Rule, ...]:  # noqa: ANN001
+def _compile_template(text: str, check: Checker, first_line: int) -> tuple[Rule, ...]:
+    fail = check.fail
+    source = check.source
     for directive in ("#include", "#script"):
         if directive in text:
             offset = text[: text.index(directive)].count("\n")
@@ -176,7 +161,7 @@ def _compile_template(text: str, source: str, first_line: int, fail) -> tuple[Ru
             raise fail(line, f"a template may hold only rules, not {statement.ast_type.name}")
         if _ast.has_external_call(statement):
             raise fail(line, "'@' calls are not allowed in a template")
-        _check_slots(statement, line, fail)
+        _check_slots(statement, line, check)
         try:
             rule = rule_from_ast(statement)
         except CompileError as error:
@@ -214,8 +199,9 @@ def _answer_slot(rule: Rule) -> Rule:
     return Rule(head, tuple(literal(b) for b in rule.body))
 
 
-def _check_slots(statement: AST, line: int, fail) -> None:  # noqa: ANN001
+def _check_slots(statement: AST, line: int, checker: Checker) -> None:
     head = statement.head
+    fail = checker.fail
 
     def check(node: AST, where: str) -> None:
         def visit(item: AST) -> None:

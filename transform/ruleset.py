@@ -15,7 +15,7 @@ from functools import cached_property
 from pathlib import Path
 
 import kejia.rules
-from kejia.grammar._yaml import LineDict, load_yaml_file
+from kejia.grammar._yaml import Checker, load_yaml_file
 from kejia.grammar.lexicon import Lexicon, check_lexicon, read_lexicon
 from kejia.grammar.parser import LsnlParser, check_keywords
 from kejia.transform.errors import RuleModuleError
@@ -87,13 +87,12 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
 
 
 def _kind(document: object, source: str) -> str:
-    if not isinstance(document, LineDict):
-        raise RuleModuleError(f"{source}:1: a rule file is a mapping starting with "
-                              "'lexicon: 1' or 'module: NAME'")
+    check = Checker(source)
+    document = check.mapping(document, 1, "a rule file",
+                             example="'lexicon: 1' or 'module: NAME' at the top")
     if "lexicon" in document:
-        if document["lexicon"] != 1:
-            raise RuleModuleError(f"{source}:{document.line_of('lexicon')}: unknown lexicon "
-                                  "format; this version reads 'lexicon: 1'")
+        check.choice(document["lexicon"], document.line_of("lexicon"),
+                     "'lexicon' (the lexicon format this version reads)", (1,))
         return "lexicon"
     if "module" in document:
         return "module"

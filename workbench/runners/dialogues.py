@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar._yaml import Checker, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import open_kb
 from kejia.transform.engine import Transformer
@@ -42,25 +42,28 @@ class Turn:
 def load_dialogue(folder: Path) -> tuple[Path, list[Turn]]:
     """The world file and the turns of an example folder's dialogue.yaml."""
     path = folder / DIALOGUE
-    document = load_yaml_file(path)
-    if not isinstance(document, LineDict) or not isinstance(document.get("turns"), LineList):
-        raise KejiaError(f"{path}:1: a dialogue has 'world' and a list of 'turns'")
+    check = Checker(str(path), KejiaError)
+    document = check.mapping(load_yaml_file(path), 1, "a dialogue", ("world", "turns"),
+                             ("turns",), example="{world: world.yaml, turns: [...]}")
     turns = []
-    for spec, line in zip(document["turns"], document["turns"].item_lines, strict=True):
+    for spec, line in check.items(document["turns"], document.line_of("turns"), "'turns'"):
         where = f"{path}:{line}"
-        if isinstance(spec, LineDict) and spec.get("restart") is True and len(spec) == 1:
+        spec = check.mapping(spec, line, "a turn", example="{say: …, expect: {kind: plan}} or "
+                             "{restart: true}")
+        if "restart" in spec:
+            check.keys(spec, "a restart", ("restart",))
+            check.choice(spec["restart"], spec.line_of("restart"), "'restart'", (True,))
             turns.append(Turn(where, None, {}))
             continue
-        if not isinstance(spec, LineDict) or not isinstance(spec.get("say"), str):
-            raise KejiaError(f"{where}: a turn is 'say: …' (with 'expect: {{…}}') or "
-                             "'restart: true'")
+        check.keys(spec, "a turn", ("say", "expect"), ("say",))
         expect = spec.get("expect") or {}
-        unknown = [k for k in expect if k not in _EXPECT]
-        if not isinstance(expect, dict) or unknown:
-            raise KejiaError(f"{where}: unknown expectation {unknown[:1]}; known: "
-                             + ", ".join(_EXPECT))
-        turns.append(Turn(where, spec["say"], dict(expect)))
-    return folder / str(document.get("world", "world.yaml")), turns
+        if expect:
+            check.mapping(expect, spec.line_of("expect"), "'expect'", _EXPECT,
+                          noun="expectation")
+        turns.append(Turn(where, check.text(spec["say"], spec.line_of("say"), "'say'"),
+                          dict(expect)))
+    world = check.text(document.get("world", "world.yaml"), document.line_of("world"), "'world'")
+    return folder / world, turns
 
 
 def differences(turn: Turn, reply: Reply) -> list[str]:

@@ -17,13 +17,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar._yaml import Checker, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import load_world
 from kejia.transform.engine import Transformer
 from kejia.workbench.dialogue.request import Outcome, plan_request
 
 _EXPECT = ("status", "actions", "actions_include", "length", "reason", "question")
+_CASE = ("task", "teach", "answer", "expect", "note")
 
 
 @dataclass(frozen=True)
@@ -41,21 +42,27 @@ class Case:
 def load_scenario(folder: Path) -> tuple[Path, list[Case]]:
     """The world file and the cases of an example folder's scenario.yaml."""
     path = folder / "scenario.yaml"
-    document = load_yaml_file(path)
-    if not isinstance(document, LineDict) or not isinstance(document.get("cases"), LineList):
-        raise KejiaError(f"{path}:1: a scenario has 'world' and a list of 'cases'")
+    check = Checker(str(path), KejiaError)
+    document = check.mapping(load_yaml_file(path), 1, "a scenario", ("world", "cases"),
+                             ("cases",), example="{world: world.yaml, cases: [...]}")
     cases = []
-    for spec, line in zip(document["cases"], document["cases"].item_lines, strict=True):
-        if not isinstance(spec, LineDict) or not isinstance(spec.get("task"), str):
-            raise KejiaError(f"{path}:{line}: a case needs 'task: …'")
+    for spec, line in check.items(document["cases"], document.line_of("cases"), "'cases'"):
+        spec = check.mapping(spec, line, "a case", _CASE, ("task",),
+                             example="{task: …, expect: {status: plan}}")
+        teach = [check.text(sentence, at, "a taught sentence") for sentence, at in
+                 check.items(spec.get("teach"), spec.line_of("teach"), "'teach'")]
+        if spec.get("answer") is not None:
+            check.text(spec["answer"], spec.line_of("answer"), "'answer'")
         expect = spec.get("expect") or {}
-        unknown = [k for k in expect if k not in _EXPECT]
-        if unknown:
-            raise KejiaError(f"{path}:{line}: unknown expectation {unknown[0]!r}; known: "
-                             + ", ".join(_EXPECT))
-        cases.append(Case(f"{path}:{line}", spec["task"], tuple(spec.get("teach") or ()),
-                          spec.get("answer"), dict(expect), str(spec.get("note", ""))))
-    return folder / str(document.get("world", "world.yaml")), cases
+        if expect:
+            check.mapping(expect, spec.line_of("expect"), "'expect'", _EXPECT,
+                          noun="expectation")
+        cases.append(Case(f"{path}:{line}", check.text(spec["task"], spec.line_of("task"),
+                                                       "'task'"),
+                          tuple(teach), spec.get("answer"), dict(expect),
+                          str(spec.get("note", ""))))
+    world = check.text(document.get("world", "world.yaml"), document.line_of("world"), "'world'")
+    return folder / world, cases
 
 
 def differences(case: Case, outcome: Outcome) -> list[str]:
