@@ -15,7 +15,7 @@ from clingo.ast import AST, ASTType
 from kejia.grammar._yaml import Checker, LineDict
 from kejia.transform import _ast
 from kejia.transform.errors import CompileError
-from kejia.transform.terms import Cmp, Fn, Lit, Rule, rule_from_ast, variables
+from kejia.transform.terms import Fn, Rule, Var, map_terms, rule_from_ast, variables
 
 # slot name → (number of arguments, where it may stand, what it expands to)
 SLOTS: dict[str, tuple[int, str, str]] = {
@@ -181,22 +181,8 @@ ANSWER = "__answer"
 
 def _answer_slot(rule: Rule) -> Rule:
     """The term slot ``_answer`` becomes a variable, so plain substitution fills it."""
-    from kejia.transform.terms import Var
-
-    def convert(term):  # noqa: ANN001, ANN202
-        if isinstance(term, Fn):
-            if term.name == "_answer" and not term.args:
-                return Var(ANSWER)
-            return Fn(term.name, tuple(convert(a) for a in term.args))
-        return term
-
-    def literal(item):  # noqa: ANN001, ANN202
-        if isinstance(item, Cmp):
-            return Cmp(convert(item.left), item.op, convert(item.right))
-        return Lit(convert(item.atom), item.negated)
-
-    head = literal(rule.head) if rule.head is not None else None
-    return Rule(head, tuple(literal(b) for b in rule.body))
+    slot = Fn("_answer")
+    return map_terms(rule, lambda term: Var(ANSWER) if term == slot else None)
 
 
 def _check_slots(statement: AST, line: int, checker: Checker) -> None:

@@ -9,8 +9,9 @@ Templates and lexicon terms are parsed with clingo at load time and converted he
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from typing import TypeVar, cast
 
 from clingo import SymbolType
 from clingo.ast import AST, ASTType, ComparisonOperator
@@ -151,39 +152,58 @@ def rule(head: Lit | None, body: Iterable[BodyItem]) -> Rule:
 
 
 # --- operations -------------------------------------------------------------------------
-def substitute(node, mapping: Mapping[str, Term]):  # noqa: ANN001, ANN201 - any node type
+Node = TypeVar("Node", Term, Lit, Cmp, Rule)
+Change = Callable[[Term], "Term | None"]
+
+
+def map_terms(node: Node, change: Change) -> Node:
+    """`node` (a term, literal, comparison or rule) with `change` applied to its terms.
+
+    `change` sees every term, outermost first (an atom counts as a term), and gives its
+    replacement, or None to keep the term and walk into its arguments.
+    """
+    if isinstance(node, Rule):
+        head = None if node.head is None else _map_lit(node.head, change)
+        return Rule(head, tuple(_map_lit(item, change) if isinstance(item, Lit)
+                                else _map_cmp(item, change) for item in node.body))
+    if isinstance(node, Lit):
+        return _map_lit(node, change)
+    if isinstance(node, Cmp):
+        return _map_cmp(node, change)
+    return _map_term(node, change)
+
+
+def _map_lit(lit: Lit, change: Change) -> Lit:
+    # an atom is a term to `change`: a constant atom is renamed like any constant
+    return Lit(cast(Fn, _map_term(lit.atom, change)), lit.negated)
+
+
+def _map_cmp(comparison: Cmp, change: Change) -> Cmp:
+    return Cmp(_map_term(comparison.left, change), comparison.op,
+               _map_term(comparison.right, change))
+
+
+def _map_term(term: Term, change: Change) -> Term:
+    new = change(term)
+    if new is not None:
+        return new
+    if isinstance(term, Fn) and term.args:
+        return Fn(term.name, tuple(_map_term(arg, change) for arg in term.args))
+    if isinstance(term, BinOp):
+        return BinOp(_map_term(term.left, change), term.op, _map_term(term.right, change))
+    return term
+
+
+def substitute(node: Node, mapping: Mapping[str, Term]) -> Node:
     """Replace variables by terms, in a term, literal, comparison or rule."""
-    if isinstance(node, Var):
-        return mapping.get(node.name, node)
-    if isinstance(node, Fn):
-        return Fn(node.name, tuple(substitute(a, mapping) for a in node.args)) if node.args \
-            else node
-    if isinstance(node, Lit):
-        return Lit(substitute(node.atom, mapping), node.negated)
-    if isinstance(node, Cmp | BinOp):
-        return type(node)(substitute(node.left, mapping), node.op,
-                          substitute(node.right, mapping))
-    if isinstance(node, Rule):
-        head = substitute(node.head, mapping) if node.head is not None else None
-        return Rule(head, tuple(substitute(b, mapping) for b in node.body))
-    return node
+    return map_terms(node, lambda term: mapping.get(term.name) if isinstance(term, Var)
+                     else None)
 
 
-def rename_constants(node, mapping: Mapping[str, Term]):  # noqa: ANN001, ANN201 - any node
+def rename_constants(node: Node, mapping: Mapping[str, Term]) -> Node:
     """Replace constants (functions without arguments) by terms, like `substitute`."""
-    if isinstance(node, Fn):
-        if not node.args:
-            return mapping.get(node.name, node)
-        return Fn(node.name, tuple(rename_constants(a, mapping) for a in node.args))
-    if isinstance(node, Lit):
-        return Lit(rename_constants(node.atom, mapping), node.negated)
-    if isinstance(node, Cmp | BinOp):
-        return type(node)(rename_constants(node.left, mapping), node.op,
-                          rename_constants(node.right, mapping))
-    if isinstance(node, Rule):
-        head = rename_constants(node.head, mapping) if node.head is not None else None
-        return Rule(head, tuple(rename_constants(b, mapping) for b in node.body))
-    return node
+    return map_terms(node, lambda term: mapping.get(term.name)
+                     if isinstance(term, Fn) and not term.args else None)
 
 
 def variables(node, into: list[str] | None = None) -> list[str]:  # noqa: ANN001
