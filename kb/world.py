@@ -60,6 +60,8 @@ from kejia.transform._ast import AspSyntaxError, parse_statements, walk
 
 _ID = re.compile(r"[a-z][a-z0-9_]*\Z")
 _UNARY = re.compile(r"([a-z][a-z0-9_]*)\(([a-z][a-z0-9_]*)\)\Z")
+WORLDS = Path(__file__).resolve().parent / "worlds"  # built-in worlds, package data of kejia.kb
+
 _KEYS = {
     "world": ("schema", "rooms", "doors", "robot", "user", "people", "furniture", "objects",
               "facts"),

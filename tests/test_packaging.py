@@ -48,6 +48,16 @@ def test_rule_data_and_grammar_are_package_data():
     assert list((ROOT / "rules" / "transform").glob("*.yaml"))
 
 
+def test_built_in_worlds_are_kb_data_not_rules():
+    data = _pyproject()["tool"]["setuptools"]["package-data"]
+    assert "worlds/*.yaml" in data["kejia.kb"]
+    assert (ROOT / "kb" / "worlds" / "balance.yaml").is_file()
+    assert not (ROOT / "rules" / "worlds").exists()
+    # the example shows the built-in world itself, not a copy that could drift
+    example = ROOT / "examples" / "balance" / "world.yaml"
+    assert example.resolve() == (ROOT / "kb" / "worlds" / "balance.yaml").resolve()
+
+
 def test_pybullet_is_only_an_extra():
     project = _pyproject()["project"]
     assert not any("pybullet" in d for d in project["dependencies"])

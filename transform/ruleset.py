@@ -2,9 +2,10 @@
 
 Every YAML file says what it is by its first key: ``lexicon: 1`` (words and their
 interpretation rules) or ``module: NAME`` (transformation rules). Files with
-``cases:`` are golden suites and are skipped; world files in a ``worlds/`` folder are
-not rules. ``--rules DIR`` folders come on top of the defaults: their words override,
-and a module of the same name replaces the default one.
+``cases:`` are golden suites and are skipped; world files in a ``worlds/`` folder of a
+rules folder are not rules either (the built-in worlds live in ``kb/worlds/``).
+``--rules DIR`` folders come on top of the defaults: their words override, and a module
+of the same name replaces the default one.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.modules import Module, read_module
 
 DEFAULT_RULES = Path(kejia.rules.__file__).parent
-_WORLDS = "worlds"  # rules/worlds/*.yaml are world files (built-in worlds), not rules
+_WORLDS = "worlds"  # a rules folder's worlds/*.yaml are world files, not rules
 
 
 def display_path(path: Path) -> str:

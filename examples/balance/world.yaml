@@ -1,1 +1,1 @@
-../../rules/worlds/balance.yaml
+../../kb/worlds/balance.yaml

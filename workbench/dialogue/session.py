@@ -20,10 +20,10 @@ from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError
 from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
-from kejia.kb.world import World
+from kejia.kb.world import WORLDS, World
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.transform.engine import Transformer, Translation
-from kejia.transform.ruleset import DEFAULT_RULES, load_rules
+from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue import anaphora, answers, explain, snapshot, teaching
 from kejia.workbench.dialogue.dialogue_acts import read_act
 from kejia.workbench.dialogue.referents import candidates
@@ -294,8 +294,8 @@ def _joined(replies: list[Reply]) -> Reply:
 
 
 def builtin_world(name: str = "balance") -> Path:
-    """A world shipped with kejia (rules/worlds/NAME.yaml)."""
-    return DEFAULT_RULES / "worlds" / f"{name}.yaml"
+    """A world shipped with kejia (kb/worlds/NAME.yaml)."""
+    return WORLDS / f"{name}.yaml"
 
 
 def world_argument(value: Path | None) -> Path | None:
@@ -304,7 +304,7 @@ def world_argument(value: Path | None) -> Path | None:
         return value
     builtin = builtin_world(str(value))
     if not builtin.exists():
-        names = ", ".join(sorted(p.stem for p in (DEFAULT_RULES / "worlds").glob("*.yaml")))
+        names = ", ".join(sorted(p.stem for p in WORLDS.glob("*.yaml")))
         raise KejiaError(f"{value}: no such world file or folder, and no built-in world of that "
                          f"name (built in: {names})")
     return builtin
