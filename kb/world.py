@@ -73,6 +73,9 @@ _KEYS = {
     "end": ("id", "sticking_out"),
     "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container"),
 }
+_REQUIRED = {"world": ("rooms", "robot", "user"), "door": ("between",), "robot": ("at",),
+             "user": ("at",), "person": ("id",), "furniture": ("id", "at"), "end": ("id",),
+             "object": ("id",)}
 _NAMED = {"world": "a world file", "door": "a door", "robot": "'robot'", "user": "'user'",
           "person": "a person", "furniture": "a piece of furniture", "end": "an end",
           "object": "an object"}
@@ -183,7 +186,7 @@ class _Reader(Checker):
         self.rooms: list[str] = []
 
     def part(self, value: Any, line: int, kind: str) -> LineDict:
-        return self.mapping(value, line, _NAMED[kind], _KEYS[kind],
+        return self.mapping(value, line, _NAMED[kind], _KEYS[kind], _REQUIRED[kind],
                             example="{at: living_room}" if kind in ("robot", "user")
                             else "{id: …, at: …}")
 
@@ -195,8 +198,7 @@ class _Reader(Checker):
 
     def ident(self, value: Any, line: int, what: str) -> str:
         if not isinstance(value, str) or not _ID.match(value):
-            raise self.fail(line, f"{what} must be a snake_case identifier (end_table), got "
-                            f"{value!r}")
+            raise self.wrong(value, line, what, "a snake_case identifier", "end_table")
         return value
 
     def new(self, value: Any, line: int, kind: str) -> str:
