@@ -2,9 +2,10 @@
 
 Every YAML file says what it is by its first key: ``lexicon: 1`` (words and their
 interpretation rules) or ``module: NAME`` (transformation rules). Files with
-``cases:`` are golden suites and are skipped; world files in a ``worlds/`` folder are
-not rules. ``--rules DIR`` folders come on top of the defaults: their words override,
-and a module of the same name replaces the default one.
+``cases:`` are golden suites and are skipped; world files in a ``worlds/`` folder of a
+rules folder are not rules either (the built-in worlds live in ``kb/worlds/``).
+``--rules DIR`` folders come on top of the defaults: their words override, and a module
+of the same name replaces the default one.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from functools import cached_property
 from pathlib import Path
 
 import kejia.rules
-from kejia.grammar._yaml import LineDict, load_yaml_file
+from kejia.grammar._yaml import Checker, load_yaml_file
 from kejia.grammar.lexicon import Lexicon, check_lexicon, read_lexicon
 from kejia.grammar.parser import LsnlParser, check_keywords
 from kejia.transform.errors import RuleModuleError
@@ -23,7 +24,7 @@ from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.modules import Module, read_module
 
 DEFAULT_RULES = Path(kejia.rules.__file__).parent
-_WORLDS = "worlds"  # rules/worlds/*.yaml are world files (built-in worlds), not rules
+_WORLDS = "worlds"  # a rules folder's worlds/*.yaml are world files, not rules
 
 
 def display_path(path: Path) -> str:
@@ -87,13 +88,12 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
 
 
 def _kind(document: object, source: str) -> str:
-    if not isinstance(document, LineDict):
-        raise RuleModuleError(f"{source}:1: a rule file is a mapping starting with "
-                              "'lexicon: 1' or 'module: NAME'")
+    check = Checker(source)
+    document = check.mapping(document, 1, "a rule file",
+                             example="'lexicon: 1' or 'module: NAME' at the top")
     if "lexicon" in document:
-        if document["lexicon"] != 1:
-            raise RuleModuleError(f"{source}:{document.line_of('lexicon')}: unknown lexicon "
-                                  "format; this version reads 'lexicon: 1'")
+        check.choice(document["lexicon"], document.line_of("lexicon"),
+                     "'lexicon' (the lexicon format this version reads)", (1,))
         return "lexicon"
     if "module" in document:
         return "module"
