@@ -4,16 +4,23 @@ A file is replaced by writing a temp file in the same folder, flushing and fsync
 renaming it over the old one and fsyncing the folder: a crash at any moment leaves
 either the old or the new content, never a mix. A crash can leave the temp file
 behind, so readers sweep them (`sweep`).
+
+Files are opened without following symbolic links (``O_NOFOLLOW``) and must be regular
+files: a link planted in a folder cannot make kejia read or append outside it. Bytes
+go out through ``os.write``, so a full disk is an `OSError` the caller can report.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
+import stat
 import tempfile
 from pathlib import Path
 
 TEMP_SUFFIX = ".kejia-tmp"
+_NOFOLLOW = os.O_NOFOLLOW | os.O_CLOEXEC | os.O_NONBLOCK  # NONBLOCK: a FIFO must not hang us
 
 
 def _umask() -> int:
@@ -26,16 +33,21 @@ _MODE = 0o666 & ~_umask()
 
 
 def write_atomic(path: Path, text: str) -> None:
-    """Replace `path` with `text` so that a crash leaves the old or the new file."""
+    """Replace `path` with `text` so that a crash leaves the old or the new file.
+
+    The rename replaces a symbolic link at `path` itself; it never writes through it.
+    """
     handle, temp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=TEMP_SUFFIX, dir=path.parent)
     try:
-        os.fchmod(handle, _MODE)  # mkstemp's 0600 would make the KB private by accident
-        with os.fdopen(handle, "w", encoding="utf-8") as file:
-            file.write(text)
-            file.flush()
-            os.fsync(file.fileno())
+        os.fchmod(handle, _MODE)  # mkstemp's 0600 would make the file private by accident
+        _write_all(handle, text.encode("utf-8"))
+        os.fsync(handle)
+        os.close(handle)
+        handle = -1
         os.replace(temp, path)
     except BaseException:
+        if handle >= 0:
+            os.close(handle)
         with contextlib.suppress(FileNotFoundError):
             os.unlink(temp)
         raise
@@ -48,14 +60,42 @@ def append_line(path: Path, line: str) -> None:
     A last line torn by a crash (no newline at its end) is ended first, so that the new
     line stays a line of its own.
     """
-    with open(path, "a+b") as file:
-        torn = False
-        if file.seek(0, os.SEEK_END) > 0:
-            file.seek(-1, os.SEEK_END)
-            torn = file.read(1) != b"\n"
-        file.write((b"\n" if torn else b"") + line.rstrip("\n").encode("utf-8") + b"\n")
-        file.flush()
-        os.fsync(file.fileno())
+    handle = _open_regular(path, os.O_RDWR | os.O_APPEND | os.O_CREAT)
+    try:
+        size = os.fstat(handle).st_size
+        torn = size > 0 and os.pread(handle, 1, size - 1) != b"\n"
+        _write_all(handle, (b"\n" if torn else b"") + line.rstrip("\n").encode("utf-8") + b"\n")
+        os.fsync(handle)
+    finally:
+        os.close(handle)
+
+
+def read_bytes(path: Path) -> bytes:
+    """The content of a regular file, read without following a symbolic link."""
+    handle = _open_regular(path, os.O_RDONLY)
+    try:
+        chunks = []
+        while chunk := os.read(handle, 1 << 16):
+            chunks.append(chunk)
+        return b"".join(chunks)
+    finally:
+        os.close(handle)
+
+
+def _open_regular(path: Path, flags: int) -> int:
+    """A descriptor on `path`; OSError if it is a link (ELOOP) or not a regular file."""
+    handle = os.open(path, flags | _NOFOLLOW, _MODE)
+    if not stat.S_ISREG(os.fstat(handle).st_mode):
+        os.close(handle)
+        raise OSError(errno.EINVAL, "not a regular file", str(path))
+    os.set_blocking(handle, True)
+    return handle
+
+
+def _write_all(handle: int, data: bytes) -> None:
+    view = memoryview(data)
+    while view:
+        view = view[os.write(handle, view):]
 
 
 def fsync_folder(folder: Path) -> None:

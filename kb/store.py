@@ -9,43 +9,52 @@
       dialogue.yaml    the dialogue's state (a question waiting for its answer)
 
 knowledge.yaml is replaced atomically on every change (kb/atomic.py), so a crash keeps
-the previous state. Nothing is ever deleted: forgetting marks a sentence forgotten, and
-undo gives it back. One process holds a KB at a time (a lock on KB/.lock).
+the previous state; its last line marks its end, so a file cut short is noticed, and the
+history cross-checks it (kb/history.py; ``kejia kb recover`` rebuilds it from there).
+Nothing is ever deleted: forgetting marks a sentence forgotten, and undo gives it back.
+One process holds a KB at a time: an operating-system lock (flock) on the folder itself,
+held while the KB is open. Files in the folder must be regular files, never links.
 """
 
 from __future__ import annotations
 
-import fcntl
+import contextlib
 import json
 import os
 import re
 import shutil
+from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import IO, Any
+from typing import Any
 
 import yaml
 
-from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
-from kejia.grammar.errors import KejiaError
+from kejia.grammar._yaml import LineDict, LineList
 from kejia.kb import atomic
+from kejia.kb._errors import KnowledgeBaseError, reason
+from kejia.kb.folder import (
+    _RECOVER,
+    DIALOGUE,
+    END,
+    HISTORY,
+    KNOWLEDGE,
+    WORLD,
+    check_files,
+    knowledge_text,
+    lock_folder,
+    parse_knowledge,
+)
+from kejia.kb.history import read_events, since_recovery, taught_ids
 from kejia.kb.world import World, load_world, world_path
 
-FORMAT_VERSION = 1
-KNOWLEDGE = "knowledge.yaml"
-WORLD = "world.yaml"
-HISTORY = "history.jsonl"
-DIALOGUE = "dialogue.yaml"
+FORMAT_VERSION = 2  # 2: the end line; version 1 files (without it) are read too
 STATUSES = ("active", "off", "forgotten")
 RELATIONS = ("on", "in", "at")
 _IDENT = re.compile(r"[a-z][a-z0-9_]*")
 _HEADER = ("# KeJia knowledge base: each taught sentence, the ASP it became and where that\n"
            "# came from. Written by kejia (kejia kb show|history|forget|undo|export).\n")
-
-
-class KnowledgeBaseError(KejiaError):
-    """A knowledge base folder that cannot be used; the message says where and why."""
 
 
 @dataclass(frozen=True)
@@ -145,13 +154,13 @@ class KnowledgeBase:
     """An open knowledge base folder (see the module docstring)."""
 
     def __init__(self, folder: Path, origin: str, entries: list[Entry], changes: list[Change],
-                 next_id: int, lock: IO[str]) -> None:
+                 next_id: int, lock: int) -> None:
         self.folder = folder
         self.origin = origin  # the world file the KB was started with
         self.entries = entries
         self.changes = changes
         self.next_id = next_id
-        self._lock = lock
+        self._lock = lock  # a descriptor on the folder, flock-ed
         self.base_world = load_world(folder / WORLD)
         self._world: World | None = None
         self._yaml: dict[int, tuple[Entry, str]] = {}  # id → (the entry, its YAML)
@@ -197,9 +206,11 @@ class KnowledgeBase:
         """Teach a sentence: a new active entry, saved before this returns."""
         entry = Entry(self.next_id, text, shape, tuple(rules), now(), "active", versions,
                       placements)
-        self.entries.append(entry)
-        self.next_id += 1
-        self._record(Change(entry.id, "new", "active"), "teach", entry)
+        with self._saved():
+            self.entries.append(entry)
+            self.next_id += 1
+            self.changes.append(Change(entry.id, "new", "active"))
+        self._log("teach", entry, entry=entry.to_json())
         return entry
 
     def set_status(self, ident: int, status: str, event: str) -> Entry:
@@ -208,39 +219,49 @@ class KnowledgeBase:
         if entry.status == status:
             return entry
         changed = replace(entry, status=status)
-        self.entries[self.entries.index(entry)] = changed
-        self._record(Change(ident, entry.status, status), event, changed)
+        with self._saved():
+            self.entries[self.entries.index(entry)] = changed
+            self.changes.append(Change(ident, entry.status, status))
+        self._log(event, changed)
         return changed
 
     def undo(self) -> tuple[Change, Entry] | None:
         """Take back the last change (teaching, forgetting, switching); None if none left."""
         if not self.changes:
             return None
-        change = self.changes.pop()
+        change = self.changes[-1]
         entry = self.entry(change.id)
         status = "forgotten" if change.before == "new" else change.before
         restored = replace(entry, status=status)
-        self.entries[self.entries.index(entry)] = restored
-        self._world = None
-        self.save()
+        with self._saved():
+            self.changes.pop()
+            self.entries[self.entries.index(entry)] = restored
         self._log("undo", restored, undid=change.after)
         return change, restored
 
-    def _record(self, change: Change, event: str, entry: Entry) -> None:
-        self.changes.append(change)
+    @contextlib.contextmanager
+    def _saved(self) -> Iterator[None]:
+        """Make a change in memory and save it; if saving fails, memory is as before."""
+        kept = (list(self.entries), list(self.changes), self.next_id)
         self._world = None
-        self.save()
-        self._log(event, entry)
-
-    def _log(self, event: str, entry: Entry, **extra: str) -> None:
-        line = {"time": now(), "event": event, "id": entry.id, "text": entry.text,
-                "status": entry.status, **extra}
         try:
-            atomic.append_line(self.folder / HISTORY, json.dumps(line, ensure_ascii=False))
+            yield
+            self.save()
+        except BaseException:
+            self.entries, self.changes, self.next_id = list(kept[0]), list(kept[1]), kept[2]
+            raise
+
+    def _log(self, event: str, changed: Entry, **extra: Any) -> None:
+        self.append_event({"time": now(), "event": event, "id": changed.id,
+                           "text": changed.text, "status": changed.status, **extra})
+
+    def append_event(self, event: dict[str, Any]) -> None:
+        """Append an event to history.jsonl (after the change it records was saved)."""
+        try:
+            atomic.append_line(self.folder / HISTORY, json.dumps(event, ensure_ascii=False))
         except OSError as error:
             raise KnowledgeBaseError(f"{self.folder / HISTORY}: the change was saved, but the "
-                                     f"history could not be written: {error.strerror or error}"
-                                     ) from None
+                                     f"history could not be written: {reason(error)}") from None
 
     # --- persistence -------------------------------------------------------------------
     def save(self) -> None:
@@ -254,9 +275,14 @@ class KnowledgeBase:
         sentences = "".join(self._entry_yaml(e) for e in self.entries)
         changes = "".join(f"- {{id: {c.id}, before: {c.before}, after: {c.after}}}\n"
                           for c in self.changes)
-        atomic.write_atomic(self.folder / KNOWLEDGE, _HEADER + head
-                            + ("sentences:\n" + sentences if sentences else "sentences: []\n")
-                            + ("changes:\n" + changes if changes else "changes: []\n"))
+        text = (_HEADER + head + ("sentences:\n" + sentences if sentences else "sentences: []\n")
+                + ("changes:\n" + changes if changes else "changes: []\n") + END)
+        try:
+            atomic.write_atomic(self.folder / KNOWLEDGE, text)
+        except OSError as error:
+            raise KnowledgeBaseError(f"{self.folder / KNOWLEDGE}: could not save the change, "
+                                     f"so it was not made ({reason(error)}); the knowledge "
+                                     "base holds what it held before") from None
 
     def _entry_yaml(self, entry: Entry) -> str:
         kept = self._yaml.get(entry.id)
@@ -267,37 +293,30 @@ class KnowledgeBase:
 
     def history(self) -> list[dict[str, Any]]:
         """The history log, oldest first; a line torn by a crash is skipped."""
-        path = self.folder / HISTORY
-        if not path.exists():
-            return []
-        events = []
-        for line in path.read_text("utf-8").splitlines():
-            try:
-                event = json.loads(line)
-            except json.JSONDecodeError:
-                continue  # the last line of a crash mid-append
-            if isinstance(event, dict):
-                events.append(event)
-        return events
+        return [event for _, event in read_events(self.folder / HISTORY, strict=True)]
 
     def read_dialogue(self) -> dict[str, Any]:
         """The saved dialogue state ({} when there is none or it is unreadable)."""
-        path = self.folder / DIALOGUE
         try:
-            data = yaml.safe_load(path.read_text("utf-8")) if path.exists() else {}
-        except (OSError, yaml.YAMLError):
+            data = yaml.safe_load(atomic.read_bytes(self.folder / DIALOGUE).decode("utf-8"))
+        except (OSError, UnicodeDecodeError, yaml.YAMLError):
             return {}  # only a pending question is lost; the knowledge is elsewhere
         return _dialogue_state(data)
 
     def write_dialogue(self, state: dict[str, Any]) -> None:
         """Save the dialogue state atomically."""
-        atomic.write_atomic(self.folder / DIALOGUE, yaml.safe_dump(state, sort_keys=False,
-                                                                  allow_unicode=True))
+        try:
+            atomic.write_atomic(self.folder / DIALOGUE, yaml.safe_dump(
+                state, sort_keys=False, allow_unicode=True))
+        except OSError as error:
+            raise KnowledgeBaseError(f"{self.folder / DIALOGUE}: could not save the dialogue "
+                                     f"({reason(error)}); the knowledge is saved") from None
 
     def close(self) -> None:
         """Release the folder for other processes."""
-        if not self._lock.closed:
-            self._lock.close()
+        if self._lock >= 0:
+            os.close(self._lock)  # closing the descriptor releases the flock
+            self._lock = -1
 
 
 def _dialogue_state(data: Any) -> dict[str, Any]:
@@ -343,8 +362,7 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
 
     A KB remembers its world: naming another one for an existing KB is an error.
     """
-    exists = (folder / KNOWLEDGE).exists()
-    if not exists and folder.exists() and not folder.is_dir():
+    if not (folder / KNOWLEDGE).exists() and folder.exists() and not folder.is_dir():
         raise KnowledgeBaseError(f"{folder}: not a folder; --kb names a folder for the KB")
     made = not folder.exists()
     try:
@@ -352,64 +370,62 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
     except OSError as error:
         raise KnowledgeBaseError(f"{folder}: cannot make the KB folder: "
                                  f"{error.strerror or error}") from None
-    for name in (KNOWLEDGE, WORLD, HISTORY, DIALOGUE):
-        if (folder / name).exists() and not (folder / name).is_file():
-            raise KnowledgeBaseError(f"{folder / name}: not a file; move it away")
-    lock = _lock(folder)
+    check_files(folder)
+    lock = lock_folder(folder)
     try:
         atomic.sweep(folder)
-        if not exists:
+        if not os.path.lexists(folder / KNOWLEDGE):
+            _refuse_lost_knowledge(folder)
             return _create(folder, world, builtin, lock)
         kb = _read(folder, lock)
     except BaseException:
-        lock.close()
+        os.close(lock)
         if made:  # a KB that could not be started leaves no folder behind
             shutil.rmtree(folder, ignore_errors=True)
         raise
     if world is not None and Path(kb.origin).resolve() != world_path(world).resolve():
-        lock.close()
+        kb.close()
         raise KnowledgeBaseError(
             f"{folder} was started with the world {kb.origin}; a KB keeps its world, so "
             f"use another --kb for {world_path(world)} (or leave out --world)")
     return kb
 
 
-def _lock(folder: Path) -> IO[str]:
-    try:
-        handle = open(folder / ".lock", "a+", encoding="utf-8")  # noqa: SIM115 - held open
-    except OSError as error:
-        raise KnowledgeBaseError(f"{folder}: cannot use this folder for a KB (kejia writes "
-                                 f"there on every change): {error.strerror or error}") from None
-    try:
-        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        handle.close()
-        raise KnowledgeBaseError(f"{folder}: this knowledge base is open in another kejia "
-                                 "(close it there first)") from None
-    return handle
+def _refuse_lost_knowledge(folder: Path) -> None:
+    """A KB with a history but no knowledge.yaml lost it: never start it afresh silently."""
+    events = read_events(folder / HISTORY, strict=False)
+    if events:
+        raise KnowledgeBaseError(
+            f"{folder / KNOWLEDGE}: missing, but history.jsonl records this KB "
+            f"({len(taught_ids(events))} sentences taught); {_RECOVER}, and kejia kb recover "
+            "--new starts it empty")
 
 
-def _create(folder: Path, world: Path | None, builtin: Path, lock: IO[str]) -> KnowledgeBase:
+def _create(folder: Path, world: Path | None, builtin: Path, lock: int) -> KnowledgeBase:
     source = world_path(world) if world is not None else builtin
     load_world(source)  # a bad world file is reported before anything is written
-    shutil.copyfile(source, folder / WORLD)
-    atomic.fsync_folder(folder)
+    try:
+        atomic.write_atomic(folder / WORLD, source.read_text("utf-8"))
+    except OSError as error:
+        raise KnowledgeBaseError(f"{folder / WORLD}: cannot start the KB: {reason(error)}"
+                                 ) from None
     kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock)
     kb.save()
-    atomic.append_line(folder / HISTORY, json.dumps(
-        {"time": now(), "event": "create", "world": str(source)}, ensure_ascii=False))
+    kb.append_event({"time": now(), "event": "create", "world": str(source)})
     return kb
 
 
-def _read(folder: Path, lock: IO[str]) -> KnowledgeBase:
+def _read(folder: Path, lock: int) -> KnowledgeBase:
     path = folder / KNOWLEDGE
-    try:
-        document = load_yaml_file(path)
-    except KejiaError as error:
-        raise KnowledgeBaseError(str(error)) from None
-    reader = _Reader(str(path), document)
+    reader = _Reader(str(path), parse_knowledge(path, knowledge_text(path)))
     entries = reader.entries()
     known = {e.id for e in entries}
+    lost = taught_ids(since_recovery(read_events(folder / HISTORY, strict=False))) - known
+    if lost:
+        raise KnowledgeBaseError(
+            f"{path}: history.jsonl records sentences that it lacks "
+            f"({', '.join(map(str, sorted(lost)[:5]))}): it was cut short or replaced; "
+            f"{_RECOVER}")
     # An id is never given twice, whatever next_id says.
     next_id = max([reader.next_id(), *(i + 1 for i in known)])
     kb = KnowledgeBase(folder, reader.origin(), entries, reader.changes(known), next_id, lock)
@@ -426,7 +442,7 @@ class _Reader:
             raise self.fail(1, "not a knowledge base file (a mapping with format_version)")
         self.document = document
         version = document.get("format_version")
-        if version != FORMAT_VERSION:
+        if version not in (1, FORMAT_VERSION):
             newer = isinstance(version, int) and version > FORMAT_VERSION
             raise self.fail(document.line_of("format_version"),
                             f"format_version {version!r}: " + (

@@ -2,17 +2,21 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
 import subprocess
 import sys
 from pathlib import Path
+from unittest import mock
 
 import clingo
 import pytest
 
 from kejia.kb.atomic import TEMP_SUFFIX, write_atomic
 from kejia.kb.store import KnowledgeBaseError, open_kb
+from kejia.workbench.cli import main
 from kejia.workbench.dialogue.session import builtin_world
 
 RULE = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
@@ -20,9 +24,14 @@ RULE = ("An object will fall if it is on the sticking-out end of a board and the
 
 
 def kejia(*args: str, kb: Path, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
-    env = {**os.environ, "KEJIA_KB": str(kb)}
-    return subprocess.run([sys.executable, "-m", "kejia.workbench", *args], capture_output=True,
-                          text=True, env=env, cwd=cwd, check=False, timeout=120)
+    """Run the CLI's main() in this process (a subprocess per call costs a second each)."""
+    out, err = io.StringIO(), io.StringIO()
+    with mock.patch.dict(os.environ, {"KEJIA_KB": str(kb)}), contextlib.chdir(cwd or Path.cwd()), \
+            contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
+            pytest.raises(SystemExit) as exited:
+        main(list(args))
+    return subprocess.CompletedProcess(list(args), int(exited.value.code or 0), out.getvalue(),
+                                       err.getvalue())
 
 
 def test_write_atomic_replaces_the_whole_file_and_leaves_no_temp_file(tmp_path: Path) -> None:
@@ -63,7 +72,7 @@ def test_the_folder_is_held_by_one_process_at_a_time(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("edit, message", [
-    (lambda t: t.replace("format_version: 1", "format_version: 7"),
+    (lambda t: t.replace("format_version: 2", "format_version: 7"),
      "knowledge.yaml:3: format_version 7: written by a newer kejia"),
     (lambda t: t.replace("status: active", "status: maybe"), "knowledge.yaml:9: a sentence"),
     (lambda t: t.replace("asp: :- holds(falling(X),T).", "asp: '#script (python) x #end.'"),

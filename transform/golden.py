@@ -9,13 +9,12 @@
 
 ASP compares up to variable names and literal order; ``error`` is a part of the
 message. A file may name extra rule folders (``rules: [my_rules]``, relative to
-the file). ``update`` rewrites only the values that changed, keeping comments.
+the file). ``updated_text`` rewrites only the values that changed, keeping comments
+(the caller writes the file: kejia has one atomic writer, in kb/atomic.py).
 """
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -158,8 +157,8 @@ class GoldenRunner:
         return [self.run_case(case, transformer) for case in suite.cases]
 
 
-def update_file(path: Path, outcomes: Sequence[Outcome]) -> int:
-    """Write the actual results of failed cases into the golden file; returns how many."""
+def updated_text(path: Path, outcomes: Sequence[Outcome]) -> tuple[str, int]:
+    """The golden file with the actual results of failed cases written in, and how many."""
     text = path.read_text(encoding="utf-8")
     lines = text.splitlines(keepends=True)
     document = load_yaml_file(path)
@@ -176,8 +175,7 @@ def update_file(path: Path, outcomes: Sequence[Outcome]) -> int:
             edits.append(_edit(spec, outcome))
     for first, last, replacement in sorted(edits, reverse=True):
         lines[first - 1:last] = replacement
-    _atomic_write(path, "".join(lines))
-    return len(edits)
+    return "".join(lines), len(edits)
 
 
 def _edit(spec: LineDict, outcome: Outcome) -> tuple[int, int, list[str]]:
@@ -203,15 +201,3 @@ def _yaml_scalar(text: str) -> str:
     escaped = text.replace("\\", "\\\\").replace('"', '\\"')
     return f'"{escaped}"'
 
-
-def _atomic_write(path: Path, text: str) -> None:
-    handle, temp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as out:
-            out.write(text)
-            out.flush()
-            os.fsync(out.fileno())
-        os.replace(temp, path)
-    except BaseException:
-        Path(temp).unlink(missing_ok=True)
-        raise

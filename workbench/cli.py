@@ -120,12 +120,14 @@ def _add_dialogue_verbs(verbs: Any) -> None:
 
     kb = verbs.add_parser("kb", help="show, change or export the knowledge base")
     kb.add_argument("action", choices=["show", "history", "forget", "undo", "on", "off",
-                                       "export"])
+                                       "export", "recover"])
     kb.add_argument("what", nargs="?", help="forget/on/off: a sentence id or its words")
     kb.add_argument("--all", action="store_true", help="show: forgotten sentences too")
     kb.add_argument("-o", "--output", type=Path, help="export: the .lp file to write "
                     "(default: standard output)")
     kb.add_argument("--json", action="store_true", help="print JSON")
+    kb.add_argument("--new", action="store_true", help="recover: start knowledge.yaml empty "
+                    "(keeping the damaged file) instead of rebuilding it from the history")
     _add_kb_options(kb, world=False)
 
     tui = verbs.add_parser("tui", help="open the workbench in the terminal")

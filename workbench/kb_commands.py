@@ -66,7 +66,13 @@ def run_ask(arguments: argparse.Namespace) -> int:
 
 
 def run_kb(arguments: argparse.Namespace) -> int:
-    """Show, change or export the KB."""
+    """Show, change, export or recover the KB."""
+    if arguments.action == "recover":  # the KB may not open: it is rebuilt, not opened
+        from kejia.kb.recover import recover
+        from kejia.kb.store import default_folder
+
+        print(recover(arguments.kb or default_folder(), new=arguments.new))
+        return EXIT_OK
     session = _session(arguments)
     try:
         return _KB_ACTIONS[arguments.action](session, arguments)
@@ -81,32 +87,46 @@ def _show(session: Any, arguments: argparse.Namespace) -> int:
         print(json.dumps({"format_version": 1, "folder": str(kb.folder), "world": kb.origin,
                           "sentences": [e.to_json() for e in entries]}, ensure_ascii=False))
         return EXIT_OK
-    print(f"knowledge base {kb.folder}  (world: {kb.origin})")
+    _print(f"knowledge base {kb.folder}  (world: {kb.origin})")
     if not entries:
         print("nothing taught yet: kejia teach \"Nothing may fall.\"")
     for entry in entries:
         mark = {"active": " ", "off": "off ", "forgotten": "forgotten "}[entry.status]
-        print(f"[{entry.id}] {mark}{entry.text}")
+        _print(f"[{entry.id}] {mark}{entry.text}")
         for rule in entry.rules:
-            print(f"      {rule.asp}")
+            _print(f"      {rule.asp}")
         sources = sorted({r.source for r in entry.rules})
-        print(f"      % {entry.taught} · {', '.join(sources)}")
+        _print(f"      % {entry.taught} · {', '.join(sources)}")
         for placement in entry.placements:
             new = f"new object ({', '.join(placement.sorts)}) " if placement.sorts else ""
-            print(f"      % {placement.thing}: {new}{placement.relation} {placement.place} "
-                  "at time 0")
+            _print(f"      % {placement.thing}: {new}{placement.relation} {placement.place} "
+                   "at time 0")
     return EXIT_OK
 
 
+def visible(text: str) -> str:
+    """`text` with each control character shown as its escape (ESC as backslash-x1b).
+
+    A hand-edited KB must not send escape sequences (or bidi overrides) to the terminal.
+    """
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+                   for c in text)
+
+
+def _print(text: str) -> None:
+    print(visible(text))
+
+
 def _history(session: Any, arguments: argparse.Namespace) -> int:
-    events = session.kb.history()
+    # A teach event also carries its entry, for kejia kb recover: not part of the listing.
+    events = [{k: v for k, v in e.items() if k != "entry"} for e in session.kb.history()]
     if arguments.json:
         print(json.dumps(events, ensure_ascii=False))
         return EXIT_OK
     for event in events:
         what = event.get("text") or event.get("world", "")
         ident = f"[{event['id']}] " if "id" in event else ""
-        print(f"{event.get('time', '?')}  {event.get('event', '?'):<7} {ident}{what}")
+        _print(f"{event.get('time', '?')}  {event.get('event', '?'):<7} {ident}{what}")
     return EXIT_OK
 
 
@@ -158,6 +178,9 @@ def _export(session: Any, arguments: argparse.Namespace) -> int:
     if output is None:
         sys.stdout.write(text)
         return EXIT_OK
+    if output.resolve().is_relative_to(session.kb.folder.resolve()):
+        raise KejiaError(f"{output}: inside the knowledge base folder {session.kb.folder}, "
+                         "whose files only kejia writes; export the program elsewhere")
     try:
         if output.is_symlink() or (output.exists() and not output.is_file()):
             output.write_text(text, encoding="utf-8")  # through a link or to a device
@@ -173,7 +196,7 @@ def _export(session: Any, arguments: argparse.Namespace) -> int:
 
 
 _KB_ACTIONS = {"show": _show, "history": _history, "forget": _forget, "undo": _undo,
-               "on": _on, "off": _off, "export": _export}
+               "on": _on, "off": _off, "export": _export}  # recover: in run_kb
 
 
 def run_tui(arguments: argparse.Namespace) -> int:

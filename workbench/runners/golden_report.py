@@ -9,7 +9,8 @@ from rich.console import Console
 from rich.text import Text
 
 from kejia.grammar.errors import RuleModuleError
-from kejia.transform.golden import GoldenRunner, Outcome, golden_files, load_suite, update_file
+from kejia.kb.atomic import write_atomic
+from kejia.transform.golden import GoldenRunner, Outcome, golden_files, load_suite, updated_text
 
 
 def _line(console: Console, *parts: tuple[str, str] | str) -> None:
@@ -63,7 +64,9 @@ def run_golden(paths: Sequence[Path], rules: Sequence[Path], *, update: bool,
                 failed += 1
                 _show_failure(console, outcome)
         if update and any(not o.passed for o in outcomes):
-            updated += update_file(path, outcomes)
+            text, edits = updated_text(path, outcomes)
+            write_atomic(path, text)
+            updated += edits
             _line(console, ("updated ", "yellow"), str(path))
     if passed + failed == 0:
         raise RuleModuleError("no golden cases found in " + ", ".join(map(str, paths)))
