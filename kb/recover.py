@@ -33,9 +33,11 @@ def recover(folder: Path, *, new: bool = False) -> str:
     check_files(folder)
     lock = lock_folder(folder)
     try:
-        return _rebuild(folder, read_events(folder / HISTORY, strict=False), new)
+        done = _rebuild(folder, read_events(folder / HISTORY, strict=False), new)
     finally:
         os.close(lock)
+    open_kb(folder, None, folder / WORLD).close()  # the rebuilt KB opens
+    return done
 
 
 def _rebuild(folder: Path, events: list[tuple[int, Event]], new: bool) -> str:
@@ -59,7 +61,6 @@ def _rebuild(folder: Path, events: list[tuple[int, Event]], new: bool) -> str:
     except OSError as error:
         raise KnowledgeBaseError(f"{folder / KNOWLEDGE}: cannot write it: {reason(error)}"
                                  ) from None
-    open_kb(folder, None, folder / WORLD).close()  # the rebuilt KB opens
     aside = f"; the damaged file is kept as {kept}" if kept else ""
     how = "started empty" if new else f"rebuilt from {HISTORY}: {len(sentences)} sentences"
     return f"{folder / KNOWLEDGE} {how}{aside}"

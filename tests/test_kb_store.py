@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import errno
 import io
 import json
 import os
@@ -14,7 +15,7 @@ from unittest import mock
 import clingo
 import pytest
 
-from kejia.kb.atomic import TEMP_SUFFIX, write_atomic
+from kejia.kb.atomic import TEMP_SUFFIX, append_line, write_atomic
 from kejia.kb.store import KnowledgeBaseError, open_kb
 from kejia.workbench.cli import main
 from kejia.workbench.dialogue.session import builtin_world
@@ -221,3 +222,181 @@ def test_a_kb_that_cannot_start_leaves_no_folder(tmp_path: Path) -> None:
     result = kejia("teach", "--world", "nosuch", "Nothing may fall.", kb=tmp_path / "kb")
     assert result.returncode == 2 and "built in: balance" in result.stderr
     assert not (tmp_path / "kb").exists()
+
+
+# --- the folder defends itself -----------------------------------------------------------
+def test_deleting_the_lock_file_does_not_let_a_second_process_in(tmp_path: Path) -> None:
+    kb = open_kb(tmp_path / "kb", None, builtin_world())
+    (tmp_path / "kb" / ".lock").unlink(missing_ok=True)
+    with pytest.raises(KnowledgeBaseError, match="open in another kejia"):
+        open_kb(tmp_path / "kb", None, builtin_world())
+    taught = kejia("teach", "Nothing may fall.", kb=tmp_path / "kb")
+    assert taught.returncode == 2 and "open in another kejia" in taught.stderr
+    kb.close()
+    assert kejia("teach", "Nothing may fall.", kb=tmp_path / "kb").returncode == 0
+
+
+def test_a_symlinked_history_is_refused_and_nothing_is_appended_outside(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    open_kb(folder, None, builtin_world()).close()
+    outside = tmp_path / "outside.txt"
+    outside.write_text("precious\n")
+    (folder / "history.jsonl").unlink()
+    (folder / "history.jsonl").symlink_to(outside)
+    result = kejia("teach", "Nothing may fall.", kb=folder)
+    assert result.returncode == 2 and "symbolic link" in result.stderr, result.stderr
+    assert outside.read_text() == "precious\n"
+    with pytest.raises(OSError):  # and the writer itself follows no link
+        append_line(folder / "history.jsonl", "{}")
+    assert outside.read_text() == "precious\n"
+
+
+def test_a_symlinked_world_file_is_not_overwritten_by_creating_the_kb(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    folder.mkdir()
+    outside = tmp_path / "mine.yaml"
+    outside.write_text("precious\n")
+    (folder / "world.yaml").symlink_to(outside)
+    result = kejia("teach", "Nothing may fall.", kb=folder)
+    assert result.returncode == 2 and "symbolic link" in result.stderr, result.stderr
+    assert outside.read_text() == "precious\n"
+
+
+def test_export_never_writes_into_the_kb_folder(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    before = (folder / "knowledge.yaml").read_text()
+    (tmp_path / "link.lp").symlink_to(folder / "knowledge.yaml")
+    for target in (folder / "knowledge.yaml", tmp_path / "link.lp", folder / "kb.lp"):
+        result = kejia("kb", "export", "-o", str(target), kb=folder)
+        assert result.returncode == 2 and "inside the knowledge base folder" in result.stderr
+    assert (folder / "knowledge.yaml").read_text() == before
+    assert not (folder / "kb.lp").exists()
+
+
+def small_kb(folder: Path) -> None:
+    kejia("teach", "Nothing may fall.", "The door is not open.", kb=folder)
+    kejia("kb", "forget", "2", kb=folder)
+
+
+def test_every_cut_of_knowledge_yaml_is_noticed(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    small_kb(folder)
+    path = folder / "knowledge.yaml"
+    whole = path.read_text()
+    kb = open_kb(folder, None, builtin_world())
+    expected = ([e.to_json() for e in kb.entries], kb.changes, kb.next_id)
+    kb.close()
+    ends = [i for i, c in enumerate(whole) if c == "\n"]
+    cuts = sorted({*ends, *(i + 1 for i in ends[:-1]), *(i - 3 for i in ends if i > 3)})
+    for cut in cuts:
+        path.write_text(whole[:cut])
+        try:
+            kb = open_kb(folder, None, builtin_world())
+        except KnowledgeBaseError as error:
+            assert "kejia kb recover" in str(error), (cut, str(error))
+            continue
+        assert ([e.to_json() for e in kb.entries], kb.changes, kb.next_id) == expected, cut
+        kb.close()
+
+
+def test_a_kb_written_before_the_end_line_still_opens(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    small_kb(folder)
+    path = folder / "knowledge.yaml"
+    path.write_text(path.read_text().replace("format_version: 2", "format_version: 1")
+                    .replace("# end of the knowledge base\n", ""))
+    assert [e.status for e in open_kb(folder, None, builtin_world()).entries] == [
+        "active", "forgotten"]
+
+
+@pytest.mark.parametrize("damage", ["delete", "cut"])
+def test_a_lost_knowledge_file_is_reported_and_recovered(tmp_path: Path, damage: str) -> None:
+    folder = tmp_path / "kb"
+    small_kb(folder)
+    shown = kejia("kb", "show", "--all", "--json", kb=folder).stdout
+    path = folder / "knowledge.yaml"
+    if damage == "delete":
+        path.unlink()
+    else:
+        path.write_text(path.read_text()[:400])
+    refused = kejia("kb", "show", kb=folder)
+    assert refused.returncode == 2 and "kejia kb recover" in refused.stderr, refused.stderr
+    recovered = kejia("kb", "recover", kb=folder)
+    assert recovered.returncode == 0 and "2 sentences" in recovered.stdout, recovered.stderr
+    assert kejia("kb", "show", "--all", "--json", kb=folder).stdout == shown
+    assert any(p.name.startswith("knowledge.yaml.damaged") for p in folder.iterdir()) \
+        == (damage == "cut")
+    assert "is in force again" in kejia("kb", "undo", kb=folder).stdout  # the undo stack
+
+
+def test_recover_new_starts_empty_when_the_history_cannot_rebuild(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    small_kb(folder)
+    history = folder / "history.jsonl"
+    events = [json.loads(line) for line in history.read_text().splitlines()]
+    history.write_text("".join(json.dumps({k: v for k, v in e.items() if k != "entry"}) + "\n"
+                               for e in events))  # as an older kejia wrote it
+    (folder / "knowledge.yaml").unlink()
+    refused = kejia("kb", "recover", kb=folder)
+    assert refused.returncode == 2 and "kejia kb recover --new" in refused.stderr
+    assert kejia("kb", "recover", "--new", kb=folder).returncode == 0
+    taught = kejia("teach", "--json", "Nothing may fall.", kb=folder)
+    assert json.loads(taught.stdout)["entries"][0]["id"] == 3  # an id is never given twice
+
+
+def test_a_history_that_is_not_utf8_is_exit_2_and_the_kb_still_opens(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    with open(folder / "history.jsonl", "ab") as log:
+        log.write(b'{"event": "\xff\xfe"}\n')
+    listed = kejia("kb", "history", kb=folder)
+    assert listed.returncode == 2 and "history.jsonl:3: not UTF-8" in listed.stderr
+    assert "Traceback" not in listed.stderr
+    assert kejia("teach", "The door is not open.", kb=folder).returncode == 0
+    assert "[2]" in kejia("kb", "show", kb=folder).stdout
+
+
+def test_a_dialogue_file_that_is_not_utf8_only_loses_the_pending_question(tmp_path) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    (folder / "dialogue.yaml").write_bytes(b"last: {kind: \xff}\n")
+    result = kejia("ask", "Why?", kb=folder)
+    assert result.returncode == 1 and "nothing to explain yet" in result.stdout, result.stderr
+
+
+def test_a_full_disk_is_exit_2_and_loses_nothing(tmp_path: Path, monkeypatch) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    real_write = os.write
+
+    def full(fd: int, data: bytes) -> int:
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(os, "write", full)
+    result = kejia("teach", "The door is not open.", kb=folder)
+    assert result.returncode == 2 and "the disk is full" in result.stderr, result.stderr
+    kb = open_kb(folder, None, builtin_world())
+    with pytest.raises(KnowledgeBaseError, match="was not made"):
+        kb.add("The door is not open.", "assertion/state", [], {})
+    assert [e.id for e in kb.entries] == [1] and kb.next_id == 2  # memory is as before
+    monkeypatch.setattr(os, "write", real_write)
+    assert kb.add("The door is not open.", "assertion/state", [], {}).id == 2
+    kb.close()
+    assert [e.text for e in open_kb(folder, None, builtin_world()).entries] == [
+        "Nothing may fall.", "The door is not open."]
+
+
+def test_show_and_history_print_control_characters_visibly(tmp_path: Path) -> None:
+    folder = tmp_path / "kb"
+    kejia("teach", "Nothing may fall.", kb=folder)
+    path = folder / "knowledge.yaml"
+    path.write_text(path.read_text().replace("text: Nothing may fall.",
+                                             'text: "Nothing \\e]0;owned\\a may \\u202efall."'))
+    with open(folder / "history.jsonl", "a") as log:
+        log.write(json.dumps({"time": "\x1b[2J", "event": "note"}) + "\n")
+    shown, history = kejia("kb", "show", kb=folder), kejia("kb", "history", kb=folder)
+    for out in (shown.stdout, history.stdout):
+        assert "\x1b" not in out and "\x07" not in out and "\u202e" not in out
+    assert "Nothing \\x1b]0;owned\\x07 may \\u202efall." in shown.stdout
+    assert "\\x1b[2J" in history.stdout
