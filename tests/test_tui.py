@@ -124,6 +124,7 @@ def kinds(app: KejiaApp) -> list[str]:
 
 
 # --- the paper's balance session, end to end --------------------------------------------------
+@pytest.mark.slow
 def test_balance_session_end_to_end(sessions, tmp_path):
     session = sessions()
     app = app_on(session)
