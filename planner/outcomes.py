@@ -15,18 +15,19 @@ from typing import Any, ClassVar
 
 
 class Status(enum.Enum):
-    """The status of an outcome in schema-1 JSON: one per outcome type."""
+    """The status of a planning outcome in schema-1 JSON: one per outcome type.
+
+    Layers above the planner add outcomes of their own with their own enum (the dialogue's
+    question back, say); the JSON reads the member's value, whatever enum it is of.
+    """
 
     PLAN = "plan"
     NO_PLAN_WITHIN = "unknown"  # not proven impossible: no plan within the horizon or time
     INFEASIBLE = "infeasible"
-    CLARIFY = "clarify"
-    UNKNOWN_REFERENT = "unknown_referent"
-    ERROR = "error"
 
 
-# Schema 1 lists a planner's fields first and the dialogue's after them; an outcome that
-# never reached the planner starts with an empty plan (the order is part of the schema).
+# Schema 1 lists a plan's fields first and the others after them; an outcome that never
+# reached the planner starts with an empty plan (the order is part of the schema).
 PLANNED_KEYS = ("schema", "status", "steps", "length", "final_state", "reason", "time_s",
                 "question", "candidates", "culprits", "assumed")
 UNPLANNED_KEYS = ("schema", "steps", "length", "final_state", "time_s", "status", "question",
@@ -36,7 +37,7 @@ UNPLANNED_KEYS = ("schema", "steps", "length", "final_state", "time_s", "status"
 class Outcome:
     """The base of every outcome of a task: one status and one schema-1 JSON."""
 
-    status: ClassVar[Status]
+    status: ClassVar[enum.Enum]
     json_keys: ClassVar[tuple[str, ...]] = UNPLANNED_KEYS
 
     @property

@@ -1,4 +1,4 @@
-"""The thin pybullet bridge that checks plans in simulation.
+"""The pybullet bridge that will check plans in simulation (issue 11): empty for now.
 
-It comes in later issues; pybullet is imported lazily.
+Nothing is here yet; pybullet stays in the ``[sim]`` extra and will be imported lazily.
 """

@@ -8,17 +8,26 @@ outcome a request can have, to match on.
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
-from kejia.planner.outcomes import Infeasible, NoPlanWithin, Outcome, Plan, Status
+from kejia.planner.outcomes import Infeasible, NoPlanWithin, Outcome, Plan
+
+
+class DialogueStatus(enum.Enum):
+    """The status of the dialogue's own outcomes in schema-1 JSON."""
+
+    CLARIFY = "clarify"
+    UNKNOWN_REFERENT = "unknown_referent"
+    ERROR = "error"
 
 
 @dataclass(frozen=True)
 class Clarification(Outcome):
     """A question back: which one is meant, or what the command leaves out."""
 
-    status: ClassVar[Status] = Status.CLARIFY
+    status: ClassVar[DialogueStatus] = DialogueStatus.CLARIFY
 
     question: str
     candidates: tuple[str, ...] = ()  # the ids an answer may name
@@ -39,7 +48,7 @@ class Clarification(Outcome):
 class UnknownReferent(Outcome):
     """A description that nothing (or too few things) in the world fits."""
 
-    status: ClassVar[Status] = Status.UNKNOWN_REFERENT
+    status: ClassVar[DialogueStatus] = DialogueStatus.UNKNOWN_REFERENT
 
     reason: str
     candidates: tuple[str, ...] = ()  # the too few that fit
@@ -58,7 +67,7 @@ class UnknownReferent(Outcome):
 class RequestError(Outcome):
     """A request that cannot be meant: a role filled by the wrong kind of thing."""
 
-    status: ClassVar[Status] = Status.ERROR
+    status: ClassVar[DialogueStatus] = DialogueStatus.ERROR
 
     reason: str
     candidates: tuple[str, ...] = ()  # the things the wrong-kind phrase names
