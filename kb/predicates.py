@@ -7,6 +7,8 @@ attributes (``red(c1)``) come from the world file's words and are simple predica
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterable
+from typing import TypeVar
 
 import clingo
 from clorm import (
@@ -17,6 +19,7 @@ from clorm import (
     Raw,
     RawField,
     simple_predicate,
+    unify,
 )
 
 
@@ -196,3 +199,16 @@ def sort(name: str, thing: str) -> Predicate:
 def fluent(name: str, *args: str) -> clingo.Symbol:
     """A fluent term such as ``on(can1,table1)``."""
     return clingo.Function(name, [clingo.Function(a) for a in args])
+
+
+P = TypeVar("P", bound=Predicate)
+
+
+def instances(cls: type[P], symbols: Iterable[clingo.Symbol]) -> list[P]:
+    """The symbols that are facts of predicate `cls`, as its instances.
+
+    The name and arity are matched first, in clingo: unifying a whole model with clorm
+    costs about a millisecond per thousand atoms, most of which are of other predicates.
+    """
+    name, arity = cls.meta.name, cls.meta.arity
+    return list(unify([cls], [s for s in symbols if s.match(name, arity)]).query(cls).all())

@@ -12,10 +12,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import clingo
-from clorm import unify
 
 from kejia.grammar.drs import Task
-from kejia.kb.predicates import Forbids, Reach
+from kejia.kb.predicates import Forbids, Reach, instances
 from kejia.kb.world import World
 from kejia.planner.compose import goal_topics
 from kejia.planner.outcomes import Culprit, Infeasible
@@ -112,7 +111,7 @@ class _Relaxed:
         if clingo.Function(_GOAL) in atoms:
             return None
         prohibitions = {str(a.action): sentences[int(a.sentence[1:])]
-                        for a in unify([Forbids], atoms).query(Forbids).all()}
+                        for a in instances(Forbids, atoms)}
         goal_fluents = [str(item.atom.args[0]) for t in task for r in t.rules
                         if r.rule.head is not None and r.rule.head.atom.name == "goal"
                         for item in r.rule.body if isinstance(item, Lit)
@@ -125,8 +124,13 @@ class _Relaxed:
         # The real substrate's state(0) gives what holds now (samelocation at 0, …).
         solver.add_substrate(self.substrate, relaxed=True)
         solver.add("base", [], "\n".join([self.world.asp(), *rules]))
+        # Read back only what the proof and its explanation use: far fewer atoms to copy.
+        shown = [f"{_GOAL}/0", f"{Reach.meta.name}/1", f"{Forbids.meta.name}/2"]
+        if self.substrate.unreachable is not None:
+            shown.append(f"{self.substrate.unreachable.place}/2")
+        solver.add("base", [], "".join(f"#show {signature}." for signature in shown))
         solver.ground([("base", []), ("state", [clingo.Number(0)])])
-        return solver.atoms()
+        return solver.atoms(shown=True)
 
 
 @dataclass
@@ -143,7 +147,7 @@ class _Explanation:
 
     def infeasibility(self, goal_fluents: list[str]) -> Infeasible:
         """The whole explanation: "I cannot …: reason; reason."."""
-        reached = {str(r.fluent) for r in unify([Reach], self.atoms).query(Reach).all()}
+        reached = {str(r.fluent) for r in instances(Reach, self.atoms)}
         if self.substrate.too_large is not None:
             self._too_large(self.substrate.too_large, reached)
         if self.substrate.unreachable is not None:

@@ -186,8 +186,8 @@ class Solver:
         except RuntimeError:
             raise self._error("the program could not be solved") from None
 
-    def first_model(self) -> set[clingo.Symbol] | None:
-        """Every atom of the first answer set, or None when there is none.
+    def first_model(self, shown: bool = False) -> set[clingo.Symbol] | None:
+        """Every atom of the first answer set (or only the shown ones), or None when none.
 
         Raises:
             OutOfTime: the deadline passed or the solve was cancelled before an answer.
@@ -195,14 +195,14 @@ class Solver:
         found: list[set[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> bool:
-            found.append(set(model.symbols(atoms=True)))
+            found.append(set(model.symbols(shown=True) if shown else model.symbols(atoms=True)))
             return False  # one model is enough
 
         self._complete(self.solve(keep), bool(found))
         return found[0] if found else None
 
-    def atoms(self) -> set[clingo.Symbol]:
-        """The atoms true in any answer set (none when there is none).
+    def atoms(self, shown: bool = False) -> set[clingo.Symbol]:
+        """The atoms (or only the shown ones) true in any answer set (none when none).
 
         Raises:
             OutOfTime: the deadline passed or the solve was cancelled before the end.
@@ -210,7 +210,7 @@ class Solver:
         found: set[clingo.Symbol] = set()
 
         def gather(model: clingo.Model) -> None:
-            found.update(model.symbols(atoms=True))
+            found.update(model.symbols(shown=True) if shown else model.symbols(atoms=True))
 
         self._complete(self.solve(gather))
         return found
@@ -222,17 +222,20 @@ class Solver:
 
 
 def initial_model(world: World, base: Sequence[str], state: Sequence[str] = (),
-                  substrate: Substrate | None = None,
-                  limits: Limits | None = None) -> set[clingo.Symbol] | None:
+                  substrate: Substrate | None = None, limits: Limits | None = None,
+                  show: Sequence[str] = ()) -> set[clingo.Symbol] | None:
     """Every atom true at time 0 of the world, the substrate and the given rules.
 
-    `base` are rules over time 0, `state` rules of ``state(t)`` (grounded for t = 0).
-    None when they have no answer set.
+    `base` are rules over time 0, `state` rules of ``state(t)`` (grounded for t = 0);
+    `show` (signatures such as ``"kejia_candidate/2"``) keeps only those atoms, which is
+    much cheaper to read back than the whole model. None when there is no answer set.
     """
     solver = Solver(limits or Limits.none())
     solver.add_substrate(substrate or default_substrate())
     solver.add("base", [], world.asp())
     solver.add("base", [], "\n".join(base))
     solver.add("state", ["t"], "\n".join(state))
+    if show:
+        solver.add("base", [], "".join(f"#show {signature}." for signature in show))
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
-    return solver.first_model()
+    return solver.first_model(shown=bool(show))

@@ -11,11 +11,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from clorm import unify
-
 from kejia.grammar.drs import DRS, Atom, Referent, Task
 from kejia.grammar.lexicon import Lexicon
-from kejia.kb.predicates import Candidate
+from kejia.kb.predicates import Candidate, instances
 from kejia.kb.world import World
 from kejia.planner.solving import initial_model
 from kejia.planner.substrate import Substrate
@@ -132,9 +130,10 @@ def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, st
 
 def _solve(world: World, rules: list[str], substrate: Substrate | None = None
            ) -> dict[str, set[str]]:
-    atoms = initial_model(world, rules, substrate=substrate) or set()
+    atoms = initial_model(world, rules, substrate=substrate,
+                          show=[f"{Candidate.meta.name}/2"]) or set()
     found: dict[str, set[str]] = {}
-    for candidate in unify([Candidate], atoms).query(Candidate).all():
+    for candidate in instances(Candidate, atoms):
         found.setdefault(candidate.referent, set()).add(str(candidate.thing))
     return found
 
