@@ -286,6 +286,7 @@ def test_a_failure_inside_a_turn_is_shown_not_raised(sessions, monkeypatch):
 
 
 # --- the KB tree ---------------------------------------------------------------------------------
+@pytest.mark.slow  # a sentence switched off and on again: two re-plans on screen
 def test_switching_a_sentence_off_and_on_from_the_tree(sessions):
     session = sessions()
     session.say(FALL)
@@ -327,6 +328,7 @@ def test_completion_comes_from_the_lexicon():
     assert complete("Put the ", words) is None
 
 
+@pytest.mark.slow  # keys typed one by one: a refresh each
 def test_tab_takes_the_suggested_word_and_history_walks_back(sessions):
     session = sessions()
     app = app_on(session)
@@ -358,6 +360,7 @@ def test_completion_offers_only_words_the_grammar_allows_there(sessions):
     assert parser.next_words("Put teh ") is None  # not parsing so far: no grammar to ask
 
 
+@pytest.mark.slow  # keys typed one by one: a refresh each
 def test_nothing_may_f_completes_to_fall(sessions):
     app = app_on(sessions())
 
@@ -370,6 +373,7 @@ def test_nothing_may_f_completes_to_fall(sessions):
     run(app, body)
 
 
+@pytest.mark.slow  # keys typed one by one: a refresh each
 def test_tab_with_nothing_to_complete_keeps_typing_in_the_prompt(sessions):
     session = sessions()
     session.say(NORM)
