@@ -185,6 +185,15 @@ class Candidate(Predicate):
         name = "kejia_candidate"
 
 
+class Answer(Predicate):
+    """``answer(X)``: X answers the question asked (a question's rules derive it)."""
+
+    value: Raw
+
+    class Meta:
+        name = "answer"
+
+
 @functools.cache
 def _unary(name: str) -> type[Predicate]:
     # clorm generates (exec) a class per call: make each one once.

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import clingo
 
 from kejia.grammar.drs import DRS, Atom
-from kejia.kb.predicates import EndOf
+from kejia.kb.predicates import EndOf, instances
 from kejia.kb.world import World
 
 _PLACING = ("on", "in", "at", "with")
@@ -93,8 +93,7 @@ def _in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
 
 def _parts(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str]]:
     """(part, whole) for each ``endof(E,B)``: a thing on an end is on the board."""
-    return {(str(a.arguments[0]), str(a.arguments[1])) for a in atoms
-            if a.name == "endof" and len(a.arguments) == 2}
+    return {(str(e.end), str(e.board)) for e in instances(EndOf, atoms)}
 
 
 def _placed_exactly(drs: DRS, placed: set[tuple[str, str, str]], parts: set[tuple[str, str]],

@@ -18,6 +18,7 @@ from pathlib import Path
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError
 from kejia.kb import taught as kb_taught
+from kejia.kb.predicates import Answer, instances
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import WORLDS, World
 from kejia.planner.incremental import IncrementalPlanner
@@ -207,8 +208,7 @@ class Session:
         question = self.transformer.compile(drs)
         world = self.world()
         atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question])
-        found = sorted(str(a.arguments[0]) for a in atoms or () if a.name == "answer"
-                       and len(a.arguments) == 1)
+        found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
         described = candidates(self.transformer.rules, drs, world, list(drs.referents), False)
         if self.hidden is None:
             self.remember(LastTurn(TurnKind.QUESTION, drs.text))

@@ -15,7 +15,7 @@ from typing import cast
 
 import clingo
 
-from kejia.kb.predicates import Holds
+from kejia.kb.predicates import Answer, Holds, instances
 from kejia.kb.store import Placement
 from kejia.kb.world import World
 from kejia.planner.compose import compose
@@ -98,5 +98,4 @@ def answers(world: World, taught: Sequence[Translation], question: Translation) 
     atoms = model(world, [*taught, question])
     if atoms is None:
         return []
-    return sorted(str(a.arguments[0]) for a in atoms if a.name == "answer"
-                  and len(a.arguments) == 1)
+    return sorted(str(a.value) for a in instances(Answer, atoms))
