@@ -15,12 +15,14 @@ from __future__ import annotations
 import functools
 import hashlib
 import re
+from collections.abc import Sequence
 from pathlib import Path
 
 from clingo.ast import ASTType
 
 from kejia.grammar.drs import DRS, Box
 from kejia.kb.store import Entry, KnowledgeBase, KnowledgeBaseError, TaughtRule
+from kejia.transform import finite
 from kejia.transform._ast import parse_statements
 from kejia.transform.engine import EmittedRule, Provenance, Translation
 from kejia.transform.errors import CompileError
@@ -119,3 +121,18 @@ def _parse(asp: str, entry: Entry, kb: KnowledgeBase) -> Rule:
     except CompileError as error:
         detail = str(error).removeprefix(f"{where}: ")
         raise KnowledgeBaseError(f"{where}: {detail}") from None
+
+
+def check_finite(entries: Sequence[tuple[Entry, Translation]], kb: KnowledgeBase) -> None:
+    """Refuse stored rules that recurse through arithmetic (their grounding never ends).
+
+    Raises:
+        KnowledgeBaseError: naming the sentence and the rule, and how to mend it.
+    """
+    rules = [(entry, emitted.rule) for entry, t in entries for emitted in t.rules]
+    index = finite.unbounded([rule for _, rule in rules])
+    if index is not None:
+        entry, rule = rules[index]
+        raise KnowledgeBaseError(
+            f"{kb.folder / 'knowledge.yaml'}: sentence {entry.id} ({entry.text!r}): '{rule}' "
+            f"is refused: {finite.REASON}; forget the sentence or mend the file")

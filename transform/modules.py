@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from clingo.ast import AST, ASTType
 
 from kejia.grammar._yaml import Checker, LineDict
-from kejia.transform import _ast
+from kejia.transform import _ast, finite
 from kejia.transform.errors import CompileError
 from kejia.transform.terms import Fn, Rule, Var, map_terms, rule_from_ast, variables
 
@@ -83,6 +83,7 @@ def read_module(document: LineDict, source: str) -> Module:
         raise check.wrong(name, document.line_of("module"), "'module'", "a name", "tasks")
     compiled = []
     seen: set[str] = set()
+    lines: list[int] = []  # the line of each template statement, in order
     for spec, line in check.items(document.get("rules"), document.line_of("rules"), "'rules'",
                                   nonempty=True):
         template = _read_rule(name, spec, check, line)
@@ -90,6 +91,10 @@ def read_module(document: LineDict, source: str) -> Module:
             raise check.fail(line, f"rule id {template.id!r} is used twice in this module")
         seen.add(template.id)
         compiled.append(template)
+        lines += [line] * len(template.statements)
+    statements = [rule for template in compiled for rule in template.statements]
+    if (index := finite.unbounded(statements)) is not None:
+        raise check.fail(lines[index], f"'{statements[index]}' is refused: {finite.REASON}")
     return Module(name, tuple(compiled), f"{source}:{document.line}",
                   str(document.get("description", "")))
 

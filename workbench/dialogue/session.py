@@ -62,7 +62,9 @@ class Session:
     def items(self) -> list[tuple[Entry, snapshot.Knowledge]]:
         """The sentences in force, each with its rules and moves (cached until a change)."""
         if self._knowledge is None:
-            self._knowledge = [(e, self._read(e)) for e in self.kb.active]
+            knowledge = [(e, self._read(e)) for e in self.kb.active]
+            kb_taught.check_finite([(e, k.translation) for e, k in knowledge], self.kb)
+            self._knowledge = knowledge
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
 
     def _read(self, entry: Entry) -> snapshot.Knowledge:
