@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -17,6 +16,7 @@ from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue.outcomes import Clarification, RequestError, RequestOutcome
 from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK, quiet_stdout
+from kejia.workbench.input_lines import read_lines
 
 if TYPE_CHECKING:  # the planner is imported by the verbs that plan, when they run
     from kejia.planner.substrate import Substrate
@@ -68,14 +68,7 @@ def _lines(arguments: argparse.Namespace) -> Iterator[tuple[str, int, str]]:
     if arguments.text:
         raise KejiaError("give either a sentence or --file, not both")
     origin = "<stdin>" if str(arguments.file) == "-" else str(arguments.file)
-    try:
-        raw = sys.stdin.buffer.read() if origin == "<stdin>" else arguments.file.read_bytes()
-        content = raw.decode("utf-8")
-    except OSError as error:
-        raise KejiaError(f"{origin}: cannot read: {error.strerror or error}") from None
-    except UnicodeDecodeError as error:
-        raise KejiaError(f"{origin}: not UTF-8 text (byte {error.start})") from None
-    for number, line in enumerate(content.splitlines(), start=1):
+    for number, line in read_lines(arguments.file):
         if line.strip() and not line.lstrip().startswith("#"):
             yield origin, number, line
 

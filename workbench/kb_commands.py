@@ -12,6 +12,7 @@ from typing import Any
 
 from kejia.grammar.errors import KejiaError
 from kejia.workbench.exits import EXIT_OK
+from kejia.workbench.input_lines import read_lines
 
 
 def _session(arguments: argparse.Namespace) -> Any:
@@ -47,11 +48,7 @@ def _file_turns(path: Any) -> list[tuple[str, str]]:
     """(turn, file:line) for each line of a file, without blank and # lines."""
     if path is None:
         return []
-    try:
-        text = sys.stdin.read() if str(path) == "-" else path.read_text("utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise KejiaError(f"{path}: cannot read it: {error}") from None
-    return [(line.strip(), f"{path}:{number}") for number, line in enumerate(text.splitlines(), 1)
+    return [(line.strip(), f"{path}:{number}") for number, line in read_lines(path)
             if line.strip() and not line.lstrip().startswith("#")]
 
 
