@@ -236,9 +236,8 @@ class Checker:
 
     def choice(self, value: Any, line: int, what: str, choices: Sequence[Any]) -> Any:
         """`value`, which must be one of `choices`."""
-        # True == 1 in Python; 'hands: true' is still no number of hands
-        if value not in choices or isinstance(value, bool) and all(c is not value
-                                                                   for c in choices):
+        # True == 1 and 2.0 == 2 in Python; 'hands: true' or 2.0 is still no number of hands
+        if not any(value == c and type(value) is type(c) for c in choices):
             shown = [_shown(choice) for choice in choices]
             listed = ", ".join(shown[:-1]) + f" or {shown[-1]}" if len(shown) > 1 else shown[0]
             raise self.wrong(value, line, what, listed)

@@ -39,6 +39,7 @@ from clorm import FactBase, Predicate
 
 from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
 from kejia.grammar.errors import KejiaError
+from kejia.kb import facts
 from kejia.kb.predicates import (
     Connects,
     Container,
@@ -243,6 +244,8 @@ class _Reader(Checker):
         text = self.text(document.get("facts") or "", document.line_of("facts"), "'facts'",
                          example="\"heavy(box1).\"")
         first = document.line_of("facts") + (1 if "\n" in text else 0)
+        if (problem := facts.text_problem(text)) is not None:
+            raise self.fail(first + problem[0] - 1, f"'facts': {problem[1]}")
         if any(sign in text for sign in ("#", "@", '"')):
             offset = next(i for i, row in enumerate(text.splitlines())
                           if any(sign in row for sign in ("#", "@", '"')))
@@ -252,7 +255,7 @@ class _Reader(Checker):
             statements = parse_statements(text, self.source)
         except AspSyntaxError as error:
             raise self.fail(first + error.line - 1, f"ASP syntax error: {error.detail}") from None
-        facts = []
+        kept = []
         for statement in statements:
             line = first + statement.location.begin.line - 1
             if statement.ast_type == ASTType.Comment:
@@ -262,8 +265,10 @@ class _Reader(Checker):
                     or statement.head.atom.ast_type != ASTType.SymbolicAtom \
                     or variables_of(statement):
                 raise self.fail(line, f"'facts' may hold only ground facts, not '{statement}'")
-            facts.append(str(statement))
-        return tuple(facts)
+            if (wrong := facts.statement_problem(statement)) is not None:
+                raise self.fail(line, f"'facts': {wrong}")
+            kept.append(str(statement))
+        return tuple(kept)
 
     def read_doors(self) -> None:
         for value, line in self.listed("doors"):

@@ -50,9 +50,9 @@ def _lines(stream: BinaryIO, origin: str) -> Iterator[tuple[int, str]]:
         try:
             pending += decoder.decode(chunk)
         except UnicodeDecodeError as error:
-            line = number + pending.count("\n") + chunk[:error.start].count(b"\n")
+            where = number + pending.count("\n") + chunk[:error.start].count(b"\n")
             offset = total - len(chunk) + error.start
-            raise KejiaError(f"{origin}:{line}: not UTF-8 text (byte {offset} of the file)"
+            raise KejiaError(f"{origin}:{where}: not UTF-8 text (byte {offset} of the file)"
                              ) from None
         *complete, pending = pending.split("\n")
         for line in complete:
