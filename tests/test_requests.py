@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from kejia.grammar.errors import KejiaError
 from kejia.kb.world import load_world
 from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
 from kejia.workbench.cli import main
@@ -186,3 +187,11 @@ def test_culprits_are_a_minimal_core_of_the_taught_sentences(transformer):
     assert isinstance(outcome, Infeasible)
     taught = [c.sentence for c in outcome.culprits if c.sentence]
     assert taught == ["Do not open the kitchen door."]
+
+
+@pytest.mark.parametrize("taught", ["Bring me the can.", "Where is the can?"])
+def test_a_task_or_question_given_as_knowledge_is_refused(transformer, taught):
+    # Before, "--teach 'Bring me the can.'" became a second goal and the plan delivered a
+    # can nobody asked for, with exit 0.
+    with pytest.raises(KejiaError, match="not knowledge: --teach takes information"):
+        request(transformer, "Give Jim the green can.", teach=[taught])

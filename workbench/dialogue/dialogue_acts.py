@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from kejia.grammar.drs import DRS, Task
+
 _UNDO = {"undo", "undo that", "take that back", "scratch that"}
 _FORGET_LAST = {"forget the last sentence", "forget the last thing", "forget that", "forget it"}
 _WHY = {"why", "why not", "why so", "why is that", "why that", "explain", "explain that"}
@@ -46,3 +48,11 @@ def same_sentence(one: str, other: str) -> bool:
 
 def _key(text: str) -> str:
     return " ".join(text.lower().rstrip(".!? ").split())
+
+
+def is_knowledge(drs: DRS) -> bool:
+    """Information, causal rules, norms, and prohibitions ("Do not open the door.")."""
+    if drs.mood == "question":
+        return False
+    tasks = [c for c in drs.box.conditions if isinstance(c, Task)]
+    return drs.mood != "command" or bool(tasks) and all(t.negated for t in tasks)

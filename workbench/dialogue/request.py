@@ -20,6 +20,7 @@ from kejia.planner.solving import Limits
 from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
+from kejia.workbench.dialogue.dialogue_acts import is_knowledge
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
     RequestError,
@@ -66,7 +67,7 @@ def plan_request(transformer: Transformer, world: World, task: str,
     when it arrived), bounds the feasibility check and the planner (else `time_limit`
     seconds of planning).
     """
-    taught = [*knowledge, *(t for sentence in teach for t in transformer.translate(sentence))]
+    taught = [*knowledge, *_knowledge(transformer, teach)]
     try:
         structures = transformer.drs(task)
     except MissingRoleError as missing:  # "Go and find the fruits": go where?
@@ -98,6 +99,20 @@ def plan_request(transformer: Transformer, world: World, task: str,
     if on_planner is not None:
         on_planner(planner)
     return replace(planner.plan(), assumed=tuple(assumed))
+
+
+def _knowledge(transformer: Transformer, teach: Sequence[str]) -> list[Translation]:
+    """The translations of sentences given as knowledge; a task or question is refused.
+
+    "--teach 'Bring me the can.'" would otherwise become a goal of its own beside the task.
+    """
+    translations = [t for sentence in teach for t in transformer.translate(sentence)]
+    for translation in translations:
+        if not is_knowledge(translation.drs):
+            raise KejiaError(f"{translation.drs.text!r} is a {translation.drs.mood}, not "
+                             "knowledge: --teach takes information, causal rules and norms; "
+                             "give the task itself as the last argument")
+    return translations
 
 
 def _take_as_said(references: _References, world: World, drs: DRS,

@@ -15,7 +15,7 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from kejia.grammar.drs import DRS, Task
+from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
 from kejia.kb import taught as kb_taught
 from kejia.kb.predicates import Answer, instances
@@ -26,7 +26,7 @@ from kejia.planner.outcomes import NoPlanWithin
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue import anaphora, answers, explain, snapshot, teaching
-from kejia.workbench.dialogue.dialogue_acts import read_act
+from kejia.workbench.dialogue.dialogue_acts import is_knowledge, read_act
 from kejia.workbench.dialogue.outcomes import Clarification, RequestOutcome
 from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply, error_reply
@@ -276,14 +276,6 @@ _ACTS = {"undo": lambda session, _text: teaching.undo(session),
 def _too_long(text: str) -> KejiaError:
     return KejiaError(f"that is {len(text)} characters; one turn takes at most {MAX_TEXT} "
                       "(say it in several turns)")
-
-
-def is_knowledge(drs: DRS) -> bool:
-    """Information, causal rules, norms, and prohibitions ("Do not open the door.")."""
-    if drs.mood == "question":
-        return False
-    tasks = [c for c in drs.box.conditions if isinstance(c, Task)]
-    return drs.mood != "command" or bool(tasks) and all(t.negated for t in tasks)
 
 
 def _joined(replies: list[Reply]) -> Reply:
