@@ -21,6 +21,7 @@ from pathlib import Path
 from clingo.ast import ASTType
 
 from kejia.grammar.drs import DRS, Box
+from kejia.kb import facts
 from kejia.kb.store import Entry, KnowledgeBase, KnowledgeBaseError, TaughtRule
 from kejia.transform import finite
 from kejia.transform._ast import parse_statements
@@ -114,6 +115,8 @@ def _parse(asp: str, entry: Entry, kb: KnowledgeBase) -> Rule:
     try:
         if any(sign in asp for sign in _FORBIDDEN):  # clingo's parser would follow #include
             raise CompileError(f"stored rules hold no directives, strings or '@' calls: {asp!r}")
+        if (problem := facts.text_problem(asp)) is not None:  # before clingo wraps it
+            raise CompileError(problem[1])
         statements = parse_statements(asp, where)
         if len(statements) != 1 or statements[0].ast_type != ASTType.Rule:
             raise CompileError(f"each stored rule is one plain ASP rule, not {asp!r}")

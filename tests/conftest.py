@@ -26,3 +26,23 @@ def asp(transformer: Transformer):
         return "\n".join(r.text for t in transformer.translate(text) for r in t.rules)
 
     return translate
+
+
+@pytest.fixture()
+def cli(tmp_path):
+    """Run the CLI's main() in this process, in tmp_path (a subprocess costs a second)."""
+    import contextlib
+    import io
+    import subprocess
+
+    from kejia.workbench.cli import main
+
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        out, err = io.StringIO(), io.StringIO()
+        with contextlib.chdir(tmp_path), contextlib.redirect_stdout(out), \
+                contextlib.redirect_stderr(err), pytest.raises(SystemExit) as exited:
+            main(list(args))
+        return subprocess.CompletedProcess(list(args), int(exited.value.code or 0),
+                                           out.getvalue(), err.getvalue())
+
+    return run

@@ -62,8 +62,8 @@ def test_a_rules_module_that_never_grounds_is_refused_with_its_line(tmp_path):
     assert "never end" in done.stderr and "Traceback" not in done.stderr
 
 
-def test_a_hand_edited_knowledge_file_that_never_grounds_is_refused(tmp_path):
-    taught = kejia("teach", "--kb", "kb", "The red can is on the table.", cwd=tmp_path)
+def test_a_hand_edited_knowledge_file_that_never_grounds_is_refused(tmp_path, cli):
+    taught = cli("teach", "--kb", "kb", "The red can is on the table.")
     assert taught.returncode == 0, taught.stderr
     path = tmp_path / "kb" / "knowledge.yaml"
     text = path.read_text(encoding="utf-8")
@@ -78,7 +78,7 @@ def test_a_hand_edited_knowledge_file_that_never_grounds_is_refused(tmp_path):
     assert "Traceback" not in asked.stderr
 
 
-def test_the_default_rules_and_a_finite_recursion_still_load(tmp_path):
+def test_the_default_rules_and_a_finite_recursion_still_load(tmp_path, cli):
     module = textwrap.dedent("""\
         module: steps
         rules:
@@ -90,5 +90,22 @@ def test_the_default_rules_and_a_finite_recursion_still_load(tmp_path):
         """)
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "steps.yaml").write_text(module, encoding="utf-8")
-    done = kejia("transform", "--rules", "mine", "The book is on the table.", cwd=tmp_path)
+    done = cli("transform", "--rules", "mine", "The book is on the table.")
     assert done.returncode == 0, done.stderr
+
+
+@pytest.mark.parametrize(("asp", "message"), [
+    ("p(1234567890123456789012345678901234567890).", "beyond clingo's range"),
+    ("p(" + "f(" * 3000 + "1" + ")" * 3000 + ").", "nested more than 20 deep"),
+])
+def test_stored_numbers_and_depth_are_checked_before_clingo_reads_them(tmp_path, cli, asp,
+                                                                      message):
+    # Before, clingo's parser wrapped the number to p(-834729262) and the deep term crashed.
+    taught = cli("teach", "--kb", "kb", "The red can is on the table.")
+    assert taught.returncode == 0, taught.stderr
+    path = tmp_path / "kb" / "knowledge.yaml"
+    text = path.read_text(encoding="utf-8")
+    rule = yaml.safe_load(text)["sentences"][0]["rules"][0]["asp"]
+    path.write_text(text.replace(rule, asp), encoding="utf-8")
+    asked = cli("ask", "--kb", "kb", "Where is the red can?")
+    assert asked.returncode == 2 and message in asked.stderr, asked.stderr

@@ -6,10 +6,6 @@ Before, ``--file`` read the whole input at once: ``/dev/zero`` filled the memory
 
 from __future__ import annotations
 
-import subprocess
-import sys
-from pathlib import Path
-
 import pytest
 
 from kejia.grammar.errors import KejiaError
@@ -17,14 +13,9 @@ from kejia.workbench import input_lines
 from kejia.workbench.input_lines import read_lines
 
 
-def kejia(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "kejia.workbench", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=30, check=False)
-
-
 @pytest.mark.parametrize("verb", [("transform",), ("teach", "--kb", "kb")])
-def test_dev_zero_is_an_error_naming_the_limit(tmp_path, verb):
-    done = kejia(*verb, "--file", "/dev/zero", cwd=tmp_path)
+def test_dev_zero_is_an_error_naming_the_limit(tmp_path, cli, verb):
+    done = cli(*verb, "--file", "/dev/zero")
     assert done.returncode == 2
     assert "/dev/zero:1: the line is longer than 10,000 characters" in done.stderr
     assert not (tmp_path / "kb").exists()  # a KB that could not start leaves no folder

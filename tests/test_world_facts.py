@@ -8,8 +8,6 @@ put a thing in two places.
 
 from __future__ import annotations
 
-import subprocess
-import sys
 import textwrap
 from pathlib import Path
 
@@ -57,7 +55,7 @@ def test_plain_facts_and_numbers_in_range_pass(tmp_path):
 
 
 @pytest.mark.parametrize("hands", ["2.0", "true", "'2'"])
-def test_hands_that_are_no_whole_number_are_exit_2(tmp_path, hands):
+def test_hands_that_are_no_whole_number_are_exit_2(tmp_path, cli, hands):
     text = textwrap.dedent(f"""\
         schema: 1
         rooms: [kitchen]
@@ -65,8 +63,6 @@ def test_hands_that_are_no_whole_number_are_exit_2(tmp_path, hands):
         user: {{at: kitchen}}
         """)
     (tmp_path / "world.yaml").write_text(text, encoding="utf-8")
-    done = subprocess.run([sys.executable, "-m", "kejia.workbench", "world", "show",
-                           str(tmp_path)], capture_output=True, text=True, timeout=60,
-                          check=False)
+    done = cli("world", "show", str(tmp_path))
     assert done.returncode == 2, done.stderr
     assert "world.yaml:3: 'hands' must be 1 or 2" in done.stderr
