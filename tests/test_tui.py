@@ -188,8 +188,7 @@ def test_a_typo_is_shown_with_its_caret_and_teaches_nothing(sessions, tmp_path):
         reply = await say(pilot, "Put the tabel on it.")
         assert reply.kind == "error" and reply.error and reply.error["column"] == 9
         assert session.kb.entries == []
-        assert line.has_class("-shown")  # the reply's error stays until the next key
-        await type_in(pilot, "Nothing may fall.")
+        # The dialogue shows the refused sentence with its caret; the prompt starts clean.
         assert not line.has_class("-shown")
 
     run(app, body)
@@ -201,10 +200,11 @@ def test_an_unfinished_sentence_is_shown_as_incomplete(sessions):
 
     async def body(pilot: Pilot) -> None:
         line = app.query_one("#error", ErrorLine)
-        await type_in(pilot, "Put the")
+        await type_in(pilot, "Put the")  # stops too soon: one line of what may come next
         assert line.has_class("-shown") and line.incomplete
-        await type_in(pilot, "Put the gre")  # the word being typed
-        assert line.incomplete
+        assert line.message.startswith("… expected") and "\n" not in line.message
+        await type_in(pilot, "Put the gre")  # a word being typed is no error yet
+        assert not line.has_class("-shown")
         await type_in(pilot, "Put the green can on the table.")
         assert not line.has_class("-shown")
 

@@ -39,6 +39,7 @@ from kejia.workbench.tui.widgets.prompt import (
     ErrorLine,
     PromptInput,
     being_typed,
+    typing_hint,
     world_words,
 )
 
@@ -176,7 +177,10 @@ class KejiaApp(App[None]):
             error_line.show("")
             return
         column = getattr(problem, "column", None)
-        error_line.show(str(problem), isinstance(column, int) and being_typed(text, column))
+        if isinstance(column, int) and being_typed(text, column):
+            error_line.show(typing_hint(text, column, str(problem)), incomplete=True)
+            return
+        error_line.show(str(problem))
 
     def _answering(self, text: str) -> bool:
         """Whether `text` may be the answer to a question back (the session takes it so)."""
@@ -242,8 +246,6 @@ class KejiaApp(App[None]):
     def _show_reply(self, reply: Reply, task: str) -> None:
         self.replies.append(reply)
         self.query_one("#dialogue", DialogueLog).add_reply(reply.kind, reply.text)
-        if reply.kind == "error" and not self.query_one("#prompt", PromptInput).value:
-            self.query_one("#error", ErrorLine).show(reply.text)  # until the next key; ↑ mends
         if reply.kind in _CHANGES_KB:
             self.query_one("#plan-view", PlanView).mark_stale()
         if reply.outcome is not None:

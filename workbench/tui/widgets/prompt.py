@@ -38,6 +38,18 @@ def being_typed(text: str, column: int) -> bool:
         c.isspace() for c in tail) and tail[-1].isalnum()
 
 
+def typing_hint(text: str, column: int, message: str) -> str:
+    """What to show under a sentence still being typed: one line, or nothing.
+
+    A word still being typed is no error yet (the completion offers the rest of it); a
+    sentence that stops too soon shows only what may come next, on one line.
+    """
+    if column <= len(text.rstrip()):
+        return ""
+    lines = [line for line in message.splitlines() if line.strip()]
+    return "… " + lines[-1].strip() if len(lines) > 1 else ""
+
+
 def complete(value: str, words: Iterable[str]) -> str | None:
     """`value` with its last word completed to the first of `words` it begins, if any.
 
