@@ -36,9 +36,17 @@ def shortened(text: str, limit: int = SHOWN) -> str:
     return text if len(text) <= limit else f"{text[:limit]}… ({len(text)} characters)"
 
 
-def badge(kind: str) -> Text:
-    """A reply's kind as a coloured label."""
-    return Text(f" {kind} ", style=KIND_STYLES.get(kind, "reverse"))
+# A reply's kind in words for people (the kinds are the JSON's statuses).
+BADGE_WORDS = {"unknown": "no plan", "unknown_referent": "not found", "clarify": "question",
+               "infeasible": "impossible"}
+
+
+def badge(kind: str, text: str = "") -> Text:
+    """A reply's kind as a coloured label; only a mark when the text says it already."""
+    word = BADGE_WORDS.get(kind, kind)
+    said = text.split(maxsplit=1)[0].lower() if text.strip() else ""
+    label = "●" if said[:4] == word[:4] else word.replace("_", " ")
+    return Text(f" {label} ", style=KIND_STYLES.get(kind, "reverse"))
 
 
 class DialogueLog(VerticalScroll):
@@ -67,7 +75,7 @@ class DialogueLog(VerticalScroll):
             self._add(Group(badge(kind), with_caret(printable(text), width, "bold red")),
                       "reply", f"-{kind}")
             return
-        self._add(Text.assemble(badge(kind), " ", plain(text)), "reply", f"-{kind}")
+        self._add(Text.assemble(badge(kind, text), " ", plain(text)), "reply", f"-{kind}")
 
     def on_resize(self) -> None:
         """Keep the newest turn in view when the pane changes size (a resize, the error box)."""

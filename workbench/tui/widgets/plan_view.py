@@ -107,6 +107,6 @@ class PlanView(Vertical):
         if not 0 <= index < len(self.states):
             return
         before = self.states[index - 1] if index else None
-        label = "the initial state" if index == 0 else f"after step {index}"
+        label = "Initial state" if index == 0 else f"State after step {index}"
         self.query_one("#plan-state", Static).update(
-            Text.assemble((f"State {label}\n", "bold"), state_text(self.states[index], before)))
+            Text.assemble((f"{label}\n", "bold"), state_text(self.states[index], before)))
