@@ -94,6 +94,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")
+    bench.add_argument("--grammar", choices=["category1", "category2", "category3"],
+                       help="gpsr: one GPSR category only (default: all three)")
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
     _add_rules_option(bench)
     return parser

@@ -2,8 +2,8 @@
 
 - ``transform``: sentences per second through parse → DRS → ASP → clingo validation,
   warm, over the golden corpus and generated GPSR commands;
-- ``gpsr``: the share of 500 GPSR Category I commands (100 each over 5 seeds) that
-  parse and transform into a goal program, with the failures listed;
+- ``gpsr``: the share of 500 GPSR commands of each category (100 each over 5 seeds) that
+  parse and transform into a goal program, with the failures grouped by their first error;
 - ``cli``: wall time of a whole ``kejia transform "…"`` process;
 - ``session``: feedback as the user types, and a sentence taught into the KB
   (``bench_session.py``).
@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import statistics
 import subprocess
 import sys
@@ -27,6 +28,8 @@ from kejia.transform.ruleset import load_rules
 
 GPSR_SEEDS = (1, 2, 3, 4, 5)
 GPSR_PER_SEED = 100
+GPSR_CATEGORIES = ("category1", "category2", "category3")
+GPSR_TARGETS = {"category1": 0.95, "category2": 0.95, "category3": 0.85}
 TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05, "gpsr-plan": 0.9,
            "gpsr-dialogue": 0.9}
 
@@ -99,7 +102,41 @@ def bench_gpsr(transformer: Transformer, commands: list[str]) -> dict[str, Any]:
             failures.append({"command": command, "error": "no goal rule"})
     share = 1 - len(failures) / len(commands) if commands else 0.0
     return {"commands": len(commands), "transformed": len(commands) - len(failures),
-            "share": share, "failures": failures}
+            "share": share, "failures": failures, "groups": failure_groups(failures)}
+
+
+def failure_groups(failures: list[dict[str, str]]) -> list[dict[str, Any]]:
+    """The failures grouped by their error, with quoted words kept but positions dropped.
+
+    Biggest group first, so the largest gap in the language shows at the top.
+    """
+    groups: dict[str, list[str]] = {}
+    for failure in failures:
+        key = _error_key(failure["error"])
+        groups.setdefault(key, []).append(failure["command"])
+    ordered = sorted(groups.items(), key=lambda item: (-len(item[1]), item[0]))
+    return [{"error": key, "count": len(commands), "commands": commands}
+            for key, commands in ordered]
+
+
+def _error_key(error: str) -> str:
+    """An error message without its line:column and case, so alike failures fall together."""
+    return re.sub(r"^\d+:\d+:\s*", "", error).strip().lower()
+
+
+def gpsr_report(results: dict[str, dict[str, Any]], examples: int = 2) -> tuple[str, bool]:
+    """The text of ``kejia bench gpsr``: a figure per category, then the failure groups."""
+    lines = []
+    for grammar, result in results.items():
+        target = GPSR_TARGETS.get(grammar, TARGETS["gpsr"])
+        lines.append(f"GPSR {grammar}: {result['transformed']} of {result['commands']} commands "
+                     f"({result['share']:.1%}) parse and transform into a goal program; target "
+                     f"{target:.0%}")
+        for group in result["groups"]:
+            lines.append(f"  {group['count']:4d} × {group['error']}")
+            lines += [f"         e.g. {c}" for c in group["commands"][:examples]]
+    ok = all(r["share"] >= GPSR_TARGETS.get(g, TARGETS["gpsr"]) for g, r in results.items())
+    return "\n".join(lines), ok
 
 
 def bench_cli(runs: int) -> dict[str, Any]:
@@ -189,13 +226,11 @@ def run(arguments: argparse.Namespace) -> int:
         ok = all(f["share"] >= TARGETS["gpsr-dialogue"] for f in result.values())
         return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "gpsr":
-        result = bench_gpsr(transformer, gpsr_commands(_need(folder)))
-        ok = result["share"] >= TARGETS["gpsr"]
-        lines = [f"GPSR Category I: {result['transformed']} of {result['commands']} commands "
-                 f"({result['share']:.1%}) parse and transform into a goal program; target "
-                 f"{TARGETS['gpsr']:.0%}"]
-        lines += [f"  FAIL {f['command']}: {f['error']}" for f in result["failures"]]
-        return _report(arguments, result, "\n".join(lines), ok)
+        grammars = (arguments.grammar,) if arguments.grammar else GPSR_CATEGORIES
+        results = {g: bench_gpsr(transformer, gpsr_commands(_need(folder), g))
+                   for g in grammars}
+        text, ok = gpsr_report(results)
+        return _report(arguments, {"categories": results}, text, ok)
     sentences = golden_sentences()
     if folder is not None:
         sentences += gpsr_commands(folder)
