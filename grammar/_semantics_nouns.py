@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
-from kejia.grammar._semantics_boxes import Mention, as_token, tokens_of
+from kejia.grammar._semantics_boxes import Mention, as_token, as_tree, tokens_of
 from kejia.grammar._semantics_referents import Referents
 from kejia.grammar.drs import Atom, AtomKind
 from kejia.grammar.lexicon import Lexicon, Name, Noun
@@ -20,8 +20,8 @@ MAX_COUNT = 20  # "two cans" makes a referent per can; a sentence must not make 
 _DEFINITE = {"the", "your", "my"}
 _DESCRIBED = ("np", "counted", "other", "bare")
 # The rules whose tree is a noun phrase (an argument of a verb or a copula).
-NP_RULES = {*_DESCRIBED, "pronoun", "nothing", "something", "how_many", "what_is", "what_it",
-            "about"}
+NP_RULES = {*_DESCRIBED, "pronoun", "nothing", "something", "how_many", "how_many_are",
+            "which_np", "what_is", "what_it", "about"}
 
 
 class NounPhrases(Referents):
@@ -116,6 +116,39 @@ class NounPhrases(Referents):
             self.add(Atom("count", noun.word, (name, place), noun.source, extra=prep))
         return Mention([name])
 
+    def how_many_are(self, node: Tree, core: bool) -> Mention:
+        """``how many people in the kitchen are women|sitting``: count those of the sort.
+
+        The words after the copula name the sort counted (a plural noun, or a pose such
+        as 'sitting' that the lexicon also lists as a noun); the words before it say what
+        they are among (people), and must be a sort too.
+        """
+        pp_index = next(i for i, c in enumerate(node.children)
+                        if isinstance(c, Tree) and c.data == "pp")
+        among = tokens_of(node.children[:pp_index])
+        counted = tokens_of(node.children[pp_index + 1:])
+        words = " ".join(t.value.lower() for t in counted)
+        noun = self.lexicon.noun(words)
+        among_words = " ".join(t.value.lower() for t in among)
+        if self.lexicon.noun(among_words) is None:
+            raise self.fail(among[0], f"'how many {among_words}': '{among_words}' is not a sort "
+                            "of thing")
+        if noun is None or noun.sort is None:
+            raise self.fail(counted[0], f"'… are {words}': '{words}' is not a sort to count",
+                            "say e.g. 'how many people in the kitchen are women'")
+        prep, landmark = self.pp(as_tree(node.children[pp_index]))
+        name = self.new_referent(self.words_of(node), "count", term=True, core=core)
+        for place in landmark:
+            self.add(Atom("count", noun.word, (name, place), noun.source, extra=prep))
+        return Mention([name])
+
+    def which_np(self, node: Tree, core: bool) -> Mention:
+        """``what's the biggest object``, ``which are the three biggest objects``: the things.
+
+        Telling which things they are is telling the things themselves.
+        """
+        return self.noun_phrase(as_tree(node.children[-1]), core)
+
     def simple_noun(self, token: Token, core: bool, of: str | None = None) -> str:
         """Introduce a referent for a one-word noun, maybe of another; return its name."""
         noun = self.lexicon.noun(token.value.lower())
@@ -192,27 +225,57 @@ class NounPhrases(Referents):
     def split_words(
         self, words: list[Token], node: Tree, trailing: bool
     ) -> tuple[list[Token], tuple[str, object, Token], list[Token]]:
-        """Adjectives, the head (a noun or name, maybe several words), trailing adjectives."""
-        words = [w for w in words if not w.value.lower().endswith("'s")]
+        """Adjectives, the head (a noun or name, maybe several words), trailing adjectives.
+
+        The head whose preceding words are all adjectives wins ("the waving person", where
+        'waving' is a noun too). Adjectives the lexicon marks ``after`` may follow the head
+        ("a person waving"); with `trailing` (a question) any adjective may, and is returned
+        apart as the predicate ("Is the door open?").
+        """
+        words = self.merge_adjectives([w for w in words if not w.value.lower().endswith("'s")])
         if not words:
             raise self.fail(node, "a noun is missing here")
-        ends = [len(words)]
-        if trailing:
-            ends = list(range(len(words), 0, -1))
-        for end in ends:
+        fallback = None
+        for end in range(len(words), 0, -1):
             for start in range(max(0, end - 4), end):
                 phrase = " ".join(w.value.lower() for w in words[start:end])
                 entry: object = self.lexicon.noun(phrase) or self.lexicon.names.get(phrase)
-                if entry is not None:
-                    adjectives, rest = words[:start], words[end:]
-                    if rest and not all(w.value.lower() in self.lexicon.adjectives for w in rest):
-                        continue
-                    return adjectives, (phrase, entry, words[start]), rest
+                adjectives, rest = words[:start], words[end:]
+                if entry is None or not all(self.may_follow(w, trailing) for w in rest):
+                    continue
+                head = (phrase, entry, words[start])
+                if all(w.value.lower() in self.lexicon.adjectives for w in adjectives):
+                    return (adjectives, head, rest) if trailing else (adjectives + rest, head, [])
+                fallback = fallback or (adjectives, head, rest)
+        if fallback is not None:
+            return fallback  # the adjective check names the word that is not one
         last = words[-1]
         kind = ("an adjective" if last.value.lower() in self.lexicon.adjectives else
                 "a verb" if last.value.lower() in self.lexicon.verbs else "not a noun")
         raise self.fail(last, f"'{last.value}' is {kind}; a noun phrase ends with a noun",
                         "e.g. 'the red can', 'Jim', 'the living room'")
+
+    def may_follow(self, token: Token, trailing: bool) -> bool:
+        """Whether a word may come after the head noun of a phrase."""
+        adjective = self.lexicon.adjectives.get(token.value.lower())
+        return adjective is not None and (trailing or adjective.after)
+
+    def merge_adjectives(self, words: list[Token]) -> list[Token]:
+        """Adjectives of several words ("left most", "raising their left arm") as one token."""
+        merged: list[Token] = []
+        index = 0
+        while index < len(words):
+            for size in range(min(5, len(words) - index), 1, -1):
+                window = words[index:index + size]
+                phrase = " ".join(w.value.lower() for w in window)
+                if phrase in self.lexicon.adjectives:
+                    merged.append(Token.new_borrow_pos("WORD", phrase, window[0]))
+                    index += size
+                    break
+            else:
+                merged.append(words[index])
+                index += 1
+        return merged
 
     def introduce(
         self, node: Tree, head: tuple[str, object, Token], adjectives: list[Token],

@@ -35,14 +35,30 @@ class Tasks(NounPhrases):
     def commands(self, node: Tree) -> Sentence:
         """Build each command with the noun phrases coordinated to it (``and …``)."""
         groups: list[tuple[Tree, list[Tree]]] = []
+        whereabouts = [c for c in node.children if c.data == "whereabouts"]
         for child in node.children:
             if child.data == "command":
                 groups.append((child, []))
-            else:
+            elif child.data != "whereabouts":
                 groups[-1][1].append(child)
         for command, extra in groups:
             self.command(command, extra)
+        for clause in whereabouts:
+            self.whereabouts(clause)
         return "command", "task", None
+
+    def whereabouts(self, node: Tree) -> None:
+        """``…, you can find him at the exit``: where that person is at time 0."""
+        modal = next((t for t in tokens_of(node.children, strict=False) if t.type == "WORD"),
+                     None)
+        if modal is not None and modal.value.lower() != "can":
+            raise self.fail(modal, f"'you {modal.value} find …': say 'you can', 'you may' or "
+                            "'you will find …'")
+        *_, found, phrase = node.children
+        self.clause_start = len(self.order)
+        names = self.noun_phrase(as_tree(found), core=False).names
+        prep, landmark = self.pp(as_tree(phrase))
+        self.describe(names, prep, landmark)
 
     def command(self, node: Tree, coordinated: list[Tree]) -> None:
         """Build a task: the verb sense whose frame the command's phrases fill."""
@@ -64,6 +80,8 @@ class Tasks(NounPhrases):
                 last = phrases[-1][0][1]
             elif isinstance(child, Tree) and child.data == "relative":
                 self.relative(child, last)
+            elif isinstance(child, Tree) and child.data == "back":
+                phrases.append((("to", self.met_at(child, mentions)), child))
         if coordinated:
             self.coordinate(verb, mentions, coordinated)
         index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
@@ -75,6 +93,18 @@ class Tasks(NounPhrases):
         theme = dict(roles).get("theme", ())
         if theme and all(self.infos[n].core and not self.infos[n].term for n in theme):
             self.previous_theme = theme
+
+    def met_at(self, node: Tree, mentions: list[Mention]) -> list[str]:
+        """``guide him back``: the place the person was said to be at, at time 0."""
+        person = mentions[0].names if mentions else []
+        places = [c.args[1] for c in self.scope.conditions if isinstance(c, Atom)
+                  and c.kind == "relation" and c.args[0] in person]
+        if not places:
+            raise self.fail(node, "'back' to where? No place was said for "
+                            + (f"'{self.referent_index[person[0]].phrase}'" if person else
+                               "the one to take back"),
+                            "say where they are: 'meet Mary at the desk, …, and guide her back'")
+        return places[-1:]
 
     def relative(self, node: Tree, described: list[str]) -> None:
         """``… which is in the bedroom``: where the thing just named is."""

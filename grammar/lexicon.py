@@ -49,6 +49,7 @@ class Adjective:
     predicate: str
     source: str
     fluent: bool = False
+    after: bool = False  # may follow its noun: "a person waving", "a person sitting"
 
 
 @dataclass(frozen=True)
@@ -164,9 +165,13 @@ class Lexicon:
         return self.nouns.get(self.plurals.get(form, form))
 
     def multiword(self) -> dict[str, list[tuple[tuple[str, ...], str]]]:
-        """Verbs and prepositions of several words, by first word, longest first."""
+        """Verbs, prepositions and adjectives of several words, by first word, longest first.
+
+        Adjectives stay WORD tokens ("pointing to the left" is one adjective).
+        """
         table: dict[str, list[tuple[tuple[str, ...], str]]] = {}
-        for category, words in (("VERB", self.verbs), ("PREP", self.prepositions)):
+        for category, words in (("VERB", self.verbs), ("PREP", self.prepositions),
+                                ("WORD", self.adjectives)):
             for word in words:
                 parts = tuple(word.split())
                 if len(parts) > 1:
@@ -187,7 +192,7 @@ class Lexicon:
 
 _ENTRY_KEYS: dict[str, tuple[str, ...]] = {
     "nouns": ("sort", "plural", "of", "term", "person", "gender"),
-    "adjectives": ("predicate", "fluent"),
+    "adjectives": ("predicate", "fluent", "after"),
     "names": ("sort", "gender"),
     "prepositions": ("fluent", "locative"),
     "pronouns": ("term", "anaphor", "gender"),
@@ -309,7 +314,9 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
         fluent = spec.get("fluent")
         predicate = reader.ident(fluent or spec.get("predicate", identifier(word)), line,
                                  "predicate", predicate=not fluent)
-        into.adjectives[word] = Adjective(word, predicate, reader.where(line), bool(fluent))
+        after = reader.check.flag(spec.get("after", False), line, "'after'")
+        into.adjectives[word] = Adjective(word, predicate, reader.where(line), bool(fluent),
+                                          bool(after))
     for word, value, line in reader.section("names"):
         spec = reader.entry("names", word, value, line)
         sort = reader.ident(spec.get("sort", identifier(word)), line, "sort", predicate=True)

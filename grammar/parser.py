@@ -37,6 +37,11 @@ _RETAG = (
 )
 
 
+# Signs no word of several parts spans (its first part is a WORD; later parts may be
+# words of the grammar itself: "on top of").
+_SIGNS = frozenset({"_COMMA", "_END", "INT"})
+
+
 class LexiconPostlex:
     """Retags WORD tokens by the lexicon and merges several-word verbs and prepositions."""
 
@@ -72,7 +77,7 @@ class LexiconPostlex:
         for parts, category in self.multiword.get(first.value.lower(), ()):
             window = tokens[index:index + len(parts)]
             if len(window) == len(parts) and all(
-                tok.type == "WORD" and tok.value.lower() == part
+                tok.type not in _SIGNS and tok.value.lower() == part
                 for tok, part in zip(window, parts, strict=True)
             ):
                 last = window[-1]
@@ -183,7 +188,12 @@ def check_keywords(lexicon: Lexicon) -> None:
                 re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}
     for category in ("nouns", "adjectives", "names", "prepositions", "pronouns", "verbs"):
         for word, entry in getattr(lexicon, category).items():
-            clash = next((part for part in word.split() if part in keywords), None)
+            # A verb, preposition or adjective of several words may hold one after its
+            # first ("on top of", "pointing to the left"): the postlexer merges those
+            # whatever the later tokens are.
+            parts = word.split()[:1] if category != "nouns" and category != "names" \
+                else word.split()
+            clash = next((part for part in parts if part in keywords), None)
             if clash is not None:
                 raise RuleModuleError(
                     f"{entry.source}: {word!r} cannot be one of the {category}: '{clash}' is a "

@@ -106,6 +106,15 @@ prepositions:
   to: {fluent: samelocation, locative: samelocation}
   under: {fluent: under, locative: samelocation}
   for: {fluent: samelocation, locative: samelocation}
+  # Relations between things that a world of places does not record: kept as said, so
+  # the planner can name the relation it cannot decide ("behind the dish").
+  behind: {fluent: behind, locative: behind}
+  above: {fluent: above, locative: above}
+  on top of: {fluent: on_top_of, locative: on_top_of}
+  at the left of: {fluent: left_of, locative: left_of}
+  at the right of: {fluent: right_of, locative: right_of}
+  left of: {fluent: left_of, locative: left_of}
+  right of: {fluent: right_of, locative: right_of}
 
 pronouns:
   me: {term: user}              # the person who speaks

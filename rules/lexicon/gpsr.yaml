@@ -69,6 +69,9 @@ nouns:
   left: {term: left}
   right: {term: right}
   date: {term: date}
+  # what one tells of a person (Category II): placeholders where the world cannot know
+  gender: {term: "gender(Of)"}
+  pose: {term: "pose(Of)"}
   # people
   girl: {gender: female}
   boy: {gender: male}

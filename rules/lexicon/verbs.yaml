@@ -104,6 +104,17 @@ verbs:
   escort: {same_as: guide}
   lead: {same_as: guide}
   accompany: {same_as: guide}
+  # "Meet Alex at the desk": be with the person (the phrase says where they are).
+  meet:
+    kinds: {theme: person}
+    senses:
+      - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
+  # "Pour some cereals into the bowl": the contents end in the container.
+  pour:
+    kinds: {theme: object, place: place}
+    senses:
+      - {frame: [theme, into: place], goal: ["in(Theme,Place)"]}
+      - {frame: [theme, in: place], goal: ["in(Theme,Place)"]}
   reach: {same_as: enter}
   get into: {same_as: enter}
   open:
