@@ -1,0 +1,106 @@
+# GPSR Category II and III forms (../shared/gpsr): meeting, guiding and following,
+# people by gesture, pose and gender, counting people, superlatives, contractions, pour.
+cases:
+  - sentence: Meet Alex at the sink and take him to the entrance
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(Y,X),lasttime), holds(handempty,lasttime), alex(X), sink(Z), holds(samelocation(X,Z),0), entrance(Y).
+      :- not goal.
+
+  - sentence: Go to the exit, meet Francis, and follow him
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(samelocation(agent,Y),T3), exit(X), francis(Y).
+      :- not goal.
+
+  - sentence: Meet Robin at the bookcase, follow him, and guide him back
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,X),T2), holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), robin(X), bookcase(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Escort Alex to the exit, you can find her at the desk
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), alex(X), exit(Y), desk(Z), holds(samelocation(X,Z),0).
+      :- not goal.
+
+  - sentence: Lead John to the couch, you will find him at the bed
+    asp: |
+      goal :- holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), john(X), couch(Y), bed(Z), holds(samelocation(X,Z),0).
+      :- not goal.
+
+  - sentence: Find a person waving
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), person(X), waving(X).
+      :- not goal.
+
+  - sentence: Find the waving person in the kitchen
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), person(X), waving(X), kitchen(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Locate a person sitting
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), person(X), sitting(X).
+      :- not goal.
+
+  - sentence: Find a woman
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), woman(X).
+      :- not goal.
+
+  - sentence: Find a male person
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), person(X), male(X).
+      :- not goal.
+
+  - sentence: Say the time to the person pointing to the right in the kitchen
+    asp: |
+      goal :- holds(told(X,time),lasttime), person(X), pointing_right(X), kitchen(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Tell me how many people in the kitchen are lying down
+    asp: |
+      goal :- holds(told(user,how_many(lying,in,X)),lasttime), kitchen(X).
+      :- not goal.
+
+  - sentence: Tell me how many people in the corridor are women
+    asp: |
+      goal :- holds(told(user,how_many(woman,in,X)),lasttime), corridor(X).
+      :- not goal.
+
+  - sentence: Tell me the gender of the person in the living room
+    asp: |
+      goal :- holds(told(user,gender(X)),lasttime), person(X), living_room(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Tell me what's the largest object on the bookcase
+    asp: |
+      goal :- holds(told(user,X),lasttime), biggest(X), bookcase(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Tell me which are the three heaviest objects on the side table
+    asp: |
+      goal :- holds(told(user,X),lasttime), holds(told(user,Y),lasttime), holds(told(user,Z),lasttime), heaviest(X), heaviest(Y), heaviest(Z), side_table(U), holds(samelocation(X,U),0), holds(samelocation(Y,U),0), holds(samelocation(Z,U),0), X < Y, Y < Z.
+      :- not goal.
+
+  - sentence: Bring me the left most object from the dining table
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), left_most(X), dining_table(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Pour some cereals into the bowl
+    asp: |
+      goal :- holds(in(X,Y),lasttime), cereal(X), bowl(Y).
+      :- not goal.
+
+  - sentence: Bring me the object behind the dish from the storage table
+    asp: |
+      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), dish(Y), storage_table(Z), holds(behind(X,Y),0), holds(samelocation(Y,Z),0).
+      :- not goal.
+
+  - sentence: Follow Alex and guide him back
+    error: "'back' to where? No place was said for 'Alex'"
+
+  - sentence: Tell me how many people in the kitchen are red
+    error: "'… are red': 'red' is not a sort to count"
+
+  - sentence: Find a waving
+    error: "'a waving' is a gesture, but 'find' needs a thing or a person as its theme"
