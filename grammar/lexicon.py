@@ -300,6 +300,11 @@ def _read_nouns(reader: _Reader, into: Lexicon) -> None:
             into.plurals[str(plural).lower()] = word
 
 
+def plural(word: str) -> str:
+    """The regular English plural of a noun: box → boxes, city → cities, can → cans."""
+    return _plural(word)
+
+
 def _plural(word: str) -> str:
     if re.search(r"(s|x|z|ch|sh)\Z", word):
         return word + "es"

@@ -63,6 +63,10 @@ class LexiconPostlex:
             token = tokens[index]
             if token.type != "WORD":
                 yield token
+            elif (numbered := self._numbered(tokens, index)) is not None:
+                yield numbered  # "ball 1", "ball1": the world's id ball1
+                index += 2
+                continue
             else:
                 merged, used = self._merge(tokens, index)
                 if merged is not None:
@@ -71,6 +75,17 @@ class LexiconPostlex:
                     continue
                 yield self._retag(token, tokens[index + 1] if index + 1 < len(tokens) else None)
             index += 1
+
+    def _numbered(self, tokens: list[Token], index: int) -> Token | None:
+        """A word and the number after it as one noun, when the lexicon has it (``table2``)."""
+        if index + 1 >= len(tokens) or tokens[index + 1].type != "INT":
+            return None
+        word, number = tokens[index], tokens[index + 1]
+        joined = word.value.lower() + number.value
+        if self.lexicon.noun(joined) is None and joined not in self.lexicon.names:
+            return None
+        return Token("WORD", joined, word.start_pos, word.line, word.column, number.end_line,
+                     number.end_column, number.end_pos)
 
     def _merge(self, tokens: list[Token], index: int) -> tuple[Token | None, int]:
         first = tokens[index]
@@ -179,13 +194,18 @@ def grammar_text() -> str:
     return resources.files("kejia.grammar").joinpath("lsnl.lark").read_text("utf-8")
 
 
+def grammar_keywords() -> set[str]:
+    """The words of the LSNL grammar itself ("the", "is", "then"), which no entry may be."""
+    return {m.group(1).lower() for m in
+            re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}
+
+
 def check_keywords(lexicon: Lexicon) -> None:
     """Refuse lexicon words that are words of the grammar itself (``then``, ``is``).
 
     The lexer reserves those, so such an entry could never be reached.
     """
-    keywords = {m.group(1).lower() for m in
-                re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}
+    keywords = grammar_keywords()
     for category in ("nouns", "adjectives", "names", "prepositions", "pronouns", "verbs"):
         for word, entry in getattr(lexicon, category).items():
             # A verb, preposition or adjective of several words may hold one after its

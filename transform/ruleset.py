@@ -10,15 +10,24 @@ of the same name replaces the default one.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import copy
+import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
 import kejia.rules
 from kejia.grammar._yaml import Checker, load_yaml_file
-from kejia.grammar.lexicon import Lexicon, check_lexicon, read_lexicon
-from kejia.grammar.parser import LsnlParser, check_keywords
+from kejia.grammar.lexicon import (
+    Lexicon,
+    Name,
+    Noun,
+    check_lexicon,
+    plural,
+    read_lexicon,
+)
+from kejia.grammar.parser import LsnlParser, check_keywords, grammar_keywords
 from kejia.transform.errors import RuleModuleError
 from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.modules import Module, read_module
@@ -85,6 +94,46 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
     ruleset = RuleSet(lexicon, tuple(modules.values()))
     ruleset.compiled  # noqa: B018 - compile the lexicon's ASP now, so errors show at load
     return ruleset
+
+
+# What a world's name may stand for: the kinds of the mismatch messages.
+WORLD_KINDS = ("place", "person", "thing")
+_WORLD_ID = re.compile(r"[a-z][a-z0-9]*(_[a-z0-9]+)*\Z")
+
+
+def with_world_words(rules: RuleSet, words: Mapping[str, str], source: str) -> RuleSet:
+    """The rule set with a world's ids and sorts as words, over the lexicon's own.
+
+    `words` maps an id or sort of the world (``study_door``, ``hammer``, ``ball1``) to its
+    kind (place, person, thing). An id is said with spaces for its underscores ("the
+    study door"); a person's id is a name ("Jim"), anything else a noun of that sort.
+    Words the lexicon has keep their meaning. The world's names come on top of every
+    ``--rules`` folder, since they belong to one world only.
+    """
+    lexicon = copy.copy(rules.lexicon)
+    lexicon.nouns, lexicon.names = dict(lexicon.nouns), dict(lexicon.names)
+    lexicon.plurals = dict(lexicon.plurals)
+    added, keywords = 0, grammar_keywords()
+    for ident, kind in sorted(words.items()):
+        if kind not in WORLD_KINDS:
+            raise RuleModuleError(f"{source}: {ident!r} is a {kind!r}; a world's words are "
+                                  f"{', '.join(WORLD_KINDS)}")
+        word = ident.replace("_", " ")
+        if not _WORLD_ID.match(ident) or word in lexicon.nouns or word in lexicon.names \
+                or word in lexicon.plurals or word in lexicon.verbs or word in lexicon.adjectives \
+                or keywords & set(word.split()):
+            continue  # the lexicon's own word, or one the grammar reserves
+        where = f"{source} ({kind} {ident})"
+        if kind == "person":
+            lexicon.names[word] = Name(word, ident, where)
+        else:
+            lexicon.nouns[word] = Noun(word, ident, where)
+            if not word[-1].isdigit():  # "the tools"; ids with a number name one thing
+                lexicon.plurals.setdefault(plural(word), word)
+        added += 1
+    if not added:
+        return rules
+    return RuleSet(lexicon, rules.modules)
 
 
 def _kind(document: object, source: str) -> str:

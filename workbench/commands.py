@@ -194,13 +194,16 @@ def run_plan(arguments: argparse.Namespace) -> int:
     """
     from kejia.kb.world import load_world
     from kejia.workbench.dialogue.request import plan_request
+    from kejia.workbench.world_words import rules_for
 
     if not 0 <= arguments.max_steps <= 200:
         raise KejiaError("--max-steps is a whole number from 0 to 200")
     if not 0 < arguments.time_limit <= 3600:
         raise KejiaError("--time-limit is a number of seconds from 0 to 3600")
     substrate = _substrate(arguments)
-    outcome = plan_request(_transformer(arguments), load_world(arguments.world), arguments.task,
+    world = load_world(arguments.world)
+    transformer = Transformer(rules_for(load_rules(arguments.rules), world))  # its names are words
+    outcome = plan_request(transformer, world, arguments.task,
                            arguments.teach, arguments.answer, arguments.max_steps,
                            arguments.time_limit, substrate=substrate)
     if arguments.json:

@@ -32,6 +32,7 @@ from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply, error_reply
 from kejia.workbench.dialogue.request import plan_request
 from kejia.workbench.dialogue.state import DialogueState, LastTurn, Pending, TurnKind
+from kejia.workbench.world_words import rules_for
 
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
@@ -318,7 +319,8 @@ def open_session(folder: Path | None = None, world: Path | None = None,
     """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new."""
     kb = open_kb(folder or default_folder(), world_argument(world), builtin_world())
     try:
-        return Session(kb, Transformer(load_rules(rules)), max_steps, time_limit)
+        rule_set = rules_for(load_rules(rules), kb.base_world)  # the world's names are words
+        return Session(kb, Transformer(rule_set), max_steps, time_limit)
     except BaseException:
         kb.close()
         raise
