@@ -7,7 +7,8 @@
       - {id: kitchen_door, between: [dining_room, kitchen], closed: true}
     robot: {at: living_room, hands: 2}
     user: {at: living_room}                 # the person who speaks: "me"
-    people: [{id: jim, at: living_room}]     # without 'at': whereabouts unknown
+    people: [{id: jim, at: living_room}]     # without 'at': whereabouts unknown;
+                                             # also gender, pose, gesture (female, sitting, waving)
     furniture:
       - {id: table1, sort: table, at: dining_room}
       - {id: board1, sort: board, at: dining_room,
@@ -68,7 +69,7 @@ _KEYS = {
     "door": ("id", "between", "closed"),
     "robot": ("at", "hands"),
     "user": ("at",),
-    "person": ("id", "sort", "at"),
+    "person": ("id", "sort", "at", "gender", "pose", "gesture"),
     "furniture": ("id", "sort", "at", "container", "ends", "surface"),
     "end": ("id", "sticking_out"),
     "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container"),
@@ -299,6 +300,9 @@ class _Reader(Checker):
                 self.unplaced.add(name)
             if spec.get("sort"):
                 self.facts.append(sort(self.ident(spec["sort"], line, "a sort"), name))
+            for key in ("gender", "pose", "gesture"):  # female(mary), sitting(mary), waving(mary)
+                if spec.get(key):
+                    self.facts.append(sort(self.ident(spec[key], line, f"a {key}"), name))
 
     def read_furniture(self) -> None:
         for value, line in self.listed("furniture"):

@@ -98,3 +98,15 @@ def test_session_on_a_world_understands_its_names(tmp_path):
         assert session.check("Do not open the study door.") is None
     finally:
         session.close()
+
+
+def test_people_by_gender_pose_and_gesture_as_the_world_says(capsys, tmp_path):
+    world = tmp_path / "people.yaml"
+    world.write_text("schema: 1\nrooms: [kitchen, hall]\ndoors: [{between: [kitchen, hall]}]\n"
+                     "robot: {at: hall}\nuser: {at: hall}\npeople:\n"
+                     "  - {id: mary, at: kitchen, gender: female, pose: sitting, "
+                     "gesture: waving}\n  - {id: tom, at: kitchen, gender: male}\n")
+    code, out, _ = run(capsys, "plan", "--world", str(world), "Find a woman waving")
+    assert code == 0 and "goto(kitchen)" in out
+    code, out, _ = run(capsys, "plan", "--world", str(world), "Find a man sitting")
+    assert code == 1 and "there is no man sitting" in out

@@ -47,8 +47,8 @@ nouns:
   bedroom: {}
   hallway: {}
   person: {plural: people, person: true}
-  man: {plural: men, gender: male}
-  woman: {plural: women, gender: female}
+  man: {plural: men, gender: male, sort: male}       # a world's `gender: male` says male(P)
+  woman: {plural: women, gender: female, sort: female}
   robot: {term: agent}
   # Things to say or ask about are terms, not objects in the world.
   question: {term: question}    # "answer a question": asked by the person, not a thing here

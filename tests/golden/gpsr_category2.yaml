@@ -43,7 +43,7 @@ cases:
 
   - sentence: Find a woman
     asp: |
-      goal :- holds(samelocation(agent,X),T1), woman(X).
+      goal :- holds(samelocation(agent,X),T1), female(X).
       :- not goal.
 
   - sentence: Find a male person
@@ -63,7 +63,7 @@ cases:
 
   - sentence: Tell me how many people in the corridor are women
     asp: |
-      goal :- holds(told(user,how_many(woman,in,X)),lasttime), corridor(X).
+      goal :- holds(told(user,how_many(female,in,X)),lasttime), corridor(X).
       :- not goal.
 
   - sentence: Tell me the gender of the person in the living room
