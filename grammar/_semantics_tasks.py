@@ -212,7 +212,7 @@ class Tasks(NounPhrases):
             lacking = objects[len(mentions):] + [s for s in preps if s.prep not in given]
             if len(lacking) == 1:
                 slot = lacking[0]
-                it = " it" if mentions else ""
+                it = f" {self.object_pronoun(mentions[0].names)}" if mentions else ""
                 ask = {"place": f"Where should I {verb.lemma}{it}?",
                        "recipient": f"Who should I {verb.lemma} it to?",
                        "theme": f"What should I {verb.lemma}?"}.get(slot.role, "")
@@ -220,6 +220,16 @@ class Tasks(NounPhrases):
                           "theme": "a thing"}.get(slot.role, slot.role)
                 return needed, ask or f"What is the {slot.role}?"
         return None
+
+    def object_pronoun(self, names: list[str]) -> str:
+        """How a question back names what was said: it, him, her, or the person's name."""
+        info = self.infos[names[0]] if len(names) == 1 else None
+        if info is None or not info.person:
+            return "them" if len(names) > 1 else "it"
+        if info.gender in ("male", "female"):
+            return "him" if info.gender == "male" else "her"
+        phrase = self.referent_index[info.name].phrase
+        return phrase if phrase[:1].isupper() else "them"
 
     def describe(self, described: list[str], prep: str, landmark: list[str]) -> None:
         """A phrase the frame does not name says where the NP before it is, at time 0."""

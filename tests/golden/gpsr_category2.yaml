@@ -104,3 +104,9 @@ cases:
 
   - sentence: Find a waving
     error: "'a waving' is a gesture, but 'find' needs a thing or a person as its theme"
+
+  - sentence: Meet Mary at the desk and escort her
+    error: "'escort' needs a place: Where should I escort her?"
+
+  - sentence: Go to the exit, meet Alex, and guide Alex
+    error: "'guide' needs a place: Where should I guide Alex?"

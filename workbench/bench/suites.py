@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from kejia.grammar.errors import KejiaError
+from kejia.grammar.errors import KejiaError, MissingRoleError
 from kejia.transform.engine import Transformer
 from kejia.transform.golden import golden_files, load_suite
 from kejia.transform.ruleset import load_rules
@@ -91,10 +91,12 @@ def bench_transform(transformer: Transformer, sentences: list[str], runs: int) -
 def bench_gpsr(transformer: Transformer, commands: list[str]) -> dict[str, Any]:
     """How many GPSR commands transform into a program with a goal rule; the failures."""
     failures = []
+    questions = 0  # failures that are a question back naming the missing part
     for command in commands:
         try:
             translations = transformer.translate(command)
         except KejiaError as error:
+            questions += isinstance(error, MissingRoleError)
             failures.append({"command": command, "error": str(error).splitlines()[0]})
             continue
         heads = {str(r.rule.head) for t in translations for r in t.rules if r.rule.head}
@@ -102,7 +104,8 @@ def bench_gpsr(transformer: Transformer, commands: list[str]) -> dict[str, Any]:
             failures.append({"command": command, "error": "no goal rule"})
     share = 1 - len(failures) / len(commands) if commands else 0.0
     return {"commands": len(commands), "transformed": len(commands) - len(failures),
-            "share": share, "failures": failures, "groups": failure_groups(failures)}
+            "share": share, "questions": questions, "failures": failures,
+            "groups": failure_groups(failures)}
 
 
 def failure_groups(failures: list[dict[str, str]]) -> list[dict[str, Any]]:
@@ -120,8 +123,11 @@ def failure_groups(failures: list[dict[str, str]]) -> list[dict[str, Any]]:
 
 
 def _error_key(error: str) -> str:
-    """An error message without its line:column and case, so alike failures fall together."""
-    return re.sub(r"^\d+:\d+:\s*", "", error).strip().lower()
+    """An error message as a group key, so alike failures fall together.
+
+    Without its line:column, its case and the question back (which names the person).
+    """
+    return re.sub(r"^\d+:\d+:\s*|: [^:]*\?$", "", error).strip().lower()
 
 
 def gpsr_report(results: dict[str, dict[str, Any]], examples: int = 2) -> tuple[str, bool]:
@@ -132,6 +138,10 @@ def gpsr_report(results: dict[str, dict[str, Any]], examples: int = 2) -> tuple[
         lines.append(f"GPSR {grammar}: {result['transformed']} of {result['commands']} commands "
                      f"({result['share']:.1%}) parse and transform into a goal program; target "
                      f"{target:.0%}")
+        if result["questions"]:
+            understood = result["transformed"] + result["questions"]
+            lines.append(f"  and {result['questions']} ask back what they leave out: "
+                         f"{understood / result['commands']:.1%} understood")
         for group in result["groups"]:
             lines.append(f"  {group['count']:4d} × {group['error']}")
             lines += [f"         e.g. {c}" for c in group["commands"][:examples]]
