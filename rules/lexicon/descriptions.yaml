@@ -8,7 +8,8 @@
 #
 # Superlatives rank the things of a phrase by an attribute of the world's objects
 # (weight, size in the GPSR object data): "the three heaviest objects on the side table",
-# "the left most object". The predicate names the ranking.
+# "the left most object". The predicate names the ranking; a world or substrate that
+# knows the objects' weights and sizes defines it (the GPSR object lists give none).
 lexicon: 1
 
 adjectives:
@@ -45,5 +46,3 @@ nouns:
   lying down: {sort: lying, plural: lying down, person: true}
   male: {plural: male, person: true, sort: male}
   female: {plural: female, person: true, sort: female}
-  boy: {gender: male}
-  girl: {gender: female}
