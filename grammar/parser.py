@@ -143,7 +143,8 @@ def _suggest(word: str, vocabulary: set[str], lexicon: Lexicon) -> list[str]:
     """Close words, plurals folded into their singular, at most three."""
     close = difflib.get_close_matches(word, sorted(vocabulary), n=8, cutoff=0.6)
     folded = dict.fromkeys(lexicon.plurals.get(w, w) for w in close)
-    return [w for w in folded if " " not in w][:3]
+    # A world's numbered ids (table1) are no spelling to suggest: "the table" is.
+    return [w for w in folded if " " not in w and not w[-1].isdigit()][:3]
 
 
 def _caret(text: str, token: Token | UnexpectedInput) -> str:
