@@ -37,6 +37,11 @@ _RETAG = (
 )
 
 
+# Signs no word of several parts spans (its first part is a WORD; later parts may be
+# words of the grammar itself: "on top of").
+_SIGNS = frozenset({"_COMMA", "_END", "INT"})
+
+
 class LexiconPostlex:
     """Retags WORD tokens by the lexicon and merges several-word verbs and prepositions."""
 
@@ -58,6 +63,10 @@ class LexiconPostlex:
             token = tokens[index]
             if token.type != "WORD":
                 yield token
+            elif (numbered := self._numbered(tokens, index)) is not None:
+                yield numbered  # "ball 1", "ball1": the world's id ball1
+                index += 2
+                continue
             else:
                 merged, used = self._merge(tokens, index)
                 if merged is not None:
@@ -67,12 +76,23 @@ class LexiconPostlex:
                 yield self._retag(token, tokens[index + 1] if index + 1 < len(tokens) else None)
             index += 1
 
+    def _numbered(self, tokens: list[Token], index: int) -> Token | None:
+        """A word and the number after it as one noun, when the lexicon has it (``table2``)."""
+        if index + 1 >= len(tokens) or tokens[index + 1].type != "INT":
+            return None
+        word, number = tokens[index], tokens[index + 1]
+        joined = word.value.lower() + number.value
+        if self.lexicon.noun(joined) is None and joined not in self.lexicon.names:
+            return None
+        return Token("WORD", joined, word.start_pos, word.line, word.column, number.end_line,
+                     number.end_column, number.end_pos)
+
     def _merge(self, tokens: list[Token], index: int) -> tuple[Token | None, int]:
         first = tokens[index]
         for parts, category in self.multiword.get(first.value.lower(), ()):
             window = tokens[index:index + len(parts)]
             if len(window) == len(parts) and all(
-                tok.type == "WORD" and tok.value.lower() == part
+                tok.type not in _SIGNS and tok.value.lower() == part
                 for tok, part in zip(window, parts, strict=True)
             ):
                 last = window[-1]
@@ -123,7 +143,8 @@ def _suggest(word: str, vocabulary: set[str], lexicon: Lexicon) -> list[str]:
     """Close words, plurals folded into their singular, at most three."""
     close = difflib.get_close_matches(word, sorted(vocabulary), n=8, cutoff=0.6)
     folded = dict.fromkeys(lexicon.plurals.get(w, w) for w in close)
-    return [w for w in folded if " " not in w][:3]
+    # A world's numbered ids (table1) are no spelling to suggest: "the table" is.
+    return [w for w in folded if " " not in w and not w[-1].isdigit()][:3]
 
 
 def _caret(text: str, token: Token | UnexpectedInput) -> str:
@@ -174,16 +195,26 @@ def grammar_text() -> str:
     return resources.files("kejia.grammar").joinpath("lsnl.lark").read_text("utf-8")
 
 
+def grammar_keywords() -> set[str]:
+    """The words of the LSNL grammar itself ("the", "is", "then"), which no entry may be."""
+    return {m.group(1).lower() for m in
+            re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}
+
+
 def check_keywords(lexicon: Lexicon) -> None:
     """Refuse lexicon words that are words of the grammar itself (``then``, ``is``).
 
     The lexer reserves those, so such an entry could never be reached.
     """
-    keywords = {m.group(1).lower() for m in
-                re.finditer(r'^[A-Z_]+:\s*"([A-Za-z\']+)"i', grammar_text(), re.M)}
+    keywords = grammar_keywords()
     for category in ("nouns", "adjectives", "names", "prepositions", "pronouns", "verbs"):
         for word, entry in getattr(lexicon, category).items():
-            clash = next((part for part in word.split() if part in keywords), None)
+            # A verb, preposition or adjective of several words may hold one after its
+            # first ("on top of", "pointing to the left"): the postlexer merges those
+            # whatever the later tokens are.
+            parts = word.split()[:1] if category != "nouns" and category != "names" \
+                else word.split()
+            clash = next((part for part in parts if part in keywords), None)
             if clash is not None:
                 raise RuleModuleError(
                     f"{entry.source}: {word!r} cannot be one of the {category}: '{clash}' is a "
