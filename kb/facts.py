@@ -4,8 +4,10 @@ They reach clingo as written, so each is checked for what it could do there: an 
 (``big(1..100000000).``) or a pool (``q(1;2).``) makes many facts from one; a number
 beyond clingo's 32-bit range is silently wrapped by its parser (a 40-digit number became
 ``p(-834729262)``); terms nested thousands deep exhaust the recursion of every walker;
-and the planner's own atoms (``holds/2``, ``occurs/2`` …) would let a file state what the
-world model and the plan decide, such as a thing in two places.
+and the planner's own atoms (``occurs/2``, ``goal`` …) or a fluent the file's keys state
+(``holds(on(X,Y),0)``) would let a file say what the plan and the keys decide, such as a
+thing in two places. The initial value of a substrate's own fluent (``holds(lit(lamp2),0)``)
+has no key, so it may be a fact.
 """
 
 from __future__ import annotations
@@ -18,8 +20,10 @@ from kejia.transform._ast import walk
 
 MAX_DEPTH = 20  # nesting of terms in one fact
 MAX_NUMBER = 2**31 - 1  # clingo's integers
-RESERVED = {("holds", 2), ("occurs", 2), ("goal", 0), ("goal", 1), ("query", 1),
-            ("answer", 1)}
+RESERVED = {("occurs", 2), ("goal", 0), ("goal", 1), ("query", 1), ("answer", 1)}
+# Fluents the world file's own keys state (on:, in:, at:, closed:, the robot's hands): a
+# fact of them would contradict the keys, such as a thing in two places.
+KEYED_FLUENTS = {"at", "on", "in", "with", "holding", "open", "samelocation"}
 _NUMBER = re.compile(r"(?<![A-Za-z0-9_])\d+")
 
 
@@ -53,8 +57,15 @@ def statement_problem(statement: AST) -> str | None:
     if found:
         return found[0]
     symbol = statement.head.atom.symbol
-    signature = (getattr(symbol, "name", ""), len(getattr(symbol, "arguments", ())))
+    arguments = getattr(symbol, "arguments", ())
+    signature = (getattr(symbol, "name", ""), len(arguments))
     if signature in RESERVED or signature[0].startswith("kejia_"):
-        return (f"{signature[0]}/{signature[1]} is the planner's own predicate; a world file "
-                "says where things are with on:, in: and at:")
+        return f"{signature[0]}/{signature[1]} is the planner's own predicate"
+    if signature == ("holds", 2):  # the initial value of a substrate's own fluent
+        fluent, time = arguments
+        if str(time) != "0":
+            return "a world file says what holds at time 0 only: holds(F,0)"
+        if getattr(fluent, "name", "") in KEYED_FLUENTS:
+            return (f"where things are is said with on:, in: and at: (not {fluent}), so a "
+                    "thing is in one place")
     return None

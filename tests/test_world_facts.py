@@ -38,7 +38,8 @@ def _load(tmp_path: Path, text: str):
     ("q(1;2).", "a pool"),
     ("p(1234567890123456789012345678901234567890).", "beyond clingo's range"),
     ("p(" + "f(" * 3000 + "1" + ")" * 3000 + ").", "nested more than 20 deep"),
-    ("holds(on(can1,can1),0).", "holds/2 is the planner's own predicate"),
+    ("holds(on(can1,can1),0).", "where things are is said with on:, in: and at:"),
+    ("holds(lit(lamp1),3).", "what holds at time 0 only"),
     ("occurs(goto(kitchen),1).", "occurs/2 is the planner's own predicate"),
     ("kejia_goal_reachable.", "the planner's own predicate"),
 ])
@@ -49,9 +50,11 @@ def test_facts_that_could_blow_up_or_lie_are_refused_with_their_line(tmp_path, f
 
 
 def test_plain_facts_and_numbers_in_range_pass(tmp_path):
-    world = _load(tmp_path, WORLD % "weight(can1,2147483647). part(can1,lid(red)).")
+    world = _load(tmp_path, WORLD % "weight(can1,2147483647). part(can1,lid(red)). "
+                  "holds(lit(can1),0).")
     asp = world.asp()
     assert "weight(can1,2147483647)." in asp and "part(can1,lid(red))." in asp
+    assert "holds(lit(can1),0)." in asp  # a substrate's own fluent has no key
 
 
 @pytest.mark.parametrize("hands", ["2.0", "true", "'2'"])
