@@ -298,11 +298,11 @@ class LsnlParser:
         if token.type == "$END":
             line, column = _end_position(text)
             context = _caret(text, Token("$END", " ", line=line, column=column))
-            found = "the end of the sentence"
+            found = ""
         else:
-            found = f"'{token.value}'"
+            found = f"unexpected '{token.value}'"
         expected = describe_expected(error.accepts or error.expected)
-        reason = known_mistake(self, error) or f"unexpected {found}"
+        reason = known_mistake(self, error) or found or "the sentence ends too soon"
         return LsnlSyntaxError(reason, line=line, column=column, context=context,
                                expected=expected)
 

@@ -30,7 +30,7 @@ def test_unknown_word_without_close_match_says_how_to_add_it(rules):
 
 def test_syntax_error_lists_what_could_come_next(rules):
     error = _error(rules, "The book is on")
-    assert "the end of the sentence" in str(error) or error.reason
+    assert error.reason == "the sentence ends too soon"  # not "unexpected the end of …"
     assert "a determiner (the, a, …)" in error.expected
 
 
