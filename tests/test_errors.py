@@ -30,8 +30,14 @@ def test_unknown_word_without_close_match_says_how_to_add_it(rules):
 
 def test_syntax_error_lists_what_could_come_next(rules):
     error = _error(rules, "The book is on")
-    assert error.reason == "the sentence ends too soon"  # not "unexpected the end of …"
+    assert "a preposition needs a noun phrase after it" in error.reason
     assert "a determiner (the, a, …)" in error.expected
+
+
+def test_a_sentence_that_stops_early_says_so(rules):
+    error = _error(rules, "Put the")
+    assert error.reason == "the sentence ends too soon"  # was "unexpected the end of …"
+    assert "a noun" in ", ".join(error.expected)
 
 
 def test_position_on_a_later_line(rules):
