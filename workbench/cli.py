@@ -29,6 +29,16 @@ def _add_substrate_option(parser: argparse.ArgumentParser) -> None:
                              "default: the household robot's")
 
 
+def _add_limit_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
+    parser.add_argument("--time-limit", type=float, default=10.0, metavar="SECONDS",
+                        help="seconds from a request to its answer, reading the world, "
+                             "grounding and solving included (10)")
+    parser.add_argument("--memory-limit", type=int, default=None, metavar="MB",
+                        help="megabytes a request may use (default: half the machine's "
+                             "memory, at most 4096)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every verb."""
     parser = argparse.ArgumentParser(prog="kejia", description="KeJia Workbench: sentences of a "
@@ -70,8 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
                       help="knowledge to use (repeatable), e.g. a causal rule")
     plan.add_argument("--answer", metavar="ANSWER",
                       help="the answer to the question back, e.g. \"the red one\" or an id")
-    plan.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
-    plan.add_argument("--time-limit", type=float, default=10.0, help="seconds of solving (10)")
+    _add_limit_options(plan)
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
     _add_substrate_option(plan)
@@ -122,8 +131,7 @@ def _add_dialogue_verbs(verbs: Any) -> None:
     ask.add_argument("text", nargs="+", help="e.g. \"Where is the red can?\" or \"Put the "
                      "green can on the table.\"; each argument is one turn")
     ask.add_argument("--json", action="store_true", help="print one JSON line per turn")
-    ask.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
-    ask.add_argument("--time-limit", type=float, default=10.0, help="seconds of solving (10)")
+    _add_limit_options(ask)
     _add_kb_options(ask)
 
     kb = verbs.add_parser("kb", help="show, change or export the knowledge base")
@@ -139,6 +147,7 @@ def _add_dialogue_verbs(verbs: Any) -> None:
     _add_kb_options(kb, world=False)
 
     tui = verbs.add_parser("tui", help="open the workbench in the terminal")
+    _add_limit_options(tui)
     _add_kb_options(tui)
 
 

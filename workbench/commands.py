@@ -193,16 +193,20 @@ def run_plan(arguments: argparse.Namespace) -> int:
     plan within the horizon; 2 for bad input.
     """
     from kejia.kb.world import load_world
+    from kejia.planner.solving import Limits
+    from kejia.workbench.dialogue.bounded import within
     from kejia.workbench.dialogue.request import plan_request
 
-    if not 0 <= arguments.max_steps <= 200:
-        raise KejiaError("--max-steps is a whole number from 0 to 200")
-    if not 0 < arguments.time_limit <= 3600:
-        raise KejiaError("--time-limit is a number of seconds from 0 to 3600")
-    substrate = _substrate(arguments)
-    outcome = plan_request(_transformer(arguments), load_world(arguments.world), arguments.task,
-                           arguments.teach, arguments.answer, arguments.max_steps,
-                           arguments.time_limit, substrate=substrate)
+    check_limits(arguments)
+    limits = Limits.within(arguments.time_limit)  # the request has arrived
+    transformer, substrate = _transformer(arguments), _substrate(arguments)
+
+    def request() -> RequestOutcome:  # in the worker: reading the world is bounded too
+        return plan_request(transformer, load_world(arguments.world), arguments.task,
+                            arguments.teach, arguments.answer, arguments.max_steps,
+                            arguments.time_limit, substrate=substrate, limits=limits)
+
+    outcome = within(request, limits, arguments.memory_limit)
     if arguments.json:
         print(json.dumps(outcome.to_json()))
     else:
@@ -210,6 +214,20 @@ def run_plan(arguments: argparse.Namespace) -> int:
     if isinstance(outcome, RequestError):
         return EXIT_BAD_INPUT
     return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE
+
+
+def check_limits(arguments: argparse.Namespace) -> None:
+    """--max-steps, --time-limit and --memory-limit within their ranges (and its default)."""
+    from kejia.planner.worker import default_memory_limit
+
+    if arguments.memory_limit is None:
+        arguments.memory_limit = default_memory_limit()
+    if not 0 <= arguments.max_steps <= 200:
+        raise KejiaError("--max-steps is a whole number from 0 to 200")
+    if not 0 < arguments.time_limit <= 3600:
+        raise KejiaError("--time-limit is a number of seconds from 0 to 3600")
+    if not 64 <= arguments.memory_limit <= 2**20:
+        raise KejiaError("--memory-limit is a number of megabytes from 64 to 1048576")
 
 
 def _print_outcome(outcome: RequestOutcome) -> None:
