@@ -21,7 +21,7 @@ import threading
 import time
 from collections.abc import Callable
 from multiprocessing.connection import Connection
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 from kejia.planner.solving import Limits, OutOfTime, PlanningError
 
@@ -80,7 +80,7 @@ def bounded(call: Callable[[], T], limits: Limits, memory_mb: int | None = None,
     worker.start()
     sender.close()
     try:
-        return _wait(worker, receiver, limits, memory_mb, cancel)
+        return cast(T, _wait(worker, receiver, limits, memory_mb, cancel))
     finally:  # also on Ctrl-C in this process: the worker must not outlive the request
         if worker.is_alive():
             worker.kill()
@@ -89,7 +89,7 @@ def bounded(call: Callable[[], T], limits: Limits, memory_mb: int | None = None,
 
 
 def _wait(worker: Any, receiver: Connection, limits: Limits, memory_mb: int | None,
-          cancel: threading.Event | None) -> T:
+          cancel: threading.Event | None) -> Any:
     stop = limits.deadline + GRACE
     while not receiver.poll(min(POLL, max(0.0, stop - time.monotonic()))):
         if cancel is not None and cancel.is_set():
@@ -108,7 +108,7 @@ def _wait(worker: Any, receiver: Connection, limits: Limits, memory_mb: int | No
         raise OutOfMemory(memory_mb or 0)
     if kind == "error":
         raise value
-    return value  # type: ignore[no-any-return]
+    return value
 
 
 def _work(call: Callable[[], Any], sender: Connection, limits: Limits,

@@ -307,7 +307,7 @@ def test_a_cancelled_plan_is_said_so_and_why_does_not_plan_again(start) -> None:
             "fork on the side table and put the apple on the desk.")
     worker = threading.Thread(target=lambda: replies.append(session.say(task)))
     worker.start()
-    while session._planner is None and worker.is_alive():  # wait until it solves
+    while not session.busy.is_set() and worker.is_alive():  # wait until it solves
         threading.Event().wait(0.01)
     session.cancel()
     worker.join(timeout=30)

@@ -17,8 +17,13 @@ from kejia.workbench.exits import EXIT_OK
 def _session(arguments: argparse.Namespace) -> Any:
     from kejia.workbench.dialogue.session import open_session
 
+    if hasattr(arguments, "time_limit"):  # ask and tui: their limits are checked first
+        from kejia.workbench.commands import check_limits
+
+        check_limits(arguments)
     return open_session(arguments.kb, getattr(arguments, "world", None), arguments.rules,
-                        getattr(arguments, "max_steps", 30), getattr(arguments, "time_limit", 10))
+                        getattr(arguments, "max_steps", 30), getattr(arguments, "time_limit", 10),
+                        getattr(arguments, "memory_limit", None))
 
 
 def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:

@@ -6,16 +6,21 @@ which the session fulfils, and so import nothing of it.
 
 from __future__ import annotations
 
-from typing import Protocol
+from collections.abc import Callable
+from typing import Protocol, TypeVar
 
 from kejia.grammar.drs import DRS
 from kejia.kb.store import Entry, KnowledgeBase
 from kejia.kb.world import World
+from kejia.planner.outcomes import NoPlanWithin
+from kejia.planner.solving import Limits
 from kejia.transform.engine import Transformer, Translation
 from kejia.workbench.dialogue.outcomes import RequestOutcome
 from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.snapshot import Knowledge
 from kejia.workbench.dialogue.state import DialogueState, LastTurn
+
+T = TypeVar("T")
 
 
 class Conversation(Protocol):
@@ -47,3 +52,10 @@ class Conversation(Protocol):
 
     def ask(self, drs: DRS) -> Reply:
         """Answer a question from the KB."""
+
+    @property
+    def limits(self) -> Limits:
+        """The running turn's limits (its deadline was made when it arrived)."""
+
+    def bounded(self, call: Callable[[], T], limits: Limits | None = None) -> T | NoPlanWithin:
+        """``call()`` where it can be stopped: the turn's deadline, a cancel, the memory limit."""

@@ -3,10 +3,13 @@
 "Why?" re-derives the last result, then leaves out one taught sentence at a time: the
 sentences without which the result would change are the reasons, and the result
 without each of them is shown beside it (deletion, as for the other minimal cores).
+All of it runs in one worker within the turn's time limit; at the deadline the answer
+says how many sentences it could check.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any, assert_never
 
@@ -94,9 +97,11 @@ def why(session: Conversation) -> Reply:
                      "question, then ask \"Why?\".")
     match last.kind:
         case TurnKind.TASK:
-            return _why_task(session, last.text, last.answer)
+            task, answer = last.text, last.answer
+            return _bounded(session, lambda: _why_task(session, task, answer))
         case TurnKind.QUESTION:
-            return _why_question(session, last.text)
+            question = last.text
+            return _bounded(session, lambda: _why_question(session, question))
         case TurnKind.REFUSED:
             return Reply("explanation", f"I refused '{last.text}' because it contradicts:\n"
                          + last.because)
@@ -110,7 +115,26 @@ def why(session: Conversation) -> Reply:
     assert_never(last.kind)
 
 
+def _bounded(session: Conversation, call: Callable[[], Reply]) -> Reply:
+    """The explanation, or why there is none within the turn's limits."""
+    reply = session.bounded(call)
+    if isinstance(reply, Reply):
+        return reply
+    stopped = outcome_reply(session, reply)
+    stopped.text = "I could not explain it: " + stopped.text[:1].lower() + stopped.text[1:]
+    return stopped
+
+
+def _checked(session: Conversation, done: int, total: int) -> str:
+    """What a "Why?" stopped at the deadline could check (empty when it checked all)."""
+    if done == total:
+        return ""
+    return (f"\n(I checked {done} of the {total} sentences you taught me within the time "
+            f"limit of {session.limits.seconds:g} s; the others may matter too.)")
+
+
 def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
+    limits = session.limits
     outcome = session.plan(task, answer)
     if not isinstance(outcome, Plan):
         reply = outcome_reply(session, outcome)
@@ -121,8 +145,15 @@ def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
         return reply
     actions = [s.action for s in outcome.steps]
     reasons = []
-    for entry, _ in session.knowledge():
+    taught = session.knowledge()
+    done = 0
+    for entry, _ in taught:
+        if limits.expired():
+            break
         other = session.plan(task, answer, without=entry.id)
+        if isinstance(other, NoPlanWithin) and limits.expired():
+            break  # stopped by the deadline: not a changed result
+        done += 1
         others = [s.action for s in other.steps] if isinstance(other, Plan) else []
         if not isinstance(other, Plan) or others != actions:
             instead = ", ".join(others) if isinstance(other, Plan) else _said(other)
@@ -138,25 +169,32 @@ def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
         text += " needs none of the sentences you taught me."
     if facts:
         text += "\nand from the world:\n" + "\n".join(facts)
-    return Reply("explanation", text, outcome=outcome)
+    return Reply("explanation", text + _checked(session, done, len(taught)), outcome=outcome)
 
 
 def _why_question(session: Conversation, question: str) -> Reply:
     drs = session.transformer.drs(question)[0]
     first = session.ask(drs)
+    limits = session.limits
     reasons = []
-    for entry, _ in session.knowledge():
+    taught = session.knowledge()
+    done = 0
+    for entry, _ in taught:
+        if limits.expired():
+            break
         session.hidden = entry.id
         try:
             other = session.ask(drs)
         finally:
             session.hidden = None
+        done += 1
         if other.text != first.text:
             reasons.append(f"  [{entry.id}] {entry.text}  (without it: {other.text})")
     text = f"{first.text} "
     text += ("I know it from what you taught me:\n" + "\n".join(reasons) if reasons else
              f"I know it from the world ({session.kb.base_world.source}).")
-    return Reply("explanation", text, answers=first.answers)
+    return Reply("explanation", text + _checked(session, done, len(taught)),
+                 answers=first.answers)
 
 
 def _arguments(action: str) -> list[str]:

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TypeVar
 
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError
@@ -21,11 +22,13 @@ from kejia.kb import taught as kb_taught
 from kejia.kb.predicates import Answer, instances
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import WORLDS, World
-from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.outcomes import NoPlanWithin
+from kejia.planner.solving import Limits
+from kejia.planner.worker import default_memory_limit, in_worker
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue import anaphora, answers, explain, snapshot, teaching
+from kejia.workbench.dialogue.bounded import within
 from kejia.workbench.dialogue.dialogue_acts import read_act
 from kejia.workbench.dialogue.outcomes import Clarification, RequestOutcome
 from kejia.workbench.dialogue.referents import candidates
@@ -38,20 +41,23 @@ ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question 
 KNOWLEDGE_ONLY = ("teach takes knowledge: information, causal rules, norms (and \"Forget "
                   "that …\", \"Undo.\"); for questions and tasks use kejia ask")
 SAID_KEPT = 100  # turns kept for the input history of the next session
+T = TypeVar("T")
 
 
 class Session:
     """A dialogue over one knowledge base."""
 
     def __init__(self, kb: KnowledgeBase, transformer: Transformer, max_steps: int = 30,
-                 time_limit: float = 10.0) -> None:
+                 time_limit: float = 10.0, memory_limit: int | None = None) -> None:
         self.kb = kb
         self.transformer = transformer
         self.max_steps = max_steps
-        self.time_limit = time_limit
+        self.time_limit = time_limit  # seconds from a turn to its answer
+        self.memory_limit = memory_limit or default_memory_limit()  # MB of a request's worker
         self.state = DialogueState.load(kb.read_dialogue())
-        self._planner: IncrementalPlanner | None = None
+        self.busy = threading.Event()  # set while a request runs in its worker
         self._cancelled = threading.Event()
+        self._limits: Limits | None = None  # the running turn's, made when it arrived
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
         self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
         self.hidden: int | None = None  # a sentence left out, to see what it changes
@@ -118,10 +124,13 @@ class Session:
         start = time.perf_counter()
         self._cancelled.clear()
         self._knowledge_only = knowledge_only
+        self._limits = Limits.within(self.time_limit)
         try:
             reply = self._turn(text)
         except KejiaError as error:
             reply = error_reply(text, error)
+        finally:
+            self._limits = None
         self._said(text)
         reply.said = text
         reply.time_s = time.perf_counter() - start
@@ -132,10 +141,22 @@ class Session:
         self.kb.close()
 
     def cancel(self) -> None:
-        """Stop a running plan (from another thread, e.g. the TUI's Esc)."""
+        """Stop a running request (from another thread, e.g. the TUI's Esc): kill its worker."""
         self._cancelled.set()
-        if self._planner is not None:
-            self._planner.cancel()
+
+    @property
+    def limits(self) -> Limits:
+        """The running turn's limits; outside a turn, `time_limit` seconds from now."""
+        return self._limits or Limits.within(self.time_limit)
+
+    def bounded(self, call: Callable[[], T], limits: Limits | None = None) -> T | NoPlanWithin:
+        """``call()`` in a worker stopped at the turn's deadline, a cancel or the memory limit."""
+        self.items()  # parsed here, so the cache outlives the worker
+        self.busy.set()
+        try:
+            return within(call, limits or self.limits, self.memory_limit, self._cancelled)
+        finally:
+            self.busy.clear()
 
     def _turn(self, text: str) -> Reply:
         if not text.strip():
@@ -204,17 +225,23 @@ class Session:
 
     # --- questions and tasks ------------------------------------------------------------
     def ask(self, drs: DRS) -> Reply:
-        """Answer a question from the KB."""
+        """Answer a question from the KB (in a worker, within the turn's limits)."""
         question = self.transformer.compile(drs)
-        world = self.world()
-        atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question])
-        found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
-        described = candidates(self.transformer.rules, drs, world, list(drs.referents), False)
-        if self.hidden is None:
+
+        def answer() -> Reply:
+            world = self.world()
+            atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question])
+            found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
+            described = candidates(self.transformer.rules, drs, world, list(drs.referents),
+                                   False)
+            said = answers.answer(drs, found, atoms, world, described)
+            return Reply("answer", said.text, translations=[question], answers=said.things,
+                         negative=not said.known)
+
+        reply = self.bounded(answer)
+        if self.hidden is None and not in_worker():  # "Why?" asks again: nothing to keep
             self.remember(LastTurn(TurnKind.QUESTION, drs.text))
-        answer = answers.answer(drs, found, atoms, world, described)
-        return Reply("answer", answer.text, translations=[question], answers=answer.things,
-                     negative=not answer.known)
+        return reply if isinstance(reply, Reply) else explain.outcome_reply(self, reply)
 
     def _task(self, task: str, answer: str | None = None) -> Reply:
         outcome = self.plan(task, answer)
@@ -227,21 +254,20 @@ class Session:
 
     def plan(self, task: str, answer: str | None = None,
              without: int | None = None) -> RequestOutcome:
-        """Plan a task with the KB (optionally leaving out one taught sentence)."""
+        """Plan a task with the KB (optionally leaving out one taught sentence).
+
+        The request runs in a worker within the turn's limits (`bounded`).
+        """
         items = [k for e, k in self.items() if e.id != without]
-        world = snapshot.world_of(self.kb.base_world, items)
+        limits = self.limits
 
-        def keep(planner: IncrementalPlanner) -> None:
-            self._planner = planner
-            if self._cancelled.is_set():
-                planner.cancel()
-
-        try:
+        def request() -> RequestOutcome:
+            world = snapshot.world_of(self.kb.base_world, items)
             return plan_request(self.transformer, world, task, answer=answer,
                                 max_steps=self.max_steps, time_limit=self.time_limit,
-                                knowledge=[k.translation for k in items], on_planner=keep)
-        finally:
-            self._planner = None
+                                knowledge=[k.translation for k in items], limits=limits)
+
+        return self.bounded(request, limits)
 
     def remember(self, last: LastTurn, pending: Pending | None = None) -> None:
         """Save what the last turn was (for "Why?") and a question waiting for its answer."""
@@ -314,11 +340,11 @@ def world_argument(value: Path | None) -> Path | None:
 
 def open_session(folder: Path | None = None, world: Path | None = None,
                  rules: Sequence[Path] = (), max_steps: int = 30,
-                 time_limit: float = 10.0) -> Session:
+                 time_limit: float = 10.0, memory_limit: int | None = None) -> Session:
     """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new."""
     kb = open_kb(folder or default_folder(), world_argument(world), builtin_world())
     try:
-        return Session(kb, Transformer(load_rules(rules)), max_steps, time_limit)
+        return Session(kb, Transformer(load_rules(rules)), max_steps, time_limit, memory_limit)
     except BaseException:
         kb.close()
         raise
