@@ -1,0 +1,187 @@
+"""Every request is bounded: the time limit from its arrival, Ctrl-C, Esc, a memory ceiling.
+
+The worlds here are small to write and expensive to plan: twenty red cans on one table
+(the feasibility check's grounding blows up), a thousand things (reading and grounding
+the world takes far longer than the limit). Before the worker, each ran for minutes.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import statistics
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from kejia.kb.store import TaughtRule, open_kb
+from kejia.planner.solving import Limits
+from kejia.planner.worker import OutOfMemory, bounded
+from kejia.transform.engine import Transformer
+from kejia.workbench.cli import build_parser, main
+from kejia.workbench.dialogue.session import Session, builtin_world
+
+HEADER = ["schema: 1", "rooms: [living_room, kitchen]", "doors:",
+          "  - {between: [living_room, kitchen]}", "robot: {at: living_room, hands: 2}",
+          "user: {at: living_room}", "furniture:", "  - {id: table1, sort: table, at: kitchen}",
+          "objects:"]
+
+
+def _cans(folder: Path, count: int = 20) -> Path:
+    """A world of `count` red cans on one table."""
+    path = folder / f"cans{count}.yaml"
+    path.write_text("\n".join([*HEADER, *(f"  - {{id: can{i}, sort: can, color: red, size: "
+                                          "small, on: table1}" for i in range(count))]) + "\n")
+    return path
+
+
+def _things(folder: Path, count: int = 1000) -> Path:
+    """A world of a book and `count - 1` cups on one table."""
+    path = folder / f"things{count}.yaml"
+    cups = (f"  - {{id: cup{i}, sort: cup, color: blue, size: small, on: table1}}"
+            for i in range(count - 1))
+    path.write_text("\n".join([*HEADER, "  - {id: book1, sort: book, size: small, on: table1}",
+                               *cups]) + "\n")
+    return path
+
+
+def _plan(capsys: pytest.CaptureFixture[str], *arguments: str) -> tuple[int, str, float]:
+    """Run ``kejia plan``: its exit code, its output (stdout, then stderr) and its wall time."""
+    start = time.monotonic()
+    with pytest.raises(SystemExit) as exited:
+        main(["plan", *arguments])
+    out, err = capsys.readouterr()
+    return int(exited.value.code or 0), out + err, time.monotonic() - start
+
+
+def test_a_plan_whose_feasibility_check_blows_up_answers_within_its_limit(tmp_path, capsys):
+    code, out, took = _plan(capsys, "--time-limit", "1", "--world", str(_cans(tmp_path)),
+                            "Bring me 20 red cans.")
+    assert code == 1 and "unknown: no answer within 1 s" in out
+    assert took < 1 + 3  # before: over 120 s
+
+
+def test_the_time_limit_counts_from_the_request_reading_the_world_included(tmp_path, capsys):
+    code, out, took = _plan(capsys, "--time-limit", "1", "--world", str(_things(tmp_path)),
+                            "Bring me the book.", "--json")
+    assert code == 1 and '"status": "unknown"' in out and "no answer within 1 s" in out
+    assert took < 1 + 3  # before: 24 s here (86 s on the issue's world)
+
+
+def test_a_small_request_pays_a_few_milliseconds_for_its_worker() -> None:
+    times = []
+    for _ in range(7):
+        start = time.perf_counter()
+        assert bounded(lambda: 6 * 7, Limits.within(5)) == 42
+        times.append(time.perf_counter() - start)
+    assert statistics.median(times) < 0.05  # a 30 ms request stays a 30-odd ms request
+
+
+def test_a_request_over_its_memory_limit_says_so() -> None:
+    limit = _address_space_mb() + 256  # room to run, none for 8 GB
+
+    with pytest.raises(OutOfMemory, match=f"ran out of memory \\(limit {limit} MB\\)"):
+        bounded(lambda: len(bytearray(8 * 2**30)), Limits.within(10), limit)
+    assert bounded(lambda: len(bytearray(2**20)), Limits.within(10), limit) == 2**20
+
+
+def _address_space_mb() -> int:
+    status = Path("/proc/self/status").read_text()
+    return next(int(line.split()[1]) // 1024 for line in status.splitlines()
+                if line.startswith("VmSize"))
+
+
+def test_bad_input_found_inside_the_worker_is_still_bad_input(tmp_path, capsys) -> None:
+    code, out, _ = _plan(capsys, "--world", str(tmp_path / "none.yaml"), "Bring me the book.")
+    assert code == 2 and out.startswith("kejia plan: ") and "none.yaml" in out
+    code, out, _ = _plan(capsys, "--world", str(_cans(tmp_path, 2)), "The can is red.")
+    assert code == 2 and "is not a task" in out
+
+
+def test_escape_stops_a_request_that_is_grounding(tmp_path, transformer: Transformer) -> None:
+    session = Session(open_kb(tmp_path / "kb", _cans(tmp_path), builtin_world()), transformer,
+                      time_limit=60)
+    replies = []
+    turn = threading.Thread(target=lambda: replies.append(session.say("Bring me 20 red cans.")))
+    try:
+        turn.start()
+        assert session.busy.wait(10)
+        time.sleep(1)  # well inside the grounding, which clingo cannot interrupt
+        cancelled = time.monotonic()
+        session.cancel()
+        turn.join(timeout=5)
+        assert not turn.is_alive() and time.monotonic() - cancelled < 1
+        assert replies[0].kind == "unknown" and replies[0].text == "Cancelled."
+    finally:
+        session.cancel()
+        turn.join()
+        session.close()
+
+
+def test_tui_takes_the_limits_to_its_session(tmp_path) -> None:
+    from kejia.workbench.kb_commands import _session
+
+    arguments = build_parser().parse_args(["tui", "--kb", str(tmp_path / "kb"), "--time-limit",
+                                           "2.5", "--memory-limit", "1000"])
+    session = _session(arguments)
+    try:
+        assert (session.time_limit, session.memory_limit) == (2.5, 1000)
+    finally:
+        session.close()
+
+
+@pytest.mark.slow
+def test_why_over_a_large_kb_stops_at_the_time_limit(tmp_path, transformer) -> None:
+    kb = open_kb(tmp_path / "kb", None, builtin_world())
+    for n in range(611):
+        kb.add(f"Fact {n}.", "assertion/state", [TaughtRule(f"bench_fact({n}).", "bench", "")],
+               {})
+    kb.close()
+    session = Session(open_kb(tmp_path / "kb", None, builtin_world()), transformer,
+                      time_limit=2)
+    try:
+        assert session.say("Put the green can on the table.").kind == "plan"
+        start = time.monotonic()
+        why = session.say("Why?")
+        assert time.monotonic() - start < 2 + 3  # before: one plan per sentence, over 40 s
+        assert why.kind == "explanation" and "of the 611 sentences you taught me within the " \
+            "time limit of 2 s" in why.text
+    finally:
+        session.close()
+
+
+def _kejia(*arguments: str) -> subprocess.Popen[str]:
+    return subprocess.Popen([str(Path(sys.executable).parent / "kejia"), *arguments],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_a_grounding_request_within_a_second(tmp_path) -> None:
+    process = _kejia("plan", "--time-limit", "60", "--world", str(_cans(tmp_path)),
+                     "Bring me 20 red cans.")
+    time.sleep(4)  # started, and grounding in its worker
+    interrupted = time.monotonic()
+    process.send_signal(signal.SIGINT)
+    try:
+        out, err = process.communicate(timeout=5)
+    finally:
+        process.kill()
+    assert time.monotonic() - interrupted < 1  # before: ignored until killed
+    assert process.returncode == 130 and err.strip() == "kejia: interrupted"
+
+
+@pytest.mark.slow
+def test_a_blow_up_ends_at_the_memory_limit_with_a_clear_answer(tmp_path) -> None:
+    process = _kejia("plan", "--time-limit", "100", "--memory-limit", "300", "--world",
+                     str(_things(tmp_path)), "Bring me the book.")
+    try:
+        out, err = process.communicate(timeout=60)
+    finally:
+        process.kill()
+    assert process.returncode == 1 and out.strip() == \
+        "unknown: ran out of memory (limit 300 MB)"  # before: 640 MB taken, and no word
