@@ -5,7 +5,8 @@ messages as readable text, a message limit, a deadline and cancellation. Groundi
 errors become a `PlanningError` that quotes those messages. A request's `Limits` are
 made once, when it arrives, and passed down, so grounding and every solve of the
 request share one deadline (grounding itself cannot be interrupted; it is checked
-before and after).
+before and after, and a request runs in a worker process killed at the deadline:
+planner/worker.py).
 """
 
 from __future__ import annotations

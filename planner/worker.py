@@ -19,6 +19,7 @@ import resource
 import signal
 import threading
 import time
+import warnings
 from collections.abc import Callable
 from multiprocessing.connection import Connection
 from typing import Any, TypeVar, cast
@@ -77,7 +78,11 @@ def bounded(call: Callable[[], T], limits: Limits, memory_mb: int | None = None,
     context = multiprocessing.get_context("fork")
     receiver, sender = context.Pipe(duplex=False)
     worker = context.Process(target=_work, args=(call, sender, limits, memory_mb), daemon=True)
-    worker.start()
+    with warnings.catch_warnings():  # Python 3.12+ warns of fork in a threaded process (the
+        # TUI): the worker takes no lock of another thread (no I/O, no logging), so it is safe
+        warnings.filterwarnings("ignore", "This process .* is multi-threaded",
+                                DeprecationWarning)
+        worker.start()
     sender.close()
     try:
         return cast(T, _wait(worker, receiver, limits, memory_mb, cancel))

@@ -151,6 +151,8 @@ class Session:
 
     def bounded(self, call: Callable[[], T], limits: Limits | None = None) -> T | NoPlanWithin:
         """``call()`` in a worker stopped at the turn's deadline, a cancel or the memory limit."""
+        if in_worker():  # "Why?" plans again inside its own worker
+            return call()
         self.items()  # parsed here, so the cache outlives the worker
         self.busy.set()
         try:

@@ -318,7 +318,7 @@ class KejiaApp(App[None]):
             self.push_screen(HelpScreen())
 
     def action_cancel(self) -> None:
-        """Cancel the running plan."""
+        """Cancel the running turn: its worker process is killed (grounding included)."""
         if self.busy:
             self.session.cancel()
             self.query_one("#busy", BusyLine).start(f"cancelling: {self.busy}")
