@@ -12,6 +12,7 @@ swapping machine. Inside a worker, `bounded` simply calls (no worker of a worker
 
 from __future__ import annotations
 
+import gc
 import multiprocessing
 import os
 import pickle
@@ -121,6 +122,7 @@ def _work(call: Callable[[], Any], sender: Connection, limits: Limits,
     """The worker: compute, send the value or the exception back, exit."""
     global _inside
     _inside = True
+    gc.freeze()  # the collector must not walk (and so copy) every page inherited
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the waiting side stops us, not Ctrl-C
     _die_with_parent()
     if limits.deadline != float("inf"):  # in case the waiting side is gone (killed)

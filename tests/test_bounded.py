@@ -78,7 +78,7 @@ def test_a_small_request_pays_a_few_milliseconds_for_its_worker() -> None:
         start = time.perf_counter()
         assert bounded(lambda: 6 * 7, Limits.within(5)) == 42
         times.append(time.perf_counter() - start)
-    assert statistics.median(times) < 0.05  # a 30 ms request stays a 30-odd ms request
+    assert statistics.median(times) < 0.1  # about 8 ms on a quiet machine; a new process: 1 s
 
 
 def test_a_request_over_its_memory_limit_says_so() -> None:
