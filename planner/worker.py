@@ -3,7 +3,7 @@
 clingo cannot interrupt grounding, and a grounding that blows up holds the interpreter
 (Ctrl-C waits for it). So a request that may ground runs in a child process forked from
 this one: it inherits everything already loaded (rules, KB, world) for a few
-milliseconds (about 8 ms here, against a 30–70 ms plan; a long-lived worker would need
+milliseconds (8–16 ms here, against a 30–100 ms plan; a long-lived worker would need
 the state sent over for each request), and it is killed when the deadline passes, when
 the caller cancels (the TUI's Esc) or when this process is interrupted (Ctrl-C). An
 address-space limit (``RLIMIT_AS``) turns a blow-up into `OutOfMemory` instead of a
