@@ -57,7 +57,7 @@ def statement_problem(statement: AST) -> str | None:
     if found:
         return found[0]
     symbol = statement.head.atom.symbol
-    arguments = getattr(symbol, "arguments", ())
+    arguments: list[AST] = list(getattr(symbol, "arguments", ()))
     signature = (getattr(symbol, "name", ""), len(arguments))
     if signature in RESERVED or signature[0].startswith("kejia_"):
         return f"{signature[0]}/{signature[1]} is the planner's own predicate"
