@@ -62,6 +62,16 @@ class Located(Predicate):
         name = "located"
 
 
+class Beside(Predicate):
+    """``beside(F,G)``: furniture F is reached from G's place (a board lying on the table)."""
+
+    thing = ConstantField
+    other = ConstantField
+
+    class Meta:
+        name = "beside"
+
+
 class Surface(Predicate):
     """``surface(S)``: objects can be put on S."""
 

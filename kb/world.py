@@ -5,12 +5,13 @@
     doors:
       - {between: [living_room, dining_room]}
       - {id: kitchen_door, between: [dining_room, kitchen], closed: true}
-    robot: {at: living_room, hands: 2}
+    robot: {at: living_room, hands: 2}      # at a room or a piece of furniture
     user: {at: living_room}                 # the person who speaks: "me"
-    people: [{id: jim, at: living_room}]     # without 'at': whereabouts unknown
+    people: [{id: jim, at: living_room}]     # without 'at': whereabouts unknown; at a room
+                                             # (its middle) or a piece of furniture
     furniture:
       - {id: table1, sort: table, at: dining_room}
-      - {id: board1, sort: board, at: dining_room,
+      - {id: board1, sort: board, at: table1,   # at a room, or beside furniture listed before
          ends: [{id: end1, sticking_out: true}, {id: end2}]}
     objects:
       - {id: can1, sort: can, color: red, size: small, on: table1}   # or in: C, at: ROOM
@@ -18,6 +19,9 @@
       # furniture with surface: false is a place to be at, not to put things on (a door, a bed)
     facts: |                                # extra ASP facts, checked: ground facts only
       heavy(can1).
+
+The places of the grid are the rooms, the furniture and a board's ends: the robot goes to
+one, and reaches what is on, in or at it (furniture ``at`` other furniture shares its place).
 
 Every thing also has its id as a sort (``kitchen_door(kitchen_door)``, as ``jim(jim)``),
 so "the kitchen door" finds the door with that id.
@@ -40,6 +44,7 @@ from clorm import FactBase, Predicate
 from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb.predicates import (
+    Beside,
     Connects,
     Container,
     Door,
@@ -107,16 +112,14 @@ class World:
 
     def placement(self, thing: str, place: str) -> tuple[str, str]:
         """How `thing` would stand at `place`: (on|in|at, target)."""
-        if self.things.get(thing) == "person":
-            return "at", self.located.get(place, place)
-        if place in self.rooms:
+        if self.things.get(thing) == "person" or place in self.rooms:
             return "at", place
         return ("in" if self.has("container", place) else "on"), place
 
     def relocated(self, thing: str, place: str) -> World:
         """This world with `thing` at `place` at time 0: on/in furniture, or at a room.
 
-        A person goes to the place's room. What a command says ("the sprite from the side
+        A person stands at the place (a room, a beacon, a piece of furniture). What a command says ("the sprite from the side
         table") overrides where the world file put things.
         """
         relation, target = self.placement(thing, place)
@@ -184,6 +187,7 @@ class _Reader(Checker):
         self.located: dict[str, str] = {}
         self.unplaced: set[str] = set()
         self.rooms: list[str] = []
+        self.standing: list[tuple[str, Any, int]] = []  # people and where they stand
 
     def part(self, value: Any, line: int, kind: str) -> LineDict:
         return self.mapping(value, line, _NAMED[kind], _KEYS[kind], _REQUIRED[kind],
@@ -215,6 +219,14 @@ class _Reader(Checker):
             raise self.fail(line, f"unknown room {name!r}; rooms: {', '.join(self.rooms)}")
         return name
 
+    def spot(self, value: Any, line: int) -> str:
+        """A place to be at: a room, or a piece of furniture listed before."""
+        name = self.ident(value, line, "a room or a piece of furniture")
+        if name not in self.rooms and name not in self.located:
+            raise self.fail(line, f"unknown room or furniture {name!r}; rooms: "
+                            f"{', '.join(self.rooms)}")
+        return name
+
     def read(self) -> World:
         document = self.part(self.document, 1, "world")
         if document.get("schema") != 1:
@@ -227,6 +239,8 @@ class _Reader(Checker):
         self.read_doors()
         self.read_agents(document)
         self.read_furniture()
+        self.facts += [Holds(fluent=fluent("at", name, self.spot(at, line)), time=0)
+                       for name, at, line in self.standing]
         self.read_objects()
         extra = self.read_facts(document)
         unary = {(m.group(1), m.group(2)) for f in self.facts
@@ -280,21 +294,19 @@ class _Reader(Checker):
 
     def read_agents(self, document: LineDict) -> None:
         robot = self.part(document.get("robot"), document.line_of("robot"), "robot")
-        self.facts.append(Holds(fluent=fluent("at", "agent", self.room(robot.get("at"),
-                                                                       robot.line)), time=0))
+        self.standing.append(("agent", robot.get("at"), robot.line))
         hands = self.choice(robot.get("hands", 1), robot.line_of("hands"), "'hands'", (1, 2))
         self.facts.append(Hands(count=hands))
         user = self.part(document.get("user"), document.line_of("user"), "user")
         self.things["user"] = "person"
-        self.facts += [Speaker(name="user"), Holds(fluent=fluent("at", "user", self.room(
-            user.get("at"), user.line)), time=0)]
+        self.facts.append(Speaker(name="user"))
+        self.standing.append(("user", user.get("at"), user.line))
         for value, line in self.listed("people"):
             spec = self.part(value, line, "person")
             name = self.new(spec.get("id"), line, "person")
             self.facts += [Person(name=name), sort(name, name), sort("person", name)]
             if "at" in spec:  # without 'at', nobody knows where the person is
-                self.facts.append(Holds(fluent=fluent("at", name, self.room(spec["at"], line)),
-                                        time=0))
+                self.standing.append((name, spec["at"], line))  # furniture is read later
             else:
                 self.unplaced.add(name)
             if spec.get("sort"):
@@ -304,7 +316,10 @@ class _Reader(Checker):
         for value, line in self.listed("furniture"):
             spec = self.part(value, line, "furniture")
             name = self.new(spec.get("id"), line, "furniture")
-            room = self.room(spec.get("at"), line)
+            at = self.spot(spec.get("at"), line)
+            room = self.located.get(at, at)
+            if at != room:  # at other furniture: reached from its place
+                self.facts.append(Beside(name, at))
             kind = self.ident(spec.get("sort", name), line, "a sort")
             self.facts += [sort(kind, name), sort(name, name), Located(name, room)]
             self.located[name] = room

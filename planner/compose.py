@@ -98,11 +98,12 @@ def _offer(need: GoalNeed, fluent: Fn, static: list[BodyItem]) -> list[str]:
     """``needs.``, or ``needs(A) :- …`` with what the goal says of A (if it binds A)."""
     if not need.about:
         return [f"{need.needs}."]
-    about = fluent.args[need.about - 1]
-    body = _binding(static, set(variables(about)))
-    if not set(variables(about)) <= set(variables(Rule(None, tuple(body)))):
+    about = tuple(fluent.args[n - 1] for n in need.about)
+    wanted = {name for term in about for name in variables(term)}
+    body = _binding(static, wanted)
+    if not wanted <= set(variables(Rule(None, tuple(body)))):
         return []
-    return [str(Rule(Lit(Fn(need.needs, (about,))), tuple(body)))]
+    return [str(Rule(Lit(Fn(need.needs, about)), tuple(body)))]
 
 
 def _binding(items: list[BodyItem], wanted: set[str]) -> list[BodyItem]:

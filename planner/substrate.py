@@ -53,15 +53,15 @@ class Action:
 class GoalNeed:
     """What a goal fluent needs the substrate to offer: a guard atom of its actions.
 
-    ``needs`` alone is the fact ``needs.``; with ``about`` N, the rule
-    ``needs(A) :- …`` where A is the fluent's Nth argument and the body what the goal
-    says of it. ``final``: only for a goal fluent at the last time step.
+    ``needs`` alone is the fact ``needs.``; with ``about`` (N, …), the rule
+    ``needs(A, …) :- …`` where A is the fluent's Nth argument and the body what the goal
+    says of them. ``final``: only for a goal fluent at the last time step.
     """
 
     fluent: str
     arity: int
     needs: str
-    about: int = 0
+    about: tuple[int, ...] = ()
     final: bool = False
 
 
@@ -278,8 +278,8 @@ class _Reader:
                                 ("needs",))
             if name not in arities:
                 raise self.fail(at, f"{name!r} is no fluent of this substrate")
-            about = self.number(spec.get("about", 0), spec.line_of("about"), "'about'")
-            if about > arities[name]:
+            about = self.positions(spec.get("about", ()), spec.line_of("about"))
+            if any(n > arities[name] for n in about):
                 raise self.fail(spec.line_of("about"), f"{name!r} has {arities[name]} "
                                 "arguments")
             final = spec.get("final", False)
@@ -289,6 +289,14 @@ class _Reader:
                                   self.word(spec["needs"], spec.line_of("needs"), "'needs'"),
                                   about, final))
         return tuple(found)
+
+    def positions(self, value: Any, line: int) -> tuple[int, ...]:
+        """``about``: one argument position (1-based) or a list of them."""
+        listed = value if isinstance(value, (list, tuple)) else [value]
+        found = tuple(self.number(v, line, "'about'") for v in listed)
+        if 0 in found:
+            raise self.fail(line, "'about' counts arguments from 1")
+        return found
 
     def too_large(self, value: Any, line: int) -> TooLarge | None:
         if value is None:

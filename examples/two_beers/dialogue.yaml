@@ -16,7 +16,8 @@ turns:
   - say: The kitchen door is not open.
     expect: {kind: refused, conflicts: [2]}
   - say: Go to the kitchen.
-    expect: {kind: plan, actions: [goto(dining_room), goto(kitchen)]}
+    # one goto through the open doors, whatever the distance (the grid of places)
+    expect: {kind: plan, actions: [goto(kitchen)]}
   - say: Undo.
     expect: {kind: undone, text: The kitchen door is open.}
   - say: Fetch two beers from the dining room.

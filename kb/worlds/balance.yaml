@@ -3,13 +3,13 @@
 # as a counterweight. The task: put the green can on the table.
 schema: 1
 rooms: [living_room]
-robot: {at: living_room, hands: 1}
+robot: {at: table1, hands: 1}      # at the table, the board within reach
 user: {at: living_room}
 furniture:
   - {id: table1, sort: table, at: living_room}
   - id: board1
     sort: board
-    at: living_room
+    at: table1                 # lying on the table: reached from the table's place
     ends: [{id: end1, sticking_out: true}, {id: end2}]
 objects:
   - {id: red_can, sort: can, color: red, on: end1}

@@ -7,7 +7,10 @@
 #             "to X" filling that role. Phrases the frame does not name ("from the
 #             table", "in the kitchen") describe where the last object is at time 0.
 #   goal:     fluents over the roles (capitalised); "not F" is negation as failure;
-#             `agent` is the robot, `user` the person who speaks.
+#             `agent` is the robot, `user` the person who speaks. A delivery to a person
+#             ends with the thing in their hands (with); delivered(Theme,X) is in X's
+#             hands, on or in the furniture X, or left in the room X (the substrate's).
+#             Finding is seeing (seen), after looking at a place or a room.
 #   time:     last (default): the goal holds at lasttime; any: at some time
 #             (means to an end: going, finding, picking up).
 #   action:   the primitive action, for "Do not ..." (omit: the goal state is forbidden).
@@ -25,28 +28,28 @@ verbs:
   give:
     kinds: {theme: object, recipient: [person, place]}
     senses:
-      - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty],
+      - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"],
          action: "hand_over(Theme,Recipient)"}
-      - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty],
+      - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"],
          action: "hand_over(Theme,Recipient)"}
-      - {frame: [theme, for: recipient], goal: ["samelocation(Recipient,Theme)", handempty],
+      - {frame: [theme, for: recipient], goal: ["with(Theme,Recipient)"],
          action: "hand_over(Theme,Recipient)"}
       - {frame: [theme], defaults: {recipient: me},
-         goal: ["samelocation(Recipient,Theme)", handempty], action: "hand_over(Theme,Recipient)"}
+         goal: ["with(Theme,Recipient)"], action: "hand_over(Theme,Recipient)"}
   bring: {same_as: give}
   carry:                          # unlike bring, carry says nothing of whom to: ask
     kinds: {theme: object, recipient: [person, place]}
     senses:
-      - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty]}
-      - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty]}
+      - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"]}
+      - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"]}
   fetch: {same_as: give}
   deliver: {same_as: give}
   hand: {same_as: give}
   take:
     kinds: {theme: object, recipient: [person, place]}
     senses:
-      - {frame: [theme, to: recipient], goal: ["samelocation(Recipient,Theme)", handempty]}
-      - {frame: [recipient, theme], goal: ["samelocation(Recipient,Theme)", handempty]}
+      - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"]}
+      - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"]}
       - {frame: [theme], goal: ["holding(Theme)"], time: any, action: "pick_up(Theme)"}
   get: {same_as: take}
   grasp: {same_as: take}
@@ -77,7 +80,7 @@ verbs:
       - {frame: [theme, onto: place], goal: ["on(Theme,Place)"]}
       - {frame: [theme, in: place], goal: ["in(Theme,Place)"]}
       - {frame: [theme, into: place], goal: ["in(Theme,Place)"]}
-      - {frame: [theme, to: place], goal: ["samelocation(Theme,Place)", handempty]}
+      - {frame: [theme, to: place], goal: ["delivered(Theme,Place)"]}
   go:
     kinds: {place: place}
     senses:
@@ -120,7 +123,7 @@ verbs:
   find:
     kinds: {theme: [object, person]}
     senses:
-      - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
+      - {frame: [theme], goal: ["seen(Theme)"]}
   locate: {same_as: find}
   look for: {same_as: find}
   search for: {same_as: find}

@@ -5,36 +5,83 @@
 %             handempty, closed); grounded for t = 0 and for every step;
 %   step(t):  one action at step t, its preconditions at t-1, its effects and inertia.
 % World facts come from the world file (kb/world.py); goals from the task sentence.
+%
+% The grid of places: a room (its middle, where people `at` a room stand), a piece of
+% furniture or a board's end. A place's spot is where the robot stands to reach it: its
+% own, or that of what it is part of (a board's end) or beside (beside(F,G): a board
+% lying on the table). Things are together (samelocation) at the same spot; rooms and
+% open doors decide which spots the robot can go to.
 
 #program base.
-action(goto(R))         :- room(R).
+room_of(R,R)  :- room(R).
+room_of(F,R)  :- located(F,R).
+spot_of(R,R)  :- room(R).
+spot_of(F,F)  :- located(F,_), not endof(F,_), not beside(F,_).
+spot_of(E,S)  :- endof(E,B), spot_of(B,S).
+spot_of(F,S)  :- beside(F,G), spot_of(G,S).
+stand(S)      :- spot_of(_,S).
+
+% looking/0: the task needs something seen or looked at (a guard of look/1)
+looking :- topic(how_many(_,_,_)).
+looking :- about_person(_,_).
+about_person(name(Q),Q)    :- topic(name(Q)), person(Q).
+about_person(gesture(Q),Q) :- topic(gesture(Q)), person(Q).
+about_person(pose(Q),Q)    :- topic(pose(Q)), person(Q).
+about_person(gender(Q),Q)  :- topic(gender(Q)), person(Q).
+
+action(goto(S))         :- stand(S).
 action(pick_up(O))      :- object(O).
 action(put_down(O))     :- object(O).
 action(put_on(O,S))     :- object(O), surface(S), O != S.
 action(put_in(O,C))     :- object(O), container(C), O != C.
 addressee(P)            :- person(P).            % someone to hand to, tell, answer
 addressee(P)            :- speaker(P).
+visible(X)              :- object(X).            % what looking sees: things, people
+visible(X)              :- addressee(X).
 action(hand_over(O,P))  :- object(O), addressee(P).
 action(open(D))         :- door(D).
 action(close(D))        :- door(D).
 action(push(B))         :- button(B).
+action(look(X))         :- room_of(X,_), looking.
 action(tell(P,C))       :- addressee(P), topic(C).   % topic/1: what the task wants told
 action(answer(P))       :- addressee(P), asked.   % asked: the task wants a question answered
 action(accompany(P,R))  :- person(P), room(R), led.  % led: a task guides or follows
 
 #program state(t).
 time(t).
-place_of(X,R,t) :- holds(at(X,R),t).
-place_of(O,R,t) :- holds(on(O,S),t), located(S,R).
-place_of(O,R,t) :- holds(on(O,S),t), object(S), place_of(S,R,t).
-place_of(O,R,t) :- holds(in(O,C),t), located(C,R).
-place_of(O,R,t) :- holds(in(O,C),t), object(C), place_of(C,R,t).
-place_of(O,R,t) :- holds(holding(O),t), holds(at(agent,R),t).
-place_of(O,R,t) :- holds(with(O,P),t), holds(at(P,R),t).
-place_of(F,R,t) :- located(F,R).
-place_of(R,R,t) :- room(R).
-% samelocation: the paper's built-in identifier, here on the grid of rooms.
-holds(samelocation(X,Y),t) :- place_of(X,R,t), place_of(Y,R,t).
+% spot(X,S,t): X is at spot S; place_of(X,R,t): X is in room R.
+spot(X,S,t) :- holds(at(X,P),t), spot_of(P,S).
+spot(O,S,t) :- holds(on(O,F),t), spot_of(F,S).
+spot(O,S,t) :- holds(on(O,F),t), object(F), spot(F,S,t).
+spot(O,S,t) :- holds(in(O,C),t), spot_of(C,S).
+spot(O,S,t) :- holds(in(O,C),t), object(C), spot(C,S,t).
+spot(O,S,t) :- holds(holding(O),t), spot(agent,S,t).
+spot(O,S,t) :- holds(with(O,P),t), spot(P,S,t).
+spot(F,S,t) :- spot_of(F,S), not room(F).
+place_of(X,R,t) :- spot(X,S,t), room_of(S,R).
+% samelocation, the paper's built-in identifier: at the same spot, or X in the room Y.
+% Grounded for every pair only at time 0 (what is where now, for questions); later only
+% for the agent and the pairs a goal names (paired/2), so unrelated things cost nothing.
+holds(samelocation(agent,Y),t) :- spot(agent,S,t), spot(Y,S,t), Y != agent.
+holds(samelocation(X,Y),t) :- paired(X,Y), spot(X,S,t), spot(Y,S,t).
+holds(samelocation(X,R),t) :- paired(X,R), room(R), place_of(X,R,t).
+holds(samelocation(agent,R),t) :- room(R), place_of(agent,R,t).
+holds(samelocation(X,Y),t) :- t = 0, spot(X,S,t), spot(Y,S,t), X != Y.
+holds(samelocation(X,R),t) :- t = 0, room(R), place_of(X,R,t), X != R.
+holds(samelocation(R,X),t) :- t = 0, room(R), place_of(X,R,t), X != R.
+% delivered(O,X): O in the hands of person X, on or in the furniture X, or left in room X.
+holds(delivered(O,P),t) :- holds(with(O,P),t).
+holds(delivered(O,F),t) :- holds(on(O,F),t), located(F,_).
+holds(delivered(O,F),t) :- holds(in(O,F),t), located(F,_).
+holds(delivered(O,R),t) :- room(R), object(O), place_of(O,R,t), not holds(holding(O),t).
+% the rooms the agent can go to now: its own, and those behind open doors
+open_to(R,t) :- holds(at(agent,X),t), room_of(X,R).
+open_to(R,t) :- open_to(Q,t), connects(D,Q,R), holds(open(D),t).
+% what is at a place, for looking at it (a board's end is part of the board)
+at_place(O,X,t) :- holds(on(O,X),t).
+at_place(O,X,t) :- holds(in(O,X),t).
+at_place(O,X,t) :- holds(at(O,X),t), not room(X), O != agent.
+at_place(O,B,t) :- holds(on(O,E),t), endof(E,B).
 busy(t) :- holds(holding(O),t).
 holds(handempty,t) :- not busy(t).
 holds(closed(D),t) :- door(D), not holds(open(D),t).
@@ -43,9 +90,8 @@ holds(closed(D),t) :- door(D), not holds(open(D),t).
 1 { occurs(A,t) : action(A) } 1.
 
 % preconditions, on the state before the step
-:- occurs(goto(R),t), holds(at(agent,R),t-1).
-:- occurs(goto(R),t), holds(at(agent,Q),t-1), not open_way(Q,R,t-1).
-open_way(Q,R,t-1) :- connects(D,Q,R), holds(open(D),t-1).
+:- occurs(goto(S),t), holds(at(agent,S),t-1).
+:- occurs(goto(S),t), room_of(S,R), not open_to(R,t-1).
 :- occurs(pick_up(O),t), not size(O,small).
 :- occurs(pick_up(O),t), holds(holding(O),t-1).
 :- occurs(pick_up(O),t), not holds(samelocation(agent,O),t-1).
@@ -59,31 +105,40 @@ open_way(Q,R,t-1) :- connects(D,Q,R), holds(open(D),t-1).
 :- occurs(hand_over(O,P),t), not holds(holding(O),t-1).
 :- occurs(hand_over(O,P),t), not holds(samelocation(agent,P),t-1).
 :- occurs(open(D),t), holds(open(D),t-1).
-:- occurs(open(D),t), holds(at(agent,R),t-1), not connects(D,R,_).
+:- occurs(open(D),t), place_of(agent,R,t-1), not connects(D,R,_).
 :- occurs(close(D),t), not holds(open(D),t-1).
-:- occurs(close(D),t), holds(at(agent,R),t-1), not connects(D,R,_).
+:- occurs(close(D),t), place_of(agent,R,t-1), not connects(D,R,_).
 :- occurs(push(B),t), not holds(samelocation(agent,B),t-1).
+% looking at a place needs the agent at its spot; at a room, anywhere in it
+:- occurs(look(X),t), not room(X), spot_of(X,S), not holds(at(agent,S),t-1).
+:- occurs(look(X),t), room(X), not place_of(agent,X,t-1).
 
+% speaking needs the listener there; telling what is perceived needs the looking first
 :- occurs(tell(P,C),t), not holds(samelocation(agent,P),t-1).
+:- occurs(tell(P,how_many(S,R,F)),t), not holds(looked(F),t-1).
+:- occurs(tell(P,C),t), about_person(C,Q), not holds(seen(Q),t-1).
 :- occurs(answer(P),t), not holds(samelocation(agent,P),t-1).
 :- occurs(accompany(P,R),t), not holds(samelocation(agent,P),t-1).
 :- occurs(accompany(P,R),t), holds(at(P,R),t-1).
-:- occurs(accompany(P,R),t), holds(at(agent,Q),t-1), not open_way(Q,R,t-1).
+:- occurs(accompany(P,R),t), not open_to(R,t-1).
 
 % effects
 holds(told(P,C),t)     :- occurs(tell(P,C),t).
 holds(answered(question,P),t) :- occurs(answer(P),t).
-holds(at(agent,R),t)   :- occurs(goto(R),t).
+holds(at(agent,S),t)   :- occurs(goto(S),t).
 holds(at(agent,R),t)   :- occurs(accompany(P,R),t).
 holds(at(P,R),t)       :- occurs(accompany(P,R),t).
 holds(accompanied(P),t) :- occurs(accompany(P,_),t).
 holds(holding(O),t)    :- occurs(pick_up(O),t).
-holds(at(O,R),t)       :- occurs(put_down(O),t), holds(at(agent,R),t-1).
+holds(at(O,S),t)       :- occurs(put_down(O),t), holds(at(agent,S),t-1).
 holds(on(O,S),t)       :- occurs(put_on(O,S),t).
 holds(in(O,C),t)       :- occurs(put_in(O,C),t).
 holds(with(O,P),t)     :- occurs(hand_over(O,P),t).
 holds(open(D),t)       :- occurs(open(D),t).
 holds(pushed(B),t)     :- occurs(push(B),t).
+holds(looked(X),t)     :- occurs(look(X),t).
+holds(seen(O),t)       :- occurs(look(X),t), not room(X), at_place(O,X,t-1).
+holds(seen(O),t)       :- occurs(look(R),t), room(R), place_of(O,R,t-1), visible(O).
 
 % what an action ends
 ends(at(agent,R),t)  :- occurs(goto(_),t), holds(at(agent,R),t-1).
@@ -110,14 +165,16 @@ holds(pushed(B),t)  :- holds(pushed(B),t-1).
 holds(told(P,C),t)  :- holds(told(P,C),t-1).
 holds(answered(Q,P),t) :- holds(answered(Q,P),t-1).
 holds(accompanied(P),t) :- holds(accompanied(P),t-1).
+holds(looked(X),t)  :- holds(looked(X),t-1).
+holds(seen(O),t)    :- holds(seen(O),t-1).
 
-% Among the shortest plans, prefer putting things on surfaces, then handing them to
-% whom the task brings them (recipient/1, from the goal), then leaving them on the floor,
-% and last handing them to someone else (the paper: give = "put down … at the location
-% or hand it over"); a low priority, so it never makes a plan longer.
+% Among the shortest plans, prefer putting things on surfaces to leaving them on the
+% floor or in someone's hands the task did not name, and going to rooms (opening a door,
+% speaking to someone there) to going to a piece of furniture; low priorities, so they
+% never make a plan longer.
 #minimize { 2@1,O,t : occurs(put_down(O),t) ;
-            1@1,O,P,t : occurs(hand_over(O,P),t), recipient(P) ;
-            3@1,O,P,t : occurs(hand_over(O,P),t), not recipient(P) }.
+            3@1,O,P,t : occurs(hand_over(O,P),t), not recipient(P) ;
+            1@0,S,t : occurs(goto(S),t), not room(S) }.
 
 #program state(t).
 % An end of a board has room for one thing.

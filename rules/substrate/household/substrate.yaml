@@ -8,8 +8,8 @@
 #   actions:   name: {parameters: [sort, ...], doing: how "… forbids DOING" says it}.
 #   goals:     what a goal fluent needs the substrate to offer, as a guard atom of its
 #              actions: {needs: NAME} is the fact NAME; with about: N, the rule
-#              NAME(Nth argument) :- what the goal says of it; final: only for a goal
-#              at the last time step.
+#              NAME(Nth argument) :- what the goal says of it (about: [N, M]: of two
+#              arguments); final: only for a goal at the last time step.
 #   explanations: why a task is provably impossible, in words:
 #     too_large:   a thing of the kind the task names that the fluent never reaches,
 #                  lacking the allowed sort; {thing} (its own sort: none of generic)
@@ -32,12 +32,15 @@ fluents:
   told: {arity: 2, kind: inertial, shown: false}
   answered: {arity: 2, kind: inertial, shown: false}
   accompanied: {arity: 1, kind: inertial, shown: false}
+  looked: {arity: 1, kind: inertial}
+  seen: {arity: 1, kind: inertial}
   samelocation: {arity: 2, kind: derived}
   handempty: {arity: 0, kind: derived}
   closed: {arity: 1, kind: derived}
+  delivered: {arity: 2, kind: derived}
 
 actions:
-  goto: {parameters: [room], doing: going there}
+  goto: {parameters: [place], doing: going there}
   pick_up: {parameters: [object], doing: picking it up}
   put_down: {parameters: [object], doing: putting it down}
   put_on: {parameters: [object, surface], doing: putting it there}
@@ -46,13 +49,18 @@ actions:
   open: {parameters: [door], doing: opening it}
   close: {parameters: [door], doing: closing it}
   push: {parameters: [button], doing: pushing it}
+  look: {parameters: [place], doing: looking there}
   tell: {parameters: [addressee, topic], doing: telling it}
   answer: {parameters: [addressee], doing: answering}
   accompany: {parameters: [person, room], doing: leading them there}
 
 goals:
   told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
-  samelocation: {needs: recipient, about: 1, final: true}  # "Give Jim the can": hand it to Jim
+  with: {needs: recipient, about: 2, final: true}       # "Give Jim the can": to Jim, no one else
+  delivered: {needs: recipient, about: 2, final: true}
+  samelocation: {needs: paired, about: [1, 2]}          # grounded only for the pairs named
+  seen: {needs: looking}                   # look(X) only when a task needs something seen
+  looked: {needs: looking}
   answered: {needs: asked}                 # answer(P) only when a question is asked
   accompanied: {needs: led}                # only guiding and following tasks move people
 
