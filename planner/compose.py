@@ -67,14 +67,17 @@ def _static(item: BodyItem) -> bool:
     return True
 
 
-def goal_topics(rule: Rule, substrate: Substrate | None = None) -> list[str]:
+def goal_topics(rule: Rule, substrate: Substrate | None = None,
+                goal: bool = True) -> list[str]:
     """What a goal needs the substrate to offer, as its declaration's ``goals`` say.
 
     In the household: ``topic(C) :- …`` per ``told(P,C)`` (what to say), ``asked.`` to
     answer a question, ``led.`` to guide or follow someone, ``recipient(P) :- …`` for whom
-    a thing is brought (the substrate prefers handing it to them).
+    a thing is brought (the substrate prefers handing it to them), ``paired(X,Y) :- …``
+    for the pairs whose samelocation a rule reads. Not a `goal`: a taught rule, which
+    has only the needs declared with ``otherwise``.
     """
-    needs = (substrate or default_substrate()).goals
+    needs = [n for n in (substrate or default_substrate()).goals if goal or n.otherwise]
     static = [item for item in rule.body if _static(item)]
     result = []
     for item in rule.body:
@@ -102,7 +105,7 @@ def _offer(need: GoalNeed, fluent: Fn, static: list[BodyItem]) -> list[str]:
     wanted = {name for term in about for name in variables(term)}
     body = _binding(static, wanted)
     if not wanted <= set(variables(Rule(None, tuple(body)))):
-        return []
+        return [f"{need.otherwise}."] if need.otherwise else []
     return [str(Rule(Lit(Fn(need.needs, about)), tuple(body)))]
 
 
@@ -132,6 +135,7 @@ def compose(translations: list[Translation], substrate: Substrate | None = None)
                 parts.check.append(str(_goal_rule(rule)))
                 parts.base.extend(goal_topics(rule, substrate))
             elif "T" in variables(rule):
+                parts.base.extend(goal_topics(rule, substrate, goal=False))
                 timed = substitute(rule, {"T": STEP})
                 (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))
             else:

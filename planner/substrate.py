@@ -56,6 +56,8 @@ class GoalNeed:
     ``needs`` alone is the fact ``needs.``; with ``about`` (N, …), the rule
     ``needs(A, …) :- …`` where A is the fluent's Nth argument and the body what the goal
     says of them. ``final``: only for a goal fluent at the last time step.
+    ``otherwise``: the fact offered when the rule does not bind those arguments; with
+    it, the need holds for taught rules that read the fluent too, not only for goals.
     """
 
     fluent: str
@@ -63,6 +65,7 @@ class GoalNeed:
     needs: str
     about: tuple[int, ...] = ()
     final: bool = False
+    otherwise: str = ""
 
 
 @dataclass(frozen=True)
@@ -274,8 +277,8 @@ class _Reader:
         found = []
         arities = {f.name: f.arity for f in fluents}
         for name, at, spec in self.entries(value, line, "goals"):
-            spec = self.mapping(spec, at, f"goal {name!r}", ("needs", "about", "final"),
-                                ("needs",))
+            spec = self.mapping(spec, at, f"goal {name!r}",
+                                ("needs", "about", "final", "otherwise"), ("needs",))
             if name not in arities:
                 raise self.fail(at, f"{name!r} is no fluent of this substrate")
             about = self.positions(spec.get("about", ()), spec.line_of("about"))
@@ -287,7 +290,9 @@ class _Reader:
                 raise self.fail(spec.line_of("final"), "'final' is true or false")
             found.append(GoalNeed(name, arities[name],
                                   self.word(spec["needs"], spec.line_of("needs"), "'needs'"),
-                                  about, final))
+                                  about, final, self.word(spec.get("otherwise", "-"),
+                                                          spec.line_of("otherwise"),
+                                                          "'otherwise'").strip("-")))
         return tuple(found)
 
     def positions(self, value: Any, line: int) -> tuple[int, ...]:

@@ -39,7 +39,7 @@ def test_two_beers_in_one_trip(transformer):
     result = plan(transformer, world, "Fetch two beers from the dining room.")
     actions = [s.action for s in result.steps]
     assert isinstance(result, Plan)
-    assert actions.count("goto(dining_room)") == 1  # one trip: both cans at once
+    assert actions.count("goto(table1)") == 1  # one trip: both cans at once
     assert room_of(result.final_state, "beer1") == room_of(result.final_state, "beer2") \
         == "living_room"
 
@@ -57,7 +57,7 @@ def test_one_hand_means_two_trips(transformer, tmp_path):
     (tmp_path / "world.yaml").write_text(text, encoding="utf-8")
     result = plan(transformer, load_world(tmp_path), "Fetch two beers from the dining room.")
     actions = [s.action for s in result.steps]
-    assert isinstance(result, Plan) and actions.count("goto(dining_room)") == 2
+    assert isinstance(result, Plan) and actions.count("goto(table1)") == 2
 
 
 def test_a_closed_door_is_opened_on_the_way(transformer):
@@ -83,7 +83,7 @@ def test_plan_cli_json_and_exit_codes(capsys):
     data = json.loads(capsys.readouterr().out)
     assert exited.value.code == 0
     assert data["schema"] == 1 and data["status"] == "plan" and data["length"] == 6
-    assert data["steps"][0] == {"t": 1, "action": "goto(dining_room)"}
+    assert data["steps"][0] == {"t": 1, "action": "goto(table1)"}
     with pytest.raises(SystemExit) as exited:
         main(["plan", "--world", str(EXAMPLE), "--max-steps", "4", "Bring me the fridge."])
     out = capsys.readouterr().out

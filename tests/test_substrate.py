@@ -96,10 +96,11 @@ def test_a_goal_need_must_name_a_declared_fluent(tmp_path):
 def test_the_household_declares_what_plans_show_and_what_goals_need():
     household = default_substrate()
     assert [f.name for f in household.shown] == ["at", "on", "in", "holding", "with", "open",
-                                                 "pushed"]
+                                                 "pushed", "looked", "seen"]
     assert {(g.fluent, g.needs) for g in household.goals} == {
-        ("told", "topic"), ("samelocation", "recipient"), ("answered", "asked"),
-        ("accompanied", "led")}
+        ("told", "topic"), ("with", "recipient"), ("delivered", "recipient"),
+        ("samelocation", "paired"), ("seen", "looking"), ("looked", "looking"),
+        ("answered", "asked"), ("accompanied", "led")}
     assert household.relaxed is not None and household.relaxed.name == "household_relaxed.lp"
 
 

@@ -4,12 +4,12 @@
 cases:
   - sentence: Bring me the sprite from the side table
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), sprite(X), side_table(Y), holds(samelocation(X,Y),0).
+      goal :- holds(with(X,user),lasttime), sprite(X), side_table(Y), holds(samelocation(X,Y),0).
       :- not goal.
 
   - sentence: Give to Skyler at the dining table the crackers from the side table
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), skyler(X), dining_table(Z), holds(samelocation(X,Z),0), crackers(Y), side_table(U), holds(samelocation(Y,U),0).
+      goal :- holds(delivered(X,Y),lasttime), skyler(Y), dining_table(Z), crackers(X), side_table(U), holds(samelocation(Y,Z),0), holds(samelocation(X,U),0).
       :- not goal.
 
   - sentence: Pick up the noodles from the cupboard and put it on the dining table
@@ -19,7 +19,7 @@ cases:
 
   - sentence: Navigate to the cupboard, locate the pringles, and deliver it to me
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), cupboard(X), pringles(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(delivered(Y,user),lasttime), cupboard(X), pringles(Y).
       :- not goal.
 
   - sentence: Tell me the name of the person at the exit
@@ -34,29 +34,29 @@ cases:
 
   - sentence: Find the grape juice in the kitchen
     asp: |
-      goal :- holds(samelocation(agent,X),T), grape_juice(X), kitchen(Y), holds(samelocation(X,Y),0).
+      goal :- holds(seen(X),lasttime), grape_juice(X), kitchen(Y), holds(samelocation(X,Y),0).
       :- not goal.
 
   - sentence: Look for a person in the bedroom and say the time
     note: told to the one found before (the lexicon default [previous, me])
     asp: |
-      goal :- holds(samelocation(agent,X),T), person(X), bedroom(Y), holds(samelocation(X,Y),0), holds(told(X,time),lasttime).
+      goal :- holds(seen(X),lasttime), holds(told(X,time),lasttime), person(X), bedroom(Y), holds(samelocation(X,Y),0).
       :- not goal.
 
   - sentence: Locate a person in the kitchen and tell your team's country
     asp: |
-      goal :- holds(samelocation(agent,X),T), person(X), kitchen(Y), holds(samelocation(X,Y),0), holds(told(X,country(team)),lasttime).
+      goal :- holds(seen(X),lasttime), holds(told(X,country(team)),lasttime), person(X), kitchen(Y), holds(samelocation(X,Y),0).
       :- not goal.
 
   - sentence: Navigate to the corridor, locate Robin, and answer a question
     note: the question is asked by the person; it is a term, not a thing in the world
     asp: |
-      goal :- holds(samelocation(agent,X),T1), corridor(X), holds(samelocation(agent,Y),T2), robin(Y), holds(answered(question,Y),lasttime).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(answered(question,Y),lasttime), corridor(X), robin(Y).
       :- not goal.
 
   - sentence: Grasp the cereal from the dining table and deliver it to Mary at the bed
     asp: |
-      goal :- holds(holding(X),T), cereal(X), dining_table(Z), holds(samelocation(X,Z),0), holds(samelocation(Y,X),lasttime), holds(handempty,lasttime), mary(Y), bed(U), holds(samelocation(Y,U),0).
+      goal :- holds(holding(X),T1), holds(delivered(X,Y),lasttime), cereal(X), dining_table(Z), holds(samelocation(X,Z),0), mary(Y), bed(U), holds(samelocation(Y,U),0).
       :- not goal.
 
   - sentence: Say what day is tomorrow
@@ -81,24 +81,24 @@ cases:
 
   - sentence: Robot please bring me the coke
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), coke(X).
+      goal :- holds(with(X,user),lasttime), coke(X).
       :- not goal.
 
   - sentence: Find the drinks in the corridor
     note: a category, in the plural
     asp: |
-      goal :- holds(samelocation(agent,X),T), drink(X), corridor(Y), holds(samelocation(X,Y),0).
+      goal :- holds(seen(X),lasttime), drink(X), corridor(Y), holds(samelocation(X,Y),0).
       :- not goal.
 
   - sentence: Take the fruits from the side table and bring it to Francis which is in the bedroom
     note: a relative clause says where Francis is now
     asp: |
-      goal :- holds(holding(X),T), fruit(X), side_table(Y), holds(samelocation(X,Y),0), holds(samelocation(Z,X),lasttime), holds(handempty,lasttime), francis(Z), bedroom(U), holds(samelocation(Z,U),0).
+      goal :- holds(holding(X),T1), holds(delivered(X,Y),lasttime), fruit(X), side_table(Z), holds(samelocation(X,Z),0), francis(Y), bedroom(U), holds(samelocation(Y,U),0).
       :- not goal.
 
   - sentence: Carry the coke to the kitchen
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), kitchen(X), coke(Y).
+      goal :- holds(delivered(X,Y),lasttime), coke(X), kitchen(Y).
       :- not goal.
 
   - sentence: Reach the kitchen and speak the time
@@ -123,13 +123,13 @@ cases:
   - sentence: Look for a person and say your name
     note: your name is the robot's name
     asp: |
-      goal :- holds(samelocation(agent,X),T), person(X), holds(told(X,name(agent)),lasttime).
+      goal :- holds(seen(X),lasttime), holds(told(X,name(agent)),lasttime), person(X).
       :- not goal.
 
   - sentence: Navigate to the living room, find coke and say what time is it
     note: told to the coke, which planning refuses as a mismatch (a GPSR incongruent command)
     asp: |
-      goal :- holds(samelocation(agent,X),T1), living_room(X), holds(samelocation(agent,Y),T2), coke(Y), holds(told(Y,time),lasttime).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(told(Y,time),lasttime), living_room(X), coke(Y).
       :- not goal.
 
   - sentence: Look for a orange in the living room and follow her to the corridor

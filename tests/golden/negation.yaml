@@ -16,12 +16,12 @@ cases:
   - sentence: Do not find the book.
     note: find has no primitive action, so the goal state is forbidden at every time
     asp: |
-      :- holds(samelocation(agent,X),T), book(X).
+      :- holds(seen(X),T), book(X).
 
   - sentence: Bring me the book and do not open the door.
     note: the prohibition is about the door only; the book's rule does not restrict it
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X).
+      goal :- holds(with(X,user),lasttime), book(X).
       :- not goal.
       :- occurs(open(X),T), door(X).
 

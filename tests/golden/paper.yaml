@@ -9,7 +9,7 @@ cases:
   - sentence: Give Jim a red bottle.
     note: (b) a task → a goal over lasttime and the constraint that the goal is reached
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), jim(X), red(Y), bottle(Y).
+      goal :- holds(with(X,Y),lasttime), jim(Y), bottle(X), red(X).
       :- not goal.
 
   - sentence: An object will fall if it is on the sticking-out end of a board and there is nothing on the other end of the board.
@@ -44,5 +44,5 @@ cases:
       the two-beers case study: two distinct cans (X < Y breaks the symmetry), both
       with the speaker at the end; "from the dining room" says where they are now
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), can(X), can(Y), X < Y, dining_room(Z), holds(samelocation(X,Z),0), holds(samelocation(Y,Z),0).
+      goal :- holds(with(X,user),lasttime), holds(with(Y,user),lasttime), can(X), can(Y), dining_room(Z), holds(samelocation(X,Z),0), holds(samelocation(Y,Z),0), X < Y.
       :- not goal.

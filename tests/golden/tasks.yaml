@@ -4,33 +4,33 @@
 cases:
   - sentence: Bring me the book.
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X).
+      goal :- holds(with(X,user),lasttime), book(X).
       :- not goal.
 
   - sentence: Bring the book to Jim.
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), jim(X), book(Y).
+      goal :- holds(delivered(X,Y),lasttime), book(X), jim(Y).
       :- not goal.
 
   - sentence: Fetch the book.
     note: fetch defaults its recipient to the speaker
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X).
+      goal :- holds(with(X,user),lasttime), book(X).
       :- not goal.
 
   - sentence: Fetch a can for Jim.
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), jim(X), can(Y).
+      goal :- holds(with(X,Y),lasttime), can(X), jim(Y).
       :- not goal.
 
   - sentence: Deliver the cup to Lucy.
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), lucy(X), cup(Y).
+      goal :- holds(delivered(X,Y),lasttime), cup(X), lucy(Y).
       :- not goal.
 
   - sentence: Take the book to the kitchen.
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), kitchen(X), book(Y).
+      goal :- holds(delivered(X,Y),lasttime), book(X), kitchen(Y).
       :- not goal.
 
   - sentence: Take the book.
@@ -66,7 +66,7 @@ cases:
 
   - sentence: Move the can to the kitchen.
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), can(X), kitchen(Y).
+      goal :- holds(delivered(X,Y),lasttime), can(X), kitchen(Y).
       :- not goal.
 
   - sentence: Go to the kitchen.
@@ -96,13 +96,13 @@ cases:
 
   - sentence: Find the book.
     asp: |
-      goal :- holds(samelocation(agent,X),T), book(X).
+      goal :- holds(seen(X),lasttime), book(X).
       :- not goal.
 
   - sentence: Look for Jim in the kitchen.
     note: the phrase 'in the kitchen' is not in the frame, so it says where Jim is now
     asp: |
-      goal :- holds(samelocation(agent,X),T), jim(X), kitchen(Y), holds(samelocation(X,Y),0).
+      goal :- holds(seen(X),lasttime), jim(X), kitchen(Y), holds(samelocation(X,Y),0).
       :- not goal.
 
   - sentence: Tell me the time.
@@ -118,7 +118,7 @@ cases:
   - sentence: Bring me the book and give Jim a red bottle.
     note: related goals planned jointly
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X), holds(samelocation(Y,Z),lasttime), jim(Y), red(Z), bottle(Z).
+      goal :- holds(with(X,user),lasttime), holds(with(Y,Z),lasttime), book(X), jim(Z), bottle(Y), red(Y).
       :- not goal.
 
   - sentence: Pick up the book and put it on the table.
@@ -129,28 +129,28 @@ cases:
 
   - sentence: Go to the kitchen, find the cup, and bring it to me.
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), kitchen(X), cup(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(delivered(Y,user),lasttime), kitchen(X), cup(Y).
       :- not goal.
 
   - sentence: Bring me the book and the cup.
     note: coordinated objects, one goal each
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), book(X), cup(Y).
+      goal :- holds(with(X,user),lasttime), holds(with(Y,user),lasttime), book(X), cup(Y).
       :- not goal.
 
   - sentence: Find Jim and give him the book.
     asp: |
-      goal :- holds(samelocation(agent,X),T), holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), jim(X), book(Y).
+      goal :- holds(seen(X),lasttime), holds(with(Y,X),lasttime), jim(X), book(Y).
       :- not goal.
 
   - sentence: Bring three cups to Jim.
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(samelocation(X,Z),lasttime), holds(samelocation(X,U),lasttime), holds(handempty,lasttime), jim(X), cup(Y), cup(Z), cup(U), Y < Z, Z < U.
+      goal :- holds(delivered(X,Y),lasttime), holds(delivered(Z,Y),lasttime), holds(delivered(U,Y),lasttime), cup(X), cup(Z), cup(U), jim(Y), X < Z, Z < U.
       :- not goal.
 
   - sentence: Fetch 2 beers.
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), beer(X), beer(Y), X < Y.
+      goal :- holds(with(X,user),lasttime), holds(with(Y,user),lasttime), beer(X), beer(Y), X < Y.
       :- not goal.
 
   - sentence: Please open the door.
@@ -160,7 +160,7 @@ cases:
 
   - sentence: Could you please bring me the book?
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), book(X).
+      goal :- holds(with(X,user),lasttime), book(X).
       :- not goal.
 
   - sentence: Put the book on the table in the kitchen.
@@ -172,19 +172,19 @@ cases:
   - sentence: Find Lucy and give Jim the book and tell her the time.
     note: her agrees with Lucy (female in the lexicon), not with Jim
     asp: |
-      goal :- holds(samelocation(agent,X),T), holds(samelocation(Y,Z),lasttime), holds(handempty,lasttime), holds(told(X,time),lasttime), lucy(X), jim(Y), book(Z).
+      goal :- holds(seen(X),lasttime), holds(with(Y,Z),lasttime), holds(told(X,time),lasttime), lucy(X), jim(Z), book(Y).
       :- not goal.
 
   - sentence: Fetch two cans and put them on the table.
     note: them is both cans
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), holds(on(X,Z),lasttime), holds(on(Y,Z),lasttime), can(X), can(Y), X < Y, table(Z).
+      goal :- holds(with(X,user),lasttime), holds(with(Y,user),lasttime), holds(on(X,Z),lasttime), holds(on(Y,Z),lasttime), can(X), can(Y), table(Z), X < Y.
       :- not goal.
 
   - sentence: Bring me the red can and the can.
     note: a conjunct is not the antecedent of its sibling, so two cans are meant
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(samelocation(user,Y),lasttime), holds(handempty,lasttime), red(X), can(X), can(Y).
+      goal :- holds(with(X,user),lasttime), holds(with(Y,user),lasttime), can(X), red(X), can(Y).
       :- not goal.
 
   - sentence: Put the book in the box on the table.
@@ -201,5 +201,25 @@ cases:
   - sentence: Give Jim a beer and bring me a beer.
     note: two indefinites of one sort in a command are two things
     asp: |
-      goal :- holds(samelocation(X,Y),lasttime), holds(handempty,lasttime), holds(samelocation(user,Z),lasttime), jim(X), beer(Y), beer(Z), Z != Y.
+      goal :- holds(with(X,Y),lasttime), holds(with(Z,user),lasttime), jim(Y), beer(X), beer(Z), Z != X.
+      :- not goal.
+
+  - sentence: Give Jim the can.
+    note: a delivery to a person ends with the thing in their hands (the grid of places)
+    asp: |
+      goal :- holds(with(X,Y),lasttime), jim(Y), can(X).
+      :- not goal.
+
+  - sentence: Bring the can to the table.
+    note: >
+      "to" may name a person, a piece of furniture or a room: delivered/2 of the substrate
+      is in the person's hands, on or in the furniture, or left in the room
+    asp: |
+      goal :- holds(delivered(X,Y),lasttime), can(X), table(Y).
+      :- not goal.
+
+  - sentence: Find the cup in the kitchen.
+    note: finding is seeing (the robot looks at a place or searches a room first)
+    asp: |
+      goal :- holds(seen(X),lasttime), cup(X), kitchen(Y), holds(samelocation(X,Y),0).
       :- not goal.

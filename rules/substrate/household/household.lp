@@ -67,6 +67,8 @@ holds(samelocation(X,Y),t) :- paired(X,Y), spot(X,S,t), spot(Y,S,t).
 holds(samelocation(X,R),t) :- paired(X,R), room(R), place_of(X,R,t).
 holds(samelocation(agent,R),t) :- room(R), place_of(agent,R,t).
 holds(samelocation(X,Y),t) :- t = 0, spot(X,S,t), spot(Y,S,t), X != Y.
+holds(samelocation(X,Y),t) :- together, spot(X,S,t), spot(Y,S,t), X != Y.
+holds(samelocation(X,R),t) :- together, room(R), place_of(X,R,t), X != R.
 holds(samelocation(X,R),t) :- t = 0, room(R), place_of(X,R,t), X != R.
 holds(samelocation(R,X),t) :- t = 0, room(R), place_of(X,R,t), X != R.
 % delivered(O,X): O in the hands of person X, on or in the furniture X, or left in room X.

@@ -21,6 +21,7 @@ rplace(F,R) :- located(F,R).
 rplace(R,R) :- room(R).
 reach(samelocation(agent,Y)) :- rplace(agent,R), rplace(Y,R), Y != agent.
 reach(samelocation(X,Y)) :- paired(X,Y), rplace(X,R), rplace(Y,R).
+reach(samelocation(X,Y)) :- together, rplace(X,R), rplace(Y,R).
 reach(handempty).
 reach(closed(D)) :- door(D).
 

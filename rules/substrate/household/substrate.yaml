@@ -9,7 +9,9 @@
 #   goals:     what a goal fluent needs the substrate to offer, as a guard atom of its
 #              actions: {needs: NAME} is the fact NAME; with about: N, the rule
 #              NAME(Nth argument) :- what the goal says of it (about: [N, M]: of two
-#              arguments); final: only for a goal at the last time step.
+#              arguments); final: only for a goal at the last time step; otherwise:
+#              the fact offered when the rule does not name those arguments (then
+#              taught rules that read the fluent need it too).
 #   explanations: why a task is provably impossible, in words:
 #     too_large:   a thing of the kind the task names that the fluent never reaches,
 #                  lacking the allowed sort; {thing} (its own sort: none of generic)
@@ -58,7 +60,9 @@ goals:
   told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
   with: {needs: recipient, about: 2, final: true}       # "Give Jim the can": to Jim, no one else
   delivered: {needs: recipient, about: 2, final: true}
-  samelocation: {needs: paired, about: [1, 2]}          # grounded only for the pairs named
+  # samelocation is grounded only for the pairs a goal or a taught rule names (every
+  # pair when a rule reads it of things it does not name: together)
+  samelocation: {needs: paired, about: [1, 2], otherwise: together}
   seen: {needs: looking}                   # look(X) only when a task needs something seen
   looked: {needs: looking}
   answered: {needs: asked}                 # answer(P) only when a question is asked
