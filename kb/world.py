@@ -119,8 +119,9 @@ class World:
     def relocated(self, thing: str, place: str) -> World:
         """This world with `thing` at `place` at time 0: on/in furniture, or at a room.
 
-        A person stands at the place (a room, a beacon, a piece of furniture). What a command says ("the sprite from the side
-        table") overrides where the world file put things.
+        A person stands at the place (a room, a beacon, a piece of furniture). What a
+        command says ("the sprite from the side table") overrides where the world file
+        put things.
         """
         relation, target = self.placement(thing, place)
         def placing(fact: Predicate) -> bool:

@@ -142,7 +142,7 @@ def test_golden_file_may_bring_its_own_rules(tmp_path, capsys):
         cases:
           - sentence: Bring me the mop.
             asp: |
-              goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), mop(X).
+              goal :- holds(with(X,user),lasttime), mop(X).
               :- not goal.
         """), encoding="utf-8")
     code, out, _ = run(capsys, "test", str(suite))

@@ -107,7 +107,7 @@ def test_a_commands_place_overrides_the_world_and_is_said(transformer):
     outcome = request(transformer, "Bring me the sprite from the side table", world=ARENA)
     assert isinstance(outcome, Plan)
     assert outcome.assumed == ("taking it, as you said, that the sprite is on the side table",)
-    assert outcome.steps[0].action == "goto(bedroom)"  # where the side table is
+    assert outcome.steps[0].action == "goto(side_table)"  # where the sprite is, as said
 
 
 @pytest.mark.parametrize(("task", "message"), [

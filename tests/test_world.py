@@ -46,7 +46,8 @@ def test_a_world_file_or_its_folder(tmp_path):
 
 
 @pytest.mark.parametrize(("change", "expected"), [
-    (("robot: {at: living_room}", "robot: {at: attic}"), "world.yaml:5: unknown room or furniture 'attic'"),
+    (("robot: {at: living_room}", "robot: {at: attic}"),
+     "world.yaml:5: unknown room or furniture 'attic'"),
     (("{id: cup1, sort: cup, color: red, on: table1}",
       "{id: cup1, sort: cup, on: table1, at: kitchen}"), "world.yaml:10: object 'cup1' must be in "
      "exactly one place"),

@@ -24,6 +24,7 @@ stand(S)      :- spot_of(_,S).
 % looking/0: the task needs something seen or looked at (a guard of look/1)
 looking :- topic(how_many(_,_,_)).
 looking :- about_person(_,_).
+looking :- sought(_).                  % sought/1: what a task finds (from its goal)
 about_person(name(Q),Q)    :- topic(name(Q)), person(Q).
 about_person(gesture(Q),Q) :- topic(gesture(Q)), person(Q).
 about_person(pose(Q),Q)    :- topic(pose(Q)), person(Q).
@@ -119,6 +120,12 @@ holds(closed(D),t) :- door(D), not holds(open(D),t).
 :- occurs(tell(P,C),t), not holds(samelocation(agent,P),t-1).
 :- occurs(tell(P,how_many(S,R,F)),t), not holds(looked(F),t-1).
 :- occurs(tell(P,C),t), about_person(C,Q), not holds(seen(Q),t-1).
+% what a task finds is found before anything is done with it ("find Mary and tell her …")
+:- occurs(tell(P,_),t), sought(P), not holds(seen(P),t-1).
+:- occurs(answer(P),t), sought(P), not holds(seen(P),t-1).
+:- occurs(accompany(P,_),t), sought(P), not holds(seen(P),t-1).
+:- occurs(pick_up(O),t), sought(O), not holds(seen(O),t-1).
+:- occurs(hand_over(_,P),t), sought(P), not holds(seen(P),t-1).
 :- occurs(answer(P),t), not holds(samelocation(agent,P),t-1).
 :- occurs(accompany(P,R),t), not holds(samelocation(agent,P),t-1).
 :- occurs(accompany(P,R),t), holds(at(P,R),t-1).

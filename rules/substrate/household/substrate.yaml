@@ -63,7 +63,7 @@ goals:
   # samelocation is grounded only for the pairs a goal or a taught rule names (every
   # pair when a rule reads it of things it does not name: together)
   samelocation: {needs: paired, about: [1, 2], otherwise: together}
-  seen: {needs: looking}                   # look(X) only when a task needs something seen
+  seen: {needs: sought, about: 1}          # look(X) only when a task finds something
   looked: {needs: looking}
   answered: {needs: asked}                 # answer(P) only when a question is asked
   accompanied: {needs: led}                # only guiding and following tasks move people
