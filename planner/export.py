@@ -84,7 +84,7 @@ def export(world: World, knowledge: Sequence[tuple[str, Translation]], origin: s
 def _undefined(text: str) -> list[tuple[str, int]]:
     """Predicates used in bodies that no rule defines (clingo would say so on stderr)."""
     found: set[tuple[str, int]] = set()
-    solver = Solver(warnings=True)
+    solver = Solver(warnings=True, message_limit=10_000)  # every undefined input, however many
     solver.add("base", [], text)
     solver.ground([("base", [])])
     for message in solver.messages:
