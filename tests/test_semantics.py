@@ -64,16 +64,17 @@ def test_the_papers_printed_rule_is_refused_by_clingo():
 
 
 def test_give_jim_a_red_bottle_is_reached_only_in_the_right_final_state(asp):
-    goal = asp("Give Jim a red bottle.") + "\njim(j). red(b). bottle(b). holds(handempty,lasttime)."
-    _check(goal + "holds(samelocation(j,b),lasttime).", Exact(1), Contains("goal"))
+    goal = asp("Give Jim a red bottle.") + "\njim(j). red(b). bottle(b)."
+    _check(goal + "holds(with(b,j),lasttime).", Exact(1), Contains("goal"))  # in his hands
+    _check(goal + "holds(samelocation(j,b),lasttime).", Exact(0), Contains("goal"))
     _check(goal, Exact(0), Contains("goal"))
 
 
 def test_two_cans_need_two_distinct_cans_in_the_dining_room(asp):
     goal = asp("Fetch two cans from the dining room.") + """
-        dining_room(d). can(c1). can(c2). holds(handempty,lasttime).
-        holds(samelocation(c1,d),0). holds(samelocation(user,c1),lasttime).
-        holds(samelocation(user,c2),lasttime).
+        dining_room(d). can(c1). can(c2).
+        holds(samelocation(c1,d),0). holds(with(c1,user),lasttime).
+        holds(with(c2,user),lasttime).
     """
     _check(goal, Exact(0), Contains("goal"))  # c2 was not in the dining room
     _check(goal + "holds(samelocation(c2,d),0).", Exact(1), Contains("goal"))
