@@ -53,16 +53,19 @@ class Action:
 class GoalNeed:
     """What a goal fluent needs the substrate to offer: a guard atom of its actions.
 
-    ``needs`` alone is the fact ``needs.``; with ``about`` N, the rule
-    ``needs(A) :- …`` where A is the fluent's Nth argument and the body what the goal
-    says of it. ``final``: only for a goal fluent at the last time step.
+    ``needs`` alone is the fact ``needs.``; with ``about`` (N, …), the rule
+    ``needs(A, …) :- …`` where A is the fluent's Nth argument and the body what the goal
+    says of them. ``final``: only for a goal fluent at the last time step.
+    ``otherwise``: the fact offered when the rule does not bind those arguments; with
+    it, the need holds for taught rules that read the fluent too, not only for goals.
     """
 
     fluent: str
     arity: int
     needs: str
-    about: int = 0
+    about: tuple[int, ...] = ()
     final: bool = False
+    otherwise: str = ""
 
 
 @dataclass(frozen=True)
@@ -274,12 +277,12 @@ class _Reader:
         found = []
         arities = {f.name: f.arity for f in fluents}
         for name, at, spec in self.entries(value, line, "goals"):
-            spec = self.mapping(spec, at, f"goal {name!r}", ("needs", "about", "final"),
-                                ("needs",))
+            spec = self.mapping(spec, at, f"goal {name!r}",
+                                ("needs", "about", "final", "otherwise"), ("needs",))
             if name not in arities:
                 raise self.fail(at, f"{name!r} is no fluent of this substrate")
-            about = self.number(spec.get("about", 0), spec.line_of("about"), "'about'")
-            if about > arities[name]:
+            about = self.positions(spec.get("about", ()), spec.line_of("about"))
+            if any(n > arities[name] for n in about):
                 raise self.fail(spec.line_of("about"), f"{name!r} has {arities[name]} "
                                 "arguments")
             final = spec.get("final", False)
@@ -287,8 +290,18 @@ class _Reader:
                 raise self.fail(spec.line_of("final"), "'final' is true or false")
             found.append(GoalNeed(name, arities[name],
                                   self.word(spec["needs"], spec.line_of("needs"), "'needs'"),
-                                  about, final))
+                                  about, final, self.word(spec.get("otherwise", "-"),
+                                                          spec.line_of("otherwise"),
+                                                          "'otherwise'").strip("-")))
         return tuple(found)
+
+    def positions(self, value: Any, line: int) -> tuple[int, ...]:
+        """``about``: one argument position (1-based) or a list of them."""
+        listed = value if isinstance(value, (list, tuple)) else [value]
+        found = tuple(self.number(v, line, "'about'") for v in listed)
+        if 0 in found:
+            raise self.fail(line, "'about' counts arguments from 1")
+        return found
 
     def too_large(self, value: Any, line: int) -> TooLarge | None:
         if value is None:
