@@ -95,6 +95,10 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
+    bench.add_argument("--failures", type=int, default=5, metavar="N",
+                       help="gpsr-plan: list the first N wrong plans per intent (default 5)")
+    bench.add_argument("--per-seed", type=int, metavar="N",
+                       help="gpsr-plan: commands per seed and grammar (default 100)")
     _add_rules_option(bench)
     return parser
 

@@ -4,6 +4,8 @@
   warm, over the golden corpus and generated GPSR commands;
 - ``gpsr``: the share of 500 GPSR Category I commands (100 each over 5 seeds) that
   parse and transform into a goal program, with the failures listed;
+- ``gpsr-plan``: Category I, II and III commands planned on two arena layouts and judged
+  by what they ask, per intent (``gpsr_plan.py``, ``gpsr_judge.py``);
 - ``cli``: wall time of a whole ``kejia transform "…"`` process;
 - ``session``: feedback as the user types, and a sentence taught into the KB
   (``bench_session.py``).
@@ -27,8 +29,8 @@ from kejia.transform.ruleset import load_rules
 
 GPSR_SEEDS = (1, 2, 3, 4, 5)
 GPSR_PER_SEED = 100
-TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05, "gpsr-plan": 0.9,
-           "gpsr-dialogue": 0.9}
+TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05, "gpsr-dialogue": 0.9}
+# gpsr-plan's targets (per grammar, and the planning time) are in gpsr_plan.TARGETS.
 
 
 def find_gpsr(explicit: Path | None) -> Path | None:
@@ -169,13 +171,10 @@ def run(arguments: argparse.Namespace) -> int:
     if arguments.what == "gpsr-plan":
         from kejia.workbench.bench import gpsr_plan
 
-        result = gpsr_plan.run(_need(folder), transformer, GPSR_SEEDS, GPSR_PER_SEED)
-        ok = result["share"] >= TARGETS["gpsr-plan"]
-        lines = [f"GPSR Category I manipulation: {result['right']} of {result['manipulation']} "
-                 f"commands ({result['share']:.1%}) planned with the object where the command "
-                 f"says (of {result['generated']} generated); target {TARGETS['gpsr-plan']:.0%}"]
-        lines += [f"  FAIL {f['command']}: {f['problem']}" for f in result["failures"]]
-        return _report(arguments, result, "\n".join(lines), ok)
+        result = gpsr_plan.run(_need(folder), transformer, GPSR_SEEDS,
+                               arguments.per_seed or GPSR_PER_SEED)
+        return _report(arguments, result, gpsr_plan.report(result, arguments.failures),
+                       gpsr_plan.target_met(result))
     if arguments.what == "gpsr-dialogue":
         from kejia.workbench.bench import gpsr_plan
 
