@@ -108,7 +108,9 @@ def _things(item: dict[str, Any], layout: Layout, clause: str) -> tuple[str, ...
             return layout.members(entry["value"])
     if re.search(r"\bobject\b", clause):  # "the left most object", "the object above …"
         return tuple(sorted(layout.categories))
-    return ()
+    # Category III names some objects in its rules, not by wildcard ("the bowl").
+    return tuple(o for o in sorted(layout.categories)
+                 if re.search(rf"\b{o.replace('_', ' ')}\b", clause))
 
 
 def _person(item: dict[str, Any], clause: str) -> str | None:
@@ -209,7 +211,7 @@ def _speech(item: dict[str, Any], clause: str, person: str | None, before: list[
             ) -> Task:
     """Answering or telling someone: named at a beacon, or the person just found."""
     intent = ANSWER if clause.startswith("answer") else SAY
-    if " to " in clause and person:  # "answer a question to Mary at the desk"
+    if " to " in clause:  # "answer a question to Mary at the desk / to the person … in R"
         return Task(intent, person=person, place=_value(item, "beacon"),
                     room=_value(item, "room") if " in the " in clause else None)
     found = next((t for t in reversed(before) if t.intent in (FIND_PERSON, MEET)), None)

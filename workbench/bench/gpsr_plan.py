@@ -56,7 +56,8 @@ def layout_of(world: World) -> judging.Layout:
 
 
 def _said(outcome: Any) -> str:
-    return str(getattr(outcome, "said", "") or getattr(outcome, "reason", "")).splitlines()[0]
+    text = str(getattr(outcome, "said", "") or getattr(outcome, "reason", ""))
+    return text.splitlines()[0] if text else ""
 
 
 def _not_planned(wanted: str, status: str, said: str) -> str:
