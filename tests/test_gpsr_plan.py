@@ -80,6 +80,16 @@ def test_a_delivery_to_a_named_person_wants_that_person(layout):
                          layout) is None
 
 
+def test_a_delivery_to_a_described_person_wants_anyone_but_the_user(layout):
+    command = item("Take the apple from the desk and deliver it to the person waving in the "
+                   "kitchen", wildcard("object", "apple"), wildcard("placement", "desk", 1),
+                   wildcard("room", "kitchen"), grammar="category2")
+    task = one(command, layout)
+    assert (task.intent, task.person) == (judging.TO_PERSON, None)
+    assert judging.judge(task, plan([], ["holds(with(apple,user))"]), layout) is not None
+    assert judging.judge(task, plan([], ["holds(with(apple,someone_1))"]), layout) is None
+
+
 def test_a_placement_must_end_on_the_named_furniture(layout):
     command = item("Take the coke and place it on the end table", wildcard("object", "coke"),
                    wildcard("placement", "end table", 2))

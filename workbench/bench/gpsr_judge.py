@@ -310,11 +310,17 @@ def _where(thing: str, final: frozenset[str]) -> str:
 
 def _delivered(task: Task, plan: PlanView, layout: Layout) -> str | None:
     things = task.things or tuple(layout.categories)
-    if any(f"holds(with({t},{task.person}))" in plan.final for t in things):
-        return None
+    # A person described, not named ("the person waving in the kitchen"): anyone but the user.
+    people = {task.person} if task.person else None
+    for fact in plan.final:
+        match = re.fullmatch(r"holds\(with\((\w+),(\w+)\)\)", fact)
+        if match and match.group(1) in things and (
+                match.group(2) in people if people else match.group(2) != "user"):
+            return None
     shown = things[0] if len(things) == 1 else "no fitting thing"
     ends = f"{shown} ends {_where(shown, plan.final)}" if len(things) == 1 else shown
-    return f"{ends}, not in {task.person}'s hands (with({shown},{task.person}))"
+    whom = task.person or "the person"
+    return f"{ends}, not in {whom}'s hands (with({shown},{task.person or 'P'}))"
 
 
 def _placed(task: Task, plan: PlanView, layout: Layout) -> str | None:
