@@ -137,6 +137,15 @@ def test_answering_someone_at_a_beacon_means_going_there_first(layout):
     assert judging.judge(task, silent, layout) == "no answer(patricia, …) step"
 
 
+def test_going_where_the_robot_already_is_needs_no_step(layout):
+    task = one(item("Go to the corridor", wildcard("room", "corridor", 1),
+                    grammar="category3"), layout)
+    there = judging.PlanView.of([], [], ["holds(at(agent,corridor))"])
+    assert judging.judge(task, there, layout) is None
+    elsewhere = judging.PlanView.of([], [], ["holds(at(agent,kitchen))"])
+    assert judging.judge(task, elsewhere, layout) == "no goto(corridor)"
+
+
 def test_finding_a_category_is_any_member_seen_in_the_room(layout):
     hidden = wildcard("object", "sprite", category="drinks", obfuscated=True)
     command = item("Look for the drinks in the kitchen", hidden, wildcard("room", "kitchen"))

@@ -385,13 +385,26 @@ def _spoke(task: Task, plan: PlanView, layout: Layout) -> str | None:
     if task.place and not (f"holds(at(agent,{task.place}))" in state or any(
             a and a[0] == task.place for i, a in plan.steps("goto") if i < index)):
         return f"speaks without going to {task.place} first"
-    if task.room and not (_looks_at(plan, layout, None, task.room, index) or any(
+    if task.room and not (_agent_at(state, layout, None, task.room)
+                          or _looks_at(plan, layout, None, task.room, index) or any(
             a and layout.in_room(a[0], task.room) for i, a in plan.steps("goto") if i < index)):
         return f"speaks without going to the {task.room} first"
     return None
 
 
+def _agent_at(state: frozenset[str], layout: Layout, place: str | None, room: str | None
+              ) -> bool:
+    """Whether the robot is at `place`, or in `room` (at it or at a place in it)."""
+    for fact in state:
+        match = re.fullmatch(r"holds\(at\(agent,(\w+)\)\)", fact)
+        if match and (match.group(1) == place or (room and layout.in_room(match.group(1), room))):
+            return True
+    return False
+
+
 def _went(task: Task, plan: PlanView, layout: Layout) -> str | None:
+    if _agent_at(plan.before[0] if plan.before else plan.final, layout, task.place, task.room):
+        return None  # already there: nothing to do
     for _, arguments in plan.steps("goto"):
         if arguments and (arguments[0] == task.place
                           or (task.room and layout.in_room(arguments[0], task.room))):
