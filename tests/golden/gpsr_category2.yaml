@@ -3,9 +3,8 @@
 cases:
   - sentence: Meet Alex at the sink and take him to the entrance
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(samelocation(Y,X),lasttime), holds(handempty,lasttime), alex(X), sink(Z), holds(samelocation(X,Z),0), entrance(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(delivered(X,Y),lasttime), alex(X), sink(Z), holds(samelocation(X,Z),0), entrance(Y).
       :- not goal.
-
   - sentence: Go to the exit, meet Francis, and follow him
     asp: |
       goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(samelocation(agent,Y),T3), exit(X), francis(Y).
@@ -28,29 +27,24 @@ cases:
 
   - sentence: Find a person waving
     asp: |
-      goal :- holds(samelocation(agent,X),T1), person(X), waving(X).
+      goal :- holds(seen(X),lasttime), person(X), waving(X).
       :- not goal.
-
   - sentence: Find the waving person in the kitchen
     asp: |
-      goal :- holds(samelocation(agent,X),T1), person(X), waving(X), kitchen(Y), holds(samelocation(X,Y),0).
+      goal :- holds(seen(X),lasttime), person(X), waving(X), kitchen(Y), holds(samelocation(X,Y),0).
       :- not goal.
-
   - sentence: Locate a person sitting
     asp: |
-      goal :- holds(samelocation(agent,X),T1), person(X), sitting(X).
+      goal :- holds(seen(X),lasttime), person(X), sitting(X).
       :- not goal.
-
   - sentence: Find a woman
     asp: |
-      goal :- holds(samelocation(agent,X),T1), female(X).
+      goal :- holds(seen(X),lasttime), female(X).
       :- not goal.
-
   - sentence: Find a male person
     asp: |
-      goal :- holds(samelocation(agent,X),T1), person(X), male(X).
+      goal :- holds(seen(X),lasttime), person(X), male(X).
       :- not goal.
-
   - sentence: Say the time to the person pointing to the right in the kitchen
     asp: |
       goal :- holds(told(X,time),lasttime), person(X), pointing_right(X), kitchen(Y), holds(samelocation(X,Y),0).
@@ -83,9 +77,8 @@ cases:
 
   - sentence: Bring me the left most object from the dining table
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), left_most(X), dining_table(Y), holds(samelocation(X,Y),0).
+      goal :- holds(with(X,user),lasttime), left_most(X), dining_table(Y), holds(samelocation(X,Y),0).
       :- not goal.
-
   - sentence: Pour some cereals into the bowl
     asp: |
       goal :- holds(in(X,Y),lasttime), cereal(X), bowl(Y).
@@ -93,9 +86,8 @@ cases:
 
   - sentence: Bring me the object behind the dish from the storage table
     asp: |
-      goal :- holds(samelocation(user,X),lasttime), holds(handempty,lasttime), dish(Y), storage_table(Z), holds(behind(X,Y),0), holds(samelocation(Y,Z),0).
+      goal :- holds(with(X,user),lasttime), dish(Y), storage_table(Z), holds(behind(X,Y),0), holds(samelocation(Y,Z),0).
       :- not goal.
-
   - sentence: Follow Alex and guide him back
     error: "'back' to where? No place was said for 'Alex'"
 
