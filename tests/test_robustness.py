@@ -42,6 +42,7 @@ def _mutate(rng: random.Random, text: str) -> str:
     return "".join(chars)
 
 
+@pytest.mark.slow  # hundreds of mutated sentences per seed
 @pytest.mark.parametrize("seed", range(4))
 def test_mutated_sentences_give_asp_or_a_kejia_error(transformer, seed):
     rng = random.Random(seed)

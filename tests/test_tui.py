@@ -390,6 +390,7 @@ def test_tab_with_nothing_to_complete_keeps_typing_in_the_prompt(sessions):
     run(app, body)
 
 
+@pytest.mark.slow  # a plan, a teaching turn and a re-read on screen
 def test_the_plan_pane_says_when_the_knowledge_changed_since(sessions):
     app = app_on(sessions())
 
@@ -463,6 +464,7 @@ def test_f1_lists_every_binding(sessions, tmp_path):
 
 
 # --- snapshots ---------------------------------------------------------------------------------
+@pytest.mark.slow  # SVG snapshot: a whole screen exported
 def test_snapshot_a_fresh_kb(sessions, tmp_path):
     app = app_on(sessions())
 
@@ -473,6 +475,7 @@ def test_snapshot_a_fresh_kb(sessions, tmp_path):
     run(app, body)
 
 
+@pytest.mark.slow  # SVG snapshot: a whole screen exported
 def test_snapshot_the_paper_plan(sessions, tmp_path):
     session = sessions()
     session.say(FALL)
@@ -487,6 +490,7 @@ def test_snapshot_the_paper_plan(sessions, tmp_path):
     run(app, body)
 
 
+@pytest.mark.slow  # SVG snapshot: a whole screen exported
 def test_snapshot_the_kb_tree(sessions, tmp_path):
     session = sessions()
     session.say(FALL)
