@@ -222,3 +222,12 @@ def test_a_closed_pipe_is_not_an_error(tmp_path):
     process.stdout.close()  # like `| head -1`
     stderr = process.stderr.read().decode()
     assert process.wait(timeout=60) == 0 and "Traceback" not in stderr
+
+
+def test_kb_options_may_come_before_the_sentence_id(cli):
+    # argparse used to refuse "kb off --kb DIR 1": the id after an option was left over.
+    assert cli("teach", "--kb", "kb", "Nothing may fall.").returncode == 0
+    switched = cli("kb", "off", "--kb", "kb", "1")
+    assert switched.returncode == 0 and "switched off" in switched.stdout
+    forgot = cli("kb", "forget", "--kb", "kb", "nothing", "may", "fall")
+    assert forgot.returncode == 0 and "Forgot [1]" in forgot.stdout

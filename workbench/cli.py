@@ -166,9 +166,24 @@ def _version() -> str:
         return "unknown"
 
 
+def _parse(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argparse.Namespace:
+    """The arguments, with options anywhere: ``kejia kb off --kb DIR 2`` as ``kb off 2 --kb DIR``.
+
+    argparse takes a verb's positionals in one go, so a sentence id after an option is left
+    over; it is the ``what`` that was still missing.
+    """
+    arguments, extra = parser.parse_known_args(argv)
+    if extra and getattr(arguments, "what", "") is None \
+            and not any(word.startswith("-") for word in extra):
+        arguments.what = " ".join(extra)
+    elif extra:
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    return arguments
+
+
 def main(argv: Sequence[str] | None = None) -> NoReturn:
     """Run the CLI and exit with its exit code (this function does not return)."""
-    arguments = build_parser().parse_args(argv)
+    arguments = _parse(build_parser(), argv)
     from kejia.grammar.errors import KejiaError
 
     try:
