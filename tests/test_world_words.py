@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -36,7 +37,8 @@ def test_a_door_the_world_defines_can_be_named(study):
 
 def test_sorts_categories_and_people_of_the_world_are_words(study):
     text = asp(study, "Give the tools to Zoe")
-    assert "tool(Y)" in text and "zoe(X)" in text
+    # the sort and the person are words (whatever the variables are named)
+    assert re.search(r"\btool\([A-Z]\)", text) and re.search(r"\bzoe\([A-Z]\)", text)
     assert "hammer(X)" in asp(study, "Bring me the hammer")
 
 
