@@ -198,6 +198,7 @@ def test_the_second_layout_moves_the_arena_around():
 
 
 @pytest.mark.skipif(not (GPSR / "gpsr_gen.py").is_file(), reason="../shared/gpsr not present")
+@pytest.mark.slow  # the generator and the planner end to end
 def test_a_small_generated_sample_is_judged_and_reported(transformer, monkeypatch):
     monkeypatch.chdir(ROOT)
     result = gpsr_plan.run(GPSR, transformer, seeds=(11,), n=4, layouts=("gpsr_arena",),

@@ -156,6 +156,7 @@ def test_export_writes_through_a_symlink(tmp_path: Path) -> None:
     assert (tmp_path / "link.lp").is_symlink() and "% KeJia knowledge base" in target.read_text()
 
 
+@pytest.mark.slow  # real processes, one per verb
 def test_teach_ask_and_kb_verbs_from_the_shell(tmp_path: Path) -> None:
     folder = tmp_path / "kb"
     taught = kejia("teach", RULE, "Nothing may fall.", "--json", kb=folder)

@@ -28,6 +28,10 @@ from kejia.workbench.tui.widgets.kb_tree import KbTree
 from kejia.workbench.tui.widgets.plan_view import PlanView
 from kejia.workbench.tui.widgets.prompt import ErrorLine, PromptInput, complete
 
+# Every pilot test lays out whole screens (about a second each): opt-in with -m slow; CI
+# runs them.
+pytestmark = pytest.mark.slow
+
 SIZE = (100, 30)
 SNAPSHOTS = Path(__file__).parent / "snapshots"
 FALL = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
@@ -124,7 +128,6 @@ def kinds(app: KejiaApp) -> list[str]:
 
 
 # --- the paper's balance session, end to end --------------------------------------------------
-@pytest.mark.slow
 def test_balance_session_end_to_end(sessions, tmp_path):
     session = sessions()
     app = app_on(session)
@@ -286,7 +289,6 @@ def test_a_failure_inside_a_turn_is_shown_not_raised(sessions, monkeypatch):
 
 
 # --- the KB tree ---------------------------------------------------------------------------------
-@pytest.mark.slow  # a sentence switched off and on again: two re-plans on screen
 def test_switching_a_sentence_off_and_on_from_the_tree(sessions):
     session = sessions()
     session.say(FALL)
@@ -328,7 +330,6 @@ def test_completion_comes_from_the_lexicon():
     assert complete("Put the ", words) is None
 
 
-@pytest.mark.slow  # keys typed one by one: a refresh each
 def test_tab_takes_the_suggested_word_and_history_walks_back(sessions):
     session = sessions()
     app = app_on(session)
@@ -360,7 +361,6 @@ def test_completion_offers_only_words_the_grammar_allows_there(sessions):
     assert parser.next_words("Put teh ") is None  # not parsing so far: no grammar to ask
 
 
-@pytest.mark.slow  # keys typed one by one: a refresh each
 def test_nothing_may_f_completes_to_fall(sessions):
     app = app_on(sessions())
 
@@ -373,7 +373,6 @@ def test_nothing_may_f_completes_to_fall(sessions):
     run(app, body)
 
 
-@pytest.mark.slow  # keys typed one by one: a refresh each
 def test_tab_with_nothing_to_complete_keeps_typing_in_the_prompt(sessions):
     session = sessions()
     session.say(NORM)
@@ -390,7 +389,6 @@ def test_tab_with_nothing_to_complete_keeps_typing_in_the_prompt(sessions):
     run(app, body)
 
 
-@pytest.mark.slow  # a plan, a teaching turn and a re-read on screen
 def test_the_plan_pane_says_when_the_knowledge_changed_since(sessions):
     app = app_on(sessions())
 
@@ -464,7 +462,6 @@ def test_f1_lists_every_binding(sessions, tmp_path):
 
 
 # --- snapshots ---------------------------------------------------------------------------------
-@pytest.mark.slow  # SVG snapshot: a whole screen exported
 def test_snapshot_a_fresh_kb(sessions, tmp_path):
     app = app_on(sessions())
 
@@ -475,7 +472,6 @@ def test_snapshot_a_fresh_kb(sessions, tmp_path):
     run(app, body)
 
 
-@pytest.mark.slow  # SVG snapshot: a whole screen exported
 def test_snapshot_the_paper_plan(sessions, tmp_path):
     session = sessions()
     session.say(FALL)
@@ -490,7 +486,6 @@ def test_snapshot_the_paper_plan(sessions, tmp_path):
     run(app, body)
 
 
-@pytest.mark.slow  # SVG snapshot: a whole screen exported
 def test_snapshot_the_kb_tree(sessions, tmp_path):
     session = sessions()
     session.say(FALL)

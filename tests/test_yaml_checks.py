@@ -45,6 +45,7 @@ def test_anchors_and_aliases_name_file_line_and_column(text: str, where: str | N
         load_yaml_text(text, "f.yaml")
 
 
+@pytest.mark.slow  # a real process with a timeout
 def test_kb_show_refuses_an_alias_bomb_at_once(tmp_path: Path) -> None:
     folder = tmp_path / "kb"
     env = {**os.environ, "KEJIA_KB": str(folder)}
