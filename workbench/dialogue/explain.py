@@ -9,13 +9,14 @@ says how many sentences it could check.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from typing import Any, assert_never
 
 from kejia.kb.store import Entry
 from kejia.kb.world import World
 from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
+from kejia.planner.solving import Limits
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.outcomes import (
@@ -125,6 +126,15 @@ def _bounded(session: Conversation, call: Callable[[], Reply]) -> Reply:
     return stopped
 
 
+def _until_deadline(limits: Limits, taught: Sequence[tuple[Entry, Translation]]
+                    ) -> Iterator[Entry]:
+    """The taught sentences one by one, while the turn's deadline has not passed."""
+    for entry, _ in taught:
+        if limits.expired():
+            return
+        yield entry
+
+
 def _checked(session: Conversation, done: int, total: int) -> str:
     """What a "Why?" stopped at the deadline could check (empty when it checked all)."""
     if done == total:
@@ -147,9 +157,7 @@ def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
     reasons = []
     taught = session.knowledge()
     done = 0
-    for entry, _ in taught:
-        if limits.expired():
-            break
+    for entry in _until_deadline(limits, taught):
         other = session.plan(task, answer, without=entry.id)
         if isinstance(other, NoPlanWithin) and limits.expired():
             break  # stopped by the deadline: not a changed result
@@ -179,9 +187,7 @@ def _why_question(session: Conversation, question: str) -> Reply:
     reasons = []
     taught = session.knowledge()
     done = 0
-    for entry, _ in taught:
-        if limits.expired():
-            break
+    for entry in _until_deadline(limits, taught):
         session.hidden = entry.id
         try:
             other = session.ask(drs)
