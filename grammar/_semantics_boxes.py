@@ -78,6 +78,7 @@ class BoxBuilder:
         self.siblings: set[str] = set()  # conjuncts a definite must not resolve to
         self.indefinites: dict[str, list[str]] = {}  # head noun → its indefinite referents
         self.previous_theme: tuple[str, ...] = ()  # the theme of the task before
+        self.sent_to: str | None = None  # where the last "go to P" task sent the robot
         self.mood = "command" if tree.data == "commands" else "other"
 
     # --- boxes ------------------------------------------------------------------------

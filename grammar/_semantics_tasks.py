@@ -90,9 +90,27 @@ class Tasks(NounPhrases):
             self.describe(preceding[phrases.index(modifier)], *modifier[0])
         phrase = self.words_of(node)
         self.add(TaskCondition(verb.lemma, index, roles, sense.source, negated, phrase))
+        self.found_where_sent(sense, roles)
         theme = dict(roles).get("theme", ())
         if theme and all(self.infos[n].core and not self.infos[n].term for n in theme):
             self.previous_theme = theme
+
+    def found_where_sent(self, sense: Sense, roles: Roles) -> None:
+        """"Go to the bookcase, locate the drink": the drink is looked for at the bookcase.
+
+        A role the sense marks `sent`, with no phrase saying where it is, is described as
+        at the place the last going task sent the robot to; that task sends it from here on.
+        """
+        filled = dict(roles)
+        for name in (n for role in sense.sent for n in filled.get(role, ())):
+            target = self.attachment(name)
+            said = any(isinstance(c, Atom) and c.kind == "relation" and c.args[0] == target
+                       for c in self.scope.conditions)
+            if self.sent_to is not None and not said and not self.infos[target].term:
+                self.add(Atom("relation", "at", (target, self.sent_to), sense.source,
+                              extra="sent"))
+        if "samelocation(agent,Place)" in sense.goals and filled.get("place"):
+            self.sent_to = filled["place"][-1]
 
     def met_at(self, node: Tree, mentions: list[Mention]) -> list[str]:
         """``guide him back``: the place the person was said to be at, at time 0."""

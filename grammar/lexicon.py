@@ -131,6 +131,7 @@ class Sense:
     defaults: tuple[tuple[str, str], ...] = ()
     state: str | None = None
     kinds: tuple[tuple[str, tuple[str, ...]], ...] = ()  # role → kinds of world things
+    sent: tuple[str, ...] = ()  # roles found where an earlier task sent the robot
 
     def kinds_of(self, role: str) -> tuple[str, ...]:
         """The kinds of world things that may fill `role` (empty: any)."""
@@ -197,7 +198,7 @@ _ENTRY_KEYS: dict[str, tuple[str, ...]] = {
     "prepositions": ("fluent", "locative"),
     "pronouns": ("term", "anaphor", "gender"),
 }
-_SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state")
+_SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state", "sent")
 SECTIONS = ("lexicon", "nouns", "adjectives", "names", "prepositions", "pronouns", "numbers",
             "quantifiers", "verbs")
 
@@ -418,12 +419,19 @@ def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
     for role in defaults:
         if role not in ROLE_NAMES:
             raise reader.fail(line, f"unknown role {role!r}; roles are " + ", ".join(ROLE_NAMES))
+    sent = [reader.check.text(role, role_line, "a role", example="theme")
+            for role, role_line in reader.check.items(
+                sense.get("sent"), sense.line_of("sent"), "'sent'", example="[theme]")]
+    for role in sent:
+        if role not in ROLE_NAMES:
+            raise reader.fail(line, f"'sent': unknown role {role!r}; roles are "
+                              + ", ".join(ROLE_NAMES))
     return Sense(frame, reader.where(line), tuple(goals), time,
                  reader.text(sense.get("action"), line, "'action'"),
                  tuple((str(role), "|".join(w.lower() for w in
                                             ([word] if isinstance(word, str) else word)))
                        for role, word in defaults.items()),
-                 reader.text(sense.get("state"), line, "'state'"))
+                 reader.text(sense.get("state"), line, "'state'"), sent=tuple(sent))
 
 
 def _read_slot(reader: _Reader, slot: Any, line: int) -> Slot:

@@ -118,6 +118,19 @@ class World:
             return "at", place
         return ("in" if self.has("container", place) else "on"), place
 
+    def whereabouts(self, thing: str) -> tuple[str, str] | None:
+        """Where `thing` is at time 0: (on|in|at, place), or None when nobody knows."""
+        for fact in self.facts:
+            if isinstance(fact, Holds) and fact.time == 0:
+                symbol = cast(clingo.Symbol, fact.fluent)
+                if symbol.name in ("at", "on", "in") and str(symbol.arguments[0]) == thing:
+                    return symbol.name, str(symbol.arguments[1])
+        return None
+
+    def room_of(self, place: str) -> str | None:
+        """The room a room, a piece of furniture or a board's end is in."""
+        return place if place in self.rooms else self.located.get(place)
+
     def relocated(self, thing: str, place: str) -> World:
         """This world with `thing` at `place` at time 0: on/in furniture, or at a room.
 

@@ -101,7 +101,7 @@ def test_answering_a_question_needs_a_person_nearby(transformer):
     outcome = request(transformer, "Look for Skyler in the corridor and answer a question",
                       world=ARENA)
     assert isinstance(outcome, Plan) and outcome.steps[-1].action == "answer(skyler)"
-    assert any("Skyler is at the corridor" in a for a in outcome.assumed)
+    assert any("Skyler is in the corridor" in a for a in outcome.assumed)
 
 
 def test_a_commands_place_overrides_the_world_and_is_said(transformer):

@@ -18,6 +18,9 @@
 #             order, and "previous" is the theme of the task before ("find Mary and
 #             tell the time": to Mary).
 #   state:    for verbs of happening ("will fall"): the fluent of the subject.
+#   sent:     roles whose referent is where an earlier task of the sentence sent the
+#             robot, unless a phrase says where it is ("Go to the bookcase, locate the
+#             drink": the drink is taken to be at the bookcase, and the reply says so).
 #   same_as:  reuse another verb's senses.
 #   kinds:    (per verb) what may fill each role in the world: object, person, place
 #             (furniture, a board's end, a room). "Grasp the kitchen." is then an error
@@ -134,7 +137,7 @@ verbs:
   find:
     kinds: {theme: [object, person]}
     senses:
-      - {frame: [theme], goal: ["seen(Theme)"]}
+      - {frame: [theme], goal: ["seen(Theme)"], sent: [theme]}
   locate: {same_as: find}
   look for: {same_as: find}
   search for: {same_as: find}

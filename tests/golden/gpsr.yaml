@@ -19,7 +19,7 @@ cases:
 
   - sentence: Navigate to the cupboard, locate the pringles, and deliver it to me
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(delivered(Y,user),lasttime), cupboard(X), pringles(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(delivered(Y,user),lasttime), cupboard(X), pringles(Y), holds(samelocation(Y,X),0).
       :- not goal.
 
   - sentence: Tell me the name of the person at the exit
@@ -51,7 +51,7 @@ cases:
   - sentence: Navigate to the corridor, locate Robin, and answer a question
     note: the question is asked by the person; it is a term, not a thing in the world
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(answered(question,Y),lasttime), corridor(X), robin(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(answered(question,Y),lasttime), corridor(X), robin(Y), holds(samelocation(Y,X),0).
       :- not goal.
 
   - sentence: Grasp the cereal from the dining table and deliver it to Mary at the bed
@@ -129,7 +129,7 @@ cases:
   - sentence: Navigate to the living room, find coke and say what time is it
     note: told to the coke, which planning refuses as a mismatch (a GPSR incongruent command)
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(told(Y,time),lasttime), living_room(X), coke(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(told(Y,time),lasttime), living_room(X), coke(Y), holds(samelocation(Y,X),0).
       :- not goal.
 
   - sentence: Look for a orange in the living room and follow her to the corridor

@@ -128,8 +128,9 @@ cases:
       :- not goal.
 
   - sentence: Go to the kitchen, find the cup, and bring it to me.
+    note: the cup is looked for where the robot was sent (in the kitchen, at time 0)
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(delivered(Y,user),lasttime), kitchen(X), cup(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(delivered(Y,user),lasttime), kitchen(X), cup(Y), holds(samelocation(Y,X),0).
       :- not goal.
 
   - sentence: Bring me the book and the cup.
@@ -222,4 +223,22 @@ cases:
     note: finding is seeing (the robot looks at a place or searches a room first)
     asp: |
       goal :- holds(seen(X),lasttime), cup(X), kitchen(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Go to the kitchen, find the cup in the bedroom.
+    note: a phrase that says where the thing is wins over where the robot was sent
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), kitchen(X), cup(Y), bedroom(Z), holds(samelocation(Y,Z),0).
+      :- not goal.
+
+  - sentence: Put the book on the table and find the cup.
+    note: putting something somewhere does not send the robot to look there
+    asp: |
+      goal :- holds(on(X,Y),lasttime), holds(seen(Z),lasttime), book(X), table(Y), cup(Z).
+      :- not goal.
+
+  - sentence: Go to the kitchen, find a person, and tell the time.
+    note: a person in the kitchen, whoever it is, told the time
+    asp: |
+      goal :- holds(samelocation(agent,X),T1), holds(seen(Y),lasttime), holds(told(Y,time),lasttime), kitchen(X), person(Y), holds(samelocation(Y,X),0).
       :- not goal.

@@ -71,9 +71,14 @@ def _description(drs: DRS, referent: str, places_too: bool = True) -> list[Atom]
 
 
 def said_places(drs: DRS, referent: str) -> list[tuple[str, str]]:
-    """(preposition, place referent) for each "where it is now" phrase of a referent."""
-    return [(c.word, c.args[1]) for c in drs.box.conditions if isinstance(c, Atom)
-            and c.kind == "relation" and not c.claim and c.args[0] == referent]
+    """(preposition, place referent) for each "where it is now" phrase of a referent.
+
+    The preposition is "sent" where no phrase said it, but the sentence sent the robot
+    there first ("Go to the bookcase, locate the drink").
+    """
+    return [("sent" if c.extra == "sent" else c.word, c.args[1]) for c in drs.box.conditions
+            if isinstance(c, Atom) and c.kind == "relation" and not c.claim
+            and c.args[0] == referent]
 
 
 def find_references(rules: RuleSet, drs: DRS, world: World, places_too: bool = True,

@@ -128,15 +128,34 @@ def _take_as_said(references: _References, world: World, drs: DRS,
         if reference.candidates or len(plain.get(name, reference).candidates) != 1:
             continue
         thing = plain[name].candidates[0]
-        for _preposition, place in said_places(drs, name):
+        for preposition, place in said_places(drs, name):
             spots = plain.get(place)
             if spots is None or len(spots.candidates) != 1:
                 continue
-            relation, _ = world.placement(thing, spots.candidates[0])
-            world = world.relocated(thing, spots.candidates[0])
-            assumed.append(f"taking it, as you said, that {_named(reference)} is {relation} "
+            where = spots.candidates[0]
+            relation = "in" if where in world.rooms else world.placement(thing, where)[0]
+            if preposition == "sent" and _already_at(world, thing, where):
+                continue
+            world = world.relocated(thing, where)
+            assumed.append(f"taking it that {_named(reference)} is {relation} {_named(spots)}, "
+                           "where you sent me" if preposition == "sent" else
+                           f"taking it, as you said, that {_named(reference)} is {relation} "
                            f"{_named(spots)}")
     return world
+
+
+def _in_or_at(world: World, spots: Reference) -> str:
+    return "in" if spots.candidates[0] in world.rooms else "at"
+
+
+def _already_at(world: World, thing: str, place: str) -> bool:
+    """Whether `thing` is at `place` now (in it, when `place` is a room)."""
+    where = world.whereabouts(thing)
+    if where is None:
+        return False
+    if place in world.rooms:
+        return world.room_of(where[1]) == place
+    return where[1] == place
 
 
 def _place_people(references: _References, world: World, drs: DRS, assumed: list[str],
@@ -162,7 +181,10 @@ def _place_people(references: _References, world: World, drs: DRS, assumed: list
             someone = _someone(world)
             world = world.with_someone(someone, spots.candidates[0])
             bindings[name] = someone
-            assumed.append(f"taking it, as you said, that someone is {places[0][0]} "
+            preposition = places[0][0]
+            assumed.append(f"taking it that someone is {_in_or_at(world, spots)} "
+                           f"{_named(spots)}, where you sent me" if preposition == "sent" else
+                           f"taking it, as you said, that someone is {preposition} "
                            f"{_named(spots)}")
         elif not places and not located and (sent := _sent_to(drs, plain, name)) is not None:
             # "Navigate to the corridor, locate Robin": Robin is where I am sent.
