@@ -9,7 +9,7 @@ wrong; what it should be``.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -169,11 +169,13 @@ class Checker:
         return self.error(f"{self.source}:{line}: {message}")
 
     def keys(self, mapping: LineDict, what: str, allowed: Sequence[str],
-             required: Sequence[str] = (), noun: str = "key") -> LineDict:
+             required: Sequence[str] = (), noun: str = "key",
+             hints: Mapping[str, str] | None = None) -> LineDict:
         """`mapping`, after checking it has only `allowed` keys and all `required` ones.
 
         `what` names the mapping in the message ("a rule", "noun 'cup'"); `noun` says what
-        its keys are ("key", "section", "expectation").
+        its keys are ("key", "section", "expectation"); `hints` say what a missing key is
+        for and how to write it.
         """
         for key in mapping:
             if key not in allowed:
@@ -181,17 +183,19 @@ class Checker:
                                 f"{noun}s are: {', '.join(allowed)}")
         missing = [key for key in required if key not in mapping]
         if missing:
-            raise self.fail(mapping.line, f"{what} needs " + " and ".join(map(repr, missing)))
+            hint = "; ".join((hints or {})[key] for key in missing if key in (hints or {}))
+            raise self.fail(mapping.line, f"{what} needs " + " and ".join(map(repr, missing))
+                            + (f": {hint}" if hint else ""))
         return mapping
 
     def mapping(self, value: Any, line: int, what: str, allowed: Sequence[str] | None = None,
-                required: Sequence[str] = (), example: str = "", noun: str = "key"
-                ) -> LineDict:
+                required: Sequence[str] = (), example: str = "", noun: str = "key",
+                hints: Mapping[str, str] | None = None) -> LineDict:
         """`value` as a mapping (its keys checked when `allowed` is given)."""
         if not isinstance(value, LineDict):
             raise self.wrong(value, line, what, "a mapping", example)
         if allowed is not None:
-            self.keys(value, what, allowed, required, noun)
+            self.keys(value, what, allowed, required, noun, hints)
         return value
 
     def listing(self, value: Any, line: int, what: str, example: str = "",

@@ -83,6 +83,16 @@ _KEYS = {
 _REQUIRED = {"world": ("rooms", "robot", "user"), "door": ("between",), "robot": ("at",),
              "user": ("at",), "person": ("id",), "furniture": ("id", "at"), "end": ("id",),
              "object": ("id",)}
+# What a required key is for, said when it is missing.
+_HINTS = {
+    "rooms": "the rooms of the world, e.g. rooms: [kitchen, living_room]",
+    "robot": "where the robot starts, e.g. robot: {at: kitchen}",
+    "user": "where the person who gives the commands is (the 'me' of \"Bring me the "
+            "cup.\"), e.g. user: {at: living_room}",
+    "at": "where it is, e.g. at: kitchen",
+    "between": "the two rooms the door joins, e.g. between: [kitchen, hall]",
+    "id": "its name in sentences and plans, e.g. id: red_cup",
+}
 _NAMED = {"world": "a world file", "door": "a door", "robot": "'robot'", "user": "'user'",
           "person": "a person", "furniture": "a piece of furniture", "end": "an end",
           "object": "an object"}
@@ -208,7 +218,7 @@ class _Reader(Checker):
     def part(self, value: Any, line: int, kind: str) -> LineDict:
         return self.mapping(value, line, _NAMED[kind], _KEYS[kind], _REQUIRED[kind],
                             example="{at: living_room}" if kind in ("robot", "user")
-                            else "{id: …, at: …}")
+                            else "{id: …, at: …}", hints=_HINTS)
 
     def listed(self, key: str) -> list[tuple[Any, int]]:
         return self.items(self.document.get(key), self.document.line_of(key), f"'{key}'")

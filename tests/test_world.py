@@ -87,3 +87,16 @@ def test_bad_extra_facts_name_file_and_line(tmp_path, facts, expected):
     with pytest.raises(WorldError) as caught:
         _load(tmp_path, BASE + f"facts: |\n  {facts}\n")
     assert expected in str(caught.value)
+
+
+@pytest.mark.parametrize(("change", "expected"), [
+    (("user: {at: living_room}\n", ""),
+     "world.yaml:1: a world file needs 'user': where the person who gives the commands is "
+     "(the 'me' of \"Bring me the cup.\"), e.g. user: {at: living_room}"),
+    (("sort: table, at: kitchen", "sort: table"),
+     "a piece of furniture needs 'at': where it is, e.g. at: kitchen"),
+])
+def test_a_missing_key_says_what_it_is_for(tmp_path, change, expected):
+    with pytest.raises(WorldError) as caught:
+        _load(tmp_path, BASE.replace(*change))
+    assert expected in str(caught.value)
