@@ -109,9 +109,15 @@ class Clauses(NounPhrases):
         negated = has_child(rest, "negation")
         predicate = rest[-1]
         if self.negative_np(subject, negated):  # "nobody is near it": there is nobody near it
+            # As for "there is nothing on …": the landmark belongs outside the negation
+            # ("nothing is on the other end OF THE BOARD": the end is there).
+            landmark = self.pp(predicate.children[0]) if predicate.data == "pred_pp" else None
             with self.negation(True):
                 mention = self.noun_phrase(subject, core=True)
-                getattr(self, predicate.data)(predicate, mention.names, claim)
+                if landmark is not None:
+                    self.relate(landmark[0], mention.names, landmark[1], claim)
+                else:
+                    getattr(self, predicate.data)(predicate, mention.names, claim)
             return
         mention = self.noun_phrase(subject, core=True)
         with self.negation(negated):

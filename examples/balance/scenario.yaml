@@ -15,3 +15,12 @@ cases:
       status: plan
       actions: [pick_up(red_can), "put_on(red_can,table1)", pick_up(green_can),
                 "put_on(green_can,table1)"]
+  - task: Put the green can on the table.
+    teach:
+      - If an object is on the sticking-out end of a board and nothing is on the other end of the board, the object will fall.
+      - Nothing may fall.
+    note: the same rule with 'nothing' as its subject gives the same plan
+    expect:
+      status: plan
+      actions: [pick_up(red_can), "put_on(red_can,table1)", pick_up(green_can),
+                "put_on(green_can,table1)"]

@@ -35,6 +35,19 @@ cases:
       holds(falling(X),T) :- board(X), time(T), not something_on(X,T).
       something_on(U,T) :- holds(on(V,U),T).
 
+  - sentence: If an object is on the sticking-out end of a board and nothing is on the other end of the board, the object will fall.
+    note: >-
+      the paper's rule with 'nothing' as the subject: the other end is there (outside the
+      negation), only what is on it is negated; the same ASP as the paper's wording
+    asp: |
+      holds(falling(X),T) :- holds(on(X,Y),T), board(Z), sticking_out(Y), endof(Y,Z), endof(U,Z), U != Y, not something_on(U,T).
+      something_on(X,T) :- holds(on(Y,X),T).
+
+  - sentence: If nothing is on the board, the board will fall.
+    asp: |
+      holds(falling(X),T) :- board(X), time(T), not something_on(X,T).
+      something_on(U,T) :- holds(on(V,U),T).
+
   - sentence: If the door is open, open the door.
     error: "a task cannot stand under 'if'"
 

@@ -11,13 +11,16 @@ from __future__ import annotations
 
 import re
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from functools import partial
+from typing import Any
 
 from textual import work
-from textual.app import App, ComposeResult
+from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.screen import Screen
 from textual.timer import Timer
 from textual.widgets import Footer, Header, Input, Static, TabbedContent, TabPane
 
@@ -69,16 +72,15 @@ class KejiaApp(App[None]):
 
     CSS_PATH = "app.tcss"
     TITLE = "KeJia Workbench"
-    ENABLE_COMMAND_PALETTE = False
     BINDINGS = [
         Binding("f1", "help", "Keys"),
-        Binding("escape", "cancel", "Cancel"),
+        Binding("escape", "cancel", "Stop"),
         Binding("ctrl+z", "undo", "Undo"),
-        Binding("f2", "pane('kb')", "KB", show=False),
-        Binding("f3", "pane('plan')", "Plan", show=False),
-        Binding("f4", "pane('asp')", "ASP", show=False),
-        Binding("f5", "pane('drs')", "DRS", show=False),
-        Binding("f6", "focus_prompt", "Prompt", show=False),
+        Binding("f2", "pane('kb')", "KB"),
+        Binding("f3", "pane('plan')", "Plan"),
+        Binding("f4", "pane('asp')", "ASP"),
+        Binding("f5", "pane('drs')", "DRS"),
+        Binding("f6", "focus_prompt", "Type"),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
 
@@ -118,7 +120,7 @@ class KejiaApp(App[None]):
                     yield AspView(id="asp-view")
                 with TabPane("DRS", id="drs"), VerticalScroll(id="drs-box"):
                     yield DrsView(id="drs-view")
-        yield Footer()
+        yield Footer(compact=True)  # every key fits on 80 columns
 
     def on_mount(self) -> None:
         """Show the KB and put the cursor in the prompt."""
@@ -313,6 +315,12 @@ class KejiaApp(App[None]):
         detail.update(asp_syntax(item.asp) if item.asp.strip()
                       else plain("(no rules)", "dim italic"))
 
+    def get_system_commands(self, screen: Screen[Any]) -> Iterable[SystemCommand]:
+        """The command palette (ctrl+p): the workbench's own actions, then Textual's."""
+        for name, (title, help_text) in _PALETTE.items():
+            yield SystemCommand(title, help_text, partial(self.call_later, self.run_action, name))
+        yield from super().get_system_commands(screen)
+
     # --- actions ---------------------------------------------------------------------------
     def action_help(self) -> None:
         """Show the keys."""
@@ -346,6 +354,19 @@ class KejiaApp(App[None]):
         """Stop a running plan and leave."""
         self.session.cancel()
         self.exit()
+
+
+# The palette's commands: action → (title, what it does).
+_PALETTE = {
+    "pane('kb')": ("Show the KB", "the world's things and the taught sentences (F2)"),
+    "pane('plan')": ("Show the plan", "the last plan, step by step, with its states (F3)"),
+    "pane('asp')": ("Show the ASP", "the whole program, or the node chosen in the KB (F4)"),
+    "pane('drs')": ("Show the DRS", "the last sentence's discourse structure (F5)"),
+    "focus_prompt": ("Go to the prompt", "put the cursor back where you type (F6)"),
+    "undo": ("Undo", "take back the last change to the KB (ctrl+z)"),
+    "cancel": ("Cancel", "stop the request that is running (Esc)"),
+    "help": ("Keys", "every key of the workbench (F1)"),
+}
 
 
 def _file_name(path: str) -> str:

@@ -85,10 +85,8 @@ class KbTree(Tree[Item]):
         opened = {n.data.key for n in self._walk() if n.data and n.is_expanded}
         cursor = self.cursor_node.data.key if self.cursor_node and self.cursor_node.data else ""
         self.clear()
-        world_node = self.root.add(Text.assemble(("World", "bold"),
-                                                 (f"  {printable(name)}", "dim")),
-                                   data=Item("world", "world", "the world", world.asp()))
-        _add_world(world_node, world)
+        # What is taught comes first: it is what a session works on, and a world of many
+        # things would push it out of view on a small terminal.
         active = sum(e.status == "active" for e in entries)
         taught = self.root.add(
             Text.assemble(("Taught", "bold"), (f"  {active} in force, "
@@ -98,6 +96,10 @@ class KbTree(Tree[Item]):
             _add_sentence(taught, entry)
         if not entries:
             taught.add_leaf(Text("nothing yet: type a sentence", style="dim italic"))
+        world_node = self.root.add(Text.assemble(("World", "bold"),
+                                                 (f"  {printable(name)}", "dim")),
+                                   data=Item("world", "world", "the world", world.asp()))
+        _add_world(world_node, world)
         if not self._populated:
             opened = {"world", "taught"} | {n.data.key for n in self._walk()
                                             if n.data and n.data.kind == "thing"}
