@@ -39,6 +39,7 @@ class Parts:
     state: list[str] = field(default_factory=list)
     step: list[str] = field(default_factory=list)
     check: list[str] = field(default_factory=list)
+    fluents: dict[str, int] = field(default_factory=dict)  # taught ones: name → arity
 
 
 def replace_constant(rule: Rule, name: str, value: Term) -> Rule:
@@ -125,6 +126,15 @@ def _binding(items: list[BodyItem], wanted: set[str]) -> list[BodyItem]:
     return chosen
 
 
+def _taught_fluent(rule: Rule) -> dict[str, int]:
+    """{name: arity} of the fluent a causal rule concludes (``holds(falling(X),T) :- …``)."""
+    head = rule.head
+    if head is None or head.negated or head.atom.name != "holds" or not head.atom.args:
+        return {}
+    fluent = head.atom.args[0]
+    return {fluent.name: len(fluent.args)} if isinstance(fluent, Fn) else {}
+
+
 def compose(translations: list[Translation], substrate: Substrate | None = None) -> Parts:
     """Place every rule of the translations into its program part."""
     parts = Parts()
@@ -138,6 +148,7 @@ def compose(translations: list[Translation], substrate: Substrate | None = None)
                 parts.base.extend(goal_topics(rule, substrate, goal=False))
                 timed = substitute(rule, {"T": STEP})
                 (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))
+                parts.fluents.update(_taught_fluent(rule))
             else:
                 parts.base.append(str(rule))
     return parts

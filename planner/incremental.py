@@ -50,7 +50,10 @@ class IncrementalPlanner:
         solver.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
         # Read back only the actions and the shown fluents (the plan and its states).
         solver.add("base", [], "#show occurs/2.")
-        solver.add("state", ["t"], "\n".join(_show(f) for f in self.substrate.shown))
+        # What taught causal rules conclude (falling) is shown too: the fall a plan avoids.
+        taught = [Fluent(name, arity, False, True) for name, arity in sorted(parts.fluents.items())
+                  if name not in {f.name for f in self.substrate.fluents}]
+        solver.add("state", ["t"], "\n".join(_show(f) for f in (*self.substrate.shown, *taught)))
 
     def cancel(self) -> None:
         """Stop the running solve (from another thread)."""
