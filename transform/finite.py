@@ -13,8 +13,6 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
 
-import networkx as nx
-
 from kejia.transform.terms import BinOp, BodyItem, Cmp, Fn, Lit, Rule, Term, Var
 
 Predicate = tuple[str, int]
@@ -30,6 +28,15 @@ def _terms(term: Term) -> Iterator[Term]:
 
 def _has_arithmetic(term: Term) -> bool:
     return any(isinstance(t, BinOp) for t in _terms(term))
+
+
+def _computes(rule: Rule) -> bool:
+    """Whether a rule computes a term: arithmetic in its head or in an assignment."""
+    if rule.head is None:
+        return False
+    return _has_arithmetic(rule.head.atom) or any(
+        isinstance(item, Cmp) and item.op == "=" and (
+            _has_arithmetic(item.left) or _has_arithmetic(item.right)) for item in rule.body)
 
 
 def _computed_head(rule: Rule, cyclic: set[Predicate]) -> bool:
@@ -65,6 +72,10 @@ def unbounded(rules: Sequence[Rule]) -> int | None:
 
     `rules` are all the rules that are grounded together (a module's templates, a KB).
     """
+    if not any(_computes(rule) for rule in rules):
+        return None  # nothing to refuse: no need for the dependency graph (nor networkx)
+    import networkx as nx  # only here: importing it costs a start-up a good part of a second
+
     graph: nx.DiGraph = nx.DiGraph()
     for rule in rules:
         if rule.head is None:

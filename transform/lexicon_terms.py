@@ -6,6 +6,7 @@ names the file:line of the entry.
 
 from __future__ import annotations
 
+import functools
 import re
 
 from kejia.grammar.drs import Task
@@ -28,16 +29,9 @@ def parse_term(text: str, source: str, allowed: set[str], *, function: bool = Tr
     if not _TERM_TEXT.match(text) or not _balanced(text):
         raise RuleModuleError(f"{source}: {text!r} is not a plain ASP term (letters, digits, _, "
                               "balanced parentheses and commas only)")
-    try:
-        statements = _ast.parse_statements(f"kejia_term({text}).", source)
-        [statement] = statements
-        symbol = statement.head.atom.symbol
-        [argument] = symbol.arguments
-        if symbol.name != "kejia_term" or list(statement.body):
-            raise ValueError(text)
-        term = term_from_ast(argument)
-    except (CompileError, ValueError, AttributeError, RuntimeError):
-        raise RuleModuleError(f"{source}: {text!r} is not one valid ASP term") from None
+    term = _parsed(text)
+    if term is None:
+        raise RuleModuleError(f"{source}: {text!r} is not one valid ASP term")
     if function and not isinstance(term, Fn):
         raise RuleModuleError(f"{source}: {text!r} must be a constant or a function term such "
                               "as holding(Theme), not a variable or a number")
@@ -46,6 +40,20 @@ def parse_term(text: str, source: str, allowed: set[str], *, function: bool = Tr
         raise RuleModuleError(f"{source}: {text!r} uses {', '.join(unknown)}; allowed here: "
                               + (", ".join(sorted(allowed)) or "no variables"))
     return term
+
+
+@functools.lru_cache(maxsize=4096)
+def _parsed(text: str) -> Term | None:
+    """The term `text` writes, or None; once per text (verbs share their senses' goals)."""
+    try:
+        [statement] = _ast.parse_statements(f"kejia_term({text}).", "<lexicon>")
+        symbol = statement.head.atom.symbol
+        [argument] = symbol.arguments
+        if symbol.name != "kejia_term" or list(statement.body):
+            return None
+        return term_from_ast(argument)
+    except (CompileError, ValueError, AttributeError, RuntimeError):
+        return None
 
 
 def _balanced(text: str) -> bool:
