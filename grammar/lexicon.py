@@ -157,6 +157,7 @@ class Lexicon:
     prepositions: dict[str, Preposition] = field(default_factory=dict)
     pronouns: dict[str, Pronoun] = field(default_factory=dict)
     numbers: dict[str, int] = field(default_factory=dict)
+    ordinals: dict[str, int] = field(default_factory=dict)  # second → 2 ("the second table")
     quantifiers: dict[str, Quantifier] = field(default_factory=dict)
     verbs: dict[str, Verb] = field(default_factory=dict)
     plurals: dict[str, str] = field(default_factory=dict)
@@ -200,7 +201,7 @@ _ENTRY_KEYS: dict[str, tuple[str, ...]] = {
 }
 _SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state", "sent")
 SECTIONS = ("lexicon", "nouns", "adjectives", "names", "prepositions", "pronouns", "numbers",
-            "quantifiers", "verbs")
+            "ordinals", "quantifiers", "verbs")
 
 
 class _Reader:
@@ -345,6 +346,8 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
                                       spec.get("anaphor"), spec.get("gender"))
     for word, value, line in reader.section("numbers"):
         into.numbers[word] = reader.check.integer(value, line, f"number {word!r}", 1, 100)
+    for word, value, line in reader.section("ordinals"):
+        into.ordinals[word] = reader.check.integer(value, line, f"ordinal {word!r}", 1, 100)
     for word, value, line in reader.section("quantifiers"):
         what = f"quantifier {word!r}"
         value = reader.check.mapping(value, line, what, ("kind", "person"), ("kind",),

@@ -48,6 +48,18 @@ def test_an_id_with_digits_is_said_with_or_without_a_space(study, said):
         "goal :- holds(on(X,Y),lasttime), ball1(X), shelf2(Y).")
 
 
+@pytest.mark.parametrize(("said", "ident"), [("the second ball", "ball2"),
+                                             ("the first ball", "ball1"),
+                                             ("the second shelf", "shelf2")])
+def test_a_numbered_id_is_named_by_its_ordinal(study, said, ident):
+    assert f"{ident}(X)" in asp(study, f"Bring me {said}.")
+
+
+def test_an_ordinal_no_id_has_is_no_word(study):
+    with pytest.raises(UnknownWordError, match="unknown word .third."):
+        study.translate("Bring me the third ball.")
+
+
 def test_kinds_follow_the_world_file():
     words = world_words(load_world(STUDY))
     assert (words["study"], words["study_door"], words["zoe"], words["hammer1"],

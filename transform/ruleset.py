@@ -99,6 +99,7 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
 # What a world's name may stand for: the kinds of the mismatch messages.
 WORLD_KINDS = ("place", "person", "thing")
 _WORLD_ID = re.compile(r"[a-z][a-z0-9]*(_[a-z0-9]+)*\Z")
+_NUMBERED = re.compile(r"([a-z][a-z_]*?)_?([0-9]+)\Z")  # table2, side_table_2
 
 
 def with_world_words(rules: RuleSet, words: Mapping[str, str], source: str) -> RuleSet:
@@ -130,10 +131,25 @@ def with_world_words(rules: RuleSet, words: Mapping[str, str], source: str) -> R
             lexicon.nouns[word] = Noun(word, ident, where)
             if not word[-1].isdigit():  # "the tools"; ids with a number name one thing
                 lexicon.plurals.setdefault(plural(word), word)
+            added += _ordinal_noun(lexicon, ident, where)
         added += 1
     if not added:
         return rules
     return RuleSet(lexicon, rules.modules)
+
+
+def _ordinal_noun(lexicon: Lexicon, ident: str, where: str) -> int:
+    """"the second table" for an id table2 (1 when added): its number as an ordinal word."""
+    numbered = _NUMBERED.match(ident)
+    ordinal = {n: w for w, n in lexicon.ordinals.items()}.get(int(numbered[2])) \
+        if numbered else None
+    if numbered is None or ordinal is None:
+        return 0
+    word = f"{ordinal} {numbered[1].rstrip('_').replace('_', ' ')}"
+    if word in lexicon.nouns:
+        return 0
+    lexicon.nouns[word] = Noun(word, ident, where)
+    return 1
 
 
 def _kind(document: object, source: str) -> str:

@@ -9,6 +9,7 @@
 # Keys: nouns.<word>: {sort, plural, of, term, person, gender}; adjectives.<word>:
 # {predicate, fluent}; names.<Name>: {sort, gender}; prepositions.<word>: {fluent,
 # locative}; pronouns.<word>: {term | anaphor, gender}; numbers.<word>: N;
+# ordinals.<word>: N (in a world whose ids are numbered, "the second table" is table2);
 # quantifiers.<word>: {kind: none|any|some, person}.
 #
 # Pronouns are lexicon data only (here, or a --rules folder's module): the grammar, the
@@ -146,3 +147,15 @@ numbers:
   eight: 8
   nine: 9
   ten: 10
+
+ordinals:
+  first: 1
+  second: 2
+  third: 3
+  fourth: 4
+  fifth: 5
+  sixth: 6
+  seventh: 7
+  eighth: 8
+  ninth: 9
+  tenth: 10
