@@ -129,6 +129,17 @@ def test_kejia_test_update_accepts_new_outputs_and_keeps_comments(tmp_path, caps
     assert code == 0 and out.splitlines()[-1] == "3 passed, 0 failed"
 
 
+def test_kejia_test_update_keeps_the_blank_lines_between_cases(tmp_path, capsys):
+    suite = tmp_path / "suite.yaml"
+    suite.write_text("cases:\n  - sentence: The cup is red.\n    asp: |\n      wrong.\n\n"
+                     "  - sentence: The book is red.\n    asp: |\n      wrong.\n",
+                     encoding="utf-8")
+    run(capsys, "test", "--update", str(suite))
+    assert suite.read_text(encoding="utf-8") == (
+        "cases:\n  - sentence: The cup is red.\n    asp: |\n      red(X) :- cup(X).\n\n"
+        "  - sentence: The book is red.\n    asp: |\n      red(X) :- book(X).\n")
+
+
 def test_golden_file_may_bring_its_own_rules(tmp_path, capsys):
     (tmp_path / "rules").mkdir()
     (tmp_path / "rules" / "words.yaml").write_text(textwrap.dedent("""\

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from itertools import takewhile
 from pathlib import Path
 
 from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
@@ -172,7 +173,9 @@ def updated_text(path: Path, outcomes: Sequence[Outcome]) -> tuple[str, int]:
                     "block style only (- sentence: … / asp: |); nothing was written")
             edits.append(_edit(spec, outcome))
     for first, last, replacement in sorted(edits, reverse=True):
-        lines[first - 1:last] = replacement
+        # A block scalar's span takes in the blank lines after it: they stay, between cases.
+        blank = len(list(takewhile(str.isspace, reversed(lines[first - 1:last]))))
+        lines[first - 1:last] = replacement + lines[last - blank:last]
     return "".join(lines), len(edits)
 
 
