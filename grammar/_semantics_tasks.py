@@ -130,9 +130,10 @@ class Tasks(NounPhrases):
     ) -> tuple[int, Sense, Roles, list[Phrase]]:
         """The task sense whose frame the phrases fill, its roles and leftover phrases.
 
-        When several senses fit, the one that uses most phrases wins, then the one whose
-        phrases come first ("put the book in the box on the table": into the box, and the
-        box is on the table).
+        When several senses fit, one whose theme kinds fit the theme wins ("take Alex to
+        the exit" guides a person, "take the coke to the exit" carries a thing), then the
+        one that uses most phrases, then the one whose phrases come first ("put the book
+        in the box on the table": into the box, and the box is on the table).
         """
         fits = []
         for index, sense in enumerate(verb.senses):
@@ -151,15 +152,26 @@ class Tasks(NounPhrases):
                 unused.remove(match)
                 roles[slot.role] = tuple(match[0][1])
             else:
-                fits.append((sorted(used), index, sense, roles, unused))
+                fits.append((self.misfits(sense, roles), sorted(used), index, sense, roles,
+                             unused))
         if fits:
-            # Most phrases used, then the earliest ones, then the lexicon's order.
-            _, index, sense, roles, unused = min(fits, key=lambda f: (-len(f[0]), f[0], f[1]))
+            # Kinds that fit, most phrases used, the earliest ones, the lexicon's order.
+            _, _, index, sense, roles, unused = min(
+                fits, key=lambda f: (f[0], -len(f[1]), f[1], f[2]))
             for role, words in sense.defaults:
                 if role not in roles:
                     roles[role] = self.default_filler(words.split("|"))
             return index, sense, tuple(roles.items()), unused
         raise self.misfit(verb, token, mentions, phrases)
+
+    def misfits(self, sense: Sense, roles: dict[str, tuple[str, ...]]) -> int:
+        """1 when the sense's theme is for things and the theme a person, or the reverse."""
+        kinds = sense.kinds_of("theme")
+        theme = [self.infos[n] for n in roles.get("theme", ())]
+        if not kinds or not theme or any(info.term for info in theme):
+            return 0
+        wanted = "person" if all(info.person for info in theme) else "object"
+        return int(wanted not in kinds)
 
     def misfit(self, verb: Verb, token: Token, mentions: list[Mention],
                phrases: list[Phrase]) -> Exception:

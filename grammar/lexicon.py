@@ -197,7 +197,7 @@ _ENTRY_KEYS: dict[str, tuple[str, ...]] = {
     "prepositions": ("fluent", "locative"),
     "pronouns": ("term", "anaphor", "gender"),
 }
-_SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state")
+_SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state", "kinds")
 SECTIONS = ("lexicon", "nouns", "adjectives", "names", "prepositions", "pronouns", "numbers",
             "quantifiers", "verbs")
 
@@ -371,7 +371,7 @@ def _read_verbs(reader: _Reader, into: Lexicon) -> None:
                                       nonempty=True)
         kinds = _read_kinds(reader, value.get("kinds"), value.line_of("kinds"))
         into.verbs[word] = Verb(word, tuple(
-            replace(_read_sense(reader, sense, senses.item_lines[i]), kinds=kinds)
+            _with_kinds(_read_sense(reader, sense, senses.item_lines[i]), kinds)
             for i, sense in enumerate(senses)), reader.where(line))
     for word, target, line in pending:
         if target not in into.verbs:
@@ -380,6 +380,12 @@ def _read_verbs(reader: _Reader, into: Lexicon) -> None:
 
 
 KINDS = ("object", "person", "place")
+
+
+def _with_kinds(sense: Sense, kinds: tuple[tuple[str, tuple[str, ...]], ...]) -> Sense:
+    """The sense with its verb's kinds, under its own (a sense's `kinds` win per role)."""
+    own = dict(sense.kinds)
+    return replace(sense, kinds=tuple({**dict(kinds), **own}.items()))
 
 
 def _read_kinds(reader: _Reader, value: Any, line: int) -> tuple[tuple[str, tuple[str, ...]], ...]:
@@ -423,7 +429,8 @@ def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
                  tuple((str(role), "|".join(w.lower() for w in
                                             ([word] if isinstance(word, str) else word)))
                        for role, word in defaults.items()),
-                 reader.text(sense.get("state"), line, "'state'"))
+                 reader.text(sense.get("state"), line, "'state'"),
+                 _read_kinds(reader, sense.get("kinds"), sense.line_of("kinds")))
 
 
 def _read_slot(reader: _Reader, slot: Any, line: int) -> Slot:

@@ -108,6 +108,19 @@ class Person(Predicate):
         name = "person"
 
 
+class Stated(Predicate):
+    """``stated(P,gesture)``: the world says the person's gesture (pose, gender).
+
+    What it does not state is unknown, and a description by it fits (open world).
+    """
+
+    person = ConstantField
+    key = ConstantField
+
+    class Meta:
+        name = "stated"
+
+
 class Speaker(Predicate):
     """``speaker(user)``: the person who speaks ("me"); no "person" of a description."""
 

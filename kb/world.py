@@ -59,6 +59,7 @@ from kejia.kb.predicates import (
     Room,
     Size,
     Speaker,
+    Stated,
     Surface,
     fluent,
     sort,
@@ -320,7 +321,8 @@ class _Reader(Checker):
                 self.facts.append(sort(self.ident(spec["sort"], line, "a sort"), name))
             for key in ("gender", "pose", "gesture"):  # female(mary), sitting(mary), waving(mary)
                 if spec.get(key):
-                    self.facts.append(sort(self.ident(spec[key], line, f"a {key}"), name))
+                    self.facts += [sort(self.ident(spec[key], line, f"a {key}"), name),
+                                   Stated(name, key)]  # the rest is unknown: open world
 
     def read_furniture(self) -> None:
         for value, line in self.listed("furniture"):

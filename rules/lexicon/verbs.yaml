@@ -21,7 +21,9 @@
 #   same_as:  reuse another verb's senses.
 #   kinds:    (per verb) what may fill each role in the world: object, person, place
 #             (furniture, a board's end, a room). "Grasp the kitchen." is then an error
-#             that names the mismatch.
+#             that names the mismatch. A sense's own kinds override its verb's, and a
+#             sense whose theme kind fits the theme is chosen first ("take Alex to the
+#             exit" guides a person; "take the coke to the exit" carries a thing).
 lexicon: 1
 
 verbs:
@@ -51,6 +53,10 @@ verbs:
       - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"]}
       - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"]}
       - {frame: [theme], goal: ["holding(Theme)"], time: any, action: "pick_up(Theme)"}
+      # "Take Alex to the exit": a person taken somewhere is guided there
+      - {frame: [theme, to: place], kinds: {theme: person, place: place},
+         goal: ["samelocation(Theme,Place)", "accompanied(Theme)"],
+         action: "accompany(Theme,Place)"}
   get: {same_as: take}
   grasp: {same_as: take}
   grab: {same_as: take}
@@ -98,7 +104,8 @@ verbs:
     senses:
       - {frame: [theme, to: place], goal: ["samelocation(Theme,Place)", "accompanied(Theme)"],
          action: "accompany(Theme,Place)"}
-      - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
+      # "Meet Robin and follow her": go with her wherever she walks (follow/1)
+      - {frame: [theme], goal: ["followed(Theme)"], action: "follow(Theme)"}
   guide:
     kinds: {theme: person, place: place}
     senses:
@@ -150,6 +157,8 @@ verbs:
   answer:
     kinds: {recipient: person}
     senses:
+      # "Answer a question to John at the dining table": the phrase after John is his
+      - {frame: [theme, to: recipient], goal: ["answered(Theme,Recipient)"]}
       - {frame: [theme], defaults: {recipient: [previous, me]},
          goal: ["answered(Theme,Recipient)"]}
   fall:

@@ -3,16 +3,16 @@
 cases:
   - sentence: Meet Alex at the sink and take him to the entrance
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(delivered(X,Y),lasttime), alex(X), sink(Z), holds(samelocation(X,Z),0), entrance(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), alex(X), sink(Z), holds(samelocation(X,Z),0), entrance(Y).
       :- not goal.
   - sentence: Go to the exit, meet Francis, and follow him
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(samelocation(agent,Y),T3), exit(X), francis(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(followed(Y),lasttime), exit(X), francis(Y).
       :- not goal.
 
   - sentence: Meet Robin at the bookcase, follow him, and guide him back
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,X),T2), holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), robin(X), bookcase(Y), holds(samelocation(X,Y),0).
+      goal :- holds(samelocation(agent,X),T1), holds(followed(X),lasttime), holds(samelocation(X,Y),lasttime), holds(accompanied(X),lasttime), robin(X), bookcase(Y), holds(samelocation(X,Y),0).
       :- not goal.
 
   - sentence: Escort Alex to the exit, you can find her at the desk

@@ -76,6 +76,17 @@ def said_places(drs: DRS, referent: str) -> list[tuple[str, str]]:
             and c.kind == "relation" and not c.claim and c.args[0] == referent]
 
 
+def anyone_there(world: World, drs: DRS, reference: Reference) -> bool:
+    """Whether a definite description means whoever of several people is at a place.
+
+    "The person in the bedroom", "the person pointing to the right in the kitchen": the
+    robot goes and finds whoever it is (GPSR), so the plan may take any of them, and
+    nobody is asked which one.
+    """
+    return (len(reference.candidates) > 1 and bool(said_places(drs, reference.referent.name))
+            and all(world.things.get(c) == "person" for c in reference.candidates))
+
+
 def find_references(rules: RuleSet, drs: DRS, world: World, places_too: bool = True,
                     substrate: Substrate | None = None) -> list[Reference]:
     """The candidates in `world` of every noun phrase the task of `drs` is about.

@@ -30,6 +30,7 @@ from kejia.workbench.dialogue.outcomes import (
 from kejia.workbench.dialogue.referents import (
     Reference,
     answer_matches,
+    anyone_there,
     find_references,
     question,
     said_places,
@@ -287,7 +288,8 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
                       f"'{phrase}' asks for {reference.needed}, but there are only {count}: "
                       + ", ".join(reference.candidates))
             return UnknownReferent(reason, tuple(reference.candidates))
-        if reference.referent.definite and len(reference.candidates) > 1:
+        if reference.referent.definite and len(reference.candidates) > 1 \
+                and not anyone_there(world, drs, reference):  # the person in the kitchen
             asked = question(world, reference)
             if answer is None:
                 return Clarification(asked.text, tuple(asked.candidates))

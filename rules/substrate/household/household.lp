@@ -46,7 +46,7 @@ action(push(B))         :- button(B).
 action(look(X))         :- room_of(X,_), looking.
 action(tell(P,C))       :- addressee(P), topic(C).   % topic/1: what the task wants told
 action(answer(P))       :- addressee(P), asked.   % asked: the task wants a question answered
-action(accompany(P,R))  :- person(P), room(R), led.  % led: a task guides or follows
+action(accompany(P,S))  :- led(P), stand(S).   % led(P): a task guides or follows P, to a place
 
 #program state(t).
 time(t).
@@ -127,16 +127,16 @@ holds(closed(D),t) :- door(D), not holds(open(D),t).
 :- occurs(pick_up(O),t), sought(O), not holds(seen(O),t-1).
 :- occurs(hand_over(_,P),t), sought(P), not holds(seen(P),t-1).
 :- occurs(answer(P),t), not holds(samelocation(agent,P),t-1).
-:- occurs(accompany(P,R),t), not holds(samelocation(agent,P),t-1).
-:- occurs(accompany(P,R),t), holds(at(P,R),t-1).
-:- occurs(accompany(P,R),t), not open_to(R,t-1).
+:- occurs(accompany(P,S),t), not holds(samelocation(agent,P),t-1).
+:- occurs(accompany(P,S),t), holds(at(P,S),t-1).
+:- occurs(accompany(P,S),t), room_of(S,R), not open_to(R,t-1).
 
 % effects
 holds(told(P,C),t)     :- occurs(tell(P,C),t).
 holds(answered(question,P),t) :- occurs(answer(P),t).
 holds(at(agent,S),t)   :- occurs(goto(S),t).
-holds(at(agent,R),t)   :- occurs(accompany(P,R),t).
-holds(at(P,R),t)       :- occurs(accompany(P,R),t).
+holds(at(agent,S),t)   :- occurs(accompany(P,S),t).
+holds(at(P,S),t)       :- occurs(accompany(P,S),t).
 holds(accompanied(P),t) :- occurs(accompany(P,_),t).
 holds(holding(O),t)    :- occurs(pick_up(O),t).
 holds(at(O,S),t)       :- occurs(put_down(O),t), holds(at(agent,S),t-1).
@@ -188,3 +188,58 @@ holds(seen(O),t)    :- holds(seen(O),t-1).
 #program state(t).
 % An end of a board has room for one thing.
 :- holds(on(O1,E),t), holds(on(O2,E),t), endof(E,_), O1 < O2.
+
+% --- Following (GPSR "follow her", issue 9) ------------------------------------------
+% The robot keeps with the person wherever they walk. Where that is nobody knows
+% beforehand, so both end `away`: a spot in no room, from where the robot finds its way
+% to any room ("…, follow him, and go to the kitchen"); "guide him back" (accompany)
+% brings the person to a known place again. Not a place to go to: no goto(away).
+#program base.
+action(follow(P)) :- led(P).
+
+#program state(t).
+spot(X,away,t) :- holds(at(X,away),t).
+open_to(R,t)   :- holds(at(agent,away),t), room(R).
+
+#program step(t).
+:- occurs(follow(P),t), not holds(samelocation(agent,P),t-1).
+:- occurs(follow(P),t), sought(P), not holds(seen(P),t-1).
+:- occurs(open(D),t), holds(at(agent,away),t-1).     % no door known to be near
+:- occurs(close(D),t), holds(at(agent,away),t-1).
+holds(at(agent,away),t) :- occurs(follow(P),t).
+holds(at(P,away),t)     :- occurs(follow(P),t).
+holds(followed(P),t)    :- occurs(follow(P),t).
+ends(at(agent,S),t)     :- occurs(follow(_),t), holds(at(agent,S),t-1), S != away.
+ends(at(P,S),t)         :- occurs(follow(P),t), holds(at(P,S),t-1), S != away.
+holds(followed(P),t)    :- holds(followed(P),t-1).
+% Leading someone is for guiding tasks: where going alone would do, go alone; where a
+% room is the destination, lead them into the room, not to a piece of furniture in it.
+#minimize { 1@1,P,S,t : occurs(accompany(P,S),t) ;
+            1@0,P,S,t : occurs(accompany(P,S),t), not room(S) }.
+
+% --- People by gesture, pose and gender (GPSR Categories II and III, issue 9) ---------
+% A world may state them (`gesture: waving` gives waving(P) and stated(P,gesture)).
+% What it does not state is unknown, and a description by it fits the person (open
+% world): "a person waving" may be anyone whose gesture nobody has said; a person the
+% world says is sitting is not standing. "Pointing" is any of the pointing gestures.
+#program base.
+waving(P)            :- person(P), not stated(P,gesture).
+raising_left_arm(P)  :- person(P), not stated(P,gesture).
+raising_right_arm(P) :- person(P), not stated(P,gesture).
+pointing_left(P)     :- person(P), not stated(P,gesture).
+pointing_right(P)    :- person(P), not stated(P,gesture).
+pointing(P)          :- person(P), not stated(P,gesture).
+pointing(P)          :- pointing_left(P).
+pointing(P)          :- pointing_right(P).
+sitting(P)           :- person(P), not stated(P,pose).
+standing(P)          :- person(P), not stated(P,pose).
+lying(P)             :- person(P), not stated(P,pose).
+male(P)              :- person(P), not stated(P,gender).
+female(P)            :- person(P), not stated(P,gender).
+
+% Learning a person's name, gender or pose needs the robot with them: looking at the
+% place they are at, from there (faced/1), not at their room from afar.
+#program step(t).
+holds(faced(Q),t) :- occurs(look(X),t), person(Q), holds(at(Q,X),t-1), holds(at(agent,X),t-1).
+holds(faced(Q),t) :- holds(faced(Q),t-1).
+:- occurs(tell(P,C),t), about_person(C,Q), not holds(faced(Q),t-1).

@@ -48,6 +48,7 @@ reach(told(P,C))    :- addressee(P), topic(C), reach(samelocation(agent,P)),
                        not forbidden(tell(P,C)).
 reach(answered(question,P)) :- asked, addressee(P), reach(samelocation(agent,P)),
                        not forbidden(answer(P)).
-reach(at(P,R))      :- led, person(P), reach(samelocation(agent,P)), room(R),
-                       rplace(agent,R), not forbidden(accompany(P,R)).
-reach(accompanied(P)) :- led, person(P), reach(samelocation(agent,P)).
+reach(at(P,S))      :- led(P), reach(samelocation(agent,P)), stand(S), room_of(S,R),
+                       rplace(agent,R), not forbidden(accompany(P,S)).
+reach(accompanied(P)) :- led(P), reach(samelocation(agent,P)).
+reach(followed(P))  :- led(P), reach(samelocation(agent,P)), not forbidden(follow(P)).

@@ -34,6 +34,8 @@ fluents:
   told: {arity: 2, kind: inertial, shown: false}
   answered: {arity: 2, kind: inertial, shown: false}
   accompanied: {arity: 1, kind: inertial, shown: false}
+  followed: {arity: 1, kind: inertial, shown: false}
+  faced: {arity: 1, kind: inertial, shown: false}
   looked: {arity: 1, kind: inertial}
   seen: {arity: 1, kind: inertial}
   samelocation: {arity: 2, kind: derived}
@@ -54,7 +56,8 @@ actions:
   look: {parameters: [place], doing: looking there}
   tell: {parameters: [addressee, topic], doing: telling it}
   answer: {parameters: [addressee], doing: answering}
-  accompany: {parameters: [person, room], doing: leading them there}
+  accompany: {parameters: [person, place], doing: leading them there}
+  follow: {parameters: [person], doing: following them}
 
 goals:
   told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
@@ -66,7 +69,8 @@ goals:
   seen: {needs: sought, about: 1}          # look(X) only when a task finds something
   looked: {needs: looking}
   answered: {needs: asked}                 # answer(P) only when a question is asked
-  accompanied: {needs: led}                # only guiding and following tasks move people
+  accompanied: {needs: led, about: 1}      # only guiding and following tasks move people,
+  followed: {needs: led, about: 1}         # only the people they name
 
 explanations:
   too_large:
