@@ -4,6 +4,7 @@
 # placements (exit, couch, bed, …) have surface: false. Objects stand at their
 # category's default location; where people are is not known (GPSR), except the user. A command's own
 # information ("from the counter", "James at the desk") overrides these defaults.
+# A few people have a gender or pose; the others' are unknown, and any description fits them.
 schema: 1
 rooms: [corridor, bedroom, dining_room, living_room, kitchen]
 doors:
@@ -20,15 +21,15 @@ people:
   - {id: francis}
   - {id: jennifer}
   - {id: linda}
-  - {id: mary}
+  - {id: mary, gender: female}
   - {id: patricia}
   - {id: robin}
   - {id: skyler}
   - {id: james}
-  - {id: john}
+  - {id: john, gender: male}
   - {id: michael}
   - {id: robert}
-  - {id: william}
+  - {id: william, gender: male, pose: standing}
 furniture:
   - {id: entrance, sort: entrance, surface: false, at: corridor}
   - {id: bed, sort: bed, surface: false, at: bedroom}

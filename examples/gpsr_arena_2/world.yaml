@@ -3,7 +3,8 @@
 # the robot in the kitchen, every person at a beacon or a placement (James in the middle of
 # the kitchen), and each category of objects on another placement than its default one.
 # Facts only, schema 1. A command's own information ("from the counter", "James at the
-# desk") overrides these places, as in the first layout.
+# desk") overrides these places, as in the first layout. Some people have a gender, pose or
+# gesture; the others' are unknown (any description by them fits).
 schema: 1
 rooms: [corridor, bedroom, dining_room, living_room, kitchen]
 doors:
@@ -15,16 +16,16 @@ robot: {at: kitchen, hands: 2}
 user: {at: bedroom}
 people:
   - {id: alex, at: exit}
-  - {id: charlie, at: couch}
-  - {id: elizabeth, at: bed}
+  - {id: charlie, at: couch, pose: sitting}
+  - {id: elizabeth, at: bed, gender: female, pose: lying}
   - {id: francis, at: dishwasher}
   - {id: jennifer, at: entrance}
-  - {id: linda, at: desk}
+  - {id: linda, at: desk, gender: female, pose: sitting}
   - {id: mary, at: dining_table}
-  - {id: patricia, at: end_table}
+  - {id: patricia, at: end_table, gender: female}
   - {id: robin, at: sink}
   - {id: skyler, at: side_table}
-  - {id: james, at: kitchen}
+  - {id: james, at: kitchen, gender: male, pose: standing, gesture: waving}
   - {id: john, at: bookcase}
   - {id: michael, at: counter}
   - {id: robert, at: cupboard}

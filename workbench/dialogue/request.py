@@ -269,13 +269,15 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
              answer: str | None, bindings: dict[str, str]
              ) -> Clarification | UnknownReferent | RequestError | None:
     found = {r.referent.name: r for r in references(drs, world)}
-    mismatch = _incongruent(transformer, world, drs, found)
+    plain = {r.referent.name: r for r in references(drs, world, False)}
+    # "Lead the food from the desk to the bed": no food there, but food is no person
+    kinds = {**plain, **{name: r for name, r in found.items() if r.candidates}}
+    mismatch = _incongruent(transformer, world, drs, kinds)
     if mismatch is not None:
         return mismatch
     spot = _which_spot(world, drs, found) if answer is None else None
     if spot is not None:
         return spot
-    plain = {r.referent.name: r for r in references(drs, world, False)}
     for reference in references(drs, world):
         without_place = plain.get(reference.referent.name)
         if not reference.candidates and without_place and len(without_place.candidates) > 1:
