@@ -100,7 +100,7 @@ def test_the_household_declares_what_plans_show_and_what_goals_need():
     assert {(g.fluent, g.needs) for g in household.goals} == {
         ("told", "topic"), ("with", "recipient"), ("delivered", "recipient"),
         ("samelocation", "paired"), ("seen", "sought"), ("looked", "looking"),
-        ("answered", "asked"), ("accompanied", "led")}
+        ("answered", "asked"), ("accompanied", "led"), ("followed", "led")}
     assert household.relaxed is not None and household.relaxed.name == "household_relaxed.lp"
 
 

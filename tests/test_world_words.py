@@ -110,5 +110,8 @@ def test_people_by_gender_pose_and_gesture_as_the_world_says(capsys, tmp_path):
                      "gesture: waving}\n  - {id: tom, at: kitchen, gender: male}\n")
     code, out, _ = run(capsys, "plan", "--world", str(world), "Find a woman waving")
     assert code == 0 and "goto(kitchen)" in out
+    # Tom's pose is not stated: he may be sitting (open world); Mary is said to sit.
     code, out, _ = run(capsys, "plan", "--world", str(world), "Find a man sitting")
-    assert code == 1 and "there is no man sitting" in out
+    assert code == 0 and "goto(kitchen)" in out
+    code, out, _ = run(capsys, "plan", "--world", str(world), "Find a woman standing")
+    assert code == 1 and "there is no woman standing" in out
