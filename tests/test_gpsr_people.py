@@ -4,8 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
+from kejia.grammar.errors import KejiaError
 from kejia.kb.world import load_world
 from kejia.planner.outcomes import Plan
+from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue.outcomes import Clarification, RequestError
 from kejia.workbench.dialogue.request import plan_request
 
@@ -127,3 +131,11 @@ def test_an_unnamed_person_is_told_as_a_marked_placeholder(transformer):
     actions, _ = planned(transformer, "Tell me the gender of the person at the sink.")
     assert actions == ["goto(sink)", "look(sink)", "goto(living_room)",
                        "tell(user,gender(someone_1))"]
+
+
+def test_a_sense_of_its_own_kinds_is_checked_like_a_verbs(tmp_path):
+    (tmp_path / "mine.yaml").write_text(
+        "lexicon: 1\nverbs:\n  usher:\n    senses:\n"
+        "      - {frame: [theme], kinds: {theme: ghost}, goal: [\"accompanied(Theme)\"]}\n")
+    with pytest.raises(KejiaError, match=r"mine.yaml:5: 'kinds' of 'theme'"):
+        load_rules([tmp_path])
