@@ -30,6 +30,7 @@ from kejia.workbench.dialogue.outcomes import (
 from kejia.workbench.dialogue.referents import (
     Reference,
     answer_matches,
+    anyone_there,
     find_references,
     question,
     said_places,
@@ -290,13 +291,15 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
              answer: str | None, bindings: dict[str, str]
              ) -> Clarification | UnknownReferent | RequestError | None:
     found = {r.referent.name: r for r in references(drs, world)}
-    mismatch = _incongruent(transformer, world, drs, found)
+    plain = {r.referent.name: r for r in references(drs, world, False)}
+    # "Lead the food from the desk to the bed": no food there, but food is no person
+    kinds = {**plain, **{name: r for name, r in found.items() if r.candidates}}
+    mismatch = _incongruent(transformer, world, drs, kinds)
     if mismatch is not None:
         return mismatch
     spot = _which_spot(world, drs, found) if answer is None else None
     if spot is not None:
         return spot
-    plain = {r.referent.name: r for r in references(drs, world, False)}
     for reference in references(drs, world):
         without_place = plain.get(reference.referent.name)
         if not reference.candidates and without_place and len(without_place.candidates) > 1:
@@ -309,7 +312,8 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
                       f"'{phrase}' asks for {reference.needed}, but there are only {count}: "
                       + ", ".join(reference.candidates))
             return UnknownReferent(reason, tuple(reference.candidates))
-        if reference.referent.definite and len(reference.candidates) > 1:
+        if reference.referent.definite and len(reference.candidates) > 1 \
+                and not anyone_there(world, drs, reference):  # the person in the kitchen
             asked = question(world, reference)
             if answer is None:
                 return Clarification(asked.text, tuple(asked.candidates))
