@@ -108,8 +108,10 @@ def test_a_person_stated_sitting_is_not_the_standing_one(transformer):
 def test_a_woman_is_anyone_whose_gender_is_unknown_or_female(transformer):
     actions, _ = planned(transformer, "Find a woman in the bedroom and answer a question.",
                          SECOND)
-    assert "look(bedroom)" in actions and actions[-1] in (
-        "answer(elizabeth)", "answer(linda)", "answer(skyler)")
+    world = load_world(SECOND)
+    looked = [a[len("look("):-1] for a in actions if a.startswith("look(")]
+    assert looked and world.room_of(looked[-1]) == "bedroom"  # the room, or a place in it
+    assert actions[-1] in ("answer(elizabeth)", "answer(linda)", "answer(skyler)")
 
 
 def test_the_name_of_the_person_at_furniture_is_learnt_there(transformer):
