@@ -50,6 +50,8 @@ class Adjective:
     source: str
     fluent: bool = False
     after: bool = False  # may follow its noun: "a person waving", "a person sitting"
+    ranks: str | None = None  # a superlative: the measure it ranks by (weight, position)
+    most: bool = False  # the superlative picks the greatest measure (heaviest), else least
 
 
 @dataclass(frozen=True)
@@ -192,7 +194,7 @@ class Lexicon:
 
 _ENTRY_KEYS: dict[str, tuple[str, ...]] = {
     "nouns": ("sort", "plural", "of", "term", "person", "gender"),
-    "adjectives": ("predicate", "fluent", "after"),
+    "adjectives": ("predicate", "fluent", "after", "ranks", "most"),
     "names": ("sort", "gender"),
     "prepositions": ("fluent", "locative"),
     "pronouns": ("term", "anaphor", "gender"),
@@ -320,8 +322,12 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
         predicate = reader.ident(fluent or spec.get("predicate", identifier(word)), line,
                                  "predicate", predicate=not fluent)
         after = reader.check.flag(spec.get("after", False), line, "'after'")
+        ranks = spec.get("ranks")
+        if ranks is not None:
+            ranks = reader.ident(ranks, line, "ranks")
+        most = reader.check.flag(spec.get("most", False), line, "'most'")
         into.adjectives[word] = Adjective(word, predicate, reader.where(line), bool(fluent),
-                                          bool(after))
+                                          bool(after), ranks, bool(most))
     for word, value, line in reader.section("names"):
         spec = reader.entry("names", word, value, line)
         sort = reader.ident(spec.get("sort", identifier(word)), line, "sort", predicate=True)

@@ -127,6 +127,22 @@ class Size(Predicate):
         name = "size"
 
 
+class Measure(Predicate):
+    """``measure(O,A,N)``: a thing's measured attribute, a whole number.
+
+    A world's optional object keys ``weight`` (grams), ``volume`` (millilitres), ``width``
+    (millimetres) and ``position`` (millimetres from the left end of what it stands on):
+    what the superlatives rank by ("the heaviest", "the left most").
+    """
+
+    thing = ConstantField
+    attribute = ConstantField
+    value = IntegerField
+
+    class Meta:
+        name = "measure"
+
+
 class EndOf(Predicate):
     """``endof(E,B)``: E is an end of board B (the substrate's built-in identifier)."""
 

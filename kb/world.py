@@ -17,6 +17,8 @@
     objects:
       - {id: can1, sort: can, color: red, size: small, on: table1}   # or in: C, at: ROOM
       # also: category: drink (a second sort), container: true (things can be put in it);
+      # weight (g), volume (ml), width (mm), position (mm from the left of its place):
+      # whole numbers, measure(can1,weight,350), what "the heaviest", "the left most" rank by;
       # furniture with surface: false is a place to be at, not to put things on (a door, a bed)
     facts: |                                # extra ASP facts, checked: ground facts only
       heavy(can1).
@@ -54,6 +56,7 @@ from kejia.kb.predicates import (
     Hands,
     Holds,
     Located,
+    Measure,
     Person,
     Portable,
     Room,
@@ -69,6 +72,8 @@ _ID = re.compile(r"[a-z][a-z0-9_]*\Z")
 _UNARY = re.compile(r"([a-z][a-z0-9_]*)\(([a-z][a-z0-9_]*)\)\Z")
 WORLDS = Path(__file__).resolve().parent / "worlds"  # built-in worlds, package data of kejia.kb
 
+MEASURES = ("weight", "volume", "width", "position")  # optional, whole numbers: measure/3
+
 _KEYS = {
     "world": ("schema", "rooms", "doors", "robot", "user", "people", "furniture", "objects",
               "facts"),
@@ -78,7 +83,8 @@ _KEYS = {
     "person": ("id", "sort", "at", "gender", "pose", "gesture"),
     "furniture": ("id", "sort", "at", "container", "ends", "surface"),
     "end": ("id", "sticking_out"),
-    "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container"),
+    "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container",
+               *MEASURES),
 }
 _REQUIRED = {"world": ("rooms", "robot", "user"), "door": ("between",), "robot": ("at",),
              "user": ("at",), "person": ("id",), "furniture": ("id", "at"), "end": ("id",),
@@ -363,6 +369,9 @@ class _Reader(Checker):
                 self.facts.append(sort(self.ident(spec["category"], line, "a category"), name))
             if self.option(spec, "container", False):
                 self.facts.append(Container(name=name))
+            self.facts += [Measure(name, key, self.integer(spec[key], spec.line_of(key),
+                                                          f"{key!r}", 0, 10**7))
+                           for key in MEASURES if key in spec]  # measure(cup,weight,250)
             places = [key for key in ("on", "in", "at") if key in spec]
             if len(places) != 1:
                 raise self.fail(line, f"object {name!r} must be in exactly one place (on: …, "

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from kejia.grammar.drs import DRS, Atom, Box, Condition, Happening, Implication, Negation, Task
 from kejia.grammar.lexicon import Lexicon
-from kejia.transform import terms
+from kejia.transform import ranking, terms
 from kejia.transform.errors import CompileError
 from kejia.transform.lexicon_terms import CompiledLexicon
 from kejia.transform.terms import BodyItem, Lit, Rule, Term, Var
@@ -126,6 +126,8 @@ class Interpretation:
         if atom.kind == "adjective":
             adjective = self.lexicon.adjectives[atom.word]
             self.words[adjective.word] = adjective.source
+            if adjective.ranks:  # a superlative: ranked within its own description
+                return ranking.ranked(self, atom, list(_all_atoms(self.drs.box)))
             if adjective.fluent:
                 return [terms.holds(terms.fun(adjective.predicate, t), time)]
             return [terms.literal(adjective.predicate, t)]

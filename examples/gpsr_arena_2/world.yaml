@@ -4,6 +4,9 @@
 # the kitchen), and each category of objects on another placement than its default one.
 # Facts only, schema 1. A command's own information ("from the counter", "James at the
 # desk") overrides these places, as in the first layout.
+# Measures (weight g, volume ml, width mm, position mm from the left of the placement)
+# are our own estimates for the superlatives ("the heaviest", "the left most"): the GPSR
+# object lists give names and categories only. No two things on a placement tie.
 schema: 1
 rooms: [corridor, bedroom, dining_room, living_room, kitchen]
 doors:
@@ -45,30 +48,57 @@ furniture:
   - {id: counter, sort: counter, at: kitchen}
   - {id: dishwasher, sort: dishwasher, surface: false, at: kitchen}
 objects:
-  - {id: cloth, sort: cloth, category: cleaning_stuff, on: sink}
-  - {id: scrubby, sort: scrubby, category: cleaning_stuff, on: sink}
-  - {id: sponge, sort: sponge, category: cleaning_stuff, on: sink}
-  - {id: cascade_pod, sort: cascade_pod, category: cleaning_stuff, on: sink}
-  - {id: tray, sort: tray, category: container, on: dining_table}
-  - {id: basket, sort: basket, category: container, on: dining_table, container: true}
-  - {id: bag, sort: bag, category: container, on: dining_table, container: true}
-  - {id: fork, sort: fork, category: cutlery, on: counter}
-  - {id: knife, sort: knife, category: cutlery, on: counter}
-  - {id: spoon, sort: spoon, category: cutlery, on: counter}
-  - {id: chocolate_drink, sort: chocolate_drink, category: drink, on: end_table}
-  - {id: coke, sort: coke, category: drink, on: end_table}
-  - {id: grape_juice, sort: grape_juice, category: drink, on: end_table}
-  - {id: orange_juice, sort: orange_juice, category: drink, on: end_table}
-  - {id: sprite, sort: sprite, category: drink, on: end_table}
-  - {id: cereal, sort: cereal, category: food, on: storage_table}
-  - {id: noodles, sort: noodles, category: food, on: storage_table}
-  - {id: sausages, sort: sausages, category: food, on: storage_table}
-  - {id: apple, sort: apple, category: fruit, on: desk}
-  - {id: orange, sort: orange, category: fruit, on: desk}
-  - {id: paprika, sort: paprika, category: fruit, on: desk}
-  - {id: pringles, sort: pringles, category: snack, on: side_table}
-  - {id: crackers, sort: crackers, category: snack, on: side_table}
-  - {id: potato_chips, sort: potato_chips, category: snack, on: side_table}
-  - {id: dish, sort: dish, category: tableware, on: cupboard}
-  - {id: bowl, sort: bowl, category: tableware, on: cupboard}
-  - {id: cup, sort: cup, category: tableware, on: cupboard}
+  - {id: cloth, sort: cloth, category: cleaning_stuff, on: sink,
+     weight: 50, volume: 300, width: 150, position: 100}
+  - {id: scrubby, sort: scrubby, category: cleaning_stuff, on: sink,
+     weight: 20, volume: 150, width: 90, position: 250}
+  - {id: sponge, sort: sponge, category: cleaning_stuff, on: sink,
+     weight: 15, volume: 200, width: 70, position: 400}
+  - {id: cascade_pod, sort: cascade_pod, category: cleaning_stuff, on: sink,
+     weight: 25, volume: 30, width: 40, position: 550}
+  - {id: tray, sort: tray, category: container, on: dining_table,
+     weight: 800, volume: 4000, width: 350, position: 100}
+  - {id: basket, sort: basket, category: container, on: dining_table, container: true,
+     weight: 600, volume: 12000, width: 300, position: 250}
+  - {id: bag, sort: bag, category: container, on: dining_table, container: true,
+     weight: 100, volume: 8000, width: 250, position: 400}
+  - {id: fork, sort: fork, category: cutlery, on: counter,
+     weight: 40, volume: 20, width: 25, position: 100}
+  - {id: knife, sort: knife, category: cutlery, on: counter,
+     weight: 60, volume: 30, width: 20, position: 250}
+  - {id: spoon, sort: spoon, category: cutlery, on: counter,
+     weight: 45, volume: 25, width: 35, position: 400}
+  - {id: chocolate_drink, sort: chocolate_drink, category: drink, on: end_table,
+     weight: 400, volume: 375, width: 65, position: 100}
+  - {id: coke, sort: coke, category: drink, on: end_table,
+     weight: 390, volume: 355, width: 66, position: 250}
+  - {id: grape_juice, sort: grape_juice, category: drink, on: end_table,
+     weight: 1100, volume: 1000, width: 95, position: 400}
+  - {id: orange_juice, sort: orange_juice, category: drink, on: end_table,
+     weight: 1050, volume: 1010, width: 90, position: 550}
+  - {id: sprite, sort: sprite, category: drink, on: end_table,
+     weight: 540, volume: 500, width: 70, position: 700}
+  - {id: cereal, sort: cereal, category: food, on: storage_table,
+     weight: 500, volume: 3500, width: 72, position: 100}
+  - {id: noodles, sort: noodles, category: food, on: storage_table,
+     weight: 90, volume: 400, width: 100, position: 250}
+  - {id: sausages, sort: sausages, category: food, on: storage_table,
+     weight: 250, volume: 300, width: 60, position: 400}
+  - {id: apple, sort: apple, category: fruit, on: desk,
+     weight: 180, volume: 250, width: 76, position: 100}
+  - {id: orange, sort: orange, category: fruit, on: desk,
+     weight: 200, volume: 260, width: 80, position: 250}
+  - {id: paprika, sort: paprika, category: fruit, on: desk,
+     weight: 150, volume: 300, width: 85, position: 400}
+  - {id: pringles, sort: pringles, category: snack, on: side_table,
+     weight: 190, volume: 700, width: 78, position: 100}
+  - {id: crackers, sort: crackers, category: snack, on: side_table,
+     weight: 250, volume: 900, width: 55, position: 250}
+  - {id: potato_chips, sort: potato_chips, category: snack, on: side_table,
+     weight: 160, volume: 1500, width: 180, position: 400}
+  - {id: dish, sort: dish, category: tableware, on: cupboard,
+     weight: 450, volume: 600, width: 260, position: 100}
+  - {id: bowl, sort: bowl, category: tableware, on: cupboard,
+     weight: 300, volume: 700, width: 160, position: 250}
+  - {id: cup, sort: cup, category: tableware, on: cupboard,
+     weight: 250, volume: 320, width: 86, position: 400}

@@ -6,10 +6,13 @@
 # word follow its noun ("a person sitting"). A pose is a noun too, to count by:
 # "how many people in the kitchen are sitting".
 #
-# Superlatives rank the things of a phrase by an attribute of the world's objects
-# (weight, size in the GPSR object data): "the three heaviest objects on the side table",
-# "the left most object". The predicate names the ranking; a world or substrate that
-# knows the objects' weights and sizes defines it (the GPSR object lists give none).
+# Superlatives rank the things of a phrase by a measure of the world's objects (a world's
+# object keys weight, volume, width, position: the facts measure(O,weight,N)):
+# "the three heaviest objects on the side table", "the left most object". `ranks: M`
+# names the measure, `most: true` picks the greatest (else the least). "The heaviest
+# fruit on the bookcase" is a fruit on the bookcase that fewer than one fruit on the
+# bookcase outweighs (fewer than three for "the three heaviest"): the comparison is over
+# the phrase's own description, at time 0 (where the things are when the robot looks).
 lexicon: 1
 
 adjectives:
@@ -29,16 +32,16 @@ adjectives:
   male: {}
   female: {}
   # superlatives
-  biggest: {}
-  largest: {predicate: biggest}
-  smallest: {}
-  heaviest: {}
-  lightest: {}
-  thinnest: {}
-  left most: {predicate: left_most}
-  right most: {predicate: right_most}
-  leftmost: {predicate: left_most}
-  rightmost: {predicate: right_most}
+  biggest: {ranks: volume, most: true}
+  largest: {predicate: biggest, ranks: volume, most: true}
+  smallest: {ranks: volume}
+  heaviest: {ranks: weight, most: true}
+  lightest: {ranks: weight}
+  thinnest: {ranks: width}
+  left most: {predicate: left_most, ranks: position}
+  right most: {predicate: right_most, ranks: position, most: true}
+  leftmost: {predicate: left_most, ranks: position}
+  rightmost: {predicate: right_most, ranks: position, most: true}
 
 nouns:
   sitting: {plural: sitting, person: true}
