@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from kejia.grammar.drs import DRS, Atom, Referent, Task
 from kejia.grammar.lexicon import Lexicon
-from kejia.kb.predicates import Candidate, instances
+from kejia.kb.predicates import Candidate, Portable, instances
 from kejia.kb.world import World
 from kejia.planner.solving import initial_model
 from kejia.planner.substrate import Substrate
@@ -101,12 +101,22 @@ def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
         if not isinstance(term, Var) or not any(a.kind in ("noun", "name") for a in atoms):
             continue
         body = [lit for a in atoms for lit in interpretation.literals(a, Num(0), "locative")]
+        if any(a.kind == "noun" and a.args == (name,) and _top_sort(rules, a.word)
+               for a in atoms):  # "the object": a thing, not a room, furniture or person
+            body.append(Lit(Fn(Portable.meta.name, (term,))))
         if body:
             queries[name] = Rule(Lit(Fn("kejia_candidate", (Fn(name), term))), tuple(body))
     if not queries:
         return {}
-    found = _solve(world, [str(rule) for rule in queries.values()], substrate)
+    auxiliary = [str(rule) for rule in interpretation.aux_rules]  # superlatives' ranks
+    found = _solve(world, [str(rule) for rule in queries.values()] + auxiliary, substrate)
     return {name: found.get(name, set()) for name in queries}
+
+
+def _top_sort(rules: RuleSet, word: str) -> bool:
+    """Whether a noun restricts nothing ("object", "thing", "one"): it means a thing."""
+    noun = rules.lexicon.nouns[word]
+    return noun.sort is None and noun.term is None and noun.of is None and not noun.person
 
 
 def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, str, str]]:

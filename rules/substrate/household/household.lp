@@ -188,3 +188,32 @@ holds(seen(O),t)    :- holds(seen(O),t-1).
 #program state(t).
 % An end of a board has room for one thing.
 :- holds(on(O1,E),t), holds(on(O2,E),t), endof(E,_), O1 < O2.
+
+% Telling which thing it is ("Tell me what's the heaviest object on the bookcase") is
+% telling what was seen: the thing is looked at first, at the furniture it stands on
+% (ranking or counting needs a close look, as how_many does), not across the room.
+#program base.
+looking :- topic(O), object(O).
+#program step(t).
+:- occurs(tell(P,O),t), object(O), not holds(seen(O),t-1).
+:- occurs(tell(P,O),t), object(O), spot(O,S,t-1), not room(S), not holds(looked(S),t-1).
+
+% Pouring ("Pour some cereals into the bowl"): holding what is poured, at the thing it is
+% poured into; the contents go in (poured/2), what held them stays in the robot's hand.
+#program base.
+action(pour(O,C))      :- object(O), object(C), O != C, pouring.
+#program step(t).
+:- occurs(pour(O,C),t), not holds(holding(O),t-1).
+:- occurs(pour(O,C),t), not holds(samelocation(agent,C),t-1).
+holds(poured(O,C),t)   :- occurs(pour(O,C),t).
+holds(poured(O,C),t)   :- holds(poured(O,C),t-1).
+
+% Where the world gives positions along a piece of furniture (measure(O,position,N)),
+% "the object at the left of the pringles" is decided at time 0: the next thing to its
+% left on the same place. Above, under, behind are not recorded by any world.
+#program state(t).
+row_left(X,Y,t) :- t = 0, measure(X,position,P), measure(Y,position,Q), P < Q, X != Y,
+                    spot(X,S,t), spot(Y,S,t), not room(S).
+row_gap(X,Y,t) :- row_left(X,Z,t), row_left(Z,Y,t).
+holds(left_of(X,Y),t)  :- row_left(X,Y,t), not row_gap(X,Y,t).
+holds(right_of(Y,X),t) :- row_left(X,Y,t), not row_gap(X,Y,t).

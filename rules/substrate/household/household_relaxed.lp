@@ -51,3 +51,6 @@ reach(answered(question,P)) :- asked, addressee(P), reach(samelocation(agent,P))
 reach(at(P,R))      :- led, person(P), reach(samelocation(agent,P)), room(R),
                        rplace(agent,R), not forbidden(accompany(P,R)).
 reach(accompanied(P)) :- led, person(P), reach(samelocation(agent,P)).
+% pouring (household.lp's last block): holding it, where the receiving thing is
+reach(poured(O,C))  :- pouring, reach(holding(O)), object(C), O != C,
+                       reach(samelocation(agent,C)), not forbidden(pour(O,C)).

@@ -34,12 +34,15 @@ fluents:
   told: {arity: 2, kind: inertial, shown: false}
   answered: {arity: 2, kind: inertial, shown: false}
   accompanied: {arity: 1, kind: inertial, shown: false}
+  poured: {arity: 2, kind: inertial}
   looked: {arity: 1, kind: inertial}
   seen: {arity: 1, kind: inertial}
   samelocation: {arity: 2, kind: derived}
   handempty: {arity: 0, kind: derived}
   closed: {arity: 1, kind: derived}
   delivered: {arity: 2, kind: derived}
+  left_of: {arity: 2, kind: derived, shown: false}    # from positions, at time 0 only
+  right_of: {arity: 2, kind: derived, shown: false}
 
 actions:
   goto: {parameters: [place], doing: going there}
@@ -55,6 +58,7 @@ actions:
   tell: {parameters: [addressee, topic], doing: telling it}
   answer: {parameters: [addressee], doing: answering}
   accompany: {parameters: [person, room], doing: leading them there}
+  pour: {parameters: [object, object], doing: pouring it}
 
 goals:
   told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
@@ -67,6 +71,7 @@ goals:
   looked: {needs: looking}
   answered: {needs: asked}                 # answer(P) only when a question is asked
   accompanied: {needs: led}                # only guiding and following tasks move people
+  poured: {needs: pouring}                 # pour(O,C) only when a task pours
 
 explanations:
   too_large:
