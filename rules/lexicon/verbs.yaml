@@ -112,12 +112,13 @@ verbs:
     kinds: {theme: person}
     senses:
       - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
-  # "Pour some cereals into the bowl": the contents end in the container.
+  # "Pour some cereals into the bowl": the robot holds the cereal at the bowl and pours
+  # (the substrate's pour/2); the box stays in its hand, its contents go into the bowl.
   pour:
-    kinds: {theme: object, place: place}
+    kinds: {theme: object, place: [object, place]}
     senses:
-      - {frame: [theme, into: place], goal: ["in(Theme,Place)"]}
-      - {frame: [theme, in: place], goal: ["in(Theme,Place)"]}
+      - {frame: [theme, into: place], goal: ["poured(Theme,Place)"], action: "pour(Theme,Place)"}
+      - {frame: [theme, in: place], goal: ["poured(Theme,Place)"], action: "pour(Theme,Place)"}
   reach: {same_as: enter}
   get into: {same_as: enter}
   open:

@@ -20,6 +20,7 @@ from kejia.planner.solving import Limits
 from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
+from kejia.workbench.dialogue import categories, relations
 from kejia.workbench.dialogue.dialogue_acts import is_knowledge
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
@@ -84,6 +85,8 @@ def plan_request(transformer: Transformer, world: World, task: str,
         bindings: dict[str, str] = {}
         if drs.mood == "command":
             world = _take_as_said(references, world, drs, assumed)
+            world = categories.take_categories_as_said(transformer.rules, references, world,
+                                                       drs, assumed)
             world, asked = _place_people(references, world, drs, assumed, bindings)
             if asked is not None:
                 return asked
@@ -268,14 +271,21 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
              answer: str | None, bindings: dict[str, str]
              ) -> Clarification | UnknownReferent | RequestError | None:
     found = {r.referent.name: r for r in references(drs, world)}
-    mismatch = _incongruent(transformer, world, drs, found)
+    plain = {r.referent.name: r for r in references(drs, world, False)}
+    # the kind of a phrase is that of what it names, wherever the command says it is
+    # ("Lead the cleaning stuff from the dishwasher": a thing, though none is there)
+    kinds = {n: r if r.candidates else plain.get(n, r) for n, r in found.items()}
+    mismatch = _incongruent(transformer, world, drs, kinds)
     if mismatch is not None:
         return mismatch
     spot = _which_spot(world, drs, found) if answer is None else None
     if spot is not None:
         return spot
-    plain = {r.referent.name: r for r in references(drs, world, False)}
     for reference in references(drs, world):
+        unsure = None if reference.candidates else relations.undecided(
+            transformer.rules, drs, reference.referent.name, references.substrate)
+        if unsure is not None:  # "the object above the pringles": above is not recorded
+            return UnknownReferent(unsure)
         without_place = plain.get(reference.referent.name)
         if not reference.candidates and without_place and len(without_place.candidates) > 1:
             reference = without_place  # "the fruits from the table": none there, so which?
@@ -287,7 +297,8 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
                       f"'{phrase}' asks for {reference.needed}, but there are only {count}: "
                       + ", ".join(reference.candidates))
             return UnknownReferent(reason, tuple(reference.candidates))
-        if reference.referent.definite and len(reference.candidates) > 1:
+        if reference.referent.definite and len(reference.candidates) > 1 and \
+                not categories.any_member(transformer.rules, drs, world, reference):
             asked = question(world, reference)
             if answer is None:
                 return Clarification(asked.text, tuple(asked.candidates))

@@ -1,0 +1,79 @@
+"""Categories of objects in a task: "the drinks" / "a drink" is any member (RoboCup GPSR).
+
+A world's objects may name their `category` (``category: drink``), which is a sort too.
+A phrase whose noun is such a category and that says where to find it ("Look for the
+snacks in the living room", "three drinks on the counter") means any member found there,
+so it is not asked back which one. When fewer members than the phrase needs are there in
+the world, the world's places are taken as defaults the user knows better: every member
+is taken to be at the named place, said so, and the robot goes and looks there.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from kejia.grammar.drs import DRS, Atom
+from kejia.kb.world import World
+from kejia.transform.ruleset import RuleSet
+from kejia.workbench.dialogue.referents import Reference, said_places
+
+References = Callable[..., list[Reference]]
+
+
+def world_categories(world: World) -> set[str]:
+    """The categories the world's objects name (``drink``, ``cleaning_stuff``)."""
+    return {str(spec["category"]) for spec in world.data.get("objects", []) or []
+            if isinstance(spec, dict) and spec.get("category")}
+
+
+def category_of(rules: RuleSet, drs: DRS, referent: str, world: World) -> str | None:
+    """The world category the referent's noun names, if it names one."""
+    categories = world_categories(world)
+    for atom in drs.box.conditions:
+        if isinstance(atom, Atom) and atom.kind == "noun" and atom.args == (referent,):
+            sort = rules.lexicon.nouns[atom.word].sort
+            if sort in categories:
+                return sort
+    return None
+
+
+def any_member(rules: RuleSet, drs: DRS, world: World, reference: Reference) -> bool:
+    """Whether a phrase means any member of a category at a said place (no question)."""
+    name = reference.referent.name
+    return bool(said_places(drs, name)) and category_of(rules, drs, name, world) is not None
+
+
+def members(world: World, category: str) -> list[str]:
+    """The objects of a category, by id."""
+    return sorted(t for p, t in world.unary if p == category and world.things.get(t) == "object")
+
+
+def take_categories_as_said(rules: RuleSet, references: References, world: World, drs: DRS,
+                            assumed: list[str]) -> World:
+    """Members of a category the command places where the world has too few of them.
+
+    "Look for the snacks in the dining room", none there by the world's defaults: every
+    snack is taken to be in the dining room (reported), so the robot goes and looks there.
+    """
+    plain = {r.referent.name: r for r in references(drs, world, False)}
+    done: set[str] = set()  # "three snacks": one category, placed once
+    for reference in references(drs, world):
+        name = reference.referent.name
+        category = category_of(rules, drs, name, world)
+        places = said_places(drs, name)
+        if category is None or category in done or not places \
+                or len(reference.candidates) >= reference.needed:
+            continue
+        spot = plain.get(places[0][1])
+        things = members(world, category)
+        if spot is None or len(spot.candidates) != 1 or len(things) < reference.needed:
+            continue
+        target = spot.candidates[0]
+        for thing in things:
+            world = world.relocated(thing, target)
+        done.add(category)
+        relation = "in" if target in world.rooms else world.placement(things[0], target)[0]
+        assumed.append(f"taking it, as you said, that {', '.join(things)} "
+                       f"({category.replace('_', ' ')}) can be found {relation} the "
+                       f"{target.replace('_', ' ')}")
+    return world
