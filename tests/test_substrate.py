@@ -96,11 +96,11 @@ def test_a_goal_need_must_name_a_declared_fluent(tmp_path):
 def test_the_household_declares_what_plans_show_and_what_goals_need():
     household = default_substrate()
     assert [f.name for f in household.shown] == ["at", "on", "in", "holding", "with", "open",
-                                                 "pushed", "looked", "seen"]
+                                                 "pushed", "looked", "seen", "poured"]
     assert {(g.fluent, g.needs) for g in household.goals} == {
         ("told", "topic"), ("with", "recipient"), ("delivered", "recipient"),
         ("samelocation", "paired"), ("seen", "sought"), ("looked", "looking"),
-        ("answered", "asked"), ("accompanied", "led")}
+        ("answered", "asked"), ("accompanied", "led"), ("poured", "pouring")}
     assert household.relaxed is not None and household.relaxed.name == "household_relaxed.lp"
 
 

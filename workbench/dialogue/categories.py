@@ -1,9 +1,10 @@
 """Categories of objects in a task: "the drinks" / "a drink" is any member (RoboCup GPSR).
 
 A world's objects may name their `category` (``category: drink``), which is a sort too.
-A phrase whose noun is such a category and that says where to find it ("Look for the
-snacks in the living room", "three drinks on the counter") means any member found there,
-so it is not asked back which one. When fewer members than the phrase needs are there in
+A phrase whose noun is such a category, that says where to find it and that a task finds,
+counts or ranks ("Look for the snacks in the living room", "three drinks on the counter",
+"the heaviest food on the cupboard") means any member found there, so it is not asked
+back which one. When fewer members than the phrase needs are there in
 the world, the world's places are taken as defaults the user knows better: every member
 is taken to be at the named place, said so, and the robot goes and looks there.
 """
@@ -12,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from kejia.grammar.drs import DRS, Atom
+from kejia.grammar.drs import DRS, Atom, Task
 from kejia.kb.world import World
 from kejia.transform.ruleset import RuleSet
 from kejia.workbench.dialogue.referents import Reference, said_places
@@ -38,9 +39,32 @@ def category_of(rules: RuleSet, drs: DRS, referent: str, world: World) -> str | 
 
 
 def any_member(rules: RuleSet, drs: DRS, world: World, reference: Reference) -> bool:
-    """Whether a phrase means any member of a category at a said place (no question)."""
+    """Whether a phrase means any member of a category at a said place (no question).
+
+    GPSR's categories pick: what a task finds ("Look for the snacks in the kitchen"),
+    what is counted ("three drinks") or ranked ("the heaviest food on the cupboard").
+    "Take the fruits from the table and carry it to Jennifer" still asks which one.
+    """
     name = reference.referent.name
-    return bool(said_places(drs, name)) and category_of(rules, drs, name, world) is not None
+    if not said_places(drs, name) or category_of(rules, drs, name, world) is None:
+        return False
+    return reference.needed > 1 or _ranked(rules, drs, name) or _found(rules, drs, name)
+
+
+def _ranked(rules: RuleSet, drs: DRS, referent: str) -> bool:
+    """Whether a superlative describes the referent ("the lightest food")."""
+    return any(isinstance(a, Atom) and a.kind == "adjective" and a.args == (referent,)
+               and rules.lexicon.adjectives[a.word].ranks for a in drs.box.conditions)
+
+
+def _found(rules: RuleSet, drs: DRS, referent: str) -> bool:
+    """Whether the referent is what a task finds: a theme whose goal is seeing it."""
+    for task in (c for c in drs.box.conditions if isinstance(c, Task)):
+        sense = rules.lexicon.verbs[task.verb].senses[task.sense]
+        if referent in dict(task.roles).get("theme", ()) and any(
+                goal.startswith("seen(Theme") for goal in sense.goals):
+            return True
+    return False
 
 
 def members(world: World, category: str) -> list[str]:
@@ -62,7 +86,8 @@ def take_categories_as_said(rules: RuleSet, references: References, world: World
         category = category_of(rules, drs, name, world)
         places = said_places(drs, name)
         if category is None or category in done or not places \
-                or len(reference.candidates) >= reference.needed:
+                or len(reference.candidates) >= reference.needed \
+                or not any_member(rules, drs, world, reference):
             continue
         spot = plain.get(places[0][1])
         things = members(world, category)

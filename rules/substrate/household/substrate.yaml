@@ -34,9 +34,9 @@ fluents:
   told: {arity: 2, kind: inertial, shown: false}
   answered: {arity: 2, kind: inertial, shown: false}
   accompanied: {arity: 1, kind: inertial, shown: false}
-  poured: {arity: 2, kind: inertial}
   looked: {arity: 1, kind: inertial}
   seen: {arity: 1, kind: inertial}
+  poured: {arity: 2, kind: inertial}         # pour(O,C): O's contents went into C
   samelocation: {arity: 2, kind: derived}
   handempty: {arity: 0, kind: derived}
   closed: {arity: 1, kind: derived}
