@@ -168,3 +168,9 @@ def test_a_measure_must_be_a_whole_number(tmp_path):
     (tmp_path / "world.yaml").write_text(text)
     with pytest.raises(WorldError, match=r"world.yaml:\d+: .*'weight'"):
         load_world(tmp_path)
+
+
+def test_a_superlative_on_an_empty_placement_looks_and_tells_what_it_finds(transformer):
+    actions, _, outcome = planned(transformer, "Tell me what's the heaviest object on the desk")
+    assert actions.index("look(desk)") < actions.index("tell(user,something_1)")
+    assert any("on the desk" in a and "I know of none" in a for a in outcome.assumed)

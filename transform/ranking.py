@@ -23,6 +23,9 @@ if TYPE_CHECKING:
     from kejia.transform.interpret import Interpretation
 
 _DESCRIBING = ("noun", "name", "adjective", "relation")
+# The world model's names (kejia.kb.predicates Measure and Portable), which the
+# transformation layer does not import: measure(O,weight,N), object(O).
+_MEASURE, _THING = "measure", "object"
 
 
 def ranked(interpretation: Interpretation, atom: Atom, atoms: list[Atom]) -> list[BodyItem]:
@@ -33,7 +36,7 @@ def ranked(interpretation: Interpretation, atom: Atom, atoms: list[Atom]) -> lis
     own = interpretation.term(referent)
     group = next((len(a.args) for a in atoms if a.kind == "ordered" and referent in a.args), 1)
     value = terms.var(f"M__{referent[1:]}")
-    measure = terms.literal("measure", [own, terms.const(adjective.ranks or ""), value])
+    measure = terms.literal(_MEASURE, [own, terms.const(adjective.ranks or ""), value])
     description = _description(atoms, referent, lexicon)
     literals = [lit for a in description for lit in interpretation.literals(
         a, terms.number(0), "locative" if a.kind == "relation" else None)]
@@ -43,7 +46,7 @@ def ranked(interpretation: Interpretation, atom: Atom, atoms: list[Atom]) -> lis
         rival = terms.var(f"O__{referent[1:]}_{index}")
         better = terms.var(f"V__{referent[1:]}_{index}")
         body += [_renamed(lit, own, rival) for lit in literals]
-        body += [terms.literal("measure", [rival, terms.const(adjective.ranks or ""), better]),
+        body += [terms.literal(_MEASURE, [rival, terms.const(adjective.ranks or ""), better]),
                  terms.compare(better, ">" if adjective.most else "<", value)]
         if rivals:
             body.append(terms.compare(rivals[-1], "<", rival))
@@ -52,7 +55,8 @@ def ranked(interpretation: Interpretation, atom: Atom, atoms: list[Atom]) -> lis
     head = terms.literal(name, [own])
     if name not in {r.head.atom.name for r in interpretation.aux_rules if r.head}:
         interpretation.aux_rules.append(terms.rule(head, body))
-    return [measure, terms.literal(name, [own], negated=True)]
+    # a thing without the measure is never outranked: the world cannot rule it out
+    return [terms.literal(_THING, [own]), terms.literal(name, [own], negated=True)]
 
 
 def _description(atoms: list[Atom], referent: str, lexicon: Lexicon) -> list[Atom]:

@@ -67,19 +67,19 @@ cases:
 
   - sentence: Tell me what's the largest object on the bookcase
     asp: |
-      goal :- holds(told(user,X),lasttime), measure(X,volume,M__2), bookcase(Y), holds(samelocation(X,Y),0), not outranked_biggest_thing_on_bookcase(X).
+      goal :- holds(told(user,X),lasttime), object(X), bookcase(Y), holds(samelocation(X,Y),0), not outranked_biggest_thing_on_bookcase(X).
       :- not goal.
       outranked_biggest_thing_on_bookcase(X) :- measure(X,volume,M__2), holds(samelocation(O__2_1,Y),0), bookcase(Y), measure(O__2_1,volume,V__2_1), V__2_1 > M__2.
 
   - sentence: Tell me which are the three heaviest objects on the side table
     asp: |
-      goal :- holds(told(user,X),lasttime), holds(told(user,Y),lasttime), holds(told(user,Z),lasttime), measure(X,weight,M__2), measure(Y,weight,M__3), measure(Z,weight,M__4), side_table(U), holds(samelocation(X,U),0), holds(samelocation(Y,U),0), holds(samelocation(Z,U),0), X < Y, Y < Z, not outranked_heaviest_3_thing_on_side_table(X), not outranked_heaviest_3_thing_on_side_table(Y), not outranked_heaviest_3_thing_on_side_table(Z).
+      goal :- holds(told(user,X),lasttime), holds(told(user,Y),lasttime), holds(told(user,Z),lasttime), object(X), object(Y), object(Z), side_table(U), holds(samelocation(X,U),0), holds(samelocation(Y,U),0), holds(samelocation(Z,U),0), X < Y, Y < Z, not outranked_heaviest_3_thing_on_side_table(X), not outranked_heaviest_3_thing_on_side_table(Y), not outranked_heaviest_3_thing_on_side_table(Z).
       :- not goal.
       outranked_heaviest_3_thing_on_side_table(X) :- measure(X,weight,M__2), holds(samelocation(O__2_1,Y),0), side_table(Y), measure(O__2_1,weight,V__2_1), holds(samelocation(O__2_2,Y),0), side_table(Y), measure(O__2_2,weight,V__2_2), holds(samelocation(O__2_3,Y),0), side_table(Y), measure(O__2_3,weight,V__2_3), V__2_1 > M__2, V__2_2 > M__2, O__2_1 < O__2_2, V__2_3 > M__2, O__2_2 < O__2_3.
 
   - sentence: Bring me the left most object from the dining table
     asp: |
-      goal :- holds(with(X,user),lasttime), measure(X,position,M__2), dining_table(Y), holds(samelocation(X,Y),0), not outranked_left_most_thing_from_dining_table(X).
+      goal :- holds(with(X,user),lasttime), object(X), dining_table(Y), holds(samelocation(X,Y),0), not outranked_left_most_thing_from_dining_table(X).
       :- not goal.
       outranked_left_most_thing_from_dining_table(X) :- measure(X,position,M__2), holds(samelocation(O__2_1,Y),0), dining_table(Y), measure(O__2_1,position,V__2_1), V__2_1 < M__2.
 

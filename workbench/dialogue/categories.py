@@ -12,8 +12,12 @@ is taken to be at the named place, said so, and the robot goes and looks there.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import cast
+
+import clingo
 
 from kejia.grammar.drs import DRS, Atom, Task
+from kejia.kb.predicates import Holds
 from kejia.kb.world import World
 from kejia.transform.ruleset import RuleSet
 from kejia.workbench.dialogue.referents import Reference, said_places
@@ -101,4 +105,42 @@ def take_categories_as_said(rules: RuleSet, references: References, world: World
         assumed.append(f"taking it, as you said, that {', '.join(things)} "
                        f"({category.replace('_', ' ')}) can be found {relation} the "
                        f"{target.replace('_', ' ')}")
+    return world
+
+
+def things_at(world: World, place: str) -> list[str]:
+    """The things on or in `place` at time 0, by the world."""
+    found = []
+    for fact in world.facts:
+        if isinstance(fact, Holds) and fact.time == 0:
+            symbol = cast(clingo.Symbol, fact.fluent)
+            if symbol.name in ("on", "in") and str(symbol.arguments[1]) == place:
+                found.append(str(symbol.arguments[0]))
+    return found
+
+
+def take_unknown_things_as_there(rules: RuleSet, references: References, world: World,
+                                 drs: DRS, assumed: list[str]) -> World:
+    """Unknown things at an empty placement a superlative asks about, to look at there.
+
+    "Tell me what's the heaviest object on the desk", where the world knows nothing on the
+    desk: the robot goes and looks, and what it will tell is a marked placeholder
+    (``something_1``), as a person of unknown name is ``someone_1``; said so.
+    """
+    plain = {r.referent.name: r for r in references(drs, world, False)}
+    for reference in references(drs, world):
+        name = reference.referent.name
+        places = said_places(drs, name)
+        if reference.candidates or not places or not _ranked(rules, drs, name):
+            continue
+        spot = plain.get(places[0][1])
+        if spot is None or len(spot.candidates) != 1 or things_at(world, spot.candidates[0]):
+            continue
+        target = spot.candidates[0]
+        for _ in range(reference.needed):
+            count = sum(t.startswith("something_") for t in world.things) + 1
+            world = world.with_object(f"something_{count}", (), target)
+        assumed.append(f"taking it that there are things on the {target.replace('_', ' ')} to "
+                       "look at (I know of none): what I tell is what I find there")
+        break  # "the three biggest objects": one group, placed once
     return world

@@ -87,6 +87,8 @@ def plan_request(transformer: Transformer, world: World, task: str,
             world = _take_as_said(references, world, drs, assumed)
             world = categories.take_categories_as_said(transformer.rules, references, world,
                                                        drs, assumed)
+            world = categories.take_unknown_things_as_there(transformer.rules, references,
+                                                            world, drs, assumed)
             world, asked = _place_people(references, world, drs, assumed, bindings)
             if asked is not None:
                 return asked
