@@ -20,6 +20,7 @@ from kejia.planner.solving import Limits
 from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
+from kejia.workbench.dialogue import categories, relations
 from kejia.workbench.dialogue.dialogue_acts import is_knowledge
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
@@ -85,6 +86,10 @@ def plan_request(transformer: Transformer, world: World, task: str,
         bindings: dict[str, str] = {}
         if drs.mood == "command":
             world = _take_as_said(references, world, drs, assumed)
+            world = categories.take_categories_as_said(transformer.rules, references, world,
+                                                       drs, assumed)
+            world = categories.take_unknown_things_as_there(transformer.rules, references,
+                                                            world, drs, assumed)
             world, asked = _place_people(references, world, drs, assumed, bindings)
             if asked is not None:
                 return asked
@@ -292,7 +297,8 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
              ) -> Clarification | UnknownReferent | RequestError | None:
     found = {r.referent.name: r for r in references(drs, world)}
     plain = {r.referent.name: r for r in references(drs, world, False)}
-    # "Lead the food from the desk to the bed": no food there, but food is no person
+    # "Lead the food from the desk to the bed": no food there, but food is no person; the
+    # kind of a phrase is that of what it names, wherever the command says it is
     kinds = {**plain, **{name: r for name, r in found.items() if r.candidates}}
     mismatch = _incongruent(transformer, world, drs, kinds)
     if mismatch is not None:
@@ -301,6 +307,10 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
     if spot is not None:
         return spot
     for reference in references(drs, world):
+        unsure = None if reference.candidates else relations.undecided(
+            transformer.rules, drs, reference.referent.name, references.substrate)
+        if unsure is not None:  # "the object above the pringles": above is not recorded
+            return UnknownReferent(unsure)
         without_place = plain.get(reference.referent.name)
         if not reference.candidates and without_place and len(without_place.candidates) > 1:
             reference = without_place  # "the fruits from the table": none there, so which?
@@ -313,7 +323,8 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
                       + ", ".join(reference.candidates))
             return UnknownReferent(reason, tuple(reference.candidates))
         if reference.referent.definite and len(reference.candidates) > 1 \
-                and not anyone_there(world, drs, reference):  # the person in the kitchen
+                and not anyone_there(world, drs, reference) \
+                and not categories.any_member(transformer.rules, drs, world, reference):
             asked = question(world, reference)
             if answer is None:
                 return Clarification(asked.text, tuple(asked.candidates))

@@ -52,3 +52,6 @@ reach(at(P,S))      :- led(P), reach(samelocation(agent,P)), stand(S), room_of(S
                        rplace(agent,R), not forbidden(accompany(P,S)).
 reach(accompanied(P)) :- led(P), reach(samelocation(agent,P)).
 reach(followed(P))  :- led(P), reach(samelocation(agent,P)), not forbidden(follow(P)).
+% pouring (household.lp's pour block): holding it, where the receiving thing is
+reach(poured(O,C))  :- pouring, reach(holding(O)), object(C), O != C,
+                       reach(samelocation(agent,C)), not forbidden(pour(O,C)).

@@ -38,10 +38,13 @@ fluents:
   faced: {arity: 1, kind: inertial, shown: false}
   looked: {arity: 1, kind: inertial}
   seen: {arity: 1, kind: inertial}
+  poured: {arity: 2, kind: inertial}         # pour(O,C): O's contents went into C
   samelocation: {arity: 2, kind: derived}
   handempty: {arity: 0, kind: derived}
   closed: {arity: 1, kind: derived}
   delivered: {arity: 2, kind: derived}
+  left_of: {arity: 2, kind: derived, shown: false}    # from positions, at time 0 only
+  right_of: {arity: 2, kind: derived, shown: false}
 
 actions:
   goto: {parameters: [place], doing: going there}
@@ -58,6 +61,7 @@ actions:
   answer: {parameters: [addressee], doing: answering}
   accompany: {parameters: [person, place], doing: leading them there}
   follow: {parameters: [person], doing: following them}
+  pour: {parameters: [object, object], doing: pouring it}
 
 goals:
   told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
@@ -71,6 +75,7 @@ goals:
   answered: {needs: asked}                 # answer(P) only when a question is asked
   accompanied: {needs: led, about: 1}      # only guiding and following tasks move people,
   followed: {needs: led, about: 1}         # only the people they name
+  poured: {needs: pouring}                 # pour(O,C) only when a task pours
 
 explanations:
   too_large:
