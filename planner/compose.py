@@ -60,11 +60,19 @@ def _goal_rule(rule: Rule) -> Rule:
     return rule
 
 
-def _static(item: BodyItem) -> bool:
-    """A body item that is no fluent, or a fluent at time 0 (a description of now)."""
+def _static(item: BodyItem, derived: set[str]) -> bool:
+    """A body item that is no fluent, or an inertial fluent at time 0 (a description of now).
+
+    A derived fluent at time 0 may itself be grounded only for what a need offers
+    (samelocation for the pairs of paired/2), so it is no condition of an offer; nor is
+    an auxiliary of a time (``something_on(U,T)``).
+    """
     if isinstance(item, Lit) and item.atom.name == "holds":
-        return len(item.atom.args) == 2 and str(item.atom.args[1]) == "0"
-    return True
+        fluent = item.atom.args[0]
+        name = fluent.name if isinstance(fluent, Fn) else str(fluent)
+        return len(item.atom.args) == 2 and str(item.atom.args[1]) == "0" \
+            and name not in derived
+    return "T" not in variables(item)
 
 
 def goal_topics(rule: Rule, substrate: Substrate | None = None,
@@ -74,19 +82,24 @@ def goal_topics(rule: Rule, substrate: Substrate | None = None,
     In the household: ``topic(C) :- …`` per ``told(P,C)`` (what to say), ``asked.`` to
     answer a question, ``led.`` to guide or follow someone, ``recipient(P) :- …`` for whom
     a thing is brought (the substrate prefers handing it to them), ``paired(X,Y) :- …``
-    for the pairs whose samelocation a rule reads. Not a `goal`: a taught rule, which
-    has only the needs declared with ``otherwise``.
+    for the pairs whose samelocation a rule reads, ``relevant(X) :- …`` for the things
+    the plan may act on (``everything.`` when a rule reads a fluent of things it does
+    not name). Not a `goal`: a taught rule, which has only the needs declared with
+    ``otherwise``.
     """
-    needs = [n for n in (substrate or default_substrate()).goals if goal or n.otherwise]
-    static = [item for item in rule.body if _static(item)]
+    substrate = substrate or default_substrate()
+    needs = [n for n in substrate.goals if goal or n.otherwise]
+    derived = {f.name for f in substrate.fluents if not f.inertial}
+    static = [item for item in rule.body if _static(item, derived)]
     result = []
     for item in rule.body:
-        if not isinstance(item, Lit) or item.atom.name != "holds" or item.negated:
+        if not isinstance(item, Lit) or item.atom.name != "holds":
             continue
         fluent = item.atom.args[0]
         for need in needs:
             if isinstance(fluent, Fn) and fluent.name == need.fluent \
-                    and len(fluent.args) == need.arity and _when(item, need):
+                    and len(fluent.args) == need.arity and _when(item, need) \
+                    and (need.negated or not item.negated):
                 result.extend(_offer(need, fluent, static))
     return result
 
@@ -104,7 +117,12 @@ def _offer(need: GoalNeed, fluent: Fn, static: list[BodyItem]) -> list[str]:
     about = tuple(fluent.args[n - 1] for n in need.about)
     wanted = {name for term in about for name in variables(term)}
     body = _binding(static, wanted)
-    if not wanted <= set(variables(Rule(None, tuple(body)))):
+    # Only a positive atom binds a variable; a condition over others is left out (the
+    # rule then offers more, never less).
+    bound = {name for item in body if isinstance(item, Lit) and not item.negated
+             for name in variables(item)}
+    body = [item for item in body if set(variables(item)) <= bound]
+    if not wanted <= bound:
         return [f"{need.otherwise}."] if need.otherwise else []
     return [str(Rule(Lit(Fn(need.needs, about)), tuple(body)))]
 

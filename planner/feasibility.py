@@ -123,7 +123,7 @@ class _Relaxed:
         solver = Solver(self.limits)
         # The real substrate's state(0) gives what holds now (samelocation at 0, …).
         solver.add_substrate(self.substrate, relaxed=True)
-        solver.add("base", [], "\n".join([self.world.asp(), *rules]))
+        solver.add("base", [], "\n".join([self.world.asp(), *rules, "planning."]))
         # Read back only what the proof and its explanation use: far fewer atoms to copy.
         shown = [f"{_GOAL}/0", f"{Reach.meta.name}/1", f"{Forbids.meta.name}/2"]
         if self.substrate.unreachable is not None:

@@ -9,10 +9,8 @@ sequential plan. Each solve is bounded in time and can be cancelled.
 from __future__ import annotations
 
 import time
-from typing import cast
 
 import clingo
-from clorm import unify
 
 from kejia.kb.predicates import Holds, Occurs
 from kejia.kb.world import World
@@ -45,6 +43,9 @@ class IncrementalPlanner:
         solver.add_substrate(self.substrate)
         solver.add("base", [], world.asp())
         solver.add("base", [], "\n".join(parts.base))
+        # The substrate grounds at time 0 only what a plan can need (not every pair of
+        # things together, as a question about now does).
+        solver.add("base", [], "planning.")
         solver.add("state", ["t"], "\n".join(parts.state))
         solver.add("step", ["t"], "\n".join(parts.step))
         solver.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
@@ -104,13 +105,15 @@ def _show(fluent: Fluent) -> str:
 
 
 def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> Plan:
-    # The model shows only the actions and the fluents of a plan's states.
-    facts = unify([Occurs, Holds], symbols)
-    actions = {o.time: str(o.action) for o in facts.query(Occurs).all()}
+    # The model shows only the actions (occurs/2) and the fluents of a plan's states
+    # (holds/2); read directly, as a world's hundreds of things make this the hot path.
+    actions: dict[int, str] = {}
     states: dict[int, list[str]] = {t: [] for t in range(length + 1)}
-    for holds in facts.query(Holds).all():
-        when = cast(int, holds.time)
-        if when in states:
-            states[when].append(f"holds({holds.fluent})")
+    for symbol in symbols:
+        what, when = symbol.arguments
+        if symbol.name == Occurs.meta.name:
+            actions[when.number] = str(what)
+        elif symbol.name == Holds.meta.name and when.number in states:
+            states[when.number].append(f"holds({what})")
     steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
     return Plan(tuple(steps), tuple(sorted(states[0])), elapsed)

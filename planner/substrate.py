@@ -58,6 +58,8 @@ class GoalNeed:
     says of them. ``final``: only for a goal fluent at the last time step.
     ``otherwise``: the fact offered when the rule does not bind those arguments; with
     it, the need holds for taught rules that read the fluent too, not only for goals.
+    ``negated``: the need holds where the fluent is read negated too ("the cup is not
+    on the table" needs the cup moved as much as "the cup is on the table").
     """
 
     fluent: str
@@ -66,6 +68,7 @@ class GoalNeed:
     about: tuple[int, ...] = ()
     final: bool = False
     otherwise: str = ""
+    negated: bool = False
 
 
 @dataclass(frozen=True)
@@ -277,23 +280,33 @@ class _Reader:
         found = []
         arities = {f.name: f.arity for f in fluents}
         for name, at, spec in self.entries(value, line, "goals"):
-            spec = self.mapping(spec, at, f"goal {name!r}",
-                                ("needs", "about", "final", "otherwise"), ("needs",))
             if name not in arities:
                 raise self.fail(at, f"{name!r} is no fluent of this substrate")
-            about = self.positions(spec.get("about", ()), spec.line_of("about"))
-            if any(n > arities[name] for n in about):
-                raise self.fail(spec.line_of("about"), f"{name!r} has {arities[name]} "
-                                "arguments")
-            final = spec.get("final", False)
-            if not isinstance(final, bool):
-                raise self.fail(spec.line_of("final"), "'final' is true or false")
-            found.append(GoalNeed(name, arities[name],
-                                  self.word(spec["needs"], spec.line_of("needs"), "'needs'"),
-                                  about, final, self.word(spec.get("otherwise", "-"),
-                                                          spec.line_of("otherwise"),
-                                                          "'otherwise'").strip("-")))
+            # one need, or a list of them (a fluent may need several guards)
+            listed = list(zip(spec, spec.item_lines, strict=True)) \
+                if isinstance(spec, LineList) else [(spec, at)]
+            found += [self.goal(name, arities[name], one, where) for one, where in listed]
         return tuple(found)
+
+    def goal(self, name: str, arity: int, spec: Any, at: int) -> GoalNeed:
+        """One need of a goal fluent."""
+        spec = self.mapping(spec, at, f"goal {name!r}",
+                            ("needs", "about", "final", "otherwise", "negated"), ("needs",))
+        about = self.positions(spec.get("about", ()), spec.line_of("about"))
+        if any(n > arity for n in about):
+            raise self.fail(spec.line_of("about"), f"{name!r} has {arity} arguments")
+        final, negated = (self.flag(spec, key) for key in ("final", "negated"))
+        return GoalNeed(name, arity, self.word(spec["needs"], spec.line_of("needs"), "'needs'"),
+                        about, final, self.word(spec.get("otherwise", "-"),
+                                                spec.line_of("otherwise"),
+                                                "'otherwise'").strip("-"), negated)
+
+    def flag(self, spec: LineDict, key: str) -> bool:
+        """A true/false key of a declaration (false when left out)."""
+        value = spec.get(key, False)
+        if not isinstance(value, bool):
+            raise self.fail(spec.line_of(key), f"'{key}' is true or false")
+        return value
 
     def positions(self, value: Any, line: int) -> tuple[int, ...]:
         """``about``: one argument position (1-based) or a list of them."""

@@ -100,7 +100,10 @@ def test_the_household_declares_what_plans_show_and_what_goals_need():
     assert {(g.fluent, g.needs) for g in household.goals} == {
         ("told", "topic"), ("with", "recipient"), ("delivered", "recipient"),
         ("samelocation", "paired"), ("seen", "sought"), ("looked", "looking"),
-        ("answered", "asked"), ("accompanied", "led")}
+        ("answered", "asked"), ("accompanied", "led"),
+        # relevance: what a plan may act on (several needs for one fluent)
+        *((f, "relevant") for f in ("with", "delivered", "samelocation", "at", "on", "in",
+                                    "holding"))}
     assert household.relaxed is not None and household.relaxed.name == "household_relaxed.lp"
 
 

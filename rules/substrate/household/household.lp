@@ -30,16 +30,38 @@ about_person(gesture(Q),Q) :- topic(gesture(Q)), person(Q).
 about_person(pose(Q),Q)    :- topic(pose(Q)), person(Q).
 about_person(gender(Q),Q)  :- topic(gender(Q)), person(Q).
 
+% Relevance: the things a request can need to act on (relevant/1). The goal and the
+% taught rules name them (relevant/1 and everything/0, offered as substrate.yaml's
+% `goals:` declare); here they are closed under what can be in the way. Every shortest
+% plan acts only on relevant things: an action on another thing could be left out, and
+% the plan without it would be valid and shorter. So plans are the same, and a thing
+% that is neither relevant nor a place to put things (fixed/1) stays where it is at
+% time 0: after time 0 only its inertial fluents are grounded (still/2).
+% A new action on things is offered for relevant ones (action(A) :- relevant(O), …);
+% when it moves a thing some other thing is in the way of, add that closure here.
+relevant(O) :- everything, object(O).
+relevant(O) :- object(O), holds(holding(O),0).            % in a hand: to free it
+relevant(O) :- object(O), holds(on(O,X),0), relevant(X), object(X).  % on top: moved first
+relevant(O) :- object(O), holds(in(O,X),0), relevant(X), object(X).  % inside: moves along
+relevant(O) :- object(O), holds(on(O,E),0), endof(E,_).   % a board's end has room for one
+relevant(O) :- object(O), holds(with(O,_),0).             % moves with someone led away
+carrier(C)  :- object(C), surface(C).                     % a tray, a basket: a place too
+carrier(C)  :- object(C), container(C).
+% A carrier pays off only with more things to move than hands; else carrying each is
+% shorter (no pick up and put down of the carrier).
+relevant(C) :- carrier(C), hands(N), #count{ O : relevant(O), object(O) } > N.
+fixed(X)    :- object(X), not relevant(X), not carrier(X).
+
 action(goto(S))         :- stand(S).
-action(pick_up(O))      :- object(O).
-action(put_down(O))     :- object(O).
-action(put_on(O,S))     :- object(O), surface(S), O != S.
-action(put_in(O,C))     :- object(O), container(C), O != C.
+action(pick_up(O))      :- object(O), relevant(O).
+action(put_down(O))     :- object(O), relevant(O).
+action(put_on(O,S))     :- object(O), relevant(O), surface(S), O != S.
+action(put_in(O,C))     :- object(O), relevant(O), container(C), O != C.
 addressee(P)            :- person(P).            % someone to hand to, tell, answer
 addressee(P)            :- speaker(P).
 visible(X)              :- object(X).            % what looking sees: things, people
 visible(X)              :- addressee(X).
-action(hand_over(O,P))  :- object(O), addressee(P).
+action(hand_over(O,P))  :- object(O), relevant(O), addressee(P).
 action(open(D))         :- door(D).
 action(close(D))        :- door(D).
 action(push(B))         :- button(B).
@@ -50,41 +72,44 @@ action(accompany(P,R))  :- person(P), room(R), led.  % led: a task guides or fol
 
 #program state(t).
 time(t).
+% still(X,t): a fixed thing after time 0; what is derived of it is read at time 0.
+still(X,t) :- fixed(X), t > 0.
 % spot(X,S,t): X is at spot S; place_of(X,R,t): X is in room R.
-spot(X,S,t) :- holds(at(X,P),t), spot_of(P,S).
-spot(O,S,t) :- holds(on(O,F),t), spot_of(F,S).
-spot(O,S,t) :- holds(on(O,F),t), object(F), spot(F,S,t).
-spot(O,S,t) :- holds(in(O,C),t), spot_of(C,S).
-spot(O,S,t) :- holds(in(O,C),t), object(C), spot(C,S,t).
+spot(X,S,t) :- holds(at(X,P),t), spot_of(P,S), not still(X,t).
+spot(O,S,t) :- holds(on(O,F),t), spot_of(F,S), not still(O,t).
+spot(O,S,t) :- holds(on(O,F),t), object(F), spot(F,S,t), not still(O,t).
+spot(O,S,t) :- holds(in(O,C),t), spot_of(C,S), not still(O,t).
+spot(O,S,t) :- holds(in(O,C),t), object(C), spot(C,S,t), not still(O,t).
 spot(O,S,t) :- holds(holding(O),t), spot(agent,S,t).
 spot(O,S,t) :- holds(with(O,P),t), spot(P,S,t).
 spot(F,S,t) :- spot_of(F,S), not room(F).
 place_of(X,R,t) :- spot(X,S,t), room_of(S,R).
 % samelocation, the paper's built-in identifier: at the same spot, or X in the room Y.
-% Grounded for every pair only at time 0 (what is where now, for questions); later only
-% for the agent and the pairs a goal names (paired/2), so unrelated things cost nothing.
+% Grounded for every pair only at time 0 and not when planning (what is where now, for
+% questions); else only for the agent and the pairs a goal names (paired/2), so
+% unrelated things cost nothing. planning/0 is the planner's and the feasibility check's.
 holds(samelocation(agent,Y),t) :- spot(agent,S,t), spot(Y,S,t), Y != agent.
 holds(samelocation(X,Y),t) :- paired(X,Y), spot(X,S,t), spot(Y,S,t).
 holds(samelocation(X,R),t) :- paired(X,R), room(R), place_of(X,R,t).
 holds(samelocation(agent,R),t) :- room(R), place_of(agent,R,t).
-holds(samelocation(X,Y),t) :- t = 0, spot(X,S,t), spot(Y,S,t), X != Y.
+holds(samelocation(X,Y),t) :- t = 0, not planning, spot(X,S,t), spot(Y,S,t), X != Y.
 holds(samelocation(X,Y),t) :- together, spot(X,S,t), spot(Y,S,t), X != Y.
 holds(samelocation(X,R),t) :- together, room(R), place_of(X,R,t), X != R.
-holds(samelocation(X,R),t) :- t = 0, room(R), place_of(X,R,t), X != R.
-holds(samelocation(R,X),t) :- t = 0, room(R), place_of(X,R,t), X != R.
+holds(samelocation(X,R),t) :- t = 0, not planning, room(R), place_of(X,R,t), X != R.
+holds(samelocation(R,X),t) :- t = 0, not planning, room(R), place_of(X,R,t), X != R.
 % delivered(O,X): O in the hands of person X, on or in the furniture X, or left in room X.
 holds(delivered(O,P),t) :- holds(with(O,P),t).
-holds(delivered(O,F),t) :- holds(on(O,F),t), located(F,_).
-holds(delivered(O,F),t) :- holds(in(O,F),t), located(F,_).
+holds(delivered(O,F),t) :- holds(on(O,F),t), located(F,_), not still(O,t).
+holds(delivered(O,F),t) :- holds(in(O,F),t), located(F,_), not still(O,t).
 holds(delivered(O,R),t) :- room(R), object(O), place_of(O,R,t), not holds(holding(O),t).
 % the rooms the agent can go to now: its own, and those behind open doors
 open_to(R,t) :- holds(at(agent,X),t), room_of(X,R).
 open_to(R,t) :- open_to(Q,t), connects(D,Q,R), holds(open(D),t).
 % what is at a place, for looking at it (a board's end is part of the board)
-at_place(O,X,t) :- holds(on(O,X),t).
-at_place(O,X,t) :- holds(in(O,X),t).
-at_place(O,X,t) :- holds(at(O,X),t), not room(X), O != agent.
-at_place(O,B,t) :- holds(on(O,E),t), endof(E,B).
+at_place(O,X,t) :- looking, holds(on(O,X),t), not still(O,t).
+at_place(O,X,t) :- looking, holds(in(O,X),t), not still(O,t).
+at_place(O,X,t) :- looking, holds(at(O,X),t), not room(X), O != agent, not still(O,t).
+at_place(O,B,t) :- looking, holds(on(O,E),t), endof(E,B), not still(O,t).
 busy(t) :- holds(holding(O),t).
 holds(handempty,t) :- not busy(t).
 holds(closed(D),t) :- door(D), not holds(open(D),t).
@@ -148,6 +173,8 @@ holds(pushed(B),t)     :- occurs(push(B),t).
 holds(looked(X),t)     :- occurs(look(X),t).
 holds(seen(O),t)       :- occurs(look(X),t), not room(X), at_place(O,X,t-1).
 holds(seen(O),t)       :- occurs(look(R),t), room(R), place_of(O,R,t-1), visible(O).
+holds(seen(O),t)       :- occurs(look(X),t), not room(X), fixed(O), at_place(O,X,0).
+holds(seen(O),t)       :- occurs(look(R),t), room(R), fixed(O), place_of(O,R,0).
 
 % what an action ends
 ends(at(agent,R),t)  :- occurs(goto(_),t), holds(at(agent,R),t-1).

@@ -28,8 +28,8 @@ reach(closed(D)) :- door(D).
 rplace(agent,R)     :- rplace(agent,Q), connects(D,Q,R), reach(open(D)).
 reach(at(agent,S))  :- stand(S), room_of(S,R), rplace(agent,R).
 reach(open(D))      :- door(D), rplace(agent,R), connects(D,R,_), not forbidden(open(D)).
-reach(holding(O))   :- object(O), size(O,small), reach(samelocation(agent,O)),
-                       not forbidden(pick_up(O)).
+reach(holding(O))   :- object(O), relevant(O), size(O,small), reach(samelocation(agent,O)),
+                       not forbidden(pick_up(O)).      % relevant/1: household.lp
 reach(at(O,S))      :- reach(holding(O)), reach(at(agent,S)), not forbidden(put_down(O)).
 reach(on(O,S))      :- reach(holding(O)), surface(S), O != S, reach(samelocation(agent,S)),
                        not forbidden(put_on(O,S)).

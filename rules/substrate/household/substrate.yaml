@@ -11,7 +11,8 @@
 #              NAME(Nth argument) :- what the goal says of it (about: [N, M]: of two
 #              arguments); final: only for a goal at the last time step; otherwise:
 #              the fact offered when the rule does not name those arguments (then
-#              taught rules that read the fluent need it too).
+#              taught rules that read the fluent need it too); negated: the need
+#              holds where the fluent is read negated too. A fluent may list several.
 #   explanations: why a task is provably impossible, in words:
 #     too_large:   a thing of the kind the task names that the fluent never reaches,
 #                  lacking the allowed sort; {thing} (its own sort: none of generic)
@@ -58,15 +59,34 @@ actions:
 
 goals:
   told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
-  with: {needs: recipient, about: 2, final: true}       # "Give Jim the can": to Jim, no one else
-  delivered: {needs: recipient, about: 2, final: true}
+  with:
+    - {needs: recipient, about: 2, final: true}     # "Give Jim the can": to Jim, no one else
+    - {needs: relevant, about: 1, otherwise: everything, negated: true}
+  delivered:
+    - {needs: recipient, about: 2, final: true}
+    - {needs: relevant, about: 1, otherwise: everything, negated: true}
   # samelocation is grounded only for the pairs a goal or a taught rule names (every
   # pair when a rule reads it of things it does not name: together)
-  samelocation: {needs: paired, about: [1, 2], otherwise: together}
+  samelocation:
+    - {needs: paired, about: [1, 2], otherwise: together}
+    - {needs: relevant, about: 1, otherwise: everything, negated: true}
+    - {needs: relevant, about: 2, otherwise: everything, negated: true}
   seen: {needs: sought, about: 1}          # look(X) only when a task finds something
   looked: {needs: looking}
   answered: {needs: asked}                 # answer(P) only when a question is asked
   accompanied: {needs: led}                # only guiding and following tasks move people
+  # Relevance (household.lp, base): the plan acts only on the things a goal or a taught
+  # rule names in a fluent of where things are (relevant/1), and on what is in their
+  # way; a rule about things it does not name ("Nothing may fall.") makes every thing
+  # relevant (everything/0).
+  at: {needs: relevant, about: 1, otherwise: everything, negated: true}
+  on:
+    - {needs: relevant, about: 1, otherwise: everything, negated: true}
+    - {needs: relevant, about: 2, otherwise: everything, negated: true}
+  in:
+    - {needs: relevant, about: 1, otherwise: everything, negated: true}
+    - {needs: relevant, about: 2, otherwise: everything, negated: true}
+  holding: {needs: relevant, about: 1, otherwise: everything, negated: true}
 
 explanations:
   too_large:
