@@ -104,6 +104,21 @@ def goal_topics(rule: Rule, substrate: Substrate | None = None,
     return result
 
 
+# The fact that tells the substrate to ground only what the rules given need (no pair of
+# things together at time 0 unless a need offers it), as the planner does.
+PLANNING = "planning."
+
+
+def only_needed(rules: list[Rule], substrate: Substrate | None = None) -> list[str]:
+    """Rules over time 0 (descriptions of now) with what they need, and only that.
+
+    "The beer in the dining room" reads samelocation at time 0: the pairs it names are
+    offered (``paired``), and ``planning.`` leaves out every other pair of things, which
+    in a world of hundreds of things is most of the grounding.
+    """
+    return [*map(str, rules), *(o for r in rules for o in goal_topics(r, substrate)), PLANNING]
+
+
 def _when(item: Lit, need: GoalNeed) -> bool:
     """Whether the goal literal is at the time the need is for (any, or the last step)."""
     return not need.final or (len(item.atom.args) == 2
@@ -161,4 +176,4 @@ def compose(translations: list[Translation], substrate: Substrate | None = None)
     return parts
 
 
-__all__ = ["Parts", "compose", "replace_constant", "Var"]
+__all__ = ["PLANNING", "Parts", "compose", "only_needed", "replace_constant", "Var"]

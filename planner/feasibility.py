@@ -16,7 +16,7 @@ import clingo
 from kejia.grammar.drs import Task
 from kejia.kb.predicates import Forbids, Reach, instances
 from kejia.kb.world import World
-from kejia.planner.compose import goal_topics
+from kejia.planner.compose import PLANNING, goal_topics
 from kejia.planner.outcomes import Culprit, Infeasible
 from kejia.planner.solving import Limits, OutOfTime, Solver
 from kejia.planner.substrate import Substrate, TooLarge, Unreachable, default_substrate
@@ -123,7 +123,7 @@ class _Relaxed:
         solver = Solver(self.limits)
         # The real substrate's state(0) gives what holds now (samelocation at 0, …).
         solver.add_substrate(self.substrate, relaxed=True)
-        solver.add("base", [], "\n".join([self.world.asp(), *rules, "planning."]))
+        solver.add("base", [], "\n".join([self.world.asp(), *rules, PLANNING]))
         # Read back only what the proof and its explanation use: far fewer atoms to copy.
         shown = [f"{_GOAL}/0", f"{Reach.meta.name}/1", f"{Forbids.meta.name}/2"]
         if self.substrate.unreachable is not None:

@@ -14,7 +14,7 @@ import clingo
 
 from kejia.kb.predicates import Holds, Occurs
 from kejia.kb.world import World
-from kejia.planner.compose import Parts
+from kejia.planner.compose import PLANNING, Parts
 from kejia.planner.outcomes import NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits, PlanningError, Solver
 from kejia.planner.substrate import Fluent, Substrate, default_substrate
@@ -45,7 +45,7 @@ class IncrementalPlanner:
         solver.add("base", [], "\n".join(parts.base))
         # The substrate grounds at time 0 only what a plan can need (not every pair of
         # things together, as a question about now does).
-        solver.add("base", [], "planning.")
+        solver.add("base", [], PLANNING)
         solver.add("state", ["t"], "\n".join(parts.state))
         solver.add("step", ["t"], "\n".join(parts.step))
         solver.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
@@ -106,14 +106,16 @@ def _show(fluent: Fluent) -> str:
 
 def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> Plan:
     # The model shows only the actions (occurs/2) and the fluents of a plan's states
-    # (holds/2); read directly, as a world's hundreds of things make this the hot path.
+    # (holds/2). A world of hundreds of things makes this the hot path, so each symbol is
+    # read from its text ("holds(on(can1,table1),3)"): one call into clingo, not five.
     actions: dict[int, str] = {}
     states: dict[int, list[str]] = {t: [] for t in range(length + 1)}
     for symbol in symbols:
-        what, when = symbol.arguments
-        if symbol.name == Occurs.meta.name:
-            actions[when.number] = str(what)
-        elif symbol.name == Holds.meta.name and when.number in states:
-            states[when.number].append(f"holds({what})")
+        head, _, when = str(symbol)[:-1].rpartition(",")
+        name, _, what = head.partition("(")
+        if name == Occurs.meta.name:
+            actions[int(when)] = what
+        elif name == Holds.meta.name and int(when) in states:
+            states[int(when)].append(f"holds({what})")
     steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
     return Plan(tuple(steps), tuple(sorted(states[0])), elapsed)

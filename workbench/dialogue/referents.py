@@ -15,6 +15,7 @@ from kejia.grammar.drs import DRS, Atom, Referent, Task
 from kejia.grammar.lexicon import Lexicon
 from kejia.kb.predicates import Candidate, instances
 from kejia.kb.world import World
+from kejia.planner.compose import only_needed
 from kejia.planner.solving import initial_model
 from kejia.planner.substrate import Substrate
 from kejia.transform.interpret import Interpretation, Unit
@@ -105,7 +106,7 @@ def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
             queries[name] = Rule(Lit(Fn("kejia_candidate", (Fn(name), term))), tuple(body))
     if not queries:
         return {}
-    found = _solve(world, [str(rule) for rule in queries.values()], substrate)
+    found = _solve(world, only_needed(list(queries.values()), substrate), substrate)
     return {name: found.get(name, set()) for name in queries}
 
 
