@@ -101,7 +101,10 @@ def test_the_household_declares_what_plans_show_and_what_goals_need():
         ("told", "topic"), ("with", "recipient"), ("delivered", "recipient"),
         ("samelocation", "paired"), ("seen", "sought"), ("looked", "looking"),
         ("answered", "asked"), ("accompanied", "led"), ("followed", "led"),
-        ("poured", "pouring")}
+        ("poured", "pouring"),
+        # relevance: what a plan may act on (several needs for one fluent)
+        *((f, "relevant") for f in ("with", "delivered", "samelocation", "at", "on", "in",
+                                    "holding", "poured"))}
     assert household.relaxed is not None and household.relaxed.name == "household_relaxed.lp"
 
 

@@ -15,6 +15,7 @@ from kejia.grammar.drs import DRS, Atom, Referent, Task
 from kejia.grammar.lexicon import Lexicon
 from kejia.kb.predicates import Candidate, Portable, instances
 from kejia.kb.world import World
+from kejia.planner.compose import only_needed
 from kejia.planner.solving import initial_model
 from kejia.planner.substrate import Substrate
 from kejia.transform.interpret import Interpretation, Unit
@@ -124,8 +125,9 @@ def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
             queries[name] = Rule(Lit(Fn("kejia_candidate", (Fn(name), term))), tuple(body))
     if not queries:
         return {}
-    auxiliary = [str(rule) for rule in interpretation.aux_rules]  # superlatives' ranks
-    found = _solve(world, [str(rule) for rule in queries.values()] + auxiliary, substrate)
+    # with the superlatives' ranks (auxiliary rules), and only the pairs they name
+    found = _solve(world, only_needed([*queries.values(), *interpretation.aux_rules],
+                                      substrate), substrate)
     return {name: found.get(name, set()) for name in queries}
 
 
