@@ -79,6 +79,7 @@ class BoxBuilder:
         self.indefinites: dict[str, list[str]] = {}  # head noun → its indefinite referents
         self.previous_theme: tuple[str, ...] = ()  # the theme of the task before
         self.sent_to: str | None = None  # where the last "go to P" task sent the robot
+        self.last_wanted: tuple[tuple[str, ...], tuple[str, ...]] | None = None  # goals, theme
         self.mood = "command" if tree.data == "commands" else "other"
 
     # --- boxes ------------------------------------------------------------------------

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
-from kejia.grammar._semantics_boxes import Mention, as_token, as_tree, tokens_of
+from kejia.grammar._semantics_boxes import Mention, as_token, as_tree, position, tokens_of
 from kejia.grammar._semantics_referents import Referents
 from kejia.grammar.drs import Atom, AtomKind
+from kejia.grammar.errors import KindMismatchError, caret
 from kejia.grammar.lexicon import Lexicon, Name, Noun
 
 MAX_COUNT = 20  # "two cans" makes a referent per can; a sentence must not make millions
@@ -249,6 +250,14 @@ class NounPhrases(Referents):
                 fallback = fallback or (adjectives, head, rest)
         if fallback is not None:
             return fallback  # the adjective check names the word that is not one
+        described = self.lexicon.adjectives.get(" ".join(w.value.lower() for w in words))
+        if described is not None and described.after:  # "find the pointing to the left"
+            line, column, width = position(words[0])
+            phrase = " ".join(w.value for w in words)
+            raise KindMismatchError(
+                f"'{phrase}' says how someone is, not who: a task needs a person or a thing "
+                f"there; say 'the person {phrase}'", line=line, column=column,
+                width=width, context=caret(self.text, line, column, width))
         last = words[-1]
         kind = ("an adjective" if last.value.lower() in self.lexicon.adjectives else
                 "a verb" if last.value.lower() in self.lexicon.verbs else "not a noun")

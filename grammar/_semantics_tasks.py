@@ -86,6 +86,7 @@ class Tasks(NounPhrases):
             self.coordinate(verb, mentions, coordinated)
         index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
         self.check_kinds(verb, sense, roles, node)
+        self.check_adds_something(verb, verb_token, sense, roles, mentions, phrases)
         for modifier in modifiers:
             self.describe(preceding[phrases.index(modifier)], *modifier[0])
         phrase = self.words_of(node)
@@ -94,6 +95,21 @@ class Tasks(NounPhrases):
         theme = dict(roles).get("theme", ())
         if theme and all(self.infos[n].core and not self.infos[n].term for n in theme):
             self.previous_theme = theme
+
+    def check_adds_something(self, verb: Verb, token: Token, sense: Sense, roles: Roles,
+                             mentions: list[Mention], phrases: list[Phrase]) -> None:
+        """"Get the apple from the counter and take it": taking it again adds nothing.
+
+        A task that wants just what the task before it wants, of the same things, must
+        have meant one part more (where to take it): that part is asked back.
+        """
+        wanted = (sense.goals, dict(roles).get("theme", ()))
+        before, self.last_wanted = self.last_wanted, wanted
+        if before != wanted or not wanted[1]:
+            return
+        missing = self.missing_role(verb, mentions, phrases)
+        if missing is not None:
+            raise self.missing_error(verb, token, missing)
 
     def found_where_sent(self, sense: Sense, roles: Roles) -> None:
         """"Go to the bookcase, locate the drink": the drink is looked for at the bookcase.
@@ -196,13 +212,7 @@ class Tasks(NounPhrases):
         """The error for a command no sense fits: a question back when one part is missing."""
         missing = self.missing_role(verb, mentions, phrases)
         if missing is not None:
-            error = MissingRoleError(
-                f"'{verb.lemma}' needs {missing[0]}: {missing[1]}", line=token.line or 0,
-                column=token.column or 0, width=len(token.value),
-                context=caret(self.text, token.line or 0, token.column or 0, len(token.value)),
-                hint="say it in the sentence, or answer the question")
-            error.question = missing[1]
-            return error
+            return self.missing_error(verb, token, missing)
         frames = "; ".join(
             " ".join([verb.lemma, *(str(slot) for slot in s.frame)]) for s in verb.senses
             if s.goals) or "none (it is not a task)"
@@ -230,11 +240,25 @@ class Tasks(NounPhrases):
                         f"'{verb.lemma}' needs {need} as its {role}", line=line, column=column,
                         width=width, context=caret(self.text, line, column, width))
 
+    def missing_error(self, verb: Verb, token: Token, missing: tuple[str, str]
+                      ) -> MissingRoleError:
+        """The question back for a missing part, at the verb."""
+        error = MissingRoleError(
+            f"'{verb.lemma}' needs {missing[0]}: {missing[1]}", line=token.line or 0,
+            column=token.column or 0, width=len(token.value),
+            context=caret(self.text, token.line or 0, token.column or 0, len(token.value)),
+            hint="say it in the sentence, or answer the question")
+        error.question = missing[1]
+        return error
+
     def missing_role(self, verb: Verb, mentions: list[Mention],
                      phrases: list[Phrase]) -> tuple[str, str] | None:
         """(what is missing, the question to ask) when a sense would fit with one more part."""
         given = {p[0][0] for p in phrases}
-        for sense in verb.senses:
+        # Senses whose objects the noun phrases fill come first: "Deliver the coke." lacks
+        # whom to, not what (the coke is the theme, not someone to give it to).
+        for sense in sorted(verb.senses, key=lambda s: sum(not slot.prep for slot in s.frame)
+                            != len(mentions)):
             objects = [slot for slot in sense.frame if not slot.prep]
             preps = [slot for slot in sense.frame if slot.prep]
             if not sense.goals or len(objects) < len(mentions):
@@ -243,10 +267,13 @@ class Tasks(NounPhrases):
             if len(lacking) == 1:
                 slot = lacking[0]
                 it = f" {self.object_pronoun(mentions[0].names)}" if mentions else ""
+                to_places = "place" in sense.kinds_of("recipient")
                 ask = {"place": f"Where should I {verb.lemma}{it}?",
-                       "recipient": f"Who should I {verb.lemma} it to?",
+                       "recipient": f"Where should I {verb.lemma} it, or to whom?" if to_places
+                       else f"Who should I {verb.lemma} it to?",
                        "theme": f"What should I {verb.lemma}?"}.get(slot.role, "")
-                needed = {"place": "a place", "recipient": "someone to give it to",
+                needed = {"place": "a place", "recipient": "a place or someone to take it to"
+                          if to_places else "someone to give it to",
                           "theme": "a thing"}.get(slot.role, slot.role)
                 return needed, ask or f"What is the {slot.role}?"
         return None

@@ -48,7 +48,15 @@ verbs:
       - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"]}
       - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"]}
   fetch: {same_as: give}
-  deliver: {same_as: give}
+  deliver:                        # unlike bring, deliver says nothing of whom to: ask
+    kinds: {theme: object, recipient: [person, place]}
+    senses:
+      - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"],
+         action: "hand_over(Theme,Recipient)"}
+      - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"],
+         action: "hand_over(Theme,Recipient)"}
+      - {frame: [theme, for: recipient], goal: ["with(Theme,Recipient)"],
+         action: "hand_over(Theme,Recipient)"}
   hand: {same_as: give}
   take:
     kinds: {theme: object, recipient: [person, place]}

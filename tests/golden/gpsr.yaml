@@ -136,4 +136,22 @@ cases:
     error: "'her' needs a person, but 'a orange' is a thing"
 
   - sentence: Get the orange from the counter and carry it
-    error: "'carry' needs someone to give it to: Who should I carry it to?"
+    error: "'carry' needs a place or someone to take it to: Where should I carry it, or to whom?"
+
+  - sentence: Get the orange from the counter and deliver it
+    note: GPSR's incomplete commands; unlike bring, deliver says nothing of whom to
+    error: "'deliver' needs a place or someone to take it to: Where should I deliver it, or to whom?"
+
+  - sentence: Get the orange from the counter and take it
+    note: taking it again would add nothing to getting it, so where to was left out
+    error: "'take' needs a place or someone to take it to: Where should I take it, or to whom?"
+
+  - sentence: Take the orange from the counter and bring it
+    note: bring is towards the speaker, as in "Bring the coke."
+    asp: |
+      goal :- holds(holding(X),T1), holds(with(X,user),lasttime), orange(X), counter(Y), holds(samelocation(X,Y),0).
+      :- not goal.
+
+  - sentence: Go to the corridor and find the pointing to the left
+    note: GPSR's incongruent commands; a gesture names no one to find
+    error: "'pointing to the left' says how someone is, not who: a task needs a person or a thing there; say 'the person pointing to the left'"
