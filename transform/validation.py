@@ -1,8 +1,11 @@
 """Proving emitted ASP valid: clingo parses and grounds every sentence's rules.
 
-One long-lived ``Control`` takes each sentence as a program part of its own and
-grounds just that part: a fresh Control per sentence cost 0.3 ms, a part costs
-0.05 ms. The text comes from the engine's term model (lexicon identifiers only)
+A ``Control`` takes each sentence as a program part of its own and grounds just that
+part: a fresh Control per sentence costs 0.6 ms here, a part 0.1–0.3 ms. But a Control
+keeps every part it was given, and grounding a part costs more the more it holds
+(2,000 copies of "The book is on the table." went from 0.3 to 3 ms each), so a Control
+takes a few dozen parts and is then replaced: the cost per sentence stays flat however
+long the batch. The text comes from the engine's term model (lexicon identifiers only)
 and is checked for directives, strings and '@' before clingo's parser reads it.
 """
 
@@ -14,7 +17,7 @@ import clingo
 
 from kejia.transform.errors import CompileError
 
-_PARTS_PER_CONTROL = 2_000
+_PARTS_PER_CONTROL = 32  # measured: 8 to 128 cost alike; 2,000 grew tenfold
 _FORBIDDEN = ("#", '"', "@", "\\")
 
 
