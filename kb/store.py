@@ -189,11 +189,8 @@ class KnowledgeBase:
     def world(self) -> World:
         """The world now: the world file with the active sentences' placements applied."""
         if self._world is None:
-            world = self.base_world
-            for entry in self.active:
-                for placement in entry.placements:
-                    world = placement.applied(world)
-            self._world = world
+            self._world = self.base_world.placed(
+                [(p.thing, p.place, p.sorts) for e in self.active for p in e.placements])
         return self._world
 
     def constants(self) -> set[str]:

@@ -31,6 +31,7 @@ from kejia.transform.ruleset import DEFAULT_RULES
 from kejia.transform.terms import Fn, Rule, rename_constants, rule_from_ast
 
 _FORBIDDEN = ("#", '"', "@")
+_ARITHMETIC = re.compile(r"[-+*/\\^&|]")  # a rule without one computes no term
 _INVENTED = re.compile(r"^([a-z][a-z0-9_]*?)_(\d+)$")
 
 
@@ -132,6 +133,8 @@ def check_finite(entries: Sequence[tuple[Entry, Translation]], kb: KnowledgeBase
     Raises:
         KnowledgeBaseError: naming the sentence and the rule, and how to mend it.
     """
+    if not _ARITHMETIC.search("\n".join(e.text for _, t in entries for e in t.rules)):
+        return  # no operator at all (the usual KB): nothing to walk, however large the KB
     rules = [(entry, emitted.rule) for entry, t in entries for emitted in t.rules]
     index = finite.unbounded([rule for _, rule in rules])
     if index is not None:

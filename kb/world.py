@@ -34,6 +34,7 @@ is a WorldError naming file:line.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, cast
@@ -152,6 +153,31 @@ class World:
                         unary=unary, _asp="")
         return world.relocated(name, place)
 
+    def placed(self, moves: Sequence[tuple[str, str, tuple[str, ...]]]) -> World:
+        """This world with many (thing, place, sorts) moves made at once, in order.
+
+        The same world as `with_object` (for a new thing with sorts) or `relocated`, one
+        move after the other, but its facts are built once: a KB of a thousand taught
+        moves costs a thousand facts, not a thousand copies of the world.
+        """
+        if not moves:
+            return self
+        things, unary, added = dict(self.things), set(self.unary), []
+        final: dict[str, Holds] = {}
+        view = replace(self, things=things, unary=unary)  # placement() sees the new things
+        for thing, place, sorts in moves:
+            if sorts and thing not in things:
+                added += [Portable(name=thing), sort(thing, thing), Size(thing, "small"),
+                          sort("small", thing), *(sort(s, thing) for s in sorts)]
+                things[thing] = "object"
+                unary |= {(thing, thing), ("small", thing)} | {(s, thing) for s in sorts}
+            relation, target = view.placement(thing, place)
+            final.pop(thing, None)  # the last move of a thing is where it is
+            final[thing] = Holds(fluent=fluent(relation, thing, target), time=0)
+        kept = [f for f in self.facts if not _places(f, final)]
+        return replace(self, facts=FactBase([*kept, *added, *final.values()]), things=things,
+                       unary=unary, unplaced=self.unplaced - set(final), _asp="")
+
     def without(self, fact: Predicate) -> World:
         """This world without one of its facts (to find the facts a contradiction needs)."""
         return replace(self, facts=FactBase([f for f in self.facts if f != fact]), _asp="")
@@ -161,6 +187,15 @@ class World:
         if not self._asp:
             self._asp = self.facts.asp_str(sorted=True) + "".join(f"{f}\n" for f in self.extra)
         return self._asp
+
+
+def _places(fact: Predicate, things: dict[str, Holds]) -> bool:
+    """Whether `fact` says where one of `things` is at time 0."""
+    if not isinstance(fact, Holds) or fact.time != 0:
+        return False
+    symbol = cast(clingo.Symbol, fact.fluent)
+    return symbol.name in ("at", "on", "in") and bool(symbol.arguments) \
+        and str(symbol.arguments[0]) in things
 
 
 def world_path(path: Path) -> Path:

@@ -12,6 +12,7 @@ planner grounds one step at a time, so each rule goes where its time lives:
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 from kejia.planner.substrate import GoalNeed, Substrate, default_substrate
@@ -126,20 +127,53 @@ def _binding(items: list[BodyItem], wanted: set[str]) -> list[BodyItem]:
 
 
 def compose(translations: list[Translation], substrate: Substrate | None = None) -> Parts:
-    """Place every rule of the translations into its program part."""
+    """Place every rule of the translations into its program part.
+
+    Each translation's parts are made once and kept (translations never change): a KB
+    of a thousand sentences is composed again at the cost of joining lists.
+    """
     parts = Parts()
+    substrate = substrate or default_substrate()  # once: finding it costs a path lookup
     for translation in translations:
-        for emitted in translation.rules:
-            rule = emitted.rule
-            if _mentions(rule, "goal"):
-                parts.check.append(str(_goal_rule(rule)))
-                parts.base.extend(goal_topics(rule, substrate))
-            elif "T" in variables(rule):
-                parts.base.extend(goal_topics(rule, substrate, goal=False))
-                timed = substitute(rule, {"T": STEP})
-                (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))
-            else:
-                parts.base.append(str(rule))
+        mine = _composed(translation, substrate)
+        parts.base += mine.base
+        parts.state += mine.state
+        parts.step += mine.step
+        parts.check += mine.check
+    return parts
+
+
+_KEPT = 4096  # translations whose parts are kept (a KB's, and the last requests')
+_kept: OrderedDict[tuple[int, int], tuple[Translation, Substrate, Parts]] = OrderedDict()
+
+
+def _composed(translation: Translation, substrate: Substrate) -> Parts:
+    """The parts of one translation, from the cache when this very one was composed."""
+    key = (id(translation), id(substrate))
+    kept = _kept.get(key)
+    if kept is not None and kept[0] is translation and kept[1] is substrate:
+        _kept.move_to_end(key)
+        return kept[2]
+    parts = _compose_one(translation, substrate)
+    _kept[key] = (translation, substrate, parts)  # holding both keeps their ids unique
+    if len(_kept) > _KEPT:
+        _kept.popitem(last=False)
+    return parts
+
+
+def _compose_one(translation: Translation, substrate: Substrate) -> Parts:
+    parts = Parts()
+    for emitted in translation.rules:
+        rule = emitted.rule
+        if _mentions(rule, "goal"):
+            parts.check.append(str(_goal_rule(rule)))
+            parts.base.extend(goal_topics(rule, substrate))
+        elif "T" in variables(rule):
+            parts.base.extend(goal_topics(rule, substrate, goal=False))
+            timed = substitute(rule, {"T": STEP})
+            (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))
+        else:
+            parts.base.append(str(rule))
     return parts
 
 

@@ -2,7 +2,16 @@
 
 from __future__ import annotations
 
+import time
+from pathlib import Path
+
+import pytest
+
+from kejia.kb.store import Placement
+from kejia.kb.world import load_world
 from kejia.transform.validation import Validator
+from kejia.workbench.cli import main
+from kejia.workbench.dialogue.session import builtin_world
 
 
 def test_the_validation_control_does_not_keep_the_sentences_it_was_given() -> None:
@@ -28,3 +37,52 @@ def test_a_refused_sentence_after_a_long_batch_still_names_its_error() -> None:
     messages = validator.check("p(X) :- not q(X).", "test")
     assert any("unsafe" in m for m in messages)
     assert validator.check("fact(b).", "test") == []
+
+
+def _things(folder: Path, count: int = 1000) -> Path:
+    """A world of a book and `count - 1` cups on one table."""
+    lines = ["schema: 1", "rooms: [living_room, kitchen]", "robot: {at: living_room, hands: 2}",
+             "user: {at: living_room}", "furniture:",
+             "  - {id: table1, sort: table, at: kitchen}", "objects:",
+             "  - {id: book1, sort: book, size: small, on: table1}",
+             *(f"  - {{id: cup{i}, sort: cup, color: blue, size: small, on: table1}}"
+               for i in range(count - 1))]
+    path = folder / f"things{count}.yaml"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def _teach(capsys: pytest.CaptureFixture[str], *arguments: str) -> tuple[int, str, float]:
+    start = time.monotonic()
+    with pytest.raises(SystemExit) as exited:
+        main(["teach", *arguments])
+    out, err = capsys.readouterr()
+    return int(exited.value.code or 0), out + err, time.monotonic() - start
+
+
+def test_teaching_a_large_kb_is_bounded_by_the_time_limit(tmp_path, capsys) -> None:
+    """Teaching into a world of a thousand things answers within --time-limit, untaught."""
+    kb = ["--kb", str(tmp_path / "kb")]
+    assert _teach(capsys, *kb, "--world", str(_things(tmp_path)), "Undo.")[0] == 1  # made
+    code, out, took = _teach(capsys, *kb, "--time-limit", "1", "There is a red cup on the table.")
+    assert code == 1 and "no answer within 1 s" in out and "Nothing was changed." in out
+    code, out, opening = _teach(capsys, *kb, "Undo.")  # the cost of opening the KB alone
+    assert code == 1 and "nothing to undo" in out.lower()
+    assert took < opening + 1 + 3  # before: 33 s, and taught
+
+
+def test_many_moves_at_once_make_the_world_that_one_after_the_other_makes() -> None:
+    """World.placed (one build of the facts) equals the moves applied one by one."""
+    base = load_world(builtin_world())
+    moves = [Placement("cup_1", "on", "table1", ("cup", "red")),
+             Placement("green_can", "on", "table1"),
+             Placement("cup_2", "on", "end2", ("cup",)),
+             Placement("cup_1", "on", "end1")]  # moved again: the last move counts
+    one_by_one = base
+    for move in moves:
+        one_by_one = move.applied(one_by_one)
+    at_once = base.placed([(m.thing, m.place, m.sorts) for m in moves])
+    assert at_once.asp() == one_by_one.asp()
+    assert "holds(on(cup_1,end1),0)." in at_once.asp()
+    assert (at_once.things, at_once.unary, at_once.unplaced) == \
+        (one_by_one.things, one_by_one.unary, one_by_one.unplaced)

@@ -56,6 +56,16 @@ def _computed_head(rule: Rule, cyclic: set[Predicate]) -> bool:
     return False
 
 
+def _computes(rule: Rule) -> bool:
+    """Whether the rule may compute a head term: arithmetic in its head or an assignment."""
+    if rule.head is None:
+        return False
+    return _has_arithmetic(rule.head.atom) or any(
+        isinstance(item, Cmp) and item.op == "=" and (_has_arithmetic(item.left)
+                                                      or _has_arithmetic(item.right))
+        for item in rule.body)
+
+
 def _predicate(item: BodyItem) -> Predicate | None:
     return (item.atom.name, len(item.atom.args)) if isinstance(item, Lit) else None
 
@@ -65,6 +75,8 @@ def unbounded(rules: Sequence[Rule]) -> int | None:
 
     `rules` are all the rules that are grounded together (a module's templates, a KB).
     """
+    if not any(_computes(rule) for rule in rules):
+        return None  # the usual case: no rule computes a term, so no graph to build
     graph: nx.DiGraph = nx.DiGraph()
     for rule in rules:
         if rule.head is None:

@@ -31,6 +31,10 @@ def _add_substrate_option(parser: argparse.ArgumentParser) -> None:
 
 def _add_limit_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
+    _add_bound_options(parser)
+
+
+def _add_bound_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--time-limit", type=float, default=10.0, metavar="SECONDS",
                         help="seconds from a request to its answer, reading the world, "
                              "grounding and solving included (10)")
@@ -99,7 +103,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
-                                        "gpsr-dialogue", "session"])
+                                        "gpsr-dialogue", "session", "batch", "teach", "why"])
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")
@@ -131,6 +135,7 @@ def _add_dialogue_verbs(verbs: Any) -> None:
     teach.add_argument("--file", type=Path, help="one turn per line ('-' for standard input; "
                        "blank lines and # lines are skipped)")
     teach.add_argument("--json", action="store_true", help="print one JSON line per turn")
+    _add_bound_options(teach)  # the consistency check of a large KB is bounded too
     _add_kb_options(teach)
 
     ask = verbs.add_parser("ask", help="ask a question, give a task, or ask \"Why?\"")

@@ -218,7 +218,7 @@ def check_limits(arguments: argparse.Namespace) -> None:
 
     if arguments.memory_limit is None:
         arguments.memory_limit = default_memory_limit()
-    if not 0 <= arguments.max_steps <= 200:
+    if not 0 <= getattr(arguments, "max_steps", 0) <= 200:  # teach has no plans
         raise KejiaError("--max-steps is a whole number from 0 to 200")
     if not 0 < arguments.time_limit <= 3600:
         raise KejiaError("--time-limit is a number of seconds from 0 to 3600")

@@ -8,7 +8,8 @@
   by what they ask, per intent (``gpsr_plan.py``, ``gpsr_judge.py``);
 - ``cli``: wall time of a whole ``kejia transform "…"`` process;
 - ``session``: feedback as the user types, and a sentence taught into the KB
-  (``bench_session.py``).
+  (``session.py``);
+- ``batch``, ``teach``, ``why``: costs that stay flat as the input grows (``costs.py``).
 """
 
 from __future__ import annotations
@@ -206,6 +207,8 @@ def run(arguments: argparse.Namespace) -> int:
 
         result = bench_session(arguments.runs, arguments.rules)
         return _report(arguments, result, *report(result))
+    if arguments.what in ("batch", "teach", "why"):
+        return _costs(arguments)
     if arguments.what == "cli":
         result = bench_cli(arguments.runs)
         ok = result["median_s"] < TARGETS["cli"]
@@ -252,6 +255,20 @@ def run(arguments: argparse.Namespace) -> int:
             f"runs over {result['sentences']} sentences, warm; min {result['min_per_s']:,.0f}, "
             f"max {result['max_per_s']:,.0f}); target {TARGETS['transform']:,.0f}/s")
     return _report(arguments, result, text, ok)
+
+
+def _costs(arguments: argparse.Namespace) -> int:
+    """``batch``, ``teach`` and ``why``: costs that stay flat as the input grows (costs.py)."""
+    from kejia.workbench.bench import costs
+
+    if arguments.what == "batch":
+        result = costs.bench_batch(load_rules(arguments.rules), arguments.runs)
+        return _report(arguments, result, *costs.batch_report(result))
+    if arguments.what == "teach":
+        result = costs.bench_teach(arguments.runs, arguments.rules)
+        return _report(arguments, result, *costs.teach_report(result))
+    result = costs.bench_why(arguments.runs, arguments.rules)
+    return _report(arguments, result, *costs.why_report(result))
 
 
 def _need(folder: Path | None) -> Path:

@@ -22,6 +22,7 @@ from kejia.kb import taught as kb_taught
 from kejia.kb.predicates import Answer, instances
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import WORLDS, World
+from kejia.planner.compose import compose
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import Limits
 from kejia.planner.worker import default_memory_limit, in_worker
@@ -61,6 +62,7 @@ class Session:
         self._limits: Limits | None = None  # the running turn's, made when it arrived
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
         self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
+        self._world: World | None = None  # the world now, until a change
         self.hidden: int | None = None  # a sentence left out, to see what it changes
         self._knowledge_only = False
         self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
@@ -71,6 +73,7 @@ class Session:
         if self._knowledge is None:
             knowledge = [(e, self._read(e)) for e in self.kb.active]
             kb_taught.check_finite([(e, k.translation) for e, k in knowledge], self.kb)
+            compose([k.translation for _, k in knowledge])  # kept here, not in a worker
             self._knowledge = knowledge
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
 
@@ -89,7 +92,11 @@ class Session:
 
     def world(self) -> World:
         """The world now, with what was taught about where things are."""
-        return snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
+        if self.hidden is not None:
+            return snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
+        if self._world is None:
+            self._world = snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
+        return self._world
 
     def program(self) -> str:
         """The whole knowledge as one standalone ASP program (``kejia kb export``)."""
@@ -100,7 +107,7 @@ class Session:
 
     def changed(self) -> None:
         """Forget cached knowledge after the KB changed."""
-        self._knowledge = None
+        self._knowledge = self._world = None
 
     # --- one turn -----------------------------------------------------------------------
     def check(self, text: str) -> KejiaError | None:

@@ -31,6 +31,15 @@ def model(world: World, translations: Sequence[Translation],
     return initial_model(world, parts.base, parts.state, substrate)
 
 
+def satisfiable(world: World, translations: Sequence[Translation]) -> bool:
+    """Whether the knowledge has an answer set at time 0 (its atoms are not read back)."""
+    parts = compose(list(translations))
+    return initial_model(world, parts.base, parts.state, show=[NOTHING]) is not None
+
+
+NOTHING = "kejia_nothing/0"  # shown instead of the model: a large one costs to read
+
+
 @dataclass(frozen=True, eq=False)
 class Knowledge:
     """A sentence of knowledge as the check sees it: its rules, and where it moves things."""
@@ -41,16 +50,12 @@ class Knowledge:
 
 def world_of(base: World, items: Sequence[Knowledge]) -> World:
     """The base world with the items' placements applied, in order."""
-    world = base
-    for item in items:
-        for placement in item.placements:
-            world = placement.applied(world)
-    return world
+    return base.placed([(p.thing, p.place, p.sorts) for i in items for p in i.placements])
 
 
 def consistent(base: World, items: Sequence[Knowledge]) -> bool:
     """Whether the world and the items have an answer set at time 0."""
-    return model(world_of(base, items), [i.translation for i in items]) is not None
+    return satisfiable(world_of(base, items), [i.translation for i in items])
 
 
 @dataclass
@@ -61,15 +66,17 @@ class Contradiction:
     facts: list[tuple[str, str]] = field(default_factory=list)  # (fact, file:line)
 
 
-def contradiction(base: World, taught: Sequence[Knowledge], new: Sequence[Knowledge] = ()
-                  ) -> Contradiction | None:
+def contradiction(base: World, taught: Sequence[Knowledge], new: Sequence[Knowledge] = (),
+                  now: World | None = None) -> Contradiction | None:
     """None when `new` fits the world and the taught sentences, else what conflicts.
 
     The taught sentences named are a deletion-minimal core (a sentence that moved a thing
     takes its move along when it is left out); the world facts named are those of the
-    world file without which the core would be consistent.
+    world file without which the core would be consistent. `now`, the world of `taught`
+    when the caller has it, spares making it again from `base`.
     """
-    if consistent(base, [*taught, *new]):
+    world = world_of(now, new) if now is not None else world_of(base, [*taught, *new])
+    if satisfiable(world, [i.translation for i in [*taught, *new]]):
         return None
     needed = list(taught)
     for sentence in list(needed):

@@ -9,12 +9,13 @@ red can is back on the sticking-out end, and may fall.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, Placement
 from kejia.kb.world import World
+from kejia.planner.outcomes import NoPlanWithin
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import explain, snapshot
 from kejia.workbench.dialogue.conversation import Conversation
@@ -41,9 +42,10 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
     if not fresh:
         return Reply("known", "I know that already: " + "; ".join(
             dict.fromkeys(f"[{e.id}] {e.text}" for e in known)), entries=known)
-    items, notes = _translate(session, fresh)
-    conflict = snapshot.contradiction(session.kb.base_world,
-                                      [k for _, k in session.items()], items)
+    checked = _checked(session, lambda: _translate(session, fresh))
+    if isinstance(checked, Reply):
+        return checked
+    (items, notes), conflict = checked
     if conflict is not None:
         return explain.refusal(session, [i.translation for i in items], conflict)
     entries = [session.kb.add(item.translation.drs.text, item.translation.drs.shape,
@@ -59,6 +61,42 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
                        f"{p.place}" for p in e.placements) for e in entries]
     return Reply("learned", "\n".join(lines + notes), entries=entries,
                   translations=[i.translation for i in items])
+
+
+Made = tuple[list[snapshot.Knowledge], list[str]]  # sentences to add, notes on them
+
+
+def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = None
+             ) -> tuple[Made, snapshot.Contradiction | None] | Reply:
+    """`new()` and what its knowledge contradicts, in a worker within the turn's limits.
+
+    `new` gives the sentences to add; `rest` leaves that taught sentence out.
+    Grounding a large KB and world cannot be interrupted, so it runs where it can be
+    stopped; at the deadline the turn is refused with what stopped it, and nothing is
+    changed. The worker names the
+    conflicting sentences by position: what it sends back are copies.
+    """
+    taught = [k for e, k in session.items() if e.id != rest]
+    now = session.world() if rest is None else None  # kept by the session between turns
+
+    def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None]:
+        made = new()
+        conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now)
+        if conflict is None:
+            return made, None
+        ids = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
+        return made, (ids, conflict.facts)
+
+    done = session.bounded(work)
+    if isinstance(done, NoPlanWithin):
+        reply = explain.outcome_reply(session, done)
+        reply.text = ("I could not check that against what I know: " + done.reason
+                      + ". Nothing was changed.")
+        return reply
+    made, found = done
+    if found is None:
+        return made, None
+    return made, snapshot.Contradiction([taught[i] for i in found[0]], found[1])
 
 
 def _matching(session: Conversation, text: str) -> Entry | None:
@@ -172,10 +210,11 @@ def switch(session: Conversation, ident: int, on: bool) -> Reply:
     entry = session.kb.entry(ident)
     if on and not entry.active:
         mine = snapshot.Knowledge(kb_taught.translation(entry, session.kb), entry.placements)
-        conflict = snapshot.contradiction(session.kb.base_world,
-                                          [k for _, k in session.items()], [mine])
-        if conflict is not None:
-            return explain.refusal(session, [mine.translation], conflict)
+        checked = _checked(session, lambda: ([mine], []))
+        if isinstance(checked, Reply):
+            return checked
+        if checked[1] is not None:
+            return explain.refusal(session, [mine.translation], checked[1])
     elif not on and entry.active:
         refused = _without(session, entry, "switch off")
         if refused is not None:
@@ -188,8 +227,10 @@ def switch(session: Conversation, ident: int, on: bool) -> Reply:
 
 def _without(session: Conversation, entry: Entry, doing: str) -> Reply | None:
     """A refusal when the knowledge left without `entry` would contradict itself."""
-    rest = [k for e, k in session.items() if e.id != entry.id]
-    conflict = snapshot.contradiction(session.kb.base_world, rest)
+    checked = _checked(session, lambda: ([], []), rest=entry.id)
+    if isinstance(checked, Reply):
+        return checked
+    conflict = checked[1]
     if conflict is None:
         return None
     reply = explain.refusal(session, [], conflict)

@@ -1,0 +1,192 @@
+"""``kejia bench batch|teach|why``: costs that must stay flat as the input grows.
+
+Each figure comes with a baseline measured in the same run, since the machine may be
+shared and slow:
+
+- ``batch``: sentences per second through the whole transformation for 200, 2,000 and
+  20,000 lines, of one sentence repeated and of the golden sentences in turn, each
+  batch with a fresh Transformer (as a ``kejia transform --file`` process has); the
+  baseline is the rate at 200 lines, the target 20,000 lines at 0.7 of it or better;
+- ``teach``: a sentence taught (``Session.say``, checked and saved, then undone) into
+  the empty KB (the baseline) and into a KB of 1,000 sentences; target 30 ms there;
+- ``why``: "Why?" after a plan in a KB of 600 sentences, against one plan of the same
+  task; target within 5 plans.
+"""
+
+from __future__ import annotations
+
+import itertools
+import statistics
+import tempfile
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar.errors import KejiaError
+from kejia.kb import taught as kb_taught
+from kejia.transform.engine import Transformer
+from kejia.transform.ruleset import RuleSet
+from kejia.workbench.bench.suites import golden_sentences
+from kejia.workbench.dialogue import teaching
+from kejia.workbench.dialogue.session import Session, open_session
+
+SAME = "The book is on the table."
+BATCHES = (200, 2_000, 20_000)
+TARGETS = {"batch": 0.7, "teach": 0.03, "why": 5.0}
+LARGE = 1_000  # sentences in the KB a sentence is taught into
+WHY_KB = 600  # sentences in the KB "Why?" explains from
+PROBES = ("A heavy red cup will fall if it is on the sticking-out end of a board.",
+          "There is a red cup on the board.",
+          "The green can is on the table.")
+TASK = "Put the green can on the table."
+RELEVANT = ("An object will fall if it is on the sticking-out end of a board and there is "
+            "nothing on the other end of the board.", "Nothing may fall.")
+
+
+# --- batch ----------------------------------------------------------------------------
+def bench_batch(rules: RuleSet, runs: int) -> dict[str, Any]:
+    """Sentences per second at each batch size, for one sentence repeated and mixed ones."""
+    mixed = golden_sentences()
+    if not mixed:
+        raise KejiaError("no golden sentences: run from the project folder (tests/golden)")
+    figures: dict[str, Any] = {}
+    for kind in ("same", "mixed"):
+        rates = {}
+        for size in BATCHES:
+            lines = [SAME] * size if kind == "same" else list(itertools.islice(
+                itertools.cycle(mixed), size))
+            rates[str(size)] = statistics.median(_batch_rate(rules, lines) for _ in range(runs))
+        figures[kind] = {"per_s": rates, "ratio": rates[str(BATCHES[-1])] / rates[str(BATCHES[0])]}
+    return {"runs": runs, **figures}
+
+
+def _batch_rate(rules: RuleSet, lines: list[str]) -> float:
+    transformer = Transformer(rules)  # a fresh one, as each transform process has
+    start = time.perf_counter()
+    for line in lines:
+        transformer.translate(line)
+    return len(lines) / (time.perf_counter() - start)
+
+
+def batch_report(result: dict[str, Any]) -> tuple[str, bool]:
+    """The batch figures in words; met when 20,000 lines keep 0.7 of the 200-line rate."""
+    lines = []
+    for kind in ("same", "mixed"):
+        rates = result[kind]["per_s"]
+        lines.append(f"{kind:5}: " + ", ".join(f"{int(n):,} lines {rates[n]:,.0f}/s"
+                                              for n in rates)
+                     + f"; 20,000 at {result[kind]['ratio']:.2f} of 200")
+    lines.append(f"medians of {result['runs']} runs, a fresh Transformer per batch; target: "
+                 f"20,000 lines at {TARGETS['batch']} of the rate at 200 or better")
+    ok = all(result[k]["ratio"] >= TARGETS["batch"] for k in ("same", "mixed"))
+    return "\n".join(lines), ok
+
+
+# --- a KB of many sentences -----------------------------------------------------------
+_SIZES = ("small", "large", "heavy", "light", "")
+_COLORS = ("red", "green", "blue", "yellow", "white", "black", "orange")
+_NOUNS = ("book", "bottle", "can", "beer", "cup", "box")
+
+
+def _phrase(*words: str) -> str:
+    return " ".join(w for w in words if w)
+
+
+def generated(count: int) -> list[str]:
+    """`count` different sentences of knowledge: four causal rules, then one new thing."""
+    causal = (f"A {_phrase(s, c, n)} will {v} if it is on a {p}." for v, p, s, c, n in
+              itertools.product(("fall", "break"), ("board", "table"), _SIZES, _COLORS, _NOUNS))
+    things = (f"There is a {_phrase(s, c, n)} on the {p}." for p, s, c, n in
+              itertools.product(("table", "board"), _SIZES, _COLORS, _NOUNS))
+    made = [next(things) if n % 5 == 4 else next(causal) for n in range(count)]
+    return [s.replace(" a orange", " an orange") for s in made]
+
+
+def _filled(session: Session, sentences: list[str]) -> None:
+    """Teach the sentences without checking each (untimed set-up: they are consistent)."""
+    for text in sentences:
+        items, _ = teaching._translate(session, session.transformer.drs(text))
+        for item in items:
+            session.kb.add(item.translation.drs.text, item.translation.drs.shape,
+                           kb_taught.taught_rules(item.translation),
+                           kb_taught.versions(item.translation), item.placements)
+        session.changed()
+
+
+def _timed(call: Callable[[], Any], runs: int) -> float:
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def _taught(session: Session, runs: int) -> Iterator[float]:
+    """The median time of each probe taught (then undone)."""
+    for sentence in PROBES:
+        def teach(text: str = sentence) -> None:
+            reply = session.say(text)
+            if reply.kind != "learned":
+                raise KejiaError(f"bench teach: {text!r} was not taught: {reply.text}")
+            session.undo()
+        yield _timed(teach, runs)
+
+
+# --- teach ----------------------------------------------------------------------------
+def bench_teach(runs: int, rules: list[Path]) -> dict[str, Any]:
+    """A sentence taught into the empty KB (the baseline) and into one of LARGE sentences."""
+    with tempfile.TemporaryDirectory(prefix="kejia-bench-") as folder:
+        session = open_session(Path(folder) / "kb", rules=rules, time_limit=600)
+        try:
+            session.say(PROBES[0])
+            session.undo()  # warm up
+            empty = list(_taught(session, runs))
+            _filled(session, generated(LARGE))
+            large = list(_taught(session, runs))
+        finally:
+            session.close()
+    return {"runs": runs, "sentences": LARGE, "probes": list(PROBES),
+            "empty_s": empty, "large_s": large, "empty_median_s": statistics.median(empty),
+            "large_median_s": statistics.median(large)}
+
+
+def teach_report(result: dict[str, Any]) -> tuple[str, bool]:
+    """The teaching figures in words; met when the median at LARGE is under 30 ms."""
+    lines = [f"{e * 1000:7.1f} ms empty KB, {g * 1000:7.1f} ms at {result['sentences']:,}: {p}"
+             for p, e, g in zip(result["probes"], result["empty_s"], result["large_s"],
+                                strict=True)]
+    lines.append(f"median {result['large_median_s'] * 1000:.1f} ms at {result['sentences']:,} "
+                 f"sentences against {result['empty_median_s'] * 1000:.1f} ms in the empty KB "
+                 f"(medians of {result['runs']} runs, checked, saved and undone); target < "
+                 f"{TARGETS['teach'] * 1000:.0f} ms")
+    return "\n".join(lines), result["large_median_s"] < TARGETS["teach"]
+
+
+# --- why ------------------------------------------------------------------------------
+def bench_why(runs: int, rules: list[Path]) -> dict[str, Any]:
+    """"Why?" after a plan in a KB of WHY_KB sentences, against one plan of the task."""
+    with tempfile.TemporaryDirectory(prefix="kejia-bench-") as folder:
+        session = open_session(Path(folder) / "kb", rules=rules, time_limit=3600)
+        try:
+            _filled(session, [*RELEVANT, *generated(WHY_KB - len(RELEVANT))])
+            first = session.say(TASK)
+            if first.kind != "plan":
+                raise KejiaError(f"bench why: {TASK!r} gave no plan: {first.text}")
+            plan = _timed(lambda: session.say(TASK), runs)
+            answer = session.say("Why?")
+            why = _timed(lambda: session.say("Why?"), runs)
+        finally:
+            session.close()
+    return {"runs": runs, "sentences": WHY_KB, "task": TASK, "plan_s": plan, "why_s": why,
+            "ratio": why / plan, "answer": answer.text}
+
+
+def why_report(result: dict[str, Any]) -> tuple[str, bool]:
+    """The "Why?" figure in words; met when it takes at most TARGETS["why"] plans."""
+    text = (f"\"Why?\" after '{result['task']}' in a KB of {result['sentences']} sentences: "
+            f"{result['why_s']:.2f} s against {result['plan_s']:.2f} s for the plan "
+            f"({result['ratio']:.1f} plans; medians of {result['runs']} runs); target within "
+            f"{TARGETS['why']:g} plans")
+    return text, result["ratio"] <= TARGETS["why"]
