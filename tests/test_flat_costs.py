@@ -10,8 +10,9 @@ import pytest
 from kejia.kb.store import Placement
 from kejia.kb.world import load_world
 from kejia.transform.validation import Validator
+from kejia.workbench.bench import costs
 from kejia.workbench.cli import main
-from kejia.workbench.dialogue.session import builtin_world
+from kejia.workbench.dialogue.session import builtin_world, open_session
 
 
 def test_the_validation_control_does_not_keep_the_sentences_it_was_given() -> None:
@@ -86,3 +87,22 @@ def test_many_moves_at_once_make_the_world_that_one_after_the_other_makes() -> N
     assert "holds(on(cup_1,end1),0)." in at_once.asp()
     assert (at_once.things, at_once.unary, at_once.unplaced) == \
         (one_by_one.things, one_by_one.unary, one_by_one.unplaced)
+
+
+@pytest.mark.slow  # filling the KB takes a while
+def test_a_contradiction_in_a_large_kb_is_refused_naming_its_sentences(tmp_path) -> None:
+    """Among 300 sentences the two that conflict are named, within the turn's limit.
+
+    Before, finding them grounded the KB once per taught sentence, past the limit.
+    """
+    session = open_session(tmp_path / "kb", time_limit=20)
+    try:
+        others = [s for s in costs.generated(900) if "fall" not in s and " can " not in s][:300]
+        costs._filled(session, [costs.RELEVANT[0], *others, costs.RELEVANT[1]])
+        refused = session.say("The green can is on the table.")
+        assert refused.kind == "refused", refused.text
+        named = [c["sentence"] for c in refused.conflicts if c["sentence"]]
+        assert named == list(costs.RELEVANT)
+        assert len(session.kb.active) == 302
+    finally:
+        session.close()

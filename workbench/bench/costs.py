@@ -104,14 +104,24 @@ def generated(count: int) -> list[str]:
 
 
 def _filled(session: Session, sentences: list[str]) -> None:
-    """Teach the sentences without checking each (untimed set-up: they are consistent)."""
+    """Teach the sentences without checking each (untimed set-up: they are consistent).
+
+    The world is kept here, move by move, so that setting up a large KB costs the same
+    whatever the version of the code measured.
+    """
+    world = session.world()
+    taken: set[str] = set()
     for text in sentences:
-        items, _ = teaching._translate(session, session.transformer.drs(text))
-        for item in items:
-            session.kb.add(item.translation.drs.text, item.translation.drs.shape,
-                           kb_taught.taught_rules(item.translation),
-                           kb_taught.versions(item.translation), item.placements)
-        session.changed()
+        for drs in session.transformer.drs(text):
+            translation = kb_taught.fresh_constants(session.transformer.compile(drs),
+                                                    session.kb, taken)
+            taken |= {n for r in translation.rules for n in kb_taught.invented(r.text)}
+            placed = tuple(teaching._introduced(session, drs, translation, world))
+            for placement in placed:
+                world = placement.applied(world)
+            session.kb.add(drs.text, drs.shape, kb_taught.taught_rules(translation),
+                           kb_taught.versions(translation), placed)
+    session.changed()
 
 
 def _timed(call: Callable[[], Any], runs: int) -> float:

@@ -78,11 +78,27 @@ def contradiction(base: World, taught: Sequence[Knowledge], new: Sequence[Knowle
     world = world_of(now, new) if now is not None else world_of(base, [*taught, *new])
     if satisfiable(world, [i.translation for i in [*taught, *new]]):
         return None
-    needed = list(taught)
-    for sentence in list(needed):
-        if not consistent(base, [t for t in needed if t is not sentence] + list(new)):
-            needed.remove(sentence)
+    needed = _deleted(base, list(taught), list(new))
     return Contradiction(needed, _world_facts(base, [*needed, *new]))
+
+
+def _deleted(base: World, needed: list[Knowledge], new: list[Knowledge]) -> list[Knowledge]:
+    """`needed` without every sentence the contradiction holds without, by halves.
+
+    Deletion one sentence at a time grounds the KB once per sentence taught (a thousand
+    times in a KB of a thousand); leaving out a whole run first, and splitting it only
+    when the contradiction goes with it, grounds it a few times per culprit.
+    """
+    runs = [needed]
+    while runs:
+        run = runs.pop(0)
+        left_out = {id(r) for r in run}
+        rest = [t for t in needed if id(t) not in left_out]
+        if not consistent(base, rest + new):
+            needed = rest  # none of the run is needed
+        elif len(run) > 1:
+            runs[:0] = [run[:len(run) // 2], run[len(run) // 2:]]
+    return needed
 
 
 def _world_facts(base: World, items: list[Knowledge]) -> list[tuple[str, str]]:
