@@ -93,14 +93,29 @@ def _phrase(*words: str) -> str:
     return " ".join(w for w in words if w)
 
 
-def generated(count: int) -> list[str]:
-    """`count` different sentences of knowledge: four causal rules, then one new thing."""
-    causal = (f"A {_phrase(s, c, n)} will {v} if it is on a {p}." for v, p, s, c, n in
-              itertools.product(("fall", "break"), ("board", "table"), _SIZES, _COLORS, _NOUNS))
-    things = (f"There is a {_phrase(s, c, n)} on the {p}." for p, s, c, n in
-              itertools.product(("table", "board"), _SIZES, _COLORS, _NOUNS))
-    made = [next(things) if n % 5 == 4 else next(causal) for n in range(count)]
-    return [s.replace(" a orange", " an orange") for s in made]
+def generated(count: int, keep: Callable[[str], bool] = lambda _: True) -> list[str]:
+    """`count` different sentences of knowledge that `keep` lets through.
+
+    Four causal rules, then one new thing ("There is a small red cup on the table.").
+    """
+    causal = [f"A {_phrase(s, c, n)} will {v} if it is on a {p}." for v, p, s, c, n in
+              itertools.product(("fall", "break"), ("board", "table"), _SIZES, _COLORS, _NOUNS)]
+    things = [f"There is a {_phrase(s, c, n)} on the {p}." for p, s, c, n in
+              itertools.product(("table", "board"), _SIZES, _COLORS, _NOUNS)]
+    mixed = _interleaved(causal, things)
+    made = [s.replace(" a orange", " an orange") for s in mixed if keep(s)]
+    if len(made) < count:
+        raise KejiaError(f"bench: only {len(made)} different sentences to teach, not {count}")
+    return made[:count]
+
+
+def _interleaved(causal: list[str], things: list[str]) -> list[str]:
+    return [s for n, one in enumerate(things) for s in (*causal[4 * n:4 * n + 4], one)]
+
+
+def _unrelated(sentence: str) -> bool:
+    """Knowledge that neither makes the task's cans ambiguous nor makes anything fall."""
+    return " can " not in sentence and "fall" not in sentence
 
 
 def _filled(session: Session, sentences: list[str]) -> None:
@@ -180,7 +195,7 @@ def bench_why(runs: int, rules: list[Path]) -> dict[str, Any]:
     with tempfile.TemporaryDirectory(prefix="kejia-bench-") as folder:
         session = open_session(Path(folder) / "kb", rules=rules, time_limit=3600)
         try:
-            _filled(session, [*RELEVANT, *generated(WHY_KB - len(RELEVANT))])
+            _filled(session, [*RELEVANT, *generated(WHY_KB - len(RELEVANT), _unrelated)])
             first = session.say(TASK)
             if first.kind != "plan":
                 raise KejiaError(f"bench why: {TASK!r} gave no plan: {first.text}")
