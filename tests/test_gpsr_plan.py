@@ -210,3 +210,19 @@ def test_a_small_generated_sample_is_judged_and_reported(transformer, monkeypatc
     text = gpsr_plan.report(result, failures=2)
     assert "gpsr_arena · category1: 4 commands" in text and "planning time" in text
     assert gpsr_plan.target_met(result) == (figures["right"] >= 0.99 * figures["judged"])
+
+
+def test_following_is_judged_by_where_the_command_says_not_by_the_referees_note(layout):
+    said = item("Meet Robin at the sink and follow her to the kitchen",
+                wildcard("name", "Robin", 1), wildcard("room", "kitchen", 2),
+                grammar="category2")
+    unsaid = item("Meet Robin at the sink and follow her", wildcard("name", "Robin", 1),
+                  {**wildcard("room", "kitchen", 2), "in_command": False},
+                  meta=("Follow Robin to the kitchen",), grammar="category2")
+    follow = [t for t in judging.tasks(said, layout) if t.intent == judging.FOLLOW]
+    assert follow and follow[0].room == "kitchen"
+    follow = [t for t in judging.tasks(unsaid, layout) if t.intent == judging.FOLLOW]
+    assert follow and follow[0].room is None
+    away = plan(["goto(sink)", "follow(robin)"], ["holds(at(robin,away))",
+                                                  "holds(at(agent,away))"])
+    assert judging.judge(follow[0], away, layout) is None

@@ -179,7 +179,9 @@ def _clause_task(item: dict[str, Any], layout: Layout, clause: str, before: list
     if re.match(r"you (may|can|will) find\b", clause):
         return None  # where the person to guide is: the guide task reads it
     if re.match(r"follow\b", clause):
-        return Task(FOLLOW, person=person, room=_value(item, "room", 2, shown=False))
+        # Only a room the command says: where the person walks to otherwise is the
+        # referee's note (meta), which no plan can know before following.
+        return Task(FOLLOW, person=person, room=_value(item, "room", 2))
     guided = re.match(r"(guide|escort|take|lead|accompany)\s+(him|her|[a-z]+)\b", clause)
     if guided and (guided.group(2) in ("him", "her") or person not in (None, "user")):
         return Task(GUIDE, person=person,
