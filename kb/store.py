@@ -23,7 +23,7 @@ import json
 import os
 import re
 import shutil
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
@@ -155,9 +155,10 @@ class KnowledgeBase:
     """An open knowledge base folder (see the module docstring)."""
 
     def __init__(self, folder: Path, origin: str, entries: list[Entry], changes: list[Change],
-                 next_id: int, lock: int) -> None:
+                 next_id: int, lock: int, rules: tuple[str, ...] = ()) -> None:
         self.folder = folder
         self.origin = origin  # the world file the KB was started with
+        self.rules = rules  # the --rules folders it was started with (absolute paths)
         self.entries = entries
         self.changes = changes
         self.next_id = next_id
@@ -269,7 +270,9 @@ class KnowledgeBase:
         made once and kept: saving a large KB costs the new entry, not all of them.
         """
         head = _dump({"format_version": FORMAT_VERSION,
-                      "world": {"file": WORLD, "origin": self.origin}, "next_id": self.next_id})
+                      "world": {"file": WORLD, "origin": self.origin},
+                      **({"rules": list(self.rules)} if self.rules else {}),
+                      "next_id": self.next_id})
         sentences = "".join(self._entry_yaml(e) for e in self.entries)
         changes = "".join(f"- {{id: {c.id}, before: {c.before}, after: {c.after}}}\n"
                           for c in self.changes)
@@ -356,10 +359,12 @@ def default_folder() -> Path:
     return Path(os.environ.get("KEJIA_KB") or Path(".kejia") / "kb")
 
 
-def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
+def open_kb(folder: Path, world: Path | None, builtin: Path,
+            rules: Sequence[Path] = ()) -> KnowledgeBase:
     """Open the KB in `folder`, creating it with `world` (or `builtin`) if it is new.
 
-    A KB remembers its world: naming another one for an existing KB is an error.
+    A KB remembers its world and its `rules` folders (--rules): naming others for an
+    existing KB is an error; leaving them out uses the KB's own.
     """
     if not (folder / KNOWLEDGE).exists() and folder.exists() and not folder.is_dir():
         raise KnowledgeBaseError(f"{folder}: not a folder; --kb names a folder for the KB")
@@ -375,7 +380,7 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
         atomic.sweep(folder)
         if not os.path.lexists(folder / KNOWLEDGE):
             _refuse_lost_knowledge(folder)
-            return _create(folder, world, builtin, lock)
+            return _create(folder, world, builtin, lock, _absolute(rules))
         kb = _read(folder, lock)
     except BaseException:
         os.close(lock)
@@ -387,7 +392,17 @@ def open_kb(folder: Path, world: Path | None, builtin: Path) -> KnowledgeBase:
         raise KnowledgeBaseError(
             f"{folder} was started with the world {kb.origin}; a KB keeps its world, so "
             f"use another --kb for {world_path(world)} (or leave out --world)")
+    if rules and _absolute(rules) != kb.rules:
+        kb.close()
+        kept = " ".join(f"--rules {r}" for r in kb.rules) or "no --rules"
+        raise KnowledgeBaseError(
+            f"{folder} was started with {kept}; a KB keeps its rule folders, so use another "
+            "--kb for these (or leave out --rules: the KB's own are used)")
     return kb
+
+
+def _absolute(rules: Sequence[Path]) -> tuple[str, ...]:
+    return tuple(str(Path(r).resolve()) for r in rules)
 
 
 def _refuse_lost_knowledge(folder: Path) -> None:
@@ -400,7 +415,8 @@ def _refuse_lost_knowledge(folder: Path) -> None:
             "--new starts it empty")
 
 
-def _create(folder: Path, world: Path | None, builtin: Path, lock: int) -> KnowledgeBase:
+def _create(folder: Path, world: Path | None, builtin: Path, lock: int,
+            rules: tuple[str, ...] = ()) -> KnowledgeBase:
     source = world_path(world) if world is not None else builtin
     load_world(source)  # a bad world file is reported before anything is written
     try:
@@ -408,7 +424,7 @@ def _create(folder: Path, world: Path | None, builtin: Path, lock: int) -> Knowl
     except OSError as error:
         raise KnowledgeBaseError(f"{folder / WORLD}: cannot start the KB: {reason(error)}"
                                  ) from None
-    kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock)
+    kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock, rules)
     kb.save()
     kb.append_event({"time": now(), "event": "create", "world": str(source)})
     return kb
@@ -427,7 +443,8 @@ def _read(folder: Path, lock: int) -> KnowledgeBase:
             f"{_RECOVER}")
     # An id is never given twice, whatever next_id says.
     next_id = max([reader.next_id(), *(i + 1 for i in known)])
-    kb = KnowledgeBase(folder, reader.origin(), entries, reader.changes(known), next_id, lock)
+    kb = KnowledgeBase(folder, reader.origin(), entries, reader.changes(known), next_id, lock,
+                       reader.rules())
     reader.check_placements(entries, kb.base_world)
     return kb
 
@@ -453,6 +470,15 @@ class _Reader(Checker):
         if not isinstance(world, dict) or not isinstance(world.get("origin"), str):
             raise self.fail(self.document.line_of("world"), "'world' needs 'origin: PATH'")
         return world["origin"]
+
+    def rules(self) -> tuple[str, ...]:
+        """The --rules folders the KB was started with (none when the key is absent)."""
+        value = self.document.get("rules")
+        if value is None:
+            return ()
+        return tuple(self.text(r, line, "a rule folder", example="/home/me/my_rules")
+                     for r, line in self.items(value, self.document.line_of("rules"),
+                                               "'rules'", example="[/home/me/my_rules]"))
 
     def next_id(self) -> int:
         return self.integer(self.document.get("next_id"), self.document.line_of("next_id"),

@@ -401,3 +401,19 @@ def test_show_and_history_print_control_characters_visibly(tmp_path: Path) -> No
         assert "\x1b" not in out and "\x07" not in out and "\u202e" not in out
     assert "Nothing \\x1b]0;owned\\x07 may \\u202efall." in shown.stdout
     assert "\\x1b[2J" in history.stdout
+
+
+def test_a_kb_keeps_its_rule_folders(cli, tmp_path):
+    rules = tmp_path / "my_rules"
+    rules.mkdir()
+    (rules / "words.yaml").write_text("lexicon: 1\nnouns:\n  mop: {}\n", encoding="utf-8")
+    assert cli("teach", "--kb", "kb", "--rules", "my_rules", "The mop is red.").returncode == 0
+    # later turns need no --rules: the KB's own folder makes 'mop' a word
+    asked = cli("ask", "--kb", "kb", "Is the mop red?")
+    assert "unknown word" not in asked.stdout + asked.stderr
+    other = tmp_path / "other_rules"
+    other.mkdir()
+    refused = cli("teach", "--kb", "kb", "--rules", "other_rules", "The mop is blue.")
+    assert refused.returncode == 2
+    assert f"was started with --rules {rules}" in refused.stderr
+    assert "a KB keeps its rule folders" in refused.stderr

@@ -346,9 +346,10 @@ def open_session(folder: Path | None = None, world: Path | None = None,
                  rules: Sequence[Path] = (), max_steps: int = 30,
                  time_limit: float = 10.0, memory_limit: int | None = None) -> Session:
     """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new."""
-    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world())
+    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world(), rules)
     try:
-        rule_set = rules_for(load_rules(rules), kb.base_world)  # the world's names are words
+        # the KB's own rule folders (those it was started with), and the world's names
+        rule_set = rules_for(load_rules([Path(r) for r in kb.rules]), kb.base_world)
         return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit)
     except BaseException:
         kb.close()
