@@ -316,6 +316,15 @@ def test_a_cancelled_plan_is_said_so_and_why_does_not_plan_again(start) -> None:
     assert why.kind == "explanation" and "You cancelled" in why.text and why.time_s < 1
 
 
+def test_why_after_no_plan_within_the_limits_says_so_and_does_not_plan_again(start) -> None:
+    session = start(EXAMPLES / "gpsr_arena")
+    session.max_steps = 2  # the chips need four steps
+    assert session.say("Bring me the potato chips.").kind == "unknown"
+    why = session.say("Why?")
+    assert why.kind == "explanation" and why.time_s < 1
+    assert "no plan within 2 steps" in why.text and "does not prove there is none" in why.text
+
+
 def test_a_pronoun_takes_its_meaning_from_the_turn_before(start) -> None:
     session = start(EXAMPLES / "general_service")
     session.say("There is a red cup on the counter.")

@@ -108,6 +108,10 @@ def why(session: Conversation) -> Reply:
                          + last.because)
         case TurnKind.LEARNED:
             return Reply("explanation", "Because you told me so: " + last.text)
+        case TurnKind.UNKNOWN:
+            return Reply("explanation", f"I found no plan for '{last.text}' within my limits "
+                         f"({last.because}). That does not prove there is none: give it more "
+                         "time (--time-limit) or more steps (--max-steps), or a smaller task.")
         case TurnKind.CANCELLED:
             return Reply("explanation", f"You cancelled '{last.text}' before I found a plan; "
                          "give the task again to plan it.")

@@ -259,9 +259,12 @@ class Session:
         outcome = self.plan(task, answer)
         pending = (Pending(task, outcome.question)
                    if isinstance(outcome, Clarification) and outcome.candidates else None)
-        cancelled = isinstance(outcome, NoPlanWithin) and outcome.cancelled
-        self.remember(LastTurn(TurnKind.CANCELLED if cancelled else TurnKind.TASK, task,
-                               answer), pending)
+        kind, because = TurnKind.TASK, ""
+        if isinstance(outcome, NoPlanWithin):
+            # "Why?" after no plan within the limits says so, not plan to the limit again
+            kind = TurnKind.CANCELLED if outcome.cancelled else TurnKind.UNKNOWN
+            because = outcome.reason
+        self.remember(LastTurn(kind, task, answer, because), pending)
         return explain.outcome_reply(self, outcome)
 
     def plan(self, task: str, answer: str | None = None,

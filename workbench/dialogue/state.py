@@ -21,6 +21,7 @@ class TurnKind(enum.Enum):
     REFUSED = "refused"
     LEARNED = "learned"
     CHANGED = "changed"  # forgotten, switched or undone
+    UNKNOWN = "unknown"  # a task with no plan within the limits (the time, the steps)
 
 
 @dataclass(frozen=True)
@@ -49,7 +50,7 @@ class LastTurn:
         data: dict[str, Any] = {"kind": self.kind.value, "text": self.text}
         if self.kind in (TurnKind.TASK, TurnKind.CANCELLED):
             data["answer"] = self.answer
-        if self.kind is TurnKind.REFUSED:
+        if self.kind in (TurnKind.REFUSED, TurnKind.UNKNOWN):
             data["because"] = self.because
         return data
 
