@@ -299,7 +299,7 @@ def test_switching_a_sentence_off_and_on_from_the_tree(sessions):
         tree = app.query_one("#kb-tree", KbTree)
         await pilot.press("f2")
         assert app.focused is tree
-        taught = tree.root.children[1]
+        taught = tree.root.children[0]  # the taught sentences come first
         tree.move_cursor(taught.children[1])  # [2] Nothing may fall.
         await pilot.pause()
         for on in (False, True):
@@ -495,7 +495,7 @@ def test_snapshot_the_kb_tree(sessions, tmp_path):
     async def body(pilot: Pilot) -> None:
         tree = app.query_one("#kb-tree", KbTree)
         await pilot.press("f2")
-        taught = tree.root.children[1]
+        taught = tree.root.children[0]  # the taught sentences come first
         taught.children[1].expand()
         await pilot.pause()
         tree.move_cursor(taught.children[1])

@@ -124,8 +124,10 @@ class KbTree(Tree[Item]):
     @property
     def sentences(self) -> list[Item]:
         """The taught sentences shown, in order."""
-        return [n.data for n in self.root.children[1].children
-                if n.data and n.data.kind == "sentence"] if self.root.children else []
+        taught = next((n for n in self.root.children if n.data and n.data.kind == "taught"),
+                      None)
+        return [n.data for n in taught.children
+                if n.data and n.data.kind == "sentence"] if taught is not None else []
 
     # --- acting ----------------------------------------------------------------------------
     def _sentence(self) -> Item | None:
