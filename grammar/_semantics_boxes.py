@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from lark import Token, Tree
 
@@ -79,6 +79,7 @@ class BoxBuilder:
         self.indefinites: dict[str, list[str]] = {}  # head noun → its indefinite referents
         self.previous_theme: tuple[str, ...] = ()  # the theme of the task before
         self.sent_to: str | None = None  # where the last "go to P" task sent the robot
+        self.universals: dict[str, Tree | Token] = {}  # "every cup": its referent → phrase
         self.mood = "command" if tree.data == "commands" else "other"
 
     # --- boxes ------------------------------------------------------------------------
@@ -137,6 +138,19 @@ class BoxBuilder:
         self.infos[name] = Info(name, head, **info)  # type: ignore[arg-type]
         self.order.append(name)
         return name
+
+    def make_universal(self, name: str, node: Tree | Token) -> None:
+        """Mark a referent as meaning each thing it describes ("every cup"), at `node`."""
+        referent = self.referent_index[name]
+        # "every red cup" → "red cup": what each of them is, as messages name it
+        words = referent.phrase.split()
+        while len(words) > 1 and words[0].lower() in ("every", "each", "all", "the", "of"):
+            words = words[1:]
+        universal = replace(referent, phrase=" ".join(words), universal=True)
+        self.referent_index[name] = universal
+        for scope in self.scopes:
+            scope.referents = [universal if r.name == name else r for r in scope.referents]
+        self.universals[name] = node
 
     # --- errors and words -------------------------------------------------------------
     def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError:

@@ -61,7 +61,30 @@ class NounPhrases(Referents):
         name = self.new_referent(quantifier.word, None, person=quantifier.person, core=core)
         if quantifier.person and "person" in self.lexicon.nouns:
             self.add(Atom("noun", "person", (name,), self.lexicon.nouns["person"].source))
+        if quantifier.kind == "every":  # "everything": each thing
+            self.universal(node, token.value, core, [name])
         return Mention([name], negative=negative, definite=False)
+
+    def universal(self, node: Tree, word: str, core: bool, names: list[str]) -> None:
+        """Mark the referents of "every cup", "all the cans", "everything" as each of them.
+
+        Only what a task acts on or a claim is about may be every one; "the cup on every
+        table" or "every two cans" has no reading the planner could be given.
+        """
+        if not core:
+            raise self.fail(node, f"'{word}' here: only what a task acts on or a sentence "
+                            "is about can be every one", f"say e.g. 'Put {word} cup on the "
+                            "table.' or 'Every cup is on the table.'")
+        if len(names) != 1:
+            raise self.fail(node, f"'{word}' with a number or 'other' has no reading",
+                            f"say '{word} cup' for all the cups")
+        for name in names:
+            self.make_universal(name, node)
+
+    def universal_word(self, determiner: str) -> bool:
+        """Whether a determiner means each of them (every, each, all: lexicon kind every)."""
+        quantifier = self.lexicon.quantifiers.get(determiner)
+        return quantifier is not None and quantifier.kind == "every"
 
     def negative_np(self, node: Tree, negated: bool, question: bool = False) -> bool:
         """Whether a noun phrase says 'none': nothing, nobody, no can, not … anything.
@@ -193,6 +216,8 @@ class NounPhrases(Referents):
         adjectives, head, trailing_words = self.split_words(words, node, trailing)
         of = self.possessor(words, determiner, of_node)
         names = self.introduce(node, head, adjectives, determiner, count, other, core, of)
+        if self.universal_word(determiner):
+            self.universal(node, determiner, core, names if not other else [*names, ""])
         if len(names) > 1:
             self.groups.append(list(names))
         definite = determiner in _DEFINITE and count == 1 and not other

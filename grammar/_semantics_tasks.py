@@ -19,6 +19,7 @@ from kejia.grammar._semantics_boxes import (
     tokens_of,
 )
 from kejia.grammar._semantics_nouns import NP_RULES, NounPhrases
+from kejia.grammar._semantics_universal import Universals
 from kejia.grammar.drs import Atom
 from kejia.grammar.drs import Task as TaskCondition
 from kejia.grammar.errors import KindMismatchError, MissingRoleError, caret
@@ -29,7 +30,7 @@ Phrase = tuple[tuple[str, list[str]], Tree]
 Roles = tuple[tuple[str, tuple[str, ...]], ...]
 
 
-class Tasks(NounPhrases):
+class Tasks(NounPhrases, Universals):
     """Builds the tasks of a command sentence, one per verb."""
 
     def commands(self, node: Tree) -> Sentence:
@@ -80,6 +81,11 @@ class Tasks(NounPhrases):
                 last = phrases[-1][0][1]
             elif isinstance(child, Tree) and child.data == "relative":
                 self.relative(child, last)
+            elif isinstance(child, Tree) and child.data == "belongs":
+                phrases.append((("to", self.belongs_place(child, last)), child))
+            elif isinstance(child, Tree) and child.data == "back" and self.a_thing(mentions):
+                # "Put the cup back": where it belongs, as a thing has no place it was met at
+                phrases.append((("to", self.belongs_place(child, mentions[0].names)), child))
             elif isinstance(child, Tree) and child.data == "back":
                 phrases.append((("to", self.met_at(child, mentions)), child))
         if coordinated:
@@ -111,6 +117,12 @@ class Tasks(NounPhrases):
                               extra="sent"))
         if "samelocation(agent,Place)" in sense.goals and filled.get("place"):
             self.sent_to = filled["place"][-1]
+
+    def a_thing(self, mentions: list[Mention]) -> bool:
+        """Whether a command's first object is a thing, not a person (put it back, or guide)."""
+        return bool(mentions) and not any(self.infos[n].person for n in mentions[0].names) \
+            and not any(isinstance(c, Atom) and c.kind == "relation"
+                        and c.args[0] in mentions[0].names for c in self.scope.conditions)
 
     def met_at(self, node: Tree, mentions: list[Mention]) -> list[str]:
         """``guide him back``: the place the person was said to be at, at time 0."""

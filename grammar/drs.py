@@ -22,8 +22,9 @@ Mood = Literal["assertion", "command", "conditional", "question"]
 #   relation: a preposition between two referents (on(x1,x2))
 #   distinct: "other" (x4 differs from x2); ordered: the members of "two cans"
 #   about, count: terms to talk about ("something about yourself", "how many ...")
+#   belongs: a thing and the place the world gives it ("where it belongs": belongs(x1,x2))
 AtomKind = Literal["noun", "name", "adjective", "pronoun", "of", "relation", "distinct",
-                   "ordered", "about", "count"]
+                   "ordered", "about", "count", "belongs"]
 
 
 @dataclass(frozen=True)
@@ -33,6 +34,7 @@ class Referent:
     name: str
     phrase: str
     definite: bool = False  # "the can", "Jim": one thing the hearer can tell apart
+    universal: bool = False  # "every cup", "all the cans", "everything": each of them
 
 
 @dataclass(frozen=True)
@@ -146,7 +148,8 @@ class DRS:
 
 
 def _box_json(box: Box) -> dict[str, Any]:
-    return {"referents": [{"name": r.name, "phrase": r.phrase, "definite": r.definite}
+    return {"referents": [{"name": r.name, "phrase": r.phrase, "definite": r.definite,
+                           **({"universal": True} if r.universal else {})}
                           for r in box.referents],
             "conditions": [_condition_json(c) for c in box.conditions]}
 

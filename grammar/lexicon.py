@@ -102,7 +102,8 @@ class Pronoun:
 
 @dataclass(frozen=True)
 class Quantifier:
-    """nothing (none), anything (any: after 'not' or in a question), something (some)."""
+    """nothing (none), anything (any: after 'not' or in a question), something (some),
+    everything (every: each of them; also the determiners every, each, all)."""
 
     word: str
     kind: str
@@ -357,9 +358,9 @@ def _read_simple(reader: _Reader, into: Lexicon) -> None:
     for word, value, line in reader.section("quantifiers"):
         what = f"quantifier {word!r}"
         value = reader.check.mapping(value, line, what, ("kind", "person"), ("kind",),
-                                     example="{kind: none|any|some, person: true|false}")
+                                     example="{kind: none|any|some|every, person: true|false}")
         reader.check.choice(value["kind"], value.line_of("kind"), f"the kind of {what}",
-                            ("none", "any", "some"))
+                            ("none", "any", "some", "every"))
         reader.check.flag(value.get("person", False), value.line_of("person"), "'person'")
         into.quantifiers[word] = Quantifier(word, value["kind"], reader.where(line),
                                             bool(value.get("person", False)))

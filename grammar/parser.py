@@ -107,7 +107,9 @@ class LexiconPostlex:
             if word in getattr(self.lexicon, table):
                 return Token.new_borrow_pos(category, word, token)
         if word in self.lexicon.quantifiers:
-            kind = "SOMETHING" if self.lexicon.quantifiers[word].kind == "some" else "NOTHING"
+            # "everything" is a noun phrase as "something" is; its kind makes it universal
+            positive = self.lexicon.quantifiers[word].kind in ("some", "every")
+            kind = "SOMETHING" if positive else "NOTHING"
             return Token.new_borrow_pos(kind, word, token)
         if word in self.lexicon.numbers and (word != "one" or _counts(following, self.lexicon)):
             return Token.new_borrow_pos("NUMBER", word, token)

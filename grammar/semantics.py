@@ -52,6 +52,7 @@ class SentenceBuilder(Clauses, Tasks):
         """The DRS of the sentence: its mood, kind, box and questioned referent."""
         node = self.tree
         mood, kind, questioned = getattr(self, node.data)(node)
+        self.check_universals(mood)
         line, column, _ = position(node)
         return DRS(_sentence_text(self.text, node), mood, kind, self.scopes[0].box(),
                    line, column, questioned, tuple(self.new), dict(self.referent_index))

@@ -166,6 +166,16 @@ class EndOf(Predicate):
         name = "endof"
 
 
+class Belongs(Predicate):
+    """``belongs(O,F)``: object O's place is the furniture F ("put each thing where it belongs")."""
+
+    thing = ConstantField
+    place = ConstantField
+
+    class Meta:
+        name = "belongs"
+
+
 class Hands(Predicate):
     """``hands(N)``: how many things the robot can hold at once."""
 

@@ -20,6 +20,7 @@
       # weight (g), volume (ml), width (mm), position (mm from the left of its place):
       # whole numbers, measure(can1,weight,350), what "the heaviest", "the left most" rank by;
       # furniture with surface: false is a place to be at, not to put things on (a door, a bed)
+      # belongs: F (optional, a piece of furniture): where it is put back, belongs(can1,F)
     facts: |                                # extra ASP facts, checked: ground facts only
       heavy(can1).
 
@@ -48,6 +49,7 @@ from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
 from kejia.grammar.errors import KejiaError
 from kejia.kb import facts
 from kejia.kb.predicates import (
+    Belongs,
     Beside,
     Connects,
     Container,
@@ -85,7 +87,7 @@ _KEYS = {
     "furniture": ("id", "sort", "at", "container", "ends", "surface"),
     "end": ("id", "sticking_out"),
     "object": ("id", "sort", "category", "color", "size", "on", "in", "at", "container",
-               *MEASURES),
+               "belongs", *MEASURES),
 }
 _REQUIRED = {"world": ("rooms", "robot", "user"), "door": ("between",), "robot": ("at",),
              "user": ("at",), "person": ("id",), "furniture": ("id", "at"), "end": ("id",),
@@ -402,6 +404,10 @@ class _Reader(Checker):
                 raise self.fail(line, f"object {name!r} must be in exactly one place (on: …, "
                                 f"in: … or at: ROOM), not {len(places)}")
             how = places[0]
+            if "belongs" in spec:  # "Put each thing where it belongs."
+                home = self.ident(spec["belongs"], spec.line_of("belongs"), "a furniture id")
+                self.facts.append(Belongs(name, home))
+                placed.append((name, "belongs", home, spec.line_of("belongs")))
             if how == "at":
                 self.facts.append(Holds(fluent=fluent("at", name, self.room(spec[how], line)),
                                         time=0))
@@ -409,10 +415,12 @@ class _Reader(Checker):
             target = self.ident(spec[how], line, "a place")
             self.facts.append(Holds(fluent=fluent(how, name, target), time=0))
             placed.append((name, how, target, line))
-        kinds = {"on": ("furniture", "end", "object"), "in": ("furniture", "object")}
+        kinds = {"on": ("furniture", "end", "object"), "in": ("furniture", "object"),
+                 "belongs": ("furniture",)}
         for name, how, target, line in placed:  # places may be listed after the object
             if self.things.get(target) not in kinds[how]:
-                raise self.fail(line, f"{name!r} is {how} {target!r}, which is no "
+                said = "belongs on or in" if how == "belongs" else f"is {how}"
+                raise self.fail(line, f"{name!r} {said} {target!r}, which is no "
                                 f"{' or '.join(kinds[how])} of this world")
 
 

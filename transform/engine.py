@@ -123,6 +123,9 @@ class Transformer:
                 emitted.append(_emit(statement, drs, template, words, auxiliary=False))
             for statement in interpretation.aux_rules:
                 emitted.append(_emit(statement, drs, template, words, auxiliary=True))
+            for statement in interpretation.universal_rules:
+                emitted.append(_emit(statement, drs, template, words, auxiliary=True,
+                                     reading="'every'"))
         return Translation(drs, tuple(validate(drs, emitted, self.validator)))
 
     def match(self, unit: Unit, drs: DRS) -> TemplateRule:
@@ -138,9 +141,10 @@ class Transformer:
 
 
 def _emit(statement: Rule, drs: DRS, template: TemplateRule,
-          words: tuple[tuple[str, str], ...], auxiliary: bool) -> EmittedRule:
+          words: tuple[tuple[str, str], ...], auxiliary: bool,
+          reading: str = "'not'/'nothing'") -> EmittedRule:
     renamed = rename_variables(order_body(statement))
-    label = template.name + (" (auxiliary for 'not'/'nothing')" if auxiliary else "")
+    label = template.name + (f" (auxiliary for {reading})" if auxiliary else "")
     return EmittedRule(renamed, str(renamed),
                        Provenance(drs.text, label, template.source, words, auxiliary))
 

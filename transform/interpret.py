@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 
 from kejia.grammar.drs import DRS, Atom, Box, Condition, Happening, Implication, Negation, Task
 from kejia.grammar.lexicon import Lexicon
-from kejia.transform import ranking, terms
+from kejia.transform import ranking, terms, universal
 from kejia.transform.errors import CompileError
 from kejia.transform.lexicon_terms import CompiledLexicon
-from kejia.transform.terms import BodyItem, Lit, Rule, Term, Var
+from kejia.transform.terms import BodyItem, Fn, Lit, Rule, Term, Var
 
 
 @dataclass
@@ -42,6 +42,7 @@ class Interpretation:
     skolem: bool = False
     bindings: dict[str, str] = field(default_factory=dict)  # referent → world id
     aux_rules: list[Rule] = field(default_factory=list)
+    universal_rules: list[Rule] = field(default_factory=list)  # "every": transform/universal.py
     words: dict[str, str] = field(default_factory=dict)
     _terms: dict[str, Term] = field(default_factory=dict)
     _fresh_time: int = 0
@@ -144,6 +145,8 @@ class Interpretation:
             self.words[prep.word] = prep.source
             fluent = prep.locative if mode == "locative" else prep.fluent
             return [terms.holds(terms.fun(fluent, t), time)]
+        if atom.kind == "belongs":  # where the world puts it back: belongs(O,F)
+            return [terms.literal(atom.word, t)]
         if atom.kind == "distinct":
             return [terms.compare(t[0], "!=", t[1])]
         if atom.kind == "ordered":
@@ -171,11 +174,18 @@ class Interpretation:
         """Whether all the atom's referents belong to the unit (all do in a whole sentence)."""
         return self.unit.referents is None or set(atom.args) <= self.unit.referents
 
-    def restrictions(self) -> list[BodyItem]:
-        """Static literals of the unit's referents, and time-0 descriptions."""
+    def restrictions(self, within: set[str] | None = None) -> list[BodyItem]:
+        """Static literals of the unit's referents, and time-0 descriptions.
+
+        `within`: of those referents only (a universal task's auxiliary); else without
+        the referents only universal tasks name, which their auxiliaries restrict.
+        """
         result: list[BodyItem] = []
+        apart = universal.kept_apart(self) if within is None and self.unit.tasks else set()
         for atom in self._restriction_atoms():
-            if not self.in_unit(atom):
+            if not self.in_unit(atom) or (set(atom.args) <= apart if apart else False):
+                continue
+            if within is not None and not set(atom.args) <= within:
                 continue
             if self.skolem and set(atom.args) <= set(self.drs.new):
                 continue
@@ -252,6 +262,9 @@ class Interpretation:
         for task in self.unit.tasks:
             sense = self.lexicon.verbs[task.verb].senses[task.sense]
             self.words[task.verb] = task.source
+            if universal.is_universal(self, task):  # "every cup": a goal over all of them
+                result.extend(universal.goal(self, task, time))
+                continue
             own_time = time
             if sense.time == "any":
                 self._fresh_time += 1
@@ -274,6 +287,24 @@ class Interpretation:
             for term, _negated in self._role_instances(task, [(action, False)]):
                 result.append(terms.literal("occurs", [term, time]))
         return _dedupe(result)
+
+    def label(self, term: Term) -> str:
+        """A referent's term in words for a name: ``red_cup``, ``user``; "" if nothing says."""
+        if isinstance(term, Fn) and not term.args:
+            return term.name
+        referent = next((r for r, t in self._terms.items() if t == term), None)
+        atoms = self._atoms_about.get(referent or "", [])
+        words = [self.lexicon.adjectives[a.word].predicate for a in atoms
+                 if a.kind == "adjective" and len(a.args) == 1]
+        words += [self.lexicon.nouns[a.word].sort or "thing" for a in atoms
+                  if a.kind == "noun" and len(a.args) == 1 and a.args[0] == referent]
+        words += [self.lexicon.names[a.word].sort for a in atoms
+                  if a.kind == "name" and a.args[0] == referent]
+        return "_".join(words)
+
+    def role_instances(self, task: Task, templates: list[tuple[Term, bool]]):  # noqa: ANN201
+        """Each goal or action template with the task's roles filled, and its polarity."""
+        return self._role_instances(task, templates)
 
     def _role_instances(self, task: Task, templates: list[tuple[Term, bool]]):  # noqa: ANN202
         combos: list[dict[str, Term]] = [{}]

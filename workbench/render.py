@@ -22,7 +22,9 @@ def _box(box: Box, drs: DRS) -> RenderableType:
     if box.referents:
         refs = Text()
         for referent in box.referents:
-            refs.append(referent.name, style="bold magenta")
+            # ∀: "every cup" means each of them (a goal over all, a claim about each)
+            refs.append(("∀" if referent.universal else "") + referent.name,
+                        style="bold magenta")
             refs.append(f" {referent.phrase}  ", style="dim")
         parts.append(refs)
     for condition in box.conditions:

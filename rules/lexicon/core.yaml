@@ -10,7 +10,7 @@
 # {predicate, fluent}; names.<Name>: {sort, gender}; prepositions.<word>: {fluent,
 # locative}; pronouns.<word>: {term | anaphor, gender}; numbers.<word>: N;
 # ordinals.<word>: N (in a world whose ids are numbered, "the second table" is table2);
-# quantifiers.<word>: {kind: none|any|some, person}.
+# quantifiers.<word>: {kind: none|any|some|every, person}.
 #
 # Pronouns are lexicon data only (here, or a --rules folder's module): the grammar, the
 # semantics and the dialogue all read them from the lexicon.
@@ -126,8 +126,14 @@ pronouns:
   them: {anaphor: things}        # the things named together before: "two cans", "X and Y"
 
 # "there is nothing on ...": quantifier words, retagged by the postlexer.
-# kind: none (nothing), any (only after 'not', or in a question), some (something).
+# kind: none (nothing), any (only after 'not', or in a question), some (something),
+# every (each of them: a task's goal over all, a claim about each; the determiners
+# every, each, all are words of the grammar, and mean all only when listed here).
 quantifiers:
+  every: {kind: every}          # "Put every cup in the dishwasher."
+  each: {kind: every}           # "Put each thing where it belongs."
+  all: {kind: every}            # "Bring all the cans to the kitchen." "All the books are …"
+  everything: {kind: every}     # "Put everything back.": every thing that may be moved
   nothing: {kind: none}
   anything: {kind: any}         # "there is not anything on ...", "Is anything on ...?"
   nobody: {kind: none, person: true}

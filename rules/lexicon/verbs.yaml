@@ -76,6 +76,8 @@ verbs:
       - {frame: [theme, into: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
       - {frame: [theme, inside: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
       - {frame: [theme, next to: place], goal: ["samelocation(Theme,Place)", handempty]}
+      # "Put each thing where it belongs.", "Put the cup back.": on or in its place
+      - {frame: [theme, to: place], goal: ["delivered(Theme,Place)"]}
   place: {same_as: put}
   put down:
     kinds: {theme: object}

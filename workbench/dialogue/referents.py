@@ -141,17 +141,22 @@ def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, st
     """(thing, preposition, place) for each "X is on/in/at Y" claimed of definite world things.
 
     "The green can is on the table.": the green can and the table are each one thing of
-    the world, so the sentence says where that can is now. Indefinites ("A cup is on the
-    table.") and descriptions that fit several things or none place nothing.
+    the world, so the sentence says where that can is now; "Every cup is on the table."
+    places each cup there. Indefinites ("A cup is on the table.") and descriptions that
+    fit several things or none place nothing.
     """
     claims = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "relation"
               and c.claim and len(c.args) == 2]
-    names = [n for c in claims for n in c.args if drs.referents[n].definite]
+    names = [n for c in claims for n in c.args
+             if drs.referents[n].definite or drs.referents[n].universal]
     found = candidates(rules, drs, world, list(dict.fromkeys(names)), False)
     placed = []
     for claim in claims:
         thing, place = (found.get(n, set()) for n in claim.args)
-        if len(thing) == 1 and len(place) == 1:
+        if drs.referents[claim.args[0]].universal and len(place) == 1:
+            # "Every cup is on the table.": each cup of the world is there now
+            placed += [(t, claim.word, next(iter(place))) for t in sorted(thing)]
+        elif len(thing) == 1 and len(place) == 1:
             placed.append((next(iter(thing)), claim.word, next(iter(place))))
     return placed
 
