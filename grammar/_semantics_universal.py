@@ -32,7 +32,7 @@ class Universals(BoxBuilder):
         if pronouns and pronouns[0].value.lower() not in ("it",):
             raise self.fail(pronouns[0], f"'where {pronouns[0].value} belongs': say 'it'")
         place = self.new_referent("where it belongs", None)
-        self.add(Atom(_BELONGS, _BELONGS, (things[0], place)))
+        self.add(Atom("belongs", _BELONGS, (things[0], place)))
         return [place]
 
     def check_universals(self, mood: str) -> None:

@@ -102,8 +102,11 @@ class Pronoun:
 
 @dataclass(frozen=True)
 class Quantifier:
-    """nothing (none), anything (any: after 'not' or in a question), something (some),
-    everything (every: each of them; also the determiners every, each, all)."""
+    """A quantifier word: nothing, anything, something, everything (its kind).
+
+    none (nothing), any (after 'not' or in a question), some (something), every (each
+    of them: everything, and the determiners every, each, all).
+    """
 
     word: str
     kind: str

@@ -1,4 +1,4 @@
-"""A task over every thing it names, as one goal: "Put every cup in the dishwasher."
+"""A task over every thing it names, as one goal ("Put every cup in the dishwasher.").
 
     goal :- not cup_not_in_dishwasher(lasttime).
     cup_not_in_dishwasher(T) :- cup(X), dishwasher(Y), time(T), not holds(in(X,Y),T).

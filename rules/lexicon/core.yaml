@@ -35,6 +35,7 @@ nouns:
   beer: {}
   cup: {}
   box: {plural: boxes}
+  shelf: {plural: shelves}      # "All the books are on the shelf."
   door: {}
   kitchen door: {}
   button: {}
