@@ -99,6 +99,19 @@ def test_the_cups_are_offered_as_relevant_not_everything(transformer):
     assert parts.check[0] == "goal(t) :- not cup_not_in_dishwasher(t)."
 
 
+def test_the_things_that_belong_somewhere_are_relevant(transformer):
+    parts = compose(transformer.translate("Put each thing where it belongs."))
+    assert "relevant(X) :- belongs(X,Y), object(X)." in parts.base
+    assert "everything." not in parts.base
+
+
+def test_every_cup_is_found(transformer, world):
+    """seen is read negated in the auxiliary: its need (sought) still lets the robot look."""
+    plan = planned(transformer, world, "Find every cup.")
+    assert [s.action for s in plan.steps] == ["look(living_room)"]
+    assert {"holds(seen(cup1))", "holds(seen(cup2))"} <= set(plan.final_state)
+
+
 def test_no_such_things_is_said(transformer, world):
     result = plan_request(transformer, world, "Put every bottle in the dishwasher.")
     assert isinstance(result, UnknownReferent)

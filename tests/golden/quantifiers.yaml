@@ -70,6 +70,19 @@ cases:
       :- not goal.
       cup_not_in_dishwasher(T) :- cup(X), dishwasher(Y), time(T), not holds(in(X,Y),T).
 
+  - sentence: Find every cup.
+    note: seen is read negated; substrate.yaml's seen need (negated, otherwise looking) offers sought(X) for the cups
+    asp: |
+      goal :- not cup_not_seen(lasttime).
+      :- not goal.
+      cup_not_seen(T) :- cup(X), time(T), not holds(seen(X),T).
+
+  - sentence: Bring all of the cans to me.
+    asp: |
+      goal :- not can_not_delivered_user(lasttime).
+      :- not goal.
+      can_not_delivered_user(T) :- can(X), time(T), not holds(delivered(X,user),T).
+
   # --- information: a claim about each -----------------------------------------------
   - sentence: Every cup is on the table.
     asp: |

@@ -78,7 +78,9 @@ goals:
     - {needs: paired, about: [1, 2], otherwise: together}
     - {needs: relevant, about: 1, otherwise: everything, negated: true}
     - {needs: relevant, about: 2, otherwise: everything, negated: true}
-  seen: {needs: sought, about: 1}          # look(X) only when a task finds something
+  # look(X) only when a task finds something; a rule that reads seen of things it does
+  # not name needs looking too; "Find every cup" reads seen negated in an auxiliary
+  seen: {needs: sought, about: 1, otherwise: looking, negated: true}
   looked: {needs: looking}
   answered: {needs: asked}                 # answer(P) only when a question is asked
   accompanied: {needs: led, about: 1}      # only guiding and following tasks move people,
