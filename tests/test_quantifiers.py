@@ -132,6 +132,24 @@ def test_a_claim_about_every_cup_places_each_of_them(transformer, tmp_path):
         session.close()
 
 
+def test_it_never_points_back_to_every_cup(transformer, tmp_path):
+    session = Session(open_kb(tmp_path / "kb", WORLD, builtin_world()), transformer)
+    try:
+        assert isinstance(session.say("Put every cup in the dishwasher.").outcome, Plan)
+        reply = session.say("Bring it to me.")
+        assert "as cup" not in reply.text and "Which one do you mean" not in reply.text
+    finally:
+        session.close()
+
+
+def test_the_drs_marks_what_is_every_one(transformer):
+    drs = transformer.drs("Put every red cup on the table.")[0].to_json()
+    referents = drs["box"]["referents"]
+    assert referents[0] == {"name": "x1", "phrase": "red cup", "definite": False,
+                            "universal": True}
+    assert "universal" not in referents[1]  # the table is one thing
+
+
 def test_belongs_must_name_furniture(tmp_path):
     bad = tmp_path / "world.yaml"
     bad.write_text(WORLD.read_text(encoding="utf-8").replace("belongs: counter1}",

@@ -54,7 +54,8 @@ def antecedent(structures: list[DRS], lexicon: Lexicon, pronoun: Pronoun) -> str
         for index, (name, referent) in enumerate(drs.referents.items()):
             kind = _agreement(drs, name, lexicon)
             phrase = referent.phrase
-            if kind is None or kind[0] != pronoun.person or _names_no_one(phrase, lexicon):
+            if kind is None or kind[0] != pronoun.person or _names_no_one(phrase, lexicon) \
+                    or referent.universal:  # "every cup" is no one thing for 'it'
                 continue
             if kind[1] not in (None, pronoun.gender):
                 continue  # "Where is Lucy?" … "Bring him the can": not Lucy
