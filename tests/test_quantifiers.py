@@ -84,6 +84,15 @@ def test_each_thing_goes_where_it_belongs(transformer, world, task):
     assert "holds(on(can2,shelf1))" in final and "holds(on(mug1,counter1))" in final
 
 
+def test_every_fruit_of_the_arena_is_a_category_member(transformer):
+    """A category is every member here: the three fruits of the GPSR arena, not one."""
+    arena = load_world(Path(__file__).resolve().parent.parent / "examples" / "gpsr_arena")
+    plan = planned(transformer, arena, "Put every fruit on the dining table.")
+    final = set(plan.final_state)
+    assert {f"holds(on({f},dining_table))" for f in ("apple", "orange", "paprika")} <= final
+    assert moved(plan) == {"apple", "orange", "paprika"}
+
+
 def test_one_thing_put_back(transformer, world):
     plan = planned(transformer, world, "Put the book back.")
     assert [s.action for s in plan.steps] == ["goto(table1)", "pick_up(book1)",
