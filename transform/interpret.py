@@ -191,6 +191,10 @@ class Interpretation:
                 continue
             mode = "locative" if atom.kind == "relation" else None
             result.extend(self.literals(atom, terms.number(0), mode))
+        if within is None:  # "Everything is red.": every thing that may be moved, object(X)
+            ours = {n for n in universal.names(self) - apart
+                    if self.unit.referents is None or n in self.unit.referents}
+            result.extend(universal.things(self, ours))
         return _dedupe(result)
 
     def _restriction_atoms(self) -> Iterable[Atom]:

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from kejia.grammar.drs import Atom, Task
+from kejia.grammar.drs import Atom, Box, Implication, Negation, Task
 from kejia.transform import terms
 from kejia.transform.errors import CompileError
 from kejia.transform.terms import BodyItem, Fn, Lit, Term, Var
@@ -68,7 +68,7 @@ def kept_apart(interpretation: Interpretation) -> set[str]:
 def goal(interpretation: Interpretation, task: Task, time: Term) -> list[BodyItem]:
     """``not NAME(lasttime)``, with NAME's rules (one per goal fluent) made auxiliaries."""
     within = scope(interpretation, task)
-    body = [*interpretation.restrictions(within), *_things(interpretation, within)]
+    body = [*interpretation.restrictions(within), *things(interpretation, within)]
     bound = {v for item in body if isinstance(item, Lit) and not item.negated
              for v in terms.variables(item)}
     instances = list(interpretation.role_instances(task, interpretation.compiled.goals(task)))
@@ -85,13 +85,26 @@ def goal(interpretation: Interpretation, task: Task, time: Term) -> list[BodyIte
     return [terms.literal(name, [time], negated=True)]
 
 
-def _things(interpretation: Interpretation, within: set[str]) -> list[BodyItem]:
+def things(interpretation: Interpretation, within: set[str]) -> list[BodyItem]:
     """``object(X)`` for a universal with no sort ("everything", "each thing")."""
-    sorted_ones = {a.args[0] for a in interpretation.drs.box.conditions
-                   if isinstance(a, Atom) and a.kind in ("noun", "name") and a.args
+    sorted_ones = {a.args[0] for a in _atoms(interpretation.drs.box)
+                   if a.kind in ("noun", "name") and a.args
                    and interpretation.literals(a, terms.number(0))}
     return [terms.literal(_THING, [interpretation.term(n)])
             for n in sorted(names(interpretation) & within - sorted_ones)]
+
+
+def _atoms(box: Box) -> list[Atom]:
+    """The atoms of a box and of the boxes in it ("Every cup may not fall.")."""
+    found: list[Atom] = []
+    for condition in box.conditions:
+        if isinstance(condition, Atom):
+            found.append(condition)
+        elif isinstance(condition, Negation):
+            found += _atoms(condition.box)
+        elif isinstance(condition, Implication):  # a norm is a rule at every time
+            found += _atoms(condition.antecedent) + _atoms(condition.consequent)
+    return found
 
 
 def _name(interpretation: Interpretation, instances: list[tuple[Term, bool]]) -> str:

@@ -101,6 +101,15 @@ cases:
     asp: |
       :- holds(falling(X),T), cup(X).
 
+  - sentence: Everything is red.
+    note: everything is every thing that may be moved, object/1, in information too
+    asp: |
+      red(X) :- object(X).
+
+  - sentence: Everything may not fall.
+    asp: |
+      :- holds(falling(X),T), object(X).
+
   # --- refused: no reading to give ----------------------------------------------------
   - sentence: Put every cup on a table.
     error: "'a table' with 'every cup': one for all of them, or one each?"
