@@ -35,7 +35,9 @@ is a WorldError naming file:line.
 
 from __future__ import annotations
 
+import bisect
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, cast
@@ -128,6 +130,9 @@ class World:
     data: dict[str, Any] = field(default_factory=dict)
     extra: tuple[str, ...] = ()  # the file's own 'facts:', checked
     _asp: str = field(default="", repr=False)
+    # The facts by predicate, each block sorted with its lines: asp()'s text, kept so a
+    # relocated world re-sorts only the thing moved (a request relocates several times).
+    _blocks: tuple[_Block, ...] = field(default=(), repr=False)
 
     def placement(self, thing: str, place: str) -> tuple[str, str]:
         """How `thing` would stand at `place`: (on|in|at, target)."""
@@ -163,14 +168,21 @@ class World:
             return symbol.name in ("at", "on", "in") and str(symbol.arguments[0]) == thing
 
         kept = [f for f in self.facts if not placing(f)]
-        facts = FactBase([*kept, Holds(fluent=fluent(relation, thing, target), time=0)])
-        return replace(self, facts=facts, unplaced=self.unplaced - {thing}, _asp="")
+        placed = Holds(fluent=fluent(relation, thing, target), time=0)
+        facts = FactBase([*kept, placed])
+        blocks = tuple(b.moved(placing, placed) if b.kind is Holds else b
+                       for b in self._blocks)
+        if not any(b.kind is Holds for b in blocks):  # none yet: sorted when asked for
+            blocks = ()
+        return replace(self, facts=facts, unplaced=self.unplaced - {thing}, _asp="",
+                       _blocks=blocks)
 
     def with_someone(self, name: str, place: str) -> World:
         """This world with a new, unnamed person at `place` ("the person at the exit")."""
         facts = FactBase([*self.facts, Person(name=name), sort("person", name)])
         world = replace(self, facts=facts, things={**self.things, name: "person"},
-                        unary=self.unary | {("person", name), (name, name)}, _asp="")
+                        unary=self.unary | {("person", name), (name, name)}, _asp="",
+                        _blocks=())
         return world.relocated(name, place)
 
     def with_object(self, name: str, sorts: tuple[str, ...], place: str) -> World:
@@ -179,18 +191,58 @@ class World:
                           sort("small", name), *(sort(s, name) for s in sorts)])
         unary = self.unary | {(name, name), ("small", name)} | {(s, name) for s in sorts}
         world = replace(self, facts=facts, things={**self.things, name: "object"},
-                        unary=unary, _asp="")
+                        unary=unary, _asp="", _blocks=())
         return world.relocated(name, place)
 
     def without(self, fact: Predicate) -> World:
         """This world without one of its facts (to find the facts a contradiction needs)."""
-        return replace(self, facts=FactBase([f for f in self.facts if f != fact]), _asp="")
+        return replace(self, facts=FactBase([f for f in self.facts if f != fact]), _asp="",
+                       _blocks=())
 
     def asp(self) -> str:
-        """The facts as ASP text (sorted), e.g. for ``kejia world show``; made once."""
+        """The facts as ASP text (sorted), e.g. for ``kejia world show``; made once.
+
+        The text of clorm's ``asp_str(sorted=True)``: the facts by predicate (name,
+        arity), each predicate's sorted, one a line.
+        """
         if not self._asp:
-            self._asp = self.facts.asp_str(sorted=True) + "".join(f"{f}\n" for f in self.extra)
+            if not self._blocks:
+                self._blocks = _blocks(self.facts)
+            self._asp = "".join(line for block in self._blocks for line in block.lines) \
+                + "".join(f"{f}\n" for f in self.extra)
         return self._asp
+
+
+@dataclass(frozen=True)
+class _Block:
+    """The facts of one predicate, sorted, and their lines of ASP text."""
+
+    kind: type[Predicate]
+    facts: list[Predicate]
+    lines: list[str]
+
+    def moved(self, leaving: Callable[[Predicate], bool], placed: Predicate) -> _Block:
+        """The block without the facts `leaving`, with `placed` where it sorts."""
+        kept = [(f, line) for f, line in zip(self.facts, self.lines, strict=True)
+                if not leaving(f)]
+        facts, lines = [f for f, _ in kept], [line for _, line in kept]
+        if placed not in facts:
+            at = bisect.bisect_left(facts, placed)
+            facts.insert(at, placed)
+            lines.insert(at, f"{placed}.\n")
+        return _Block(self.kind, facts, lines)
+
+
+def _blocks(facts: FactBase) -> tuple[_Block, ...]:
+    """The facts by predicate, in the order of clorm's sorted ASP text."""
+    kinds: dict[type[Predicate], list[Predicate]] = {}
+    for fact in facts:
+        kinds.setdefault(type(fact), []).append(fact)
+    found = []
+    for kind in sorted(kinds, key=lambda k: (k.meta.name, k.meta.arity, k.__name__)):
+        ordered = sorted(kinds[kind])
+        found.append(_Block(kind, ordered, [f"{f}.\n" for f in ordered]))
+    return tuple(found)
 
 
 def world_path(path: Path) -> Path:

@@ -1,14 +1,19 @@
 """Incremental ASP planning with one long-lived clingo Control (multi-shot).
 
 As in clingo's ``examples/clingo/multishot/inc.py``: ground ``base`` and the state at
-time 0, then add one step at a time (``step(t)``, ``state(t)``, ``check(t)``) and solve
-with ``query(t)`` assumed true; the first horizon with an answer set gives a shortest
-sequential plan. Each solve is bounded in time and can be cancelled.
+time 0, add the steps (``step(t)``, ``state(t)``, ``check(t)``) and solve with
+``query(t)`` assumed true, one horizon after the other; the first horizon with an
+answer set gives a shortest sequential plan. Steps are grounded a few at a time (a
+ground call costs about as much as three steps): every rule of a step is guarded by the
+external ``kejia_active(t)``, turned on when its horizon is tried, so the steps grounded
+ahead are off and the horizons are still tried in order. Each solve is bounded in time
+and can be cancelled.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 
 import clingo
 
@@ -16,10 +21,14 @@ from kejia.kb.predicates import Holds, Occurs
 from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
 from kejia.planner.outcomes import NoPlanWithin, Plan, Step
-from kejia.planner.solving import Limits, PlanningError, Solver
-from kejia.planner.substrate import Fluent, Substrate, default_substrate
+from kejia.planner.solving import Limits, Part, PlanningError, Solver
+from kejia.planner.substrate import ACTIVE, Fluent, Substrate, default_substrate
 
 __all__ = ["IncrementalPlanner", "PlanningError"]
+
+# Steps grounded per call: a call costs about as much as three steps, and most plans of
+# a task are a few steps long.
+STEPS_PER_GROUND = 4
 
 class IncrementalPlanner:
     """Plans for one world and one composed program, one horizon at a time.
@@ -40,14 +49,19 @@ class IncrementalPlanner:
 
     def _add(self, world: World, parts: Parts) -> None:
         solver = self.solver
-        solver.add_substrate(self.substrate)
+        # Every rule of a step is guarded by kejia_active(t): steps are grounded several
+        # at a time (each ground call has a fixed cost) and turned on one by one.
+        solver.add_statements(self.substrate.guarded_statements())
+        # Time 0 is always on: a fact, so the grounder still evaluates the state at 0 in full.
+        solver.add("base", [], f"{ACTIVE}(0).")
+        solver.add("state", ["t"], f"#external {ACTIVE}(t) : t > 0.")
         solver.add("base", [], world.asp())
         solver.add("base", [], "\n".join(parts.base))
         # The substrate grounds at time 0 only what a plan can need (not every pair of
         # things together, as a question about now does).
         solver.add("base", [], PLANNING)
-        solver.add("state", ["t"], "\n".join(parts.state))
-        solver.add("step", ["t"], "\n".join(parts.step))
+        solver.add_guarded("state", ["t"], "\n".join(parts.state))
+        solver.add_guarded("step", ["t"], "\n".join(parts.step))
         solver.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
         # Read back only the actions and the shown fluents (the plan and its states).
         solver.add("base", [], "#show occurs/2.")
@@ -66,13 +80,14 @@ class IncrementalPlanner:
         if self.limits is None:  # the time limit runs from here
             self.solver.limits = Limits.within(self.time_limit)
         limits = self.solver.limits
-        self.solver.ground([("base", []), ("state", [clingo.Number(0)]),
-                            ("check", [clingo.Number(0)])])
+        grounded = self._ground_steps(0, [("base", []), ("state", [clingo.Number(0)]),
+                                          ("check", [clingo.Number(0)])])
         for t in range(self.max_steps + 1):
-            if t > 0:
-                number = clingo.Number(t)
-                self.solver.ground([("step", [number]), ("state", [number]),
-                                    ("check", [number])])
+            if t > grounded:
+                grounded = self._ground_steps(grounded)
+            if t > 0:  # horizon t: the steps up to t are on, the later ones (grounded) off
+                self.solver.control.assign_external(
+                    clingo.Function(ACTIVE, [clingo.Number(t)]), True)
             query = clingo.Function("query", [clingo.Number(t)])
             self.solver.control.assign_external(query, True)
             symbols = self._solve()
@@ -88,6 +103,17 @@ class IncrementalPlanner:
                f"no plan found within the time limit of {self.time_limit:g} s "
                f"({horizon} steps tried)")
         return NoPlanWithin(why, horizon, self.time_limit, elapsed, self.solver.cancelled)
+
+    def _ground_steps(self, grounded: int, first: Sequence[Part] = ()) -> int:
+        """Ground the next steps after `grounded` (and `first` before them) in one call.
+
+        Returns the last step now grounded.
+        """
+        last = min(self.max_steps, grounded + STEPS_PER_GROUND)
+        self.solver.ground([*first, *((name, [clingo.Number(t)])
+                                      for t in range(grounded + 1, last + 1)
+                                      for name in ("step", "state", "check"))])
+        return last
 
     def _solve(self) -> list[clingo.Symbol] | None:
         """Solve the current horizon; the best model found in time, or None."""

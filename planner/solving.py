@@ -22,7 +22,7 @@ from clingo import ast
 
 from kejia.grammar.errors import KejiaError
 from kejia.kb.world import World
-from kejia.planner.substrate import Substrate, default_substrate
+from kejia.planner.substrate import Substrate, default_substrate, guarded
 
 __all__ = ["Limits", "Message", "OutOfTime", "PlanningError", "Solver", "initial_model"]
 
@@ -138,6 +138,17 @@ class Solver:
             self.control.add(part, list(parameters), text)
         except RuntimeError:
             raise self._error("the program could not be parsed") from None
+
+    def add_guarded(self, part: str, parameters: Sequence[str], text: str) -> None:
+        """Add program text to a timed part, each rule guarded as the planner's substrate."""
+        statements: list[ast.AST] = []
+        header = f"#program {part}({','.join(parameters)}).\n" if parameters else ""
+        try:
+            ast.parse_string(header + text, statements.append, logger=self._log,
+                             message_limit=self.message_limit)
+        except RuntimeError:
+            raise self._error("the program could not be parsed") from None
+        self.add_statements(guarded(statements))
 
     def add_statements(self, statements: Iterable[ast.AST]) -> None:
         """Add parsed statements (a substrate's programs)."""

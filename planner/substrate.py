@@ -12,6 +12,7 @@ Control, and the parsed statements can be added to any number of Controls).
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterable
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -123,6 +124,14 @@ class Substrate:
         """The parsed statements of the programs."""
         return tuple(s for path in self.programs for s in _parsed(path))
 
+    def guarded_statements(self) -> tuple[AST, ...]:
+        """The statements with every rule of a time step guarded by ``kejia_active(t)``.
+
+        The planner grounds several steps in one call (each call has a fixed cost) and
+        turns them on one at a time, so it still tries the horizons in order.
+        """
+        return tuple(s for path in self.programs for s in _guarded(path))
+
     def relaxed_statements(self) -> tuple[AST, ...]:
         """The parsed statements of the relaxed model (none without one)."""
         return _parsed(self.relaxed) if self.relaxed is not None else ()
@@ -140,13 +149,39 @@ def _parsed(path: Path) -> tuple[AST, ...]:
     return tuple(parsed)
 
 
+# The guard of a step: an external the planner turns on for the steps of a horizon.
+ACTIVE = "kejia_active"
+_TIMED = ("state", "step")
+
+
+@functools.cache
+def _guarded(path: Path) -> tuple[AST, ...]:
+    return guarded(_parsed(path))
+
+
+def guarded(statements: Iterable[AST]) -> tuple[AST, ...]:
+    """Statements (from ``base`` on) with ``kejia_active(t)`` added to each timed rule."""
+    guard: list[AST] = []
+    ast.parse_string(f"kejia_guarded :- {ACTIVE}(t).", guard.append)
+    literal = guard[-1].body[0]
+    found, part = [], "base"
+    for statement in statements:
+        if statement.ast_type == ast.ASTType.Program:
+            part = statement.name
+        elif statement.ast_type == ast.ASTType.Rule and part in _TIMED:
+            statement = statement.update(body=[*statement.body, literal])
+        found.append(statement)
+    return tuple(found)
+
+
 def default_folder() -> Path:
     """The household substrate shipped with the workbench."""
     return Path(str(resources.files("kejia.rules").joinpath("substrate/household")))
 
 
+@functools.cache
 def default_substrate() -> Substrate:
-    """The household substrate."""
+    """The household substrate (found once: resolving its folder costs a request time)."""
     return load_substrate(default_folder())
 
 

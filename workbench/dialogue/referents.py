@@ -99,36 +99,65 @@ def find_references(rules: RuleSet, drs: DRS, world: World, places_too: bool = T
 
     With `places_too` False, phrases that say where a thing is now are left out.
     """
+    return find_references_by_mode(rules, drs, world, (places_too,), substrate)[places_too]
+
+
+def find_references_by_mode(rules: RuleSet, drs: DRS, world: World, modes: tuple[bool, ...],
+                            substrate: Substrate | None = None
+                            ) -> dict[bool, list[Reference]]:
+    """`find_references` for each `places_too` of `modes`, from one solve."""
     group_size = {name: len(c.args) for c in drs.box.conditions
                   if isinstance(c, Atom) and c.kind == "ordered" for name in c.args}
-    found = candidates(rules, drs, world, _task_referents(drs), places_too, substrate)
-    return [Reference(drs.referents[name], tuple(sorted(things)), group_size.get(name, 1))
-            for name, things in found.items()]
+    found = _candidates(rules, drs, world, _task_referents(drs), modes, substrate)
+    return {mode: [Reference(drs.referents[name], tuple(sorted(things)),
+                             group_size.get(name, 1)) for name, things in found[mode].items()]
+            for mode in modes}
 
 
 def candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
                places_too: bool, substrate: Substrate | None = None) -> dict[str, set[str]]:
     """The world things each named referent's description fits (described ones only)."""
+    return _candidates(rules, drs, world, names, (places_too,), substrate)[places_too]
+
+
+def _candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
+                modes: tuple[bool, ...], substrate: Substrate | None = None
+                ) -> dict[bool, dict[str, set[str]]]:
+    """`candidates` for each mode; one ground and solve (each costs about the same)."""
     interpretation = Interpretation(drs, Unit(drs.shape, "positive"), rules.lexicon,
                                     rules.compiled)
-    queries: dict[str, Rule] = {}
-    for name in names:
-        term = interpretation.term(name)
-        atoms = _description(drs, name, places_too)
-        if not isinstance(term, Var) or not any(a.kind in ("noun", "name") for a in atoms):
-            continue
-        body = [lit for a in atoms for lit in interpretation.literals(a, Num(0), "locative")]
-        if any(a.kind == "noun" and a.args == (name,) and _top_sort(rules, a.word)
-               for a in atoms):  # "the object": a thing, not a room, furniture or person
-            body.append(Lit(Fn(Portable.meta.name, (term,))))
-        if body:
-            queries[name] = Rule(Lit(Fn("kejia_candidate", (Fn(name), term))), tuple(body))
+    queries: dict[tuple[bool, str], Rule] = {}
+    for mode in modes:
+        for name in names:
+            # the second mode's answers are told apart by the referent's key
+            key = name if mode == modes[0] else f"{_OTHER}{name}"
+            query = _query(rules, drs, interpretation, name, key, mode)
+            if query is not None:
+                queries[mode, name] = query
     if not queries:
-        return {}
+        return {mode: {} for mode in modes}
     # with the superlatives' ranks (auxiliary rules), and only the pairs they name
     found = _solve(world, only_needed([*queries.values(), *interpretation.aux_rules],
                                       substrate), substrate)
-    return {name: found.get(name, set()) for name in queries}
+    return {mode: {name: found.get(name if mode == modes[0] else f"{_OTHER}{name}", set())
+                   for m, name in queries if m == mode} for mode in modes}
+
+
+_OTHER = "kejia_other_"  # the key prefix of a second mode's referents
+
+
+def _query(rules: RuleSet, drs: DRS, interpretation: Interpretation, name: str, key: str,
+           places_too: bool) -> Rule | None:
+    """``kejia_candidate(key,X) :- …`` for a described referent; None if not described."""
+    term = interpretation.term(name)
+    atoms = _description(drs, name, places_too)
+    if not isinstance(term, Var) or not any(a.kind in ("noun", "name") for a in atoms):
+        return None
+    body = [lit for a in atoms for lit in interpretation.literals(a, Num(0), "locative")]
+    if any(a.kind == "noun" and a.args == (name,) and _top_sort(rules, a.word)
+           for a in atoms):  # "the object": a thing, not a room, furniture or person
+        body.append(Lit(Fn(Portable.meta.name, (term,))))
+    return Rule(Lit(Fn("kejia_candidate", (Fn(key), term))), tuple(body)) if body else None
 
 
 def _top_sort(rules: RuleSet, word: str) -> bool:

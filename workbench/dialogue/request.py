@@ -32,7 +32,7 @@ from kejia.workbench.dialogue.referents import (
     Reference,
     answer_matches,
     anyone_there,
-    find_references,
+    find_references_by_mode,
     question,
     said_places,
 )
@@ -49,8 +49,12 @@ class _References:
     def __call__(self, drs: DRS, world: World, places_too: bool = True) -> list[Reference]:
         key = (id(drs), id(world), places_too)
         if key not in self._seen:  # the objects are kept, so their ids stay theirs
-            self._seen[key] = (drs, world, find_references(self.rules, drs, world, places_too,
-                                                           self.substrate))
+            # both modes are asked for in turn: one solve answers both
+            found = find_references_by_mode(self.rules, drs, world, (places_too,
+                                                                     not places_too),
+                                            self.substrate)
+            for mode, references in found.items():
+                self._seen[id(drs), id(world), mode] = (drs, world, references)
         return self._seen[key][2]
 
 
