@@ -17,6 +17,7 @@ from kejia.grammar.drs import Task
 from kejia.kb.predicates import Forbids, Reach, instances
 from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, goal_topics
+from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.outcomes import Culprit, Infeasible
 from kejia.planner.solving import Limits, OutOfTime, Solver
 from kejia.planner.substrate import Substrate, TooLarge, Unreachable, default_substrate
@@ -74,6 +75,26 @@ def check(world: World, taught: list[Translation], task: list[Translation],
         Culprit("--teach", sentence=t.drs.text) for t in needed if t.drs.text not in known))
 
 
+def check_planned(planner: IncrementalPlanner, world: World, taught: list[Translation],
+                  task: list[Translation], relaxed: Relaxed | None,
+                  limits: Limits | None = None) -> Infeasible | None:
+    """`check`, read from a planner that holds the relaxed model (`relaxed`'s rules).
+
+    The relaxed model is deterministic: grounding decides it, so no solve and no second
+    program are needed. Where it is not all facts, or a task is impossible and taught
+    sentences may be to blame, `check` does it on its own.
+    """
+    if relaxed is None or planner.substrate.relaxed is None:
+        return None
+    atoms = planner.facts(shown(planner.substrate))
+    if atoms is None:
+        return check(world, taught, task, planner.substrate, limits)
+    found = relaxed.judge(world, task, atoms)
+    if found is None or not taught:
+        return found
+    return check(world, taught, task, planner.substrate, limits)  # the culprits, by deletion
+
+
 @dataclass(frozen=True)
 class _Relaxed:
     """The relaxed model of one substrate over one world, solved per set of sentences."""
@@ -87,37 +108,14 @@ class _Relaxed:
         """An Infeasible outcome when the goal is out of reach even here."""
         if self.substrate.relaxed is None:
             return None
-        goals, forbidding, facts = [], [], []
-        sentences: list[str] = []  # index → the prohibition's sentence
-        for translation in [*taught, *task]:
-            for emitted in translation.rules:
-                if (goal := _relaxed_goal(emitted.rule)) is not None:
-                    goals.append(str(goal))
-                    facts.extend(goal_topics(emitted.rule, self.substrate))
-                elif (ban := _forbidden(emitted.rule)) is not None and ban.head is not None:
-                    action = ban.head.atom.args[0]
-                    head = Lit(Fn("kejia_forbids", (Fn(f"p{len(sentences)}"), action)))
-                    forbidding.append(str(Rule(head, ban.body)))
-                    sentences.append(translation.drs.text)
-                elif "T" not in str(emitted.rule) and emitted.rule.head is not None:
-                    facts.append(emitted.text)  # information at time 0
-        forbidding.append("forbidden(A) :- kejia_forbids(I,A).")
-        if not goals:
+        relaxed = relaxed_rules(taught, task, self.substrate)
+        if relaxed is None:
             return None
         try:
-            atoms = self._solve([*facts, *forbidding, *goals])
+            atoms = self._solve(relaxed.rules)
         except OutOfTime:
             return None  # nothing proven: the planner says what it finds in the time left
-        if clingo.Function(_GOAL) in atoms:
-            return None
-        prohibitions = {str(a.action): sentences[int(a.sentence[1:])]
-                        for a in instances(Forbids, atoms)}
-        goal_fluents = [str(item.atom.args[0]) for t in task for r in t.rules
-                        if r.rule.head is not None and r.rule.head.atom.name == "goal"
-                        for item in r.rule.body if isinstance(item, Lit)
-                        and item.atom.name == "holds" and not item.negated]
-        return _Explanation(self.world, self.substrate, task, atoms, prohibitions
-                            ).infeasibility(goal_fluents)
+        return relaxed.judge(self.world, task, atoms)
 
     def _solve(self, rules: list[str]) -> set[clingo.Symbol]:
         solver = Solver(self.limits)
@@ -125,12 +123,64 @@ class _Relaxed:
         solver.add_substrate(self.substrate, relaxed=True)
         solver.add("base", [], "\n".join([self.world.asp(), *rules, PLANNING]))
         # Read back only what the proof and its explanation use: far fewer atoms to copy.
-        shown = [f"{_GOAL}/0", f"{Reach.meta.name}/1", f"{Forbids.meta.name}/2"]
-        if self.substrate.unreachable is not None:
-            shown.append(f"{self.substrate.unreachable.place}/2")
-        solver.add("base", [], "".join(f"#show {signature}." for signature in shown))
+        solver.add("base", [], "".join(f"#show {signature}." for signature in
+                                       shown(self.substrate)))
         solver.ground([("base", []), ("state", [clingo.Number(0)])])
         return solver.atoms(shown=True)
+
+
+def shown(substrate: Substrate) -> list[str]:
+    """The signatures the proof and its explanation read."""
+    signatures = [f"{_GOAL}/0", f"{Reach.meta.name}/1", f"{Forbids.meta.name}/2"]
+    if substrate.unreachable is not None:
+        signatures.append(f"{substrate.unreachable.place}/2")
+    return signatures
+
+
+@dataclass(frozen=True)
+class Relaxed:
+    """The rules of a task's relaxed goal (over the relaxed model), and how to read them."""
+
+    substrate: Substrate
+    rules: list[str]
+    sentences: list[str]  # index → the prohibition's sentence
+
+    def judge(self, world: World, task: list[Translation], atoms: set[clingo.Symbol]
+              ) -> Infeasible | None:
+        """None when the goal is reached in `atoms`, else why it is out of reach."""
+        if clingo.Function(_GOAL) in atoms:
+            return None
+        prohibitions = {str(a.action): self.sentences[int(a.sentence[1:])]
+                        for a in instances(Forbids, atoms)}
+        goal_fluents = [str(item.atom.args[0]) for t in task for r in t.rules
+                        if r.rule.head is not None and r.rule.head.atom.name == "goal"
+                        for item in r.rule.body if isinstance(item, Lit)
+                        and item.atom.name == "holds" and not item.negated]
+        return _Explanation(world, self.substrate, task, atoms, prohibitions
+                            ).infeasibility(goal_fluents)
+
+
+def relaxed_rules(taught: list[Translation], task: list[Translation],
+                  substrate: Substrate) -> Relaxed | None:
+    """The relaxed goal, the prohibitions and the facts of now; None without a goal."""
+    goals, forbidding, facts = [], [], []
+    sentences: list[str] = []
+    for translation in [*taught, *task]:
+        for emitted in translation.rules:
+            if (goal := _relaxed_goal(emitted.rule)) is not None:
+                goals.append(str(goal))
+                facts.extend(goal_topics(emitted.rule, substrate))
+            elif (ban := _forbidden(emitted.rule)) is not None and ban.head is not None:
+                action = ban.head.atom.args[0]
+                head = Lit(Fn("kejia_forbids", (Fn(f"p{len(sentences)}"), action)))
+                forbidding.append(str(Rule(head, ban.body)))
+                sentences.append(translation.drs.text)
+            elif "T" not in str(emitted.rule) and emitted.rule.head is not None:
+                facts.append(emitted.text)  # information at time 0
+    forbidding.append("forbidden(A) :- kejia_forbids(I,A).")
+    if not goals:
+        return None
+    return Relaxed(substrate, [*facts, *forbidding, *goals], sentences)
 
 
 @dataclass

@@ -39,13 +39,19 @@ class IncrementalPlanner:
 
     def __init__(self, world: World, parts: Parts, max_steps: int = 30,
                  time_limit: float = 10.0, substrate: Substrate | None = None,
-                 limits: Limits | None = None) -> None:
+                 limits: Limits | None = None, relaxed: Sequence[str] = ()) -> None:
         self.max_steps = max_steps
         self.time_limit = limits.seconds if limits is not None else time_limit
         self.limits = limits
         self.substrate = substrate or default_substrate()
         self.solver = Solver(limits or Limits.within(time_limit))
+        self._grounded = -1  # the last step grounded (-1: nothing yet)
         self._add(world, parts)
+        if relaxed and self.substrate.relaxed is not None:
+            # The feasibility check's relaxed model, in the same program: it reads the same
+            # world and state at 0, so one grounding serves both (feasibility.check_planned).
+            self.solver.add_statements(self.substrate.relaxed_statements())
+            self.solver.add("base", [], "\n".join(relaxed))
 
     def _add(self, world: World, parts: Parts) -> None:
         solver = self.solver
@@ -80,8 +86,8 @@ class IncrementalPlanner:
         if self.limits is None:  # the time limit runs from here
             self.solver.limits = Limits.within(self.time_limit)
         limits = self.solver.limits
-        grounded = self._ground_steps(0, [("base", []), ("state", [clingo.Number(0)]),
-                                          ("check", [clingo.Number(0)])])
+        self._ground_start()
+        grounded = self._grounded
         for t in range(self.max_steps + 1):
             if t > grounded:
                 grounded = self._ground_steps(grounded)
@@ -103,6 +109,27 @@ class IncrementalPlanner:
                f"no plan found within the time limit of {self.time_limit:g} s "
                f"({horizon} steps tried)")
         return NoPlanWithin(why, horizon, self.time_limit, elapsed, self.solver.cancelled)
+
+    def _ground_start(self) -> None:
+        """Ground time 0 and the first steps, once."""
+        if self._grounded < 0:
+            self._grounded = self._ground_steps(0, [("base", []), ("state", [clingo.Number(0)]),
+                                                    ("check", [clingo.Number(0)])])
+
+    def facts(self, signatures: Sequence[str]) -> set[clingo.Symbol] | None:
+        """The atoms of these signatures (``reach/1``) after grounding time 0.
+
+        None when one of them is not a fact: then only a solve could tell.
+        """
+        self._ground_start()
+        found = set()
+        for signature in signatures:
+            name, _, arity = signature.rpartition("/")
+            for atom in self.solver.control.symbolic_atoms.by_signature(name, int(arity)):
+                if not atom.is_fact:
+                    return None
+                found.add(atom.symbol)
+        return found
 
     def _ground_steps(self, grounded: int, first: Sequence[Part] = ()) -> int:
         """Ground the next steps after `grounded` (and `first` before them) in one call.

@@ -17,7 +17,7 @@ from kejia.planner import feasibility
 from kejia.planner.compose import compose
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.solving import Limits
-from kejia.planner.substrate import Substrate
+from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
 from kejia.workbench.dialogue import categories, relations
@@ -101,11 +101,14 @@ def plan_request(transformer: Transformer, world: World, task: str,
             if outcome is not None:
                 return outcome
         translations.append(transformer.compile(drs, bindings))
-    impossible = feasibility.check(world, taught, translations, substrate, limits)
+    # One program checks feasibility (the relaxed model) and plans: one grounding of now.
+    relaxed = feasibility.relaxed_rules(taught, translations, substrate or default_substrate())
+    planner = IncrementalPlanner(world, compose([*taught, *translations], substrate), max_steps,
+                                 time_limit, substrate, limits,
+                                 relaxed.rules if relaxed is not None else ())
+    impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
     if impossible is not None:
         return impossible
-    planner = IncrementalPlanner(world, compose([*taught, *translations], substrate), max_steps,
-                                 time_limit, substrate, limits)
     if on_planner is not None:
         on_planner(planner)
     return replace(planner.plan(), assumed=tuple(assumed))
