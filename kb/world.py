@@ -37,7 +37,6 @@ from __future__ import annotations
 
 import bisect
 import re
-from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, cast
@@ -161,19 +160,28 @@ class World:
         put things.
         """
         relation, target = self.placement(thing, place)
-        def placing(fact: Predicate) -> bool:
-            if not isinstance(fact, Holds) or fact.time != 0:
-                return False
-            symbol = cast(clingo.Symbol, fact.fluent)
-            return symbol.name in ("at", "on", "in") and str(symbol.arguments[0]) == thing
-
-        kept = [f for f in self.facts if not placing(f)]
         placed = Holds(fluent=fluent(relation, thing, target), time=0)
-        facts = FactBase([*kept, placed])
-        blocks = tuple(b.moved(placing, placed) if b.kind is Holds else b
-                       for b in self._blocks)
-        if not any(b.kind is Holds for b in blocks):  # none yet: sorted when asked for
-            blocks = ()
+        holds = next((b for b in self._blocks if b.kind is Holds), None)
+        if holds is None:  # not rendered yet: read each fact
+            def placing(fact: Predicate) -> bool:
+                if not isinstance(fact, Holds) or fact.time != 0:
+                    return False
+                symbol = cast(clingo.Symbol, fact.fluent)
+                return symbol.name in ("at", "on", "in") and str(symbol.arguments[0]) == thing
+
+            facts = FactBase([*(f for f in self.facts if not placing(f)), placed])
+            return replace(self, facts=facts, unplaced=self.unplaced - {thing}, _asp="",
+                           _blocks=())
+        # The sorted lines say where the thing is ("holds(on(can1,table1),0)."), so only
+        # the facts of that thing are touched, not every fact of the world.
+        prefixes = tuple(f"holds({r}({thing}," for r in ("at", "on", "in"))
+        leaving = [i for i, line in enumerate(holds.lines)
+                   if line.startswith(prefixes) and line.endswith("),0).\n")]
+        facts = self.facts.copy()
+        for i in leaving:
+            facts.discard(holds.facts[i])
+        facts.add(placed)
+        blocks = tuple(b.moved(leaving, placed) if b is holds else b for b in self._blocks)
         return replace(self, facts=facts, unplaced=self.unplaced - {thing}, _asp="",
                        _blocks=blocks)
 
@@ -221,11 +229,11 @@ class _Block:
     facts: list[Predicate]
     lines: list[str]
 
-    def moved(self, leaving: Callable[[Predicate], bool], placed: Predicate) -> _Block:
-        """The block without the facts `leaving`, with `placed` where it sorts."""
-        kept = [(f, line) for f, line in zip(self.facts, self.lines, strict=True)
-                if not leaving(f)]
-        facts, lines = [f for f, _ in kept], [line for _, line in kept]
+    def moved(self, leaving: list[int], placed: Predicate) -> _Block:
+        """The block without the facts at `leaving`, with `placed` where it sorts."""
+        gone = set(leaving)
+        facts = [f for i, f in enumerate(self.facts) if i not in gone]
+        lines = [line for i, line in enumerate(self.lines) if i not in gone]
         if placed not in facts:
             at = bisect.bisect_left(facts, placed)
             facts.insert(at, placed)

@@ -78,21 +78,17 @@ def check(world: World, taught: list[Translation], task: list[Translation],
 def check_planned(planner: IncrementalPlanner, world: World, taught: list[Translation],
                   task: list[Translation], relaxed: Relaxed | None,
                   limits: Limits | None = None) -> Infeasible | None:
-    """`check`, read from a planner that holds the relaxed model (`relaxed`'s rules).
+    """`check`, first read from a planner that holds the relaxed model (`relaxed`'s rules).
 
-    The relaxed model is deterministic: grounding decides it, so no solve and no second
-    program are needed. Where it is not all facts, or a task is impossible and taught
-    sentences may be to blame, `check` does it on its own.
+    The relaxed model is deterministic, so grounding decides it: a reachable goal is a
+    fact there, with no solve and no second program. Otherwise (impossible, or not
+    decided by grounding) `check` proves it and explains it on its own.
     """
     if relaxed is None or planner.substrate.relaxed is None:
         return None
-    atoms = planner.facts(shown(planner.substrate))
-    if atoms is None:
-        return check(world, taught, task, planner.substrate, limits)
-    found = relaxed.judge(world, task, atoms)
-    if found is None or not taught:
-        return found
-    return check(world, taught, task, planner.substrate, limits)  # the culprits, by deletion
+    if planner.fact(clingo.Function(_GOAL)):
+        return None
+    return check(world, taught, task, planner.substrate, limits)
 
 
 @dataclass(frozen=True)

@@ -116,20 +116,11 @@ class IncrementalPlanner:
             self._grounded = self._ground_steps(0, [("base", []), ("state", [clingo.Number(0)]),
                                                     ("check", [clingo.Number(0)])])
 
-    def facts(self, signatures: Sequence[str]) -> set[clingo.Symbol] | None:
-        """The atoms of these signatures (``reach/1``) after grounding time 0.
-
-        None when one of them is not a fact: then only a solve could tell.
-        """
+    def fact(self, atom: clingo.Symbol) -> bool | None:
+        """Whether `atom` is a fact after grounding time 0: None when only a solve can tell."""
         self._ground_start()
-        found = set()
-        for signature in signatures:
-            name, _, arity = signature.rpartition("/")
-            for atom in self.solver.control.symbolic_atoms.by_signature(name, int(arity)):
-                if not atom.is_fact:
-                    return None
-                found.add(atom.symbol)
-        return found
+        found = self.solver.control.symbolic_atoms[atom]
+        return None if found is None else (True if found.is_fact else None)
 
     def _ground_steps(self, grounded: int, first: Sequence[Part] = ()) -> int:
         """Ground the next steps after `grounded` (and `first` before them) in one call.
