@@ -1,0 +1,68 @@
+"""Planning in process stays fast and the plans stay what they were.
+
+The planner grounds several steps a call (each guarded by ``kejia_active(t)``) and
+checks feasibility in its own program; a relocated world re-sorts only what moved. Each
+shortcut must give what the slow way gives: the shortest plan, the same infeasibility,
+the same ASP text of the world.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from kejia.kb.world import load_world
+from kejia.planner import feasibility, incremental
+from kejia.planner.outcomes import Infeasible, Plan
+from kejia.workbench.dialogue.request import plan_request
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+def clorm_text(world) -> str:
+    """The world's ASP text as clorm renders it, sorted (what World.asp() must equal)."""
+    return world.facts.asp_str(sorted=True) + "".join(f"{f}\n" for f in world.extra)
+
+
+def test_a_relocated_world_is_the_world_with_the_thing_moved():
+    world = load_world(EXAMPLES / "gpsr_arena")
+    assert world.asp() == clorm_text(world)
+    moved = world.relocated("coke", "bookcase").relocated("coke", "kitchen")
+    assert moved.asp() == clorm_text(moved)
+    assert moved.whereabouts("coke") == ("at", "kitchen")
+    assert "holds(at(coke,kitchen),0)." in moved.asp().splitlines()
+    assert not [line for line in moved.asp().splitlines() if line.startswith("holds(on(coke,")]
+    assert world.whereabouts("coke") != ("at", "kitchen")  # the world itself is unchanged
+
+
+@pytest.mark.parametrize("steps", [1, 4])
+def test_a_plan_longer_than_a_grounding_is_still_the_shortest(transformer, monkeypatch, steps):
+    # Two beers in one trip is six steps: more than one call's worth of steps.
+    monkeypatch.setattr(incremental, "STEPS_PER_GROUND", steps)
+    world = load_world(EXAMPLES / "two_beers")
+    plan = plan_request(transformer, world, "Bring me two beers.", max_steps=12)
+    assert isinstance(plan, Plan), plan
+    actions = [s.action for s in plan.steps]
+    assert len(actions) == 6  # one trip: there, both beers, back, both handed over
+    assert actions[0] == "goto(table1)"
+    assert sorted(actions[1:3]) == ["pick_up(beer1)", "pick_up(beer2)"]
+    assert sorted(actions[4:]) == ["hand_over(beer1,user)", "hand_over(beer2,user)"]
+
+
+def test_no_plan_within_the_steps_when_the_steps_run_out(transformer, monkeypatch):
+    monkeypatch.setattr(incremental, "STEPS_PER_GROUND", 4)
+    world = load_world(EXAMPLES / "two_beers")
+    outcome = plan_request(transformer, world, "Bring me two beers.", max_steps=5)
+    assert not isinstance(outcome, Plan)
+    assert "no plan within 5 steps" in outcome.reason
+
+
+def test_an_impossible_task_is_explained_as_the_check_on_its_own_does(transformer):
+    world = load_world(EXAMPLES / "general_service")
+    task = "Give Jim the fridge."
+    outcome = plan_request(transformer, world, task, max_steps=10)
+    assert isinstance(outcome, Infeasible), outcome
+    assert "the fridge is large" in outcome.reason
+    alone = feasibility.check(world, [], transformer.translate(task))
+    assert alone is not None and outcome.reason == alone.reason
