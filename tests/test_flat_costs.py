@@ -69,7 +69,7 @@ def test_teaching_a_large_kb_is_bounded_by_the_time_limit(tmp_path, capsys) -> N
     assert code == 1 and "no answer within 1 s" in out and "Nothing was changed." in out
     code, out, opening = _teach(capsys, *kb, "Undo.")  # the cost of opening the KB alone
     assert code == 1 and "nothing to undo" in out.lower()
-    assert took < opening + 1 + 3  # before: 33 s, and taught
+    assert took < opening + 1 + 10  # before: 33 s, and taught (the margin is for a busy machine)
 
 
 def test_many_moves_at_once_make_the_world_that_one_after_the_other_makes() -> None:

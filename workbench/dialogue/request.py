@@ -17,7 +17,7 @@ from kejia.planner import feasibility
 from kejia.planner.compose import compose
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.solving import Limits
-from kejia.planner.substrate import Substrate
+from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
 from kejia.workbench.dialogue import categories, relations
@@ -32,7 +32,7 @@ from kejia.workbench.dialogue.referents import (
     Reference,
     answer_matches,
     anyone_there,
-    find_references,
+    find_references_by_mode,
     question,
     said_places,
 )
@@ -49,8 +49,12 @@ class _References:
     def __call__(self, drs: DRS, world: World, places_too: bool = True) -> list[Reference]:
         key = (id(drs), id(world), places_too)
         if key not in self._seen:  # the objects are kept, so their ids stay theirs
-            self._seen[key] = (drs, world, find_references(self.rules, drs, world, places_too,
-                                                           self.substrate))
+            # both modes are asked for in turn: one solve answers both
+            found = find_references_by_mode(self.rules, drs, world, (places_too,
+                                                                     not places_too),
+                                            self.substrate)
+            for mode, references in found.items():
+                self._seen[id(drs), id(world), mode] = (drs, world, references)
         return self._seen[key][2]
 
 
@@ -97,11 +101,14 @@ def plan_request(transformer: Transformer, world: World, task: str,
             if outcome is not None:
                 return outcome
         translations.append(transformer.compile(drs, bindings))
-    impossible = feasibility.check(world, taught, translations, substrate, limits)
+    # One program checks feasibility (the relaxed model) and plans: one grounding of now.
+    relaxed = feasibility.relaxed_rules(taught, translations, substrate or default_substrate())
+    planner = IncrementalPlanner(world, compose([*taught, *translations], substrate), max_steps,
+                                 time_limit, substrate, limits,
+                                 relaxed.rules if relaxed is not None else ())
+    impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
     if impossible is not None:
         return impossible
-    planner = IncrementalPlanner(world, compose([*taught, *translations], substrate), max_steps,
-                                 time_limit, substrate, limits)
     if on_planner is not None:
         on_planner(planner)
     return replace(planner.plan(), assumed=tuple(assumed))
