@@ -177,8 +177,10 @@ def test_ctrl_c_stops_a_grounding_request_within_a_second(tmp_path) -> None:
 
 @pytest.mark.slow
 def test_a_blow_up_ends_at_the_memory_limit_with_a_clear_answer(tmp_path) -> None:
+    # Every one of 999 cups (the book alone no longer blows up: the other cups are not
+    # relevant to it, so they cost a few atoms a step)
     process = _kejia("plan", "--time-limit", "100", "--memory-limit", "300", "--world",
-                     str(_things(tmp_path)), "Bring me the book.")
+                     str(_things(tmp_path)), "Bring me every cup.")
     try:
         out, err = process.communicate(timeout=60)
     finally:
