@@ -53,3 +53,11 @@ def test_a_place_the_command_says_wins_over_where_i_was_sent(transformer):
     assert looks and looks[-1] in ("look(bookcase)", "look(living_room)")
     assert "holds(seen(apple))" in final
     assert any("as you said, that the apple is on the bookcase" in a for a in assumed)
+
+
+def test_nothing_fits_where_i_was_sent_is_said_plainly(transformer):
+    world = load_world(SECOND_ARENA)
+    outcome = plan_request(transformer, world, "Go to the kitchen, look for the blue sponge, "
+                           "and bring it to me.", (), None, max_steps=10)
+    assert outcome.status.value == "unknown_referent"  # it was an internal error (KeyError)
+    assert "there is no blue sponge here" in outcome.said

@@ -74,12 +74,18 @@ def _description(drs: DRS, referent: str, places_too: bool = True) -> list[Atom]
 def said_places(drs: DRS, referent: str) -> list[tuple[str, str]]:
     """(preposition, place referent) for each "where it is now" phrase of a referent.
 
-    The preposition is "sent" where no phrase said it, but the sentence sent the robot
-    there first ("Go to the bookcase, locate the drink").
+    That includes where the sentence sent the robot first, for what it finds there ("Go
+    to the bookcase, locate the drink": at the bookcase; `sent_to` tells those apart).
     """
-    return [("sent" if c.extra == "sent" else c.word, c.args[1]) for c in drs.box.conditions
-            if isinstance(c, Atom) and c.kind == "relation" and not c.claim
-            and c.args[0] == referent]
+    return [(c.word, c.args[1]) for c in drs.box.conditions if isinstance(c, Atom)
+            and c.kind == "relation" and not c.claim and c.args[0] == referent]
+
+
+def sent_to(drs: DRS, referent: str) -> str | None:
+    """The place referent where the sentence sent the robot to find `referent`, if any."""
+    return next((c.args[1] for c in drs.box.conditions if isinstance(c, Atom)
+                 and c.kind == "relation" and c.extra == "sent" and c.args[0] == referent),
+                None)
 
 
 def anyone_there(world: World, drs: DRS, reference: Reference) -> bool:

@@ -35,6 +35,7 @@ from kejia.workbench.dialogue.referents import (
     find_references_by_mode,
     question,
     said_places,
+    sent_to,
 )
 
 
@@ -141,17 +142,18 @@ def _take_as_said(references: _References, world: World, drs: DRS,
         if reference.candidates or len(plain.get(name, reference).candidates) != 1:
             continue
         thing = plain[name].candidates[0]
-        for preposition, place in said_places(drs, name):
+        for _, place in said_places(drs, name):
             spots = plain.get(place)
+            sent = place == sent_to(drs, name)
             if spots is None or len(spots.candidates) != 1:
                 continue
             where = spots.candidates[0]
             relation = "in" if where in world.rooms else world.placement(thing, where)[0]
-            if preposition == "sent" and _already_at(world, thing, where):
+            if sent and _already_at(world, thing, where):
                 continue
             world = world.relocated(thing, where)
             assumed.append(f"taking it that {_named(reference)} is {relation} {_named(spots)}, "
-                           "where you sent me" if preposition == "sent" else
+                           "where you sent me" if sent else
                            f"taking it, as you said, that {_named(reference)} is {relation} "
                            f"{_named(spots)}")
     return world
@@ -196,7 +198,8 @@ def _place_people(references: _References, world: World, drs: DRS, assumed: list
             bindings[name] = someone
             preposition = places[0][0]
             assumed.append(f"taking it that someone is {_in_or_at(world, spots)} "
-                           f"{_named(spots)}, where you sent me" if preposition == "sent" else
+                           f"{_named(spots)}, where you sent me"
+                           if places[0][1] == sent_to(drs, name) else
                            f"taking it, as you said, that someone is {preposition} "
                            f"{_named(spots)}")
         elif not places and not located and (sent := _sent_to(drs, plain, name)) is not None:
