@@ -97,9 +97,20 @@ def build_parser() -> argparse.ArgumentParser:
     world.add_argument("path", type=Path, help="a world file or an example folder")
     world.add_argument("--json", action="store_true", help="print the world as JSON")
 
+    export = verbs.add_parser("export", help="write a world and a task as PDDL")
+    export.add_argument("format", choices=["pddl"])
+    export.add_argument("task", help="the task, e.g. \"Put cup1 on shelf2.\"")
+    export.add_argument("--world", type=Path, required=True,
+                        help="a world file, or an example folder holding world.yaml")
+    export.add_argument("--teach", action="append", default=[], metavar="SENTENCE",
+                        help="knowledge (repeatable); rules STRIPS cannot say are named")
+    export.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
+                        help="the folder for domain.pddl and problem.pddl")
+    _add_rules_option(export)
+
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
-                                        "gpsr-dialogue", "session"])
+                                        "gpsr-dialogue", "session", "planning"])
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")
@@ -110,6 +121,12 @@ def build_parser() -> argparse.ArgumentParser:
                        help="gpsr-plan: list the first N wrong plans per intent (default 5)")
     bench.add_argument("--per-seed", type=int, metavar="N",
                        help="gpsr-plan: commands per seed and grammar (default 100)")
+    bench.add_argument("--quick", action="store_true",
+                       help="planning: a few small instances (for CI)")
+    bench.add_argument("--plot", type=Path, metavar="FILE.png",
+                       help="planning: draw time and plan length against size (needs [bench])")
+    bench.add_argument("--time-limit", type=float, default=60.0, metavar="SECONDS",
+                       help="planning: seconds each planner may take per instance (60)")
     _add_rules_option(bench)
     return parser
 
@@ -208,6 +225,10 @@ def main(argv: Sequence[str] | None = None) -> NoReturn:
 
 
 def _dispatch(arguments: argparse.Namespace) -> int:
+    if arguments.verb == "export":
+        from kejia.workbench.pddl import run_export
+
+        return run_export(arguments)
     from kejia.workbench import commands
 
     return int(getattr(commands, f"run_{arguments.verb}")(arguments))

@@ -1,0 +1,261 @@
+"""A world and a task as a PDDL domain and problem (STRIPS with typing), for any planner.
+
+The domain is the substrate's ``household.pddl`` with the world's routes filled in:
+household.lp's goto reaches every place of a room behind open doors in one step, a
+closure STRIPS cannot derive, so each simple path of the door graph between two rooms
+becomes one goto action whose doors are its preconditions. The problem is the world's
+facts at time 0 and the task's goal. Taught rules (causal rules, prohibitions) have no
+STRIPS form here: they are named in a comment and in `Export.notes`, never dropped
+silently.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import clingo
+import networkx as nx
+from clingo import ast
+
+from kejia.grammar.errors import KejiaError
+from kejia.planner.compose import Parts
+from kejia.planner.substrate import default_folder
+
+MAX_ROUTES = 8  # simple paths kept per pair of rooms (a tree has one)
+_SUPPORTED_GOALS = {"on", "in", "at", "holding", "with", "open"}
+
+
+@dataclass
+class Export:
+    """The PDDL texts of one world and task, and what the export could not say."""
+
+    domain: str
+    problem: str
+    notes: list[str] = field(default_factory=list)
+
+    def write(self, folder: Path) -> tuple[Path, Path]:
+        """Write domain.pddl and problem.pddl into `folder`; their paths."""
+        folder.mkdir(parents=True, exist_ok=True)
+        domain, problem = folder / "domain.pddl", folder / "problem.pddl"
+        domain.write_text(self.domain, encoding="utf-8")
+        problem.write_text(self.problem, encoding="utf-8")
+        return domain, problem
+
+
+def _atoms(program: str) -> dict[str, list[tuple[str, ...]]]:
+    """The ground facts of a program, by predicate, as tuples of strings."""
+    control = clingo.Control(["--warn=none"])
+    control.add("base", [], program)
+    control.ground([("base", [])])
+    found: dict[str, list[tuple[str, ...]]] = defaultdict(list)
+    for atom in control.symbolic_atoms:
+        found[atom.symbol.name].append(tuple(str(a) for a in atom.symbol.arguments))
+    return found
+
+
+def _name(text: str) -> str:
+    """A PDDL name for an ASP constant."""
+    return text.replace("_", "-")
+
+
+def _goal_literals(parts: Parts, facts: str) -> list[tuple[bool, str, tuple[str, ...]]]:
+    """The goal's fluents, grounded through the world: (positive, fluent, arguments).
+
+    The goal rule reads ``holds(F,t)`` of things picked out by their sorts; the sorts are
+    solved over the world, and a goal that several groundings meet (some cup) is refused.
+    """
+    rules: list[ast.AST] = []
+    for text in parts.check:
+        ast.parse_string(text, rules.append)
+    goal = [r for r in rules if r.ast_type == ast.ASTType.Rule
+            and str(r.head).startswith("goal(")]
+    if len(goal) != 1:
+        raise KejiaError("the task has no single goal rule to export")
+    fluents, static = [], []
+    for literal in goal[0].body:
+        text = str(literal)
+        atom = literal.atom if hasattr(literal, "atom") else None
+        symbol = getattr(atom, "symbol", None)
+        if symbol is not None and str(symbol).startswith("holds("):
+            fluents.append((literal.sign == ast.Sign.NoSign, str(symbol.arguments[0])))
+        else:
+            static.append(text)
+    names = sorted({v for _, f in fluents for v in _variables(f)})
+    head = f"binding({','.join(names)})" if names else "binding"
+    atoms = _atoms(facts + "\n" + "\n".join(parts.base) + "\n"
+                   + f"{head} :- {', '.join(static) or '#true'}.")
+    bindings = atoms.get("binding", [])
+    if len(bindings) != 1:
+        raise KejiaError("the task's goal can be met by several things (" +
+                         f"{len(bindings)} ways): name each thing for the export")
+    values = dict(zip(names, bindings[0], strict=True))
+    grounded = []
+    for positive, fluent in fluents:
+        symbol = clingo.parse_term(_substitute(fluent, values))
+        grounded.append((positive, symbol.name, tuple(str(a) for a in symbol.arguments)))
+    return grounded
+
+
+def _variables(text: str) -> set[str]:
+    found: list[ast.AST] = []
+    ast.parse_string(f"p({text}) :- q({text}).", found.append)
+    names: set[str] = set()
+
+    class Collect(ast.Transformer):
+        def visit_Variable(self, node: ast.AST) -> ast.AST:  # noqa: N802 - clingo's name
+            names.add(node.name)
+            return node
+
+    for statement in found:
+        Collect()(statement)
+    return names
+
+
+def _substitute(text: str, values: dict[str, str]) -> str:
+    term = clingo.parse_term  # only to validate below
+    result = text
+    for name in sorted(values, key=len, reverse=True):
+        result = _replace_word(result, name, values[name])
+    term(result)
+    return result
+
+
+def _replace_word(text: str, word: str, value: str) -> str:
+    import re
+
+    return re.sub(rf"(?<![A-Za-z0-9_]){re.escape(word)}(?![A-Za-z0-9_])", value, text)
+
+
+def _goal_pddl(literal: tuple[bool, str, tuple[str, ...]]) -> str:
+    positive, name, arguments = literal
+    if name not in _SUPPORTED_GOALS:
+        raise KejiaError(f"a goal of {name}/{len(arguments)} has no STRIPS form in the export "
+                         "(it can say on, in, at, holding, with and open)")
+    if name == "at" and arguments[0] == "agent":
+        text = f"(at-agent {_name(arguments[1])})"
+    elif name == "holding":
+        text = f"(held {_name(arguments[0])})"
+    elif name == "open":
+        text = f"(door-open {_name(arguments[0])})"
+    else:
+        text = f"({name} {' '.join(_name(a) for a in arguments)})"
+    return text if positive else f"(not {text})"
+
+
+class _World:
+    """The facts of a world at time 0 that the PDDL domain speaks of."""
+
+    def __init__(self, facts: str) -> None:
+        atoms = _atoms(facts)
+        unsupported = [p for p in ("endof", "button") if atoms.get(p)]
+        if unsupported:
+            raise KejiaError(f"the export does not write {', '.join(unsupported)} yet")
+        self.rooms = sorted(r for (r,) in atoms["room"])
+        self.doors = sorted({d for (d,) in atoms["door"]})
+        self.objects = sorted(o for (o,) in atoms["object"])
+        self.people = sorted({p for (p,) in atoms.get("person", []) + atoms.get("speaker", [])})
+        self.hands = int(atoms["hands"][0][0]) if atoms.get("hands") else 1
+        self.small = sorted(o for o, size in atoms.get("size", []) if size == "small")
+        self.surfaces = sorted(s for (s,) in atoms.get("surface", []))
+        self.containers = sorted(c for (c,) in atoms.get("container", []))
+        carriers = sorted(set(self.objects) & (set(self.surfaces) | set(self.containers)))
+        if carriers:
+            raise KejiaError(f"the export does not write things on or in things yet "
+                             f"({', '.join(carriers)})")
+        self.room_of = {r: r for r in self.rooms} | dict(atoms.get("located", []))
+        beside = dict(atoms.get("beside", []))
+        self.spot = {p: p for p in self.room_of}
+        for piece, other in beside.items():
+            self.spot[piece] = other
+        self.connects = sorted({(d, a, b) for d, a, b in atoms.get("connects", [])})
+        self.holds = [clingo.parse_term(f) for f, t in atoms.get("holds", []) if t == "0"]
+
+    def routes(self) -> list[tuple[str, str, list[str]]]:
+        """(from room, to room, doors on the way) for each simple path of the door graph."""
+        graph = nx.MultiGraph()
+        graph.add_nodes_from(self.rooms)
+        for door, a, b in self.connects:
+            if a < b:
+                graph.add_edge(a, b, key=door)
+        found = [(r, r, []) for r in self.rooms]
+        for a in self.rooms:
+            for b in self.rooms:
+                if a == b or not nx.has_path(graph, a, b):
+                    continue
+                paths = nx.all_simple_edge_paths(graph, a, b)
+                for count, path in enumerate(paths):
+                    if count == MAX_ROUTES:
+                        raise KejiaError(f"more than {MAX_ROUTES} routes from {a} to {b}: "
+                                         "the export writes door graphs with few cycles")
+                    found.append((a, b, [door for _, _, door in path]))
+        return found
+
+
+def _route_action(number: int, route: tuple[str, str, list[str]]) -> str:
+    origin, target, doors = route
+    opened = "".join(f" (door-open {_name(d)})" for d in doors)
+    return (f"  (:action goto-{number}-{_name(origin)}-{_name(target)}\n"
+            "    :parameters (?from - place ?to - place)\n"
+            f"    :precondition (and (at-agent ?from) (in-room ?from {_name(origin)}) "
+            f"(in-room ?to {_name(target)}) (not (= ?from ?to)){opened})\n"
+            "    :effect (and (not (at-agent ?from)) (at-agent ?to)))\n")
+
+
+def _init(world: _World) -> list[str]:
+    """The problem's :init: static facts and the fluents at time 0."""
+    lines = [f"(in-room {_name(p)} {_name(r)})" for p, r in world.room_of.items()]
+    lines += [f"(spot {_name(p)} {_name(s)})" for p, s in world.spot.items()]
+    lines += [f"(connects {_name(d)} {_name(a)})" for d, a, _ in world.connects]
+    lines += [f"(surface {_name(s)})" for s in world.surfaces]
+    lines += [f"(container {_name(c)})" for c in world.containers]
+    lines += [f"(small {_name(o)})" for o in world.small]
+    held = 0
+    for fluent in world.holds:
+        arguments = [str(a) for a in fluent.arguments]
+        if fluent.name == "at" and arguments[0] == "agent":
+            lines.append(f"(at-agent {_name(world.spot[arguments[1]])})")
+        elif fluent.name == "at" and arguments[0] in world.people:
+            lines.append(f"(person-at {_name(arguments[0])} {_name(world.spot[arguments[1]])})")
+        elif fluent.name == "holding":
+            held += 1
+            lines += [f"(held {_name(arguments[0])})", f"(in-hand {_name(arguments[0])} hand{held})"]
+        elif fluent.name == "open":
+            lines.append(f"(door-open {_name(arguments[0])})")
+        elif fluent.name in {"on", "in", "at", "with"}:
+            lines.append(f"({fluent.name} {' '.join(_name(a) for a in arguments)})")
+    lines += [f"(free hand{h})" for h in range(held + 1, world.hands + 1)]
+    return lines
+
+
+def taught_rules(parts: Parts) -> list[str]:
+    """The taught rules of a composed program: what STRIPS cannot say here."""
+    return [*parts.state, *parts.step]
+
+
+def export(facts: str, parts: Parts, name: str = "task",
+           domain_file: Path | None = None) -> Export:
+    """The PDDL domain and problem of a world's facts (ASP) and a composed task."""
+    world = _World(facts)
+    goal = [_goal_pddl(g) for g in _goal_literals(parts, facts)]
+    template = (domain_file or default_folder() / "household.pddl").read_text(encoding="utf-8")
+    routes = "\n".join(_route_action(i, r) for i, r in enumerate(world.routes()))
+    constants = (" ".join(_name(r) for r in world.rooms) + " - room\n    "
+                 + " ".join(_name(d) for d in world.doors) + (" - door" if world.doors else ""))
+    domain = template.replace(";; ROUTES", routes.strip()).replace(";; CONSTANTS", constants)
+    notes = [f"taught rule not in the PDDL (STRIPS cannot express it): {r}"
+             for r in taught_rules(parts)]
+    header = "".join(f"; {n}\n" for n in notes)
+    places = sorted(set(world.room_of) - set(world.rooms))
+    objects = ("    " + " ".join(_name(p) for p in places) + " - place\n" if places else "")
+    objects += "    " + " ".join(f"hand{h}" for h in range(1, world.hands + 1)) + " - hand\n"
+    if world.objects:
+        objects += "    " + " ".join(_name(o) for o in world.objects) + " - thing\n"
+    if world.people:
+        objects += "    " + " ".join(_name(p) for p in world.people) + " - person\n"
+    init = "".join(f"    {line}\n" for line in _init(world))
+    problem = (f"{header}(define (problem {_name(name)})\n  (:domain household)\n"
+               f"  (:objects\n{objects}  )\n  (:init\n{init}  )\n"
+               f"  (:goal (and {' '.join(goal)})))\n")
+    return Export(header + domain, problem, notes)

@@ -1,0 +1,78 @@
+"""``kejia export pddl``: a world and a task as a PDDL domain and problem.
+
+The task is understood as ``kejia plan`` understands it (referents resolved, things taken
+as said, the taught sentences composed); where the planner would start, the world and the
+composed program are taken instead, and written as PDDL (planner/pddl_export.py).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+from unittest import mock
+
+from kejia.grammar.errors import KejiaError
+from kejia.kb.world import World, load_world
+from kejia.planner.compose import Parts
+from kejia.planner.pddl_export import Export, export
+from kejia.transform.engine import Transformer
+from kejia.transform.ruleset import load_rules
+from kejia.workbench.exits import EXIT_OK
+
+
+class _Understood(Exception):  # noqa: N818 - not an error: the request stops here on purpose
+    """Raised where the planner would be made: the request's world and composed program."""
+
+    def __init__(self, world: World, parts: Parts) -> None:
+        super().__init__("understood")
+        self.world, self.parts = world, parts
+
+
+def _stop(world: World, parts: Parts, *_: Any, **__: Any) -> None:
+    raise _Understood(world, parts)
+
+
+def understand(transformer: Transformer, world: World, task: str,
+               teach: Sequence[str] = ()) -> tuple[World, Parts] | Any:
+    """The world and composed program the planner would get, or the request's outcome.
+
+    plan_request does everything up to the planner (a question back, an impossible task
+    end it earlier, as an outcome); the planner's constructor is the seam where it stops.
+    """
+    from kejia.workbench.dialogue import request
+
+    with mock.patch.object(request, "IncrementalPlanner", _stop):
+        try:
+            return request.plan_request(transformer, world, task, teach)
+        except _Understood as understood:
+            return understood.world, understood.parts
+
+
+def export_task(world_path: Path, task: str, teach: Sequence[str] = (),
+                rules: Sequence[Path] = ()) -> Export:
+    """The PDDL export of a task in a world file; a KejiaError when it cannot be written."""
+    from kejia.workbench.world_words import rules_for
+
+    world = load_world(world_path)
+    transformer = Transformer(rules_for(load_rules(list(rules)), world))
+    understood = understand(transformer, world, task, teach)
+    if not isinstance(understood, tuple):
+        raise KejiaError(f"no PDDL for this task: {understood.to_json().get('reason') or ''}"
+                         f"{understood.to_json().get('question') or ''}".rstrip(": "))
+    world, parts = understood
+    return export(world.asp(), parts, name=world_path.stem)
+
+
+def run_export(arguments: argparse.Namespace) -> int:
+    """Write the PDDL domain and problem; say which taught rules it leaves out."""
+    if arguments.format != "pddl":
+        raise KejiaError(f"unknown export format {arguments.format!r}: pddl")
+    written = export_task(arguments.world, arguments.task, arguments.teach, arguments.rules)
+    domain, problem = written.write(arguments.output)
+    print(f"wrote {domain} and {problem}")
+    for note in written.notes:
+        print(f"note: {note}", file=sys.stderr)
+    return EXIT_OK
