@@ -220,7 +220,8 @@ def _init(world: _World) -> list[str]:
             lines.append(f"(person-at {_name(arguments[0])} {_name(world.spot[arguments[1]])})")
         elif fluent.name == "holding":
             held += 1
-            lines += [f"(held {_name(arguments[0])})", f"(in-hand {_name(arguments[0])} hand{held})"]
+            thing = _name(arguments[0])
+            lines += [f"(held {thing})", f"(in-hand {thing} hand{held})"]
         elif fluent.name == "open":
             lines.append(f"(door-open {_name(arguments[0])})")
         elif fluent.name in {"on", "in", "at", "with"}:

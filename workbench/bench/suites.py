@@ -6,6 +6,8 @@
   parse and transform into a goal program, with the failures grouped by their first error;
 - ``gpsr-plan``: Category I, II and III commands planned on two arena layouts and judged
   by what they ask, per intent (``gpsr_plan.py``, ``gpsr_judge.py``);
+- ``planning``: the flat planner against Fast Downward on generated household and
+  gripper families (``planning.py``, ``families.py``);
 - ``cli``: wall time of a whole ``kejia transform "…"`` process;
 - ``session``: feedback as the user types, and a sentence taught into the KB
   (``bench_session.py``).
@@ -201,6 +203,12 @@ def run(arguments: argparse.Namespace) -> int:
         lines.append(f"median of {result['runs']} runs each, in process, sentences to outcome; "
                      f"target < {TARGETS['plan'] * 1000:.0f} ms each")
         return _report(arguments, result, "\n".join(lines), ok)
+    if arguments.what == "planning":  # figures only, not gated
+        from kejia.workbench.bench import planning
+
+        result, text = planning.main_text(arguments)
+        print(json.dumps({"benchmark": "planning", **result}) if arguments.json else text)
+        return 0
     if arguments.what == "session":
         from kejia.workbench.bench.session import bench_session, report
 

@@ -1,0 +1,104 @@
+"""Generated planning families for ``kejia bench planning``: household worlds and gripper.
+
+Each instance is a world file (schema 1) and its task in sentences the workbench reads
+today: "Put cup1 on shelf3 and put book2 on table1." (each thing named by its id, so the
+goal is one conjunction). Generation is deterministic in its seed.
+
+- household: N rooms joined by doors in a chain or a tree (some doors closed), a table
+  and a shelf in each room, K things out of place, each to be put where it belongs (a
+  piece of furniture in another room), 1 or 2 hands;
+- gripper: balls on a table in one room, to be carried to the table of the other, two
+  hands (the IPC domain: 3n - 1 steps for n balls, n even).
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from pathlib import Path
+
+SORTS = ("cup", "book", "can", "bottle")
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One planning problem: a world file's text, its task, and what it is made of."""
+
+    name: str
+    family: str
+    world: str
+    task: str
+    goals: tuple[tuple[str, str], ...]  # (thing, the furniture it belongs on)
+    size: dict[str, int] = field(default_factory=dict)
+
+    def write(self, folder: Path) -> Path:
+        """Write the world file into `folder`; its path."""
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / f"{self.name}.yaml"
+        path.write_text(self.world, encoding="utf-8")
+        return path
+
+
+def task_sentence(goals: tuple[tuple[str, str], ...]) -> str:
+    """The task of the goals, in order: "Put a on b and put c on d."."""
+    clauses = [f"put {thing} on {place}" for thing, place in goals]
+    text = " and ".join(clauses)
+    return text[:1].upper() + text[1:] + "."
+
+
+def _doors(rooms: list[str], shape: str) -> list[tuple[str, str]]:
+    if shape == "chain":
+        return [(rooms[i - 1], rooms[i]) for i in range(1, len(rooms))]
+    if shape == "tree":  # room i hangs off room (i - 1) // 2, a binary tree from room1
+        return [(rooms[(i - 1) // 2], rooms[i]) for i in range(1, len(rooms))]
+    raise ValueError(f"unknown shape {shape!r}: chain or tree")
+
+
+def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
+              closed: float = 0.3, seed: int = 1) -> Instance:
+    """A home of `rooms` rooms with `things` things out of place."""
+    rng = random.Random(seed)
+    names = [f"room{i}" for i in range(1, rooms + 1)]
+    doors = _doors(names, shape)
+    pieces = [(f"{sort}{room[4:]}", sort, room) for room in names for sort in ("table", "shelf")]
+    furniture = [piece for piece, _, _ in pieces]
+    room_of = {piece: room for piece, _, room in pieces}
+    lines = ["schema: 1", f"rooms: [{', '.join(names)}]", "doors:"]
+    lines += [f"  - {{between: [{a}, {b}]" + (", closed: true}" if rng.random() < closed
+                                               else "}") for a, b in doors]
+    lines += [f"robot: {{at: room1, hands: {hands}}}", "user: {at: room1}", "furniture:"]
+    lines += [f"  - {{id: {piece}, sort: {sort}, at: {room}}}" for piece, sort, room in pieces]
+    lines.append("objects:")
+    goals = []
+    for k in range(1, things + 1):
+        sort = SORTS[(k - 1) % len(SORTS)]
+        thing = f"{sort}{k}"
+        start = rng.choice(furniture)
+        target = rng.choice([f for f in furniture if room_of[f] != room_of[start]])
+        lines.append(f"  - {{id: {thing}, sort: {sort}, on: {start}}}   # belongs on {target}")
+        goals.append((thing, target))
+    name = f"household-{shape}-r{rooms}-k{things}-h{hands}-s{seed}"
+    return Instance(name, "household", "\n".join(lines) + "\n", task_sentence(tuple(goals)),
+                    tuple(goals), {"rooms": rooms, "things": things, "hands": hands})
+
+
+def gripper(balls: int) -> Instance:
+    """Gripper: `balls` balls from the table of room a to the table of room b."""
+    lines = ["schema: 1", "rooms: [rooma, roomb]", "doors:", "  - {between: [rooma, roomb]}",
+             "robot: {at: tablea, hands: 2}", "user: {at: rooma}", "furniture:",
+             "  - {id: tablea, sort: table, at: rooma}", "  - {id: tableb, sort: table, at: roomb}",
+             "objects:"]
+    lines += [f"  - {{id: ball{i}, sort: ball, on: tablea}}" for i in range(1, balls + 1)]
+    goals = tuple((f"ball{i}", "tableb") for i in range(1, balls + 1))
+    return Instance(f"gripper-b{balls}", "gripper", "\n".join(lines) + "\n",
+                    task_sentence(goals), goals, {"balls": balls})
+
+
+def suite(quick: bool = False) -> list[Instance]:
+    """The benchmark's instances, smallest first; `quick`: a few small ones for CI."""
+    if quick:
+        return [household(3, 2), household(4, 3, shape="tree"), gripper(2), gripper(4)]
+    return [household(4, 2), household(4, 4, shape="tree"), household(6, 4),
+            household(8, 6), household(8, 8), household(8, 8, hands=2),
+            household(12, 12, shape="tree"), household(16, 16, shape="tree", hands=2),
+            gripper(4), gripper(8), gripper(12), gripper(16), gripper(20)]

@@ -1,0 +1,218 @@
+"""``kejia bench planning``: the flat planner against Fast Downward on generated families.
+
+For each instance of families.py: the flat planner (in process, within a time limit),
+and, when the ``[bench]`` extra is installed, Fast Downward A* with LM-cut (optimal) and
+LAMA (its first plan) on the PDDL export of the same instance, in the same run. Times are
+CPU seconds (this process, and the planner's child processes for Fast Downward), as the
+machine may be shared; ratios are to LAMA's time and to the optimal length. The
+hierarchical planner is not built yet: its column says so.
+"""
+
+from __future__ import annotations
+
+import resource
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar.errors import KejiaError
+from kejia.workbench.bench.families import Instance, suite
+
+FD_PLANNERS = {"fd-opt": ("fast-downward-opt", {}),  # astar(lmcut())
+               "lama": ("fast-downward", {"fast_downward_alias": "lama-first"})}
+
+
+@dataclass
+class Run:
+    """One planner on one instance: the plan's length (None: no plan) and CPU seconds."""
+
+    planner: str
+    length: int | None
+    cpu_s: float
+    status: str  # plan, no plan within N s, unsolvable, not built, not installed, …
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def flat(instance: Instance, world_file: Path, time_limit: float) -> Run:
+    """The workbench's flat planner, as ``kejia plan`` runs it, in this process."""
+    from kejia.kb.world import load_world
+    from kejia.planner.outcomes import Plan
+    from kejia.planner.solving import Limits
+    from kejia.transform.engine import Transformer
+    from kejia.transform.ruleset import load_rules
+    from kejia.workbench.dialogue.request import plan_request
+    from kejia.workbench.world_words import rules_for
+
+    start = time.process_time()
+    world = load_world(world_file)
+    transformer = Transformer(rules_for(load_rules([]), world))
+    outcome = plan_request(transformer, world, instance.task, max_steps=120,
+                           time_limit=time_limit, limits=Limits.within(time_limit))
+    cpu = time.process_time() - start
+    if isinstance(outcome, Plan):
+        return Run("flat", len(outcome.steps), cpu, "plan")
+    status = (f"no plan within {time_limit:g} s" if outcome.status.value == "no_plan_within"
+              else outcome.status.value)
+    return Run("flat", None, cpu, status)
+
+
+def fast_downward_installed() -> bool:
+    """Whether the [bench] extra (unified-planning, up-fast-downward) is importable."""
+    try:
+        import unified_planning  # noqa: F401
+        import up_fast_downward  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def fast_downward(planner: str, domain: Path, problem: Path, time_limit: float) -> Run:
+    """Fast Downward (via unified-planning) on PDDL files: its plan length and CPU time."""
+    from unified_planning.engines import PlanGenerationResultStatus as Status
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner, get_environment
+
+    get_environment().credits_stream = None
+    name, params = FD_PLANNERS[planner]
+    start, children = time.process_time(), _children_cpu()
+    parsed = PDDLReader().parse_problem(str(domain), str(problem))
+    with OneshotPlanner(name=name, params=params) as engine:
+        result = engine.solve(parsed, timeout=time_limit)
+    cpu = time.process_time() - start + _children_cpu() - children
+    if result.status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
+        return Run(planner, len(result.plan.actions), cpu, "plan")
+    if result.status == Status.TIMEOUT:
+        return Run(planner, None, cpu, f"no plan within {time_limit:g} s")
+    return Run(planner, None, cpu, result.status.name.lower())
+
+
+def bench_instance(instance: Instance, folder: Path, time_limit: float,
+                   with_fd: bool) -> dict[str, Any]:
+    """Every planner on one instance, in this run."""
+    from kejia.workbench.pddl import export_task
+
+    world_file = instance.write(folder)
+    runs = [flat(instance, world_file, time_limit),
+            Run("hierarchical", None, 0.0, "not built")]
+    if with_fd:
+        domain, problem = export_task(world_file, instance.task).write(folder / instance.name)
+        runs += [fast_downward(p, domain, problem, time_limit) for p in FD_PLANNERS]
+    else:
+        runs += [Run(p, None, 0.0, "not installed") for p in FD_PLANNERS]
+    optimal = next((r.length for r in runs if r.planner == "fd-opt"), None)
+    return {"instance": instance.name, "family": instance.family, "size": instance.size,
+            "optimal": optimal, "runs": [asdict(r) for r in runs]}
+
+
+def run(quick: bool, time_limit: float,
+        progress: Callable[[int, int, str], None] | None = None) -> dict[str, Any]:
+    """The whole benchmark: every instance of the suite, each planner in turn."""
+    if time_limit <= 0:
+        raise KejiaError("--time-limit is a positive number of seconds")
+    instances = suite(quick)
+    with_fd = fast_downward_installed()
+    results = []
+    with tempfile.TemporaryDirectory(prefix="kejia-bench-") as folder:
+        for number, instance in enumerate(instances):
+            if progress is not None:
+                progress(number, len(instances), instance.name)
+            results.append(bench_instance(instance, Path(folder), time_limit, with_fd))
+    if progress is not None:
+        progress(len(instances), len(instances), "")
+    return {"time_limit_s": time_limit, "fast_downward": with_fd, "instances": results}
+
+
+def progress_bar(number: int, total: int, name: str) -> None:
+    """A one-line progress bar on standard error."""
+    done = int(30 * number / total) if total else 30
+    end = "\n" if number == total else ""
+    print(f"\r[{'#' * done}{'.' * (30 - done)}] {number}/{total} {name:<40}", end=end,
+          file=sys.stderr, flush=True)
+
+
+def _cell(run: dict[str, Any]) -> str:
+    if run["length"] is not None:
+        return f"{run['length']} ({run['cpu_s']:.2f} s)"
+    if run["status"] in ("not built", "not installed"):
+        return run["status"]
+    return f"{run['status']} ({run['cpu_s']:.1f} s cpu)"
+
+
+def _ratio(top: float | None, bottom: float | None, digits: int = 2) -> str:
+    if top is None or not bottom:
+        return "-"
+    return f"{top / bottom:.{digits}f}"
+
+
+def report(result: dict[str, Any]) -> str:
+    """The table: each planner's plan length and CPU time, and the ratios."""
+    header = ("instance", "opt", "flat", "hierarchical", "FD A*+LM-cut", "LAMA",
+              "flat/LAMA time", "flat/opt len", "LAMA/opt len")
+    rows = [header]
+    for item in result["instances"]:
+        runs = {r["planner"]: r for r in item["runs"]}
+        flat_run, lama = runs["flat"], runs["lama"]
+        rows.append((item["instance"], str(item["optimal"] or "?"), _cell(flat_run),
+                     _cell(runs["hierarchical"]), _cell(runs["fd-opt"]), _cell(lama),
+                     _ratio(flat_run["cpu_s"] if flat_run["length"] else None,
+                            lama["cpu_s"] if lama["length"] else None, 1),
+                     _ratio(flat_run["length"], item["optimal"]),
+                     _ratio(lama["length"], item["optimal"])))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
+    lines = ["  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True))
+             .rstrip() for row in rows]
+    lines.insert(1, "  ".join("-" * width for width in widths))
+    lines.append(f"lengths in steps, times in CPU seconds (Fast Downward: with its child "
+                 f"processes), at most {result['time_limit_s']:g} s of wall time each; opt: "
+                 "Fast Downward A*+LM-cut's length; not gated")
+    if not result["fast_downward"]:
+        lines.append("Fast Downward is not installed: pip install -e '.[bench]'")
+    return "\n".join(lines)
+
+
+def plot(result: dict[str, Any], path: Path) -> None:
+    """Time and plan length against the optimal length (else the instance's number)."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise KejiaError("--plot needs matplotlib: pip install -e '.[bench]'") from None
+    figure, (times, lengths) = plt.subplots(1, 2, figsize=(11, 4.5))
+    items = result["instances"]
+    sizes = [item["optimal"] or number for number, item in enumerate(items, 1)]
+    for planner in ("flat", "fd-opt", "lama"):
+        runs = [next(r for r in item["runs"] if r["planner"] == planner) for item in items]
+        solved = [(s, r) for s, r in zip(sizes, runs, strict=True) if r["length"] is not None]
+        if not solved:
+            continue
+        times.scatter([s for s, _ in solved], [r["cpu_s"] for _, r in solved], label=planner)
+        lengths.scatter([s for s, _ in solved], [r["length"] for _, r in solved], label=planner)
+    times.set(xlabel="optimal plan length", ylabel="CPU seconds", yscale="log")
+    lengths.set(xlabel="optimal plan length", ylabel="plan length")
+    for axes in (times, lengths):
+        axes.legend()
+    figure.tight_layout()
+    figure.savefig(path)
+    plt.close(figure)
+
+
+def main_text(arguments: Any) -> tuple[dict[str, Any], str]:
+    """Run the benchmark for the CLI (progress on stderr); the result and its table."""
+    result = run(arguments.quick, arguments.time_limit,
+                 None if arguments.json else progress_bar)
+    if arguments.plot is not None:
+        plot(result, arguments.plot)
+    return result, report(result)
+
+
+__all__: Sequence[str] = ("Run", "fast_downward", "flat", "main_text", "plot", "report", "run")
