@@ -11,6 +11,7 @@ silently.
 
 from __future__ import annotations
 
+import re
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -114,18 +115,9 @@ def _variables(text: str) -> set[str]:
 
 
 def _substitute(text: str, values: dict[str, str]) -> str:
-    term = clingo.parse_term  # only to validate below
-    result = text
-    for name in sorted(values, key=len, reverse=True):
-        result = _replace_word(result, name, values[name])
-    term(result)
-    return result
-
-
-def _replace_word(text: str, word: str, value: str) -> str:
-    import re
-
-    return re.sub(rf"(?<![A-Za-z0-9_]){re.escape(word)}(?![A-Za-z0-9_])", value, text)
+    """`text` with each variable (a whole word) replaced by its value."""
+    return re.sub(r"(?<![A-Za-z0-9_])[A-Z_][A-Za-z0-9_]*",
+                  lambda match: values.get(match.group(0), match.group(0)), text)
 
 
 def _goal_pddl(literal: tuple[bool, str, tuple[str, ...]]) -> str:
@@ -164,11 +156,8 @@ class _World:
         if carriers:
             raise KejiaError(f"the export does not write things on or in things yet "
                              f"({', '.join(carriers)})")
-        self.room_of = {r: r for r in self.rooms} | dict(atoms.get("located", []))
-        beside = dict(atoms.get("beside", []))
-        self.spot = {p: p for p in self.room_of}
-        for piece, other in beside.items():
-            self.spot[piece] = other
+        self.room_of = {r: r for r in self.rooms} | _pairs(atoms, "located")
+        self.spot = {p: p for p in self.room_of} | _pairs(atoms, "beside")
         self.connects = sorted({(d, a, b) for d, a, b in atoms.get("connects", [])})
         self.holds = [clingo.parse_term(f) for f, t in atoms.get("holds", []) if t == "0"]
 
@@ -179,7 +168,7 @@ class _World:
         for door, a, b in self.connects:
             if a < b:
                 graph.add_edge(a, b, key=door)
-        found = [(r, r, []) for r in self.rooms]
+        found: list[tuple[str, str, list[str]]] = [(r, r, []) for r in self.rooms]
         for a in self.rooms:
             for b in self.rooms:
                 if a == b or not nx.has_path(graph, a, b):
@@ -191,6 +180,10 @@ class _World:
                                          "the export writes door graphs with few cycles")
                     found.append((a, b, [door for _, _, door in path]))
         return found
+
+
+def _pairs(atoms: dict[str, list[tuple[str, ...]]], name: str) -> dict[str, str]:
+    return {a[0]: a[1] for a in atoms.get(name, [])}
 
 
 def _route_action(number: int, route: tuple[str, str, list[str]]) -> str:

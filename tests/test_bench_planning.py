@@ -1,0 +1,51 @@
+"""The planning benchmark's families: worlds the workbench reads and tasks it plans."""
+
+from __future__ import annotations
+
+from kejia.kb.world import load_world
+from kejia.workbench.bench.families import gripper, household, suite
+from kejia.workbench.bench.planning import Run, flat, report
+
+
+def test_every_thing_of_a_household_starts_out_of_its_place_in_another_room(tmp_path):
+    instance = household(8, 8, seed=3)
+    world = load_world(instance.write(tmp_path))
+    assert len(world.rooms) == 8
+    for thing, target in instance.goals:
+        where = world.whereabouts(thing)
+        assert where is not None
+        assert world.room_of(where[1]) != world.room_of(target)
+    assert instance.task.startswith(f"Put {instance.goals[0][0]} on {instance.goals[0][1]} and")
+    assert household(8, 8, seed=3) == instance  # deterministic in its seed
+
+
+def test_a_tree_home_has_one_door_fewer_than_rooms(tmp_path):
+    world = household(7, 2, shape="tree").world
+    assert world.count("between:") == 6
+    assert "{between: [room1, room3]" in world and "{between: [room3, room7]" in world
+
+
+def test_the_flat_planner_carries_two_balls_at_a_time_in_gripper(tmp_path):
+    instance = gripper(4)
+    run = flat(instance, instance.write(tmp_path), 60.0)
+    assert run.length == 11  # the IPC optimum, 3n - 1
+
+
+def test_the_table_says_not_built_and_no_plan_without_inventing_figures():
+    rows = [Run("flat", None, 61.0, "no plan within 60 s"), Run("hierarchical", None, 0.0,
+            "not built"), Run("fd-opt", 47, 1.6, "plan"), Run("lama", 53, 0.7, "plan")]
+    result = {"time_limit_s": 60.0, "fast_downward": True, "instances": [
+        {"instance": "household-x", "family": "household", "size": {}, "optimal": 47,
+         "runs": [vars(r) for r in rows]}]}
+    [_, _, line, *_] = report(result).splitlines()
+    assert "no plan within 60 s" in line and "not built" in line
+    assert "1.13" in line  # LAMA's length over the optimum
+    assert line.split()[-2] == "-"  # no flat plan: no ratio
+
+
+def test_the_quick_suite_is_small_and_the_full_one_reaches_long_plans():
+    quick, full = suite(quick=True), suite()
+    assert len(quick) <= 4 and all(i.size.get("things", i.size.get("balls", 0)) <= 4
+                                   for i in quick)
+    assert any(i.size.get("things", 0) >= 16 for i in full)
+    assert any(i.size.get("balls", 0) >= 20 for i in full)

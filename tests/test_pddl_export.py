@@ -1,0 +1,98 @@
+"""PDDL out: a world and a task as a STRIPS domain and problem that classical planners solve.
+
+The export is checked by what a user of another planner gets: the goal and the facts of
+the world in the problem, the taught rules it cannot say named, clear refusals, and (with
+the [bench] extra) Fast Downward's optimal plan as long as the workbench's own.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from kejia.grammar.errors import KejiaError
+from kejia.workbench.bench.families import gripper, household
+from kejia.workbench.bench.planning import flat
+from kejia.workbench.pddl import export_task
+
+HOME = """schema: 1
+rooms: [room1, room2, room3]
+doors:
+  - {between: [room1, room2]}
+  - {between: [room2, room3], closed: true}
+robot: {at: room1, hands: 1}
+user: {at: room1}
+furniture:
+  - {id: table1, sort: table, at: room1}
+  - {id: shelf3, sort: shelf, at: room3}
+objects:
+  - {id: cup1, sort: cup, color: red, on: table1}
+  - {id: cup2, sort: cup, color: blue, on: shelf3}
+"""
+
+
+@pytest.fixture()
+def home(tmp_path) -> Path:
+    path = tmp_path / "home.yaml"
+    path.write_text(HOME, encoding="utf-8")
+    return path
+
+
+def test_the_problem_holds_the_world_and_the_goal_the_sentence_names(home):
+    written = export_task(home, "Put the red cup on shelf3 and put cup2 on table1.")
+    assert "(:goal (and (on cup1 shelf3) (on cup2 table1)))" in written.problem
+    for fact in ("(on cup1 table1)", "(at-agent room1)", "(door-open door-room1-room2)",
+                 "(free hand1)", "(small cup1)", "(in-room shelf3 room3)"):
+        assert fact in written.problem
+    assert "(door-open door-room2-room3)" not in written.problem  # closed in the world
+    assert written.notes == []
+
+
+def test_going_through_two_doors_is_one_goto_that_needs_both_open(home):
+    domain = export_task(home, "Put cup2 on table1.").domain
+    [route] = [block for block in domain.split("(:action") if "-room1-room3" in block]
+    assert "(door-open door-room1-room2) (door-open door-room2-room3)" in route
+
+
+def test_a_taught_rule_is_named_not_dropped(home):
+    written = export_task(home, "Put cup2 on table1.", ["Nothing may fall."])
+    [note] = written.notes
+    assert "falling" in note and "STRIPS" in note
+    assert written.problem.startswith("; taught rule not in the PDDL")
+
+
+def test_a_goal_some_of_several_things_meet_is_refused(home):
+    with pytest.raises(KejiaError, match="several things"):
+        export_task(home, "Put a cup on table1.")
+
+
+def test_the_cli_writes_both_files_and_says_what_it_left_out(cli, home, tmp_path):
+    done = cli("export", "pddl", "--world", str(home), "--teach", "Nothing may fall.",
+               "Put cup1 on shelf3.", "-o", str(tmp_path / "out"))
+    assert done.returncode == 0
+    assert (tmp_path / "out" / "domain.pddl").is_file()
+    assert "(on cup1 shelf3)" in (tmp_path / "out" / "problem.pddl").read_text()
+    assert "note: taught rule not in the PDDL" in done.stderr
+
+
+def test_the_cli_refuses_what_it_cannot_write_with_exit_2(cli, tmp_path):
+    two_beers = Path(__file__).resolve().parent.parent / "examples" / "two_beers"
+    done = cli("export", "pddl", "--world", str(two_beers),
+               "Fetch two beers from the dining room.", "-o", str(tmp_path / "out"))
+    assert done.returncode == 2
+    assert "no STRIPS form" in done.stderr
+
+
+@pytest.mark.parametrize("instance", [household(3, 2), household(4, 3, shape="tree"),
+                                      gripper(4)], ids=lambda i: i.name)
+def test_fast_downward_optimal_plans_are_as_long_as_the_flat_planners(instance, tmp_path):
+    pytest.importorskip("unified_planning")
+    pytest.importorskip("up_fast_downward")
+    from kejia.workbench.bench.planning import fast_downward
+
+    world = instance.write(tmp_path)
+    domain, problem = export_task(world, instance.task).write(tmp_path / "pddl")
+    ours = flat(instance, world, 60.0)
+    theirs = fast_downward("fd-opt", domain, problem, 60.0)
+    assert ours.length is not None and ours.length == theirs.length
