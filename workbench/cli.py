@@ -73,9 +73,14 @@ def build_parser() -> argparse.ArgumentParser:
     _add_rules_option(test)
 
     plan = verbs.add_parser("plan", help="plan a task in a world (shortest sequential plan)")
-    plan.add_argument("task", help="the task, e.g. \"Fetch two beers from the dining room.\"")
-    plan.add_argument("--world", type=Path, required=True,
+    plan.add_argument("task", nargs="?",
+                      help="the task, e.g. \"Fetch two beers from the dining room.\"")
+    plan.add_argument("--world", type=Path,
                       help="a world file, or an example folder holding world.yaml")
+    plan.add_argument("--pddl", nargs=2, type=Path, metavar=("DOMAIN", "PROBLEM"),
+                      help="plan a STRIPS PDDL problem instead of a task (needs [bench])")
+    plan.add_argument("--plan-out", type=Path, metavar="FILE",
+                      help="with --pddl: write the plan in the IPC format")
     plan.add_argument("--teach", action="append", default=[], metavar="SENTENCE",
                       help="knowledge to use (repeatable), e.g. a causal rule")
     plan.add_argument("--answer", metavar="ANSWER",
@@ -229,6 +234,15 @@ def _dispatch(arguments: argparse.Namespace) -> int:
         from kejia.workbench.pddl import run_export
 
         return run_export(arguments)
+    if arguments.verb == "plan":
+        from kejia.workbench.pddl import run_plan_pddl
+
+        if arguments.pddl is not None:
+            return run_plan_pddl(arguments)
+        if arguments.world is None or arguments.task is None:
+            from kejia.grammar.errors import KejiaError
+
+            raise KejiaError("give a task and --world W (or --pddl DOMAIN PROBLEM)")
     from kejia.workbench import commands
 
     return int(getattr(commands, f"run_{arguments.verb}")(arguments))

@@ -1,4 +1,4 @@
-"""``kejia export pddl``: a world and a task as a PDDL domain and problem.
+"""``kejia export pddl`` (a world and a task as PDDL) and ``kejia plan --pddl`` (PDDL in).
 
 The task is understood as ``kejia plan`` understands it (referents resolved, things taken
 as said, the taught sentences composed); where the planner would start, the world and the
@@ -8,6 +8,7 @@ composed program are taken instead, and written as PDDL (planner/pddl_export.py)
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -20,7 +21,7 @@ from kejia.planner.compose import Parts
 from kejia.planner.pddl_export import Export, export
 from kejia.transform.engine import Transformer
 from kejia.transform.ruleset import load_rules
-from kejia.workbench.exits import EXIT_OK
+from kejia.workbench.exits import EXIT_NEGATIVE, EXIT_OK
 
 
 class _Understood(Exception):  # noqa: N818 - not an error: the request stops here on purpose
@@ -76,3 +77,29 @@ def run_export(arguments: argparse.Namespace) -> int:
     for note in written.notes:
         print(f"note: {note}", file=sys.stderr)
     return EXIT_OK
+
+
+def run_plan_pddl(arguments: argparse.Namespace) -> int:
+    """Plan a STRIPS PDDL problem with the incremental planner; the plan in the IPC format."""
+    from kejia.planner.outcomes import Plan
+    from kejia.planner.pddl_import import PddlPlanner, ipc_plan, read
+    from kejia.planner.solving import Limits
+    from kejia.workbench.commands import check_limits
+
+    check_limits(arguments)
+    if arguments.world is not None or arguments.task is not None:
+        raise KejiaError("--pddl plans the PDDL problem: give no task nor --world with it")
+    limits = Limits.within(arguments.time_limit)
+    problem = read(*arguments.pddl)
+    planner = PddlPlanner(problem, arguments.max_steps, arguments.time_limit, limits)
+    outcome = planner.plan()
+    if arguments.json:
+        print(json.dumps(outcome.to_json()))
+    elif isinstance(outcome, Plan):
+        print(f"plan of {len(outcome.steps)} steps ({outcome.time_s * 1000:.0f} ms):")
+        print(ipc_plan(outcome, planner.names), end="")
+    else:
+        print(outcome.reason)
+    if isinstance(outcome, Plan) and arguments.plan_out is not None:
+        arguments.plan_out.write_text(ipc_plan(outcome, planner.names), encoding="utf-8")
+    return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE

@@ -1,0 +1,81 @@
+"""PDDL in: `kejia plan --pddl` plans STRIPS problems with the incremental ASP planner."""
+
+from __future__ import annotations
+
+import pytest
+
+pytest.importorskip("unified_planning")
+
+GRIPPER = """(define (domain gripper-typed)
+  (:requirements :strips :typing :negative-preconditions :equality)
+  (:types room ball gripper)
+  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
+               (carry ?o - ball ?g - gripper))
+  (:action move
+    :parameters (?from ?to - room)
+    :precondition (and (at-robby ?from) (not (= ?from ?to)))
+    :effect (and (at-robby ?to) (not (at-robby ?from))))
+  (:action pick
+    :parameters (?obj - ball ?room - room ?gripper - gripper)
+    :precondition (and (at ?obj ?room) (at-robby ?room) (free ?gripper))
+    :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))
+  (:action drop
+    :parameters (?obj - ball ?room - room ?gripper - gripper)
+    :precondition (and (carry ?obj ?gripper) (at-robby ?room) (not (free ?gripper)))
+    :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))
+"""
+
+PROBLEM = """(define (problem gripper-4)
+  (:domain gripper-typed)
+  (:objects rooma roomb - room ball1 ball2 ball3 ball4 - ball left right - gripper)
+  (:init (at-robby rooma) (free left) (free right)
+         (at ball1 rooma) (at ball2 rooma) (at ball3 rooma) (at ball4 rooma))
+  (:goal (and (at ball1 roomb) (at ball2 roomb) (at ball3 roomb) (at ball4 roomb))))
+"""
+
+
+@pytest.fixture()
+def gripper_files(tmp_path):
+    (tmp_path / "domain.pddl").write_text(GRIPPER, encoding="utf-8")
+    (tmp_path / "problem.pddl").write_text(PROBLEM, encoding="utf-8")
+    return tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+
+
+def test_gripper_with_four_balls_takes_the_optimal_eleven_steps_in_ipc_format(cli, gripper_files,
+                                                                              tmp_path):
+    domain, problem = gripper_files
+    done = cli("plan", "--pddl", str(domain), str(problem), "--plan-out", str(tmp_path / "p"))
+    assert done.returncode == 0, done.stderr
+    lines = (tmp_path / "p").read_text().splitlines()
+    assert lines[-1] == "; cost = 11"
+    steps = lines[:-1]
+    assert len(steps) == 11 and sum(s.startswith("(move ") for s in steps) == 3
+    assert steps[0].startswith("(pick ball")
+    assert steps[0].endswith((" rooma left)", " rooma right)"))
+
+
+def test_a_goal_out_of_reach_within_the_horizon_is_no_plan(cli, gripper_files):
+    domain, problem = gripper_files
+    done = cli("plan", "--pddl", str(domain), str(problem), "--max-steps", "10")
+    assert done.returncode == 1
+    assert "no plan within 10 steps" in done.stdout
+
+
+def test_a_file_that_is_not_pddl_is_bad_input(cli, gripper_files, tmp_path):
+    domain, _ = gripper_files
+    (tmp_path / "bad.pddl").write_text("(define (problem x", encoding="utf-8")
+    done = cli("plan", "--pddl", str(domain), str(tmp_path / "bad.pddl"))
+    assert done.returncode == 2 and "not readable as PDDL" in done.stderr
+
+
+def test_the_export_of_a_household_read_back_plans_as_long_as_the_task(tmp_path):
+    from kejia.planner.pddl_import import PddlPlanner, read
+    from kejia.workbench.bench.families import household
+    from kejia.workbench.bench.planning import flat
+    from kejia.workbench.pddl import export_task
+
+    instance = household(3, 2)
+    world = instance.write(tmp_path)
+    domain, problem = export_task(world, instance.task).write(tmp_path / "pddl")
+    plan = PddlPlanner(read(domain, problem), 30, 60.0).plan()
+    assert len(plan.steps) == flat(instance, world, 60.0).length == 9
