@@ -28,7 +28,7 @@ def test_a_tree_home_has_one_door_fewer_than_rooms(tmp_path):
 def test_the_flat_planner_carries_two_balls_at_a_time_in_gripper(tmp_path):
     instance = gripper(4)
     run = flat(instance, instance.write(tmp_path), 60.0)
-    assert run.length == 11  # the IPC optimum, 3n - 1
+    assert run.length == 11 == instance.optimal  # the IPC optimum, 3n - 1
 
 
 def test_the_table_says_not_built_and_no_plan_without_inventing_figures():

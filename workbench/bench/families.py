@@ -30,6 +30,7 @@ class Instance:
     task: str
     goals: tuple[tuple[str, str], ...]  # (thing, the furniture it belongs on)
     size: dict[str, int] = field(default_factory=dict)
+    optimal: int | None = None  # the optimal plan length, where the family knows it
 
     def write(self, folder: Path) -> Path:
         """Write the world file into `folder`; its path."""
@@ -90,8 +91,10 @@ def gripper(balls: int) -> Instance:
              "objects:"]
     lines += [f"  - {{id: ball{i}, sort: ball, on: tablea}}" for i in range(1, balls + 1)]
     goals = tuple((f"ball{i}", "tableb") for i in range(1, balls + 1))
+    # Two at a time: pick, pick, goto, put, put, and back for the next two.
+    optimal = 3 * balls - 1 if balls % 2 == 0 else None
     return Instance(f"gripper-b{balls}", "gripper", "\n".join(lines) + "\n",
-                    task_sentence(goals), goals, {"balls": balls})
+                    task_sentence(goals), goals, {"balls": balls}, optimal)
 
 
 def suite(quick: bool = False) -> list[Instance]:

@@ -44,7 +44,7 @@ def _children_cpu() -> float:
 def flat(instance: Instance, world_file: Path, time_limit: float) -> Run:
     """The workbench's flat planner, as ``kejia plan`` runs it, in this process."""
     from kejia.kb.world import load_world
-    from kejia.planner.outcomes import Plan
+    from kejia.planner.outcomes import NoPlanWithin, Plan
     from kejia.planner.solving import Limits
     from kejia.transform.engine import Transformer
     from kejia.transform.ruleset import load_rules
@@ -59,9 +59,10 @@ def flat(instance: Instance, world_file: Path, time_limit: float) -> Run:
     cpu = time.process_time() - start
     if isinstance(outcome, Plan):
         return Run("flat", len(outcome.steps), cpu, "plan")
-    status = (f"no plan within {time_limit:g} s" if outcome.status.value == "no_plan_within"
-              else outcome.status.value)
-    return Run("flat", None, cpu, status)
+    if isinstance(outcome, NoPlanWithin):  # the horizon or the time ran out
+        return Run("flat", None, cpu, f"no plan within {time_limit:g} s"
+                   if "time limit" in outcome.reason else outcome.reason)
+    return Run("flat", None, cpu, outcome.status.value)
 
 
 def fast_downward_installed() -> bool:
@@ -89,8 +90,8 @@ def fast_downward(planner: str, domain: Path, problem: Path, time_limit: float) 
     cpu = time.process_time() - start + _children_cpu() - children
     if result.status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
         return Run(planner, len(result.plan.actions), cpu, "plan")
-    if result.status == Status.TIMEOUT:
-        return Run(planner, None, cpu, f"no plan within {time_limit:g} s")
+    if result.status == Status.TIMEOUT:  # killed at the limit: its CPU time is not counted
+        return Run(planner, None, 0.0, f"no plan within {time_limit:g} s")
     return Run(planner, None, cpu, result.status.name.lower())
 
 
@@ -107,7 +108,7 @@ def bench_instance(instance: Instance, folder: Path, time_limit: float,
         runs += [fast_downward(p, domain, problem, time_limit) for p in FD_PLANNERS]
     else:
         runs += [Run(p, None, 0.0, "not installed") for p in FD_PLANNERS]
-    optimal = next((r.length for r in runs if r.planner == "fd-opt"), None)
+    optimal = next((r.length for r in runs if r.planner == "fd-opt"), None) or instance.optimal
     return {"instance": instance.name, "family": instance.family, "size": instance.size,
             "optimal": optimal, "runs": [asdict(r) for r in runs]}
 
@@ -141,7 +142,7 @@ def progress_bar(number: int, total: int, name: str) -> None:
 def _cell(run: dict[str, Any]) -> str:
     if run["length"] is not None:
         return f"{run['length']} ({run['cpu_s']:.2f} s)"
-    if run["status"] in ("not built", "not installed"):
+    if run["status"] in ("not built", "not installed") or not run["cpu_s"]:
         return run["status"]
     return f"{run['status']} ({run['cpu_s']:.1f} s cpu)"
 
@@ -172,7 +173,8 @@ def report(result: dict[str, Any]) -> str:
     lines.insert(1, "  ".join("-" * width for width in widths))
     lines.append(f"lengths in steps, times in CPU seconds (Fast Downward: with its child "
                  f"processes), at most {result['time_limit_s']:g} s of wall time each; opt: "
-                 "Fast Downward A*+LM-cut's length; not gated")
+                 "Fast Downward A*+LM-cut's length, else the family's own (gripper: 3n - 1); "
+                 "not gated")
     if not result["fast_downward"]:
         lines.append("Fast Downward is not installed: pip install -e '.[bench]'")
     return "\n".join(lines)
