@@ -8,13 +8,13 @@ words do not fit together; a provably impossible task; or no plan within the lim
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
 from kejia.kb.world import World
 from kejia.planner import feasibility
-from kejia.planner.compose import compose
+from kejia.planner.compose import Parts, compose
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.solving import Limits
 from kejia.planner.substrate import Substrate, default_substrate
@@ -59,6 +59,20 @@ class _References:
         return self._seen[key][2]
 
 
+@dataclass(frozen=True)
+class Understood:
+    """A task understood in its world: what the planner is given (before it is made)."""
+
+    world: World  # with what the command says of where things are
+    taught: list[Translation]
+    translations: list[Translation]
+    assumed: tuple[str, ...]  # what was taken as so, in words
+
+    def parts(self, substrate: Substrate | None = None) -> Parts:
+        """The composed program: the taught sentences and the task's goal."""
+        return compose([*self.taught, *self.translations], substrate)
+
+
 def plan_request(transformer: Transformer, world: World, task: str,
                  teach: Sequence[str] = (), answer: str | None = None,
                  max_steps: int = 30, time_limit: float = 10.0,
@@ -73,6 +87,32 @@ def plan_request(transformer: Transformer, world: World, task: str,
     `substrate` is the household one unless given; `limits`, the request's deadline (made
     when it arrived), bounds the feasibility check and the planner (else `time_limit`
     seconds of planning).
+    """
+    understood = understand(transformer, world, task, teach, answer, knowledge, substrate)
+    if not isinstance(understood, Understood):
+        return understood
+    world, taught, translations = understood.world, understood.taught, understood.translations
+    # One program checks feasibility (the relaxed model) and plans: one grounding of now.
+    relaxed = feasibility.relaxed_rules(taught, translations, substrate or default_substrate())
+    planner = IncrementalPlanner(world, understood.parts(substrate), max_steps,
+                                 time_limit, substrate, limits,
+                                 relaxed.rules if relaxed is not None else ())
+    impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
+    if impossible is not None:
+        return impossible
+    if on_planner is not None:
+        on_planner(planner)
+    return replace(planner.plan(), assumed=understood.assumed)
+
+
+def understand(transformer: Transformer, world: World, task: str,
+               teach: Sequence[str] = (), answer: str | None = None,
+               knowledge: Sequence[Translation] = (), substrate: Substrate | None = None
+               ) -> Understood | RequestOutcome:
+    """What `task` asks in `world`, ready to plan; or the outcome that ends it earlier.
+
+    A question back, a referent that fits nothing, a role of the wrong kind end it here;
+    what the command says of where things are is taken as so (`Understood.assumed`).
     """
     taught = [*knowledge, *_knowledge(transformer, teach)]
     try:
@@ -102,17 +142,7 @@ def plan_request(transformer: Transformer, world: World, task: str,
             if outcome is not None:
                 return outcome
         translations.append(transformer.compile(drs, bindings))
-    # One program checks feasibility (the relaxed model) and plans: one grounding of now.
-    relaxed = feasibility.relaxed_rules(taught, translations, substrate or default_substrate())
-    planner = IncrementalPlanner(world, compose([*taught, *translations], substrate), max_steps,
-                                 time_limit, substrate, limits,
-                                 relaxed.rules if relaxed is not None else ())
-    impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
-    if impossible is not None:
-        return impossible
-    if on_planner is not None:
-        on_planner(planner)
-    return replace(planner.plan(), assumed=tuple(assumed))
+    return Understood(world, taught, translations, tuple(assumed))
 
 
 def _knowledge(transformer: Transformer, teach: Sequence[str]) -> list[Translation]:

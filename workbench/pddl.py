@@ -1,0 +1,91 @@
+"""``kejia export pddl`` (a world and a task as PDDL) and ``kejia plan --pddl`` (PDDL in).
+
+The task is understood as ``kejia plan`` understands it (referents resolved, things taken
+as said, the taught sentences composed); where the planner would start, the world and the
+composed program are taken instead, and written as PDDL (planner/pddl_export.py).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar.errors import KejiaError
+from kejia.kb.world import World, load_world
+from kejia.planner.compose import Parts
+from kejia.planner.pddl_export import Export, export
+from kejia.transform.engine import Transformer
+from kejia.transform.ruleset import load_rules
+from kejia.workbench.exits import EXIT_NEGATIVE, EXIT_OK
+
+
+def understand(transformer: Transformer, world: World, task: str,
+               teach: Sequence[str] = ()) -> tuple[World, Parts] | Any:
+    """The world and composed program the planner would get, or the request's outcome.
+
+    The request is understood as for planning (a question back, an impossible reference
+    end it earlier, as an outcome), and its program composed, but no planner is made.
+    """
+    from kejia.workbench.dialogue import request
+
+    understood = request.understand(transformer, world, task, teach)
+    if not isinstance(understood, request.Understood):
+        return understood
+    return understood.world, understood.parts()
+
+
+def export_task(world_path: Path, task: str, teach: Sequence[str] = (),
+                rules: Sequence[Path] = ()) -> Export:
+    """The PDDL export of a task in a world file; a KejiaError when it cannot be written."""
+    from kejia.workbench.world_words import rules_for
+
+    world = load_world(world_path)
+    transformer = Transformer(rules_for(load_rules(list(rules)), world))
+    understood = understand(transformer, world, task, teach)
+    if not isinstance(understood, tuple):
+        raise KejiaError(f"no PDDL for this task: {understood.to_json().get('reason') or ''}"
+                         f"{understood.to_json().get('question') or ''}".rstrip(": "))
+    world, parts = understood
+    return export(world.asp(), parts, name=world_path.stem)
+
+
+def run_export(arguments: argparse.Namespace) -> int:
+    """Write the PDDL domain and problem; say which taught rules it leaves out."""
+    if arguments.format != "pddl":
+        raise KejiaError(f"unknown export format {arguments.format!r}: pddl")
+    written = export_task(arguments.world, arguments.task, arguments.teach, arguments.rules)
+    domain, problem = written.write(arguments.output)
+    print(f"wrote {domain} and {problem}")
+    for note in written.notes:
+        print(f"note: {note}", file=sys.stderr)
+    return EXIT_OK
+
+
+def run_plan_pddl(arguments: argparse.Namespace) -> int:
+    """Plan a STRIPS PDDL problem with the incremental planner; the plan in the IPC format."""
+    from kejia.planner.outcomes import Plan
+    from kejia.planner.pddl_import import PddlPlanner, ipc_plan, read
+    from kejia.planner.solving import Limits
+    from kejia.workbench.commands import check_limits
+
+    check_limits(arguments)
+    if arguments.world is not None or arguments.task is not None:
+        raise KejiaError("--pddl plans the PDDL problem: give no task nor --world with it")
+    limits = Limits.within(arguments.time_limit)
+    problem = read(*arguments.pddl)
+    planner = PddlPlanner(problem, arguments.max_steps, arguments.time_limit, limits)
+    outcome = planner.plan()
+    if arguments.json:
+        print(json.dumps(outcome.to_json()))
+    elif isinstance(outcome, Plan):
+        print(f"plan of {len(outcome.steps)} steps ({outcome.time_s * 1000:.0f} ms):")
+        print(ipc_plan(outcome, planner.names), end="")
+    else:
+        print(outcome.reason)
+    if isinstance(outcome, Plan) and arguments.plan_out is not None:
+        arguments.plan_out.write_text(ipc_plan(outcome, planner.names), encoding="utf-8")
+    return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE
