@@ -181,7 +181,11 @@ def report(result: dict[str, Any]) -> str:
 
 
 def plot(result: dict[str, Any], path: Path) -> None:
-    """Time and plan length against the optimal length (else the instance's number)."""
+    """Time and plan length against the optimal length, or the shortest plan found.
+
+    Where no planner proved the optimum, the shortest plan any planner found stands in
+    (an upper bound), never the instance's number: the axis is a length throughout.
+    """
     try:
         import matplotlib
 
@@ -191,16 +195,19 @@ def plot(result: dict[str, Any], path: Path) -> None:
         raise KejiaError("--plot needs matplotlib: pip install -e '.[bench]'") from None
     figure, (times, lengths) = plt.subplots(1, 2, figsize=(11, 4.5))
     items = result["instances"]
-    sizes = [item["optimal"] or number for number, item in enumerate(items, 1)]
+    sizes = [item["optimal"] or min((r["length"] for r in item["runs"] if r["length"]),
+                                    default=None) for item in items]
     for planner in ("flat", "fd-opt", "lama"):
         runs = [next(r for r in item["runs"] if r["planner"] == planner) for item in items]
-        solved = [(s, r) for s, r in zip(sizes, runs, strict=True) if r["length"] is not None]
+        solved = [(s, r) for s, r in zip(sizes, runs, strict=True)
+                  if r["length"] is not None and s is not None]
         if not solved:
             continue
         times.scatter([s for s, _ in solved], [r["cpu_s"] for _, r in solved], label=planner)
         lengths.scatter([s for s, _ in solved], [r["length"] for _, r in solved], label=planner)
-    times.set(xlabel="optimal plan length", ylabel="CPU seconds", yscale="log")
-    lengths.set(xlabel="optimal plan length", ylabel="plan length")
+    label = "optimal plan length (else the shortest found)"
+    times.set(xlabel=label, ylabel="CPU seconds", yscale="log")
+    lengths.set(xlabel=label, ylabel="plan length")
     for axes in (times, lengths):
         axes.legend()
     figure.tight_layout()
