@@ -206,13 +206,13 @@ holds(seen(O),t)    :- holds(seen(O),t-1).
 
 % Among the shortest plans, prefer putting things on surfaces to leaving them on the
 % floor or in someone's hands the task did not name, going to rooms (opening a door,
-% speaking to someone there) to going to a piece of furniture, and looking at the place
-% the robot stands at to looking round the whole room; low priorities, so they never
-% make a plan longer.
+% speaking to someone there) to going to a piece of furniture, and looking at a place
+% to looking round a whole room ("Navigate to the sink, find the drink": go, then look
+% there); low priorities, so they never make a plan longer.
 #minimize { 2@1,O,t : occurs(put_down(O),t) ;
             3@1,O,P,t : occurs(hand_over(O,P),t), not recipient(P) ;
             1@0,S,t : occurs(goto(S),t), not room(S) ;
-            1@0,X,t : occurs(look(X),t), room(X), not holds(at(agent,X),t-1) }.
+            1@-1,X,t : occurs(look(X),t), room(X) }.
 
 #program state(t).
 % An end of a board has room for one thing.
