@@ -73,8 +73,8 @@ nouns:
   gender: {term: "gender(Of)"}
   pose: {term: "pose(Of)"}
   # people
-  girl: {gender: female}
-  boy: {gender: male}
+  girl: {gender: female, sort: female}   # no world says age: a girl is a female person
+  boy: {gender: male, sort: male}
 
 names:
   Alex: {}

@@ -131,7 +131,7 @@ verbs:
   meet:
     kinds: {theme: person}
     senses:
-      - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any}
+      - {frame: [theme], goal: ["samelocation(agent,Theme)"], time: any, sent: [theme]}
   # "Pour some cereals into the bowl": the robot holds the cereal at the bowl and pours
   # (the substrate's pour/2); the box stays in its hand, its contents go into the bowl.
   pour:

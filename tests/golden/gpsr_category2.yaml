@@ -7,7 +7,7 @@ cases:
       :- not goal.
   - sentence: Go to the exit, meet Francis, and follow him
     asp: |
-      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(followed(Y),lasttime), exit(X), francis(Y).
+      goal :- holds(samelocation(agent,X),T1), holds(samelocation(agent,Y),T2), holds(followed(Y),lasttime), exit(X), francis(Y), holds(samelocation(Y,X),0).
       :- not goal.
 
   - sentence: Meet Robin at the bookcase, follow him, and guide him back

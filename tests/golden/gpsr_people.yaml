@@ -43,3 +43,9 @@ cases:
     asp: |
       goal :- holds(holding(X),T1), holds(delivered(X,Y),lasttime), book(X), kitchen(Y).
       :- not goal.
+
+  - sentence: Locate a girl in the dining room and answer a question
+    note: no world says a person's age; a girl is a female person (or one whose gender nobody stated)
+    asp: |
+      goal :- holds(seen(X),lasttime), holds(answered(question,X),lasttime), female(X), dining_room(Y), holds(samelocation(X,Y),0).
+      :- not goal.
