@@ -172,3 +172,16 @@ def _condition_json(condition: Condition) -> dict[str, Any]:
         return {"type": "not", "box": _box_json(condition.box)}
     return {"type": "if", "antecedent": _box_json(condition.antecedent),
             "consequent": _box_json(condition.consequent)}
+
+
+def linked(start: set[str], links: list[set[str]]) -> set[str]:
+    """The referents of `start` and those joined to them through `links`, transitively."""
+    reached = set(start)
+    changed = True
+    while changed:
+        changed = False
+        for link in links:
+            if link & reached and not link <= reached:
+                reached |= link
+                changed = True
+    return reached

@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from kejia.grammar.drs import DRS, Atom, Happening, Implication, Negation, Task
+from kejia.grammar.drs import DRS, Atom, Happening, Implication, Negation, Task, linked
 from kejia.grammar.semantics import build_drs
 from kejia.transform.errors import CompileError
 from kejia.transform.interpret import Interpretation, Unit
@@ -189,16 +189,9 @@ def _anchored(drs: DRS) -> bool:
 
 def _component(drs: DRS, tasks: tuple[Task, ...]) -> frozenset[str]:
     """The referents a group of tasks is about, and those linked to them."""
-    reached = {r for t in tasks for _, refs in t.roles for r in refs}
+    start = {r for t in tasks for _, refs in t.roles for r in refs}
     links = [set(c.args) for c in drs.box.conditions if isinstance(c, Atom) and len(c.args) > 1]
-    changed = True
-    while changed:
-        changed = False
-        for link in links:
-            if link & reached and not link <= reached:
-                reached |= link
-                changed = True
-    return frozenset(reached)
+    return frozenset(linked(start, links))
 
 
 # --- slot expansion -------------------------------------------------------------------

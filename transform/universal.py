@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from kejia.grammar.drs import Atom, Box, Implication, Negation, Task
+from kejia.grammar.drs import Atom, Box, Implication, Negation, Task, linked
 from kejia.transform import terms
 from kejia.transform.errors import CompileError
 from kejia.transform.terms import BodyItem, Fn, Lit, Term, Var
@@ -46,15 +46,7 @@ def scope(interpretation: Interpretation, task: Task) -> set[str]:
     """The task's referents and those linked to them (landmarks, where it belongs)."""
     links = [set(a.args) for a in interpretation.drs.box.conditions
              if isinstance(a, Atom) and len(a.args) > 1 and not a.claim]
-    reached = _roles(task)
-    changed = True
-    while changed:
-        changed = False
-        for link in links:
-            if link & reached and not link <= reached:
-                reached |= link
-                changed = True
-    return reached
+    return linked(_roles(task), links)
 
 
 def kept_apart(interpretation: Interpretation) -> set[str]:
