@@ -41,14 +41,22 @@ verbs:
          action: "hand_over(Theme,Recipient)"}
       - {frame: [theme], defaults: {recipient: me},
          goal: ["with(Theme,Recipient)"], action: "hand_over(Theme,Recipient)"}
-  bring: {same_as: give}
-  carry:                          # unlike bring, carry says nothing of whom to: ask
+  bring:                          # GPSR: "…and bring it" names no one, so ask whom to
+    kinds: {theme: object, recipient: [person, place]}
+    senses:
+      - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"],
+         action: "hand_over(Theme,Recipient)"}
+      - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"],
+         action: "hand_over(Theme,Recipient)"}
+      - {frame: [theme, for: recipient], goal: ["with(Theme,Recipient)"],
+         action: "hand_over(Theme,Recipient)"}
+  carry:                          # says nothing of whom to: ask
     kinds: {theme: object, recipient: [person, place]}
     senses:
       - {frame: [theme, to: recipient], goal: ["delivered(Theme,Recipient)"]}
       - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"]}
   fetch: {same_as: give}
-  deliver:                        # unlike bring, deliver says nothing of whom to: ask
+  deliver:                        # says nothing of whom to: ask
     kinds: {theme: object, recipient: [person, place]}
     senses:
       - {frame: [recipient, theme], goal: ["with(Theme,Recipient)"],

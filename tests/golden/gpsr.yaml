@@ -139,7 +139,7 @@ cases:
     error: "'carry' needs a place or someone to take it to: Where should I carry it, or to whom?"
 
   - sentence: Get the orange from the counter and deliver it
-    note: GPSR's incomplete commands; unlike bring, deliver says nothing of whom to
+    note: GPSR's incomplete commands; deliver says nothing of whom to
     error: "'deliver' needs a place or someone to take it to: Where should I deliver it, or to whom?"
 
   - sentence: Get the orange from the counter and take it
@@ -147,10 +147,8 @@ cases:
     error: "'take' needs a place or someone to take it to: Where should I take it, or to whom?"
 
   - sentence: Take the orange from the counter and bring it
-    note: bring is towards the speaker, as in "Bring the coke."
-    asp: |
-      goal :- holds(holding(X),T1), holds(with(X,user),lasttime), orange(X), counter(Y), holds(samelocation(X,Y),0).
-      :- not goal.
+    note: GPSR's incomplete commands ("bring it", meta "Deliver to {name} in the {room}"); bring names no one, so ask
+    error: "'bring' needs a place or someone to take it to: Where should I bring it, or to whom?"
 
   - sentence: Go to the corridor and find the pointing to the left
     note: GPSR's incongruent commands; a gesture names no one to find

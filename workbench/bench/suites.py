@@ -35,7 +35,9 @@ GPSR_SEEDS = (1, 2, 3, 4, 5)
 GPSR_PER_SEED = 100
 GPSR_CATEGORIES = ("category1", "category2", "category3")
 GPSR_TARGETS = {"category1": 0.95, "category2": 0.95, "category3": 0.85}
-TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05, "gpsr-dialogue": 0.9}
+TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05}
+# Issue 9: incomplete commands asked back, incongruent ones refused naming the mismatch.
+DIALOGUE_TARGETS = {"incomplete": 0.98, "incongruent": 1.0}
 # gpsr-plan's targets (per grammar, and the planning time) are in gpsr_plan.TARGETS.
 
 
@@ -241,9 +243,9 @@ def run(arguments: argparse.Namespace) -> int:
         for grammar, figures in result.items():
             lines.append(f"GPSR {grammar}: {figures['right']} of {figures['commands']} "
                          f"({figures['share']:.1%}) get {figures['wanted']}; target "
-                         f"{TARGETS['gpsr-dialogue']:.0%}")
+                         f"{DIALOGUE_TARGETS[grammar]:.0%}")
             lines += [f"  {o['status']}: {o['command']} | {o['said']}" for o in figures["others"]]
-        ok = all(f["share"] >= TARGETS["gpsr-dialogue"] for f in result.values())
+        ok = all(f["share"] >= DIALOGUE_TARGETS[g] for g, f in result.items())
         return _report(arguments, result, "\n".join(lines), ok)
     if arguments.what == "gpsr":
         grammars = (arguments.grammar,) if arguments.grammar else GPSR_CATEGORIES
