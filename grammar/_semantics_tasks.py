@@ -90,7 +90,12 @@ class Tasks(NounPhrases, Universals):
                 phrases.append((("to", self.met_at(child, mentions)), child))
         if coordinated:
             self.coordinate(verb, mentions, coordinated)
-        index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases)
+        first = next((c for c in node.children if isinstance(c, Tree) and c.data in NP_RULES),
+                     None)
+        words = [t.value.lower() for t in tokens_of(first.children, strict=False)] \
+            if first is not None else []
+        index, sense, roles, modifiers = self.choose_sense(verb, verb_token, mentions, phrases,
+                                                           words in (["her"], ["him"]))
         self.check_kinds(verb, sense, roles, node)
         self.check_adds_something(verb, verb_token, sense, roles, mentions, phrases)
         for modifier in modifiers:
@@ -98,6 +103,8 @@ class Tasks(NounPhrases, Universals):
         phrase = self.words_of(node)
         self.add(TaskCondition(verb.lemma, index, roles, sense.source, negated, phrase))
         self.found_where_sent(sense, roles)
+        if not any(node.data == "back" for _, node in phrases):  # back: after moving away
+            self.check_goes_somewhere(verb, verb_token, sense, roles)
         theme = dict(roles).get("theme", ())
         if theme and all(self.infos[n].core and not self.infos[n].term for n in theme):
             self.previous_theme = theme
@@ -116,6 +123,31 @@ class Tasks(NounPhrases, Universals):
         missing = self.missing_role(verb, mentions, phrases)
         if missing is not None:
             raise self.missing_error(verb, token, missing)
+
+    def check_goes_somewhere(self, verb: Verb, token: Token, sense: Sense, roles: Roles
+                             ) -> None:
+        """"Lead Michael from the exit to the exit": he is there, so where to was misheard.
+
+        A task that takes someone or something to a place the command says they are at
+        already asks for nothing: where to is asked back, naming the place said twice.
+        """
+        if "samelocation(Theme,Place)" not in sense.goals:
+            return
+        filled = dict(roles)
+        places = set(filled.get("place", ()))
+        for name in filled.get("theme", ()):
+            target = self.attachment(name)
+            said = [c.args[1] for c in self.scope.conditions if isinstance(c, Atom)
+                    and c.kind == "relation" and c.args[0] == target and c.args[1] in places]
+            if said:
+                it = self.object_pronoun([name])
+                subject = {"it": "it is", "him": "he is", "her": "she is",
+                           "them": "they are"}.get(it, f"{it} is")
+                place = self.referent_index[said[0]].phrase
+                question = (f"Where should I {verb.lemma} {it}? "
+                            f"{place[:1].upper()}{place[1:]} is where {subject} already.")
+                raise self.missing_error(verb, token, ("a place other than where it is",
+                                                       question))
 
     def found_where_sent(self, sense: Sense, roles: Roles) -> None:
         """"Go to the bookcase, locate the drink": the drink is looked for at the bookcase.
@@ -173,6 +205,7 @@ class Tasks(NounPhrases, Universals):
 
     def choose_sense(
         self, verb: Verb, token: Token, mentions: list[Mention], phrases: list[Phrase],
+        said_person: bool = False,
     ) -> tuple[int, Sense, Roles, list[Phrase]]:
         """The task sense whose frame the phrases fill, its roles and leftover phrases.
 
@@ -202,8 +235,15 @@ class Tasks(NounPhrases, Universals):
                              unused))
         if fits:
             # Kinds that fit, most phrases used, the earliest ones, the lexicon's order.
-            _, _, index, sense, roles, unused = min(
+            misfit, _, index, sense, roles, unused = min(
                 fits, key=lambda f: (f[0], -len(f[1]), f[1], f[2]))
+            # "Meet Linda and take her": no sense for a person fits as said, but one
+            # lacks just where to; ask that rather than call her the wrong kind. Only for
+            # "her"/"him": "Take Alex from the sink and deliver it to me" takes a thing.
+            missing = self.missing_role(verb, mentions, phrases, fitting=True) \
+                if misfit and said_person else None
+            if missing is not None:
+                raise self.missing_error(verb, token, missing)
             for role, words in sense.defaults:
                 if role not in roles:
                     roles[role] = self.default_filler(words.split("|"))
@@ -263,9 +303,12 @@ class Tasks(NounPhrases, Universals):
         error.question = missing[1]
         return error
 
-    def missing_role(self, verb: Verb, mentions: list[Mention],
-                     phrases: list[Phrase]) -> tuple[str, str] | None:
-        """(what is missing, the question to ask) when a sense would fit with one more part."""
+    def missing_role(self, verb: Verb, mentions: list[Mention], phrases: list[Phrase],
+                     fitting: bool = False) -> tuple[str, str] | None:
+        """(what is missing, the question to ask) when a sense would fit with one more part.
+
+        `fitting`: only senses whose theme kind fits the theme (a person, a thing).
+        """
         given = {p[0][0] for p in phrases}
         # Senses whose objects the noun phrases fill come first: "Deliver the coke." lacks
         # whom to, not what (the coke is the theme, not someone to give it to).
@@ -274,6 +317,9 @@ class Tasks(NounPhrases, Universals):
             objects = [slot for slot in sense.frame if not slot.prep]
             preps = [slot for slot in sense.frame if slot.prep]
             if not sense.goals or len(objects) < len(mentions):
+                continue
+            if fitting and self.misfits(sense, {slot.role: tuple(m.names) for slot, m
+                                                in zip(objects, mentions, strict=False)}):
                 continue
             lacking = objects[len(mentions):] + [s for s in preps if s.prep not in given]
             if len(lacking) == 1:

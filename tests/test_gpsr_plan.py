@@ -226,3 +226,26 @@ def test_following_is_judged_by_where_the_command_says_not_by_the_referees_note(
     away = plan(["goto(sink)", "follow(robin)"], ["holds(at(robin,away))",
                                                   "holds(at(agent,away))"])
     assert judging.judge(follow[0], away, layout) is None
+
+
+def test_a_person_the_world_places_needs_no_question_on_the_second_layout(layout):
+    follow = item("Follow Jennifer", wildcard("name", "Jennifer", 1),
+                  meta=("Jennifer is at the desk",), grammar="category3")
+    assert judging.wanted_outcome(follow, layout) == "question"  # the arena places no one
+    second = gpsr_plan.layout_of(load_world(ROOT / "examples" / "gpsr_arena_2"))
+    assert "jennifer" in second.placed
+    assert judging.wanted_outcome(follow, second) == "plan"
+    assert one(follow, second).intent == judging.FOLLOW
+
+
+def test_the_object_beside_a_landmark_is_one_beside_it_not_the_landmark(layout):
+    command = item("Bring me the object at the right of the coke from the counter",
+                   wildcard("object", "coke"), wildcard("placement", "counter"))
+    task = one(command, layout)
+    assert "coke" not in task.things and task.things  # right of the coke on the counter
+    where, at = layout.positions["coke"]
+    assert all(layout.positions[t][0] == where and layout.positions[t][1] > at
+               for t in task.things)
+    handed_coke = plan(["goto(counter)", "pick_up(coke)", "goto(living_room)",
+                        "hand_over(coke,user)"], ["holds(with(coke,user))"])
+    assert judging.judge(task, handed_coke, layout) is not None

@@ -49,3 +49,12 @@ cases:
     asp: |
       goal :- holds(seen(X),lasttime), holds(answered(question,X),lasttime), female(X), dining_room(Y), holds(samelocation(X,Y),0).
       :- not goal.
+  - sentence: Meet Linda and take her
+    note: GPSR's incomplete commands ("Linda must be taken from bed to couch"); a person is taken somewhere, so where to is asked, not "a person is no thing"
+    error: "'take' needs a place: Where should I take her?"
+  - sentence: Could you lead Michael from the exit to the exit
+    note: GPSR's erroneous commands ("Destination is …"); the place said twice asks where to
+    error: "'lead' needs a place other than where it is: Where should I lead him? The exit is where he is already."
+  - sentence: Go to the end table, meet Robin, and follow her to the end table
+    note: she is met at the end table (meet's sent role), so following her there goes nowhere
+    error: "'follow' needs a place other than where it is: Where should I follow Robin? The end table is where Robin is already."

@@ -64,6 +64,21 @@ class Layout:
     rooms: frozenset[str]
     located: dict[str, str]
     categories: dict[str, str] = field(default_factory=dict)  # object id → category id
+    placed: frozenset[str] = frozenset()  # people the world says where they are
+    # object id → (the placement it is on, its position from the placement's left)
+    positions: dict[str, tuple[str, float]] = field(default_factory=dict)
+
+    def beside(self, landmark: str, side: str, on: str | None = None) -> tuple[str, ...]:
+        """The objects to the landmark's left or right (by position) on its placement.
+
+        `on`: the placement the command says (the robot takes it as so, as planned).
+        """
+        if landmark not in self.positions:
+            return ()
+        where, at = self.positions[landmark]
+        where = on or where
+        return tuple(sorted(o for o, (p, x) in self.positions.items() if p == where
+                            and (x < at if side == "left" else x > at)))
 
     def members(self, category: str) -> tuple[str, ...]:
         """The objects of a generator category ("drinks", "cleaning stuff")."""
@@ -98,6 +113,12 @@ def _value(item: dict[str, Any], kind: str, number: int | None = None,
 
 def _things(item: dict[str, Any], layout: Layout, clause: str) -> tuple[str, ...]:
     """The objects a clause's object phrase may stand for: the object, or any member."""
+    beside = re.search(r"\bobject (?:at the )?(left|right) of the (\w+(?: \w+)?)", clause)
+    if beside:  # "the object at the right of the knife": not the knife, one beside it
+        landmark = next((ident(e["value"]) for e in _wildcards(item, "object")
+                         if e["in_command"] and e["value"].lower() in beside.group(2)), "")
+        said = re.search(r"\bfrom the (\w+(?: \w+)?)$", clause)
+        return layout.beside(landmark, beside.group(1), ident(said.group(1)) if said else None)
     for entry in _wildcards(item, "object"):
         if entry["in_command"] and entry["obfuscated"]:
             return layout.members(entry["category"]) or (ident(entry["value"]),)
@@ -128,15 +149,19 @@ def _clauses(command: str) -> list[str]:
     return [c.strip() for c in re.split(r",\s*(?:and\s+)?|\s+and\s+", text) if c.strip()]
 
 
-def wanted_outcome(item: dict[str, Any]) -> str:
+def wanted_outcome(item: dict[str, Any], layout: Layout | None = None) -> str:
     """What a command should get: "plan", "question" (incomplete) or "error" (erroneous).
 
     Category III mixes in incomplete and erroneous commands; their meta says so. A thing or
     person "not at the X but somewhere else in the same room" is for the robot to find, so
     those are plans; "from the bed to the bed" (meta: "Destination is …") may be refused or
-    asked back ("refusal").
+    asked back ("refusal"). "Follow Jennifer" (meta: "Jennifer is at the desk") lacks where
+    she is, unless the layout's world says where she is: then it is a plan.
     """
     meta = " ".join(item.get("meta", []))
+    known = re.match(r"(\w+) is at the ", meta)
+    if known and layout is not None and ident(known.group(1)) in layout.placed:
+        return "plan"
     if "Replace " in meta:
         return "error"
     if "Destination is" in meta:
@@ -152,7 +177,7 @@ def wanted_outcome(item: dict[str, Any]) -> str:
 
 def tasks(item: dict[str, Any], layout: Layout) -> list[Task]:
     """Every part of the command `item` (a generator JSON line), in the command's order."""
-    wanted = wanted_outcome(item)
+    wanted = wanted_outcome(item, layout)
     if wanted != "plan":
         return [Task(ASK_BACK if wanted == "question" else REFUSE)]
     found: list[Task] = []

@@ -52,7 +52,11 @@ def generated(folder: Path, seeds: tuple[int, ...], n: int, grammar: str = "cate
 def layout_of(world: World) -> judging.Layout:
     """The rooms, furniture rooms and object categories of a world, for the judge."""
     categories = {o["id"]: str(o.get("category", "")) for o in world.data.get("objects", [])}
-    return judging.Layout(frozenset(world.rooms), dict(world.located), categories)
+    placed = frozenset(p["id"] for p in world.data.get("people", []) if p.get("at"))
+    positions = {o["id"]: (str(o["on"]), float(o["position"]))
+                 for o in world.data.get("objects", []) if "position" in o and "on" in o}
+    return judging.Layout(frozenset(world.rooms), dict(world.located), categories, placed,
+                          positions)
 
 
 def _said(outcome: Any) -> str:
@@ -76,7 +80,7 @@ def evaluate(item: dict[str, Any], transformer: Transformer, world: World,
              layout: judging.Layout) -> dict[str, Any]:
     """One command planned and judged: its parts, each right or why not, and the time."""
     tasks = judging.tasks(item, layout)
-    wanted = judging.wanted_outcome(item)
+    wanted = judging.wanted_outcome(item, layout)
     started = time.perf_counter()
     try:
         outcome: Any = plan_request(transformer, world, item["command"], max_steps=MAX_STEPS,
