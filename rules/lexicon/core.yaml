@@ -106,11 +106,11 @@ prepositions:
   next to: {fluent: samelocation, locative: samelocation}
   from: {fluent: samelocation, locative: samelocation}
   to: {fluent: samelocation, locative: samelocation}
-  under: {fluent: under, locative: samelocation}
   for: {fluent: samelocation, locative: samelocation}
   # Relations between things that a world of places does not record: kept as said, so
   # the planner can name the relation it cannot decide ("behind the dish").
   behind: {fluent: behind, locative: behind}
+  under: {fluent: under, locative: under}
   above: {fluent: above, locative: above}
   on top of: {fluent: on_top_of, locative: on_top_of}
   at the left of: {fluent: left_of, locative: left_of}
