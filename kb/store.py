@@ -48,7 +48,7 @@ from kejia.kb.folder import (
     parse_knowledge,
 )
 from kejia.kb.history import read_events, since_recovery, taught_ids
-from kejia.kb.world import World, load_world, world_path
+from kejia.kb.world import World, load_world, signature, world_path
 
 FORMAT_VERSION = 2  # 2: the end line; version 1 files (without it) are read too
 STATUSES = ("active", "off", "forgotten")
@@ -84,6 +84,19 @@ class Placement:
         if self.sorts and self.thing not in world.things:
             return world.with_object(self.thing, self.sorts, self.place)
         return world.relocated(self.thing, self.place)
+
+
+    def signatures(self) -> set[tuple[str, str]]:
+        """The signatures of the world facts this placement changes (see World.asp_of).
+
+        Where things are (holds of at, on, in: the old place goes, the new comes), and for a
+        new thing the facts `World.with_object` gives it: portable, its sorts, its size.
+        """
+        where = {("holds/2", f"{r}/2") for r in RELATIONS}
+        if not self.sorts:
+            return where
+        made = World.new_object_facts(self.thing, self.sorts)
+        return where | {signature(f) for f in made}
 
 
 @dataclass(frozen=True)

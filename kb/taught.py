@@ -127,13 +127,28 @@ def _parse(asp: str, entry: Entry, kb: KnowledgeBase) -> Rule:
         raise KnowledgeBaseError(f"{where}: {detail}") from None
 
 
+_searched: dict[int, tuple[Translation, bool]] = {}
+
+
+def _arithmetic(translation: Translation) -> bool:
+    """Whether a translation's rules hold an operator (looked for once per translation)."""
+    kept = _searched.get(id(translation))
+    if kept is None or kept[0] is not translation:
+        if len(_searched) > 8192:
+            _searched.clear()
+        kept = (translation, bool(_ARITHMETIC.search("\n".join(e.text
+                                                               for e in translation.rules))))
+        _searched[id(translation)] = kept
+    return kept[1]
+
+
 def check_finite(entries: Sequence[tuple[Entry, Translation]], kb: KnowledgeBase) -> None:
     """Refuse stored rules that recurse through arithmetic (their grounding never ends).
 
     Raises:
         KnowledgeBaseError: naming the sentence and the rule, and how to mend it.
     """
-    if not _ARITHMETIC.search("\n".join(e.text for _, t in entries for e in t.rules)):
+    if not any(_arithmetic(t) for _, t in entries):
         return  # no operator at all (the usual KB): nothing to walk, however large the KB
     rules = [(entry, emitted.rule) for entry, t in entries for emitted in t.rules]
     index = finite.unbounded([rule for _, rule in rules])

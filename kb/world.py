@@ -39,6 +39,7 @@ from __future__ import annotations
 import bisect
 import re
 from collections.abc import Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, cast
@@ -196,10 +197,15 @@ class World:
                         _blocks=())
         return world.relocated(name, place)
 
+    @staticmethod
+    def new_object_facts(name: str, sorts: Sequence[str]) -> list[Predicate]:
+        """The facts of a new small object: portable, its name and sorts as sorts, small."""
+        return [Portable(name=name), sort(name, name), Size(name, "small"),
+                sort("small", name), *(sort(s, name) for s in sorts)]
+
     def with_object(self, name: str, sorts: tuple[str, ...], place: str) -> World:
         """This world with a new small object at `place` ("There is a red cup on the table.")."""
-        facts = FactBase([*self.facts, Portable(name=name), sort(name, name), Size(name, "small"),
-                          sort("small", name), *(sort(s, name) for s in sorts)])
+        facts = FactBase([*self.facts, *World.new_object_facts(name, sorts)])
         unary = self.unary | {(name, name), ("small", name)} | {(s, name) for s in sorts}
         world = replace(self, facts=facts, things={**self.things, name: "object"},
                         unary=unary, _asp="", _blocks=())
@@ -219,8 +225,7 @@ class World:
         view = replace(self, things=things, unary=unary)  # placement() sees the new things
         for thing, place, sorts in moves:
             if sorts and thing not in things:
-                added += [Portable(name=thing), sort(thing, thing), Size(thing, "small"),
-                          sort("small", thing), *(sort(s, thing) for s in sorts)]
+                added += World.new_object_facts(thing, sorts)
                 things[thing] = "object"
                 unary |= {(thing, thing), ("small", thing)} | {(s, thing) for s in sorts}
             relation, target = view.placement(thing, place)
@@ -247,6 +252,29 @@ class World:
             self._asp = "".join(line for block in self._blocks for line in block.lines) \
                 + "".join(f"{f}\n" for f in self.extra)
         return self._asp
+
+
+    def asp_of(self, signatures: AbstractSet[tuple[str, str]]) -> str:
+        """The facts of these signatures as ASP text, and the file's own facts.
+
+        A signature is ``("cup/1", "")``, or for holds/2 its fluent: ``("holds/2", "on/2")``
+        (``"*"`` for every fluent). Reading a few from a large world costs a scan, not
+        the text of every fact.
+        """
+        lines = [f"{f}.\n" for f in self.facts if signature(f) in signatures
+                 or (isinstance(f, Holds) and ("holds/2", "*") in signatures)]
+        return "".join(lines) + "".join(f"{f}\n" for f in self.extra)
+
+
+def signature(fact: Predicate) -> tuple[str, str]:
+    """A fact's predicate, or for holds/2 its fluent: ``("holds/2", "on/2")``."""
+    meta = type(fact).meta
+    name = f"{meta.name}/{meta.arity}"
+    if isinstance(fact, Holds):
+        symbol = cast(clingo.Symbol, fact.fluent)
+        if symbol.type == clingo.SymbolType.Function:
+            return (name, f"{symbol.name}/{len(symbol.arguments)}")
+    return (name, "")
 
 
 def _places(fact: Predicate, things: dict[str, Holds]) -> bool:

@@ -30,6 +30,7 @@ class Conversation(Protocol):
     transformer: Transformer
     state: DialogueState
     hidden: int | None  # a sentence left out, to see what it changes
+    verified: set[frozenset[int]]  # sets of sentences in force checked consistent
 
     def items(self) -> list[tuple[Entry, Knowledge]]:
         """The sentences in force, each with its rules and moves."""

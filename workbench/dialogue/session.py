@@ -42,6 +42,7 @@ MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
 KNOWLEDGE_ONLY = ("teach takes knowledge: information, causal rules, norms (and \"Forget "
                   "that …\", \"Undo.\"); for questions and tasks use kejia ask")
+WORLDS_KEPT = 4  # worlds kept by the sentences in force (undo goes back to one)
 SAID_KEPT = 100  # turns kept for the input history of the next session
 T = TypeVar("T")
 
@@ -63,7 +64,11 @@ class Session:
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
         self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
         self._world: World | None = None  # the world now, until a change
+        self._worlds: dict[tuple[int, ...], World] = {}  # by the sentences in force
         self.hidden: int | None = None  # a sentence left out, to see what it changes
+        # the sets of sentences in force checked consistent in this process (by id): a
+        # change of one is checked by what it reaches (reach.py), not by grounding it all
+        self.verified: set[frozenset[int]] = set()
         self._knowledge_only = False
         self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
@@ -95,8 +100,29 @@ class Session:
         if self.hidden is not None:
             return snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
         if self._world is None:
-            self._world = snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
+            self._world = self._world_now()
         return self._world
+
+    def _world_now(self) -> World:
+        """The world of the sentences in force, from the last one made when they extend it.
+
+        Teaching appends sentences, so the world after it is the one before with their
+        moves (a few facts), not the world file with every move again; undo goes back to
+        a world kept from before.
+        """
+        items = self.items()
+        key = tuple(e.id for e, _ in items)
+        kept = self._worlds.get(key)
+        if kept is None:
+            start, world = 0, self.kb.base_world
+            for known, made in self._worlds.items():
+                if len(known) > start and key[:len(known)] == known:
+                    start, world = len(known), made
+            kept = snapshot.world_of(world, [k for _, k in items[start:]])
+            self._worlds[key] = kept
+            while len(self._worlds) > WORLDS_KEPT:
+                self._worlds.pop(next(iter(self._worlds)))
+        return kept
 
     def program(self) -> str:
         """The whole knowledge as one standalone ASP program (``kejia kb export``)."""

@@ -17,7 +17,7 @@ from kejia.kb.store import Entry, Placement
 from kejia.kb.world import World
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.transform.engine import Translation
-from kejia.workbench.dialogue import explain, snapshot
+from kejia.workbench.dialogue import explain, reach, snapshot
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.dialogue_acts import same_sentence
 from kejia.workbench.dialogue.referents import candidates, claimed_places
@@ -53,6 +53,7 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
                               kb_taught.versions(item.translation), item.placements)
                for item in items]
     session.changed()
+    _verified(session)
     session.remember(LastTurn(TurnKind.LEARNED, "; ".join(f"[{e.id}] {e.text}"
                                                           for e in entries)))
     lines = [f"Learned [{e.id}] {e.text}"
@@ -76,16 +77,27 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
     changed. The worker names the
     conflicting sentences by position: what it sends back are copies.
     """
-    taught = [k for e, k in session.items() if e.id != rest]
+    kept = [(e, k) for e, k in session.items() if e.id != rest]
+    taught = [k for _, k in kept]
     now = session.world() if rest is None else None  # kept by the session between turns
+    ids = frozenset(e.id for e, _ in kept)
+    known = ids in session.verified
+    if now is not None:  # summed up here (no grounding), so the summaries outlive the worker
+        reach.prepared([k.translation for k in taught])
 
-    def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None]:
+    def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]:
         made = new()
+        # A KB known to be consistent needs only what the change reaches grounded; one not
+        # yet known (the first change in this process) is checked as it is, once.
+        base = known or (now is not None and snapshot.satisfiable(
+            now, [k.translation for k in taught]))
+        if base and now is not None and _still_consistent(now, taught, made[0]):
+            return made, None, base
         conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now)
         if conflict is None:
-            return made, None
-        ids = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
-        return made, (ids, conflict.facts)
+            return made, None, base
+        places = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
+        return made, (places, conflict.facts), base
 
     done = session.bounded(work)
     if isinstance(done, NoPlanWithin):
@@ -93,10 +105,33 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
         reply.text = ("I could not check that against what I know: " + done.reason
                       + ". Nothing was changed.")
         return reply
-    made, found = done
+    made, found, base = done
+    if base:
+        session.verified.add(ids)
     if found is None:
         return made, None
     return made, snapshot.Contradiction([taught[i] for i in found[0]], found[1])
+
+
+def _verified(session: Conversation) -> None:
+    """Remember that the KB as it is now was checked consistent (the next check builds on it)."""
+    session.verified.add(frozenset(e.id for e in session.kb.active))
+
+
+def _still_consistent(now: World, taught: list[snapshot.Knowledge],
+                      new: list[snapshot.Knowledge]) -> bool:
+    """Whether the new sentences keep a KB known to be consistent so (False: not known).
+
+    Only what they reach is grounded (reach.py); when that analysis does not apply, False
+    sends the caller to the whole check.
+    """
+    try:
+        return reach.still_consistent(
+            snapshot.world_of(now, new), [k.translation for k in taught],
+            [k.translation for k in new],
+            reach.changed_signatures(p for k in new for p in k.placements))
+    except reach.Unknown:
+        return False
 
 
 def _matching(session: Conversation, text: str) -> Entry | None:
@@ -201,6 +236,7 @@ def forget(session: Conversation, ident: int) -> Reply:
     if refused is not None:
         return refused
     entry = session.kb.set_status(ident, "forgotten", "forget")
+    _verified(session)
     return _changed(session, Reply("forgotten", f"Forgot [{entry.id}] {entry.text}",
                                     entries=[entry]))
 
@@ -220,6 +256,7 @@ def switch(session: Conversation, ident: int, on: bool) -> Reply:
         if refused is not None:
             return refused
     entry = session.kb.set_status(ident, "active" if on else "off", "on" if on else "off")
+    _verified(session)
     return _changed(session, Reply("switched", f"[{entry.id}] {entry.text} is now "
                                     + ("in force." if on else "switched off."),
                                     entries=[entry]))
