@@ -8,7 +8,8 @@ shared and slow:
   batch with a fresh Transformer (as a ``kejia transform --file`` process has); the
   baseline is the rate at 200 lines, the target 20,000 lines at 0.7 of it or better;
 - ``teach``: a sentence taught (``Session.say``, checked and saved, then undone) into
-  the empty KB (the baseline) and into a KB of 1,000 sentences; target 30 ms there;
+  the empty KB (the baseline) and into KBs of 10, 100 and 1,000 sentences, in CPU time
+  of the process and its workers; target 30 ms at 1,000;
 - ``why``: "Why?" after a plan in a KB of 600 sentences, against one plan of the same
   task; target within 5 plans.
 """
@@ -16,6 +17,7 @@ shared and slow:
 from __future__ import annotations
 
 import itertools
+import resource
 import statistics
 import tempfile
 import time
@@ -35,6 +37,7 @@ SAME = "The book is on the table."
 BATCHES = (200, 2_000, 20_000)
 TARGETS = {"batch": 0.7, "teach": 0.03, "why": 5.0}
 LARGE = 1_000  # sentences in the KB a sentence is taught into
+SIZES = (10, 100, LARGE)  # the KB grows through these, so the growth is visible
 WHY_KB = 600  # sentences in the KB "Why?" explains from
 PROBES = ("A heavy red cup will fall if it is on the sticking-out end of a board.",
           "There is a red cup on the board.",
@@ -139,17 +142,24 @@ def _filled(session: Session, sentences: list[str]) -> None:
     session.changed()
 
 
+def cpu() -> float:
+    """CPU seconds of this process and of its finished workers (a request runs in one)."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    workers = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + workers.ru_utime + workers.ru_stime
+
+
 def _timed(call: Callable[[], Any], runs: int) -> float:
     times = []
     for _ in range(runs):
-        start = time.perf_counter()
+        start = cpu()
         call()
-        times.append(time.perf_counter() - start)
+        times.append(cpu() - start)
     return statistics.median(times)
 
 
 def _taught(session: Session, runs: int) -> Iterator[float]:
-    """The median time of each probe taught (then undone)."""
+    """The median CPU time of each probe taught (then undone)."""
     for sentence in PROBES:
         def teach(text: str = sentence) -> None:
             reply = session.say(text)
@@ -161,31 +171,38 @@ def _taught(session: Session, runs: int) -> Iterator[float]:
 
 # --- teach ----------------------------------------------------------------------------
 def bench_teach(runs: int, rules: list[Path]) -> dict[str, Any]:
-    """A sentence taught into the empty KB (the baseline) and into one of LARGE sentences."""
+    """A sentence taught into the empty KB (the baseline) and into KBs of SIZES sentences."""
     with tempfile.TemporaryDirectory(prefix="kejia-bench-") as folder:
         session = open_session(Path(folder) / "kb", rules=rules, time_limit=600)
         try:
             session.say(PROBES[0])
             session.undo()  # warm up
-            empty = list(_taught(session, runs))
-            _filled(session, generated(LARGE))
-            large = list(_taught(session, runs))
+            sizes: dict[str, list[float]] = {"0": list(_taught(session, runs))}
+            made = 0
+            for size in SIZES:
+                _filled(session, generated(size)[made:])
+                made = size
+                session.say(PROBES[0])
+                session.undo()  # the first check in a KB grounds it once, whole
+                sizes[str(size)] = list(_taught(session, runs))
         finally:
             session.close()
-    return {"runs": runs, "sentences": LARGE, "probes": list(PROBES),
-            "empty_s": empty, "large_s": large, "empty_median_s": statistics.median(empty),
-            "large_median_s": statistics.median(large)}
+    return {"runs": runs, "sentences": LARGE, "probes": list(PROBES), "sizes": sizes,
+            "empty_s": sizes["0"], "large_s": sizes[str(LARGE)],
+            "empty_median_s": statistics.median(sizes["0"]),
+            "large_median_s": statistics.median(sizes[str(LARGE)])}
 
 
 def teach_report(result: dict[str, Any]) -> tuple[str, bool]:
     """The teaching figures in words; met when the median at LARGE is under 30 ms."""
-    lines = [f"{e * 1000:7.1f} ms empty KB, {g * 1000:7.1f} ms at {result['sentences']:,}: {p}"
-             for p, e, g in zip(result["probes"], result["empty_s"], result["large_s"],
-                                strict=True)]
+    sizes = result["sizes"]
+    lines = [f"{p}\n    " + ", ".join(f"{float(t[i]) * 1000:6.1f} ms at {int(n):,}"
+                                     for n, t in sizes.items())
+             for i, p in enumerate(result["probes"])]
     lines.append(f"median {result['large_median_s'] * 1000:.1f} ms at {result['sentences']:,} "
                  f"sentences against {result['empty_median_s'] * 1000:.1f} ms in the empty KB "
-                 f"(medians of {result['runs']} runs, checked, saved and undone); target < "
-                 f"{TARGETS['teach'] * 1000:.0f} ms")
+                 f"(CPU time of the process and its workers, medians of {result['runs']} runs, "
+                 f"checked, saved and undone); target < {TARGETS['teach'] * 1000:.0f} ms")
     return "\n".join(lines), result["large_median_s"] < TARGETS["teach"]
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
+from pathlib import Path
 from typing import Any, assert_never
 
 from kejia.kb.store import Entry
@@ -65,8 +66,26 @@ def _culprit(session: Conversation, culprit: Culprit) -> Culprit:
         for entry in session.kb.active:
             if entry.text == culprit.sentence:
                 return replace(culprit, entry=entry.id,
-                               source=f"{session.kb.folder}/knowledge.yaml [{entry.id}]")
-    return culprit
+                               source=f"{shown(session.kb.folder / 'knowledge.yaml')} "
+                                      f"[{entry.id}]")
+    return replace(culprit, source=shown(culprit.source)) if culprit.source else culprit
+
+
+def shown(path: object) -> str:
+    """A path as an explanation shows it: relative to the current folder when inside it.
+
+    "kb/knowledge.yaml" or "world.yaml:12" reads better than the absolute path; a path
+    elsewhere is kept whole (with its ":line", if any).
+    """
+    text = str(path)
+    where, colon, line = text.rpartition(":")
+    if not (colon and line.isdigit()):
+        where, colon, line = text, "", ""
+    try:
+        inside = Path(where).resolve().relative_to(Path.cwd().resolve())
+    except (ValueError, OSError):
+        return text
+    return f"{inside}{colon}{line}"
 
 
 def refusal(session: Conversation, new: list[Translation], conflict: Contradiction) -> Reply:
@@ -77,8 +96,8 @@ def refusal(session: Conversation, new: list[Translation], conflict: Contradicti
         entry = entries.get(id(item))
         conflicts.append({"id": entry.id if entry else None,
                           "sentence": item.translation.drs.text,
-                          "source": f"{session.kb.folder}/knowledge.yaml", "fact": None})
-    conflicts += [{"id": None, "sentence": None, "source": source, "fact": fact}
+                          "source": shown(session.kb.folder / "knowledge.yaml"), "fact": None})
+    conflicts += [{"id": None, "sentence": None, "source": shown(source), "fact": fact}
                   for fact, source in conflict.facts]
     said = " ".join(t.drs.text for t in new)
     lines = ["I cannot accept that: it contradicts what I know. Nothing was changed."]
@@ -202,7 +221,7 @@ def _why_question(session: Conversation, question: str) -> Reply:
             reasons.append(f"  [{entry.id}] {entry.text}  (without it: {other.text})")
     text = f"{first.text} "
     text += ("I know it from what you taught me:\n" + "\n".join(reasons) if reasons else
-             f"I know it from the world ({session.kb.base_world.source}).")
+             f"I know it from the world ({shown(session.kb.base_world.source)}).")
     return Reply("explanation", text + _checked(session, done, len(taught)),
                  answers=first.answers)
 
@@ -231,6 +250,6 @@ def _placements(world: World, things: list[str], moved: dict[str, Entry]) -> lis
             thing = str(fluent.arguments[0])
             entry = moved.get(thing)
             source = (f"you told me: [{entry.id}] {entry.text}" if entry is not None else
-                      f"{world.source}:{world.lines.get(thing, 1)}")
+                      shown(f"{world.source}:{world.lines.get(thing, 1)}"))
             lines.append(f"{thing} is {fluent.name} {fluent.arguments[1]}  ({source})")
     return sorted(lines)
