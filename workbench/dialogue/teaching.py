@@ -184,7 +184,7 @@ def _introduced(session: Conversation, drs: DRS, translation: Translation,
         return []
     name, kinds = next(iter(sorts.items()))
     place = candidates(session.transformer.rules, drs, world, [claims[0].args[1]], False)
-    spots = next(iter(place.values()), set())
+    spots: set[str] = next(iter(place.values()), set())
     if len(spots) != 1:
         return []
     spot = next(iter(spots))
