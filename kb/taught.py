@@ -131,13 +131,14 @@ _searched: dict[int, tuple[Translation, bool]] = {}
 
 
 def _arithmetic(translation: Translation) -> bool:
-    """Whether a translation's rules hold an operator (looked for once per translation)."""
+    """Whether a translation's rules compute a term (looked for once per translation)."""
     kept = _searched.get(id(translation))
     if kept is None or kept[0] is not translation:
         if len(_searched) > 8192:
             _searched.clear()
-        kept = (translation, bool(_ARITHMETIC.search("\n".join(e.text
-                                                               for e in translation.rules))))
+        text = "\n".join(e.text for e in translation.rules)
+        kept = (translation, bool(_ARITHMETIC.search(text)) and any(
+            finite.computes(e.rule) for e in translation.rules))
         _searched[id(translation)] = kept
     return kept[1]
 
@@ -149,7 +150,7 @@ def check_finite(entries: Sequence[tuple[Entry, Translation]], kb: KnowledgeBase
         KnowledgeBaseError: naming the sentence and the rule, and how to mend it.
     """
     if not any(_arithmetic(t) for _, t in entries):
-        return  # no operator at all (the usual KB): nothing to walk, however large the KB
+        return  # nothing computes a term (the usual KB): nothing to walk, however large
     rules = [(entry, emitted.rule) for entry, t in entries for emitted in t.rules]
     index = finite.unbounded([rule for _, rule in rules])
     if index is not None:

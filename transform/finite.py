@@ -30,7 +30,7 @@ def _has_arithmetic(term: Term) -> bool:
     return any(isinstance(t, BinOp) for t in _terms(term))
 
 
-def _computes(rule: Rule) -> bool:
+def computes(rule: Rule) -> bool:
     """Whether a rule computes a term: arithmetic in its head or in an assignment."""
     if rule.head is None:
         return False
@@ -72,7 +72,7 @@ def unbounded(rules: Sequence[Rule]) -> int | None:
 
     `rules` are all the rules that are grounded together (a module's templates, a KB).
     """
-    if not any(_computes(rule) for rule in rules):
+    if not any(computes(rule) for rule in rules):
         return None  # nothing to refuse: no need for the dependency graph (nor networkx)
     import networkx as nx  # only here: importing it costs a start-up a good part of a second
 

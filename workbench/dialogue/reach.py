@@ -22,7 +22,7 @@ the answer and the caller grounds everything, as before.
 from __future__ import annotations
 
 import functools
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo
@@ -375,15 +375,17 @@ def changed_signatures(placements: Iterable[Placement]) -> set[Sig]:
     return {sig for p in placements for sig in p.signatures()}
 
 
-def still_consistent(world: World, taught: Sequence[Translation], new: Sequence[Translation],
-                     changed: Iterable[Sig], substrate: Substrate | None = None,
-                     limits: Limits | None = None) -> bool:
+def still_consistent(world: World | Callable[[], World], taught: Sequence[Translation],
+                     new: Sequence[Translation], changed: Iterable[Sig],
+                     substrate: Substrate | None = None, limits: Limits | None = None
+                     ) -> bool:
     """Whether the KB, consistent before, stays so with `new` and the world `world`.
 
-    `taught` are the sentences in force (consistent with the world before), `new` the
-    rules added, `changed` what else differs (the placements' signatures, a sentence
-    left out's heads). Only the constraints the change reaches are grounded, with what
-    they read.
+    `world` is the world after the change (or makes it: it is needed only when a
+    constraint is reached). `taught` are the sentences in force (consistent with the
+    world before), `new` the rules added, `changed` what else differs (the placements'
+    signatures, a sentence left out's heads). Only the constraints the change reaches
+    are grounded, with what they read.
 
     Raises:
         Unknown: the analysis is not exact for this program; check it all.
@@ -397,7 +399,7 @@ def still_consistent(world: World, taught: Sequence[Translation], new: Sequence[
                       program=sum(len(m) for _, m in index.held.values()))
     if not found.constraints:
         return True
-    return _satisfiable(world, found, limits)
+    return _satisfiable(world if isinstance(world, World) else world(), found, limits)
 
 
 last_check: dict[str, int] = {}  # what the last check grounded (for tests and benchmarks)

@@ -10,6 +10,7 @@ red can is back on the sticking-out end, and may fall.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
@@ -86,12 +87,14 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
         reach.prepared([k.translation for k in taught])
 
     def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]:
+        _made_world.clear()
         made = new()
         # A KB known to be consistent needs only what the change reaches grounded; one not
         # yet known (the first change in this process) is checked as it is, once.
         base = known or (now is not None and snapshot.satisfiable(
             now, [k.translation for k in taught]))
-        if base and now is not None and _still_consistent(now, taught, made[0]):
+        after = _made_world.pop() if _made_world and made[0] else None
+        if base and now is not None and _still_consistent(now, taught, made[0], after):
             return made, None, base
         conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now)
         if conflict is None:
@@ -119,7 +122,7 @@ def _verified(session: Conversation) -> None:
 
 
 def _still_consistent(now: World, taught: list[snapshot.Knowledge],
-                      new: list[snapshot.Knowledge]) -> bool:
+                      new: list[snapshot.Knowledge], after: World | None = None) -> bool:
     """Whether the new sentences keep a KB known to be consistent so (False: not known).
 
     Only what they reach is grounded (reach.py); when that analysis does not apply, False
@@ -127,7 +130,7 @@ def _still_consistent(now: World, taught: list[snapshot.Knowledge],
     """
     try:
         return reach.still_consistent(
-            snapshot.world_of(now, new), [k.translation for k in taught],
+            lambda: after or snapshot.world_of(now, new), [k.translation for k in taught],
             [k.translation for k in new],
             reach.changed_signatures(p for k in new for p in k.placements))
     except reach.Unknown:
@@ -158,7 +161,11 @@ def _translate(session: Conversation, fresh: list[DRS]
             world = placement.applied(world)
         items.append(snapshot.Knowledge(translation, tuple(placed)))
         notes += _unmatched(session, drs, world)
+    _made_world[:] = [world]  # the world after them, for the check in this same worker
     return items, notes
+
+
+_made_world: list[World] = []  # the world `_translate` made last (never sent back)
 
 
 def _introduced(session: Conversation, drs: DRS, translation: Translation,
@@ -188,10 +195,12 @@ def _introduced(session: Conversation, drs: DRS, translation: Translation,
     if len(spots) != 1:
         return []
     spot = next(iter(spots))
-    made = world.with_object(name, tuple(kinds), spot)
-    if not movable(made, name, claims[0].word, spot):
+    # as the world would be with the new thing: only its kind matters here (a whole world
+    # with it is made once, from the placement, when the sentence is taught)
+    view = replace(world, things={**world.things, name: "object"})
+    if not movable(view, name, claims[0].word, spot):
         return []
-    return [Placement(name, *made.placement(name, spot), tuple(kinds))]
+    return [Placement(name, *view.placement(name, spot), tuple(kinds))]
 
 
 def _constants(translation: Translation) -> set[str]:
