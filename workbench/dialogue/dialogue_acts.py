@@ -7,6 +7,8 @@ text; everything else is a sentence of the LSNL.
 
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass
 
 from kejia.grammar.drs import DRS, Task
@@ -46,6 +48,7 @@ def same_sentence(one: str, other: str) -> bool:
     return _key(one) == _key(other)
 
 
+@functools.lru_cache(maxsize=16384)  # a KB's sentences are compared with each new one
 def _key(text: str) -> str:
     return " ".join(text.lower().rstrip(".!? ").split())
 

@@ -63,6 +63,7 @@ class Session:
         self._limits: Limits | None = None  # the running turn's, made when it arrived
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
         self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
+        self._composed: set[int] = set()  # entries whose rules were composed
         self._world: World | None = None  # the world now, until a change
         self._worlds: dict[tuple[int, ...], World] = {}  # by the sentences in force
         self.hidden: int | None = None  # a sentence left out, to see what it changes
@@ -78,7 +79,9 @@ class Session:
         if self._knowledge is None:
             knowledge = [(e, self._read(e)) for e in self.kb.active]
             kb_taught.check_finite([(e, k.translation) for e, k in knowledge], self.kb)
-            compose([k.translation for _, k in knowledge])  # kept here, not in a worker
+            # composed here, not in a worker, so the cache outlives it (each one once)
+            compose([k.translation for e, k in knowledge if e.id not in self._composed])
+            self._composed |= {e.id for e, _ in knowledge}
             self._knowledge = knowledge
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
 

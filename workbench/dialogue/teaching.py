@@ -153,14 +153,16 @@ def _translate(session: Conversation, fresh: list[DRS]
         translation = kb_taught.fresh_constants(session.transformer.compile(drs), session.kb,
                                                 taken)
         taken |= _constants(translation)
-        placed = [Placement(t, *world.placement(t, p)) for t, word, p in
-                  claimed_places(session.transformer.rules, drs, world)
+        claimed = claimed_places(session.transformer.rules, drs, world)
+        placed = [Placement(t, *world.placement(t, p)) for t, word, p in claimed
                   if movable(world, t, word, p)]
-        placed += _introduced(session, drs, translation, world)
+        introduced = _introduced(session, drs, translation, world)
+        placed += introduced
         for placement in placed:
             world = placement.applied(world)
         items.append(snapshot.Knowledge(translation, tuple(placed)))
-        notes += _unmatched(session, drs, world)
+        if not _all_found(drs, len(claimed), bool(introduced)):
+            notes += _unmatched(session, drs, world)
     _made_world[:] = [world]  # the world after them, for the check in this same worker
     return items, notes
 
@@ -223,6 +225,24 @@ def movable(world: World, thing: str, word: str, place: str) -> bool:
     if word == "in":
         return world.has("container", place)
     return False
+
+
+def _all_found(drs: DRS, claimed: int, introduced: bool) -> bool:
+    """Whether every definite description was found to be one thing already.
+
+    Each claim placed a thing (both its sides are one thing each), or the place a new
+    thing was put on was one: then no description fits nothing, and asking the world
+    again would only cost a solve.
+    """
+    claims = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "relation"
+              and c.claim and len(c.args) == 2]
+    if any(drs.referents[n].universal for c in claims for n in c.args):
+        return False
+    found = {n for c in claims for n in c.args} if claims and claimed == len(claims) else set()
+    if introduced and len(claims) == 1:
+        found.add(claims[0].args[1])
+    definite = {n for n, r in drs.referents.items() if r.definite}
+    return bool(definite) and definite <= found
 
 
 def _unmatched(session: Conversation, drs: DRS, world: World) -> list[str]:
