@@ -8,7 +8,6 @@ text; everything else is a sentence of the LSNL.
 from __future__ import annotations
 
 import functools
-
 from dataclasses import dataclass
 
 from kejia.grammar.drs import DRS, Task
