@@ -168,10 +168,12 @@ class KnowledgeBase:
     """An open knowledge base folder (see the module docstring)."""
 
     def __init__(self, folder: Path, origin: str, entries: list[Entry], changes: list[Change],
-                 next_id: int, lock: int, rules: tuple[str, ...] = ()) -> None:
+                 next_id: int, lock: int, rules: tuple[str, ...] = (),
+                 substrate: str | None = None) -> None:
         self.folder = folder
         self.origin = origin  # the world file the KB was started with
         self.rules = rules  # the --rules folders it was started with (absolute paths)
+        self.substrate = substrate  # its --substrate folder (absolute); None: the household
         self.entries = entries
         self.changes = changes
         self.next_id = next_id
@@ -285,6 +287,7 @@ class KnowledgeBase:
         head = _dump({"format_version": FORMAT_VERSION,
                       "world": {"file": WORLD, "origin": self.origin},
                       **({"rules": list(self.rules)} if self.rules else {}),
+                      **({"substrate": self.substrate} if self.substrate else {}),
                       "next_id": self.next_id})
         sentences = "".join(self._entry_yaml(e) for e in self.entries)
         changes = "".join(f"- {{id: {c.id}, before: {c.before}, after: {c.after}}}\n"
@@ -373,7 +376,7 @@ def default_folder() -> Path:
 
 
 def open_kb(folder: Path, world: Path | None, builtin: Path,
-            rules: Sequence[Path] = ()) -> KnowledgeBase:
+            rules: Sequence[Path] = (), substrate: Path | None = None) -> KnowledgeBase:
     """Open the KB in `folder`, creating it with `world` (or `builtin`) if it is new.
 
     A KB remembers its world and its `rules` folders (--rules): naming others for an
@@ -393,7 +396,8 @@ def open_kb(folder: Path, world: Path | None, builtin: Path,
         atomic.sweep(folder)
         if not os.path.lexists(folder / KNOWLEDGE):
             _refuse_lost_knowledge(folder)
-            return _create(folder, world, builtin, lock, _absolute(rules))
+            return _create(folder, world, builtin, lock, _absolute(rules),
+                           str(substrate.resolve()) if substrate is not None else None)
         kb = _read(folder, lock)
     except BaseException:
         os.close(lock)
@@ -411,6 +415,12 @@ def open_kb(folder: Path, world: Path | None, builtin: Path,
         raise KnowledgeBaseError(
             f"{folder} was started with {kept}; a KB keeps its rule folders, so use another "
             "--kb for these (or leave out --rules: the KB's own are used)")
+    if substrate is not None and str(substrate.resolve()) != kb.substrate:
+        kb.close()
+        kept = f"--substrate {kb.substrate}" if kb.substrate else "the household substrate"
+        raise KnowledgeBaseError(
+            f"{folder} was started with {kept}; a KB keeps its substrate, so use another "
+            "--kb for this one (or leave out --substrate: the KB's own is used)")
     return kb
 
 
@@ -429,7 +439,7 @@ def _refuse_lost_knowledge(folder: Path) -> None:
 
 
 def _create(folder: Path, world: Path | None, builtin: Path, lock: int,
-            rules: tuple[str, ...] = ()) -> KnowledgeBase:
+            rules: tuple[str, ...] = (), substrate: str | None = None) -> KnowledgeBase:
     source = world_path(world) if world is not None else builtin
     load_world(source)  # a bad world file is reported before anything is written
     try:
@@ -437,7 +447,7 @@ def _create(folder: Path, world: Path | None, builtin: Path, lock: int,
     except OSError as error:
         raise KnowledgeBaseError(f"{folder / WORLD}: cannot start the KB: {reason(error)}"
                                  ) from None
-    kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock, rules)
+    kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock, rules, substrate)
     kb.save()
     kb.append_event({"time": now(), "event": "create", "world": str(source)})
     return kb
@@ -457,7 +467,7 @@ def _read(folder: Path, lock: int) -> KnowledgeBase:
     # An id is never given twice, whatever next_id says.
     next_id = max([reader.next_id(), *(i + 1 for i in known)])
     kb = KnowledgeBase(folder, reader.origin(), entries, reader.changes(known), next_id, lock,
-                       reader.rules())
+                       reader.rules(), reader.substrate())
     reader.check_placements(entries, kb.base_world)
     return kb
 
@@ -492,6 +502,14 @@ class _Reader(Checker):
         return tuple(self.text(r, line, "a rule folder", example="/home/me/my_rules")
                      for r, line in self.items(value, self.document.line_of("rules"),
                                                "'rules'", example="[/home/me/my_rules]"))
+
+    def substrate(self) -> str | None:
+        """The --substrate folder the KB was started with (None when the key is absent)."""
+        value = self.document.get("substrate")
+        if value is None:
+            return None
+        return self.text(value, self.document.line_of("substrate"), "a substrate folder",
+                         example="/home/me/my_robot")
 
     def next_id(self) -> int:
         return self.integer(self.document.get("next_id"), self.document.line_of("next_id"),

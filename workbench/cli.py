@@ -148,6 +148,7 @@ def _add_kb_options(parser: argparse.ArgumentParser, world: bool = True) -> None
         parser.add_argument("--world", type=Path, help="the world a new KB starts with: a "
                             "world file, an example folder or a built-in world (balance, the "
                             "default); a KB keeps the world it was started with")
+        _add_substrate_option(parser)  # kept by the KB, like its world and rules
     _add_rules_option(parser)
 
 

@@ -24,7 +24,8 @@ def _session(arguments: argparse.Namespace) -> Any:
         check_limits(arguments)
     return open_session(arguments.kb, getattr(arguments, "world", None), arguments.rules,
                         getattr(arguments, "max_steps", 30), getattr(arguments, "time_limit", 10),
-                        getattr(arguments, "memory_limit", None))
+                        getattr(arguments, "memory_limit", None),
+                        getattr(arguments, "substrate", None))
 
 
 def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:

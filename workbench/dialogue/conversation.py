@@ -14,6 +14,7 @@ from kejia.kb.store import Entry, KnowledgeBase
 from kejia.kb.world import World
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import Limits
+from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.workbench.dialogue.outcomes import RequestOutcome
 from kejia.workbench.dialogue.reply import Reply
@@ -31,6 +32,7 @@ class Conversation(Protocol):
     state: DialogueState
     hidden: int | None  # a sentence left out, to see what it changes
     verified: set[frozenset[int]]  # sets of sentences in force checked consistent
+    substrate: Substrate | None  # the KB's own (--substrate), None: the household one
 
     def items(self) -> list[tuple[Entry, Knowledge]]:
         """The sentences in force, each with its rules and moves."""

@@ -25,6 +25,7 @@ from kejia.kb.world import WORLDS, World
 from kejia.planner.compose import compose
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import Limits
+from kejia.planner.substrate import Substrate, load_substrate
 from kejia.planner.worker import default_memory_limit, in_worker
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
@@ -51,9 +52,11 @@ class Session:
     """A dialogue over one knowledge base."""
 
     def __init__(self, kb: KnowledgeBase, transformer: Transformer, max_steps: int = 30,
-                 time_limit: float = 10.0, memory_limit: int | None = None) -> None:
+                 time_limit: float = 10.0, memory_limit: int | None = None,
+                 substrate: Substrate | None = None) -> None:
         self.kb = kb
         self.transformer = transformer
+        self.substrate = substrate  # the KB's --substrate; None: the household one
         self.max_steps = max_steps
         self.time_limit = time_limit  # seconds from a turn to its answer
         self.memory_limit = memory_limit or default_memory_limit()  # MB of a request's worker
@@ -80,7 +83,8 @@ class Session:
             knowledge = [(e, self._read(e)) for e in self.kb.active]
             kb_taught.check_finite([(e, k.translation) for e, k in knowledge], self.kb)
             # composed here, not in a worker, so the cache outlives it (each one once)
-            compose([k.translation for e, k in knowledge if e.id not in self._composed])
+            compose([k.translation for e, k in knowledge if e.id not in self._composed],
+                    self.substrate)
             self._composed |= {e.id for e, _ in knowledge}
             self._knowledge = knowledge
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
@@ -271,10 +275,11 @@ class Session:
 
         def answer() -> Reply:
             world = self.world()
-            atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question])
+            atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question],
+                                   self.substrate)
             found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
             described = candidates(self.transformer.rules, drs, world, list(drs.referents),
-                                   False)
+                                   False, self.substrate)
             said = answers.answer(drs, found, atoms, world, described)
             return Reply("answer", said.text, translations=[question], answers=said.things,
                          negative=not said.known)
@@ -309,7 +314,8 @@ class Session:
             world = snapshot.world_of(self.kb.base_world, items)
             return plan_request(self.transformer, world, task, answer=answer,
                                 max_steps=self.max_steps, time_limit=self.time_limit,
-                                knowledge=[k.translation for k in items], limits=limits)
+                                knowledge=[k.translation for k in items], limits=limits,
+                                substrate=self.substrate)
 
         return self.bounded(request, limits)
 
@@ -376,13 +382,21 @@ def world_argument(value: Path | None) -> Path | None:
 
 def open_session(folder: Path | None = None, world: Path | None = None,
                  rules: Sequence[Path] = (), max_steps: int = 30,
-                 time_limit: float = 10.0, memory_limit: int | None = None) -> Session:
-    """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new."""
-    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world(), rules)
+                 time_limit: float = 10.0, memory_limit: int | None = None,
+                 substrate: Path | None = None) -> Session:
+    """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new.
+
+    A KB keeps the rule folders and the substrate folder it was started with.
+    """
+    if substrate is not None:
+        load_substrate(substrate)  # a bad folder is reported before a KB keeps it
+    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world(), rules,
+                 substrate)
     try:
         # the KB's own rule folders (those it was started with), and the world's names
         rule_set = rules_for(load_rules([Path(r) for r in kb.rules]), kb.base_world)
-        return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit)
+        own = load_substrate(Path(kb.substrate)) if kb.substrate else None
+        return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit, own)
     except BaseException:
         kb.close()
         raise

@@ -31,10 +31,12 @@ def model(world: World, translations: Sequence[Translation],
     return initial_model(world, parts.base, parts.state, substrate)
 
 
-def satisfiable(world: World, translations: Sequence[Translation]) -> bool:
+def satisfiable(world: World, translations: Sequence[Translation],
+                substrate: Substrate | None = None) -> bool:
     """Whether the knowledge has an answer set at time 0 (its atoms are not read back)."""
-    parts = compose(list(translations))
-    return initial_model(world, parts.base, parts.state, show=[NOTHING]) is not None
+    parts = compose(list(translations), substrate)
+    return initial_model(world, parts.base, parts.state, substrate,
+                         show=[NOTHING]) is not None
 
 
 NOTHING = "kejia_nothing/0"  # shown instead of the model: a large one costs to read
@@ -53,9 +55,10 @@ def world_of(base: World, items: Sequence[Knowledge]) -> World:
     return base.placed([(p.thing, p.place, p.sorts) for i in items for p in i.placements])
 
 
-def consistent(base: World, items: Sequence[Knowledge]) -> bool:
+def consistent(base: World, items: Sequence[Knowledge], substrate: Substrate | None = None
+               ) -> bool:
     """Whether the world and the items have an answer set at time 0."""
-    return satisfiable(world_of(base, items), [i.translation for i in items])
+    return satisfiable(world_of(base, items), [i.translation for i in items], substrate)
 
 
 @dataclass
@@ -67,7 +70,8 @@ class Contradiction:
 
 
 def contradiction(base: World, taught: Sequence[Knowledge], new: Sequence[Knowledge] = (),
-                  now: World | None = None) -> Contradiction | None:
+                  now: World | None = None, substrate: Substrate | None = None
+                  ) -> Contradiction | None:
     """None when `new` fits the world and the taught sentences, else what conflicts.
 
     The taught sentences named are a deletion-minimal core (a sentence that moved a thing
@@ -76,13 +80,14 @@ def contradiction(base: World, taught: Sequence[Knowledge], new: Sequence[Knowle
     when the caller has it, spares making it again from `base`.
     """
     world = world_of(now, new) if now is not None else world_of(base, [*taught, *new])
-    if satisfiable(world, [i.translation for i in [*taught, *new]]):
+    if satisfiable(world, [i.translation for i in [*taught, *new]], substrate):
         return None
-    needed = _deleted(base, list(taught), list(new))
-    return Contradiction(needed, _world_facts(base, [*needed, *new]))
+    needed = _deleted(base, list(taught), list(new), substrate)
+    return Contradiction(needed, _world_facts(base, [*needed, *new], substrate))
 
 
-def _deleted(base: World, needed: list[Knowledge], new: list[Knowledge]) -> list[Knowledge]:
+def _deleted(base: World, needed: list[Knowledge], new: list[Knowledge],
+             substrate: Substrate | None = None) -> list[Knowledge]:
     """`needed` without every sentence the contradiction holds without, by halves.
 
     Deletion one sentence at a time grounds the KB once per sentence taught (a thousand
@@ -94,14 +99,15 @@ def _deleted(base: World, needed: list[Knowledge], new: list[Knowledge]) -> list
         run = runs.pop(0)
         left_out = {id(r) for r in run}
         rest = [t for t in needed if id(t) not in left_out]
-        if not consistent(base, rest + new):
+        if not consistent(base, rest + new, substrate):
             needed = rest  # none of the run is needed
         elif len(run) > 1:
             runs[:0] = [run[:len(run) // 2], run[len(run) // 2:]]
     return needed
 
 
-def _world_facts(base: World, items: list[Knowledge]) -> list[tuple[str, str]]:
+def _world_facts(base: World, items: list[Knowledge], substrate: Substrate | None = None
+                 ) -> list[tuple[str, str]]:
     """The world file's facts at time 0 without which the items would be consistent."""
     world = world_of(base, items)
     rules = [i.translation for i in items]
@@ -109,7 +115,7 @@ def _world_facts(base: World, items: list[Knowledge]) -> list[tuple[str, str]]:
     for fact in world.facts:
         if not isinstance(fact, Holds) or fact.time != 0 or fact not in base.facts:
             continue  # only what the world file says, not what a sentence moved
-        if model(world.without(fact), rules) is not None:
+        if model(world.without(fact), rules, substrate) is not None:
             symbol = cast(clingo.Symbol, fact.fluent)
             thing = str(symbol.arguments[0]) if symbol.arguments else ""
             found.append((f"{fact}", f"{base.source}:{base.lines.get(thing, 1)}"))

@@ -84,7 +84,7 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
     ids = frozenset(e.id for e, _ in kept)
     known = ids in session.verified
     if now is not None:  # summed up here (no grounding), so the summaries outlive the worker
-        reach.prepared([k.translation for k in taught])
+        reach.prepared([k.translation for k in taught], session.substrate)
 
     def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]:
         _made_world.clear()
@@ -92,11 +92,13 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
         # A KB known to be consistent needs only what the change reaches grounded; one not
         # yet known (the first change in this process) is checked as it is, once.
         base = known or (now is not None and snapshot.satisfiable(
-            now, [k.translation for k in taught]))
+            now, [k.translation for k in taught], session.substrate))
         after = _made_world.pop() if _made_world and made[0] else None
-        if base and now is not None and _still_consistent(now, taught, made[0], after):
+        if base and now is not None and _still_consistent(session, now, taught, made[0],
+                                                          after):
             return made, None, base
-        conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now)
+        conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now,
+                                          session.substrate)
         if conflict is None:
             return made, None, base
         places = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
@@ -121,7 +123,7 @@ def _verified(session: Conversation) -> None:
     session.verified.add(frozenset(e.id for e in session.kb.active))
 
 
-def _still_consistent(now: World, taught: list[snapshot.Knowledge],
+def _still_consistent(session: Conversation, now: World, taught: list[snapshot.Knowledge],
                       new: list[snapshot.Knowledge], after: World | None = None) -> bool:
     """Whether the new sentences keep a KB known to be consistent so (False: not known).
 
@@ -132,7 +134,7 @@ def _still_consistent(now: World, taught: list[snapshot.Knowledge],
         return reach.still_consistent(
             lambda: after or snapshot.world_of(now, new), [k.translation for k in taught],
             [k.translation for k in new],
-            reach.changed_signatures(p for k in new for p in k.placements))
+            reach.changed_signatures(p for k in new for p in k.placements), session.substrate)
     except reach.Unknown:
         return False
 
@@ -192,7 +194,8 @@ def _introduced(session: Conversation, drs: DRS, translation: Translation,
     if len(sorts) != 1 or len(claims) != 1:
         return []
     name, kinds = next(iter(sorts.items()))
-    place = candidates(session.transformer.rules, drs, world, [claims[0].args[1]], False)
+    place = candidates(session.transformer.rules, drs, world, [claims[0].args[1]], False,
+                       session.substrate)
     spots: set[str] = next(iter(place.values()), set())
     if len(spots) != 1:
         return []
@@ -250,7 +253,7 @@ def _unmatched(session: Conversation, drs: DRS, world: World) -> list[str]:
     if drs.mood != "assertion":
         return []
     names = [n for n, r in drs.referents.items() if r.definite]
-    found = candidates(session.transformer.rules, drs, world, names, False)
+    found = candidates(session.transformer.rules, drs, world, names, False, session.substrate)
     return [f"  (note: nothing in this world is {drs.referents[n].phrase.lower()}, so this "
             "says nothing about it yet)" for n, things in found.items() if not things]
 
