@@ -5,18 +5,20 @@
 - taught: ``Session.say`` of a sentence of knowledge until it is in the KB on disk
   (translated, checked for contradictions, written atomically with fsync); target 100 ms.
   Each taught sentence is undone (untimed) so every run teaches into the same KB.
+
+Times are CPU seconds of the process and its finished workers (the machine may be shared).
 """
 
 from __future__ import annotations
 
 import statistics
 import tempfile
-import time
 from pathlib import Path
 from typing import Any
 
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import TaughtRule, open_kb
+from kejia.workbench.bench.costs import cpu
 from kejia.workbench.dialogue.session import builtin_world, open_session
 
 KNOWLEDGE = (
@@ -49,13 +51,13 @@ def bench_session(runs: int, rules: list[Path]) -> dict[str, Any]:
             taught: list[float] = []
             for _ in range(runs):
                 for text in prefixes:
-                    start = time.perf_counter()
+                    start = cpu()
                     session.check(text)
-                    feedback.append(time.perf_counter() - start)
+                    feedback.append(cpu() - start)
                 for sentence in KNOWLEDGE:
-                    start = time.perf_counter()
+                    start = cpu()
                     reply = session.say(sentence)
-                    taught.append(time.perf_counter() - start)
+                    taught.append(cpu() - start)
                     if reply.kind != "learned":
                         raise KejiaError(f"bench session: {sentence!r} was not taught: "
                                          f"{reply.text}")
@@ -83,9 +85,9 @@ def _taught_into_large_kb(folder: Path, runs: int, rules: list[Path]) -> list[fl
     try:
         for _ in range(runs):
             for sentence in KNOWLEDGE:
-                start = time.perf_counter()
+                start = cpu()
                 session.say(sentence)
-                times.append(time.perf_counter() - start)
+                times.append(cpu() - start)
                 session.undo()
     finally:
         session.close()
