@@ -181,6 +181,7 @@ class KnowledgeBase:
         self.base_world = load_world(folder / WORLD)
         self._world: World | None = None
         self._yaml: dict[int, tuple[Entry, str]] = {}  # id → (the entry, its YAML)
+        self._constants: tuple[int, set[str]] | None = None  # (entries read, their names)
 
     # --- reading -----------------------------------------------------------------------
     def entry(self, ident: int) -> Entry:
@@ -210,9 +211,15 @@ class KnowledgeBase:
         return self._world
 
     def constants(self) -> set[str]:
-        """Every constant name in any taught rule (forgotten ones too: ids stay unique)."""
-        text = " ".join(r.asp for e in self.entries for r in e.rules)
-        return set(_CONSTANT.findall(text))
+        """Every constant name in any taught rule (forgotten ones too: ids stay unique).
+
+        Kept and grown as sentences are taught (an entry's rules never change), so a
+        large KB is not read through for each new sentence.
+        """
+        if self._constants is None or self._constants[0] != len(self.entries):
+            text = " ".join(r.asp for e in self.entries for r in e.rules)
+            self._constants = (len(self.entries), set(_CONSTANT.findall(text)))
+        return set(self._constants[1])
 
     # --- changing ----------------------------------------------------------------------
     def add(self, text: str, shape: str, rules: list[TaughtRule], versions: dict[str, str],
@@ -224,6 +231,9 @@ class KnowledgeBase:
             self.entries.append(entry)
             self.next_id += 1
             self.changes.append(Change(entry.id, "new", "active"))
+        if self._constants is not None and self._constants[0] == len(self.entries) - 1:
+            self._constants = (len(self.entries), self._constants[1]
+                               | set(_CONSTANT.findall(entry.asp)))
         self._log("teach", entry, entry=entry.to_json())
         return entry
 

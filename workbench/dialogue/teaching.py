@@ -83,8 +83,10 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
     now = session.world() if rest is None else None  # kept by the session between turns
     ids = frozenset(e.id for e, _ in kept)
     known = ids in session.verified
-    if now is not None:  # summed up here (no grounding), so the summaries outlive the worker
-        reach.prepared([k.translation for k in taught], session.substrate)
+    if now is not None:  # made here (no grounding), so they outlive the worker: the rules
+        reach.prepared([k.translation for k in taught], session.substrate)  # summed up,
+        now.asp()  # the world's text, which every referent query of the turn reads,
+        session.kb.constants()  # and the names taken, which new ones must not reuse
 
     def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]:
         _made_world.clear()
