@@ -48,7 +48,7 @@ from kejia.kb.folder import (
     parse_knowledge,
 )
 from kejia.kb.history import read_events, since_recovery, taught_ids
-from kejia.kb.world import World, load_world, world_path
+from kejia.kb.world import World, load_world, signature, world_path
 
 FORMAT_VERSION = 2  # 2: the end line; version 1 files (without it) are read too
 STATUSES = ("active", "off", "forgotten")
@@ -84,6 +84,19 @@ class Placement:
         if self.sorts and self.thing not in world.things:
             return world.with_object(self.thing, self.sorts, self.place)
         return world.relocated(self.thing, self.place)
+
+
+    def signatures(self) -> set[tuple[str, str]]:
+        """The signatures of the world facts this placement changes (see World.asp_of).
+
+        Where things are (holds of at, on, in: the old place goes, the new comes), and for a
+        new thing the facts `World.with_object` gives it: portable, its sorts, its size.
+        """
+        where = {("holds/2", f"{r}/2") for r in RELATIONS}
+        if not self.sorts:
+            return where
+        made = World.new_object_facts(self.thing, self.sorts)
+        return where | {signature(f) for f in made}
 
 
 @dataclass(frozen=True)
@@ -155,10 +168,12 @@ class KnowledgeBase:
     """An open knowledge base folder (see the module docstring)."""
 
     def __init__(self, folder: Path, origin: str, entries: list[Entry], changes: list[Change],
-                 next_id: int, lock: int, rules: tuple[str, ...] = ()) -> None:
+                 next_id: int, lock: int, rules: tuple[str, ...] = (),
+                 substrate: str | None = None) -> None:
         self.folder = folder
         self.origin = origin  # the world file the KB was started with
         self.rules = rules  # the --rules folders it was started with (absolute paths)
+        self.substrate = substrate  # its --substrate folder (absolute); None: the household
         self.entries = entries
         self.changes = changes
         self.next_id = next_id
@@ -166,6 +181,7 @@ class KnowledgeBase:
         self.base_world = load_world(folder / WORLD)
         self._world: World | None = None
         self._yaml: dict[int, tuple[Entry, str]] = {}  # id → (the entry, its YAML)
+        self._constants: tuple[int, set[str]] | None = None  # (entries read, their names)
 
     # --- reading -----------------------------------------------------------------------
     def entry(self, ident: int) -> Entry:
@@ -195,9 +211,15 @@ class KnowledgeBase:
         return self._world
 
     def constants(self) -> set[str]:
-        """Every constant name in any taught rule (forgotten ones too: ids stay unique)."""
-        text = " ".join(r.asp for e in self.entries for r in e.rules)
-        return set(_CONSTANT.findall(text))
+        """Every constant name in any taught rule (forgotten ones too: ids stay unique).
+
+        Kept and grown as sentences are taught (an entry's rules never change), so a
+        large KB is not read through for each new sentence.
+        """
+        if self._constants is None or self._constants[0] != len(self.entries):
+            text = " ".join(r.asp for e in self.entries for r in e.rules)
+            self._constants = (len(self.entries), set(_CONSTANT.findall(text)))
+        return set(self._constants[1])
 
     # --- changing ----------------------------------------------------------------------
     def add(self, text: str, shape: str, rules: list[TaughtRule], versions: dict[str, str],
@@ -209,6 +231,9 @@ class KnowledgeBase:
             self.entries.append(entry)
             self.next_id += 1
             self.changes.append(Change(entry.id, "new", "active"))
+        if self._constants is not None and self._constants[0] == len(self.entries) - 1:
+            self._constants = (len(self.entries), self._constants[1]
+                               | set(_CONSTANT.findall(entry.asp)))
         self._log("teach", entry, entry=entry.to_json())
         return entry
 
@@ -272,6 +297,7 @@ class KnowledgeBase:
         head = _dump({"format_version": FORMAT_VERSION,
                       "world": {"file": WORLD, "origin": self.origin},
                       **({"rules": list(self.rules)} if self.rules else {}),
+                      **({"substrate": self.substrate} if self.substrate else {}),
                       "next_id": self.next_id})
         sentences = "".join(self._entry_yaml(e) for e in self.entries)
         changes = "".join(f"- {{id: {c.id}, before: {c.before}, after: {c.after}}}\n"
@@ -360,7 +386,7 @@ def default_folder() -> Path:
 
 
 def open_kb(folder: Path, world: Path | None, builtin: Path,
-            rules: Sequence[Path] = ()) -> KnowledgeBase:
+            rules: Sequence[Path] = (), substrate: Path | None = None) -> KnowledgeBase:
     """Open the KB in `folder`, creating it with `world` (or `builtin`) if it is new.
 
     A KB remembers its world and its `rules` folders (--rules): naming others for an
@@ -380,7 +406,8 @@ def open_kb(folder: Path, world: Path | None, builtin: Path,
         atomic.sweep(folder)
         if not os.path.lexists(folder / KNOWLEDGE):
             _refuse_lost_knowledge(folder)
-            return _create(folder, world, builtin, lock, _absolute(rules))
+            return _create(folder, world, builtin, lock, _absolute(rules),
+                           str(substrate.resolve()) if substrate is not None else None)
         kb = _read(folder, lock)
     except BaseException:
         os.close(lock)
@@ -398,6 +425,12 @@ def open_kb(folder: Path, world: Path | None, builtin: Path,
         raise KnowledgeBaseError(
             f"{folder} was started with {kept}; a KB keeps its rule folders, so use another "
             "--kb for these (or leave out --rules: the KB's own are used)")
+    if substrate is not None and str(substrate.resolve()) != kb.substrate:
+        kb.close()
+        kept = f"--substrate {kb.substrate}" if kb.substrate else "the household substrate"
+        raise KnowledgeBaseError(
+            f"{folder} was started with {kept}; a KB keeps its substrate, so use another "
+            "--kb for this one (or leave out --substrate: the KB's own is used)")
     return kb
 
 
@@ -416,7 +449,7 @@ def _refuse_lost_knowledge(folder: Path) -> None:
 
 
 def _create(folder: Path, world: Path | None, builtin: Path, lock: int,
-            rules: tuple[str, ...] = ()) -> KnowledgeBase:
+            rules: tuple[str, ...] = (), substrate: str | None = None) -> KnowledgeBase:
     source = world_path(world) if world is not None else builtin
     load_world(source)  # a bad world file is reported before anything is written
     try:
@@ -424,7 +457,7 @@ def _create(folder: Path, world: Path | None, builtin: Path, lock: int,
     except OSError as error:
         raise KnowledgeBaseError(f"{folder / WORLD}: cannot start the KB: {reason(error)}"
                                  ) from None
-    kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock, rules)
+    kb = KnowledgeBase(folder, str(source.resolve()), [], [], 1, lock, rules, substrate)
     kb.save()
     kb.append_event({"time": now(), "event": "create", "world": str(source)})
     return kb
@@ -444,7 +477,7 @@ def _read(folder: Path, lock: int) -> KnowledgeBase:
     # An id is never given twice, whatever next_id says.
     next_id = max([reader.next_id(), *(i + 1 for i in known)])
     kb = KnowledgeBase(folder, reader.origin(), entries, reader.changes(known), next_id, lock,
-                       reader.rules())
+                       reader.rules(), reader.substrate())
     reader.check_placements(entries, kb.base_world)
     return kb
 
@@ -479,6 +512,14 @@ class _Reader(Checker):
         return tuple(self.text(r, line, "a rule folder", example="/home/me/my_rules")
                      for r, line in self.items(value, self.document.line_of("rules"),
                                                "'rules'", example="[/home/me/my_rules]"))
+
+    def substrate(self) -> str | None:
+        """The --substrate folder the KB was started with (None when the key is absent)."""
+        value = self.document.get("substrate")
+        if value is None:
+            return None
+        return self.text(value, self.document.line_of("substrate"), "a substrate folder",
+                         example="/home/me/my_robot")
 
     def next_id(self) -> int:
         return self.integer(self.document.get("next_id"), self.document.line_of("next_id"),

@@ -25,6 +25,7 @@ from kejia.kb.world import WORLDS, World
 from kejia.planner.compose import compose
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import Limits
+from kejia.planner.substrate import Substrate, load_substrate
 from kejia.planner.worker import default_memory_limit, in_worker
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
@@ -42,6 +43,7 @@ MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
 ANSWER_WORDS = 6  # a text this short that is no sentence may answer a question back
 KNOWLEDGE_ONLY = ("teach takes knowledge: information, causal rules, norms (and \"Forget "
                   "that …\", \"Undo.\"); for questions and tasks use kejia ask")
+WORLDS_KEPT = 4  # worlds kept by the sentences in force (undo goes back to one)
 SAID_KEPT = 100  # turns kept for the input history of the next session
 T = TypeVar("T")
 
@@ -50,9 +52,11 @@ class Session:
     """A dialogue over one knowledge base."""
 
     def __init__(self, kb: KnowledgeBase, transformer: Transformer, max_steps: int = 30,
-                 time_limit: float = 10.0, memory_limit: int | None = None) -> None:
+                 time_limit: float = 10.0, memory_limit: int | None = None,
+                 substrate: Substrate | None = None) -> None:
         self.kb = kb
         self.transformer = transformer
+        self.substrate = substrate  # the KB's --substrate; None: the household one
         self.max_steps = max_steps
         self.time_limit = time_limit  # seconds from a turn to its answer
         self.memory_limit = memory_limit or default_memory_limit()  # MB of a request's worker
@@ -62,8 +66,13 @@ class Session:
         self._limits: Limits | None = None  # the running turn's, made when it arrived
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
         self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
+        self._composed: set[int] = set()  # entries whose rules were composed
         self._world: World | None = None  # the world now, until a change
+        self._worlds: dict[tuple[int, ...], World] = {}  # by the sentences in force
         self.hidden: int | None = None  # a sentence left out, to see what it changes
+        # the sets of sentences in force checked consistent in this process (by id): a
+        # change of one is checked by what it reaches (reach.py), not by grounding it all
+        self.verified: set[frozenset[int]] = set()
         self._knowledge_only = False
         self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
@@ -73,7 +82,10 @@ class Session:
         if self._knowledge is None:
             knowledge = [(e, self._read(e)) for e in self.kb.active]
             kb_taught.check_finite([(e, k.translation) for e, k in knowledge], self.kb)
-            compose([k.translation for _, k in knowledge])  # kept here, not in a worker
+            # composed here, not in a worker, so the cache outlives it (each one once)
+            compose([k.translation for e, k in knowledge if e.id not in self._composed],
+                    self.substrate)
+            self._composed |= {e.id for e, _ in knowledge}
             self._knowledge = knowledge
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
 
@@ -95,8 +107,29 @@ class Session:
         if self.hidden is not None:
             return snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
         if self._world is None:
-            self._world = snapshot.world_of(self.kb.base_world, [k for _, k in self.items()])
+            self._world = self._world_now()
         return self._world
+
+    def _world_now(self) -> World:
+        """The world of the sentences in force, from the last one made when they extend it.
+
+        Teaching appends sentences, so the world after it is the one before with their
+        moves (a few facts), not the world file with every move again; undo goes back to
+        a world kept from before.
+        """
+        items = self.items()
+        key = tuple(e.id for e, _ in items)
+        kept = self._worlds.get(key)
+        if kept is None:
+            start, world = 0, self.kb.base_world
+            for known, made in self._worlds.items():
+                if len(known) > start and key[:len(known)] == known:
+                    start, world = len(known), made
+            kept = snapshot.world_of(world, [k for _, k in items[start:]])
+            self._worlds[key] = kept
+            while len(self._worlds) > WORLDS_KEPT:
+                self._worlds.pop(next(iter(self._worlds)))
+        return kept
 
     def program(self) -> str:
         """The whole knowledge as one standalone ASP program (``kejia kb export``)."""
@@ -242,10 +275,11 @@ class Session:
 
         def answer() -> Reply:
             world = self.world()
-            atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question])
+            atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question],
+                                   self.substrate)
             found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
             described = candidates(self.transformer.rules, drs, world, list(drs.referents),
-                                   False)
+                                   False, self.substrate)
             said = answers.answer(drs, found, atoms, world, described)
             return Reply("answer", said.text, translations=[question], answers=said.things,
                          negative=not said.known)
@@ -280,7 +314,8 @@ class Session:
             world = snapshot.world_of(self.kb.base_world, items)
             return plan_request(self.transformer, world, task, answer=answer,
                                 max_steps=self.max_steps, time_limit=self.time_limit,
-                                knowledge=[k.translation for k in items], limits=limits)
+                                knowledge=[k.translation for k in items], limits=limits,
+                                substrate=self.substrate)
 
         return self.bounded(request, limits)
 
@@ -347,13 +382,21 @@ def world_argument(value: Path | None) -> Path | None:
 
 def open_session(folder: Path | None = None, world: Path | None = None,
                  rules: Sequence[Path] = (), max_steps: int = 30,
-                 time_limit: float = 10.0, memory_limit: int | None = None) -> Session:
-    """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new."""
-    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world(), rules)
+                 time_limit: float = 10.0, memory_limit: int | None = None,
+                 substrate: Path | None = None) -> Session:
+    """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new.
+
+    A KB keeps the rule folders and the substrate folder it was started with.
+    """
+    if substrate is not None:
+        load_substrate(substrate)  # a bad folder is reported before a KB keeps it
+    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world(), rules,
+                 substrate)
     try:
         # the KB's own rule folders (those it was started with), and the world's names
         rule_set = rules_for(load_rules([Path(r) for r in kb.rules]), kb.base_world)
-        return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit)
+        own = load_substrate(Path(kb.substrate)) if kb.substrate else None
+        return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit, own)
     except BaseException:
         kb.close()
         raise

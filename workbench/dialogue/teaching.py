@@ -10,6 +10,7 @@ red can is back on the sticking-out end, and may fall.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
@@ -17,7 +18,7 @@ from kejia.kb.store import Entry, Placement
 from kejia.kb.world import World
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.transform.engine import Translation
-from kejia.workbench.dialogue import explain, snapshot
+from kejia.workbench.dialogue import explain, reach, snapshot
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.dialogue_acts import same_sentence
 from kejia.workbench.dialogue.referents import candidates, claimed_places
@@ -53,6 +54,7 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
                               kb_taught.versions(item.translation), item.placements)
                for item in items]
     session.changed()
+    _verified(session)
     session.remember(LastTurn(TurnKind.LEARNED, "; ".join(f"[{e.id}] {e.text}"
                                                           for e in entries)))
     lines = [f"Learned [{e.id}] {e.text}"
@@ -76,16 +78,33 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
     changed. The worker names the
     conflicting sentences by position: what it sends back are copies.
     """
-    taught = [k for e, k in session.items() if e.id != rest]
+    kept = [(e, k) for e, k in session.items() if e.id != rest]
+    taught = [k for _, k in kept]
     now = session.world() if rest is None else None  # kept by the session between turns
+    ids = frozenset(e.id for e, _ in kept)
+    known = ids in session.verified
+    if now is not None:  # made here (no grounding), so they outlive the worker: the rules
+        reach.prepared([k.translation for k in taught], session.substrate)  # summed up,
+        now.asp()  # the world's text, which every referent query of the turn reads,
+        session.kb.constants()  # and the names taken, which new ones must not reuse
 
-    def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None]:
+    def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]:
+        _made_world.clear()
         made = new()
-        conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now)
+        # A KB known to be consistent needs only what the change reaches grounded; one not
+        # yet known (the first change in this process) is checked as it is, once.
+        base = known or (now is not None and snapshot.satisfiable(
+            now, [k.translation for k in taught], session.substrate))
+        after = _made_world.pop() if _made_world and made[0] else None
+        if base and now is not None and _still_consistent(session, now, taught, made[0],
+                                                          after):
+            return made, None, base
+        conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now,
+                                          session.substrate)
         if conflict is None:
-            return made, None
-        ids = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
-        return made, (ids, conflict.facts)
+            return made, None, base
+        places = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
+        return made, (places, conflict.facts), base
 
     done = session.bounded(work)
     if isinstance(done, NoPlanWithin):
@@ -93,10 +112,33 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
         reply.text = ("I could not check that against what I know: " + done.reason
                       + ". Nothing was changed.")
         return reply
-    made, found = done
+    made, found, base = done
+    if base:
+        session.verified.add(ids)
     if found is None:
         return made, None
     return made, snapshot.Contradiction([taught[i] for i in found[0]], found[1])
+
+
+def _verified(session: Conversation) -> None:
+    """Remember that the KB as it is now was checked consistent (the next check builds on it)."""
+    session.verified.add(frozenset(e.id for e in session.kb.active))
+
+
+def _still_consistent(session: Conversation, now: World, taught: list[snapshot.Knowledge],
+                      new: list[snapshot.Knowledge], after: World | None = None) -> bool:
+    """Whether the new sentences keep a KB known to be consistent so (False: not known).
+
+    Only what they reach is grounded (reach.py); when that analysis does not apply, False
+    sends the caller to the whole check.
+    """
+    try:
+        return reach.still_consistent(
+            lambda: after or snapshot.world_of(now, new), [k.translation for k in taught],
+            [k.translation for k in new],
+            reach.changed_signatures(p for k in new for p in k.placements), session.substrate)
+    except reach.Unknown:
+        return False
 
 
 def _matching(session: Conversation, text: str) -> Entry | None:
@@ -115,15 +157,21 @@ def _translate(session: Conversation, fresh: list[DRS]
         translation = kb_taught.fresh_constants(session.transformer.compile(drs), session.kb,
                                                 taken)
         taken |= _constants(translation)
-        placed = [Placement(t, *world.placement(t, p)) for t, word, p in
-                  claimed_places(session.transformer.rules, drs, world)
+        claimed = claimed_places(session.transformer.rules, drs, world)
+        placed = [Placement(t, *world.placement(t, p)) for t, word, p in claimed
                   if movable(world, t, word, p)]
-        placed += _introduced(session, drs, translation, world)
+        introduced = _introduced(session, drs, translation, world)
+        placed += introduced
         for placement in placed:
             world = placement.applied(world)
         items.append(snapshot.Knowledge(translation, tuple(placed)))
-        notes += _unmatched(session, drs, world)
+        if not _all_found(drs, len(claimed), bool(introduced)):
+            notes += _unmatched(session, drs, world)
+    _made_world[:] = [world]  # the world after them, for the check in this same worker
     return items, notes
+
+
+_made_world: list[World] = []  # the world `_translate` made last (never sent back)
 
 
 def _introduced(session: Conversation, drs: DRS, translation: Translation,
@@ -148,15 +196,18 @@ def _introduced(session: Conversation, drs: DRS, translation: Translation,
     if len(sorts) != 1 or len(claims) != 1:
         return []
     name, kinds = next(iter(sorts.items()))
-    place = candidates(session.transformer.rules, drs, world, [claims[0].args[1]], False)
-    spots = next(iter(place.values()), set())
+    place = candidates(session.transformer.rules, drs, world, [claims[0].args[1]], False,
+                       session.substrate)
+    spots: set[str] = next(iter(place.values()), set())
     if len(spots) != 1:
         return []
     spot = next(iter(spots))
-    made = world.with_object(name, tuple(kinds), spot)
-    if not movable(made, name, claims[0].word, spot):
+    # as the world would be with the new thing: only its kind matters here (a whole world
+    # with it is made once, from the placement, when the sentence is taught)
+    view = replace(world, things={**world.things, name: "object"})
+    if not movable(view, name, claims[0].word, spot):
         return []
-    return [Placement(name, *made.placement(name, spot), tuple(kinds))]
+    return [Placement(name, *view.placement(name, spot), tuple(kinds))]
 
 
 def _constants(translation: Translation) -> set[str]:
@@ -181,12 +232,30 @@ def movable(world: World, thing: str, word: str, place: str) -> bool:
     return False
 
 
+def _all_found(drs: DRS, claimed: int, introduced: bool) -> bool:
+    """Whether every definite description was found to be one thing already.
+
+    Each claim placed a thing (both its sides are one thing each), or the place a new
+    thing was put on was one: then no description fits nothing, and asking the world
+    again would only cost a solve.
+    """
+    claims = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "relation"
+              and c.claim and len(c.args) == 2]
+    if any(drs.referents[n].universal for c in claims for n in c.args):
+        return False
+    found = {n for c in claims for n in c.args} if claims and claimed == len(claims) else set()
+    if introduced and len(claims) == 1:
+        found.add(claims[0].args[1])
+    definite = {n for n, r in drs.referents.items() if r.definite}
+    return bool(definite) and definite <= found
+
+
 def _unmatched(session: Conversation, drs: DRS, world: World) -> list[str]:
     """"(there is no door here)": a definite description of information that fits nothing."""
     if drs.mood != "assertion":
         return []
     names = [n for n, r in drs.referents.items() if r.definite]
-    found = candidates(session.transformer.rules, drs, world, names, False)
+    found = candidates(session.transformer.rules, drs, world, names, False, session.substrate)
     return [f"  (note: nothing in this world is {drs.referents[n].phrase.lower()}, so this "
             "says nothing about it yet)" for n, things in found.items() if not things]
 
@@ -201,6 +270,7 @@ def forget(session: Conversation, ident: int) -> Reply:
     if refused is not None:
         return refused
     entry = session.kb.set_status(ident, "forgotten", "forget")
+    _verified(session)
     return _changed(session, Reply("forgotten", f"Forgot [{entry.id}] {entry.text}",
                                     entries=[entry]))
 
@@ -220,6 +290,7 @@ def switch(session: Conversation, ident: int, on: bool) -> Reply:
         if refused is not None:
             return refused
     entry = session.kb.set_status(ident, "active" if on else "off", "on" if on else "off")
+    _verified(session)
     return _changed(session, Reply("switched", f"[{entry.id}] {entry.text} is now "
                                     + ("in force." if on else "switched off."),
                                     entries=[entry]))
