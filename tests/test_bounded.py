@@ -14,6 +14,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -72,13 +73,21 @@ def test_the_time_limit_counts_from_the_request_reading_the_world_included(tmp_p
     assert took < 1 + 3  # before: 24 s here (86 s on the world)
 
 
-def test_a_small_request_pays_a_few_milliseconds_for_its_worker() -> None:
-    times = []
-    for _ in range(7):
-        start = time.perf_counter()
-        assert bounded(lambda: 6 * 7, Limits.within(5)) == 42
-        times.append(time.perf_counter() - start)
-    assert statistics.median(times) < 0.1  # about 8 ms on a quiet machine; a new process: 1 s
+def test_a_small_request_pays_a_fork_not_a_new_interpreter() -> None:
+    # The worker is forked from the loaded process (about 8 ms), not a fresh Python that
+    # imports the workbench again (about 1 s): compared in the same run, as machines differ.
+    def median_of(run: Callable[[], object], n: int) -> float:
+        times = []
+        for _ in range(n):
+            start = time.perf_counter()
+            run()
+            times.append(time.perf_counter() - start)
+        return statistics.median(times)
+
+    worker = median_of(lambda: bounded(lambda: 6 * 7, Limits.within(5)), 7)
+    fresh = median_of(lambda: subprocess.run([sys.executable, "-c", "import kejia.workbench.cli"],
+                                             check=True), 3)
+    assert worker < fresh / 3
 
 
 def test_a_request_over_its_memory_limit_says_so() -> None:
