@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import threading
 import time
+from collections import OrderedDict
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import cast
@@ -24,7 +25,8 @@ from kejia.grammar.errors import KejiaError
 from kejia.kb.world import World
 from kejia.planner.substrate import Substrate, default_substrate, guarded
 
-__all__ = ["Limits", "Message", "OutOfTime", "PlanningError", "Solver", "initial_model"]
+__all__ = ["Limits", "Message", "Now", "OutOfTime", "PlanningError", "Solver", "initial_model",
+           "now_of"]
 
 Part = tuple[str, Sequence[clingo.Symbol]]
 
@@ -251,3 +253,85 @@ def initial_model(world: World, base: Sequence[str], state: Sequence[str] = (),
         solver.add("base", [], "".join(f"#show {signature}." for signature in show))
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
     return solver.first_model(shown=bool(show))
+
+
+class Now:
+    """A world at time 0, grounded once, that answers many questions about now.
+
+    Reading the world and grounding the substrate's state at time 0 is most of the cost
+    of a question such as "which things are cans on the table" (referents.py), and a
+    session or a benchmark asks many of them of one world. Here the state at 0 is
+    grounded once with every pair of things together (no ``planning.``: what is where
+    now, for questions), so a question needs no offers (``paired``); each question is a
+    program part of its own, grounded on top, under a head of its own (an atom is
+    defined in one part only). Time 0 is deterministic, so grounding decides each
+    answer: `facts` says None when it did not, and the caller asks a Control of its own.
+    """
+
+    def __init__(self, world_asp: str, substrate: Substrate) -> None:
+        self.solver = Solver(Limits.none())
+        self.solver.add_substrate(substrate)
+        self.solver.add("base", [], world_asp)
+        self.solver.ground([("base", []), ("state", [clingo.Number(0)])])
+        # A world that breaks a constraint at time 0 has no answer set: nothing fits.
+        self.consistent = self.solver.first_model(shown=True) is not None
+        self.asked = 0
+        self.lock = threading.Lock()  # a Control serves one caller at a time
+
+    def head(self) -> str:
+        """A fresh predicate name for the next question's answers."""
+        self.asked += 1
+        return f"kejia_now_{self.asked}"
+
+    def facts(self, head: str, arity: int, rules: Sequence[str]
+              ) -> set[tuple[clingo.Symbol, ...]] | None:
+        """The arguments of each `head` atom the rules make true at time 0.
+
+        None when grounding did not decide every one of them (ask a Control of its own).
+        """
+        with self.lock:
+            part = f"{head}_part"
+            self.solver.add(part, [], "\n".join(rules))
+            self.solver.ground([(part, [])])
+            if not self.consistent:
+                return set()
+            found: set[tuple[clingo.Symbol, ...]] = set()
+            for atom in self.solver.control.symbolic_atoms.by_signature(head, arity):
+                if not atom.is_fact:
+                    return None
+                found.add(tuple(atom.symbol.arguments))
+            return found
+
+
+# The worlds whose time 0 is kept grounded (a session's, a benchmark's layouts), and how
+# many questions one Control takes before it is made afresh: each adds a program part.
+_NOW_KEPT = 4
+_NOW_QUESTIONS = 1000
+_now: OrderedDict[tuple[Substrate, str], Now] = OrderedDict()
+# Worlds asked about once: a world a command changed (a thing where the command says it
+# is) is mostly asked about once, and grounding every pair costs more than one question.
+_asked_once: OrderedDict[tuple[Substrate, str], None] = OrderedDict()
+_now_lock = threading.Lock()
+
+
+def now_of(world: World, substrate: Substrate | None = None) -> Now | None:
+    """The kept `Now` of this world's facts, from the second question of it on.
+
+    None at the first: ask a Control of its own.
+    """
+    key = (substrate or default_substrate(), world.asp())
+    with _now_lock:
+        found = _now.get(key)
+        if found is not None and found.asked < _NOW_QUESTIONS:
+            _now.move_to_end(key)
+            return found
+        if found is None and key not in _asked_once:
+            _asked_once[key] = None
+            if len(_asked_once) > 16 * _NOW_KEPT:
+                _asked_once.popitem(last=False)
+            return None
+        made = _now[key] = Now(key[1], key[0])
+        _now.move_to_end(key)
+        if len(_now) > _NOW_KEPT:
+            _now.popitem(last=False)
+        return made

@@ -15,8 +15,8 @@ from kejia.grammar.drs import DRS, Atom, Referent, Task
 from kejia.grammar.lexicon import Lexicon
 from kejia.kb.predicates import Candidate, Portable, instances
 from kejia.kb.world import World
-from kejia.planner.compose import only_needed
-from kejia.planner.solving import initial_model
+from kejia.planner.compose import goal_topics, only_needed
+from kejia.planner.solving import initial_model, now_of
 from kejia.planner.substrate import Substrate
 from kejia.transform.interpret import Interpretation, Unit
 from kejia.transform.ruleset import RuleSet
@@ -142,11 +142,44 @@ def _candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
                 queries[mode, name] = query
     if not queries:
         return {mode: {} for mode in modes}
-    # with the superlatives' ranks (auxiliary rules), and only the pairs they name
-    found = _solve(world, only_needed([*queries.values(), *interpretation.aux_rules],
-                                      substrate), substrate)
+    found = _asked_of_now(world, list(queries.values()), interpretation.aux_rules, substrate)
+    if found is None:
+        # with the superlatives' ranks (auxiliary rules), and only the pairs they name
+        found = _solve(world, only_needed([*queries.values(), *interpretation.aux_rules],
+                                          substrate), substrate)
     return {mode: {name: found.get(name if mode == modes[0] else f"{_OTHER}{name}", set())
                    for m, name in queries if m == mode} for mode in modes}
+
+
+# What a description of now may need offered, all of which the world's kept time 0 has
+# (every pair of things together; which things a plan may act on changes nothing at 0).
+_OFFERS_OF_NOW = ("paired", "relevant", "together", "everything")
+
+
+def _asked_of_now(world: World, queries: list[Rule], aux: list[Rule],
+                  substrate: Substrate | None) -> dict[str, set[str]] | None:
+    """The candidates from the world's kept time 0 (solving.Now); None when it cannot say.
+
+    Auxiliary rules (a superlative's ranks) name predicates of their own, which a kept
+    program would see defined twice: those ask a Control of their own, as does a query
+    that needs anything offered but the pairs it names.
+    """
+    offers = [o for q in queries for o in goal_topics(q, substrate)]
+    if aux or any(o.split("(")[0].rstrip(".") not in _OFFERS_OF_NOW for o in offers):
+        return None
+    now = now_of(world, substrate)
+    if now is None:
+        return None
+    head = now.head()
+    asked = [str(Rule(Lit(Fn(head, q.head.atom.args)), q.body)) for q in queries
+             if q.head is not None]
+    facts = now.facts(head, 2, asked)
+    if facts is None:
+        return None
+    found: dict[str, set[str]] = {}
+    for key, thing in facts:
+        found.setdefault(str(key), set()).add(str(thing))
+    return found
 
 
 _OTHER = "kejia_other_"  # the key prefix of a second mode's referents
