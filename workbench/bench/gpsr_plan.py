@@ -32,7 +32,9 @@ TIME_LIMIT = {"category1": 5.0, "category2": 3.0, "category3": 3.0}
 MAX_STEPS = 12
 # (understood, right) shares the issue asks for; Category I decides the exit code.
 TARGETS = {"category1": (0.99, 0.99), "category2": (0.95, 0.90), "category3": (0.85, 0.75)}
-TIME_TARGETS = {"median_s": 0.1, "worst_s": 1.0}  # planning a Category I command, in process
+# Planning a Category I command, in process, in CPU time (the process's, clingo's solving
+# thread included): the machine may be shared, and waiting for a core is not planning.
+TIME_TARGETS = {"median_s": 0.1, "worst_s": 1.0}
 
 
 def generated(folder: Path, seeds: tuple[int, ...], n: int, grammar: str = "category1"
@@ -74,17 +76,17 @@ def _not_planned(wanted: str, status: str, said: str) -> str:
 
 def evaluate(item: dict[str, Any], transformer: Transformer, world: World,
              layout: judging.Layout) -> dict[str, Any]:
-    """One command planned and judged: its parts, each right or why not, and the time."""
+    """One command planned and judged: its parts, each right or why not, and its CPU time."""
     tasks = judging.tasks(item, layout)
     wanted = judging.wanted_outcome(item)
-    started = time.perf_counter()
+    started, cpu = time.perf_counter(), time.process_time()
     try:
         outcome: Any = plan_request(transformer, world, item["command"], max_steps=MAX_STEPS,
                                     time_limit=TIME_LIMIT.get(item["grammar"], 3.0))
         status, said = outcome.status.value, _said(outcome)
     except KejiaError as error:
         outcome, status, said = None, "rejected", str(error).splitlines()[0]
-    elapsed = time.perf_counter() - started
+    elapsed, wall = time.process_time() - cpu, time.perf_counter() - started
     steps: list[str] = []
     if wanted == "plan" and isinstance(outcome, Plan):
         steps = [s.action for s in outcome.steps]
@@ -103,7 +105,8 @@ def evaluate(item: dict[str, Any], transformer: Transformer, world: World,
     return {"command": item["command"], "grammar": item["grammar"], "seed": item["seed"],
             "index": item["index"], "outcome": status, "said": said, "steps": steps,
             "understood": understood, "judged": all(p["judged"] for p in parts),
-            "right": right, "parts": parts, "time_s": round(elapsed, 4)}
+            "right": right, "parts": parts, "time_s": round(elapsed, 4),
+            "wall_s": round(wall, 4)}
 
 
 def summary(results: list[dict[str, Any]]) -> dict[str, Any]:
@@ -118,10 +121,12 @@ def summary(results: list[dict[str, Any]]) -> dict[str, Any]:
             row["right"] += int(result["understood"] and part["judged"] and part["why"] is None)
     judged = [r for r in results if r["judged"]]
     times = sorted(r["time_s"] for r in results) or [0.0]
+    walls = sorted(r.get("wall_s", 0.0) for r in results) or [0.0]
     return {"commands": len(results), "understood": sum(r["understood"] for r in results),
             "judged": len(judged), "right": sum(r["right"] for r in judged),
             "intents": intents,
-            "time": {"median_s": statistics.median(times), "worst_s": times[-1]},
+            "time": {"median_s": statistics.median(times), "worst_s": times[-1],
+                     "wall_median_s": statistics.median(walls), "wall_worst_s": walls[-1]},
             "failures": [r for r in results if not r["right"] and r["judged"]],
             "not_judged": [r["command"] for r in results if not r["judged"]]}
 
@@ -184,9 +189,11 @@ def _table(name: str, grammar: str, figures: dict[str, Any],
             f"({share(figures['right'], figures['judged']):.1%})")
     if targets:
         head += f"; targets {targets['understood']:.0%} / {targets['right']:.0%}"
-    lines = [head, f"  planning time per command: median {time_s['median_s'] * 1000:.0f} ms, "
+    lines = [head, f"  planning time per command (CPU): median {time_s['median_s'] * 1000:.0f} ms, "
                    f"worst {time_s['worst_s'] * 1000:.0f} ms"
-                   + ("  (targets < 100 ms, < 1 s)" if grammar == "category1" else "")]
+                   + ("  (targets < 100 ms, < 1 s)" if grammar == "category1" else "")
+                   + f"; wall time: median {time_s.get('wall_median_s', 0) * 1000:.0f} ms, "
+                     f"worst {time_s.get('wall_worst_s', 0) * 1000:.0f} ms"]
     lines.append(f"  {'intent':44} {'understood':>12} {'right':>16}")
     for intent, row in sorted(figures["intents"].items(), key=lambda kv: -kv[1]["total"]):
         right = (f"{row['right']}/{row['total']} ({share(row['right'], row['total']):.0%})"
