@@ -29,6 +29,8 @@ __all__ = ["IncrementalPlanner", "PlanningError"]
 # Steps grounded per call: a call costs about as much as three steps, and most plans of
 # a task are a few steps long.
 STEPS_PER_GROUND = 4
+# The goal's check (planner/compose.py): a horizon without a ground goal(t) has no plan.
+_NEEDS_GOAL = ":- query(t), not goal(t)."
 
 class IncrementalPlanner:
     """Plans for one world and one composed program, one horizon at a time.
@@ -46,6 +48,7 @@ class IncrementalPlanner:
         self.substrate = substrate or default_substrate()
         self.solver = Solver(limits or Limits.within(time_limit))
         self._grounded = -1  # the last step grounded (-1: nothing yet)
+        self._goal_needed = _NEEDS_GOAL in parts.check
         self._add(world, parts)
         if relaxed and self.substrate.relaxed is not None:
             # The feasibility check's relaxed model, in the same program: it reads the same
@@ -94,6 +97,8 @@ class IncrementalPlanner:
             if t > 0:  # horizon t: the steps up to t are on, the later ones (grounded) off
                 self.solver.control.assign_external(
                     clingo.Function(ACTIVE, [clingo.Number(t)]), True)
+            if self._goal_needed and self._absent(clingo.Function("goal", [clingo.Number(t)])):
+                continue  # no goal(t) in the program: `:- query(t), not goal(t).` fails
             query = clingo.Function("query", [clingo.Number(t)])
             self.solver.control.assign_external(query, True)
             symbols = self._solve()
@@ -115,6 +120,10 @@ class IncrementalPlanner:
         if self._grounded < 0:
             self._grounded = self._ground_steps(0, [("base", []), ("state", [clingo.Number(0)]),
                                                     ("check", [clingo.Number(0)])])
+
+    def _absent(self, atom: clingo.Symbol) -> bool:
+        """Whether grounding left `atom` out: it is false in every answer set."""
+        return self.solver.control.symbolic_atoms[atom] is None
 
     def fact(self, atom: clingo.Symbol) -> bool | None:
         """Whether `atom` is a fact after grounding time 0: None when only a solve can tell."""

@@ -13,8 +13,10 @@ from pathlib import Path
 import pytest
 
 from kejia.kb.world import load_world
-from kejia.planner import feasibility, incremental
+from kejia.planner import feasibility, incremental, solving
+from kejia.planner.compose import only_needed
 from kejia.planner.outcomes import Infeasible, Plan
+from kejia.workbench.dialogue import referents
 from kejia.workbench.dialogue.request import plan_request
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
@@ -66,3 +68,36 @@ def test_an_impossible_task_is_explained_as_the_check_on_its_own_does(transforme
     assert "the fridge is large" in outcome.reason
     alone = feasibility.check(world, [], transformer.translate(task))
     assert alone is not None and outcome.reason == alone.reason
+
+
+# Descriptions of now in the arena: a thing where it is, a category in a room, things on
+# furniture counted, a thing the bed does not hold (none fits).
+DESCRIBED = ["Bring me the coke from the counter.", "Find the food in the kitchen.",
+             "Bring me the crackers from the bookcase.",
+             "Tell me how many snacks there are on the cupboard.",
+             "Bring me the coke from the bed."]
+
+
+@pytest.mark.parametrize("command", DESCRIBED)
+def test_a_world_asked_again_answers_from_its_kept_time_0_as_a_control_of_its_own(
+        transformer, command):
+    # The second question of a world is answered by its kept grounding (solving.Now),
+    # which must find what a Control of its own finds (only the pairs the query names).
+    world = load_world(EXAMPLES / "gpsr_arena")
+    drs = next(d for d in transformer.drs(command) if d.mood == "command")
+    rules, names = transformer.rules, list(drs.referents)
+    for places_too in (True, False):
+        alone = referents.candidates(rules, drs, world, names, places_too)  # maybe the first
+        kept = referents.candidates(rules, drs, world, names, places_too)
+        assert solving.now_of(world) is not None  # asked before: kept
+        assert {k: v for k, v in kept.items() if v} == {k: v for k, v in alone.items() if v}
+        interpretation = referents.Interpretation(drs, referents.Unit(drs.shape, "positive"),
+                                                  rules.lexicon, rules.compiled)
+        own = {}
+        for name in names:
+            query = referents._query(rules, drs, interpretation, name, name, places_too)
+            if query is not None:
+                own.update(referents._solve(world, only_needed([query])))
+        assert {k: v for k, v in kept.items() if v} == {k: v for k, v in own.items() if v}
+    assert command.endswith("from the bed.") or any(
+        len(v) for v in referents.candidates(rules, drs, world, names, True).values())
