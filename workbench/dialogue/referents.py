@@ -17,7 +17,7 @@ from kejia.kb.predicates import Candidate, Portable, instances
 from kejia.kb.world import World
 from kejia.planner.compose import goal_topics, only_needed
 from kejia.planner.solving import initial_model, now_of
-from kejia.planner.substrate import Substrate
+from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.interpret import Interpretation, Unit
 from kejia.transform.ruleset import RuleSet
 from kejia.transform.terms import Fn, Lit, Num, Rule, Var
@@ -151,9 +151,15 @@ def _candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
                    for m, name in queries if m == mode} for mode in modes}
 
 
-# What a description of now may need offered, all of which the world's kept time 0 has
-# (every pair of things together; which things a plan may act on changes nothing at 0).
-_OFFERS_OF_NOW = ("paired", "relevant", "together", "everything")
+# The fluent a description of now reads of two things; the world's kept time 0 has it for
+# every pair, so what its goal declarations offer (the pairs, the things a plan may act
+# on, which change nothing at time 0) is no condition there.
+_TOGETHER = "samelocation"
+
+
+def _offers_of_now(substrate: Substrate | None) -> set[str]:
+    return {name for need in (substrate or default_substrate()).goals
+            if need.fluent == _TOGETHER for name in (need.needs, need.otherwise) if name}
 
 
 def _asked_of_now(world: World, queries: list[Rule], aux: list[Rule],
@@ -165,7 +171,8 @@ def _asked_of_now(world: World, queries: list[Rule], aux: list[Rule],
     that needs anything offered but the pairs it names.
     """
     offers = [o for q in queries for o in goal_topics(q, substrate)]
-    if aux or any(o.split("(")[0].rstrip(".") not in _OFFERS_OF_NOW for o in offers):
+    if aux or any(o.split("(")[0].rstrip(".") not in _offers_of_now(substrate)
+                  for o in offers):
         return None
     now = now_of(world, substrate)
     if now is None:
