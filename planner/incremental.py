@@ -39,6 +39,10 @@ class IncrementalPlanner:
     the planner has `time_limit` seconds from the start of `plan`.
     """
 
+    # Whether a horizon needs goal(t) (the check of a composed task; a subclass with a
+    # program of its own, pddl_import's, keeps solving every horizon)
+    _goal_needed = False
+
     def __init__(self, world: World, parts: Parts, max_steps: int = 30,
                  time_limit: float = 10.0, substrate: Substrate | None = None,
                  limits: Limits | None = None, relaxed: Sequence[str] = ()) -> None:
