@@ -102,7 +102,10 @@ class IncrementalPlanner:
                 self.solver.control.assign_external(
                     clingo.Function(ACTIVE, [clingo.Number(t)]), True)
             if self._goal_needed and self._absent(clingo.Function("goal", [clingo.Number(t)])):
-                continue  # no goal(t) in the program: `:- query(t), not goal(t).` fails
+                # no goal(t) in the program: `:- query(t), not goal(t).` fails, unsolved
+                if self.solver.cancelled or limits.expired():
+                    break
+                continue
             query = clingo.Function("query", [clingo.Number(t)])
             self.solver.control.assign_external(query, True)
             symbols = self._solve()
