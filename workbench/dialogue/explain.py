@@ -1,10 +1,11 @@
 """Saying what happened and why: plans, refusals, questions back, impossible tasks.
 
-"Why?" re-derives the last result, then leaves out one taught sentence at a time: the
+"Why?" re-derives the last result, then finds the taught sentences it depends on: the
 sentences without which the result would change are the reasons, and the result
-without each of them is shown beside it (deletion, as for the other minimal cores).
-All of it runs in one worker within the turn's time limit; at the deadline the answer
-says how many sentences it could check.
+without each of them is shown beside it. For a plan, one program with every sentence
+under a guard decides most of them (why_task.py); a question is asked again without
+each sentence. All of it runs in one worker within the turn's time limit; at the
+deadline the answer says how many sentences it could check.
 """
 
 from __future__ import annotations
@@ -14,11 +15,13 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, assert_never
 
+from kejia.grammar.errors import KejiaError
 from kejia.kb.store import Entry
 from kejia.kb.world import World
 from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
 from kejia.planner.solving import Limits
 from kejia.transform.engine import Translation
+from kejia.workbench.dialogue import why_task
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
@@ -27,6 +30,7 @@ from kejia.workbench.dialogue.outcomes import (
     UnknownReferent,
 )
 from kejia.workbench.dialogue.reply import Reply
+from kejia.workbench.dialogue.request import Understood, understand
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
 
@@ -167,7 +171,6 @@ def _checked(session: Conversation, done: int, total: int) -> str:
 
 
 def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
-    limits = session.limits
     outcome = session.plan(task, answer)
     if not isinstance(outcome, Plan):
         reply = outcome_reply(session, outcome)
@@ -177,18 +180,7 @@ def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
         reply.kind = "explanation"
         return reply
     actions = [s.action for s in outcome.steps]
-    reasons = []
-    taught = session.knowledge()
-    done = 0
-    for entry in _until_deadline(limits, taught):
-        other = session.plan(task, answer, without=entry.id)
-        if isinstance(other, NoPlanWithin) and limits.expired():
-            break  # stopped by the deadline: not a changed result
-        done += 1
-        others = [s.action for s in other.steps] if isinstance(other, Plan) else []
-        if not isinstance(other, Plan) or others != actions:
-            instead = ", ".join(others) if isinstance(other, Plan) else _said(other)
-            reasons.append(f"  [{entry.id}] {entry.text}\n      without it: {instead or 'nothing'}")
+    reasons, done, total = _task_reasons(session, task, answer, outcome)
     world = session.world()
     mentioned = sorted({t for a in actions for t in _arguments(a) if t in world.things})
     moved = {p.thing: e for e in session.kb.active for p in e.placements}
@@ -200,7 +192,42 @@ def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
         text += " needs none of the sentences you taught me."
     if facts:
         text += "\nand from the world:\n" + "\n".join(facts)
-    return Reply("explanation", text + _checked(session, done, len(taught)), outcome=outcome)
+    return Reply("explanation", text + _checked(session, done, total), outcome=outcome)
+
+
+def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Plan
+                  ) -> tuple[list[str], int, int]:
+    """The taught sentences the plan depends on, in words; how many were checked, of how many.
+
+    One guarded program decides most of them (why_task.py); the few it cannot (a sentence
+    that moved a thing, or made one the task names, or one the plan relied on) are
+    planned again without the sentence, within the turn's deadline.
+    """
+    limits = session.limits
+    items = session.items()
+    understood = understand(session.transformer, session.world(), task, answer=answer,
+                            knowledge=[k.translation for _, k in items],
+                            substrate=session.substrate)
+    if not isinstance(understood, Understood):  # the task was planned: it is understood
+        raise KejiaError(f"{task!r} was planned, but not understood again")
+    found = why_task.dependence(items, session.kb.base_world, session.world(), understood,
+                                session.transformer.drs(task), plan, session.transformer.rules,
+                                session.substrate, session.max_steps, limits)
+    actions = [s.action for s in plan.steps]
+    instead: dict[int, str] = {i: ", ".join(a) for i, a in found.shorter.items()}
+    done = len(items) - len(found.again) if found.complete else 0
+    for entry in _until_deadline(limits, [(e, k.translation) for e, k in items
+                                          if e.id in found.again]):
+        other = session.plan(task, answer, without=entry.id)
+        if isinstance(other, NoPlanWithin) and limits.expired():
+            break  # stopped by the deadline: not a changed result
+        done += 1
+        others = [s.action for s in other.steps] if isinstance(other, Plan) else []
+        if not isinstance(other, Plan) or others != actions:
+            instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else _said(other)
+    reasons = [f"  [{e.id}] {e.text}\n      without it: {instead[e.id] or 'nothing'}"
+               for e, _ in items if e.id in instead]
+    return reasons, done, len(items)
 
 
 def _why_question(session: Conversation, question: str) -> Reply:

@@ -1,0 +1,266 @@
+"""Which taught sentences a plan depends on, from one program instead of one plan each.
+
+Every taught sentence's rules (and the facts of the things it introduced) are guarded by
+``kejia_on(i)``; ``kejia_on(i)`` holds unless ``kejia_off(i)`` is chosen, and at most one
+sentence may be off, only while the external ``kejia_explore`` is on. The horizons are
+tried in order as the planner does, and at each horizon shorter than the plan the
+solver is asked for a plan with one sentence off: each answer names a sentence whose
+absence gives a shorter plan (and that plan), which is then excluded and the solver
+asked again. At the plan's own length, the plan is pinned and each sentence whose rules
+concluded something in it is turned off in turn: if the plan then fails, the plan took
+its steps because of it.
+
+A sentence *matters* to the user when without it
+
+- a shorter plan exists (a norm or a causal rule that made the robot take more steps),
+- the plan found is no plan any more (a causal rule or a fact it relied on), or
+- the task is understood differently (it introduced or moved a thing the task names).
+
+A sentence whose absence only lets the solver pick another plan of the same length
+does not matter: which of two equally short plans is found is the solver's choice, not
+a reason. The last two cases (few sentences) are planned again without the sentence,
+as before, so their "without it" is the whole outcome.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import clingo
+
+from kejia.grammar.drs import DRS
+from kejia.kb.store import Entry
+from kejia.kb.world import World
+from kejia.planner.compose import Parts, compose, goal_topics
+from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.outcomes import Plan
+from kejia.planner.solving import Limits
+from kejia.planner.substrate import ACTIVE, Substrate
+from kejia.transform.engine import Translation
+from kejia.transform.ruleset import RuleSet
+from kejia.transform.terms import variables
+from kejia.workbench.dialogue.referents import find_references_by_mode
+from kejia.workbench.dialogue.request import Understood
+from kejia.workbench.dialogue.snapshot import Knowledge
+
+ON, OFF, USED = "kejia_on", "kejia_off", "kejia_used"
+_CHOICE = f"""
+#external kejia_explore.
+#external kejia_pin.
+{{ {OFF}(I) : kejia_taught(I) }} 1 :- kejia_explore.
+{ON}(I) :- kejia_taught(I), not {OFF}(I).
+#external kejia_excluded(I) : kejia_taught(I).
+:- {OFF}(I), kejia_excluded(I).
+#external kejia_forced(I) : kejia_taught(I).
+:- kejia_forced(I), not {OFF}(I).
+#show {OFF}/1.
+#show {USED}/2.
+"""
+# A head that is one atom (its variables bound by itself): ``holds(falling(X),t)``.
+_ATOM = re.compile(r"^-?[a-z_][A-Za-z0-9_]*(\(.*\))?$")
+
+
+@dataclass
+class Dependence:
+    """What "Why?" found of each taught sentence (by KB id)."""
+
+    shorter: dict[int, list[str]] = field(default_factory=dict)  # id → the shorter plan
+    again: list[int] = field(default_factory=list)  # to plan again without it
+    complete: bool = True  # False: stopped at the deadline before every sentence was checked
+
+
+def dependence(items: Sequence[tuple[Entry, Knowledge]], base: World, world: World,
+               understood: Understood, structures: Sequence[DRS], plan: Plan,
+               rules: RuleSet, substrate: Substrate | None, max_steps: int,
+               limits: Limits) -> Dependence:
+    """The sentences `plan` depends on, in one guarded program (see the module).
+
+    `base` is the world file's world, `world` the world now (with every sentence).
+    """
+    named = _named_things(rules, structures, world, substrate)
+    found = Dependence()
+    guarded: list[tuple[int, Translation, set[str]]] = []
+    placed_by: dict[str, int] = {}
+    for _, knowledge in items:
+        for p in knowledge.placements:
+            placed_by[p.thing] = placed_by.get(p.thing, 0) + 1
+    for entry, knowledge in items:
+        fresh = {p.thing for p in knowledge.placements
+                 if p.sorts and p.thing not in base.things and placed_by[p.thing] == 1}
+        if len(fresh) < len(knowledge.placements) or fresh & named:
+            found.again.append(entry.id)  # it moved a thing, or made one the task names
+        else:
+            guarded.append((entry.id, knowledge.translation, fresh))
+    if not guarded:
+        return found
+    program_world, parts = _program(understood, guarded, plan, substrate)
+    planner = _Explorer(program_world, parts, max_steps, substrate, limits)
+    complete = planner.explore(len(plan.steps), found.shorter, found.again)
+    found.complete = complete
+    return found
+
+
+def _named_things(rules: RuleSet, structures: Sequence[DRS], world: World,
+                  substrate: Substrate | None) -> set[str]:
+    """The world things the task's noun phrases may mean, where their count is at stake.
+
+    Every candidate of a definite ("the green can"), and those of an indefinite that has
+    no more than it needs ("a red cup" when there is one): without one of them the task
+    is understood differently.
+    """
+    things: set[str] = set()
+    for drs in structures:
+        if drs.mood != "command":
+            continue
+        modes = find_references_by_mode(rules, drs, world, (True, False), substrate)
+        for references in modes.values():
+            for reference in references:
+                if reference.referent.definite or len(reference.candidates) <= reference.needed:
+                    things |= set(reference.candidates)
+    return things
+
+
+def _program(understood: Understood, guarded: list[tuple[int, Translation, set[str]]],
+             plan: Plan, substrate: Substrate | None) -> tuple[World, Parts]:
+    """The task's program with each guarded sentence's rules and things under its guard."""
+    parts = compose(understood.translations, substrate)
+    parts = Parts(list(parts.base), list(parts.state), list(parts.step), list(parts.check),
+                  dict(parts.fluents))
+    parts.base.append(_CHOICE)
+    owner: dict[str, int] = {}
+    for ident, translation, fresh in guarded:
+        parts.base.append(f"kejia_taught({ident}).")
+        owner.update({thing: ident for thing in fresh})
+        mine = compose([translation], substrate)
+        # what a rule offers the planner to act on (relevant/1, everything) is no
+        # knowledge: left on, a superset of what is relevant never changes which plans hold
+        offers = {o for r in translation.rules if "T" in variables(r.rule)
+                  for o in goal_topics(r.rule, substrate, goal=False)}
+        parts.base += [line if line in offers else _guarded(line, ident) for line in mine.base]
+        parts.base += [u for line in mine.base if line not in offers
+                       for u in _used(line, ident, "base")]
+        parts.state += [_guarded(line, ident) for line in mine.state]
+        parts.state += [u for line in mine.state for u in _used(line, ident, "t")]
+        parts.step += [_guarded(line, ident) for line in mine.step]
+        parts.check += [_guarded(line, ident) for line in mine.check]
+        parts.fluents.update(mine.fluents)
+    # the plan found, pinned while kejia_pin is on
+    parts.base += [f"kejia_pinned({s.action},{s.t})." for s in plan.steps]
+    parts.step.append(":- kejia_pin, kejia_pinned(A,t), not occurs(A,t).")
+    text = understood.world.asp()
+    kept, moved = [], []
+    pattern = re.compile(r"\b(" + "|".join(map(re.escape, owner)) + r")\b") if owner else None
+    for line in text.splitlines():
+        match = pattern.search(line) if pattern is not None else None
+        if match is None:
+            kept.append(line)
+        else:
+            moved.append(_guarded(line, owner[match.group(1)]))
+    parts.base += moved
+    # the world without the guarded things' facts (they are in `parts`, under their guard)
+    return replace(understood.world, _asp="\n".join(kept) + "\n"), parts
+
+
+def _guarded(rule: str, ident: int) -> str:
+    """The rule with ``kejia_on(ident)`` first in its body (a fact gets that body)."""
+    text = rule.strip()
+    head, arrow, body = text.partition(":-")
+    if arrow:
+        return f"{head}:- {ON}({ident}), {body.lstrip()}"
+    return f"{text.removesuffix('.')} :- {ON}({ident})."
+
+
+def _used(rule: str, ident: int, when: str) -> list[str]:
+    """``kejia_used(ident,when)`` when the rule's head holds (its body may have fired).
+
+    A constraint concludes nothing (leaving it out never breaks a plan); a head that is
+    not one atom is taken as used.
+    """
+    head = rule.strip().partition(":-")[0].strip().removesuffix(".").strip()
+    if not head:
+        return []
+    used = f"{USED}({ident},{when})"
+    if _ATOM.match(head) and not any(c in head for c in "{;:|#"):
+        return [f"{used} :- {ON}({ident}), {head}."]
+    return [f"{used} :- {ON}({ident})."]
+
+
+class _Explorer(IncrementalPlanner):
+    """The planner's program and horizons, solved with one taught sentence off at a time."""
+
+    def __init__(self, world: World, parts: Parts, max_steps: int,
+                 substrate: Substrate | None, limits: Limits) -> None:
+        super().__init__(world, parts, max_steps, limits.seconds, substrate, limits)
+
+    def _external(self, name: str, value: bool, *arguments: int) -> None:
+        symbol = clingo.Function(name, [clingo.Number(a) for a in arguments])
+        self.solver.control.assign_external(symbol, value)
+
+    def _horizon(self, t: int, grounded: int) -> None:
+        """Steps 1..t on and the later ones off; only query(t) asked."""
+        for step in range(1, grounded + 1):
+            self._external(ACTIVE, step <= t, step)
+        for step in range(grounded + 1):
+            self._external("query", step == t, step)
+
+    def _models(self) -> list[clingo.Symbol] | None:
+        """The shown atoms of a model at the current settings, or None (none, or stopped)."""
+        best: list[list[clingo.Symbol]] = []
+
+        def keep(model: clingo.Model) -> bool:
+            best.append(list(model.symbols(shown=True)))
+            return False
+
+        self.solver.solve(keep)
+        return best[0] if best else None
+
+    def _stopped(self) -> bool:
+        return self.solver.cancelled or self.solver.limits.expired()
+
+    def explore(self, length: int, shorter: dict[int, list[str]], again: list[int]) -> bool:
+        """Fill `shorter` and `again` (see the module); False when stopped at the deadline."""
+        self._ground_start()
+        grounded = self._grounded
+        self._external("kejia_explore", True)
+        for t in range(length):
+            if t > grounded:
+                grounded = self._ground_steps(grounded)
+            self._horizon(t, grounded)
+            if self._goal_needed and self._absent(clingo.Function("goal", [clingo.Number(t)])):
+                continue
+            while (symbols := self._models()) is not None:
+                off = [s.arguments[0].number for s in symbols if s.name == OFF]
+                if not off:  # a shorter plan with every sentence: not the planner's program
+                    return False
+                shorter[off[0]] = _actions(symbols)
+                self._external("kejia_excluded", True, off[0])
+            if self._stopped():
+                return False
+        if length > grounded:
+            grounded = self._ground_steps(grounded)
+        self._horizon(length, grounded)
+        # the plan itself, every sentence on: which sentences' rules concluded something
+        self._external("kejia_explore", False)
+        self._external("kejia_pin", True)
+        symbols = self._models()
+        if symbols is None:
+            return False  # stopped, or the program is not the planner's: not decided
+        used = sorted({s.arguments[0].number for s in symbols if s.name == USED} - set(shorter))
+        self._external("kejia_explore", True)
+        for ident in used:
+            self._external("kejia_forced", True, ident)
+            if self._models() is None:
+                if self._stopped():
+                    return False
+                again.append(ident)  # the plan fails without it: plan again to say how
+            self._external("kejia_forced", False, ident)
+        return True
+
+
+def _actions(symbols: list[clingo.Symbol]) -> list[str]:
+    """The actions of a model in their order."""
+    steps = sorted((s.arguments[1].number, str(s.arguments[0])) for s in symbols
+                   if s.name == "occurs" and len(s.arguments) == 2)
+    return [action for _, action in steps]
