@@ -10,8 +10,9 @@ shared and slow:
 - ``teach``: a sentence taught (``Session.say``, checked and saved, then undone) into
   the empty KB (the baseline) and into KBs of 10, 100 and 1,000 sentences, in CPU time
   of the process and its workers; target 30 ms at 1,000;
-- ``why``: "Why?" after a plan in a KB of 600 sentences, against one plan of the same
-  task; target within 5 plans.
+- ``why``: "Why?" after a plan in KBs of 10, 100 and 611 sentences, against one plan of
+  the same task, in CPU time of the process and its workers; target within 5 plans at
+  611.
 """
 
 from __future__ import annotations
@@ -38,7 +39,8 @@ BATCHES = (200, 2_000, 20_000)
 TARGETS = {"batch": 0.7, "teach": 0.03, "why": 5.0}
 LARGE = 1_000  # sentences in the KB a sentence is taught into
 SIZES = (10, 100, LARGE)  # the KB grows through these, so the growth is visible
-WHY_KB = 600  # sentences in the KB "Why?" explains from
+WHY_KB = 611  # sentences in the largest KB "Why?" explains from (issue 14's)
+WHY_SIZES = (10, 100, WHY_KB)
 PROBES = ("A heavy red cup will fall if it is on the sticking-out end of a board.",
           "There is a red cup on the board.",
           "The green can is on the table.")
@@ -208,27 +210,37 @@ def teach_report(result: dict[str, Any]) -> tuple[str, bool]:
 
 # --- why ------------------------------------------------------------------------------
 def bench_why(runs: int, rules: list[Path]) -> dict[str, Any]:
-    """"Why?" after a plan in a KB of WHY_KB sentences, against one plan of the task."""
+    """"Why?" after a plan in KBs of WHY_SIZES sentences, against one plan of the task."""
+    sizes: dict[str, dict[str, float]] = {}
+    answer = None
     with tempfile.TemporaryDirectory(prefix="kejia-bench-") as folder:
         session = open_session(Path(folder) / "kb", rules=rules, time_limit=3600)
         try:
-            _filled(session, [*RELEVANT, *generated(WHY_KB - len(RELEVANT), _unrelated)])
-            first = session.say(TASK)
-            if first.kind != "plan":
-                raise KejiaError(f"bench why: {TASK!r} gave no plan: {first.text}")
-            plan = _timed(lambda: session.say(TASK), runs)
-            answer = session.say("Why?")
-            why = _timed(lambda: session.say("Why?"), runs)
+            sentences = [*RELEVANT, *generated(WHY_SIZES[-1] - len(RELEVANT), _unrelated)]
+            made = 0
+            for size in WHY_SIZES:
+                _filled(session, sentences[made:size])
+                made = size
+                first = session.say(TASK)
+                if first.kind != "plan":
+                    raise KejiaError(f"bench why: {TASK!r} gave no plan: {first.text}")
+                plan = _timed(lambda: session.say(TASK), runs)
+                answer = session.say("Why?")
+                why = _timed(lambda: session.say("Why?"), runs)
+                sizes[str(size)] = {"plan_s": plan, "why_s": why, "ratio": why / plan}
         finally:
             session.close()
-    return {"runs": runs, "sentences": WHY_KB, "task": TASK, "plan_s": plan, "why_s": why,
-            "ratio": why / plan, "answer": answer.text}
+    large = sizes[str(WHY_KB)]
+    return {"runs": runs, "sentences": WHY_KB, "task": TASK, "sizes": sizes,
+            "plan_s": large["plan_s"], "why_s": large["why_s"], "ratio": large["ratio"],
+            "answer": answer.text if answer is not None else ""}
 
 
 def why_report(result: dict[str, Any]) -> tuple[str, bool]:
-    """The "Why?" figure in words; met when it takes at most TARGETS["why"] plans."""
-    text = (f"\"Why?\" after '{result['task']}' in a KB of {result['sentences']} sentences: "
-            f"{result['why_s']:.2f} s against {result['plan_s']:.2f} s for the plan "
-            f"({result['ratio']:.1f} plans; medians of {result['runs']} runs); target within "
-            f"{TARGETS['why']:g} plans")
-    return text, result["ratio"] <= TARGETS["why"]
+    """The "Why?" figures in words; met when it takes at most TARGETS["why"] plans."""
+    lines = [f"\"Why?\" after '{result['task']}' (CPU time of the process and its workers, "
+             f"medians of {result['runs']} runs):"]
+    lines += [f"  {int(n):5,} sentences: {f['why_s']:.2f} s against {f['plan_s']:.2f} s for "
+              f"the plan ({f['ratio']:.1f} plans)" for n, f in result["sizes"].items()]
+    lines.append(f"target: within {TARGETS['why']:g} plans at {result['sentences']} sentences")
+    return "\n".join(lines), result["ratio"] <= TARGETS["why"]

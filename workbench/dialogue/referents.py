@@ -212,19 +212,24 @@ def _top_sort(rules: RuleSet, word: str) -> bool:
     return noun.sort is None and noun.term is None and noun.of is None and not noun.person
 
 
-def claimed_places(rules: RuleSet, drs: DRS, world: World) -> list[tuple[str, str, str]]:
+def claimed_places(rules: RuleSet, drs: DRS, world: World,
+                   substrate: Substrate | None = None,
+                   found: dict[str, set[str]] | None = None) -> list[tuple[str, str, str]]:
     """(thing, preposition, place) for each "X is on/in/at Y" claimed of definite world things.
 
     "The green can is on the table.": the green can and the table are each one thing of
     the world, so the sentence says where that can is now; "Every cup is on the table."
     places each cup there. Indefinites ("A cup is on the table.") and descriptions that
-    fit several things or none place nothing.
+    fit several things or none place nothing. `found`, the candidates (without places)
+    of the claims' definite and universal referents when the caller has them already,
+    spares asking the world again.
     """
     claims = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "relation"
               and c.claim and len(c.args) == 2]
     names = [n for c in claims for n in c.args
              if drs.referents[n].definite or drs.referents[n].universal]
-    found = candidates(rules, drs, world, list(dict.fromkeys(names)), False)
+    if found is None:
+        found = candidates(rules, drs, world, list(dict.fromkeys(names)), False, substrate)
     placed = []
     for claim in claims:
         thing, place = (found.get(n, set()) for n in claim.args)

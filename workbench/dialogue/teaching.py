@@ -9,6 +9,7 @@ red can is back on the sticking-out end, and may fall.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 
@@ -17,6 +18,7 @@ from kejia.kb import taught as kb_taught
 from kejia.kb.store import Entry, Placement
 from kejia.kb.world import World
 from kejia.planner.outcomes import NoPlanWithin
+from kejia.planner.solving import now_of
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import explain, reach, snapshot
 from kejia.workbench.dialogue.conversation import Conversation
@@ -87,6 +89,7 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
         reach.prepared([k.translation for k in taught], session.substrate)  # summed up,
         now.asp()  # the world's text, which every referent query of the turn reads,
         session.kb.constants()  # and the names taken, which new ones must not reuse
+        _keep_now(now, session)  # and, for a world taught into before, its time 0
 
     def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]:
         _made_world.clear()
@@ -118,6 +121,29 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
     if found is None:
         return made, None
     return made, snapshot.Contradiction([taught[i] for i in found[0]], found[1])
+
+
+_seen: OrderedDict[str, None] = OrderedDict()  # the worlds (their text) taught into
+_SEEN_KEPT = 16
+
+
+def _keep_now(world: World, session: Conversation) -> None:
+    """Ground the world's time 0 here, before the worker, when it was taught into before.
+
+    A referent question of a turn asks the kept time 0 (solving.Now) when there is one;
+    one made in the worker would die with it, so each turn would ground the world again.
+    A world met the first time is left to the worker (a sentence that adds a thing makes
+    a new world, and grounding every pair of things costs more than one question).
+    """
+    text = world.asp()
+    if text in _seen:
+        _seen.move_to_end(text)
+        if now_of(world, session.substrate) is None:  # the first question of it here
+            now_of(world, session.substrate)
+        return
+    _seen[text] = None
+    while len(_seen) > _SEEN_KEPT:
+        _seen.popitem(last=False)
 
 
 def _verified(session: Conversation) -> None:
@@ -157,16 +183,21 @@ def _translate(session: Conversation, fresh: list[DRS]
         translation = kb_taught.fresh_constants(session.transformer.compile(drs), session.kb,
                                                 taken)
         taken |= _constants(translation)
-        claimed = claimed_places(session.transformer.rules, drs, world)
+        # one question of the world answers the claims, the new thing's place and the
+        # descriptions that fit nothing (each asked alone costs a solve)
+        found = candidates(session.transformer.rules, drs, world, _asked(drs), False,
+                           session.substrate)
+        claimed = claimed_places(session.transformer.rules, drs, world, session.substrate,
+                                 found)
         placed = [Placement(t, *world.placement(t, p)) for t, word, p in claimed
                   if movable(world, t, word, p)]
-        introduced = _introduced(session, drs, translation, world)
+        introduced = _introduced(session, drs, translation, world, found)
         placed += introduced
         for placement in placed:
             world = placement.applied(world)
         items.append(snapshot.Knowledge(translation, tuple(placed)))
         if not _all_found(drs, len(claimed), bool(introduced)):
-            notes += _unmatched(session, drs, world)
+            notes += _unmatched(session, drs, world, found if not placed else None)
     _made_world[:] = [world]  # the world after them, for the check in this same worker
     return items, notes
 
@@ -174,8 +205,20 @@ def _translate(session: Conversation, fresh: list[DRS]
 _made_world: list[World] = []  # the world `_translate` made last (never sent back)
 
 
+def _asked(drs: DRS) -> list[str]:
+    """The referents whose candidates teaching needs: each claim's sides and the definites."""
+    claims = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "relation"
+              and c.claim and len(c.args) == 2]
+    sides = [n for c in claims for n in c.args
+             if drs.referents[n].definite or drs.referents[n].universal]
+    if drs.kind == "existence":
+        sides += [c.args[1] for c in claims if c.args[0] in drs.new]
+    unmatched = [n for n, r in drs.referents.items() if r.definite and drs.mood == "assertion"]
+    return list(dict.fromkeys([*sides, *unmatched]))
+
+
 def _introduced(session: Conversation, drs: DRS, translation: Translation,
-                world: World) -> list[Placement]:
+                world: World, found: dict[str, set[str]] | None = None) -> list[Placement]:
     """The new thing of "There is a red cup on the table.", on a place of the world.
 
     The sentence invents one constant (cup_1) with its sorts as facts (``cup(cup_1).``);
@@ -196,9 +239,11 @@ def _introduced(session: Conversation, drs: DRS, translation: Translation,
     if len(sorts) != 1 or len(claims) != 1:
         return []
     name, kinds = next(iter(sorts.items()))
-    place = candidates(session.transformer.rules, drs, world, [claims[0].args[1]], False,
-                       session.substrate)
-    spots: set[str] = next(iter(place.values()), set())
+    where = claims[0].args[1]
+    if found is None or where not in found:
+        found = candidates(session.transformer.rules, drs, world, [where], False,
+                           session.substrate)
+    spots: set[str] = found.get(where, set())
     if len(spots) != 1:
         return []
     spot = next(iter(spots))
@@ -250,12 +295,19 @@ def _all_found(drs: DRS, claimed: int, introduced: bool) -> bool:
     return bool(definite) and definite <= found
 
 
-def _unmatched(session: Conversation, drs: DRS, world: World) -> list[str]:
-    """"(there is no door here)": a definite description of information that fits nothing."""
+def _unmatched(session: Conversation, drs: DRS, world: World,
+               found: dict[str, set[str]] | None = None) -> list[str]:
+    """"(there is no door here)": a definite description of information that fits nothing.
+
+    `found`: the candidates already asked of this world, when the sentence moved nothing.
+    """
     if drs.mood != "assertion":
         return []
     names = [n for n, r in drs.referents.items() if r.definite]
-    found = candidates(session.transformer.rules, drs, world, names, False, session.substrate)
+    if found is None:
+        found = candidates(session.transformer.rules, drs, world, names, False,
+                           session.substrate)
+    found = {n: things for n, things in found.items() if n in names}
     return [f"  (note: nothing in this world is {drs.referents[n].phrase.lower()}, so this "
             "says nothing about it yet)" for n, things in found.items() if not things]
 

@@ -6,9 +6,9 @@ sentence may be off, only while the external ``kejia_explore`` is on. The horizo
 tried in order as the planner does, and at each horizon shorter than the plan the
 solver is asked for a plan with one sentence off: each answer names a sentence whose
 absence gives a shorter plan (and that plan), which is then excluded and the solver
-asked again. At the plan's own length, the plan is pinned and each sentence whose rules
-concluded something in it is turned off in turn: if the plan then fails, the plan took
-its steps because of it.
+asked again. At the plan's own length, the plan is pinned and the sentences whose rules
+concluded something in it are turned off, in groups halved until each culprit is alone
+(``kejia_group``): if the plan then fails, the plan relied on it.
 
 A sentence *matters* to the user when without it
 
@@ -50,11 +50,10 @@ _CHOICE = f"""
 #external kejia_explore.
 #external kejia_pin.
 {{ {OFF}(I) : kejia_taught(I) }} 1 :- kejia_explore.
-{ON}(I) :- kejia_taught(I), not {OFF}(I).
+{ON}(I) :- kejia_taught(I), not {OFF}(I), not kejia_group(I).
+#external kejia_group(I) : kejia_taught(I).
 #external kejia_excluded(I) : kejia_taught(I).
 :- {OFF}(I), kejia_excluded(I).
-#external kejia_forced(I) : kejia_taught(I).
-:- kejia_forced(I), not {OFF}(I).
 #show {OFF}/1.
 #show {USED}/2.
 """
@@ -206,12 +205,14 @@ class _Explorer(IncrementalPlanner):
             self._external("query", step == t, step)
 
     def _models(self) -> list[clingo.Symbol] | None:
-        """The shown atoms of a model at the current settings, or None (none, or stopped)."""
+        """The shown atoms of the best model at the current settings, or None if none.
+
+        The best, as the planner keeps the best plan of a horizon; None also when stopped.
+        """
         best: list[list[clingo.Symbol]] = []
 
-        def keep(model: clingo.Model) -> bool:
-            best.append(list(model.symbols(shown=True)))
-            return False
+        def keep(model: clingo.Model) -> None:
+            best[:] = [list(model.symbols(shown=True))]
 
         self.solver.solve(keep)
         return best[0] if best else None
@@ -247,16 +248,40 @@ class _Explorer(IncrementalPlanner):
         symbols = self._models()
         if symbols is None:
             return False  # stopped, or the program is not the planner's: not decided
-        used = sorted({s.arguments[0].number for s in symbols if s.name == USED} - set(shorter))
-        self._external("kejia_explore", True)
-        for ident in used:
-            self._external("kejia_forced", True, ident)
-            if self._models() is None:
-                if self._stopped():
-                    return False
-                again.append(ident)  # the plan fails without it: plan again to say how
-            self._external("kejia_forced", False, ident)
+        used = sorted({s.arguments[0].number for s in symbols if s.name == USED}
+                      - set(shorter))
+        relied = self._relied_on(used)
+        if relied is None:
+            return False
+        again += relied  # the plan fails without it: plan again to say how
         return True
+
+    def _relied_on(self, used: list[int]) -> list[int] | None:
+        """Those of `used` without which the pinned plan fails; None if stopped.
+
+        Group testing: a group all off at once that keeps the plan has no culprit (taken
+        as monotone: two sentences that cancel each other out are not looked for); a group
+        that breaks it is halved until each culprit is alone. Few solves when few matter.
+        """
+        if not used:
+            return []
+        for ident in used:
+            self._external("kejia_group", True, ident)
+        holds = self._models() is not None
+        for ident in used:
+            self._external("kejia_group", False, ident)
+        if self._stopped():
+            return None
+        if holds:
+            return []
+        if len(used) == 1:
+            return used
+        middle = len(used) // 2
+        first = self._relied_on(used[:middle])
+        second = self._relied_on(used[middle:]) if first is not None else None
+        if first is None or second is None:
+            return None
+        return first + second
 
 
 def _actions(symbols: list[clingo.Symbol]) -> list[str]:
