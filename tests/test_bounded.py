@@ -157,8 +157,11 @@ def test_why_over_a_large_kb_stops_at_the_time_limit(tmp_path, transformer) -> N
         start = time.monotonic()
         why = session.say("Why?")
         assert time.monotonic() - start < 2 + 3  # before: one plan per sentence, over 40 s
-        assert why.kind == "explanation" and "of the 611 sentences you taught me within the " \
-            "time limit of 2 s" in why.text
+        # one guarded program checks them all (mostly within the limit; on a busy machine
+        # the answer may say how many it checked)
+        assert why.kind == "explanation"
+        assert "needs none of the sentences" in why.text or "of the 611 sentences you " \
+            "taught me within the time limit of 2 s" in why.text
     finally:
         session.close()
 

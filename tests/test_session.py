@@ -351,3 +351,24 @@ def test_a_thing_brought_to_someone_is_handed_to_them_not_to_whoever_is_near(sta
     session = start(EXAMPLES / "general_service")
     assert actions(session.say("Give Jim the green can."))[-1] == "hand_over(can2,jim)"
     assert actions(session.say("Bring me the red can."))[-1] == "hand_over(can1,user)"
+
+
+def test_why_names_a_taught_thing_the_task_needs_and_not_one_beside_it(start) -> None:
+    session = start(EXAMPLES / "general_service")
+    for sentence in ("There is a red cup on the counter.", "There is a blue cup on the counter.",
+                     "Do not open the fridge."):
+        assert session.say(sentence).kind == "learned"
+    assert "pick_up(red_cup_1)" in actions(session.say("Bring me the red cup."))
+    why = session.say("Why?")
+    assert "[1]" in why.text and "without it: there is no red cup here" in why.text
+    assert "[2]" not in why.text and "[3]" not in why.text  # beside it; not in the way
+
+
+def test_why_does_not_name_causal_rules_the_plan_does_not_depend_on(start) -> None:
+    # without the norm, nothing forbids the fall: the rules conclude, but nothing reads it
+    session = start()
+    session.say(RULE)
+    session.say("A heavy red cup will fall if it is on the sticking-out end of a board.")
+    session.say(TASK)
+    why = session.say("Why?")
+    assert why.kind == "explanation" and "needs none of the sentences" in why.text
