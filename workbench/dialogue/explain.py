@@ -201,10 +201,13 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
 
     One guarded program decides most of them (why_task.py); the few it cannot (a sentence
     that moved a thing, or made one the task names, or one the plan relied on) are
-    planned again without the sentence, within the turn's deadline.
+    planned again without the sentence, within the turn's deadline. A plan that need not
+    be shortest (the macro level's) is planned again without each sentence, as before.
     """
     limits = session.limits
     items = session.items()
+    if getattr(plan, "method", "flat") != "flat":  # not a shortest plan: plan again, each
+        return _replanned(session, task, answer, plan, [e.id for e, _ in items], 0)
     understood = understand(session.transformer, session.world(), task, answer=answer,
                             knowledge=[k.translation for _, k in items],
                             substrate=session.substrate)
@@ -213,11 +216,21 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
     found = why_task.dependence(items, session.kb.base_world, session.world(), understood,
                                 session.transformer.drs(task), plan, session.transformer.rules,
                                 session.substrate, session.max_steps, limits)
-    actions = [s.action for s in plan.steps]
     instead: dict[int, str] = {i: ", ".join(a) for i, a in found.shorter.items()}
     done = len(items) - len(found.again) if found.complete else 0
+    return _replanned(session, task, answer, plan, found.again, done, instead)
+
+
+def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
+               again: list[int], done: int, instead: dict[int, str] | None = None
+               ) -> tuple[list[str], int, int]:
+    """The reasons, with the sentences `again` each left out and the task planned again."""
+    limits = session.limits
+    items = session.items()
+    instead = dict(instead or {})
+    actions = [s.action for s in plan.steps]
     for entry in _until_deadline(limits, [(e, k.translation) for e, k in items
-                                          if e.id in found.again]):
+                                          if e.id in again]):
         other = session.plan(task, answer, without=entry.id)
         if isinstance(other, NoPlanWithin) and limits.expired():
             break  # stopped by the deadline: not a changed result

@@ -96,8 +96,12 @@ def dependence(items: Sequence[tuple[Entry, Knowledge]], base: World, world: Wor
         return found
     program_world, parts = _program(understood, guarded, plan, substrate)
     planner = _Explorer(program_world, parts, max_steps, substrate, limits)
-    complete = planner.explore(len(plan.steps), found.shorter, found.again)
-    found.complete = complete
+    if not planner.explore(len(plan.steps), found.shorter, found.again):
+        if limits.expired() or planner.solver.cancelled:
+            found.complete = False
+        else:  # the program did not behave as the planner's: plan again without each
+            found.shorter.clear()
+            found.again = sorted({*found.again, *(ident for ident, _, _ in guarded)})
     return found
 
 
