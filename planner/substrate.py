@@ -160,7 +160,13 @@ def _guarded(path: Path) -> tuple[AST, ...]:
 
 
 def guarded(statements: Iterable[AST]) -> tuple[AST, ...]:
-    """Statements (from ``base`` on) with ``kejia_active(t)`` added to each timed rule."""
+    """Statements (from ``base`` on) with ``kejia_active(t)`` added to each timed rule.
+
+    A static rule (`_static`) is left as it is: what it derives at a step ahead follows
+    from time 0 alone and is read only by guarded rules, so it changes no horizon; and
+    unguarded it is a fact the grounder can use (``not still(X,t)`` drops the rules of a
+    thing that stays where it is, instead of grounding them for every step).
+    """
     guard: list[AST] = []
     ast.parse_string(f"kejia_guarded :- {ACTIVE}(t).", guard.append)
     literal = guard[-1].body[0]
@@ -168,10 +174,50 @@ def guarded(statements: Iterable[AST]) -> tuple[AST, ...]:
     for statement in statements:
         if statement.ast_type == ast.ASTType.Program:
             part = statement.name
-        elif statement.ast_type == ast.ASTType.Rule and part in _TIMED:
+        elif statement.ast_type == ast.ASTType.Rule and part in _TIMED \
+                and not _static(statement):
             statement = statement.update(body=[*statement.body, literal])
         found.append(statement)
     return tuple(found)
+
+
+def _static(rule: AST) -> bool:
+    """A normal rule whose body reads no atom of the step: ``still(X,t) :- fixed(X), t > 0.``.
+
+    Choice rules and constraints are never static (they would choose or forbid at the
+    steps grounded ahead); comparisons with the step are allowed.
+    """
+    if rule.head.ast_type != ast.ASTType.Literal \
+            or rule.head.atom.ast_type != ast.ASTType.SymbolicAtom:
+        return False
+    for item in rule.body:
+        if item.ast_type != ast.ASTType.Literal:
+            return False  # a conditional literal or an aggregate: keep it guarded
+        if item.atom.ast_type == ast.ASTType.SymbolicAtom and _reads_step(item.atom):
+            return False
+        if item.atom.ast_type not in (ast.ASTType.SymbolicAtom, ast.ASTType.Comparison,
+                                      ast.ASTType.BooleanConstant):
+            return False
+    return True
+
+
+def _reads_step(atom: AST) -> bool:
+    """Whether the step parameter ``t`` occurs in the atom."""
+    found: list[bool] = []
+
+    class _Finder(ast.Transformer):
+        def visit_Function(self, node: AST) -> AST:  # noqa: N802 (clingo's visitor names)
+            if node.name == "t" and not node.arguments:
+                found.append(True)
+            return node.update(**self.visit_children(node))
+
+        def visit_SymbolicTerm(self, node: AST) -> AST:  # noqa: N802
+            if str(node.symbol) == "t":
+                found.append(True)
+            return node
+
+    _Finder()(atom)
+    return bool(found)
 
 
 def default_folder() -> Path:

@@ -2,11 +2,15 @@
 
 Each instance is a world file (schema 1) and its task in sentences the workbench reads
 today: "Put cup1 on shelf3 and put book2 on table1." (each thing named by its id, so the
-goal is one conjunction). Generation is deterministic in its seed.
+goal is one conjunction). The world gives each thing out of place the place it belongs
+(``belongs:``), so "Put each thing where it belongs." (`TIDY`) is the same task said for
+all of them. Generation is deterministic in its seed.
 
 - household: N rooms joined by doors in a chain or a tree (some doors closed), a table
   and a shelf in each room, K things out of place, each to be put where it belongs (a
   piece of furniture in another room), 1 or 2 hands;
+- cluttered: a household task of two things in a home with many more things that the
+  task does not mention (relevance: they should cost next to nothing);
 - gripper: balls on a table in one room, to be carried to the table of the other, two
   hands (the IPC domain: 3n - 1 steps for n balls, n even).
 """
@@ -18,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 SORTS = ("cup", "book", "can", "bottle")
+TIDY = "Put each thing where it belongs."  # every instance's goal, said for all its things
 
 
 @dataclass(frozen=True)
@@ -55,13 +60,18 @@ def _doors(rooms: list[str], shape: str) -> list[tuple[str, str]]:
     raise ValueError(f"unknown shape {shape!r}: chain or tree")
 
 
+def _furniture(rooms: list[str]) -> list[tuple[str, str, str]]:
+    """(id, sort, room) of each piece of furniture: a table and a shelf in every room."""
+    return [(f"{sort}{room[4:]}", sort, room) for room in rooms for sort in ("table", "shelf")]
+
+
 def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
               closed: float = 0.3, seed: int = 1) -> Instance:
     """A home of `rooms` rooms with `things` things out of place."""
     rng = random.Random(seed)
     names = [f"room{i}" for i in range(1, rooms + 1)]
     doors = _doors(names, shape)
-    pieces = [(f"{sort}{room[4:]}", sort, room) for room in names for sort in ("table", "shelf")]
+    pieces = _furniture(names)
     furniture = [piece for piece, _, _ in pieces]
     room_of = {piece: room for piece, _, room in pieces}
     lines = ["schema: 1", f"rooms: [{', '.join(names)}]", "doors:"]
@@ -76,11 +86,27 @@ def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
         thing = f"{sort}{k}"
         start = rng.choice(furniture)
         target = rng.choice([f for f in furniture if room_of[f] != room_of[start]])
-        lines.append(f"  - {{id: {thing}, sort: {sort}, on: {start}}}   # belongs on {target}")
+        lines.append(f"  - {{id: {thing}, sort: {sort}, on: {start}, belongs: {target}}}")
         goals.append((thing, target))
     name = f"household-{shape}-r{rooms}-k{things}-h{hands}-s{seed}"
     return Instance(name, "household", "\n".join(lines) + "\n", task_sentence(tuple(goals)),
                     tuple(goals), {"rooms": rooms, "things": things, "hands": hands})
+
+
+def cluttered(unrelated: int, rooms: int = 4, seed: int = 1) -> Instance:
+    """``household(rooms, 2)`` with `unrelated` more things, which the task does not mention.
+
+    They stand on the furniture in turn, none on a thing of the task (nothing is in its
+    way) and none with a place it belongs: the task and its plans are those of the home
+    without them, so only the cost of ignoring them differs.
+    """
+    home = household(rooms, 2, seed=seed)
+    furniture = [piece for piece, _, _ in _furniture([f"room{i}" for i in range(1, rooms + 1)])]
+    extra = [f"  - {{id: thing{i}, sort: {SORTS[i % len(SORTS)]}, "
+             f"on: {furniture[i % len(furniture)]}}}" for i in range(1, unrelated + 1)]
+    return Instance(f"household-cluttered-r{rooms}-k2-u{unrelated}-s{seed}", "cluttered",
+                    home.world + "".join(f"{line}\n" for line in extra), home.task, home.goals,
+                    {**home.size, "unrelated": unrelated})
 
 
 def gripper(balls: int) -> Instance:
@@ -89,7 +115,8 @@ def gripper(balls: int) -> Instance:
              "robot: {at: tablea, hands: 2}", "user: {at: rooma}", "furniture:",
              "  - {id: tablea, sort: table, at: rooma}", "  - {id: tableb, sort: table, at: roomb}",
              "objects:"]
-    lines += [f"  - {{id: ball{i}, sort: ball, on: tablea}}" for i in range(1, balls + 1)]
+    lines += [f"  - {{id: ball{i}, sort: ball, on: tablea, belongs: tableb}}"
+              for i in range(1, balls + 1)]
     goals = tuple((f"ball{i}", "tableb") for i in range(1, balls + 1))
     # Two at a time: pick, pick, goto, put, put, and back for the next two.
     optimal = 3 * balls - 1 if balls % 2 == 0 else None

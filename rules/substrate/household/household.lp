@@ -36,7 +36,8 @@ about_person(gender(Q),Q)  :- topic(gender(Q)), person(Q).
 % plan acts only on relevant things: an action on another thing could be left out, and
 % the plan without it would be valid and shorter. So plans are the same, and a thing
 % that is neither relevant nor a place to put things (fixed/1) stays where it is at
-% time 0: after time 0 only its inertial fluents are grounded (still/2).
+% time 0: after time 0 nothing is grounded for it (the plan's states show it where it
+% was, #show below), unless a relevant thing stands on it (support/1: it keeps its spot).
 % A new action on things is offered for relevant ones (action(A) :- relevant(O), …);
 % when it moves a thing some other thing is in the way of, add that closure here.
 relevant(O) :- everything, object(O).
@@ -51,6 +52,8 @@ carrier(C)  :- object(C), container(C).
 % shorter (no pick up and put down of the carrier).
 relevant(C) :- carrier(C), hands(N), #count{ O : relevant(O), object(O) } > N.
 fixed(X)    :- object(X), not relevant(X), not carrier(X).
+support(F)  :- fixed(F), holds(on(O,F),0), relevant(O).   % "the book on the can"
+support(F)  :- fixed(F), holds(in(O,F),0), relevant(O).
 
 action(goto(S))         :- stand(S).
 action(pick_up(O))      :- object(O), relevant(O).
@@ -72,14 +75,13 @@ action(accompany(P,S))  :- led(P), stand(S).   % led(P): a task guides or follow
 
 #program state(t).
 time(t).
-% still(X,t): a fixed thing after time 0; what is derived of it is read at time 0.
-still(X,t) :- fixed(X), t > 0.
 % spot(X,S,t): X is at spot S; place_of(X,R,t): X is in room R.
-spot(X,S,t) :- holds(at(X,P),t), spot_of(P,S), not still(X,t).
-spot(O,S,t) :- holds(on(O,F),t), spot_of(F,S), not still(O,t).
-spot(O,S,t) :- holds(on(O,F),t), object(F), spot(F,S,t), not still(O,t).
-spot(O,S,t) :- holds(in(O,C),t), spot_of(C,S), not still(O,t).
-spot(O,S,t) :- holds(in(O,C),t), object(C), spot(C,S,t), not still(O,t).
+spot(X,S,t) :- holds(at(X,P),t), spot_of(P,S).
+spot(O,S,t) :- holds(on(O,F),t), spot_of(F,S).
+spot(O,S,t) :- holds(on(O,F),t), object(F), spot(F,S,t).
+spot(O,S,t) :- holds(in(O,C),t), spot_of(C,S).
+spot(O,S,t) :- holds(in(O,C),t), object(C), spot(C,S,t).
+spot(F,S,t) :- support(F), spot(F,S,0), t > 0.
 spot(O,S,t) :- holds(holding(O),t), spot(agent,S,t).
 spot(O,S,t) :- holds(with(O,P),t), spot(P,S,t).
 spot(F,S,t) :- spot_of(F,S), not room(F).
@@ -99,17 +101,17 @@ holds(samelocation(X,R),t) :- t = 0, not planning, room(R), place_of(X,R,t), X !
 holds(samelocation(R,X),t) :- t = 0, not planning, room(R), place_of(X,R,t), X != R.
 % delivered(O,X): O in the hands of person X, on or in the furniture X, or left in room X.
 holds(delivered(O,P),t) :- holds(with(O,P),t).
-holds(delivered(O,F),t) :- holds(on(O,F),t), located(F,_), not still(O,t).
-holds(delivered(O,F),t) :- holds(in(O,F),t), located(F,_), not still(O,t).
-holds(delivered(O,R),t) :- room(R), object(O), place_of(O,R,t), not holds(holding(O),t).
+holds(delivered(O,F),t) :- holds(on(O,F),t), located(F,_).
+holds(delivered(O,F),t) :- holds(in(O,F),t), located(F,_).
+holds(delivered(O,R),t) :- place_of(O,R,t), object(O), room(R), not holds(holding(O),t).
 % the rooms the agent can go to now: its own, and those behind open doors
 open_to(R,t) :- holds(at(agent,X),t), room_of(X,R).
 open_to(R,t) :- open_to(Q,t), connects(D,Q,R), holds(open(D),t).
 % what is at a place, for looking at it (a board's end is part of the board)
-at_place(O,X,t) :- looking, holds(on(O,X),t), not still(O,t).
-at_place(O,X,t) :- looking, holds(in(O,X),t), not still(O,t).
-at_place(O,X,t) :- looking, holds(at(O,X),t), not room(X), O != agent, not still(O,t).
-at_place(O,B,t) :- looking, holds(on(O,E),t), endof(E,B), not still(O,t).
+at_place(O,X,t) :- looking, holds(on(O,X),t).
+at_place(O,X,t) :- looking, holds(in(O,X),t).
+at_place(O,X,t) :- looking, holds(at(O,X),t), not room(X), O != agent.
+at_place(O,B,t) :- looking, holds(on(O,E),t), endof(E,B).
 busy(t) :- holds(holding(O),t).
 holds(handempty,t) :- not busy(t).
 holds(closed(D),t) :- door(D), not holds(open(D),t).
@@ -190,10 +192,17 @@ ends(holding(O),t)   :- occurs(put_in(O,_),t).
 ends(holding(O),t)   :- occurs(hand_over(O,_),t).
 ends(open(D),t)      :- occurs(close(D),t).
 
-% inertia: a fluent that no action ends goes on holding
-holds(at(X,R),t)    :- holds(at(X,R),t-1),    not ends(at(X,R),t).
-holds(on(O,S),t)    :- holds(on(O,S),t-1),    not ends(on(O,S),t).
-holds(in(O,C),t)    :- holds(in(O,C),t-1),    not ends(in(O,C),t).
+% inertia: a fluent that no action ends goes on holding; a fixed thing's place is not
+% carried from step to step (nothing can end it), only shown where it was at time 0.
+% (A fixed/1 in a rule's body that concludes on, in, holding or with would tie fixed/1
+% to relevant/1 when the grounder orders the rules: those read holds(_,0), and the
+% grounder does not know t > 0.)
+holds(at(X,R),t)    :- holds(at(X,R),t-1),    not ends(at(X,R),t), not fixed(X).
+holds(on(O,S),t)    :- holds(on(O,S),t-1),    not ends(on(O,S),t), not fixed(O).
+holds(in(O,C),t)    :- holds(in(O,C),t-1),    not ends(in(O,C),t), not fixed(O).
+#show holds(at(O,P),t) : fixed(O), holds(at(O,P),0), t > 0.
+#show holds(on(O,S),t) : fixed(O), holds(on(O,S),0), t > 0.
+#show holds(in(O,C),t) : fixed(O), holds(in(O,C),0), t > 0.
 holds(holding(O),t) :- holds(holding(O),t-1), not ends(holding(O),t).
 holds(with(O,P),t)  :- holds(with(O,P),t-1),  not ends(with(O,P),t).
 holds(open(D),t)    :- holds(open(D),t-1),    not ends(open(D),t).
