@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from kejia.kb.predicates import Belongs
 from kejia.kb.world import load_world
-from kejia.workbench.bench.families import gripper, household, suite
+from kejia.workbench.bench.families import cluttered, gripper, household, suite
 from kejia.workbench.bench.planning import Run, flat, report
 
 
@@ -49,3 +50,25 @@ def test_the_quick_suite_is_small_and_the_full_one_reaches_long_plans():
                                    for i in quick)
     assert any(i.size.get("things", 0) >= 16 for i in full)
     assert any(i.size.get("balls", 0) >= 20 for i in full)
+
+
+def test_each_thing_out_of_place_belongs_where_the_task_puts_it(tmp_path):
+    for instance in (household(6, 4, seed=2), gripper(3)):
+        world = load_world(instance.write(tmp_path))
+        assert {(str(b.thing), str(b.place)) for b in world.facts.query(Belongs).all()} \
+            == set(instance.goals)
+
+
+def test_the_gripper_optimum_of_an_odd_number_of_balls_is_found_by_the_flat_planner(tmp_path):
+    instance = gripper(3)
+    run = flat(instance, instance.write(tmp_path), 60.0)
+    assert run.length == instance.optimal
+
+
+def test_a_cluttered_home_is_the_same_task_with_things_nobody_mentions(tmp_path):
+    plain, cluttered_home = cluttered(0), cluttered(40)
+    assert cluttered_home.task == plain.task and cluttered_home.goals == plain.goals
+    world = load_world(cluttered_home.write(tmp_path))
+    assert len([t for t, kind in world.things.items() if kind == "object"]) == 42
+    runs = [flat(i, i.write(tmp_path / i.name), 60.0) for i in (plain, cluttered_home)]
+    assert runs[0].length is not None and runs[0].length == runs[1].length

@@ -12,7 +12,7 @@ all of them. Generation is deterministic in its seed.
 - cluttered: a household task of two things in a home with many more things that the
   task does not mention (relevance: they should cost next to nothing);
 - gripper: balls on a table in one room, to be carried to the table of the other, two
-  hands (the IPC domain: 3n - 1 steps for n balls, n even).
+  hands (the IPC domain: 3n - 1 steps for n balls, n even; 3n for n odd).
 """
 
 from __future__ import annotations
@@ -118,8 +118,10 @@ def gripper(balls: int) -> Instance:
     lines += [f"  - {{id: ball{i}, sort: ball, on: tablea, belongs: tableb}}"
               for i in range(1, balls + 1)]
     goals = tuple((f"ball{i}", "tableb") for i in range(1, balls + 1))
-    # Two at a time: pick, pick, goto, put, put, and back for the next two.
-    optimal = 3 * balls - 1 if balls % 2 == 0 else None
+    # Two at a time: pick, pick, goto, put, put, and back for the next two; an odd ball
+    # out goes alone (pick, goto, put). Each ball needs its pick and put, and each trip
+    # across carries at most two, with a way back between trips: nothing shorter exists.
+    optimal = 3 * balls - 1 if balls % 2 == 0 else 3 * balls
     return Instance(f"gripper-b{balls}", "gripper", "\n".join(lines) + "\n",
                     task_sentence(goals), goals, {"balls": balls}, optimal)
 
