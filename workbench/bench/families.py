@@ -133,4 +133,6 @@ def suite(quick: bool = False) -> list[Instance]:
     return [household(4, 2), household(4, 4, shape="tree"), household(6, 4),
             household(8, 6), household(8, 8), household(8, 8, hands=2),
             household(12, 12, shape="tree"), household(16, 16, shape="tree", hands=2),
-            gripper(4), gripper(8), gripper(12), gripper(16), gripper(20)]
+            gripper(4), gripper(8), gripper(12), gripper(16), gripper(20),
+            # relevance: the same two-thing task among 10, then 1,000 unrelated things
+            cluttered(10), cluttered(1000)]
