@@ -208,3 +208,20 @@ def test_a_rule_about_things_in_general_makes_every_thing_relevant(transformer):
     assert "everything." in compose(transformer.translate(BOARD_RULES[0])).base
     named = compose(transformer.translate("Bring me the can.")).base
     assert any(r.startswith("relevant(X) :- can(X)") for r in named) and "everything." not in named
+
+
+def test_a_thing_on_an_unnamed_thing_is_fetched_from_another_room(transformer, everything,
+                                                                  tmp_path):
+    # The can under the book is no part of the task, yet the robot must go to it.
+    world = write_world(tmp_path, HALL_AND_KITCHEN.replace("HANDS", "1")
+                        + "  - {id: book1, sort: book, on: can1}\n")
+    actions = same_as_without_relevance(transformer, everything, world, "Bring me the book.")
+    assert actions[0] == "goto(table1)" and actions[-1] == "hand_over(book1,user)"
+
+
+def test_a_button_among_the_things_is_pushed_after_walking_to_it(transformer, everything,
+                                                                 tmp_path):
+    world = write_world(tmp_path, HALL_AND_KITCHEN.replace("HANDS", "1")
+                        + "  - {id: button1, sort: button, size: large, on: shelf1}\n")
+    actions = same_as_without_relevance(transformer, everything, world, "Push the button.")
+    assert actions == ["goto(shelf1)", "push(button1)"]

@@ -37,7 +37,7 @@ about_person(gender(Q),Q)  :- topic(gender(Q)), person(Q).
 % the plan without it would be valid and shorter. So plans are the same, and a thing
 % that is neither relevant nor a place to put things (fixed/1) stays where it is at
 % time 0: after time 0 nothing is grounded for it (the plan's states show it where it
-% was, #show below), unless a relevant thing stands on it (support/1: it keeps its spot).
+% was, #show below), unless the plan goes to it (landmark/1: it keeps its spot).
 % A new action on things is offered for relevant ones (action(A) :- relevant(O), …);
 % when it moves a thing some other thing is in the way of, add that closure here.
 relevant(O) :- everything, object(O).
@@ -52,8 +52,9 @@ carrier(C)  :- object(C), container(C).
 % shorter (no pick up and put down of the carrier).
 relevant(C) :- carrier(C), hands(N), #count{ O : relevant(O), object(O) } > N.
 fixed(X)    :- object(X), not relevant(X), not carrier(X).
-support(F)  :- fixed(F), holds(on(O,F),0), relevant(O).   % "the book on the can"
-support(F)  :- fixed(F), holds(in(O,F),0), relevant(O).
+landmark(F) :- fixed(F), holds(on(O,F),0), relevant(O).   % "the book on the can"
+landmark(F) :- fixed(F), holds(in(O,F),0), relevant(O).
+landmark(B) :- fixed(B), button(B).                       % a button to push
 
 action(goto(S))         :- stand(S).
 action(pick_up(O))      :- object(O), relevant(O).
@@ -81,7 +82,7 @@ spot(O,S,t) :- holds(on(O,F),t), spot_of(F,S).
 spot(O,S,t) :- holds(on(O,F),t), object(F), spot(F,S,t).
 spot(O,S,t) :- holds(in(O,C),t), spot_of(C,S).
 spot(O,S,t) :- holds(in(O,C),t), object(C), spot(C,S,t).
-spot(F,S,t) :- support(F), spot(F,S,0), t > 0.
+spot(F,S,t) :- landmark(F), spot(F,S,0), t > 0.
 spot(O,S,t) :- holds(holding(O),t), spot(agent,S,t).
 spot(O,S,t) :- holds(with(O,P),t), spot(P,S,t).
 spot(F,S,t) :- spot_of(F,S), not room(F).

@@ -10,11 +10,14 @@
 
 #program base.
 reach(F) :- holds(F,0).
-rplace(X,R) :- reach(at(X,P)), room_of(P,R).
-rplace(O,R) :- reach(on(O,S)), located(S,R).
-rplace(O,R) :- reach(on(O,S)), object(S), rplace(S,R).
-rplace(O,R) :- reach(in(O,C)), located(C,R).
-rplace(O,R) :- reach(in(O,C)), object(C), rplace(C,R).
+rplace(X,R) :- reach(at(X,P)), room_of(P,R), not fixed(X).
+% A fixed thing (household.lp) stays where it is: nothing of it is reached but that
+% (and its room, when the plan goes to it: a landmark).
+rplace(O,R) :- reach(on(O,S)), located(S,R), not fixed(O).
+rplace(O,R) :- reach(on(O,S)), object(S), rplace(S,R), not fixed(O).
+rplace(O,R) :- reach(in(O,C)), located(C,R), not fixed(O).
+rplace(O,R) :- reach(in(O,C)), object(C), rplace(C,R), not fixed(O).
+rplace(O,R) :- landmark(O), place_of(O,R,0).
 rplace(O,R) :- reach(holding(O)), rplace(agent,R).
 rplace(O,R) :- reach(with(O,P)), rplace(P,R).
 rplace(F,R) :- located(F,R).
@@ -38,9 +41,9 @@ reach(in(O,C))      :- reach(holding(O)), container(C), O != C, reach(samelocati
 reach(with(O,P))    :- reach(holding(O)), addressee(P), reach(samelocation(agent,P)),
                        not forbidden(hand_over(O,P)).
 reach(delivered(O,P)) :- reach(with(O,P)).
-reach(delivered(O,F)) :- reach(on(O,F)), located(F,_).
-reach(delivered(O,F)) :- reach(in(O,F)), located(F,_).
-reach(delivered(O,R)) :- object(O), rplace(O,R), room(R).
+reach(delivered(O,F)) :- reach(on(O,F)), located(F,_), not fixed(O).
+reach(delivered(O,F)) :- reach(in(O,F)), located(F,_), not fixed(O).
+reach(delivered(O,R)) :- rplace(O,R), object(O), room(R).
 reach(pushed(B))    :- button(B), reach(samelocation(agent,B)), not forbidden(push(B)).
 reach(looked(X))    :- looking, room_of(X,R), rplace(agent,R), not forbidden(look(X)).
 reach(seen(O))      :- reach(looked(X)), room_of(X,R), rplace(O,R), O != agent.
