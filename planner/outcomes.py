@@ -72,12 +72,13 @@ class Plan(Outcome):
     """A shortest plan: its steps from the initial state, and what was taken as said."""
 
     status: ClassVar[Status] = Status.PLAN
-    json_keys: ClassVar[tuple[str, ...]] = PLANNED_KEYS
+    json_keys: ClassVar[tuple[str, ...]] = (*PLANNED_KEYS, "method")
 
     steps: tuple[Step, ...]
     initial_state: tuple[str, ...]
     time_s: float
     assumed: tuple[str, ...] = ()  # what the command said, taken as true over the world
+    method: str = "flat"  # how it was found: "flat" or "hierarchical" (planner/hierarchical.py)
 
     @property
     def final_state(self) -> tuple[str, ...]:
@@ -88,7 +89,8 @@ class Plan(Outcome):
         """The steps, the final state, the time and the assumptions."""
         return {"steps": [{"t": s.t, "action": s.action} for s in self.steps],
                 "length": len(self.steps), "final_state": list(self.final_state),
-                "time_s": round(self.time_s, 4), "assumed": list(self.assumed)}
+                "time_s": round(self.time_s, 4), "assumed": list(self.assumed),
+                "method": self.method}
 
 
 @dataclass(frozen=True)

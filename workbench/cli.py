@@ -90,6 +90,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--answer", metavar="ANSWER",
                       help="the answer to the question back, e.g. \"the red one\" or an id")
     _add_limit_options(plan)
+    plan.add_argument("--planner", choices=["flat", "hierarchical", "auto"], default="auto",
+                      help="flat (shortest plans), hierarchical (macro-actions, for long "
+                           "tasks), or auto: hierarchical for a large goal (default)")
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
     _add_substrate_option(plan)

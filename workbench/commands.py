@@ -200,7 +200,8 @@ def run_plan(arguments: argparse.Namespace) -> int:
         transformer = Transformer(rules_for(rules, world))  # the world's names are words
         return plan_request(transformer, world, arguments.task,
                             arguments.teach, arguments.answer, arguments.max_steps,
-                            arguments.time_limit, substrate=substrate, limits=limits)
+                            arguments.time_limit, substrate=substrate, limits=limits,
+                            strategy=getattr(arguments, "planner", "auto"))
 
     outcome = within(request, limits, arguments.memory_limit)
     if arguments.json:

@@ -2,10 +2,10 @@
 
 For each instance of families.py: the flat planner (in process, within a time limit),
 and, when the ``[bench]`` extra is installed, Fast Downward A* with LM-cut (optimal) and
-LAMA (its first plan) on the PDDL export of the same instance, in the same run. Times are
-CPU seconds (this process, and the planner's child processes for Fast Downward), as the
-machine may be shared; ratios are to LAMA's time and to the optimal length. The
-hierarchical planner is not built yet: its column says so.
+LAMA (its first plan) on the PDDL export of the same instance, in the same run; the
+hierarchical planner (macro-actions, planner/hierarchical.py) beside the flat one. Times
+are CPU seconds (this process, and the planner's child processes for Fast Downward), as
+the machine may be shared; ratios are to LAMA's time and to the optimal length.
 """
 
 from __future__ import annotations
@@ -41,8 +41,9 @@ def _children_cpu() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
-def flat(instance: Instance, world_file: Path, time_limit: float) -> Run:
-    """The workbench's flat planner, as ``kejia plan`` runs it, in this process."""
+def flat(instance: Instance, world_file: Path, time_limit: float,
+         strategy: str = "flat") -> Run:
+    """The workbench's flat (or hierarchical) planner, as ``kejia plan`` runs it, here."""
     from kejia.kb.world import load_world
     from kejia.planner.outcomes import NoPlanWithin, Plan
     from kejia.planner.solving import Limits
@@ -55,14 +56,16 @@ def flat(instance: Instance, world_file: Path, time_limit: float) -> Run:
     world = load_world(world_file)
     transformer = Transformer(rules_for(load_rules([]), world))
     outcome = plan_request(transformer, world, instance.task, max_steps=120,
-                           time_limit=time_limit, limits=Limits.within(time_limit))
+                           time_limit=time_limit, limits=Limits.within(time_limit),
+                           strategy=strategy)
     cpu = time.process_time() - start
-    if isinstance(outcome, Plan):
-        return Run("flat", len(outcome.steps), cpu, "plan")
+    if isinstance(outcome, Plan):  # a hierarchical request that fell back says "flat"
+        return Run(strategy, len(outcome.steps), cpu,
+                   "plan" if outcome.method == strategy else f"plan ({outcome.method})")
     if isinstance(outcome, NoPlanWithin):  # the horizon or the time ran out
-        return Run("flat", None, cpu, f"no plan within {time_limit:g} s"
+        return Run(strategy, None, cpu, f"no plan within {time_limit:g} s"
                    if "time limit" in outcome.reason else outcome.reason)
-    return Run("flat", None, cpu, outcome.status.value)
+    return Run(strategy, None, cpu, outcome.status.value)
 
 
 def fast_downward_installed() -> bool:
@@ -102,7 +105,7 @@ def bench_instance(instance: Instance, folder: Path, time_limit: float,
 
     world_file = instance.write(folder)
     runs = [flat(instance, world_file, time_limit),
-            Run("hierarchical", None, 0.0, "not built")]
+            flat(instance, world_file, time_limit, "hierarchical")]
     if with_fd:
         domain, problem = export_task(world_file, instance.task).write(folder / instance.name)
         runs += [fast_downward(p, domain, problem, time_limit) for p in FD_PLANNERS]
@@ -156,7 +159,7 @@ def _ratio(top: float | None, bottom: float | None, digits: int = 2) -> str:
 def report(result: dict[str, Any]) -> str:
     """The table: each planner's plan length and CPU time, and the ratios."""
     header = ("instance", "opt", "flat", "hierarchical", "FD A*+LM-cut", "LAMA",
-              "flat/LAMA time", "flat/opt len", "LAMA/opt len")
+              "flat/LAMA time", "flat/opt len", "hier/opt len", "LAMA/opt len")
     rows = [header]
     for item in result["instances"]:
         runs = {r["planner"]: r for r in item["runs"]}
@@ -166,6 +169,7 @@ def report(result: dict[str, Any]) -> str:
                      _ratio(flat_run["cpu_s"] if flat_run["length"] else None,
                             lama["cpu_s"] if lama["length"] else None, 1),
                      _ratio(flat_run["length"], item["optimal"]),
+                     _ratio(runs["hierarchical"]["length"], item["optimal"]),
                      _ratio(lama["length"], item["optimal"])))
     widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
     lines = ["  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True))
@@ -197,7 +201,7 @@ def plot(result: dict[str, Any], path: Path) -> None:
     items = result["instances"]
     sizes = [item["optimal"] or min((r["length"] for r in item["runs"] if r["length"]),
                                     default=None) for item in items]
-    for planner in ("flat", "fd-opt", "lama"):
+    for planner in ("flat", "hierarchical", "fd-opt", "lama"):
         runs = [next(r for r in item["runs"] if r["planner"] == planner) for item in items]
         solved = [(s, r) for s, r in zip(sizes, runs, strict=True)
                   if r["length"] is not None and s is not None]

@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
 from kejia.kb.world import World
-from kejia.planner import feasibility
+from kejia.planner import feasibility, hierarchical
 from kejia.planner.compose import Parts, compose
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.solving import Limits
@@ -78,15 +78,16 @@ def plan_request(transformer: Transformer, world: World, task: str,
                  max_steps: int = 30, time_limit: float = 10.0,
                  knowledge: Sequence[Translation] = (),
                  on_planner: Callable[[IncrementalPlanner], None] | None = None,
-                 substrate: Substrate | None = None, limits: Limits | None = None
-                 ) -> RequestOutcome:
+                 substrate: Substrate | None = None, limits: Limits | None = None,
+                 strategy: str = "auto") -> RequestOutcome:
     """Understand `task` in `world` with the taught sentences, and plan it.
 
     `teach` are sentences to translate first, `knowledge` sentences already translated
     (a KB's); `on_planner` is given the planner before it solves, so a caller can cancel.
     `substrate` is the household one unless given; `limits`, the request's deadline (made
     when it arrived), bounds the feasibility check and the planner (else `time_limit`
-    seconds of planning).
+    seconds of planning). `strategy`: flat, hierarchical, or auto (hierarchical for a
+    large goal; planner/hierarchical.py), flat whenever no hierarchical plan is found.
     """
     understood = understand(transformer, world, task, teach, answer, knowledge, substrate)
     if not isinstance(understood, Understood):
@@ -100,6 +101,11 @@ def plan_request(transformer: Transformer, world: World, task: str,
     impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
     if impossible is not None:
         return impossible
+    found = hierarchical.plan_with(strategy, world, understood.parts(substrate), translations,
+                                   substrate or default_substrate(),
+                                   limits or Limits.within(time_limit), max_steps)
+    if found is not None:
+        return replace(found, assumed=understood.assumed)
     if on_planner is not None:
         on_planner(planner)
     return replace(planner.plan(), assumed=understood.assumed)

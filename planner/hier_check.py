@@ -1,0 +1,84 @@
+"""A whole primitive plan checked against the flat model with everything taught, in one solve.
+
+The plan's actions are given as ``occurs(A,t)`` facts; the substrate, the world, the taught
+rules and the goal are those the flat planner grounds. A model is a valid plan that
+reaches the goal at its last step; its states are read back as the flat planner's are.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import clingo
+from clingo import ast
+
+from kejia.kb.predicates import Holds, Occurs
+from kejia.kb.world import World
+from kejia.planner.compose import PLANNING, Parts
+from kejia.planner.outcomes import Plan, Step
+from kejia.planner.solving import Limits, Solver
+from kejia.planner.substrate import Fluent, Substrate
+
+
+def show(fluent: Fluent) -> str:
+    """``#show holds(on(X1,X2),t) : holds(on(X1,X2),t).``: a fluent of a plan's states."""
+    args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))
+    atom = f"holds({fluent.name}({args}),t)" if args else f"holds({fluent.name},t)"
+    return f"#show {atom} : {atom}."
+
+
+def shown(parts: Parts, substrate: Substrate) -> str:
+    """The show statements of a plan's states: the substrate's and the taught fluents."""
+    own = {f.name for f in substrate.fluents}
+    taught = [Fluent(n, a, False, True) for n, a in sorted(parts.fluents.items())
+              if n not in own]
+    return "\n".join(show(f) for f in (*substrate.shown, *taught))
+
+
+def flat_model(world: World, parts: Parts, substrate: Substrate, limits: Limits,
+               base: Sequence[str] = (), preferences: bool = True) -> Solver:
+    """A Solver holding the flat model (not grounded): substrate, world, taught, goal.
+
+    Without `preferences`, the substrate's own #minimize (which of equally short plans
+    it prefers) is left out: the macro level minimises its own cost only.
+    """
+    solver = Solver(limits)
+    solver.add_statements(s for s in substrate.statements()
+                          if preferences or s.ast_type != ast.ASTType.Minimize)
+    solver.add("base", [], world.asp())
+    solver.add("base", [], "\n".join([*parts.base, PLANNING, *base]))
+    solver.add("state", ["t"], "\n".join(parts.state))
+    solver.add("step", ["t"], "\n".join(parts.step))
+    solver.add("check", ["t"], "#external query(t).\n" + "\n".join(parts.check))
+    return solver
+
+
+def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[str],
+          limits: Limits) -> Plan | None:
+    """The plan of `actions` when it is valid and reaches the goal; else None."""
+    facts = [f"occurs({action},{t})." for t, action in enumerate(actions, 1)]
+    solver = flat_model(world, parts, substrate, limits, facts)
+    solver.add("base", [], "#show occurs/2.")
+    solver.add("state", ["t"], shown(parts, substrate))
+    n = len(actions)
+    solver.ground([("base", []), *(("state", [clingo.Number(t)]) for t in range(n + 1)),
+                   *(("step", [clingo.Number(t)]) for t in range(1, n + 1)),
+                   ("check", [clingo.Number(n)])])
+    solver.control.assign_external(clingo.Function("query", [clingo.Number(n)]), True)
+    symbols = solver.first_model(shown=True)
+    return None if symbols is None else read_plan(sorted(symbols), n, 0.0)
+
+
+def read_plan(symbols: Sequence[clingo.Symbol], length: int, elapsed: float) -> Plan:
+    """The plan of a model's occurs/2 and holds/2 atoms (read from their text)."""
+    actions: dict[int, str] = {}
+    states: dict[int, list[str]] = {t: [] for t in range(length + 1)}
+    for symbol in symbols:
+        head, _, when = str(symbol)[:-1].rpartition(",")
+        name, _, what = head.partition("(")
+        if name == Occurs.meta.name and int(when) <= length:
+            actions[int(when)] = what
+        elif name == Holds.meta.name and int(when) in states:
+            states[int(when)].append(f"holds({what})")
+    steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
+    return Plan(tuple(steps), tuple(sorted(states[0])), elapsed)

@@ -1,0 +1,200 @@
+"""Macros compiled into macro-level actions over the substrate's own fluents.
+
+A method of a task becomes, in the macro-level program (planner/hierarchical.py):
+
+- ``base``: ``action(fetch(O,P)) :- …`` where the static part of `where` holds (holds(F)
+  read as the relaxed model's ``reach(F)`` when a parameter needs it), so the
+  substrate's own choice rule offers the macro beside the primitives;
+- ``step(t)``: ``kejia_app(k, fetch(O,P), kejia_b(X,…), t)`` where `where` and `pre`
+  hold in the state before (t-1); one applicable method is used (``kejia_use``) when
+  the macro occurs; its effects hold at t and its deletes end at t (``ends(F,t)``: the
+  substrate's inertia stops there);
+- the cost, minimised: one per subtask, less each ``goto`` to where the robot already is
+  (the number of primitive steps the macro substitutes to in its state).
+
+Every item was checked when the file was loaded (planner/macros.py); the text is added
+through the Solver, which parses it.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass, replace
+
+from clingo import ast
+
+from kejia.planner.compose import goal_topics
+from kejia.planner.macros import Macros, Method, Task, variables
+from kejia.planner.substrate import GoalNeed, Substrate
+from kejia.transform.engine import Translation
+
+# The schema's one primitive with a meaning of its own: a goto to where the robot stands
+# is dropped, and the robot is where it went (MACROS_SCHEMA.md).
+MOVE = "goto"
+AGENT_AT = "at(agent,{})"
+NOOP = "kejia_noop"
+COST = 10  # the priority of the macro level's cost, above the substrate's preferences
+
+
+@dataclass(frozen=True)
+class Compiled:
+    """The macro level's program text, by part."""
+
+    base: str
+    step: str
+    relaxed: bool  # an offer reads the relaxed model (reach/1)
+
+
+def _bindings(method: Method) -> str:
+    return f"kejia_b({','.join(method.helpers)})" if method.helpers else "kejia_b"
+
+
+@functools.cache
+def state_predicates(substrate: Substrate) -> frozenset[str]:
+    """Predicates the substrate defines in ``state(t)`` with t last (open_to, spot, …)."""
+    found, part = set(), "base"
+    for statement in substrate.statements():
+        if statement.ast_type == ast.ASTType.Program:
+            part = statement.name
+        elif part == "state" and statement.ast_type == ast.ASTType.Rule \
+                and statement.head.ast_type == ast.ASTType.Literal:
+            atom = statement.head.atom
+            if atom.ast_type == ast.ASTType.SymbolicAtom:
+                symbol = atom.symbol
+                arguments = getattr(symbol, "arguments", [])
+                if arguments and str(arguments[-1]) == "t":
+                    found.add(symbol.name)
+    return frozenset(found - {"holds"})
+
+
+def _name(literal: str) -> str:
+    return re.match(r"\s*(?:not\s+)?([a-z_][A-Za-z0-9_]*)", literal).group(1) \
+        if re.match(r"\s*(?:not\s+)?[a-z_]", literal) else ""
+
+
+def _timed(literal: str, states: frozenset[str], when: str = "t-1") -> str:
+    """A `where` literal in the state `when`: holds(F) → holds(F,t-1), open_to(R) → …."""
+    name = _name(literal)
+    if name == "holds" or name in states:
+        return re.sub(r"\)\s*$", f",{when})", literal)
+    return literal
+
+
+def _static(literal: str, states: frozenset[str]) -> bool:
+    return _name(literal) not in states and _name(literal) != "holds"
+
+
+def _pre(item: str) -> str:
+    return f"not holds({item[4:].strip()},t-1)" if item.startswith("not ") \
+        else f"holds({item},t-1)"
+
+
+def offer(task: Task, method: Method, states: frozenset[str], relaxed: bool) -> str:
+    """``action(task(params)) :- static where.`` (reach(F) for holds(F) where needed)."""
+    static = [w for w in method.where if _static(w, states)]
+    bound = set().union(*(variables(w) for w in static if not w.startswith("not ")
+                          and not re.search(r"[<>=!]", w))) if static else set()
+    if not set(task.parameters) <= bound and relaxed:
+        static += [re.sub(r"^holds\((.*)\)$", r"reach(\1)", w) for w in method.where
+                   if _name(w) == "holds"]
+        bound |= set().union(*(variables(w) for w in method.where if _name(w) == "holds"))
+    body = [w for w in static if variables(w) <= bound]
+    return f"action({task.call()}) :- {', '.join(body)}." if body else f"action({task.call()})."
+
+
+def _cost(task: Task, method: Method, number: int) -> list[str]:
+    """The minimize elements of a method: a step per subtask, but no goto to here."""
+    use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
+    elements, last = [], None
+    for i, subtask in enumerate(method.subtasks, 1):
+        condition = use
+        target = re.fullmatch(rf"{MOVE}\((.*)\)", subtask)
+        if target is not None:
+            spot = target.group(1)
+            condition += (f", not holds({AGENT_AT.format(spot)},t-1)" if last is None
+                          else f", {spot} != {last}")
+            last = spot
+        elements.append(f"1@{COST},t,{i} : {condition}")
+    return elements
+
+
+def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
+    """The macro level's rules for every method of every task."""
+    states = state_predicates(substrate)
+    relaxed = substrate.relaxed is not None
+    base = [f"action({NOOP}).", f"kejia_macro({NOOP})."]
+    if macros.primitives is not None:  # the primitives the macro level plans with
+        for name, arity in macros.primitives:
+            term = f"{name}({','.join(f'X{i}' for i in range(1, arity + 1))})" if arity else name
+            base.append(f"kejia_primitive({term}) :- action({term}).")
+    step = [f":- occurs({NOOP},t-1), not occurs({NOOP},t), t > 1.",
+            "1 { kejia_use(K,M,B,t) : kejia_app(K,M,B,t) } 1 :- occurs(M,t), kejia_macro(M), "
+            f"M != {NOOP}."]
+    costs = [f"1@{COST},t,0 : occurs(A,t), action(A), not kejia_macro(A)"]
+    if macros.primitives is not None:
+        step.append(":- occurs(A,t), not kejia_macro(A), not kejia_primitive(A).")
+    number = 0
+    for task in macros.tasks:
+        base.append(f"kejia_macro({task.call()}) :- action({task.call()}).")
+        for method in task.methods:
+            number += 1
+            base.append(offer(task, method, states, relaxed))
+            body = [f"action({task.call()})", *(_timed(w, states) for w in method.where),
+                    *map(_pre, method.pre)]
+            step.append(f"kejia_app({number},{task.call()},{_bindings(method)},t) :- "
+                        f"{', '.join(body)}.")
+            use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
+            step += [f"holds({effect},t) :- {use}." for effect in method.effects]
+            step += [f"ends({delete},t) :- {use}." for delete in method.deletes]
+            costs += _cost(task, method, number)
+    step.append("#minimize { " + " ; ".join(costs) + " }.")
+    text = "\n".join(base)
+    return Compiled(text, "\n".join(step), "reach(" in text)
+
+
+def wanted_rules(translations: list[Translation], substrate: Substrate) -> list[str]:
+    """``wanted(F)``: the fluents the task's goal names, and what makes them hold.
+
+    What a goal names is found as its needs are (compose.goal_topics), with one need per
+    fluent of the substrate; a derived fluent the goal wants (delivered(O,P)) wants the
+    fluents its substrate rules read at the same time (on(O,P), in(O,P)).
+    """
+    needs = tuple(GoalNeed(f.name, f.arity, f"kejia_wanted_{f.name}",
+                           tuple(range(1, f.arity + 1)), negated=True)
+                  for f in substrate.fluents if f.arity)
+    wanting = replace(substrate, goals=needs)
+    rules: list[str] = []
+    for translation in translations:
+        for emitted in translation.rules:
+            rules += [r for r in goal_topics(emitted.rule, wanting) if r not in rules]
+    for fluent in substrate.fluents:
+        if fluent.arity:
+            args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))
+            rules.append(f"wanted({fluent.name}({args})) :- kejia_wanted_{fluent.name}({args}).")
+            rules.append(f"kejia_goal_wanted({fluent.name}({args})) :- "
+                         f"kejia_wanted_{fluent.name}({args}).")
+    return rules + list(_regressed(substrate))
+
+
+@functools.cache
+def _regressed(substrate: Substrate) -> tuple[str, ...]:
+    """``wanted(F) :- wanted(G), …`` for each substrate rule deriving G from F at t."""
+    derived = {f.name for f in substrate.fluents if not f.inertial}
+    found, part = [], "base"
+    for statement in substrate.statements():
+        if statement.ast_type == ast.ASTType.Program:
+            part = statement.name
+            continue
+        if part != "state" or statement.ast_type != ast.ASTType.Rule:
+            continue
+        head = str(statement.head)
+        match = re.fullmatch(r"holds\((.*),t\)", head)
+        if match is None or _name(match.group(1)) not in derived:
+            continue
+        body = [str(b) for b in statement.body]
+        timed = [re.fullmatch(r"holds\((.*),t\)", b) for b in body]
+        static = [b for b in body if not re.search(r"[(,]t\)", b)]
+        for fluent in (m.group(1) for m in timed if m is not None):
+            found.append(f"wanted({fluent}) :- {', '.join([f'wanted({match.group(1)})', *static])}.")
+    return tuple(found)

@@ -1,0 +1,307 @@
+"""Hierarchical planning with macro-actions (the paper's section 4).
+
+Plan at the macro level, where a step is a macro of rules/macros (fetch a thing to a
+place, carry two in one trip, open a door) or a primitive action, so the horizon counts
+macro steps, not primitive ones; then refine each macro step into primitive actions.
+
+- The macro level (planner/hier_compile.py) is one solve at a fixed horizon: one step
+  per goal thing not yet where it is wanted and per closed door, and one spare; steps
+  left over are no-ops at the end. Its cost, minimised, is the number of primitive steps
+  the plan substitutes to (a goto to where the robot already is is dropped), so the order
+  chosen keeps the refined plan near the shortest. No horizon is proven impossible.
+- Refinement: a macro step becomes its method's subtasks (substitution). The whole
+  primitive plan is then checked against the flat model with everything taught, in one
+  solve (planner/hier_check.py). Where that fails, the plan is refined again step by
+  step: a substitution valid in the actual state is kept, any other macro step becomes
+  an induced sub-problem (the state before it, the macro's effects as goal, primitive
+  actions only, everything taught) for the flat IncrementalPlanner. If that fails too,
+  the caller plans flat.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import clingo
+
+from kejia.grammar.errors import KejiaError
+from kejia.kb.world import World
+from kejia.planner.compose import Parts
+from kejia.planner.hier_check import check, flat_model
+from kejia.planner.hier_compile import AGENT_AT, MOVE, NOOP, compile_macros, wanted_rules
+from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.macros import Macros, Method, default_macros
+from kejia.planner.outcomes import NoPlanWithin, Plan
+from kejia.planner.solving import Limits, OutOfTime, Solver
+from kejia.planner.substrate import Substrate
+from kejia.transform.engine import Translation
+
+__all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
+
+MACRO_CONFLICTS = 3000  # conflicts the macro level's optimisation may take
+SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
+
+
+@dataclass(frozen=True)
+class MacroStep:
+    """One step of the macro-level plan: a macro (with its method) or a primitive."""
+
+    action: str
+    method: Method | None = None
+    values: dict[str, str] | None = None  # the method's variables, bound
+    at: str = ""  # where the robot stands before it
+
+
+def goal_things(world: World, parts: Parts, translations: list[Translation],
+                substrate: Substrate) -> int:
+    """How many things the goal wants elsewhere than they are now (for `auto`)."""
+    solver = flat_model(world, parts, substrate, Limits.none(),
+                        wanted_rules(translations, substrate))
+    solver.ground([("base", []), ("state", [clingo.Number(0)])])
+    return _unmet(solver.control)
+
+
+def _unmet(control: clingo.Control) -> int:
+    atoms = control.symbolic_atoms
+    things = set()
+    for atom in atoms.by_signature("kejia_goal_wanted", 1):
+        fluent = atom.symbol.arguments[0]
+        now = atoms[clingo.Function("holds", [fluent, clingo.Number(0)])]
+        if (now is None or not now.is_fact) and fluent.arguments:
+            things.add(fluent.arguments[0])
+    return len(things)
+
+
+def _closed_doors(control: clingo.Control) -> int:
+    atoms = control.symbolic_atoms
+    return sum(1 for atom in atoms.by_signature("door", 1)
+               if atoms[clingo.Function("holds", [clingo.Function(
+                   "open", [atom.symbol.arguments[0]]), clingo.Number(0)])] is None)
+
+
+class HierarchicalPlanner:
+    """Plans a task with macros, refines it, and checks it against the flat model."""
+
+    def __init__(self, world: World, parts: Parts, translations: list[Translation],
+                 macros: Macros, substrate: Substrate, limits: Limits,
+                 max_steps: int = 120) -> None:
+        self.world, self.parts, self.translations = world, parts, translations
+        self.macros, self.substrate, self.limits = macros, substrate, limits
+        self.max_steps = max_steps
+        self.compiled = compile_macros(macros, substrate)
+        self.methods = [m for task in macros.tasks for m in task.methods]
+        self.tasks = {task.name: task for task in macros.tasks}
+
+    def plan(self) -> Plan | NoPlanWithin | None:
+        """A checked plan; None when the macro level finds none (then plan flat)."""
+        start = time.perf_counter()
+        try:
+            steps = self.macro_plan()
+            if steps is None:
+                return None
+            actions = self.substitute(steps)
+            plan = check(self.world, self.parts, self.substrate, actions, self.limits)
+            if plan is None:  # taught knowledge forbids a substitution: refine step by step
+                plan = self.refine(steps)
+        except OutOfTime:
+            return None
+        if plan is None:
+            return None
+        return replace(plan, time_s=time.perf_counter() - start, method="hierarchical")
+
+    def macro_plan(self) -> list[MacroStep] | None:
+        """The macro-level plan of least primitive cost at a fixed horizon, or None."""
+        substrate = self.substrate
+        solver = flat_model(self.world, self.parts, substrate, self.limits,
+                            [*wanted_rules(self.translations, substrate), self.compiled.base],
+                            preferences=False)
+        if self.compiled.relaxed:
+            solver.add_statements(substrate.relaxed_statements())
+        solver.add("step", ["t"], self.compiled.step)
+        solver.add("base", [], "#show occurs/2. #show kejia_use/4.")
+        solver.add("state", ["t"], "#show holds(at(agent,X),t) : holds(at(agent,X),t).")
+        solver.ground([("base", []), ("state", [clingo.Number(0)])])
+        things = _unmet(solver.control)
+        if not things:
+            return None
+        doors = _closed_doors(solver.control)
+        hands = max([a.symbol.arguments[0].number
+                     for a in solver.control.symbolic_atoms.by_signature("hands", 1)] or [1])
+        # Fewest steps first: a trip per `hands` things when they can be carried together;
+        # a trip per thing if not (each horizon is solved once, never proven too short
+        # one step at a time).
+        for horizon in sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
+                               min(self.max_steps, things + doors + SPARE)}):
+            steps = self._solve_at(solver, horizon)
+            if steps is not None:
+                return steps
+        return None
+
+    def _solve_at(self, solver: Solver, horizon: int) -> list[MacroStep] | None:
+        """The best macro plan of `horizon` steps (no-ops at the end), within the budget."""
+        grounded = getattr(self, "_grounded", 0)
+        solver.ground([*((name, [clingo.Number(t)]) for t in range(grounded + 1, horizon + 1)
+                         for name in ("state", "step")), ("check", [clingo.Number(horizon)])])
+        self._grounded = max(grounded, horizon)
+        query = clingo.Function("query", [clingo.Number(horizon)])
+        solver.control.assign_external(query, True)
+        # The optimisation stops after a fixed number of conflicts (deterministic, not a
+        # time): the first models are already close, proving the optimum is the slow part.
+        solver.control.configuration.solve.solve_limit = str(MACRO_CONFLICTS)
+        best: list[list[clingo.Symbol]] = []
+
+        def keep(model: clingo.Model) -> None:
+            best[:] = [list(model.symbols(shown=True))]
+
+        solver.solve(keep)
+        solver.control.release_external(query)
+        return self._steps(best[0], horizon) if best else None
+
+    def _steps(self, symbols: list[clingo.Symbol], horizon: int) -> list[MacroStep]:
+        occurs: dict[int, clingo.Symbol] = {}
+        uses: dict[int, clingo.Symbol] = {}
+        at: dict[int, str] = {}
+        for symbol in symbols:
+            if symbol.name == "occurs":
+                occurs[symbol.arguments[1].number] = symbol.arguments[0]
+            elif symbol.name == "kejia_use":
+                uses[symbol.arguments[3].number] = symbol
+            elif symbol.name == "holds":
+                at[symbol.arguments[1].number] = str(symbol.arguments[0].arguments[1])
+        steps = []
+        for t in range(1, horizon + 1):
+            action = occurs[t]
+            if str(action) == NOOP:
+                continue
+            use = uses.get(t)
+            if use is None:
+                steps.append(MacroStep(str(action), at=at.get(t - 1, "")))
+                continue
+            method = self.methods[use.arguments[0].number - 1]
+            task = self.tasks[action.name]
+            values = dict(zip(task.parameters, map(str, action.arguments), strict=True))
+            values.update(zip(method.helpers, map(str, use.arguments[2].arguments),
+                              strict=True))
+            steps.append(MacroStep(str(action), method, values, at.get(t - 1, "")))
+        return steps
+
+    def substitute(self, steps: Sequence[MacroStep]) -> list[str]:
+        """The primitive actions of the macro steps, gotos to where the robot is dropped."""
+        actions: list[str] = []
+        for step in steps:
+            actions += self._subtasks(step, step.at)
+        return actions
+
+    def _subtasks(self, step: MacroStep, here: str) -> list[str]:
+        if step.method is None or step.values is None:
+            return [step.action]
+        found = []
+        for subtask in step.method.subtasks:
+            action = _bind(subtask, step.values)
+            target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
+            if target is not None:
+                if target.group(1) == here:
+                    continue
+                here = target.group(1)
+            found.append(action)
+        return found
+
+    def refine(self, steps: Sequence[MacroStep]) -> Plan | None:
+        """Step by step: a valid substitution, else an induced sub-problem per macro."""
+        actions: list[str] = []
+        start = steps[0].at if steps else ""
+        for step in steps:
+            here = self._position(actions, start)
+            substituted = self._subtasks(step, here)
+            if step.method is not None and self._valid(actions + substituted, step) \
+                    and not self._calls_task(step):
+                actions += substituted
+                continue
+            if step.method is None:
+                actions.append(step.action)
+                continue
+            sub = self._subproblem(actions, step)
+            if sub is None:
+                return None
+            actions = sub
+        return check(self.world, self.parts, self.substrate, actions, self.limits)
+
+    def _calls_task(self, step: MacroStep) -> bool:
+        return step.method is not None and any(
+            _head(s) in self.tasks for s in step.method.subtasks)
+
+    def _position(self, actions: Sequence[str], start: str) -> str:
+        """Where the robot stands after `actions` (the last goto, else where it started)."""
+        for action in reversed(actions):
+            target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
+            if target is not None:
+                return target.group(1)
+        return start
+
+    def _effects_goal(self, step: MacroStep, after: int) -> list[str]:
+        assert step.method is not None and step.values is not None
+        effects = [f"holds({_bind(e, step.values)},t)" for e in step.method.effects
+                   if not e.startswith(AGENT_AT.format(""))]
+        return [f"kejia_sub(t) :- t >= {after}, {', '.join(effects)}.",
+                ":- query(t), not kejia_sub(t)."]
+
+    def _valid(self, actions: list[str], step: MacroStep) -> bool:
+        """Whether `actions` are valid with everything taught and reach the step's effects."""
+        parts = replace(self.parts, check=self._effects_goal(step, len(actions)))
+        return check(self.world, parts, self.substrate, actions, self.limits) is not None
+
+    def _subproblem(self, prefix: list[str], step: MacroStep) -> list[str] | None:
+        """The prefix, then the macro's effects reached with primitive actions only."""
+        facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
+        parts = replace(self.parts, base=[*self.parts.base, *facts],
+                        check=self._effects_goal(step, len(prefix)))
+        planner = IncrementalPlanner(self.world, parts, min(self.max_steps, len(prefix) + 12),
+                                     substrate=self.substrate, limits=self.limits)
+        found = planner.plan()
+        return [s.action for s in found.steps] if isinstance(found, Plan) else None
+
+
+def _bind(term: str, values: dict[str, str]) -> str:
+    return re.sub(r"\b[A-Z][A-Za-z0-9_']*", lambda m: values.get(m.group(0), m.group(0)), term)
+
+
+def _head(term: str) -> str:
+    return term.partition("(")[0]
+
+
+PLANNERS = ("flat", "hierarchical", "auto")
+# `auto` plans hierarchically from this many goal things on: below it the flat planner is
+# fast and optimal (a 10-step task plans in well under a second).
+AUTO_THINGS = 4
+
+
+def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
+              substrate: Substrate, limits: Limits, max_steps: int = 120) -> Plan | None:
+    """A hierarchical plan when `planner` asks for one (auto: a large goal); else None.
+
+    None means: plan flat (the flat planner, the goal small, no macros, or no
+    hierarchical plan found).
+    """
+    if planner not in PLANNERS:
+        raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
+    if planner == "flat":
+        return None
+    macros = default_macros(substrate)
+    if macros is None:
+        return None
+    if planner == "auto":
+        wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")
+                  and not r.startswith("kejia_goal_wanted")]
+        facts = [r for r in wanted if ":-" not in r]
+        # a few named things are flat's; a quantified goal is counted in the world
+        if len(facts) == len(wanted) and len(facts) < AUTO_THINGS:
+            return None
+        if len(facts) < len(wanted) and goal_things(world, parts, translations,
+                                                    substrate) < AUTO_THINGS:
+            return None
+    found = HierarchicalPlanner(world, parts, translations, macros, substrate, limits,
+                                max(max_steps, 120)).plan()
+    return found if isinstance(found, Plan) else None
