@@ -275,7 +275,7 @@ def _head(term: str) -> str:
 PLANNERS = ("flat", "hierarchical", "auto")
 # `auto` plans hierarchically from this many goal things on: below it the flat planner is
 # fast and optimal (a 10-step task plans in well under a second).
-AUTO_THINGS = 4
+AUTO_THINGS = 5
 
 
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
