@@ -69,8 +69,9 @@ def state_predicates(substrate: Substrate) -> frozenset[str]:
 
 
 def _name(literal: str) -> str:
-    return re.match(r"\s*(?:not\s+)?([a-z_][A-Za-z0-9_]*)", literal).group(1) \
-        if re.match(r"\s*(?:not\s+)?[a-z_]", literal) else ""
+    """The predicate of a literal ("" for a comparison such as N >= 2)."""
+    found = re.match(r"\s*(?:not\s+)?([a-z_][A-Za-z0-9_]*)\s*(?:\(|$)", literal)
+    return found.group(1) if found is not None else ""
 
 
 def _timed(literal: str, states: frozenset[str], when: str = "t-1") -> str:
@@ -195,6 +196,7 @@ def _regressed(substrate: Substrate) -> tuple[str, ...]:
         body = [str(b) for b in statement.body]
         timed = [re.fullmatch(r"holds\((.*),t\)", b) for b in body]
         static = [b for b in body if not re.search(r"[(,]t\)", b)]
+        wanting = f"wanted({match.group(1)})"
         for fluent in (m.group(1) for m in timed if m is not None):
-            found.append(f"wanted({fluent}) :- {', '.join([f'wanted({match.group(1)})', *static])}.")
+            found.append(f"wanted({fluent}) :- {', '.join([wanting, *static])}.")
     return tuple(found)

@@ -261,13 +261,13 @@ class _Reader:
             raise self.fail(spec.line_of("where"), f"parameter {', '.join(sorted(missing))} "
                             f"of {task!r} is bound by no positive literal of 'where'")
         helpers = tuple(sorted(bound - set(parameters)))
-        return Method(str(spec["method"]), *(tuple(t for t, _ in items) for items in
-                                             (where, pre, lists["subtasks"], lists["effects"],
-                                              lists["deletes"])),
-                      helpers, line) if lists["subtasks"] else self._empty(spec)
-
-    def _empty(self, spec: LineDict) -> Method:
-        raise self.fail(spec.line_of("subtasks"), "a method has at least one subtask")
+        if not lists["subtasks"]:
+            raise self.fail(spec.line_of("subtasks"), "a method has at least one subtask")
+        where_, pre_, subtasks, effects, deletes = (
+            tuple(t for t, _ in items) for items in
+            (where, pre, lists["subtasks"], lists["effects"], lists["deletes"]))
+        return Method(str(spec["method"]), where_, pre_, subtasks, effects, deletes,
+                      helpers, line)
 
     def bound(self, where: list[tuple[str, int]]) -> set[str]:
         """The variables a positive atom of `where` binds (not comparisons, not negations)."""

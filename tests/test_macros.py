@@ -82,7 +82,8 @@ def test_a_mistake_names_file_and_line(tmp_path, old, new, line, says):
 def test_a_parameter_bound_nowhere_is_refused(tmp_path):
     path = _write(tmp_path, GOOD.replace("          - surface(P)\n", "")
                   .replace("          - spot_of(P,S)\n", "          - spot_of(X,S)\n"))
-    with pytest.raises(MacroError, match=r"household.yaml:18: variable P in 'put_on\(O,P\)' is unbound"):
+    unbound = r"household.yaml:18: variable P in 'put_on\(O,P\)' is unbound"
+    with pytest.raises(MacroError, match=unbound):
         load_macros(path, default_substrate())
 
 
