@@ -289,10 +289,7 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
     if planner == "flat":
         return None
-    macros = default_macros(substrate)
-    if macros is None:
-        return None
-    if planner == "auto":
+    if planner == "auto":  # counted before the macros are read: a short task pays nothing
         wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")
                   and not r.startswith("kejia_goal_wanted")]
         facts = [r for r in wanted if ":-" not in r]
@@ -302,6 +299,9 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
         if len(facts) < len(wanted) and goal_things(world, parts, translations,
                                                     substrate) < AUTO_THINGS:
             return None
+    macros = default_macros(substrate)
+    if macros is None:
+        return None
     found = HierarchicalPlanner(world, parts, translations, macros, substrate, limits,
                                 max(max_steps, 120)).plan()
     return found if isinstance(found, Plan) else None
