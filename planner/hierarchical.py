@@ -290,6 +290,8 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
     if planner == "flat":
         return None
     if planner == "auto":  # counted before the macros are read: a short task pays nothing
+        if sum(kind == "object" for kind in world.things.values()) < AUTO_THINGS:
+            return None
         wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")
                   and not r.startswith("kejia_goal_wanted")]
         facts = [r for r in wanted if ":-" not in r]
