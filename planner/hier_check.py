@@ -57,7 +57,7 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
           limits: Limits) -> Plan | None:
     """The plan of `actions` when it is valid and reaches the goal; else None."""
     facts = [f"occurs({action},{t})." for t, action in enumerate(actions, 1)]
-    solver = flat_model(world, parts, substrate, limits, facts)
+    solver = flat_model(world, parts, substrate, limits, facts, preferences=False)
     solver.add("base", [], "#show occurs/2.")
     solver.add("state", ["t"], shown(parts, substrate))
     n = len(actions)
@@ -65,6 +65,9 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
                    *(("step", [clingo.Number(t)]) for t in range(1, n + 1)),
                    ("check", [clingo.Number(n)])])
     solver.control.assign_external(clingo.Function("query", [clingo.Number(n)]), True)
+    # Every action is given: nothing to search, and clasp's equivalence preprocessing of
+    # the whole program would cost more than the solve (half the check's time).
+    solver.control.configuration.asp.eq = "0"
     symbols = solver.first_model(shown=True)
     return None if symbols is None else read_plan(sorted(symbols), n, 0.0)
 

@@ -46,8 +46,34 @@ class Compiled:
     relaxed: bool  # an offer reads the relaxed model (reach/1)
 
 
+def projected(method: Method) -> frozenset[str]:
+    """Helpers read from one holds(F) of `where` for a delete only (the robot's spot A).
+
+    They are left out of the macro's bindings: every fluent matching that holds(F) in the
+    state before is deleted. A macro instance is then one ground atom per state whatever
+    the robot's spot, not one per spot it could stand at (24 in an 8-room home), which is
+    most of the macro level's grounding.
+    """
+    used = " ".join([*method.pre, *method.subtasks, *method.effects])
+    found = set()
+    for helper in method.helpers:
+        readers = [w for w in method.where if helper in variables(w)]
+        if len(readers) == 1 and _name(readers[0]) == "holds" \
+                and helper not in variables(used) \
+                and any(helper in variables(d) for d in method.deletes):
+            found.add(helper)
+    return frozenset(found)
+
+
+def bound_helpers(method: Method) -> tuple[str, ...]:
+    """The helpers a macro-level atom binds (in order): all but the projected ones."""
+    hidden = projected(method)
+    return tuple(h for h in method.helpers if h not in hidden)
+
+
 def _bindings(method: Method) -> str:
-    return f"kejia_b({','.join(method.helpers)})" if method.helpers else "kejia_b"
+    kept = bound_helpers(method)
+    return f"kejia_b({','.join(kept)})" if kept else "kejia_b"
 
 
 @functools.cache
@@ -147,7 +173,11 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
                         f"{', '.join(body)}.")
             use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
             step += [f"holds({effect},t) :- {use}." for effect in method.effects]
-            step += [f"ends({delete},t) :- {use}." for delete in method.deletes]
+            hidden = projected(method)
+            for delete in method.deletes:
+                readers = [_timed(w, states) for w in method.where
+                           if variables(w) & variables(delete) & hidden]
+                step.append(f"ends({delete},t) :- {', '.join([use, *readers])}.")
             costs += _cost(task, method, number)
     step.append("#minimize { " + " ; ".join(costs) + " }.")
     text = "\n".join(base)

@@ -31,7 +31,14 @@ from kejia.grammar.errors import KejiaError
 from kejia.kb.world import World
 from kejia.planner.compose import Parts
 from kejia.planner.hier_check import check, flat_model
-from kejia.planner.hier_compile import AGENT_AT, MOVE, NOOP, compile_macros, wanted_rules
+from kejia.planner.hier_compile import (
+    AGENT_AT,
+    MOVE,
+    NOOP,
+    bound_helpers,
+    compile_macros,
+    wanted_rules,
+)
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.macros import Macros, Method, default_macros
 from kejia.planner.outcomes import NoPlanWithin, Plan
@@ -41,7 +48,7 @@ from kejia.transform.engine import Translation
 
 __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
-MACRO_CONFLICTS = 3000  # conflicts the macro level's optimisation may take
+MACRO_CONFLICTS = 1000  # conflicts the macro level's optimisation may take
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 
 
@@ -183,7 +190,7 @@ class HierarchicalPlanner:
             method = self.methods[use.arguments[0].number - 1]
             task = self.tasks[action.name]
             values = dict(zip(task.parameters, map(str, action.arguments), strict=True))
-            values.update(zip(method.helpers, map(str, use.arguments[2].arguments),
+            values.update(zip(bound_helpers(method), map(str, use.arguments[2].arguments),
                               strict=True))
             steps.append(MacroStep(str(action), method, values, at.get(t - 1, "")))
         return steps
