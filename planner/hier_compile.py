@@ -180,6 +180,10 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
                 step.append(f"ends({delete},t) :- {', '.join([use, *readers])}.")
             costs += _cost(task, method, number)
     step.append("#minimize { " + " ; ".join(costs) + " }.")
+    # Decide on macros first (clasp's Domain heuristic): a first plan comes sooner, and
+    # within the conflict budget the best found is nearer the optimum (gripper, 20
+    # balls: 59 steps, the optimum, instead of 61).
+    step.append(f"#heuristic occurs(M,t) : kejia_macro(M), M != {NOOP}. [1,true]")
     text = "\n".join(base)
     return Compiled(text, "\n".join(step), "reach(" in text)
 

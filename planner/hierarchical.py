@@ -48,7 +48,9 @@ from kejia.transform.engine import Translation
 
 __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
-MACRO_CONFLICTS = 1000  # conflicts the macro level's optimisation may take
+# Conflicts the macro level's optimisation may take (deterministic, not a time); more
+# only while no plan is found at all.
+BUDGETS = (1000, 8000, 64000)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 
 
@@ -140,15 +142,20 @@ class HierarchicalPlanner:
         # Fewest steps first: a trip per `hands` things when they can be carried together;
         # a trip per thing if not (each horizon is solved once, never proven too short
         # one step at a time).
-        for horizon in sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
-                               min(self.max_steps, things + doors + SPARE)}):
-            steps = self._solve_at(solver, horizon)
+        horizons = sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
+                           min(self.max_steps, things + doors + SPARE)})
+        for horizon in horizons:
+            # The last horizon may take more conflicts for a first plan (each budget
+            # eight times the one before), the shorter one only the first budget.
+            budgets = BUDGETS if horizon == horizons[-1] else BUDGETS[:1]
+            steps = self._solve_at(solver, horizon, budgets)
             if steps is not None:
                 return steps
         return None
 
-    def _solve_at(self, solver: Solver, horizon: int) -> list[MacroStep] | None:
-        """The best macro plan of `horizon` steps (no-ops at the end), within the budget."""
+    def _solve_at(self, solver: Solver, horizon: int, budgets: Sequence[int]
+                  ) -> list[MacroStep] | None:
+        """The best macro plan of `horizon` steps (no-ops at the end), within a budget."""
         grounded = getattr(self, "_grounded", 0)
         solver.ground([*((name, [clingo.Number(t)]) for t in range(grounded + 1, horizon + 1)
                          for name in ("state", "step")), ("check", [clingo.Number(horizon)])])
@@ -157,13 +164,17 @@ class HierarchicalPlanner:
         solver.control.assign_external(query, True)
         # The optimisation stops after a fixed number of conflicts (deterministic, not a
         # time): the first models are already close, proving the optimum is the slow part.
-        solver.control.configuration.solve.solve_limit = str(MACRO_CONFLICTS)
+        solver.control.configuration.solver.heuristic = "Domain"  # the #heuristic above
         best: list[list[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> None:
             best[:] = [list(model.symbols(shown=True))]
 
-        solver.solve(keep)
+        for budget in budgets:
+            solver.control.configuration.solve.solve_limit = str(budget)
+            result = solver.solve(keep)
+            if best or result is None or result.unsatisfiable:
+                break
         solver.control.release_external(query)
         return self._steps(best[0], horizon) if best else None
 
