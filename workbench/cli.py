@@ -117,6 +117,10 @@ def build_parser() -> argparse.ArgumentParser:
                         help="the folder for domain.pddl and problem.pddl")
     _add_rules_option(export)
 
+    from kejia.workbench.macros_command import add_parser as add_macros_parser
+
+    add_macros_parser(verbs)  # kejia macros learn
+
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
                                         "gpsr-dialogue", "session", "batch", "teach", "why",
@@ -236,6 +240,10 @@ def main(argv: Sequence[str] | None = None) -> NoReturn:
 
 
 def _dispatch(arguments: argparse.Namespace) -> int:
+    if arguments.verb == "macros":
+        from kejia.workbench.macros_command import run_macros
+
+        return run_macros(arguments)
     if arguments.verb == "export":
         from kejia.workbench.pddl import run_export
 
