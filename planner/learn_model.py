@@ -15,6 +15,7 @@ bears out, and gives the step's ground literals in the substrate's words.
 from __future__ import annotations
 
 import re
+from importlib import resources
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,7 +26,7 @@ import yaml
 from kejia.grammar.errors import KejiaError
 from kejia.planner.substrate import Substrate, default_folder
 
-LEARNING_FOLDER = Path(__file__).resolve().parent.parent / "rules" / "learning"
+LEARNING_FOLDER = Path(str(resources.files("kejia.rules").joinpath("learning")))
 UNBOUND = "kejia_free_"  # a parameter no state binds: lifted to a variable of its own
 
 
@@ -268,10 +269,22 @@ def pddl_model(problem: Any, names: Any) -> ActionModel:
         arity = len(fluent.signature)
         text = asp + (f"({','.join(f'${i}' for i in range(1, arity + 1))})" if arity else "")
         predicates[asp] = Template("static" if asp in static else "fluent", text)
-    variants = {names(a.name): [_variant(a, None, names)] for a in problem.actions}
+    variants = {names(a.name): [_typed(_variant(a, None, names), a, names)]
+                for a in problem.actions}
+    for kind in problem.user_types:
+        asp = f"type_{names(kind.name)}"  # as planner/pddl_import.py names a type
+        predicates[asp] = Template("static", f"{asp}($1)")
     sorts = {names(a.name): [names(p.type.name) for p in a.parameters] for a in problem.actions}
     domain = names(problem.name.split("_")[0]) if problem.name else "pddl"
     return ActionModel(domain, variants, predicates, frozenset(), sorts)
+
+
+def _typed(variant: Variant, action: Any, names: Any) -> Variant:
+    """The variant with its parameters' types as world facts (they bind a macro's variables)."""
+    types = tuple(Condition(True, f"type_{names(p.type.name)}", ("?" + p.name,))
+                  for p in action.parameters if p.type.is_user_type())
+    return Variant(variant.pddl, variant.parameters, variant.arguments, types + variant.pre,
+                   variant.add, variant.delete)
 
 
 def _read_domain(text: str) -> Any:

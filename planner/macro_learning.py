@@ -189,8 +189,9 @@ def lift(composite: _Composite, model: ActionModel) -> Macro | None:
         else:
             pre.append(fluent)
     pre += sorted(f"not {lifted(f)}" for f in composite.pre_not)
-    where += sorted({f"{lifted(a)} != {lifted(b)}" for a, b in composite.distinct
-                     if lifted(a) != lifted(b)})
+    distinct = {(min(lifted(a), lifted(b)), max(lifted(a), lifted(b)))
+                for a, b in composite.distinct if lifted(a) != lifted(b)}
+    where += sorted(f"{a} != {b}" for a, b in distinct)
     used = {v for text in (*subtasks, *effects, *deletes, *pre, *where)
             for v in _VARIABLE.findall(text)}
     if used - bound:
@@ -260,6 +261,27 @@ def _independent(a: GroundStep, b: GroundStep, derived: frozenset[str]) -> bool:
     return not (touched(a) & (needed(b) | touched(b)) or touched(b) & needed(a))
 
 
+def _from_anywhere(step: GroundStep) -> GroundStep:
+    """A first goto whose start is its own: where the robot was is the last task's doing.
+
+    Else a carry learned after a trip back (the robot at the target to start with) would
+    need the robot at the target.
+    """
+    if split_term(step.action)[0] != GOTO:
+        return step
+    arguments = set(split_term(step.action)[1])
+    fresh = {v: f"kejia_start_{i}" for i, v in enumerate(sorted(step.values - arguments))}
+
+    def renamed(items: frozenset[str]) -> frozenset[str]:
+        return frozenset(_NAME.sub(lambda m: fresh.get(m.group(1), m.group(1)), i)
+                         for i in items)
+
+    return GroundStep(step.action, renamed(step.static), renamed(step.pre),
+                      renamed(step.pre_not), renamed(step.add), renamed(step.delete),
+                      frozenset((fresh.get(a, a), fresh.get(b, b)) for a, b in step.distinct),
+                      frozenset(fresh.get(v, v) for v in step.values))
+
+
 def candidates(model: ActionModel, traces: Sequence[Trace], settings: Settings
                ) -> list[Learned]:
     """Every macro some window of the plans lifts to, with how often and where it was seen."""
@@ -273,7 +295,8 @@ def candidates(model: ActionModel, traces: Sequence[Trace], settings: Settings
                     break
                 if split_term(trace.actions[start + length - 1])[0] == GOTO:
                     continue  # a move at the end is towards the next task: its choice
-                macro = lift(compose(steps[start:start + length]), model)
+                window = [_from_anywhere(steps[start]), *steps[start + 1:start + length]]
+                macro = lift(compose(window), model)
                 if macro is None:
                     continue
                 learned = found.setdefault(macro.key, Learned(macro, 0, 0))
