@@ -15,9 +15,9 @@ bears out, and gives the step's ground literals in the substrate's words.
 from __future__ import annotations
 
 import re
-from importlib import resources
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 from typing import Any
 

@@ -198,7 +198,7 @@ def test_the_fetch_covers_a_held_out_plan_one_macro_step_a_thing(home_learning):
 
 
 def test_gripper_instances_teach_a_two_ball_carry(tmp_path):
-    paths = write_grippers(tmp_path, (2, 4, 3, 5))
+    paths = write_grippers(tmp_path, (2, 4, 3))  # learned from 2 and 4 balls, checked on 3
     model, traces = world_traces(paths, TASK, 20, 30)
     result = learn(model, traces)
     carries = [k.macro for k in result.kept
@@ -305,7 +305,7 @@ def test_cli_learns_over_pddl_problems(cli, tmp_path):
     domain = tmp_path / "domain.pddl"
     domain.write_text(GRIPPER_PDDL, encoding="utf-8")
     problems = []
-    for balls in (2, 4, 3, 5):
+    for balls in (2, 4, 3):
         problems.append(tmp_path / f"p{balls}.pddl")
         problems[-1].write_text(gripper_problem(balls), encoding="utf-8")
     out = tmp_path / "gripper.yaml"

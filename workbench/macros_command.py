@@ -122,9 +122,10 @@ def pddl_traces(domain: Path, problems: Sequence[Path], max_steps: int, time_lim
 
     traces, model = [], None
     for path in problems:
-        planner = PddlPlanner(read(domain, path), max_steps, time_limit)
+        problem = read(domain, path)
+        planner = PddlPlanner(problem, max_steps, time_limit)
         plan = _plan(planner.plan(), path)
-        model = model or pddl_model(read(domain, path), planner.names)
+        model = model or pddl_model(problem, planner.names)
         traces.append(trace_of(path.stem, plan.initial_state,
                                [(s.action, s.state) for s in plan.steps]))
     assert model is not None  # at least two problems
