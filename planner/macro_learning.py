@@ -14,7 +14,7 @@ horizon.
 
 Sequential composition (a, then b): pre = pre_a ∪ (pre_b − add_a), add = (add_a − del_b)
 ∪ add_b, del = (del_a − add_b) ∪ del_b. World facts the steps need become `where`
-literals, as do the fluents that bind a variable no argument binds (``holds(on(O,X))``);
+literals, as do the fluents that bind a variable no world fact binds (``holds(on(O,X))``);
 the other fluents are `pre`. A `goto` to where the robot already is is dropped when a macro
 is used (rules/macros schema), so a goto's "not where it is" is not part of a macro; and a
 window that ends with a goto is not one: where to go next is the next task's choice.
@@ -178,12 +178,13 @@ def lift(composite: _Composite, model: ActionModel) -> Macro | None:
         return None
     static = sorted({lifted(s) for s in composite.static})
     fluents = sorted({lifted(f) for f in composite.pre})
-    bound = set(parameters) | {v for s in static if not s.startswith("not ")
-                               for v in _VARIABLE.findall(s)}
+    # Every variable, parameters too, is bound by a positive literal of `where` (the
+    # schema's safety): a world fact, else the fluent before the macro that names it.
+    bound = {v for s in static if not s.startswith("not ") for v in _VARIABLE.findall(s)}
     where = list(static)
     pre = []
     for fluent in fluents:
-        if set(_VARIABLE.findall(fluent)) - set(parameters):
+        if set(_VARIABLE.findall(fluent)) - bound:
             where.append(f"holds({fluent})")
             bound |= set(_VARIABLE.findall(fluent))
         else:

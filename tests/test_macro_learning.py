@@ -231,10 +231,11 @@ def test_cli_writes_the_macro_schema(cli, homes, tmp_path):
         assert task["origin"] == "learned"
         for method in task["methods"]:
             assert set(method["stats"]) == {"seen", "instances", "payoff"}
-            bound = set(task["parameters"]) | {v for w in method["where"]
-                                                for v in VARIABLE.findall(w)}
-            used = {v for key in ("pre", "subtasks", "effects", "deletes")
-                    for item in method[key] for v in VARIABLE.findall(item)}
+            bound = {v for w in method["where"] if "!=" not in w and not w.startswith("not ")
+                     for v in VARIABLE.findall(w)}  # parameters too (the schema's safety)
+            used = {v for key in ("parameters", "pre", "subtasks", "effects", "deletes")
+                    for item in (task if key == "parameters" else method)[key]
+                    for v in VARIABLE.findall(item)}
             assert used <= bound, task["task"]
 
 
