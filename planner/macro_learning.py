@@ -179,12 +179,14 @@ def lift(composite: _Composite, model: ActionModel) -> Macro | None:
     static = sorted({lifted(s) for s in composite.static})
     fluents = sorted({lifted(f) for f in composite.pre})
     # Every variable, parameters too, is bound by a positive literal of `where` (the
-    # schema's safety): a world fact, else the fluent before the macro that names it.
+    # schema's safety): a world fact, else the fluent before the macro that names it; a
+    # fluent naming a helper (where the thing is now) binds it there too.
     bound = {v for s in static if not s.startswith("not ") for v in _VARIABLE.findall(s)}
     where = list(static)
     pre = []
     for fluent in fluents:
-        if set(_VARIABLE.findall(fluent)) - bound:
+        named = set(_VARIABLE.findall(fluent))
+        if named - bound or named - set(parameters):
             where.append(f"holds({fluent})")
             bound |= set(_VARIABLE.findall(fluent))
         else:

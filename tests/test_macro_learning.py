@@ -239,6 +239,18 @@ def test_cli_writes_the_macro_schema(cli, homes, tmp_path):
             assert used <= bound, task["task"]
 
 
+def test_the_learned_file_loads_as_a_macro_file(cli, homes, tmp_path):
+    macros = pytest.importorskip("kejia.planner.macros")  # the hierarchical planner's loader
+    from kejia.planner.substrate import default_substrate
+
+    out = tmp_path / "learned.yaml"
+    done = cli("macros", "learn", *(a for p in homes for a in ("--world", str(p))), "-o",
+               str(out))
+    assert done.returncode == 0, done.stderr
+    loaded = macros.load_macros(out, default_substrate())
+    assert [t.origin for t in loaded.tasks] == ["learned"] * len(loaded.tasks)
+
+
 @pytest.mark.parametrize("problem, says", [
     ("missing", "no such world file"),
     ("empty", "already holds"),
