@@ -194,6 +194,7 @@ def lift(composite: _Composite, model: ActionModel) -> Macro | None:
     pre += sorted(f"not {lifted(f)}" for f in composite.pre_not)
     distinct = {(min(lifted(a), lifted(b)), max(lifted(a), lifted(b)))
                 for a, b in composite.distinct if lifted(a) != lifted(b)}
+    distinct |= _twice(subtasks)
     where += sorted(f"{a} != {b}" for a, b in distinct)
     used = {v for text in (*subtasks, *effects, *deletes, *pre, *where)
             for v in _VARIABLE.findall(text)}
@@ -201,6 +202,21 @@ def lift(composite: _Composite, model: ActionModel) -> Macro | None:
         return None  # a variable nothing binds (the schema's safety): not a macro
     return Macro("_".join(split_term(a)[0] for a in composite.actions), parameters,
                  tuple(where), tuple(pre), subtasks, tuple(effects), tuple(deletes))
+
+
+def _twice(subtasks: Sequence[str]) -> set[tuple[str, str]]:
+    """Variables in the same place of one action twice: different things (two balls).
+
+    They were different names in every window the macro was lifted from; one ball picked
+    up twice is no carry of two.
+    """
+    seen: dict[tuple[str, int], set[str]] = {}
+    for subtask in subtasks:
+        name, arguments = split_term(subtask)
+        for i, argument in enumerate(arguments):
+            if _VARIABLE.fullmatch(argument):
+                seen.setdefault((name, i), set()).add(argument)
+    return {(a, b) for names in seen.values() for a in names for b in names if a < b}
 
 
 def _head(fluent: str) -> str:

@@ -167,12 +167,8 @@ def test_the_fetch_macro_is_valid_in_the_flat_model_where_its_preconditions_hold
     world = load_world(path)
     found = bindings(world, fetch)
     assert found, "the macro applies nowhere in a fresh home"
-    checked = 0
-    for binding in found:
+    for binding in found:  # every way it applies
         assert valid_in_flat_model(world, fetch, binding), binding
-        checked += 1
-        if checked == 3:
-            break
 
 
 def test_a_macro_does_not_apply_where_its_preconditions_fail(home_learning, tmp_path):
@@ -210,9 +206,11 @@ def test_gripper_instances_teach_a_two_ball_carry(tmp_path):
     place = next(arguments(s)[1] for s in carry.subtasks if s.startswith("put_on"))
     assert balls[0] != balls[1]
     assert {f"on({balls[0]},{place})", f"on({balls[1]},{place})"} <= set(carry.effects)
-    world = load_world(write_grippers(tmp_path / "fresh", (6,))[0])
-    binding = bindings(world, carry)[0]
-    assert valid_in_flat_model(world, carry, binding)
+    world = load_world(write_grippers(tmp_path / "apply", (4,))[0])
+    found = bindings(world, carry)
+    assert found
+    for binding in found:  # every pair of balls, wherever it applies
+        assert valid_in_flat_model(world, carry, binding), binding
 
 
 def test_no_macro_pays_off_when_the_threshold_is_out_of_reach(home_learning):
