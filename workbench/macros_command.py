@@ -102,7 +102,7 @@ def world_traces(worlds: Sequence[Path], task: str, max_steps: int, time_limit: 
     rules = load_rules([])
     traces = []
     for path in worlds:
-        if not path.is_file():
+        if not path.exists():
             raise KejiaError(f"{path}: no such world file")
         world = load_world(path)
         outcome = plan_request(Transformer(rules_for(rules, world)), world, task,
