@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from kejia.planner.learn_model import ActionModel, GroundStep, LearningError, split_term
@@ -54,6 +54,7 @@ class Macro:
     subtasks: tuple[str, ...]
     effects: tuple[str, ...]
     deletes: tuple[str, ...]
+    lasting: tuple[str, ...] = ()  # effects still true at the end of the plans it was seen in
 
     @property
     def key(self) -> tuple[Any, ...]:
@@ -70,6 +71,7 @@ class Learned:
     seen: int
     instances: int
     payoff: float = 0.0
+    lasting: set[str] | None = None  # the effects that lasted in every window seen
 
 
 @dataclass
@@ -140,8 +142,14 @@ def compose(steps: Sequence[GroundStep]) -> _Composite:
     return composite
 
 
-def lift(composite: _Composite, model: ActionModel) -> Macro | None:
-    """The macro of a composition: world names as variables; None if it cannot be written."""
+def lift(composite: _Composite, model: ActionModel, final: frozenset[str] = frozenset()
+         ) -> Macro | None:
+    """The macro of a composition: world names as variables; None if it cannot be written.
+
+    `final` is what holds from the window's end to the end of the plan: the effects among
+    them are what the macro did for the task (`lasting`), not on the way (where the robot
+    stood).
+    """
     names: dict[str, str] = {}
     taken: set[str] = set()
 
@@ -200,8 +208,10 @@ def lift(composite: _Composite, model: ActionModel) -> Macro | None:
             for v in _VARIABLE.findall(text)}
     if used - bound:
         return None  # a variable nothing binds (the schema's safety): not a macro
+    lasting = tuple(sorted({lifted(f) for f in composite.add & final}
+                           & set(effects)))
     return Macro("_".join(split_term(a)[0] for a in composite.actions), parameters,
-                 tuple(where), tuple(pre), subtasks, tuple(effects), tuple(deletes))
+                 tuple(where), tuple(pre), subtasks, tuple(effects), tuple(deletes), lasting)
 
 
 def _twice(subtasks: Sequence[str]) -> set[tuple[str, str]]:
@@ -315,11 +325,15 @@ def candidates(model: ActionModel, traces: Sequence[Trace], settings: Settings
                 if split_term(trace.actions[start + length - 1])[0] == GOTO:
                     continue  # a move at the end is towards the next task: its choice
                 window = [_from_anywhere(steps[start]), *steps[start + 1:start + length]]
-                macro = lift(compose(window), model)
+                # what the window makes and nothing undoes until the end of the plan
+                lasting = frozenset.intersection(*trace.states[start + length:])
+                macro = lift(compose(window), model, lasting)
                 if macro is None:
                     continue
                 learned = found.setdefault(macro.key, Learned(macro, 0, 0))
                 learned.seen += 1
+                learned.lasting = (set(macro.lasting) if learned.lasting is None
+                                   else learned.lasting & set(macro.lasting))
                 where_seen.setdefault(macro.key, set()).add(trace.name)
     for key, learned in found.items():
         learned.instances = len(where_seen[key])
@@ -433,7 +447,8 @@ def learn(model: ActionModel, traces: Sequence[Trace], settings: Settings | None
         trial = [k.macro for k in kept] + [candidate.macro]
         joint = sum(saved(trial, t) for t in held) / max(total, 1)
         if joint - base >= settings.min_payoff:
-            kept.append(Learned(candidate.macro, candidate.seen, candidate.instances,
+            macro = replace(candidate.macro, lasting=tuple(sorted(candidate.lasting or ())))
+            kept.append(Learned(macro, candidate.seen, candidate.instances,
                                 round(joint - base, 3)))
             base = joint
     final = [k.macro for k in kept]
@@ -448,5 +463,5 @@ def _named(kept: list[Learned]) -> list[Learned]:
         name = learned.macro.task
         counts[name] = counts.get(name, 0) + 1
         if counts[name] > 1:
-            learned.macro = Macro(f"{name}_{counts[name]}", *learned.macro.key)
+            learned.macro = replace(learned.macro, task=f"{name}_{counts[name]}")
     return kept

@@ -94,6 +94,8 @@ def test_household_instances_teach_the_fetch_macro(home_learning):
     assert f"on({thing},{origin})" in fetch.deletes
     assert f"holds(on({thing},{origin}))" in fetch.where  # the place it is on now binds X
     assert "handempty" in fetch.pre  # one hand: it must be free to pick the thing up
+    # what it does for the task is the thing's place, not where the robot ends up
+    assert fetch.lasting == (f"on({thing},{target})",)
     learned = next(k for k in result.kept if k.macro is fetch)
     assert learned.instances == len(result.learned_from) and learned.payoff > 0.5
 
@@ -206,6 +208,7 @@ def test_gripper_instances_teach_a_two_ball_carry(tmp_path):
     place = next(arguments(s)[1] for s in carry.subtasks if s.startswith("put_on"))
     assert balls[0] != balls[1]
     assert {f"on({balls[0]},{place})", f"on({balls[1]},{place})"} <= set(carry.effects)
+    assert set(carry.lasting) == {f"on({balls[0]},{place})", f"on({balls[1]},{place})"}
     world = load_world(write_grippers(tmp_path / "apply", (4,))[0])
     found = bindings(world, carry)
     assert found
@@ -225,6 +228,8 @@ def test_cli_writes_the_macro_schema(cli, homes, tmp_path):
     assert done.returncode == 0, done.stderr
     data = yaml.safe_load(out.read_text(encoding="utf-8"))
     assert data["macros"] == 1 and data["substrate"] == "household"
+    where = data["tasks"][0]["methods"][0]["where"]
+    assert any(w.startswith("wanted(on(") for w in where)  # only for what a goal wants
     for task in data["tasks"]:
         assert task["origin"] == "learned"
         for method in task["methods"]:

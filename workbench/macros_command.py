@@ -74,7 +74,8 @@ def run_macros(arguments: argparse.Namespace) -> int:
               f"({', '.join(result.held_out)}): no file written", file=sys.stderr)
         return EXIT_NEGATIVE
     _check_output(arguments.output)
-    write_atomic(arguments.output, macro_yaml(result, substrate))
+    # wanted(F), the hierarchical planner's relevance: a macro only for what the goal wants
+    write_atomic(arguments.output, macro_yaml(result, substrate, wanted=not arguments.pddl))
     print(f"wrote {arguments.output}")
     return EXIT_OK
 
@@ -159,12 +160,18 @@ def summary(result: Result) -> str:
     return "\n".join(lines)
 
 
-def macro_yaml(result: Result, substrate: str) -> str:
-    """The macro file of the kept macros (the rules/macros schema, origin: learned)."""
+def macro_yaml(result: Result, substrate: str, wanted: bool = True) -> str:
+    """The macro file of the kept macros (the rules/macros schema, origin: learned).
+
+    With `wanted`, a macro applies only where the task's goal wants what it did for the
+    task in every plan it was learned from (``wanted(on(O,P))``, the hierarchical planner's
+    relevance): not every thing to every place.
+    """
     tasks = []
     for kept in result.kept:
         macro = kept.macro
-        method = {"method": "learned", "where": list(macro.where), "pre": list(macro.pre),
+        where = [*(f"wanted({f})" for f in macro.lasting if wanted), *macro.where]
+        method = {"method": "learned", "where": where, "pre": list(macro.pre),
                   "subtasks": list(macro.subtasks), "effects": list(macro.effects),
                   "deletes": list(macro.deletes),
                   "stats": {"seen": kept.seen, "instances": kept.instances,
