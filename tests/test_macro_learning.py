@@ -243,7 +243,7 @@ def test_cli_writes_the_macro_schema(cli, homes, tmp_path):
 
 
 def test_the_learned_file_loads_as_a_macro_file(cli, homes, tmp_path):
-    macros = pytest.importorskip("kejia.planner.macros")  # the hierarchical planner's loader
+    from kejia.planner import macros  # the hierarchical planner's loader
     from kejia.planner.substrate import default_substrate
 
     out = tmp_path / "learned.yaml"
