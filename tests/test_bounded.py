@@ -8,8 +8,8 @@ the world takes far longer than the limit). Before the worker, each ran for minu
 from __future__ import annotations
 
 import os
+import resource
 import signal
-import statistics
 import subprocess
 import sys
 import threading
@@ -74,20 +74,23 @@ def test_the_time_limit_counts_from_the_request_reading_the_world_included(tmp_p
 
 
 def test_a_small_request_pays_a_fork_not_a_new_interpreter() -> None:
-    # The worker is forked from the loaded process (about 8 ms), not a fresh Python that
-    # imports the workbench again (about 1 s): compared in the same run, as machines differ.
-    def median_of(run: Callable[[], object], n: int) -> float:
-        times = []
-        for _ in range(n):
-            start = time.perf_counter()
-            run()
-            times.append(time.perf_counter() - start)
-        return statistics.median(times)
+    # The worker is forked from the loaded process (a few ms), not a fresh Python that
+    # imports the workbench again: compared in the same run, in CPU time (the process's and
+    # its children's), as machines differ and a loaded one makes wall time wait for a core.
+    def cpu_of(run: Callable[[], object], n: int) -> float:
+        def spent() -> float:
+            children = resource.getrusage(resource.RUSAGE_CHILDREN)
+            return time.process_time() + children.ru_utime + children.ru_stime
 
-    worker = median_of(lambda: bounded(lambda: 6 * 7, Limits.within(5)), 7)
-    fresh = median_of(lambda: subprocess.run([sys.executable, "-c", "import kejia.workbench.cli"],
-                                             check=True), 3)
-    assert worker < fresh / 3
+        start = spent()
+        for _ in range(n):
+            run()
+        return (spent() - start) / n
+
+    worker = cpu_of(lambda: bounded(lambda: 6 * 7, Limits.within(5)), 7)
+    fresh = cpu_of(lambda: subprocess.run([sys.executable, "-c", "import kejia.workbench.cli"],
+                                          check=True), 3)
+    assert worker < fresh / 3, (worker, fresh)
 
 
 def test_a_request_over_its_memory_limit_says_so() -> None:
