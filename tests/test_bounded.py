@@ -88,8 +88,8 @@ def test_a_small_request_pays_a_fork_not_a_new_interpreter() -> None:
         return (spent() - start) / n
 
     worker = cpu_of(lambda: bounded(lambda: 6 * 7, Limits.within(5)), 7)
-    fresh = cpu_of(lambda: subprocess.run([sys.executable, "-c", "import kejia.workbench.cli"],
-                                          check=True), 3)
+    fresh_python = [sys.executable, "-c", "import kejia.workbench.dialogue.session"]
+    fresh = cpu_of(lambda: subprocess.run(fresh_python, check=True), 3)
     assert worker < fresh / 3, (worker, fresh)
 
 
