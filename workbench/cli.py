@@ -90,6 +90,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--answer", metavar="ANSWER",
                       help="the answer to the question back, e.g. \"the red one\" or an id")
     _add_limit_options(plan)
+    plan.add_argument("--planner", choices=["flat", "hierarchical", "auto"], default="auto",
+                      help="flat (shortest plans), hierarchical (macro-actions, for long "
+                           "tasks), or auto: hierarchical for a large goal (default)")
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
     _add_substrate_option(plan)
@@ -116,6 +119,10 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
                         help="the folder for domain.pddl and problem.pddl")
     _add_rules_option(export)
+
+    from kejia.workbench.macros_command import add_parser as add_macros_parser
+
+    add_macros_parser(verbs)  # kejia macros learn
 
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
@@ -237,6 +244,10 @@ def main(argv: Sequence[str] | None = None) -> NoReturn:
 
 
 def _dispatch(arguments: argparse.Namespace) -> int:
+    if arguments.verb == "macros":
+        from kejia.workbench.macros_command import run_macros
+
+        return run_macros(arguments)
     if arguments.verb == "export":
         from kejia.workbench.pddl import run_export
 
