@@ -52,6 +52,7 @@ class IncrementalPlanner:
         self.substrate = substrate or default_substrate()
         self.solver = Solver(limits or Limits.within(time_limit))
         self._grounded = -1  # the last step grounded (-1: nothing yet)
+        self._unmoved: frozenset[str] = frozenset()  # the substrate's unmoved things
         self._goal_needed = _NEEDS_GOAL in parts.check
         self._add(world, parts)
         if relaxed and self.substrate.relaxed is not None:
@@ -110,7 +111,7 @@ class IncrementalPlanner:
             self.solver.control.assign_external(query, True)
             symbols = self._solve()
             if symbols is not None:
-                return _result(symbols, t, time.perf_counter() - start)
+                return _result(symbols, t, time.perf_counter() - start, self._kept())
             if self.solver.cancelled or limits.expired():
                 break
             self.solver.control.release_external(query)
@@ -123,10 +124,33 @@ class IncrementalPlanner:
         return NoPlanWithin(why, horizon, self.time_limit, elapsed, self.solver.cancelled)
 
     def _ground_start(self) -> None:
-        """Ground time 0 and the first steps, once."""
+        """Ground time 0 and the first steps, once.
+
+        ``base`` goes first, in a call of its own: only then are relevant/1 and fixed/1
+        facts (they read the world's state at 0, holds/2, which the steps define too), so
+        the steps carry nothing for a fixed thing; in one call with them, every thing of
+        the world would be carried through the first steps.
+        """
         if self._grounded < 0:
-            self._grounded = self._ground_steps(0, [("base", []), ("state", [clingo.Number(0)]),
+            self.solver.ground([("base", [])])
+            self._unmoved = self._unmoved_things()
+            self._grounded = self._ground_steps(0, [("state", [clingo.Number(0)]),
                                                     ("check", [clingo.Number(0)])])
+
+    def _kept(self) -> tuple[frozenset[str], tuple[str, ...]]:
+        """The unmoved things and the fluents they keep from time 0."""
+        return self._unmoved, _kept_fluents(self.substrate)
+
+    def _unmoved_things(self) -> frozenset[str]:
+        """The things the substrate keeps where they are (its `unmoved`), after base."""
+        unmoved = self.substrate.unmoved
+        if unmoved is None:
+            return frozenset()
+        # Each a fact "fixed(thing5)": its text, not its arguments (one call into clingo)
+        cut = len(unmoved.things) + 1
+        return frozenset(str(atom.symbol)[cut:-1] for atom in
+                         self.solver.control.symbolic_atoms.by_signature(unmoved.things, 1)
+                         if atom.is_fact)
 
     def _absent(self, atom: clingo.Symbol) -> bool:
         """Whether grounding left `atom` out: it is false in every answer set."""
@@ -160,6 +184,11 @@ class IncrementalPlanner:
         return best[0] if best else None
 
 
+def _kept_fluents(substrate: Substrate) -> tuple[str, ...]:
+    unmoved = substrate.unmoved
+    return unmoved.fluents if unmoved is not None else ()
+
+
 def _show(fluent: Fluent) -> str:
     """``#show holds(at(X1,X2),t) : holds(at(X1,X2),t).`` for a fluent of a plan's states."""
     args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))
@@ -167,7 +196,8 @@ def _show(fluent: Fluent) -> str:
     return f"#show {atom} : {atom}."
 
 
-def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> Plan:
+def _result(symbols: list[clingo.Symbol], length: int, elapsed: float,
+            kept: tuple[frozenset[str], tuple[str, ...]] = (frozenset(), ())) -> Plan:
     # The model shows only the actions (occurs/2) and the fluents of a plan's states
     # (holds/2). A world of hundreds of things makes this the hot path, so each symbol is
     # read from its text ("holds(on(can1,table1),3)"): one call into clingo, not five.
@@ -180,5 +210,17 @@ def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> Plan:
             actions[int(when)] = what
         elif name == Holds.meta.name and int(when) in states:
             states[int(when)].append(f"holds({what})")
+    # The unmoved things (none of the steps grounded them) are where they were at 0.
+    things, fluents = kept
+    if things:
+        stay = [f for f in states[0] if _kept_fluent(f, things, fluents)]
+        for t in range(1, length + 1):
+            states[t] += stay
     steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
     return Plan(tuple(steps), tuple(sorted(states[0])), elapsed)
+
+
+def _kept_fluent(text: str, things: frozenset[str], fluents: tuple[str, ...]) -> bool:
+    """Whether ``holds(on(thing5,table1))`` is a kept fluent of an unmoved thing."""
+    name, _, rest = text[6:].partition("(")  # after "holds("
+    return name in fluents and rest.split(",", 1)[0].rstrip(")") in things

@@ -99,6 +99,18 @@ class Unreachable:
 
 
 @dataclass(frozen=True)
+class Unmoved:
+    """Things that keep their place: no step grounds them, every state shows them as at 0.
+
+    ``things`` is the predicate (of ``base``, one argument) that names them; ``fluents``
+    the fluents, with the thing first, that they keep from time 0.
+    """
+
+    things: str
+    fluents: tuple[str, ...]
+
+
+@dataclass(frozen=True)
 class Substrate:
     """A substrate as declared in its folder."""
 
@@ -110,6 +122,7 @@ class Substrate:
     goals: tuple[GoalNeed, ...] = ()
     too_large: TooLarge | None = None
     unreachable: Unreachable | None = None
+    unmoved: Unmoved | None = None
 
     @property
     def shown(self) -> tuple[Fluent, ...]:
@@ -255,7 +268,8 @@ def _empty() -> LineDict:
     return empty
 
 
-_TOP = ("substrate", "programs", "relaxed", "fluents", "actions", "goals", "explanations")
+_TOP = ("substrate", "programs", "relaxed", "fluents", "actions", "goals", "explanations",
+        "unmoved")
 
 
 class _Reader:
@@ -324,7 +338,20 @@ class _Reader:
             self.goals(top.get("goals", _empty()), top.line_of("goals"), fluents),
             self.too_large(explanations.get("too_large"), explanations.line_of("too_large")),
             self.unreachable(explanations.get("unreachable"),
-                             explanations.line_of("unreachable")))
+                             explanations.line_of("unreachable")),
+            self.unmoved(top.get("unmoved"), top.line_of("unmoved"), fluents))
+
+    def unmoved(self, value: Any, line: int, fluents: tuple[Fluent, ...]) -> Unmoved | None:
+        if value is None:
+            return None
+        spec = self.mapping(value, line, "unmoved", ("things", "fluents"), ("things", "fluents"))
+        kept = self.words(spec["fluents"], spec.line_of("fluents"), "fluents")
+        known = {f.name for f in fluents}
+        for name in kept:
+            if name not in known:
+                raise self.fail(spec.line_of("fluents"), f"{name!r} is no fluent of this "
+                                "substrate")
+        return Unmoved(self.word(spec["things"], spec.line_of("things"), "'things'"), kept)
 
     def entries(self, value: Any, line: int, what: str) -> list[tuple[str, int, Any]]:
         if not isinstance(value, LineDict):

@@ -37,7 +37,7 @@ about_person(gender(Q),Q)  :- topic(gender(Q)), person(Q).
 % the plan without it would be valid and shorter. So plans are the same, and a thing
 % that is neither relevant nor a place to put things (fixed/1) stays where it is at
 % time 0: after time 0 nothing is grounded for it (the plan's states show it where it
-% was, #show below), unless the plan goes to it (landmark/1: it keeps its spot).
+% was: substrate.yaml's `unmoved`), unless the plan goes to it (landmark/1: it keeps its spot).
 % A new action on things is offered for relevant ones (action(A) :- relevant(O), …);
 % when it moves a thing some other thing is in the way of, add that closure here.
 relevant(O) :- everything, object(O).
@@ -194,16 +194,14 @@ ends(holding(O),t)   :- occurs(hand_over(O,_),t).
 ends(open(D),t)      :- occurs(close(D),t).
 
 % inertia: a fluent that no action ends goes on holding; a fixed thing's place is not
-% carried from step to step (nothing can end it), only shown where it was at time 0.
+% carried from step to step (nothing can end it): the planner shows it where it was at
+% time 0 in every state (substrate.yaml's `unmoved`).
 % (A fixed/1 in a rule's body that concludes on, in, holding or with would tie fixed/1
 % to relevant/1 when the grounder orders the rules: those read holds(_,0), and the
 % grounder does not know t > 0.)
 holds(at(X,R),t)    :- holds(at(X,R),t-1),    not ends(at(X,R),t), not fixed(X).
 holds(on(O,S),t)    :- holds(on(O,S),t-1),    not ends(on(O,S),t), not fixed(O).
 holds(in(O,C),t)    :- holds(in(O,C),t-1),    not ends(in(O,C),t), not fixed(O).
-#show holds(at(O,P),t) : fixed(O), holds(at(O,P),0), t > 0.
-#show holds(on(O,S),t) : fixed(O), holds(on(O,S),0), t > 0.
-#show holds(in(O,C),t) : fixed(O), holds(in(O,C),0), t > 0.
 holds(holding(O),t) :- holds(holding(O),t-1), not ends(holding(O),t).
 holds(with(O,P),t)  :- holds(with(O,P),t-1),  not ends(with(O,P),t).
 holds(open(D),t)    :- holds(open(D),t-1),    not ends(open(D),t).

@@ -6,6 +6,9 @@
 #   fluents:   name: {arity, kind: inertial | derived, shown}; shown fluents are the
 #              plan's states (default: the inertial ones).
 #   actions:   name: {parameters: [sort, ...], doing: how "… forbids DOING" says it}.
+#   unmoved:   {things: P, fluents: [F, ...]}: a thing of P/1 (base) keeps its fluents F of
+#              time 0 (it is their first argument) in every state: the steps ground
+#              nothing of it, and the planner shows it where it was (optional).
 #   goals:     what a goal fluent needs the substrate to offer, as a guard atom of its
 #              actions: {needs: NAME} is the fact NAME; with about: N, the rule
 #              NAME(Nth argument) :- what the goal says of it (about: [N, M]: of two
@@ -46,6 +49,9 @@ fluents:
   delivered: {arity: 2, kind: derived}
   left_of: {arity: 2, kind: derived, shown: false}    # from positions, at time 0 only
   right_of: {arity: 2, kind: derived, shown: false}
+
+# household.lp's relevance block: a fixed thing stays where it is (and no step reads it)
+unmoved: {things: fixed, fluents: [at, on, in]}
 
 actions:
   goto: {parameters: [place], doing: going there}
