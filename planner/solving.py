@@ -274,7 +274,10 @@ class Now:
         self.solver.add("base", [], world_asp)
         self.solver.ground([("base", []), ("state", [clingo.Number(0)])])
         # A world that breaks a constraint at time 0 has no answer set: nothing fits.
-        self.consistent = self.solver.first_model(shown=True) is not None
+        # Only whether there is one is read (copying the model of every pair costs more
+        # than grounding it).
+        result = self.solver.solve()
+        self.consistent = result is not None and bool(result.satisfiable)
         self.asked = 0
         self.lock = threading.Lock()  # a Control serves one caller at a time
 
