@@ -182,6 +182,21 @@ def test_unrelated_things_cost_one_atom_each_per_step(transformer, tmp_path):
     assert extra <= 4 * 300 * len(many.steps)
 
 
+def test_unrelated_things_are_shown_where_they_were_in_every_state(transformer, tmp_path):
+    # The steps ground nothing of them; each state still lists where each one is.
+    translations = transformer.translate("Fetch two beers from the dining room.")
+    planners = [IncrementalPlanner(cluttered(tmp_path / name, n), compose(translations), 12)
+                for name, n in (("few", 0), ("many", 40))]
+    few, many = (planner.plan() for planner in planners)
+    assert isinstance(few, Plan) and isinstance(many, Plan)
+    boxes = {f"holds(on(box{i},shelf_{('living_room', 'dining_room', 'kitchen')[i % 3]}))"
+             for i in range(40)}
+    assert boxes <= set(many.initial_state)
+    for mine, plain in zip(many.steps, few.steps, strict=True):
+        assert set(mine.state) == set(plain.state) | boxes
+    assert step_atoms(planners[1]) - step_atoms(planners[0]) < 40  # not one per thing
+
+
 def test_the_feasibility_check_still_proves_the_fridge_out_of_reach(transformer, tmp_path):
     world = cluttered(tmp_path, 50)
     translations = transformer.translate("Bring me the fridge.")
