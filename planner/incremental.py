@@ -22,13 +22,15 @@ from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
 from kejia.planner.outcomes import NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits, Part, PlanningError, Solver
-from kejia.planner.substrate import ACTIVE, Fluent, Substrate, default_substrate
+from kejia.planner.substrate import ACTIVE, Fluent, Substrate, Unmoved, default_substrate
 
 __all__ = ["IncrementalPlanner", "PlanningError"]
 
 # Steps grounded per call: a call costs about as much as three steps, and most plans of
 # a task are a few steps long.
 STEPS_PER_GROUND = 4
+# Worlds of more things than this ground base in a call of its own (_ground_start).
+SPLIT_ABOVE = 200
 # The goal's check (planner/compose.py): a horizon without a ground goal(t) has no plan.
 _NEEDS_GOAL = ":- query(t), not goal(t)."
 
@@ -42,6 +44,11 @@ class IncrementalPlanner:
     # Whether a horizon needs goal(t) (the check of a composed task; a subclass with a
     # program of its own, pddl_import's, keeps solving every horizon)
     _goal_needed = False
+    # How many things the world has, and the substrate's unmoved things (its declaration,
+    # and those of this world once base is grounded); none in a program of its own
+    _things = 0
+    _unmoved_by: Unmoved | None = None
+    _unmoved: frozenset[str] = frozenset()
 
     def __init__(self, world: World, parts: Parts, max_steps: int = 30,
                  time_limit: float = 10.0, substrate: Substrate | None = None,
@@ -52,8 +59,9 @@ class IncrementalPlanner:
         self.substrate = substrate or default_substrate()
         self.solver = Solver(limits or Limits.within(time_limit))
         self._grounded = -1  # the last step grounded (-1: nothing yet)
-        self._unmoved: frozenset[str] = frozenset()  # the substrate's unmoved things
+        self._unmoved_by = self.substrate.unmoved
         self._goal_needed = _NEEDS_GOAL in parts.check
+        self._things = len(world.things)
         self._add(world, parts)
         if relaxed and self.substrate.relaxed is not None:
             # The feasibility check's relaxed model, in the same program: it reads the same
@@ -126,24 +134,30 @@ class IncrementalPlanner:
     def _ground_start(self) -> None:
         """Ground time 0 and the first steps, once.
 
-        ``base`` goes first, in a call of its own: only then are relevant/1 and fixed/1
-        facts (they read the world's state at 0, holds/2, which the steps define too), so
-        the steps carry nothing for a fixed thing; in one call with them, every thing of
-        the world would be carried through the first steps.
+        In a world of many things ``base`` goes first, in a call of its own: only then
+        are relevant/1 and fixed/1 facts (they read the world's state at 0, holds/2,
+        which the steps define too), so the first steps carry nothing for a fixed thing;
+        in one call with them, every thing of the world is carried through them. A
+        small world keeps one call: the split saves it little, and the parts of each
+        call decide which of several equally short plans clingo returns.
         """
-        if self._grounded < 0:
+        if self._grounded >= 0:
+            return
+        first: list[Part] = [("state", [clingo.Number(0)]), ("check", [clingo.Number(0)])]
+        if self._things > SPLIT_ABOVE:
             self.solver.ground([("base", [])])
-            self._unmoved = self._unmoved_things()
-            self._grounded = self._ground_steps(0, [("state", [clingo.Number(0)]),
-                                                    ("check", [clingo.Number(0)])])
+        else:
+            first.insert(0, ("base", []))
+        self._grounded = self._ground_steps(0, first)
+        self._unmoved = self._unmoved_things()
 
     def _kept(self) -> tuple[frozenset[str], tuple[str, ...]]:
         """The unmoved things and the fluents they keep from time 0."""
-        return self._unmoved, _kept_fluents(self.substrate)
+        return self._unmoved, self._unmoved_by.fluents if self._unmoved_by else ()
 
     def _unmoved_things(self) -> frozenset[str]:
         """The things the substrate keeps where they are (its `unmoved`), after base."""
-        unmoved = self.substrate.unmoved
+        unmoved = self._unmoved_by
         if unmoved is None:
             return frozenset()
         # Each a fact "fixed(thing5)": its text, not its arguments (one call into clingo)
@@ -182,11 +196,6 @@ class IncrementalPlanner:
 
         self.solver.solve(keep)
         return best[0] if best else None
-
-
-def _kept_fluents(substrate: Substrate) -> tuple[str, ...]:
-    unmoved = substrate.unmoved
-    return unmoved.fluents if unmoved is not None else ()
 
 
 def _show(fluent: Fluent) -> str:

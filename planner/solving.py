@@ -315,13 +315,21 @@ _now: OrderedDict[tuple[Substrate, str], Now] = OrderedDict()
 # is) is mostly asked about once, and grounding every pair costs more than one question.
 _asked_once: OrderedDict[tuple[Substrate, str], None] = OrderedDict()
 _now_lock = threading.Lock()
+# A kept time 0 grounds every pair of things together: in a world of many things that
+# grows with the square of their number (500 things on four tables: about 60,000
+# pairs; 3,000: two million), and costs more than the questions it would save, each of
+# which a Control of its own answers in time linear in the world.
+NOW_MAX_THINGS = 500
 
 
 def now_of(world: World, substrate: Substrate | None = None) -> Now | None:
     """The kept `Now` of this world's facts, from the second question of it on.
 
-    None at the first: ask a Control of its own.
+    None at the first, and for a world of more than NOW_MAX_THINGS things: ask a Control
+    of its own.
     """
+    if len(world.things) > NOW_MAX_THINGS:
+        return None
     key = (substrate or default_substrate(), world.asp())
     with _now_lock:
         found = _now.get(key)
