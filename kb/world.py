@@ -309,11 +309,30 @@ def _blocks(facts: FactBase) -> tuple[_Block, ...]:
     kinds: dict[type[Predicate], list[Predicate]] = {}
     for fact in facts:
         kinds.setdefault(type(fact), []).append(fact)
-    found = []
-    for kind in sorted(kinds, key=lambda k: (k.meta.name, k.meta.arity, k.__name__)):
-        ordered = sorted(kinds[kind])
-        found.append(_Block(kind, ordered, [f"{f}.\n" for f in ordered]))
-    return tuple(found)
+    ordered = [sorted(kinds[kind]) for kind in
+               sorted(kinds, key=lambda k: (k.meta.name, k.meta.arity, k.__name__))]
+    lines = iter(_texts([f for block in ordered for f in block]))
+    return tuple(_Block(type(block[0]), block, [f"{next(lines)}.\n" for _ in block])
+                 for block in ordered)
+
+
+# Between the facts of one symbol: a string, which no world fact holds (their terms are
+# identifiers and numbers).
+_SEPARATOR = clingo.String("kejia|next")
+
+
+def _texts(facts: list[Predicate]) -> list[str]:
+    """Each fact's ASP text, as ``str(fact)``, from one call into clingo.
+
+    A fact's text costs a call into clingo (several microseconds, most of a world's
+    text); the facts as the arguments of one symbol cost one.
+    """
+    if not facts:
+        return []
+    between = [term for fact in facts for term in (fact.raw, _SEPARATOR)]
+    text = str(clingo.Function("kejia_facts", between))
+    cut = f",{_SEPARATOR}"
+    return text[len("kejia_facts("):-len(cut) - 1].split(cut + ",")
 
 
 def world_path(path: Path) -> Path:

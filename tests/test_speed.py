@@ -38,6 +38,26 @@ def test_a_relocated_world_is_the_world_with_the_thing_moved():
     assert world.whereabouts("coke") != ("at", "kitchen")  # the world itself is unchanged
 
 
+@pytest.mark.parametrize("folder", sorted(p.parent.name for p in EXAMPLES.glob("*/world.yaml")))
+def test_a_world_text_is_clorms_sorted_text_fact_for_fact(folder):
+    # World.asp() renders every fact in one call into clingo; the text is clorm's.
+    world = load_world(EXAMPLES / folder)
+    assert world.asp() == clorm_text(world)
+
+
+def test_a_large_world_asks_each_question_of_a_control_of_its_own(transformer, monkeypatch):
+    # Every pair of things at time 0 grows with the square of the things: a world of more
+    # than NOW_MAX_THINGS keeps none, and its questions are answered the same.
+    world = load_world(EXAMPLES / "gpsr_arena")
+    task = "Bring me the coke from the kitchen."
+    kept = [plan_request(transformer, world, task, max_steps=8) for _ in range(3)]
+    monkeypatch.setattr(solving, "NOW_MAX_THINGS", 10)
+    assert solving.now_of(world) is None and solving.now_of(world) is None
+    alone = plan_request(transformer, world, task, max_steps=8)
+    assert isinstance(alone, Plan) and all(isinstance(k, Plan) for k in kept)
+    assert [s.action for s in alone.steps] == [s.action for s in kept[-1].steps]
+
+
 @pytest.mark.parametrize("steps", [1, 4])
 def test_a_plan_longer_than_a_grounding_is_still_the_shortest(transformer, monkeypatch, steps):
     # Two beers in one trip is six steps: more than one call's worth of steps.
