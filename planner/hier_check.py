@@ -15,6 +15,7 @@ from clingo import ast
 from kejia.kb.predicates import Holds, Occurs
 from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
+from kejia.planner.incremental import with_unmoved
 from kejia.planner.outcomes import Plan, Step
 from kejia.planner.solving import Limits, Solver
 from kejia.planner.substrate import Fluent, Substrate
@@ -69,7 +70,9 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
     # the whole program would cost more than the solve (half the check's time).
     solver.control.configuration.asp.eq = "0"
     symbols = solver.first_model(shown=True)
-    return None if symbols is None else read_plan(sorted(symbols), n, 0.0)
+    # the things no step grounds are where they were (as the flat planner shows them)
+    return None if symbols is None else with_unmoved(read_plan(sorted(symbols), n, 0.0),
+                                                     solver, substrate)
 
 
 def read_plan(symbols: Sequence[clingo.Symbol], length: int, elapsed: float) -> Plan:

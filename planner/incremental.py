@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 
 import clingo
 
@@ -24,7 +25,7 @@ from kejia.planner.outcomes import NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits, Part, PlanningError, Solver
 from kejia.planner.substrate import ACTIVE, Fluent, Substrate, Unmoved, default_substrate
 
-__all__ = ["IncrementalPlanner", "PlanningError"]
+__all__ = ["IncrementalPlanner", "PlanningError", "unmoved_things", "with_unmoved"]
 
 # Steps grounded per call: a call costs about as much as three steps, and most plans of
 # a task are a few steps long.
@@ -157,14 +158,7 @@ class IncrementalPlanner:
 
     def _unmoved_things(self) -> frozenset[str]:
         """The things the substrate keeps where they are (its `unmoved`), after base."""
-        unmoved = self._unmoved_by
-        if unmoved is None:
-            return frozenset()
-        # Each a fact "fixed(thing5)": its text, not its arguments (one call into clingo)
-        cut = len(unmoved.things) + 1
-        return frozenset(str(atom.symbol)[cut:-1] for atom in
-                         self.solver.control.symbolic_atoms.by_signature(unmoved.things, 1)
-                         if atom.is_fact)
+        return unmoved_things(self.solver, self._unmoved_by)
 
     def _absent(self, atom: clingo.Symbol) -> bool:
         """Whether grounding left `atom` out: it is false in every answer set."""
@@ -196,6 +190,28 @@ class IncrementalPlanner:
 
         self.solver.solve(keep)
         return best[0] if best else None
+
+
+def unmoved_things(solver: Solver, unmoved: Unmoved | None) -> frozenset[str]:
+    """The things of the substrate's `unmoved` predicate in a grounded program."""
+    if unmoved is None:
+        return frozenset()
+    # Each a fact "fixed(thing5)": its text, not its arguments (one call into clingo)
+    cut = len(unmoved.things) + 1
+    return frozenset(str(atom.symbol)[cut:-1] for atom in
+                     solver.control.symbolic_atoms.by_signature(unmoved.things, 1)
+                     if atom.is_fact)
+
+
+def with_unmoved(plan: Plan, solver: Solver, substrate: Substrate) -> Plan:
+    """The plan with the unmoved things where they were at 0 in every state (as `plan`)."""
+    unmoved = substrate.unmoved
+    things = unmoved_things(solver, unmoved)
+    if unmoved is None or not things:
+        return plan
+    stay = [f for f in plan.initial_state if _kept_fluent(f, things, unmoved.fluents)]
+    steps = tuple(replace(s, state=tuple(sorted({*s.state, *stay}))) for s in plan.steps)
+    return replace(plan, steps=steps)
 
 
 def _show(fluent: Fluent) -> str:

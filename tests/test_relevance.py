@@ -21,7 +21,10 @@ from kejia.planner.compose import compose
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.outcomes import Plan
 from kejia.planner.substrate import Substrate, default_folder, load_substrate
+from kejia.transform.engine import Transformer
+from kejia.workbench.bench import families
 from kejia.workbench.dialogue.request import plan_request
+from kejia.workbench.world_words import rules_for
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 ARENA = EXAMPLES / "gpsr_arena"
@@ -195,6 +198,17 @@ def test_unrelated_things_are_shown_where_they_were_in_every_state(transformer, 
     for mine, plain in zip(many.steps, few.steps, strict=True):
         assert set(mine.state) == set(plain.state) | boxes
     assert step_atoms(planners[1]) - step_atoms(planners[0]) < 40  # not one per thing
+
+
+def test_a_hierarchical_plan_shows_the_unrelated_things_too(transformer, tmp_path):
+    home = families.cluttered(12)
+    world = load_world(home.write(tmp_path))
+    named = Transformer(rules_for(transformer.rules, world))  # "cup1" is a word here
+    plan = plan_request(named, world, home.task, max_steps=30, strategy="hierarchical")
+    assert isinstance(plan, Plan) and plan.method == "hierarchical"
+    placed = [f for f in plan.initial_state if f.startswith("holds(on(thing")]
+    assert len(placed) == 12
+    assert all(set(placed) <= set(s.state) for s in plan.steps)
 
 
 def test_the_feasibility_check_still_proves_the_fridge_out_of_reach(transformer, tmp_path):
