@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 
 import clingo
 
@@ -22,13 +23,15 @@ from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
 from kejia.planner.outcomes import NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits, Part, PlanningError, Solver
-from kejia.planner.substrate import ACTIVE, Fluent, Substrate, default_substrate
+from kejia.planner.substrate import ACTIVE, Fluent, Substrate, Unmoved, default_substrate
 
-__all__ = ["IncrementalPlanner", "PlanningError"]
+__all__ = ["IncrementalPlanner", "PlanningError", "unmoved_things", "with_unmoved"]
 
 # Steps grounded per call: a call costs about as much as three steps, and most plans of
 # a task are a few steps long.
 STEPS_PER_GROUND = 4
+# Worlds of more things than this ground base in a call of its own (_ground_start).
+SPLIT_ABOVE = 200
 # The goal's check (planner/compose.py): a horizon without a ground goal(t) has no plan.
 _NEEDS_GOAL = ":- query(t), not goal(t)."
 
@@ -42,6 +45,11 @@ class IncrementalPlanner:
     # Whether a horizon needs goal(t) (the check of a composed task; a subclass with a
     # program of its own, pddl_import's, keeps solving every horizon)
     _goal_needed = False
+    # How many things the world has, and the substrate's unmoved things (its declaration,
+    # and those of this world once base is grounded); none in a program of its own
+    _things = 0
+    _unmoved_by: Unmoved | None = None
+    _unmoved: frozenset[str] = frozenset()
 
     def __init__(self, world: World, parts: Parts, max_steps: int = 30,
                  time_limit: float = 10.0, substrate: Substrate | None = None,
@@ -52,7 +60,9 @@ class IncrementalPlanner:
         self.substrate = substrate or default_substrate()
         self.solver = Solver(limits or Limits.within(time_limit))
         self._grounded = -1  # the last step grounded (-1: nothing yet)
+        self._unmoved_by = self.substrate.unmoved
         self._goal_needed = _NEEDS_GOAL in parts.check
+        self._things = len(world.things)
         self._add(world, parts)
         if relaxed and self.substrate.relaxed is not None:
             # The feasibility check's relaxed model, in the same program: it reads the same
@@ -110,7 +120,7 @@ class IncrementalPlanner:
             self.solver.control.assign_external(query, True)
             symbols = self._solve()
             if symbols is not None:
-                return _result(symbols, t, time.perf_counter() - start)
+                return _result(symbols, t, time.perf_counter() - start, self._kept())
             if self.solver.cancelled or limits.expired():
                 break
             self.solver.control.release_external(query)
@@ -123,10 +133,32 @@ class IncrementalPlanner:
         return NoPlanWithin(why, horizon, self.time_limit, elapsed, self.solver.cancelled)
 
     def _ground_start(self) -> None:
-        """Ground time 0 and the first steps, once."""
-        if self._grounded < 0:
-            self._grounded = self._ground_steps(0, [("base", []), ("state", [clingo.Number(0)]),
-                                                    ("check", [clingo.Number(0)])])
+        """Ground time 0 and the first steps, once.
+
+        In a world of many things ``base`` goes first, in a call of its own: only then
+        are relevant/1 and fixed/1 facts (they read the world's state at 0, holds/2,
+        which the steps define too), so the first steps carry nothing for a fixed thing;
+        in one call with them, every thing of the world is carried through them. A
+        small world keeps one call: the split saves it little, and the parts of each
+        call decide which of several equally short plans clingo returns.
+        """
+        if self._grounded >= 0:
+            return
+        first: list[Part] = [("state", [clingo.Number(0)]), ("check", [clingo.Number(0)])]
+        if self._things > SPLIT_ABOVE:
+            self.solver.ground([("base", [])])
+        else:
+            first.insert(0, ("base", []))
+        self._grounded = self._ground_steps(0, first)
+        self._unmoved = self._unmoved_things()
+
+    def _kept(self) -> tuple[frozenset[str], tuple[str, ...]]:
+        """The unmoved things and the fluents they keep from time 0."""
+        return self._unmoved, self._unmoved_by.fluents if self._unmoved_by else ()
+
+    def _unmoved_things(self) -> frozenset[str]:
+        """The things the substrate keeps where they are (its `unmoved`), after base."""
+        return unmoved_things(self.solver, self._unmoved_by)
 
     def _absent(self, atom: clingo.Symbol) -> bool:
         """Whether grounding left `atom` out: it is false in every answer set."""
@@ -160,6 +192,28 @@ class IncrementalPlanner:
         return best[0] if best else None
 
 
+def unmoved_things(solver: Solver, unmoved: Unmoved | None) -> frozenset[str]:
+    """The things of the substrate's `unmoved` predicate in a grounded program."""
+    if unmoved is None:
+        return frozenset()
+    # Each a fact "fixed(thing5)": its text, not its arguments (one call into clingo)
+    cut = len(unmoved.things) + 1
+    return frozenset(str(atom.symbol)[cut:-1] for atom in
+                     solver.control.symbolic_atoms.by_signature(unmoved.things, 1)
+                     if atom.is_fact)
+
+
+def with_unmoved(plan: Plan, solver: Solver, substrate: Substrate) -> Plan:
+    """The plan with the unmoved things where they were at 0 in every state (as `plan`)."""
+    unmoved = substrate.unmoved
+    things = unmoved_things(solver, unmoved)
+    if unmoved is None or not things:
+        return plan
+    stay = [f for f in plan.initial_state if _kept_fluent(f, things, unmoved.fluents)]
+    steps = tuple(replace(s, state=tuple(sorted({*s.state, *stay}))) for s in plan.steps)
+    return replace(plan, steps=steps)
+
+
 def _show(fluent: Fluent) -> str:
     """``#show holds(at(X1,X2),t) : holds(at(X1,X2),t).`` for a fluent of a plan's states."""
     args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))
@@ -167,7 +221,8 @@ def _show(fluent: Fluent) -> str:
     return f"#show {atom} : {atom}."
 
 
-def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> Plan:
+def _result(symbols: list[clingo.Symbol], length: int, elapsed: float,
+            kept: tuple[frozenset[str], tuple[str, ...]] = (frozenset(), ())) -> Plan:
     # The model shows only the actions (occurs/2) and the fluents of a plan's states
     # (holds/2). A world of hundreds of things makes this the hot path, so each symbol is
     # read from its text ("holds(on(can1,table1),3)"): one call into clingo, not five.
@@ -180,5 +235,17 @@ def _result(symbols: list[clingo.Symbol], length: int, elapsed: float) -> Plan:
             actions[int(when)] = what
         elif name == Holds.meta.name and int(when) in states:
             states[int(when)].append(f"holds({what})")
+    # The unmoved things (none of the steps grounded them) are where they were at 0.
+    things, fluents = kept
+    if things:
+        stay = [f for f in states[0] if _kept_fluent(f, things, fluents)]
+        for t in range(1, length + 1):
+            states[t] += stay
     steps = [Step(t, actions[t], tuple(sorted(states[t]))) for t in sorted(actions)]
     return Plan(tuple(steps), tuple(sorted(states[0])), elapsed)
+
+
+def _kept_fluent(text: str, things: frozenset[str], fluents: tuple[str, ...]) -> bool:
+    """Whether ``holds(on(thing5,table1))`` is a kept fluent of an unmoved thing."""
+    name, _, rest = text[6:].partition("(")  # after "holds("
+    return name in fluents and rest.split(",", 1)[0].rstrip(")") in things
