@@ -35,16 +35,36 @@ def shown(parts: Parts, substrate: Substrate) -> str:
     return "\n".join(show(f) for f in (*substrate.shown, *taught))
 
 
+def _chooses_action(statement: ast.AST) -> bool:
+    """Whether `statement` is a choice of occurs/2 atoms (the substrate's one action a step)."""
+    if statement.ast_type != ast.ASTType.Rule:
+        return False
+    head = statement.head
+    if head.ast_type != ast.ASTType.Aggregate:
+        return False
+    return any(e.literal.atom.ast_type == ast.ASTType.SymbolicAtom
+               and getattr(e.literal.atom.symbol, "name", "") == Occurs.meta.name
+               for e in head.elements)
+
+
 def flat_model(world: World, parts: Parts, substrate: Substrate, limits: Limits,
-               base: Sequence[str] = (), preferences: bool = True) -> Solver:
+               base: Sequence[str] = (), preferences: bool = True,
+               given: bool = False) -> Solver:
     """A Solver holding the flat model (not grounded): substrate, world, taught, goal.
 
     Without `preferences`, the substrate's own #minimize (which of equally short plans
-    it prefers) is left out: the macro level minimises its own cost only.
+    it prefers) is left out: the macro level minimises its own cost only. With `given`,
+    the actions are given as occurs facts: the substrate's choice of an action per step
+    is left out, so only the given actions' preconditions and effects are grounded (not
+    those of every action at every step, most of a long plan's check), and an action
+    the substrate does not offer is refused.
     """
     solver = Solver(limits)
     solver.add_statements(s for s in substrate.statements()
-                          if preferences or s.ast_type != ast.ASTType.Minimize)
+                          if (preferences or s.ast_type != ast.ASTType.Minimize)
+                          and not (given and _chooses_action(s)))
+    if given:
+        solver.add("step", ["t"], ":- occurs(A,t), not action(A).")
     solver.add("base", [], world.asp())
     solver.add("base", [], "\n".join([*parts.base, PLANNING, *base]))
     solver.add("state", ["t"], "\n".join(parts.state))
@@ -57,7 +77,8 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
           limits: Limits) -> Plan | None:
     """The plan of `actions` when it is valid and reaches the goal; else None."""
     facts = [f"occurs({action},{t})." for t, action in enumerate(actions, 1)]
-    solver = flat_model(world, parts, substrate, limits, facts, preferences=False)
+    solver = flat_model(world, parts, substrate, limits, facts, preferences=False,
+                        given=True)
     solver.add("base", [], "#show occurs/2.")
     solver.add("state", ["t"], shown(parts, substrate))
     n = len(actions)

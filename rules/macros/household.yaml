@@ -29,6 +29,7 @@ tasks:
       - method: from_surface
         where:
           - wanted(on(O,P))
+          - surface(P)
           - size(O,small)
           - holds(on(O,X))
           - spot_of(X,S)
@@ -55,6 +56,7 @@ tasks:
       - method: from_container
         where:
           - wanted(on(O,P))
+          - surface(P)
           - size(O,small)
           - holds(in(O,X))
           - spot_of(X,S)
@@ -86,6 +88,7 @@ tasks:
       - method: from_surface
         where:
           - wanted(in(O,C))
+          - container(C)
           - size(O,small)
           - holds(on(O,X))
           - spot_of(X,S)
