@@ -8,6 +8,7 @@ test on instances small enough for it.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -123,3 +124,24 @@ def test_the_planner_is_chosen_on_the_command_line(cli, tmp_path):
         assert data["method"] == how and data["length"] == 13
     bad = cli("plan", "--world", world, "--planner", "greedy", instance.task)
     assert bad.returncode == 2 and "greedy" in bad.stderr
+
+
+def test_the_check_refuses_an_action_the_substrate_does_not_offer(tmp_path):
+    # put_in needs a container; a shelf is a surface. A macro that stowed a thing in a
+    # shelf once passed the check (the plan is given as facts, so nothing chose it) and
+    # made tidying plans longer; the check is also what every hierarchical plan relies on.
+    instance = household(3, 2, closed=0.0)
+    world = load_world(instance.write(tmp_path))
+    transformer = Transformer(rules_for(load_rules([]), world))
+    understood = understand(transformer, world, instance.task)
+    assert isinstance(understood, Understood)
+    substrate = default_substrate()
+    parts = understood.parts(substrate)
+    thing, place = instance.goals[0]
+    start = next(line for line in instance.world.splitlines() if f"id: {thing}," in line)
+    spot = start.split("on: ")[1].split(",")[0]
+    valid = [f"goto({spot})", f"pick_up({thing})", f"goto({place})", f"put_on({thing},{place})"]
+    invalid = [*valid[:3], f"put_in({thing},{place})"]
+    no_goal = replace(parts, check=[])
+    assert check(understood.world, no_goal, substrate, valid, Limits.within(30)) is not None
+    assert check(understood.world, no_goal, substrate, invalid, Limits.within(30)) is None
