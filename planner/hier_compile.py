@@ -155,12 +155,16 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
         for name, arity in macros.primitives:
             term = f"{name}({','.join(f'X{i}' for i in range(1, arity + 1))})" if arity else name
             base.append(f"kejia_primitive({term}) :- action({term}).")
+    else:
+        base.append("kejia_primitive(A) :- action(A), not kejia_macro(A).")
+    # The macro level's own choice of one action a step (the substrate's is left out,
+    # hier_check.flat_model's `given`): only macros and the listed primitives, so the
+    # other primitives' preconditions and effects are not grounded at every step.
     step = [f":- occurs({NOOP},t-1), not occurs({NOOP},t), t > 1.",
+            "1 { occurs(A,t) : kejia_macro(A) ; occurs(A,t) : kejia_primitive(A) } 1.",
             "1 { kejia_use(K,M,B,t) : kejia_app(K,M,B,t) } 1 :- occurs(M,t), kejia_macro(M), "
             f"M != {NOOP}."]
     costs = [f"1@{COST},t,0 : occurs(A,t), action(A), not kejia_macro(A)"]
-    if macros.primitives is not None:
-        step.append(":- occurs(A,t), not kejia_macro(A), not kejia_primitive(A).")
     number = 0
     for task in macros.tasks:
         base.append(f"kejia_macro({task.call()}) :- action({task.call()}).")

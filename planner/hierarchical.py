@@ -126,7 +126,7 @@ class HierarchicalPlanner:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
                             [*wanted_rules(self.translations, substrate), self.compiled.base],
-                            preferences=False)
+                            preferences=False, given=True)
         if self.compiled.relaxed:
             solver.add_statements(substrate.relaxed_statements())
         solver.add("step", ["t"], self.compiled.step)
