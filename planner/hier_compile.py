@@ -187,7 +187,13 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
     # Decide on macros first (clasp's Domain heuristic): a first plan comes sooner, and
     # within the conflict budget the best found is nearer the optimum (gripper, 20
     # balls: 59 steps, the optimum, instead of 61).
-    step.append(f"#heuristic occurs(M,t) : kejia_macro(M), M != {NOOP}. [1,true]")
+    # A macro that achieves more is decided on first (its level: the effects of its
+    # richest method): carrying two in one trip before fetching one (gripper, 12 balls:
+    # 35 steps, the optimum, instead of 37 with two fetched alone).
+    for task in macros.tasks:
+        level = max(len(m.effects) for m in task.methods)
+        step.append(f"#heuristic occurs({task.call()},t) : kejia_macro({task.call()}). "
+                    f"[{level},true]")
     text = "\n".join(base)
     return Compiled(text, "\n".join(step), "reach(" in text)
 
