@@ -89,7 +89,7 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
     solver.control.assign_external(clingo.Function("query", [clingo.Number(n)]), True)
     # Every action is given: nothing to search, and clasp's equivalence preprocessing of
     # the whole program would cost more than the solve (half the check's time).
-    solver.control.configuration.asp.eq = "0"
+    solver.set_option("asp", "eq", "0")
     symbols = solver.first_model(shown=True)
     # the things no step grounds are where they were (as the flat planner shows them)
     return None if symbols is None else with_unmoved(read_plan(sorted(symbols), n, 0.0),

@@ -164,14 +164,14 @@ class HierarchicalPlanner:
         solver.control.assign_external(query, True)
         # The optimisation stops after a fixed number of conflicts (deterministic, not a
         # time): the first models are already close, proving the optimum is the slow part.
-        solver.control.configuration.solver.heuristic = "Domain"  # the #heuristic above
+        solver.set_option("solver", "heuristic", "Domain")  # the #heuristic above
         best: list[list[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> None:
             best[:] = [list(model.symbols(shown=True))]
 
         for budget in budgets:
-            solver.control.configuration.solve.solve_limit = str(budget)
+            solver.set_option("solve", "solve_limit", str(budget))
             result = solver.solve(keep)
             if best or result is None or result.unsatisfiable:
                 break

@@ -121,6 +121,13 @@ class Solver:
         # clingo calls this from C: it must not raise.
         self.messages.append(Message(code, text))
 
+    def set_option(self, group: str, key: str, value: str) -> None:
+        """One option of clingo's configuration tree (``solver.heuristic = Domain``)."""
+        section = getattr(self.control.configuration, group)
+        if not isinstance(section, clingo.Configuration):
+            raise ValueError(f"clingo has no option group {group!r}")
+        setattr(section, key, value)
+
     @property
     def cancelled(self) -> bool:
         """Whether `cancel` was called."""

@@ -33,6 +33,7 @@ class Conversation(Protocol):
     hidden: int | None  # a sentence left out, to see what it changes
     verified: set[frozenset[int]]  # sets of sentences in force checked consistent
     substrate: Substrate | None  # the KB's own (--substrate), None: the household one
+    max_steps: int  # the longest plan tried
 
     def items(self) -> list[tuple[Entry, Knowledge]]:
         """The sentences in force, each with its rules and moves."""
