@@ -83,7 +83,10 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
     solver.add("base", [], "#show occurs/2.")
     solver.add("state", ["t"], shown(parts, substrate))
     n = len(actions)
-    solver.ground([("base", []), *(("state", [clingo.Number(t)]) for t in range(n + 1)),
+    # Base first, on its own: what time 0 decides (the unmoved things, fixed/1) is then
+    # facts, as in the flat planner, and the steps ground nothing of those things.
+    solver.ground([("base", [])])
+    solver.ground([*(("state", [clingo.Number(t)]) for t in range(n + 1)),
                    *(("step", [clingo.Number(t)]) for t in range(1, n + 1)),
                    ("check", [clingo.Number(n)])])
     solver.control.assign_external(clingo.Function("query", [clingo.Number(n)]), True)
