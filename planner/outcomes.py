@@ -72,13 +72,17 @@ class Plan(Outcome):
     """A shortest plan: its steps from the initial state, and what was taken as said."""
 
     status: ClassVar[Status] = Status.PLAN
-    json_keys: ClassVar[tuple[str, ...]] = (*PLANNED_KEYS, "method")
+    json_keys: ClassVar[tuple[str, ...]] = (*PLANNED_KEYS, "method", "lower_bound")
 
     steps: tuple[Step, ...]
     initial_state: tuple[str, ...]
     time_s: float
     assumed: tuple[str, ...] = ()  # what the command said, taken as true over the world
     method: str = "flat"  # how it was found: "flat" or "hierarchical" (planner/hierarchical.py)
+    # No plan is shorter than this: a flat plan's own length (every shorter horizon was
+    # proven impossible), h+ of the delete relaxation for a hierarchical one
+    # (planner/lower_bound.py); None when not known.
+    lower_bound: int | None = None
 
     @property
     def final_state(self) -> tuple[str, ...]:
@@ -86,11 +90,11 @@ class Plan(Outcome):
         return self.steps[-1].state if self.steps else self.initial_state
 
     def fields_json(self) -> dict[str, Any]:
-        """The steps, the final state, the time and the assumptions."""
+        """The steps, the final state, the time, the assumptions and how it was found."""
         return {"steps": [{"t": s.t, "action": s.action} for s in self.steps],
                 "length": len(self.steps), "final_state": list(self.final_state),
                 "time_s": round(self.time_s, 4), "assumed": list(self.assumed),
-                "method": self.method}
+                "method": self.method, "lower_bound": self.lower_bound}
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,13 @@ becomes one goto action whose doors are its preconditions. The problem is the wo
 facts at time 0 and the task's goal. Taught rules (causal rules, prohibitions) have no
 STRIPS form here: they are named in a comment and in `Export.notes`, never dropped
 silently.
+
+A thing lying on another thing (a magazine on the book) is written only when the world
+has one: household.lp forbids picking up a thing with something on it, and nothing can
+be put on a thing that is no surface, so such a stack only comes apart. The domain gets
+`on-thing`, `covered` (something lies on it) and `under-spot` (where the thing below
+stands, which cannot change while it is covered), one action to lift the top thing off,
+and `(not (covered ?o))` in every pick-up.
 """
 
 from __future__ import annotations
@@ -160,6 +167,30 @@ class _World:
         self.spot = {p: p for p in self.room_of} | _pairs(atoms, "beside")
         self.connects = sorted({(d, a, b) for d, a, b in atoms.get("connects", [])})
         self.holds = [clingo.parse_term(f) for f, t in atoms.get("holds", []) if t == "0"]
+        self.stacks = self._stacks()
+
+    def _stacks(self) -> dict[str, str]:
+        """Each thing lying on a thing at time 0: top -> the thing below."""
+        objects = set(self.objects)
+        stacks = {str(f.arguments[0]): str(f.arguments[1]) for f in self.holds
+                  if f.name == "on" and str(f.arguments[1]) in objects}
+        below = sorted(stacks.values())
+        doubled = sorted({b for b in below if below.count(b) > 1})
+        if doubled:  # `covered` says one thing lies on it; STRIPS cannot count them
+            raise KejiaError(f"the export writes at most one thing lying on another, and "
+                             f"{', '.join(doubled)} has more")
+        return stacks
+
+    def thing_spot(self, thing: str) -> str | None:
+        """Where the robot stands to reach a thing at time 0 (through what it lies on)."""
+        for fluent in self.holds:
+            arguments = [str(a) for a in fluent.arguments]
+            if fluent.name in {"on", "in", "at"} and arguments[0] == thing:
+                place = arguments[1]
+                if place in self.objects:
+                    return self.thing_spot(place)
+                return self.spot.get(place)
+        return None
 
     def routes(self) -> list[tuple[str, str, list[str]]]:
         """(from room, to room, doors on the way) for each simple path of the door graph."""
@@ -217,10 +248,43 @@ def _init(world: _World) -> list[str]:
             lines += [f"(held {thing})", f"(in-hand {thing} hand{held})"]
         elif fluent.name == "open":
             lines.append(f"(door-open {_name(arguments[0])})")
+        elif fluent.name == "on" and arguments[0] in world.stacks:
+            below = arguments[1]
+            lines += [f"(on-thing {_name(arguments[0])} {_name(below)})",
+                      f"(covered {_name(below)})",
+                      f"(under-spot {_name(below)} {_name(world.thing_spot(below) or '')})"]
         elif fluent.name in {"on", "in", "at", "with"}:
             lines.append(f"({fluent.name} {' '.join(_name(a) for a in arguments)})")
     lines += [f"(free hand{h})" for h in range(held + 1, world.hands + 1)]
     return lines
+
+
+# Stacks (a thing lying on a thing), added to the domain only for a world that has them.
+_STACK_PREDICATES = """(:predicates
+    (on-thing ?o - thing ?x - thing)  ; ?o lies on the thing ?x
+    (covered ?x - thing)              ; something lies on ?x: it cannot be picked up
+    (under-spot ?x - thing ?s - place)  ; the spot of ?x while it is covered"""
+_LIFT_OFF = """(:action pick_up_off
+    :parameters (?o - thing ?x - thing ?s - place ?h - hand)
+    :precondition (and (small ?o) (on-thing ?o ?x) (not (covered ?o)) (under-spot ?x ?s)
+                       (at-agent ?s) (free ?h))
+    :effect (and (not (on-thing ?o ?x)) (not (covered ?x)) (not (free ?h)) (held ?o)
+                 (in-hand ?o ?h)))
+
+  """
+_PICK_UP = ":precondition (and (small ?o) "
+
+
+def _with_stacks(domain: str) -> str:
+    """The domain with things lying on things: the predicates, the lift and the pick-ups."""
+    picks = domain.count(_PICK_UP)
+    if "(:predicates" not in domain or picks != 3 or "(:action pick_up_on" not in domain:
+        raise KejiaError("household.pddl's predicates or pick-up actions are not as the "
+                         "export expects (three pick-ups starting '(and (small ?o)'): "
+                         "update planner/pddl_export.py's stacks with it")
+    domain = domain.replace("(:predicates", _STACK_PREDICATES, 1)
+    domain = domain.replace(_PICK_UP, _PICK_UP + "(not (covered ?o)) ")
+    return domain.replace("(:action pick_up_on", _LIFT_OFF + "(:action pick_up_on", 1)
 
 
 def taught_rules(parts: Parts) -> list[str]:
@@ -232,12 +296,19 @@ def export(facts: str, parts: Parts, name: str = "task",
            domain_file: Path | None = None) -> Export:
     """The PDDL domain and problem of a world's facts (ASP) and a composed task."""
     world = _World(facts)
-    goal = [_goal_pddl(g) for g in _goal_literals(parts, facts)]
+    literals = _goal_literals(parts, facts)
+    onto = sorted({a[0] for _, name, a in literals if name == "on" and a[1] in world.objects})
+    if onto:  # nothing is put on a thing that is no surface (household.lp's put_on)
+        raise KejiaError(f"a goal of a thing on a thing has no STRIPS form in the export "
+                         f"({', '.join(onto)})")
+    goal = [_goal_pddl(g) for g in literals]
     template = (domain_file or default_folder() / "household.pddl").read_text(encoding="utf-8")
     routes = "\n".join(_route_action(i, r) for i, r in enumerate(world.routes()))
     constants = (" ".join(_name(r) for r in world.rooms) + " - room\n    "
                  + " ".join(_name(d) for d in world.doors) + (" - door" if world.doors else ""))
     domain = template.replace(";; ROUTES", routes.strip()).replace(";; CONSTANTS", constants)
+    if world.stacks:
+        domain = _with_stacks(domain)
     notes = [f"taught rule not in the PDDL (STRIPS cannot express it): {r}"
              for r in taught_rules(parts)]
     header = "".join(f"; {n}\n" for n in notes)

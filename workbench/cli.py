@@ -93,6 +93,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--planner", choices=["flat", "hierarchical", "auto"], default="auto",
                       help="flat (shortest plans), hierarchical (macro-actions, for long "
                            "tasks), or auto: hierarchical for a large goal (default)")
+    plan.add_argument("--macros", action="append", type=Path, metavar="FILE",
+                      help="plan with this macro file (repeatable; e.g. one of `kejia macros "
+                           "learn`) instead of rules/macros/<substrate>.yaml")
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
     _add_substrate_option(plan)

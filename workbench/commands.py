@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -19,6 +19,7 @@ from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK, quiet_
 from kejia.workbench.input_lines import read_lines
 
 if TYPE_CHECKING:  # the planner is imported by the verbs that plan, when they run
+    from kejia.planner.macros import Macros
     from kejia.planner.substrate import Substrate
 
 # The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
@@ -194,6 +195,7 @@ def run_plan(arguments: argparse.Namespace) -> int:
     check_limits(arguments)
     limits = Limits.within(arguments.time_limit)  # the request has arrived
     rules, substrate = load_rules(arguments.rules), _substrate(arguments)
+    macros = macro_files(getattr(arguments, "macros", None) or [], substrate)
 
     def request() -> RequestOutcome:  # in the worker: reading the world is bounded too
         world = load_world(arguments.world)
@@ -201,7 +203,7 @@ def run_plan(arguments: argparse.Namespace) -> int:
         return plan_request(transformer, world, arguments.task,
                             arguments.teach, arguments.answer, arguments.max_steps,
                             arguments.time_limit, substrate=substrate, limits=limits,
-                            strategy=getattr(arguments, "planner", "auto"))
+                            strategy=getattr(arguments, "planner", "auto"), macros=macros)
 
     outcome = within(request, limits, arguments.memory_limit)
     if arguments.json:
@@ -211,6 +213,38 @@ def run_plan(arguments: argparse.Namespace) -> int:
     if isinstance(outcome, RequestError):
         return EXIT_BAD_INPUT
     return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE
+
+
+def macro_files(paths: Sequence[Path], substrate: Substrate | None) -> Macros | None:
+    """The macros of --macros FILE… as one set (None: the substrate's own file).
+
+    Each file is checked as rules/macros/ files are (file:line, exit 2); read before the
+    worker is forked, so a mistake is reported at once.
+    """
+    from kejia.planner.macros import MacroError, load_macros
+    from kejia.planner.macros import Macros as MacroSet
+    from kejia.planner.substrate import default_substrate
+
+    if not paths:
+        return None
+    substrate = substrate or default_substrate()
+    for path in paths:
+        if not path.is_file():
+            raise KejiaError(f"--macros {path}: no such file")
+    files = [load_macros(path, substrate) for path in paths]
+    seen: dict[str, Path] = {}
+    for found in files:
+        for task in found.tasks:
+            if task.name in seen:
+                raise MacroError(f"{found.path}:{task.line}: task {task.name!r} is also in "
+                                 f"{seen[task.name]}: give it another name")
+            seen[task.name] = found.path
+    # the primitives the macro level may use: every one if any file leaves them open
+    listed = [found.primitives for found in files]
+    primitives = None if any(p is None for p in listed) else tuple(
+        dict.fromkeys(p for found in listed if found is not None for p in found))
+    return MacroSet(files[0].path, files[0].substrate,
+                  tuple(t for found in files for t in found.tasks), primitives)
 
 
 def check_limits(arguments: argparse.Namespace) -> None:
@@ -227,13 +261,23 @@ def check_limits(arguments: argparse.Namespace) -> None:
         raise KejiaError("--memory-limit is a number of megabytes from 64 to 1048576")
 
 
+def _length(plan: Plan) -> str:
+    """"4 steps"; a hierarchical plan says how close: "32 steps; at least 18, hierarchical"."""
+    steps = f"{len(plan.steps)} steps"
+    if plan.method == "flat":
+        return steps  # shortest
+    bound = "no lower bound known" if plan.lower_bound is None \
+        else f"at least {plan.lower_bound}"
+    return f"{steps}; {bound}, {plan.method}"
+
+
 def _print_outcome(outcome: RequestOutcome) -> None:
     """A task's outcome for a reader: the plan and what it changes, or the words instead."""
     match outcome:
         case Plan():
             for assumption in outcome.assumed:
                 print(assumption[:1].upper() + assumption[1:] + ".")
-            print(f"plan of {len(outcome.steps)} steps ({outcome.time_s * 1000:.0f} ms):")
+            print(f"plan of {_length(outcome)} ({outcome.time_s * 1000:.0f} ms):")
             for step in outcome.steps:
                 print(f"  {step.t:>2}. {step.action}")
             before, after = set(outcome.initial_state), set(outcome.final_state)

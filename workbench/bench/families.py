@@ -8,7 +8,9 @@ all of them. Generation is deterministic in its seed.
 
 - household: N rooms joined by doors in a chain or a tree (some doors closed), a table
   and a shelf in each room, K things out of place, each to be put where it belongs (a
-  piece of furniture in another room), 1 or 2 hands;
+  piece of furniture in another room), 1 or 2 hands; optionally S of them with something
+  lying on top (a magazine on the book, a napkin on the cup), which belongs where it is:
+  it is taken off first and put back (a pick up and a put on more, with one hand);
 - cluttered: a household task of two things in a home with many more things that the
   task does not mention (relevance: they should cost next to nothing);
 - gripper: balls on a table in one room, to be carried to the table of the other, two
@@ -22,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 SORTS = ("cup", "book", "can", "bottle")
+ON_TOP = ("magazine", "napkin", "letter", "towel")  # what lies on a thing, and stays
 TIDY = "Put each thing where it belongs."  # every instance's goal, said for all its things
 
 
@@ -66,8 +69,17 @@ def _furniture(rooms: list[str]) -> list[tuple[str, str, str]]:
 
 
 def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
-              closed: float = 0.3, seed: int = 1) -> Instance:
-    """A home of `rooms` rooms with `things` things out of place."""
+              closed: float = 0.3, seed: int = 1, stacked: int = 0,
+              optimal: int | None = None) -> Instance:
+    """A home of `rooms` rooms with `things` things out of place.
+
+    `stacked` of them (chosen by the seed) have something on top that stays where it
+    is: pick_up needs nothing on the thing (household.lp), so it is lifted off and put
+    back on the furniture first. `optimal`: the optimum where a planner proved it (the
+    suite's 47-step home, by Fast Downward A*+LM-cut), for the table when none is run.
+    """
+    if not 0 <= stacked <= things:
+        raise ValueError(f"stacked is between 0 and the {things} things, not {stacked}")
     rng = random.Random(seed)
     names = [f"room{i}" for i in range(1, rooms + 1)]
     doors = _doors(names, shape)
@@ -80,7 +92,7 @@ def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
     lines += [f"robot: {{at: room1, hands: {hands}}}", "user: {at: room1}", "furniture:"]
     lines += [f"  - {{id: {piece}, sort: {sort}, at: {room}}}" for piece, sort, room in pieces]
     lines.append("objects:")
-    goals = []
+    goals, starts = [], []
     for k in range(1, things + 1):
         sort = SORTS[(k - 1) % len(SORTS)]
         thing = f"{sort}{k}"
@@ -88,9 +100,20 @@ def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
         target = rng.choice([f for f in furniture if room_of[f] != room_of[start]])
         lines.append(f"  - {{id: {thing}, sort: {sort}, on: {start}, belongs: {target}}}")
         goals.append((thing, target))
-    name = f"household-{shape}-r{rooms}-k{things}-h{hands}-s{seed}"
+        starts.append(start)
+    # drawn after everything else, so that a home without stacks is as it always was
+    under = sorted(rng.sample(range(things), stacked)) if stacked else []
+    for number, k in enumerate(under, 1):
+        sort, below = ON_TOP[(number - 1) % len(ON_TOP)], starts[k]
+        lines.append(f"  - {{id: {sort}{number}, sort: {sort}, on: {goals[k][0]}, "
+                     f"belongs: {below}}}")
+        goals.append((f"{sort}{number}", below))
+    name = f"household-{shape}-r{rooms}-k{things}-h{hands}" \
+        + (f"-t{stacked}" if stacked else "") + f"-s{seed}"
+    size = {"rooms": rooms, "things": things, "hands": hands} \
+        | ({"stacked": stacked} if stacked else {})
     return Instance(name, "household", "\n".join(lines) + "\n", task_sentence(tuple(goals)),
-                    tuple(goals), {"rooms": rooms, "things": things, "hands": hands})
+                    tuple(goals), size, optimal)
 
 
 def cluttered(unrelated: int, rooms: int = 4, seed: int = 1) -> Instance:

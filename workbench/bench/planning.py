@@ -34,6 +34,7 @@ class Run:
     length: int | None
     cpu_s: float
     status: str  # plan, no plan within N s, unsolvable, not built, not installed, …
+    bound: int | None = None  # the plan's lower bound on the optimum (Plan.lower_bound)
 
 
 def _children_cpu() -> float:
@@ -61,7 +62,8 @@ def flat(instance: Instance, world_file: Path, time_limit: float,
     cpu = time.process_time() - start
     if isinstance(outcome, Plan):  # a hierarchical request that fell back says "flat"
         return Run(strategy, len(outcome.steps), cpu,
-                   "plan" if outcome.method == strategy else f"plan ({outcome.method})")
+                   "plan" if outcome.method == strategy else f"plan ({outcome.method})",
+                   outcome.lower_bound)
     if isinstance(outcome, NoPlanWithin):  # the horizon or the time ran out
         return Run(strategy, None, cpu, f"no plan within {time_limit:g} s"
                    if "time limit" in outcome.reason else outcome.reason)
@@ -158,14 +160,16 @@ def _ratio(top: float | None, bottom: float | None, digits: int = 2) -> str:
 
 def report(result: dict[str, Any]) -> str:
     """The table: each planner's plan length and CPU time, and the ratios."""
-    header = ("instance", "opt", "flat", "hierarchical", "FD A*+LM-cut", "LAMA",
+    header = ("instance", "opt", "flat", "hierarchical", "bound", "FD A*+LM-cut", "LAMA",
               "flat/LAMA time", "flat/opt len", "hier/opt len", "LAMA/opt len")
     rows = [header]
     for item in result["instances"]:
         runs = {r["planner"]: r for r in item["runs"]}
         flat_run, lama = runs["flat"], runs["lama"]
+        bound = runs["hierarchical"].get("bound")  # h+, or the length of a flat fallback
         rows.append((item["instance"], str(item["optimal"] or "?"), _cell(flat_run),
-                     _cell(runs["hierarchical"]), _cell(runs["fd-opt"]), _cell(lama),
+                     _cell(runs["hierarchical"]), "-" if bound is None else str(bound),
+                     _cell(runs["fd-opt"]), _cell(lama),
                      _ratio(flat_run["cpu_s"] if flat_run["length"] else None,
                             lama["cpu_s"] if lama["length"] else None, 1),
                      _ratio(flat_run["length"], item["optimal"]),
@@ -177,8 +181,9 @@ def report(result: dict[str, Any]) -> str:
     lines.insert(1, "  ".join("-" * width for width in widths))
     lines.append(f"lengths in steps, times in CPU seconds (Fast Downward: with its child "
                  f"processes), at most {result['time_limit_s']:g} s of wall time each; opt: "
-                 "Fast Downward A*+LM-cut's length, else the family's own (gripper: 3n - 1); "
-                 "not gated")
+                 "Fast Downward A*+LM-cut's length, else the family's own (gripper: 3n - 1, "
+                 "the 47-step home: proven by A*+LM-cut beforehand); bound: the hierarchical "
+                 "plan's lower bound (h+, delete relaxation); not gated")
     if not result["fast_downward"]:
         lines.append("Fast Downward is not installed: pip install -e '.[bench]'")
     return "\n".join(lines)

@@ -16,7 +16,10 @@ from kejia.kb.world import World
 from kejia.planner import feasibility, hierarchical
 from kejia.planner.compose import Parts, compose
 from kejia.planner.incremental import IncrementalPlanner
-from kejia.planner.solving import Limits
+from kejia.planner.lower_bound import lower_bound
+from kejia.planner.macros import Macros
+from kejia.planner.outcomes import Plan
+from kejia.planner.solving import Limits, OutOfTime
 from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
@@ -79,7 +82,7 @@ def plan_request(transformer: Transformer, world: World, task: str,
                  knowledge: Sequence[Translation] = (),
                  on_planner: Callable[[IncrementalPlanner], None] | None = None,
                  substrate: Substrate | None = None, limits: Limits | None = None,
-                 strategy: str = "auto") -> RequestOutcome:
+                 strategy: str = "auto", macros: Macros | None = None) -> RequestOutcome:
     """Understand `task` in `world` with the taught sentences, and plan it.
 
     `teach` are sentences to translate first, `knowledge` sentences already translated
@@ -87,7 +90,8 @@ def plan_request(transformer: Transformer, world: World, task: str,
     `substrate` is the household one unless given; `limits`, the request's deadline (made
     when it arrived), bounds the feasibility check and the planner (else `time_limit`
     seconds of planning). `strategy`: flat, hierarchical, or auto (hierarchical for a
-    large goal; planner/hierarchical.py), flat whenever no hierarchical plan is found.
+    large goal; planner/hierarchical.py), flat whenever no hierarchical plan is found;
+    `macros` instead of the substrate's rules/macros file (``kejia plan --macros``).
     """
     understood = understand(transformer, world, task, teach, answer, knowledge, substrate)
     if not isinstance(understood, Understood):
@@ -101,14 +105,40 @@ def plan_request(transformer: Transformer, world: World, task: str,
     impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
     if impossible is not None:
         return impossible
-    found = hierarchical.plan_with(strategy, world, understood.parts(substrate), translations,
-                                   substrate or default_substrate(),
-                                   limits or Limits.within(time_limit), max_steps)
+    found = _hierarchical(strategy, world, understood.parts(substrate), translations,
+                          substrate or default_substrate(),
+                          limits or Limits.within(time_limit), max_steps, macros)
     if found is not None:
         return replace(found, assumed=understood.assumed)
     if on_planner is not None:
         on_planner(planner)
-    return replace(planner.plan(), assumed=understood.assumed)
+    flat = planner.plan()  # shortest: every shorter horizon was proven impossible
+    if isinstance(flat, Plan):
+        return replace(flat, assumed=understood.assumed, lower_bound=len(flat.steps))
+    return replace(flat, assumed=understood.assumed)
+
+
+def _hierarchical(strategy: str, world: World, parts: Parts, translations: list[Translation],
+                  substrate: Substrate, limits: Limits, max_steps: int,
+                  macros: Macros | None) -> Plan | None:
+    """A hierarchical plan (hierarchical.plan_with) with h+ as its lower bound, or None."""
+    if macros is None:
+        found = hierarchical.plan_with(strategy, world, parts, translations, substrate, limits,
+                                       max_steps)
+    elif strategy == "flat" or strategy == "auto" and hierarchical.goal_things(
+            world, parts, translations, substrate) < hierarchical.AUTO_THINGS:
+        found = None  # plan_with's choice, with a macro file of the user's
+    else:
+        planned = hierarchical.HierarchicalPlanner(world, parts, translations, macros, substrate,
+                                                   limits, max(max_steps, 120)).plan()
+        found = planned if isinstance(planned, Plan) else None
+    if found is None:
+        return None
+    try:  # within what is left of the request's time
+        bound = lower_bound(world, parts, substrate, limits)
+    except OutOfTime:
+        bound = None
+    return replace(found, lower_bound=bound)
 
 
 def understand(transformer: Transformer, world: World, task: str,
