@@ -296,12 +296,7 @@ def export(facts: str, parts: Parts, name: str = "task",
            domain_file: Path | None = None) -> Export:
     """The PDDL domain and problem of a world's facts (ASP) and a composed task."""
     world = _World(facts)
-    literals = _goal_literals(parts, facts)
-    onto = sorted({a[0] for _, name, a in literals if name == "on" and a[1] in world.objects})
-    if onto:  # nothing is put on a thing that is no surface (household.lp's put_on)
-        raise KejiaError(f"a goal of a thing on a thing has no STRIPS form in the export "
-                         f"({', '.join(onto)})")
-    goal = [_goal_pddl(g) for g in literals]
+    goal = [_goal_pddl(g) for g in _goal_literals(parts, facts)]
     template = (domain_file or default_folder() / "household.pddl").read_text(encoding="utf-8")
     routes = "\n".join(_route_action(i, r) for i, r in enumerate(world.routes()))
     constants = (" ".join(_name(r) for r in world.rooms) + " - room\n    "

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from kejia.kb.predicates import Belongs
 from kejia.kb.world import load_world
 from kejia.workbench.bench.families import cluttered, gripper, household, suite
@@ -72,3 +74,50 @@ def test_a_cluttered_home_is_the_same_task_with_things_nobody_mentions(tmp_path)
     assert len([t for t, kind in world.things.items() if kind == "object"]) == 42
     runs = [flat(i, i.write(tmp_path / i.name), 60.0) for i in (plain, cluttered_home)]
     assert runs[0].length is not None and runs[0].length == runs[1].length
+
+
+def test_a_thing_lying_on_another_is_lifted_off_and_put_where_it_belongs_first(tmp_path):
+    plain, stacked = household(3, 2), household(3, 2, stacked=1)
+    [(top, place)] = [goal for goal in stacked.goals if goal not in plain.goals]
+    world = load_world(stacked.write(tmp_path))
+    below = world.whereabouts(top)
+    assert below is not None and below[1] in {thing for thing, _ in plain.goals}
+    assert world.whereabouts(below[1])[1] == place  # it belongs on what it lies over
+    runs = [flat(i, i.write(tmp_path / i.name), 60.0) for i in (plain, stacked)]
+    assert runs[0].length is not None and runs[1].length == runs[0].length + 2
+
+
+def test_stacks_only_add_things_to_the_same_home():
+    for seed in (1, 3):
+        plain, stacked = household(8, 8, seed=seed), household(8, 8, seed=seed, stacked=3)
+        assert stacked.world.startswith(plain.world)
+        assert stacked.goals[:8] == plain.goals and len(stacked.goals) == 11
+
+
+def test_the_full_suite_has_the_papers_47_step_home():
+    [home] = [i for i in suite() if i.optimal == 47 and i.family == "household"]
+    assert (home.size["rooms"], home.size["things"], home.size["hands"]) == (8, 8, 1)
+    assert home not in suite(quick=True)
+
+
+@pytest.mark.slow
+def test_fast_downward_proves_the_47_step_homes_optimum(tmp_path):
+    pytest.importorskip("up_fast_downward")
+    from kejia.workbench.bench.planning import fast_downward
+    from kejia.workbench.pddl import export_task
+
+    [home] = [i for i in suite() if i.optimal == 47 and i.family == "household"]
+    domain, problem = export_task(home.write(tmp_path), home.task).write(tmp_path / "pddl")
+    assert fast_downward("fd-opt", domain, problem, 600.0).length == 47
+
+
+def test_the_table_shows_the_hierarchical_plans_bound():
+    rows = [Run("flat", None, 61.0, "no plan within 60 s"),
+            Run("hierarchical", 49, 0.8, "plan", 29), Run("fd-opt", 47, 1.6, "plan"),
+            Run("lama", 53, 0.7, "plan")]
+    result = {"time_limit_s": 60.0, "fast_downward": True, "instances": [
+        {"instance": "household-x", "family": "household", "size": {}, "optimal": 47,
+         "runs": [vars(r) for r in rows]}]}
+    [header, _, line, *_] = report(result).splitlines()
+    assert header.split()[4] == "bound"
+    assert line.split()[5] == "29"  # after the hierarchical plan's "49 (0.80 s)"

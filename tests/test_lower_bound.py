@@ -6,6 +6,7 @@ than "some steps": every thing out of place needs at least a pick and a put.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -65,3 +66,25 @@ def test_a_goal_already_true_needs_no_step(rules):
     understood = understand(transformer, world, "Put beer1 on the table.")
     assert isinstance(understood, Understood)
     assert lower_bound(understood.world, understood.parts()) == 0
+
+
+def test_a_hierarchical_plan_says_how_close_to_the_optimum_it_is(rules, tmp_path):
+    instance = household(4, 4, shape="tree")
+    world = load_world(instance.write(tmp_path))
+    transformer = Transformer(rules_for(rules, world))
+    found = {how: plan_request(transformer, world, TIDY, max_steps=30, time_limit=60,
+                               strategy=how) for how in ("flat", "hierarchical")}
+    flat, hier = found["flat"], found["hierarchical"]
+    assert isinstance(flat, Plan) and isinstance(hier, Plan)
+    assert flat.to_json()["lower_bound"] == flat.to_json()["length"]  # shortest, proven
+    assert hier.method == "hierarchical" and hier.lower_bound is not None
+    assert 2 * len(instance.goals) <= hier.to_json()["lower_bound"] <= len(flat.steps)
+
+
+def test_the_plan_text_gives_a_hierarchical_plans_bound(cli, tmp_path):
+    world = household(4, 4, shape="tree").write(tmp_path)
+    done = cli("plan", "--world", str(world), "--planner", "hierarchical", TIDY)
+    assert done.returncode == 0, done.stderr
+    first = done.stdout.splitlines()[0]
+    length, bound = (int(n) for n in re.findall(r"(\d+) steps; at least (\d+)", first)[0])
+    assert bound <= length and first.endswith("hierarchical (" + first.split(" (")[-1])

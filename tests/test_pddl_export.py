@@ -85,7 +85,8 @@ def test_the_cli_refuses_what_it_cannot_write_with_exit_2(cli, tmp_path):
 
 
 @pytest.mark.parametrize("instance", [household(3, 2), household(4, 3, shape="tree"),
-                                      gripper(4)], ids=lambda i: i.name)
+                                      household(3, 2, stacked=2), gripper(4)],
+                         ids=lambda i: i.name)
 def test_fast_downward_optimal_plans_are_as_long_as_the_flat_planners(instance, tmp_path):
     pytest.importorskip("unified_planning")
     pytest.importorskip("up_fast_downward")
@@ -96,3 +97,34 @@ def test_fast_downward_optimal_plans_are_as_long_as_the_flat_planners(instance, 
     ours = flat(instance, world, 60.0)
     theirs = fast_downward("fd-opt", domain, problem, 60.0)
     assert ours.length is not None and ours.length == theirs.length
+
+
+STACKED = HOME.replace("  - {id: cup2, sort: cup, color: blue, on: shelf3}\n",
+                       "  - {id: cup2, sort: cup, color: blue, on: shelf3}\n"
+                       "  - {id: napkin1, sort: napkin, on: cup2}\n")
+
+
+def test_a_thing_lying_on_another_must_be_lifted_off_before_that_one_is_picked_up(tmp_path):
+    path = tmp_path / "stacked.yaml"
+    path.write_text(STACKED, encoding="utf-8")
+    written = export_task(path, "Put cup2 on table1.")
+    for fact in ("(on-thing napkin1 cup2)", "(covered cup2)", "(under-spot cup2 shelf3)"):
+        assert fact in written.problem
+    picks = [b for b in written.domain.split("(:action") if b.startswith(" pick_up_")]
+    assert len(picks) == 4 and all("(not (covered ?o))" in b for b in picks)
+    assert "(not (covered ?x))" in next(b for b in picks if b.startswith(" pick_up_off"))
+    plain = export_task(_plain(tmp_path), "Put cup2 on table1.")
+    assert "covered" not in plain.domain  # a home without stacks: the domain as before
+
+
+def _plain(folder: Path) -> Path:
+    path = folder / "plain.yaml"
+    path.write_text(HOME, encoding="utf-8")
+    return path
+
+
+def test_two_things_lying_on_one_are_refused(tmp_path):
+    path = tmp_path / "two.yaml"
+    path.write_text(STACKED + "  - {id: letter1, sort: letter, on: cup2}\n", encoding="utf-8")
+    with pytest.raises(KejiaError, match="at most one thing lying on another"):
+        export_task(path, "Put cup2 on table1.")

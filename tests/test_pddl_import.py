@@ -79,3 +79,20 @@ def test_the_export_of_a_household_read_back_plans_as_long_as_the_task(tmp_path)
     domain, problem = export_task(world, instance.task).write(tmp_path / "pddl")
     plan = PddlPlanner(read(domain, problem), 30, 60.0).plan()
     assert len(plan.steps) == flat(instance, world, 60.0).length == 9
+
+
+def test_a_stacked_homes_export_read_back_lifts_the_top_thing_off_first(tmp_path):
+    from kejia.planner.pddl_import import PddlPlanner, read
+    from kejia.workbench.bench.families import household
+    from kejia.workbench.bench.planning import flat
+    from kejia.workbench.pddl import export_task
+
+    instance = household(3, 2, stacked=1)
+    world = instance.write(tmp_path)
+    domain, problem = export_task(world, instance.task).write(tmp_path / "pddl")
+    plan = PddlPlanner(read(domain, problem), 30, 60.0).plan()
+    actions = [step.action for step in plan.steps]
+    lift = next(i for i, a in enumerate(actions) if a.startswith("pick_up_off(magazine1,"))
+    below = actions[lift].split(",")[1]
+    assert lift < next(i for i, a in enumerate(actions) if a.startswith(f"pick_up_on({below},"))
+    assert len(actions) == flat(instance, world, 60.0).length

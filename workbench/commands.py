@@ -228,6 +228,7 @@ def macro_files(paths: Sequence[Path], substrate: Substrate | None) -> Macros | 
     if not paths:
         return None
     substrate = substrate or default_substrate()
+    paths = list(dict.fromkeys(Path(path).resolve() for path in paths))  # a file given twice
     for path in paths:
         if not path.is_file():
             raise KejiaError(f"--macros {path}: no such file")
