@@ -9,8 +9,8 @@ all of them. Generation is deterministic in its seed.
 - household: N rooms joined by doors in a chain or a tree (some doors closed), a table
   and a shelf in each room, K things out of place, each to be put where it belongs (a
   piece of furniture in another room), 1 or 2 hands; optionally S of them with something
-  lying on top (a magazine on the book, a napkin on the cup), which belongs where it is:
-  it is taken off first and put back (a pick up and a put on more, with one hand);
+  lying on top (a magazine on the book, a napkin on the cup) that belongs on the
+  furniture below: it is lifted off and put there first (a pick up and a put on more);
 - cluttered: a household task of two things in a home with many more things that the
   task does not mention (relevance: they should cost next to nothing);
 - gripper: balls on a table in one room, to be carried to the table of the other, two
@@ -26,6 +26,7 @@ from pathlib import Path
 SORTS = ("cup", "book", "can", "bottle")
 ON_TOP = ("magazine", "napkin", "letter", "towel")  # what lies on a thing, and stays
 TIDY = "Put each thing where it belongs."  # every instance's goal, said for all its things
+CLOSED = 0.3  # the chance that a door starts closed
 
 
 @dataclass(frozen=True)
@@ -69,14 +70,17 @@ def _furniture(rooms: list[str]) -> list[tuple[str, str, str]]:
 
 
 def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
-              closed: float = 0.3, seed: int = 1, stacked: int = 0,
+              closed: float = CLOSED, seed: int = 1, stacked: int = 0,
               optimal: int | None = None) -> Instance:
     """A home of `rooms` rooms with `things` things out of place.
 
-    `stacked` of them (chosen by the seed) have something on top that stays where it
-    is: pick_up needs nothing on the thing (household.lp), so it is lifted off and put
-    back on the furniture first. `optimal`: the optimum where a planner proved it (the
-    suite's 47-step home, by Fast Downward A*+LM-cut), for the table when none is run.
+    `stacked` of them (chosen by the seed) have something lying on top that belongs on
+    the furniture they stand on: pick_up needs nothing on the thing (household.lp), so
+    it is lifted off and put there first, two steps at the same spot. Each is a goal of
+    its own, so the delete relaxation counts both steps (of a thing only moved aside it
+    counts the pick up alone, and Fast Downward's A*+LM-cut needed 80 s for two such).
+    `optimal`: the optimum where a planner proved it (the suite's 47-step home, by Fast
+    Downward A*+LM-cut), for the table when none is run.
     """
     if not 0 <= stacked <= things:
         raise ValueError(f"stacked is between 0 and the {things} things, not {stacked}")
@@ -109,7 +113,8 @@ def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
                      f"belongs: {below}}}")
         goals.append((f"{sort}{number}", below))
     name = f"household-{shape}-r{rooms}-k{things}-h{hands}" \
-        + (f"-t{stacked}" if stacked else "") + f"-s{seed}"
+        + (f"-t{stacked}" if stacked else "") \
+        + (f"-c{closed:g}" if closed != CLOSED else "") + f"-s{seed}"
     size = {"rooms": rooms, "things": things, "hands": hands} \
         | ({"stacked": stacked} if stacked else {})
     return Instance(name, "household", "\n".join(lines) + "\n", task_sentence(tuple(goals)),
@@ -155,6 +160,12 @@ def suite(quick: bool = False) -> list[Instance]:
         return [household(3, 2), household(4, 3, shape="tree"), gripper(2), gripper(4)]
     return [household(4, 2), household(4, 4, shape="tree"), household(6, 4),
             household(8, 6), household(8, 8), household(8, 8, hands=2),
+            # The paper's "clean the house" size: 8 rooms, 8 things out of place, 1 hand,
+            # 47 steps optimal (flat, the paper's planner took 25 hours). With 7 doors and
+            # 4 steps a thing, 8 things stay under 40; 6 of them under something that
+            # belongs on their furniture make it 47 (Fast Downward A*+LM-cut proved it on
+            # this home's `kejia export pddl`: 48 s CPU on a loaded machine).
+            household(8, 8, closed=0.7, seed=1, stacked=6, optimal=47),
             household(12, 12, shape="tree"), household(16, 16, shape="tree", hands=2),
             gripper(4), gripper(8), gripper(12), gripper(16), gripper(20),
             # relevance: the same two-thing task among 10, then 1,000 unrelated things

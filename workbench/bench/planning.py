@@ -10,6 +10,7 @@ the machine may be shared; ratios are to LAMA's time and to the optimal length.
 
 from __future__ import annotations
 
+import contextlib
 import resource
 import sys
 import tempfile
@@ -90,7 +91,10 @@ def fast_downward(planner: str, domain: Path, problem: Path, time_limit: float) 
     name, params = FD_PLANNERS[planner]
     start, children = time.process_time(), _children_cpu()
     parsed = PDDLReader().parse_problem(str(domain), str(problem))
-    with OneshotPlanner(name=name, params=params) as engine:
+    # Fast Downward writes output.sas where it runs and leaves it when stopped at the
+    # limit: run it in a folder of its own
+    with tempfile.TemporaryDirectory(prefix="kejia-fd-") as work, contextlib.chdir(work), \
+            OneshotPlanner(name=name, params=params) as engine:
         result = engine.solve(parsed, timeout=time_limit)
     cpu = time.process_time() - start + _children_cpu() - children
     if result.status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
