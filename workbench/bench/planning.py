@@ -204,24 +204,40 @@ def plot(result: dict[str, Any], path: Path) -> None:
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         raise KejiaError("--plot needs matplotlib: pip install -e '.[bench]'") from None
     figure, (times, lengths) = plt.subplots(1, 2, figsize=(11, 4.5))
     items = result["instances"]
     sizes = [item["optimal"] or min((r["length"] for r in item["runs"] if r["length"]),
                                     default=None) for item in items]
-    for planner in ("flat", "hierarchical", "fd-opt", "lama"):
+    # each planner its own marker and size, so that equal points stay visible
+    styles = {"flat": ("o", 90, "C0"), "hierarchical": ("s", 50, "C1"),
+              "fd-opt": ("^", 30, "C2"), "lama": ("x", 30, "C3")}
+    for planner, (marker, size, colour) in styles.items():
         runs = [next(r for r in item["runs"] if r["planner"] == planner) for item in items]
         solved = [(s, r) for s, r in zip(sizes, runs, strict=True)
                   if r["length"] is not None and s is not None]
         if not solved:
             continue
-        times.scatter([s for s, _ in solved], [r["cpu_s"] for _, r in solved], label=planner)
-        lengths.scatter([s for s, _ in solved], [r["length"] for _, r in solved], label=planner)
+        style = {"label": planner, "marker": marker, "s": size,
+                 **({"facecolors": "none", "edgecolors": colour} if marker in "os"
+                    else {"color": colour})}
+        times.scatter([s for s, _ in solved], [r["cpu_s"] for _, r in solved], **style)
+        lengths.scatter([s for s, _ in solved], [r["length"] for _, r in solved], **style)
+    known = [s for s in sizes if s is not None]
+    if known:  # a plan on this line is as short as the optimum
+        lengths.plot([min(known), max(known)], [min(known), max(known)], "k:", lw=1,
+                     label="optimal")
     label = "optimal plan length (else the shortest found)"
-    times.set(xlabel=label, ylabel="CPU seconds", yscale="log")
-    lengths.set(xlabel=label, ylabel="plan length")
+    times.set(xlabel=label, ylabel="CPU seconds (log scale)", yscale="log",
+              title="time per instance")
+    times.yaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+    times.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    times.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    lengths.set(xlabel=label, ylabel="plan length (steps)", title="plan length")
     for axes in (times, lengths):
+        axes.grid(alpha=0.3)
         axes.legend()
     figure.tight_layout()
     figure.savefig(path)
