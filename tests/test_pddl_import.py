@@ -96,3 +96,10 @@ def test_a_stacked_homes_export_read_back_lifts_the_top_thing_off_first(tmp_path
     below = actions[lift].split(",")[1]
     assert lift < next(i for i, a in enumerate(actions) if a.startswith(f"pick_up_on({below},"))
     assert len(actions) == flat(instance, world, 60.0).length
+
+
+def test_hierarchical_planning_of_pddl_is_refused_not_done_flat_under_its_name(cli,
+                                                                              gripper_files):
+    domain, problem = gripper_files
+    done = cli("plan", "--pddl", str(domain), str(problem), "--planner", "hierarchical")
+    assert done.returncode == 2 and "--pddl plans flat for now" in done.stderr

@@ -75,6 +75,12 @@ def run_plan_pddl(arguments: argparse.Namespace) -> int:
     check_limits(arguments)
     if arguments.world is not None or arguments.task is not None:
         raise KejiaError("--pddl plans the PDDL problem: give no task nor --world with it")
+    # The hierarchical planner reads a world and a substrate, not a PDDL problem's
+    # program (yet): say so rather than plan flat under another name.
+    if getattr(arguments, "planner", "auto") == "hierarchical" or getattr(arguments, "macros",
+                                                                          None):
+        raise KejiaError("--pddl plans flat for now: --planner hierarchical and --macros "
+                         "need a world (--world W)")
     limits = Limits.within(arguments.time_limit)
     problem = read(*arguments.pddl)
     planner = PddlPlanner(problem, arguments.max_steps, arguments.time_limit, limits)
