@@ -120,4 +120,4 @@ def test_the_table_shows_the_hierarchical_plans_bound():
          "runs": [vars(r) for r in rows]}]}
     [header, _, line, *_] = report(result).splitlines()
     assert header.split()[4] == "bound"
-    assert line.split()[5] == "29"  # after the hierarchical plan's "49 (0.80 s)"
+    assert line[header.index("bound"):].split()[0] == "29"
