@@ -315,7 +315,8 @@ def export(facts: str, parts: Parts, name: str = "task",
     if world.people:
         objects += "    " + " ".join(_name(p) for p in world.people) + " - person\n"
     init = "".join(f"    {line}\n" for line in _init(world))
-    problem = (f"{header}(define (problem {_name(name)})\n  (:domain household)\n"
+    title = re.sub(r"[^A-Za-z0-9-]", "-", _name(name))  # a file's stem may hold dots
+    problem = (f"{header}(define (problem {title})\n  (:domain household)\n"
                f"  (:objects\n{objects}  )\n  (:init\n{init}  )\n"
                f"  (:goal (and {' '.join(goal)})))\n")
     return Export(header + domain, problem, notes)

@@ -114,7 +114,7 @@ def household(rooms: int, things: int, hands: int = 1, shape: str = "chain",
         goals.append((f"{sort}{number}", below))
     name = f"household-{shape}-r{rooms}-k{things}-h{hands}" \
         + (f"-t{stacked}" if stacked else "") \
-        + (f"-c{closed:g}" if closed != CLOSED else "") + f"-s{seed}"
+        + (f"-c{round(100 * closed)}" if closed != CLOSED else "") + f"-s{seed}"
     size = {"rooms": rooms, "things": things, "hands": hands} \
         | ({"stacked": stacked} if stacked else {})
     return Instance(name, "household", "\n".join(lines) + "\n", task_sentence(tuple(goals)),
