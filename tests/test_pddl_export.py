@@ -128,3 +128,9 @@ def test_two_things_lying_on_one_are_refused(tmp_path):
     path.write_text(STACKED + "  - {id: letter1, sort: letter, on: cup2}\n", encoding="utf-8")
     with pytest.raises(KejiaError, match="at most one thing lying on another"):
         export_task(path, "Put cup2 on table1.")
+
+
+def test_a_world_file_with_dots_in_its_name_gives_a_problem_pddl_reads(tmp_path):
+    path = tmp_path / "home-c0.7.yaml"
+    path.write_text(HOME, encoding="utf-8")
+    assert "(define (problem home-c0-7)" in export_task(path, "Put cup2 on table1.").problem
