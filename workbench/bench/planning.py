@@ -10,6 +10,7 @@ the machine may be shared; ratios are to LAMA's time and to the optimal length.
 
 from __future__ import annotations
 
+import contextlib
 import resource
 import sys
 import tempfile
@@ -34,6 +35,7 @@ class Run:
     length: int | None
     cpu_s: float
     status: str  # plan, no plan within N s, unsolvable, not built, not installed, …
+    bound: int | None = None  # the plan's lower bound on the optimum (Plan.lower_bound)
 
 
 def _children_cpu() -> float:
@@ -61,7 +63,8 @@ def flat(instance: Instance, world_file: Path, time_limit: float,
     cpu = time.process_time() - start
     if isinstance(outcome, Plan):  # a hierarchical request that fell back says "flat"
         return Run(strategy, len(outcome.steps), cpu,
-                   "plan" if outcome.method == strategy else f"plan ({outcome.method})")
+                   "plan" if outcome.method == strategy else f"plan ({outcome.method})",
+                   outcome.lower_bound)
     if isinstance(outcome, NoPlanWithin):  # the horizon or the time ran out
         return Run(strategy, None, cpu, f"no plan within {time_limit:g} s"
                    if "time limit" in outcome.reason else outcome.reason)
@@ -88,7 +91,10 @@ def fast_downward(planner: str, domain: Path, problem: Path, time_limit: float) 
     name, params = FD_PLANNERS[planner]
     start, children = time.process_time(), _children_cpu()
     parsed = PDDLReader().parse_problem(str(domain), str(problem))
-    with OneshotPlanner(name=name, params=params) as engine:
+    # Fast Downward writes output.sas where it runs and leaves it when stopped at the
+    # limit: run it in a folder of its own
+    with tempfile.TemporaryDirectory(prefix="kejia-fd-") as work, contextlib.chdir(work), \
+            OneshotPlanner(name=name, params=params) as engine:
         result = engine.solve(parsed, timeout=time_limit)
     cpu = time.process_time() - start + _children_cpu() - children
     if result.status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
@@ -158,14 +164,16 @@ def _ratio(top: float | None, bottom: float | None, digits: int = 2) -> str:
 
 def report(result: dict[str, Any]) -> str:
     """The table: each planner's plan length and CPU time, and the ratios."""
-    header = ("instance", "opt", "flat", "hierarchical", "FD A*+LM-cut", "LAMA",
+    header = ("instance", "opt", "flat", "hierarchical", "bound", "FD A*+LM-cut", "LAMA",
               "flat/LAMA time", "flat/opt len", "hier/opt len", "LAMA/opt len")
     rows = [header]
     for item in result["instances"]:
         runs = {r["planner"]: r for r in item["runs"]}
         flat_run, lama = runs["flat"], runs["lama"]
+        bound = runs["hierarchical"].get("bound")  # h+, or the length of a flat fallback
         rows.append((item["instance"], str(item["optimal"] or "?"), _cell(flat_run),
-                     _cell(runs["hierarchical"]), _cell(runs["fd-opt"]), _cell(lama),
+                     _cell(runs["hierarchical"]), "-" if bound is None else str(bound),
+                     _cell(runs["fd-opt"]), _cell(lama),
                      _ratio(flat_run["cpu_s"] if flat_run["length"] else None,
                             lama["cpu_s"] if lama["length"] else None, 1),
                      _ratio(flat_run["length"], item["optimal"]),
@@ -177,8 +185,9 @@ def report(result: dict[str, Any]) -> str:
     lines.insert(1, "  ".join("-" * width for width in widths))
     lines.append(f"lengths in steps, times in CPU seconds (Fast Downward: with its child "
                  f"processes), at most {result['time_limit_s']:g} s of wall time each; opt: "
-                 "Fast Downward A*+LM-cut's length, else the family's own (gripper: 3n - 1); "
-                 "not gated")
+                 "Fast Downward A*+LM-cut's length, else the family's own (gripper: 3n - 1, "
+                 "the 47-step home: proven by A*+LM-cut beforehand); bound: the hierarchical "
+                 "plan's lower bound (h+, delete relaxation); not gated")
     if not result["fast_downward"]:
         lines.append("Fast Downward is not installed: pip install -e '.[bench]'")
     return "\n".join(lines)
@@ -195,24 +204,40 @@ def plot(result: dict[str, Any], path: Path) -> None:
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         raise KejiaError("--plot needs matplotlib: pip install -e '.[bench]'") from None
     figure, (times, lengths) = plt.subplots(1, 2, figsize=(11, 4.5))
     items = result["instances"]
     sizes = [item["optimal"] or min((r["length"] for r in item["runs"] if r["length"]),
                                     default=None) for item in items]
-    for planner in ("flat", "hierarchical", "fd-opt", "lama"):
+    # each planner its own marker and size, so that equal points stay visible
+    styles = {"flat": ("o", 90, "C0"), "hierarchical": ("s", 50, "C1"),
+              "fd-opt": ("^", 30, "C2"), "lama": ("x", 30, "C3")}
+    for planner, (marker, size, colour) in styles.items():
         runs = [next(r for r in item["runs"] if r["planner"] == planner) for item in items]
         solved = [(s, r) for s, r in zip(sizes, runs, strict=True)
                   if r["length"] is not None and s is not None]
         if not solved:
             continue
-        times.scatter([s for s, _ in solved], [r["cpu_s"] for _, r in solved], label=planner)
-        lengths.scatter([s for s, _ in solved], [r["length"] for _, r in solved], label=planner)
+        style = {"label": planner, "marker": marker, "s": size,
+                 **({"facecolors": "none", "edgecolors": colour} if marker in "os"
+                    else {"color": colour})}
+        times.scatter([s for s, _ in solved], [r["cpu_s"] for _, r in solved], **style)
+        lengths.scatter([s for s, _ in solved], [r["length"] for _, r in solved], **style)
+    known = [s for s in sizes if s is not None]
+    if known:  # a plan on this line is as short as the optimum
+        lengths.plot([min(known), max(known)], [min(known), max(known)], "k:", lw=1,
+                     label="optimal")
     label = "optimal plan length (else the shortest found)"
-    times.set(xlabel=label, ylabel="CPU seconds", yscale="log")
-    lengths.set(xlabel=label, ylabel="plan length")
+    times.set(xlabel=label, ylabel="CPU seconds (log scale)", yscale="log",
+              title="time per instance")
+    times.yaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+    times.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    times.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    lengths.set(xlabel=label, ylabel="plan length (steps)", title="plan length")
     for axes in (times, lengths):
+        axes.grid(alpha=0.3)
         axes.legend()
     figure.tight_layout()
     figure.savefig(path)
