@@ -67,10 +67,15 @@ def test_a_plan_whose_feasibility_check_blows_up_answers_within_its_limit(tmp_pa
 
 
 def test_the_time_limit_counts_from_the_request_reading_the_world_included(tmp_path, capsys):
-    code, out, took = _plan(capsys, "--time-limit", "1", "--world", str(_things(tmp_path)),
-                            "Bring me the book.", "--json")
-    assert code == 1 and '"status": "unknown"' in out and "no answer within 1 s" in out
-    assert took < 1 + 3  # before: 24 s here (86 s on the world)
+    # 3,000 things take seconds to read and plan here; the limit is a small part of that on
+    # any machine (five times faster still takes longer), so the promise is what is tested.
+    code, out, took = _plan(capsys, "--time-limit", "0.3", "--world",
+                            str(_things(tmp_path, 3000)), "Bring me the book.", "--json")
+    # Killed in the worker at the limit, or stopped by the planner itself when reading the
+    # world had spent the limit already: both an unknown outcome within the limit.
+    assert code == 1 and '"status": "unknown"' in out
+    assert "no answer within 0.3 s" in out or "within the time limit of 0.3 s" in out
+    assert took < 0.3 + 3  # before: 24 s for 1,000 things (86 s on the world)
 
 
 def test_a_small_request_pays_a_fork_not_a_new_interpreter() -> None:
