@@ -252,3 +252,19 @@ class Checker:
         """The error for a value of the wrong kind: ``what must be kind, e.g. …; got …``."""
         hint = f", e.g. {example}" if example else ""
         return self.fail(line, f"{what} must be {kind}{hint}; got {_shown(value)}")
+
+
+def checked_mapping(value: Any, line: int, what: str, known: tuple[str, ...],
+                    required: tuple[str, ...], fail: Callable[[int, str], Exception]
+                    ) -> LineDict:
+    """`value` as a mapping of only `known` keys with every `required` one, else fail(line, why)."""
+    if not isinstance(value, LineDict):
+        raise fail(line, f"{what} is a mapping")
+    for key in value:
+        if key not in known:
+            raise fail(value.line_of(key), f"unknown key {key!r} for {what}; "
+                       f"known: {', '.join(known)}")
+    for key in required:
+        if key not in value:
+            raise fail(value.line, f"{what} needs '{key}'")
+    return value

@@ -21,7 +21,7 @@ from typing import Any
 from clingo import ast
 from clingo.ast import AST
 
-from kejia.grammar._yaml import LineDict, LineList, load_yaml_file
+from kejia.grammar._yaml import LineDict, LineList, checked_mapping, load_yaml_file
 from kejia.grammar.errors import RuleModuleError
 
 DECLARATION = "substrate.yaml"
@@ -283,16 +283,7 @@ class _Reader:
 
     def mapping(self, value: Any, line: int, what: str, known: tuple[str, ...],
                 required: tuple[str, ...] = ()) -> LineDict:
-        if not isinstance(value, LineDict):
-            raise self.fail(line, f"{what} is a mapping")
-        for key in value:
-            if key not in known:
-                raise self.fail(value.line_of(key), f"unknown key {key!r} for {what}; "
-                                f"known: {', '.join(known)}")
-        for key in required:
-            if key not in value:
-                raise self.fail(value.line, f"{what} needs '{key}'")
-        return value
+        return checked_mapping(value, line, what, known, required, self.fail)
 
     def word(self, value: Any, line: int, what: str) -> str:
         if not isinstance(value, str) or not value.strip():
