@@ -25,7 +25,8 @@ from dataclasses import dataclass, replace
 from clingo import ast
 
 from kejia.planner.compose import goal_topics
-from kejia.planner.macros import Macros, Method, Task, variables
+from kejia.planner.hier_routes import DOOR, ROUTE
+from kejia.planner.macros import Macros, Method, Routes, Task, variables
 from kejia.planner.substrate import GoalNeed, Substrate
 from kejia.transform.engine import Translation
 
@@ -33,6 +34,7 @@ from kejia.transform.engine import Translation
 # is dropped, and the robot is where it went (MACROS_SCHEMA.md).
 MOVE = "goto"
 AGENT_AT = "at(agent,{})"
+AGENT_PREFIX = AGENT_AT.partition("{")[0]  # "at(agent,": where the robot is
 NOOP = "kejia_noop"
 COST = 10  # the priority of the macro level's cost, above the substrate's preferences
 
@@ -146,6 +148,36 @@ def _cost(task: Task, method: Method, number: int) -> list[str]:
     return elements
 
 
+def route_rules(task: Task, method: Method, number: int, routes: Routes) -> list[str]:
+    """The closed doors each goto of a used method opens on its way (hier_routes).
+
+    ``kejia_door(k,M,B,i,N,D,F,RP,t)``: the i-th subtask, a goto from a spot in room RP,
+    opens D as the N-th closed door of its route, from room F (a goto there first, unless
+    the robot is in F already: the first door from RP). A door an earlier goto of the
+    same use opened is open by then.
+    """
+    key = f"{number},{task.call()},{_bindings(method)}"
+    use = f"kejia_use({key},t)"
+    rules: list[str] = []
+    previous: str | None = None
+    legs: list[int] = []
+    for i, subtask in enumerate(method.subtasks, 1):
+        target = re.fullmatch(rf"{MOVE}\((.*)\)", subtask)
+        if target is None:
+            continue
+        spot = target.group(1)
+        start = [f"holds({AGENT_AT.format('KejiaA')},t-1)", f"{routes.room_of}(KejiaA,KejiaRP)"] \
+            if previous is None else [f"{routes.room_of}({previous},KejiaRP)"]
+        earlier = [f"not {DOOR}({key},{j},_,KejiaD,_,_,t)" for j in legs]
+        body = [use, *start, f"{routes.room_of}({spot},KejiaRX)",
+                f"{ROUTE}(KejiaRP,KejiaRX,KejiaN,KejiaD,KejiaF)",
+                f"not holds({routes.open}(KejiaD),t-1)", *earlier]
+        rules.append(f"{DOOR}({key},{i},KejiaN,KejiaD,KejiaF,KejiaRP,t) :- {', '.join(body)}.")
+        legs.append(i)
+        previous = spot
+    return rules
+
+
 def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
     """The macro level's rules for every method of every task."""
     states = state_predicates(substrate)
@@ -183,6 +215,13 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
                            if variables(w) & variables(delete) & hidden]
                 step.append(f"ends({delete},t) :- {', '.join([use, *readers])}.")
             costs += _cost(task, method, number)
+            if macros.routes is not None:
+                step += route_rules(task, method, number, macros.routes)
+    if macros.routes is not None:  # the doors a macro opens on its way, and their steps
+        door = f"{DOOR}(K,M,B,I,N,D,F,RP,t)"
+        step.append(f"holds({macros.routes.open}(D),t) :- {door}.")
+        costs += [f"1@{COST},t,kejia_open,D : {door}",
+                  f"1@{COST},t,kejia_go,D : {door}, F != RP"]
     step.append("#minimize { " + " ; ".join(costs) + " }.")
     # Decide on macros first (clasp's Domain heuristic): a first plan comes sooner, and
     # within the conflict budget the best found is nearer the optimum (gripper, 20

@@ -32,13 +32,16 @@ from kejia.kb.world import World
 from kejia.planner.compose import Parts
 from kejia.planner.hier_check import check, flat_model
 from kejia.planner.hier_compile import (
-    AGENT_AT,
+    AGENT_PREFIX,
     MOVE,
     NOOP,
+    Compiled,
     bound_helpers,
     compile_macros,
     wanted_rules,
 )
+from kejia.planner.hier_order import Home, Item, improve
+from kejia.planner.hier_routes import DOOR, Route, route_facts, routes_between
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.macros import Macros, Method, default_macros
 from kejia.planner.outcomes import NoPlanWithin, Plan
@@ -50,7 +53,7 @@ __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
 # Conflicts the macro level's optimisation may take (deterministic, not a time); more
 # only while no plan is found at all.
-BUDGETS = (1000, 8000, 64000)
+BUDGETS = (200, 1600, 12800)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 
 
@@ -62,6 +65,9 @@ class MacroStep:
     method: Method | None = None
     values: dict[str, str] | None = None  # the method's variables, bound
     at: str = ""  # where the robot stands before it
+    # the closed doors its gotos open on the way: (subtask, number on the route, door,
+    # the room it is opened from, the room the goto starts in), hier_routes
+    doors: tuple[tuple[int, int, str, str, str], ...] = ()
 
 
 def goal_things(world: World, parts: Parts, translations: list[Translation],
@@ -100,7 +106,12 @@ class HierarchicalPlanner:
         self.world, self.parts, self.translations = world, parts, translations
         self.macros, self.substrate, self.limits = macros, substrate, limits
         self.max_steps = max_steps
-        self.compiled = compile_macros(macros, substrate)
+        # The macro level plans with the macros alone first (a much smaller program: no
+        # primitive's preconditions and effects at every step), and with the listed
+        # primitives beside them only when that finds no plan.
+        self.levels = [compile_macros(replace(macros, primitives=()), substrate)]
+        if macros.primitives != ():
+            self.levels.append(compile_macros(macros, substrate))
         self.methods = [m for task in macros.tasks for m in task.methods]
         self.tasks = {task.name: task for task in macros.tasks}
 
@@ -112,7 +123,12 @@ class HierarchicalPlanner:
             if steps is None:
                 return None
             actions = self.substitute(steps)
-            plan = check(self.world, self.parts, self.substrate, actions, self.limits)
+            plan = None
+            shorter = self.reorder(steps)
+            if shorter is not None and len(shorter) < len(actions):  # else as planned
+                plan = check(self.world, self.parts, self.substrate, shorter, self.limits)
+            if plan is None:
+                plan = check(self.world, self.parts, self.substrate, actions, self.limits)
             if plan is None:  # taught knowledge forbids a substitution: refine step by step
                 plan = self.refine(steps)
         except OutOfTime:
@@ -123,48 +139,92 @@ class HierarchicalPlanner:
 
     def macro_plan(self) -> list[MacroStep] | None:
         """The macro-level plan of least primitive cost at a fixed horizon, or None."""
+        for compiled in self.levels:
+            steps = self._macro_plan(compiled)
+            if steps is not None:
+                return steps
+        return None
+
+    def _macro_plan(self, compiled: Compiled) -> list[MacroStep] | None:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
-                            [*wanted_rules(self.translations, substrate), self.compiled.base],
+                            [*wanted_rules(self.translations, substrate), compiled.base],
                             preferences=False, given=True)
-        if self.compiled.relaxed:
+        if compiled.relaxed:
             solver.add_statements(substrate.relaxed_statements())
-        solver.add("step", ["t"], self.compiled.step)
-        solver.add("base", [], "#show occurs/2. #show kejia_use/4.")
+        solver.add("step", ["t"], compiled.step)
+        solver.add("base", [], f"#show occurs/2. #show kejia_use/4. #show {DOOR}/9.")
         solver.add("state", ["t"], "#show holds(at(agent,X),t) : holds(at(agent,X),t).")
         solver.ground([("base", []), ("state", [clingo.Number(0)])])
         things = _unmet(solver.control)
         if not things:
             return None
-        doors = _closed_doors(solver.control)
+        routes = self.macros.routes
+        found = routes_between(solver.control, routes) if routes is not None else {}
+        if routes is not None:  # doors are opened on the way: no macro step of their own
+            solver.add("kejia_routes", [], route_facts(found))
+            solver.ground([("kejia_routes", [])])
+        self._home = self._home_of(solver.control, found)
+        doors = _closed_doors(solver.control) if routes is None else 0
         hands = max([a.symbol.arguments[0].number
                      for a in solver.control.symbolic_atoms.by_signature("hands", 1)] or [1])
         # Fewest steps first: a trip per `hands` things when they can be carried together;
         # a trip per thing if not (each horizon is solved once, never proven too short
         # one step at a time).
+        grounded = 0
         horizons = sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
                            min(self.max_steps, things + doors + SPARE)})
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
             budgets = BUDGETS if horizon == horizons[-1] else BUDGETS[:1]
-            steps = self._solve_at(solver, horizon, budgets)
+            steps = self._solve_at(solver, horizon, budgets, grounded)
+            grounded = horizon
             if steps is not None:
                 return steps
         return None
 
-    def _solve_at(self, solver: Solver, horizon: int, budgets: Sequence[int]
+    def _home_of(self, control: clingo.Control, found: dict[tuple[str, str], Route]
+                 ) -> Home | None:
+        """What re-ordering the macro steps needs (hier_order), from time 0."""
+        atoms = control.symbolic_atoms
+        inertial = frozenset(f.name for f in self.substrate.fluents if f.inertial)
+        state, start = set(), None
+        for atom in atoms.by_signature("holds", 2):
+            fluent, when = atom.symbol.arguments
+            if when.number != 0:  # time 0 is given: every atom of it holds
+                continue
+            if str(fluent).startswith(AGENT_PREFIX):
+                start = str(fluent.arguments[1])
+            elif fluent.name in inertial:
+                state.add(str(fluent))
+        if start is None:
+            return None
+        room_of = {str(a.symbol.arguments[0]): str(a.symbol.arguments[1])
+                   for a in atoms.by_signature("room_of", 2)}
+        opener = self.macros.routes.open if self.macros.routes is not None else ""
+        return Home(start, room_of, found, frozenset(state), inertial, opener)
+
+    def reorder(self, steps: Sequence[MacroStep]) -> list[str] | None:
+        """The macro steps' substitution in the shortest order local search finds."""
+        home = getattr(self, "_home", None)
+        if home is None:
+            return None
+        return improve([Item(s.action, s.method, s.values or {}) for s in steps], home)
+
+    def _solve_at(self, solver: Solver, horizon: int, budgets: Sequence[int], grounded: int
                   ) -> list[MacroStep] | None:
         """The best macro plan of `horizon` steps (no-ops at the end), within a budget."""
-        grounded = getattr(self, "_grounded", 0)
         solver.ground([*((name, [clingo.Number(t)]) for t in range(grounded + 1, horizon + 1)
                          for name in ("state", "step")), ("check", [clingo.Number(horizon)])])
-        self._grounded = max(grounded, horizon)
         query = clingo.Function("query", [clingo.Number(horizon)])
         solver.control.assign_external(query, True)
         # The optimisation stops after a fixed number of conflicts (deterministic, not a
         # time): the first models are already close, proving the optimum is the slow part.
         solver.set_option("solver", "heuristic", "Domain")  # the #heuristic above
+        # clasp's equivalence preprocessing of the whole program costs more than the few
+        # hundred conflicts the search takes (the order is improved afterwards)
+        solver.set_option("asp", "eq", "0")
         best: list[list[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> None:
@@ -182,8 +242,13 @@ class HierarchicalPlanner:
         occurs: dict[int, clingo.Symbol] = {}
         uses: dict[int, clingo.Symbol] = {}
         at: dict[int, str] = {}
+        doors: dict[int, list[tuple[int, int, str, str, str]]] = {}
         for symbol in symbols:
-            if symbol.name == "occurs":
+            if symbol.name == DOOR:
+                leg, number, door, room, start, when = symbol.arguments[3:]
+                doors.setdefault(when.number, []).append(
+                    (leg.number, number.number, str(door), str(room), str(start)))
+            elif symbol.name == "occurs":
                 occurs[symbol.arguments[1].number] = symbol.arguments[0]
             elif symbol.name == "kejia_use":
                 uses[symbol.arguments[3].number] = symbol
@@ -203,7 +268,8 @@ class HierarchicalPlanner:
             values = dict(zip(task.parameters, map(str, action.arguments), strict=True))
             values.update(zip(bound_helpers(method), map(str, use.arguments[2].arguments),
                               strict=True))
-            steps.append(MacroStep(str(action), method, values, at.get(t - 1, "")))
+            steps.append(MacroStep(str(action), method, values, at.get(t - 1, ""),
+                                   tuple(sorted(doors.get(t, [])))))
         return steps
 
     def substitute(self, steps: Sequence[MacroStep]) -> list[str]:
@@ -217,10 +283,16 @@ class HierarchicalPlanner:
         if step.method is None or step.values is None:
             return [step.action]
         found = []
-        for subtask in step.method.subtasks:
+        opener = self.macros.routes.open if self.macros.routes is not None else ""
+        for i, subtask in enumerate(step.method.subtasks, 1):
             action = _bind(subtask, step.values)
             target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
             if target is not None:
+                for _, number, door, room, start in (d for d in step.doors if d[0] == i):
+                    if number > 1 or room != start:  # else the robot is in that room
+                        found.append(f"{MOVE}({room})")
+                        here = room
+                    found.append(f"{opener}({door})")
                 if target.group(1) == here:
                     continue
                 here = target.group(1)
@@ -262,7 +334,7 @@ class HierarchicalPlanner:
     def _effects_goal(self, step: MacroStep, after: int) -> list[str]:
         assert step.method is not None and step.values is not None
         effects = [f"holds({_bind(e, step.values)},t)" for e in step.method.effects
-                   if not e.startswith(AGENT_AT.format(""))]
+                   if not e.startswith(AGENT_PREFIX)]
         return [f"kejia_sub(t) :- t >= {after}, {', '.join(effects)}.",
                 ":- query(t), not kejia_sub(t)."]
 

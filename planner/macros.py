@@ -24,7 +24,7 @@ from kejia.grammar._yaml import LineDict, LineList, checked_mapping, load_yaml_f
 from kejia.grammar.errors import RuleModuleError
 from kejia.planner.substrate import Substrate
 
-__all__ = ["MacroError", "Macros", "Method", "Task", "default_macros", "load_macros"]
+__all__ = ["MacroError", "Macros", "Method", "Routes", "Task", "default_macros", "load_macros"]
 
 ORIGINS = ("written", "learned")
 _TASK_KEYS = ("task", "parameters", "description", "origin", "methods")
@@ -67,6 +67,23 @@ class Task:
 
 
 @dataclass(frozen=True)
+class Routes:
+    """What a goto through the door graph reads (planner/hier_routes.py).
+
+    ``connects(D,R1,R2)``: door D joins rooms R1 and R2 (static); ``room_of(S,R)``: spot
+    S is in room R (static); ``open(D)``: the action that opens D from a room it joins,
+    and the fluent it makes hold.
+    """
+
+    connects: str
+    room_of: str
+    open: str
+
+
+ROUTE_KEYS = tuple(Routes.__dataclass_fields__)
+
+
+@dataclass(frozen=True)
 class Macros:
     """The tasks of one macro file, for one substrate."""
 
@@ -76,6 +93,10 @@ class Macros:
     # the primitive actions the macro level plans with beside the macros (name, arity);
     # None: every one (optional key `primitives`, an addition to the schema)
     primitives: tuple[tuple[str, int], ...] | None = None
+    # gotos through closed doors (optional key `routes`, an addition to the schema): the
+    # names of the door graph's predicates and of the action that opens a door; None:
+    # a goto needs its room open (the macro's own conditions say so)
+    routes: Routes | None = None
 
     def task(self, name: str) -> Task | None:
         """The task of that name, if the file has one."""
@@ -165,7 +186,7 @@ class _Reader:
 
     def macros(self, document: Any) -> Macros:
         top = self.mapping(document, 1, "a macro file",
-                           ("macros", "substrate", "tasks", "primitives"),
+                           ("macros", "substrate", "tasks", "primitives", "routes"),
                            ("macros", "substrate", "tasks"))
         if top["macros"] != 1:
             raise self.fail(top.line_of("macros"), "this version reads 'macros: 1'")
@@ -182,7 +203,25 @@ class _Reader:
                                                               strict=True)]
         if len({t.name for t in read}) != len(read):
             raise self.fail(top.line_of("tasks"), "two tasks have the same name")
-        return Macros(self.path, top["substrate"], tuple(read), self.primitives(top))
+        return Macros(self.path, top["substrate"], tuple(read), self.primitives(top),
+                      self.routes(top))
+
+    def routes(self, top: LineDict) -> Routes | None:
+        """`routes`: the door graph's predicates and the door-opening action, by name."""
+        if "routes" not in top:
+            return None
+        spec = self.mapping(top["routes"], top.line_of("routes"), "'routes'", ROUTE_KEYS,
+                            ROUTE_KEYS)
+        for key in ROUTE_KEYS:
+            if not isinstance(spec[key], str) or not re.fullmatch(r"[a-z][a-z0-9_]*",
+                                                                  spec[key]):
+                raise self.fail(spec.line_of(key), f"'{key}' of 'routes' names a predicate "
+                                "(a lower-case word)")
+        action = self.substrate.action(spec["open"])
+        if action is None or len(action.parameters) != 1:
+            raise self.fail(spec.line_of("open"), f"'open' of 'routes' is an action of the "
+                            f"substrate with one parameter (the door), not {spec['open']!r}")
+        return Routes(*(spec[key] for key in ROUTE_KEYS))
 
     def primitives(self, top: LineDict) -> tuple[tuple[str, int], ...] | None:
         """`primitives`: names of the substrate's actions the macro level may use too."""

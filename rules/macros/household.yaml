@@ -16,10 +16,17 @@ substrate: household
 primitives:
   - goto
   - open
-  - close
   - pick_up
   - put_down
   - hand_over
+# A goto of a macro opens the closed doors on its way (planner/hier_routes.py): the
+# routes between rooms are computed over the door graph, connects(D,R1,R2), before
+# planning; each closed door costs its opening, from a room it joins (room_of(S,R): the
+# room of a spot), and a goto into that room unless the robot is in it already.
+routes:
+  connects: connects
+  room_of: room_of
+  open: open
 tasks:
   - task: fetch
     parameters: [O, P]
@@ -34,14 +41,39 @@ tasks:
           - holds(on(O,X))
           - spot_of(X,S)
           - spot_of(P,Q)
-          - room_of(S,R1)
-          - room_of(Q,R2)
-          - open_to(R1)
-          - open_to(R2)
           - holds(at(agent,A))
         pre:
           - handempty
           - not on(O,P)
+          - not on(_,O)
+        subtasks:
+          - goto(S)
+          - pick_up(O)
+          - goto(Q)
+          - put_on(O,P)
+        effects:
+          - on(O,P)
+          - at(agent,Q)
+        deletes:
+          - on(O,X)
+          - at(agent,A)
+      # a thing lying on another thing (a magazine on a book): lifted off where the
+      # thing below stands; nothing may lie on O itself (pick_up forbids it)
+      - method: from_thing
+        where:
+          - wanted(on(O,P))
+          - surface(P)
+          - size(O,small)
+          - holds(on(O,X))
+          - object(X)
+          - holds(on(X,Y))
+          - spot_of(Y,S)
+          - spot_of(P,Q)
+          - holds(at(agent,A))
+        pre:
+          - handempty
+          - not on(O,P)
+          - not on(_,O)
         subtasks:
           - goto(S)
           - pick_up(O)
@@ -61,10 +93,6 @@ tasks:
           - holds(in(O,X))
           - spot_of(X,S)
           - spot_of(P,Q)
-          - room_of(S,R1)
-          - room_of(Q,R2)
-          - open_to(R1)
-          - open_to(R2)
           - holds(at(agent,A))
         pre:
           - handempty
@@ -93,10 +121,6 @@ tasks:
           - holds(on(O,X))
           - spot_of(X,S)
           - spot_of(C,Q)
-          - room_of(S,R1)
-          - room_of(Q,R2)
-          - open_to(R1)
-          - open_to(R2)
           - holds(at(agent,A))
         pre:
           - handempty
@@ -132,19 +156,13 @@ tasks:
           - spot_of(X2,S2)
           - spot_of(P1,Q1)
           - spot_of(P2,Q2)
-          - room_of(S1,R1)
-          - room_of(S2,R2)
-          - room_of(Q1,R3)
-          - room_of(Q2,R4)
-          - open_to(R1)
-          - open_to(R2)
-          - open_to(R3)
-          - open_to(R4)
           - holds(at(agent,A))
         pre:
           - handempty
           - not on(O1,P1)
           - not on(O2,P2)
+          - not on(_,O1)
+          - not on(_,O2)
         subtasks:
           - goto(S1)
           - pick_up(O1)
@@ -163,44 +181,3 @@ tasks:
           - on(O2,X2)
           - at(agent,A)
 
-  - task: open_door
-    parameters: [D]
-    description: go to a room the door D leads out of and open D
-    origin: written
-    methods:
-      - method: from_side
-        where:
-          - connects(D,R,_)
-          - open_to(R)
-          - holds(at(agent,A))
-        pre:
-          - closed(D)
-        subtasks:
-          - goto(R)
-          - open(D)
-        effects:
-          - open(D)
-          - at(agent,R)
-        deletes:
-          - at(agent,A)
-
-  - task: go_through
-    parameters: [D, R]
-    description: open the door D from where the robot is and go into the room R behind it
-    origin: written
-    methods:
-      - method: open_and_go
-        where:
-          - connects(D,Q,R)
-          - holds(at(agent,A))
-          - room_of(A,Q)
-        pre:
-          - closed(D)
-        subtasks:
-          - open(D)
-          - goto(R)
-        effects:
-          - open(D)
-          - at(agent,R)
-        deletes:
-          - at(agent,A)

@@ -1,0 +1,195 @@
+"""The order of a macro plan's steps improved by local search (planner/hierarchical.py).
+
+The macro level's optimisation stops long before its optimum: the order of fourteen
+trips is a travelling salesman's problem, and each of its conflicts costs the grounded
+program's propagation. Here the macro steps found are re-ordered instead, in Python,
+where trying an order costs microseconds: each order is substituted as the planner
+substitutes it — a goto to where the robot stands dropped, the closed doors on a goto's
+route (hier_routes) opened on the way from the room before them — and its length is
+the number of primitive steps. An order is kept only if every step's conditions hold
+in it: its `pre` (inertial fluents; `_` matches anything) and the `holds(F)` of its
+`where` that its bindings fix (the thing still where the macro takes it from), with
+effects and deletes applied in turn. Moves: a step moved elsewhere, two swapped, a run
+reversed, until none shortens the plan. The result is checked against the flat model
+like every plan (hier_check); if that fails, the macro level's own order is used.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from kejia.planner.hier_compile import AGENT_PREFIX, MOVE
+from kejia.planner.macros import Method
+
+_VARIABLE = re.compile(r"\b(?:[A-Z][A-Za-z0-9_']*|_)(?![A-Za-z0-9_'(])")
+ROUNDS = 10  # passes at most (each tries every move once, keeping each improvement)
+
+
+@dataclass(frozen=True)
+class Item:
+    """A macro step to order: its method and bound variables (None: a primitive)."""
+
+    action: str
+    method: Method | None
+    values: dict[str, str]
+
+
+@dataclass(frozen=True)
+class Home:
+    """What an order's length depends on, read from the grounded macro level."""
+
+    start: str  # the robot's spot at time 0
+    room_of: dict[str, str]  # spot → room
+    routes: dict[tuple[str, str], tuple[tuple[str, str], ...]]  # closed doors, from room
+    state: frozenset[str]  # the inertial fluents at time 0, as terms
+    inertial: frozenset[str]  # the names of inertial fluents
+    opener: str  # the action that opens a door ("" without routes)
+
+
+def bind(term: str, values: dict[str, str]) -> str:
+    """`term` with its variables replaced by their values (others left as they are)."""
+    return re.sub(r"\b[A-Z][A-Za-z0-9_']*", lambda m: values.get(m.group(0), m.group(0)),
+                  term)
+
+
+@functools.cache
+def _pattern(term: str) -> re.Pattern[str]:
+    """A fluent term as a pattern: `_` and unbound variables match any constant."""
+    parts = _VARIABLE.split(term)
+    return re.compile("[^,()]+".join(re.escape(p) for p in parts) + r"\Z")
+
+
+def _holds(term: str, state: set[str]) -> bool:
+    if not _VARIABLE.search(term):
+        return term in state
+    pattern = _pattern(term)
+    return any(pattern.match(f) for f in state)
+
+
+def _name(term: str) -> str:
+    return term.partition("(")[0].strip()
+
+
+@dataclass(frozen=True)
+class _Bound:
+    """An item's conditions, subtasks and effects with its values filled in (once)."""
+
+    action: str
+    primitive: bool
+    checks: tuple[tuple[str, bool], ...]  # (fluent, whether it must hold)
+    subtasks: tuple[tuple[str, str | None], ...]  # (action, goto target or None)
+    deletes: tuple[str, ...]
+    effects: tuple[str, ...]
+
+
+def _bound(item: Item, home: Home) -> _Bound:
+    if item.method is None:
+        target = re.fullmatch(rf"{MOVE}\((.*)\)", item.action)
+        return _Bound(item.action, True, (), ((item.action, target and target.group(1)),),
+                      (), ())
+    method, values = item.method, item.values
+    checks = []
+    for condition in method.pre:
+        negated = condition.startswith("not ")
+        fluent = bind(condition.removeprefix("not ").strip(), values)
+        if _name(fluent) in home.inertial:
+            checks.append((fluent, not negated))
+    for literal in method.where:
+        found = re.fullmatch(r"holds\((.*)\)", literal)
+        if found is not None and not found.group(1).startswith(AGENT_PREFIX):
+            fluent = bind(found.group(1), values)
+            if _name(fluent) in home.inertial:
+                checks.append((fluent, True))
+    subtasks = []
+    for subtask in method.subtasks:
+        action = bind(subtask, values)
+        target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
+        subtasks.append((action, target.group(1) if target is not None else None))
+    return _Bound(item.action, False, tuple(checks), tuple(subtasks),
+                  tuple(d for d in (bind(d, values) for d in method.deletes)
+                        if not d.startswith(AGENT_PREFIX)),
+                  tuple(e for e in (bind(e, values) for e in method.effects)
+                        if not e.startswith(AGENT_PREFIX)))
+
+
+def simulate(items: Sequence[Item], home: Home) -> list[str] | None:
+    """The primitive actions of `items` in this order, or None if a condition fails."""
+    return _run([_bound(item, home) for item in items], home)
+
+
+def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
+    here, opened, state = home.start, set[str](), set(home.state)
+    room_of, routes = home.room_of, home.routes
+    actions: list[str] = []
+    for item in items:
+        if item.primitive:
+            target = item.subtasks[0][1]
+            if target is not None:
+                here = target
+            elif home.opener and _name(item.action) == home.opener:
+                opened.add(item.action[len(home.opener) + 1:-1])
+            actions.append(item.action)
+            continue
+        for fluent, wanted in item.checks:
+            if _holds(fluent, state) != wanted:
+                return None
+        for action, spot in item.subtasks:
+            if spot is not None:
+                for door, room in routes.get((room_of.get(here, here),
+                                              room_of.get(spot, spot)), ()):
+                    if door in opened:
+                        continue
+                    if room_of.get(here, here) != room:
+                        actions.append(f"{MOVE}({room})")
+                        here = room
+                    actions.append(f"{home.opener}({door})")
+                    opened.add(door)
+                if spot == here:
+                    continue
+                here = spot
+            actions.append(action)
+        for delete in item.deletes:
+            if _VARIABLE.search(delete):
+                pattern = _pattern(delete)
+                state -= {f for f in state if pattern.match(f)}
+            else:
+                state.discard(delete)
+        state.update(item.effects)
+    return actions
+
+
+def improve(items: list[Item], home: Home) -> list[str] | None:
+    """The shortest substitution found by moving, swapping and reversing steps."""
+    order = [_bound(item, home) for item in items]
+    best = _run(order, home)
+    if best is None:
+        return None
+    for _ in range(ROUNDS):
+        improved = False
+        for i in range(len(order)):
+            for j in range(len(order)):
+                if i == j:
+                    continue
+                for candidate in _moves(order, i, j):
+                    found = _run(candidate, home)
+                    if found is not None and len(found) < len(best):
+                        best, order, improved = found, candidate, True
+                        break
+        if not improved:
+            break
+    return best
+
+
+def _moves(order: list[_Bound], i: int, j: int) -> list[list[_Bound]]:
+    """Step i moved before position j; i and j swapped; the run i..j reversed."""
+    moved = order[:i] + order[i + 1:]
+    moved.insert(j, order[i])
+    found = [moved]
+    if i < j:
+        swapped = list(order)
+        swapped[i], swapped[j] = swapped[j], swapped[i]
+        found += [swapped, order[:i] + order[i:j + 1][::-1] + order[j + 1:]]
+    return found
