@@ -35,6 +35,9 @@ class Item:
     action: str
     method: Method | None
     values: dict[str, str]
+    # other methods of the same task with the same `where` and `pre` (the same trip, its
+    # subtasks in another order): the same values bind them, and local search tries them
+    siblings: tuple[Method, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -79,18 +82,21 @@ class _Bound:
 
     action: str
     primitive: bool
+    item: int  # the item it binds (its siblings bind the same)
     checks: tuple[tuple[str, bool], ...]  # (fluent, whether it must hold)
     subtasks: tuple[tuple[str, str | None], ...]  # (action, goto target or None)
     deletes: tuple[str, ...]
     effects: tuple[str, ...]
 
 
-def _bound(item: Item, home: Home) -> _Bound:
-    if item.method is None:
+def _bound(item: Item, home: Home, number: int = 0, method: Method | None = None
+           ) -> _Bound:
+    method = method or item.method
+    if method is None:
         target = re.fullmatch(rf"{MOVE}\((.*)\)", item.action)
-        return _Bound(item.action, True, (), ((item.action, target and target.group(1)),),
-                      (), ())
-    method, values = item.method, item.values
+        return _Bound(item.action, True, number, (),
+                      ((item.action, target and target.group(1)),), (), ())
+    values = item.values
     checks = []
     for condition in method.pre:
         negated = condition.startswith("not ")
@@ -108,7 +114,7 @@ def _bound(item: Item, home: Home) -> _Bound:
         action = bind(subtask, values)
         target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
         subtasks.append((action, target.group(1) if target is not None else None))
-    return _Bound(item.action, False, tuple(checks), tuple(subtasks),
+    return _Bound(item.action, False, number, tuple(checks), tuple(subtasks),
                   tuple(d for d in (bind(d, values) for d in method.deletes)
                         if not d.startswith(AGENT_PREFIX)),
                   tuple(e for e in (bind(e, values) for e in method.effects)
@@ -163,13 +169,23 @@ def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
 
 def improve(items: list[Item], home: Home) -> list[str] | None:
     """The shortest substitution found by moving, swapping and reversing steps."""
-    order = [_bound(item, home) for item in items]
+    order = [_bound(item, home, n) for n, item in enumerate(items)]
+    others = [[_bound(item, home, n, m) for m in item.siblings if m != item.method]
+              for n, item in enumerate(items)]
     best = _run(order, home)
     if best is None:
         return None
     for _ in range(ROUNDS):
         improved = False
         for i in range(len(order)):
+            for other in others[order[i].item]:  # the same trip in another order
+                candidate = [*order[:i], other, *order[i + 1:]]
+                found = _run(candidate, home)
+                if found is not None and len(found) < len(best):
+                    others[other.item] = [*(o for o in others[other.item] if o is not other),
+                                          order[i]]
+                    best, order, improved = found, candidate, True
+                    break
             for j in range(len(order)):
                 if i == j:
                     continue

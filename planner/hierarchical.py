@@ -53,7 +53,7 @@ __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
 # Conflicts the macro level's optimisation may take (deterministic, not a time); more
 # only while no plan is found at all.
-BUDGETS = (200, 1600, 12800)
+BUDGETS = (1000, 8000, 64000)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 
 
@@ -109,10 +109,23 @@ class HierarchicalPlanner:
         # The macro level plans with the macros alone first (a much smaller program: no
         # primitive's preconditions and effects at every step), and with the listed
         # primitives beside them only when that finds no plan.
-        self.levels = [compile_macros(replace(macros, primitives=()), substrate)]
+        # Of the methods of a task with the same `where` and `pre` (one trip, its subtasks
+        # in other orders), the macro level plans with the first; which order is
+        # shortest is for the local search afterwards (hier_order), which tries them all.
+        self.siblings: dict[Method, tuple[Method, ...]] = {}
+        for task in macros.tasks:
+            for method in task.methods:
+                group = tuple(m for m in task.methods
+                              if (m.where, m.pre) == (method.where, method.pre))
+                self.siblings[method] = group
+        planned = replace(macros, tasks=tuple(
+            replace(task, methods=tuple(m for m in task.methods
+                                        if self.siblings[m][0] is m))
+            for task in macros.tasks))
+        self.levels = [compile_macros(replace(planned, primitives=()), substrate)]
         if macros.primitives != ():
-            self.levels.append(compile_macros(macros, substrate))
-        self.methods = [m for task in macros.tasks for m in task.methods]
+            self.levels.append(compile_macros(planned, substrate))
+        self.methods = [m for task in planned.tasks for m in task.methods]
         self.tasks = {task.name: task for task in macros.tasks}
 
     def plan(self) -> Plan | NoPlanWithin | None:
@@ -206,11 +219,22 @@ class HierarchicalPlanner:
         return Home(start, room_of, found, frozenset(state), inertial, opener)
 
     def reorder(self, steps: Sequence[MacroStep]) -> list[str] | None:
-        """The macro steps' substitution in the shortest order local search finds."""
+        """The shortest substitution local search finds from the macro level's plans.
+
+        Each plan the macro level found on its way to `steps` (the best) is a start:
+        another choice of which things go together may re-order to a shorter plan.
+        """
         home = getattr(self, "_home", None)
         if home is None:
             return None
-        return improve([Item(s.action, s.method, s.values or {}) for s in steps], home)
+        found: list[str] | None = None
+        for start in [*getattr(self, "candidates", [])[:-1], steps]:
+            shorter = improve([Item(s.action, s.method, s.values or {},
+                                    self.siblings.get(s.method, ()) if s.method else ())
+                               for s in start], home)
+            if shorter is not None and (found is None or len(shorter) < len(found)):
+                found = shorter
+        return found
 
     def _solve_at(self, solver: Solver, horizon: int, budgets: Sequence[int], grounded: int
                   ) -> list[MacroStep] | None:
@@ -227,8 +251,8 @@ class HierarchicalPlanner:
         solver.set_option("asp", "eq", "0")
         best: list[list[clingo.Symbol]] = []
 
-        def keep(model: clingo.Model) -> None:
-            best[:] = [list(model.symbols(shown=True))]
+        def keep(model: clingo.Model) -> None:  # each better than the one before
+            best.append(list(model.symbols(shown=True)))
 
         for budget in budgets:
             solver.set_option("solve", "solve_limit", str(budget))
@@ -236,7 +260,9 @@ class HierarchicalPlanner:
             if best or result is None or result.unsatisfiable:
                 break
         solver.control.release_external(query)
-        return self._steps(best[0], horizon) if best else None
+        # every model found is a start for re-ordering (reorder); the last is the best
+        self.candidates = [self._steps(symbols, horizon) for symbols in best]
+        return self.candidates[-1] if best else None
 
     def _steps(self, symbols: list[clingo.Symbol], horizon: int) -> list[MacroStep]:
         occurs: dict[int, clingo.Symbol] = {}

@@ -180,4 +180,124 @@ tasks:
           - on(O1,X1)
           - on(O2,X2)
           - at(agent,A)
+      # the same trip in the other orders (which thing is picked up, which put down
+      # first): the macro level plans with the first of them, the order of the steps is
+      # chosen afterwards among all four (planner/hier_order.py)
+      - method: two_hands_last_first
+        where:
+          - hands(N)
+          - N >= 2
+          - wanted(on(O1,P1))
+          - wanted(on(O2,P2))
+          - O1 < O2
+          - size(O1,small)
+          - size(O2,small)
+          - holds(on(O1,X1))
+          - holds(on(O2,X2))
+          - spot_of(X1,S1)
+          - spot_of(X2,S2)
+          - spot_of(P1,Q1)
+          - spot_of(P2,Q2)
+          - holds(at(agent,A))
+        pre:
+          - handempty
+          - not on(O1,P1)
+          - not on(O2,P2)
+          - not on(_,O1)
+          - not on(_,O2)
+        subtasks:
+          - goto(S1)
+          - pick_up(O1)
+          - goto(S2)
+          - pick_up(O2)
+          - goto(Q2)
+          - put_on(O2,P2)
+          - goto(Q1)
+          - put_on(O1,P1)
+        effects:
+          - on(O1,P1)
+          - on(O2,P2)
+          - at(agent,Q1)
+        deletes:
+          - on(O1,X1)
+          - on(O2,X2)
+          - at(agent,A)
+      - method: two_hands_second_first
+        where:
+          - hands(N)
+          - N >= 2
+          - wanted(on(O1,P1))
+          - wanted(on(O2,P2))
+          - O1 < O2
+          - size(O1,small)
+          - size(O2,small)
+          - holds(on(O1,X1))
+          - holds(on(O2,X2))
+          - spot_of(X1,S1)
+          - spot_of(X2,S2)
+          - spot_of(P1,Q1)
+          - spot_of(P2,Q2)
+          - holds(at(agent,A))
+        pre:
+          - handempty
+          - not on(O1,P1)
+          - not on(O2,P2)
+          - not on(_,O1)
+          - not on(_,O2)
+        subtasks:
+          - goto(S2)
+          - pick_up(O2)
+          - goto(S1)
+          - pick_up(O1)
+          - goto(Q1)
+          - put_on(O1,P1)
+          - goto(Q2)
+          - put_on(O2,P2)
+        effects:
+          - on(O1,P1)
+          - on(O2,P2)
+          - at(agent,Q2)
+        deletes:
+          - on(O1,X1)
+          - on(O2,X2)
+          - at(agent,A)
+      - method: two_hands_second_last
+        where:
+          - hands(N)
+          - N >= 2
+          - wanted(on(O1,P1))
+          - wanted(on(O2,P2))
+          - O1 < O2
+          - size(O1,small)
+          - size(O2,small)
+          - holds(on(O1,X1))
+          - holds(on(O2,X2))
+          - spot_of(X1,S1)
+          - spot_of(X2,S2)
+          - spot_of(P1,Q1)
+          - spot_of(P2,Q2)
+          - holds(at(agent,A))
+        pre:
+          - handempty
+          - not on(O1,P1)
+          - not on(O2,P2)
+          - not on(_,O1)
+          - not on(_,O2)
+        subtasks:
+          - goto(S2)
+          - pick_up(O2)
+          - goto(S1)
+          - pick_up(O1)
+          - goto(Q2)
+          - put_on(O2,P2)
+          - goto(Q1)
+          - put_on(O1,P1)
+        effects:
+          - on(O1,P1)
+          - on(O2,P2)
+          - at(agent,Q1)
+        deletes:
+          - on(O1,X1)
+          - on(O2,X2)
+          - at(agent,A)
 
