@@ -9,7 +9,9 @@ route (hier_routes) opened on the way from the room before them — and its leng
 the number of primitive steps. An order is kept only if every step's conditions hold
 in it: its `pre` (inertial fluents; `_` matches anything) and the `holds(F)` of its
 `where` that its bindings fix (the thing still where the macro takes it from), with
-effects and deletes applied in turn. Moves: a step moved elsewhere, two swapped, a run
+effects and deletes applied in turn. A door on a route is opened the last time the
+robot was in a room it joins, if it was in one (one step, not a goto there and back).
+Moves: a step moved elsewhere, two swapped, a run
 reversed, until none shortens the plan. The result is checked against the flat model
 like every plan (hier_check); if that fails, the macro level's own order is used.
 """
@@ -130,14 +132,23 @@ def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
     here, opened, state = home.start, set[str](), set(home.state)
     room_of, routes = home.room_of, home.routes
     actions: list[str] = []
+    # A door is best opened when the robot is in a room it joins anyway: where it was
+    # last in each room (the number of actions done then), and the openings put there.
+    visits = {room_of.get(here, here): 0}
+    early: list[tuple[int, str]] = []
+
+    def went(spot: str) -> None:
+        visits[room_of.get(spot, spot)] = len(actions)
+
     for item in items:
         if item.primitive:
             target = item.subtasks[0][1]
+            actions.append(item.action)
             if target is not None:
                 here = target
+                went(here)
             elif home.opener and _name(item.action) == home.opener:
                 opened.add(item.action[len(home.opener) + 1:-1])
-            actions.append(item.action)
             continue
         for fluent, wanted in item.checks:
             if _holds(fluent, state) != wanted:
@@ -148,14 +159,21 @@ def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
                                               room_of.get(spot, spot)), ()):
                     if door in opened:
                         continue
+                    opened.add(door)
                     if room_of.get(here, here) != room:
+                        if room in visits:  # opened when the robot was there before
+                            early.append((visits[room], f"{home.opener}({door})"))
+                            continue
                         actions.append(f"{MOVE}({room})")
                         here = room
+                        went(here)
                     actions.append(f"{home.opener}({door})")
-                    opened.add(door)
                 if spot == here:
                     continue
                 here = spot
+                actions.append(action)
+                went(here)
+                continue
             actions.append(action)
         for delete in item.deletes:
             if _VARIABLE.search(delete):
@@ -164,6 +182,8 @@ def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
             else:
                 state.discard(delete)
         state.update(item.effects)
+    for at, opening in sorted(early, key=lambda e: e[0], reverse=True):
+        actions.insert(at, opening)
     return actions
 
 

@@ -80,11 +80,11 @@ def test_a_taught_norm_forces_a_macro_to_be_refined_with_primitives(tmp_path, tr
     planner = HierarchicalPlanner(understood.world, understood.parts(substrate),
                                   understood.translations, macros, substrate,
                                   Limits.within(30))
-    [method] = macros.task("carry_two").methods  # type: ignore[union-attr]
+    method = macros.task("carry_two").methods[0]  # type: ignore[union-attr]
+    assert method.subtasks[1] == "pick_up(O1)"  # the green can first
     values = {"O1": "green_can", "P1": "table1", "O2": "red_can", "P2": "table1",
               "X1": "end2", "X2": "end1", "A": "table1", "N": "2",
-              **{v: "table1" for v in ("S1", "S2", "Q1", "Q2")},
-              **{v: "living_room" for v in ("R1", "R2", "R3", "R4")}}
+              **{v: "table1" for v in ("S1", "S2", "Q1", "Q2")}}
     step = MacroStep("carry_two(green_can,table1,red_can,table1)", method, values, "table1")
     substituted = planner.substitute([step])
     assert substituted[0] == "pick_up(green_can)"  # gotos to where it stands dropped

@@ -48,7 +48,9 @@ def test_the_written_household_macros_load():
     macros = default_macros(default_substrate())
     assert macros is not None
     names = {task.name for task in macros.tasks}
-    assert {"fetch", "carry_two", "open_door", "go_through"} <= names
+    assert {"fetch", "stow", "carry_two"} <= names
+    # doors are opened on the way by every goto, over the door graph
+    assert macros.routes is not None and macros.routes.open == "open"
     assert all(task.origin == "written" for task in macros.tasks)
 
 
