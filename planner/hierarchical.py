@@ -395,11 +395,13 @@ AUTO_THINGS = 5
 
 
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
-              substrate: Substrate, limits: Limits, max_steps: int = 120) -> Plan | None:
+              substrate: Substrate, limits: Limits, max_steps: int = 120,
+              macros: Macros | None = None) -> Plan | None:
     """A hierarchical plan when `planner` asks for one (auto: a large goal); else None.
 
-    None means: plan flat (the flat planner, the goal small, no macros, or no
-    hierarchical plan found).
+    `macros`: a macro file of the user's (``kejia plan --macros``) instead of the
+    substrate's. None means: plan flat (the flat planner, the goal small, no macros, or
+    no hierarchical plan found).
     """
     if planner not in PLANNERS:
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
@@ -417,7 +419,7 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
         if len(facts) < len(wanted) and goal_things(world, parts, translations,
                                                     substrate) < AUTO_THINGS:
             return None
-    macros = default_macros(substrate)
+    macros = macros or default_macros(substrate)
     if macros is None:
         return None
     found = HierarchicalPlanner(world, parts, translations, macros, substrate, limits,

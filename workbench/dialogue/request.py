@@ -122,16 +122,8 @@ def _hierarchical(strategy: str, world: World, parts: Parts, translations: list[
                   substrate: Substrate, limits: Limits, max_steps: int,
                   macros: Macros | None) -> Plan | None:
     """A hierarchical plan (hierarchical.plan_with) with h+ as its lower bound, or None."""
-    if macros is None:
-        found = hierarchical.plan_with(strategy, world, parts, translations, substrate, limits,
-                                       max_steps)
-    elif strategy == "flat" or strategy == "auto" and hierarchical.goal_things(
-            world, parts, translations, substrate) < hierarchical.AUTO_THINGS:
-        found = None  # plan_with's choice, with a macro file of the user's
-    else:
-        planned = hierarchical.HierarchicalPlanner(world, parts, translations, macros, substrate,
-                                                   limits, max(max_steps, 120)).plan()
-        found = planned if isinstance(planned, Plan) else None
+    found = hierarchical.plan_with(strategy, world, parts, translations, substrate, limits,
+                                   max_steps, macros)
     if found is None:
         return None
     try:  # within what is left of the request's time
