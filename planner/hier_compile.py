@@ -149,33 +149,40 @@ def _cost(task: Task, method: Method, number: int) -> list[str]:
 
 
 def route_rules(task: Task, method: Method, number: int, routes: Routes) -> list[str]:
-    """The closed doors each goto of a used method opens on its way (hier_routes).
+    """The trips between rooms the gotos of a used method make (hier_routes).
 
-    ``kejia_door(k,M,B,i,N,D,F,RP,t)``: the i-th subtask, a goto from a spot in room RP,
-    opens D as the N-th closed door of its route, from room F (a goto there first, unless
-    the robot is in F already: the first door from RP). A door an earlier goto of the
-    same use opened is open by then.
+    ``kejia_goes(RP,RX,t)``: a goto of the macro used at t goes from a spot in room RP
+    to one in room RX (the first from where the robot stands). Which doors such a trip
+    opens is one rule for all macros (route_doors), so the doors are grounded per pair
+    of rooms, not per macro instance and spot.
     """
-    key = f"{number},{task.call()},{_bindings(method)}"
-    use = f"kejia_use({key},t)"
+    use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
     rules: list[str] = []
     previous: str | None = None
-    legs: list[int] = []
-    for i, subtask in enumerate(method.subtasks, 1):
+    for subtask in method.subtasks:
         target = re.fullmatch(rf"{MOVE}\((.*)\)", subtask)
         if target is None:
             continue
         spot = target.group(1)
-        start = [f"holds({AGENT_AT.format('KejiaA')},t-1)", f"{routes.room_of}(KejiaA,KejiaRP)"] \
-            if previous is None else [f"{routes.room_of}({previous},KejiaRP)"]
-        earlier = [f"not {DOOR}({key},{j},_,KejiaD,_,_,t)" for j in legs]
-        body = [use, *start, f"{routes.room_of}({spot},KejiaRX)",
-                f"{ROUTE}(KejiaRP,KejiaRX,KejiaN,KejiaD,KejiaF)",
-                f"not holds({routes.open}(KejiaD),t-1)", *earlier]
-        rules.append(f"{DOOR}({key},{i},KejiaN,KejiaD,KejiaF,KejiaRP,t) :- {', '.join(body)}.")
-        legs.append(i)
+        start = "kejia_in(KejiaRP,t)" if previous is None \
+            else f"{routes.room_of}({previous},KejiaRP)"
+        rules.append(f"kejia_goes(KejiaRP,KejiaRX,t) :- {use}, {start}, "
+                     f"{routes.room_of}({spot},KejiaRX), KejiaRP != KejiaRX.")
         previous = spot
     return rules
+
+
+def route_doors(routes: Routes) -> list[str]:
+    """``kejia_door(N,D,F,RP,t)``: a trip from room RP at t opens D, from room F.
+
+    D is the N-th closed door (at time 0) on the route, still closed before the step;
+    the robot goes into F to open it unless it is there already (the first door from
+    RP). The door is open after the step.
+    """
+    return [f"kejia_in(R,t) :- holds({AGENT_AT.format('A')},t-1), {routes.room_of}(A,R).",
+            f"{DOOR}(N,D,F,RP,t) :- kejia_goes(RP,RX,t), {ROUTE}(RP,RX,N,D,F), "
+            f"not holds({routes.open}(D),t-1).",
+            f"holds({routes.open}(D),t) :- {DOOR}(_,D,_,_,t)."]
 
 
 def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
@@ -218,8 +225,8 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
             if macros.routes is not None:
                 step += route_rules(task, method, number, macros.routes)
     if macros.routes is not None:  # the doors a macro opens on its way, and their steps
-        door = f"{DOOR}(K,M,B,I,N,D,F,RP,t)"
-        step.append(f"holds({macros.routes.open}(D),t) :- {door}.")
+        door = f"{DOOR}(N,D,F,RP,t)"
+        step += route_doors(macros.routes)
         costs += [f"1@{COST},t,kejia_open,D : {door}",
                   f"1@{COST},t,kejia_go,D : {door}, F != RP"]
     step.append("#minimize { " + " ; ".join(costs) + " }.")

@@ -67,11 +67,6 @@ def _pattern(term: str) -> re.Pattern[str]:
     return re.compile("[^,()]+".join(re.escape(p) for p in parts) + r"\Z")
 
 
-def _holds(term: str, state: set[str]) -> bool:
-    if not _VARIABLE.search(term):
-        return term in state
-    pattern = _pattern(term)
-    return any(pattern.match(f) for f in state)
 
 
 def _name(term: str) -> str:
@@ -85,15 +80,34 @@ class _Bound:
     action: str
     primitive: bool
     item: int  # the item it binds (its siblings bind the same)
-    checks: tuple[tuple[str, bool], ...]  # (fluent, whether it must hold)
+    # (fluent, whether it must hold, the fluents it matches when it has a variable or
+    # `_`: of all that can ever hold, so a check is a set intersection, not a scan)
+    checks: tuple[tuple[str, bool, frozenset[str] | None], ...]
     subtasks: tuple[tuple[str, str | None], ...]  # (action, goto target or None)
-    deletes: tuple[str, ...]
+    deletes: tuple[tuple[str, frozenset[str] | None], ...]
     effects: tuple[str, ...]
 
 
-def _bound(item: Item, home: Home, number: int = 0, method: Method | None = None
-           ) -> _Bound:
+def _universe(items: Sequence[Item], home: Home) -> frozenset[str]:
+    """Every fluent that can hold in some order: time 0's and the items' effects."""
+    found = set(home.state)
+    for item in items:
+        for method in (item.method, *item.siblings):
+            if method is not None:
+                found.update(bind(e, item.values) for e in method.effects)
+    return frozenset(found)
+
+
+def _bound(item: Item, home: Home, universe: frozenset[str], number: int = 0,
+           method: Method | None = None) -> _Bound:
     method = method or item.method
+
+    def _open(term: str) -> frozenset[str] | None:
+        if not _VARIABLE.search(term):
+            return None
+        pattern = _pattern(term)
+        return frozenset(f for f in universe if pattern.match(f))
+
     if method is None:
         target = re.fullmatch(rf"{MOVE}\((.*)\)", item.action)
         return _Bound(item.action, True, number, (),
@@ -104,20 +118,20 @@ def _bound(item: Item, home: Home, number: int = 0, method: Method | None = None
         negated = condition.startswith("not ")
         fluent = bind(condition.removeprefix("not ").strip(), values)
         if _name(fluent) in home.inertial:
-            checks.append((fluent, not negated))
+            checks.append((fluent, not negated, _open(fluent)))
     for literal in method.where:
         found = re.fullmatch(r"holds\((.*)\)", literal)
         if found is not None and not found.group(1).startswith(AGENT_PREFIX):
             fluent = bind(found.group(1), values)
             if _name(fluent) in home.inertial:
-                checks.append((fluent, True))
+                checks.append((fluent, True, _open(fluent)))
     subtasks = []
     for subtask in method.subtasks:
         action = bind(subtask, values)
         target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
         subtasks.append((action, target.group(1) if target is not None else None))
     return _Bound(item.action, False, number, tuple(checks), tuple(subtasks),
-                  tuple(d for d in (bind(d, values) for d in method.deletes)
+                  tuple((d, _open(d)) for d in (bind(d, values) for d in method.deletes)
                         if not d.startswith(AGENT_PREFIX)),
                   tuple(e for e in (bind(e, values) for e in method.effects)
                         if not e.startswith(AGENT_PREFIX)))
@@ -125,7 +139,8 @@ def _bound(item: Item, home: Home, number: int = 0, method: Method | None = None
 
 def simulate(items: Sequence[Item], home: Home) -> list[str] | None:
     """The primitive actions of `items` in this order, or None if a condition fails."""
-    return _run([_bound(item, home) for item in items], home)
+    universe = _universe(items, home)
+    return _run([_bound(item, home, universe) for item in items], home)
 
 
 def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
@@ -150,8 +165,9 @@ def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
             elif home.opener and _name(item.action) == home.opener:
                 opened.add(item.action[len(home.opener) + 1:-1])
             continue
-        for fluent, wanted in item.checks:
-            if _holds(fluent, state) != wanted:
+        for fluent, wanted, matching in item.checks:
+            holds = fluent in state if matching is None else not matching.isdisjoint(state)
+            if holds != wanted:
                 return None
         for action, spot in item.subtasks:
             if spot is not None:
@@ -175,12 +191,11 @@ def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
                 went(here)
                 continue
             actions.append(action)
-        for delete in item.deletes:
-            if _VARIABLE.search(delete):
-                pattern = _pattern(delete)
-                state -= {f for f in state if pattern.match(f)}
-            else:
+        for delete, matching in item.deletes:
+            if matching is None:
                 state.discard(delete)
+            else:
+                state -= matching
         state.update(item.effects)
     for at, opening in sorted(early, key=lambda e: e[0], reverse=True):
         actions.insert(at, opening)
@@ -189,8 +204,9 @@ def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
 
 def improve(items: list[Item], home: Home) -> list[str] | None:
     """The shortest substitution found by moving, swapping and reversing steps."""
-    order = [_bound(item, home, n) for n, item in enumerate(items)]
-    others = [[_bound(item, home, n, m) for m in item.siblings if m != item.method]
+    universe = _universe(items, home)
+    order = [_bound(item, home, universe, n) for n, item in enumerate(items)]
+    others = [[_bound(item, home, universe, n, m) for m in item.siblings if m != item.method]
               for n, item in enumerate(items)]
     best = _run(order, home)
     if best is None:

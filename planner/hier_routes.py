@@ -17,7 +17,7 @@ import clingo
 from kejia.planner.macros import Routes
 
 ROUTE = "kejia_route"
-DOOR = "kejia_door"  # kejia_door(K,M,B,I,N,D,F,RP,t): leg I of a macro use opens D
+DOOR = "kejia_door"  # kejia_door(N,D,F,RP,t): a trip from room RP opens D, from F
 CLOSED_WEIGHT = 100  # a closed door costs steps (open it, maybe a goto); an open one none
 
 

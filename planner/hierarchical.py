@@ -1,21 +1,25 @@
 """Hierarchical planning with macro-actions (the paper's section 4).
 
 Plan at the macro level, where a step is a macro of rules/macros (fetch a thing to a
-place, carry two in one trip, open a door) or a primitive action, so the horizon counts
-macro steps, not primitive ones; then refine each macro step into primitive actions.
+place, carry two in one trip) or a primitive action, so the horizon counts macro steps,
+not primitive ones; then refine each macro step into primitive actions.
 
 - The macro level (planner/hier_compile.py) is one solve at a fixed horizon: one step
-  per goal thing not yet where it is wanted and per closed door, and one spare; steps
-  left over are no-ops at the end. Its cost, minimised, is the number of primitive steps
-  the plan substitutes to (a goto to where the robot already is is dropped), so the order
-  chosen keeps the refined plan near the shortest. No horizon is proven impossible.
+  per goal thing not yet where it is wanted (per closed door too, without routes), and
+  one spare; steps left over are no-ops at the end. Its cost, minimised, is the number
+  of primitive steps the plan substitutes to (a goto to where the robot already is is
+  dropped; a goto opens the closed doors on its route, precomputed over the door graph
+  by planner/hier_routes.py). It plans with the macros alone first, with the listed
+  primitives too only if that finds nothing. No horizon is proven impossible.
+- Order: from each plan the macro level found, local search (planner/hier_order.py)
+  re-orders the steps to the shortest substitution it finds.
 - Refinement: a macro step becomes its method's subtasks (substitution). The whole
   primitive plan is then checked against the flat model with everything taught, in one
-  solve (planner/hier_check.py). Where that fails, the plan is refined again step by
-  step: a substitution valid in the actual state is kept, any other macro step becomes
-  an induced sub-problem (the state before it, the macro's effects as goal, primitive
-  actions only, everything taught) for the flat IncrementalPlanner. If that fails too,
-  the caller plans flat.
+  solve (planner/hier_check.py): the re-ordered plan, else the macro level's own. Where
+  that fails, the plan is refined again step by step: a substitution valid in the
+  actual state is kept, any other macro step becomes an induced sub-problem (the state
+  before it, the macro's effects as goal, primitive actions only, everything taught)
+  for the flat IncrementalPlanner. If that fails too, the caller plans flat.
 """
 
 from __future__ import annotations
@@ -41,7 +45,7 @@ from kejia.planner.hier_compile import (
     wanted_rules,
 )
 from kejia.planner.hier_order import Home, Item, improve
-from kejia.planner.hier_routes import DOOR, Route, route_facts, routes_between
+from kejia.planner.hier_routes import Route, route_facts, routes_between
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.macros import Macros, Method, default_macros
 from kejia.planner.outcomes import NoPlanWithin, Plan
@@ -52,8 +56,9 @@ from kejia.transform.engine import Translation
 __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
 # Conflicts the macro level's optimisation may take (deterministic, not a time); more
-# only while no plan is found at all.
-BUDGETS = (1000, 8000, 64000)
+# only while no plan is found at all. Few: the order is improved afterwards (hier_order),
+# and the plans found on the way are starts for that too.
+BUDGETS = (300, 2400, 19200)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 
 
@@ -65,9 +70,6 @@ class MacroStep:
     method: Method | None = None
     values: dict[str, str] | None = None  # the method's variables, bound
     at: str = ""  # where the robot stands before it
-    # the closed doors its gotos open on the way: (subtask, number on the route, door,
-    # the room it is opened from, the room the goto starts in), hier_routes
-    doors: tuple[tuple[int, int, str, str, str], ...] = ()
 
 
 def goal_things(world: World, parts: Parts, translations: list[Translation],
@@ -166,7 +168,7 @@ class HierarchicalPlanner:
         if compiled.relaxed:
             solver.add_statements(substrate.relaxed_statements())
         solver.add("step", ["t"], compiled.step)
-        solver.add("base", [], f"#show occurs/2. #show kejia_use/4. #show {DOOR}/9.")
+        solver.add("base", [], "#show occurs/2. #show kejia_use/4.")
         solver.add("state", ["t"], "#show holds(at(agent,X),t) : holds(at(agent,X),t).")
         solver.ground([("base", []), ("state", [clingo.Number(0)])])
         things = _unmet(solver.control)
@@ -268,13 +270,8 @@ class HierarchicalPlanner:
         occurs: dict[int, clingo.Symbol] = {}
         uses: dict[int, clingo.Symbol] = {}
         at: dict[int, str] = {}
-        doors: dict[int, list[tuple[int, int, str, str, str]]] = {}
         for symbol in symbols:
-            if symbol.name == DOOR:
-                leg, number, door, room, start, when = symbol.arguments[3:]
-                doors.setdefault(when.number, []).append(
-                    (leg.number, number.number, str(door), str(room), str(start)))
-            elif symbol.name == "occurs":
+            if symbol.name == "occurs":
                 occurs[symbol.arguments[1].number] = symbol.arguments[0]
             elif symbol.name == "kejia_use":
                 uses[symbol.arguments[3].number] = symbol
@@ -294,34 +291,47 @@ class HierarchicalPlanner:
             values = dict(zip(task.parameters, map(str, action.arguments), strict=True))
             values.update(zip(bound_helpers(method), map(str, use.arguments[2].arguments),
                               strict=True))
-            steps.append(MacroStep(str(action), method, values, at.get(t - 1, ""),
-                                   tuple(sorted(doors.get(t, [])))))
+            steps.append(MacroStep(str(action), method, values, at.get(t - 1, "")))
         return steps
 
     def substitute(self, steps: Sequence[MacroStep]) -> list[str]:
         """The primitive actions of the macro steps, gotos to where the robot is dropped."""
         actions: list[str] = []
         for step in steps:
-            actions += self._subtasks(step, step.at)
+            actions += self._subtasks(step, step.at, actions)
         return actions
 
-    def _subtasks(self, step: MacroStep, here: str) -> list[str]:
+    def _subtasks(self, step: MacroStep, here: str, before: Sequence[str] = ()) -> list[str]:
+        """The step's subtasks from `here`, after the actions `before` (doors they opened).
+
+        With routes, a goto first opens the closed doors on its route (hier_routes): a
+        goto into the room each is opened from, unless the robot is there, and the opening.
+        """
         if step.method is None or step.values is None:
             return [step.action]
-        found = []
-        opener = self.macros.routes.open if self.macros.routes is not None else ""
-        for i, subtask in enumerate(step.method.subtasks, 1):
+        home, routes = getattr(self, "_home", None), self.macros.routes
+        opener = routes.open if routes is not None else ""
+        opened = {a[len(opener) + 1:-1] for a in before if _head(a) == opener}
+        found: list[str] = []
+        for subtask in step.method.subtasks:
             action = _bind(subtask, step.values)
             target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
             if target is not None:
-                for _, number, door, room, start in (d for d in step.doors if d[0] == i):
-                    if number > 1 or room != start:  # else the robot is in that room
+                spot = target.group(1)
+                route = home.routes.get((home.room_of.get(here, here),
+                                         home.room_of.get(spot, spot)), ()) \
+                    if home is not None and routes is not None else ()
+                for door, room in route:
+                    if door in opened:
+                        continue
+                    if home is not None and home.room_of.get(here, here) != room:
                         found.append(f"{MOVE}({room})")
                         here = room
                     found.append(f"{opener}({door})")
-                if target.group(1) == here:
+                    opened.add(door)
+                if spot == here:
                     continue
-                here = target.group(1)
+                here = spot
             found.append(action)
         return found
 
@@ -331,7 +341,7 @@ class HierarchicalPlanner:
         start = steps[0].at if steps else ""
         for step in steps:
             here = self._position(actions, start)
-            substituted = self._subtasks(step, here)
+            substituted = self._subtasks(step, here, actions)
             if step.method is not None and self._valid(actions + substituted, step) \
                     and not self._calls_task(step):
                 actions += substituted
