@@ -47,7 +47,8 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every verb."""
     parser = argparse.ArgumentParser(prog="kejia", description="KeJia Workbench: sentences of a "
                                      "limited segment of English → DRS → Answer Set Programs.")
-    parser.add_argument("--version", action="version", version=f"kejia {_version()}")
+    parser.add_argument("--version", action=_Version, nargs=0,
+                        help="show the program's version number and exit")
     verbs = parser.add_subparsers(dest="verb", metavar="VERB", required=True)
 
     demo = verbs.add_parser("demo", help="run the paper's sentences and show DRS and ASP")
@@ -196,13 +197,40 @@ def _add_dialogue_verbs(verbs: Any) -> None:
     _add_kb_options(tui)
 
 
-def _version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
+class _Version(argparse.Action):
+    """``--version``: the version is looked up only when asked for.
 
-    try:
-        return version("kejia")
-    except PackageNotFoundError:
-        return "unknown"
+    importlib.metadata costs a start-up tens of milliseconds (it imports email, zipfile,
+    csv); argparse's own version action needs the string when the parser is built.
+    """
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:
+        print(f"kejia {_version()}")
+        parser.exit()
+
+
+def _version() -> str:
+    """The installed distribution's version, from its METADATA file.
+
+    The file importlib.metadata reads, found the way it finds it (the first
+    ``kejia-*.dist-info`` on sys.path), without importing it.
+    """
+    for entry in sys.path:
+        folder = Path(entry or ".")
+        if not folder.is_dir():
+            continue
+        for info in sorted(folder.glob("kejia-*.dist-info")):
+            try:
+                metadata = (info / "METADATA").read_text(encoding="utf-8", errors="replace")
+            except OSError:
+                continue
+            for line in metadata.splitlines():
+                if line.startswith("Version:"):
+                    return line.split(":", 1)[1].strip()
+                if not line:  # the headers end at the first empty line
+                    break
+    return "unknown"
 
 
 def _parse(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argparse.Namespace:
@@ -256,9 +284,9 @@ def _dispatch(arguments: argparse.Namespace) -> int:
 
         return run_export(arguments)
     if arguments.verb == "plan":
-        from kejia.workbench.pddl import run_plan_pddl
+        if arguments.pddl is not None:  # PDDL (and networkx) only for a PDDL problem
+            from kejia.workbench.pddl import run_plan_pddl
 
-        if arguments.pddl is not None:
             return run_plan_pddl(arguments)
         if arguments.world is None or arguments.task is None:
             from kejia.grammar.errors import KejiaError

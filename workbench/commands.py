@@ -8,19 +8,19 @@ from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from rich.console import Console
-
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError, SemanticError, UnknownWordError
-from kejia.planner.outcomes import Infeasible, Plan
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
-from kejia.workbench.dialogue.outcomes import Clarification, RequestError, RequestOutcome
 from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK, quiet_stdout
 from kejia.workbench.input_lines import read_lines
 
-if TYPE_CHECKING:  # the planner is imported by the verbs that plan, when they run
+if TYPE_CHECKING:  # the planner and rich are imported by the verbs that need them, when they run
+    from rich.console import Console
+
     from kejia.planner.macros import Macros
+    from kejia.planner.outcomes import Plan
     from kejia.planner.substrate import Substrate
+    from kejia.workbench.dialogue.outcomes import RequestOutcome
 
 # The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
 PAPER_SENTENCES = (
@@ -34,16 +34,20 @@ PAPER_SENTENCES = (
 )
 
 
-class _Console(Console):
-    """A rich console that leaves quietly when the reader of a pipe goes away (``| head``)."""
-
-    def on_broken_pipe(self) -> None:
-        """Stop writing and exit 0: a closed pipe is not a negative answer."""
-        quiet_stdout()
-        raise SystemExit(EXIT_OK)
-
-
 def _console(stderr: bool = False, wrap: bool = False) -> Console:
+    """A rich console that leaves quietly when the reader of a pipe goes away (``| head``).
+
+    rich is imported here, when something is printed with it: a start-up of a verb that
+    prints plain text does not pay for it.
+    """
+    from rich.console import Console
+
+    class _Console(Console):
+        def on_broken_pipe(self) -> None:
+            """Stop writing and exit 0: a closed pipe is not a negative answer."""
+            quiet_stdout()
+            raise SystemExit(EXIT_OK)
+
     return _Console(stderr=stderr, highlight=False, soft_wrap=not wrap)
 
 
@@ -99,7 +103,7 @@ def _where(origin: str, number: int, error: KejiaError) -> str:
 def _each_sentence(arguments: argparse.Namespace, convert: Callable[[str], list[Any]],
                    show: Callable[[Any], None], as_json: Callable[[Any], dict[str, Any]]) -> int:
     """Convert every sentence, printing each result or error; 2 when any sentence failed."""
-    err = _console(stderr=True)
+    errors: list[Console] = []  # made at the first error: most runs print none
     failed = total = 0
     for origin, number, sentence in _lines(arguments):
         total += 1
@@ -111,7 +115,8 @@ def _each_sentence(arguments: argparse.Namespace, convert: Callable[[str], list[
                 print(json.dumps({"line": number, "sentence": sentence, "ok": False,
                                   "error": _error_json(error)}))
             else:
-                err.print(_where(origin, number, error), markup=False, soft_wrap=True)
+                errors = errors or [_console(stderr=True)]
+                errors[0].print(_where(origin, number, error), markup=False, soft_wrap=True)
             continue
         for result in results:
             if arguments.json:
@@ -119,7 +124,8 @@ def _each_sentence(arguments: argparse.Namespace, convert: Callable[[str], list[
             else:
                 show(result)
     if arguments.file is not None and failed:
-        err.print(f"{failed} of {total} sentences failed", markup=False)
+        errors = errors or [_console(stderr=True)]
+        errors[0].print(f"{failed} of {total} sentences failed", markup=False)
     return EXIT_BAD_INPUT if failed else EXIT_OK
 
 
@@ -187,8 +193,10 @@ def run_plan(arguments: argparse.Namespace) -> int:
     plan within the horizon; 2 for bad input.
     """
     from kejia.kb.world import load_world
+    from kejia.planner.outcomes import Plan
     from kejia.planner.solving import Limits
     from kejia.workbench.dialogue.bounded import within
+    from kejia.workbench.dialogue.outcomes import RequestError
     from kejia.workbench.dialogue.request import plan_request
     from kejia.workbench.world_words import rules_for
 
@@ -274,6 +282,9 @@ def _length(plan: Plan) -> str:
 
 def _print_outcome(outcome: RequestOutcome) -> None:
     """A task's outcome for a reader: the plan and what it changes, or the words instead."""
+    from kejia.planner.outcomes import Infeasible, Plan
+    from kejia.workbench.dialogue.outcomes import Clarification
+
     match outcome:
         case Plan():
             for assumption in outcome.assumed:
@@ -336,6 +347,7 @@ def run_run(arguments: argparse.Namespace) -> int:
 
 def _run_scenario(transformer: Transformer, folder: Path, substrate: Substrate | None = None
                   ) -> tuple[int, int]:
+    from kejia.planner.outcomes import Plan
     from kejia.workbench.runners.scenarios import differences, load_scenario, run_case
 
     world_file, cases = load_scenario(folder)
