@@ -6,8 +6,8 @@ attributes (``red(c1)``) come from the world file's words and are simple predica
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Iterable
+from dataclasses import dataclass
 from typing import TypeVar
 
 import clingo
@@ -18,7 +18,6 @@ from clorm import (
     Predicate,
     Raw,
     RawField,
-    simple_predicate,
     unify,
 )
 
@@ -243,15 +242,31 @@ class Answer(Predicate):
         name = "answer"
 
 
-@functools.cache
-def _unary(name: str) -> type[Predicate]:
-    # clorm generates (exec) a class per call: make each one once.
-    return simple_predicate(name, 1)
+@dataclass(frozen=True, order=True)
+class Sort:
+    """``name(thing)``: a sort or attribute from the world file (``can(c1)``, ``red(c1)``).
+
+    Not a clorm predicate: its name is a word of the world file (every thing's id is a
+    sort of its own, ``cup1(cup1)``), and clorm generates a class per predicate name with
+    exec, about a millisecond each, a second for a world of 1,000 things. A world keeps
+    these facts as (name, thing) pairs (World.unary) beside its FactBase.
+    """
+
+    name: str
+    thing: str
+
+    def __str__(self) -> str:
+        return f"{self.name}({self.thing})"
+
+    @property
+    def symbol(self) -> clingo.Symbol:
+        """The fact as a clingo symbol."""
+        return clingo.Function(self.name, [clingo.Function(self.thing)])
 
 
-def sort(name: str, thing: str) -> Predicate:
+def sort(name: str, thing: str) -> Sort:
     """``name(thing)``: a sort or attribute from the world file (``can(c1)``, ``red(c1)``)."""
-    return _unary(name)(clingo.Function(thing))
+    return Sort(name, thing)
 
 
 def fluent(name: str, *args: str) -> clingo.Symbol:

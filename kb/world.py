@@ -66,6 +66,7 @@ from kejia.kb.predicates import (
     Portable,
     Room,
     Size,
+    Sort,
     Speaker,
     Stated,
     Surface,
@@ -75,7 +76,6 @@ from kejia.kb.predicates import (
 from kejia.transform._ast import AspSyntaxError, parse_statements, walk
 
 _ID = re.compile(r"[a-z][a-z0-9_]*\Z")
-_UNARY = re.compile(r"([a-z][a-z0-9_]*)\(([a-z][a-z0-9_]*)\)\Z")
 WORLDS = Path(__file__).resolve().parent / "worlds"  # built-in worlds, package data of kejia.kb
 
 MEASURES = ("weight", "volume", "width", "position")  # optional, whole numbers: measure/3
@@ -116,13 +116,19 @@ class WorldError(KejiaError):
 
 @dataclass
 class World:
-    """A loaded world: its facts, and what the file named, for messages and `world show`."""
+    """A loaded world: its facts, and what the file named, for messages and `world show`.
+
+    `facts` holds the facts of the predicates of kb/predicates.py; the sorts and attributes
+    of the file's words (``cup(cup1)``, ``red(cup1)``, ``cup1(cup1)``) are the pairs of
+    `unary` (which also names every other one-argument fact, ``door(d1)``), rendered with
+    the facts by asp() and asp_of(): no clorm class per word (see predicates.Sort).
+    """
 
     source: str
     facts: FactBase
     rooms: list[str] = field(default_factory=list)
     things: dict[str, str] = field(default_factory=dict)  # id → what it is
-    unary: set[tuple[str, str]] = field(default_factory=set)  # (sort or attribute, id)
+    unary: set[tuple[str, str]] = field(default_factory=set)  # (predicate, id): red(can1)
     lines: dict[str, int] = field(default_factory=dict)  # id → line in the world file
     located: dict[str, str] = field(default_factory=dict)  # furniture, ends → room
     unplaced: set[str] = field(default_factory=set)  # people of unknown whereabouts
@@ -165,7 +171,7 @@ class World:
         """
         relation, target = self.placement(thing, place)
         placed = Holds(fluent=fluent(relation, thing, target), time=0)
-        holds = next((b for b in self._blocks if b.kind is Holds), None)
+        holds = next((b for b in self._blocks if b.kind == _HOLDS), None)
         if holds is None:  # not rendered yet: read each fact
             def placing(fact: Predicate) -> bool:
                 if not isinstance(fact, Holds) or fact.time != 0:
@@ -191,22 +197,26 @@ class World:
 
     def with_someone(self, name: str, place: str) -> World:
         """This world with a new, unnamed person at `place` ("the person at the exit")."""
-        facts = FactBase([*self.facts, Person(name=name), sort("person", name)])
+        facts = FactBase([*self.facts, Person(name=name)])
         world = replace(self, facts=facts, things={**self.things, name: "person"},
                         unary=self.unary | {("person", name), (name, name)}, _asp="",
                         _blocks=())
         return world.relocated(name, place)
 
     @staticmethod
-    def new_object_facts(name: str, sorts: Sequence[str]) -> list[Predicate]:
-        """The facts of a new small object: portable, its name and sorts as sorts, small."""
+    def new_object_facts(name: str, sorts: Sequence[str]) -> list[Predicate | Sort]:
+        """The facts of a new small object: portable, its name and sorts as sorts, small.
+
+        Its Sort facts are kept in `unary`, its others in `facts` (see `with_object`).
+        """
         return [Portable(name=name), sort(name, name), Size(name, "small"),
                 sort("small", name), *(sort(s, name) for s in sorts)]
 
     def with_object(self, name: str, sorts: tuple[str, ...], place: str) -> World:
         """This world with a new small object at `place` ("There is a red cup on the table.")."""
-        facts = FactBase([*self.facts, *World.new_object_facts(name, sorts)])
-        unary = self.unary | {(name, name), ("small", name)} | {(s, name) for s in sorts}
+        made = World.new_object_facts(name, sorts)
+        facts = FactBase([*self.facts, *(f for f in made if isinstance(f, Predicate))])
+        unary = self.unary | {(f.name, f.thing) for f in made if isinstance(f, Sort)}
         world = replace(self, facts=facts, things={**self.things, name: "object"},
                         unary=unary, _asp="", _blocks=())
         return world.relocated(name, place)
@@ -220,14 +230,16 @@ class World:
         """
         if not moves:
             return self
-        things, unary, added = dict(self.things), set(self.unary), []
+        things, unary = dict(self.things), set(self.unary)
+        added: list[Predicate] = []
         final: dict[str, Holds] = {}
         view = replace(self, things=things, unary=unary)  # placement() sees the new things
         for thing, place, sorts in moves:
             if sorts and thing not in things:
-                added += World.new_object_facts(thing, sorts)
+                made = World.new_object_facts(thing, sorts)
+                added += [f for f in made if isinstance(f, Predicate)]
                 things[thing] = "object"
-                unary |= {(thing, thing), ("small", thing)} | {(s, thing) for s in sorts}
+                unary |= {(f.name, f.thing) for f in made if isinstance(f, Sort)}
             relation, target = view.placement(thing, place)
             final.pop(thing, None)  # the last move of a thing is where it is
             final[thing] = Holds(fluent=fluent(relation, thing, target), time=0)
@@ -248,11 +260,26 @@ class World:
         """
         if not self._asp:
             if not self._blocks:
-                self._blocks = _blocks(self.facts)
+                self._blocks = _blocks(self.facts, self.unary)
             self._asp = "".join(line for block in self._blocks for line in block.lines) \
                 + "".join(f"{f}\n" for f in self.extra)
         return self._asp
 
+
+    def asp_for(self, names: AbstractSet[str]) -> str:
+        """asp()'s text without the sorts whose predicate is not among `names`.
+
+        A program can read only the predicates it names: of a thousand things' sorts
+        (``cup1(cup1)``, ``red(cup1)``), those no rule names need not be grounded. The
+        facts of kb/predicates.py and the file's own facts are all kept.
+        """
+        if not self._blocks:
+            self._blocks = _blocks(self.facts, self.unary)
+        lines = [line for block in self._blocks
+                 for line in (block.lines if block.kind[0] in names or None not in block.facts
+                              else [t for t, f in zip(block.lines, block.facts, strict=True)
+                                    if f is not None])]
+        return "".join(lines) + "".join(f"{f}\n" for f in self.extra)
 
     def asp_of(self, signatures: AbstractSet[tuple[str, str]]) -> str:
         """The facts of these signatures as ASP text, and the file's own facts.
@@ -263,11 +290,16 @@ class World:
         """
         lines = [f"{f}.\n" for f in self.facts if signature(f) in signatures
                  or (isinstance(f, Holds) and ("holds/2", "*") in signatures)]
+        shown = set(lines)  # a sort may say what a fact says (door(d1), person(jim))
+        lines += sorted({line for p, t in self.unary if (f"{p}/1", "") in signatures
+                         and (line := f"{p}({t}).\n") not in shown})
         return "".join(lines) + "".join(f"{f}\n" for f in self.extra)
 
 
-def signature(fact: Predicate) -> tuple[str, str]:
+def signature(fact: Predicate | Sort) -> tuple[str, str]:
     """A fact's predicate, or for holds/2 its fluent: ``("holds/2", "on/2")``."""
+    if isinstance(fact, Sort):
+        return (f"{fact.name}/1", "")
     meta = type(fact).meta
     name = f"{meta.name}/{meta.arity}"
     if isinstance(fact, Holds):
@@ -284,12 +316,19 @@ def _places(fact: Predicate, things: dict[str, Holds]) -> bool:
     symbol = cast(clingo.Symbol, fact.fluent)
     return symbol.name in ("at", "on", "in") and bool(symbol.arguments) \
         and str(symbol.arguments[0]) in things
+_HOLDS = ("holds", 2)
+
+
 @dataclass(frozen=True)
 class _Block:
-    """The facts of one predicate, sorted, and their lines of ASP text."""
+    """The facts of one predicate (name, arity), sorted, and their lines of ASP text.
 
-    kind: type[Predicate]
-    facts: list[Predicate]
+    A one-argument predicate's block has the sorts of that name too (``door/1``: the doors
+    and the sort door), each fact once; `facts` then holds no fact where a sort is.
+    """
+
+    kind: tuple[str, int]
+    facts: list[Predicate | None]
     lines: list[str]
 
     def moved(self, leaving: list[int], placed: Predicate) -> _Block:
@@ -304,16 +343,33 @@ class _Block:
         return _Block(self.kind, facts, lines)
 
 
-def _blocks(facts: FactBase) -> tuple[_Block, ...]:
-    """The facts by predicate, in the order of clorm's sorted ASP text."""
-    kinds: dict[type[Predicate], list[Predicate]] = {}
+def _blocks(facts: FactBase, unary: AbstractSet[tuple[str, str]]) -> tuple[_Block, ...]:
+    """The facts and sorts by predicate (name, arity), in the order of clorm's sorted text.
+
+    The facts of a predicate sorted as clorm sorts them; a block with sorts by its lines
+    (for one constant argument, the same order).
+    """
+    kinds: dict[tuple[str, int], list[Predicate]] = {}
     for fact in facts:
-        kinds.setdefault(type(fact), []).append(fact)
-    ordered = [sorted(kinds[kind]) for kind in
-               sorted(kinds, key=lambda k: (k.meta.name, k.meta.arity, k.__name__))]
-    lines = iter(_texts([f for block in ordered for f in block]))
-    return tuple(_Block(type(block[0]), block, [f"{next(lines)}.\n" for _ in block])
-                 for block in ordered)
+        kinds.setdefault((fact.meta.name, fact.meta.arity), []).append(fact)
+    words: dict[str, list[str]] = {}
+    for name, thing in unary:
+        words.setdefault(name, []).append(thing)
+    keys = sorted(kinds.keys() | {(name, 1) for name in words})
+    ordered = {key: sorted(kinds.get(key, [])) for key in keys}
+    texts = iter(_texts([f for key in keys for f in ordered[key]]))
+    blocks = []
+    for key in keys:
+        block: list[Predicate | None] = list(ordered[key])
+        lines = [f"{next(texts)}.\n" for _ in block]
+        if key[1] == 1 and key[0] in words:
+            known = set(lines)
+            sorts = {f"{key[0]}({t}).\n" for t in words[key[0]]} - known
+            pairs = sorted([*zip(lines, block, strict=True), *((line, None) for line in sorts)],
+                           key=lambda pair: pair[0])
+            lines, block = [line for line, _ in pairs], [f for _, f in pairs]
+        blocks.append(_Block(key, block, lines))
+    return tuple(blocks)
 
 
 # Between the facts of one symbol: a string, which no world fact holds (their terms are
@@ -356,7 +412,7 @@ class _Reader(Checker):
     def __init__(self, source: str, document: Any) -> None:
         super().__init__(source, WorldError)
         self.document = document
-        self.facts: list[Predicate] = []
+        self.facts: list[Predicate | Sort] = []
         self.things: dict[str, str] = {}
         self.lines: dict[str, int] = {}
         self.located: dict[str, str] = {}
@@ -418,9 +474,10 @@ class _Reader(Checker):
                        for name, at, line in self.standing]
         self.read_objects()
         extra = self.read_facts(document)
-        unary = {(m.group(1), m.group(2)) for f in self.facts
-                 if (m := _UNARY.match(str(f))) is not None}
-        return World(self.source, FactBase(self.facts), rooms=self.rooms, things=self.things,
+        facts = [f for f in self.facts if isinstance(f, Predicate)]
+        unary = {(f.name, f.thing) for f in self.facts if isinstance(f, Sort)}
+        unary |= {pair for f in facts if (pair := _unary_pair(f)) is not None}
+        return World(self.source, FactBase(facts), rooms=self.rooms, things=self.things,
                      unary=unary, lines=self.lines, located=self.located,
                      unplaced=self.unplaced, data=dict(document), extra=extra)
 
@@ -562,6 +619,16 @@ class _Reader(Checker):
                 said = "belongs on or in" if how == "belongs" else f"is {how}"
                 raise self.fail(line, f"{name!r} {said} {target!r}, which is no "
                                 f"{' or '.join(kinds[how])} of this world")
+
+
+def _unary_pair(fact: Predicate) -> tuple[str, str] | None:
+    """(name, id) of a one-argument fact of an identifier (``door(d1)``), else None."""
+    if fact.meta.arity != 1:
+        return None
+    argument = fact.raw.arguments[0]
+    if argument.type != clingo.SymbolType.Function or argument.arguments:
+        return None
+    return fact.meta.name, argument.name
 
 
 def variables_of(node: AST) -> list[str]:

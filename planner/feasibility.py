@@ -19,7 +19,7 @@ from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, goal_topics
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.outcomes import Culprit, Infeasible
-from kejia.planner.solving import Limits, OutOfTime, Solver
+from kejia.planner.solving import Limits, OutOfTime, Solver, world_text
 from kejia.planner.substrate import Substrate, TooLarge, Unreachable, default_substrate
 from kejia.transform.engine import Translation
 from kejia.transform.terms import Cmp, Fn, Lit, Rule
@@ -117,7 +117,8 @@ class _Relaxed:
         solver = Solver(self.limits)
         # The real substrate's state(0) gives what holds now (samelocation at 0, …).
         solver.add_substrate(self.substrate, relaxed=True)
-        solver.add("base", [], "\n".join([self.world.asp(), *rules, PLANNING]))
+        world = world_text(self.world, self.substrate, rules)
+        solver.add("base", [], "\n".join([world, *rules, PLANNING]))
         # Read back only what the proof and its explanation use: far fewer atoms to copy.
         solver.add("base", [], "".join(f"#show {signature}." for signature in
                                        shown(self.substrate)))

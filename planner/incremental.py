@@ -22,7 +22,7 @@ from kejia.kb.predicates import Holds, Occurs
 from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
 from kejia.planner.outcomes import NoPlanWithin, Plan, Step
-from kejia.planner.solving import Limits, Part, PlanningError, Solver
+from kejia.planner.solving import Limits, Part, PlanningError, Solver, world_text
 from kejia.planner.substrate import ACTIVE, Fluent, Substrate, Unmoved, default_substrate
 
 __all__ = ["IncrementalPlanner", "PlanningError", "unmoved_things", "with_unmoved"]
@@ -63,14 +63,14 @@ class IncrementalPlanner:
         self._unmoved_by = self.substrate.unmoved
         self._goal_needed = _NEEDS_GOAL in parts.check
         self._things = len(world.things)
-        self._add(world, parts)
+        self._add(world, parts, relaxed)
         if relaxed and self.substrate.relaxed is not None:
             # The feasibility check's relaxed model, in the same program: it reads the same
             # world and state at 0, so one grounding serves both (feasibility.check_planned).
             self.solver.add_statements(self.substrate.relaxed_statements())
             self.solver.add("base", [], "\n".join(relaxed))
 
-    def _add(self, world: World, parts: Parts) -> None:
+    def _add(self, world: World, parts: Parts, relaxed: Sequence[str] = ()) -> None:
         solver = self.solver
         # Every rule of a step is guarded by kejia_active(t): steps are grounded several
         # at a time (each ground call has a fixed cost) and turned on one by one.
@@ -78,7 +78,8 @@ class IncrementalPlanner:
         # Time 0 is always on: a fact, so the grounder still evaluates the state at 0 in full.
         solver.add("base", [], f"{ACTIVE}(0).")
         solver.add("state", ["t"], f"#external {ACTIVE}(t) : t > 0.")
-        solver.add("base", [], world.asp())
+        solver.add("base", [], world_text(world, self.substrate, [
+            *parts.base, *parts.state, *parts.step, *parts.check, *relaxed]))
         solver.add("base", [], "\n".join(parts.base))
         # The substrate grounds at time 0 only what a plan can need (not every pair of
         # things together, as a question about now does).

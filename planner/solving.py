@@ -11,6 +11,7 @@ planner/worker.py).
 
 from __future__ import annotations
 
+import re
 import threading
 import time
 from collections import OrderedDict
@@ -26,7 +27,7 @@ from kejia.kb.world import World
 from kejia.planner.substrate import Substrate, default_substrate, guarded
 
 __all__ = ["Limits", "Message", "Now", "OutOfTime", "PlanningError", "Solver", "initial_model",
-           "now_of"]
+           "now_of", "world_text"]
 
 Part = tuple[str, Sequence[clingo.Symbol]]
 
@@ -242,6 +243,20 @@ class Solver:
                             else "cancelled")
 
 
+_IDENTIFIER = re.compile(r"[a-z][A-Za-z0-9_]*")
+
+
+def world_text(world: World, substrate: Substrate, programs: Iterable[str]) -> str:
+    """The world's facts for a Control of this substrate and these programs (rules as text).
+
+    Without the sorts that neither the substrate nor a program names: a predicate no
+    rule reads changes no answer, and a world of a thousand things has a thousand sorts
+    of their ids alone (``cup1(cup1)``), which would be parsed and grounded for nothing.
+    """
+    names = substrate.names().union(*(_IDENTIFIER.findall(text) for text in programs))
+    return world.asp_for(names)
+
+
 def initial_model(world: World, base: Sequence[str], state: Sequence[str] = (),
                   substrate: Substrate | None = None, limits: Limits | None = None,
                   show: Sequence[str] = ()) -> set[clingo.Symbol] | None:
@@ -251,9 +266,10 @@ def initial_model(world: World, base: Sequence[str], state: Sequence[str] = (),
     `show` (signatures such as ``"kejia_candidate/2"``) keeps only those atoms, which is
     much cheaper to read back than the whole model. None when there is no answer set.
     """
+    substrate = substrate or default_substrate()
     solver = Solver(limits or Limits.none())
-    solver.add_substrate(substrate or default_substrate())
-    solver.add("base", [], world.asp())
+    solver.add_substrate(substrate)
+    solver.add("base", [], world_text(world, substrate, [*base, *state, *show]))
     solver.add("base", [], "\n".join(base))
     solver.add("state", ["t"], "\n".join(state))
     if show:

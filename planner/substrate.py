@@ -12,6 +12,7 @@ Control, and the parsed statements can be added to any number of Controls).
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from importlib import resources
@@ -149,6 +150,15 @@ class Substrate:
         """The parsed statements of the relaxed model (none without one)."""
         return _parsed(self.relaxed) if self.relaxed is not None else ()
 
+    def names(self) -> frozenset[str]:
+        """Every identifier of its programs, relaxed model and declaration.
+
+        The predicates it can read are among them: a world's sort no program names
+        (``cup1(cup1)`` in a world of a thousand cups) need not be grounded.
+        """
+        files = (*self.programs, *filter(None, [self.relaxed]), self.folder / "substrate.yaml")
+        return frozenset().union(*(_names(path) for path in files))
+
 
 @functools.cache
 def _parsed(path: Path) -> tuple[AST, ...]:
@@ -160,6 +170,17 @@ def _parsed(path: Path) -> tuple[AST, ...]:
     except RuntimeError:
         raise SubstrateError(f"{path}: not a valid ASP program") from None
     return tuple(parsed)
+
+
+_IDENTIFIER = re.compile(r"[a-z][A-Za-z0-9_]*")
+
+
+@functools.cache
+def _names(path: Path) -> frozenset[str]:
+    try:
+        return frozenset(_IDENTIFIER.findall(path.read_text("utf-8")))
+    except (OSError, UnicodeDecodeError):
+        return frozenset()  # a missing declaration reads nothing; a program was read already
 
 
 # The guard of a step: an external the planner turns on for the steps of a horizon.

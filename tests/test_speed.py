@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import clingo
 import pytest
 
 from kejia.kb.world import load_world
@@ -23,8 +24,18 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
 def clorm_text(world) -> str:
-    """The world's ASP text as clorm renders it, sorted (what World.asp() must equal)."""
-    return world.facts.asp_str(sorted=True) + "".join(f"{f}\n" for f in world.extra)
+    """The world's ASP text as clorm renders it, sorted, each fact once (what World.asp() is).
+
+    The world keeps its sorts as pairs (no clorm class per word); here each becomes a
+    clorm fact of its own class, as the facts were before.
+    """
+    from clorm import FactBase, simple_predicate
+
+    classes = {name: simple_predicate(name, 1) for name, _ in world.unary}
+    facts = FactBase([*world.facts, *(classes[name](clingo.Function(thing))
+                                      for name, thing in world.unary)])
+    lines = dict.fromkeys(facts.asp_str(sorted=True).splitlines(keepends=True))
+    return "".join(lines) + "".join(f"{f}\n" for f in world.extra)
 
 
 def test_a_relocated_world_is_the_world_with_the_thing_moved():
