@@ -189,7 +189,8 @@ class World:
                    if line.startswith(prefixes) and line.endswith("),0).\n")]
         facts = self.facts.copy()
         for i in leaving:
-            facts.discard(holds.facts[i])
+            if (fact := holds.facts[i]) is not None:  # holds/2 has no sorts: always a fact
+                facts.discard(fact)
         facts.add(placed)
         blocks = tuple(b.moved(leaving, placed) if b is holds else b for b in self._blocks)
         return replace(self, facts=facts, unplaced=self.unplaced - {thing}, _asp="",
@@ -332,15 +333,19 @@ class _Block:
     lines: list[str]
 
     def moved(self, leaving: list[int], placed: Predicate) -> _Block:
-        """The block without the facts at `leaving`, with `placed` where it sorts."""
+        """The block without the facts at `leaving`, with `placed` where it sorts.
+
+        Only for a block of facts alone (holds/2's): no sort sorts among them.
+        """
         gone = set(leaving)
-        facts = [f for i, f in enumerate(self.facts) if i not in gone]
-        lines = [line for i, line in enumerate(self.lines) if i not in gone]
+        facts = [f for i, f in enumerate(self.facts) if i not in gone and f is not None]
+        lines = [line for i, line in enumerate(self.lines)
+                 if i not in gone and self.facts[i] is not None]
         if placed not in facts:
             at = bisect.bisect_left(facts, placed)
             facts.insert(at, placed)
             lines.insert(at, f"{placed}.\n")
-        return _Block(self.kind, facts, lines)
+        return _Block(self.kind, list[Predicate | None](facts), lines)
 
 
 def _blocks(facts: FactBase, unary: AbstractSet[tuple[str, str]]) -> tuple[_Block, ...]:
