@@ -17,7 +17,7 @@ from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
 from kejia.planner.incremental import with_unmoved
 from kejia.planner.outcomes import Plan, Step
-from kejia.planner.solving import Limits, Solver
+from kejia.planner.solving import Limits, Solver, world_text
 from kejia.planner.substrate import Fluent, Substrate
 
 
@@ -50,7 +50,7 @@ def _chooses_action(statement: ast.AST) -> bool:
 
 def flat_model(world: World, parts: Parts, substrate: Substrate, limits: Limits,
                base: Sequence[str] = (), preferences: bool = True,
-               given: bool = False) -> Solver:
+               given: bool = False, reads: Sequence[str] | None = None) -> Solver:
     """A Solver holding the flat model (not grounded): substrate, world, taught, goal.
 
     Without `preferences`, the substrate's own #minimize (which of equally short plans
@@ -58,7 +58,9 @@ def flat_model(world: World, parts: Parts, substrate: Substrate, limits: Limits,
     the actions are given as occurs facts: the substrate's choice of an action per step
     is left out, so only the given actions' preconditions and effects are grounded (not
     those of every action at every step, most of a long plan's check), and an action
-    the substrate does not offer is refused.
+    the substrate does not offer is refused. With `reads`, the rules (as text) the caller
+    adds after: the world's sorts that no program names are left out (solving.world_text:
+    a thousand unrelated things' sorts are not grounded); None: the whole world.
     """
     solver = Solver(limits)
     solver.add_statements(s for s in substrate.statements()
@@ -66,7 +68,9 @@ def flat_model(world: World, parts: Parts, substrate: Substrate, limits: Limits,
                           and not (given and _chooses_action(s)))
     if given:
         solver.add("step", ["t"], ":- occurs(A,t), not action(A).")
-    solver.add("base", [], world.asp())
+    programs = [*parts.base, *parts.state, *parts.step, *parts.check, *base, *(reads or ())]
+    solver.add("base", [], world.asp() if reads is None
+               else world_text(world, substrate, programs))
     solver.add("base", [], "\n".join([*parts.base, PLANNING, *base]))
     solver.add("state", ["t"], "\n".join(parts.state))
     solver.add("step", ["t"], "\n".join(parts.step))
@@ -78,10 +82,11 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
           limits: Limits) -> Plan | None:
     """The plan of `actions` when it is valid and reaches the goal; else None."""
     facts = [f"occurs({action},{t})." for t, action in enumerate(actions, 1)]
+    showing = shown(parts, substrate)
     solver = flat_model(world, parts, substrate, limits, facts, preferences=False,
-                        given=True)
+                        given=True, reads=[showing])
     solver.add("base", [], "#show occurs/2.")
-    solver.add("state", ["t"], shown(parts, substrate))
+    solver.add("state", ["t"], showing)
     n = len(actions)
     # Base first, on its own: what time 0 decides (the unmoved things, fixed/1) is then
     # facts, as in the flat planner, and the steps ground nothing of those things.

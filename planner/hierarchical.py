@@ -68,7 +68,7 @@ def goal_things(world: World, parts: Parts, translations: list[Translation],
                 substrate: Substrate) -> int:
     """How many things the goal wants elsewhere than they are now (for `auto`)."""
     solver = flat_model(world, parts, substrate, Limits.none(),
-                        wanted_rules(translations, substrate))
+                        wanted_rules(translations, substrate), reads=[])
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
     return _unmet(solver.control)
 
@@ -126,7 +126,7 @@ class HierarchicalPlanner:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
                             [*wanted_rules(self.translations, substrate), self.compiled.base],
-                            preferences=False, given=True)
+                            preferences=False, given=True, reads=[self.compiled.step])
         if self.compiled.relaxed:
             solver.add_statements(substrate.relaxed_statements())
         solver.add("step", ["t"], self.compiled.step)

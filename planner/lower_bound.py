@@ -26,7 +26,7 @@ from clingo.ast import AST, ASTType
 
 from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
-from kejia.planner.solving import Limits, Solver
+from kejia.planner.solving import Limits, Solver, world_text
 from kejia.planner.substrate import Substrate, default_substrate
 
 __all__ = ["lower_bound"]
@@ -49,8 +49,9 @@ def lower_bound(world: World, parts: Parts, substrate: Substrate | None = None,
     solver = Solver(limits or Limits.none())
     solver.add_statements(substrate.statements())  # base and state(0): what holds now
     solver.add_statements(_chosen(substrate.relaxed_statements()))
-    solver.add("base", [], "\n".join([world.asp(), *parts.base, PLANNING,
-                                      *_prohibitions(parts.step), *goal]))
+    rules = [*parts.base, *_prohibitions(parts.step), *goal]
+    # the world without the sorts no rule names (solving.world_text)
+    solver.add("base", [], "\n".join([world_text(world, substrate, rules), *rules, PLANNING]))
     solver.add("base", [], f"{{ {_USE}(A) : action(A) }}.\n:- not {_GOAL}.\n"
                            f"#minimize {{ 1,A : {_USE}(A) }}.\n#show {_USE}/1.")
     solver.ground([("base", []), ("state", [clingo.Number(0)])])

@@ -151,13 +151,14 @@ class Substrate:
         return _parsed(self.relaxed) if self.relaxed is not None else ()
 
     def names(self) -> frozenset[str]:
-        """Every identifier of its programs, relaxed model and declaration.
+        """The predicates its programs and relaxed model name, and those the planner reads.
 
-        The predicates it can read are among them: a world's sort no program names
-        (``cup1(cup1)`` in a world of a thousand cups) need not be grounded.
+        A world's sort that none of them names (``cup1(cup1)`` in a world of a thousand
+        cups) need not be grounded. The planner reads the unmoved things by signature.
         """
-        files = (*self.programs, *filter(None, [self.relaxed]), self.folder / "substrate.yaml")
-        return frozenset().union(*(_names(path) for path in files))
+        files = (*self.programs, *filter(None, [self.relaxed]))
+        read = {self.unmoved.things} if self.unmoved is not None else set()
+        return frozenset(read).union(*(_names(path) for path in files))
 
 
 @functools.cache
@@ -172,15 +173,20 @@ def _parsed(path: Path) -> tuple[AST, ...]:
     return tuple(parsed)
 
 
-_IDENTIFIER = re.compile(r"[a-z][A-Za-z0-9_]*")
+# An identifier read as a predicate or function (``cup(``, ``cup/1``); a constant argument
+# (``size(O,small)``) is no predicate a world fact could be of.
+_PREDICATE = re.compile(r"([a-z][A-Za-z0-9_]*)\s*[(/]")
+_NOISE = re.compile(r'%\*.*?\*%|%[^\n]*|"(?:[^"\\]|\\.)*"', re.S)  # comments, strings
 
 
 @functools.cache
 def _names(path: Path) -> frozenset[str]:
+    """The predicate (and function) names a program holds."""
     try:
-        return frozenset(_IDENTIFIER.findall(path.read_text("utf-8")))
-    except (OSError, UnicodeDecodeError):
-        return frozenset()  # a missing declaration reads nothing; a program was read already
+        text = path.read_text("utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise SubstrateError(f"{path}: cannot read: {error}") from None
+    return frozenset(_PREDICATE.findall(_NOISE.sub(" ", text)))
 
 
 # The guard of a step: an external the planner turns on for the steps of a horizon.
