@@ -6,6 +6,7 @@ attributes (``red(c1)``) come from the world file's words and are simple predica
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import TypeVar
@@ -271,7 +272,13 @@ def sort(name: str, thing: str) -> Sort:
 
 def fluent(name: str, *args: str) -> clingo.Symbol:
     """A fluent term such as ``on(can1,table1)``."""
-    return clingo.Function(name, [clingo.Function(a) for a in args])
+    return clingo.Function(name, [_constant(a) for a in args])
+
+
+@functools.lru_cache(maxsize=65536)
+def _constant(name: str) -> clingo.Symbol:
+    # A symbol costs a call into clingo; a world names each thing and place many times.
+    return clingo.Function(name)
 
 
 P = TypeVar("P", bound=Predicate)

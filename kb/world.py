@@ -367,7 +367,10 @@ def _blocks(facts: FactBase, unary: AbstractSet[tuple[str, str]]) -> tuple[_Bloc
     for key in keys:
         block: list[Predicate | None] = list(ordered[key])
         lines = [f"{next(texts)}.\n" for _ in block]
-        if key[1] == 1 and key[0] in words:
+        if not block:  # sorts alone (most: each thing's id): no fact to merge with
+            lines = sorted(f"{key[0]}({t}).\n" for t in words[key[0]])
+            block = [None] * len(lines)
+        elif key[1] == 1 and key[0] in words:
             known = set(lines)
             sorts = {f"{key[0]}({t}).\n" for t in words[key[0]]} - known
             pairs = sorted([*zip(lines, block, strict=True), *((line, None) for line in sorts)],
@@ -626,14 +629,13 @@ class _Reader(Checker):
                                 f"{' or '.join(kinds[how])} of this world")
 
 
+# The world's one-argument predicates of an identifier: what World.has() answers too.
+_NAMING = (Room, Door, Surface, Container, Portable, Person, Speaker)
+
+
 def _unary_pair(fact: Predicate) -> tuple[str, str] | None:
     """(name, id) of a one-argument fact of an identifier (``door(d1)``), else None."""
-    if fact.meta.arity != 1:
-        return None
-    argument = fact.raw.arguments[0]
-    if argument.type != clingo.SymbolType.Function or argument.arguments:
-        return None
-    return fact.meta.name, argument.name
+    return (fact.meta.name, str(fact.name)) if isinstance(fact, _NAMING) else None
 
 
 def variables_of(node: AST) -> list[str]:
