@@ -12,6 +12,7 @@ Control, and the parsed statements can be added to any number of Controls).
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from importlib import resources
@@ -149,6 +150,16 @@ class Substrate:
         """The parsed statements of the relaxed model (none without one)."""
         return _parsed(self.relaxed) if self.relaxed is not None else ()
 
+    def names(self) -> frozenset[str]:
+        """The predicates its programs and relaxed model name, and those the planner reads.
+
+        A world's sort that none of them names (``cup1(cup1)`` in a world of a thousand
+        cups) need not be grounded. The planner reads the unmoved things by signature.
+        """
+        files = (*self.programs, *filter(None, [self.relaxed]))
+        read = {self.unmoved.things} if self.unmoved is not None else set()
+        return frozenset(read).union(*(_names(path) for path in files))
+
 
 @functools.cache
 def _parsed(path: Path) -> tuple[AST, ...]:
@@ -160,6 +171,22 @@ def _parsed(path: Path) -> tuple[AST, ...]:
     except RuntimeError:
         raise SubstrateError(f"{path}: not a valid ASP program") from None
     return tuple(parsed)
+
+
+# An identifier read as a predicate or function (``cup(``, ``cup/1``); a constant argument
+# (``size(O,small)``) is no predicate a world fact could be of.
+_PREDICATE = re.compile(r"([a-z][A-Za-z0-9_]*)\s*[(/]")
+_NOISE = re.compile(r'%\*.*?\*%|%[^\n]*|"(?:[^"\\]|\\.)*"', re.S)  # comments, strings
+
+
+@functools.cache
+def _names(path: Path) -> frozenset[str]:
+    """The predicate (and function) names a program holds."""
+    try:
+        text = path.read_text("utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise SubstrateError(f"{path}: cannot read: {error}") from None
+    return frozenset(_PREDICATE.findall(_NOISE.sub(" ", text)))
 
 
 # The guard of a step: an external the planner turns on for the steps of a horizon.
