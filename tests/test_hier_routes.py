@@ -142,3 +142,34 @@ def test_routes_name_an_action_of_the_substrate(tmp_path):
                     "        effects: [holding(O)]\n", encoding="utf-8")
     with pytest.raises(MacroError, match=r"household\.yaml:6: .*'open' of 'routes'"):
         load_macros(path, default_substrate())
+
+
+def _routes(facts: str) -> dict[tuple[str, str], tuple[tuple[str, str], ...]]:
+    from kejia.planner.hier_routes import routes_between
+    from kejia.planner.macros import Routes
+    from kejia.planner.solving import Solver
+
+    solver = Solver(Limits.none())
+    solver.add("base", [], facts)
+    solver.ground([("base", [])])
+    return routes_between(solver.control, Routes("connects", "room_of", "open"))
+
+
+def _doors(*spec: tuple[str, str, str, bool]) -> str:
+    return "".join(f"connects({d},{a},{b}). connects({d},{b},{a}). "
+                   + ("" if closed else f"holds(open({d}),0). ") for d, a, b, closed in spec)
+
+
+def test_a_route_lists_its_closed_doors_in_order_with_the_room_each_is_opened_from():
+    found = _routes(_doors(("d12", "r1", "r2", False), ("d23", "r2", "r3", True),
+                           ("d34", "r3", "r4", True)))
+    assert found["r1", "r4"] == (("d23", "r2"), ("d34", "r3"))
+    assert found["r4", "r2"] == (("d34", "r4"), ("d23", "r3"))
+    assert found["r1", "r2"] == ()
+
+
+def test_a_route_goes_round_a_closed_door_through_open_ones():
+    # r1 to r2: through r3 and two open doors, not through the closed door between them
+    found = _routes(_doors(("d12", "r1", "r2", True), ("d13", "r1", "r3", False),
+                           ("d32", "r3", "r2", False)))
+    assert found["r1", "r2"] == ()
