@@ -25,7 +25,8 @@ from dataclasses import dataclass, replace
 from clingo import ast
 
 from kejia.planner.compose import goal_topics
-from kejia.planner.macros import Macros, Method, Task, variables
+from kejia.planner.hier_routes import DOOR, ROUTE
+from kejia.planner.macros import Macros, Method, Routes, Task, variables
 from kejia.planner.substrate import GoalNeed, Substrate
 from kejia.transform.engine import Translation
 
@@ -33,6 +34,7 @@ from kejia.transform.engine import Translation
 # is dropped, and the robot is where it went (MACROS_SCHEMA.md).
 MOVE = "goto"
 AGENT_AT = "at(agent,{})"
+AGENT_PREFIX = AGENT_AT.partition("{")[0]  # "at(agent,": where the robot is
 NOOP = "kejia_noop"
 COST = 10  # the priority of the macro level's cost, above the substrate's preferences
 
@@ -146,6 +148,43 @@ def _cost(task: Task, method: Method, number: int) -> list[str]:
     return elements
 
 
+def route_rules(task: Task, method: Method, number: int, routes: Routes) -> list[str]:
+    """The trips between rooms the gotos of a used method make (hier_routes).
+
+    ``kejia_goes(RP,RX,t)``: a goto of the macro used at t goes from a spot in room RP
+    to one in room RX (the first from where the robot stands). Which doors such a trip
+    opens is one rule for all macros (route_doors), so the doors are grounded per pair
+    of rooms, not per macro instance and spot.
+    """
+    use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
+    rules: list[str] = []
+    previous: str | None = None
+    for subtask in method.subtasks:
+        target = re.fullmatch(rf"{MOVE}\((.*)\)", subtask)
+        if target is None:
+            continue
+        spot = target.group(1)
+        start = "kejia_in(KejiaRP,t)" if previous is None \
+            else f"{routes.room_of}({previous},KejiaRP)"
+        rules.append(f"kejia_goes(KejiaRP,KejiaRX,t) :- {use}, {start}, "
+                     f"{routes.room_of}({spot},KejiaRX), KejiaRP != KejiaRX.")
+        previous = spot
+    return rules
+
+
+def route_doors(routes: Routes) -> list[str]:
+    """``kejia_door(N,D,F,RP,t)``: a trip from room RP at t opens D, from room F.
+
+    D is the N-th closed door (at time 0) on the route, still closed before the step;
+    the robot goes into F to open it unless it is there already (the first door from
+    RP). The door is open after the step.
+    """
+    return [f"kejia_in(R,t) :- holds({AGENT_AT.format('A')},t-1), {routes.room_of}(A,R).",
+            f"{DOOR}(N,D,F,RP,t) :- kejia_goes(RP,RX,t), {ROUTE}(RP,RX,N,D,F), "
+            f"not holds({routes.open}(D),t-1).",
+            f"holds({routes.open}(D),t) :- {DOOR}(_,D,_,_,t)."]
+
+
 def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
     """The macro level's rules for every method of every task."""
     states = state_predicates(substrate)
@@ -183,6 +222,13 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
                            if variables(w) & variables(delete) & hidden]
                 step.append(f"ends({delete},t) :- {', '.join([use, *readers])}.")
             costs += _cost(task, method, number)
+            if macros.routes is not None:
+                step += route_rules(task, method, number, macros.routes)
+    if macros.routes is not None:  # the doors a macro opens on its way, and their steps
+        door = f"{DOOR}(N,D,F,RP,t)"
+        step += route_doors(macros.routes)
+        costs += [f"1@{COST},t,kejia_open,D : {door}",
+                  f"1@{COST},t,kejia_go,D : {door}, F != RP"]
     step.append("#minimize { " + " ; ".join(costs) + " }.")
     # Decide on macros first (clasp's Domain heuristic): a first plan comes sooner, and
     # within the conflict budget the best found is nearer the optimum (gripper, 20

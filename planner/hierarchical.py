@@ -1,21 +1,25 @@
 """Hierarchical planning with macro-actions (the paper's section 4).
 
 Plan at the macro level, where a step is a macro of rules/macros (fetch a thing to a
-place, carry two in one trip, open a door) or a primitive action, so the horizon counts
-macro steps, not primitive ones; then refine each macro step into primitive actions.
+place, carry two in one trip) or a primitive action, so the horizon counts macro steps,
+not primitive ones; then refine each macro step into primitive actions.
 
 - The macro level (planner/hier_compile.py) is one solve at a fixed horizon: one step
-  per goal thing not yet where it is wanted and per closed door, and one spare; steps
-  left over are no-ops at the end. Its cost, minimised, is the number of primitive steps
-  the plan substitutes to (a goto to where the robot already is is dropped), so the order
-  chosen keeps the refined plan near the shortest. No horizon is proven impossible.
+  per goal thing not yet where it is wanted (per closed door too, without routes), and
+  one spare; steps left over are no-ops at the end. Its cost, minimised, is the number
+  of primitive steps the plan substitutes to (a goto to where the robot already is is
+  dropped; a goto opens the closed doors on its route, precomputed over the door graph
+  by planner/hier_routes.py). It plans with the macros alone first, with the listed
+  primitives too only if that finds nothing. No horizon is proven impossible.
+- Order: from each plan the macro level found, local search (planner/hier_order.py)
+  re-orders the steps to the shortest substitution it finds.
 - Refinement: a macro step becomes its method's subtasks (substitution). The whole
   primitive plan is then checked against the flat model with everything taught, in one
-  solve (planner/hier_check.py). Where that fails, the plan is refined again step by
-  step: a substitution valid in the actual state is kept, any other macro step becomes
-  an induced sub-problem (the state before it, the macro's effects as goal, primitive
-  actions only, everything taught) for the flat IncrementalPlanner. If that fails too,
-  the caller plans flat.
+  solve (planner/hier_check.py): the re-ordered plan, else the macro level's own. Where
+  that fails, the plan is refined again step by step: a substitution valid in the
+  actual state is kept, any other macro step becomes an induced sub-problem (the state
+  before it, the macro's effects as goal, primitive actions only, everything taught)
+  for the flat IncrementalPlanner. If that fails too, the caller plans flat.
 """
 
 from __future__ import annotations
@@ -32,13 +36,16 @@ from kejia.kb.world import World
 from kejia.planner.compose import Parts
 from kejia.planner.hier_check import check, flat_model
 from kejia.planner.hier_compile import (
-    AGENT_AT,
+    AGENT_PREFIX,
     MOVE,
     NOOP,
+    Compiled,
     bound_helpers,
     compile_macros,
     wanted_rules,
 )
+from kejia.planner.hier_order import Home, Item, improve
+from kejia.planner.hier_routes import Route, route_facts, routes_between
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.macros import Macros, Method, default_macros
 from kejia.planner.outcomes import NoPlanWithin, Plan
@@ -49,8 +56,9 @@ from kejia.transform.engine import Translation
 __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
 # Conflicts the macro level's optimisation may take (deterministic, not a time); more
-# only while no plan is found at all.
-BUDGETS = (1000, 8000, 64000)
+# only while no plan is found at all. Few: the order is improved afterwards (hier_order),
+# and the plans found on the way are starts for that too.
+BUDGETS = (300, 2400, 19200)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 
 
@@ -100,8 +108,26 @@ class HierarchicalPlanner:
         self.world, self.parts, self.translations = world, parts, translations
         self.macros, self.substrate, self.limits = macros, substrate, limits
         self.max_steps = max_steps
-        self.compiled = compile_macros(macros, substrate)
-        self.methods = [m for task in macros.tasks for m in task.methods]
+        # The macro level plans with the macros alone first (a much smaller program: no
+        # primitive's preconditions and effects at every step), and with the listed
+        # primitives beside them only when that finds no plan.
+        # Of the methods of a task with the same `where` and `pre` (one trip, its subtasks
+        # in other orders), the macro level plans with the first; which order is
+        # shortest is for the local search afterwards (hier_order), which tries them all.
+        self.siblings: dict[Method, tuple[Method, ...]] = {}
+        for task in macros.tasks:
+            for method in task.methods:
+                group = tuple(m for m in task.methods
+                              if (m.where, m.pre) == (method.where, method.pre))
+                self.siblings[method] = group
+        planned = replace(macros, tasks=tuple(
+            replace(task, methods=tuple(m for m in task.methods
+                                        if self.siblings[m][0] is m))
+            for task in macros.tasks))
+        self.levels = [compile_macros(replace(planned, primitives=()), substrate)]
+        if macros.primitives != ():
+            self.levels.append(compile_macros(planned, substrate))
+        self.methods = [m for task in planned.tasks for m in task.methods]
         self.tasks = {task.name: task for task in macros.tasks}
 
     def plan(self) -> Plan | NoPlanWithin | None:
@@ -112,7 +138,12 @@ class HierarchicalPlanner:
             if steps is None:
                 return None
             actions = self.substitute(steps)
-            plan = check(self.world, self.parts, self.substrate, actions, self.limits)
+            plan = None
+            shorter = self.reorder(steps)
+            if shorter is not None and len(shorter) < len(actions):  # else as planned
+                plan = check(self.world, self.parts, self.substrate, shorter, self.limits)
+            if plan is None:
+                plan = check(self.world, self.parts, self.substrate, actions, self.limits)
             if plan is None:  # taught knowledge forbids a substitution: refine step by step
                 plan = self.refine(steps)
         except OutOfTime:
@@ -123,52 +154,107 @@ class HierarchicalPlanner:
 
     def macro_plan(self) -> list[MacroStep] | None:
         """The macro-level plan of least primitive cost at a fixed horizon, or None."""
+        for compiled in self.levels:
+            steps = self._macro_plan(compiled)
+            if steps is not None:
+                return steps
+        return None
+
+    def _macro_plan(self, compiled: Compiled) -> list[MacroStep] | None:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
-                            [*wanted_rules(self.translations, substrate), self.compiled.base],
-                            preferences=False, given=True, reads=[self.compiled.step])
-        if self.compiled.relaxed:
+                            [*wanted_rules(self.translations, substrate), compiled.base],
+                            preferences=False, given=True, reads=[compiled.step])
+        if compiled.relaxed:
             solver.add_statements(substrate.relaxed_statements())
-        solver.add("step", ["t"], self.compiled.step)
+        solver.add("step", ["t"], compiled.step)
         solver.add("base", [], "#show occurs/2. #show kejia_use/4.")
         solver.add("state", ["t"], "#show holds(at(agent,X),t) : holds(at(agent,X),t).")
         solver.ground([("base", []), ("state", [clingo.Number(0)])])
         things = _unmet(solver.control)
         if not things:
             return None
-        doors = _closed_doors(solver.control)
+        routes = self.macros.routes
+        found = routes_between(solver.control, routes) if routes is not None else {}
+        if routes is not None:  # doors are opened on the way: no macro step of their own
+            solver.add("kejia_routes", [], route_facts(found))
+            solver.ground([("kejia_routes", [])])
+        self._home = self._home_of(solver.control, found)
+        doors = _closed_doors(solver.control) if routes is None else 0
         hands = max([a.symbol.arguments[0].number
                      for a in solver.control.symbolic_atoms.by_signature("hands", 1)] or [1])
         # Fewest steps first: a trip per `hands` things when they can be carried together;
         # a trip per thing if not (each horizon is solved once, never proven too short
         # one step at a time).
+        grounded = 0
         horizons = sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
                            min(self.max_steps, things + doors + SPARE)})
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
             budgets = BUDGETS if horizon == horizons[-1] else BUDGETS[:1]
-            steps = self._solve_at(solver, horizon, budgets)
+            steps = self._solve_at(solver, horizon, budgets, grounded)
+            grounded = horizon
             if steps is not None:
                 return steps
         return None
 
-    def _solve_at(self, solver: Solver, horizon: int, budgets: Sequence[int]
+    def _home_of(self, control: clingo.Control, found: dict[tuple[str, str], Route]
+                 ) -> Home | None:
+        """What re-ordering the macro steps needs (hier_order), from time 0."""
+        atoms = control.symbolic_atoms
+        inertial = frozenset(f.name for f in self.substrate.fluents if f.inertial)
+        state, start = set(), None
+        for atom in atoms.by_signature("holds", 2):
+            fluent, when = atom.symbol.arguments
+            if when.number != 0:  # time 0 is given: every atom of it holds
+                continue
+            if str(fluent).startswith(AGENT_PREFIX):
+                start = str(fluent.arguments[1])
+            elif fluent.name in inertial:
+                state.add(str(fluent))
+        if start is None:
+            return None
+        room_of = {str(a.symbol.arguments[0]): str(a.symbol.arguments[1])
+                   for a in atoms.by_signature("room_of", 2)}
+        opener = self.macros.routes.open if self.macros.routes is not None else ""
+        return Home(start, room_of, found, frozenset(state), inertial, opener)
+
+    def reorder(self, steps: Sequence[MacroStep]) -> list[str] | None:
+        """The shortest substitution local search finds from the macro level's plans.
+
+        Each plan the macro level found on its way to `steps` (the best) is a start:
+        another choice of which things go together may re-order to a shorter plan.
+        """
+        home = getattr(self, "_home", None)
+        if home is None:
+            return None
+        found: list[str] | None = None
+        for start in [*getattr(self, "candidates", [])[:-1], steps]:
+            shorter = improve([Item(s.action, s.method, s.values or {},
+                                    self.siblings.get(s.method, ()) if s.method else ())
+                               for s in start], home)
+            if shorter is not None and (found is None or len(shorter) < len(found)):
+                found = shorter
+        return found
+
+    def _solve_at(self, solver: Solver, horizon: int, budgets: Sequence[int], grounded: int
                   ) -> list[MacroStep] | None:
         """The best macro plan of `horizon` steps (no-ops at the end), within a budget."""
-        grounded = getattr(self, "_grounded", 0)
         solver.ground([*((name, [clingo.Number(t)]) for t in range(grounded + 1, horizon + 1)
                          for name in ("state", "step")), ("check", [clingo.Number(horizon)])])
-        self._grounded = max(grounded, horizon)
         query = clingo.Function("query", [clingo.Number(horizon)])
         solver.control.assign_external(query, True)
         # The optimisation stops after a fixed number of conflicts (deterministic, not a
         # time): the first models are already close, proving the optimum is the slow part.
         solver.set_option("solver", "heuristic", "Domain")  # the #heuristic above
+        # clasp's equivalence preprocessing of the whole program costs more than the few
+        # hundred conflicts the search takes (the order is improved afterwards)
+        solver.set_option("asp", "eq", "0")
         best: list[list[clingo.Symbol]] = []
 
-        def keep(model: clingo.Model) -> None:
-            best[:] = [list(model.symbols(shown=True))]
+        def keep(model: clingo.Model) -> None:  # each better than the one before
+            best.append(list(model.symbols(shown=True)))
 
         for budget in budgets:
             solver.set_option("solve", "solve_limit", str(budget))
@@ -176,7 +262,9 @@ class HierarchicalPlanner:
             if best or result is None or result.unsatisfiable:
                 break
         solver.control.release_external(query)
-        return self._steps(best[0], horizon) if best else None
+        # every model found is a start for re-ordering (reorder); the last is the best
+        self.candidates = [self._steps(symbols, horizon) for symbols in best]
+        return self.candidates[-1] if best else None
 
     def _steps(self, symbols: list[clingo.Symbol], horizon: int) -> list[MacroStep]:
         occurs: dict[int, clingo.Symbol] = {}
@@ -210,20 +298,40 @@ class HierarchicalPlanner:
         """The primitive actions of the macro steps, gotos to where the robot is dropped."""
         actions: list[str] = []
         for step in steps:
-            actions += self._subtasks(step, step.at)
+            actions += self._subtasks(step, step.at, actions)
         return actions
 
-    def _subtasks(self, step: MacroStep, here: str) -> list[str]:
+    def _subtasks(self, step: MacroStep, here: str, before: Sequence[str] = ()) -> list[str]:
+        """The step's subtasks from `here`, after the actions `before` (doors they opened).
+
+        With routes, a goto first opens the closed doors on its route (hier_routes): a
+        goto into the room each is opened from, unless the robot is there, and the opening.
+        """
         if step.method is None or step.values is None:
             return [step.action]
-        found = []
+        home, routes = getattr(self, "_home", None), self.macros.routes
+        opener = routes.open if routes is not None else ""
+        opened = {a[len(opener) + 1:-1] for a in before if _head(a) == opener}
+        found: list[str] = []
         for subtask in step.method.subtasks:
             action = _bind(subtask, step.values)
             target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
             if target is not None:
-                if target.group(1) == here:
+                spot = target.group(1)
+                route = home.routes.get((home.room_of.get(here, here),
+                                         home.room_of.get(spot, spot)), ()) \
+                    if home is not None and routes is not None else ()
+                for door, room in route:
+                    if door in opened:
+                        continue
+                    if home is not None and home.room_of.get(here, here) != room:
+                        found.append(f"{MOVE}({room})")
+                        here = room
+                    found.append(f"{opener}({door})")
+                    opened.add(door)
+                if spot == here:
                     continue
-                here = target.group(1)
+                here = spot
             found.append(action)
         return found
 
@@ -233,7 +341,7 @@ class HierarchicalPlanner:
         start = steps[0].at if steps else ""
         for step in steps:
             here = self._position(actions, start)
-            substituted = self._subtasks(step, here)
+            substituted = self._subtasks(step, here, actions)
             if step.method is not None and self._valid(actions + substituted, step) \
                     and not self._calls_task(step):
                 actions += substituted
@@ -262,7 +370,7 @@ class HierarchicalPlanner:
     def _effects_goal(self, step: MacroStep, after: int) -> list[str]:
         assert step.method is not None and step.values is not None
         effects = [f"holds({_bind(e, step.values)},t)" for e in step.method.effects
-                   if not e.startswith(AGENT_AT.format(""))]
+                   if not e.startswith(AGENT_PREFIX)]
         return [f"kejia_sub(t) :- t >= {after}, {', '.join(effects)}.",
                 ":- query(t), not kejia_sub(t)."]
 
@@ -297,11 +405,13 @@ AUTO_THINGS = 5
 
 
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
-              substrate: Substrate, limits: Limits, max_steps: int = 120) -> Plan | None:
+              substrate: Substrate, limits: Limits, max_steps: int = 120,
+              macros: Macros | None = None) -> Plan | None:
     """A hierarchical plan when `planner` asks for one (auto: a large goal); else None.
 
-    None means: plan flat (the flat planner, the goal small, no macros, or no
-    hierarchical plan found).
+    `macros`: a macro file of the user's (``kejia plan --macros``) instead of the
+    substrate's. None means: plan flat (the flat planner, the goal small, no macros, or
+    no hierarchical plan found).
     """
     if planner not in PLANNERS:
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
@@ -319,7 +429,7 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
         if len(facts) < len(wanted) and goal_things(world, parts, translations,
                                                     substrate) < AUTO_THINGS:
             return None
-    macros = default_macros(substrate)
+    macros = macros or default_macros(substrate)
     if macros is None:
         return None
     found = HierarchicalPlanner(world, parts, translations, macros, substrate, limits,

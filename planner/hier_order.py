@@ -1,0 +1,247 @@
+"""The order of a macro plan's steps improved by local search (planner/hierarchical.py).
+
+The macro level's optimisation stops long before its optimum: the order of fourteen
+trips is a travelling salesman's problem, and each of its conflicts costs the grounded
+program's propagation. Here the macro steps found are re-ordered instead, in Python,
+where trying an order costs microseconds: each order is substituted as the planner
+substitutes it — a goto to where the robot stands dropped, the closed doors on a goto's
+route (hier_routes) opened on the way from the room before them — and its length is
+the number of primitive steps. An order is kept only if every step's conditions hold
+in it: its `pre` (inertial fluents; `_` matches anything) and the `holds(F)` of its
+`where` that its bindings fix (the thing still where the macro takes it from), with
+effects and deletes applied in turn. A door on a route is opened the last time the
+robot was in a room it joins, if it was in one (one step, not a goto there and back).
+Moves: a step moved elsewhere, two swapped, a run
+reversed, until none shortens the plan. The result is checked against the flat model
+like every plan (hier_check); if that fails, the macro level's own order is used.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from kejia.planner.hier_compile import AGENT_PREFIX, MOVE
+from kejia.planner.macros import Method
+
+_VARIABLE = re.compile(r"\b(?:[A-Z][A-Za-z0-9_']*|_)(?![A-Za-z0-9_'(])")
+ROUNDS = 10  # passes at most (each tries every move once, keeping each improvement)
+
+
+@dataclass(frozen=True)
+class Item:
+    """A macro step to order: its method and bound variables (None: a primitive)."""
+
+    action: str
+    method: Method | None
+    values: dict[str, str]
+    # other methods of the same task with the same `where` and `pre` (the same trip, its
+    # subtasks in another order): the same values bind them, and local search tries them
+    siblings: tuple[Method, ...] = ()
+
+
+@dataclass(frozen=True)
+class Home:
+    """What an order's length depends on, read from the grounded macro level."""
+
+    start: str  # the robot's spot at time 0
+    room_of: dict[str, str]  # spot → room
+    routes: dict[tuple[str, str], tuple[tuple[str, str], ...]]  # closed doors, from room
+    state: frozenset[str]  # the inertial fluents at time 0, as terms
+    inertial: frozenset[str]  # the names of inertial fluents
+    opener: str  # the action that opens a door ("" without routes)
+
+
+def bind(term: str, values: dict[str, str]) -> str:
+    """`term` with its variables replaced by their values (others left as they are)."""
+    return re.sub(r"\b[A-Z][A-Za-z0-9_']*", lambda m: values.get(m.group(0), m.group(0)),
+                  term)
+
+
+@functools.cache
+def _pattern(term: str) -> re.Pattern[str]:
+    """A fluent term as a pattern: `_` and unbound variables match any constant."""
+    parts = _VARIABLE.split(term)
+    return re.compile("[^,()]+".join(re.escape(p) for p in parts) + r"\Z")
+
+
+
+
+def _name(term: str) -> str:
+    return term.partition("(")[0].strip()
+
+
+@dataclass(frozen=True)
+class _Bound:
+    """An item's conditions, subtasks and effects with its values filled in (once)."""
+
+    action: str
+    primitive: bool
+    item: int  # the item it binds (its siblings bind the same)
+    # (fluent, whether it must hold, the fluents it matches when it has a variable or
+    # `_`: of all that can ever hold, so a check is a set intersection, not a scan)
+    checks: tuple[tuple[str, bool, frozenset[str] | None], ...]
+    subtasks: tuple[tuple[str, str | None], ...]  # (action, goto target or None)
+    deletes: tuple[tuple[str, frozenset[str] | None], ...]
+    effects: tuple[str, ...]
+
+
+def _universe(items: Sequence[Item], home: Home) -> frozenset[str]:
+    """Every fluent that can hold in some order: time 0's and the items' effects."""
+    found = set(home.state)
+    for item in items:
+        for method in (item.method, *item.siblings):
+            if method is not None:
+                found.update(bind(e, item.values) for e in method.effects)
+    return frozenset(found)
+
+
+def _bound(item: Item, home: Home, universe: frozenset[str], number: int = 0,
+           method: Method | None = None) -> _Bound:
+    method = method or item.method
+
+    def _open(term: str) -> frozenset[str] | None:
+        if not _VARIABLE.search(term):
+            return None
+        pattern = _pattern(term)
+        return frozenset(f for f in universe if pattern.match(f))
+
+    if method is None:
+        target = re.fullmatch(rf"{MOVE}\((.*)\)", item.action)
+        return _Bound(item.action, True, number, (),
+                      ((item.action, target and target.group(1)),), (), ())
+    values = item.values
+    checks = []
+    for condition in method.pre:
+        negated = condition.startswith("not ")
+        fluent = bind(condition.removeprefix("not ").strip(), values)
+        if _name(fluent) in home.inertial:
+            checks.append((fluent, not negated, _open(fluent)))
+    for literal in method.where:
+        found = re.fullmatch(r"holds\((.*)\)", literal)
+        if found is not None and not found.group(1).startswith(AGENT_PREFIX):
+            fluent = bind(found.group(1), values)
+            if _name(fluent) in home.inertial:
+                checks.append((fluent, True, _open(fluent)))
+    subtasks = []
+    for subtask in method.subtasks:
+        action = bind(subtask, values)
+        target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
+        subtasks.append((action, target.group(1) if target is not None else None))
+    return _Bound(item.action, False, number, tuple(checks), tuple(subtasks),
+                  tuple((d, _open(d)) for d in (bind(d, values) for d in method.deletes)
+                        if not d.startswith(AGENT_PREFIX)),
+                  tuple(e for e in (bind(e, values) for e in method.effects)
+                        if not e.startswith(AGENT_PREFIX)))
+
+
+def simulate(items: Sequence[Item], home: Home) -> list[str] | None:
+    """The primitive actions of `items` in this order, or None if a condition fails."""
+    universe = _universe(items, home)
+    return _run([_bound(item, home, universe) for item in items], home)
+
+
+def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
+    here, opened, state = home.start, set[str](), set(home.state)
+    room_of, routes = home.room_of, home.routes
+    actions: list[str] = []
+    # A door is best opened when the robot is in a room it joins anyway: where it was
+    # last in each room (the number of actions done then), and the openings put there.
+    visits = {room_of.get(here, here): 0}
+    early: list[tuple[int, str]] = []
+
+    def went(spot: str) -> None:
+        visits[room_of.get(spot, spot)] = len(actions)
+
+    for item in items:
+        if item.primitive:
+            target = item.subtasks[0][1]
+            actions.append(item.action)
+            if target is not None:
+                here = target
+                went(here)
+            elif home.opener and _name(item.action) == home.opener:
+                opened.add(item.action[len(home.opener) + 1:-1])
+            continue
+        for fluent, wanted, matching in item.checks:
+            holds = fluent in state if matching is None else not matching.isdisjoint(state)
+            if holds != wanted:
+                return None
+        for action, spot in item.subtasks:
+            if spot is not None:
+                for door, room in routes.get((room_of.get(here, here),
+                                              room_of.get(spot, spot)), ()):
+                    if door in opened:
+                        continue
+                    opened.add(door)
+                    if room_of.get(here, here) != room:
+                        if room in visits:  # opened when the robot was there before
+                            early.append((visits[room], f"{home.opener}({door})"))
+                            continue
+                        actions.append(f"{MOVE}({room})")
+                        here = room
+                        went(here)
+                    actions.append(f"{home.opener}({door})")
+                if spot == here:
+                    continue
+                here = spot
+                actions.append(action)
+                went(here)
+                continue
+            actions.append(action)
+        for delete, matching in item.deletes:
+            if matching is None:
+                state.discard(delete)
+            else:
+                state -= matching
+        state.update(item.effects)
+    for at, opening in sorted(early, key=lambda e: e[0], reverse=True):
+        actions.insert(at, opening)
+    return actions
+
+
+def improve(items: list[Item], home: Home) -> list[str] | None:
+    """The shortest substitution found by moving, swapping and reversing steps."""
+    universe = _universe(items, home)
+    order = [_bound(item, home, universe, n) for n, item in enumerate(items)]
+    others = [[_bound(item, home, universe, n, m) for m in item.siblings if m != item.method]
+              for n, item in enumerate(items)]
+    best = _run(order, home)
+    if best is None:
+        return None
+    for _ in range(ROUNDS):
+        improved = False
+        for i in range(len(order)):
+            for other in others[order[i].item]:  # the same trip in another order
+                candidate = [*order[:i], other, *order[i + 1:]]
+                found = _run(candidate, home)
+                if found is not None and len(found) < len(best):
+                    others[other.item] = [*(o for o in others[other.item] if o is not other),
+                                          order[i]]
+                    best, order, improved = found, candidate, True
+                    break
+            for j in range(len(order)):
+                if i == j:
+                    continue
+                for candidate in _moves(order, i, j):
+                    found = _run(candidate, home)
+                    if found is not None and len(found) < len(best):
+                        best, order, improved = found, candidate, True
+                        break
+        if not improved:
+            break
+    return best
+
+
+def _moves(order: list[_Bound], i: int, j: int) -> list[list[_Bound]]:
+    """Step i moved before position j; i and j swapped; the run i..j reversed."""
+    moved = order[:i] + order[i + 1:]
+    moved.insert(j, order[i])
+    found = [moved]
+    if i < j:
+        swapped = list(order)
+        swapped[i], swapped[j] = swapped[j], swapped[i]
+        found += [swapped, order[:i] + order[i:j + 1][::-1] + order[j + 1:]]
+    return found
