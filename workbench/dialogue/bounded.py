@@ -14,9 +14,9 @@ from typing import TypeVar
 
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import Limits, OutOfTime, PlanningError
-from kejia.planner.worker import Cancelled, OutOfMemory, bounded
+from kejia.planner.worker import Cancelled, OutOfMemory, Spare, bounded
 
-__all__ = ["stopped", "within"]
+__all__ = ["stopped", "within", "within_spare"]
 
 T = TypeVar("T")
 
@@ -26,6 +26,16 @@ def within(call: Callable[[], T], limits: Limits, memory_mb: int | None = None,
     """``call()`` run where it can be stopped; a NoPlanWithin when it was stopped."""
     try:
         return bounded(call, limits, memory_mb, cancel)
+    except (OutOfTime, OutOfMemory) as error:
+        return stopped(error, limits)
+
+
+def within_spare(spare: Spare, function: Callable[..., T], arguments: tuple[object, ...],
+                 limits: Limits, memory_mb: int | None = None,
+                 cancel: threading.Event | None = None) -> T | NoPlanWithin:
+    """``function(context, *arguments)`` in a worker forked ahead of time; as `within`."""
+    try:
+        return spare.run(function, arguments, limits, memory_mb, cancel)
     except (OutOfTime, OutOfMemory) as error:
         return stopped(error, limits)
 
