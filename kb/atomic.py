@@ -17,6 +17,7 @@ import errno
 import os
 import stat
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 
 TEMP_SUFFIX = ".kejia-tmp"
@@ -32,16 +33,26 @@ def _umask() -> int:
 _MODE = 0o666 & ~_umask()
 
 
-def write_atomic(path: Path, text: str) -> None:
+def write_atomic(path: Path, text: str, durable: bool = True) -> None:
     """Replace `path` with `text` so that a crash leaves the old or the new file.
 
     The rename replaces a symbolic link at `path` itself; it never writes through it.
+    Without `durable`, nothing is synced: a killed process still leaves the old or the
+    new file (the kernel has both), but a power cut may leave the old one.
     """
+    write_atomic_parts(path, [text.encode("utf-8")], durable)
+
+
+def write_atomic_parts(path: Path, parts: Sequence[bytes | bytearray],
+                       durable: bool = True) -> None:
+    """`write_atomic` of the bytes of `parts`, one after the other (none joined in memory)."""
     handle, temp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=TEMP_SUFFIX, dir=path.parent)
     try:
         os.fchmod(handle, _MODE)  # mkstemp's 0600 would make the file private by accident
-        _write_all(handle, text.encode("utf-8"))
-        os.fsync(handle)
+        for part in parts:
+            _write_all(handle, part)
+        if durable:
+            os.fsync(handle)
         os.close(handle)
         handle = -1
         os.replace(temp, path)
@@ -51,7 +62,8 @@ def write_atomic(path: Path, text: str) -> None:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(temp)
         raise
-    fsync_folder(path.parent)
+    if durable:
+        fsync_folder(path.parent)
 
 
 def append_line(path: Path, line: str) -> None:
@@ -92,10 +104,11 @@ def _open_regular(path: Path, flags: int) -> int:
     return handle
 
 
-def _write_all(handle: int, data: bytes) -> None:
-    view = memoryview(data)
-    while view:
-        view = view[os.write(handle, view):]
+def _write_all(handle: int, data: bytes | bytearray) -> None:
+    with memoryview(data) as view:  # released at once, also on an error: a bytearray
+        done = 0  # kept by the caller may be resized later
+        while done < len(view):
+            done += os.write(handle, view[done:])
 
 
 def fsync_folder(folder: Path) -> None:

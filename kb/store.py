@@ -23,7 +23,8 @@ import json
 import os
 import re
 import shutil
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
@@ -182,11 +183,15 @@ class KnowledgeBase:
         self._world: World | None = None
         self._yaml: dict[int, tuple[Entry, str]] = {}  # id → (the entry, its YAML)
         self._constants: tuple[int, set[str]] | None = None  # (entries read, their names)
+        self.revision = 0  # counts the changes made in this process (a cache's key)
+        # knowledge.yaml's sentences and changes as saved last, kept as bytes so that a save
+        # writes them again without going through every entry (see `save`)
+        self._saved_text = {"sentences": _Saved(), "changes": _Saved()}
 
     # --- reading -----------------------------------------------------------------------
     def entry(self, ident: int) -> Entry:
         """The entry with this id."""
-        for entry in self.entries:
+        for entry in reversed(self.entries):  # the recent ones are asked for most
             if entry.id == ident:
                 return entry
         known = ", ".join(str(e.id) for e in self.entries if e.status != "forgotten")
@@ -210,16 +215,16 @@ class KnowledgeBase:
                 [(p.thing, p.place, p.sorts) for e in self.active for p in e.placements])
         return self._world
 
-    def constants(self) -> set[str]:
+    def constants(self) -> AbstractSet[str]:
         """Every constant name in any taught rule (forgotten ones too: ids stay unique).
 
         Kept and grown as sentences are taught (an entry's rules never change), so a
-        large KB is not read through for each new sentence.
+        large KB is not read through for each new sentence; the set itself, not a copy.
         """
         if self._constants is None or self._constants[0] != len(self.entries):
             text = " ".join(r.asp for e in self.entries for r in e.rules)
             self._constants = (len(self.entries), set(_CONSTANT.findall(text)))
-        return set(self._constants[1])
+        return self._constants[1]
 
     # --- changing ----------------------------------------------------------------------
     def add(self, text: str, shape: str, rules: list[TaughtRule], versions: dict[str, str],
@@ -227,7 +232,7 @@ class KnowledgeBase:
         """Teach a sentence: a new active entry, saved before this returns."""
         entry = Entry(self.next_id, text, shape, tuple(rules), now(), "active", versions,
                       placements)
-        with self._saved():
+        with self._saved(self._taken_back, len(self.entries), len(self.changes), self.next_id):
             self.entries.append(entry)
             self.next_id += 1
             self.changes.append(Change(entry.id, "new", "active"))
@@ -243,8 +248,9 @@ class KnowledgeBase:
         if entry.status == status:
             return entry
         changed = replace(entry, status=status)
-        with self._saved():
-            self.entries[self.entries.index(entry)] = changed
+        index = self._index(entry)
+        with self._saved(self._restored, index, entry, len(self.changes), None):
+            self._replace(index, changed)
             self.changes.append(Change(ident, entry.status, status))
         self._log(event, changed)
         return changed
@@ -257,23 +263,53 @@ class KnowledgeBase:
         entry = self.entry(change.id)
         status = "forgotten" if change.before == "new" else change.before
         restored = replace(entry, status=status)
-        with self._saved():
+        index = self._index(entry)
+        with self._saved(self._restored, index, entry, len(self.changes) - 1, change):
             self.changes.pop()
-            self.entries[self.entries.index(entry)] = restored
+            self._saved_text["changes"].cut(len(self.changes))
+            self._replace(index, restored)
         self._log("undo", restored, undid=change.after)
         return change, restored
 
     @contextlib.contextmanager
-    def _saved(self) -> Iterator[None]:
-        """Make a change in memory and save it; if saving fails, memory is as before."""
-        kept = (list(self.entries), list(self.changes), self.next_id)
+    def _saved(self, rollback: Callable[..., None], *before: Any) -> Iterator[None]:
+        """Make a change in memory and save it; if saving fails, memory is as before.
+
+        ``rollback(*before)`` takes the change back (copying every entry to keep the old
+        lists would cost a large KB more than the change).
+        """
         self._world = None
+        self.revision += 1
         try:
             yield
             self.save()
         except BaseException:
-            self.entries, self.changes, self.next_id = list(kept[0]), list(kept[1]), kept[2]
+            rollback(*before)
+            for saved in self._saved_text.values():
+                saved.cut(0)
             raise
+
+    def _taken_back(self, entries: int, changes: int, next_id: int) -> None:
+        del self.entries[entries:]
+        del self.changes[changes:]
+        self.next_id = next_id
+
+    def _restored(self, index: int, entry: Entry, changes: int, popped: Change | None) -> None:
+        self.entries[index] = entry
+        del self.changes[changes:]
+        if popped is not None:
+            self.changes.append(popped)
+
+    def _index(self, entry: Entry) -> int:
+        """Where `entry` is in the list (looked for from the end, where changes happen)."""
+        for index in range(len(self.entries) - 1, -1, -1):
+            if self.entries[index] is entry:
+                return index
+        raise ValueError(entry)
+
+    def _replace(self, index: int, entry: Entry) -> None:
+        self.entries[index] = entry
+        self._saved_text["sentences"].cut(index)
 
     def _log(self, event: str, changed: Entry, **extra: Any) -> None:
         self.append_event({"time": now(), "event": event, "id": changed.id,
@@ -299,13 +335,14 @@ class KnowledgeBase:
                       **({"rules": list(self.rules)} if self.rules else {}),
                       **({"substrate": self.substrate} if self.substrate else {}),
                       "next_id": self.next_id})
-        sentences = "".join(self._entry_yaml(e) for e in self.entries)
-        changes = "".join(f"- {{id: {c.id}, before: {c.before}, after: {c.after}}}\n"
-                          for c in self.changes)
-        text = (_HEADER + head + ("sentences:\n" + sentences if sentences else "sentences: []\n")
-                + ("changes:\n" + changes if changes else "changes: []\n") + END)
+        sentences = self._saved_text["sentences"].extended(self.entries, self._entry_yaml)
+        changes = self._saved_text["changes"].extended(
+            self.changes, lambda c: f"- {{id: {c.id}, before: {c.before}, after: {c.after}}}\n")
+        parts = [(_HEADER + head).encode("utf-8"),
+                 b"sentences:\n" if sentences else b"sentences: []\n", sentences,
+                 b"changes:\n" if changes else b"changes: []\n", changes, END.encode("utf-8")]
         try:
-            atomic.write_atomic(self.folder / KNOWLEDGE, text)
+            atomic.write_atomic_parts(self.folder / KNOWLEDGE, parts)
         except OSError as error:
             raise KnowledgeBaseError(f"{self.folder / KNOWLEDGE}: could not save the change, "
                                      f"so it was not made ({reason(error)}); the knowledge "
@@ -332,10 +369,14 @@ class KnowledgeBase:
         return _dialogue_state(plain(data))
 
     def write_dialogue(self, state: dict[str, Any]) -> None:
-        """Save the dialogue state atomically."""
+        """Save the dialogue state atomically.
+
+        Not synced to the disk: it holds no knowledge (a question waiting for its answer,
+        what was said), so after a power cut the one before is as good; a killed process
+        still leaves the old or the new file.
+        """
         try:
-            atomic.write_atomic(self.folder / DIALOGUE, yaml.safe_dump(
-                state, sort_keys=False, allow_unicode=True))
+            atomic.write_atomic(self.folder / DIALOGUE, _dump(state), durable=False)
         except OSError as error:
             raise KnowledgeBaseError(f"{self.folder / DIALOGUE}: could not save the dialogue "
                                      f"({reason(error)}); the knowledge is saved") from None
@@ -345,6 +386,32 @@ class KnowledgeBase:
         if self._lock >= 0:
             os.close(self._lock)  # closing the descriptor releases the flock
             self._lock = -1
+
+
+class _Saved:
+    """A list's items as saved last (YAML, as bytes), with where each one ends.
+
+    Items are appended and replaced near the end: `cut` forgets those from an index on,
+    `extended` writes the items not yet kept. Only the items not kept are gone through.
+    """
+
+    def __init__(self) -> None:
+        self.text = bytearray()
+        self.ends: list[int] = []
+
+    def cut(self, index: int) -> None:
+        """Forget the text of the items from `index` on (they changed)."""
+        if index < len(self.ends):
+            del self.text[self.ends[index - 1] if index else 0:]
+            del self.ends[index:]
+
+    def extended(self, items: Sequence[Any], text: Callable[[Any], str]) -> bytearray:
+        """The text of all `items`, making that of those after the kept ones."""
+        self.cut(len(items))
+        for item in items[len(self.ends):]:
+            self.text += text(item).encode("utf-8")
+            self.ends.append(len(self.text))
+        return self.text
 
 
 def _dialogue_state(data: Any) -> dict[str, Any]:
