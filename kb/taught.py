@@ -74,9 +74,15 @@ def fresh_constants(translation: Translation, kb: KnowledgeBase,
 
     `also_taken`: names the sentences before it in the same turn invented.
     """
-    taken = kb.constants() | set(kb.base_world.things) | set(kb.base_world.rooms) | also_taken
+    kept, world = kb.constants(), kb.base_world
     mine = {m for r in translation.rules for m in invented(r.text)}
-    clashing = sorted(c for c in mine if c in taken and c not in kb.base_world.things)
+    made: set[str] = set()  # names given here
+
+    def taken(name: str) -> bool:  # asked name by name: a large KB's names are not copied
+        return (name in kept or name in world.things or name in world.rooms
+                or name in also_taken or name in made)
+
+    clashing = sorted(c for c in mine if taken(c) and c not in world.things)
     if not clashing:
         return translation
     mapping: dict[str, Fn] = {}
@@ -84,9 +90,9 @@ def fresh_constants(translation: Translation, kb: KnowledgeBase,
         match = _INVENTED.match(name)
         assert match is not None
         stem, number = match.group(1), int(match.group(2))
-        while f"{stem}_{number}" in taken | mine:
+        while taken(f"{stem}_{number}") or f"{stem}_{number}" in mine:
             number += 1
-        taken.add(f"{stem}_{number}")
+        made.add(f"{stem}_{number}")
         mapping[name] = Fn(f"{stem}_{number}")
     rules = []
     for emitted in translation.rules:

@@ -7,7 +7,7 @@ which the session fulfils, and so import nothing of it.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Protocol, TypeVar
+from typing import Any, Protocol, TypeVar
 
 from kejia.grammar.drs import DRS
 from kejia.kb.store import Entry, KnowledgeBase
@@ -63,3 +63,7 @@ class Conversation(Protocol):
 
     def bounded(self, call: Callable[[], T], limits: Limits | None = None) -> T | NoPlanWithin:
         """``call()`` where it can be stopped: the turn's deadline, a cancel, the memory limit."""
+
+    def request(self, function: Callable[..., T], *arguments: Any,
+                limits: Limits | None = None) -> T | NoPlanWithin:
+        """``function(self, *arguments)`` as `bounded`, in a worker forked ahead when fresh."""

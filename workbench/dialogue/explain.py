@@ -121,11 +121,9 @@ def why(session: Conversation) -> Reply:
                      "question, then ask \"Why?\".")
     match last.kind:
         case TurnKind.TASK:
-            task, answer = last.text, last.answer
-            return _bounded(session, lambda: _why_task(session, task, answer))
+            return _bounded(session, _why_task, last.text, last.answer)
         case TurnKind.QUESTION:
-            question = last.text
-            return _bounded(session, lambda: _why_question(session, question))
+            return _bounded(session, _why_question, last.text)
         case TurnKind.REFUSED:
             return Reply("explanation", f"I refused '{last.text}' because it contradicts:\n"
                          + last.because)
@@ -143,9 +141,10 @@ def why(session: Conversation) -> Reply:
     assert_never(last.kind)
 
 
-def _bounded(session: Conversation, call: Callable[[], Reply]) -> Reply:
-    """The explanation, or why there is none within the turn's limits."""
-    reply = session.bounded(call)
+def _bounded(session: Conversation, explained: Callable[..., Reply], *arguments: Any
+             ) -> Reply:
+    """``explained(session, *arguments)``, or why there is none within the turn's limits."""
+    reply = session.request(explained, *arguments)
     if isinstance(reply, Reply):
         return reply
     stopped = outcome_reply(session, reply)

@@ -215,7 +215,8 @@ def taught_pieces(translation: Translation, substrate: Substrate) -> tuple[Piece
 def prepared(translations: Iterable[Translation], substrate: Substrate | None = None) -> None:
     """Sum up these translations' rules now (each once), e.g. before a worker is forked."""
     try:
-        indexed(substrate or default_substrate(), list(translations))
+        indexed(substrate or default_substrate(),
+                translations if isinstance(translations, tuple) else tuple(translations))
     except Unknown:
         pass  # the check grounds everything then
 
@@ -235,16 +236,19 @@ class _Index:
         self.edges: dict[tuple[Sig, Sig], list[int]] = {}  # → [positive, negative] counts
         self.graph: dict[Sig, dict[Sig, int]] = {}
         self.held: dict[int, tuple[object, tuple[Piece, ...]]] = {}  # id → (owner, pieces)
+        self.size = 0  # pieces held
 
     def add(self, owner: object, made: Sequence[Piece]) -> None:
         if id(owner) in self.held:
             return
         self.held[id(owner)] = (owner, tuple(made))
         self._count(made, 1)
+        self.size += len(made)
 
     def remove(self, key: int) -> None:
         _, made = self.held.pop(key)
         self._count(made, -1)
+        self.size -= len(made)
 
     def _count(self, made: Sequence[Piece], step: int) -> None:
         for piece in made:
@@ -318,6 +322,10 @@ def _downstream(index: _Index, changed: Iterable[Sig]) -> set[Sig]:
 
 _index = _Index()  # the time-0 program of the last check: its rules come and go with the KB
 _substrate_in: list[Substrate] = []
+# the sequence the index was made of last, while it holds exactly that one: asked again with
+# the same (a tuple kept by the caller), nothing is gone through (a worker forked from this
+# process would copy every page it touched)
+_made_of: list[Sequence[Translation]] = []
 
 
 def indexed(substrate: Substrate, translations: Sequence[Translation]) -> _Index:
@@ -325,13 +333,24 @@ def indexed(substrate: Substrate, translations: Sequence[Translation]) -> _Index
     global _index
     if _substrate_in != [substrate]:
         _index, _substrate_in[:] = _Index(), [substrate]
+        _made_of.clear()
         made = substrate_pieces(substrate)
         _index.add(substrate, made)
         _index.check_stratified({(h, r) for p in made for h in p.heads for r in p.reads})
+    if _made_of and _made_of[0] is translations:
+        return _index
+    _made_of.clear()
     wanted = {id(t): t for t in translations}
     for key in [k for k, (owner, _) in _index.held.items()
                 if k not in wanted and owner is not substrate]:
         _index.remove(key)
+    _add(substrate, translations)
+    if isinstance(translations, tuple):
+        _made_of.append(translations)
+    return _index
+
+
+def _add(substrate: Substrate, translations: Iterable[Translation]) -> None:
     try:
         for translation in translations:
             if id(translation) not in _index.held:
@@ -342,7 +361,6 @@ def indexed(substrate: Substrate, translations: Sequence[Translation]) -> _Index
     except Unknown:
         _substrate_in.clear()  # built again (and refused again) next time
         raise
-    return _index
 
 
 def reached(index: _Index, changed: Iterable[Sig], new: Sequence[Piece]) -> Reached:
@@ -391,12 +409,15 @@ def still_consistent(world: World | Callable[[], World], taught: Sequence[Transl
         Unknown: the analysis is not exact for this program; check it all.
     """
     substrate = substrate or default_substrate()
-    index = indexed(substrate, [*taught, *new])
+    index = indexed(substrate, taught)
+    if new:
+        _made_of.clear()  # it holds more than `taught` now
+        _add(substrate, new)
     mine = [p for t in new for p in taught_pieces(t, substrate)]
     found = reached(index, changed, mine)
     last_check.clear()
     last_check.update(rules=len(found.needed), constraints=len(found.constraints),
-                      program=sum(len(m) for _, m in index.held.values()))
+                      program=index.size)
     if not found.constraints:
         return True
     return _satisfiable(world if isinstance(world, World) else world(), found, limits)

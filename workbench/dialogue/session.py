@@ -13,8 +13,9 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TypeVar
+from typing import Any, TypeVar
 
 from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
@@ -26,11 +27,11 @@ from kejia.planner.compose import compose
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import Limits
 from kejia.planner.substrate import Substrate, load_substrate
-from kejia.planner.worker import default_memory_limit, in_worker
+from kejia.planner.worker import Spare, default_memory_limit, in_worker
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue import anaphora, answers, explain, snapshot, teaching
-from kejia.workbench.dialogue.bounded import within
+from kejia.workbench.dialogue.bounded import within, within_spare
 from kejia.workbench.dialogue.dialogue_acts import is_knowledge, read_act
 from kejia.workbench.dialogue.outcomes import Clarification, RequestOutcome
 from kejia.workbench.dialogue.referents import candidates
@@ -74,6 +75,11 @@ class Session:
         # change of one is checked by what it reaches (reach.py), not by grounding it all
         self.verified: set[frozenset[int]] = set()
         self._knowledge_only = False
+        self._unsaved = False  # the dialogue's state changed since it was saved
+        self._generation = 0  # counts `changed` (with the KB's revision: a spare's key)
+        self._spare: Spare | None = None  # a worker forked ahead of time (`prepare`)
+        self._turn = threading.RLock()  # a turn and `prepare` never run at once
+        self._closed = False
         self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
     # --- what the KB knows -------------------------------------------------------------
@@ -87,6 +93,8 @@ class Session:
                     self.substrate)
             self._composed |= {e.id for e, _ in knowledge}
             self._knowledge = knowledge
+        if self.hidden is None:  # the same list until a change (callers never change it): a
+            return self._knowledge  # copy would touch, in a forked worker copy, every entry
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
 
     def _read(self, entry: Entry) -> snapshot.Knowledge:
@@ -141,6 +149,7 @@ class Session:
     def changed(self) -> None:
         """Forget cached knowledge after the KB changed."""
         self._knowledge = self._world = None
+        self._generation += 1
 
     # --- one turn -----------------------------------------------------------------------
     def check(self, text: str) -> KejiaError | None:
@@ -165,23 +174,34 @@ class Session:
         With `knowledge_only` (``kejia teach``), questions and tasks are refused as bad input.
         """
         start = time.perf_counter()
-        self._cancelled.clear()
-        self._knowledge_only = knowledge_only
-        self._limits = Limits.within(self.time_limit)
-        try:
-            reply = self._turn(text)
-        except KejiaError as error:
-            reply = error_reply(text, error)
-        finally:
-            self._limits = None
-        self._said(text)
+        with self._turn:
+            self._cancelled.clear()
+            self._knowledge_only = knowledge_only
+            self._limits = Limits.within(self.time_limit)
+            try:
+                reply = self._one_turn(text)
+            except KejiaError as error:
+                reply = error_reply(text, error)
+            finally:
+                self._limits = None
+            self._said(text)
         reply.said = text
         reply.time_s = time.perf_counter() - start
         return reply
 
     def close(self) -> None:
-        """Release the KB folder."""
+        """Stop the spare worker; release the KB folder."""
+        with self._turn:
+            self._closed = True
+            self.drop_spare()
         self.kb.close()
+
+    def drop_spare(self) -> None:
+        """Stop the spare worker, if there is one (the next request forks its own)."""
+        with self._turn:
+            if self._spare is not None:
+                self._spare.close()
+                self._spare = None
 
     def cancel(self) -> None:
         """Stop a running request (from another thread, e.g. the TUI's Esc): kill its worker."""
@@ -203,7 +223,60 @@ class Session:
         finally:
             self.busy.clear()
 
-    def _turn(self, text: str) -> Reply:
+    def request(self, function: Callable[..., T], *arguments: Any,
+                limits: Limits | None = None) -> T | NoPlanWithin:
+        """``function(self, *arguments)`` as `bounded` does, in the spare when it is fresh.
+
+        `function` is a module's function and `arguments` plain values (they are sent to
+        the spare, forked by `prepare` before this turn); a spare made before a change of
+        the KB is stopped, and a worker forked now.
+        """
+        if in_worker():
+            return function(self, *arguments)
+        limits = limits or self.limits
+        spare, self._spare = self._spare, None
+        if spare is not None and (spare.key != self._key() or not spare.ready):
+            spare.close()
+            spare = None
+        if spare is None:
+            return self.bounded(lambda: function(self, *arguments), limits)
+        turn = _TurnState(self.state, limits, self._knowledge_only, self.hidden)
+        self.busy.set()
+        try:
+            return within_spare(spare, _in_turn, (turn, function, arguments), limits,
+                                self.memory_limit, self._cancelled)
+        finally:
+            self.busy.clear()
+
+    def prepare(self) -> None:
+        """Fork a spare worker for the next request now (a shell calls it while idle).
+
+        The next request then pays for its own work, not for the fork: a long-lived
+        dialogue (the TUI) calls this after showing each answer, while the user types.
+        """
+        if in_worker():
+            return
+        with self._turn:
+            if self._closed:
+                return
+            key = self._key()
+            if self._spare is not None:
+                if self._spare.key == key and self._spare.ready:
+                    return
+                self._spare.close()
+                self._spare = None
+            try:
+                teaching.prepare(self)  # what each request reads, made before the fork
+            except (KejiaError, OSError):
+                return  # the request will say what is wrong, from a worker forked then
+            self._spare = Spare(key, self)
+
+    def _key(self) -> tuple[int, ...]:
+        """What a spare worker's copy of the session must equal to serve a request."""
+        return (self.kb.revision, self._generation, -1 if self.hidden is None else self.hidden,
+                self.max_steps, round(self.time_limit * 1000))
+
+    def _one_turn(self, text: str) -> Reply:
         if not text.strip():
             raise KejiaError("say a sentence, e.g. \"The book is on the table.\" or "
                              "\"Bring me the book.\"")
@@ -258,33 +331,24 @@ class Session:
     # --- knowledge (workbench/teaching.py) ----------------------------------------------
     def switch(self, ident: int, on: bool) -> Reply:
         """Switch a taught sentence off (kept, not used) or back on (checked again)."""
-        return teaching.switch(self, ident, on)
+        with self._turn:
+            return teaching.switch(self, ident, on)
 
     def forget(self, ident: int) -> Reply:
         """Forget a taught sentence (undo gives it back)."""
-        return teaching.forget(self, ident)
+        with self._turn:
+            return teaching.forget(self, ident)
 
     def undo(self) -> Reply:
         """Take back the last change to the KB."""
-        return teaching.undo(self)
+        with self._turn:
+            return teaching.undo(self)
 
     # --- questions and tasks ------------------------------------------------------------
     def ask(self, drs: DRS) -> Reply:
         """Answer a question from the KB (in a worker, within the turn's limits)."""
-        question = self.transformer.compile(drs)
-
-        def answer() -> Reply:
-            world = self.world()
-            atoms = snapshot.model(world, [*(t for _, t in self.knowledge()), question],
-                                   self.substrate)
-            found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
-            described = candidates(self.transformer.rules, drs, world, list(drs.referents),
-                                   False, self.substrate)
-            said = answers.answer(drs, found, atoms, world, described)
-            return Reply("answer", said.text, translations=[question], answers=said.things,
-                         negative=not said.known)
-
-        reply = self.bounded(answer)
+        question = self.transformer.compile(drs)  # bad input is reported here, as it is
+        reply = self.request(_answer, drs, question)
         if self.hidden is None and not in_worker():  # "Why?" asks again: nothing to keep
             self.remember(LastTurn(TurnKind.QUESTION, drs.text))
         return reply if isinstance(reply, Reply) else explain.outcome_reply(self, reply)
@@ -307,22 +371,23 @@ class Session:
 
         The request runs in a worker within the turn's limits (`bounded`).
         """
-        items = [k for e, k in self.items() if e.id != without]
         limits = self.limits
-
-        def request() -> RequestOutcome:
-            world = snapshot.world_of(self.kb.base_world, items)
-            return plan_request(self.transformer, world, task, answer=answer,
-                                max_steps=self.max_steps, time_limit=self.time_limit,
-                                knowledge=[k.translation for k in items], limits=limits,
-                                substrate=self.substrate)
-
-        return self.bounded(request, limits)
+        return self.request(_planned, task, answer, without, limits, limits=limits)
 
     def remember(self, last: LastTurn, pending: Pending | None = None) -> None:
-        """Save what the last turn was (for "Why?") and a question waiting for its answer."""
+        """Save what the last turn was (for "Why?") and a question waiting for its answer.
+
+        Within `say`, the turn's end saves it (once, with what was said).
+        """
         self.state.last, self.state.pending = last, pending
-        self.kb.write_dialogue(self.state.dump())
+        self._unsaved = True
+        if self._limits is None:
+            self._save_dialogue()
+
+    def _save_dialogue(self) -> None:
+        if self._unsaved:
+            self.kb.write_dialogue(self.state.dump())
+            self._unsaved = False
 
     @property
     def context(self) -> list[str]:
@@ -338,7 +403,50 @@ class Session:
     def _said(self, text: str) -> None:
         if text.strip() and len(text) <= MAX_TEXT and self.said[-1:] != [text]:
             self.state.said = (self.said + [text])[-SAID_KEPT:]
-            self.kb.write_dialogue(self.state.dump())
+            self._unsaved = True
+        self._save_dialogue()
+
+
+@dataclass(frozen=True)
+class _TurnState:
+    """What a turn set in the session before its request, sent to a spare worker with it."""
+
+    state: DialogueState
+    limits: Limits
+    knowledge_only: bool
+    hidden: int | None
+
+
+def _in_turn(session: Session, turn: _TurnState, function: Callable[..., T],
+             arguments: tuple[Any, ...]) -> T:
+    """In a spare worker: the session as the turn has it, then ``function(session, …)``."""
+    session.state, session._limits = turn.state, turn.limits
+    session._knowledge_only, session.hidden = turn.knowledge_only, turn.hidden
+    return function(session, *arguments)
+
+
+def _answer(session: Session, drs: DRS, question: Translation) -> Reply:
+    """The answer to a question from the KB (in the request's worker)."""
+    world = session.world()
+    atoms = snapshot.model(world, [*(t for _, t in session.knowledge()), question],
+                           session.substrate)
+    found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
+    described = candidates(session.transformer.rules, drs, world, list(drs.referents),
+                           False, session.substrate)
+    said = answers.answer(drs, found, atoms, world, described)
+    return Reply("answer", said.text, translations=[question], answers=said.things,
+                 negative=not said.known)
+
+
+def _planned(session: Session, task: str, answer: str | None, without: int | None,
+             limits: Limits) -> RequestOutcome:
+    """A task planned with the KB, less one taught sentence (in the request's worker)."""
+    items = [k for e, k in session.items() if e.id != without]
+    world = snapshot.world_of(session.kb.base_world, items)
+    return plan_request(session.transformer, world, task, answer=answer,
+                        max_steps=session.max_steps, time_limit=session.time_limit,
+                        knowledge=[k.translation for k in items], limits=limits,
+                        substrate=session.substrate)
 
 
 _ACTS = {"undo": lambda session, _text: teaching.undo(session),

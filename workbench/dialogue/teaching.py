@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from dataclasses import replace
+from typing import Any
 
 from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
@@ -45,18 +46,19 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
     if not fresh:
         return Reply("known", "I know that already: " + "; ".join(
             dict.fromkeys(f"[{e.id}] {e.text}" for e in known)), entries=known)
-    checked = _checked(session, lambda: _translate(session, fresh))
+    checked = _checked(session, _translate, (fresh,))
     if isinstance(checked, Reply):
         return checked
     (items, notes), conflict = checked
     if conflict is not None:
         return explain.refusal(session, [i.translation for i in items], conflict)
+    before = _ids(session.items())
     entries = [session.kb.add(item.translation.drs.text, item.translation.drs.shape,
                               kb_taught.taught_rules(item.translation),
                               kb_taught.versions(item.translation), item.placements)
                for item in items]
     session.changed()
-    _verified(session)
+    _verified(session, before | {e.id for e in entries})
     session.remember(LastTurn(TurnKind.LEARNED, "; ".join(f"[{e.id}] {e.text}"
                                                           for e in entries)))
     lines = [f"Learned [{e.id}] {e.text}"
@@ -68,48 +70,26 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
 
 
 Made = tuple[list[snapshot.Knowledge], list[str]]  # sentences to add, notes on them
+Checked = tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]
 
 
-def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = None
+def _checked(session: Conversation, new: Callable[..., Made], arguments: tuple[Any, ...] = (),
+             rest: int | None = None
              ) -> tuple[Made, snapshot.Contradiction | None] | Reply:
-    """`new()` and what its knowledge contradicts, in a worker within the turn's limits.
+    """``new(session, *arguments)`` and what it contradicts, in a worker within the limits.
 
     `new` gives the sentences to add; `rest` leaves that taught sentence out.
     Grounding a large KB and world cannot be interrupted, so it runs where it can be
     stopped; at the deadline the turn is refused with what stopped it, and nothing is
-    changed. The worker names the
-    conflicting sentences by position: what it sends back are copies.
+    changed. The worker names the conflicting sentences by position: what it sends back
+    are copies.
     """
-    kept = [(e, k) for e, k in session.items() if e.id != rest]
-    taught = [k for _, k in kept]
-    now = session.world() if rest is None else None  # kept by the session between turns
-    ids = frozenset(e.id for e, _ in kept)
+    kept = _in_force(session, rest)
+    ids = _ids(kept)
     known = ids in session.verified
-    if now is not None:  # made here (no grounding), so they outlive the worker: the rules
-        reach.prepared([k.translation for k in taught], session.substrate)  # summed up,
-        now.asp()  # the world's text, which every referent query of the turn reads,
-        session.kb.constants()  # and the names taken, which new ones must not reuse
-        _keep_now(now, session)  # and, for a world taught into before, its time 0
-
-    def work() -> tuple[Made, tuple[list[int], list[tuple[str, str]]] | None, bool]:
-        _made_world.clear()
-        made = new()
-        # A KB known to be consistent needs only what the change reaches grounded; one not
-        # yet known (the first change in this process) is checked as it is, once.
-        base = known or (now is not None and snapshot.satisfiable(
-            now, [k.translation for k in taught], session.substrate))
-        after = _made_world.pop() if _made_world and made[0] else None
-        if base and now is not None and _still_consistent(session, now, taught, made[0],
-                                                          after):
-            return made, None, base
-        conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now,
-                                          session.substrate)
-        if conflict is None:
-            return made, None, base
-        places = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
-        return made, (places, conflict.facts), base
-
-    done = session.bounded(work)
+    if rest is None:
+        prepare(session, sighting=True)
+    done = session.request(_check, new, arguments, rest, known)
     if isinstance(done, NoPlanWithin):
         reply = explain.outcome_reply(session, done)
         reply.text = ("I could not check that against what I know: " + done.reason
@@ -120,14 +100,90 @@ def _checked(session: Conversation, new: Callable[[], Made], rest: int | None = 
         session.verified.add(ids)
     if found is None:
         return made, None
-    return made, snapshot.Contradiction([taught[i] for i in found[0]], found[1])
+    return made, snapshot.Contradiction([kept[i][1] for i in found[0]], found[1])
+
+
+def prepare(session: Conversation, sighting: bool = False) -> None:
+    """Make here, before a worker is forked, what a check reads and would otherwise lose.
+
+    A worker's caches die with it: the rules summed up, the world's text (which every
+    referent query of the turn reads), the names taken (which new ones must not reuse)
+    and, for a world taught into before, its time 0 (`sighting`: a check is about to
+    teach into it; a spare made ahead of time does not count as one).
+    """
+    now = session.world()
+    reach.prepared(_translations(session.items()), session.substrate)
+    now.asp()
+    session.kb.constants()
+    _keep_now(now, session, sighting)
+
+
+def _check(session: Conversation, new: Callable[..., Made], arguments: tuple[Any, ...],
+           rest: int | None, known: bool) -> Checked:
+    """In the worker: the new sentences, and the positions and facts they contradict."""
+    kept = _in_force(session, rest)
+    now = session.world() if rest is None else None
+    _made_world.clear()
+    made = new(session, *arguments)
+    # A KB known to be consistent needs only what the change reaches grounded; one not
+    # yet known (the first change in this process) is checked as it is, once.
+    base = known or (now is not None and snapshot.satisfiable(
+        now, list(_translations(kept)), session.substrate))
+    after = _made_world.pop() if _made_world and made[0] else None
+    if base and now is not None and _still_consistent(session, now, _translations(kept),
+                                                      made[0], after):
+        return made, None, base
+    taught = [k for _, k in kept]
+    conflict = snapshot.contradiction(session.kb.base_world, taught, made[0], now,
+                                      session.substrate)
+    if conflict is None:
+        return made, None, base
+    places = [next(i for i, t in enumerate(taught) if t is s) for s in conflict.sentences]
+    return made, (places, conflict.facts), base
+
+
+Items = list[tuple[Entry, snapshot.Knowledge]]
+_kept_for: list[tuple[Items, tuple[Translation, ...], frozenset[int]]] = []
+
+
+def _in_force(session: Conversation, rest: int | None) -> Items:
+    """The sentences in force, less `rest`: the session's own list when none is left out."""
+    items = session.items()
+    return items if rest is None else [(e, k) for e, k in items if e.id != rest]
+
+
+def _kept(items: Items) -> tuple[tuple[Translation, ...], frozenset[int]]:
+    """The translations and ids of `items`, made once per list (the session keeps it)."""
+    if not _kept_for or _kept_for[0][0] is not items:
+        _kept_for[:] = [(items, tuple(k.translation for _, k in items),
+                         frozenset(e.id for e, _ in items))]
+    return _kept_for[0][1], _kept_for[0][2]
+
+
+def _translations(items: Items) -> tuple[Translation, ...]:
+    return _kept(items)[0]
+
+
+def _ids(items: Items) -> frozenset[int]:
+    return _kept(items)[1]
+
+
+def _nothing(session: Conversation) -> Made:
+    """No sentence to add (forgetting, switching off: the rest is checked alone)."""
+    return [], []
+
+
+def _entry(session: Conversation, ident: int) -> Made:
+    """A switched-off sentence, to be switched back on."""
+    entry = session.kb.entry(ident)
+    return [snapshot.Knowledge(kb_taught.translation(entry, session.kb), entry.placements)], []
 
 
 _seen: OrderedDict[str, None] = OrderedDict()  # the worlds (their text) taught into
 _SEEN_KEPT = 16
 
 
-def _keep_now(world: World, session: Conversation) -> None:
+def _keep_now(world: World, session: Conversation, sighting: bool = True) -> None:
     """Ground the world's time 0 here, before the worker, when it was taught into before.
 
     A referent question of a turn asks the kept time 0 (solving.Now) when there is one;
@@ -141,17 +197,24 @@ def _keep_now(world: World, session: Conversation) -> None:
         if now_of(world, session.substrate) is None:  # the first question of it here
             now_of(world, session.substrate)
         return
+    if not sighting:
+        return
     _seen[text] = None
     while len(_seen) > _SEEN_KEPT:
         _seen.popitem(last=False)
 
 
-def _verified(session: Conversation) -> None:
-    """Remember that the KB as it is now was checked consistent (the next check builds on it)."""
-    session.verified.add(frozenset(e.id for e in session.kb.active))
+def _verified(session: Conversation, ids: frozenset[int] | None = None) -> None:
+    """Remember that the KB as it is now was checked consistent (the next check builds on it).
+
+    `ids`: the sentences in force now, when the caller knows them without going through
+    the KB.
+    """
+    session.verified.add(ids if ids is not None else
+                         frozenset(e.id for e in session.kb.active))
 
 
-def _still_consistent(session: Conversation, now: World, taught: list[snapshot.Knowledge],
+def _still_consistent(session: Conversation, now: World, taught: Sequence[Translation],
                       new: list[snapshot.Knowledge], after: World | None = None) -> bool:
     """Whether the new sentences keep a KB known to be consistent so (False: not known).
 
@@ -160,8 +223,7 @@ def _still_consistent(session: Conversation, now: World, taught: list[snapshot.K
     """
     try:
         return reach.still_consistent(
-            lambda: after or snapshot.world_of(now, new), [k.translation for k in taught],
-            [k.translation for k in new],
+            lambda: after or snapshot.world_of(now, new), taught, [k.translation for k in new],
             reach.changed_signatures(p for k in new for p in k.placements), session.substrate)
     except reach.Unknown:
         return False
@@ -331,12 +393,12 @@ def switch(session: Conversation, ident: int, on: bool) -> Reply:
     """Switch a taught sentence off (kept, not used) or back on (checked again)."""
     entry = session.kb.entry(ident)
     if on and not entry.active:
-        mine = snapshot.Knowledge(kb_taught.translation(entry, session.kb), entry.placements)
-        checked = _checked(session, lambda: ([mine], []))
+        checked = _checked(session, _entry, (ident,))
         if isinstance(checked, Reply):
             return checked
         if checked[1] is not None:
-            return explain.refusal(session, [mine.translation], checked[1])
+            return explain.refusal(session, [k.translation for k in checked[0][0]],
+                                   checked[1])
     elif not on and entry.active:
         refused = _without(session, entry, "switch off")
         if refused is not None:
@@ -350,7 +412,7 @@ def switch(session: Conversation, ident: int, on: bool) -> Reply:
 
 def _without(session: Conversation, entry: Entry, doing: str) -> Reply | None:
     """A refusal when the knowledge left without `entry` would contradict itself."""
-    checked = _checked(session, lambda: ([], []), rest=entry.id)
+    checked = _checked(session, _nothing, rest=entry.id)
     if isinstance(checked, Reply):
         return checked
     conflict = checked[1]

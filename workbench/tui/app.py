@@ -228,7 +228,8 @@ class KejiaApp(App[None]):
         try:
             self.call_from_thread(self._finish, done)
         except RuntimeError:
-            pass  # the app closed while the turn ran
+            return  # the app closed while the turn ran
+        self.session.prepare()  # the next request's worker, forked while the user types
 
     def _finish(self, done: _Done) -> None:
         self.busy = ""
