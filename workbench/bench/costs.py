@@ -7,9 +7,12 @@ shared and slow:
   20,000 lines, of one sentence repeated and of the golden sentences in turn, each
   batch with a fresh Transformer (as a ``kejia transform --file`` process has); the
   baseline is the rate at 200 lines, the target 20,000 lines at 0.7 of it or better;
-- ``teach``: a sentence taught (``Session.say``, checked and saved, then undone) into
-  the empty KB (the baseline) and into KBs of 10, 100 and 1,000 sentences, in CPU time
-  of the process and its workers; target 30 ms at 1,000;
+- ``teach``: a sentence taught (``Session.say``: checked in a worker, saved) into the
+  empty KB (the baseline) and into KBs of 10, 100 and 1,000 sentences, in CPU time of
+  the process and its workers, then undone (timed apart); target 30 ms at 1,000. As the
+  TUI does, `Session.prepare` forks the next request's worker after each turn, while
+  the user types: that CPU time is shown apart as the background's, and the sentence
+  taught with a worker forked in its own path (a one-shot ``kejia teach``) beside it;
 - ``why``: "Why?" after a plan in KBs of 10, 100 and 611 sentences, against one plan of
   the same task, in CPU time of the process and its workers; target within 5 plans at
   611.
@@ -160,15 +163,36 @@ def _timed(call: Callable[[], Any], runs: int) -> float:
     return statistics.median(times)
 
 
-def _taught(session: Session, runs: int) -> Iterator[float]:
-    """The median CPU time of each probe taught (then undone)."""
+def _taught(session: Session, runs: int) -> Iterator[dict[str, float]]:
+    """The median CPU times of each probe taught (then undone), in each part of the turn.
+
+    ``say``: the sentence taught with a spare worker made before it (the TUI's way);
+    ``background``: making the spares (after the turn, while the user types);
+    ``undo``: taking it back; ``forked``: taught with the worker forked in its path.
+    """
     for sentence in PROBES:
-        def teach(text: str = sentence) -> None:
-            reply = session.say(text)
-            if reply.kind != "learned":
-                raise KejiaError(f"bench teach: {text!r} was not taught: {reply.text}")
-            session.undo()
-        yield _timed(teach, runs)
+        times: dict[str, list[float]] = {"say": [], "background": [], "undo": [],
+                                         "forked": []}
+        for _ in range(runs):
+            for forked in (False, True):
+                session.drop_spare()  # a forked turn's own worker is the only one
+                start = cpu()
+                if not forked:
+                    session.prepare()
+                made = cpu()
+                reply = session.say(sentence)
+                said = cpu()
+                if reply.kind != "learned":
+                    raise KejiaError(f"bench teach: {sentence!r} was not taught: {reply.text}")
+                if not forked:
+                    session.prepare()
+                ready = cpu()
+                session.undo()
+                times["forked" if forked else "say"].append(said - made)
+                if not forked:
+                    times["background"].append(made - start + ready - said)
+                    times["undo"].append(cpu() - ready)
+        yield {part: statistics.median(values) for part, values in times.items()}
 
 
 # --- teach ----------------------------------------------------------------------------
@@ -179,7 +203,7 @@ def bench_teach(runs: int, rules: list[Path]) -> dict[str, Any]:
         try:
             session.say(PROBES[0])
             session.undo()  # warm up
-            sizes: dict[str, list[float]] = {"0": list(_taught(session, runs))}
+            sizes: dict[str, list[dict[str, float]]] = {"0": list(_taught(session, runs))}
             made = 0
             for size in SIZES:
                 _filled(session, generated(size)[made:])
@@ -189,22 +213,35 @@ def bench_teach(runs: int, rules: list[Path]) -> dict[str, Any]:
                 sizes[str(size)] = list(_taught(session, runs))
         finally:
             session.close()
+    def median(size: str, part: str = "say") -> float:
+        return statistics.median(t[part] for t in sizes[size])
+
     return {"runs": runs, "sentences": LARGE, "probes": list(PROBES), "sizes": sizes,
-            "empty_s": sizes["0"], "large_s": sizes[str(LARGE)],
-            "empty_median_s": statistics.median(sizes["0"]),
-            "large_median_s": statistics.median(sizes[str(LARGE)])}
+            "empty_median_s": median("0"), "large_median_s": median(str(LARGE)),
+            "large_forked_median_s": median(str(LARGE), "forked"),
+            "large_background_median_s": median(str(LARGE), "background"),
+            "large_undo_median_s": median(str(LARGE), "undo")}
 
 
 def teach_report(result: dict[str, Any]) -> tuple[str, bool]:
     """The teaching figures in words; met when the median at LARGE is under 30 ms."""
     sizes = result["sizes"]
-    lines = [f"{p}\n    " + ", ".join(f"{float(t[i]) * 1000:6.1f} ms at {int(n):,}"
-                                     for n, t in sizes.items())
-             for i, p in enumerate(result["probes"])]
-    lines.append(f"median {result['large_median_s'] * 1000:.1f} ms at {result['sentences']:,} "
-                 f"sentences against {result['empty_median_s'] * 1000:.1f} ms in the empty KB "
-                 f"(CPU time of the process and its workers, medians of {result['runs']} runs, "
-                 f"checked, saved and undone); target < {TARGETS['teach'] * 1000:.0f} ms")
+    lines = []
+    for i, probe in enumerate(result["probes"]):
+        lines.append(probe)
+        for part, said in (("say", "taught"), ("forked", "forked in its path"),
+                           ("background", "spares, background"), ("undo", "undone")):
+            lines.append(f"  {said:>20}: " + ", ".join(
+                f"{t[i][part] * 1000:6.1f} ms at {int(n):,}" for n, t in sizes.items()))
+    ms = {k: v * 1000 for k, v in result.items() if k.endswith("_s")}
+    lines.append(f"taught: median {ms['large_median_s']:.1f} ms at {result['sentences']:,} "
+                 f"sentences against {ms['empty_median_s']:.1f} ms in the empty KB, with the "
+                 f"request's worker forked ahead (forked in the request's path: "
+                 f"{ms['large_forked_median_s']:.1f} ms; the spares' background: "
+                 f"{ms['large_background_median_s']:.1f} ms per turn; undo "
+                 f"{ms['large_undo_median_s']:.1f} ms)\n(CPU time of the process and its "
+                 f"workers, medians of {result['runs']} runs); target < "
+                 f"{TARGETS['teach'] * 1000:.0f} ms")
     return "\n".join(lines), result["large_median_s"] < TARGETS["teach"]
 
 
