@@ -98,7 +98,11 @@ class Spare:
     def __init__(self, key: object, context: object) -> None:
         self.key = key
         self._context = context
-        self._worker: _Worker | None = _Worker(lambda c: _wait_for_call(c, context))
+        # Not killed with the thread that forks it (Linux's rule for a dying parent: the
+        # TUI forks from a turn's thread, which ends at once): it leaves when the pipe
+        # closes, and its call's alarm ends it
+        self._worker: _Worker | None = _Worker(lambda c: _wait_for_call(c, context),
+                                               with_thread=False)
 
     @property
     def ready(self) -> bool:
@@ -134,7 +138,7 @@ class Spare:
 class _Worker:
     """A forked child running `job(connection)`, then leaving with ``os._exit``."""
 
-    def __init__(self, job: Callable[[Connection], None]) -> None:
+    def __init__(self, job: Callable[[Connection], None], with_thread: bool = True) -> None:
         _load_libc()
         self.connection, theirs = Pipe(duplex=True)
         with warnings.catch_warnings():  # Python 3.12+ warns of fork in a threaded process
@@ -145,7 +149,7 @@ class _Worker:
             code = 0
             try:
                 self.connection.close()
-                _become_worker()
+                _become_worker(with_thread)
                 job(theirs)
             except BaseException:  # noqa: BLE001 - nothing may escape into the caller's code
                 code = 1
@@ -205,13 +209,13 @@ class _Worker:
         return value
 
 
-def _become_worker() -> None:
+def _become_worker(with_thread: bool) -> None:
     global _inside
     _inside = True
     gc.freeze()  # the collector must not walk (and so copy) every page inherited
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the waiting side stops us, not Ctrl-C
-    if _libc:  # Linux kills the worker when the process that waits for it dies
-        _libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+    if _libc and with_thread:  # Linux kills the worker when the thread that waits for it
+        _libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)  # (and forked it) dies
 
 
 def _wait_for_call(connection: Connection, context: object) -> None:

@@ -56,6 +56,22 @@ def test_a_spare_serves_the_request_and_is_used_once(tmp_path, transformer) -> N
         session.close()
 
 
+def test_a_spare_made_in_a_turns_thread_outlives_the_thread(tmp_path, transformer) -> None:
+    # the TUI prepares in the thread of the turn just ended: the spare must wait for the
+    # next turn, not die with that thread
+    session = _session(tmp_path / "kb", transformer)
+    try:
+        thread = threading.Thread(target=session.prepare)
+        thread.start()
+        thread.join()
+        time.sleep(0.2)
+        assert session._spare is not None and session._spare.ready
+        assert session.say(MOVED).kind == "learned"
+        assert session._spare is None  # it served the turn
+    finally:
+        session.close()
+
+
 def test_no_spare_outlives_its_session(tmp_path, transformer) -> None:
     session = _session(tmp_path / "kb", transformer)
     session.prepare()
