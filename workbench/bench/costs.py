@@ -14,8 +14,8 @@ shared and slow:
   the user types: that CPU time is shown apart as the background's, and the sentence
   taught with a worker forked in its own path (a one-shot ``kejia teach``) beside it;
 - ``why``: "Why?" after a plan in KBs of 10, 100 and 611 sentences, against one plan of
-  the same task, in CPU time of the process and its workers; target within 5 plans at
-  611.
+  the same task, and after a question against one answer to it, in CPU time of the
+  process and its workers; target within 5 plans (5 answers) at 611.
 """
 
 from __future__ import annotations
@@ -48,6 +48,7 @@ PROBES = ("A heavy red cup will fall if it is on the sticking-out end of a board
           "There is a red cup on the board.",
           "The green can is on the table.")
 TASK = "Put the green can on the table."
+QUESTION = "What is on the board?"
 RELEVANT = ("An object will fall if it is on the sticking-out end of a board and there is "
             "nothing on the other end of the board.", "Nothing may fall.")
 
@@ -264,13 +265,29 @@ def bench_why(runs: int, rules: list[Path]) -> dict[str, Any]:
                 plan = _timed(lambda: session.say(TASK), runs)
                 answer = session.say("Why?")
                 why = _timed(lambda: session.say("Why?"), runs)
-                sizes[str(size)] = {"plan_s": plan, "why_s": why, "ratio": why / plan}
+                sizes[str(size)] = {"plan_s": plan, "why_s": why, "ratio": why / plan,
+                                    **_why_question(session, runs)}
         finally:
             session.close()
     large = sizes[str(WHY_KB)]
-    return {"runs": runs, "sentences": WHY_KB, "task": TASK, "sizes": sizes,
-            "plan_s": large["plan_s"], "why_s": large["why_s"], "ratio": large["ratio"],
+    return {"runs": runs, "sentences": WHY_KB, "task": TASK, "question": QUESTION,
+            "sizes": sizes, "plan_s": large["plan_s"], "why_s": large["why_s"],
+            "ratio": large["ratio"], "question_ratio": large["question_ratio"],
             "answer": answer.text if answer is not None else ""}
+
+
+def _why_question(session: Session, runs: int) -> dict[str, float]:
+    """"Why?" after QUESTION against one answer to it (CPU time, medians)."""
+    answer = _timed(lambda: session.say(QUESTION), runs)
+
+    def why() -> None:
+        session.say(QUESTION)
+        said = session.say("Why?")
+        if said.kind != "explanation" or "I checked" in said.text:
+            raise KejiaError(f"bench why: no whole explanation of {QUESTION!r}: {said.text}")
+
+    asked = _timed(why, runs) - answer  # the question again, so that "Why?" explains it
+    return {"answer_s": answer, "why_question_s": asked, "question_ratio": asked / answer}
 
 
 def why_report(result: dict[str, Any]) -> tuple[str, bool]:
@@ -279,5 +296,10 @@ def why_report(result: dict[str, Any]) -> tuple[str, bool]:
              f"medians of {result['runs']} runs):"]
     lines += [f"  {int(n):5,} sentences: {f['why_s']:.2f} s against {f['plan_s']:.2f} s for "
               f"the plan ({f['ratio']:.1f} plans)" for n, f in result["sizes"].items()]
-    lines.append(f"target: within {TARGETS['why']:g} plans at {result['sentences']} sentences")
-    return "\n".join(lines), result["ratio"] <= TARGETS["why"]
+    lines.append(f"\"Why?\" after '{result['question']}':")
+    lines += [f"  {int(n):5,} sentences: {f['why_question_s']:.2f} s against "
+              f"{f['answer_s']:.2f} s for the answer ({f['question_ratio']:.1f} answers)"
+              for n, f in result["sizes"].items()]
+    lines.append(f"target: within {TARGETS['why']:g} plans (answers) at {result['sentences']} "
+                 "sentences")
+    return "\n".join(lines), max(result["ratio"], result["question_ratio"]) <= TARGETS["why"]

@@ -15,13 +15,17 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, assert_never
 
+import clingo
+
+from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
+from kejia.kb.predicates import Answer, instances
 from kejia.kb.store import Entry
 from kejia.kb.world import World
 from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
 from kejia.planner.solving import Limits
 from kejia.transform.engine import Translation
-from kejia.workbench.dialogue import why_task
+from kejia.workbench.dialogue import answers, snapshot, why_question, why_task
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
@@ -29,6 +33,7 @@ from kejia.workbench.dialogue.outcomes import (
     RequestOutcome,
     UnknownReferent,
 )
+from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.request import Understood, understand
 from kejia.workbench.dialogue.snapshot import Contradiction
@@ -246,10 +251,14 @@ def _why_question(session: Conversation, question: str) -> Reply:
     drs = session.transformer.drs(question)[0]
     first = session.ask(drs)
     limits = session.limits
-    reasons = []
     taught = session.knowledge()
-    done = 0
-    for entry in _until_deadline(limits, taught):
+    answered = _answered_without(session, drs, first.text)
+    if answered is None:  # the program did not answer as the question did: ask each again
+        again, done = [e.id for e, _ in taught], 0
+        instead: dict[int, str] = {}
+    else:
+        instead, again, done = answered
+    for entry in _until_deadline(limits, [(e, t) for e, t in taught if e.id in again]):
         session.hidden = entry.id
         try:
             other = session.ask(drs)
@@ -257,12 +266,48 @@ def _why_question(session: Conversation, question: str) -> Reply:
             session.hidden = None
         done += 1
         if other.text != first.text:
-            reasons.append(f"  [{entry.id}] {entry.text}  (without it: {other.text})")
+            instead[entry.id] = other.text
+    reasons = [f"  [{e.id}] {e.text}  (without it: {instead[e.id]})" for e, _ in taught
+               if e.id in instead]
     text = f"{first.text} "
     text += ("I know it from what you taught me:\n" + "\n".join(reasons) if reasons else
              f"I know it from the world ({shown(session.kb.base_world.source)}).")
     return Reply("explanation", text + _checked(session, done, len(taught)),
                  answers=first.answers)
+
+
+def _answered_without(session: Conversation, drs: DRS, first: str
+                      ) -> tuple[dict[int, str], list[int], int] | None:
+    """The answers without each taught sentence that changes it, from one program.
+
+    With the sentences to ask again without (why_question.py) and how many were decided;
+    None when the program's answer with every sentence is not the question's own.
+    """
+    world, items = session.world(), session.items()
+    described = candidates(session.transformer.rules, drs, world, list(drs.referents), False,
+                           session.substrate)
+    named = {thing for things in described.values() for thing in things}
+    found = why_question.dependence(items, session.kb.base_world, world,
+                                    session.transformer.compile(drs), named, session.substrate,
+                                    session.limits)
+    if _in_words(drs, found.first, world, described) != first:
+        return None
+    instead: dict[int, str] = {}
+    for entry, knowledge in items:
+        if entry.id in found.without:
+            without = world if not knowledge.placements else snapshot.world_of(
+                session.kb.base_world, [k for e, k in items if e.id != entry.id])
+            said = _in_words(drs, found.without[entry.id], without, described)
+            if said != first:
+                instead[entry.id] = said
+    return instead, found.again, found.checked
+
+
+def _in_words(drs: DRS, atoms: set[clingo.Symbol] | None, world: World,
+              described: dict[str, set[str]]) -> str:
+    """The answer's text, from the atoms of time 0 (as Session.ask says it)."""
+    found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
+    return answers.answer(drs, found, atoms, world, described).text
 
 
 def _arguments(action: str) -> list[str]:
