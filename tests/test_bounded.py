@@ -165,11 +165,17 @@ def test_why_over_a_large_kb_stops_at_the_time_limit(tmp_path, transformer) -> N
         start = time.monotonic()
         why = session.say("Why?")
         assert time.monotonic() - start < 2 + 3  # before: one plan per sentence, over 40 s
-        # one guarded program checks them all (mostly within the limit; on a busy machine
-        # the answer may say how many it checked)
-        assert why.kind == "explanation"
-        assert "needs none of the sentences" in why.text or "of the 611 sentences you " \
-            "taught me within the time limit of 2 s" in why.text
+        # one guarded program checks them all, within the limit
+        assert why.kind == "explanation" and "needs none of the sentences" in why.text
+        assert "I checked" not in why.text
+        # after a question, too: one program, and only what the answer reads is solved
+        # again (before: one question per sentence, 65-88 of the 611 within the 2 s)
+        assert session.say("What is on the board?").kind == "answer"
+        start = time.monotonic()
+        why = session.say("Why?")
+        assert time.monotonic() - start < 2 + 3
+        assert why.kind == "explanation" and "I know it from the world" in why.text
+        assert "I checked" not in why.text
     finally:
         session.close()
 

@@ -26,11 +26,14 @@ from kejia.planner.compose import compose
 from kejia.planner.solving import Limits, Solver
 from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import Translation
+from kejia.workbench.dialogue import reach
+from kejia.workbench.dialogue.answers import _PLACING
 from kejia.workbench.dialogue.snapshot import Knowledge
 from kejia.workbench.dialogue.why_task import ON, USED, _guarded, _used
 
 # what an answer is read from (answers.py): the answers, where things are, a board's ends
 SHOWN = ("answer/1", "holds/2", "endof/2", f"{USED}/2")
+READ = [("answer/1", ""), ("endof/2", ""), *(("holds/2", f"{r}/2") for r in _PLACING)]
 
 
 @dataclass
@@ -70,7 +73,8 @@ def dependence(items: Sequence[tuple[Entry, Knowledge]], base: World, world: Wor
         _switch(solver, ident, True)
     first = solver.first_model(shown=True)
     found.first = _answer_atoms(first)
-    used = sorted({s.arguments[0].number for s in first or () if s.name == USED})
+    used = sorted({s.arguments[0].number for s in first or () if s.name == USED}
+                  & _read(items, question, substrate))
     found.checked = len(guarded) - len(used)  # those that concluded nothing: unchanged
     for ident in used:
         if limits.expired():
@@ -83,6 +87,22 @@ def dependence(items: Sequence[tuple[Entry, Knowledge]], base: World, world: Wor
         if other != found.first:
             found.without[ident] = other
     return found
+
+
+def _read(items: Sequence[tuple[Entry, Knowledge]], question: Translation,
+          substrate: Substrate | None) -> set[int]:
+    """The sentences whose rules the answer's atoms may depend on (reach.py).
+
+    Every one that places things (its facts are the world's), and those upstream of what
+    an answer is read from.
+    """
+    ids = [e.id for e, _ in items]
+    placing = {e.id for e, k in items if k.placements}
+    try:
+        return placing | {ids[n] for n in reach.depended_on(
+            [k.translation for _, k in items], question, READ, substrate)}
+    except reach.Unknown:
+        return set(ids)
 
 
 def _answer_atoms(atoms: set[clingo.Symbol] | None) -> set[clingo.Symbol] | None:
