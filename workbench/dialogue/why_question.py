@@ -32,7 +32,7 @@ from kejia.workbench.dialogue.snapshot import Knowledge
 from kejia.workbench.dialogue.why_task import ON, USED, _guarded, _used
 
 # what an answer is read from (answers.py): the answers, where things are, a board's ends
-SHOWN = ("answer/1", "holds/2", "endof/2", f"{USED}/2")
+SHOWN = ("answer/1", "endof/2", f"{USED}/2")  # and holds/2 of the placing fluents
 READ = [("answer/1", ""), ("endof/2", ""), *(("holds/2", f"{r}/2") for r in _PLACING)]
 
 
@@ -142,6 +142,8 @@ def _grounded(world: World, question: Translation,
     solver.add("base", [], "\n".join(kept))
     solver.add("base", [], "\n".join(base))
     solver.add("state", ["t"], "\n".join(state))
-    solver.add("base", [], "".join(f"#show {signature}." for signature in SHOWN))
+    solver.add("base", [], "#show.\n" + "".join(f"#show {signature}." for signature in SHOWN))
+    solver.add("state", ["t"], "".join(  # where things are: not every fluent of time 0
+        f"#show holds({r}(X,Y),t) : holds({r}(X,Y),t)." for r in _PLACING))
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
     return solver
