@@ -98,8 +98,9 @@ def test_a_stacked_homes_export_read_back_lifts_the_top_thing_off_first(tmp_path
     assert len(actions) == flat(instance, world, 60.0).length
 
 
-def test_hierarchical_planning_of_pddl_is_refused_not_done_flat_under_its_name(cli,
+def test_hierarchical_planning_of_pddl_without_macros_is_refused_not_done_flat(cli,
                                                                               gripper_files):
     domain, problem = gripper_files
     done = cli("plan", "--pddl", str(domain), str(problem), "--planner", "hierarchical")
-    assert done.returncode == 2 and "--pddl plans flat for now" in done.stderr
+    assert done.returncode == 2 and "needs --macros FILE" in done.stderr
+    assert "kejia macros learn --pddl" in done.stderr

@@ -75,7 +75,7 @@ def run_macros(arguments: argparse.Namespace) -> int:
         return EXIT_NEGATIVE
     _check_output(arguments.output)
     # wanted(F), the hierarchical planner's relevance: a macro only for what the goal wants
-    write_atomic(arguments.output, macro_yaml(result, substrate, wanted=not arguments.pddl))
+    write_atomic(arguments.output, macro_yaml(result, substrate))
     print(f"wrote {arguments.output}")
     return EXIT_OK
 

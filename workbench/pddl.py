@@ -66,7 +66,13 @@ def run_export(arguments: argparse.Namespace) -> int:
 
 
 def run_plan_pddl(arguments: argparse.Namespace) -> int:
-    """Plan a STRIPS PDDL problem with the incremental planner; the plan in the IPC format."""
+    """Plan a STRIPS PDDL problem, flat or with macros; the plan in the IPC format.
+
+    With ``--macros FILE`` (``kejia macros learn --pddl``) and ``--planner hierarchical``
+    or ``auto``, the hierarchical planner plans over the problem's program
+    (planner/pddl_hierarchical.py), checked against the flat program; flat when it finds
+    no plan. Without macros a PDDL domain has none of its own: flat.
+    """
     from kejia.planner.outcomes import Plan
     from kejia.planner.pddl_import import PddlPlanner, ipc_plan, read
     from kejia.planner.solving import Limits
@@ -75,23 +81,32 @@ def run_plan_pddl(arguments: argparse.Namespace) -> int:
     check_limits(arguments)
     if arguments.world is not None or arguments.task is not None:
         raise KejiaError("--pddl plans the PDDL problem: give no task nor --world with it")
-    # The hierarchical planner reads a world and a substrate, not a PDDL problem's
-    # program (yet): say so rather than plan flat under another name.
-    if getattr(arguments, "planner", "auto") == "hierarchical" or getattr(arguments, "macros",
-                                                                          None):
-        raise KejiaError("--pddl plans flat for now: --planner hierarchical and --macros "
-                         "need a world (--world W)")
+    strategy = getattr(arguments, "planner", "auto")
+    macros = list(getattr(arguments, "macros", None) or [])
+    if strategy == "hierarchical" and not macros:
+        raise KejiaError("--pddl with --planner hierarchical needs --macros FILE: learn them "
+                         "with `kejia macros learn --pddl DOMAIN PROBLEM… -o FILE`")
+    for path in macros:
+        if not path.is_file():
+            raise KejiaError(f"{path}: no such macro file (--macros)")
     limits = Limits.within(arguments.time_limit)
     problem = read(*arguments.pddl)
-    planner = PddlPlanner(problem, arguments.max_steps, arguments.time_limit, limits)
-    outcome = planner.plan()
+    if macros and strategy != "flat":
+        from kejia.planner.pddl_hierarchical import plan_pddl
+
+        outcome, names = plan_pddl(problem, arguments.pddl[0], macros, arguments.max_steps,
+                                   limits)
+    else:
+        planner = PddlPlanner(problem, arguments.max_steps, arguments.time_limit, limits)
+        outcome, names = planner.plan(), planner.names
     if arguments.json:
         print(json.dumps(outcome.to_json()))
     elif isinstance(outcome, Plan):
-        print(f"plan of {len(outcome.steps)} steps ({outcome.time_s * 1000:.0f} ms):")
-        print(ipc_plan(outcome, planner.names), end="")
+        print(f"plan of {len(outcome.steps)} steps ({outcome.time_s * 1000:.0f} ms, "
+              f"{outcome.method}):")
+        print(ipc_plan(outcome, names), end="")
     else:
         print(outcome.reason)
     if isinstance(outcome, Plan) and arguments.plan_out is not None:
-        arguments.plan_out.write_text(ipc_plan(outcome, planner.names), encoding="utf-8")
+        arguments.plan_out.write_text(ipc_plan(outcome, names), encoding="utf-8")
     return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE

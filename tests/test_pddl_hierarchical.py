@@ -1,0 +1,123 @@
+"""`kejia plan --pddl … --planner hierarchical --macros FILE`: PDDL planned with learned macros.
+
+The plans are checked by unified-planning's own plan validator (not the workbench's
+check), and are compared with the flat planner's optimal plan of the same problem.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("unified_planning")
+
+from test_macro_learning import GRIPPER_PDDL, gripper_problem  # noqa: E402
+
+
+def valid(domain: Path, problem: Path, plan: Path) -> bool:
+    """Whether unified-planning's sequential plan validator accepts the IPC plan."""
+    from unified_planning.engines import ValidationResultStatus
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import PlanValidator, get_environment
+
+    get_environment().credits_stream = None
+    reader = PDDLReader()
+    parsed = reader.parse_problem(str(domain), str(problem))
+    found = reader.parse_plan(parsed, str(plan))
+    with PlanValidator(problem_kind=parsed.kind, plan_kind=found.kind) as validator:
+        return bool(validator.validate(parsed, found).status == ValidationResultStatus.VALID)
+
+
+@pytest.fixture(scope="module")
+def gripper(tmp_path_factory):
+    """The gripper domain, problems of 2–6 balls, and macros learned from 2, 4 and 3."""
+    from kejia.workbench.cli import main
+
+    folder = tmp_path_factory.mktemp("gripper")
+    (folder / "domain.pddl").write_text(GRIPPER_PDDL, encoding="utf-8")
+    for balls in (2, 3, 4, 8):
+        (folder / f"p{balls}.pddl").write_text(gripper_problem(balls), encoding="utf-8")
+    with pytest.raises(SystemExit) as done:
+        main(["macros", "learn", "--pddl", str(folder / "domain.pddl"),
+              *(str(folder / f"p{b}.pddl") for b in (2, 4, 3)), "-o", str(folder / "m.yaml")])
+    assert done.value.code == 0
+    return folder
+
+
+def plan(cli, folder: Path, problem: str, *options: str) -> dict:
+    done = cli("plan", "--pddl", str(folder / "domain.pddl"), str(folder / problem), "--json",
+               "--plan-out", str(folder / f"{problem}.plan"), *options)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+def test_gripper_with_learned_macros_plans_hierarchically_a_valid_plan_near_flat(cli, gripper):
+    flat = plan(cli, gripper, "p4.pddl", "--planner", "flat")
+    assert flat["method"] == "flat" and valid(gripper / "domain.pddl", gripper / "p4.pddl",
+                                              gripper / "p4.pddl.plan")
+    found = plan(cli, gripper, "p4.pddl", "--planner", "hierarchical", "--macros",
+                 str(gripper / "m.yaml"))
+    assert found["method"] == "hierarchical"
+    assert valid(gripper / "domain.pddl", gripper / "p4.pddl", gripper / "p4.pddl.plan")
+    assert found["length"] <= flat["length"] * 1.05
+
+
+def test_eight_balls_plan_hierarchically_near_the_optimum_flat_needs_long_for(cli, gripper):
+    # the flat planner's plan would be the optimum, 3n - 1 = 23 steps (over 10 s to find)
+    found = plan(cli, gripper, "p8.pddl", "--planner", "hierarchical", "--macros",
+                 str(gripper / "m.yaml"))
+    assert found["method"] == "hierarchical"
+    assert valid(gripper / "domain.pddl", gripper / "p8.pddl", gripper / "p8.pddl.plan")
+    assert found["length"] <= 23 * 1.05
+
+
+def test_auto_with_macros_is_hierarchical_and_the_ipc_file_says_its_cost(cli, gripper):
+    found = plan(cli, gripper, "p4.pddl", "--macros", str(gripper / "m.yaml"))
+    lines = (gripper / "p4.pddl.plan").read_text(encoding="utf-8").splitlines()
+    assert found["method"] == "hierarchical" and lines[-1] == f"; cost = {found['length']}"
+    assert found["length"] == 11  # the optimum: 3n - 1
+
+
+def test_macros_of_another_domain_are_bad_input(cli, gripper, tmp_path):
+    other = tmp_path / "other.yaml"
+    other.write_text((gripper / "m.yaml").read_text().replace("substrate: gripper_typed",
+                                                              "substrate: household"))
+    done = cli("plan", "--pddl", str(gripper / "domain.pddl"), str(gripper / "p4.pddl"),
+               "--planner", "hierarchical", "--macros", str(other))
+    assert done.returncode == 2 and "not 'gripper_typed'" in done.stderr
+
+
+def test_a_missing_macro_file_is_bad_input(cli, gripper, tmp_path):
+    done = cli("plan", "--pddl", str(gripper / "domain.pddl"), str(gripper / "p4.pddl"),
+               "--planner", "hierarchical", "--macros", str(tmp_path / "none.yaml"))
+    assert done.returncode == 2 and "no such macro file" in done.stderr
+
+
+@pytest.mark.slow  # learning on six homes, then three plans: about 6 s
+def test_a_household_export_with_macros_of_its_home_plans_valid_and_near_flat(cli, tmp_path):
+    """Macros learned on small tasks of one home (its export is one domain), used on a larger."""
+    import shutil
+
+    from kejia.workbench.bench.families import household
+    from kejia.workbench.pddl import export_task
+
+    problems = []
+    for seed in range(10, 16):
+        instance = household(3, 2, seed=seed, closed=0.0)
+        domain, problem = export_task(instance.write(tmp_path / "w"), instance.task).write(
+            tmp_path / f"x{seed}")
+        problems.append(shutil.copy(problem, tmp_path / f"p{seed}.pddl"))
+    shutil.copy(domain, tmp_path / "domain.pddl")
+    learned = cli("macros", "learn", "--pddl", str(tmp_path / "domain.pddl"),
+                  *map(str, problems), "-o", str(tmp_path / "m.yaml"), "--min-payoff", "0.05")
+    assert learned.returncode in (0, 1), learned.stderr
+    instance = household(3, 3, seed=30, closed=0.0)
+    _, problem = export_task(instance.write(tmp_path / "w"), instance.task).write(tmp_path / "y")
+    shutil.copy(problem, tmp_path / "big.pddl")
+    flat = plan(cli, tmp_path, "big.pddl", "--planner", "flat")
+    options = ("--macros", str(tmp_path / "m.yaml")) if learned.returncode == 0 else ()
+    found = plan(cli, tmp_path, "big.pddl", "--planner", "auto", *options)
+    assert valid(tmp_path / "domain.pddl", tmp_path / "big.pddl", tmp_path / "big.pddl.plan")
+    assert found["length"] <= flat["length"] * 1.05
