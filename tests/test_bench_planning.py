@@ -121,3 +121,30 @@ def test_the_table_shows_the_hierarchical_plans_bound():
     [header, _, line, *_] = report(result).splitlines()
     assert header.split()[4] == "bound"
     assert line[header.index("bound"):].split()[0] == "29"
+
+
+def test_a_planner_that_ignores_the_limit_is_killed_at_it_and_its_cpu_counted(tmp_path,
+                                                                             monkeypatch):
+    import time
+
+    from kejia.workbench.bench import planning
+
+    def spin(*_arguments, **_options):  # a grounding that never looks at the clock
+        while True:
+            pass
+
+    monkeypatch.setattr(planning, "flat", spin)
+    instance = gripper(2)
+    start = time.monotonic()
+    run = planning.bounded_run(instance, instance.write(tmp_path), 0.5)
+    assert time.monotonic() - start < 3.0  # the limit, the worker's grace, a fork
+    assert run.length is None and run.status == "killed at 0.5 s"
+    assert run.cpu_s > 0.2  # the worker's CPU time, though it never answered
+
+
+def test_a_planner_in_its_worker_gives_its_plan_and_the_workers_cpu_time(tmp_path):
+    from kejia.workbench.bench.planning import bounded_run
+
+    instance = gripper(2)
+    run = bounded_run(instance, instance.write(tmp_path), 60.0)
+    assert run.length == instance.optimal and run.status == "plan" and run.cpu_s > 0

@@ -1,10 +1,12 @@
 """``kejia bench planning``: the flat planner against Fast Downward on generated families.
 
-For each instance of families.py: the flat planner (in process, within a time limit),
-and, when the ``[bench]`` extra is installed, Fast Downward A* with LM-cut (optimal) and
-LAMA (its first plan) on the PDDL export of the same instance, in the same run; the
-hierarchical planner (macro-actions, planner/hierarchical.py) beside the flat one. Times
-are CPU seconds (this process, and the planner's child processes for Fast Downward), as
+For each instance of families.py: the flat planner, and, when the ``[bench]`` extra is
+installed, Fast Downward A* with LM-cut (optimal) and LAMA (its first plan) on the PDDL
+export of the same instance, in the same run; the hierarchical planner (macro-actions,
+planner/hierarchical.py) beside the flat one. Each of the workbench's planners runs in a
+worker process of its own (planner/worker.py), killed at the time limit: clingo cannot
+stop a grounding, so a limit checked in process is no promise. Times are CPU seconds of
+the worker (its whole life, killed or not) and of Fast Downward's child processes, as
 the machine may be shared; ratios are to LAMA's time and to the optimal length.
 """
 
@@ -16,7 +18,7 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -41,6 +43,26 @@ class Run:
 def _children_cpu() -> float:
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
     return usage.ru_utime + usage.ru_stime
+
+
+def bounded_run(instance: Instance, world_file: Path, time_limit: float,
+                strategy: str = "flat") -> Run:
+    """`flat` in a worker process killed at `time_limit`; CPU seconds of the whole worker."""
+    from kejia.planner.solving import Limits, OutOfTime, PlanningError
+    from kejia.planner.worker import OutOfMemory, bounded, default_memory_limit
+
+    before = _children_cpu()
+    try:
+        found = bounded(lambda: flat(instance, world_file, time_limit, strategy),
+                        Limits.within(time_limit), default_memory_limit())
+    except OutOfTime:
+        return Run(strategy, None, _children_cpu() - before, f"killed at {time_limit:g} s")
+    except OutOfMemory as error:
+        return Run(strategy, None, _children_cpu() - before, str(error))
+    except PlanningError as error:
+        return Run(strategy, None, _children_cpu() - before, f"failed: {error}")
+    # the worker has been waited for: its CPU time is the children's
+    return replace(found, cpu_s=_children_cpu() - before)
 
 
 def flat(instance: Instance, world_file: Path, time_limit: float,
@@ -110,8 +132,8 @@ def bench_instance(instance: Instance, folder: Path, time_limit: float,
     from kejia.workbench.pddl import export_task
 
     world_file = instance.write(folder)
-    runs = [flat(instance, world_file, time_limit),
-            flat(instance, world_file, time_limit, "hierarchical")]
+    runs = [bounded_run(instance, world_file, time_limit),
+            bounded_run(instance, world_file, time_limit, "hierarchical")]
     if with_fd:
         domain, problem = export_task(world_file, instance.task).write(folder / instance.name)
         runs += [fast_downward(p, domain, problem, time_limit) for p in FD_PLANNERS]
@@ -184,7 +206,8 @@ def report(result: dict[str, Any]) -> str:
              .rstrip() for row in rows]
     lines.insert(1, "  ".join("-" * width for width in widths))
     lines.append(f"lengths in steps, times in CPU seconds (Fast Downward: with its child "
-                 f"processes), at most {result['time_limit_s']:g} s of wall time each; opt: "
+                 f"processes), each in a process killed at {result['time_limit_s']:g} s of "
+                 "wall time; opt: "
                  "Fast Downward A*+LM-cut's length, else the family's own (gripper: 3n - 1, "
                  "the 47-step home: proven by A*+LM-cut beforehand); bound: the hierarchical "
                  "plan's lower bound (h+, delete relaxation); not gated")
@@ -253,4 +276,5 @@ def main_text(arguments: Any) -> tuple[dict[str, Any], str]:
     return result, report(result)
 
 
-__all__: Sequence[str] = ("Run", "fast_downward", "flat", "main_text", "plot", "report", "run")
+__all__: Sequence[str] = ("Run", "bounded_run", "fast_downward", "flat", "main_text", "plot",
+                          "report", "run")
