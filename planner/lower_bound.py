@@ -1,4 +1,4 @@
-"""A lower bound on the length of the shortest plan, from the delete relaxation.
+"""A lower bound on the length of the shortest plan: the delete relaxation, and the gotos.
 
 The substrate's relaxed model (``reach/1``: what could ever hold if no effect were ever
 undone) names each action it applies by the guard ``not forbidden(A)``. Here that guard
@@ -12,13 +12,22 @@ request: ``holds(F,t)`` of the goal becomes ``reach(F)``; a goal over an auxilia
 fluents only negated, and drops it otherwise; negated goal fluents are dropped. Each
 dropped condition only weakens the goal, so the bound stays a lower bound.
 
+The relaxation makes gotos free. A substrate may say which spots every plan's actions
+need the robot at (``<substrate>_bound.lp`` beside its programs: household_bound.lp, a
+put's furniture and a thing's first pick-up place): each needed spot but the start is a
+goto more, minimised together with the relaxed plan's actions. The real plan's other
+actions are a relaxed plan and its gotos reach those spots, so the sum of the two is
+never above the optimum either.
+
 None when it cannot tell: no relaxed model, the goal out of reach even relaxed, or no
 proof of the optimum within the limits.
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import clingo
 from clingo import ast
@@ -35,6 +44,10 @@ _USE = "kejia_use"  # an action of the relaxed plan
 _GOAL = "kejia_lb_goal"
 _FORBIDDEN = "forbidden"
 _STEP = "t"  # the step constant of the composed parts
+VISITS = "_bound.lp"  # beside the substrate's programs: the spots a plan must visit
+# (level, conflicts): the gotos counted with the hands' capacity both ways, into spots
+# only, then the spots needed alone (see household_bound.lp)
+LEVELS = ((2, 20000), (1, 20000), (0, None))
 
 
 def lower_bound(world: World, parts: Parts, substrate: Substrate | None = None,
@@ -46,19 +59,58 @@ def lower_bound(world: World, parts: Parts, substrate: Substrate | None = None,
     goal = _relaxed_goal(parts)
     if goal is None:
         return None
-    solver = Solver(limits or Limits.none())
+    limits = limits or Limits.none()
+    visits = _visits(substrate)
+    # The strongest count of gotos first, each on a budget of conflicts (deterministic,
+    # not a time): many things alike (gripper's balls) make its optimum slow to prove.
+    # The last level is proven within the limits only; each proven optimum is a bound.
+    levels = [(level, budget) for level, budget in LEVELS if visits] or [(0, None)]
+    for number, (level, budget) in enumerate(levels):
+        last = number == len(levels) - 1
+        found = _solve(world, parts, substrate, limits, goal, visits, level,
+                       None if last else budget)
+        if found is not None or limits.expired():
+            return found
+    return None
+
+
+def _solve(world: World, parts: Parts, substrate: Substrate, limits: Limits,
+           goal: list[str], visits: tuple[AST, ...], level: int, budget: int | None
+           ) -> int | None:
+    """The optimum of the relaxed plan and its gotos at `level`, if proven."""
+    solver = Solver(limits)
     solver.add_statements(substrate.statements())  # base and state(0): what holds now
     solver.add_statements(_chosen(substrate.relaxed_statements()))
+    solver.add_statements(visits)
     solver.add("base", [], "\n".join([world.asp(), *parts.base, PLANNING,
                                       *_prohibitions(parts.step), *goal]))
     solver.add("base", [], f"{{ {_USE}(A) : action(A) }}.\n:- not {_GOAL}.\n"
-                           f"#minimize {{ 1,A : {_USE}(A) }}.\n#show {_USE}/1.")
+                           f"#minimize {{ 1,A : {_USE}(A) }}.\n#show {_USE}/1.\n"
+                           f"kejia_level({level}).")
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
+    # Core-guided optimisation proves the optimum from below, which is what a bound needs
+    # (model-guided descent finds good relaxed plans fast but proves the last step slowly)
+    solver.set_option("solver", "opt_strategy", "usc")
+    if budget is not None:
+        solver.set_option("solve", "solve_limit", str(budget))
     costs: list[int] = []
-    result = solver.solve(lambda model: costs.append(int(model.cost[0]) if model.cost else 0))
+    result = solver.solve(lambda model: costs.append(sum(model.cost) if model.cost else 0))
     if result is None or not result.exhausted or not costs:
         return None  # out of time (no proof of the optimum), or out of reach even relaxed
     return costs[-1]
+
+
+def _visits(substrate: Substrate) -> tuple[AST, ...]:
+    """The substrate's rules of the spots a relaxed plan needs visited (none without them)."""
+    path = substrate.folder / f"{substrate.folder.name}{VISITS}"
+    return _parsed_file(path) if path.is_file() else ()
+
+
+@functools.cache
+def _parsed_file(path: Path) -> tuple[AST, ...]:
+    statements: list[AST] = []
+    ast.parse_string(path.read_text(encoding="utf-8"), statements.append)
+    return tuple(statements)
 
 
 def _chosen(statements: Sequence[AST]) -> list[AST]:

@@ -1,4 +1,4 @@
-"""The lower bound on the optimal plan length (delete relaxation, h+).
+"""The lower bound on the optimal plan length (delete relaxation, h+, and the gotos).
 
 A bound a user can trust is never above the optimum, and one worth showing says more
 than "some steps": every thing out of place needs at least a pick and a put.
@@ -57,7 +57,7 @@ def test_no_time_left_gives_no_bound(transformer):
     understood = understand(transformer, world, "Fetch two beers from the dining room.")
     parts = understood.parts()
     assert lower_bound(understood.world, parts, limits=Limits.within(0.0)) is None
-    assert lower_bound(understood.world, parts) == 4  # two picks, two hand-overs
+    assert lower_bound(understood.world, parts) == 5  # two picks, two hand-overs, to table1
 
 
 def test_a_goal_already_true_needs_no_step(rules):
@@ -88,3 +88,54 @@ def test_the_plan_text_gives_a_hierarchical_plans_bound(cli, tmp_path):
     first = done.stdout.splitlines()[0]
     length, bound = (int(n) for n in re.findall(r"(\d+) steps; at least (\d+)", first)[0])
     assert bound <= length and first.endswith("hierarchical (" + first.split(" (")[-1])
+
+
+SMALL = [household(2, 2, hands=2, seed=2), household(3, 2, stacked=1, seed=3),
+         household(3, 3, hands=2, shape="tree", closed=0.8, seed=2),
+         household(4, 2, closed=0.8, seed=1), household(3, 1, stacked=1, closed=0.0),
+         gripper(3), gripper(5)]
+
+
+@pytest.mark.parametrize("instance", SMALL, ids=lambda i: i.name)
+def test_the_bound_with_gotos_is_never_above_the_flat_optimum_on_small_worlds(
+        rules, instance, tmp_path):
+    bound, optimum = bound_and_optimum(rules, instance, instance.task, tmp_path)
+    assert bound is not None and bound <= optimum
+
+
+@pytest.mark.slow  # Fast Downward on four exports: about 6 s
+def test_the_bound_is_never_above_fast_downwards_proven_optima_of_the_quick_suite(
+        rules, tmp_path):
+    pytest.importorskip("up_fast_downward")
+    from kejia.workbench.bench.families import suite
+    from kejia.workbench.bench.planning import fast_downward
+    from kejia.workbench.pddl import export_task
+
+    for instance in suite(quick=True):
+        world = instance.write(tmp_path)
+        domain, problem = export_task(world, instance.task).write(tmp_path / instance.name)
+        optimum = fast_downward("fd-opt", domain, problem, 60.0).length
+        assert optimum is not None
+        loaded = load_world(world)
+        understood = understand(Transformer(rules_for(rules, loaded)), loaded, instance.task)
+        bound = lower_bound(understood.world, understood.parts())
+        assert bound is not None and bound <= optimum, instance.name
+
+
+def test_the_bound_counts_a_goto_to_each_place_things_are_or_go_but_the_start(rules,
+                                                                              tmp_path):
+    instance = household(6, 4, seed=2)
+    world = load_world(instance.write(tmp_path))
+    starts = {world.whereabouts(thing)[1] for thing, _ in instance.goals}
+    spots = (starts | {place for _, place in instance.goals}) - {"room1"}  # robot: room1
+    understood = understand(Transformer(rules_for(rules, world)), world, instance.task)
+    bound = lower_bound(understood.world, understood.parts())
+    assert bound is not None and bound >= 2 * len(instance.goals) + len(spots)
+
+
+def test_the_bound_of_gripper_counts_its_trips_there_and_back(rules, tmp_path):
+    # 8 balls, two hands: 8 picks, 8 puts, 4 trips to room b and 3 back: the optimum
+    instance = gripper(8)
+    world = load_world(instance.write(tmp_path))
+    understood = understand(Transformer(rules_for(rules, world)), world, instance.task)
+    assert lower_bound(understood.world, understood.parts()) == 8 + 8 + 4 + 3
