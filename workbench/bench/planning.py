@@ -210,7 +210,8 @@ def report(result: dict[str, Any]) -> str:
                  "wall time; opt: "
                  "Fast Downward A*+LM-cut's length, else the family's own (gripper: 3n - 1, "
                  "the 47-step home: proven by A*+LM-cut beforehand); bound: the hierarchical "
-                 "plan's lower bound (h+, delete relaxation); not gated")
+                 "plan's lower bound (h+ of the delete relaxation, and the gotos every plan "
+                 "makes); not gated")
     if not result["fast_downward"]:
         lines.append("Fast Downward is not installed: pip install -e '.[bench]'")
     return "\n".join(lines)
