@@ -95,6 +95,8 @@ class Result:
     held_out: list[str]
     held_out_steps: int
     covered: dict[str, int] = field(default_factory=dict)  # held-out plan: steps saved
+    # the actions the optimal plans still take beside the kept macros (their names)
+    primitives: tuple[str, ...] = ()
 
 
 def trace_of(name: str, initial: Sequence[str], steps: Sequence[tuple[str, Sequence[str]]]
@@ -405,7 +407,16 @@ def _holds_all(macro: Macro, binding: dict[str, str], before: frozenset[str],
 
 def saved(macros: Sequence[Macro], trace: Trace) -> int:
     """How many steps shorter the trace's plan is with these macros (greedy, left to right)."""
-    position, shorter = 0, 0
+    return _cover(macros, trace)[0]
+
+
+def uncovered(macros: Sequence[Macro], trace: Trace) -> set[str]:
+    """The names of the trace's actions that no macro stands for (greedy, left to right)."""
+    return _cover(macros, trace)[1]
+
+
+def _cover(macros: Sequence[Macro], trace: Trace) -> tuple[int, set[str]]:
+    position, shorter, left = 0, 0, set()
     ordered = sorted(macros, key=lambda m: -len(m.subtasks))
     while position < len(trace.actions):
         length = max((_match(m, trace, position) for m in ordered), default=0)
@@ -413,8 +424,9 @@ def saved(macros: Sequence[Macro], trace: Trace) -> int:
             shorter += length - 1
             position += length
         else:
+            left.add(split_term(trace.actions[position])[0])
             position += 1
-    return shorter
+    return shorter, left
 
 
 def split(traces: Sequence[Trace], share: float) -> tuple[list[Trace], list[Trace]]:
@@ -452,8 +464,9 @@ def learn(model: ActionModel, traces: Sequence[Trace], settings: Settings | None
                                 round(joint - base, 3)))
             base = joint
     final = [k.macro for k in kept]
+    left = sorted(set().union(*(uncovered(final, t) for t in (*train, *held))))
     return Result(_named(kept), len(found), [t.name for t in train], [t.name for t in held],
-                  total, {t.name: saved(final, t) for t in held})
+                  total, {t.name: saved(final, t) for t in held}, tuple(left))
 
 
 def _named(kept: list[Learned]) -> list[Learned]:

@@ -89,9 +89,16 @@ def plan_pddl(problem: Any, domain: Path, macro_files: Sequence[Path], max_steps
         # the files' tasks together, as one macro file (each checked against the domain)
         loaded = [load_macros(path, view.substrate) for path in macro_files]
         macros = replace(loaded[0], tasks=tuple(t for m in loaded for t in m.tasks))
-        found = HierarchicalPlanner(view.world, view.parts, [], macros, view.substrate,
-                                    limits, max(max_steps, 120)).plan()
-        if isinstance(found, Plan):
-            return found, view.names
+        # the primitives a learned file lists first (the macro level's choices are few),
+        # then every primitive, before the flat planner
+        tries = [macros] if macros.primitives is None else [macros, replace(macros,
+                                                                            primitives=None)]
+        for trying in tries:
+            found = HierarchicalPlanner(view.world, view.parts, [], trying, view.substrate,
+                                        limits, max(max_steps, 120)).plan()
+            if isinstance(found, Plan):
+                return found, view.names
+            if limits.expired():
+                break
     flat = PddlPlanner(problem, max_steps, limits.seconds, limits)
     return flat.plan(), flat.names

@@ -331,3 +331,5 @@ def test_cli_learns_over_pddl_problems(cli, tmp_path):
     assert data["substrate"] == "gripper_typed"
     shapes = [[s.split("(")[0] for s in t["methods"][0]["subtasks"]] for t in data["tasks"]]
     assert any(s[:5] == ["pick", "pick", "move", "drop", "drop"] for s in shapes), shapes
+    # beside the carry, the plans go back (move) and carry an odd ball alone: no pick
+    assert "move" in data["primitives"] and set(data["primitives"]) <= {"move", "drop", "pick"}

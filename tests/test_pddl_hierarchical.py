@@ -80,6 +80,18 @@ def test_auto_with_macros_is_hierarchical_and_the_ipc_file_says_its_cost(cli, gr
     assert found["length"] == 11  # the optimum: 3n - 1
 
 
+def test_a_file_whose_primitives_are_too_few_still_plans_hierarchically(cli, gripper, tmp_path):
+    import yaml
+
+    data = yaml.safe_load((gripper / "m.yaml").read_text(encoding="utf-8"))
+    assert "move" in data["primitives"]  # learned: the actions the plans took beside macros
+    data["primitives"] = ["pick"]  # no move back: the macro level with it alone has no plan
+    few = tmp_path / "few.yaml"
+    few.write_text(yaml.safe_dump(data), encoding="utf-8")
+    found = plan(cli, gripper, "p4.pddl", "--planner", "hierarchical", "--macros", str(few))
+    assert found["method"] == "hierarchical" and found["length"] == 11
+
+
 def test_macros_of_another_domain_are_bad_input(cli, gripper, tmp_path):
     other = tmp_path / "other.yaml"
     other.write_text((gripper / "m.yaml").read_text().replace("substrate: gripper_typed",

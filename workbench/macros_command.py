@@ -75,7 +75,10 @@ def run_macros(arguments: argparse.Namespace) -> int:
         return EXIT_NEGATIVE
     _check_output(arguments.output)
     # wanted(F), the hierarchical planner's relevance: a macro only for what the goal wants
-    write_atomic(arguments.output, macro_yaml(result, substrate))
+    # a PDDL domain's macro level plans with the actions its plans took beside the macros
+    # (gripper: move back, and a drop of the odd ball); the workbench's substrate with all
+    write_atomic(arguments.output, macro_yaml(result, substrate,
+                                              primitives=bool(arguments.pddl)))
     print(f"wrote {arguments.output}")
     return EXIT_OK
 
@@ -160,12 +163,16 @@ def summary(result: Result) -> str:
     return "\n".join(lines)
 
 
-def macro_yaml(result: Result, substrate: str, wanted: bool = True) -> str:
+def macro_yaml(result: Result, substrate: str, wanted: bool = True,
+               primitives: bool = False) -> str:
     """The macro file of the kept macros (the rules/macros schema, origin: learned).
 
     With `wanted`, a macro applies only where the task's goal wants what it did for the
     task in every plan it was learned from (``wanted(on(O,P))``, the hierarchical planner's
-    relevance): not every thing to every place.
+    relevance): not every thing to every place. With `primitives`, the file's
+    `primitives:` lists the actions the learned-from plans took beside the macros: the
+    only primitives the macro level plans with (the hierarchical PDDL planner tries all
+    of them when it finds no plan so).
     """
     tasks = []
     for kept in result.kept:
@@ -184,6 +191,10 @@ def macro_yaml(result: Result, substrate: str, wanted: bool = True) -> str:
     header = (f"# Learned by `kejia macros learn` from {', '.join(result.learned_from)};\n"
               f"# checked on {', '.join(result.held_out)} (payoff: the share of their optimal\n"
               "# plans' steps each macro saves beyond those above it).\n")
-    body = yaml.safe_dump({"macros": 1, "substrate": substrate, "tasks": tasks},
+    document: dict[str, Any] = {"macros": 1, "substrate": substrate}
+    if primitives and result.primitives:
+        document["primitives"] = list(result.primitives)
+    document["tasks"] = tasks
+    body = yaml.safe_dump(document,
                           sort_keys=False, default_flow_style=False, width=100)
     return header + body
