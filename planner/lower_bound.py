@@ -35,7 +35,7 @@ from clingo.ast import AST, ASTType
 
 from kejia.kb.world import World
 from kejia.planner.compose import PLANNING, Parts
-from kejia.planner.solving import Limits, Solver
+from kejia.planner.solving import Limits, Solver, world_text
 from kejia.planner.substrate import Substrate, default_substrate
 
 __all__ = ["lower_bound"]
@@ -82,8 +82,12 @@ def _solve(world: World, parts: Parts, substrate: Substrate, limits: Limits,
     solver.add_statements(substrate.statements())  # base and state(0): what holds now
     solver.add_statements(_chosen(substrate.relaxed_statements()))
     solver.add_statements(visits)
-    solver.add("base", [], "\n".join([world.asp(), *parts.base, PLANNING,
-                                      *_prohibitions(parts.step), *goal]))
+    rules = [*parts.base, *_prohibitions(parts.step), *goal]
+    # the world without the sorts no rule names (solving.world_text); the visits' rules
+    # read world facts too (hands, located)
+    solver.add("base", [], "\n".join([world_text(world, substrate,
+                                                  [*rules, *map(str, visits)]),
+                                       *rules, PLANNING]))
     solver.add("base", [], f"{{ {_USE}(A) : action(A) }}.\n:- not {_GOAL}.\n"
                            f"#minimize {{ 1,A : {_USE}(A) }}.\n#show {_USE}/1.\n"
                            f"kejia_level({level}).")

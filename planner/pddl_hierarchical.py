@@ -62,7 +62,8 @@ class PddlView:
             tuple(Action(self.names(a.name), tuple(self.names(p.type.name)
                                                    for p in a.parameters), a.name)
                   for a in problem.actions))
-        self.world = World(f"{home.name}.pddl", FactBase(), _asp="\n".join(facts) + "\n")
+        # the facts as the file's own (extra): kept whatever names a program reads
+        self.world = World(f"{home.name}.pddl", FactBase(), extra=tuple(facts))
         self.parts = Parts(base=_wanted(problem, self.names), check=parts["check"])
 
 
