@@ -48,6 +48,11 @@ def _children_cpu() -> float:
 def bounded_run(instance: Instance, world_file: Path, time_limit: float,
                 strategy: str = "flat") -> Run:
     """`flat` in a worker process killed at `time_limit`; CPU seconds of the whole worker."""
+    # the planner's modules loaded here, once: each worker inherits them (forked), so
+    # its CPU time is the request's, not the imports'
+    import kejia.planner.hierarchical  # noqa: F401
+    import kejia.workbench.dialogue.request  # noqa: F401
+    import kejia.workbench.world_words  # noqa: F401
     from kejia.planner.solving import Limits, OutOfTime, PlanningError
     from kejia.planner.worker import OutOfMemory, bounded, default_memory_limit
 
