@@ -1,0 +1,37 @@
+"""pybullet, imported only when a scene is built: the rest of the workbench runs without it."""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import sys
+from typing import Any
+
+from kejia.sim_bridge.dimensions import SimError
+
+
+def bullet_client() -> Any:
+    """A new pybullet client in DIRECT mode (no window), or a SimError saying how to install it.
+
+    pybullet prints its build time and ``argv[0]=`` on standard output when it loads and
+    connects; the descriptor is pointed at /dev/null meanwhile, so ``--json`` stays JSON.
+    """
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 1)
+            try:
+                from pybullet_utils.bullet_client import BulletClient
+
+                import pybullet
+            except ImportError:
+                raise SimError("the simulation needs pybullet: pip install -e '.[sim]' "
+                               "(Linux x86-64 wheels exist up to Python 3.11; newer Pythons "
+                               "build it from source)") from None
+            client = BulletClient(connection_mode=pybullet.DIRECT)
+            ctypes.CDLL(None).fflush(None)  # C's buffered text goes to /dev/null, not later
+            return client
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)

@@ -1,0 +1,133 @@
+"""The symbolic state read back from the scene's geometry, as the planner's ``holds`` atoms.
+
+``at`` (the robot and people: the place whose stand point they are at, else their room;
+a thing on the floor: the nearest place), ``on`` / ``in`` (what a thing rests on, from
+its contacts: a board's end is the stretch of the plank under it), ``holding`` (a thing
+at a hand's carry point), ``with`` (at a person's hand), ``open`` (a ray through the
+passage meets no door), ``fallen`` (on the floor, and not put there).
+"""
+
+from __future__ import annotations
+
+import math
+
+from kejia.sim_bridge.scene import Scene, person_spot
+
+
+def observe(scene: Scene) -> frozenset[str]:
+    """The observed state: ``holds(on(red_can,end1))`` … (the plan's states' form)."""
+    atoms: set[str] = set()
+    place = place_of(scene, scene.position("agent")[:2])
+    atoms.add(f"holds(at(agent,{place}))")
+    atoms |= {f"holds(pushed({b}))" for b in scene.pushed}
+    held = set(scene.held.values())
+    for name, kind in scene.kinds.items():
+        if kind == "person":
+            atoms.add(f"holds(at({name},{person_place(scene, name)}))")
+        elif kind == "door" and door_open(scene, name):
+            atoms.add(f"holds(open({name}))")
+        elif kind == "thing":
+            atoms |= _thing(scene, name, name in held)
+    return frozenset(atoms)
+
+
+def place_of(scene: Scene, xy: tuple[float, float]) -> str:
+    """The place whose stand point `xy` is at (furniture first), else the room it is in."""
+    tolerance = scene.dims.num("observe", "at_tolerance")
+    layout = scene.layout
+    near = [(math.dist(xy, layout.stands[p]), p) for p in layout.pieces]
+    near += [(math.dist(xy, layout.stands[r]), r) for r in layout.rooms]
+    close = sorted((d, p) for d, p in near if d <= tolerance)
+    if close:
+        return close[0][1]
+    return layout.room_at(*xy) or "nowhere"
+
+
+def person_place(scene: Scene, person: str) -> str:
+    """Where a person stands: the place whose person spot they are at, else their room."""
+    xy = scene.position(person)[:2]
+    tolerance = scene.dims.num("observe", "at_tolerance")
+    for place in [*scene.layout.pieces, *scene.layout.rooms]:
+        if math.dist(xy, person_spot(scene, place)) <= tolerance:
+            return place
+    return scene.layout.room_at(*xy) or "nowhere"
+
+
+def door_open(scene: Scene, door: str) -> bool:
+    """Whether the passage is clear of the door: a ray across it at half height."""
+    passage = scene.layout.passages[door]
+    (cx, cy), (nx, ny) = passage.centre, passage.normal
+    z, reach = scene.half[door][2], 0.5
+    hit = scene.client.rayTest((cx - nx * reach, cy - ny * reach, z),
+                               (cx + nx * reach, cy + ny * reach, z))[0]
+    return bool(hit[0] != scene.bodies[door])
+
+
+def hand_point(scene: Scene, hand: int) -> tuple[float, float, float]:
+    """Where a hand carries its thing (in front of the base, at carry height)."""
+    x, y, _ = scene.position("agent")
+    forward, left = scene.dims.get("robot", "carry_offsets")[hand]
+    yaw = scene.robot_yaw
+    return (x + math.cos(yaw) * forward - math.sin(yaw) * left,
+            y + math.sin(yaw) * forward + math.cos(yaw) * left,
+            scene.dims.num("robot", "carry_height"))
+
+
+def _thing(scene: Scene, name: str, held: bool) -> set[str]:
+    p, dims = scene.client, scene.dims
+    position = scene.position(name)
+    tolerance = dims.num("robot", "held_tolerance")
+    if held:
+        hand = next(h for h, t in scene.held.items() if t == name)
+        if math.dist(position, hand_point(scene, hand)) <= tolerance:
+            return {f"holds(holding({name}))"}
+    if name in scene.given:
+        person, point = scene.given[name]
+        if math.dist(position, point) <= tolerance:
+            return {f"holds(with({name},{person}))"}
+    low = p.getAABB(scene.bodies[name])[0][2]
+    margin = dims.num("observe", "contact_margin")
+    names = scene.names
+    below = sorted({int(c[2]) for c in p.getContactPoints(bodyA=scene.bodies[name])
+                    if c[5][2] <= low + margin and int(c[2]) != scene.bodies[name]})
+    supports = [names[b] for b in below if b in names]
+    if supports:
+        support = max(supports, key=lambda s: p.getAABB(scene.bodies[s])[1][2])
+        return {_resting(scene, name, support, position)}
+    if low <= dims.num("observe", "floor_height") or scene.floor in below:
+        found = {f"holds(at({name},{floor_place(scene, position[:2])}))"}
+        if name not in scene.put_down:
+            found.add(f"holds(fallen({name}))")
+        return found
+    return set()  # in the air, touching nothing: no place to say
+
+
+def _resting(scene: Scene, name: str, support: str, position: tuple[float, float, float]
+             ) -> str:
+    kind = scene.kinds[support]
+    if kind == "board":
+        return f"holds(on({name},{board_end(scene, support, position[:2])}))"
+    if support in scene.containers:
+        return f"holds(in({name},{support}))"
+    return f"holds(on({name},{support}))"
+
+
+def board_end(scene: Scene, board: str, xy: tuple[float, float]) -> str:
+    """The end of the board whose stretch of the plank is under `xy` (its pose as it is now)."""
+    p = scene.client
+    centre, orientation = p.getBasePositionAndOrientation(scene.bodies[board])
+    yaw = p.getEulerFromQuaternion(orientation)[2]
+    axis = (math.cos(yaw), math.sin(yaw))
+    length = 2 * scene.half[board][0]
+    along = (xy[0] - centre[0]) * axis[0] + (xy[1] - centre[1]) * axis[1] + length / 2
+    ends = scene.layout.boards[board].ends
+    inside = [e for e, (lo, hi) in ends.items() if lo <= along <= hi]
+    return inside[0] if inside else board  # between the ends: on the board itself
+
+
+def floor_place(scene: Scene, xy: tuple[float, float]) -> str:
+    """The place a thing on the floor is at: the nearest stand point near it, else the room."""
+    layout, near = scene.layout, scene.dims.num("observe", "floor_near")
+    places = [(math.dist(xy, layout.stands[p]), p) for p in [*layout.pieces, *layout.rooms]]
+    close = sorted((d, p) for d, p in places if d <= near)
+    return close[0][1] if close else (layout.room_at(*xy) or "nowhere")

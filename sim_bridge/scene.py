@@ -1,0 +1,321 @@
+"""A pybullet scene of a world file: rooms, walls, doors, furniture, boards, things, people.
+
+Built from kb/world.py's World and sim_bridge/layout.py's Layout with the dimensions of
+rules/sim/household.yaml. Static bodies (mass 0): the floor, walls, doors, furniture and
+people; the robot's base is moved kinematically; things and boards are dynamic, so
+physics decides whether something falls. Fixed time step and solver iterations: the same
+world gives the same run.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from kejia.kb.predicates import Container, Hands, Person, Speaker
+from kejia.kb.world import World
+from kejia.sim_bridge._pybullet import bullet_client
+from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
+from kejia.sim_bridge.layout import Layout, Vec2, initial_places, lay_out
+
+
+@dataclass
+class Scene:
+    """The pybullet client and which body is what."""
+
+    world: World
+    dims: Dimensions
+    layout: Layout
+    client: Any
+    floor: int = -1
+    robot: int = -1
+    bodies: dict[str, int] = field(default_factory=dict)  # furniture, boards, things, people, doors
+    kinds: dict[str, str] = field(default_factory=dict)  # id → furniture|board|thing|person|door
+    containers: set[str] = field(default_factory=set)
+    half: dict[str, tuple[float, float, float]] = field(default_factory=dict)  # half extents
+    hands: int = 1
+    held: dict[int, str] = field(default_factory=dict)  # hand → thing
+    grips: dict[str, int] = field(default_factory=dict)  # thing → constraint id
+    given: dict[str, tuple[str, tuple[float, float, float]]] = field(default_factory=dict)
+    # thing → the person holding it, and where
+    put_down: set[str] = field(default_factory=set)  # things put on the floor on purpose
+    robot_yaw: float = 0.0
+    walls: list[int] = field(default_factory=list)
+    pushed: set[str] = field(default_factory=set)  # buttons pressed
+    door_closed_pose: dict[str, tuple[Vec2, float]] = field(default_factory=dict)
+
+    @property
+    def names(self) -> dict[int, str]:
+        """Body id → name."""
+        return {body: name for name, body in self.bodies.items()}
+
+    def step(self, count: int = 1) -> None:
+        """Advance the simulation by `count` fixed steps."""
+        for _ in range(count):
+            self.client.stepSimulation()
+
+    def settle(self) -> int:
+        """Step until every dynamic body is at rest (or the step budget ends); steps taken."""
+        speed, needed = self.dims.num("physics", "rest_speed"), self.dims.int("physics",
+                                                                               "rest_steps")
+        calm = 0
+        dynamic = [b for n, b in self.bodies.items() if self.kinds[n] in ("thing", "board")]
+        for taken in range(1, self.dims.int("physics", "settle_max_steps") + 1):
+            self.client.stepSimulation()
+            moving = False
+            for body in dynamic:
+                linear, angular = self.client.getBaseVelocity(body)
+                if max(map(abs, linear)) > speed or max(map(abs, angular)) > speed:
+                    moving = True
+                    break
+            calm = 0 if moving else calm + 1
+            if calm >= needed:
+                return taken
+        return self.dims.int("physics", "settle_max_steps")
+
+    def position(self, name: str) -> tuple[float, float, float]:
+        """The base position of a body by name (the robot is 'agent')."""
+        body = self.robot if name == "agent" else self.bodies[name]
+        return tuple(self.client.getBasePositionAndOrientation(body)[0])  # type: ignore[return-value]
+
+    def close(self) -> None:
+        """Disconnect the client."""
+        self.client.disconnect()
+
+
+def build_scene(world: World, dims: Dimensions | None = None) -> Scene:
+    """The scene of `world`, settled (things at rest where the world file puts them)."""
+    dims = dims or load_dimensions()
+    layout = lay_out(world, dims)
+    client = bullet_client()
+    client.setGravity(0, 0, dims.num("physics", "gravity"))
+    client.setPhysicsEngineParameter(fixedTimeStep=dims.num("physics", "time_step"),
+                                     numSolverIterations=dims.int("physics",
+                                                                  "solver_iterations"),
+                                     deterministicOverlappingPairs=1)
+    scene = Scene(world, dims, layout, client)
+    scene.hands = next((int(f.count) for f in world.facts if isinstance(f, Hands)), 1)
+    scene.containers = {str(f.name) for f in world.facts if isinstance(f, Container)}
+    _Builder(scene).build()
+    scene.settle()
+    return scene
+
+
+class _Builder:
+    def __init__(self, scene: Scene) -> None:
+        self.scene, self.p, self.dims = scene, scene.client, scene.dims
+
+    def box(self, half: tuple[float, float, float], centre: tuple[float, float, float],
+            yaw: float, color: Any, mass: float = 0.0, friction: float | None = None) -> int:
+        shape = self.p.createCollisionShape(self.p.GEOM_BOX, halfExtents=half)
+        visual = self.p.createVisualShape(self.p.GEOM_BOX, halfExtents=half, rgbaColor=color)
+        body = self.p.createMultiBody(mass, shape, visual, centre,
+                                      self.p.getQuaternionFromEuler((0, 0, yaw)))
+        if friction is not None:
+            self.p.changeDynamics(body, -1, lateralFriction=friction)
+        return int(body)
+
+    def open_box(self, half: tuple[float, float, float], centre: tuple[float, float, float],
+                 yaw: float, color: Any, wall: float, mass: float = 0.0,
+                 friction: float | None = None) -> int:
+        """A box with no top: a floor and four walls (a container)."""
+        hx, hy, hz = half
+        parts = [((hx, hy, wall / 2), (0, 0, -hz + wall / 2)),
+                 ((wall / 2, hy, hz), (-hx + wall / 2, 0, 0)), ((wall / 2, hy, hz), (hx - wall / 2, 0, 0)),
+                 ((hx, wall / 2, hz), (0, -hy + wall / 2, 0)), ((hx, wall / 2, hz), (0, hy - wall / 2, 0))]
+        g = self.p.GEOM_BOX
+        shape = self.p.createCollisionShapeArray([g] * 5, halfExtents=[h for h, _ in parts],
+                                                 collisionFramePositions=[o for _, o in parts])
+        visual = self.p.createVisualShapeArray([g] * 5, halfExtents=[h for h, _ in parts],
+                                               visualFramePositions=[o for _, o in parts],
+                                               rgbaColors=[color] * 5)
+        body = self.p.createMultiBody(mass, shape, visual, centre,
+                                      self.p.getQuaternionFromEuler((0, 0, yaw)))
+        if friction is not None:
+            self.p.changeDynamics(body, -1, lateralFriction=friction)
+        return int(body)
+
+    def add(self, name: str, kind: str, body: int, half: tuple[float, float, float]) -> None:
+        self.scene.bodies[name], self.scene.kinds[name], self.scene.half[name] = body, kind, half
+
+    def build(self) -> None:
+        d, layout = self.dims, self.scene.layout
+        plane = self.p.createCollisionShape(self.p.GEOM_PLANE)
+        self.scene.floor = int(self.p.createMultiBody(0, plane, -1, (0, 0, 0)))
+        self.p.changeDynamics(self.scene.floor, -1, lateralFriction=d.num("things", "friction"))
+        height, thick = d.num("room", "wall_height"), d.num("room", "wall_thickness")
+        for wall in layout.walls:
+            self.scene.walls.append(self.box((wall.length / 2 + thick / 2, thick / 2, height / 2),
+                     (wall.centre[0], wall.centre[1], height / 2),
+                     math.atan2(wall.tangent[1], wall.tangent[0]), d.color("wall")))
+        self.doors()
+        for piece in layout.pieces.values():
+            half = (piece.size[0] / 2, piece.size[1] / 2, piece.size[2] / 2)
+            centre = (piece.centre[0], piece.centre[1], half[2])
+            color = d.get("furniture", "color")
+            friction = d.num("furniture", "friction")
+            body = self.open_box(half, centre, piece.yaw, color, d.num("furniture",
+                                 "container_wall"), friction=friction) if piece.container \
+                else self.box(half, centre, piece.yaw, color, friction=friction)
+            self.add(piece.name, "furniture", body, half)
+        for board in layout.boards.values():
+            length = d.num("board", "length")
+            half = (length / 2, d.num("board", "width") / 2, d.num("board", "thickness") / 2)
+            middle = board.point(length / 2)
+            body = self.box(half, (middle[0], middle[1], board.top_of_host + half[2]),
+                            math.atan2(board.axis[1], board.axis[0]), d.get("board", "color"),
+                            d.num("board", "mass"), d.num("board", "friction"))
+            self.add(board.name, "board", body, half)
+        self.agents()
+        self.things()
+
+    def doors(self) -> None:
+        d = self.dims
+        width, thick, height = d.num("door", "width"), d.num("door", "thickness"), \
+            d.num("door", "height")
+        open_doors = {a for (a, _) in []}  # filled below from the world's facts
+        from kejia.kb.predicates import Holds
+
+        for fact in self.scene.world.facts:
+            if isinstance(fact, Holds) and fact.time == 0 and str(fact.fluent).startswith("open("):
+                open_doors.add(str(fact.fluent)[5:-1])
+        for name, passage in self.scene.layout.passages.items():
+            # closed: across the passage; open: swung about its hinge into the first room
+            yaw = math.atan2(passage.normal[1], passage.normal[0]) + math.pi / 2
+            self.scene.door_closed_pose[name] = (passage.centre, yaw)
+            body = self.box((width / 2, thick / 2, height / 2),
+                            (passage.centre[0], passage.centre[1], height / 2), yaw,
+                            d.color("door"))
+            self.add(name, "door", body, (width / 2, thick / 2, height / 2))
+            if name in open_doors:
+                swing(self.scene, name, True)
+
+    def agents(self) -> None:
+        d, layout, world = self.dims, self.scene.layout, self.scene.world
+        places = initial_places(world)
+        robot_at = places.get("agent", ("at", world.rooms[0]))[1]
+        radius, height = d.num("robot", "radius"), d.num("robot", "height")
+        shape = self.p.createCollisionShape(self.p.GEOM_CYLINDER, radius=radius, height=height)
+        visual = self.p.createVisualShape(self.p.GEOM_CYLINDER, radius=radius, length=height,
+                                          rgbaColor=d.color("robot"))
+        x, y = layout.stands[robot_at]
+        self.scene.robot = int(self.p.createMultiBody(0, shape, visual, (x, y, height / 2)))
+        self.scene.robot_yaw = facing(self.scene, robot_at)
+        people = [str(f.name) for f in world.facts if isinstance(f, Person | Speaker)]
+        pr, ph = d.num("person", "radius"), d.num("person", "height")
+        for person in sorted(set(people)):
+            if person not in places:
+                continue  # whereabouts unknown: not in the scene
+            x, y = person_spot(self.scene, places[person][1])
+            pshape = self.p.createCollisionShape(self.p.GEOM_CYLINDER, radius=pr, height=ph)
+            pvisual = self.p.createVisualShape(self.p.GEOM_CYLINDER, radius=pr, length=ph,
+                                               rgbaColor=d.color("person"))
+            body = int(self.p.createMultiBody(0, pshape, pvisual, (x, y, ph / 2)))
+            self.add(person, "person", body, (pr, pr, ph / 2))
+
+    def things(self) -> None:
+        d, world = self.dims, self.scene.world
+        places = initial_places(world)
+        specs = {str(s["id"]): s for s in world.data.get("objects") or []}
+        tops: dict[str, float] = {}  # what stands on a thing waits for it
+        order = sorted(specs, key=lambda n: _depth(n, places))
+        filled: dict[str, int] = {}
+        for name in order:
+            spec = specs[name]
+            sized = d.sized("things", str(spec.get("size", "small")), "small")
+            half = (sized.size[0] / 2, sized.size[1] / 2, sized.size[2] / 2)
+            how, target = places[name]
+            x, y, base = self.spot_for(how, target, filled, half, tops)
+            centre = (x, y, base + half[2] + 0.001)
+            color, friction = d.color(spec.get("color")), d.num("things", "friction")
+            body = self.open_box(half, centre, 0.0, color, d.num("things", "container_wall"),
+                                 sized.mass, friction) if name in self.scene.containers \
+                else self.box(half, centre, 0.0, color, sized.mass, friction)
+            self.add(name, "thing", body, half)
+            tops[name] = base + 2 * half[2]
+            if how == "at" and target in self.scene.layout.rooms:
+                self.scene.put_down.add(name)  # on the floor by the world's word: not fallen
+
+    def spot_for(self, how: str, target: str, filled: dict[str, int],
+                 half: tuple[float, float, float], tops: dict[str, float]
+                 ) -> tuple[float, float, float]:
+        """Where a thing starts: on a surface in a row, on a board's end, in a container."""
+        layout, d = self.scene.layout, self.dims
+        count = filled.get(target, 0)
+        filled[target] = count + 1
+        for board in layout.boards.values():
+            if target in board.ends:
+                lo, hi = board.ends[target]
+                x, y = board.point((lo + hi) / 2)
+                return x, y, board.top_of_host + d.num("board", "thickness")
+        if target in layout.pieces:
+            piece = layout.pieces[target]
+            step = 2 * half[0] + d.num("things", "spacing")
+            along = (count - (piece.size[0] / step - 1) / 2) * step
+            along = max(-piece.size[0] / 2 + half[0], min(piece.size[0] / 2 - half[0], along))
+            x = piece.centre[0] + piece.tangent[0] * along
+            y = piece.centre[1] + piece.tangent[1] * along
+            floor = d.num("furniture", "container_wall") if piece.container else piece.size[2]
+            return x, y, floor
+        if target in tops:  # on or in another thing
+            cx, cy, _ = self.scene.position(target)
+            inside = how == "in"
+            base = (tops[target] - 2 * self.scene.half[target][2]
+                    + d.num("things", "container_wall")) if inside else tops[target]
+            return cx, cy, base
+        if target in layout.rooms:
+            room = layout.rooms[target].centre
+            return room[0] + 0.5 + 0.2 * count, room[1] - 0.5, 0.0
+        raise SimError(f"{self.scene.world.source}: no place {target!r} for a thing in the scene")
+
+
+def _depth(name: str, places: dict[str, tuple[str, str]]) -> int:
+    depth, seen = 0, name
+    while seen in places and places[seen][1] in places and depth < 50:
+        seen, depth = places[seen][1], depth + 1
+    return depth
+
+
+def facing(scene: Scene, place: str) -> float:
+    """The yaw of the robot standing at `place`: towards the furniture, else as it is."""
+    piece = scene.layout.pieces.get(place)
+    if piece is None and place in scene.layout.boards:
+        piece = scene.layout.pieces[scene.layout.boards[place].host]
+    if piece is None:
+        return scene.robot_yaw
+    return math.atan2(-piece.normal[1], -piece.normal[0])
+
+
+def person_spot(scene: Scene, place: str) -> Vec2:
+    """Where a person at `place` stands: beside its stand point, or near a room's middle."""
+    d, layout = scene.dims, scene.layout
+    if place in layout.rooms:
+        ox, oy = d.get("person", "in_room_offset")
+        cx, cy = layout.rooms[place].centre
+        return cx + ox, cy + oy
+    x, y = layout.stands[place]
+    piece = layout.pieces.get(place)
+    tangent = piece.tangent if piece is not None else (1.0, 0.0)
+    beside = d.num("person", "beside")
+    return x + tangent[0] * beside, y + tangent[1] * beside
+
+
+def swing(scene: Scene, door: str, opened: bool) -> None:
+    """Put a door's slab across its passage (closed) or swung open beside it."""
+    (cx, cy), yaw = scene.door_closed_pose[door]
+    half = scene.half[door][0]
+    body = scene.bodies[door]
+    height = scene.half[door][2]
+    if not opened:
+        scene.client.resetBasePositionAndOrientation(
+            body, (cx, cy, height), scene.client.getQuaternionFromEuler((0, 0, yaw)))
+        return
+    # hinge at one side of the opening; swung 90° into the first room, along the wall
+    hx, hy = cx - math.cos(yaw) * half, cy - math.sin(yaw) * half
+    normal = scene.layout.passages[door].normal
+    open_yaw = yaw - math.pi / 2
+    mx, my = hx - normal[0] * (half + 0.05), hy - normal[1] * (half + 0.05)
+    mx, my = mx - math.cos(yaw) * scene.half[door][1] * 2, my - math.sin(yaw) * scene.half[door][1] * 2
+    scene.client.resetBasePositionAndOrientation(
+        body, (mx, my, height), scene.client.getQuaternionFromEuler((0, 0, open_yaw)))
