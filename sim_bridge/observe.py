@@ -47,8 +47,9 @@ def person_place(scene: Scene, person: str) -> str:
     """Where a person stands: the place whose person spot they are at, else their room."""
     xy = scene.position(person)[:2]
     tolerance = scene.dims.num("observe", "at_tolerance")
-    for place in [*scene.layout.pieces, *scene.layout.rooms]:
-        if math.dist(xy, person_spot(scene, place)) <= tolerance:
+    crowd = len(scene.kinds)
+    for place in scene.layout.pieces:
+        if any(math.dist(xy, person_spot(scene, place, i)) <= tolerance for i in range(crowd)):
             return place
     return scene.layout.room_at(*xy) or "nowhere"
 

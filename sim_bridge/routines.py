@@ -53,6 +53,9 @@ def goto(scene: Scene, place: str) -> Outcome:
         points.append(layout.rooms[here].centre if here else start)  # away from the furniture
     for door, forward in route:
         passage = layout.passages[door]
+        room = passage.rooms[0] if forward else passage.rooms[1]
+        if points and room != here:  # through the middle of a room passed on the way
+            points.append(layout.rooms[room].centre)
         sign = 1 if forward else -1
         gap = scene.dims.num("robot", "radius") * 3
         points += [(passage.centre[0] - sign * passage.normal[0] * gap,
@@ -136,6 +139,18 @@ def _carry(scene: Scene) -> None:
                                                                              "grasp_force"))
 
 
+def _face(scene: Scene, xy: tuple[float, float]) -> None:
+    """Turn the base towards `xy` (held things turn with it), before reaching there."""
+    x, y, z = scene.position("agent")
+    if math.dist((x, y), xy) < 1e-9:
+        return
+    scene.robot_yaw = math.atan2(xy[1] - y, xy[0] - x)
+    scene.client.resetBasePositionAndOrientation(
+        scene.robot, (x, y, z), scene.client.getQuaternionFromEuler((0, 0, scene.robot_yaw)))
+    _carry(scene)
+    scene.step()
+
+
 def _reachable(scene: Scene, point: Point) -> bool:
     d = scene.dims
     x, y, _ = scene.position("agent")
@@ -173,7 +188,9 @@ def pick_up(scene: Scene, thing: str) -> Outcome:
     scene.put_down.discard(thing)
     scene.grips[thing] = p.createConstraint(scene.bodies[thing], -1, -1, -1, p.JOINT_FIXED,
                                             (0, 0, 0), (0, 0, 0), position)
-    lifted = (position[0], position[1], position[2] + d.num("robot", "lift"))
+    # straight up, above every top, so that nothing beside it is swept along
+    lifted = (position[0], position[1], max(position[2] + d.num("robot", "lift"),
+                                            d.num("robot", "carry_height")))
     _move_grip(scene, thing, lifted)
     hand = free[0]
     scene.held[hand] = thing
@@ -185,7 +202,9 @@ def pick_up(scene: Scene, thing: str) -> Outcome:
 def _release(scene: Scene, thing: str, target: Point) -> None:
     """Carry `thing` above `target`, let go and wait for everything to come to rest."""
     p = scene.client
-    _move_grip(scene, thing, target)
+    here = scene.position(thing)
+    _move_grip(scene, thing, (target[0], target[1], max(here[2], target[2])))  # over it
+    _move_grip(scene, thing, target)  # then down
     p.removeConstraint(scene.grips.pop(thing))
     hand = next(h for h, t in scene.held.items() if t == thing)
     del scene.held[hand]
@@ -205,6 +224,7 @@ def put_on(scene: Scene, thing: str, support: str) -> Outcome:
         return Outcome(False, f"no free room on {support}")
     if not _reachable(scene, spot):
         return Outcome(False, f"{support} is out of reach")
+    _face(scene, spot[:2])
     _release(scene, thing, spot)
     return _expect(scene, f"holds(on({thing},{support}))")
 
@@ -221,6 +241,7 @@ def put_in(scene: Scene, thing: str, container: str) -> Outcome:
              hz + scene.half[thing][2] + scene.dims.num("robot", "place_clearance"))
     if not _reachable(scene, above):
         return Outcome(False, f"{container} is out of reach")
+    _face(scene, above[:2])
     _release(scene, thing, above)
     return _expect(scene, f"holds(in({thing},{container}))")
 
@@ -251,8 +272,11 @@ def hand_over(scene: Scene, thing: str, person: str) -> Outcome:
     distance = math.dist((x, y), (px, py))
     forward, left, up = scene.dims.get("person", "hand")
     towards = ((x - px) / distance, (y - py) / distance) if distance > 1e-9 else (1.0, 0.0)
+    left += scene.dims.num("person", "hand_spacing") * sum(
+        1 for who, _ in scene.given.values() if who == person)  # beside what they hold
     point = (px + towards[0] * forward - towards[1] * left,
              py + towards[1] * forward + towards[0] * left, up)
+    _face(scene, (px, py))
     if not _reachable(scene, point):
         return Outcome(False, f"{person} is out of reach")
     _move_grip(scene, thing, point)

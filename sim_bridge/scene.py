@@ -204,10 +204,13 @@ class _Builder:
         self.scene.robot_yaw = facing(self.scene, robot_at)
         people = [str(f.name) for f in world.facts if isinstance(f, Person | Speaker)]
         pr, ph = d.num("person", "radius"), d.num("person", "height")
+        crowd: dict[str, int] = {}
         for person in sorted(set(people)):
             if person not in places:
                 continue  # whereabouts unknown: not in the scene
-            x, y = person_spot(self.scene, places[person][1])
+            place = places[person][1]
+            x, y = person_spot(self.scene, place, crowd.get(place, 0))
+            crowd[place] = crowd.get(place, 0) + 1
             pshape = self.p.createCollisionShape(self.p.GEOM_CYLINDER, radius=pr, height=ph)
             pvisual = self.p.createVisualShape(self.p.GEOM_CYLINDER, radius=pr, length=ph,
                                                rgbaColor=d.color("person"))
@@ -287,35 +290,32 @@ def facing(scene: Scene, place: str) -> float:
     return math.atan2(-piece.normal[1], -piece.normal[0])
 
 
-def person_spot(scene: Scene, place: str) -> Vec2:
-    """Where a person at `place` stands: beside its stand point, or near a room's middle."""
+def person_spot(scene: Scene, place: str, index: int = 0) -> Vec2:
+    """Where the `index`-th person at `place` stands: beside its stand point, or near a
+    room's middle; people at one place stand `person.spacing` apart."""
     d, layout = scene.dims, scene.layout
+    spacing = d.num("person", "spacing") * index
     if place in layout.rooms:
         ox, oy = d.get("person", "in_room_offset")
         cx, cy = layout.rooms[place].centre
-        return cx + ox, cy + oy
+        return cx + ox, cy + oy + spacing
     x, y = layout.stands[place]
     piece = layout.pieces.get(place)
     tangent = piece.tangent if piece is not None else (1.0, 0.0)
-    beside = d.num("person", "beside")
+    beside = d.num("person", "beside") + spacing
     return x + tangent[0] * beside, y + tangent[1] * beside
 
 
 def swing(scene: Scene, door: str, opened: bool) -> None:
-    """Put a door's slab across its passage (closed) or swung open beside it."""
+    """Put a door's slab across its passage (closed), or open: flat against the wall beside
+    the opening, on the first room's side, where no way through the room crosses it."""
     (cx, cy), yaw = scene.door_closed_pose[door]
-    half = scene.half[door][0]
+    half, thick, height = scene.half[door]
     body = scene.bodies[door]
-    height = scene.half[door][2]
-    if not opened:
-        scene.client.resetBasePositionAndOrientation(
-            body, (cx, cy, height), scene.client.getQuaternionFromEuler((0, 0, yaw)))
-        return
-    # hinge at one side of the opening; swung 90° into the first room, along the wall
-    hx, hy = cx - math.cos(yaw) * half, cy - math.sin(yaw) * half
-    normal = scene.layout.passages[door].normal
-    open_yaw = yaw - math.pi / 2
-    mx, my = hx - normal[0] * (half + 0.05), hy - normal[1] * (half + 0.05)
-    mx, my = mx - math.cos(yaw) * scene.half[door][1] * 2, my - math.sin(yaw) * scene.half[door][1] * 2
+    if opened:
+        normal = scene.layout.passages[door].normal
+        inward = scene.dims.num("room", "wall_thickness") / 2 + thick
+        cx += math.cos(yaw) * 2 * half - normal[0] * inward
+        cy += math.sin(yaw) * 2 * half - normal[1] * inward
     scene.client.resetBasePositionAndOrientation(
-        body, (mx, my, height), scene.client.getQuaternionFromEuler((0, 0, open_yaw)))
+        body, (cx, cy, height), scene.client.getQuaternionFromEuler((0, 0, yaw)))

@@ -33,8 +33,8 @@ robot:
   reach_high: 1.5         # ... to here
   max_grasp: 0.14         # the widest thing a hand closes on (its smaller horizontal side)
   stand_gap: 0.15         # between the base and the furniture it stands at
-  carry_height: 1.0       # where held things are carried
-  carry_offsets: [[0.45, 0.15], [0.45, -0.15]]  # forward, left of the base axis, per hand
+  carry_height: 1.35      # above every top and what stands on it: carried things pass over them
+  carry_offsets: [[0.4, 0.15], [0.4, -0.15]]  # forward, left of the base axis, per hand
   move_step: 0.1          # a goto moves the base by at most this much per check
   lift: 0.1               # a pick_up lifts the thing this high before carrying it
   place_clearance: 0.01   # a thing is released this far above where it will rest
@@ -45,7 +45,9 @@ person:
   radius: 0.2
   height: 1.7
   beside: 0.7             # a person at a piece of furniture stands this far beside its stand point
+  spacing: 0.6            # people at the same place stand this far apart
   hand: [0.3, 0.0, 1.0]   # forward, left, up: where a handed-over thing is held
+  hand_spacing: 0.12      # a second thing handed over is held this far beside the first
   in_room_offset: [0.8, 0.0]  # a person at a room stands this far from its middle
 
 observe:                  # reading the symbolic state back from geometry
