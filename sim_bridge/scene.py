@@ -226,7 +226,10 @@ class _Builder:
         filled: dict[str, int] = {}
         for name in order:
             spec = specs[name]
-            sized = d.sized("things", str(spec.get("size", "small")), "small")
+            size = str(spec.get("size", "small"))
+            if name in self.scene.containers and size == "small":
+                size = "container"  # an open box things fit in
+            sized = d.sized("things", size, "small")
             half = (sized.size[0] / 2, sized.size[1] / 2, sized.size[2] / 2)
             how, target = places[name]
             x, y, base = self.spot_for(how, target, filled, half, tops)

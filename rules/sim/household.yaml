@@ -92,6 +92,7 @@ things:                   # by size (the world's size:), [width, depth, height];
   small: {size: [0.066, 0.066, 0.12], mass: 0.3}
   medium: {size: [0.3, 0.3, 0.3], mass: 2.0}
   large: {size: [0.6, 0.6, 1.2], mass: 40.0}
+  container: {size: [0.2, 0.14, 0.1], mass: 0.3}   # a small thing with container: true (a basket)
   container_wall: 0.005
   friction: 0.8
   spacing: 0.04           # between things put on the same surface
