@@ -13,14 +13,17 @@ from kejia.sim_bridge.dimensions import SimError
 def bullet_client() -> Any:
     """A new pybullet client in DIRECT mode (no window), or a SimError saying how to install it.
 
-    pybullet prints its build time and ``argv[0]=`` on standard output when it loads and
-    connects; the descriptor is pointed at /dev/null meanwhile, so ``--json`` stays JSON.
+    pybullet prints its build time and ``argv[0]=`` when it loads and connects; standard
+    output and error point at /dev/null meanwhile, so ``--json`` stays JSON and the
+    user sees only the workbench's own messages.
     """
     sys.stdout.flush()
-    saved = os.dup(1)
+    sys.stderr.flush()
+    saved = {fd: os.dup(fd) for fd in (1, 2)}
     try:
         with open(os.devnull, "w") as devnull:
-            os.dup2(devnull.fileno(), 1)
+            for fd in saved:
+                os.dup2(devnull.fileno(), fd)
             try:
                 from pybullet_utils.bullet_client import BulletClient
 
@@ -33,5 +36,6 @@ def bullet_client() -> Any:
             ctypes.CDLL(None).fflush(None)  # C's buffered text goes to /dev/null, not later
             return client
     finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+        for fd, copy in saved.items():
+            os.dup2(copy, fd)
+            os.close(copy)

@@ -128,6 +128,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_macros_parser(verbs)  # kejia macros learn
 
+    from kejia.workbench.sim_command import add_parser as add_sim_parser
+
+    add_sim_parser(verbs)  # kejia sim (pybullet: the [sim] extra)
+
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
                                         "gpsr-dialogue", "session", "batch", "teach", "why",
@@ -279,6 +283,10 @@ def _dispatch(arguments: argparse.Namespace) -> int:
         from kejia.workbench.macros_command import run_macros
 
         return run_macros(arguments)
+    if arguments.verb == "sim":
+        from kejia.workbench.sim_command import run_sim
+
+        return run_sim(arguments)
     if arguments.verb == "export":
         from kejia.workbench.pddl import run_export
 
