@@ -25,9 +25,8 @@ def bullet_client() -> Any:
             for fd in saved:
                 os.dup2(devnull.fileno(), fd)
             try:
-                from pybullet_utils.bullet_client import BulletClient
-
                 import pybullet
+                from pybullet_utils.bullet_client import BulletClient
             except ImportError:
                 raise SimError("the simulation needs pybullet: pip install -e '.[sim]' "
                                "(Linux x86-64 wheels exist up to Python 3.11; newer Pythons "

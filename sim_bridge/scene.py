@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
-from kejia.kb.predicates import Container, Hands, Person, Speaker
+import clingo
+
+from kejia.kb.predicates import Container, Hands, Holds, Person, Speaker
 from kejia.kb.world import World
 from kejia.sim_bridge._pybullet import bullet_client
 from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
@@ -95,7 +97,7 @@ def build_scene(world: World, dims: Dimensions | None = None) -> Scene:
                                                                   "solver_iterations"),
                                      deterministicOverlappingPairs=1)
     scene = Scene(world, dims, layout, client)
-    scene.hands = next((int(f.count) for f in world.facts if isinstance(f, Hands)), 1)
+    scene.hands = next((cast(int, f.count) for f in world.facts if isinstance(f, Hands)), 1)
     scene.containers = {str(f.name) for f in world.facts if isinstance(f, Container)}
     _Builder(scene).build()
     scene.settle()
@@ -122,8 +124,10 @@ class _Builder:
         """A box with no top: a floor and four walls (a container)."""
         hx, hy, hz = half
         parts = [((hx, hy, wall / 2), (0, 0, -hz + wall / 2)),
-                 ((wall / 2, hy, hz), (-hx + wall / 2, 0, 0)), ((wall / 2, hy, hz), (hx - wall / 2, 0, 0)),
-                 ((hx, wall / 2, hz), (0, -hy + wall / 2, 0)), ((hx, wall / 2, hz), (0, hy - wall / 2, 0))]
+                 ((wall / 2, hy, hz), (-hx + wall / 2, 0, 0)),
+                 ((wall / 2, hy, hz), (hx - wall / 2, 0, 0)),
+                 ((hx, wall / 2, hz), (0, -hy + wall / 2, 0)),
+                 ((hx, wall / 2, hz), (0, hy - wall / 2, 0))]
         g = self.p.GEOM_BOX
         shape = self.p.createCollisionShapeArray([g] * 5, halfExtents=[h for h, _ in parts],
                                                  collisionFramePositions=[o for _, o in parts])
@@ -174,12 +178,9 @@ class _Builder:
         d = self.dims
         width, thick, height = d.num("door", "width"), d.num("door", "thickness"), \
             d.num("door", "height")
-        open_doors = {a for (a, _) in []}  # filled below from the world's facts
-        from kejia.kb.predicates import Holds
-
-        for fact in self.scene.world.facts:
-            if isinstance(fact, Holds) and fact.time == 0 and str(fact.fluent).startswith("open("):
-                open_doors.add(str(fact.fluent)[5:-1])
+        open_doors = {str(cast(clingo.Symbol, f.fluent).arguments[0])
+                      for f in self.scene.world.facts if isinstance(f, Holds) and f.time == 0
+                      and cast(clingo.Symbol, f.fluent).name == "open"}
         for name, passage in self.scene.layout.passages.items():
             # closed: across the passage; open: swung about its hinge into the first room
             yaw = math.atan2(passage.normal[1], passage.normal[0]) + math.pi / 2
@@ -294,8 +295,11 @@ def facing(scene: Scene, place: str) -> float:
 
 
 def person_spot(scene: Scene, place: str, index: int = 0) -> Vec2:
-    """Where the `index`-th person at `place` stands: beside its stand point, or near a
-    room's middle; people at one place stand `person.spacing` apart."""
+    """Where the `index`-th person at `place` stands.
+
+    Beside its stand point, or near a room's middle; people at one place stand
+    `person.spacing` apart.
+    """
     d, layout = scene.dims, scene.layout
     spacing = d.num("person", "spacing") * index
     if place in layout.rooms:
@@ -310,8 +314,11 @@ def person_spot(scene: Scene, place: str, index: int = 0) -> Vec2:
 
 
 def swing(scene: Scene, door: str, opened: bool) -> None:
-    """Put a door's slab across its passage (closed), or open: flat against the wall beside
-    the opening, on the first room's side, where no way through the room crosses it."""
+    """Put a door's slab across its passage (closed), or open.
+
+    Open, it lies flat against the wall beside the opening, on the first room's side,
+    where no way through the room crosses it.
+    """
     (cx, cy), yaw = scene.door_closed_pose[door]
     half, thick, height = scene.half[door]
     body = scene.bodies[door]
