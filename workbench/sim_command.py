@@ -1,5 +1,7 @@
-"""``kejia sim``: plan a task, execute the plan in pybullet step by step, and report each
-step's predicted against observed state (issue 11; no replanning yet).
+"""``kejia sim``: a task planned, then executed in pybullet step by step.
+
+Each step's predicted state is reported against the observed one (issue 11; no
+replanning yet).
 
 The plan comes from the workbench's own planner, in a worker bounded like ``kejia plan``;
 the scene, the routines and the observation are sim_bridge's. Exit 0 when every step was
