@@ -248,6 +248,29 @@ class World:
         return replace(self, facts=FactBase([*kept, *added, *final.values()]), things=things,
                        unary=unary, unplaced=self.unplaced - set(final), _asp="", _blocks=())
 
+    def without_things(self, names: AbstractSet[str]) -> World:
+        """This world without these things: their sorts, their facts, where they are.
+
+        For new objects a sentence introduced (`with_object`, `placed`) and nothing else
+        was placed on or in, the world as if the sentence had not been said ("Why?"
+        answers without each sentence: making that world from the file again costs a
+        replay of every taught move).
+        """
+        if not names:
+            return self
+        mentions = re.compile(r"\b(" + "|".join(map(re.escape, sorted(names))) + r")\b")
+        if not self._blocks:
+            self._blocks = _blocks(self.facts, self.unary)
+        facts = self.facts.copy()
+        for block in self._blocks:  # asp()'s lines, made once, say what each fact names
+            for line, fact in zip(block.lines, block.facts, strict=True):
+                if fact is not None and mentions.search(line):
+                    facts.discard(fact)
+        return replace(self, facts=facts,
+                       things={k: v for k, v in self.things.items() if k not in names},
+                       unary={(p, t) for p, t in self.unary if t not in names},
+                       unplaced=self.unplaced - names, _asp="", _blocks=())
+
     def without(self, fact: Predicate) -> World:
         """This world without one of its facts (to find the facts a contradiction needs)."""
         return replace(self, facts=FactBase([f for f in self.facts if f != fact]), _asp="",

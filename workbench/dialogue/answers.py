@@ -45,14 +45,23 @@ class Answer:
 def answer(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
            world: World, described: dict[str, set[str]]) -> Answer:
     """What the robot answers; `described` maps the question's referents to world things."""
-    text, things = _in_words(drs, answers, atoms, world, described)
+    return answer_of(drs, answers, placings(atoms or ()), ends(atoms or ()), world, described)
+
+
+def answer_of(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
+              parts: set[tuple[str, str]], world: World, described: dict[str, set[str]]
+              ) -> Answer:
+    """`answer` from the atoms already read (`placings`, `ends`).
+
+    "Why?" reads one model, then says the answers of many that differ from it in a few atoms.
+    """
+    text, things = _in_words(drs, answers, placed, parts, world, described)
     return Answer(text, things, bool(things))
 
 
-def _in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
-              world: World, described: dict[str, set[str]]) -> tuple[str, list[str]]:
-    placed = placings(atoms or ())
-    parts = _parts(atoms or ())
+def _in_words(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
+              parts: set[tuple[str, str]], world: World, described: dict[str, set[str]]
+              ) -> tuple[str, list[str]]:
     if drs.kind == "yesno":
         exactly = _placed_exactly(drs, placed, parts, described)
         yes = "yes" in answers if exactly is None else exactly
@@ -91,7 +100,7 @@ def _in_words(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
     return f"{relation.capitalize()} {place}: " + _listing(listed) + ".", there + said
 
 
-def _parts(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str]]:
+def ends(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str]]:
     """(part, whole) for each ``endof(E,B)``: a thing on an end is on the board."""
     return {(str(e.end), str(e.board)) for e in instances(EndOf, atoms)}
 

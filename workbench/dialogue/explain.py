@@ -15,17 +15,14 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, assert_never
 
-import clingo
-
 from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
-from kejia.kb.predicates import Answer, instances
 from kejia.kb.store import Entry
 from kejia.kb.world import World
 from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
 from kejia.planner.solving import Limits
 from kejia.transform.engine import Translation
-from kejia.workbench.dialogue import answers, snapshot, why_question, why_task
+from kejia.workbench.dialogue import answers, why_question, why_task
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
@@ -290,24 +287,27 @@ def _answered_without(session: Conversation, drs: DRS, first: str
     found = why_question.dependence(items, session.kb.base_world, world,
                                     session.transformer.compile(drs), named, session.substrate,
                                     session.limits)
-    if _in_words(drs, found.first, world, described) != first:
+    read = why_question.Read.of(found.first or ())
+    if _in_words(drs, read, world, described) != first:
         return None
     instead: dict[int, str] = {}
-    for entry, knowledge in items:
-        if entry.id in found.without:
-            without = world if not knowledge.placements else snapshot.world_of(
-                session.kb.base_world, [k for e, k in items if e.id != entry.id])
-            said = _in_words(drs, found.without[entry.id], without, described)
-            if said != first:
-                instead[entry.id] = said
+    for ident, change in found.without.items():
+        without = world.without_things(found.introduced[ident])  # as if never said
+        said = _in_words(drs, read.changed(change) if change else None, without, described)
+        if said != first:
+            instead[ident] = said
     return instead, found.again, found.checked
 
 
-def _in_words(drs: DRS, atoms: set[clingo.Symbol] | None, world: World,
+def _in_words(drs: DRS, read: why_question.Read | None, world: World,
               described: dict[str, set[str]]) -> str:
-    """The answer's text, from the atoms of time 0 (as Session.ask says it)."""
-    found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
-    return answers.answer(drs, found, atoms, world, described).text
+    """The answer's text, from what it reads of time 0 (as Session.ask says it).
+
+    None: the knowledge has no answer set (asked, it answers from no atoms).
+    """
+    read = read or why_question.Read()
+    return answers.answer_of(drs, sorted(read.answers), set(read.placed), set(read.parts),
+                             world, described).text
 
 
 def _arguments(action: str) -> list[str]:
