@@ -168,8 +168,8 @@ def test_why_over_a_large_kb_stops_at_the_time_limit(tmp_path, transformer) -> N
         # one guarded program checks them all, within the limit
         assert why.kind == "explanation" and "needs none of the sentences" in why.text
         assert "I checked" not in why.text
-        # after a question, too: one program, and only what the answer reads is solved
-        # again (before: one question per sentence, 65-88 of the 611 within the 2 s)
+        # after a question, too: one program and one search (before: one question per
+        # sentence, 65-88 of the 611 within the 2 s)
         assert session.say("What is on the board?").kind == "answer"
         start = time.monotonic()
         why = session.say("Why?")
@@ -204,11 +204,14 @@ def test_ctrl_c_stops_a_grounding_request_within_a_second(tmp_path) -> None:
 @pytest.mark.slow
 def test_a_blow_up_ends_at_the_memory_limit_with_a_clear_answer(tmp_path) -> None:
     # Every one of 999 cups (the book alone no longer blows up: the other cups are not
-    # relevant to it, so they cost a few atoms a step)
-    process = _kejia("plan", "--time-limit", "100", "--memory-limit", "300", "--world",
+    # relevant to it, so they cost a few atoms a step). The worker grows slowly (about
+    # 4 MB a CPU second from the 130 MB it is forked with: some 45 s of CPU to 300 MB),
+    # so on a shared machine the time limit and the wait must not end it first (they
+    # did, at 100 s and 60 s, under a full slow run): only the memory limit may.
+    process = _kejia("plan", "--time-limit", "900", "--memory-limit", "300", "--world",
                      str(_things(tmp_path)), "Bring me every cup.")
     try:
-        out, err = process.communicate(timeout=60)
+        out, err = process.communicate(timeout=900)
     finally:
         process.kill()
     assert process.returncode == 1 and out.strip() == \

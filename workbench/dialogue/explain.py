@@ -3,9 +3,9 @@
 "Why?" re-derives the last result, then finds the taught sentences it depends on: the
 sentences without which the result would change are the reasons, and the result
 without each of them is shown beside it. For a plan, one program with every sentence
-under a guard decides most of them (why_task.py); a question is asked again without
-each sentence. All of it runs in one worker within the turn's time limit; at the
-deadline the answer says how many sentences it could check.
+under a guard decides most of them (why_task.py); for a question, one program and one
+search decide them (why_question.py). All of it runs in one worker within the turn's
+time limit; at the deadline the answer says how many sentences it could check.
 """
 
 from __future__ import annotations
