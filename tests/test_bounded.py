@@ -119,9 +119,9 @@ def test_bad_input_found_inside_the_worker_is_still_bad_input(tmp_path, capsys) 
     assert code == 2 and "is not a task" in out
 
 
-def test_escape_stops_a_request_that_is_grounding(tmp_path, transformer: Transformer) -> None:
-    session = Session(open_kb(tmp_path / "kb", _cans(tmp_path), builtin_world()), transformer,
-                      time_limit=60)
+def escape_stops_the_twenty_cans_while_grounding(session: Session) -> None:
+    """Esc (Session.cancel) during "Bring me 20 red cans."'s grounding ends the turn within
+    a second with "Cancelled." (also used for the spare worker's request)."""
     replies = []
     turn = threading.Thread(target=lambda: replies.append(session.say("Bring me 20 red cans.")))
     try:
@@ -137,6 +137,12 @@ def test_escape_stops_a_request_that_is_grounding(tmp_path, transformer: Transfo
         session.cancel()
         turn.join()
         session.close()
+
+
+def test_escape_stops_a_request_that_is_grounding(tmp_path, transformer: Transformer) -> None:
+    escape_stops_the_twenty_cans_while_grounding(
+        Session(open_kb(tmp_path / "kb", _cans(tmp_path), builtin_world()), transformer,
+                time_limit=60))
 
 
 def test_tui_takes_the_limits_to_its_session(tmp_path) -> None:

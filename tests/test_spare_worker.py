@@ -87,26 +87,12 @@ def test_no_spare_outlives_its_session(tmp_path, transformer) -> None:
 
 
 def test_escape_stops_a_request_running_in_the_spare(tmp_path, transformer) -> None:
-    from tests.test_bounded import _cans
+    from tests.test_bounded import _cans, escape_stops_the_twenty_cans_while_grounding
 
     session = _session(tmp_path / "kb", transformer, _cans(tmp_path), time_limit=60)
-    replies = []
     session.prepare()
     assert session._spare is not None
-    turn = threading.Thread(target=lambda: replies.append(session.say("Bring me 20 red cans.")))
-    try:
-        turn.start()
-        assert session.busy.wait(10)
-        time.sleep(1)  # grounding in the spare, which clingo cannot interrupt
-        cancelled = time.monotonic()
-        session.cancel()
-        turn.join(timeout=5)
-        assert not turn.is_alive() and time.monotonic() - cancelled < 1
-        assert replies[0].kind == "unknown" and replies[0].text == "Cancelled."
-    finally:
-        session.cancel()
-        turn.join()
-        session.close()
+    escape_stops_the_twenty_cans_while_grounding(session)
 
 
 def test_a_save_that_makes_only_the_new_entries_writes_what_a_whole_save_writes(
