@@ -185,8 +185,40 @@ def route_doors(routes: Routes) -> list[str]:
             f"holds({routes.open}(D),t) :- {DOOR}(_,D,_,_,t)."]
 
 
-def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
-    """The macro level's rules for every method of every task."""
+def _heuristics(macros: Macros, latest: int) -> list[str]:
+    """The macro level's decisions (clasp's Domain heuristic): macros first.
+
+    A macro that achieves more of what the goal wants (its `where`'s `wanted` literals)
+    is tried first: carrying two in one trip before fetching one (gripper, 12 balls: 35
+    steps, the optimum, instead of 37 with two fetched alone). A macro that achieves
+    nothing the goal wants (a learned ``pick, move``) is not preferred over a primitive.
+    With primitives beside the macros, the steps are decided in time order too (the
+    level falls with t): a primitive between two macros (a learned gripper's move back)
+    fits only the state the macro before it left, which is built from the start. Both
+    matter on PDDL gripper with learned macros (12 balls: more than 2,400 conflicts
+    before a first plan, against 300 for the optimum). Macros alone, each a whole trip
+    from wherever the robot stands, are not time-ordered: the household's plans found
+    within the budget are as short or shorter so (16 rooms, 16 things, 2 hands: 65
+    steps, against 68 time-ordered).
+    """
+    ordered = macros.primitives != ()
+    span = 1 + max([_wanting(m) for task in macros.tasks for m in task.methods] or [0])
+    time = f"{span}*({latest + 1}-t)" if ordered else "0"
+    found = [f"#heuristic occurs(A,t) : action(A). [{time},level]"] if ordered else []
+    for task in macros.tasks:
+        level = max(_wanting(m) for m in task.methods)
+        if level:
+            found.append(f"#heuristic occurs({task.call()},t) : kejia_macro({task.call()}). "
+                         f"[{time}+{level},true]")
+    return found
+
+
+def _wanting(method: Method) -> int:
+    return sum(_name(w) == "wanted" for w in method.where)
+
+
+def compile_macros(macros: Macros, substrate: Substrate, latest: int = 120) -> Compiled:
+    """The macro level's rules for every method of every task (`latest`: the last step)."""
     states = state_predicates(substrate)
     relaxed = substrate.relaxed is not None
     base = [f"action({NOOP}).", f"kejia_macro({NOOP})."]
@@ -230,16 +262,7 @@ def compile_macros(macros: Macros, substrate: Substrate) -> Compiled:
         costs += [f"1@{COST},t,kejia_open,D : {door}",
                   f"1@{COST},t,kejia_go,D : {door}, F != RP"]
     step.append("#minimize { " + " ; ".join(costs) + " }.")
-    # Decide on macros first (clasp's Domain heuristic): a first plan comes sooner, and
-    # within the conflict budget the best found is nearer the optimum (gripper, 20
-    # balls: 59 steps, the optimum, instead of 61).
-    # A macro that achieves more is decided on first (its level: the effects of its
-    # richest method): carrying two in one trip before fetching one (gripper, 12 balls:
-    # 35 steps, the optimum, instead of 37 with two fetched alone).
-    for task in macros.tasks:
-        level = max(len(m.effects) for m in task.methods)
-        step.append(f"#heuristic occurs({task.call()},t) : kejia_macro({task.call()}). "
-                    f"[{level},true]")
+    step += _heuristics(macros, latest)
     text = "\n".join(base)
     return Compiled(text, "\n".join(step), "reach(" in text)
 

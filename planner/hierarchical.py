@@ -104,13 +104,14 @@ class HierarchicalPlanner:
 
     def __init__(self, world: World, parts: Parts, translations: list[Translation],
                  macros: Macros, substrate: Substrate, limits: Limits,
-                 max_steps: int = 120) -> None:
+                 max_steps: int = 120, alone: bool = True) -> None:
         self.world, self.parts, self.translations = world, parts, translations
         self.macros, self.substrate, self.limits = macros, substrate, limits
         self.max_steps = max_steps
         # The macro level plans with the macros alone first (a much smaller program: no
         # primitive's preconditions and effects at every step), and with the listed
-        # primitives beside them only when that finds no plan.
+        # primitives beside them only when that finds no plan (without `alone`: with the
+        # primitives at once, when the caller tried the macros alone already).
         # Of the methods of a task with the same `where` and `pre` (one trip, its subtasks
         # in other orders), the macro level plans with the first; which order is
         # shortest is for the local search afterwards (hier_order), which tries them all.
@@ -124,9 +125,10 @@ class HierarchicalPlanner:
             replace(task, methods=tuple(m for m in task.methods
                                         if self.siblings[m][0] is m))
             for task in macros.tasks))
-        self.levels = [compile_macros(replace(planned, primitives=()), substrate)]
+        self.levels = [compile_macros(replace(planned, primitives=()), substrate, max_steps)
+                       ] if alone or macros.primitives == () else []
         if macros.primitives != ():
-            self.levels.append(compile_macros(planned, substrate))
+            self.levels.append(compile_macros(planned, substrate, max_steps))
         self.methods = [m for task in planned.tasks for m in task.methods]
         self.tasks = {task.name: task for task in macros.tasks}
 
@@ -154,13 +156,17 @@ class HierarchicalPlanner:
 
     def macro_plan(self) -> list[MacroStep] | None:
         """The macro-level plan of least primitive cost at a fixed horizon, or None."""
-        for compiled in self.levels:
-            steps = self._macro_plan(compiled)
+        for number, compiled in enumerate(self.levels, 1):
+            # A level before the last is tried within the first budget only: the macros
+            # alone may have no plan at all (learned PDDL macros that never go back
+            # empty-handed), and proving that costs more than the next level's plan
+            # (PDDL gripper, 12 balls: 8 s of 3,600 conflicts, against 0.4 s).
+            steps = self._macro_plan(compiled, number == len(self.levels))
             if steps is not None:
                 return steps
         return None
 
-    def _macro_plan(self, compiled: Compiled) -> list[MacroStep] | None:
+    def _macro_plan(self, compiled: Compiled, last: bool = True) -> list[MacroStep] | None:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
                             [*wanted_rules(self.translations, substrate), compiled.base],
@@ -192,7 +198,7 @@ class HierarchicalPlanner:
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
-            budgets = BUDGETS if horizon == horizons[-1] else BUDGETS[:1]
+            budgets = BUDGETS if horizon == horizons[-1] and last else BUDGETS[:1]
             steps = self._solve_at(solver, horizon, budgets, grounded)
             grounded = horizon
             if steps is not None:

@@ -91,12 +91,16 @@ def plan_pddl(problem: Any, domain: Path, macro_files: Sequence[Path], max_steps
         loaded = [load_macros(path, view.substrate) for path in macro_files]
         macros = replace(loaded[0], tasks=tuple(t for m in loaded for t in m.tasks))
         # the primitives a learned file lists first (the macro level's choices are few),
-        # then every primitive, before the flat planner
+        # then every primitive, before the flat planner. A file's listed primitives are
+        # those its plans took beside the macros: the macros alone did not plan those
+        # small instances, so they are not tried alone on a larger one (gripper, 20
+        # balls: 3.4 s of search for no plan, before 1 s for the optimum with them).
         tries = [macros] if macros.primitives is None else [macros, replace(macros,
                                                                             primitives=None)]
         for trying in tries:
             found = HierarchicalPlanner(view.world, view.parts, [], trying, view.substrate,
-                                        limits, max(max_steps, 120)).plan()
+                                        limits, max(max_steps, 120),
+                                        alone=macros.primitives is None).plan()
             if isinstance(found, Plan):
                 return found, view.names
             if limits.expired():
