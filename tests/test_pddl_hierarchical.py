@@ -37,7 +37,7 @@ def gripper(tmp_path_factory):
 
     folder = tmp_path_factory.mktemp("gripper")
     (folder / "domain.pddl").write_text(GRIPPER_PDDL, encoding="utf-8")
-    for balls in (2, 3, 4, 8):
+    for balls in (2, 3, 4, 8, 16):
         (folder / f"p{balls}.pddl").write_text(gripper_problem(balls), encoding="utf-8")
     with pytest.raises(SystemExit) as done:
         main(["macros", "learn", "--pddl", str(folder / "domain.pddl"),
@@ -71,6 +71,17 @@ def test_eight_balls_plan_hierarchically_near_the_optimum_flat_needs_long_for(cl
     assert found["method"] == "hierarchical"
     assert valid(gripper / "domain.pddl", gripper / "p8.pddl", gripper / "p8.pddl.plan")
     assert found["length"] <= 23 * 1.05
+
+
+def test_sixteen_balls_plan_hierarchically_near_the_optimum_within_the_default_limit(cli,
+                                                                                   gripper):
+    # 47 steps optimal; the macro level once searched thousands of conflicts for a first
+    # plan here (the macros alone, then a learned pick-and-move tried before going back)
+    found = plan(cli, gripper, "p16.pddl", "--planner", "hierarchical", "--macros",
+                 str(gripper / "m.yaml"))
+    assert found["method"] == "hierarchical"
+    assert valid(gripper / "domain.pddl", gripper / "p16.pddl", gripper / "p16.pddl.plan")
+    assert found["length"] <= 47 * 1.05
 
 
 def test_auto_with_macros_is_hierarchical_and_the_ipc_file_says_its_cost(cli, gripper):
