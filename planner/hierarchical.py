@@ -46,7 +46,7 @@ from kejia.planner.hier_compile import (
 )
 from kejia.planner.hier_order import Home, Item, improve
 from kejia.planner.hier_routes import Route, route_facts, routes_between
-from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.incremental import IncrementalPlanner, unmoved_things
 from kejia.planner.macros import Macros, Method, default_macros
 from kejia.planner.outcomes import NoPlanWithin, Plan
 from kejia.planner.solving import Limits, OutOfTime, Solver
@@ -185,7 +185,7 @@ class HierarchicalPlanner:
         if routes is not None:  # doors are opened on the way: no macro step of their own
             solver.add("kejia_routes", [], route_facts(found))
             solver.ground([("kejia_routes", [])])
-        self._home = self._home_of(solver.control, found)
+        self._home = self._home_of(solver, found)
         doors = _closed_doors(solver.control) if routes is None else 0
         hands = max([a.symbol.arguments[0].number
                      for a in solver.control.symbolic_atoms.by_signature("hands", 1)] or [1])
@@ -205,20 +205,29 @@ class HierarchicalPlanner:
                 return steps
         return None
 
-    def _home_of(self, control: clingo.Control, found: dict[tuple[str, str], Route]
-                 ) -> Home | None:
+    def _home_of(self, solver: Solver, found: dict[tuple[str, str], Route]) -> Home | None:
         """What re-ordering the macro steps needs (hier_order), from time 0."""
+        control = solver.control
         atoms = control.symbolic_atoms
         inertial = frozenset(f.name for f in self.substrate.fluents if f.inertial)
+        # The unmoved things' fluents are left out: no step changes them, and no macro's
+        # condition on a relevant thing reads them (a thing on a relevant one is relevant).
+        # Each atom is read from its text (one call into clingo, not one per argument):
+        # a world of 1,000 unrelated things has thousands of them at time 0.
+        unmoved = self.substrate.unmoved
+        kept = unmoved_things(solver, unmoved)
+        kept_fluents = frozenset(unmoved.fluents) if unmoved is not None else frozenset()
         state, start = set(), None
         for atom in atoms.by_signature("holds", 2):
-            fluent, when = atom.symbol.arguments
-            if when.number != 0:  # time 0 is given: every atom of it holds
+            fluent, _, when = str(atom.symbol)[len("holds("):-1].rpartition(",")
+            if when != "0":  # time 0 is given: every atom of it holds
                 continue
-            if str(fluent).startswith(AGENT_PREFIX):
-                start = str(fluent.arguments[1])
-            elif fluent.name in inertial:
-                state.add(str(fluent))
+            name, _, rest = fluent.partition("(")
+            if fluent.startswith(AGENT_PREFIX):
+                start = fluent[len(AGENT_PREFIX):-1]
+            elif name in inertial and not (name in kept_fluents
+                                           and rest.partition(",")[0] in kept):
+                state.add(fluent)
         if start is None:
             return None
         room_of = {str(a.symbol.arguments[0]): str(a.symbol.arguments[1])
