@@ -12,11 +12,13 @@ and can be cancelled.
 
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Sequence
 from dataclasses import replace
 
 import clingo
+from clorm import FactBase
 
 from kejia.kb.predicates import Holds, Occurs
 from kejia.kb.world import World
@@ -25,7 +27,8 @@ from kejia.planner.outcomes import NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits, Part, PlanningError, Solver, world_text
 from kejia.planner.substrate import ACTIVE, Fluent, Substrate, Unmoved, default_substrate
 
-__all__ = ["IncrementalPlanner", "PlanningError", "unmoved_things", "with_unmoved"]
+__all__ = ["IncrementalPlanner", "PlanningError", "lean_world", "unmoved_things",
+           "with_fluents", "with_unmoved"]
 
 # Steps grounded per call: a call costs about as much as three steps, and most plans of
 # a task are a few steps long.
@@ -250,3 +253,49 @@ def _kept_fluent(text: str, things: frozenset[str], fluents: tuple[str, ...]) ->
     """Whether ``holds(on(thing5,table1))`` is a kept fluent of an unmoved thing."""
     name, _, rest = text[6:].partition("(")  # after "holds("
     return name in fluents and rest.split(",", 1)[0].rstrip(")") in things
+
+
+_NAME = re.compile(r"[a-z][A-Za-z0-9_]*")
+
+
+def _first_thing(line: str) -> str:
+    """The thing a fact is about: ``size(thing5,small).`` and ``holds(on(thing5,t1),0).``."""
+    inner = line[line.find("(") + 1:]
+    if line.startswith("holds("):
+        inner = inner[inner.find("(") + 1:]
+    return re.split(r"[,)]", inner, maxsplit=1)[0]
+
+
+def lean_world(world: World, solver: Solver, substrate: Substrate
+               ) -> tuple[World, tuple[str, ...]]:
+    """The world without the unmoved things no other fact names, and their fluents at 0.
+
+    A grounded planner (`solver`) knows which things no plan moves (the substrate's
+    `unmoved`): a later Control of the same request (the macro level, the check, the lower
+    bound) need not parse and ground their facts again (a world of 1,000 unrelated things
+    has some 3,000), when nothing else is said of them: a thing some kept fact names (the
+    furniture a relevant thing lies on) stays. The fluents returned (``holds(on(thing5,
+    table1))``) are where those things stay in every state (with_fluents).
+    """
+    unmoved = substrate.unmoved
+    things = unmoved_things(solver, unmoved)
+    if unmoved is None or not things:
+        return world, ()
+    lines = world.asp().splitlines()
+    about = [_first_thing(line) for line in lines]
+    named = set().union(*(_NAME.findall(line) for line, thing in zip(lines, about, strict=True)
+                          if thing not in things))
+    left = things - named
+    kept = tuple(line for line, thing in zip(lines, about, strict=True) if thing not in left)
+    stay = tuple(f"holds({line[6:line.rfind(',')]})" for line, thing
+                 in zip(lines, about, strict=True) if thing in left and line.startswith("holds("))
+    return replace(world, facts=FactBase(), unary=set(), extra=kept, _asp="", _blocks=()), stay
+
+
+def with_fluents(plan: Plan, fluents: Sequence[str]) -> Plan:
+    """The plan with `fluents` (things no step moves) in its first and every later state."""
+    if not fluents:
+        return plan
+    steps = tuple(replace(s, state=tuple(sorted({*s.state, *fluents}))) for s in plan.steps)
+    return replace(plan, steps=steps,
+                   initial_state=tuple(sorted({*plan.initial_state, *fluents})))

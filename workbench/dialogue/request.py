@@ -15,7 +15,7 @@ from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
 from kejia.kb.world import World
 from kejia.planner import feasibility, hierarchical
 from kejia.planner.compose import Parts, compose
-from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.incremental import IncrementalPlanner, lean_world, with_fluents
 from kejia.planner.lower_bound import lower_bound
 from kejia.planner.macros import Macros
 from kejia.planner.outcomes import Plan
@@ -107,7 +107,7 @@ def plan_request(transformer: Transformer, world: World, task: str,
         return impossible
     found = _hierarchical(strategy, world, understood.parts(substrate), translations,
                           substrate or default_substrate(),
-                          limits or Limits.within(time_limit), max_steps, macros)
+                          limits or Limits.within(time_limit), max_steps, macros, planner)
     if found is not None:
         return replace(found, assumed=understood.assumed)
     if on_planner is not None:
@@ -120,17 +120,23 @@ def plan_request(transformer: Transformer, world: World, task: str,
 
 def _hierarchical(strategy: str, world: World, parts: Parts, translations: list[Translation],
                   substrate: Substrate, limits: Limits, max_steps: int,
-                  macros: Macros | None) -> Plan | None:
-    """A hierarchical plan (hierarchical.plan_with) with h+ as its lower bound, or None."""
+                  macros: Macros | None, planner: IncrementalPlanner) -> Plan | None:
+    """A hierarchical plan (hierarchical.plan_with) with h+ as its lower bound, or None.
+
+    Its Controls (the macro level, the check, the bound) read the world without the
+    things the flat planner's grounding found unmoved and no other fact names
+    (incremental.lean_world): they are placed in the plan's states as they were.
+    """
+    lean, staying = lean_world(world, planner.solver, substrate)
     found = hierarchical.plan_with(strategy, world, parts, translations, substrate, limits,
-                                   max_steps, macros)
+                                   max_steps, macros, lean=lean)
     if found is None:
         return None
     try:  # within what is left of the request's time
-        bound = lower_bound(world, parts, substrate, limits)
+        bound = lower_bound(lean, parts, substrate, limits)
     except OutOfTime:
         bound = None
-    return replace(found, lower_bound=bound)
+    return replace(with_fluents(found, staying), lower_bound=bound)
 
 
 def understand(transformer: Transformer, world: World, task: str,
