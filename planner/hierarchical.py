@@ -46,7 +46,7 @@ from kejia.planner.hier_compile import (
 )
 from kejia.planner.hier_order import Home, Item, improve
 from kejia.planner.hier_routes import Route, route_facts, routes_between
-from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.incremental import IncrementalPlanner, unmoved_things
 from kejia.planner.macros import Macros, Method, default_macros
 from kejia.planner.outcomes import NoPlanWithin, Plan
 from kejia.planner.solving import Limits, OutOfTime, Solver
@@ -104,13 +104,14 @@ class HierarchicalPlanner:
 
     def __init__(self, world: World, parts: Parts, translations: list[Translation],
                  macros: Macros, substrate: Substrate, limits: Limits,
-                 max_steps: int = 120) -> None:
+                 max_steps: int = 120, alone: bool = True) -> None:
         self.world, self.parts, self.translations = world, parts, translations
         self.macros, self.substrate, self.limits = macros, substrate, limits
         self.max_steps = max_steps
         # The macro level plans with the macros alone first (a much smaller program: no
         # primitive's preconditions and effects at every step), and with the listed
-        # primitives beside them only when that finds no plan.
+        # primitives beside them only when that finds no plan (without `alone`: with the
+        # primitives at once, when the caller tried the macros alone already).
         # Of the methods of a task with the same `where` and `pre` (one trip, its subtasks
         # in other orders), the macro level plans with the first; which order is
         # shortest is for the local search afterwards (hier_order), which tries them all.
@@ -124,9 +125,10 @@ class HierarchicalPlanner:
             replace(task, methods=tuple(m for m in task.methods
                                         if self.siblings[m][0] is m))
             for task in macros.tasks))
-        self.levels = [compile_macros(replace(planned, primitives=()), substrate)]
+        self.levels = [compile_macros(replace(planned, primitives=()), substrate, max_steps)
+                       ] if alone or macros.primitives == () else []
         if macros.primitives != ():
-            self.levels.append(compile_macros(planned, substrate))
+            self.levels.append(compile_macros(planned, substrate, max_steps))
         self.methods = [m for task in planned.tasks for m in task.methods]
         self.tasks = {task.name: task for task in macros.tasks}
 
@@ -154,13 +156,17 @@ class HierarchicalPlanner:
 
     def macro_plan(self) -> list[MacroStep] | None:
         """The macro-level plan of least primitive cost at a fixed horizon, or None."""
-        for compiled in self.levels:
-            steps = self._macro_plan(compiled)
+        for number, compiled in enumerate(self.levels, 1):
+            # A level before the last is tried within the first budget only: the macros
+            # alone may have no plan at all (learned PDDL macros that never go back
+            # empty-handed), and proving that costs more than the next level's plan
+            # (PDDL gripper, 12 balls: 8 s of 3,600 conflicts, against 0.4 s).
+            steps = self._macro_plan(compiled, number == len(self.levels))
             if steps is not None:
                 return steps
         return None
 
-    def _macro_plan(self, compiled: Compiled) -> list[MacroStep] | None:
+    def _macro_plan(self, compiled: Compiled, last: bool = True) -> list[MacroStep] | None:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
                             [*wanted_rules(self.translations, substrate), compiled.base],
@@ -179,7 +185,7 @@ class HierarchicalPlanner:
         if routes is not None:  # doors are opened on the way: no macro step of their own
             solver.add("kejia_routes", [], route_facts(found))
             solver.ground([("kejia_routes", [])])
-        self._home = self._home_of(solver.control, found)
+        self._home = self._home_of(solver, found)
         doors = _closed_doors(solver.control) if routes is None else 0
         hands = max([a.symbol.arguments[0].number
                      for a in solver.control.symbolic_atoms.by_signature("hands", 1)] or [1])
@@ -192,27 +198,36 @@ class HierarchicalPlanner:
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
-            budgets = BUDGETS if horizon == horizons[-1] else BUDGETS[:1]
+            budgets = BUDGETS if horizon == horizons[-1] and last else BUDGETS[:1]
             steps = self._solve_at(solver, horizon, budgets, grounded)
             grounded = horizon
             if steps is not None:
                 return steps
         return None
 
-    def _home_of(self, control: clingo.Control, found: dict[tuple[str, str], Route]
-                 ) -> Home | None:
+    def _home_of(self, solver: Solver, found: dict[tuple[str, str], Route]) -> Home | None:
         """What re-ordering the macro steps needs (hier_order), from time 0."""
+        control = solver.control
         atoms = control.symbolic_atoms
         inertial = frozenset(f.name for f in self.substrate.fluents if f.inertial)
+        # The unmoved things' fluents are left out: no step changes them, and no macro's
+        # condition on a relevant thing reads them (a thing on a relevant one is relevant).
+        # Each atom is read from its text (one call into clingo, not one per argument):
+        # a world of 1,000 unrelated things has thousands of them at time 0.
+        unmoved = self.substrate.unmoved
+        kept = unmoved_things(solver, unmoved)
+        kept_fluents = frozenset(unmoved.fluents) if unmoved is not None else frozenset()
         state, start = set(), None
         for atom in atoms.by_signature("holds", 2):
-            fluent, when = atom.symbol.arguments
-            if when.number != 0:  # time 0 is given: every atom of it holds
+            fluent, _, when = str(atom.symbol)[len("holds("):-1].rpartition(",")
+            if when != "0":  # time 0 is given: every atom of it holds
                 continue
-            if str(fluent).startswith(AGENT_PREFIX):
-                start = str(fluent.arguments[1])
-            elif fluent.name in inertial:
-                state.add(str(fluent))
+            name, _, rest = fluent.partition("(")
+            if fluent.startswith(AGENT_PREFIX):
+                start = fluent[len(AGENT_PREFIX):-1]
+            elif name in inertial and not (name in kept_fluents
+                                           and rest.partition(",")[0] in kept):
+                state.add(fluent)
         if start is None:
             return None
         room_of = {str(a.symbol.arguments[0]): str(a.symbol.arguments[1])
@@ -406,12 +421,13 @@ AUTO_THINGS = 5
 
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
               substrate: Substrate, limits: Limits, max_steps: int = 120,
-              macros: Macros | None = None) -> Plan | None:
+              macros: Macros | None = None, lean: World | None = None) -> Plan | None:
     """A hierarchical plan when `planner` asks for one (auto: a large goal); else None.
 
     `macros`: a macro file of the user's (``kejia plan --macros``) instead of the
-    substrate's. None means: plan flat (the flat planner, the goal small, no macros, or
-    no hierarchical plan found).
+    substrate's; `lean`: the world the planner's Controls read (without things no plan
+    moves, incremental.lean_world), `world` by default. None means: plan flat (the flat
+    planner, the goal small, no macros, or no hierarchical plan found).
     """
     if planner not in PLANNERS:
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
@@ -432,6 +448,6 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
     macros = macros or default_macros(substrate)
     if macros is None:
         return None
-    found = HierarchicalPlanner(world, parts, translations, macros, substrate, limits,
+    found = HierarchicalPlanner(lean or world, parts, translations, macros, substrate, limits,
                                 max(max_steps, 120)).plan()
     return found if isinstance(found, Plan) else None
