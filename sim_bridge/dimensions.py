@@ -44,6 +44,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
                   "beacons": "words", "*": "sized"},
     "things": {"container_wall": "num", "friction": "num", "spacing": "num", "*": "sized"},
     "colors": {"*": "rgba"},
+    "monitor": {"learned": "map"},
 }
 
 

@@ -1,18 +1,32 @@
 """Plans for the bridge from the workbench's own planner (workbench/dialogue/request.py).
 
 The world's names are words (world_words.rules_for), as in ``kejia plan``; nothing is
-planned here.
+planned here. A replan understands the task in the world it was first planned in (so
+its referents stay the things first meant: "the can on the counter" is still can1 after
+someone moved it) and plans it from the observed state: the world's time-0 ``holds``
+facts replaced by what was observed (``observed_world``).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
+from dataclasses import replace
+from typing import cast
 
+import clingo
+from clorm import FactBase
+
+from kejia.kb.predicates import Holds
 from kejia.kb.world import World
+from kejia.planner import feasibility
+from kejia.planner.incremental import IncrementalPlanner
+from kejia.planner.outcomes import Plan
+from kejia.planner.solving import Limits
+from kejia.planner.substrate import default_substrate
 from kejia.transform.engine import Transformer
-from kejia.transform.ruleset import load_rules
+from kejia.transform.ruleset import RuleSet, load_rules
 from kejia.workbench.dialogue.outcomes import RequestOutcome
-from kejia.workbench.dialogue.request import plan_request
+from kejia.workbench.dialogue.request import Understood, plan_request, understand
 from kejia.workbench.world_words import rules_for
 
 
@@ -21,3 +35,66 @@ def plan_task(world: World, task: str, teach: Sequence[str] = (), max_steps: int
     """The planner's outcome for `task` in `world` with the taught sentences (in process)."""
     transformer = Transformer(rules_for(load_rules([]), world))
     return plan_request(transformer, world, task, teach, None, max_steps, time_limit)
+
+
+def observed_world(world: World, observed: Iterable[str], believed: Iterable[str],
+                   observable: Iterable[str]) -> World:
+    """`world` with its state at time 0 as observed.
+
+    The substrate's inertial fluents the scene observes (`observable`, rules/sim's
+    ``observe.observed``) come from `observed` (the
+    ``holds(…)`` atoms of observe.observe; a fluent the substrate does not have, such as
+    ``fallen``, is dropped: the planner derives its own); the inertial fluents it does not
+    observe (``looked``, ``seen``) from `believed`, the plan's predicted state, else from
+    the world as it was.
+    """
+    inertial = {f.name for f in default_substrate().fluents if f.inertial}
+    seen_names = set(observable) & inertial
+    seen = [s for s in map(_fluent, observed) if s.name in seen_names]
+    kept_belief = [s for s in map(_fluent, believed)
+                   if s.name in inertial and s.name not in seen_names]
+    believed_names = {s.name for s in kept_belief}
+
+    def stays(fact: object) -> bool:
+        if not isinstance(fact, Holds) or fact.time != 0:
+            return True
+        name = cast(clingo.Symbol, fact.fluent).name
+        return name not in seen_names and name not in believed_names
+
+    facts = [f for f in world.facts if stays(f)]
+    facts += [Holds(fluent=s, time=0) for s in sorted({*seen, *kept_belief})]
+    return replace(world, facts=FactBase(facts), _asp="", _blocks=())
+
+
+def _fluent(atom: str) -> clingo.Symbol:
+    """``holds(on(a,b))`` → the symbol ``on(a,b)``."""
+    inner = atom[len("holds("):-1] if atom.startswith("holds(") else atom
+    return clingo.parse_term(inner)
+
+
+def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
+           observed: Sequence[str], believed: Sequence[str], learned: Sequence[str],
+           observable: Sequence[str], max_steps: int, limits: Limits) -> RequestOutcome:
+    """`task` planned again from the observed state, with what execution taught (`learned`).
+
+    As request.plan_request after its understanding (feasibility first, so a task the
+    observed world makes impossible is Infeasible with the reason), but planned flat:
+    the rest of a task is short. `learned` are sentences the monitor adds from what it
+    saw ("Do not open the kitchen door." after a door that did not open).
+    """
+    transformer = Transformer(rules_for(rules, world))
+    understood = understand(transformer, world, task, [*teach, *learned])
+    if not isinstance(understood, Understood):
+        return understood
+    now = observed_world(understood.world, observed, believed, observable)
+    substrate = default_substrate()
+    taught, translations = understood.taught, understood.translations
+    relaxed = feasibility.relaxed_rules(taught, translations, substrate)
+    planner = IncrementalPlanner(now, understood.parts(substrate), max_steps,
+                                 limits.seconds, substrate, limits,
+                                 relaxed.rules if relaxed is not None else ())
+    impossible = feasibility.check_planned(planner, now, taught, translations, relaxed, limits)
+    if impossible is not None:
+        return impossible
+    found = planner.plan()
+    return replace(found, lower_bound=len(found.steps)) if isinstance(found, Plan) else found

@@ -184,6 +184,11 @@ def pick_up(scene: Scene, thing: str) -> Outcome:
     if 2 * min(half[0], half[1]) > d.num("robot", "max_grasp"):
         return Outcome(False, f"{thing} is too big to grasp")
     p = scene.client
+    if thing in scene.slipping:  # a fault (sim_bridge/faults.py): this grasp is not made
+        scene.slipping.discard(thing)
+        scene.slipped.add(thing)
+        scene.settle()
+        return _expect(scene, f"holds(holding({thing}))")
     scene.given.pop(thing, None)
     scene.put_down.discard(thing)
     scene.grips[thing] = p.createConstraint(scene.bodies[thing], -1, -1, -1, p.JOINT_FIXED,
@@ -219,7 +224,7 @@ def put_on(scene: Scene, thing: str, support: str) -> Outcome:
     """Place a held thing on a surface, a board's end or another thing."""
     if not _holding(scene, thing):
         return Outcome(False, f"not holding {thing}")
-    spot = _free_spot(scene, thing, support)
+    spot = free_spot(scene, thing, support)
     if spot is None:
         return Outcome(False, f"no free room on {support}")
     if not _reachable(scene, spot):
@@ -294,7 +299,8 @@ def _door_routine(opened: bool):  # type: ignore[no-untyped-def]
         room = scene.layout.room_at(*scene.position("agent")[:2])
         if room not in scene.layout.passages[door].rooms:
             return Outcome(False, f"{door} is not a door of the {room}")
-        swing(scene, door, opened)
+        if not (opened and door in scene.stuck):  # a stuck door (a fault) does not move
+            swing(scene, door, opened)
         scene.settle()
         seen = door_open(scene, door)
         return Outcome(seen == opened, f"{door} is {'open' if seen else 'closed'}")
@@ -320,7 +326,7 @@ def _no_geometry(scene: Scene, *arguments: str) -> Outcome:
     return Outcome(True, "nothing to simulate")
 
 
-def _free_spot(scene: Scene, thing: str, support: str) -> Point | None:
+def free_spot(scene: Scene, thing: str, support: str) -> Point | None:
     """Where to release `thing` on `support`: a free spot of its top nearest the robot."""
     p, d, layout = scene.client, scene.dims, scene.layout
     half = scene.half[thing]

@@ -46,6 +46,11 @@ class Scene:
     walls: list[int] = field(default_factory=list)
     pushed: set[str] = field(default_factory=set)  # buttons pressed
     door_closed_pose: dict[str, tuple[Vec2, float]] = field(default_factory=dict)
+    # faults (sim_bridge/faults.py): things whose next grasp slips, and those that slipped;
+    # doors that will not open
+    slipping: set[str] = field(default_factory=set)
+    slipped: set[str] = field(default_factory=set)
+    stuck: set[str] = field(default_factory=set)
 
     @property
     def names(self) -> dict[int, str]:

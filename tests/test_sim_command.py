@@ -40,9 +40,11 @@ def test_the_balance_board_run_reports_the_fall_at_the_first_step(
     code, out, err = _sim(capsys, "--json", "--world", str(EXAMPLES / "balance"),
                           "Put the green can on the table.")
     run = json.loads(out)  # nothing of pybullet's own printing in the JSON
-    assert code == 1 and run["schema"] == 1 and not run["as_planned"]
-    assert run["divergences"][0] == 1
+    assert run["schema"] == 1 and not run["as_planned"]
+    assert run["divergences"][0]["step"] == 1
     assert "holds(fallen(red_can))" in run["steps"][0]["observed_not_predicted"]
+    # replanned from the fallen can: the green can still goes on the table (the task)
+    assert code == 0 and run["goal_met"] and len(run["replans"]) == 1
     assert "pybullet build time" not in err
     code, out, _ = _sim(capsys, "--world", str(EXAMPLES / "balance"), "--teach", FALLING,
                         "--teach", "Nothing may fall.", "Put the green can on the table.")

@@ -1,12 +1,13 @@
 """``kejia sim``: a task planned, then executed in pybullet step by step.
 
-Each step's predicted state is reported against the observed one (issue 11; no
-replanning yet).
+Each step's predicted state is compared with the observed one; at a divergence execution
+stops and the task is planned again from the observed state (sim_bridge/monitor.py, up
+to ``--max-replans``), with ``--fault`` injecting faults (sim_bridge/faults.py).
 
-The plan comes from the workbench's own planner, in a worker bounded like ``kejia plan``;
-the scene, the routines and the observation are sim_bridge's. Exit 0 when every step was
-done and observed as predicted, 1 when a step failed or diverged (or no plan), 2 for bad
-input (pybullet missing included).
+The plans come from the workbench's own planner, each in a worker bounded like ``kejia
+plan``; the scene, the routines and the observation are sim_bridge's. Exit 0 when the
+goal holds in the observed final state, 1 when it does not (no plan, infeasible, given
+up), 2 for bad input (a bad --fault and pybullet missing included).
 """
 
 from __future__ import annotations
@@ -20,7 +21,10 @@ from typing import TYPE_CHECKING, Any
 from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
 
 if TYPE_CHECKING:
-    from kejia.sim_bridge.execute import StepReport
+    from collections.abc import Sequence
+
+    from kejia.planner.outcomes import Plan
+    from kejia.sim_bridge.monitor import Monitored
     from kejia.workbench.dialogue.outcomes import RequestOutcome
 
 
@@ -40,17 +44,23 @@ def add_parser(verbs: Any) -> None:
                      help="megabytes planning may use")
     sim.add_argument("--dimensions", type=Path, metavar="FILE",
                      help="the scene's dimensions (default rules/sim/household.yaml)")
+    sim.add_argument("--max-replans", type=int, default=3, metavar="N",
+                     help="replans after divergences before giving up (3)")
+    sim.add_argument("--fault", action="append", default=[], metavar="F",
+                     help="a fault to inject (repeatable): slip:pick_up(THING), "
+                     "move:THING:PLACE@STEP, stuck:DOOR")
     sim.add_argument("--json", action="store_true", help="print the run as JSON (schema 1)")
     sim.add_argument("--rules", metavar="DIR", action="append", default=[], type=Path,
                      help="a folder of lexicon/transformation modules on top of the defaults")
 
 
 def run_sim(arguments: argparse.Namespace) -> int:
-    """Plan, build the scene, execute and compare; print the report."""
+    """Plan, build the scene, execute with monitoring and replanning; print the report."""
     from kejia.kb.world import load_world
     from kejia.planner.outcomes import Plan
     from kejia.planner.solving import Limits
     from kejia.sim_bridge.dimensions import load_dimensions
+    from kejia.sim_bridge.faults import FaultError, parse_faults
     from kejia.transform.engine import Transformer
     from kejia.transform.ruleset import load_rules
     from kejia.workbench.commands import _print_outcome, check_limits
@@ -61,9 +71,11 @@ def run_sim(arguments: argparse.Namespace) -> int:
 
     started = time.perf_counter()
     check_limits(arguments)
+    if arguments.max_replans < 0:
+        raise FaultError(f"--max-replans {arguments.max_replans}: give 0 or more")
     dims = load_dimensions(arguments.dimensions)  # a bad file is reported before planning
     world = load_world(arguments.world)
-    limits = Limits.within(arguments.time_limit)
+    faults = parse_faults(arguments.fault, world)
     rules = load_rules(arguments.rules)
 
     def request() -> RequestOutcome:
@@ -71,60 +83,109 @@ def run_sim(arguments: argparse.Namespace) -> int:
         return plan_request(transformer, world, arguments.task, arguments.teach, None,
                             arguments.max_steps, arguments.time_limit, limits=limits)
 
+    limits = Limits.within(arguments.time_limit)
     outcome = within(request, limits, arguments.memory_limit)
     planned = time.perf_counter()
     if not isinstance(outcome, Plan):
         if arguments.json:
-            print(json.dumps({"schema": 1, "status": "not_planned", "plan": outcome.to_json()}))
+            print(json.dumps({"schema": 1, "status": "not_planned", "plan": outcome.to_json(),
+                              "goal_met": False}))
         else:
             _print_outcome(outcome)
         return EXIT_BAD_INPUT if isinstance(outcome, RequestError) else EXIT_NEGATIVE
 
-    from kejia.sim_bridge.execute import execute, initial_divergence
-    from kejia.sim_bridge.observe import observe
+    from kejia.sim_bridge.monitor import monitor
+    from kejia.sim_bridge.planning import replan
     from kejia.sim_bridge.scene import build_scene
+
+    def replanner(observed: Sequence[str], believed: Sequence[str], learned: Sequence[str],
+                  max_steps: int) -> RequestOutcome:
+        bound = Limits.within(arguments.time_limit)  # each replan has the request's time
+        return within(lambda: replan(world, rules, arguments.task, arguments.teach, observed,
+                                     believed, learned, dims.get("observe", "observed"),
+                                     max_steps, bound),
+                      bound, arguments.memory_limit)
 
     cpu = time.process_time()
     scene = build_scene(world, dims)
     built = time.process_time()
     try:
-        missing, unexpected = initial_divergence(scene, outcome)
-        reports = execute(scene, outcome)
-        final = sorted(observe(scene))
+        run = monitor(scene, outcome, replanner, faults, arguments.max_replans,
+                      arguments.max_steps)
     finally:
         scene.close()
     done = time.process_time()
-    as_planned = not missing and not unexpected and all(r.ok and not r.diverged
-                                                        for r in reports)
     timings = {"plan_wall_s": round(planned - started, 3),
-               "build_cpu_s": round(built - cpu, 4), "execute_cpu_s": round(done - built, 4),
+               "build_cpu_s": round(built - cpu, 4),
+               "execute_cpu_s": round(sum(r.cpu_s for r in run.steps), 4),
+               "replan_wall_s": round(sum(r.cpu_s for r in run.replans), 3),
+               "monitor_cpu_s": round(done - built, 4),
                "wall_s": round(time.perf_counter() - started, 3)}
     if arguments.json:
         print(json.dumps({
-            "schema": 1, "status": "executed", "as_planned": as_planned,
+            "schema": 1, "status": run.status, "reason": run.reason or None,
+            "goal_met": run.goal_met, "as_planned": not run.divergences,
             "plan": outcome.to_json(),
-            "initial": {"predicted_not_observed": missing, "observed_not_predicted": unexpected},
-            "steps": [r.to_json() for r in reports],
-            "divergences": [r.t for r in reports if r.diverged],
-            "final_state": final, "timings": timings}))
+            "steps": [r.to_json() for r in run.steps],
+            "divergences": [d.to_json() for d in run.divergences],
+            "replans": [r.to_json() for r in run.replans],
+            "faults": {"happened": [{"step": s, "fault": f} for s, f in faults.happened],
+                       "never_happened": faults.pending()},
+            "final_state": run.final_state, "timings": timings}))
     else:
-        _print_report(arguments.task, reports, missing, unexpected, as_planned, timings)
-    return EXIT_OK if as_planned else EXIT_NEGATIVE
+        _print_report(arguments.task, outcome, run, faults.pending(), timings)
+    return EXIT_OK if run.goal_met else EXIT_NEGATIVE
 
 
-def _print_report(task: str, reports: list[StepReport], missing: list[str],
-                  unexpected: list[str], as_planned: bool, timings: dict[str, float]) -> None:
-    print(f"{task}  ({len(reports)} steps executed in pybullet)")
-    if missing or unexpected:
-        print("  at the start the scene differs from the plan's world:")
-        _print_lists(missing, unexpected)
-    for report in reports:
+def _print_report(task: str, plan: Plan, run: Monitored, pending: list[str],
+                  timings: dict[str, float]) -> None:
+    from kejia.planner.outcomes import Plan
+
+    print(f"{task}  (a plan of {len(plan.steps)} steps; {len(run.steps)} steps executed in "
+          "pybullet)")
+    replans = iter(run.replans)
+    divergences = {(d.step, d.before_step): d for d in run.divergences}
+    shown: set[tuple[int, bool]] = set()
+
+    def diverged(key: tuple[int, bool]) -> None:
+        divergence = divergences[key]
+        shown.add(key)
+        where = "at the start" if divergence.step == 0 else \
+            f"before step {divergence.step}" if divergence.before_step else \
+            f"at step {divergence.step}"
+        faults = f" (fault {', '.join(divergence.faults)})" if divergence.faults else ""
+        print(f"      divergence {where}{faults}:")
+        _print_lists(divergence.missing, divergence.unexpected)
+        replanned = next(replans, None)
+        if replanned is not None:
+            for sentence in replanned.learned:
+                print(f"      learned: {sentence}")
+            new = replanned.outcome
+            if isinstance(new, Plan):
+                actions = " ".join(s.action for s in new.steps) or "(nothing left to do)"
+                print(f"      replanned from the observed state: {actions}")
+            else:
+                print(f"      replanned from the observed state: {new.said}")
+
+    if (0, True) in divergences:
+        diverged((0, True))
+    for report in run.steps:
+        if (report.t, True) in divergences:
+            diverged((report.t, True))
         mark = "ok" if report.ok else "FAILED"
         print(f"  {report.t:>2}. {report.action}: {mark} ({report.detail})")
-        if report.diverged:
-            _print_lists(report.missing, report.unexpected)
-    verdict = "as planned" if as_planned else "not as planned"
-    print(f"{verdict}; scene built in {timings['build_cpu_s'] * 1000:.0f} ms, executed in "
+        if (report.t, False) in divergences:
+            diverged((report.t, False))
+    for key in sorted(set(divergences) - shown):
+        diverged(key)
+    for fault in pending:
+        print(f"  fault {fault} never happened")
+    if run.status in ("infeasible", "no_plan", "gave_up"):
+        print(f"{run.status.replace('_', ' ')}: {run.reason}")
+    verdict = "goal met in the observed state" if run.goal_met else \
+        "goal NOT met in the observed state"
+    print(f"{verdict}; {len(run.divergences)} divergences, {len(run.replans)} replans; scene "
+          f"built in {timings['build_cpu_s'] * 1000:.0f} ms, steps executed in "
           f"{timings['execute_cpu_s'] * 1000:.0f} ms of CPU")
 
 

@@ -115,3 +115,9 @@ colors:
   door: [0.55, 0.35, 0.2, 1]
   robot: [0.2, 0.2, 0.25, 1]
   person: [0.9, 0.75, 0.6, 1]
+
+monitor:                  # execution monitoring (sim_bridge/monitor.py)
+  # what a failed step teaches the replanning, as a sentence: {0} is the action's first
+  # argument in words (its id with spaces). A door that did not open is not opened again.
+  learned:
+    open: "Do not open the {0}."

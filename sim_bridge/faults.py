@@ -1,0 +1,146 @@
+"""Faults injected into an execution (``kejia sim --fault F``), parsed and applied.
+
+- ``slip:pick_up(THING)``: the first grasp of THING slips (its constraint is not made);
+- ``move:THING:PLACE@STEP``: someone else puts THING on or in PLACE (furniture, a board's
+  end, a container, a room's floor) before the STEP-th executed step;
+- ``stuck:DOOR``: the door will not open.
+
+The routines themselves judge the outcome (a slipped grasp is observed as not holding);
+a fault only changes the world, never the observation.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from kejia.kb.world import World
+from kejia.sim_bridge.dimensions import SimError
+from kejia.sim_bridge.scene import Scene
+
+FORMS = ("slip:pick_up(THING)", "move:THING:PLACE@STEP (STEP from 1)", "stuck:DOOR")
+_SLIP = re.compile(r"slip:pick_up\((\w+)\)\Z")
+_MOVE = re.compile(r"move:(\w+):(\w+)@(\d+)\Z")
+_STUCK = re.compile(r"stuck:(\w+)\Z")
+
+
+class FaultError(SimError):
+    """A --fault that cannot be used: what is wrong, and the accepted forms."""
+
+
+@dataclass(frozen=True)
+class Fault:
+    """One fault: its kind (slip, move, stuck), what it touches, and when (move)."""
+
+    text: str
+    kind: str
+    thing: str
+    place: str = ""
+    before: int = 0  # move: before this executed step (1-based)
+
+
+@dataclass
+class Faults:
+    """The faults of a run, and which have happened (each happens once)."""
+
+    faults: tuple[Fault, ...] = ()
+    happened: list[tuple[int, str]] = field(default_factory=list)  # (step, fault)
+
+    def arm(self, scene: Scene) -> None:
+        """Slips and stuck doors wait in the scene for the routine that meets them."""
+        for fault in self.faults:
+            if fault.kind == "slip":
+                scene.slipping.add(fault.thing)
+            elif fault.kind == "stuck":
+                scene.stuck.add(fault.thing)
+
+    def before_step(self, scene: Scene, step: int) -> list[str]:
+        """Apply the moves due before `step`; the faults applied."""
+        done = []
+        for fault in self.faults:
+            if fault.kind == "move" and fault.before == step:
+                move_thing(scene, fault.thing, fault.place)
+                done.append(fault.text)
+        self.happened += [(step, f) for f in done]
+        return done
+
+    def note(self, scene: Scene, step: int, action: str) -> list[str]:
+        """The slips and stuck doors a step's routine met (they are in the scene)."""
+        before = {t for _, t in self.happened}
+        met = [f.text for f in self.faults
+               if (f.kind == "slip" and f.thing in scene.slipped and f.text not in before)
+               or (f.kind == "stuck" and action == f"open({f.thing})")]
+        self.happened += [(step, t) for t in met]
+        return met
+
+    def pending(self) -> list[str]:
+        """Faults that never happened (a step past the end, an action never taken)."""
+        seen = {t for _, t in self.happened}
+        return [f.text for f in self.faults if f.text not in seen]
+
+
+def parse_faults(texts: list[str], world: World) -> Faults:
+    """The faults of `texts`, checked against the world's names."""
+    return Faults(tuple(parse_fault(t, world) for t in texts))
+
+
+def parse_fault(text: str, world: World) -> Fault:
+    """One ``--fault``; a FaultError naming what is wrong and the accepted forms."""
+    forms = "accepted forms: " + ", ".join(FORMS)
+    if match := _SLIP.match(text):
+        thing = match[1]
+        if world.things.get(thing) != "object":
+            raise FaultError(f"--fault {text!r}: {thing!r} is no object of {world.source}; "
+                             f"{forms}")
+        return Fault(text, "slip", thing)
+    if match := _MOVE.match(text):
+        thing, place, step = match[1], match[2], int(match[3])
+        if world.things.get(thing) != "object":
+            raise FaultError(f"--fault {text!r}: {thing!r} is no object of {world.source}; "
+                             f"{forms}")
+        if place == thing or (place not in world.rooms and world.things.get(place) not in
+                              ("furniture", "end", "object")):
+            raise FaultError(f"--fault {text!r}: {place!r} is no room, furniture, end or "
+                             f"other object of {world.source}; {forms}")
+        if step < 1:
+            raise FaultError(f"--fault {text!r}: steps count from 1; {forms}")
+        return Fault(text, "move", thing, place, step)
+    if match := _STUCK.match(text):
+        door = match[1]
+        if world.things.get(door) != "door":
+            raise FaultError(f"--fault {text!r}: {door!r} is no door of {world.source}; "
+                             f"{forms}")
+        return Fault(text, "stuck", door)
+    raise FaultError(f"--fault {text!r} is not a fault; {forms}, e.g. slip:pick_up(can1), "
+                     "move:can2:table1@3, stuck:kitchen_door")
+
+
+def move_thing(scene: Scene, thing: str, place: str) -> None:
+    """Someone else puts `thing` at `place` (out of the robot's hand if it held it)."""
+    from kejia.sim_bridge.routines import free_spot
+
+    p, d = scene.client, scene.dims
+    hand = next((h for h, t in scene.held.items() if t == thing), None)
+    if hand is not None:
+        del scene.held[hand]
+    if thing in scene.grips:
+        p.removeConstraint(scene.grips.pop(thing))
+    scene.given.pop(thing, None)
+    scene.put_down.discard(thing)
+    half = scene.half[thing]
+    if place in scene.layout.rooms:  # on the floor near the room's middle, on purpose
+        cx, cy = scene.layout.rooms[place].centre
+        spot = (cx + 0.5, cy + 0.5, half[2] + d.num("robot", "place_clearance"))
+        scene.put_down.add(thing)
+    elif place in scene.containers:
+        (lx, ly, _), (hx, hy, hz) = p.getAABB(scene.bodies[place])
+        spot = ((lx + hx) / 2, (ly + hy) / 2, hz + half[2] + d.num("robot", "place_clearance"))
+    else:
+        found = free_spot(scene, thing, place)
+        if found is None:
+            raise FaultError(f"--fault move:{thing}:{place}: no free room on {place} in the "
+                             "scene")
+        spot = found
+    p.resetBasePositionAndOrientation(scene.bodies[thing], spot, (0, 0, 0, 1))
+    p.resetBaseVelocity(scene.bodies[thing], (0, 0, 0), (0, 0, 0))
+    scene.settle()

@@ -1,0 +1,197 @@
+"""Execution monitoring (issue 11, point 4): execute, compare, stop at a divergence, replan.
+
+After every step the observed state is compared with the plan's prediction; when they
+differ (or the routine failed), execution stops there, the divergence is recorded, and
+the task is planned again from the observed state (``Replanner``: planning.replan in a
+bounded worker), up to `max_replans` times. A fault that changes the world between steps
+(someone moving a thing) is seen before the next step is acted on. What a failed step
+teaches (a door that did not open) is added to the replanning as a sentence
+(rules/sim ``monitor.learned``). What the planner does not model at all (``fallen``
+without the taught falling rule) is carried into the predictions after a replan as it
+was observed, for the things the new plan does not act on: else a can that fell once
+would be a divergence at every later step. The goal is judged on the observed final state: it is
+met when the planner, given that state, needs no step at all.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import clingo
+
+from kejia.planner.outcomes import Plan, Step
+from kejia.planner.substrate import default_substrate
+from kejia.sim_bridge.execute import StepReport, comparable
+from kejia.sim_bridge.faults import Faults
+from kejia.sim_bridge.observe import observe
+from kejia.sim_bridge.routines import run_action
+from kejia.sim_bridge.scene import Scene
+from kejia.workbench.dialogue.outcomes import RequestOutcome
+
+# (observed atoms, believed atoms, learned sentences, max steps) → the planner's outcome
+Replanner = Callable[[Sequence[str], Sequence[str], Sequence[str], int], RequestOutcome]
+
+
+@dataclass(frozen=True)
+class Divergence:
+    """Where the observed state left the predicted one, and how."""
+
+    step: int  # the executed step after which (or, before_step, before which) it was seen
+    action: str
+    before_step: bool  # seen before acting: the world changed between steps
+    missing: list[str]
+    unexpected: list[str]
+    failed: str = ""  # the routine's own failure, if it failed
+    faults: tuple[str, ...] = ()  # the injected faults met there
+
+    def to_json(self) -> dict[str, Any]:
+        """Schema-1 JSON."""
+        return {"step": self.step, "action": self.action, "before_step": self.before_step,
+                "predicted_not_observed": self.missing,
+                "observed_not_predicted": self.unexpected, "failed": self.failed or None,
+                "faults": list(self.faults)}
+
+
+@dataclass(frozen=True)
+class Replan:
+    """A replan after a divergence: what was learned, and the new outcome."""
+
+    after_step: int
+    learned: tuple[str, ...]
+    outcome: RequestOutcome
+    cpu_s: float
+
+    def to_json(self) -> dict[str, Any]:
+        """Schema-1 JSON: the new plan (or why there is none)."""
+        return {"after_step": self.after_step, "learned": list(self.learned),
+                "outcome": self.outcome.to_json(), "wall_s": round(self.cpu_s, 3)}
+
+
+@dataclass
+class Monitored:
+    """A monitored run: every executed step, the divergences, the replans and the end."""
+
+    steps: list[StepReport] = field(default_factory=list)
+    divergences: list[Divergence] = field(default_factory=list)
+    replans: list[Replan] = field(default_factory=list)
+    final_state: list[str] = field(default_factory=list)
+    status: str = "executed"  # executed | infeasible | no_plan | gave_up
+    reason: str = ""
+    goal_met: bool = False
+
+
+def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | None = None,
+            max_replans: int = 3, max_steps: int = 30) -> Monitored:
+    """Execute `plan` in `scene`, replanning from what is observed at each divergence."""
+    faults = faults or Faults()
+    faults.arm(scene)
+    run = Monitored()
+    learned: list[str] = []
+    current: Plan | None = plan
+    believed: tuple[str, ...] = plan.initial_state
+    seen = observe(scene)
+    carried: frozenset[str] = frozenset()  # unmodelled atoms expected as last observed
+    number = 0  # executed steps, over every plan
+    first = _initial(scene, plan, seen)
+    if first is not None:
+        run.divergences.append(first)
+    while current is not None:
+        divergence = first
+        first = None
+        for step in current.steps if divergence is None else ():
+            applied = faults.before_step(scene, number + 1)
+            if applied:  # the world was touched between steps: look before acting
+                seen = observe(scene)
+                expected = comparable(scene, believed) | carried
+                if seen != expected:
+                    divergence = Divergence(number + 1, step.action, True,
+                                            sorted(expected - seen), sorted(seen - expected),
+                                            faults=tuple(applied))
+                    break
+            number += 1
+            carried = _untouched(carried, step.action)
+            report = _execute(scene, step, number, carried)
+            seen = report.observed
+            run.steps.append(report)
+            believed = step.state
+            met = faults.note(scene, number, step.action)
+            if not report.ok or report.diverged:
+                divergence = Divergence(number, step.action, False, report.missing,
+                                        report.unexpected, "" if report.ok else report.detail,
+                                        tuple(met))
+                learned += _learned(scene, report, learned)
+                break
+        if divergence is None:
+            break
+        if divergence not in run.divergences:
+            run.divergences.append(divergence)
+        if len(run.replans) >= max_replans:
+            run.status, run.reason = "gave_up", f"still diverging after {max_replans} replans"
+            break
+        started = time.perf_counter()
+        outcome = replanner(sorted(seen), believed, learned, max_steps)
+        run.replans.append(Replan(number, tuple(learned), outcome,
+                                  time.perf_counter() - started))
+        if isinstance(outcome, Plan):
+            current, believed = outcome, outcome.initial_state
+            carried = _unmodelled(scene, outcome, seen)
+        else:
+            run.status = "infeasible" if outcome.status.value == "infeasible" else "no_plan"
+            run.reason = outcome.said
+            current = None
+    run.final_state = sorted(seen)
+    judged = replanner(run.final_state, believed, learned, 0)
+    run.goal_met = isinstance(judged, Plan) and not judged.steps
+    return run
+
+
+def _initial(scene: Scene, plan: Plan, seen: frozenset[str]) -> Divergence | None:
+    """A scene that already differs from the plan's world: replan before the first step."""
+    predicted = comparable(scene, plan.initial_state)
+    if predicted == seen:
+        return None
+    return Divergence(0, "", True, sorted(predicted - seen), sorted(seen - predicted))
+
+
+def _execute(scene: Scene, step: Step, number: int, carried: frozenset[str]) -> StepReport:
+    started = time.process_time()
+    outcome = run_action(scene, step.action)
+    seen = observe(scene)
+    return StepReport(number, step.action, outcome.ok, outcome.detail,
+                      comparable(scene, step.state) | carried, seen,
+                      time.process_time() - started)
+
+
+def _unmodelled(scene: Scene, plan: Plan, seen: frozenset[str]) -> frozenset[str]:
+    """The observed atoms of fluents neither the substrate nor `plan` predicts."""
+    modelled = {f.name for f in default_substrate().fluents}
+    for state in (plan.initial_state, *(s.state for s in plan.steps)):
+        modelled |= {_name(a) for a in comparable(scene, state)}
+    return frozenset(a for a in seen if _name(a) not in modelled)
+
+
+def _untouched(carried: frozenset[str], action: str) -> frozenset[str]:
+    """`carried` without the atoms of the things `action` acts on."""
+    acted = {str(a) for a in clingo.parse_term(action).arguments}
+    return frozenset(a for a in carried
+                     if str(clingo.parse_term(a).arguments[0].arguments[0]) not in acted)
+
+
+def _name(atom: str) -> str:
+    """``holds(fallen(red_can))`` → ``fallen``."""
+    return atom[len("holds("):].split("(", 1)[0].rstrip(")")
+
+
+def _learned(scene: Scene, report: StepReport, known: list[str]) -> list[str]:
+    """The sentence a failed step teaches (rules/sim monitor.learned), if any and new."""
+    if report.ok:
+        return []
+    term = clingo.parse_term(report.action)
+    template = scene.dims.get("monitor", "learned").get(term.name)
+    if template is None or not term.arguments:
+        return []
+    sentence = str(template).format(*(str(a).replace("_", " ") for a in term.arguments))
+    return [] if sentence in known else [sentence]
