@@ -57,8 +57,9 @@ class Faults:
     def before_step(self, scene: Scene, step: int) -> list[str]:
         """Apply the moves due before `step`; the faults applied."""
         done = []
-        for fault in self.faults:
-            if fault.kind == "move" and fault.before == step:
+        happened = {t for _, t in self.happened}
+        for fault in self.faults:  # once: after a replan the step's number comes again
+            if fault.kind == "move" and fault.before == step and fault.text not in happened:
                 move_thing(scene, fault.thing, fault.place)
                 done.append(fault.text)
         self.happened += [(step, f) for f in done]

@@ -184,7 +184,9 @@ def _print_report(task: str, plan: Plan, run: Monitored, pending: list[str],
         print(f"{run.status.replace('_', ' ')}: {run.reason}")
     verdict = "goal met in the observed state" if run.goal_met else \
         "goal NOT met in the observed state"
-    print(f"{verdict}; {len(run.divergences)} divergences, {len(run.replans)} replans; scene "
+    course = "as planned" if not run.divergences else \
+        f"not as planned: {len(run.divergences)} divergences, {len(run.replans)} replans"
+    print(f"{verdict}, {course}; scene "
           f"built in {timings['build_cpu_s'] * 1000:.0f} ms, steps executed in "
           f"{timings['execute_cpu_s'] * 1000:.0f} ms of CPU")
 
