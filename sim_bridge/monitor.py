@@ -9,8 +9,9 @@ teaches (a door that did not open) is added to the replanning as a sentence
 (rules/sim ``monitor.learned``). What the planner does not model at all (``fallen``
 without the taught falling rule) is carried into the predictions after a replan as it
 was observed, for the things the new plan does not act on: else a can that fell once
-would be a divergence at every later step. The goal is judged on the observed final state: it is
-met when the planner, given that state, needs no step at all.
+would be a divergence at every later step. The goal is judged on the observed final state: met when
+the last plan ran to its end with its final state observed as predicted (the planner
+proved the goal there), else when the planner, given that state, needs no step at all.
 """
 
 from __future__ import annotations
@@ -81,6 +82,7 @@ class Monitored:
     status: str = "executed"  # executed | infeasible | no_plan | gave_up
     reason: str = ""
     goal_met: bool = False
+    judged_s: float = 0.0  # wall time of judging the goal by planning from the final state
 
 
 def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | None = None,
@@ -98,6 +100,7 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
     first = _initial(scene, plan, seen)
     if first is not None:
         run.divergences.append(first)
+    divergence: Divergence | None = first
     while current is not None:
         divergence = first
         first = None
@@ -143,8 +146,16 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
             run.reason = outcome.said
             current = None
     run.final_state = sorted(seen)
+    if current is not None and divergence is None:
+        # The last plan ran to its end and its final state was observed as predicted: the
+        # planner proved its goal holds there. (Judging again by planning from the final
+        # state would read a goal's "from the desk" of time 0 as of now.)
+        run.goal_met = True
+        return run
+    started = time.perf_counter()
     judged = replanner(run.final_state, believed, learned, 0)
     run.goal_met = isinstance(judged, Plan) and not judged.steps
+    run.judged_s = time.perf_counter() - started
     return run
 
 

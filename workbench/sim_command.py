@@ -23,6 +23,7 @@ from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
 if TYPE_CHECKING:
     from collections.abc import Sequence
 
+    from kejia.kb.world import World
     from kejia.planner.outcomes import Plan
     from kejia.sim_bridge.monitor import Monitored
     from kejia.workbench.dialogue.outcomes import RequestOutcome
@@ -107,7 +108,7 @@ def run_sim(arguments: argparse.Namespace) -> int:
                       bound, arguments.memory_limit)
 
     cpu = time.process_time()
-    scene = build_scene(world, dims)
+    scene = build_scene(_as_said(world, outcome, dims.get("observe", "observed")), dims)
     built = time.process_time()
     try:
         run = monitor(scene, outcome, replanner, faults, arguments.max_replans,
@@ -119,6 +120,7 @@ def run_sim(arguments: argparse.Namespace) -> int:
                "build_cpu_s": round(built - cpu, 4),
                "execute_cpu_s": round(sum(r.cpu_s for r in run.steps), 4),
                "replan_wall_s": round(sum(r.cpu_s for r in run.replans), 3),
+               "goal_check_wall_s": round(run.judged_s, 3),
                "monitor_cpu_s": round(done - built, 4),
                "wall_s": round(time.perf_counter() - started, 3)}
     if arguments.json:
@@ -135,6 +137,23 @@ def run_sim(arguments: argparse.Namespace) -> int:
     else:
         _print_report(arguments.task, outcome, run, faults.pending(), timings)
     return EXIT_OK if run.goal_met else EXIT_NEGATIVE
+
+
+def _as_said(world: World, plan: Plan, observable: Sequence[str]) -> World:
+    """The world the scene shows: the file's, with what the command said of where things are.
+
+    "Bring me the sponge from the desk": the world file's places are defaults, and the
+    plan takes the command's word over them (``Plan.assumed``); so does the scene. People
+    the command placed who are not in the file (someone at the exit) stay out of it.
+    """
+    if not plan.assumed:
+        return world
+    from kejia.sim_bridge.planning import observed_world
+
+    known = {*world.things, "agent"}
+    said = [a for a in plan.initial_state
+            if a[len("holds("):].split("(", 1)[1].split(",", 1)[0].rstrip(")") in known]
+    return observed_world(world, said, (), observable)
 
 
 def _print_report(task: str, plan: Plan, run: Monitored, pending: list[str],

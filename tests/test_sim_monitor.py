@@ -1,0 +1,186 @@
+"""Execution monitoring and replanning in physics (issue 11, points 4 and 5).
+
+``kejia sim`` stops at the step where the observed state leaves the predicted one,
+replans from what it observed, and judges the goal on the observed final state; the
+injected faults (a grasp that slips, a thing moved by someone else, a stuck door) are
+each detected where they happen.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from kejia.workbench.cli import main
+
+pytest.importorskip("pybullet", reason="the simulation tests need the [sim] extra: "
+                    "pip install -e '.[sim]'")
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+# Two rooms; the cans are in the kitchen behind its closed door, the table is not.
+KITCHEN = """\
+schema: 1
+rooms: [living_room, kitchen]
+doors:
+  - {id: kitchen_door, between: [living_room, kitchen], closed: true}
+robot: {at: living_room, hands: 1}
+user: {at: living_room}
+furniture:
+  - {id: table1, sort: table, at: living_room}
+  - {id: counter1, sort: counter, at: kitchen}
+objects:
+  - {id: can1, sort: can, color: red, size: small, on: counter1}
+  - {id: can2, sort: can, color: green, size: small, on: counter1}
+"""
+# The same, with a second way into the kitchen: through the hall and the pantry's door.
+AROUND = KITCHEN.replace(
+    "rooms: [living_room, kitchen]", "rooms: [living_room, kitchen, hall, pantry]").replace(
+    "closed: true}\n", "closed: true}\n  - {between: [living_room, hall]}\n"
+    "  - {between: [hall, pantry]}\n"
+    "  - {id: pantry_door, between: [pantry, kitchen], closed: true}\n", 1)
+
+
+def _world(tmp_path: Path, text: str = KITCHEN) -> str:
+    path = tmp_path / "world.yaml"
+    path.write_text(text)
+    return str(path)
+
+
+def _sim(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, dict[str, Any]]:
+    with pytest.raises(SystemExit) as exited:
+        main(["sim", "--json", *args])
+    out, err = capsys.readouterr()
+    assert "Traceback" not in err
+    return int(exited.value.code or 0), json.loads(out)
+
+
+def _actions(outcome: dict[str, Any]) -> list[str]:
+    return [s["action"] for s in outcome["steps"]]
+
+
+def test_a_slipped_grasp_is_seen_at_its_step_and_tried_again(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, run = _sim(capsys, "--world", _world(tmp_path), "--fault", "slip:pick_up(can1)",
+                     "Put the red can on the table.")
+    first = [s["action"] for s in run["plan"]["steps"]]
+    slipped = first.index("pick_up(can1)") + 1
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == slipped and divergence["faults"] == ["slip:pick_up(can1)"]
+    assert "holds(holding(can1))" in divergence["predicted_not_observed"]
+    assert "holds(on(can1,counter1))" in divergence["observed_not_predicted"]  # still there
+    assert not run["steps"][slipped - 1]["ok"]  # the routine saw it did not hold the can
+    (replanned,) = run["replans"]
+    assert _actions(replanned["outcome"]) == first[slipped - 1:]  # the rest, grasp again
+    assert code == 0 and run["goal_met"]
+    assert "holds(on(can1,table1))" in run["final_state"]
+    assert [s["action"] for s in run["steps"]].count("pick_up(can1)") == 2
+
+
+def test_a_thing_moved_by_someone_else_is_seen_before_the_step_and_not_fetched(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, run = _sim(capsys, "--world", _world(tmp_path), "--fault", "move:can2:table1@3",
+                     "Put every can on the table.")
+    first = [s["action"] for s in run["plan"]["steps"]]
+    assert any("can2" in a for a in first)
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == 3 and divergence["before_step"]
+    assert divergence["observed_not_predicted"] == ["holds(on(can2,table1))"]
+    assert divergence["predicted_not_observed"] == ["holds(on(can2,counter1))"]
+    (replanned,) = run["replans"]
+    new = _actions(replanned["outcome"])
+    assert not any("can2" in a for a in new)  # already where the task wants it
+    assert len(new) < len(first) - 2
+    assert len(run["steps"]) == 2 + len(new)  # steps 1-2 of the first plan, then the new one
+    assert code == 0 and run["goal_met"]
+    assert {"holds(on(can1,table1))", "holds(on(can2,table1))"} <= set(run["final_state"])
+    assert run["faults"]["happened"] == [{"step": 3, "fault": "move:can2:table1@3"}]
+
+
+def test_a_stuck_door_with_no_other_way_ends_infeasible_naming_the_door(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, run = _sim(capsys, "--world", _world(tmp_path), "--fault", "stuck:kitchen_door",
+                     "Put the red can on the table.")
+    (divergence,) = run["divergences"]
+    assert divergence["action"] == "open(kitchen_door)" and divergence["failed"]
+    assert divergence["predicted_not_observed"] == ["holds(open(kitchen_door))"]
+    (replanned,) = run["replans"]
+    assert replanned["learned"] == ["Do not open the kitchen door."]
+    assert code == 1 and run["status"] == "infeasible" and not run["goal_met"]
+    assert "kitchen door is closed" in run["reason"] and "kitchen cannot be reached" \
+        in run["reason"]
+    assert len(run["steps"]) == 1  # nothing is tried after it
+
+
+def test_a_stuck_door_with_another_way_is_gone_around(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, run = _sim(capsys, "--world", _world(tmp_path, AROUND), "--fault",
+                     "stuck:kitchen_door", "Put the red can on the table.")
+    assert [s["action"] for s in run["plan"]["steps"]][0] == "open(kitchen_door)"
+    (replanned,) = run["replans"]
+    new = _actions(replanned["outcome"])
+    assert "open(pantry_door)" in new and "open(kitchen_door)" not in new
+    assert code == 0 and run["goal_met"]
+    assert {"holds(on(can1,table1))", "holds(open(pantry_door))"} <= set(run["final_state"])
+    assert "holds(open(kitchen_door))" not in run["final_state"]
+
+
+def test_the_fallen_can_is_picked_up_from_the_floor_after_a_replan(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # without the taught rule the green can is taken first and the red can falls (step 1)
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "balance"),
+                     "Put every can on the table.")
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == 1 and "holds(fallen(red_can))" in \
+        divergence["observed_not_predicted"]
+    (replanned,) = run["replans"]
+    assert "pick_up(red_can)" in _actions(replanned["outcome"])
+    assert code == 0 and run["goal_met"]
+    assert {"holds(on(red_can,table1))", "holds(on(green_can,table1))"} <= \
+        set(run["final_state"])
+
+
+def test_no_replans_allowed_gives_up_and_the_goal_is_judged_as_observed(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "balance"), "--max-replans", "0",
+                     "Put the green can on the table.")
+    assert run["status"] == "gave_up" and run["replans"] == [] and len(run["steps"]) == 1
+    assert code == 1 and not run["goal_met"]  # the green can is still in the hand
+
+
+def test_a_fault_that_never_comes_is_reported(capsys: pytest.CaptureFixture[str],
+                                              tmp_path: Path) -> None:
+    code, run = _sim(capsys, "--world", _world(tmp_path), "--fault", "move:can2:table1@99",
+                     "Put the red can on the table.")
+    assert code == 0 and run["divergences"] == []
+    assert run["faults"]["never_happened"] == ["move:can2:table1@99"]
+
+
+@pytest.mark.parametrize(("fault", "wrong"), [
+    ("wobble", "is not a fault"),
+    ("stuck:table1", "'table1' is no door"),
+    ("slip:pick_up(ghost)", "'ghost' is no object"),
+    ("move:can2:nowhere@3", "'nowhere' is no room"),
+    ("move:can2:table1@0", "steps count from 1"),
+    ("move:can2:table1", "is not a fault"),
+])
+def test_a_bad_fault_exits_2_with_what_is_wrong_and_the_forms(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path, fault: str, wrong: str) -> None:
+    with pytest.raises(SystemExit) as exited:
+        main(["sim", "--world", _world(tmp_path), "--fault", fault, "Go to the kitchen."])
+    _, err = capsys.readouterr()
+    assert exited.value.code == 2 and wrong in err and "Traceback" not in err
+    assert "slip:pick_up(THING)" in err and "move:THING:PLACE@STEP" in err \
+        and "stuck:DOOR" in err
+
+
+def test_the_scene_takes_the_commands_word_over_the_world_files_defaults(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # the arena's file puts the sponge on the side table; the command says the desk
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"),
+                     "Bring me the sponge from the desk.")
+    assert [s["action"] for s in run["steps"]][:2] == ["goto(desk)", "pick_up(sponge)"]
+    assert run["divergences"] == [] and code == 0 and run["goal_met"]
+    assert "holds(with(sponge,user))" in run["final_state"]
