@@ -187,8 +187,8 @@ def _unmodelled(scene: Scene, plan: Plan, seen: frozenset[str]) -> frozenset[str
 def _untouched(carried: frozenset[str], action: str) -> frozenset[str]:
     """`carried` without the atoms of the things `action` acts on."""
     acted = {str(a) for a in clingo.parse_term(action).arguments}
-    return frozenset(a for a in carried
-                     if str(clingo.parse_term(a).arguments[0].arguments[0]) not in acted)
+    return frozenset(a for a in carried if not acted & {
+        str(x) for x in clingo.parse_term(a).arguments[0].arguments[:1]})
 
 
 def _name(atom: str) -> str:
