@@ -184,3 +184,21 @@ def test_the_scene_takes_the_commands_word_over_the_world_files_defaults(
     assert [s["action"] for s in run["steps"]][:2] == ["goto(desk)", "pick_up(sponge)"]
     assert run["divergences"] == [] and code == 0 and run["goal_met"]
     assert "holds(with(sponge,user))" in run["final_state"]
+
+
+def test_a_can_made_to_fall_by_someone_else_is_seen_and_picked_up_from_the_floor(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    falling = ("An object will fall if it is on the sticking-out end of a board and there "
+               "is nothing on the other end of the board.")
+    # the taught plan keeps both cans up, but someone takes the counterweight first
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "balance"), "--teach", falling,
+                     "--teach", "Nothing may fall.", "--fault", "move:green_can:table1@1",
+                     "Put every can on the table.")
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == 1 and divergence["before_step"]
+    assert "holds(fallen(red_can))" in divergence["observed_not_predicted"]
+    (replanned,) = run["replans"]
+    assert _actions(replanned["outcome"]) == ["pick_up(red_can)", "put_on(red_can,table1)"]
+    assert code == 0 and run["goal_met"]
+    assert {"holds(on(red_can,table1))", "holds(on(green_can,table1))"} <= \
+        set(run["final_state"])
