@@ -137,7 +137,7 @@ def move_thing(scene: Scene, thing: str, place: str) -> None:
         (lx, ly, _), (hx, hy, hz) = p.getAABB(scene.bodies[place])
         spot = ((lx + hx) / 2, (ly + hy) / 2, hz + half[2] + d.num("robot", "place_clearance"))
     else:
-        found = free_spot(scene, thing, place)
+        found = free_spot(scene, thing, place, scene.layout.stands.get(place))
         if found is None:
             raise FaultError(f"--fault move:{thing}:{place}: no free room on {place} in the "
                              "scene")

@@ -326,8 +326,12 @@ def _no_geometry(scene: Scene, *arguments: str) -> Outcome:
     return Outcome(True, "nothing to simulate")
 
 
-def free_spot(scene: Scene, thing: str, support: str) -> Point | None:
-    """Where to release `thing` on `support`: a free spot of its top nearest the robot."""
+def free_spot(scene: Scene, thing: str, support: str,
+              near: tuple[float, float] | None = None) -> Point | None:
+    """Where to release `thing` on `support`: a free spot of its top nearest the robot.
+
+    Or nearest `near` (someone else putting it there: by where the robot would stand).
+    """
     p, d, layout = scene.client, scene.dims, scene.layout
     half = scene.half[thing]
     clearance = d.num("robot", "place_clearance")
@@ -348,7 +352,7 @@ def free_spot(scene: Scene, thing: str, support: str) -> Point | None:
     spacing = d.num("things", "spacing")
     others = [p.getAABB(b) for n, b in scene.bodies.items()
               if n not in (thing, support) and scene.kinds[n] in ("thing", "board")]
-    x, y, _ = scene.position("agent")
+    x, y = near if near is not None else scene.position("agent")[:2]
     step = 2 * max(half[0], half[1]) + spacing
     candidates = []
     cx = lx + half[0] + spacing

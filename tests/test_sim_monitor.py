@@ -202,3 +202,17 @@ def test_a_can_made_to_fall_by_someone_else_is_seen_and_picked_up_from_the_floor
     assert code == 0 and run["goal_met"]
     assert {"holds(on(red_can,table1))", "holds(on(green_can,table1))"} <= \
         set(run["final_state"])
+
+
+def test_a_thing_taken_from_the_hand_is_fetched_again_where_it_was_put(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # in the arena, someone takes the sponge out of the robot's hand to the dining table
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"), "--fault",
+                     "move:sponge:dining_table@3", "Bring me the sponge.")
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == 3 and divergence["before_step"]
+    assert divergence["predicted_not_observed"] == ["holds(holding(sponge))"]
+    (replanned,) = run["replans"]
+    assert _actions(replanned["outcome"])[:2] == ["goto(dining_table)", "pick_up(sponge)"]
+    assert all(s["ok"] for s in run["steps"])  # put where the robot can reach it
+    assert code == 0 and run["goal_met"] and "holds(with(sponge,user))" in run["final_state"]
