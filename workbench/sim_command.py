@@ -184,7 +184,8 @@ def _print_report(task: str, plan: Plan, run: Monitored, pending: list[str],
                 actions = " ".join(s.action for s in new.steps) or "(nothing left to do)"
                 print(f"      replanned from the observed state: {actions}")
             else:
-                print(f"      replanned from the observed state: {new.said}")
+                print("      replanned from the observed state: "
+                      f"{new.status.value.replace('unknown', 'no plan')} (below)")
 
     if (0, True) in divergences:
         diverged((0, True))
