@@ -63,12 +63,12 @@ class Replan:
     after_step: int
     learned: tuple[str, ...]
     outcome: RequestOutcome
-    cpu_s: float
+    wall_s: float  # in a forked worker: wall time, its CPU is not this process's
 
     def to_json(self) -> dict[str, Any]:
         """Schema-1 JSON: the new plan (or why there is none)."""
         return {"after_step": self.after_step, "learned": list(self.learned),
-                "outcome": self.outcome.to_json(), "wall_s": round(self.cpu_s, 3)}
+                "outcome": self.outcome.to_json(), "wall_s": round(self.wall_s, 3)}
 
 
 @dataclass

@@ -119,7 +119,7 @@ def run_sim(arguments: argparse.Namespace) -> int:
     timings = {"plan_wall_s": round(planned - started, 3),
                "build_cpu_s": round(built - cpu, 4),
                "execute_cpu_s": round(sum(r.cpu_s for r in run.steps), 4),
-               "replan_wall_s": round(sum(r.cpu_s for r in run.replans), 3),
+               "replan_wall_s": round(sum(r.wall_s for r in run.replans), 3),
                "goal_check_wall_s": round(run.judged_s, 3),
                "monitor_cpu_s": round(done - built, 4),
                "wall_s": round(time.perf_counter() - started, 3)}
