@@ -205,7 +205,8 @@ def _print_report(task: str, plan: Plan, run: Monitored, pending: list[str],
     verdict = "goal met in the observed state" if run.goal_met else \
         "goal NOT met in the observed state"
     course = "as planned" if not run.divergences else \
-        f"not as planned: {len(run.divergences)} divergences, {len(run.replans)} replans"
+        f"not as planned: {_count(len(run.divergences), 'divergence')}, " \
+        f"{_count(len(run.replans), 'replan')}"
     print(f"{verdict}, {course}; scene "
           f"built in {timings['build_cpu_s'] * 1000:.0f} ms, steps executed in "
           f"{timings['execute_cpu_s'] * 1000:.0f} ms of CPU")
@@ -216,3 +217,7 @@ def _print_lists(missing: list[str], unexpected: list[str]) -> None:
         print("      predicted, not observed: " + " ".join(missing))
     if unexpected:
         print("      observed, not predicted: " + " ".join(unexpected))
+
+
+def _count(number: int, noun: str) -> str:
+    return f"{number} {noun}" + ("" if number == 1 else "s")
