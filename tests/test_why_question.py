@@ -99,10 +99,8 @@ def test_why_names_a_sentence_without_which_the_knowledge_has_no_answer(
         session.close()
 
 
-@pytest.mark.parametrize("taught", CYCLES)
-def test_knowledge_with_two_answer_sets_is_asked_again_without_each_sentence(
-        tmp_path, transformer: Transformer, monkeypatch, taught) -> None:
-    session = _taught(tmp_path, transformer, taught)
+def _recorded_dependence(monkeypatch) -> list:  # type: ignore[no-untyped-def]
+    """why_question.dependence's results, recorded as Why? computes them."""
     calls = []
     real = why_question.dependence
 
@@ -111,6 +109,14 @@ def test_knowledge_with_two_answer_sets_is_asked_again_without_each_sentence(
         return calls[-1]
 
     monkeypatch.setattr(why_question, "dependence", dependence)
+    return calls
+
+
+@pytest.mark.parametrize("taught", CYCLES)
+def test_knowledge_with_two_answer_sets_is_asked_again_without_each_sentence(
+        tmp_path, transformer: Transformer, monkeypatch, taught) -> None:
+    session = _taught(tmp_path, transformer, taught)
+    calls = _recorded_dependence(monkeypatch)
     monkeypatch.setattr(Session, "bounded", lambda self, call, limits=None: call())
     try:
         for question in ("Is the red can heavy?", "Is the red can light?",
@@ -148,14 +154,7 @@ def test_a_sentence_of_rules_is_decided_by_the_one_program(session, monkeypatch)
         return original(self, drs)
 
     monkeypatch.setattr(Session, "ask", ask)
-    calls = []
-    real = why_question.dependence
-
-    def dependence(*arguments, **keywords):  # type: ignore[no-untyped-def]
-        calls.append(real(*arguments, **keywords))
-        return calls[-1]
-
-    monkeypatch.setattr(why_question, "dependence", dependence)
+    calls = _recorded_dependence(monkeypatch)
     monkeypatch.setattr(Session, "bounded", lambda self, call, limits=None: call())
     session.say("Is the red can heavy?")
     why = session.say("Why?")

@@ -435,36 +435,3 @@ def _satisfiable(world: World, found: Reached, limits: Limits | None) -> bool:
     solver.add("state", ["t"], "\n".join(state))
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
     return solver.first_model(shown=True) is not None
-
-
-# --- what an answer reads -------------------------------------------------------------
-def depended_on(taught: Sequence[Translation], question: Translation, wanted: Iterable[Sig],
-                substrate: Substrate | None = None) -> set[int]:
-    """The positions in `taught` of the translations that `wanted` may depend on.
-
-    Upstream of the wanted signatures, transitively, through the substrate's rules, the
-    taught ones and the question's: a translation none of whose rules is met on the way
-    cannot change an atom of those signatures (the time-0 program is deterministic).
-
-    Raises:
-        Unknown: the analysis is not exact for this program.
-    """
-    substrate = substrate or default_substrate()
-    kept = tuple(taught)
-    index = indexed(substrate, kept)
-    _made_of.clear()  # it holds the question too now
-    _add(substrate, [question])
-    owner = {id(piece): n for n, t in enumerate(kept) for piece in index.held[id(t)][1]}
-    needed: set[int] = set()
-    read: set[Sig] = set()
-    todo = list(wanted)
-    while todo:
-        sig = todo.pop()
-        if sig in read:
-            continue
-        read.add(sig)
-        for piece in index.defining(sig):
-            if id(piece) not in needed:
-                needed.add(id(piece))
-                todo.extend(piece.reads)
-    return {owner[i] for i in needed if i in owner}
