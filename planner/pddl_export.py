@@ -1,12 +1,17 @@
 """A world and a task as a PDDL domain and problem (STRIPS with typing), for any planner.
 
-The domain is the substrate's ``household.pddl`` with the world's routes filled in:
+The domain is the substrate's ``household.pddl`` with one lifted goto filled in:
 household.lp's goto reaches every place of a room behind open doors in one step, a
-closure STRIPS cannot derive, so each simple path of the door graph between two rooms
-becomes one goto action whose doors are its preconditions. The problem is the world's
-facts at time 0 and the task's goal. Taught rules (causal rules, prohibitions) have no
-STRIPS form here: they are named in a comment and in `Export.notes`, never dropped
-silently.
+closure STRIPS cannot derive, so the problem lists each simple path of the door graph
+between two rooms as a static ``(route ?r1 ?r2 ?d1 … ?dK)`` fact, its doors in order and
+the slots past its end filled with the always-open padding doors ``no-door-1`` …, and
+the goto needs the route's rooms and every door of it open. The domain names no room nor
+door of the world, so it is the same text for every home whose routes have at most
+`ROUTE_DOORS` doors (and no things lying on things, below): macros learned over the
+exports of small homes apply to a larger one. Plans are as long as before (one goto a
+trip, as household.lp's). The problem is the world's facts at time 0 and the task's
+goal. Taught rules (causal rules, prohibitions) have no STRIPS form here: they are named
+in a comment and in `Export.notes`, never dropped silently.
 
 A thing lying on another thing (a magazine on the book) is written only when the world
 has one: household.lp forbids picking up a thing with something on it, and nothing can
@@ -32,6 +37,9 @@ from kejia.planner.compose import Parts
 from kejia.planner.substrate import default_folder
 
 MAX_ROUTES = 8  # simple paths kept per pair of rooms (a tree has one)
+ROUTE_DOORS = 8  # door slots of the goto: a home with longer routes gets more
+PAD = "no-door-{}"  # the padding door of a slot past a route's end (always open)
+SLOT = "slot-{}"  # the domain's constants: the places of a route's doors, in order
 _SUPPORTED_GOALS = {"on", "in", "at", "holding", "with", "open"}
 
 
@@ -217,19 +225,58 @@ def _pairs(atoms: dict[str, list[tuple[str, ...]]], name: str) -> dict[str, str]
     return {a[0]: a[1] for a in atoms.get(name, [])}
 
 
-def _route_action(number: int, route: tuple[str, str, list[str]]) -> str:
-    origin, target, doors = route
-    opened = "".join(f" (door-open {_name(d)})" for d in doors)
-    return (f"  (:action goto-{number}-{_name(origin)}-{_name(target)}\n"
-            "    :parameters (?from - place ?to - place)\n"
-            f"    :precondition (and (at-agent ?from) (in-room ?from {_name(origin)}) "
-            f"(in-room ?to {_name(target)}) (not (= ?from ?to)){opened})\n"
-            "    :effect (and (not (at-agent ?from)) (at-agent ?to)))\n")
+def _goto(slots: int) -> str:
+    """The one goto of the domain: along a route of the problem, every door of it open."""
+    doors = " ".join(f"?d{i} - door" for i in range(1, slots + 1))
+    through = " ".join(f"(route-door ?rt {SLOT.format(i)} ?d{i})" for i in range(1, slots + 1))
+    opened = " ".join(f"(door-open ?d{i})" for i in range(1, slots + 1))
+    return ("(:action goto\n"
+            "    :parameters (?from - place ?to - place ?r1 - room ?r2 - room ?rt - route\n"
+            f"                 {doors})\n"
+            "    :precondition (and (at-agent ?from) (in-room ?from ?r1) (in-room ?to ?r2)\n"
+            "                       (not (= ?from ?to)) (route-from ?rt ?r1) (route-to ?rt ?r2)\n"
+            f"                       {through}\n"
+            f"                       {opened})\n"
+            "    :effect (and (not (at-agent ?from)) (at-agent ?to)))")
 
 
-def _init(world: _World) -> list[str]:
+_ROUTE_PREDICATES = """(:predicates
+    (route-from ?rt - route ?r - room)  ; a simple path of the door graph from ?r
+    (route-to ?rt - route ?r - room)    ; and to ?r
+    (route-door ?rt - route ?n - slot ?d - door)  ; its ?n-th door, or a padding door"""
+
+
+def _slots(routes: list[tuple[str, str, list[str]]]) -> int:
+    return max([ROUTE_DOORS, *(len(doors) for _, _, doors in routes)])
+
+
+def _route_names(routes: list[tuple[str, str, list[str]]]) -> list[str]:
+    """A name for each route: ``route-room1-room3``, a second one between them ``…-2``."""
+    names, seen = [], defaultdict(int)
+    for origin, target, _ in routes:
+        seen[(origin, target)] += 1
+        count = seen[(origin, target)]
+        names.append(f"route-{_name(origin)}-{_name(target)}" + (f"-{count}" if count > 1
+                                                                 else ""))
+    return names
+
+
+def _route_facts(routes: list[tuple[str, str, list[str]]], slots: int) -> list[str]:
+    lines = []
+    for name, (origin, target, doors) in zip(_route_names(routes), routes, strict=True):
+        lines += [f"(route-from {name} {_name(origin)})", f"(route-to {name} {_name(target)})"]
+        padded = [_name(d) for d in doors] + [PAD.format(i)
+                                              for i in range(len(doors) + 1, slots + 1)]
+        lines += [f"(route-door {name} {SLOT.format(i)} {door})"
+                  for i, door in enumerate(padded, 1)]
+    return lines
+
+
+def _init(world: _World, routes: list[tuple[str, str, list[str]]], slots: int) -> list[str]:
     """The problem's :init: static facts and the fluents at time 0."""
     lines = [f"(in-room {_name(p)} {_name(r)})" for p, r in world.room_of.items()]
+    lines += _route_facts(routes, slots)
+    lines += [f"(door-open {PAD.format(i)})" for i in range(1, slots + 1)]
     lines += [f"(spot {_name(p)} {_name(s)})" for p, s in world.spot.items()]
     lines += [f"(connects {_name(d)} {_name(a)})" for d, a, _ in world.connects]
     lines += [f"(surface {_name(s)})" for s in world.surfaces]
@@ -298,10 +345,18 @@ def export(facts: str, parts: Parts, name: str = "task",
     world = _World(facts)
     goal = [_goal_pddl(g) for g in _goal_literals(parts, facts)]
     template = (domain_file or default_folder() / "household.pddl").read_text(encoding="utf-8")
-    routes = "\n".join(_route_action(i, r) for i, r in enumerate(world.routes()))
-    constants = (" ".join(_name(r) for r in world.rooms) + " - room\n    "
-                 + " ".join(_name(d) for d in world.doors) + (" - door" if world.doors else ""))
-    domain = template.replace(";; ROUTES", routes.strip()).replace(";; CONSTANTS", constants)
+    routes = world.routes()
+    slots = _slots(routes)
+    # rooms and doors are the problem's objects (the domain names none), the goto is lifted
+    constants = " ".join(SLOT.format(i) for i in range(1, slots + 1)) + " - slot"
+    domain = template.replace(";; CONSTANTS", constants).replace(";; ROUTES", _goto(slots))
+    domain = domain.replace("(:types place door hand thing person", "(:types place door hand "
+                            "thing person route slot", 1)
+    if constants not in domain or "(:action goto" not in domain or " route slot" not in domain:
+        raise KejiaError("household.pddl's markers or types are not as the export expects "
+                         "(';; ROUTES', ';; CONSTANTS', '(:types place door hand thing "
+                         "person'): update planner/pddl_export.py")
+    domain = domain.replace("(:predicates", _ROUTE_PREDICATES, 1)
     if world.stacks:
         domain = _with_stacks(domain)
     notes = [f"taught rule not in the PDDL (STRIPS cannot express it): {r}"
@@ -309,12 +364,16 @@ def export(facts: str, parts: Parts, name: str = "task",
     header = "".join(f"; {n}\n" for n in notes)
     places = sorted(set(world.room_of) - set(world.rooms))
     objects = ("    " + " ".join(_name(p) for p in places) + " - place\n" if places else "")
+    objects += "    " + " ".join(_name(r) for r in world.rooms) + " - room\n"
+    objects += "    " + " ".join(_route_names(routes)) + " - route\n"
+    doors = [*world.doors, *(PAD.format(i) for i in range(1, slots + 1))]
+    objects += "    " + " ".join(_name(d) for d in doors) + " - door\n"
     objects += "    " + " ".join(f"hand{h}" for h in range(1, world.hands + 1)) + " - hand\n"
     if world.objects:
         objects += "    " + " ".join(_name(o) for o in world.objects) + " - thing\n"
     if world.people:
         objects += "    " + " ".join(_name(p) for p in world.people) + " - person\n"
-    init = "".join(f"    {line}\n" for line in _init(world))
+    init = "".join(f"    {line}\n" for line in _init(world, routes, slots))
     title = re.sub(r"[^A-Za-z0-9-]", "-", _name(name))  # a file's stem may hold dots
     problem = (f"{header}(define (problem {title})\n  (:domain household)\n"
                f"  (:objects\n{objects}  )\n  (:init\n{init}  )\n"

@@ -49,10 +49,28 @@ def test_the_problem_holds_the_world_and_the_goal_the_sentence_names(home):
     assert written.notes == []
 
 
-def test_going_through_two_doors_is_one_goto_that_needs_both_open(home):
-    domain = export_task(home, "Put cup2 on table1.").domain
-    [route] = [block for block in domain.split("(:action") if "-room1-room3" in block]
-    assert "(door-open door-room1-room2) (door-open door-room2-room3)" in route
+def test_going_through_two_doors_is_one_goto_along_a_route_that_needs_both_open(home):
+    written = export_task(home, "Put cup2 on table1.")
+    route = [line.strip() for line in written.problem.splitlines()
+             if line.strip().startswith("(route-door route-room1-room3 ")]
+    assert route[:2] == ["(route-door route-room1-room3 slot-1 door-room1-room2)",
+                         "(route-door route-room1-room3 slot-2 door-room2-room3)"]
+    # the slots past the route's end hold padding doors, open from the start
+    assert all("no-door-" in line for line in route[2:]) and len(route) > 2
+    [goto] = [b for b in written.domain.split("(:action") if b.startswith(" goto")]
+    for slot in range(1, len(route) + 1):
+        assert f"(route-door ?rt slot-{slot} ?d{slot})" in goto
+        assert f"(door-open ?d{slot})" in goto
+
+
+def test_the_domain_is_the_same_text_for_different_homes(tmp_path):
+    """Lifted: no room, door or route of a world in it (macros learned on one home apply)."""
+    small, large = household(3, 2, seed=3), household(8, 6, hands=2, shape="tree", seed=5)
+    first = export_task(small.write(tmp_path), small.task)
+    second = export_task(large.write(tmp_path), large.task)
+    assert first.problem != second.problem
+    assert first.domain == second.domain
+    assert "room1" not in first.domain and "door-room" not in first.domain
 
 
 def test_a_taught_rule_is_named_not_dropped(home):
