@@ -28,6 +28,7 @@ from kejia.planner.substrate import Substrate, default_folder
 
 LEARNING_FOLDER = Path(str(resources.files("kejia.rules").joinpath("learning")))
 UNBOUND = "kejia_free_"  # a parameter no state binds: lifted to a variable of its own
+READ = "kejia_read_"  # a parameter only static facts read: lifted to a variable of its own
 
 
 class LearningError(KejiaError):
@@ -139,6 +140,18 @@ class ActionModel:
         values = dict(binding)
         for number, parameter in enumerate(variant.parameters):
             values.setdefault(parameter, f"{UNBOUND}{number}")
+        # A parameter only static facts read (the rooms and the route of the PDDL export's
+        # go) is a name of its own in each place: the room of a place, not the place the
+        # robot stands at when that is a room; macro learning lifts it to its own variable.
+        changing = {a for c in (*variant.pre, *variant.add, *variant.delete)
+                    if c.predicate != "=" and self._template(c).kind == "fluent"
+                    for a in c.arguments}
+        for number, parameter in enumerate(variant.parameters):
+            if parameter not in changing and not values[parameter].startswith(UNBOUND):
+                values[parameter] = f"{READ}{number}_{values[parameter]}"
+        if any(v.startswith(READ) for v in values.values()):
+            name = split_term(action)[0]
+            action = f"{name}({','.join(values[a] for a in variant.arguments)})"
         parts: dict[str, set[str]] = {k: set() for k in ("static", "pre", "pre_not", "add",
                                                             "delete")}
         distinct: set[tuple[str, str]] = set()

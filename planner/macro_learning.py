@@ -23,13 +23,14 @@ window that ends with a goto is not one: where to go next is the next task's cho
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
 from kejia.planner.learn_model import ActionModel, GroundStep, LearningError, split_term
 
 GOTO = "goto"  # the schema's rule: a goto to the robot's own spot is dropped
+PER_STEP = "kejia_step_"  # a name only read, made one step's own (_per_step)
 _NAME = re.compile(r"(?<![A-Za-z0-9_])([a-z][A-Za-z0-9_]*)(?![A-Za-z0-9_(])")
 _VARIABLE = re.compile(r"(?<![A-Za-z0-9_])([A-Z][A-Za-z0-9_]*)")
 
@@ -55,6 +56,7 @@ class Macro:
     effects: tuple[str, ...]
     deletes: tuple[str, ...]
     lasting: tuple[str, ...] = ()  # effects still true at the end of the plans it was seen in
+    free: tuple[str, ...] = ()  # variables of names no step changes, one a step (_per_step)
 
     @property
     def key(self) -> tuple[Any, ...]:
@@ -204,7 +206,8 @@ def lift(composite: _Composite, model: ActionModel, final: frozenset[str] = froz
     pre += sorted(f"not {lifted(f)}" for f in composite.pre_not)
     distinct = {(min(lifted(a), lifted(b)), max(lifted(a), lifted(b)))
                 for a, b in composite.distinct if lifted(a) != lifted(b)}
-    distinct |= _twice(subtasks)
+    free = tuple(sorted(v for value, v in names.items() if value.startswith(PER_STEP)))
+    distinct |= _twice(subtasks, free)
     where += sorted(f"{a} != {b}" for a, b in distinct)
     used = {v for text in (*subtasks, *effects, *deletes, *pre, *where)
             for v in _VARIABLE.findall(text)}
@@ -213,20 +216,21 @@ def lift(composite: _Composite, model: ActionModel, final: frozenset[str] = froz
     lasting = tuple(sorted({lifted(f) for f in composite.add & final}
                            & set(effects)))
     return Macro("_".join(split_term(a)[0] for a in composite.actions), parameters,
-                 tuple(where), tuple(pre), subtasks, tuple(effects), tuple(deletes), lasting)
+                 tuple(where), tuple(pre), subtasks, tuple(effects), tuple(deletes), lasting,
+                 free)
 
 
-def _twice(subtasks: Sequence[str]) -> set[tuple[str, str]]:
+def _twice(subtasks: Sequence[str], free: Collection[str] = ()) -> set[tuple[str, str]]:
     """Variables in the same place of one action twice: different things (two balls).
 
     They were different names in every window the macro was lifted from; one ball picked
-    up twice is no carry of two.
+    up twice is no carry of two. A step's own variables (`free`, _per_step) may be equal.
     """
     seen: dict[tuple[str, int], set[str]] = {}
     for subtask in subtasks:
         name, arguments = split_term(subtask)
         for i, argument in enumerate(arguments):
-            if _VARIABLE.fullmatch(argument):
+            if _VARIABLE.fullmatch(argument) and argument not in free:
                 seen.setdefault((name, i), set()).add(argument)
     return {(a, b) for names in seen.values() for a in names for b in names if a < b}
 
@@ -313,6 +317,45 @@ def _from_anywhere(step: GroundStep) -> GroundStep:
                       frozenset(fresh.get(v, v) for v in step.values))
 
 
+def _per_step(window: Sequence[GroundStep]) -> list[GroundStep]:
+    """The window with each name that no step changes made a name of each step's own.
+
+    A name in no step's effects is only read (a door a route passes, the room of a place,
+    a padding door of the PDDL export's goto): the composition is the same whether two
+    steps read the same one or two, so each step's are lifted to variables of its own.
+    Else the same carry over one door and over two, or the trip there and back through
+    the same doors, would be different macros. So is the place the first step leaves
+    when no later step names it: a fetch that ends where it started is the same fetch.
+    """
+    changed = {value for step in window for literal in step.add | step.delete
+               for value in _NAME.findall(literal)}
+    # and where the first step left (a move's start), which no other step names: a trip
+    # that ends where it began is the same macro
+    later = {value for step in window[1:] for text in (step.action, *step.static, *step.pre,
+                                                       *step.pre_not, *step.add, *step.delete)
+             for value in _NAME.findall(text)}
+    left = {value for literal in window[0].delete for value in _NAME.findall(literal)} \
+        - {value for literal in window[0].add for value in _NAME.findall(literal)} - later
+    renamed = []
+    for number, step in enumerate(window):
+        own = {v: f"{PER_STEP}{number}_{v}"
+               for v in step.values - changed | (step.values & left if number == 0 else set())}
+        if not own:
+            renamed.append(step)
+            continue
+
+        def rename(text: str, own: dict[str, str] = own) -> str:
+            return _NAME.sub(lambda m: own.get(m.group(1), m.group(1)), text)
+
+        renamed.append(GroundStep(
+            rename(step.action), frozenset(map(rename, step.static)),
+            frozenset(map(rename, step.pre)), frozenset(map(rename, step.pre_not)),
+            step.add, step.delete, frozenset((own.get(a, a), own.get(b, b))
+                                             for a, b in step.distinct),
+            frozenset(own.get(v, v) for v in step.values)))
+    return renamed
+
+
 def candidates(model: ActionModel, traces: Sequence[Trace], settings: Settings
                ) -> list[Learned]:
     """Every macro some window of the plans lifts to, with how often and where it was seen."""
@@ -326,7 +369,8 @@ def candidates(model: ActionModel, traces: Sequence[Trace], settings: Settings
                     break
                 if split_term(trace.actions[start + length - 1])[0] == GOTO:
                     continue  # a move at the end is towards the next task: its choice
-                window = [_from_anywhere(steps[start]), *steps[start + 1:start + length]]
+                window = _per_step([_from_anywhere(steps[start]),
+                                    *steps[start + 1:start + length]])
                 # what the window makes and nothing undoes until the end of the plan
                 lasting = frozenset.intersection(*trace.states[start + length:])
                 macro = lift(compose(window), model, lasting)
@@ -349,7 +393,8 @@ def _match(macro: Macro, trace: Trace, start: int) -> int:
     the macro's fluent preconditions must hold before and its effects after.
     """
     best = 0
-    for binding, end, skipped in _unify(macro.subtasks, trace, start, {}, []):
+    for binding, end, skipped in _unify(macro.subtasks, trace, start, {}, [],
+                                        frozenset(macro.free)):
         if end - start < 2 or end - start <= best:
             continue
         binding = dict(binding)
@@ -361,22 +406,25 @@ def _match(macro: Macro, trace: Trace, start: int) -> int:
 
 
 def _unify(subtasks: Sequence[str], trace: Trace, position: int, binding: dict[str, str],
-           skipped: list[tuple[str, int]]) -> Any:
+           skipped: list[tuple[str, int]], free: frozenset[str] = frozenset()) -> Any:
     if not subtasks:
         yield binding, position, skipped
         return
     name, arguments = split_term(subtasks[0])
     if name == GOTO:
         yield from _unify(subtasks[1:], trace, position, binding,
-                          [*skipped, (arguments[0], position)])
+                          [*skipped, (arguments[0], position)], free)
     if position < len(trace.actions):
         step_name, values = split_term(trace.actions[position])
         if step_name == name and len(values) == len(arguments):
             extended = dict(binding)
             if all(extended.setdefault(a, v) == v for a, v in zip(arguments, values,
                                                                     strict=True)):
-                if len(set(extended.values())) == len(extended):  # distinct variables differ
-                    yield from _unify(subtasks[1:], trace, position + 1, extended, skipped)
+                # distinct variables differ, but a step's own (free) may be the same
+                kept = [v for k, v in extended.items() if k not in free]
+                if len(set(kept)) == len(kept):
+                    yield from _unify(subtasks[1:], trace, position + 1, extended, skipped,
+                                      free)
 
 
 def _at(binding: dict[str, str], variable: str, state: frozenset[str]) -> bool:

@@ -230,7 +230,7 @@ def _goto(slots: int) -> str:
     doors = " ".join(f"?d{i} - door" for i in range(1, slots + 1))
     through = " ".join(f"(route-door ?rt {SLOT.format(i)} ?d{i})" for i in range(1, slots + 1))
     opened = " ".join(f"(door-open ?d{i})" for i in range(1, slots + 1))
-    return ("(:action goto\n"
+    return ("(:action go\n"
             "    :parameters (?from - place ?to - place ?r1 - room ?r2 - room ?rt - route\n"
             f"                 {doors})\n"
             "    :precondition (and (at-agent ?from) (in-room ?from ?r1) (in-room ?to ?r2)\n"
@@ -252,7 +252,8 @@ def _slots(routes: list[tuple[str, str, list[str]]]) -> int:
 
 def _route_names(routes: list[tuple[str, str, list[str]]]) -> list[str]:
     """A name for each route: ``route-room1-room3``, a second one between them ``…-2``."""
-    names, seen = [], defaultdict(int)
+    names: list[str] = []
+    seen: dict[tuple[str, str], int] = defaultdict(int)
     for origin, target, _ in routes:
         seen[(origin, target)] += 1
         count = seen[(origin, target)]
@@ -352,7 +353,7 @@ def export(facts: str, parts: Parts, name: str = "task",
     domain = template.replace(";; CONSTANTS", constants).replace(";; ROUTES", _goto(slots))
     domain = domain.replace("(:types place door hand thing person", "(:types place door hand "
                             "thing person route slot", 1)
-    if constants not in domain or "(:action goto" not in domain or " route slot" not in domain:
+    if constants not in domain or "(:action go\n" not in domain or " route slot" not in domain:
         raise KejiaError("household.pddl's markers or types are not as the export expects "
                          "(';; ROUTES', ';; CONSTANTS', '(:types place door hand thing "
                          "person'): update planner/pddl_export.py")

@@ -63,8 +63,21 @@ class PddlView:
                                                    for p in a.parameters), a.name)
                   for a in problem.actions))
         # the facts as the file's own (extra): kept whatever names a program reads
-        self.world = World(f"{home.name}.pddl", FactBase(), extra=tuple(facts))
+        self.world = World(f"{home.name}.pddl", FactBase(), extra=(*facts, *_closed(facts)))
         self.parts = Parts(base=_wanted(problem, self.names), check=parts["check"])
+
+
+def _closed(facts: list[str]) -> list[str]:
+    """``door(D).`` for each door closed at the start (a `door` type, a `door-open` fluent).
+
+    The macro level counts the closed doors as steps beyond one a thing (opening one is
+    a step of its own, and maybe a move to it), from the substrate's `door/1`: the
+    household export's doors are objects of the type `door`, open when `door-open` holds.
+    """
+    opened = {f[len("holds(door_open("):-len("),0).")] for f in facts
+              if f.startswith("holds(door_open(") and f.endswith("),0).")}
+    return [f"door({f[len('type_door('):-2]})." for f in facts
+            if f.startswith("type_door(") and f[len("type_door("):-2] not in opened]
 
 
 def _wanted(problem: Any, names: Names) -> list[str]:

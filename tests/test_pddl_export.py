@@ -57,7 +57,7 @@ def test_going_through_two_doors_is_one_goto_along_a_route_that_needs_both_open(
                          "(route-door route-room1-room3 slot-2 door-room2-room3)"]
     # the slots past the route's end hold padding doors, open from the start
     assert all("no-door-" in line for line in route[2:]) and len(route) > 2
-    [goto] = [b for b in written.domain.split("(:action") if b.startswith(" goto")]
+    [goto] = [b for b in written.domain.split("(:action") if b.startswith(" go\n")]
     for slot in range(1, len(route) + 1):
         assert f"(route-door ?rt slot-{slot} ?d{slot})" in goto
         assert f"(door-open ?d{slot})" in goto
