@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 import tempfile
+import time
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -110,13 +111,16 @@ def plan_pddl(problem: Any, domain: Path, macro_files: Sequence[Path], max_steps
         # balls: 3.4 s of search for no plan, before 1 s for the optimum with them).
         tries = [macros] if macros.primitives is None else [macros, replace(macros,
                                                                             primitives=None)]
+        # at most half the time: the flat planner plans with the rest when no macro plan
+        # is found (the household export's learned fetch grounds slowly on a larger home)
+        half = Limits.within(max(limits.deadline - time.monotonic(), 0.0) / 2)
         for trying in tries:
             found = HierarchicalPlanner(view.world, view.parts, [], trying, view.substrate,
-                                        limits, max(max_steps, 120),
+                                        half, max(max_steps, 120),
                                         alone=macros.primitives is None).plan()
             if isinstance(found, Plan):
                 return found, view.names
-            if limits.expired():
+            if half.expired():
                 break
     flat = PddlPlanner(problem, max_steps, limits.seconds, limits)
     return flat.plan(), flat.names

@@ -144,3 +144,31 @@ def test_a_household_export_with_macros_of_its_home_plans_valid_and_near_flat(cl
     found = plan(cli, tmp_path, "big.pddl", "--planner", "auto", *options)
     assert valid(tmp_path / "domain.pddl", tmp_path / "big.pddl", tmp_path / "big.pddl.plan")
     assert found["length"] <= flat["length"] * 1.05
+
+
+def test_macros_learned_on_two_small_household_exports_load_on_a_larger_one(cli, tmp_path):
+    """The export's domain names no room nor door: the learned fetch is one for every home."""
+    import shutil
+
+    from kejia.planner.macros import load_macros
+    from kejia.planner.pddl_hierarchical import PddlView
+    from kejia.planner.pddl_import import read
+    from kejia.workbench.bench.families import household
+    from kejia.workbench.pddl import export_task
+
+    homes = {"s1": household(3, 2, seed=11), "s2": household(4, 2, seed=12, shape="tree"),
+             "s3": household(3, 3, seed=13), "big": household(6, 4)}
+    for name, instance in homes.items():
+        domain, problem = export_task(instance.write(tmp_path / "w"), instance.task).write(
+            tmp_path / name)
+        shutil.copy(problem, tmp_path / f"{name}.pddl")
+    learned = cli("macros", "learn", "--pddl", str(domain), *(str(tmp_path / f"s{i}.pddl")
+                                                             for i in (1, 2, 3)),
+                  "-o", str(tmp_path / "m.yaml"))
+    assert learned.returncode == 0, learned.stderr
+    # the fetch: a trip to the thing, the pick-up, a trip to its place, the put — over
+    # routes of one door and of two alike
+    assert "go_pick_up_on_go_put_on" in learned.stdout
+    view = PddlView(read(domain, tmp_path / "big.pddl"), "household", tmp_path / "view")
+    macros = load_macros(tmp_path / "m.yaml", view.substrate)
+    assert [t.name for t in macros.tasks] == ["go_pick_up_on_go_put_on"]

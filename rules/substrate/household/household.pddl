@@ -3,9 +3,9 @@
 ;
 ; household.lp's goto(S) reaches every place of a room behind open doors in one step
 ; (open_to/2 is a closure over the door graph, which STRIPS cannot derive). The export
-; writes that as one goto action per route between two rooms: its doors are its
-; preconditions. Those actions, and the rooms and doors they name as constants, are put
-; where the two markers below stand. A thing's place is where it is on,
+; writes that as one lifted `go` along the routes its problem lists, all their doors open
+; (planner/pddl_export.py), put where ";; ROUTES" stands; ";; CONSTANTS" becomes the
+; route slots. A thing's place is where it is on,
 ; in or at; spot(P,S): the robot stands at S to reach P (a piece of furniture beside
 ; another shares its spot). Not written here: looking, telling, answering, following and
 ; leading people, pushing, pouring, carriers (things on or in things) and board ends.
