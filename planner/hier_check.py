@@ -7,7 +7,9 @@ reaches the goal at its last step; its states are read back as the flat planner'
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
+from pathlib import Path
 
 import clingo
 from clingo import ast
@@ -18,7 +20,7 @@ from kejia.planner.compose import PLANNING, Parts
 from kejia.planner.incremental import with_unmoved
 from kejia.planner.outcomes import Plan, Step
 from kejia.planner.solving import Limits, Solver, world_text
-from kejia.planner.substrate import Fluent, Substrate
+from kejia.planner.substrate import Fluent, Substrate, _parsed
 
 
 def show(fluent: Fluent) -> str:
@@ -48,6 +50,15 @@ def _chooses_action(statement: ast.AST) -> bool:
                for e in head.elements)
 
 
+@functools.cache
+def _statements(programs: tuple[Path, ...], preferences: bool, given: bool
+                ) -> tuple[ast.AST, ...]:
+    """The substrate's statements a flat model takes (programs are parsed once, by path)."""
+    return tuple(s for path in programs for s in _parsed(path)
+                 if (preferences or s.ast_type != ast.ASTType.Minimize)
+                 and not (given and _chooses_action(s)))
+
+
 def flat_model(world: World, parts: Parts, substrate: Substrate, limits: Limits,
                base: Sequence[str] = (), preferences: bool = True,
                given: bool = False, reads: Sequence[str] | None = None) -> Solver:
@@ -63,9 +74,7 @@ def flat_model(world: World, parts: Parts, substrate: Substrate, limits: Limits,
     a thousand unrelated things' sorts are not grounded); None: the whole world.
     """
     solver = Solver(limits)
-    solver.add_statements(s for s in substrate.statements()
-                          if (preferences or s.ast_type != ast.ASTType.Minimize)
-                          and not (given and _chooses_action(s)))
+    solver.add_statements(_statements(substrate.programs, preferences, given))
     if given:
         solver.add("step", ["t"], ":- occurs(A,t), not action(A).")
     programs = [*parts.base, *parts.state, *parts.step, *parts.check, *base, *(reads or ())]
@@ -100,7 +109,7 @@ def check(world: World, parts: Parts, substrate: Substrate, actions: Sequence[st
     solver.set_option("asp", "eq", "0")
     symbols = solver.first_model(shown=True)
     # the things no step grounds are where they were (as the flat planner shows them)
-    return None if symbols is None else with_unmoved(read_plan(sorted(symbols), n, 0.0),
+    return None if symbols is None else with_unmoved(read_plan(list(symbols), n, 0.0),
                                                      solver, substrate)
 
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 import functools
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from kejia.planner.hier_compile import AGENT_PREFIX, MOVE
 from kejia.planner.macros import Method
@@ -83,9 +83,15 @@ class _Bound:
     # (fluent, whether it must hold, the fluents it matches when it has a variable or
     # `_`: of all that can ever hold, so a check is a set intersection, not a scan)
     checks: tuple[tuple[str, bool, frozenset[str] | None], ...]
-    subtasks: tuple[tuple[str, str | None], ...]  # (action, goto target or None)
+    # (action, goto target or None, the target's room or None)
+    subtasks: tuple[tuple[str, str | None, str | None], ...]
     deletes: tuple[tuple[str, frozenset[str] | None], ...]
     effects: tuple[str, ...]
+
+    @functools.cached_property
+    def fixed(self) -> int:
+        """The actions it adds in every order: all but the gotos, which may be dropped."""
+        return 1 if self.primitive else sum(spot is None for _, spot, _ in self.subtasks)
 
 
 def _universe(items: Sequence[Item], home: Home) -> frozenset[str]:
@@ -110,8 +116,9 @@ def _bound(item: Item, home: Home, universe: frozenset[str], number: int = 0,
 
     if method is None:
         target = re.fullmatch(rf"{MOVE}\((.*)\)", item.action)
+        spot = target.group(1) if target is not None else None
         return _Bound(item.action, True, number, (),
-                      ((item.action, target and target.group(1)),), (), ())
+                      ((item.action, spot, spot and home.room_of.get(spot, spot)),), (), ())
     values = item.values
     checks = []
     for condition in method.pre:
@@ -129,7 +136,8 @@ def _bound(item: Item, home: Home, universe: frozenset[str], number: int = 0,
     for subtask in method.subtasks:
         action = bind(subtask, values)
         target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
-        subtasks.append((action, target.group(1) if target is not None else None))
+        spot = target.group(1) if target is not None else None
+        subtasks.append((action, spot, spot and home.room_of.get(spot, spot)))
     return _Bound(item.action, False, number, tuple(checks), tuple(subtasks),
                   tuple((d, _open(d)) for d in (bind(d, values) for d in method.deletes)
                         if not d.startswith(AGENT_PREFIX)),
@@ -143,81 +151,134 @@ def simulate(items: Sequence[Item], home: Home) -> list[str] | None:
     return _run([_bound(item, home, universe) for item in items], home)
 
 
-def _run(items: Sequence[_Bound], home: Home) -> list[str] | None:
-    here, opened, state = home.start, set[str](), set(home.state)
-    room_of, routes = home.room_of, home.routes
-    actions: list[str] = []
-    # A door is best opened when the robot is in a room it joins anyway: where it was
-    # last in each room (the number of actions done then), and the openings put there.
-    visits = {room_of.get(here, here): 0}
-    early: list[tuple[int, str]] = []
+@dataclass
+class _Trace:
+    """A run of an order recorded, so a run of an order with the same first steps resumes.
 
-    def went(spot: str) -> None:
-        visits[room_of.get(spot, spot)] = len(actions)
+    `states[k]`: the state before step k (where the robot is, its room, the doors opened,
+    the fluents, the number of actions and of early openings, the rooms' last visits);
+    `actions` and `early`: the run's actions and openings before they are merged.
+    """
 
-    for item in items:
+    states: list[tuple[str, str, frozenset[str], frozenset[str], int, int,
+                       tuple[tuple[str, int], ...]]] = field(default_factory=list)
+    actions: list[str] = field(default_factory=list)
+    early: list[tuple[int, str]] = field(default_factory=list)
+
+
+def _run(items: Sequence[_Bound], home: Home, limit: int | None = None,
+         trace: _Trace | None = None, same: int = 0, record: _Trace | None = None
+         ) -> list[str] | None:
+    """The primitive actions of `items` in this order, or None if a condition fails.
+
+    With `limit`, None too when they come to `limit` actions or more: an order no shorter
+    than the best so far is given up as soon as that is certain. With `trace` (a run of
+    an order whose first `same` steps are these), the run resumes after those steps;
+    `record` is filled with this run's trace.
+    """
+    most = limit if limit is not None else -1
+    room_of, routes, opener = home.room_of, home.routes, home.opener
+    if trace is not None and same:
+        here, room, was_opened, was, done, openings, seen = trace.states[same]
+        opened, state, visits = set(was_opened), set(was), dict(seen)
+        actions, early = trace.actions[:done], trace.early[:openings]
+    else:
+        same, here, opened, state = 0, home.start, set[str](), set(home.state)
+        room = room_of.get(here, here)  # the room of `here`
+        actions = []
+        # A door is best opened when the robot is in a room it joins anyway: where it was
+        # last in each room (the number of actions done then), and the openings put there.
+        visits = {room: 0}
+        early = []
+    # what the steps not yet run add in any order (all but gotos), to give up early
+    rest = sum(item.fixed for item in items[same:]) if most >= 0 else 0
+    for number in range(same, len(items)):
+        item = items[number]
+        if 0 <= most <= len(actions) + len(early) + rest:
+            return None
+        if record is not None:
+            record.states.append((here, room, frozenset(opened), frozenset(state),
+                                  len(actions), len(early), tuple(visits.items())))
+        rest -= item.fixed
         if item.primitive:
-            target = item.subtasks[0][1]
+            _, target, target_room = item.subtasks[0]
             actions.append(item.action)
             if target is not None:
-                here = target
-                went(here)
-            elif home.opener and _name(item.action) == home.opener:
-                opened.add(item.action[len(home.opener) + 1:-1])
+                here, room = target, target_room
+                visits[room] = len(actions)
+            elif opener and _name(item.action) == opener:
+                opened.add(item.action[len(opener) + 1:-1])
             continue
         for fluent, wanted, matching in item.checks:
             holds = fluent in state if matching is None else not matching.isdisjoint(state)
             if holds != wanted:
                 return None
-        for action, spot in item.subtasks:
-            if spot is not None:
-                for door, room in routes.get((room_of.get(here, here),
-                                              room_of.get(spot, spot)), ()):
-                    if door in opened:
-                        continue
-                    opened.add(door)
-                    if room_of.get(here, here) != room:
-                        if room in visits:  # opened when the robot was there before
-                            early.append((visits[room], f"{home.opener}({door})"))
-                            continue
-                        actions.append(f"{MOVE}({room})")
-                        here = room
-                        went(here)
-                    actions.append(f"{home.opener}({door})")
-                if spot == here:
-                    continue
-                here = spot
+        for action, spot, spot_room in item.subtasks:
+            if spot is None:
                 actions.append(action)
-                went(here)
                 continue
+            for door, side in routes.get((room, spot_room), ()):
+                if door in opened:
+                    continue
+                opened.add(door)
+                if room != side:
+                    if side in visits:  # opened when the robot was there before
+                        early.append((visits[side], f"{opener}({door})"))
+                        continue
+                    actions.append(f"{MOVE}({side})")
+                    here = room = side
+                    visits[room] = len(actions)
+                actions.append(f"{opener}({door})")
+            if spot == here:
+                continue
+            here, room = spot, spot_room
             actions.append(action)
+            visits[room] = len(actions)
         for delete, matching in item.deletes:
             if matching is None:
                 state.discard(delete)
             else:
                 state -= matching
         state.update(item.effects)
+    if 0 <= most <= len(actions) + len(early):
+        return None
+    if record is not None:
+        record.actions, record.early = list(actions), list(early)
     for at, opening in sorted(early, key=lambda e: e[0], reverse=True):
         actions.insert(at, opening)
     return actions
 
 
 def improve(items: list[Item], home: Home) -> list[str] | None:
-    """The shortest substitution found by moving, swapping and reversing steps."""
+    """The shortest substitution found by moving, swapping and reversing steps.
+
+    Each order tried shares its first steps with the best so far (up to the first step
+    a move changes): its run resumes from the best order's recorded state there.
+    """
     universe = _universe(items, home)
     order = [_bound(item, home, universe, n) for n, item in enumerate(items)]
     others = [[_bound(item, home, universe, n, m) for m in item.siblings if m != item.method]
               for n, item in enumerate(items)]
-    best = _run(order, home)
+    trace = _Trace()
+    best = _run(order, home, record=trace)
     if best is None:
         return None
+
+    def better(candidate: list[_Bound], same: int) -> list[str] | None:
+        """The candidate's actions if shorter than the best (its trace then recorded)."""
+        nonlocal trace
+        if _run(candidate, home, len(best), trace, same) is None:
+            return None
+        trace = _Trace()
+        return _run(candidate, home, record=trace)
+
     for _ in range(ROUNDS):
         improved = False
         for i in range(len(order)):
             for other in others[order[i].item]:  # the same trip in another order
                 candidate = [*order[:i], other, *order[i + 1:]]
-                found = _run(candidate, home)
-                if found is not None and len(found) < len(best):
+                found = better(candidate, i)
+                if found is not None:
                     others[other.item] = [*(o for o in others[other.item] if o is not other),
                                           order[i]]
                     best, order, improved = found, candidate, True
@@ -226,8 +287,8 @@ def improve(items: list[Item], home: Home) -> list[str] | None:
                 if i == j:
                     continue
                 for candidate in _moves(order, i, j):
-                    found = _run(candidate, home)
-                    if found is not None and len(found) < len(best):
+                    found = better(candidate, min(i, j))
+                    if found is not None:
                         best, order, improved = found, candidate, True
                         break
         if not improved:
@@ -244,4 +305,9 @@ def _moves(order: list[_Bound], i: int, j: int) -> list[list[_Bound]]:
         swapped = list(order)
         swapped[i], swapped[j] = swapped[j], swapped[i]
         found += [swapped, order[:i] + order[i:j + 1][::-1] + order[j + 1:]]
+    if i + 1 < len(order) and j != i + 1:  # two steps together moved before position j
+        pair = order[i:i + 2]
+        rest = order[:i] + order[i + 2:]
+        at = j if j < i else j - 1
+        found.append(rest[:at] + pair + rest[at:])
     return found

@@ -80,7 +80,7 @@ def _solve(world: World, parts: Parts, substrate: Substrate, limits: Limits,
     """The optimum of the relaxed plan and its gotos at `level`, if proven."""
     solver = Solver(limits)
     solver.add_statements(substrate.statements())  # base and state(0): what holds now
-    solver.add_statements(_chosen(substrate.relaxed_statements()))
+    solver.add_statements(_chosen(substrate.relaxed_statements()))  # (once per model)
     solver.add_statements(visits)
     rules = [*parts.base, *_prohibitions(parts.step), *goal]
     # the world without the sorts no rule names (solving.world_text); the visits' rules
@@ -117,7 +117,8 @@ def _parsed_file(path: Path) -> tuple[AST, ...]:
     return tuple(statements)
 
 
-def _chosen(statements: Sequence[AST]) -> list[AST]:
+@functools.cache
+def _chosen(statements: tuple[AST, ...]) -> tuple[AST, ...]:
     """The relaxed model with each action's rule also asking for the action to be chosen."""
     found = []
     for statement in statements:
@@ -125,7 +126,7 @@ def _chosen(statements: Sequence[AST]) -> list[AST]:
             used = [_use(item) for item in statement.body if _guard(item)]
             statement = statement.update(body=[*statement.body, *used])
         found.append(statement)
-    return found
+    return tuple(found)
 
 
 def _guard(item: AST) -> bool:

@@ -146,6 +146,9 @@ class _Reader:
         self.path = path
         self.substrate = substrate
         self.tasks: set[tuple[str, int]] = set()
+        # each item parsed once: `where` items are read for the variables they bind and
+        # checked, subtasks checked as terms and as actions
+        self._parsed: dict[tuple[str, str], ast.AST] = {}
 
     def fail(self, line: int, message: str) -> MacroError:
         return MacroError(f"{self.path}:{line}: {message}")
@@ -173,6 +176,9 @@ class _Reader:
 
     def parsed(self, text: str, line: int, wrapper: str) -> ast.AST:
         """The item parsed inside `wrapper` (``{}`` marks where), or a file:line error."""
+        known = self._parsed.get((text, wrapper))
+        if known is not None:
+            return known
         statements: list[ast.AST] = []
         try:
             ast.parse_string(wrapper.format(text), statements.append,
@@ -182,6 +188,7 @@ class _Reader:
         rules = [s for s in statements if s.ast_type == ast.ASTType.Rule]
         if len(rules) != 1 or len(statements) != 2:  # the #program base statement and one rule
             raise self.fail(line, f"{text!r} is one term or literal, nothing more")
+        self._parsed[text, wrapper] = rules[0]
         return rules[0]
 
     def macros(self, document: Any) -> Macros:

@@ -8,20 +8,21 @@ instance's PDDL export (the README's planning benchmark).
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
 from kejia.kb.world import load_world
 from kejia.planner.hier_check import check
-from kejia.planner.hier_order import Home, Item, simulate
+from kejia.planner.hier_order import Home, Item, _bound, _run, _Trace, _universe, simulate
 from kejia.planner.macros import MacroError, default_macros, load_macros
 from kejia.planner.outcomes import Plan
 from kejia.planner.solving import Limits
 from kejia.planner.substrate import default_substrate
 from kejia.transform.engine import Transformer
 from kejia.transform.ruleset import load_rules
-from kejia.workbench.bench.families import Instance, household
+from kejia.workbench.bench.families import TIDY, Instance, household
 from kejia.workbench.dialogue.request import Understood, plan_request, understand
 from kejia.workbench.world_words import rules_for
 
@@ -56,6 +57,17 @@ def test_the_47_step_stacked_home_plans_hierarchically_within_49_steps(tmp_path)
     assert _valid(instance, tmp_path, plan)
     for thing, place in instance.goals:
         assert f"holds(on({thing},{place}))" in plan.final_state
+
+
+def test_the_47_step_home_said_for_all_its_things_plans_at_the_optimum(tmp_path):
+    # "Put each thing where it belongs." is the same goal as the instance's conjunction;
+    # its macro-level plans differ, and local search that moved one step at a time was
+    # stuck at 48: moving a fetch and the next together (a stack's two things) gets 47
+    instance = household(8, 8, closed=0.7, seed=1, stacked=6)
+    plan = _plan(replace(instance, task=TIDY), tmp_path, "hierarchical")
+    assert plan.method == "hierarchical"
+    assert len(plan.steps) == 47  # Fast Downward A*+LM-cut's optimum
+    assert _valid(instance, tmp_path, plan)
 
 
 def test_a_thing_under_another_is_fetched_after_the_one_on_top(tmp_path):
@@ -126,6 +138,26 @@ def test_a_door_is_opened_from_its_room_when_the_robot_was_never_there():
     # y from a (r1) to c (r3): the robot was never in r2, it goes there to open d23
     plan = simulate([_fetch("y", "a", "c", "c")], _home())
     assert plan == ["pick_up(y)", "goto(r2)", "open(d23)", "goto(c)", "put_on(y,c)"]
+
+
+def test_an_order_run_from_another_orders_first_steps_is_the_order_run_alone():
+    # local search resumes each order it tries from the best order's recorded state
+    # after the steps they share; that must be what running the order alone gives
+    home = _home(state=frozenset({"on(x,b)", "on(y,a)", "on(z,c)"}))
+    items = [_fetch("x", "b", "a", "a"), _fetch("y", "a", "c", "c"),
+             _fetch("z", "c", "b", "b")]
+    universe = _universe(items, home)
+    bound = [_bound(item, home, universe, n) for n, item in enumerate(items)]
+    trace = _Trace()
+    assert _run(bound, home, record=trace) is not None
+    for same, order in ((1, [0, 2, 1]), (0, [2, 0, 1]), (0, [1, 0, 2]), (2, [0, 1, 2])):
+        candidate = [bound[n] for n in order]
+        alone = _run(candidate, home)
+        assert alone is not None
+        assert _run(candidate, home, None, trace, same) == alone
+        # an order no shorter than a limit is given up; one shorter is not
+        assert _run(candidate, home, len(alone), trace, same) is None
+        assert _run(candidate, home, len(alone) + 1, trace, same) == alone
 
 
 def test_an_order_that_takes_a_thing_from_under_another_is_refused():
