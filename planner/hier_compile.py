@@ -48,6 +48,7 @@ class Compiled:
     relaxed: bool  # an offer reads the relaxed model (reach/1)
 
 
+@functools.cache
 def projected(method: Method) -> frozenset[str]:
     """Helpers read from one holds(F) of `where` for a delete only (the robot's spot A).
 
@@ -67,8 +68,12 @@ def projected(method: Method) -> frozenset[str]:
     return frozenset(found)
 
 
+@functools.cache
 def bound_helpers(method: Method) -> tuple[str, ...]:
-    """The helpers a macro-level atom binds (in order): all but the projected ones."""
+    """The helpers a macro-level atom binds (in order): all but the projected ones.
+
+    Cached per method: each macro step of each plan the macro level found reads them.
+    """
     hidden = projected(method)
     return tuple(h for h in method.helpers if h not in hidden)
 

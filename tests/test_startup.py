@@ -8,6 +8,7 @@ covers the forked planning worker too (it writes to the same stderr).
 
 from __future__ import annotations
 
+import gc
 import os
 import re
 import subprocess
@@ -67,3 +68,19 @@ def test_plan_imports_neither_networkx_nor_the_pddl_modules(planner):
     assert "plan of" in done.stdout
     assert not _any(modules, "networkx", "unified_planning", "kejia.planner.pddl_export",
                     "kejia.planner.pddl_import", "kejia.workbench.pddl", "importlib.metadata")
+
+
+def test_a_command_collects_young_objects_less_often_than_pythons_default():
+    # each command allocates hundreds of thousands of objects it keeps (rules, ASTs,
+    # facts); a young collection every 700 of them was 4 % of a long plan's CPU
+    from kejia.workbench.cli import YOUNG_GENERATION, main
+
+    before = gc.get_threshold()
+    try:
+        gc.set_threshold(700, *before[1:])
+        with pytest.raises(SystemExit):
+            main(["--version"])
+        assert gc.get_threshold() == (YOUNG_GENERATION, *before[1:])
+        assert YOUNG_GENERATION >= 10 * 700
+    finally:
+        gc.set_threshold(*before)

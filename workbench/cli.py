@@ -8,6 +8,7 @@ Modules are imported inside the commands so that a call stays fast.
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 from collections.abc import Sequence
@@ -252,8 +253,22 @@ def _parse(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argpa
     return arguments
 
 
+# Objects allocated between two collections of the youngest generation (Python's default:
+# 700). A command allocates hundreds of thousands while it imports and reads its rules
+# (ASTs, grammars, facts), nearly all of them kept: at 700, a plan of the 47-step home
+# spent 0.04 s of its CPU (4 %) in 117 collections that found next to nothing to free.
+YOUNG_GENERATION = 10_000
+
+
+def young_collections_less_often() -> None:
+    """Collect the youngest generation every `YOUNG_GENERATION` allocations, not 700."""
+    _, middle, oldest = gc.get_threshold()
+    gc.set_threshold(YOUNG_GENERATION, middle, oldest)
+
+
 def main(argv: Sequence[str] | None = None) -> NoReturn:
     """Run the CLI and exit with its exit code (this function does not return)."""
+    young_collections_less_often()
     arguments = _parse(build_parser(), argv)
     from kejia.grammar.errors import KejiaError
 
