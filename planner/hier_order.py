@@ -90,8 +90,22 @@ class _Bound:
 
     @functools.cached_property
     def fixed(self) -> int:
-        """The actions it adds in every order: all but the gotos, which may be dropped."""
-        return 1 if self.primitive else sum(spot is None for _, spot, _ in self.subtasks)
+        """The fewest actions it adds in any order.
+
+        Every subtask but the first goto (dropped where the robot stands already) and
+        the gotos to where the robot is then.
+        """
+        if self.primitive:
+            return 1
+        count, at = 0, None
+        for _, spot, _ in self.subtasks:
+            if spot is None:
+                count += 1
+            elif at is None:
+                at = spot
+            elif spot != at:
+                count, at = count + 1, spot
+        return count
 
 
 def _universe(items: Sequence[Item], home: Home) -> frozenset[str]:
