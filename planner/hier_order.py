@@ -11,9 +11,13 @@ in it: its `pre` (inertial fluents; `_` matches anything) and the `holds(F)` of 
 `where` that its bindings fix (the thing still where the macro takes it from), with
 effects and deletes applied in turn. A door on a route is opened the last time the
 robot was in a room it joins, if it was in one (one step, not a goto there and back).
-Moves: a step moved elsewhere, two swapped, a run
-reversed, until none shortens the plan. The result is checked against the flat model
-like every plan (hier_check); if that fails, the macro level's own order is used.
+Moves: a step moved elsewhere, two swapped, a run reversed, a trip done in another of
+its orders; where none of those shortens the plan, two neighbouring steps moved
+elsewhere together; until nothing shortens it. An order tried shares its first steps
+with the best so far: its run resumes from the state recorded there, and stops as soon
+as it cannot be shorter (the actions so far and those the steps left add in any order).
+The result is checked against the flat model like every plan (hier_check); if that
+fails, the macro level's own order is used.
 """
 
 from __future__ import annotations
@@ -286,10 +290,15 @@ def improve(items: list[Item], home: Home) -> list[str] | None:
         trace = _Trace()
         return _run(candidate, home, record=trace)
 
-    for _ in range(ROUNDS):
+    def one_pass(pairs: bool) -> bool:
+        """Whether a move shortened the plan, each tried once and each improvement kept.
+
+        `pairs`: only moves of two steps together.
+        """
+        nonlocal best, order
         improved = False
         for i in range(len(order)):
-            for other in others[order[i].item]:  # the same trip in another order
+            for other in () if pairs else others[order[i].item]:  # the trip, reordered
                 candidate = [*order[:i], other, *order[i + 1:]]
                 found = better(candidate, i)
                 if found is not None:
@@ -300,18 +309,32 @@ def improve(items: list[Item], home: Home) -> list[str] | None:
             for j in range(len(order)):
                 if i == j:
                     continue
-                for candidate in _moves(order, i, j):
+                for candidate in _moves(order, i, j, pairs):
                     found = better(candidate, min(i, j))
                     if found is not None:
                         best, order, improved = found, candidate, True
                         break
-        if not improved:
+        return improved
+
+    # two steps are moved together only where no single move shortens the plan (a
+    # thing and the one lying on it, fetched one after the other, both elsewhere)
+    for _ in range(ROUNDS):
+        if not one_pass(pairs=False) and not one_pass(pairs=True):
             break
     return best
 
 
-def _moves(order: list[_Bound], i: int, j: int) -> list[list[_Bound]]:
-    """Step i moved before position j; i and j swapped; the run i..j reversed."""
+def _moves(order: list[_Bound], i: int, j: int, pairs: bool = False) -> list[list[_Bound]]:
+    """Step i moved before position j; i and j swapped; the run i..j reversed.
+
+    With `pairs`: steps i and i + 1 moved together to position j instead.
+    """
+    if pairs:
+        if i + 1 >= len(order) or j == i + 1:
+            return []
+        pair, rest = order[i:i + 2], order[:i] + order[i + 2:]
+        at = j if j < i else j - 1
+        return [rest[:at] + pair + rest[at:]]
     moved = order[:i] + order[i + 1:]
     moved.insert(j, order[i])
     found = [moved]
@@ -319,9 +342,4 @@ def _moves(order: list[_Bound], i: int, j: int) -> list[list[_Bound]]:
         swapped = list(order)
         swapped[i], swapped[j] = swapped[j], swapped[i]
         found += [swapped, order[:i] + order[i:j + 1][::-1] + order[j + 1:]]
-    if i + 1 < len(order) and j != i + 1:  # two steps together moved before position j
-        pair = order[i:i + 2]
-        rest = order[:i] + order[i + 2:]
-        at = j if j < i else j - 1
-        found.append(rest[:at] + pair + rest[at:])
     return found
