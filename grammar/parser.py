@@ -12,7 +12,7 @@ import difflib
 import re
 from collections.abc import Iterable, Iterator
 from functools import cached_property
-from importlib import resources
+from pathlib import Path
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
@@ -193,8 +193,12 @@ def describe_expected(names: set[str]) -> tuple[str, ...]:
 
 
 def grammar_text() -> str:
-    """The LSNL grammar, as shipped."""
-    return resources.files("kejia.grammar").joinpath("lsnl.lark").read_text("utf-8")
+    """The LSNL grammar, as shipped.
+
+    Read beside this file, not with importlib.resources, whose ``files()`` imports
+    zipfile and importlib's readers (a few ms of every request).
+    """
+    return Path(__file__).with_name("lsnl.lark").read_text("utf-8")
 
 
 def grammar_keywords() -> set[str]:

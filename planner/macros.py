@@ -14,7 +14,6 @@ import functools
 import re
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +21,7 @@ from clingo import ast
 
 from kejia.grammar._yaml import LineDict, LineList, checked_mapping, load_yaml_file
 from kejia.grammar.errors import RuleModuleError
-from kejia.planner.substrate import Substrate
+from kejia.planner.substrate import Substrate, rules_folder
 
 __all__ = ["MacroError", "Macros", "Method", "Routes", "Task", "default_macros", "load_macros"]
 
@@ -105,8 +104,7 @@ class Macros:
 
 def default_path(substrate: Substrate) -> Path:
     """``rules/macros/<substrate folder name>.yaml``, shipped with the workbench."""
-    return Path(str(resources.files("kejia.rules").joinpath(
-        f"macros/{substrate.folder.name}.yaml")))
+    return rules_folder() / "macros" / f"{substrate.folder.name}.yaml"
 
 
 def default_macros(substrate: Substrate) -> Macros | None:

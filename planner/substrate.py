@@ -15,7 +15,6 @@ import functools
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -260,9 +259,20 @@ def _reads_step(atom: AST) -> bool:
     return bool(found)
 
 
+def rules_folder() -> Path:
+    """The workbench's own rules/ folder (kejia.rules, a package on disk).
+
+    Found from the package's file, not with importlib.resources: its ``files()`` imports
+    zipfile and importlib's readers (6 ms of every planning request).
+    """
+    import kejia.rules
+
+    return Path(kejia.rules.__file__).resolve().parent
+
+
 def default_folder() -> Path:
     """The household substrate shipped with the workbench."""
-    return Path(str(resources.files("kejia.rules").joinpath("substrate/household")))
+    return rules_folder() / "substrate" / "household"
 
 
 @functools.cache

@@ -60,14 +60,16 @@ def test_transform_imports_no_planner_world_rich_or_networkx():
 
 
 @pytest.mark.parametrize("planner", ["flat", "hierarchical"])
-def test_plan_imports_neither_networkx_nor_the_pddl_modules(planner):
+def test_plan_imports_neither_networkx_nor_the_pddl_modules_nor_zipfile(planner):
+    # zipfile came with importlib.resources' readers, for files found beside the modules
     world = Path(WORLDS) / "balance.yaml"
     done, modules = imported("plan", "--world", str(world), "--planner", planner,
                              "Put the green can on the table.")
     assert done.returncode == 0, done.stderr[-2000:]
     assert "plan of" in done.stdout
     assert not _any(modules, "networkx", "unified_planning", "kejia.planner.pddl_export",
-                    "kejia.planner.pddl_import", "kejia.workbench.pddl", "importlib.metadata")
+                    "kejia.planner.pddl_import", "kejia.workbench.pddl", "importlib.metadata",
+                    "importlib.readers", "importlib.resources.readers", "zipfile")
 
 
 def test_a_command_collects_young_objects_less_often_than_pythons_default():
