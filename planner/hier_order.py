@@ -87,8 +87,8 @@ class _Bound:
     # (fluent, whether it must hold, the fluents it matches when it has a variable or
     # `_`: of all that can ever hold, so a check is a set intersection, not a scan)
     checks: tuple[tuple[str, bool, frozenset[str] | None], ...]
-    # (action, goto target or None, the target's room or None)
-    subtasks: tuple[tuple[str, str | None, str | None], ...]
+    # (action, goto target or None, the target's room or "")
+    subtasks: tuple[tuple[str, str | None, str], ...]
     deletes: tuple[tuple[str, frozenset[str] | None], ...]
     effects: tuple[str, ...]
 
@@ -136,7 +136,7 @@ def _bound(item: Item, home: Home, universe: frozenset[str], number: int = 0,
         target = re.fullmatch(rf"{MOVE}\((.*)\)", item.action)
         spot = target.group(1) if target is not None else None
         return _Bound(item.action, True, number, (),
-                      ((item.action, spot, spot and home.room_of.get(spot, spot)),), (), ())
+                      ((item.action, spot, _room(home, spot)),), (), ())
     values = item.values
     checks = []
     for condition in method.pre:
@@ -155,12 +155,17 @@ def _bound(item: Item, home: Home, universe: frozenset[str], number: int = 0,
         action = bind(subtask, values)
         target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
         spot = target.group(1) if target is not None else None
-        subtasks.append((action, spot, spot and home.room_of.get(spot, spot)))
+        subtasks.append((action, spot, _room(home, spot)))
     return _Bound(item.action, False, number, tuple(checks), tuple(subtasks),
                   tuple((d, _open(d)) for d in (bind(d, values) for d in method.deletes)
                         if not d.startswith(AGENT_PREFIX)),
                   tuple(e for e in (bind(e, values) for e in method.effects)
                         if not e.startswith(AGENT_PREFIX)))
+
+
+def _room(home: Home, spot: str | None) -> str:
+    """The room of a goto's target (a room is its own), "" for no goto."""
+    return "" if spot is None else home.room_of.get(spot, spot)
 
 
 def simulate(items: Sequence[Item], home: Home) -> list[str] | None:
@@ -278,9 +283,10 @@ def improve(items: list[Item], home: Home) -> list[str] | None:
     others = [[_bound(item, home, universe, n, m) for m in item.siblings if m != item.method]
               for n, item in enumerate(items)]
     trace = _Trace()
-    best = _run(order, home, record=trace)
-    if best is None:
+    first = _run(order, home, record=trace)
+    if first is None:
         return None
+    best: list[str] = first
 
     def better(candidate: list[_Bound], same: int) -> list[str] | None:
         """The candidate's actions if shorter than the best (its trace then recorded)."""
