@@ -139,3 +139,29 @@ def test_the_bound_of_gripper_counts_its_trips_there_and_back(rules, tmp_path):
     world = load_world(instance.write(tmp_path))
     understood = understand(Transformer(rules_for(rules, world)), world, instance.task)
     assert lower_bound(understood.world, understood.parts()) == 8 + 8 + 4 + 3
+
+
+def test_the_gotos_counted_are_weight_constraints_not_a_count_per_value(rules, tmp_path,
+                                                                         monkeypatch):
+    # The 47-step stacked home: 45 with the gotos counted both ways (its h+ alone is 33).
+    # Counting arrivals and stays as an assigned #count made an aggregate per spot and
+    # possible value (7,665 rules after preprocessing, 58 ms of a 0.8 s plan); as a
+    # weight constraint per needed stay, under 5,000.
+    import kejia.planner.lower_bound as bound_module
+
+    sizes: list[int] = []
+    solve = bound_module.Solver.solve
+
+    def counted(self, *arguments, **keywords):  # type: ignore[no-untyped-def]
+        found = solve(self, *arguments, **keywords)
+        sizes.append(int(self.control.statistics["problem"]["lp"]["rules"]))
+        return found
+
+    monkeypatch.setattr(bound_module.Solver, "solve", counted)
+    instance = household(8, 8, closed=0.7, seed=1, stacked=6)
+    world = load_world(instance.write(tmp_path))
+    understood = understand(Transformer(rules_for(rules, world)), world, instance.task)
+    assert isinstance(understood, Understood)
+    sizes.clear()
+    assert lower_bound(understood.world, understood.parts()) == 45
+    assert len(sizes) == 1 and sizes[0] < 5000, sizes  # the first level, proven at once

@@ -35,19 +35,24 @@ kejia_capacity :- hands(_), not kejia_carried, not kejia_led, kejia_level(L), L 
 kejia_out :- kejia_capacity, kejia_level(2).
 kejia_carried :- carrier(C), relevant(C).
 kejia_led :- led(_).
-kejia_in(S,K) :- kejia_capacity, kejia_spot(S),
-                 K = #count{ O : kejia_used_put(O,_,S), kejia_from(O,A), A != S }.
-kejia_picked(S,K) :- kejia_out, kejia_spot(S),
-                     K = #count{ O : kejia_use(pick_up(O)), kejia_from(O,S) }.
-kejia_freed(S,K) :- kejia_out, kejia_spot(S),
-                    K = #count{ at(O,P) : kejia_used_put(O,P,S) ;
-                                down(O) : kejia_use(put_down(O)) ;
-                                over(O,P) : kejia_use(hand_over(O,P)) }.
-kejia_stays(S,(I+N-1)/N) :- kejia_in(S,I), hands(N), N > 0.
-kejia_stays(S,(P-F+N-1)/N - 1) :- kejia_picked(S,P), kejia_freed(S,F), P > F, hands(N),
-                                  N > 0, kejia_start(S).
-kejia_stays(S,(P-F+N-1)/N) :- kejia_picked(S,P), kejia_freed(S,F), P > F, hands(N),
-                              N > 0, not kejia_start(S).
+% Each count of stays at S is written as kejia_stays(S,1), ..., kejia_stays(S,K), each a
+% weight constraint on the relaxed plan's actions (ceil(C/N) >= K exactly when
+% C >= (K-1)*N+1; the start's first stay is free): the most of the counts at S is the
+% number of K with kejia_stays(S,K), and that is minimised. (A #count assigned to each
+% possible value, and a #max of them, grounded twice the rules: half the bound's time.)
+kejia_in_most(S,M) :- kejia_capacity, kejia_spot(S),
+                      M = #count{ O : kejia_put(O,_,S), kejia_from(O,A), A != S }, M > 0.
+kejia_stays(S,K) :- kejia_in_most(S,M), hands(N), N > 0, K = 1..(M+N-1)/N,
+                    #count{ O : kejia_used_put(O,_,S), kejia_from(O,A), A != S } >= (K-1)*N+1.
+kejia_out_most(S,M) :- kejia_out, kejia_spot(S),
+                       M = #count{ O : action(pick_up(O)), kejia_from(O,S) }, M > 0.
+kejia_first(S,0) :- kejia_spot(S), not kejia_start(S).
+kejia_first(S,1) :- kejia_start(S).
+kejia_stays(S,K) :- kejia_out_most(S,M), kejia_first(S,D), hands(N), N > 0,
+                    K = 1..(M+N-1)/N,
+                    #sum{ 1,pick,O : kejia_use(pick_up(O)), kejia_from(O,S) ;
+                          -1,at,O,P : kejia_used_put(O,P,S) ;
+                          -1,down,O : kejia_use(put_down(O)) ;
+                          -1,over,O,P : kejia_use(hand_over(O,P)) } >= (K+D-1)*N+1.
 kejia_stays(S,1) :- kejia_need(S).
-kejia_gotos(S,G) :- kejia_spot(S), G = #max{ K : kejia_stays(S,K) }, G > 0.
-#minimize { G,goto(S) : kejia_gotos(S,G) }.
+#minimize { 1,goto(S),K : kejia_stays(S,K) }.
