@@ -115,6 +115,17 @@ def _timed(literal: str, states: frozenset[str], when: str = "t-1") -> str:
     return literal
 
 
+def _anonymous(literal: str, hidden: frozenset[str]) -> str:
+    """`literal` with the variables in `hidden` written as `_` (outside quotes)."""
+    if not hidden:
+        return literal
+    parts = re.split(r'("[^"]*")', literal)
+    return "".join(part if part.startswith('"') else
+                   re.sub(r"\b[A-Z][A-Za-z0-9_']*",
+                          lambda m: "_" if m.group(0) in hidden else m.group(0), part)
+                   for part in parts)
+
+
 def _static(literal: str, states: frozenset[str]) -> bool:
     return _name(literal) not in states and _name(literal) != "holds"
 
@@ -247,13 +258,16 @@ def compile_macros(macros: Macros, substrate: Substrate, latest: int = 120) -> C
         for method in task.methods:
             number += 1
             base.append(offer(task, method, states, relaxed))
-            body = [f"action({task.call()})", *(_timed(w, states) for w in method.where),
+            # a projected helper is read in one `where` literal only (the robot's spot
+            # A): there `_`, so one instance is grounded for any A, not one per spot
+            hidden = projected(method)
+            body = [f"action({task.call()})",
+                    *(_timed(_anonymous(w, hidden), states) for w in method.where),
                     *map(_pre, method.pre)]
             step.append(f"kejia_app({number},{task.call()},{_bindings(method)},t) :- "
                         f"{', '.join(body)}.")
             use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
             step += [f"holds({effect},t) :- {use}." for effect in method.effects]
-            hidden = projected(method)
             for delete in method.deletes:
                 readers = [_timed(w, states) for w in method.where
                            if variables(w) & variables(delete) & hidden]

@@ -57,8 +57,9 @@ __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
 # Conflicts the macro level's optimisation may take (deterministic, not a time); more
 # only while no plan is found at all. Few: the order is improved afterwards (hier_order),
-# and the plans found on the way are starts for that too.
-BUDGETS = (300, 2400, 19200)
+# and the plans found on the way are starts for that too. (With the robot's spot read as
+# `_` in a macro's offer, 300 left the 16-room two-hand home at 68 steps, 400 at 65.)
+BUDGETS = (400, 3200, 25600)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 
 

@@ -145,3 +145,20 @@ def test_the_check_refuses_an_action_the_substrate_does_not_offer(tmp_path):
     no_goal = replace(parts, check=[])
     assert check(understood.world, no_goal, substrate, valid, Limits.within(30)) is not None
     assert check(understood.world, no_goal, substrate, invalid, Limits.within(30)) is None
+
+
+def test_a_macro_is_offered_once_whatever_the_robots_spot():
+    # the robot's spot A is read by `where` only for what the macro deletes: the rule
+    # that offers the macro reads it as `_`, so one instance is grounded for any spot
+    # (not one per spot the robot could stand at: for the 47-step home, 0.19 to 0.12 s)
+    from kejia.planner.hier_compile import _anonymous, compile_macros, projected
+
+    macros = default_macros(default_substrate())
+    assert macros is not None
+    compiled = compile_macros(macros, default_substrate())
+    offers = [line for line in compiled.step.splitlines() if line.startswith("kejia_app(")]
+    hidden = {h for task in macros.tasks for m in task.methods for h in projected(m)}
+    assert offers and hidden == {"A"}
+    assert all("holds(at(agent,_),t-1)" in line and "agent,A)" not in line
+               for line in offers)
+    assert _anonymous('p(A,"A",AB)', frozenset({"A"})) == 'p(_,"A",AB)'
