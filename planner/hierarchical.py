@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import re
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import clingo
@@ -421,13 +421,15 @@ AUTO_THINGS = 5
 
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
               substrate: Substrate, limits: Limits, max_steps: int = 120,
-              macros: Macros | None = None, lean: World | None = None) -> Plan | None:
+              macros: Macros | None = None, lean: World | Callable[[], World] | None = None
+              ) -> Plan | None:
     """A hierarchical plan when `planner` asks for one (auto: a large goal); else None.
 
     `macros`: a macro file of the user's (``kejia plan --macros``) instead of the
     substrate's; `lean`: the world the planner's Controls read (without things no plan
-    moves, incremental.lean_world), `world` by default. None means: plan flat (the flat
-    planner, the goal small, no macros, or no hierarchical plan found).
+    moves, incremental.lean_world) or a function making it (called only when a hierarchical
+    plan is tried), `world` by default. None means: plan flat (the flat planner, the goal
+    small, no macros, or no hierarchical plan found).
     """
     if planner not in PLANNERS:
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
@@ -448,6 +450,8 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
     macros = macros or default_macros(substrate)
     if macros is None:
         return None
+    if callable(lean):
+        lean = lean()
     found = HierarchicalPlanner(lean or world, parts, translations, macros, substrate, limits,
                                 max(max_steps, 120)).plan()
     return found if isinstance(found, Plan) else None

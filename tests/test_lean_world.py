@@ -49,3 +49,16 @@ def test_lean_world_leaves_out_only_unmoved_things_nothing_else_names(tmp_path):
     # with no goal every thing is unmoved: all left out, the furniture they stood on kept
     assert "table1" in text and "shelf2" in text and "holds(at(agent," in text
     assert not any(thing in text for thing, _ in instance.goals)
+
+
+def test_a_task_planned_flat_does_not_make_the_lean_world(tmp_path, monkeypatch):
+    import kejia.workbench.dialogue.request as request
+
+    made = []
+    monkeypatch.setattr(request, "lean_world",
+                        lambda *arguments: made.append(1) or (arguments[0], ()))
+    instance = cluttered(10)
+    assert isinstance(_plan(instance, tmp_path / "a", "auto"), Plan)  # two things: flat
+    assert made == []
+    found = _plan(instance, tmp_path / "h", "hierarchical")
+    assert isinstance(found, Plan) and found.method == "hierarchical" and made == [1]

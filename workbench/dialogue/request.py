@@ -125,15 +125,23 @@ def _hierarchical(strategy: str, world: World, parts: Parts, translations: list[
 
     Its Controls (the macro level, the check, the bound) read the world without the
     things the flat planner's grounding found unmoved and no other fact names
-    (incremental.lean_world): they are placed in the plan's states as they were.
+    (incremental.lean_world): they are placed in the plan's states as they were. A short
+    task planned flat does not make that world.
     """
-    lean, staying = lean_world(world, planner.solver, substrate)
+    made: list[tuple[World, tuple[str, ...]]] = []
+
+    def lean() -> World:  # made once, and only when a hierarchical plan is tried
+        if not made:
+            made.append(lean_world(world, planner.solver, substrate))
+        return made[0][0]
+
     found = hierarchical.plan_with(strategy, world, parts, translations, substrate, limits,
                                    max_steps, macros, lean=lean)
     if found is None:
         return None
+    leaner, staying = lean(), made[0][1]
     try:  # within what is left of the request's time
-        bound = lower_bound(lean, parts, substrate, limits)
+        bound = lower_bound(leaner, parts, substrate, limits)
     except OutOfTime:
         bound = None
     return replace(with_fluents(found, staying), lower_bound=bound)
