@@ -78,7 +78,7 @@ def _static(item: BodyItem, derived: set[str]) -> bool:
 
 
 def goal_topics(rule: Rule, substrate: Substrate | None = None,
-                goal: bool = True) -> list[str]:
+                goal: bool = True, derived_now: bool = False) -> list[str]:
     """What a goal needs the substrate to offer, as its declaration's ``goals`` say.
 
     In the household: ``topic(C) :- …`` per ``told(P,C)`` (what to say), ``asked.`` to
@@ -87,11 +87,13 @@ def goal_topics(rule: Rule, substrate: Substrate | None = None,
     for the pairs whose samelocation a rule reads, ``relevant(X) :- …`` for the things
     the plan may act on (``everything.`` when a rule reads a fluent of things it does
     not name). Not a `goal`: a taught rule, which has only the needs declared with
-    ``otherwise``.
+    ``otherwise``. `derived_now`: a derived fluent at time 0 is a condition of an offer too
+    (for needs that are no substrate's, read in a Control where the substrate's own offers
+    ground that fluent: "the person in the kitchen" wants one person told, not each).
     """
     substrate = substrate or default_substrate()
     needs = [n for n in substrate.goals if goal or n.otherwise]
-    derived = {f.name for f in substrate.fluents if not f.inertial}
+    derived = set() if derived_now else {f.name for f in substrate.fluents if not f.inertial}
     static = [item for item in rule.body if _static(item, derived)]
     result = []
     for item in rule.body:

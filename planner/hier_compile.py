@@ -281,7 +281,8 @@ def wanted_rules(translations: list[Translation], substrate: Substrate) -> list[
     rules: list[str] = []
     for translation in translations:
         for emitted in translation.rules:
-            rules += [r for r in goal_topics(emitted.rule, wanting) if r not in rules]
+            rules += [r for r in goal_topics(emitted.rule, wanting, derived_now=True)
+                      if r not in rules]
     for fluent in substrate.fluents:
         if fluent.arity:
             args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))
