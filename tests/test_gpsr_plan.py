@@ -249,3 +249,23 @@ def test_the_object_beside_a_landmark_is_one_beside_it_not_the_landmark(layout):
     handed_coke = plan(["goto(counter)", "pick_up(coke)", "goto(living_room)",
                         "hand_over(coke,user)"], ["holds(with(coke,user))"])
     assert judging.judge(task, handed_coke, layout) is not None
+
+
+def test_gpsr_plan_runs_only_the_grammar_asked_for(monkeypatch, tmp_path, capsys):
+    from kejia.workbench import cli
+
+    (tmp_path / "gpsr_gen.py").write_text("")
+    asked = []
+
+    def run(folder, transformer, seeds, n, layouts=gpsr_plan.LAYOUTS,
+            grammars=gpsr_plan.GRAMMARS, examples=Path("examples")):
+        asked.append(grammars)
+        return {"seeds": list(seeds), "per_seed": n, "layouts": {}, "targets": {},
+                "time_targets": {}}
+
+    monkeypatch.setattr(gpsr_plan, "run", run)
+    with pytest.raises(SystemExit):
+        cli.main(["bench", "gpsr-plan", "--gpsr", str(tmp_path), "--grammar", "category1"])
+    with pytest.raises(SystemExit):
+        cli.main(["bench", "gpsr-plan", "--gpsr", str(tmp_path)])
+    assert asked == [("category1",), gpsr_plan.GRAMMARS]

@@ -232,7 +232,9 @@ def run(arguments: argparse.Namespace) -> int:
         from kejia.workbench.bench import gpsr_plan
 
         result = gpsr_plan.run(_need(folder), transformer, GPSR_SEEDS,
-                               arguments.per_seed or GPSR_PER_SEED)
+                               arguments.per_seed or GPSR_PER_SEED,
+                               grammars=(arguments.grammar,) if arguments.grammar
+                               else gpsr_plan.GRAMMARS)
         return _report(arguments, result, gpsr_plan.report(result, arguments.failures),
                        gpsr_plan.target_met(result))
     if arguments.what == "gpsr-dialogue":
