@@ -20,7 +20,8 @@ class SimError(KejiaError):
 
 
 # section → key → kind: num (a number), nums (a list of numbers), pairs (a list of two-number
-# lists), rgba (four numbers 0..1), int, words (a list of identifiers), map (section-specific)
+# lists), rgba (four numbers 0..1), int, signed (a number, below 0 too), bool, words (a
+# list of identifiers), map (section-specific)
 _SCHEMA: dict[str, dict[str, str]] = {
     "physics": {"time_step": "num", "solver_iterations": "int", "gravity": "num",
                 "rest_speed": "num", "rest_steps": "int", "settle_max_steps": "int"},
@@ -44,6 +45,9 @@ _SCHEMA: dict[str, dict[str, str]] = {
                   "beacons": "words", "*": "sized"},
     "things": {"container_wall": "num", "friction": "num", "spacing": "num", "*": "sized"},
     "colors": {"*": "rgba"},
+    "camera": {"width": "int", "height": "int", "fov": "num", "near": "num", "far": "num",
+               "look_ahead": "num", "look_height": "num", "distance": "num", "yaw": "signed",
+               "pitch": "signed", "light": "nums", "shadows": "bool"},
     "monitor": {"learned": "map"},
 }
 
@@ -147,6 +151,12 @@ def _value(check: Checker, spec: LineDict, section: str, key: str, kind: str | N
             return number(value)
         case "int":
             return check.integer(value, line, what, 1)
+        case "signed":
+            return number(value)
+        case "bool":
+            if not isinstance(value, bool):
+                raise check.wrong(value, line, what, "true or false")
+            return value
         case "nums":
             return numbers(value)
         case "pairs":

@@ -86,8 +86,13 @@ class Monitored:
 
 
 def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | None = None,
-            max_replans: int = 3, max_steps: int = 30) -> Monitored:
-    """Execute `plan` in `scene`, replanning from what is observed at each divergence."""
+            max_replans: int = 3, max_steps: int = 30,
+            after_step: Callable[[int, str], object] | None = None) -> Monitored:
+    """Execute `plan` in `scene`, replanning from what is observed at each divergence.
+
+    `after_step` is called with each executed step's number and action once it has been
+    observed (a snapshot), outside the step's timing.
+    """
     faults = faults or Faults()
     faults.arm(scene)
     run = Monitored()
@@ -119,6 +124,8 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
             report = _execute(scene, step, number, carried)
             seen = report.observed
             run.steps.append(report)
+            if after_step is not None:
+                after_step(number, step.action)
             believed = step.state
             met = faults.note(scene, number, step.action)
             if not report.ok or report.diverged:

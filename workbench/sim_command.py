@@ -50,6 +50,9 @@ def add_parser(verbs: Any) -> None:
     sim.add_argument("--fault", action="append", default=[], metavar="F",
                      help="a fault to inject (repeatable): slip:pick_up(THING), "
                      "move:THING:PLACE@STEP, stuck:DOOR")
+    sim.add_argument("--snapshots", type=Path, metavar="DIR",
+                     help="write a PNG of the scene at the start and after each step into "
+                     "DIR (00-start.png, 01-pick_up-red_can.png, ...)")
     sim.add_argument("--json", action="store_true", help="print the run as JSON (schema 1)")
     sim.add_argument("--rules", metavar="DIR", action="append", default=[], type=Path,
                      help="a folder of lexicon/transformation modules on top of the defaults")
@@ -77,6 +80,11 @@ def run_sim(arguments: argparse.Namespace) -> int:
     dims = load_dimensions(arguments.dimensions)  # a bad file is reported before planning
     world = load_world(arguments.world)
     faults = parse_faults(arguments.fault, world)
+    snapshots = None
+    if arguments.snapshots is not None:
+        from kejia.sim_bridge.snapshots import Snapshots
+
+        snapshots = Snapshots(arguments.snapshots)
     rules = load_rules(arguments.rules)
 
     def request() -> RequestOutcome:
@@ -111,8 +119,13 @@ def run_sim(arguments: argparse.Namespace) -> int:
     scene = build_scene(_as_said(world, outcome, dims.get("observe", "observed")), dims)
     built = time.process_time()
     try:
+        after_step = None
+        if snapshots is not None:
+            shots = snapshots
+            shots.take(scene, 0)
+            after_step = lambda number, action: shots.take(scene, number, action)  # noqa: E731
         run = monitor(scene, outcome, replanner, faults, arguments.max_replans,
-                      arguments.max_steps)
+                      arguments.max_steps, after_step)
     finally:
         scene.close()
     done = time.process_time()
@@ -133,9 +146,13 @@ def run_sim(arguments: argparse.Namespace) -> int:
             "replans": [r.to_json() for r in run.replans],
             "faults": {"happened": [{"step": s, "fault": f} for s, f in faults.happened],
                        "never_happened": faults.pending()},
-            "final_state": run.final_state, "timings": timings}))
+            "final_state": run.final_state,
+            "snapshots": [str(p) for p in snapshots.written] if snapshots else [],
+            "timings": timings}))
     else:
         _print_report(arguments.task, outcome, run, faults.pending(), timings)
+        if snapshots is not None:
+            print(f"{_count(len(snapshots.written), 'snapshot')} in {arguments.snapshots}")
     return EXIT_OK if run.goal_met else EXIT_NEGATIVE
 
 

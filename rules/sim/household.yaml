@@ -116,6 +116,20 @@ colors:
   robot: [0.2, 0.2, 0.25, 1]
   person: [0.9, 0.75, 0.6, 1]
 
+camera:                   # kejia sim --snapshots DIR: a PNG after each step (TinyRenderer)
+  width: 480              # pixels
+  height: 360
+  fov: 50                 # vertical field of view, degrees
+  near: 0.05
+  far: 30.0
+  look_ahead: 0.6         # the point looked at: this far ahead of the robot's base ...
+  look_height: 0.4        # ... at this height
+  distance: 2.7           # the camera this far from that point ...
+  yaw: -125               # ... turned this many degrees from the robot's heading ...
+  pitch: -55              # ... and looking down this many degrees
+  light: [1.0, 1.0, 3.0]  # the direction the light comes from
+  shadows: true
+
 monitor:                  # execution monitoring (sim_bridge/monitor.py)
   # what a failed step teaches the replanning, as a sentence: {0} is the action's first
   # argument in words (its id with spaces). A door that did not open is not opened again.
