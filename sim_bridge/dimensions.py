@@ -45,6 +45,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
                   "beacons": "words", "*": "sized"},
     "things": {"container_wall": "num", "friction": "num", "spacing": "num", "*": "sized"},
     "colors": {"*": "rgba"},
+    "button": {"sorts": "words", "size": "nums", "travel": "num", "color": "rgba"},
     "camera": {"width": "int", "height": "int", "fov": "num", "near": "num", "far": "num",
                "look_ahead": "num", "look_height": "num", "distance": "num", "yaw": "signed",
                "pitch": "signed", "light": "nums", "shadows": "bool"},

@@ -3,7 +3,8 @@
 - ``slip:pick_up(THING)``: the first grasp of THING slips (its constraint is not made);
 - ``move:THING:PLACE@STEP``: someone else puts THING on or in PLACE (furniture, a board's
   end, a container, a room's floor) before the STEP-th executed step;
-- ``stuck:DOOR``: the door will not open.
+- ``stuck:DOOR``: the door will not open;
+- ``ignore:BUTTON``: the first press of BUTTON does not take (its cap springs back).
 
 The routines themselves judge the outcome (a slipped grasp is observed as not holding);
 a fault only changes the world, never the observation.
@@ -15,13 +16,15 @@ import re
 from dataclasses import dataclass, field
 
 from kejia.kb.world import World
-from kejia.sim_bridge.dimensions import SimError
+from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
 from kejia.sim_bridge.scene import Scene
 
-FORMS = ("slip:pick_up(THING)", "move:THING:PLACE@STEP (STEP from 1)", "stuck:DOOR")
+FORMS = ("slip:pick_up(THING)", "move:THING:PLACE@STEP (STEP from 1)", "stuck:DOOR",
+         "ignore:BUTTON")
 _SLIP = re.compile(r"slip:pick_up\((\w+)\)\Z")
 _MOVE = re.compile(r"move:(\w+):(\w+)@(\d+)\Z")
 _STUCK = re.compile(r"stuck:(\w+)\Z")
+_IGNORE = re.compile(r"ignore:(\w+)\Z")
 
 
 class FaultError(SimError):
@@ -30,7 +33,7 @@ class FaultError(SimError):
 
 @dataclass(frozen=True)
 class Fault:
-    """One fault: its kind (slip, move, stuck), what it touches, and when (move)."""
+    """One fault: its kind (slip, move, stuck, ignore), what it touches, and when (move)."""
 
     text: str
     kind: str
@@ -53,6 +56,8 @@ class Faults:
                 scene.slipping.add(fault.thing)
             elif fault.kind == "stuck":
                 scene.stuck.add(fault.thing)
+            elif fault.kind == "ignore":
+                scene.ignoring.add(fault.thing)
 
     def before_step(self, scene: Scene, step: int) -> list[str]:
         """Apply the moves due before `step`; the faults applied."""
@@ -66,10 +71,11 @@ class Faults:
         return done
 
     def note(self, scene: Scene, step: int, action: str) -> list[str]:
-        """The slips and stuck doors a step's routine met (they are in the scene)."""
+        """The slips, stuck doors and ignored presses a step's routine met (in the scene)."""
         before = {t for _, t in self.happened}
         met = [f.text for f in self.faults
                if (f.kind == "slip" and f.thing in scene.slipped and f.text not in before)
+               or (f.kind == "ignore" and f.thing in scene.ignored and f.text not in before)
                or (f.kind == "stuck" and action == f"open({f.thing})")]
         self.happened += [(step, t) for t in met]
         return met
@@ -80,12 +86,18 @@ class Faults:
         return [f.text for f in self.faults if f.text not in seen]
 
 
-def parse_faults(texts: list[str], world: World) -> Faults:
+def parse_faults(texts: list[str], world: World, dims: Dimensions | None = None) -> Faults:
     """The faults of `texts`, checked against the world's names."""
-    return Faults(tuple(parse_fault(t, world) for t in texts))
+    return Faults(tuple(parse_fault(t, world, dims) for t in texts))
 
 
-def parse_fault(text: str, world: World) -> Fault:
+def buttons(world: World, dims: Dimensions | None = None) -> list[str]:
+    """The world's objects the scene builds as buttons (rules/sim ``button.sorts``)."""
+    sorts = set((dims or load_dimensions()).get("button", "sorts"))
+    return [str(s["id"]) for s in world.data.get("objects") or [] if str(s.get("sort")) in sorts]
+
+
+def parse_fault(text: str, world: World, dims: Dimensions | None = None) -> Fault:
     """One ``--fault``; a FaultError naming what is wrong and the accepted forms."""
     forms = "accepted forms: " + ", ".join(FORMS)
     if match := _SLIP.match(text):
@@ -98,6 +110,9 @@ def parse_fault(text: str, world: World) -> Fault:
         thing, place, step = match[1], match[2], int(match[3])
         if world.things.get(thing) != "object":
             raise FaultError(f"--fault {text!r}: {thing!r} is no object of {world.source}; "
+                             f"{forms}")
+        if thing in buttons(world, dims):
+            raise FaultError(f"--fault {text!r}: {thing!r} is a button, fixed where it is; "
                              f"{forms}")
         if place == thing or (place not in world.rooms and world.things.get(place) not in
                               ("furniture", "end", "object")):
@@ -112,8 +127,16 @@ def parse_fault(text: str, world: World) -> Fault:
             raise FaultError(f"--fault {text!r}: {door!r} is no door of {world.source}; "
                              f"{forms}")
         return Fault(text, "stuck", door)
+    if match := _IGNORE.match(text):
+        button = match[1]
+        known = buttons(world, dims)
+        if button not in known:
+            listed = ", ".join(known) if known else "none"
+            raise FaultError(f"--fault {text!r}: {button!r} is no button of {world.source} "
+                             f"(its buttons: {listed}); {forms}")
+        return Fault(text, "ignore", button)
     raise FaultError(f"--fault {text!r} is not a fault; {forms}, e.g. slip:pick_up(can1), "
-                     "move:can2:table1@3, stuck:kitchen_door")
+                     "move:can2:table1@3, stuck:kitchen_door, ignore:start_button")
 
 
 def move_thing(scene: Scene, thing: str, place: str) -> None:

@@ -19,7 +19,6 @@ def observe(scene: Scene) -> frozenset[str]:
     atoms: set[str] = set()
     place = place_of(scene, scene.position("agent")[:2])
     atoms.add(f"holds(at(agent,{place}))")
-    atoms |= {f"holds(pushed({b}))" for b in scene.pushed}
     held = set(scene.held.values())
     for name, kind in scene.kinds.items():
         if kind == "person":
@@ -28,7 +27,32 @@ def observe(scene: Scene) -> frozenset[str]:
             atoms.add(f"holds(open({name}))")
         elif kind == "thing":
             atoms |= _thing(scene, name, name in held)
+        elif kind == "button":
+            atoms |= _button(scene, name)
     return frozenset(atoms)
+
+
+def button_pressed(scene: Scene, button: str) -> bool:
+    """Whether the button's cap is down: its top at least half its travel below rest."""
+    top = scene.client.getAABB(scene.bodies[button])[1][2]
+    return scene.buttons[button] - top >= scene.dims.num("button", "travel") / 2
+
+
+def _button(scene: Scene, name: str) -> set[str]:
+    """A button is fixed: ``on`` what is under its cap (it touches it), and ``pushed``."""
+    p, dims = scene.client, scene.dims
+    margin = dims.num("observe", "contact_margin") + dims.num("button", "travel")
+    body = scene.bodies[name]
+    low = scene.buttons[name] - 2 * scene.half[name][2]  # the cap's bottom at rest
+    found = {f"holds(pushed({name}))"} if button_pressed(scene, name) else set()
+    under = [n for n, b in scene.bodies.items() if b != body and scene.kinds[n] != "door"
+             and p.getAABB(b)[1][2] <= low + margin and p.getClosestPoints(body, b, margin)]
+    if under:
+        support = max(under, key=lambda s: p.getAABB(scene.bodies[s])[1][2])
+        return found | {_resting(scene, name, support, scene.position(name))}
+    if low <= scene.dims.num("observe", "floor_height"):
+        return found | {f"holds(at({name},{floor_place(scene, scene.position(name)[:2])}))"}
+    return found
 
 
 def place_of(scene: Scene, xy: tuple[float, float]) -> str:

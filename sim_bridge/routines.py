@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import clingo
 
-from kejia.sim_bridge.observe import door_open, hand_point, observe, place_of
+from kejia.sim_bridge.observe import button_pressed, door_open, hand_point, observe, place_of
 from kejia.sim_bridge.scene import Scene, facing, swing
 
 Point = tuple[float, float, float]
@@ -308,16 +308,31 @@ def _door_routine(opened: bool):  # type: ignore[no-untyped-def]
 
 
 def push(scene: Scene, button: str) -> Outcome:
-    """Press a button body: the hand touches its top (no button bodies in schema-1 worlds yet)."""
-    if button not in scene.bodies:
-        return Outcome(False, f"{button} is not in the scene")
+    """Press a button: the hand pushes its cap down by its travel, where it stays.
+
+    Judged by looking: the cap observed down (observe.button_pressed). A press that does
+    not take (a fault, sim_bridge/faults.py) springs back up.
+    """
+    if scene.kinds.get(button) != "button":
+        return Outcome(False, f"{button} is not a button of the scene")
     p = scene.client
-    top = p.getAABB(scene.bodies[button])[1]
-    centre = scene.position(button)
-    if not _reachable(scene, (centre[0], centre[1], top[2])):
+    body = scene.bodies[button]
+    x, y, z = scene.position(button)
+    top = p.getAABB(body)[1][2]
+    if not _reachable(scene, (x, y, top)):
         return Outcome(False, f"{button} is out of reach")
-    scene.pushed.add(button)
-    return Outcome(True, f"{button} pressed")
+    _face(scene, (x, y))
+    if not button_pressed(scene, button):
+        travel = scene.dims.num("button", "travel")
+        p.resetBasePositionAndOrientation(body, (x, y, z - travel), (0, 0, 0, 1))
+        scene.step()
+        if button in scene.ignoring:  # the press does not take: the cap springs back
+            scene.ignoring.discard(button)
+            scene.ignored.add(button)
+            p.resetBasePositionAndOrientation(body, (x, y, z), (0, 0, 0, 1))
+    scene.settle()
+    seen = button_pressed(scene, button)
+    return Outcome(seen, f"{button} {'pressed' if seen else 'did not stay down'}")
 
 
 def _no_geometry(scene: Scene, *arguments: str) -> Outcome:
@@ -351,7 +366,7 @@ def free_spot(scene: Scene, thing: str, support: str,
         return ((lx + hx) / 2, (ly + hy) / 2, hz + half[2] + clearance)
     spacing = d.num("things", "spacing")
     others = [p.getAABB(b) for n, b in scene.bodies.items()
-              if n not in (thing, support) and scene.kinds[n] in ("thing", "board")]
+              if n not in (thing, support) and scene.kinds[n] in ("thing", "board", "button")]
     x, y = near if near is not None else scene.position("agent")[:2]
     step = 2 * max(half[0], half[1]) + spacing
     candidates = []

@@ -44,13 +44,15 @@ class Scene:
     put_down: set[str] = field(default_factory=set)  # things put on the floor on purpose
     robot_yaw: float = 0.0
     walls: list[int] = field(default_factory=list)
-    pushed: set[str] = field(default_factory=set)  # buttons pressed
+    buttons: dict[str, float] = field(default_factory=dict)  # button → its cap's top at rest
     door_closed_pose: dict[str, tuple[Vec2, float]] = field(default_factory=dict)
     # faults (sim_bridge/faults.py): things whose next grasp slips, and those that slipped;
     # doors that will not open
     slipping: set[str] = field(default_factory=set)
     slipped: set[str] = field(default_factory=set)
     stuck: set[str] = field(default_factory=set)
+    ignoring: set[str] = field(default_factory=set)  # buttons whose next press does not take
+    ignored: set[str] = field(default_factory=set)
 
     @property
     def names(self) -> dict[int, str]:
@@ -230,8 +232,12 @@ class _Builder:
         tops: dict[str, float] = {}  # what stands on a thing waits for it
         order = sorted(specs, key=lambda n: _depth(n, places))
         filled: dict[str, int] = {}
+        button_sorts = set(d.get("button", "sorts"))
         for name in order:
             spec = specs[name]
+            if str(spec.get("sort")) in button_sorts:
+                self.button(name, places[name], filled, tops)
+                continue
             size = str(spec.get("size", "small"))
             if name in self.scene.containers and size == "small":
                 size = "container"  # an open box things fit in
@@ -248,6 +254,19 @@ class _Builder:
             tops[name] = base + 2 * half[2]
             if how == "at" and target in self.scene.layout.rooms:
                 self.scene.put_down.add(name)  # on the floor by the world's word: not fallen
+
+    def button(self, name: str, place: tuple[str, str], filled: dict[str, int],
+               tops: dict[str, float]) -> None:
+        """A button: a fixed cap its travel above its support, pressed down by push."""
+        d = self.dims
+        width, depth, height = d.get("button", "size")
+        half = (width / 2, depth / 2, height / 2)
+        x, y, base = self.spot_for(place[0], place[1], filled, half, tops)
+        base += d.num("button", "travel")  # the gap a press closes (routines.push)
+        body = self.box(half, (x, y, base + half[2]), 0.0, d.get("button", "color"))
+        self.add(name, "button", body, half)
+        self.scene.buttons[name] = base + height
+        tops[name] = base + height
 
     def spot_for(self, how: str, target: str, filled: dict[str, int],
                  half: tuple[float, float, float], tops: dict[str, float]

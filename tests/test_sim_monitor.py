@@ -165,6 +165,7 @@ def test_a_fault_that_never_comes_is_reported(capsys: pytest.CaptureFixture[str]
     ("move:can2:nowhere@3", "'nowhere' is no room"),
     ("move:can2:table1@0", "steps count from 1"),
     ("move:can2:table1", "is not a fault"),
+    ("ignore:can1", "'can1' is no button"),
 ])
 def test_a_bad_fault_exits_2_with_what_is_wrong_and_the_forms(
         capsys: pytest.CaptureFixture[str], tmp_path: Path, fault: str, wrong: str) -> None:
@@ -173,7 +174,7 @@ def test_a_bad_fault_exits_2_with_what_is_wrong_and_the_forms(
     _, err = capsys.readouterr()
     assert exited.value.code == 2 and wrong in err and "Traceback" not in err
     assert "slip:pick_up(THING)" in err and "move:THING:PLACE@STEP" in err \
-        and "stuck:DOOR" in err
+        and "stuck:DOOR" in err and "ignore:BUTTON" in err
 
 
 def test_the_scene_takes_the_commands_word_over_the_world_files_defaults(
@@ -216,3 +217,20 @@ def test_a_thing_taken_from_the_hand_is_fetched_again_where_it_was_put(
     assert _actions(replanned["outcome"])[:2] == ["goto(dining_table)", "pick_up(sponge)"]
     assert all(s["ok"] for s in run["steps"])  # put where the robot can reach it
     assert code == 0 and run["goal_met"] and "holds(with(sponge,user))" in run["final_state"]
+
+
+def test_a_press_that_does_not_take_is_seen_at_its_step_and_pressed_again(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "microwave"), "--fault",
+                     "ignore:start_button", "Put the cup on the counter and push the button.")
+    first = [s["action"] for s in run["plan"]["steps"]]
+    pressed = first.index("push(start_button)") + 1
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == pressed and divergence["faults"] == ["ignore:start_button"]
+    assert divergence["predicted_not_observed"] == ["holds(pushed(start_button))"]
+    assert not run["steps"][pressed - 1]["ok"]  # the routine saw the cap spring back
+    (replanned,) = run["replans"]
+    assert _actions(replanned["outcome"]) == ["push(start_button)"]
+    assert code == 0 and run["goal_met"]
+    assert {"holds(pushed(start_button))", "holds(on(cup1,counter1))"} <= set(run["final_state"])
+    assert run["faults"]["happened"] == [{"step": pressed, "fault": "ignore:start_button"}]

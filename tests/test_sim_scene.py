@@ -28,7 +28,8 @@ def _time_zero(world: World) -> set[str]:
             and cast(clingo.Symbol, fact.fluent).name in ("at", "on", "in", "open")}
 
 
-@pytest.mark.parametrize("example", ["gpsr_arena", "two_beers", "general_service", "balance"])
+@pytest.mark.parametrize("example", ["gpsr_arena", "two_beers", "general_service", "balance",
+                                     "microwave"])
 def test_the_built_scene_shows_what_the_world_file_says(example: str) -> None:
     world = load_world(EXAMPLES / example)
     scene = build_scene(world)
@@ -107,5 +108,22 @@ def test_put_in_put_down_and_hand_over_are_observed(tmp_path: Path) -> None:
         for action in ("pick_up(cup1)", "hand_over(cup1,user)"):
             assert routines.run_action(scene, action).ok, action
         assert "holds(with(cup1,user))" in observe(scene)
+    finally:
+        scene.close()
+
+
+def test_a_button_is_a_cap_that_a_press_pushes_down_and_that_stays_down() -> None:
+    scene = build_scene(load_world(EXAMPLES / "microwave"))
+    try:
+        assert scene.kinds["start_button"] == "button"
+        cap = scene.position("start_button")
+        assert "holds(pushed(start_button))" not in observe(scene)
+        assert not routines.push(scene, "start_button").ok  # from the living room: too far
+        assert routines.goto(scene, "counter1").ok
+        assert routines.push(scene, "start_button").ok
+        seen = observe(scene)
+        assert {"holds(pushed(start_button))", "holds(on(start_button,microwave1))"} <= seen
+        assert scene.position("start_button")[2] < cap[2]  # the cap went down, and stays
+        assert not routines.push(scene, "cup1").ok  # a cup is no button
     finally:
         scene.close()

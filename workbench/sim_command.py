@@ -49,7 +49,7 @@ def add_parser(verbs: Any) -> None:
                      help="replans after divergences before giving up (3)")
     sim.add_argument("--fault", action="append", default=[], metavar="F",
                      help="a fault to inject (repeatable): slip:pick_up(THING), "
-                     "move:THING:PLACE@STEP, stuck:DOOR")
+                     "move:THING:PLACE@STEP, stuck:DOOR, ignore:BUTTON")
     sim.add_argument("--snapshots", type=Path, metavar="DIR",
                      help="write a PNG of the scene at the start and after each step into "
                      "DIR (00-start.png, 01-pick_up-red_can.png, ...)")
@@ -79,7 +79,7 @@ def run_sim(arguments: argparse.Namespace) -> int:
         raise FaultError(f"--max-replans {arguments.max_replans}: give 0 or more")
     dims = load_dimensions(arguments.dimensions)  # a bad file is reported before planning
     world = load_world(arguments.world)
-    faults = parse_faults(arguments.fault, world)
+    faults = parse_faults(arguments.fault, world, dims)
     snapshots = None
     if arguments.snapshots is not None:
         from kejia.sim_bridge.snapshots import Snapshots

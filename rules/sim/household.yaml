@@ -116,6 +116,13 @@ colors:
   robot: [0.2, 0.2, 0.25, 1]
   person: [0.9, 0.75, 0.6, 1]
 
+button:                   # objects of these sorts are buttons: fixed caps that can be pressed
+  sorts: [button]
+  size: [0.06, 0.06, 0.03]  # the cap, [width, depth, height]
+  travel: 0.015           # the cap stands this far above its support; a press closes the gap
+                          # and it stays down (pushed)
+  color: [0.85, 0.1, 0.1, 1]
+
 camera:                   # kejia sim --snapshots DIR: a PNG after each step (TinyRenderer)
   width: 480              # pixels
   height: 360
