@@ -30,6 +30,7 @@ class StepReport:
     predicted: frozenset[str]
     observed: frozenset[str]
     cpu_s: float
+    wall_s: float = 0.0
 
     @property
     def missing(self) -> list[str]:
@@ -50,7 +51,8 @@ class StepReport:
         """Schema-1 JSON of the step."""
         return {"t": self.t, "action": self.action, "ok": self.ok, "detail": self.detail,
                 "diverged": self.diverged, "predicted_not_observed": self.missing,
-                "observed_not_predicted": self.unexpected, "cpu_s": round(self.cpu_s, 4)}
+                "observed_not_predicted": self.unexpected, "cpu_s": round(self.cpu_s, 4),
+                "wall_s": round(self.wall_s, 4)}
 
 
 def comparable(scene: Scene, atoms: tuple[str, ...] | frozenset[str]) -> frozenset[str]:
@@ -77,10 +79,10 @@ def execute(scene: Scene, plan: Plan) -> list[StepReport]:
     """Run every step of `plan`, observing after each (going on after a divergence)."""
     reports = []
     for step in plan.steps:
-        started = time.process_time()
+        started, wall = time.process_time(), time.perf_counter()
         outcome = run_action(scene, step.action)
         seen = observe(scene)
         reports.append(StepReport(step.t, step.action, outcome.ok, outcome.detail,
                                   comparable(scene, step.state), seen,
-                                  time.process_time() - started))
+                                  time.process_time() - started, time.perf_counter() - wall))
     return reports

@@ -295,8 +295,11 @@ def _against_wall(name: str, sort: str, room: RoomBox, slot: tuple[str, float],
     wall = (room.centre[0] + corner[0] * room.half + tangent[0] * (along + room.half),
             room.centre[1] + corner[1] * room.half + tangent[1] * (along + room.half))
     depth = box[1]
+    reach_in = depth / 2
+    if beacon:  # the robot stands on a marker: it lies clear of the wall by the base's radius
+        reach_in = max(reach_in, dims.num("robot", "radius"))
     inward = dims.num("room", "wall_thickness") / 2 + dims.num("room", "slot_depth_gap") \
-        + depth / 2
+        + reach_in
     centre = (wall[0] + normal[0] * inward, wall[1] + normal[1] * inward)
     front = depth / 2 + dims.num("robot", "stand_gap") + dims.num("robot", "radius")
     if beacon:  # a marker on the floor: the robot stands on it

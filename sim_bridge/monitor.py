@@ -175,12 +175,12 @@ def _initial(scene: Scene, plan: Plan, seen: frozenset[str]) -> Divergence | Non
 
 
 def _execute(scene: Scene, step: Step, number: int, carried: frozenset[str]) -> StepReport:
-    started = time.process_time()
+    started, wall = time.process_time(), time.perf_counter()
     outcome = run_action(scene, step.action)
     seen = observe(scene)
     return StepReport(number, step.action, outcome.ok, outcome.detail,
                       comparable(scene, step.state) | carried, seen,
-                      time.process_time() - started)
+                      time.process_time() - started, time.perf_counter() - wall)
 
 
 def _unmodelled(scene: Scene, plan: Plan, seen: frozenset[str]) -> frozenset[str]:

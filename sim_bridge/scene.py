@@ -18,7 +18,7 @@ import clingo
 from kejia.kb.predicates import Container, Hands, Holds, Person, Speaker
 from kejia.kb.world import World
 from kejia.sim_bridge._pybullet import bullet_client
-from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
+from kejia.sim_bridge.dimensions import Dimensions, SimError, Sized, load_dimensions
 from kejia.sim_bridge.layout import Layout, Vec2, initial_places, lay_out
 
 
@@ -114,6 +114,7 @@ def build_scene(world: World, dims: Dimensions | None = None) -> Scene:
 class _Builder:
     def __init__(self, scene: Scene) -> None:
         self.scene, self.p, self.dims = scene, scene.client, scene.dims
+        self.rows: dict[str, float] = {}  # furniture → where along it the next thing stands
 
     def box(self, half: tuple[float, float, float], centre: tuple[float, float, float],
             yaw: float, color: Any, mass: float = 0.0, friction: float | None = None) -> int:
@@ -233,16 +234,22 @@ class _Builder:
         order = sorted(specs, key=lambda n: _depth(n, places))
         filled: dict[str, int] = {}
         button_sorts = set(d.get("button", "sorts"))
+        # things on a piece of furniture stand in one row along it, centred, each as wide
+        # as it is (a row of mixed sizes does not overlap)
+        spacing = d.num("things", "spacing")
+        widths: dict[str, float] = {}
+        for name in order:
+            if places[name][1] in self.scene.layout.pieces:
+                widths[places[name][1]] = widths.get(places[name][1], -spacing) \
+                    + 2 * self.half_of(name, specs[name])[0] + spacing
+        self.rows = {target: -width / 2 for target, width in widths.items()}
         for name in order:
             spec = specs[name]
             if str(spec.get("sort")) in button_sorts:
                 self.button(name, places[name], filled, tops)
                 continue
-            size = str(spec.get("size", "small"))
-            if name in self.scene.containers and size == "small":
-                size = "container"  # an open box things fit in
-            sized = d.sized("things", size, "small")
-            half = (sized.size[0] / 2, sized.size[1] / 2, sized.size[2] / 2)
+            sized = self.sized_of(name, spec)
+            half = self.half_of(name, spec)
             how, target = places[name]
             x, y, base = self.spot_for(how, target, filled, half, tops)
             centre = (x, y, base + half[2] + 0.001)
@@ -254,6 +261,21 @@ class _Builder:
             tops[name] = base + 2 * half[2]
             if how == "at" and target in self.scene.layout.rooms:
                 self.scene.put_down.add(name)  # on the floor by the world's word: not fallen
+
+    def sized_of(self, name: str, spec: dict[str, Any]) -> Sized:
+        """A thing's box and mass by its size (a small container: an open box)."""
+        size = str(spec.get("size", "small"))
+        if name in self.scene.containers and size == "small":
+            size = "container"  # an open box things fit in
+        return self.dims.sized("things", size, "small")
+
+    def half_of(self, name: str, spec: dict[str, Any]) -> tuple[float, float, float]:
+        """The half extents of a thing or a button's cap."""
+        if str(spec.get("sort")) in set(self.dims.get("button", "sorts")):
+            width, depth, height = self.dims.get("button", "size")
+            return width / 2, depth / 2, height / 2
+        size = self.sized_of(name, spec).size
+        return size[0] / 2, size[1] / 2, size[2] / 2
 
     def button(self, name: str, place: tuple[str, str], filled: dict[str, int],
                tops: dict[str, float]) -> None:
@@ -282,8 +304,8 @@ class _Builder:
                 return x, y, board.top_of_host + d.num("board", "thickness")
         if target in layout.pieces:
             piece = layout.pieces[target]
-            step = 2 * half[0] + d.num("things", "spacing")
-            along = (count - (piece.size[0] / step - 1) / 2) * step
+            along = self.rows[target] + half[0]
+            self.rows[target] += 2 * half[0] + d.num("things", "spacing")
             along = max(-piece.size[0] / 2 + half[0], min(piece.size[0] / 2 - half[0], along))
             x = piece.centre[0] + piece.tangent[0] * along
             y = piece.centre[1] + piece.tangent[1] * along

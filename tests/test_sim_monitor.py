@@ -234,3 +234,16 @@ def test_a_press_that_does_not_take_is_seen_at_its_step_and_pressed_again(
     assert code == 0 and run["goal_met"]
     assert {"holds(pushed(start_button))", "holds(on(cup1,counter1))"} <= set(run["final_state"])
     assert run["faults"]["happened"] == [{"step": pressed, "fault": "ignore:start_button"}]
+
+
+def test_a_thing_the_command_puts_among_bigger_ones_and_a_person_at_a_beacon_go_as_planned(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # The chips, said to be on the end table, stand in its row beside the tray, the basket
+    # and the bag (before, a row by count overlapped them and the basket landed on the
+    # chips); the exit's marker lies clear of the wall (before, the base touched it there).
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"),
+                     "Bring to Robin at the exit the potato chips from the end table")
+    assert _actions(run) == ["goto(end_table)", "pick_up(potato_chips)", "goto(exit)",
+                             "hand_over(potato_chips,robin)"]
+    assert run["divergences"] == [] and all(s["ok"] for s in run["steps"])
+    assert code == 0 and run["goal_met"]

@@ -135,7 +135,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
                                         "gpsr-dialogue", "session", "batch", "teach", "why",
-                                        "planning"])
+                                        "planning", "sim"])
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")
@@ -145,7 +145,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--failures", type=int, default=5, metavar="N",
                        help="gpsr-plan: list the first N wrong plans per intent (default 5)")
     bench.add_argument("--per-seed", type=int, metavar="N",
-                       help="gpsr-plan: commands per seed and grammar (default 100)")
+                       help="gpsr-plan, sim: commands per seed and grammar (default 100)")
     bench.add_argument("--quick", action="store_true",
                        help="planning: a few small instances (for CI)")
     bench.add_argument("--plot", type=Path, metavar="FILE.png",

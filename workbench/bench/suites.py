@@ -235,6 +235,13 @@ def run(arguments: argparse.Namespace) -> int:
                                arguments.per_seed or GPSR_PER_SEED)
         return _report(arguments, result, gpsr_plan.report(result, arguments.failures),
                        gpsr_plan.target_met(result))
+    if arguments.what == "sim":  # the pybullet bridge (workbench/bench/sim.py)
+        from kejia.workbench.bench import sim
+
+        result = sim.bench_sim(_need(folder), GPSR_SEEDS, arguments.per_seed or GPSR_PER_SEED,
+                               load_rules(arguments.rules))
+        return _report(arguments, result, sim.report(result, arguments.failures),
+                       sim.target_met(result))
     if arguments.what == "gpsr-dialogue":
         from kejia.workbench.bench import gpsr_plan
 
