@@ -71,10 +71,14 @@ def person_place(scene: Scene, person: str) -> str:
     """Where a person stands: the place whose person spot they are at, else their room."""
     xy = scene.position(person)[:2]
     tolerance = scene.dims.num("observe", "at_tolerance")
-    crowd = len(scene.kinds)
-    for place in scene.layout.pieces:
-        if any(math.dist(xy, person_spot(scene, place, i)) <= tolerance for i in range(crowd)):
-            return place
+    crowd = sum(1 for kind in scene.kinds.values() if kind == "person")
+    # the first in a crowd before the later ones: a later spot at one place may lie on an
+    # earlier one of the next
+    near = [(i, math.dist(xy, person_spot(scene, place, i)), place)
+            for place in scene.layout.pieces for i in range(crowd)]
+    close = sorted(n for n in near if n[1] <= tolerance)
+    if close:
+        return close[0][2]
     return scene.layout.room_at(*xy) or "nowhere"
 
 

@@ -247,3 +247,13 @@ def test_a_thing_the_command_puts_among_bigger_ones_and_a_person_at_a_beacon_go_
                              "hand_over(potato_chips,robin)"]
     assert run["divergences"] == [] and all(s["ok"] for s in run["steps"])
     assert code == 0 and run["goal_met"]
+
+
+def test_a_person_the_command_places_is_observed_where_the_command_said(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # Francis at the sink: before, a later crowd spot of the desk (people that many apart)
+    # lay on the sink's first one, and Francis was observed at the desk.
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"),
+                     "Give to Francis at the sink the cereal from the side table")
+    assert run["divergences"] == [] and code == 0 and run["goal_met"]
+    assert "holds(with(cereal,francis))" in run["final_state"]
