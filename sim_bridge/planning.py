@@ -23,8 +23,9 @@ from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.outcomes import Plan
 from kejia.planner.solving import Limits
 from kejia.planner.substrate import default_substrate
-from kejia.transform.engine import Transformer
+from kejia.transform.engine import EmittedRule, Transformer
 from kejia.transform.ruleset import RuleSet, load_rules
+from kejia.transform.terms import Fn, Lit, Num, Rule
 from kejia.workbench.dialogue.outcomes import RequestOutcome
 from kejia.workbench.dialogue.request import Understood, plan_request, understand
 from kejia.workbench.world_words import rules_for
@@ -72,6 +73,33 @@ def _fluent(atom: str) -> clingo.Symbol:
     return clingo.parse_term(inner)
 
 
+WAS = "kejia_was"  # kejia_was(F): F held at time 0 of the world the task was first planned in
+
+
+def _at_zero(rule: Rule) -> Rule:
+    """`rule` with each ``holds(F,0)`` of its body as ``kejia_was(F)`` (itself if none)."""
+    def swap(item: object) -> object:
+        if isinstance(item, Lit) and item.atom.name == "holds" and len(item.atom.args) == 2 \
+                and item.atom.args[1] == Num(0):
+            return Lit(Fn(WAS, (item.atom.args[0],)), item.negated)
+        return item
+    body = tuple(swap(item) for item in rule.body)
+    return rule if body == rule.body else Rule(rule.head, body)  # type: ignore[arg-type]
+
+
+def _meant(emitted: EmittedRule) -> EmittedRule:
+    rule = _at_zero(emitted.rule)
+    return emitted if rule is emitted.rule else replace(emitted, rule=rule, text=str(rule))
+
+
+def _was(planner: IncrementalPlanner) -> list[str]:
+    """``kejia_was(F).`` for every fluent F that holds at time 0 of `planner`'s world."""
+    planner.fact(clingo.Function("goal"))  # grounds time 0
+    atoms = planner.solver.control.symbolic_atoms.by_signature("holds", 2)
+    return sorted(f"{WAS}({a.symbol.arguments[0]})." for a in atoms
+                  if a.is_fact and a.symbol.arguments[1] == clingo.Number(0))
+
+
 def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
            observed: Sequence[str], believed: Sequence[str], learned: Sequence[str],
            observable: Sequence[str], max_steps: int, limits: Limits) -> RequestOutcome:
@@ -89,6 +117,15 @@ def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
     now = observed_world(understood.world, observed, believed, observable)
     substrate = default_substrate()
     taught, translations = understood.taught, understood.translations
+    if any(_at_zero(r.rule) is not r.rule for t in translations for r in t.rules):
+        # "the sponge from the desk": which sponge is read at time 0 of the world it was
+        # first planned in, not of the observed one (someone may have moved it since)
+        first = IncrementalPlanner(understood.world, understood.parts(substrate), 0,
+                                   limits.seconds, substrate, limits)
+        now = replace(now, extra=(*now.extra, *_was(first)), _asp="", _blocks=())
+        translations = [replace(t, rules=tuple(_meant(r) for r in t.rules))
+                        for t in translations]
+        understood = replace(understood, translations=translations)
     relaxed = feasibility.relaxed_rules(taught, translations, substrate)
     planner = IncrementalPlanner(now, understood.parts(substrate), max_steps,
                                  limits.seconds, substrate, limits,

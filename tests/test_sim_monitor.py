@@ -257,3 +257,17 @@ def test_a_person_the_command_places_is_observed_where_the_command_said(
                      "Give to Francis at the sink the cereal from the side table")
     assert run["divergences"] == [] and code == 0 and run["goal_met"]
     assert "holds(with(cereal,francis))" in run["final_state"]
+
+
+def test_a_thing_named_by_where_it_was_is_fetched_from_where_someone_moved_it(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # "from the desk" says which sponge at time 0 of the world first planned in; before,
+    # the replan read it at the observed time 0, where no sponge is on the desk: no plan.
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"), "--fault",
+                     "move:sponge:side_table@2", "Bring me the sponge from the desk.")
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == 2 and divergence["before_step"]
+    (replanned,) = run["replans"]
+    assert _actions(replanned["outcome"])[:2] == ["goto(side_table)", "pick_up(sponge)"]
+    assert code == 0 and run["goal_met"]
+    assert "holds(with(sponge,user))" in run["final_state"]
