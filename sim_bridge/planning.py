@@ -20,10 +20,10 @@ from kejia.kb.predicates import Holds
 from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.incremental import IncrementalPlanner
-from kejia.planner.outcomes import Plan
+from kejia.planner.outcomes import Infeasible, Plan
 from kejia.planner.solving import Limits
-from kejia.planner.substrate import default_substrate
-from kejia.transform.engine import EmittedRule, Transformer
+from kejia.planner.substrate import Substrate, default_substrate
+from kejia.transform.engine import EmittedRule, Transformer, Translation
 from kejia.transform.ruleset import RuleSet, load_rules
 from kejia.transform.terms import Fn, Lit, Num, Rule
 from kejia.workbench.dialogue.outcomes import RequestOutcome
@@ -102,13 +102,20 @@ def _was(planner: IncrementalPlanner) -> list[str]:
 
 def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
            observed: Sequence[str], believed: Sequence[str], learned: Sequence[str],
-           observable: Sequence[str], max_steps: int, limits: Limits) -> RequestOutcome:
+           observable: Sequence[str], max_steps: int, limits: Limits,
+           first: Plan | None = None) -> RequestOutcome:
     """`task` planned again from the observed state, with what execution taught (`learned`).
 
     As request.plan_request after its understanding (feasibility first, so a task the
     observed world makes impossible is Infeasible with the reason), but planned flat:
     the rest of a task is short. `learned` are sentences the monitor adds from what it
     saw ("Do not open the kitchen door." after a door that did not open).
+
+    A goal the relaxed model cannot judge ("every can": a goal of a negated auxiliary)
+    that finds no plan after something was learned is judged by the changes `first` (the
+    task's first plan) made of the goal's fluents: when one of them is now out of reach
+    (the kitchen's cans behind a door that will not open), the task is infeasible, with
+    that reason.
     """
     transformer = Transformer(rules_for(rules, world))
     understood = understand(transformer, world, task, [*teach, *learned])
@@ -120,9 +127,9 @@ def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
     if any(_at_zero(r.rule) is not r.rule for t in translations for r in t.rules):
         # "the sponge from the desk": which sponge is read at time 0 of the world it was
         # first planned in, not of the observed one (someone may have moved it since)
-        first = IncrementalPlanner(understood.world, understood.parts(substrate), 0,
+        meant = IncrementalPlanner(understood.world, understood.parts(substrate), 0,
                                    limits.seconds, substrate, limits)
-        now = replace(now, extra=(*now.extra, *_was(first)), _asp="", _blocks=())
+        now = replace(now, extra=(*now.extra, *_was(meant)), _asp="", _blocks=())
         translations = [replace(t, rules=tuple(_meant(r) for r in t.rules))
                         for t in translations]
         understood = replace(understood, translations=translations)
@@ -134,4 +141,38 @@ def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
     if impossible is not None:
         return impossible
     found = planner.plan()
-    return replace(found, lower_bound=len(found.steps)) if isinstance(found, Plan) else found
+    if isinstance(found, Plan):
+        return replace(found, lower_bound=len(found.steps))
+    if learned and first is not None and found.status.value == "unknown":
+        impossible = _out_of_reach(now, taught, translations, first, substrate, limits)
+        if impossible is not None:
+            return impossible
+    return found
+
+
+def _out_of_reach(now: World, taught: list[Translation], translations: list[Translation],
+                  first: Plan, substrate: Substrate, limits: Limits) -> Infeasible | None:
+    """Infeasible when a goal-fluent change of the first plan is out of reach now."""
+    named = {str(item.atom.args[0].name) for t in translations for r in t.rules
+             for item in r.rule.body if isinstance(item, Lit) and item.atom.name == "holds"
+             and item.atom.args and isinstance(item.atom.args[0], Fn)}
+    changes = sorted(set(first.final_state) - set(first.initial_state))
+    wanted = [_fluent(a) for a in changes if _fluent(a).name in named]
+    if not wanted or not translations:
+        return None
+    # with the things' sorts (true facts), so the explanation knows the task names them
+    ids = {str(a) for f in wanted for a in f.arguments}
+    sorts = sorted((p, t) for p, t in now.unary if t in ids and p != t)
+    goal = Rule(Lit(Fn("goal")), (*(Lit(Fn("holds", (_term(f), Fn("lasttime"))))
+                                    for f in wanted),
+                                  *(Lit(Fn(p, (Fn(t),))) for p, t in sorts)))
+    task = translations[0]
+    emitted = EmittedRule(goal, str(goal), replace(task.rules[0].provenance, auxiliary=True))
+    return feasibility.check(now, taught, [replace(task, rules=(emitted,))], substrate, limits)
+
+
+def _term(symbol: clingo.Symbol) -> Fn | Num:
+    """A clingo symbol as the transformation's term (constants, functions, numbers)."""
+    if symbol.type == clingo.SymbolType.Number:
+        return Num(symbol.number)
+    return Fn(symbol.name, tuple(_term(a) for a in symbol.arguments))

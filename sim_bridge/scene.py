@@ -343,8 +343,8 @@ def facing(scene: Scene, place: str) -> float:
 def person_spot(scene: Scene, place: str, index: int = 0) -> Vec2:
     """Where the `index`-th person at `place` stands.
 
-    Beside its stand point, or near a room's middle; people at one place stand
-    `person.spacing` apart.
+    Beside its stand point (on the side clear of other furniture), or near a room's
+    middle; people at one place stand `person.spacing` apart.
     """
     d, layout = scene.dims, scene.layout
     spacing = d.num("person", "spacing") * index
@@ -356,7 +356,16 @@ def person_spot(scene: Scene, place: str, index: int = 0) -> Vec2:
     piece = layout.pieces.get(place)
     tangent = piece.tangent if piece is not None else (1.0, 0.0)
     beside = d.num("person", "beside") + spacing
-    return x + tangent[0] * beside, y + tangent[1] * beside
+    sides = [(x + tangent[0] * beside * sign, y + tangent[1] * beside * sign)
+             for sign in (1, -1)]
+
+    def clearance(spot: Vec2) -> float:  # from the nearest other piece's footprint
+        others = [math.dist(spot, o.centre) - max(o.size[:2]) / 2
+                  for o in layout.pieces.values() if o.name != place]
+        return min(others, default=math.inf)
+    # beside the stand point, on the side clear of other furniture (a corner's neighbour)
+    return max(sides, key=clearance) if clearance(sides[0]) < d.num("person", "radius") \
+        else sides[0]
 
 
 def swing(scene: Scene, door: str, opened: bool) -> None:

@@ -271,3 +271,35 @@ def test_a_thing_named_by_where_it_was_is_fetched_from_where_someone_moved_it(
     assert _actions(replanned["outcome"])[:2] == ["goto(side_table)", "pick_up(sponge)"]
     assert code == 0 and run["goal_met"]
     assert "holds(with(sponge,user))" in run["final_state"]
+
+
+def test_every_can_behind_a_stuck_door_is_infeasible_naming_the_door(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    # Before, the "every" goal (a negated auxiliary) had no relaxed reading, and the replan
+    # ended as "no plan within 30 steps".
+    code, run = _sim(capsys, "--world", _world(tmp_path), "--fault", "stuck:kitchen_door",
+                     "Put every can on the table.")
+    (divergence,) = run["divergences"]
+    assert divergence["action"] == "open(kitchen_door)" and divergence["failed"]
+    assert code == 1 and run["status"] == "infeasible" and not run["goal_met"]
+    assert "kitchen door is closed" in run["reason"] and "kitchen cannot be reached" \
+        in run["reason"]
+
+
+def test_every_can_behind_a_stuck_door_with_another_way_is_fetched_around(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, run = _sim(capsys, "--world", _world(tmp_path, AROUND), "--fault",
+                     "stuck:kitchen_door", "Put every can on the table.")
+    assert code == 0 and run["goal_met"]
+    assert {"holds(on(can1,table1))", "holds(on(can2,table1))"} <= set(run["final_state"])
+
+
+def test_a_person_at_furniture_by_a_corner_stands_clear_of_its_neighbour(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # Francis beside the dishwasher stood in the storage table by the kitchen's corner: the
+    # noodles and the fork were read as on Francis.
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"),
+                     "Take the noodles from the storage table and deliver it to Francis at "
+                     "the dishwasher")
+    assert run["divergences"] == [] and code == 0 and run["goal_met"]
+    assert "holds(with(noodles,francis))" in run["final_state"]

@@ -112,7 +112,7 @@ def run_sim(arguments: argparse.Namespace) -> int:
         bound = Limits.within(arguments.time_limit)  # each replan has the request's time
         return within(lambda: replan(world, rules, arguments.task, arguments.teach, observed,
                                      believed, learned, dims.get("observe", "observed"),
-                                     max_steps, bound),
+                                     max_steps, bound, outcome),
                       bound, arguments.memory_limit)
 
     cpu = time.process_time()

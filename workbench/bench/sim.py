@@ -79,7 +79,7 @@ def execute_command(command: str, world: World, rules: RuleSet, transformer: Any
 
     def replanner(observed: Any, believed: Any, learned: Any, max_steps: int) -> Any:
         return replan(world, rules, command, (), observed, believed, learned, observable,
-                      max_steps, Limits.within(time_limit))
+                      max_steps, Limits.within(time_limit), plan)
 
     row: dict[str, Any] = {"command": command, "plan": [s.action for s in plan.steps]}
     cpu = time.process_time()
