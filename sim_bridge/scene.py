@@ -18,7 +18,7 @@ import clingo
 from kejia.kb.predicates import Container, Hands, Holds, Person, Speaker
 from kejia.kb.world import World
 from kejia.sim_bridge._pybullet import bullet_client
-from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
+from kejia.sim_bridge.dimensions import Dimensions, SimError, Sized, load_dimensions
 from kejia.sim_bridge.layout import Layout, Vec2, initial_places, lay_out
 
 
@@ -44,13 +44,15 @@ class Scene:
     put_down: set[str] = field(default_factory=set)  # things put on the floor on purpose
     robot_yaw: float = 0.0
     walls: list[int] = field(default_factory=list)
-    pushed: set[str] = field(default_factory=set)  # buttons pressed
+    buttons: dict[str, float] = field(default_factory=dict)  # button → its cap's top at rest
     door_closed_pose: dict[str, tuple[Vec2, float]] = field(default_factory=dict)
     # faults (sim_bridge/faults.py): things whose next grasp slips, and those that slipped;
     # doors that will not open
     slipping: set[str] = field(default_factory=set)
     slipped: set[str] = field(default_factory=set)
     stuck: set[str] = field(default_factory=set)
+    ignoring: set[str] = field(default_factory=set)  # buttons whose next press does not take
+    ignored: set[str] = field(default_factory=set)
 
     @property
     def names(self) -> dict[int, str]:
@@ -112,6 +114,7 @@ def build_scene(world: World, dims: Dimensions | None = None) -> Scene:
 class _Builder:
     def __init__(self, scene: Scene) -> None:
         self.scene, self.p, self.dims = scene, scene.client, scene.dims
+        self.rows: dict[str, float] = {}  # furniture → where along it the next thing stands
 
     def box(self, half: tuple[float, float, float], centre: tuple[float, float, float],
             yaw: float, color: Any, mass: float = 0.0, friction: float | None = None) -> int:
@@ -230,13 +233,23 @@ class _Builder:
         tops: dict[str, float] = {}  # what stands on a thing waits for it
         order = sorted(specs, key=lambda n: _depth(n, places))
         filled: dict[str, int] = {}
+        button_sorts = set(d.get("button", "sorts"))
+        # things on a piece of furniture stand in one row along it, centred, each as wide
+        # as it is (a row of mixed sizes does not overlap)
+        spacing = d.num("things", "spacing")
+        widths: dict[str, float] = {}
+        for name in order:
+            if places[name][1] in self.scene.layout.pieces:
+                widths[places[name][1]] = widths.get(places[name][1], -spacing) \
+                    + 2 * self.half_of(name, specs[name])[0] + spacing
+        self.rows = {target: -width / 2 for target, width in widths.items()}
         for name in order:
             spec = specs[name]
-            size = str(spec.get("size", "small"))
-            if name in self.scene.containers and size == "small":
-                size = "container"  # an open box things fit in
-            sized = d.sized("things", size, "small")
-            half = (sized.size[0] / 2, sized.size[1] / 2, sized.size[2] / 2)
+            if str(spec.get("sort")) in button_sorts:
+                self.button(name, places[name], filled, tops)
+                continue
+            sized = self.sized_of(name, spec)
+            half = self.half_of(name, spec)
             how, target = places[name]
             x, y, base = self.spot_for(how, target, filled, half, tops)
             centre = (x, y, base + half[2] + 0.001)
@@ -248,6 +261,34 @@ class _Builder:
             tops[name] = base + 2 * half[2]
             if how == "at" and target in self.scene.layout.rooms:
                 self.scene.put_down.add(name)  # on the floor by the world's word: not fallen
+
+    def sized_of(self, name: str, spec: dict[str, Any]) -> Sized:
+        """A thing's box and mass by its size (a small container: an open box)."""
+        size = str(spec.get("size", "small"))
+        if name in self.scene.containers and size == "small":
+            size = "container"  # an open box things fit in
+        return self.dims.sized("things", size, "small")
+
+    def half_of(self, name: str, spec: dict[str, Any]) -> tuple[float, float, float]:
+        """The half extents of a thing or a button's cap."""
+        if str(spec.get("sort")) in set(self.dims.get("button", "sorts")):
+            width, depth, height = self.dims.get("button", "size")
+            return width / 2, depth / 2, height / 2
+        size = self.sized_of(name, spec).size
+        return size[0] / 2, size[1] / 2, size[2] / 2
+
+    def button(self, name: str, place: tuple[str, str], filled: dict[str, int],
+               tops: dict[str, float]) -> None:
+        """A button: a fixed cap its travel above its support, pressed down by push."""
+        d = self.dims
+        width, depth, height = d.get("button", "size")
+        half = (width / 2, depth / 2, height / 2)
+        x, y, base = self.spot_for(place[0], place[1], filled, half, tops)
+        base += d.num("button", "travel")  # the gap a press closes (routines.push)
+        body = self.box(half, (x, y, base + half[2]), 0.0, d.get("button", "color"))
+        self.add(name, "button", body, half)
+        self.scene.buttons[name] = base + height
+        tops[name] = base + height
 
     def spot_for(self, how: str, target: str, filled: dict[str, int],
                  half: tuple[float, float, float], tops: dict[str, float]
@@ -263,8 +304,8 @@ class _Builder:
                 return x, y, board.top_of_host + d.num("board", "thickness")
         if target in layout.pieces:
             piece = layout.pieces[target]
-            step = 2 * half[0] + d.num("things", "spacing")
-            along = (count - (piece.size[0] / step - 1) / 2) * step
+            along = self.rows[target] + half[0]
+            self.rows[target] += 2 * half[0] + d.num("things", "spacing")
             along = max(-piece.size[0] / 2 + half[0], min(piece.size[0] / 2 - half[0], along))
             x = piece.centre[0] + piece.tangent[0] * along
             y = piece.centre[1] + piece.tangent[1] * along
@@ -302,8 +343,8 @@ def facing(scene: Scene, place: str) -> float:
 def person_spot(scene: Scene, place: str, index: int = 0) -> Vec2:
     """Where the `index`-th person at `place` stands.
 
-    Beside its stand point, or near a room's middle; people at one place stand
-    `person.spacing` apart.
+    Beside its stand point (on the side clear of other furniture), or near a room's
+    middle; people at one place stand `person.spacing` apart.
     """
     d, layout = scene.dims, scene.layout
     spacing = d.num("person", "spacing") * index
@@ -315,7 +356,16 @@ def person_spot(scene: Scene, place: str, index: int = 0) -> Vec2:
     piece = layout.pieces.get(place)
     tangent = piece.tangent if piece is not None else (1.0, 0.0)
     beside = d.num("person", "beside") + spacing
-    return x + tangent[0] * beside, y + tangent[1] * beside
+    sides = [(x + tangent[0] * beside * sign, y + tangent[1] * beside * sign)
+             for sign in (1, -1)]
+
+    def clearance(spot: Vec2) -> float:  # from the nearest other piece's footprint
+        others = [math.dist(spot, o.centre) - max(o.size[:2]) / 2
+                  for o in layout.pieces.values() if o.name != place]
+        return min(others, default=math.inf)
+    # beside the stand point, on the side clear of other furniture (a corner's neighbour)
+    return max(sides, key=clearance) if clearance(sides[0]) < d.num("person", "radius") \
+        else sides[0]
 
 
 def swing(scene: Scene, door: str, opened: bool) -> None:
