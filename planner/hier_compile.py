@@ -48,6 +48,7 @@ class Compiled:
     relaxed: bool  # an offer reads the relaxed model (reach/1)
 
 
+@functools.cache
 def projected(method: Method) -> frozenset[str]:
     """Helpers read from one holds(F) of `where` for a delete only (the robot's spot A).
 
@@ -67,8 +68,12 @@ def projected(method: Method) -> frozenset[str]:
     return frozenset(found)
 
 
+@functools.cache
 def bound_helpers(method: Method) -> tuple[str, ...]:
-    """The helpers a macro-level atom binds (in order): all but the projected ones."""
+    """The helpers a macro-level atom binds (in order): all but the projected ones.
+
+    Cached per method: each macro step of each plan the macro level found reads them.
+    """
     hidden = projected(method)
     return tuple(h for h in method.helpers if h not in hidden)
 
@@ -108,6 +113,17 @@ def _timed(literal: str, states: frozenset[str], when: str = "t-1") -> str:
     if name == "holds" or name in states:
         return re.sub(r"\)\s*$", f",{when})", literal)
     return literal
+
+
+def _anonymous(literal: str, hidden: frozenset[str]) -> str:
+    """`literal` with the variables in `hidden` written as `_` (outside quotes)."""
+    if not hidden:
+        return literal
+    parts = re.split(r'("[^"]*")', literal)
+    return "".join(part if part.startswith('"') else
+                   re.sub(r"\b[A-Z][A-Za-z0-9_']*",
+                          lambda m: "_" if m.group(0) in hidden else m.group(0), part)
+                   for part in parts)
 
 
 def _static(literal: str, states: frozenset[str]) -> bool:
@@ -242,13 +258,16 @@ def compile_macros(macros: Macros, substrate: Substrate, latest: int = 120) -> C
         for method in task.methods:
             number += 1
             base.append(offer(task, method, states, relaxed))
-            body = [f"action({task.call()})", *(_timed(w, states) for w in method.where),
+            # a projected helper is read in one `where` literal only (the robot's spot
+            # A): there `_`, so one instance is grounded for any A, not one per spot
+            hidden = projected(method)
+            body = [f"action({task.call()})",
+                    *(_timed(_anonymous(w, hidden), states) for w in method.where),
                     *map(_pre, method.pre)]
             step.append(f"kejia_app({number},{task.call()},{_bindings(method)},t) :- "
                         f"{', '.join(body)}.")
             use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
             step += [f"holds({effect},t) :- {use}." for effect in method.effects]
-            hidden = projected(method)
             for delete in method.deletes:
                 readers = [_timed(w, states) for w in method.where
                            if variables(w) & variables(delete) & hidden]
@@ -281,7 +300,8 @@ def wanted_rules(translations: list[Translation], substrate: Substrate) -> list[
     rules: list[str] = []
     for translation in translations:
         for emitted in translation.rules:
-            rules += [r for r in goal_topics(emitted.rule, wanting) if r not in rules]
+            rules += [r for r in goal_topics(emitted.rule, wanting, derived_now=True)
+                      if r not in rules]
     for fluent in substrate.fluents:
         if fluent.arity:
             args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))

@@ -8,6 +8,7 @@ Modules are imported inside the commands so that a call stays fast.
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 from collections.abc import Sequence
@@ -135,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench = verbs.add_parser("bench", help="measure speed and coverage")
     bench.add_argument("what", choices=["transform", "gpsr", "cli", "plan", "gpsr-plan",
                                         "gpsr-dialogue", "session", "batch", "teach", "why",
-                                        "planning"])
+                                        "planning", "sim"])
     bench.add_argument("--runs", type=int, default=5, help="runs to take the median of")
     bench.add_argument("--gpsr", type=Path, metavar="DIR",
                        help="the GPSR generator folder (default: ../shared/gpsr when present)")
@@ -145,7 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--failures", type=int, default=5, metavar="N",
                        help="gpsr-plan: list the first N wrong plans per intent (default 5)")
     bench.add_argument("--per-seed", type=int, metavar="N",
-                       help="gpsr-plan: commands per seed and grammar (default 100)")
+                       help="gpsr-plan, sim: commands per seed and grammar (default 100)")
     bench.add_argument("--quick", action="store_true",
                        help="planning: a few small instances (for CI)")
     bench.add_argument("--plot", type=Path, metavar="FILE.png",
@@ -252,8 +253,22 @@ def _parse(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argpa
     return arguments
 
 
+# Objects allocated between two collections of the youngest generation (Python's default:
+# 700). A command allocates hundreds of thousands while it imports and reads its rules
+# (ASTs, grammars, facts), nearly all of them kept: at 700, a plan of the 47-step home
+# spent 0.04 s of its CPU (4 %) in 117 collections that found next to nothing to free.
+YOUNG_GENERATION = 10_000
+
+
+def young_collections_less_often() -> None:
+    """Collect the youngest generation every `YOUNG_GENERATION` allocations, not 700."""
+    _, middle, oldest = gc.get_threshold()
+    gc.set_threshold(YOUNG_GENERATION, middle, oldest)
+
+
 def main(argv: Sequence[str] | None = None) -> NoReturn:
     """Run the CLI and exit with its exit code (this function does not return)."""
+    young_collections_less_often()
     arguments = _parse(build_parser(), argv)
     from kejia.grammar.errors import KejiaError
 

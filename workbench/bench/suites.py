@@ -232,9 +232,18 @@ def run(arguments: argparse.Namespace) -> int:
         from kejia.workbench.bench import gpsr_plan
 
         result = gpsr_plan.run(_need(folder), transformer, GPSR_SEEDS,
-                               arguments.per_seed or GPSR_PER_SEED)
+                               arguments.per_seed or GPSR_PER_SEED,
+                               grammars=(arguments.grammar,) if arguments.grammar
+                               else gpsr_plan.GRAMMARS)
         return _report(arguments, result, gpsr_plan.report(result, arguments.failures),
                        gpsr_plan.target_met(result))
+    if arguments.what == "sim":  # the pybullet bridge (workbench/bench/sim.py)
+        from kejia.workbench.bench import sim
+
+        result = sim.bench_sim(_need(folder), GPSR_SEEDS, arguments.per_seed or GPSR_PER_SEED,
+                               load_rules(arguments.rules))
+        return _report(arguments, result, sim.report(result, arguments.failures),
+                       sim.target_met(result))
     if arguments.what == "gpsr-dialogue":
         from kejia.workbench.bench import gpsr_plan
 
