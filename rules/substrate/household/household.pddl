@@ -4,8 +4,8 @@
 ; household.lp's goto(S) reaches every place of a room behind open doors in one step
 ; (open_to/2 is a closure over the door graph, which STRIPS cannot derive). The export
 ; writes that as one lifted `go` along the routes its problem lists, all their doors open
-; (planner/pddl_export.py), put where ";; ROUTES" stands; ";; CONSTANTS" becomes the
-; route slots. A thing's place is where it is on,
+; (planner/pddl_export.py), put where the ROUTES marker below stands; the CONSTANTS
+; marker becomes the route slots. A thing's place is where it is on,
 ; in or at; spot(P,S): the robot stands at S to reach P (a piece of furniture beside
 ; another shares its spot). Not written here: looking, telling, answering, following and
 ; leading people, pushing, pouring, carriers (things on or in things) and board ends.
