@@ -18,6 +18,7 @@ held while the KB is open. Files in the folder must be regular files, never link
 
 from __future__ import annotations
 
+import bisect
 import contextlib
 import json
 import os
@@ -187,26 +188,30 @@ class KnowledgeBase:
         # knowledge.yaml's sentences and changes as saved last, kept as bytes so that a save
         # writes them again without going through every entry (see `save`)
         self._saved_text = {"sentences": _Saved(), "changes": _Saved()}
+        # kept as entries change, so that a large KB is not gone through for each sentence
+        self._active = _View(entries, lambda e: e.active)
+        self._shown = _View(entries, lambda e: e.status != "forgotten")
+        self._at = {e.id: i for i, e in enumerate(entries)}  # id → index in `entries`
 
     # --- reading -----------------------------------------------------------------------
     def entry(self, ident: int) -> Entry:
         """The entry with this id."""
-        for entry in reversed(self.entries):  # the recent ones are asked for most
-            if entry.id == ident:
-                return entry
+        index = self._at.get(ident)
+        if index is not None:
+            return self.entries[index]
         known = ", ".join(str(e.id) for e in self.entries if e.status != "forgotten")
         raise KnowledgeBaseError(f"{self.folder}: no taught sentence {ident} "
                                  f"(known: {known or 'none'})")
 
     @property
     def active(self) -> list[Entry]:
-        """The sentences in force, in the order taught."""
-        return [e for e in self.entries if e.active]
+        """The sentences in force, in the order taught (a new list: the caller's own)."""
+        return list(self._active.items)
 
     @property
     def shown(self) -> list[Entry]:
-        """The sentences a listing shows: in force or switched off."""
-        return [e for e in self.entries if e.status != "forgotten"]
+        """The sentences a listing shows: in force or switched off (a new list)."""
+        return list(self._shown.items)
 
     def world(self) -> World:
         """The world now: the world file with the active sentences' placements applied."""
@@ -234,6 +239,7 @@ class KnowledgeBase:
                       placements)
         with self._saved(self._taken_back, len(self.entries), len(self.changes), self.next_id):
             self.entries.append(entry)
+            self._changed_at(len(self.entries) - 1)
             self.next_id += 1
             self.changes.append(Change(entry.id, "new", "active"))
         if self._constants is not None and self._constants[0] == len(self.entries) - 1:
@@ -290,26 +296,39 @@ class KnowledgeBase:
             raise
 
     def _taken_back(self, entries: int, changes: int, next_id: int) -> None:
+        for entry in self.entries[entries:]:
+            self._at.pop(entry.id, None)
         del self.entries[entries:]
+        self._active.cut(entries)
+        self._shown.cut(entries)
         del self.changes[changes:]
         self.next_id = next_id
 
     def _restored(self, index: int, entry: Entry, changes: int, popped: Change | None) -> None:
         self.entries[index] = entry
+        self._changed_at(index)
         del self.changes[changes:]
         if popped is not None:
             self.changes.append(popped)
 
     def _index(self, entry: Entry) -> int:
-        """Where `entry` is in the list (looked for from the end, where changes happen)."""
-        for index in range(len(self.entries) - 1, -1, -1):
-            if self.entries[index] is entry:
-                return index
-        raise ValueError(entry)
+        """Where `entry` is in the list."""
+        index = self._at.get(entry.id)
+        if index is None or self.entries[index] is not entry:
+            raise ValueError(entry)
+        return index
 
     def _replace(self, index: int, entry: Entry) -> None:
         self.entries[index] = entry
+        self._changed_at(index)
         self._saved_text["sentences"].cut(index)
+
+    def _changed_at(self, index: int) -> None:
+        """Keep the lookups up to date with the entry now at `index`."""
+        entry = self.entries[index]
+        self._at[entry.id] = index
+        self._active.update(index, entry)
+        self._shown.update(index, entry)
 
     def _log(self, event: str, changed: Entry, **extra: Any) -> None:
         self.append_event({"time": now(), "event": event, "id": changed.id,
@@ -386,6 +405,37 @@ class KnowledgeBase:
         if self._lock >= 0:
             os.close(self._lock)  # closing the descriptor releases the flock
             self._lock = -1
+
+
+class _View:
+    """The entries that `keep` lets through, in order, kept as single entries change.
+
+    `at` holds their indices in the KB's list (sorted), so a change is found by bisection
+    and costs the same in a KB of any size.
+    """
+
+    def __init__(self, entries: Sequence[Entry], keep: Callable[[Entry], bool]) -> None:
+        self.keep = keep
+        self.at = [i for i, e in enumerate(entries) if keep(e)]
+        self.items = [entries[i] for i in self.at]
+
+    def update(self, index: int, entry: Entry) -> None:
+        """The entry at `index` is now `entry` (appended, or a new status)."""
+        place = bisect.bisect_left(self.at, index)
+        present = place < len(self.at) and self.at[place] == index
+        if self.keep(entry):
+            if present:
+                self.items[place] = entry
+            else:
+                self.at.insert(place, index)
+                self.items.insert(place, entry)
+        elif present:
+            del self.at[place], self.items[place]
+
+    def cut(self, length: int) -> None:
+        """The KB's list was cut to `length` entries."""
+        place = bisect.bisect_left(self.at, length)
+        del self.at[place:], self.items[place:]
 
 
 class _Saved:

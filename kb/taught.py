@@ -15,7 +15,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from clingo.ast import ASTType
@@ -147,6 +147,11 @@ def _arithmetic(translation: Translation) -> bool:
             finite.computes(e.rule) for e in translation.rules))
         _searched[id(translation)] = kept
     return kept[1]
+
+
+def computes(translations: Iterable[Translation]) -> bool:
+    """Whether a rule of these translations computes a term (what `check_finite` walks)."""
+    return any(_arithmetic(t) for t in translations)
 
 
 def check_finite(entries: Sequence[tuple[Entry, Translation]], kb: KnowledgeBase) -> None:

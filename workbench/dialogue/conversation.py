@@ -38,6 +38,9 @@ class Conversation(Protocol):
     def items(self) -> list[tuple[Entry, Knowledge]]:
         """The sentences in force, each with its rules and moves."""
 
+    def in_force(self) -> tuple[tuple[Translation, ...], frozenset[int]]:
+        """The translations and the ids of `items`, kept with the list (made once each)."""
+
     def knowledge(self) -> list[tuple[Entry, Translation]]:
         """The sentences in force with their translations."""
 

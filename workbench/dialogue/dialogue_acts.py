@@ -44,11 +44,12 @@ def read_act(text: str) -> Act:
 
 def same_sentence(one: str, other: str) -> bool:
     """Whether two sentences are the same words (case, spacing, final stop aside)."""
-    return _key(one) == _key(other)
+    return words(one) == words(other)
 
 
 @functools.lru_cache(maxsize=16384)  # a KB's sentences are compared with each new one
-def _key(text: str) -> str:
+def words(text: str) -> str:
+    """A sentence's words as `same_sentence` compares them (lower case, single spaces)."""
     return " ".join(text.lower().rstrip(".!? ").split())
 
 

@@ -22,6 +22,7 @@ the answer and the caller grounds everything, as before.
 from __future__ import annotations
 
 import functools
+import operator
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
@@ -339,7 +340,10 @@ def indexed(substrate: Substrate, translations: Sequence[Translation]) -> _Index
         _index.check_stratified({(h, r) for p in made for h in p.heads for r in p.reads})
     if _made_of and _made_of[0] is translations:
         return _index
-    _made_of.clear()
+    if _made_of and _changed_at_end(substrate, _made_of.pop(), translations):
+        if isinstance(translations, tuple):
+            _made_of.append(translations)
+        return _index
     wanted = {id(t): t for t in translations}
     for key in [k for k, (owner, _) in _index.held.items()
                 if k not in wanted and owner is not substrate]:
@@ -348,6 +352,23 @@ def indexed(substrate: Substrate, translations: Sequence[Translation]) -> _Index
     if isinstance(translations, tuple):
         _made_of.append(translations)
     return _index
+
+
+def _changed_at_end(substrate: Substrate, before: Sequence[Translation],
+                    after: Sequence[Translation]) -> bool:
+    """Change the index from `before` (what it holds) to `after` when one extends the other.
+
+    Teaching appends a sentence and undo takes it back: only those are gone through, so a
+    check costs the same in a KB of any size. False (nothing done) for any other change.
+    """
+    if len(_index.held) != len(before) + 1 or not all(map(operator.is_, before, after)):
+        return False  # held less than one owner per item (one twice), or not a prefix
+    if len(after) >= len(before):
+        _add(substrate, after[len(before):])
+    else:
+        for translation in before[len(after):]:
+            _index.remove(id(translation))
+    return True
 
 
 def _add(substrate: Substrate, translations: Iterable[Translation]) -> None:

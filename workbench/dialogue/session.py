@@ -10,6 +10,7 @@ process or the next ``kejia ask``) can answer it.
 
 from __future__ import annotations
 
+import operator
 import threading
 import time
 from collections.abc import Callable, Sequence
@@ -66,6 +67,9 @@ class Session:
         self._cancelled = threading.Event()
         self._limits: Limits | None = None  # the running turn's, made when it arrived
         self._knowledge: list[tuple[Entry, snapshot.Knowledge]] | None = None
+        # the last list made (kept past a change: the next one reuses what it shares), with
+        # its translations, ids and whether any of its rules computes a term
+        self._made = _InForce([], [], (), (), frozenset(), False)
         self._parsed: dict[int, tuple[Entry, snapshot.Knowledge]] = {}
         self._composed: set[int] = set()  # entries whose rules were composed
         self._world: World | None = None  # the world now, until a change
@@ -86,16 +90,45 @@ class Session:
     def items(self) -> list[tuple[Entry, snapshot.Knowledge]]:
         """The sentences in force, each with its rules and moves (cached until a change)."""
         if self._knowledge is None:
-            knowledge = [(e, self._read(e)) for e in self.kb.active]
-            kb_taught.check_finite([(e, k.translation) for e, k in knowledge], self.kb)
-            # composed here, not in a worker, so the cache outlives it (each one once)
-            compose([k.translation for e, k in knowledge if e.id not in self._composed],
-                    self.substrate)
-            self._composed |= {e.id for e, _ in knowledge}
-            self._knowledge = knowledge
+            self._made = self._remade(self.kb.active)
+            self._knowledge = self._made.items
         if self.hidden is None:  # the same list until a change (callers never change it): a
             return self._knowledge  # copy would touch, in a forked worker copy, every entry
         return [(e, k) for e, k in self._knowledge if e.id != self.hidden]
+
+    def in_force(self) -> tuple[tuple[Translation, ...], frozenset[int]]:
+        """The translations and the ids of `items`, kept with the list (made once each)."""
+        items = self.items()
+        if self.hidden is None:
+            return self._made.translations, self._made.ids
+        return tuple(k.translation for _, k in items), frozenset(e.id for e, _ in items)
+
+    def _remade(self, active: list[Entry]) -> _InForce:
+        """The sentences in force, from the last list made: what the two share is kept.
+
+        Teaching appends and undo takes the last one back, so a change costs its own
+        sentences, not the KB's (the shared start is found by identity, in C for the
+        usual case). Nothing is kept until the whole list has passed the checks.
+        """
+        made = self._made
+        old = made.entries
+        common = min(len(old), len(active))
+        if not all(map(operator.is_, old, active)):
+            common = next(i for i, (a, b) in enumerate(zip(old, active, strict=False))
+                          if a is not b)
+        new = [(e, self._read(e)) for e in active[common:]]
+        items = made.items[:common] + new
+        added = [k.translation for _, k in new]
+        computes = made.computes or kb_taught.computes(added)
+        if computes:  # the whole program is walked for a cycle through arithmetic
+            kb_taught.check_finite([(e, k.translation) for e, k in items], self.kb)
+            computes = kb_taught.computes([k.translation for _, k in items])
+        # composed here, not in a worker, so the cache outlives it (each one once)
+        compose([k.translation for e, k in new if e.id not in self._composed], self.substrate)
+        self._composed |= {e.id for e, _ in new}
+        key = made.key[:common] + tuple(e.id for e, _ in new)
+        return _InForce(active, items, made.translations[:common] + tuple(added), key,
+                        frozenset(key), computes)
 
     def _read(self, entry: Entry) -> snapshot.Knowledge:
         """An entry's stored rules, parsed once (entries never change in place)."""
@@ -126,7 +159,7 @@ class Session:
         a world kept from before.
         """
         items = self.items()
-        key = tuple(e.id for e, _ in items)
+        key = self._made.key
         kept = self._worlds.get(key)
         if kept is None:
             start, world = 0, self.kb.base_world
@@ -405,6 +438,18 @@ class Session:
             self.state.said = (self.said + [text])[-SAID_KEPT:]
             self._unsaved = True
         self._save_dialogue()
+
+
+@dataclass(frozen=True)
+class _InForce:
+    """The sentences in force as `Session.items` made them, with what callers ask of them."""
+
+    entries: list[Entry]
+    items: list[tuple[Entry, snapshot.Knowledge]]
+    translations: tuple[Translation, ...]
+    key: tuple[int, ...]  # their ids, in order
+    ids: frozenset[int]
+    computes: bool  # whether a rule of theirs computes a term (check_finite walks them)
 
 
 @dataclass(frozen=True)

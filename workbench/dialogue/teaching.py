@@ -16,14 +16,14 @@ from typing import Any
 
 from kejia.grammar.drs import DRS, Atom
 from kejia.kb import taught as kb_taught
-from kejia.kb.store import Entry, Placement
+from kejia.kb.store import Entry, KnowledgeBase, Placement
 from kejia.kb.world import World
 from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import now_of
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import explain, reach, snapshot
 from kejia.workbench.dialogue.conversation import Conversation
-from kejia.workbench.dialogue.dialogue_acts import same_sentence
+from kejia.workbench.dialogue.dialogue_acts import same_sentence, words
 from kejia.workbench.dialogue.referents import candidates, claimed_places
 from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
@@ -52,7 +52,7 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
     (items, notes), conflict = checked
     if conflict is not None:
         return explain.refusal(session, [i.translation for i in items], conflict)
-    before = _ids(session.items())
+    before = _ids(session, session.items())
     entries = [session.kb.add(item.translation.drs.text, item.translation.drs.shape,
                               kb_taught.taught_rules(item.translation),
                               kb_taught.versions(item.translation), item.placements)
@@ -85,7 +85,7 @@ def _checked(session: Conversation, new: Callable[..., Made], arguments: tuple[A
     are copies.
     """
     kept = _in_force(session, rest)
-    ids = _ids(kept)
+    ids = _ids(session, kept)
     known = ids in session.verified
     if rest is None:
         prepare(session, sighting=True)
@@ -112,7 +112,7 @@ def prepare(session: Conversation, sighting: bool = False) -> None:
     teach into it; a spare made ahead of time does not count as one).
     """
     now = session.world()
-    reach.prepared(_translations(session.items()), session.substrate)
+    reach.prepared(_translations(session, session.items()), session.substrate)
     now.asp()
     session.kb.constants()
     _keep_now(now, session, sighting)
@@ -128,9 +128,10 @@ def _check(session: Conversation, new: Callable[..., Made], arguments: tuple[Any
     # A KB known to be consistent needs only what the change reaches grounded; one not
     # yet known (the first change in this process) is checked as it is, once.
     base = known or (now is not None and snapshot.satisfiable(
-        now, list(_translations(kept)), session.substrate))
+        now, list(_translations(session, kept)), session.substrate))
     after = _made_world.pop() if _made_world and made[0] else None
-    if base and now is not None and _still_consistent(session, now, _translations(kept),
+    if base and now is not None and _still_consistent(session, now,
+                                                      _translations(session, kept),
                                                       made[0], after):
         return made, None, base
     taught = [k for _, k in kept]
@@ -152,20 +153,27 @@ def _in_force(session: Conversation, rest: int | None) -> Items:
     return items if rest is None else [(e, k) for e, k in items if e.id != rest]
 
 
-def _kept(items: Items) -> tuple[tuple[Translation, ...], frozenset[int]]:
-    """The translations and ids of `items`, made once per list (the session keeps it)."""
+def _kept(session: Conversation, items: Items
+          ) -> tuple[tuple[Translation, ...], frozenset[int]]:
+    """The translations and ids of `items`, made once per list (the session keeps them).
+
+    The session's own list has them made as it changes (a sentence at a time); a list
+    with one left out has them made here, once.
+    """
+    if items is session.items():
+        return session.in_force()
     if not _kept_for or _kept_for[0][0] is not items:
         _kept_for[:] = [(items, tuple(k.translation for _, k in items),
                          frozenset(e.id for e, _ in items))]
     return _kept_for[0][1], _kept_for[0][2]
 
 
-def _translations(items: Items) -> tuple[Translation, ...]:
-    return _kept(items)[0]
+def _translations(session: Conversation, items: Items) -> tuple[Translation, ...]:
+    return _kept(session, items)[0]
 
 
-def _ids(items: Items) -> frozenset[int]:
-    return _kept(items)[1]
+def _ids(session: Conversation, items: Items) -> frozenset[int]:
+    return _kept(session, items)[1]
 
 
 def _nothing(session: Conversation) -> Made:
@@ -231,8 +239,39 @@ def _still_consistent(session: Conversation, now: World, taught: Sequence[Transl
 
 def _matching(session: Conversation, text: str) -> Entry | None:
     """The last entry, in force or switched off, with these words."""
-    found = [e for e in session.kb.shown if same_sentence(e.text, text)]
+    found = [e for e in _with_words(session.kb, text) if e.status != "forgotten"]
     return found[-1] if found else None
+
+
+class _Words:
+    """The ids of a KB's entries by their words, kept as sentences are taught."""
+
+    def __init__(self, kb: KnowledgeBase) -> None:
+        self.kb = kb
+        self.ids: dict[str, list[int]] = {}
+        self.upto = 0  # entries gone through (entries are appended; their words never change)
+        self.last = ""  # the text of the last of them, to notice a list that is not the same
+
+    def entries(self, text: str) -> list[Entry]:
+        """Every entry (any status) with these words, in the order taught."""
+        entries = self.kb.entries
+        if len(entries) < self.upto or (self.upto and entries[self.upto - 1].text != self.last):
+            self.ids, self.upto = {}, 0
+        for entry in entries[self.upto:]:
+            self.ids.setdefault(words(entry.text), []).append(entry.id)
+        if len(entries) > self.upto:
+            self.upto, self.last = len(entries), entries[-1].text
+        return [self.kb.entry(i) for i in self.ids.get(words(text), [])]
+
+
+_words: list[_Words] = []  # the last KB's (one dialogue at a time)
+
+
+def _with_words(kb: KnowledgeBase, text: str) -> list[Entry]:
+    """The entries of `kb` with the words of `text` (any status), without going through all."""
+    if not _words or _words[0].kb is not kb:
+        _words[:] = [_Words(kb)]
+    return _words[0].entries(text)
 
 
 def _translate(session: Conversation, fresh: list[DRS]
@@ -429,7 +468,7 @@ def forget_sentence(session: Conversation, sentence: str) -> Reply:
     """Forget the taught sentence with these words ("Forget that the book is …")."""
     match = _matching(session, sentence)
     if match is None:
-        gone = [e for e in session.kb.entries if same_sentence(e.text, sentence)]
+        gone = _with_words(session.kb, sentence)
         if gone:
             return forget(session, gone[-1].id)
         taught = "; ".join(f"[{e.id}] {e.text}" for e in session.kb.shown) or "nothing yet"
