@@ -236,6 +236,11 @@ class _Index:
         self.definers: dict[Sig, dict[int, Piece]] = {}
         self.edges: dict[tuple[Sig, Sig], list[int]] = {}  # → [positive, negative] counts
         self.graph: dict[Sig, dict[Sig, int]] = {}
+        # the same edges from what is read to the heads reading it, and the constraints by
+        # what they read: following a change goes through signatures, not through every
+        # rule reading one (a rule touched in a forked worker is a page copied)
+        self.feeds: dict[Sig, dict[Sig, int]] = {}
+        self.checking: dict[Sig, dict[int, Piece]] = {}
         self.held: dict[int, tuple[object, tuple[Piece, ...]]] = {}  # id → (owner, pieces)
         self.size = 0  # pieces held
 
@@ -255,23 +260,28 @@ class _Index:
         for piece in made:
             for sig in piece.reads:
                 _tally(self.readers.setdefault(sig, {}), piece, step)
+                if piece.constraint:
+                    _tally(self.checking.setdefault(sig, {}), piece, step)
             for sig in piece.heads:
                 _tally(self.definers.setdefault(sig, {}), piece, step)
                 for read in piece.reads:
                     counts = self.edges.setdefault((sig, read), [0, 0])
                     counts[read in piece.negative] += step
-                    row = self.graph.setdefault(sig, {})
-                    row[read] = row.get(read, 0) + step
-                    if row[read] <= 0:
-                        del row[read]
+                    _step(self.graph.setdefault(sig, {}), read, step)
+                    _step(self.feeds.setdefault(read, {}), sig, step)
 
     def _like(self, sig: Sig) -> list[Sig]:
         if sig[1] == ANY_FLUENT:
             return [s for s in {*self.readers, *self.definers} if s[0] == sig[0]]
         return [sig, (sig[0], ANY_FLUENT)]
 
-    def reading(self, sig: Sig) -> Iterable[Piece]:
-        return (p for s in self._like(sig) for p in self.readers.get(s, {}).values())
+    def fed(self, sig: Sig) -> Iterable[Sig]:
+        """The heads of the rules that read `sig` (a wildcard: any fluent like it)."""
+        return (h for s in self._like(sig) for h in self.feeds.get(s, {}))
+
+    def checked(self, sig: Sig) -> Iterable[Piece]:
+        """The constraints that read `sig`."""
+        return (p for s in self._like(sig) for p in self.checking.get(s, {}).values())
 
     def defining(self, sig: Sig) -> Iterable[Piece]:
         return (p for s in self._like(sig) for p in self.definers.get(s, {}).values())
@@ -301,6 +311,12 @@ class _Index:
                     raise Unknown("a cycle through negation at time 0")
 
 
+def _step(row: dict[Sig, int], sig: Sig, step: int) -> None:
+    row[sig] = row.get(sig, 0) + step
+    if row[sig] <= 0:
+        del row[sig]
+
+
 def _tally(table: dict[int, Piece], piece: Piece, step: int) -> None:
     if step > 0:
         table[id(piece)] = piece
@@ -316,17 +332,17 @@ def _downstream(index: _Index, changed: Iterable[Sig]) -> set[Sig]:
         if sig in reached:
             continue
         reached.add(sig)
-        for piece in index.reading(sig):
-            todo.extend(piece.heads - reached)
+        todo.extend(h for h in index.fed(sig) if h not in reached)
     return reached
 
 
 _index = _Index()  # the time-0 program of the last check: its rules come and go with the KB
 _substrate_in: list[Substrate] = []
-# the sequence the index was made of last, while it holds exactly that one: asked again with
-# the same (a tuple kept by the caller), nothing is gone through (a worker forked from this
-# process would copy every page it touched)
-_made_of: list[Sequence[Translation]] = []
+# what the index holds, while that is known: a sequence the caller keeps (a tuple) and the
+# few translations a check added after it. Asked again with the same, nothing is gone
+# through; nor when the two differ at their end (a worker forked from this process would
+# copy every page it touched, even to count a reference)
+_made_of: list[tuple[Sequence[Translation], tuple[Translation, ...]]] = []
 
 
 def indexed(substrate: Substrate, translations: Sequence[Translation]) -> _Index:
@@ -338,36 +354,42 @@ def indexed(substrate: Substrate, translations: Sequence[Translation]) -> _Index
         made = substrate_pieces(substrate)
         _index.add(substrate, made)
         _index.check_stratified({(h, r) for p in made for h in p.heads for r in p.reads})
-    if _made_of and _made_of[0] is translations:
+    if _made_of and _made_of[0][0] is translations and not _made_of[0][1]:
         return _index
-    if _made_of and _changed_at_end(substrate, _made_of.pop(), translations):
-        if isinstance(translations, tuple):
-            _made_of.append(translations)
-        return _index
-    wanted = {id(t): t for t in translations}
-    for key in [k for k, (owner, _) in _index.held.items()
-                if k not in wanted and owner is not substrate]:
-        _index.remove(key)
-    _add(substrate, translations)
+    if not (_made_of and _changed_at_end(substrate, *_made_of.pop(), translations)):
+        wanted = {id(t): t for t in translations}
+        for key in [k for k, (owner, _) in _index.held.items()
+                    if k not in wanted and owner is not substrate]:
+            _index.remove(key)
+        _add(substrate, translations)
     if isinstance(translations, tuple):
-        _made_of.append(translations)
+        _made_of.append((translations, ()))
     return _index
 
 
-def _changed_at_end(substrate: Substrate, before: Sequence[Translation],
-                    after: Sequence[Translation]) -> bool:
-    """Change the index from `before` (what it holds) to `after` when one extends the other.
+def _changed_at_end(substrate: Substrate, base: Sequence[Translation],
+                    extra: tuple[Translation, ...], after: Sequence[Translation]) -> bool:
+    """Change the index from `base` and `extra` (what it holds) to `after` at their ends.
 
-    Teaching appends a sentence and undo takes it back: only those are gone through, so a
-    check costs the same in a KB of any size. False (nothing done) for any other change.
+    Teaching appends a sentence (read back from the KB: a new translation of the one just
+    checked) and undo takes it back: only those are gone through, so a check costs the same
+    in a KB of any size. False (nothing done) for any other change.
     """
-    if len(_index.held) != len(before) + 1 or not all(map(operator.is_, before, after)):
-        return False  # held less than one owner per item (one twice), or not a prefix
-    if len(after) >= len(before):
-        _add(substrate, after[len(before):])
+    if len(_index.held) != len(base) + len(extra) + 1:
+        return False  # held less than one owner per item (one was there twice)
+    shared = min(len(base), len(after))
+    if all(map(operator.is_, base, after)):
+        if shared == len(base):  # then how much of `extra` `after` has too
+            shared += next((i for i, (a, b) in enumerate(zip(extra, after[shared:],
+                                                                strict=False)) if a is not b),
+                           min(len(extra), len(after) - shared))
     else:
-        for translation in before[len(after):]:
-            _index.remove(id(translation))
+        shared -= 1
+        if shared < 0 or not all(map(operator.is_, base[:shared], after[:shared])):
+            return False
+    for translation in (*base[shared:], *extra[max(0, shared - len(base)):]):
+        _index.remove(id(translation))
+    _add(substrate, after[shared:])
     return True
 
 
@@ -391,7 +413,7 @@ def reached(index: _Index, changed: Iterable[Sig], new: Sequence[Piece]) -> Reac
     the change defines, removes or moves, `new` its own rules (their constraints count).
     """
     down = _downstream(index, [*changed, *(s for p in new for s in p.heads)])
-    constraints = {id(p): p for sig in down for p in index.reading(sig) if p.constraint}
+    constraints = {id(p): p for sig in down for p in index.checked(sig)}
     constraints.update({id(p): p for p in new if p.constraint})
     needed: dict[int, Piece] = dict(constraints)
     read: set[Sig] = set()
@@ -432,8 +454,10 @@ def still_consistent(world: World | Callable[[], World], taught: Sequence[Transl
     substrate = substrate or default_substrate()
     index = indexed(substrate, taught)
     if new:
-        _made_of.clear()  # it holds more than `taught` now
+        held = _made_of.pop() if _made_of else None  # it holds more than `taught` now
         _add(substrate, new)
+        if held is not None:
+            _made_of.append((held[0], (*held[1], *new)))
     mine = [p for t in new for p in taught_pieces(t, substrate)]
     found = reached(index, changed, mine)
     last_check.clear()
