@@ -543,11 +543,14 @@ def open_session(folder: Path | None = None, world: Path | None = None,
     """
     if substrate is not None:
         load_substrate(substrate)  # a bad folder is reported before a KB keeps it
+    given = load_rules(list(rules)) if rules else None  # so are bad rule folders
     kb = open_kb(folder or default_folder(), world_argument(world), builtin_world(), rules,
                  substrate)
     try:
-        # the KB's own rule folders (those it was started with), and the world's names
-        rule_set = rules_for(load_rules([Path(r) for r in kb.rules]), kb.base_world)
+        # the KB's own rule folders (those it was started with: `rules`, when given), and
+        # the world's names
+        rule_set = rules_for(given if given is not None else
+                             load_rules([Path(r) for r in kb.rules]), kb.base_world)
         own = load_substrate(Path(kb.substrate)) if kb.substrate else None
         return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit, own)
     except BaseException:
