@@ -165,6 +165,7 @@ def test_a_fault_that_never_comes_is_reported(capsys: pytest.CaptureFixture[str]
     ("move:can2:nowhere@3", "'nowhere' is no room"),
     ("move:can2:table1@0", "steps count from 1"),
     ("move:can2:table1", "is not a fault"),
+    ("ignore:can1", "'can1' is no button"),
 ])
 def test_a_bad_fault_exits_2_with_what_is_wrong_and_the_forms(
         capsys: pytest.CaptureFixture[str], tmp_path: Path, fault: str, wrong: str) -> None:
@@ -173,7 +174,7 @@ def test_a_bad_fault_exits_2_with_what_is_wrong_and_the_forms(
     _, err = capsys.readouterr()
     assert exited.value.code == 2 and wrong in err and "Traceback" not in err
     assert "slip:pick_up(THING)" in err and "move:THING:PLACE@STEP" in err \
-        and "stuck:DOOR" in err
+        and "stuck:DOOR" in err and "ignore:BUTTON" in err
 
 
 def test_the_scene_takes_the_commands_word_over_the_world_files_defaults(
@@ -216,3 +217,89 @@ def test_a_thing_taken_from_the_hand_is_fetched_again_where_it_was_put(
     assert _actions(replanned["outcome"])[:2] == ["goto(dining_table)", "pick_up(sponge)"]
     assert all(s["ok"] for s in run["steps"])  # put where the robot can reach it
     assert code == 0 and run["goal_met"] and "holds(with(sponge,user))" in run["final_state"]
+
+
+def test_a_press_that_does_not_take_is_seen_at_its_step_and_pressed_again(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "microwave"), "--fault",
+                     "ignore:start_button", "Put the cup on the counter and push the button.")
+    first = [s["action"] for s in run["plan"]["steps"]]
+    pressed = first.index("push(start_button)") + 1
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == pressed and divergence["faults"] == ["ignore:start_button"]
+    assert divergence["predicted_not_observed"] == ["holds(pushed(start_button))"]
+    assert not run["steps"][pressed - 1]["ok"]  # the routine saw the cap spring back
+    (replanned,) = run["replans"]
+    assert _actions(replanned["outcome"]) == ["push(start_button)"]
+    assert code == 0 and run["goal_met"]
+    assert {"holds(pushed(start_button))", "holds(on(cup1,counter1))"} <= set(run["final_state"])
+    assert run["faults"]["happened"] == [{"step": pressed, "fault": "ignore:start_button"}]
+
+
+def test_a_thing_the_command_puts_among_bigger_ones_and_a_person_at_a_beacon_go_as_planned(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # The chips, said to be on the end table, stand in its row beside the tray, the basket
+    # and the bag (before, a row by count overlapped them and the basket landed on the
+    # chips); the exit's marker lies clear of the wall (before, the base touched it there).
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"),
+                     "Bring to Robin at the exit the potato chips from the end table")
+    assert _actions(run) == ["goto(end_table)", "pick_up(potato_chips)", "goto(exit)",
+                             "hand_over(potato_chips,robin)"]
+    assert run["divergences"] == [] and all(s["ok"] for s in run["steps"])
+    assert code == 0 and run["goal_met"]
+
+
+def test_a_person_the_command_places_is_observed_where_the_command_said(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # Francis at the sink: before, a later crowd spot of the desk (people that many apart)
+    # lay on the sink's first one, and Francis was observed at the desk.
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"),
+                     "Give to Francis at the sink the cereal from the side table")
+    assert run["divergences"] == [] and code == 0 and run["goal_met"]
+    assert "holds(with(cereal,francis))" in run["final_state"]
+
+
+def test_a_thing_named_by_where_it_was_is_fetched_from_where_someone_moved_it(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # "from the desk" says which sponge at time 0 of the world first planned in; before,
+    # the replan read it at the observed time 0, where no sponge is on the desk: no plan.
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"), "--fault",
+                     "move:sponge:side_table@2", "Bring me the sponge from the desk.")
+    (divergence,) = run["divergences"]
+    assert divergence["step"] == 2 and divergence["before_step"]
+    (replanned,) = run["replans"]
+    assert _actions(replanned["outcome"])[:2] == ["goto(side_table)", "pick_up(sponge)"]
+    assert code == 0 and run["goal_met"]
+    assert "holds(with(sponge,user))" in run["final_state"]
+
+
+def test_every_can_behind_a_stuck_door_is_infeasible_naming_the_door(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    # Before, the "every" goal (a negated auxiliary) had no relaxed reading, and the replan
+    # ended as "no plan within 30 steps".
+    code, run = _sim(capsys, "--world", _world(tmp_path), "--fault", "stuck:kitchen_door",
+                     "Put every can on the table.")
+    (divergence,) = run["divergences"]
+    assert divergence["action"] == "open(kitchen_door)" and divergence["failed"]
+    assert code == 1 and run["status"] == "infeasible" and not run["goal_met"]
+    assert "kitchen door is closed" in run["reason"] and "kitchen cannot be reached" \
+        in run["reason"]
+
+
+def test_every_can_behind_a_stuck_door_with_another_way_is_fetched_around(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, run = _sim(capsys, "--world", _world(tmp_path, AROUND), "--fault",
+                     "stuck:kitchen_door", "Put every can on the table.")
+    assert code == 0 and run["goal_met"]
+    assert {"holds(on(can1,table1))", "holds(on(can2,table1))"} <= set(run["final_state"])
+
+
+def test_a_person_at_furniture_by_a_corner_stands_clear_of_its_neighbour(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # Francis beside the dishwasher stood in the storage table by the kitchen's corner: the
+    # noodles and the fork were read as on Francis.
+    code, run = _sim(capsys, "--world", str(EXAMPLES / "gpsr_arena"),
+                     "Take the noodles from the storage table and deliver it to Francis at "
+                     "the dishwasher")
+    assert run["divergences"] == [] and code == 0 and run["goal_met"]
+    assert "holds(with(noodles,francis))" in run["final_state"]
