@@ -21,6 +21,7 @@ from typing import Any, TypeVar
 from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
 from kejia.kb import taught as kb_taught
+from kejia.kb.folder import KNOWLEDGE
 from kejia.kb.predicates import Answer, instances
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import WORLDS, World
@@ -543,9 +544,11 @@ def open_session(folder: Path | None = None, world: Path | None = None,
     """
     if substrate is not None:
         load_substrate(substrate)  # a bad folder is reported before a KB keeps it
-    given = load_rules(list(rules)) if rules else None  # so are bad rule folders
-    kb = open_kb(folder or default_folder(), world_argument(world), builtin_world(), rules,
-                 substrate)
+    folder = folder or default_folder()
+    # so are bad rule folders, for a new KB (an existing one says first if they are its own)
+    new = not (folder / KNOWLEDGE).exists()
+    given = load_rules(list(rules)) if rules and new else None
+    kb = open_kb(folder, world_argument(world), builtin_world(), rules, substrate)
     try:
         # the KB's own rule folders (those it was started with: `rules`, when given), and
         # the world's names
