@@ -13,7 +13,7 @@ from lark import Token, Tree
 
 from kejia.grammar._semantics_boxes import Scope, Sentence, as_token, has_child, tokens_of
 from kejia.grammar._semantics_nouns import NP_RULES, NounPhrases
-from kejia.grammar.drs import Atom, Box, Happening, Implication, Negation
+from kejia.grammar.drs import Atom, Box, Happening, Implication, Negation, Task
 from kejia.grammar.lexicon import Sense, Verb
 
 
@@ -27,6 +27,10 @@ class Clauses(NounPhrases):
         if clause.data == "norm":
             self.norm(clause)
             return "conditional", "rule", None
+        if clause.data == "stopping":
+            raise self.fail(clause, "what stops a state is an action",
+                            "say which: 'If you press the pause button, the microwave will "
+                            "stop heating.'")
         self.clause(clause, claim=True)
         return "assertion", "existence" if clause.data == "existential" else "state", None
 
@@ -34,13 +38,20 @@ class Clauses(NounPhrases):
         """``<clause> if <condition>``: an implication."""
         main, condition = node.children
         self.conditional(main, condition, ("main", "condition"))
-        return "conditional", "rule", None
+        return "conditional", self.rule_kind(), None
 
     def rule_before(self, node: Tree) -> Sentence:
         """``If <condition>, then <clause>``: an implication."""
         condition, main = node.children
         self.conditional(main, condition, ("condition", "main"))
-        return "conditional", "rule", None
+        return "conditional", self.rule_kind(), None
+
+    def rule_kind(self) -> str:
+        """``action`` when the if-clause names an action ("if you press …"), else ``rule``."""
+        implication = next(c for c in reversed(self.scope.conditions)
+                           if isinstance(c, Implication))
+        acted = any(isinstance(c, Task) for c in implication.antecedent.conditions)
+        return "action" if acted else "rule"
 
     def conditional(self, main: Tree, condition: Tree, order: tuple[str, str]) -> None:
         """Build a rule as an implication from its if-clauses to its main clause.

@@ -17,6 +17,8 @@ name (as in lark's own examples), found in the module of its construct:
   ``copular`` (``pred_pp``, ``pred_adj``, ``pred_np``), ``existential``, ``happening``,
   ``happening_not``;
 - ``_semantics_tasks``: ``commands``, ``command``, ``relative``;
+- ``_semantics_actions``: action descriptions: ``doing``, ``stopping``, ``stops``,
+  ``precondition``, ``becomes`` and a prohibition with ``while``;
 - here: the questions ``where_q``, ``what_q``, ``yesno_q``, and `build_drs`.
 
 The methods take what the tree alone does not say (whether a clause is claimed or
@@ -36,16 +38,15 @@ from kejia.grammar._semantics_boxes import (
     has_child,
     position,
 )
-from kejia.grammar._semantics_clauses import Clauses
+from kejia.grammar._semantics_actions import Actions
 from kejia.grammar._semantics_nouns import MAX_COUNT
-from kejia.grammar._semantics_tasks import Tasks
 from kejia.grammar.drs import DRS, Atom
 from kejia.grammar.lexicon import Lexicon
 
 __all__ = ["MAX_COUNT", "MAX_REFERENTS", "SentenceBuilder", "build_drs"]
 
 
-class SentenceBuilder(Clauses, Tasks):
+class SentenceBuilder(Actions):
     """Builds the DRS of one sentence."""
 
     def build(self) -> DRS:

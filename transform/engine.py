@@ -210,7 +210,8 @@ def _fill(name: str, time: Term | None, interpretation: Interpretation) -> list[
     assert time is not None, "slot arity is checked when the module loads"
     timed = {"_fact": interpretation.facts, "_conditions": interpretation.conditions,
              "_effect": interpretation.effects, "_goals": interpretation.goals,
-             "_actions": interpretation.actions}
+             "_actions": interpretation.actions,
+             "_occurs": interpretation.occurs, "_ended": interpretation.ended}  # actions12
     return timed[name](time)
 
 

@@ -254,6 +254,27 @@ class Interpretation:
                 result.extend(self.literals(condition, time))
         return result
 
+    # [minimal edit, flagged: actions12] action descriptions (rules/transform/actions.yaml)
+    def occurs(self, time: Term) -> list[BodyItem]:
+        """The actions an if-clause names ("if you press the button"): occurs(A,T)."""
+        result: list[BodyItem] = []
+        for task in _implication(self.drs).antecedent.conditions:
+            if not isinstance(task, Task):
+                continue
+            action = self.compiled.action(task)
+            self.words[task.verb] = task.source
+            if action is None:
+                raise CompileError(f"{self.drs.text}: '{task.verb}' names no primitive action "
+                                   f"[{task.source}]")
+            for term, _negated in self._role_instances(task, [(action, False)]):
+                result.append(terms.literal("occurs", [term, time]))
+        return result
+
+    def ended(self, time: Term) -> list[BodyItem]:
+        """The fluents the conclusion names, as ``ends(F,T)``: what an action ends."""
+        return [terms.literal("ends", [item.atom.args[0], time]) for item in self.effects(time)
+                if isinstance(item, Lit) and item.atom.name == "holds"]
+
     def _denied_or_claimed(self, conditions: Iterable[Condition]) -> list[Condition]:
         """The conditions themselves, or for a negative unit those under its 'not'."""
         if self.unit.polarity != "negative":

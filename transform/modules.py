@@ -28,12 +28,17 @@ SLOTS: dict[str, tuple[int, str, str]] = {
     "_goals": (1, "body", "the fluents the tasks achieve (each verb's goal), at the given time "
                "or, for verbs with 'time: any', at some time of their own"),
     "_actions": (1, "body", "the primitive action of a task (occurs(A,T)); without one, its goal"),
+    # action descriptions (rules/transform/actions.yaml) [minimal edit, flagged: actions12]
+    "_occurs": (1, "body", "the actions an if-clause names ('if you press …'), occurs(A,T)"),
+    "_ended": (1, "any", "the fluents a conclusion names, as ends(F,T): what an action ends"),
     "_describe": (1, "head", "the description of the individuals an existential introduces, "
                   "as facts"),
 }
 TERM_SLOTS = {"_answer": "the questioned referent of a where/what question"}
 SHAPES = ("assertion/state", "assertion/existence", "command/task", "conditional/rule",
-          "question/where", "question/what", "question/yesno")
+          "question/where", "question/what", "question/yesno",
+          # action descriptions [minimal edit, flagged: actions12]
+          "conditional/action", "conditional/precondition", "conditional/change")
 POLARITIES = ("positive", "negative")
 _RULE_KEYS = ("id", "match", "asp", "prepositions", "skolem", "note")
 _MODULE_KEYS = ("module", "description", "rules")

@@ -36,7 +36,7 @@ nouns:
   cup: {}
   box: {plural: boxes}
   shelf: {plural: shelves}      # "All the books are on the shelf."
-  door: {}
+  door: {of: door_of}           # "the door of the microwave" → door_of(X,Y), microwave(Y)
   kitchen door: {}
   button: {}
   fridge: {}

@@ -160,6 +160,9 @@ verbs:
     senses:
       - {frame: [theme], goal: ["pushed(Theme)"], action: "push(Theme)"}
   press: {same_as: push}
+  # the gerund that names an action: "Pressing the pause button stops the heating."
+  pressing: {same_as: push}
+  pushing: {same_as: push}
   find:
     kinds: {theme: [object, person]}
     senses:

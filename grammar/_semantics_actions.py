@@ -1,0 +1,204 @@
+"""Action descriptions: what an action does, what ends a state, when an action may be done.
+
+The sentences of an appliance manual (issue 12), one method per rule alias of
+``lsnl.lark``: the clause ``doing`` ("you press the start button", in an if-clause)
+and ``stopping`` ("the microwave will stop heating"); the sentences ``stops``
+("Pressing the pause button stops the heating."), ``precondition`` ("You can open the
+door of the microwave only if the microwave is not heating.") and ``becomes`` ("Food in
+the microwave becomes hot while the microwave is heating."); a prohibition with
+``while`` ("Do not open the microwave while it is heating.") is a precondition too.
+
+An action in an if-clause is a task condition (the DRS's Task) in the antecedent; the
+sentence's kind says which transformation rules of ``rules/transform/actions.yaml``
+handle it: ``action`` (an effect, or with a negated conclusion a state ended),
+``precondition`` (the action is forbidden in that state) and ``change`` (a state that
+starts to hold after a step in which the if-clause held).
+"""
+
+from __future__ import annotations
+
+from lark import Token, Tree
+
+from kejia.grammar._semantics_boxes import Scope, Sentence, as_token, has_child, tokens_of
+from kejia.grammar._semantics_clauses import Clauses
+from kejia.grammar._semantics_nouns import NP_RULES
+from kejia.grammar._semantics_tasks import Tasks
+from kejia.grammar.drs import Atom, Box, Happening, Implication
+from kejia.grammar.lexicon import Sense, Verb
+
+
+class Actions(Clauses, Tasks):
+    """Builds the sentences that describe actions (an appliance's manual)."""
+
+    stopped_at: Tree | None = None  # the "… will stop heating" clause of the sentence
+
+    # --- clauses ------------------------------------------------------------------------
+    def doing(self, node: Tree, claim: bool) -> None:
+        """``you press the start button``: an action, in an if-clause only."""
+        if claim:
+            raise self.fail(node, "what you do is said in an if-clause",
+                            "say what it does: 'If you press the start button, the "
+                            "microwave will heat.'")
+        verb = as_token(node.children[0])
+        self.action(verb, list(node.children[1:]))
+
+    def action(self, verb: Token, phrases: list[Tree | Token]) -> None:
+        """A task condition for the action `verb` with its noun phrases."""
+        sense = self.lexicon.verbs[verb.value].senses
+        if not any(s.action for s in sense):
+            raise self.fail(verb, f"'{verb.value}' names no action the robot can do",
+                            "say an action: press, open, close, put")
+        self.command(Tree("command", [verb, *phrases]), [])
+
+    def stopping(self, node: Tree, claim: bool) -> None:
+        """``the microwave will stop heating``: the state ends (a negated happening)."""
+        subject, word = node.children
+        self.stopped_at = node  # rule_kind checks that the if-clause names an action
+        verb, index, sense = self.state_of_gerund(as_token(word))
+        mention = self.noun_phrase(subject, core=True)
+        with self.negation(True):
+            for name in mention.names:
+                self.add(Happening(verb.lemma, index, name, sense.source))
+
+    # --- sentences ----------------------------------------------------------------------
+    def stops(self, node: Tree) -> Sentence:
+        """``Pressing the pause button stops the heating.``: an action ends a state."""
+        gerund, phrase, *rest = node.children
+        gerund = as_token(gerund)
+        if not gerund.value.lower().endswith("ing"):
+            raise self.fail(gerund, f"'{gerund.value} … stops': say the action as '-ing'",
+                            "say 'Pressing the pause button stops the heating.'")
+        word = as_token(rest[-1])
+        with self.sub_box(negated=False) as condition:
+            self.clause_start = len(self.order)
+            self.action(gerund, [phrase])
+        verb, index, sense = self.state_of_gerund(word)
+        with self.sub_box(negated=False) as main:
+            # what is heating: anything that is ("the heating" names no one thing)
+            subject = self.new_referent(f"the {word.value}", None)
+            with self.negation(True):
+                self.add(Happening(verb.lemma, index, subject, sense.source))
+        self.implication(condition, main)
+        return "conditional", "action", None
+
+    def precondition(self, node: Tree) -> Sentence:
+        """``You can open the door of the microwave only if the microwave is not heating.``
+
+        Read as its contrapositive: the action is forbidden when the if-clause fails, so
+        the if-clause is built with its 'not' taken away (or added).
+        """
+        modal, verb, phrase, clause = node.children
+        if as_token(modal).value.lower() != "can":
+            raise self.fail(modal, f"'you {modal} … only if': say 'you can … only if'")
+        with self.sub_box(negated=False) as condition:
+            self.clause_start = len(self.order)
+            self.action(as_token(verb), [phrase])
+            self.clause(_flipped(self, clause), claim=False)
+        with self.sub_box(negated=False) as main:
+            pass
+        self.implication(condition, main)
+        return "conditional", "precondition", None
+
+    def commands(self, node: Tree) -> Sentence:
+        """Commands; one prohibition with ``while`` is a precondition (below)."""
+        commands = [c for c in node.children if c.data == "command"]
+        timed = [c for c in commands if has_child(c.children, "while")]
+        if timed and len(node.children) > 1:
+            raise self.fail(timed[0], "'… while …' forbids one action alone",
+                            "say it as a sentence of its own: 'Do not open the microwave "
+                            "while it is heating.'")
+        if timed:
+            return self.prohibition_while(timed[0])
+        return super().commands(node)
+
+    def prohibition_while(self, node: Tree) -> Sentence:
+        """``Do not open the microwave while it is heating.``: forbidden in that state."""
+        while_ = next(c for c in node.children if isinstance(c, Tree) and c.data == "while")
+        if not has_child(node.children, "prohibition"):
+            raise self.fail(while_, "'while' is understood after 'Do not …' only",
+                            "say 'Do not open the microwave while it is heating.'")
+        verb = next(c for c in tokens_of(node.children, strict=False) if c.type == "VERB")
+        phrases = [c for c in node.children if isinstance(c, Tree) and c.data in NP_RULES]
+        with self.sub_box(negated=False) as condition:
+            self.clause_start = len(self.order)
+            self.action(verb, phrases)
+            self.clause(while_.children[0], claim=False)
+        with self.sub_box(negated=False) as main:
+            pass
+        self.implication(condition, main)
+        return "conditional", "precondition", None
+
+    def becomes(self, node: Tree) -> Sentence:
+        """``Food in the microwave becomes hot while the microwave is heating.``
+
+        The state holds after a step in which the subject was there and the while-clause
+        held: the conditions are of the step before.
+        """
+        subject, *rest = node.children
+        clause = rest[-1]
+        pps = [c for c in rest if isinstance(c, Tree) and c.data == "pp"]
+        adjectives = [t for t in tokens_of(rest[:-1], strict=False)]
+        with self.sub_box(negated=False) as condition:
+            self.clause_start = len(self.order)
+            mention = self.noun_phrase(subject, core=True)
+            for pp in pps:
+                prep, landmark = self.pp(pp)
+                self.relate(prep, mention.names, landmark, False)
+            self.clause(clause, claim=False)
+        with self.sub_box(negated=False) as main:
+            for token in adjectives:
+                adjective = self.lexicon.adjectives.get(token.value.lower())
+                if adjective is None or not adjective.fluent:
+                    raise self.fail(token, f"'{token.value}' is no state a thing can come to "
+                                    "be in", "say a state such as 'hot' or 'open'")
+                self.adjective_claim(token, mention.names, True)
+        self.implication(condition, main)
+        return "conditional", "change", None
+
+    # --- parts --------------------------------------------------------------------------
+    def rule_kind(self) -> str:
+        """As a conditional's, and only an action ends a state ("… will stop heating")."""
+        kind = super().rule_kind()
+        if self.stopped_at is not None and kind != "action":
+            raise self.fail(self.stopped_at, "what stops a state is an action",
+                            "say which: 'If you press the pause button, the microwave will "
+                            "stop heating.'")
+        return kind
+
+    def state_of_gerund(self, word: Token) -> tuple[Verb, int, Sense]:
+        """``heating`` → the verb heat and its state sense (heating(Subject))."""
+        text = word.value.lower()
+        stem = text[:-3] if text.endswith("ing") else ""
+        for lemma in (stem, stem + "e", stem[:-1] if stem[-2:-1] == stem[-1:] else ""):
+            verb = self.lexicon.verbs.get(lemma)
+            if lemma and verb is not None:
+                for index, sense in enumerate(verb.senses):
+                    if sense.state:
+                        return verb, index, sense
+        raise self.fail(word, f"'{word.value}' is no state the lexicon knows that stops",
+                        "say a happening the lexicon defines with a state, as 'heating' "
+                        "(heat: state heating(Subject))")
+
+    def implication(self, condition: Scope, main: Scope) -> None:
+        """The rule: referents and restrictions in the antecedent (as conditionals do)."""
+        referents = condition.referents + main.referents
+        restrictions = [c for c in main.conditions if isinstance(c, Atom) and not c.claim]
+        concluded = [c for c in main.conditions if not (isinstance(c, Atom) and not c.claim)]
+        antecedent = Box(tuple(referents), tuple(restrictions + condition.conditions))
+        self.add(Implication(antecedent, Box((), tuple(concluded))))
+
+
+def _flipped(builder: Actions, clause: Tree) -> Tree:
+    """The clause with its 'not' taken away, or given one: "only if X is not heating"."""
+    if clause.data not in ("copular", "happening"):
+        raise builder.fail(clause, "after 'only if' say one state: 'only if the microwave is "
+                           "not heating'")
+    children = list(clause.children)
+    if has_child(children, "negation"):
+        return Tree(clause.data, [c for c in children
+                                  if not (isinstance(c, Tree) and c.data == "negation")],
+                    clause.meta)
+    return Tree(clause.data, [children[0], Tree("negation", []), *children[1:]], clause.meta)
+
+
+__all__ = ["Actions"]

@@ -1,0 +1,96 @@
+# (d) Action descriptions (issue 12, rules/transform/actions.yaml): the sentences of the
+# microwave's manual. An action in an if-clause is occurs(A,T); the state it is done in
+# holds at T-1. A fluent a rule concludes is inertial unless an action ends it: its frame
+# axiom comes with the rule.
+cases:
+  # --- effects of actions under conditions ------------------------------------------
+  - sentence: If you press the start button when the door of the microwave is closed, the microwave will heat.
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), holds(closed(Z),T-1), start_button(Y), microwave(X), door(Z), door_of(Z,X).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
+  - sentence: If you press the start button, the microwave will heat.
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), start_button(Y), microwave(X).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
+  - sentence: The microwave will heat if you push the start button and the door is closed.
+    note: the if-clause after the main clause, 'and' for 'when'; push and press are one action
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), holds(closed(Z),T-1), start_button(Y), microwave(X), door(Z).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
+  - sentence: You press the start button.
+    error: "what you do is said in an if-clause"
+
+  - sentence: If you heat the milk, the microwave will heat.
+    note: heating the milk is a task (a goal), not an action an if-clause can name
+    error: "'heat' names no action the robot can do"
+
+  # --- actions that end a state --------------------------------------------------------
+  - sentence: Pressing the pause button stops the heating.
+    note: whatever is heating stops; the gerund names the action
+    asp: |
+      ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), pause_button(Y).
+
+  - sentence: If you press the pause button, the microwave will stop heating.
+    asp: |
+      ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), microwave(X), pause_button(Y).
+
+  - sentence: The microwave will stop heating.
+    error: "what stops a state is an action"
+
+  - sentence: The microwave will stop heating if the door is open.
+    note: a state does not end of itself; only an action in the if-clause ends it
+    error: "what stops a state is an action"
+
+  - sentence: Press the pause button stops the heating.
+    error: "'press … stops': say the action as '-ing'"
+
+  - sentence: Pressing the pause button stops the pushing.
+    error: "'pushing' is no state the lexicon knows that stops"
+
+  # --- preconditions -------------------------------------------------------------------
+  - sentence: You can open the door of the microwave only if the microwave is not heating.
+    note: read as its contrapositive, the action is forbidden when the microwave heats
+    asp: |
+      :- occurs(open(X),T), holds(heating(Y),T-1), microwave(Y), door(X), door_of(X,Y).
+
+  - sentence: You can open the door of the microwave only if the microwave is heating.
+    note: the other way round, 'not' added
+    asp: |
+      :- occurs(open(X),T), not holds(heating(Y),T-1), microwave(Y), door(X), door_of(X,Y).
+
+  - sentence: Do not open the microwave while it is heating.
+    note: the prohibition form; 'it' is the microwave
+    asp: |
+      :- occurs(open(X),T), holds(heating(X),T-1), microwave(X).
+
+  - sentence: Do not open the door.
+    note: without 'while' still the prohibition at every time (tasks/prohibition)
+    asp: |
+      :- occurs(open(X),T), door(X).
+
+  - sentence: Open the door while the microwave is heating.
+    error: "'while' is understood after 'Do not …' only"
+
+  - sentence: Do not open the microwave while it is heating and close the door.
+    error: "'… while …' forbids one action alone"
+
+  - sentence: You can open the door only if the microwave is not heating and the door is closed.
+    error: "unexpected 'and'"
+
+  # --- states that come about over time ------------------------------------------------
+  - sentence: Food in the microwave becomes hot while the microwave is heating.
+    note: after a step in which the food was in the heating microwave it is hot, and stays so
+    asp: |
+      holds(hot(X),T) :- holds(in(X,Y),T-1), holds(heating(Y),T-1), food(X), microwave(Y), time(T).
+      holds(hot(X),T) :- holds(hot(X),T-1), not ends(hot(X),T).
+
+  - sentence: Milk in the microwave becomes hot while the microwave is heating.
+    asp: |
+      holds(hot(X),T) :- holds(in(X,Y),T-1), holds(heating(Y),T-1), milk(X), microwave(Y), time(T).
+      holds(hot(X),T) :- holds(hot(X),T-1), not ends(hot(X),T).
+
+  - sentence: Food in the microwave becomes red while the microwave is heating.
+    error: "'red' is no state a thing can come to be in"
