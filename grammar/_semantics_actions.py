@@ -17,6 +17,8 @@ starts to hold after a step in which the if-clause held).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from lark import Token, Tree
 
 from kejia.grammar._semantics_boxes import Scope, Sentence, as_token, has_child, tokens_of
@@ -42,7 +44,7 @@ class Actions(Clauses, Tasks):
         verb = as_token(node.children[0])
         self.action(verb, list(node.children[1:]))
 
-    def action(self, verb: Token, phrases: list[Tree | Token]) -> None:
+    def action(self, verb: Token, phrases: Sequence[Tree | Token]) -> None:
         """A task condition for the action `verb` with its noun phrases."""
         sense = self.lexicon.verbs[verb.value].senses
         if not any(s.action for s in sense):
@@ -82,7 +84,7 @@ class Actions(Clauses, Tasks):
         return "conditional", "action", None
 
     def precondition(self, node: Tree) -> Sentence:
-        """``You can open the door of the microwave only if the microwave is not heating.``
+        """A precondition: ``You can open the door … only if it is not heating``.
 
         Read as its contrapositive: the action is forbidden when the if-clause fails, so
         the if-clause is built with its 'not' taken away (or added).
@@ -129,7 +131,7 @@ class Actions(Clauses, Tasks):
         return "conditional", "precondition", None
 
     def becomes(self, node: Tree) -> Sentence:
-        """``Food in the microwave becomes hot while the microwave is heating.``
+        """A state over time: ``Food in the microwave becomes hot while …``.
 
         The state holds after a step in which the subject was there and the while-clause
         held: the conditions are of the step before.

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
+from kejia.grammar._semantics_actions import Actions
 from kejia.grammar._semantics_boxes import (
     MAX_REFERENTS,
     Mention,
@@ -38,7 +39,6 @@ from kejia.grammar._semantics_boxes import (
     has_child,
     position,
 )
-from kejia.grammar._semantics_actions import Actions
 from kejia.grammar._semantics_nouns import MAX_COUNT
 from kejia.grammar.drs import DRS, Atom
 from kejia.grammar.lexicon import Lexicon

@@ -256,7 +256,7 @@ class Interpretation:
 
     # [minimal edit, flagged: actions12] action descriptions (rules/transform/actions.yaml)
     def occurs(self, time: Term) -> list[BodyItem]:
-        """The actions an if-clause names ("if you press the button"): occurs(A,T)."""
+        """The actions an if-clause names ("if you press the button"), as occurs/2."""
         result: list[BodyItem] = []
         for task in _implication(self.drs).antecedent.conditions:
             if not isinstance(task, Task):
