@@ -22,7 +22,7 @@ from kejia.planner.outcomes import Culprit, Infeasible
 from kejia.planner.solving import Limits, OutOfTime, Solver, world_text
 from kejia.planner.substrate import Substrate, TooLarge, Unreachable, default_substrate
 from kejia.transform.engine import Translation
-from kejia.transform.terms import Cmp, Fn, Lit, Rule
+from kejia.transform.terms import Cmp, Fn, Lit, Rule, variables
 
 _GOAL = "kejia_goal_reachable"
 
@@ -39,6 +39,34 @@ def _relaxed_goal(rule: Rule) -> Rule | None:
         else:
             body.append(item)
     return Rule(Lit(Fn(_GOAL)), tuple(body))
+
+
+def _relaxed_effect(rule: Rule) -> Rule | None:
+    """A taught rule that makes a fluent hold, relaxed: ``reach(F) :- …``, or None.
+
+    [minimal edit, flagged: actions12] What taught action descriptions make true
+    (``holds(heating(X),T) :- occurs(push(Y),T), holds(closed(Z),T-1), …``) is reachable
+    when each fluent it reads is, and its action is one the substrate offers (action/1):
+    negated literals, ends/2 and time/1 are left out, which only adds reach (sound).
+    """
+    head = rule.head
+    if head is None or head.negated or head.atom.name != "holds" or len(head.atom.args) != 2:
+        return None
+    body: list[Lit | Cmp] = []
+    for item in rule.body:
+        if isinstance(item, Lit) and item.negated:
+            continue
+        if isinstance(item, Lit) and item.atom.name == "holds":
+            body.append(Lit(Fn("reach", (item.atom.args[0],))))
+        elif isinstance(item, Lit) and item.atom.name == "occurs":
+            body.append(Lit(Fn("action", (item.atom.args[0],))))
+        elif isinstance(item, Lit) and item.atom.name in ("ends", "time"):
+            continue
+        elif isinstance(item, Lit | Cmp) and "T" not in variables(item):
+            body.append(item)
+        else:
+            return None
+    return Rule(Lit(Fn("reach", (head.atom.args[0],))), tuple(body))
 
 
 def _forbidden(rule: Rule) -> Rule | None:
@@ -174,6 +202,8 @@ def relaxed_rules(taught: list[Translation], task: list[Translation],
                 sentences.append(translation.drs.text)
             elif "T" not in str(emitted.rule) and emitted.rule.head is not None:
                 facts.append(emitted.text)  # information at time 0
+            elif (effect := _relaxed_effect(emitted.rule)) is not None:
+                facts.append(str(effect))  # what taught rules make true (actions12)
     forbidding.append("forbidden(A) :- kejia_forbids(I,A).")
     if not goals:
         return None

@@ -136,9 +136,10 @@ holds(closed(D),t) :- door(D), not holds(open(D),t).
 :- occurs(hand_over(O,P),t), not holds(holding(O),t-1).
 :- occurs(hand_over(O,P),t), not holds(samelocation(agent,P),t-1).
 :- occurs(open(D),t), holds(open(D),t-1).
-:- occurs(open(D),t), place_of(agent,R,t-1), not connects(D,R,_).
+:- occurs(open(D),t), place_of(agent,R,t-1), not connects(D,R,_), not door_of(D,_).
 :- occurs(close(D),t), not holds(open(D),t-1).
-:- occurs(close(D),t), place_of(agent,R,t-1), not connects(D,R,_).
+:- occurs(close(D),t), place_of(agent,R,t-1), not connects(D,R,_), not door_of(D,_).
+% (door_of/2: an appliance's door, opened where the appliance is: appliances.lp)
 :- occurs(push(B),t), not holds(samelocation(agent,B),t-1).
 % looking at a place needs the agent at its spot; at a room, anywhere in it
 :- occurs(look(X),t), not room(X), spot_of(X,S), not holds(at(agent,S),t-1).

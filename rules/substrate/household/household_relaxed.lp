@@ -31,6 +31,7 @@ reach(closed(D)) :- door(D).
 rplace(agent,R)     :- rplace(agent,Q), connects(D,Q,R), reach(open(D)).
 reach(at(agent,S))  :- stand(S), room_of(S,R), rplace(agent,R).
 reach(open(D))      :- door(D), rplace(agent,R), connects(D,R,_), not forbidden(open(D)).
+reach(open(D))      :- door_of(D,M), reach(samelocation(agent,M)), not forbidden(open(D)).
 reach(holding(O))   :- object(O), relevant(O), size(O,small), reach(samelocation(agent,O)),
                        not forbidden(pick_up(O)).      % relevant/1: household.lp
 reach(at(O,S))      :- reach(holding(O)), reach(at(agent,S)), not forbidden(put_down(O)).
@@ -45,6 +46,7 @@ reach(delivered(O,F)) :- reach(on(O,F)), located(F,_), not fixed(O).
 reach(delivered(O,F)) :- reach(in(O,F)), located(F,_), not fixed(O).
 reach(delivered(O,R)) :- rplace(O,R), object(O), room(R).
 reach(pushed(B))    :- button(B), reach(samelocation(agent,B)), not forbidden(push(B)).
+reach(pushed(B))    :- control_of(B,_), reach(samelocation(agent,B)), not forbidden(push(B)).
 reach(looked(X))    :- looking, room_of(X,R), rplace(agent,R), not forbidden(look(X)).
 reach(seen(O))      :- reach(looked(X)), room_of(X,R), rplace(O,R), O != agent.
 reach(told(P,C))    :- addressee(P), topic(C), reach(samelocation(agent,P)),

@@ -24,7 +24,7 @@
 #                  the relaxed model); the closed doors (kind door, whose opened fluent
 #                  is never reached) and the prohibitions of the opener action.
 substrate: 1
-programs: [household.lp]
+programs: [household.lp, appliances.lp]   # appliances.lp: issue 12
 relaxed: household_relaxed.lp
 
 fluents:

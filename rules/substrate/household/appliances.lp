@@ -1,0 +1,23 @@
+% Appliances (issue 12): a container with a door of its own and controls to press, as
+% the KeJia paper's microwave oven. What the controls do is not written here: it is
+% taught in sentences ("If you press the start button when the door of the microwave is
+% closed, the microwave will heat.", rules/transform/actions.yaml), and a fluent those
+% sentences introduce brings its own frame axiom.
+%
+% The world names the parts (its `facts:`): door_of(D,M), the door D of M (a thing of
+% sort door on M); control_of(B,M), a control B on M that is pressed as a button is.
+% The door of an appliance is opened and closed where the appliance is, not between
+% rooms (household.lp's room doors); what is in it goes in and comes out only while
+% its door is open.
+
+#program base.
+action(push(B)) :- control_of(B,_), not button(B).
+landmark(B)     :- fixed(B), control_of(B,_).       % a control to press stays where it is
+landmark(D)     :- fixed(D), door_of(D,_).
+
+#program step(t).
+:- occurs(open(D),t),  door_of(D,M), not holds(samelocation(agent,M),t-1).
+:- occurs(close(D),t), door_of(D,M), not holds(samelocation(agent,M),t-1).
+:- occurs(push(B),t),  control_of(B,_), not holds(samelocation(agent,B),t-1).
+:- occurs(put_in(O,M),t), door_of(D,M), not holds(open(D),t-1).
+:- occurs(pick_up(O),t),  holds(in(O,M),t-1), door_of(D,M), not holds(open(D),t-1).
