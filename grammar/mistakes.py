@@ -39,6 +39,12 @@ MISTAKES: dict[str, list[str]] = {
     "'then' needs an 'if' before it": [
         "Then open the door.",
     ],
+    # issue 12: a manual's procedure, a new verb defined by its steps (not understood yet)
+    "a procedure ('To heat food, …') is not understood yet: say what each action does ('If "
+    "you press the start button, the microwave will heat.') or give the steps as tasks": [
+        "To heat food, open the door and press the start button.",
+        "To heat the milk, put it in the microwave.",
+    ],
     "two noun phrases in a row: is a verb, 'is' or 'and' missing?": [
         "The book the table.",
         "The book a can.",

@@ -88,9 +88,13 @@ verbs:
     senses:
       - {frame: [theme, "on": place], goal: ["on(Theme,Place)"], action: "put_on(Theme,Place)"}
       - {frame: [theme, onto: place], goal: ["on(Theme,Place)"], action: "put_on(Theme,Place)"}
-      - {frame: [theme, in: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
-      - {frame: [theme, into: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
-      - {frame: [theme, inside: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)"}
+      # in a container: furniture, or a thing such as the microwave (a world's container: true)
+      - {frame: [theme, in: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)",
+         kinds: {place: [place, object]}}
+      - {frame: [theme, into: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)",
+         kinds: {place: [place, object]}}
+      - {frame: [theme, inside: place], goal: ["in(Theme,Place)"], action: "put_in(Theme,Place)",
+         kinds: {place: [place, object]}}
       - {frame: [theme, next to: place], goal: ["samelocation(Theme,Place)", handempty]}
       # "Put each thing where it belongs.", "Put the cup back.": on or in its place
       - {frame: [theme, to: place], goal: ["delivered(Theme,Place)"]}

@@ -20,6 +20,11 @@ cases:
       holds(heating(X),T) :- occurs(push(Y),T), holds(closed(Z),T-1), start_button(Y), microwave(X), door(Z).
       holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
 
+  - sentence: The microwave will heat if you press the start button when the door is closed.
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), holds(closed(Z),T-1), microwave(X), start_button(Y), door(Z).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
   - sentence: You press the start button.
     error: "what you do is said in an if-clause"
 
@@ -34,6 +39,18 @@ cases:
       ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), pause_button(Y).
 
   - sentence: If you press the pause button, the microwave will stop heating.
+    asp: |
+      ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), microwave(X), pause_button(Y).
+
+  - sentence: If you open the door of the microwave, the microwave will stop heating.
+    note: a manual's other way to stop it; any action can end a state
+    asp: |
+      ends(heating(X),T) :- occurs(open(Y),T), holds(heating(X),T-1), microwave(X), door(Y), door_of(Y,X).
+
+  - sentence: If you press the pause button, the microwave will not heat.
+    note: >-
+      'will not heat' after the action: it ends the heating where there was any (the frame
+      axiom keeps it off where there was none), as 'will stop heating'
     asp: |
       ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), microwave(X), pause_button(Y).
 
@@ -94,3 +111,7 @@ cases:
 
   - sentence: Food in the microwave becomes red while the microwave is heating.
     error: "'red' is no state a thing can come to be in"
+
+  # --- procedures (not understood yet) -------------------------------------------------
+  - sentence: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
+    error: "a procedure ('To heat food, …') is not understood yet"
