@@ -183,6 +183,7 @@ class KnowledgeBase:
         self.base_world = load_world(folder / WORLD)
         self._world: World | None = None
         self._yaml: dict[int, tuple[Entry, str]] = {}  # id → (the entry, its YAML)
+        self.dialogue_problem: str | None = None  # why a saved dialogue state was dropped
         self._constants: tuple[int, set[str]] | None = None  # (entries read, their names)
         self.revision = 0  # counts the changes made in this process (a cache's key)
         # knowledge.yaml's sentences and changes as saved last, kept as bytes so that a save
@@ -380,11 +381,20 @@ class KnowledgeBase:
 
     def read_dialogue(self) -> dict[str, Any]:
         """The saved dialogue state ({} when there is none or it is unreadable)."""
+        path = self.folder / DIALOGUE
         try:
-            path = self.folder / DIALOGUE
             data = load_yaml_text(atomic.read_bytes(path).decode("utf-8"), str(path))
-        except (OSError, UnicodeDecodeError, KejiaError):
-            return {}  # only a pending question is lost; the knowledge is elsewhere
+        except FileNotFoundError:
+            return {}
+        except (OSError, UnicodeDecodeError, KejiaError) as error:
+            # only a pending question is lost; the knowledge is elsewhere: say so, go on
+            why = ("not UTF-8 text" if isinstance(error, UnicodeDecodeError)
+                   else reason(error) if isinstance(error, OSError) else str(error))
+            self.dialogue_problem = (
+                f"{path}: the dialogue's state could not be read ({why}); a question waiting "
+                "for its answer and what 'it' meant are forgotten, the knowledge is untouched "
+                "and the file is written anew after this turn")
+            return {}
         return _dialogue_state(plain(data))
 
     def write_dialogue(self, state: dict[str, Any]) -> None:

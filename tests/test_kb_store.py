@@ -364,6 +364,11 @@ def test_a_dialogue_file_that_is_not_utf8_only_loses_the_pending_question(tmp_pa
     (folder / "dialogue.yaml").write_bytes(b"last: {kind: \xff}\n")
     result = kejia("ask", "Why?", kb=folder)
     assert result.returncode == 1 and "nothing to explain yet" in result.stdout, result.stderr
+    # said, not silent: which file, what was wrong, and that the knowledge is untouched
+    assert "dialogue.yaml: the dialogue's state could not be read (not UTF-8 text)" in \
+        result.stderr and "the knowledge is untouched" in result.stderr, result.stderr
+    again = kejia("ask", "Why?", kb=folder)  # written anew after the turn: said once
+    assert "could not be read" not in again.stderr, again.stderr
 
 
 def test_a_full_disk_is_exit_2_and_loses_nothing(tmp_path: Path, monkeypatch) -> None:

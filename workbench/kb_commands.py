@@ -22,10 +22,14 @@ def _session(arguments: argparse.Namespace) -> Any:
         from kejia.workbench.commands import check_limits
 
         check_limits(arguments)
-    return open_session(arguments.kb, getattr(arguments, "world", None), arguments.rules,
-                        getattr(arguments, "max_steps", 30), getattr(arguments, "time_limit", 10),
-                        getattr(arguments, "memory_limit", None),
-                        getattr(arguments, "substrate", None))
+    session = open_session(arguments.kb, getattr(arguments, "world", None), arguments.rules,
+                           getattr(arguments, "max_steps", 30),
+                           getattr(arguments, "time_limit", 10),
+                           getattr(arguments, "memory_limit", None),
+                           getattr(arguments, "substrate", None))
+    if session.kb.dialogue_problem:
+        print(f"kejia: {session.kb.dialogue_problem}", file=sys.stderr)
+    return session
 
 
 def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
