@@ -148,6 +148,44 @@ def offer(task: Task, method: Method, states: frozenset[str], relaxed: bool) -> 
     return f"action({task.call()}) :- {', '.join(body)}." if body else f"action({task.call()})."
 
 
+def _joined(task: Task, method: Method, number: int, states: frozenset[str]
+            ) -> tuple[str, str] | tuple[()]:
+    """The static part of `where` joined once, in base: its literal and its rule.
+
+    ``kejia_s(k,V…) :- action(task(…)), static where.``: the variables its positive
+    static literals bind, as one relation of facts after base. Put first in the step
+    rule, it binds them all at once, so the grounder never enumerates the values of one
+    variable before the static literals that determine it are joined (a learned trip
+    over a PDDL export's routes reads 16 doors, each a function of its route; read one
+    by one from `holds(door_open(D),t-1)`, they took minutes to ground). Its atoms are
+    facts, gone from the ground step rules.
+    """
+    static = [w for w in method.where if _static(w, states)]
+    positive = [w for w in static if not w.startswith("not ") and not re.search(r"[<>=!]", w)]
+    bound = sorted(set().union(*(variables(w) for w in positive))) if positive else []
+    if len(bound) < 2:
+        return ()
+    if any(not variables(w) <= set(bound) for w in static):
+        return ()  # a static literal reads what only a state binds: all stay in the step
+    body = static
+    head = f"kejia_s({number},{','.join(bound)})"
+    return head, f"{head} :- action({task.call()}), {', '.join(body)}."
+
+
+def _checked(literal: str, joined: tuple[str, str] | tuple[()]) -> str:
+    """A state literal whose variables the static join binds, as a check (``not not``).
+
+    A check binds nothing, so the grounder looks it up once the join has bound its
+    variables; as a plain literal it may be the first to bind them (16 door variables
+    of a learned trip over a PDDL export's routes, each enumerated over every open door:
+    minutes of grounding a step).
+    """
+    if not joined or literal.startswith("not ") or not literal.startswith("holds(") \
+            or not variables(literal) <= variables(joined[0]):
+        return literal
+    return f"not not {literal}"
+
+
 def _cost(task: Task, method: Method, number: int) -> list[str]:
     """The minimize elements of a method: a step per subtask, but no goto to here."""
     use = f"kejia_use({number},{task.call()},{_bindings(method)},t)"
@@ -261,8 +299,13 @@ def compile_macros(macros: Macros, substrate: Substrate, latest: int = 120) -> C
             # a projected helper is read in one `where` literal only (the robot's spot
             # A): there `_`, so one instance is grounded for any A, not one per spot
             hidden = projected(method)
-            body = [f"action({task.call()})",
-                    *(_timed(_anonymous(w, hidden), states) for w in method.where),
+            joined = _joined(task, method, number, states)
+            if joined:
+                base.append(joined[1])
+            where = [w for w in method.where if not joined or not _static(w, states)]
+            body = [*joined[:1], f"action({task.call()})",
+                    *(_checked(_timed(_anonymous(w, hidden), states), joined)
+                      for w in where),
                     *map(_pre, method.pre)]
             step.append(f"kejia_app({number},{task.call()},{_bindings(method)},t) :- "
                         f"{', '.join(body)}.")

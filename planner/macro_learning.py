@@ -350,8 +350,8 @@ def _per_step(window: Sequence[GroundStep]) -> list[GroundStep]:
         renamed.append(GroundStep(
             rename(step.action), frozenset(map(rename, step.static)),
             frozenset(map(rename, step.pre)), frozenset(map(rename, step.pre_not)),
-            step.add, step.delete, frozenset((own.get(a, a), own.get(b, b))
-                                             for a, b in step.distinct),
+            frozenset(map(rename, step.add)), frozenset(map(rename, step.delete)),
+            frozenset((own.get(a, a), own.get(b, b)) for a, b in step.distinct),
             frozenset(own.get(v, v) for v in step.values)))
     return renamed
 

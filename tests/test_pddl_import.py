@@ -104,3 +104,31 @@ def test_hierarchical_planning_of_pddl_without_macros_is_refused_not_done_flat(c
     done = cli("plan", "--pddl", str(domain), str(problem), "--planner", "hierarchical")
     assert done.returncode == 2 and "needs --macros FILE" in done.stderr
     assert "kejia macros learn --pddl" in done.stderr
+
+
+def test_a_grounding_longer_than_the_time_limit_is_stopped_at_it(cli, tmp_path):
+    """Issue 14, point 1: the limit holds from request to answer, grounding included.
+
+    Every pair of 24 objects in four places: 330,000 actions, whose grounding clingo
+    cannot interrupt (over 15 s before the request ran in a worker killed at the limit).
+    """
+    import json
+    import time
+
+    objects = " ".join(f"o{i}" for i in range(24))
+    (tmp_path / "d.pddl").write_text(
+        "(define (domain heavy) (:requirements :strips :typing) (:types obj)\n"
+        " (:predicates (p ?x - obj) (q ?x - obj))\n"
+        " (:action a :parameters (?x1 ?x2 ?x3 ?x4 - obj)\n"
+        "  :precondition (and (p ?x1) (p ?x2) (p ?x3) (p ?x4))\n"
+        "  :effect (and (q ?x1) (not (p ?x4)))))\n", encoding="utf-8")
+    (tmp_path / "p.pddl").write_text(
+        f"(define (problem h) (:domain heavy) (:objects {objects} - obj)\n"
+        f" (:init {' '.join(f'(p o{i})' for i in range(24))})\n"
+        f" (:goal (and {' '.join(f'(q o{i})' for i in range(24))})))\n", encoding="utf-8")
+    start = time.monotonic()
+    done = cli("plan", "--pddl", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"),
+               "--time-limit", "1", "--json")
+    assert time.monotonic() - start < 3  # the limit, the worker's grace, reading the files
+    assert done.returncode == 1
+    assert json.loads(done.stdout)["reason"] == "no answer within 1 s"

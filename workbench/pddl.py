@@ -68,14 +68,17 @@ def run_export(arguments: argparse.Namespace) -> int:
 def run_plan_pddl(arguments: argparse.Namespace) -> int:
     """Plan a STRIPS PDDL problem, flat or with macros; the plan in the IPC format.
 
+    The whole request (reading the files, grounding, solving) runs in a worker killed at
+    --time-limit (planner/worker.py): "no answer within N s", exit 1, as `kejia plan`.
     With ``--macros FILE`` (``kejia macros learn --pddl``) and ``--planner hierarchical``
     or ``auto``, the hierarchical planner plans over the problem's program
     (planner/pddl_hierarchical.py), checked against the flat program; flat when it finds
     no plan. Without macros a PDDL domain has none of its own: flat.
     """
-    from kejia.planner.outcomes import Plan
-    from kejia.planner.pddl_import import PddlPlanner, ipc_plan, read
+    from kejia.planner.outcomes import NoPlanWithin, Plan
+    from kejia.planner.pddl_import import Names, PddlPlanner, ipc_plan, read
     from kejia.planner.solving import Limits
+    from kejia.workbench.dialogue.bounded import within
     from kejia.workbench.commands import check_limits
 
     check_limits(arguments)
@@ -89,16 +92,20 @@ def run_plan_pddl(arguments: argparse.Namespace) -> int:
     for path in macros:
         if not path.is_file():
             raise KejiaError(f"{path}: no such macro file (--macros)")
-    limits = Limits.within(arguments.time_limit)
-    problem = read(*arguments.pddl)
-    if macros and strategy != "flat":
-        from kejia.planner.pddl_hierarchical import plan_pddl
+    limits = Limits.within(arguments.time_limit)  # the request has arrived
 
-        outcome, names = plan_pddl(problem, arguments.pddl[0], macros, arguments.max_steps,
-                                   limits)
-    else:
+    def request() -> tuple[Plan | NoPlanWithin, Names]:
+        # in the worker: reading the files and every grounding are bounded too
+        problem = read(*arguments.pddl)
+        if macros and strategy != "flat":
+            from kejia.planner.pddl_hierarchical import plan_pddl
+
+            return plan_pddl(problem, arguments.pddl[0], macros, arguments.max_steps, limits)
         planner = PddlPlanner(problem, arguments.max_steps, arguments.time_limit, limits)
-        outcome, names = planner.plan(), planner.names
+        return planner.plan(), planner.names
+
+    answer = within(request, limits, arguments.memory_limit)
+    outcome, names = (answer, Names()) if isinstance(answer, NoPlanWithin) else answer
     if arguments.json:
         print(json.dumps(outcome.to_json()))
     elif isinstance(outcome, Plan):
