@@ -172,3 +172,54 @@ def test_macros_learned_on_two_small_household_exports_load_on_a_larger_one(cli,
     view = PddlView(read(domain, tmp_path / "big.pddl"), "household", tmp_path / "view")
     macros = load_macros(tmp_path / "m.yaml", view.substrate)
     assert [t.name for t in macros.tasks] == ["go_pick_up_on_go_put_on"]
+
+
+@pytest.mark.slow  # learning on six small exports, a plan of the world and one of its export
+def test_macros_learned_over_small_exports_are_used_on_a_six_room_export_near_the_world(
+        cli, tmp_path):
+    """A learned fetch plans a larger home's export, as short as the world file's plan + 5 %.
+
+    The macro level's grounding of the learned trip (16 door variables) once took minutes;
+    the reference is the world file's own hierarchical plan of the same home and task.
+    """
+    import shutil
+
+    from kejia.planner.hierarchical import HierarchicalPlanner
+    from kejia.planner.macros import load_macros
+    from kejia.planner.pddl_hierarchical import PddlView
+    from kejia.planner.pddl_import import read
+    from kejia.planner.solving import Limits
+    from kejia.workbench.bench.families import household
+    from kejia.workbench.pddl import export_task
+
+    small = [household(3, 2, seed=seed, closed=0.0) for seed in range(10, 16)]
+    for number, instance in enumerate(small):
+        domain, problem = export_task(instance.write(tmp_path / "w"), instance.task).write(
+            tmp_path / f"x{number}")
+        shutil.copy(problem, tmp_path / f"p{number}.pddl")
+    shutil.copy(domain, tmp_path / "domain.pddl")
+    learned = cli("macros", "learn", "--pddl", str(tmp_path / "domain.pddl"),
+                  *(str(tmp_path / f"p{n}.pddl") for n in range(len(small))),
+                  "-o", str(tmp_path / "m.yaml"), "--min-payoff", "0.05")
+    assert learned.returncode == 0, learned.stderr
+    big = household(6, 4)
+    world = big.write(tmp_path / "big")
+    _, problem = export_task(world, big.task).write(tmp_path / "y")
+    shutil.copy(problem, tmp_path / "big.pddl")
+    reference = cli("plan", "--world", str(world), big.task, "--planner", "hierarchical",
+                    "--json")
+    assert reference.returncode == 0, reference.stderr
+    found = plan(cli, tmp_path, "big.pddl", "--planner", "hierarchical",
+                 "--macros", str(tmp_path / "m.yaml"))
+    assert found["method"] == "hierarchical"
+    assert valid(tmp_path / "domain.pddl", tmp_path / "big.pddl", tmp_path / "big.pddl.plan")
+    assert found["length"] <= json.loads(reference.stdout)["length"] * 1.05
+    # and the macro level's plan is made of the learned macros
+    view = PddlView(read(tmp_path / "domain.pddl", tmp_path / "big.pddl"), "household",
+                    tmp_path / "view")
+    macros = load_macros(tmp_path / "m.yaml", view.substrate)
+    steps = HierarchicalPlanner(view.world, view.parts, [], macros, view.substrate,
+                                Limits.within(30), 120).macro_plan()
+    names = {task.name for task in macros.tasks}
+    assert steps is not None
+    assert sum(step.action.split("(")[0] in names for step in steps) >= 3  # of 4 things

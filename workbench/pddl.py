@@ -78,8 +78,8 @@ def run_plan_pddl(arguments: argparse.Namespace) -> int:
     from kejia.planner.outcomes import NoPlanWithin, Plan
     from kejia.planner.pddl_import import Names, PddlPlanner, ipc_plan, read
     from kejia.planner.solving import Limits
-    from kejia.workbench.dialogue.bounded import within
     from kejia.workbench.commands import check_limits
+    from kejia.workbench.dialogue.bounded import within
 
     check_limits(arguments)
     if arguments.world is not None or arguments.task is not None:
