@@ -130,11 +130,17 @@ class Entry:
     status: str = "active"
     versions: dict[str, str] = field(default_factory=dict)  # rule file → content hash
     placements: tuple[Placement, ...] = ()
+    origin: str = ""  # where it was read ("manual.txt:12", kejia read); "": said or taught
 
     @property
     def active(self) -> bool:
         """Whether the sentence is in force (not switched off, not forgotten)."""
         return self.status == "active"
+
+    @property
+    def cited(self) -> str:
+        """The sentence, with the file and line it was read from when it was read."""
+        return f"{self.text}  ({self.origin})" if self.origin else self.text
 
     @property
     def asp(self) -> str:
@@ -149,6 +155,8 @@ class Entry:
                                 "versions": dict(self.versions)}
         if self.placements:
             data["placements"] = [p.to_json() for p in self.placements]
+        if self.origin:  # absent in KBs of before, which still open
+            data["from"] = self.origin
         return data
 
 
@@ -179,6 +187,7 @@ class KnowledgeBase:
         self.entries = entries
         self.changes = changes
         self.next_id = next_id
+        self.reading = ""  # the file:line a sentence being taught was read from
         self._lock = lock  # a descriptor on the folder, flock-ed
         self.base_world = load_world(folder / WORLD)
         self._world: World | None = None
@@ -232,11 +241,23 @@ class KnowledgeBase:
         return self._constants[1]
 
     # --- changing ----------------------------------------------------------------------
+    @contextlib.contextmanager
+    def read_from(self, origin: str) -> Iterator[None]:
+        """Sentences added in the block were read at `origin` (``manual.txt:12``)."""
+        before, self.reading = self.reading, origin
+        try:
+            yield
+        finally:
+            self.reading = before
+
     def add(self, text: str, shape: str, rules: list[TaughtRule], versions: dict[str, str],
             placements: tuple[Placement, ...] = ()) -> Entry:
-        """Teach a sentence: a new active entry, saved before this returns."""
+        """Teach a sentence: a new active entry, saved before this returns.
+
+        It records `reading` as where it came from (set by `read_from`, kejia read).
+        """
         entry = Entry(self.next_id, text, shape, tuple(rules), now(), "active", versions,
-                      placements)
+                      placements, self.reading)
         with self._saved(self._taken_back, len(self.entries), len(self.changes), self.next_id):
             self.entries.append(entry)
             self._changed_at(len(self.entries) - 1)
@@ -670,7 +691,8 @@ class _Reader(Checker):
             self.mapping(versions, item.line_of("versions"), "'versions' (rule file: hash)")
         return Entry(ident, text, str(item.get("shape", "assertion/state")), tuple(rules),
                      str(item.get("taught", "")), status,
-                     {str(k): str(v) for k, v in versions.items()}, placements)
+                     {str(k): str(v) for k, v in versions.items()}, placements,
+                     str(item.get("from", "")))
 
     def rule(self, item: Any, line: int) -> TaughtRule:
         if not isinstance(item, dict) or not isinstance(item.get("asp"), str):

@@ -129,6 +129,14 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_macros_parser(verbs)  # kejia macros learn
 
+    read = verbs.add_parser("read", help="learn from a manual, sentence by sentence")
+    read.add_argument("file", type=Path, help="a manual: plain text or Markdown")
+    read.add_argument("--dry-run", action="store_true",
+                      help="show what would be learned; the KB is not changed")
+    read.add_argument("--json", action="store_true", help="print the reading as JSON (schema 1)")
+    _add_bound_options(read)  # each sentence's check, as kejia teach's
+    _add_kb_options(read)  # kejia read FILE (issue 12: workbench/read_command.py)
+
     from kejia.workbench.sim_command import add_parser as add_sim_parser
 
     add_sim_parser(verbs)  # kejia sim (pybullet: the [sim] extra)
@@ -302,6 +310,10 @@ def _dispatch(arguments: argparse.Namespace) -> int:
         from kejia.workbench.sim_command import run_sim
 
         return run_sim(arguments)
+    if arguments.verb == "read":
+        from kejia.workbench.read_command import run_read
+
+        return run_read(arguments)
     if arguments.verb == "export":
         from kejia.workbench.pddl import run_export
 

@@ -99,7 +99,8 @@ def _show(session: Any, arguments: argparse.Namespace) -> int:
         for rule in entry.rules:
             _print(f"      {rule.asp}")
         sources = sorted({r.source for r in entry.rules})
-        _print(f"      % {entry.taught} · {', '.join(sources)}")
+        read = f" · read from {entry.origin}" if entry.origin else ""
+        _print(f"      % {entry.taught} · {', '.join(sources)}{read}")
         for placement in entry.placements:
             new = f"new object ({', '.join(placement.sorts)}) " if placement.sorts else ""
             _print(f"      % {placement.thing}: {new}{placement.relation} {placement.place} "

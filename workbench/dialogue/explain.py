@@ -239,7 +239,7 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
         others = [s.action for s in other.steps] if isinstance(other, Plan) else []
         if not isinstance(other, Plan) or others != actions:
             instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else _said(other)
-    reasons = [f"  [{e.id}] {e.text}\n      without it: {instead[e.id] or 'nothing'}"
+    reasons = [f"  [{e.id}] {e.cited}\n      without it: {instead[e.id] or 'nothing'}"
                for e, _ in items if e.id in instead]
     return reasons, done, len(items)
 
@@ -264,7 +264,7 @@ def _why_question(session: Conversation, question: str) -> Reply:
         done += 1
         if other.text != first.text:
             instead[entry.id] = other.text
-    reasons = [f"  [{e.id}] {e.text}  (without it: {instead[e.id]})" for e, _ in taught
+    reasons = [f"  [{e.id}] {e.cited}  (without it: {instead[e.id]})" for e, _ in taught
                if e.id in instead]
     text = f"{first.text} "
     text += ("I know it from what you taught me:\n" + "\n".join(reasons) if reasons else

@@ -1,0 +1,320 @@
+"""``kejia read FILE``: learn from a manual, sentence by sentence (issue 12).
+
+A manual is plain text or Markdown: headings (``# …``, ``Title`` underlined, or a line
+ending in ``:``), numbered or bulleted steps, notes (``Note:``, ``WARNING:``), tables
+(``| Button | Function |``) and paragraphs whose lines wrap. Each sentence is said to the
+KB as ``kejia teach`` says it — the same parser, the same checks for contradictions —
+with the file and line it was read from as its provenance (``manual.txt:12``, shown by
+``kejia kb show`` and "Why?"). A line that teaches nothing is listed for review with the
+reason and its line number, never dropped: a heading, a specification, a warning the
+language cannot say, a task (a manual's imperative is not obeyed), a dialogue command
+("Undo."), a sentence refused as a contradiction.
+
+Numbered steps under a heading such as "To heat food:" form one procedure. The LSNL has
+no procedures yet (issue 12, point 3): the procedure is listed for review with that
+reason, its steps with it, and none of them is taught or carried out.
+
+Text never becomes code: every sentence goes through the LSNL grammar and the
+transformation rules, nothing else.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import shutil
+import tempfile
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar.errors import KejiaError
+from kejia.workbench.exits import EXIT_NEGATIVE, EXIT_OK
+from kejia.workbench.input_lines import read_lines
+
+_HEADING = re.compile(r"^\s{0,3}#{1,6}\s+(?P<text>.*?)\s*#*\s*$")
+_UNDERLINE = re.compile(r"^\s*(=+|-{3,})\s*$")
+_NUMBERED = re.compile(r"^\s*(?:step\s+)?(?P<number>\d{1,3})[.):]\s+(?P<text>.+)$", re.I)
+_BULLET = re.compile(r"^\s*[-*+\u2022]\s+(?P<text>.+)$")
+_TABLE = re.compile(r"^\s*\|.*\|\s*$")
+_TABLE_RULE = re.compile(r"^\s*\|?[\s:|-]*-[\s:|-]*\|?\s*$")
+_NOTE = re.compile(r"^(?P<label>note|notes|tip|warning|caution|danger|important|attention)"
+                   r"\s*[:!-]\s*(?P<text>.*)$", re.I)
+_PROCEDURE = re.compile(r"^(to|how to)\s+\w+", re.I)
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"'(])")
+_ENDS = (".", "!", "?", ":")
+_WHERE = re.compile(r"^\d+:(?P<column>\d+): (?P<what>.*)$")
+
+
+@dataclass
+class Line:
+    """A line of the manual for review, or a sentence read from it."""
+
+    line: int
+    text: str
+    kind: str  # heading, sentence, step, bullet, note, table, procedure
+    reason: str = ""
+    entry: int | None = None  # the KB id it was taught as
+    rules: list[str] = field(default_factory=list)
+    lines: list[int] = field(default_factory=list)  # a procedure's steps
+
+    def to_json(self) -> dict[str, Any]:
+        """The line as plain data (``kejia read --json``)."""
+        data: dict[str, Any] = {"line": self.line, "text": self.text, "kind": self.kind}
+        if self.reason:
+            data["reason"] = self.reason
+        if self.entry is not None:
+            data["id"], data["rules"] = self.entry, self.rules
+        if self.lines:
+            data["lines"] = self.lines
+        return data
+
+
+@dataclass
+class Reading:
+    """What reading a manual gave: the sentences learned and the lines for review."""
+
+    file: str
+    dry_run: bool
+    learned: list[Line] = field(default_factory=list)
+    review: list[Line] = field(default_factory=list)
+    refused: int = 0
+
+    def to_json(self) -> dict[str, Any]:
+        """The reading as JSON, schema 1: counts, learned sentences, lines for review."""
+        return {"schema": 1, "file": self.file, "dry_run": self.dry_run,
+                "counts": {"learned": len(self.learned), "review": len(self.review),
+                           "refused": self.refused},
+                "learned": [x.to_json() for x in self.learned],
+                "review": [x.to_json() for x in self.review]}
+
+    def summary(self) -> str:
+        """One line: how many sentences were learned and how many lines left for review."""
+        verb = "would learn" if self.dry_run else "learned"
+        return (f"{self.file}: {verb} {len(self.learned)} sentences, "
+                f"{len(self.review)} lines for review")
+
+    def text(self) -> str:
+        """The reading for a person: each sentence learned with its ASP, each line for review."""
+        head = "Would learn (dry run, the KB is unchanged):" if self.dry_run else "Learned:"
+        out = [head] if self.learned else []
+        for x in self.learned:
+            ident = f"[{x.entry}] " if x.entry is not None and not self.dry_run else ""
+            out.append(f"  {self.file}:{x.line}  {ident}{x.text}")
+            out.extend(f"      {rule}" for rule in x.rules)
+        if self.review:
+            out.append("For review (not learned):")
+        for x in self.review:
+            where = (f"{x.line}-{x.lines[-1]}" if x.lines and x.lines[-1] != x.line
+                     else str(x.line))
+            out.append(f"  {self.file}:{where}  {x.text}")
+            out.append(f"      {x.kind}: {x.reason}")
+        out.append(self.summary())
+        return "\n".join(out)
+
+
+@dataclass
+class _Piece:
+    line: int
+    text: str
+    kind: str
+    steps: list[tuple[int, str]] = field(default_factory=list)
+
+
+def pieces(path: Path | str) -> Iterator[_Piece]:
+    """The manual's headings, sentences, steps, notes, table cells and procedures.
+
+    Raises:
+        KejiaError: the file cannot be read, is not UTF-8 text, or has a line too long
+            (naming the file and line).
+    """
+    origin = str(path)
+    lines = list(read_lines(path))
+    for number, line in lines:
+        if "\x00" in line or any(ord(c) < 32 and c not in "\t\f\v" for c in line):
+            raise KejiaError(f"{origin}:{number}: not text (control characters: a binary "
+                             "file?); kejia read takes a plain-text or Markdown manual")
+    index = 0
+    paragraph: _Piece | None = None
+    while index < len(lines):
+        number, raw = lines[index]
+        text = " ".join(raw.split())
+        following = lines[index + 1][1] if index + 1 < len(lines) else ""
+        index += 1
+        if not text or _TABLE_RULE.match(raw) and "|" in raw or _UNDERLINE.match(raw):
+            if paragraph is not None:
+                yield paragraph
+                paragraph = None
+            continue
+        heading = _HEADING.match(raw)
+        if heading is None and _UNDERLINE.match(following) and following.strip():
+            heading = re.match(r"(?P<text>.*)", text)
+        if heading is not None or (text.endswith(":") and not _BULLET.match(raw)
+                                   and not _NUMBERED.match(raw) and not _TABLE.match(raw)):
+            if paragraph is not None:
+                yield paragraph
+                paragraph = None
+            title = heading.group("text").strip() if heading is not None else text
+            steps: list[tuple[int, str]] = []
+            while title.endswith(":") or _PROCEDURE.match(title):
+                while index < len(lines) and not lines[index][1].strip():
+                    index += 1
+                if index >= len(lines) or not _NUMBERED.match(lines[index][1]):
+                    break
+                while index < len(lines) and (step := _NUMBERED.match(lines[index][1])):
+                    steps.append((lines[index][0], " ".join(step.group("text").split())))
+                    index += 1
+                break
+            if steps:
+                yield _Piece(number, title, "procedure", steps)
+            else:
+                yield _Piece(number, title, "heading")
+            continue
+        if _TABLE.match(raw):
+            if paragraph is not None:
+                yield paragraph
+                paragraph = None
+            cells = [" ".join(c.split()) for c in raw.strip().strip("|").split("|")]
+            yield _Piece(number, " | ".join(cells), "table")
+            continue
+        for pattern, kind in ((_NUMBERED, "step"), (_BULLET, "bullet")):
+            item = pattern.match(raw)
+            if item is not None:
+                if paragraph is not None:
+                    yield paragraph
+                paragraph = _Piece(number, " ".join(item.group("text").split()), kind)
+                break
+        else:
+            note = _NOTE.match(text)
+            if note is not None:
+                if paragraph is not None:
+                    yield paragraph
+                paragraph = _Piece(number, note.group("text"), "note")
+            elif paragraph is not None and not paragraph.text.endswith(_ENDS):
+                paragraph.text += " " + text  # a wrapped line goes on with the sentence
+            else:
+                if paragraph is not None:
+                    yield paragraph
+                paragraph = _Piece(number, text, "sentence")
+    if paragraph is not None:
+        yield paragraph
+
+
+def sentences(text: str) -> list[str]:
+    """The sentences of a paragraph (split after . ! ? before a capital)."""
+    return [s.strip() for s in _SENTENCE_END.split(text) if s.strip()]
+
+
+def read_manual(session: Any, path: Path, dry_run: bool = False) -> Reading:
+    """Read the manual at `path` into the session's KB (see the module docstring)."""
+    from kejia.workbench.dialogue.dialogue_acts import read_act
+
+    reading = Reading(path.name, dry_run)
+    for piece in list(pieces(path)):
+        if piece.kind == "heading":
+            reading.review.append(Line(piece.line, piece.text, "heading",
+                                       "a section heading: it names what follows"))
+            continue
+        if piece.kind == "procedure":
+            steps = "; ".join(f"{n}. {s}" for n, s in enumerate(
+                (s for _, s in piece.steps), 1))
+            reading.review.append(Line(
+                piece.line, f"{piece.text} {steps}", "procedure",
+                "a procedure (numbered steps under a heading): the language cannot teach "
+                "procedures yet (issue 12, point 3), so its steps are neither taught nor "
+                "carried out", lines=[n for n, _ in piece.steps]))
+            continue
+        if piece.kind == "table":
+            _table_row(session, reading, piece, read_act)
+            continue
+        for sentence in sentences(piece.text):
+            _sentence(session, reading, piece.line, sentence, piece.kind, read_act)
+    return reading
+
+
+def _table_row(session: Any, reading: Reading, piece: _Piece, read_act: Any) -> None:
+    cells = [c for c in piece.text.split(" | ") if c]
+    said = [c for c in cells if c.endswith((".", "!", "?")) and len(c.split()) > 2]
+    if not said:
+        reading.review.append(Line(piece.line, piece.text, "table",
+                                   "a table row without a sentence (a specification, a "
+                                   "name or a header): nothing to learn from it"))
+        return
+    for cell in said:
+        for sentence in sentences(cell):
+            _sentence(session, reading, piece.line, sentence, "table", read_act)
+
+
+def _sentence(session: Any, reading: Reading, number: int, sentence: str, kind: str,
+              read_act: Any) -> None:
+    if read_act(sentence).kind != "say":
+        reading.review.append(Line(number, sentence, kind, "a command about the dialogue "
+                                   "(forget, undo, why): a manual is read, not obeyed"))
+        return
+    with session.kb.read_from(f"{reading.file}:{number}"):
+        reply = session.say(sentence, knowledge_only=True)
+    if reply.kind in ("learned", "known", "switched"):
+        for entry in reply.entries or [None]:
+            reading.learned.append(Line(
+                number, sentence, kind, "" if reply.kind == "learned" else reply.text,
+                entry.id if entry is not None else None,
+                [r.asp for r in entry.rules if not r.auxiliary] if entry is not None else []))
+        return
+    if reply.kind == "refused":
+        reading.refused += 1
+    reading.review.append(Line(number, sentence, kind, _reason(reply.text, sentence)))
+
+
+def _reason(said: str, sentence: str) -> str:
+    """A reply's message on one line: what went wrong, at which column, and the hint.
+
+    The parser's messages show the sentence and a caret under the word; here the
+    sentence is shown already.
+    """
+    lines = [line.strip() for line in said.removeprefix(f"{sentence!r}: ").splitlines()]
+    first = _WHERE.match(lines[0]) if lines else None
+    if first is None:
+        return " ".join(" ".join(lines).split())
+    hints = [line for line in lines[1:] if line and line != sentence and set(line) != {"^"}]
+    return "; ".join([f"{first.group('what')} (column {first.group('column')})", *hints])
+
+
+def _dry_copy(arguments: argparse.Namespace, scratch: Path) -> argparse.Namespace:
+    """The arguments with the KB copied into `scratch` (a dry run changes the copy)."""
+    from kejia.kb.store import default_folder
+
+    folder = arguments.kb or default_folder()
+    copy = argparse.Namespace(**vars(arguments))
+    copy.kb = scratch / "kb"
+    if (folder / "knowledge.yaml").is_file():
+        shutil.copytree(folder, copy.kb, symlinks=False)
+    return copy
+
+
+def run_read(arguments: argparse.Namespace) -> int:
+    """Read a manual into the KB; exit 0, 1 when a sentence was refused, 2 bad input."""
+    from kejia.workbench.kb_commands import _session
+
+    path = arguments.file
+    if not path.is_file():
+        what = "no such file" if not path.exists() else "not a file"
+        raise KejiaError(f"{path}: {what}; kejia read takes a manual (plain text or Markdown)")
+    list(pieces(path))  # a bad file is refused before the KB is opened
+    with tempfile.TemporaryDirectory(prefix="kejia-read-") as scratch:
+        opened = _dry_copy(arguments, Path(scratch)) if arguments.dry_run else arguments
+        session = _session(opened)
+        try:
+            reading = read_manual(session, path, arguments.dry_run)
+        finally:
+            session.close()
+    if arguments.json:
+        print(json.dumps(reading.to_json(), ensure_ascii=False))
+    else:
+        from kejia.workbench.kb_commands import visible
+
+        for line in reading.text().splitlines():
+            print(visible(line))
+    return EXIT_NEGATIVE if reading.refused else EXIT_OK
+
