@@ -1,22 +1,16 @@
 # kejia run examples/microwave (after scenario.yaml): the KeJia paper's breakfast with the
 # microwave oven (issue 12), turn by turn in a fresh knowledge base. Before the robot knows
-# what the buttons do, heating the milk is impossible; taught the manual's sentences, it
-# plans the paper's course of actions; forgetting what the start button does takes the
-# plan away again.
+# what the buttons do, heating the milk is impossible; it reads the oven's manual
+# (manual.txt: most of its lines are not about the task, and are listed for review), and
+# plans the paper's course of actions, citing the manual's lines when asked why;
+# forgetting what the start button does takes the plan away again, and telling it in a
+# sentence gives it back.
 world: breakfast.yaml
 turns:
   - say: Heat the milk and bring it to me.
     expect: {kind: infeasible, text: "no action of mine makes hot(X) true"}
-  - say: If you press the start button when the door of the microwave is closed, the microwave will heat.
-    expect: {kind: learned, text: "holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T)."}
-  - say: Pressing the pause button stops the heating.
-    expect: {kind: learned, text: "ends(heating(X),T) :- occurs(push(Y),T)"}
-  - say: You can open the door of the microwave only if the microwave is not heating.
-    expect: {kind: learned}
-  - say: Do not open the microwave while it is heating.
-    expect: {kind: learned}
-  - say: Food in the microwave becomes hot while the microwave is heating.
-    expect: {kind: learned, text: "holds(hot(X),T) :- holds(hot(X),T-1), not ends(hot(X),T)."}
+  - read: manual.txt
+    expect: {kind: learned, text: "manual.txt: learned 5 sentences, 30 lines for review"}
   - say: Heat the milk and bring it to me.
     expect:
       kind: plan
@@ -25,7 +19,8 @@ turns:
                 push(pause_cancel_button), open(microwave_door), pick_up(milk1),
                 goto(living_room), "hand_over(milk1,user)"]
   - say: Why?
-    expect: {kind: explanation}
+    # the button's function is line 34 of the manual (its table of buttons)
+    expect: {kind: explanation, text: "the microwave will heat.  (manual.txt:34)"}
   # the rule is taught for food; bread is food (the world's category)
   - say: Heat the bread.
     expect: {kind: plan, text: "push(start_reheat_button)"}
@@ -33,3 +28,10 @@ turns:
     expect: {kind: forgotten}
   - say: Heat the milk and bring it to me.
     expect: {kind: infeasible}
+  # said instead of read: the same rule, and its frame axiom, without a line of the manual
+  - say: If you press the start button when the door of the microwave is closed, the microwave will heat.
+    expect: {kind: learned, text: "holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T)."}
+  - say: If you press the pause button, the microwave will stop heating.
+    expect: {kind: learned, text: "ends(heating(X),T) :- occurs(push(Y),T)"}
+  - say: Heat the milk and bring it to me.
+    expect: {kind: plan, text: "push(pause_cancel_button)"}

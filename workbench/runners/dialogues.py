@@ -5,6 +5,8 @@
       - say: Nothing may fall.
         expect: {kind: learned}
       - restart: true                      # close the KB and open it again
+      - read: manual.txt                   # kejia read of a file beside dialogue.yaml
+        expect: {kind: learned, text: "learned 5 sentences"}
       - say: Put the green can on the table.
         expect: {kind: plan, actions: [...], text: "a part of the reply",
                  conflicts: [1, 2]}        # ids of the taught sentences named
@@ -38,6 +40,7 @@ class Turn:
     source: str
     say: str | None
     expect: dict[str, Any]
+    read: Path | None = None  # a manual to read (kejia read) instead of a sentence
 
 
 def load_dialogue(folder: Path) -> tuple[Path, list[Turn]]:
@@ -56,15 +59,27 @@ def load_dialogue(folder: Path) -> tuple[Path, list[Turn]]:
             check.choice(spec["restart"], spec.line_of("restart"), "'restart'", (True,))
             turns.append(Turn(where, None, {}))
             continue
+        if "read" in spec:
+            check.keys(spec, "a reading", ("read", "expect"), ("read",))
+            name = check.text(spec["read"], spec.line_of("read"), "'read'")
+            if not (folder / name).is_file():
+                raise KejiaError(f"{path}:{spec.line_of('read')}: 'read': no file {name!r} "
+                                 f"in {folder} (the manual is read from beside {DIALOGUE})")
+            turns.append(Turn(where, f"(read {name})", _expected(check, spec),
+                              folder / name))
+            continue
         check.keys(spec, "a turn", ("say", "expect"), ("say",))
-        expect = spec.get("expect") or {}
-        if expect:
-            check.mapping(expect, spec.line_of("expect"), "'expect'", _EXPECT,
-                          noun="expectation")
         turns.append(Turn(where, check.text(spec["say"], spec.line_of("say"), "'say'"),
-                          dict(expect)))
+                          _expected(check, spec)))
     world = check.text(document.get("world", "world.yaml"), document.line_of("world"), "'world'")
     return folder / world, turns
+
+
+def _expected(check: Checker, spec: Any) -> dict[str, Any]:
+    expect = spec.get("expect") or {}
+    if expect:
+        check.mapping(expect, spec.line_of("expect"), "'expect'", _EXPECT, noun="expectation")
+    return dict(expect)
 
 
 def differences(turn: Turn, reply: Reply) -> list[str]:
@@ -100,8 +115,21 @@ def run_dialogue(transformer: Transformer, world_file: Path, turns: list[Turn]
                     session.close()
                     session = Session(open_kb(kb_folder, None, builtin_world()), transformer)
                     results.append((turn, None))
+                elif turn.read is not None:
+                    results.append((turn, _read(session, turn.read)))
                 else:
                     results.append((turn, session.say(turn.say)))
         finally:
             session.close()
     return results
+
+
+def _read(session: Session, manual: Path) -> Reply:
+    """A reading of the manual as one turn: learned, or refused if a sentence was."""
+    from kejia.workbench.read_command import read_manual
+
+    reading = read_manual(session, manual)
+    return Reply("refused" if reading.refused else "learned", reading.text(),
+                 f"(read {manual.name})",
+                 entries=[session.kb.entry(x.entry) for x in reading.learned
+                          if x.entry is not None])
