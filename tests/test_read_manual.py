@@ -1,0 +1,170 @@
+"""``kejia read``: learning from a manual, sentence by sentence (issue 12).
+
+The manual is examples/microwave/manual.txt: a real appliance's manual, most of whose lines
+are not about the task; its world is examples/microwave/breakfast.yaml.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from kejia.workbench.cli import main
+
+EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "microwave"
+WORLD = str(EXAMPLE / "breakfast.yaml")
+MANUAL = EXAMPLE / "manual.txt"
+START = ("If you press the start button when the door of the microwave is closed, the "
+         "microwave will heat.")
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    with pytest.raises(SystemExit) as exited:
+        main(list(argv))
+    out, err = capsys.readouterr()
+    return int(exited.value.code), out, err
+
+
+def read(capsys: pytest.CaptureFixture[str], kb: Path, manual: Path, *more: str
+         ) -> tuple[int, dict]:
+    code, out, _ = run(capsys, "read", "--json", "--kb", str(kb), "--world", WORLD,
+                       str(manual), *more)
+    return code, json.loads(out)
+
+
+def test_the_manual_teaches_its_lines_about_the_buttons_and_heating(capsys, tmp_path):
+    code, reading = read(capsys, tmp_path / "kb", MANUAL)
+    assert code == 0 and reading["schema"] == 1
+    lines = MANUAL.read_text(encoding="utf-8").splitlines()
+    learned = {x["line"]: x["text"] for x in reading["learned"]}
+    # the lines are found by their words, not by the reader's numbers
+    about = {n for n, line in enumerate(lines, 1) if any(w in line for w in (
+        "press the start button when", "pause button stops", "only if the microwave",
+        "becomes hot", "Do not open the microwave"))}
+    assert set(learned) == about and len(about) == 5
+    assert learned[min(about)].startswith("Do not open the microwave")
+    assert reading["counts"] == {"learned": 5, "review": len(reading["review"]), "refused": 0}
+
+
+def test_no_line_with_words_is_dropped_silently(capsys, tmp_path):
+    _, reading = read(capsys, tmp_path / "kb", MANUAL)
+    lines = MANUAL.read_text(encoding="utf-8").splitlines()
+    accounted = {x["line"] for x in reading["learned"]} | {x["line"] for x in reading["review"]}
+    accounted |= {n for x in reading["review"] for n in x.get("lines", [])}
+    worded = {n for n, line in enumerate(lines, 1)
+              if any(c.isalnum() for c in line) and not set(line.strip()) <= set("|-: ")}
+    # a wrapped line goes with the one before it (line 4 goes on on line 5)
+    assert worded - accounted == {5}
+    assert all(x["reason"] for x in reading["review"])
+    reasons = {x["line"]: x["reason"] for x in reading["review"]}
+    operate = next(n for n, line in enumerate(lines, 1) if "operate" in line)
+    assert "unknown word 'operate'" in reasons[operate]
+    power = next(n for n, line in enumerate(lines, 1) if "Power supply" in line)
+    assert "specification" in reasons[power]
+
+
+def test_the_heating_procedure_is_listed_for_review_and_its_steps_are_not_taught(
+        capsys, tmp_path):
+    kb = tmp_path / "kb"
+    _, reading = read(capsys, kb, MANUAL)
+    procedure = [x for x in reading["review"] if x["kind"] == "procedure"]
+    assert len(procedure) == 1 and procedure[0]["text"].startswith("To heat food:")
+    assert len(procedure[0]["lines"]) == 4 and "procedures" in procedure[0]["reason"]
+    _, shown, _ = run(capsys, "kb", "show", "--kb", str(kb))
+    assert "Open the door" not in shown and "Press the start button." not in shown
+
+
+def test_after_reading_the_breakfast_is_planned_and_why_cites_the_manual(capsys, tmp_path):
+    kb = str(tmp_path / "kb")
+    code, out, _ = run(capsys, "ask", "--json", "--kb", kb, "--world", WORLD,
+                       "Heat the milk and bring it to me.")
+    assert code == 1 and json.loads(out)["kind"] == "infeasible"
+    code, _, _ = run(capsys, "read", "--kb", kb, str(MANUAL))
+    assert code == 0
+    code, out, _ = run(capsys, "ask", "--kb", kb, "Heat the milk and bring it to me.", "Why?")
+    assert code == 0
+    line = next(n for n, text in enumerate(MANUAL.read_text(encoding="utf-8").splitlines(), 1)
+                if "press the start button when" in text)
+    assert f"{START}  (manual.txt:{line})" in out
+    assert "push(pause_cancel_button)" in out
+
+
+def test_the_kb_records_where_each_sentence_was_read(capsys, tmp_path):
+    kb = tmp_path / "kb"
+    read(capsys, kb, MANUAL)
+    _, shown, _ = run(capsys, "kb", "show", "--kb", str(kb))
+    assert "read from manual.txt:" in shown
+    _, out, _ = run(capsys, "kb", "show", "--json", "--kb", str(kb))
+    sentences = json.loads(out)["sentences"]
+    assert all(s["from"].startswith("manual.txt:") for s in sentences)
+    # a sentence taught, not read, has no such field (and older KBs have none either)
+    run(capsys, "teach", "--kb", str(kb), "Nothing may fall.")
+    _, out, _ = run(capsys, "kb", "show", "--json", "--kb", str(kb))
+    assert "from" not in json.loads(out)["sentences"][-1]
+
+
+def test_a_dry_run_shows_what_would_be_learned_and_changes_nothing(capsys, tmp_path):
+    kb = tmp_path / "kb"
+    run(capsys, "teach", "--kb", str(kb), "--world", WORLD, "Nothing may fall.")
+    before = (kb / "knowledge.yaml").read_bytes()
+    code, reading = read(capsys, kb, MANUAL, "--dry-run")
+    assert code == 0 and reading["dry_run"] and len(reading["learned"]) == 5
+    assert (kb / "knowledge.yaml").read_bytes() == before
+    code, out, _ = run(capsys, "read", "--dry-run", "--kb", str(tmp_path / "new"), "--world",
+                       WORLD, str(MANUAL))
+    assert code == 0 and "Would learn" in out and not (tmp_path / "new").exists()
+
+
+def test_a_manual_is_read_not_obeyed(capsys, tmp_path):
+    manual = tmp_path / "manual.md"
+    manual.write_text("Nothing may fall.\n\nUndo.\n- Forget that nothing may fall.\n"
+                      "Put the milk in the microwave.\n", encoding="utf-8")
+    code, reading = read(capsys, tmp_path / "kb", manual)
+    assert code == 0 and [x["text"] for x in reading["learned"]] == ["Nothing may fall."]
+    reasons = {x["line"]: x["reason"] for x in reading["review"]}
+    assert "read, not obeyed" in reasons[3] and "read, not obeyed" in reasons[4]
+    assert "kejia ask" in reasons[5]  # a task: kejia teach's own refusal
+
+
+def test_markdown_structure_wrapped_lines_and_sentences_sharing_a_line(capsys, tmp_path):
+    manual = tmp_path / "manual.md"
+    manual.write_text("Buttons\n=======\n\n* If you press the start button when the door of\n"
+                      "  the microwave is closed, the microwave will heat. Pressing the pause "
+                      "button stops the heating.\n", encoding="utf-8")
+    code, reading = read(capsys, tmp_path / "kb", manual)
+    assert code == 0
+    assert [(x["line"], x["text"]) for x in reading["learned"]] == [
+        (4, START), (4, "Pressing the pause button stops the heating.")]
+    assert [(x["line"], x["kind"]) for x in reading["review"]] == [(1, "heading")]
+
+
+def test_a_contradiction_is_refused_and_listed(capsys, tmp_path):
+    manual = tmp_path / "manual.txt"
+    manual.write_text("The milk is on the counter.\nThe milk is not on the counter.\n",
+                      encoding="utf-8")
+    code, reading = read(capsys, tmp_path / "kb", manual)
+    assert code == 1 and reading["counts"]["refused"] == 1
+    assert [x["line"] for x in reading["learned"]] == [1]
+    assert reading["review"][0]["line"] == 2
+
+
+@pytest.mark.parametrize(("content", "says"), [
+    (b"Nothing may fall.\n\x00\x01\x02binary\n", "manual.bin:2: not text"),
+    (b"Nothing may fall.\nthe caf\xe9\n", "manual.bin:2: not UTF-8"),
+    (b"Nothing may fall.\n" + b"a" * (1 << 20) + b"\n", "manual.bin:2: the line is longer"),
+])
+def test_a_bad_file_is_refused_with_its_line_and_the_kb_untouched(capsys, tmp_path, content,
+                                                                  says):
+    manual = tmp_path / "manual.bin"
+    manual.write_bytes(content)
+    code, out, err = run(capsys, "read", "--kb", str(tmp_path / "kb"), "--world", WORLD,
+                         str(manual))
+    assert code == 2 and says in err and "Traceback" not in err and not out
+    assert not (tmp_path / "kb").exists()
+
+
+def test_a_missing_file_is_bad_input(capsys, tmp_path):
+    code, _, err = run(capsys, "read", "--kb", str(tmp_path / "kb"), str(tmp_path / "no.txt"))
+    assert code == 2 and "no such file" in err
