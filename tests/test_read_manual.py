@@ -168,3 +168,17 @@ def test_a_bad_file_is_refused_with_its_line_and_the_kb_untouched(capsys, tmp_pa
 def test_a_missing_file_is_bad_input(capsys, tmp_path):
     code, _, err = run(capsys, "read", "--kb", str(tmp_path / "kb"), str(tmp_path / "no.txt"))
     assert code == 2 and "no such file" in err
+
+
+def test_a_guide_written_otherwise_reads_to_the_same_plan(capsys, tmp_path):
+    # quick_start.md: Markdown, other sections first, other wording, wrapped lines
+    plans = []
+    for manual in (MANUAL, EXAMPLE / "quick_start.md"):
+        kb = str(tmp_path / manual.stem)
+        code, reading = read(capsys, Path(kb), manual)
+        assert code == 0 and len(reading["learned"]) >= 4
+        code, out, _ = run(capsys, "ask", "--json", "--kb", kb,
+                           "Heat the milk and bring it to me.")
+        assert code == 0
+        plans.append([step["action"] for step in json.loads(out)["outcome"]["steps"]])
+    assert plans[0] == plans[1] and "push(pause_cancel_button)" in plans[0]
