@@ -182,3 +182,18 @@ def test_a_guide_written_otherwise_reads_to_the_same_plan(capsys, tmp_path):
         assert code == 0
         plans.append([step["action"] for step in json.loads(out)["outcome"]["steps"]])
     assert plans[0] == plans[1] and "push(pause_cancel_button)" in plans[0]
+
+
+def test_numbered_tasks_under_a_heading_are_a_procedure_numbered_parts_are_not(
+        capsys, tmp_path):
+    manual = tmp_path / "manual.md"
+    manual.write_text("Heating\n-------\n\n1. Open the door of the microwave.\n"
+                      "2. Close the door.\n\nParts\n-----\n1. Door with safety interlock\n"
+                      "2. Food in the microwave becomes hot while the microwave is heating.\n",
+                      encoding="utf-8")
+    code, reading = read(capsys, tmp_path / "kb", manual)
+    assert code == 0
+    assert [(x["line"], x["kind"]) for x in reading["review"]] == [
+        (1, "procedure"), (7, "heading"), (9, "step")]
+    assert reading["review"][0]["lines"] == [4, 5]
+    assert [x["line"] for x in reading["learned"]] == [10]

@@ -93,8 +93,9 @@ class Reading:
     def summary(self) -> str:
         """One line: how many sentences were learned and how many lines left for review."""
         verb = "would learn" if self.dry_run else "learned"
-        return (f"{self.file}: {verb} {len(self.learned)} sentences, "
-                f"{len(self.review)} lines for review")
+        learned, review = len(self.learned), len(self.review)
+        return (f"{self.file}: {verb} {learned} sentence{'s' * (learned != 1)}, "
+                f"{review} line{'s' * (review != 1)} for review")
 
     def text(self) -> str:
         """The reading for a person: each sentence learned with its ASP, each line for review."""
@@ -151,6 +152,7 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
         heading = _HEADING.match(raw)
         if heading is None and _UNDERLINE.match(following) and following.strip():
             heading = re.match(r"(?P<text>.*)", text)
+            index += 1  # the underline
         if heading is not None or (text.endswith(":") and not _BULLET.match(raw)
                                    and not _NUMBERED.match(raw) and not _TABLE.match(raw)):
             if paragraph is not None:
@@ -158,17 +160,16 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
                 paragraph = None
             title = heading.group("text").strip() if heading is not None else text
             steps: list[tuple[int, str]] = []
-            while title.endswith(":") or _PROCEDURE.match(title):
-                while index < len(lines) and not lines[index][1].strip():
-                    index += 1
-                if index >= len(lines) or not _NUMBERED.match(lines[index][1]):
-                    break
-                while index < len(lines) and (step := _NUMBERED.match(lines[index][1])):
-                    steps.append((lines[index][0], " ".join(step.group("text").split())))
-                    index += 1
-                break
+            after = index
+            while after < len(lines) and not lines[after][1].strip():
+                after += 1
+            while after < len(lines) and (step := _NUMBERED.match(lines[after][1])):
+                steps.append((lines[after][0], " ".join(step.group("text").split())))
+                after += 1
+                index = after
             if steps:
-                yield _Piece(number, title, "procedure", steps)
+                marked = title.endswith(":") or bool(_PROCEDURE.match(title))
+                yield _Piece(number, title, "procedure" if marked else "steps", steps)
             else:
                 yield _Piece(number, title, "heading")
             continue
@@ -217,6 +218,16 @@ def read_manual(session: Any, path: Path, dry_run: bool = False) -> Reading:
             reading.review.append(Line(piece.line, piece.text, "heading",
                                        "a section heading: it names what follows"))
             continue
+        if piece.kind == "steps":  # numbered under a heading: a procedure if they are tasks
+            if _tasks(session, piece.steps[0][1]):
+                piece.kind = "procedure"
+            else:
+                reading.review.append(Line(piece.line, piece.text, "heading",
+                                           "a section heading: it names what follows"))
+                for number, step in piece.steps:
+                    for sentence in sentences(step):
+                        _sentence(session, reading, number, sentence, "step", read_act)
+                continue
         if piece.kind == "procedure":
             steps = "; ".join(f"{n}. {s}" for n, s in enumerate(
                 (s for _, s in piece.steps), 1))
@@ -232,6 +243,17 @@ def read_manual(session: Any, path: Path, dry_run: bool = False) -> Reading:
         for sentence in sentences(piece.text):
             _sentence(session, reading, piece.line, sentence, piece.kind, read_act)
     return reading
+
+
+def _tasks(session: Any, step: str) -> bool:
+    """Whether a step is a task of the LSNL ("Open the door.": numbered steps of a procedure)."""
+    from kejia.workbench.dialogue.dialogue_acts import is_knowledge
+
+    try:
+        structures = session.transformer.drs(step)
+    except KejiaError:
+        return False
+    return bool(structures) and not any(is_knowledge(d) for d in structures)
 
 
 def _table_row(session: Any, reading: Reading, piece: _Piece, read_act: Any) -> None:
