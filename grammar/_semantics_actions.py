@@ -25,7 +25,7 @@ from kejia.grammar._semantics_boxes import Scope, Sentence, as_token, has_child,
 from kejia.grammar._semantics_clauses import Clauses
 from kejia.grammar._semantics_nouns import NP_RULES
 from kejia.grammar._semantics_tasks import Tasks
-from kejia.grammar.drs import Atom, Box, Happening, Implication
+from kejia.grammar.drs import Atom, Box, Happening, Implication, Task
 from kejia.grammar.lexicon import Sense, Verb
 
 
@@ -156,6 +156,51 @@ class Actions(Clauses, Tasks):
                 self.adjective_claim(token, mention.names, True)
         self.implication(condition, main)
         return "conditional", "change", None
+
+    def procedure(self, node: Tree) -> Sentence:
+        """A procedure: ``To heat food, open the door …, … and press the start button.``
+
+        The task named after 'to' (a verb whose goal says what it achieves, as "heat":
+        hot(Theme)) is the antecedent; its steps, each a primitive action of the robot
+        on the things named, the consequent in the order said. A step that is not one
+        is refused with its word and its position.
+        """
+        to, verb, phrase, steps = node.children
+        if as_token(to).value.lower() != "to":
+            raise self.fail(to, f"'{to} {verb} …,': a procedure begins with 'To'",
+                            "say 'To heat food, open the door of the microwave, … .'")
+        verb = as_token(verb)
+        with self.sub_box(negated=False) as condition:
+            self.clause_start = len(self.order)
+            self.command(Tree("command", [verb, phrase]), [])
+        task = next(c for c in condition.conditions if isinstance(c, Task))
+        if self.lexicon.verbs[task.verb].senses[task.sense].action:
+            raise self.fail(verb, f"'{verb.value}' is an action the robot already does",
+                            "teach a procedure for a task that is not an action, as 'To "
+                            "heat food, …'")
+        with self.sub_box(negated=False) as main:
+            for number, step in enumerate(steps.children, 1):
+                if not isinstance(step, Tree) or step.data != "command":
+                    raise self.fail(step, f"step {number} of the procedure is no action",
+                                    "say each step as a task: 'open the door', 'press the "
+                                    "start button'")
+                first = next(c for c in tokens_of(step.children, strict=False)
+                             if c.type == "VERB")
+                if has_child(step.children, "prohibition") or has_child(step.children,
+                                                                        "while"):
+                    raise self.fail(first, f"step {number} of the procedure forbids or "
+                                    "waits", "say what to do at each step: 'close the door'")
+                before = len(self.scope.conditions)
+                self.command(step, [])
+                done = [c for c in self.scope.conditions[before:] if isinstance(c, Task)]
+                sense = self.lexicon.verbs[done[-1].verb].senses[done[-1].sense]
+                if not sense.action:
+                    raise self.fail(first, f"step {number} of the procedure, "
+                                    f"'{first.value}', is no action the robot knows",
+                                    "say an action of the robot: open, close, put … in, "
+                                    "press")
+        self.implication(condition, main)
+        return "conditional", "procedure", None
 
     # --- parts --------------------------------------------------------------------------
     def rule_kind(self) -> str:

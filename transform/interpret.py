@@ -270,6 +270,31 @@ class Interpretation:
                 result.append(terms.literal("occurs", [term, time]))
         return result
 
+    def steps(self) -> list[BodyItem]:
+        """A procedure's steps: ``procedure_step(heat(X),N,open(Y))``, in the order said.
+
+        The task is the verb after 'To' over its roles; each step the primitive action of
+        its verb, with its roles filled (rules/transform/procedures.yaml).
+        """
+        implication = _implication(self.drs)
+        heading = next(c for c in implication.antecedent.conditions if isinstance(c, Task))
+        self.words[heading.verb] = heading.source
+        frame = self.lexicon.verbs[heading.verb].senses[heading.sense].frame
+        task = terms.fun(heading.verb, [terms.var(s.role.capitalize()) for s in frame])
+        called = [t for t, _ in self._role_instances(heading, [(task, False)])]
+        result: list[BodyItem] = []
+        steps = [c for c in implication.consequent.conditions if isinstance(c, Task)]
+        for number, step in enumerate(steps, 1):
+            action = self.compiled.action(step)
+            self.words[step.verb] = step.source
+            if action is None:
+                raise CompileError(f"{self.drs.text}: step {number}, '{step.verb}', names no "
+                                   f"primitive action [{step.source}]")
+            for term, _negated in self._role_instances(step, [(action, False)]):
+                result.extend(terms.literal("procedure_step", [t, terms.number(number), term])
+                              for t in called)
+        return result
+
     def ended(self, time: Term) -> list[BodyItem]:
         """The fluents the conclusion names, as ``ends(F,T)``: what an action ends."""
         return [terms.literal("ends", [item.atom.args[0], time]) for item in self.effects(time)

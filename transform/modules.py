@@ -31,6 +31,9 @@ SLOTS: dict[str, tuple[int, str, str]] = {
     # action descriptions (rules/transform/actions.yaml) [minimal edit, flagged: actions12]
     "_occurs": (1, "body", "the actions an if-clause names ('if you press …'), occurs(A,T)"),
     "_ended": (1, "any", "the fluents a conclusion names, as ends(F,T): what an action ends"),
+    # procedures (rules/transform/procedures.yaml) [proc12]
+    "_steps": (0, "head", "a procedure's steps in order, procedure_step(Task,N,Action): the "
+               "task after 'To', the step's number, its primitive action"),
     "_describe": (1, "head", "the description of the individuals an existential introduces, "
                   "as facts"),
 }
@@ -38,7 +41,8 @@ TERM_SLOTS = {"_answer": "the questioned referent of a where/what question"}
 SHAPES = ("assertion/state", "assertion/existence", "command/task", "conditional/rule",
           "question/where", "question/what", "question/yesno",
           # action descriptions [minimal edit, flagged: actions12]
-          "conditional/action", "conditional/precondition", "conditional/change")
+          "conditional/action", "conditional/precondition", "conditional/change",
+          "conditional/procedure")
 POLARITIES = ("positive", "negative")
 _RULE_KEYS = ("id", "match", "asp", "prepositions", "skolem", "note")
 _MODULE_KEYS = ("module", "description", "rules")

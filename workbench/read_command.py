@@ -10,9 +10,11 @@ reason and its line number, never dropped: a heading, a specification, a warning
 language cannot say, a task (a manual's imperative is not obeyed), a dialogue command
 ("Undo."), a sentence refused as a contradiction.
 
-Numbered steps under a heading such as "To heat food:" form one procedure. The LSNL has
-no procedures yet (issue 12, point 3): the procedure is listed for review with that
-reason, its steps with it, and none of them is taught or carried out.
+Numbered steps under a heading such as "To heat food:" form one procedure, said to the KB
+as one sentence of the LSNL ("To heat food, open the door …, … and press the start
+button.", `procedure_sentence`) with the heading's line as its provenance: learned as a
+procedure (rules/transform/procedures.yaml), or listed for review with the parser's
+reason; its steps are never carried out.
 
 Text never becomes code: every sentence goes through the LSNL grammar and the
 transformation rules, nothing else.
@@ -229,13 +231,8 @@ def read_manual(session: Any, path: Path, dry_run: bool = False) -> Reading:
                         _sentence(session, reading, number, sentence, "step", read_act)
                 continue
         if piece.kind == "procedure":
-            steps = "; ".join(f"{n}. {s}" for n, s in enumerate(
-                (s for _, s in piece.steps), 1))
-            reading.review.append(Line(
-                piece.line, f"{piece.text} {steps}", "procedure",
-                "a procedure (numbered steps under a heading): the language cannot teach "
-                "procedures yet (issue 12, point 3), so its steps are neither taught nor "
-                "carried out", lines=[n for n, _ in piece.steps]))
+            _sentence(session, reading, piece.line, procedure_sentence(piece), "procedure",
+                      read_act, [n for n, _ in piece.steps])
             continue
         if piece.kind == "table":
             _table_row(session, reading, piece, read_act)
@@ -243,6 +240,22 @@ def read_manual(session: Any, path: Path, dry_run: bool = False) -> Reading:
         for sentence in sentences(piece.text):
             _sentence(session, reading, piece.line, sentence, piece.kind, read_act)
     return reading
+
+
+def procedure_sentence(piece: _Piece) -> str:
+    """A procedure as one LSNL sentence: its heading, then its steps joined in order.
+
+    "To heat food:" and the steps "Open the door of the microwave.", …, "Press the start
+    button." say "To heat food, open the door of the microwave, …, close the door and press
+    the start button." (the grammar's procedure). A heading without 'To' ("Heating") is
+    kept as it is and the sentence refused with the parser's message.
+    """
+    heading = piece.text.rstrip(":").strip()
+    heading = re.sub(r"^how\s+to\b", "To", heading, flags=re.I)
+    steps = [s.strip().rstrip(".!").strip() for _, s in piece.steps]
+    steps = [s[:1].lower() + s[1:] for s in steps if s]
+    joined = steps[0] if len(steps) == 1 else ", ".join(steps[:-1]) + " and " + steps[-1]
+    return f"{heading}, {joined}."
 
 
 def _tasks(session: Any, step: str) -> bool:
@@ -270,7 +283,9 @@ def _table_row(session: Any, reading: Reading, piece: _Piece, read_act: Any) -> 
 
 
 def _sentence(session: Any, reading: Reading, number: int, sentence: str, kind: str,
-              read_act: Any) -> None:
+              read_act: Any, lines: list[int] | None = None) -> None:
+    """Say `sentence` to the KB with its line; `lines`: a procedure's steps' lines."""
+    steps = list(lines or [])
     if read_act(sentence).kind != "say":
         reading.review.append(Line(number, sentence, kind, "a command about the dialogue "
                                    "(forget, undo, why): a manual is read, not obeyed"))
@@ -282,11 +297,13 @@ def _sentence(session: Any, reading: Reading, number: int, sentence: str, kind: 
             reading.learned.append(Line(
                 number, sentence, kind, "" if reply.kind == "learned" else reply.text,
                 entry.id if entry is not None else None,
-                [r.asp for r in entry.rules if not r.auxiliary] if entry is not None else []))
+                [r.asp for r in entry.rules if not r.auxiliary] if entry is not None else [],
+                lines=steps))
         return
     if reply.kind == "refused":
         reading.refused += 1
-    reading.review.append(Line(number, sentence, kind, _reason(reply.text, sentence)))
+    reading.review.append(Line(number, sentence, kind, _reason(reply.text, sentence),
+                               lines=steps))
 
 
 def _reason(said: str, sentence: str) -> str:

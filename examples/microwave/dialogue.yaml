@@ -10,7 +10,7 @@ turns:
   - say: Heat the milk and bring it to me.
     expect: {kind: infeasible, text: "no action of mine makes hot(X) true"}
   - read: manual.txt
-    expect: {kind: learned, text: "manual.txt: learned 5 sentences, 30 lines for review"}
+    expect: {kind: learned, text: "manual.txt: learned 6 sentences, 29 lines for review"}
   - say: Heat the milk and bring it to me.
     expect:
       kind: plan
