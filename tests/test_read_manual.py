@@ -42,17 +42,17 @@ def test_the_manual_teaches_its_lines_about_the_buttons_and_heating(capsys, tmp_
     # the lines are found by their words, not by the reader's numbers
     about = {n for n, line in enumerate(lines, 1) if any(w in line for w in (
         "press the start button when", "pause button stops", "only if the microwave",
-        "becomes hot", "Do not open the microwave"))}
-    assert set(learned) == about and len(about) == 5
+        "becomes hot", "Do not open the microwave", "To heat food:"))}
+    assert set(learned) == about and len(about) == 6
     assert learned[min(about)].startswith("Do not open the microwave")
-    assert reading["counts"] == {"learned": 5, "review": len(reading["review"]), "refused": 0}
+    assert reading["counts"] == {"learned": 6, "review": len(reading["review"]), "refused": 0}
 
 
 def test_no_line_with_words_is_dropped_silently(capsys, tmp_path):
     _, reading = read(capsys, tmp_path / "kb", MANUAL)
     lines = MANUAL.read_text(encoding="utf-8").splitlines()
     accounted = {x["line"] for x in reading["learned"]} | {x["line"] for x in reading["review"]}
-    accounted |= {n for x in reading["review"] for n in x.get("lines", [])}
+    accounted |= {n for x in reading["review"] + reading["learned"] for n in x.get("lines", [])}
     worded = {n for n, line in enumerate(lines, 1)
               if any(c.isalnum() for c in line) and not set(line.strip()) <= set("|-: ")}
     # a wrapped line goes with the one before it (line 4 goes on on line 5)
@@ -65,15 +65,23 @@ def test_no_line_with_words_is_dropped_silently(capsys, tmp_path):
     assert "specification" in reasons[power]
 
 
-def test_the_heating_procedure_is_listed_for_review_and_its_steps_are_not_taught(
+def test_the_heating_procedure_is_learned_as_one_sentence_and_its_steps_not_carried_out(
         capsys, tmp_path):
     kb = tmp_path / "kb"
     _, reading = read(capsys, kb, MANUAL)
-    procedure = [x for x in reading["review"] if x["kind"] == "procedure"]
-    assert len(procedure) == 1 and procedure[0]["text"].startswith("To heat food:")
-    assert len(procedure[0]["lines"]) == 4 and "procedures" in procedure[0]["reason"]
+    lines = MANUAL.read_text(encoding="utf-8").splitlines()
+    heading = next(n for n, line in enumerate(lines, 1) if line == "To heat food:")
+    procedure = [x for x in reading["learned"] if x["kind"] == "procedure"]
+    assert [x["line"] for x in procedure] == [heading]
+    assert procedure[0]["text"] == ("To heat food, open the door of the microwave, put the "
+                                    "food in the microwave, close the door and press the "
+                                    "start button.")
+    assert procedure[0]["lines"] == [heading + 2, heading + 3, heading + 4, heading + 5]
+    assert "procedure_step(heat(X),4,push(Y))" in procedure[0]["rules"][3]
     _, shown, _ = run(capsys, "kb", "show", "--kb", str(kb))
-    assert "Open the door" not in shown and "Press the start button." not in shown
+    assert "To heat food, open the door" in shown and f"manual.txt:{heading}" in shown
+    assert "procedure_step(heat(X),2,put_in(X,Y))" in shown
+    assert "Press the start button." not in shown
 
 
 def test_after_reading_the_breakfast_is_planned_and_why_cites_the_manual(capsys, tmp_path):
@@ -110,7 +118,7 @@ def test_a_dry_run_shows_what_would_be_learned_and_changes_nothing(capsys, tmp_p
     run(capsys, "teach", "--kb", str(kb), "--world", WORLD, "Nothing may fall.")
     before = (kb / "knowledge.yaml").read_bytes()
     code, reading = read(capsys, kb, MANUAL, "--dry-run")
-    assert code == 0 and reading["dry_run"] and len(reading["learned"]) == 5
+    assert code == 0 and reading["dry_run"] and len(reading["learned"]) == 6
     assert (kb / "knowledge.yaml").read_bytes() == before
     code, out, _ = run(capsys, "read", "--dry-run", "--kb", str(tmp_path / "new"), "--world",
                        WORLD, str(MANUAL))
@@ -193,7 +201,10 @@ def test_numbered_tasks_under_a_heading_are_a_procedure_numbered_parts_are_not(
                       encoding="utf-8")
     code, reading = read(capsys, tmp_path / "kb", manual)
     assert code == 0
+    # "Heating, open the door … and close the door." is no procedure of the LSNL ('To')
     assert [(x["line"], x["kind"]) for x in reading["review"]] == [
         (1, "procedure"), (7, "heading"), (9, "step")]
     assert reading["review"][0]["lines"] == [4, 5]
+    assert reading["review"][0]["text"] == ("Heating, open the door of the microwave and "
+                                           "close the door.")
     assert [x["line"] for x in reading["learned"]] == [10]

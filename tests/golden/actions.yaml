@@ -112,6 +112,38 @@ cases:
   - sentence: Food in the microwave becomes red while the microwave is heating.
     error: "'red' is no state a thing can come to be in"
 
-  # --- procedures (not understood yet) -------------------------------------------------
+  # --- procedures (rules/transform/procedures.yaml) -----------------------------------
+  # a task ("heat": its goal hot(Theme)) defined by its steps in order, each a primitive
+  # action on the things named; data for the planner's macros, not rules of the flat model
   - sentence: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
-    error: "a procedure ('To heat food, …') is not understood yet"
+    note: the food is the food of the heading, the door the door of the microwave named before
+    asp: |
+      procedure_step(heat(X),1,open(Y)) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), food(X).
+      procedure_step(heat(X),2,put_in(X,Y)) :- microwave(Y), door(Z), door_of(Z,Y), start_button(U), food(X).
+      procedure_step(heat(X),3,close(Y)) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), food(X).
+      procedure_step(heat(X),4,push(Y)) :- microwave(Z), door(U), door_of(U,Z), start_button(Y), food(X).
+
+  - sentence: To heat the milk, open the door of the microwave and press the start button.
+    asp: |
+      procedure_step(heat(X),1,open(Y)) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), milk(X).
+      procedure_step(heat(X),2,push(Y)) :- microwave(Z), door(U), door_of(U,Z), start_button(Y), milk(X).
+
+  # near misses: a step that is no action, a step the lexicon does not know, a procedure
+  # for what is an action already, a step that forbids, a heading without 'To'
+  - sentence: To heat food, open the door of the microwave, find the food and press the start button.
+    error: "step 2 of the procedure, 'find', is no action the robot knows"
+
+  - sentence: To heat food, open the door of the microwave and heat the food.
+    error: "step 2 of the procedure, 'heat', is no action the robot knows"
+
+  - sentence: To heat food, open the door of the microwave, dance and press the start button.
+    error: "unknown word 'dance'"
+
+  - sentence: To open the door, press the start button.
+    error: "'open' is an action the robot already does"
+
+  - sentence: To heat food, do not open the door of the microwave.
+    error: "step 1 of the procedure forbids or waits"
+
+  - sentence: In heat food, press the start button.
+    error: "a procedure begins with 'To'"

@@ -1,0 +1,71 @@
+"""Procedures (issue 12): a task taught as the known actions it is done with, in order.
+
+"To heat food, open the door of the microwave, put the food in the microwave, close the door
+and press the start button." (rules/transform/procedures.yaml) is kept in the KB as its
+steps, procedure_step(heat(X),N,Action): shown, exported and forgotten like any sentence;
+a step the robot cannot do is refused with its word and position.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from kejia.workbench.cli import main
+
+WORLD = str(Path(__file__).resolve().parent.parent / "examples" / "microwave" / "breakfast.yaml")
+PROCEDURE = ("To heat food, open the door of the microwave, put the food in the microwave, "
+             "close the door and press the start button.")
+MANUAL = ("If you press the start button when the door of the microwave is closed, the "
+          "microwave will heat.", "Pressing the pause button stops the heating.",
+          "You can open the door of the microwave only if the microwave is not heating.",
+          "Food in the microwave becomes hot while the microwave is heating.")
+PAPER = ["goto(counter1)", "open(microwave_door)", "pick_up(milk1)", "put_in(milk1,microwave1)",
+         "close(microwave_door)", "push(start_reheat_button)", "push(pause_cancel_button)",
+         "open(microwave_door)", "pick_up(milk1)", "goto(living_room)", "hand_over(milk1,user)"]
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    with pytest.raises(SystemExit) as exited:
+        main(list(argv))
+    out, err = capsys.readouterr()
+    return int(exited.value.code), out, err
+
+
+def test_a_taught_procedure_is_shown_exported_and_forgotten(capsys, tmp_path):
+    kb = str(tmp_path / "kb")
+    code, out, _ = run(capsys, "teach", "--kb", kb, "--world", WORLD, PROCEDURE)
+    assert code == 0 and "procedure_step(heat(X),1,open(Y))" in out
+    _, shown, _ = run(capsys, "kb", "show", "--kb", kb)
+    steps = [line for line in shown.splitlines() if "procedure_step(heat(X)," in line]
+    assert [s.split(",")[1] for s in steps] == ["1", "2", "3", "4"]
+    assert "put_in(X,Y)" in steps[1] and "push(Y)" in steps[3] and "food(X)" in steps[0]
+    _, exported, _ = run(capsys, "kb", "export", "--kb", kb)
+    assert "procedure_step(heat(X),3,close(Y))" in exported
+    run(capsys, "kb", "forget", "--kb", kb, "1")
+    _, exported, _ = run(capsys, "kb", "export", "--kb", kb)
+    assert "procedure_step" not in exported
+
+
+def test_a_step_the_robot_cannot_do_is_refused_with_its_word_and_position(capsys, tmp_path):
+    kb = str(tmp_path / "kb")
+    code, out, err = run(capsys, "teach", "--kb", kb, "--world", WORLD,
+                         PROCEDURE.replace("close the door", "find the food"))
+    said = out + err
+    assert code != 0 and "step 3 of the procedure, 'find', is no action" in said
+    assert "1:78:" in said  # line and column of 'find' in the sentence
+    _, exported, _ = run(capsys, "kb", "export", "--kb", kb)
+    assert "procedure_step" not in exported
+
+
+def test_after_the_manual_and_the_procedure_the_breakfast_is_the_papers_order(capsys):
+    teach = [arg for s in (*MANUAL, PROCEDURE) for arg in ("--teach", s)]
+    code, out, _ = run(capsys, "plan", "--json", "--world", WORLD, *teach,
+                       "Heat the milk and bring it to me.")
+    result = json.loads(out)
+    assert code == 0 and [s["action"] for s in result["steps"]] == PAPER
+    # the JSON says how it was found: flat, from the action descriptions; the procedure's
+    # steps are not yet given to the hierarchical planner as a method (README: Procedures)
+    assert result["method"] == "flat"
