@@ -2,7 +2,7 @@
 
 "To heat food, open the door of the microwave, put the food in the microwave, close the door
 and press the start button." (rules/transform/procedures.yaml) is kept in the KB as its
-steps, procedure_step(heat(X),N,Action): shown, exported and forgotten like any sentence;
+steps, procedure(heat(X),steps(open(Y),…),achieves(hot(X))): shown, exported and forgotten like any sentence;
 a step the robot cannot do is refused with its word and position.
 """
 
@@ -37,16 +37,15 @@ def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
 def test_a_taught_procedure_is_shown_exported_and_forgotten(capsys, tmp_path):
     kb = str(tmp_path / "kb")
     code, out, _ = run(capsys, "teach", "--kb", kb, "--world", WORLD, PROCEDURE)
-    assert code == 0 and "procedure_step(heat(X),1,open(Y))" in out
+    fact = "procedure(heat(X),steps(open(Y),put_in(X,Z),close(Y),push(U)),achieves(hot(X)))"
+    assert code == 0 and fact in out
     _, shown, _ = run(capsys, "kb", "show", "--kb", kb)
-    steps = [line for line in shown.splitlines() if "procedure_step(heat(X)," in line]
-    assert [s.split(",")[1] for s in steps] == ["1", "2", "3", "4"]
-    assert "put_in(X,Y)" in steps[1] and "push(Y)" in steps[3] and "food(X)" in steps[0]
+    assert f"{fact} :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), food(X)." in shown
     _, exported, _ = run(capsys, "kb", "export", "--kb", kb)
-    assert "procedure_step(heat(X),3,close(Y))" in exported
+    assert fact in exported
     run(capsys, "kb", "forget", "--kb", kb, "1")
     _, exported, _ = run(capsys, "kb", "export", "--kb", kb)
-    assert "procedure_step" not in exported
+    assert "procedure(" not in exported
 
 
 def test_a_step_the_robot_cannot_do_is_refused_with_its_word_and_position(capsys, tmp_path):
@@ -57,7 +56,7 @@ def test_a_step_the_robot_cannot_do_is_refused_with_its_word_and_position(capsys
     assert code != 0 and "step 3 of the procedure, 'find', is no action" in said
     assert "1:78:" in said  # line and column of 'find' in the sentence
     _, exported, _ = run(capsys, "kb", "export", "--kb", kb)
-    assert "procedure_step" not in exported
+    assert "procedure(" not in exported
 
 
 def test_after_the_manual_and_the_procedure_the_breakfast_is_the_papers_order(capsys):

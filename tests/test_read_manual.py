@@ -77,10 +77,11 @@ def test_the_heating_procedure_is_learned_as_one_sentence_and_its_steps_not_carr
                                     "food in the microwave, close the door and press the "
                                     "start button.")
     assert procedure[0]["lines"] == [heading + 2, heading + 3, heading + 4, heading + 5]
-    assert "procedure_step(heat(X),4,push(Y))" in procedure[0]["rules"][3]
+    assert procedure[0]["rules"][0].startswith(
+        "procedure(heat(X),steps(open(Y),put_in(X,Z),close(Y),push(U)),achieves(hot(X))) :-")
     _, shown, _ = run(capsys, "kb", "show", "--kb", str(kb))
     assert "To heat food, open the door" in shown and f"manual.txt:{heading}" in shown
-    assert "procedure_step(heat(X),2,put_in(X,Y))" in shown
+    assert "steps(open(Y),put_in(X,Z),close(Y),push(U))" in shown
     assert "Press the start button." not in shown
 
 

@@ -207,8 +207,8 @@ def _fill(name: str, time: Term | None, interpretation: Interpretation) -> list[
         return interpretation.restrictions()
     if name == "_describe":
         return interpretation.described()
-    if name == "_steps":
-        return interpretation.steps()
+    if name == "_procedure":
+        return interpretation.procedure()
     assert time is not None, "slot arity is checked when the module loads"
     timed = {"_fact": interpretation.facts, "_conditions": interpretation.conditions,
              "_effect": interpretation.effects, "_goals": interpretation.goals,

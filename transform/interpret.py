@@ -270,30 +270,33 @@ class Interpretation:
                 result.append(terms.literal("occurs", [term, time]))
         return result
 
-    def steps(self) -> list[BodyItem]:
-        """A procedure's steps: ``procedure_step(heat(X),N,open(Y))``, in the order said.
+    def procedure(self) -> list[BodyItem]:
+        """A procedure as one fact: ``procedure(heat(X),steps(open(Y),…),achieves(hot(X)))``.
 
-        The task is the verb after 'To' over its roles; each step the primitive action of
-        its verb, with its roles filled (rules/transform/procedures.yaml).
+        The task is the verb after 'To' over its roles; the steps the primitive actions of
+        the step verbs, in the order said, with their roles filled; what it achieves the
+        task verb's goal (rules/transform/procedures.yaml; planner/macros.py reads it).
         """
         implication = _implication(self.drs)
         heading = next(c for c in implication.antecedent.conditions if isinstance(c, Task))
         self.words[heading.verb] = heading.source
         frame = self.lexicon.verbs[heading.verb].senses[heading.sense].frame
         task = terms.fun(heading.verb, [terms.var(s.role.capitalize()) for s in frame])
-        called = [t for t, _ in self._role_instances(heading, [(task, False)])]
-        result: list[BodyItem] = []
-        steps = [c for c in implication.consequent.conditions if isinstance(c, Task)]
-        for number, step in enumerate(steps, 1):
+        goals = [g for g, negated in self._role_instances(heading,
+                                                          self.compiled.goals(heading))
+                 if not negated]
+        steps: list[Term] = []
+        for number, step in enumerate((c for c in implication.consequent.conditions
+                                       if isinstance(c, Task)), 1):
             action = self.compiled.action(step)
             self.words[step.verb] = step.source
             if action is None:
                 raise CompileError(f"{self.drs.text}: step {number}, '{step.verb}', names no "
                                    f"primitive action [{step.source}]")
-            for term, _negated in self._role_instances(step, [(action, False)]):
-                result.extend(terms.literal("procedure_step", [t, terms.number(number), term])
-                              for t in called)
-        return result
+            steps.extend(t for t, _ in self._role_instances(step, [(action, False)]))
+        return [terms.literal("procedure", [t, terms.fun("steps", steps),
+                                            terms.fun("achieves", goals)])
+                for t, _ in self._role_instances(heading, [(task, False)])]
 
     def ended(self, time: Term) -> list[BodyItem]:
         """The fluents the conclusion names, as ``ends(F,T)``: what an action ends."""

@@ -32,8 +32,8 @@ SLOTS: dict[str, tuple[int, str, str]] = {
     "_occurs": (1, "body", "the actions an if-clause names ('if you press …'), occurs(A,T)"),
     "_ended": (1, "any", "the fluents a conclusion names, as ends(F,T): what an action ends"),
     # procedures (rules/transform/procedures.yaml) [proc12]
-    "_steps": (0, "head", "a procedure's steps in order, procedure_step(Task,N,Action): the "
-               "task after 'To', the step's number, its primitive action"),
+    "_procedure": (0, "head", "a procedure as procedure(Task,steps(A1,…),achieves(G,…)): the "
+                   "task after 'To', its steps' primitive actions in order, its goal"),
     "_describe": (1, "head", "the description of the individuals an existential introduces, "
                   "as facts"),
 }

@@ -114,19 +114,15 @@ cases:
 
   # --- procedures (rules/transform/procedures.yaml) -----------------------------------
   # a task ("heat": its goal hot(Theme)) defined by its steps in order, each a primitive
-  # action on the things named; data for the planner's macros, not rules of the flat model
+  # action on the things named; data for the planner's macros, not a rule of the flat model
   - sentence: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
     note: the food is the food of the heading, the door the door of the microwave named before
     asp: |
-      procedure_step(heat(X),1,open(Y)) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), food(X).
-      procedure_step(heat(X),2,put_in(X,Y)) :- microwave(Y), door(Z), door_of(Z,Y), start_button(U), food(X).
-      procedure_step(heat(X),3,close(Y)) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), food(X).
-      procedure_step(heat(X),4,push(Y)) :- microwave(Z), door(U), door_of(U,Z), start_button(Y), food(X).
+      procedure(heat(X),steps(open(Y),put_in(X,Z),close(Y),push(U)),achieves(hot(X))) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), food(X).
 
   - sentence: To heat the milk, open the door of the microwave and press the start button.
     asp: |
-      procedure_step(heat(X),1,open(Y)) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), milk(X).
-      procedure_step(heat(X),2,push(Y)) :- microwave(Z), door(U), door_of(U,Z), start_button(Y), milk(X).
+      procedure(heat(X),steps(open(Y),push(U)),achieves(hot(X))) :- microwave(Z), door(Y), door_of(Y,Z), start_button(U), milk(X).
 
   # near misses: a step that is no action, a step the lexicon does not know, a procedure
   # for what is an action already, a step that forbids, a heading without 'To'
