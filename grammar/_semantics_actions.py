@@ -158,7 +158,7 @@ class Actions(Clauses, Tasks):
         return "conditional", "change", None
 
     def procedure(self, node: Tree) -> Sentence:
-        """A procedure: ``To heat food, open the door …, … and press the start button.``
+        """A procedure: ``To heat food, open the door …, … and press the start button.``.
 
         The task named after 'to' (a verb whose goal says what it achieves, as "heat":
         hot(Theme)) is the antecedent; its steps, each a primitive action of the robot

@@ -11,19 +11,27 @@ item — and names file:line and how to fix it.
 from __future__ import annotations
 
 import functools
+import json
 import re
-from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 from clingo import ast
 
-from kejia.grammar._yaml import LineDict, LineList, checked_mapping, load_yaml_file
+from kejia.grammar._yaml import (
+    LineDict,
+    LineList,
+    checked_mapping,
+    load_yaml_file,
+    load_yaml_text,
+)
 from kejia.grammar.errors import RuleModuleError
 from kejia.planner.substrate import Substrate, rules_folder
 
-__all__ = ["MacroError", "Macros", "Method", "Routes", "Task", "default_macros", "load_macros"]
+__all__ = ["MacroError", "Macros", "Method", "Routes", "Task", "default_macros", "load_macros",
+           "taught_macros"]
 
 ORIGINS = ("written", "learned")
 _TASK_KEYS = ("task", "parameters", "description", "origin", "methods")
@@ -123,6 +131,59 @@ def _load(path: Path, substrate: Substrate) -> Macros:
     return _Reader(path, substrate).macros(load_yaml_file(path))
 
 
+# procedure(Task,steps(A1,…),achieves(G,…)): rules/transform/procedures.yaml
+PROCEDURE = "procedure"
+
+
+def taught_macros(translations: Iterable[Any], substrate: Substrate,
+                  base: Macros | None = None) -> Macros | None:
+    """`base` (the substrate's macros if None) with a task per taught procedure.
+
+    A procedure sentence ("To heat food, open the door …, … and press the start button.")
+    is one fact, ``procedure(heat(X),steps(open(Y),…),achieves(hot(X))) :- food(X), …``;
+    here it becomes the task ``heat(X)`` with a method ``taught_N``: `where` its body and
+    the goal it achieves as ``wanted(G)``, its steps as subtasks, the goal as its effect.
+    It is checked as a macro file is (each subtask an action of the substrate, every
+    variable bound); a mistake names the sentence. `base` itself (None too) when no
+    procedure is taught.
+    """
+    specs: dict[str, dict[str, Any]] = {}
+    sentences: list[str] = []
+    for translation in translations:
+        for emitted in translation.rules:
+            head = emitted.rule.head
+            if head is None or head.atom.name != PROCEDURE or len(head.atom.args) != 3:
+                continue
+            task, steps, achieves = head.atom.args
+            goals = [str(g) for g in getattr(achieves, "args", ())]
+            spec = specs.setdefault(getattr(task, "name", str(task)), {
+                "task": getattr(task, "name", str(task)),
+                "parameters": [str(a) for a in getattr(task, "args", ())],
+                "description": translation.drs.text, "origin": "learned", "methods": []})
+            spec["methods"].append({
+                "method": f"taught_{len(spec['methods']) + 1}",
+                "where": [*(f"wanted({g})" for g in goals), *(str(b) for b in emitted.rule.body)],
+                "subtasks": [str(a) for a in getattr(steps, "args", ())],
+                "effects": goals})
+            sentences.append(translation.drs.text)
+    if not specs:  # the substrate's macros are read by the planner when it needs them
+        return base
+    if base is None:
+        base = default_macros(substrate)
+    document = json.dumps({"macros": 1, "substrate": substrate.folder.name,
+                           "tasks": list(specs.values())})
+    reader = _Reader(Path(f"taught procedure {sentences[0]!r}"), substrate)
+    known = {(t.name, len(t.parameters)) for t in base.tasks} if base is not None else set()
+    taught = reader.macros(load_yaml_text(document, "the taught procedures"), known)
+    if base is None:
+        return taught
+    clash = {t.name for t in taught.tasks} & {t.name for t in base.tasks}
+    if clash:
+        raise reader.fail(1, f"{', '.join(sorted(clash))} is a task of {base.path.name} "
+                          "already: teach a procedure for another task")
+    return replace(base, tasks=(*base.tasks, *taught.tasks))
+
+
 def variables(text: str) -> set[str]:
     """The variables of an item (upper-case words outside quotes; ``_`` is none)."""
     return set(_VARIABLE.findall(re.sub(r'"[^"]*"', "", text)))
@@ -189,7 +250,7 @@ class _Reader:
         self._parsed[text, wrapper] = rules[0]
         return rules[0]
 
-    def macros(self, document: Any) -> Macros:
+    def macros(self, document: Any, known: set[tuple[str, int]] | None = None) -> Macros:
         top = self.mapping(document, 1, "a macro file",
                            ("macros", "substrate", "tasks", "primitives", "routes"),
                            ("macros", "substrate", "tasks"))
@@ -204,6 +265,7 @@ class _Reader:
         # the tasks a subtask may call: every task of the file, by name and arity
         self.tasks = {(t["task"], len(t.get("parameters") or ())) for t in tasks
                       if isinstance(t, LineDict) and isinstance(t.get("task"), str)}
+        self.tasks |= known or set()  # the tasks of the macros taught ones are added to
         read = [self.task(spec, line) for spec, line in zip(tasks, tasks.item_lines,
                                                               strict=True)]
         if len({t.name for t in read}) != len(read):

@@ -1,9 +1,10 @@
 """Procedures (issue 12): a task taught as the known actions it is done with, in order.
 
 "To heat food, open the door of the microwave, put the food in the microwave, close the door
-and press the start button." (rules/transform/procedures.yaml) is kept in the KB as its
-steps, procedure(heat(X),steps(open(Y),…),achieves(hot(X))): shown, exported and forgotten like any sentence;
-a step the robot cannot do is refused with its word and position.
+and press the start button." (rules/transform/procedures.yaml) is kept in the KB as one
+fact, procedure(heat(X),steps(open(Y),…),achieves(hot(X))): shown, exported and forgotten
+like any sentence; a step the robot cannot do is refused with its word and position; the
+fact is a macro task for the planner (planner/macros.py, taught_macros).
 """
 
 from __future__ import annotations
@@ -68,3 +69,49 @@ def test_after_the_manual_and_the_procedure_the_breakfast_is_the_papers_order(ca
     # the JSON says how it was found: flat, from the action descriptions; the procedure's
     # steps are not yet given to the hierarchical planner as a method (README: Procedures)
     assert result["method"] == "flat"
+
+
+def _translation(text: str):  # noqa: ANN202 - a Translation of one procedure fact
+    from clingo import ast
+
+    from kejia.transform.engine import EmittedRule, Provenance, Transformer, Translation
+    from kejia.transform.ruleset import load_rules
+    from kejia.transform.terms import rule_from_ast
+
+    drs = Transformer(load_rules([])).drs(PROCEDURE)[0]
+    parsed: list = []
+    ast.parse_string(text, parsed.append)
+    rule = rule_from_ast(parsed[1])
+    return Translation(drs, (EmittedRule(rule, text, Provenance(PROCEDURE, "t", "t")),))
+
+
+def test_a_taught_procedure_is_a_macro_task_for_the_planner():
+    from kejia.planner.macros import taught_macros
+    from kejia.planner.substrate import default_substrate
+    from kejia.transform.engine import Transformer
+    from kejia.transform.ruleset import load_rules
+
+    substrate = default_substrate()
+    taught = Transformer(load_rules([])).translate(PROCEDURE)
+    macros = taught_macros(taught, substrate)
+    assert macros is not None and macros.task("fetch") is not None  # the written ones too
+    heat = macros.task("heat")
+    assert heat is not None and heat.parameters == ("X",) and heat.origin == "learned"
+    (method,) = heat.methods
+    assert method.subtasks == ("open(Y)", "put_in(X,Z)", "close(Y)", "push(U)")
+    assert method.effects == ("hot(X)",)
+    assert method.where[0] == "wanted(hot(X))" and "food(X)" in method.where
+    assert "door_of(Y,Z)" in method.where and "start_button(U)" in method.where
+    assert taught_macros([], substrate) is None  # nothing taught: the planner reads its own
+
+
+def test_a_procedure_step_the_substrate_does_not_know_is_refused_with_the_sentence():
+    from kejia.planner.macros import MacroError, taught_macros
+    from kejia.planner.substrate import default_substrate
+
+    wrong = _translation("procedure(heat(X),steps(open(Y),dance(X)),achieves(hot(X))) :- "
+                         "food(X), door(Y).")
+    with pytest.raises(MacroError) as refused:
+        taught_macros([wrong], default_substrate())
+    said = str(refused.value)
+    assert "To heat food" in said and "'dance(X)'" in said and "no action of the substrate" in said
