@@ -4,7 +4,9 @@
 - ``move:THING:PLACE@STEP``: someone else puts THING on or in PLACE (furniture, a board's
   end, a container, a room's floor) before the STEP-th executed step;
 - ``stuck:DOOR``: the door will not open;
-- ``ignore:BUTTON``: the first press of BUTTON does not take (its cap springs back).
+- ``ignore:BUTTON``: the first press of BUTTON does not take (its cap springs back);
+- ``request:"TASK"@STEP``: a new request arrives before the STEP-th executed step (the
+  monitor stops there, and what is left of the task is planned together with it).
 
 The routines themselves judge the outcome (a slipped grasp is observed as not holding);
 a fault only changes the world, never the observation.
@@ -20,11 +22,12 @@ from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
 from kejia.sim_bridge.scene import Scene
 
 FORMS = ("slip:pick_up(THING)", "move:THING:PLACE@STEP (STEP from 1)", "stuck:DOOR",
-         "ignore:BUTTON")
+         "ignore:BUTTON", 'request:"TASK"@STEP')
 _SLIP = re.compile(r"slip:pick_up\((\w+)\)\Z")
 _MOVE = re.compile(r"move:(\w+):(\w+)@(\d+)\Z")
 _STUCK = re.compile(r"stuck:(\w+)\Z")
 _IGNORE = re.compile(r"ignore:(\w+)\Z")
+_REQUEST = re.compile(r"request:(.*)@(\d+)\Z", re.DOTALL)
 
 
 class FaultError(SimError):
@@ -33,13 +36,16 @@ class FaultError(SimError):
 
 @dataclass(frozen=True)
 class Fault:
-    """One fault: its kind (slip, move, stuck, ignore), what it touches, and when (move)."""
+    """One fault: its kind (slip, move, stuck, ignore, request), what it touches, and when.
+
+    A request's `thing` is the task said.
+    """
 
     text: str
     kind: str
     thing: str
     place: str = ""
-    before: int = 0  # move: before this executed step (1-based)
+    before: int = 0  # move, request: before this executed step (1-based)
 
 
 @dataclass
@@ -60,15 +66,27 @@ class Faults:
                 scene.ignoring.add(fault.thing)
 
     def before_step(self, scene: Scene, step: int) -> list[str]:
-        """Apply the moves due before `step`; the faults applied."""
+        """Apply the moves and the requests due before `step`; the faults applied."""
         done = []
         happened = {t for _, t in self.happened}
         for fault in self.faults:  # once: after a replan the step's number comes again
-            if fault.kind == "move" and fault.before == step and fault.text not in happened:
-                move_thing(scene, fault.thing, fault.place)
+            if fault.kind in ("move", "request") and fault.before == step \
+                    and fault.text not in happened:
+                if fault.kind == "move":
+                    move_thing(scene, fault.thing, fault.place)
                 done.append(fault.text)
         self.happened += [(step, f) for f in done]
         return done
+
+    def requests(self) -> list[str]:
+        """The tasks of the requests that have arrived, in the order they came."""
+        happened = [t for _, t in self.happened]
+        return [f.thing for t in happened for f in self.faults
+                if f.kind == "request" and f.text == t]
+
+    def is_request(self, text: str) -> bool:
+        """Whether the fault `text` is a new request."""
+        return any(f.kind == "request" and f.text == text for f in self.faults)
 
     def note(self, scene: Scene, step: int, action: str) -> list[str]:
         """The slips, stuck doors and ignored presses a step's routine met (in the scene)."""
@@ -135,8 +153,19 @@ def parse_fault(text: str, world: World, dims: Dimensions | None = None) -> Faul
             raise FaultError(f"--fault {text!r}: {button!r} is no button of {world.source} "
                              f"(its buttons: {listed}); {forms}")
         return Fault(text, "ignore", button)
+    if match := _REQUEST.match(text):
+        task, step = match[1].strip(), int(match[2])
+        if len(task) >= 2 and task[0] == task[-1] and task[0] in "\"'":
+            task = task[1:-1].strip()
+        if not task:
+            raise FaultError(f"--fault {text!r}: say the request, e.g. "
+                             f"request:\"Bring me the book.\"@4; {forms}")
+        if step < 1:
+            raise FaultError(f"--fault {text!r}: steps count from 1; {forms}")
+        return Fault(text, "request", task, before=step)
     raise FaultError(f"--fault {text!r} is not a fault; {forms}, e.g. slip:pick_up(can1), "
-                     "move:can2:table1@3, stuck:kitchen_door, ignore:start_button")
+                     "move:can2:table1@3, stuck:kitchen_door, ignore:start_button, "
+                     "request:\"Bring me the book.\"@4")
 
 
 def move_thing(scene: Scene, thing: str, place: str) -> None:

@@ -16,6 +16,7 @@ proved the goal there), else when the planner, given that state, needs no step a
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -47,13 +48,14 @@ class Divergence:
     unexpected: list[str]
     failed: str = ""  # the routine's own failure, if it failed
     faults: tuple[str, ...] = ()  # the injected faults met there
+    requests: tuple[str, ...] = ()  # the new requests that arrived there (their tasks)
 
     def to_json(self) -> dict[str, Any]:
         """Schema-1 JSON."""
         return {"step": self.step, "action": self.action, "before_step": self.before_step,
                 "predicted_not_observed": self.missing,
                 "observed_not_predicted": self.unexpected, "failed": self.failed or None,
-                "faults": list(self.faults)}
+                "faults": list(self.faults), "requests": list(self.requests)}
 
 
 @dataclass(frozen=True)
@@ -71,6 +73,9 @@ class Replan:
                 "outcome": self.outcome.to_json(), "wall_s": round(self.wall_s, 3)}
 
 
+Event = StepReport | Divergence | Replan
+
+
 @dataclass
 class Monitored:
     """A monitored run: every executed step, the divergences, the replans and the end."""
@@ -79,24 +84,43 @@ class Monitored:
     divergences: list[Divergence] = field(default_factory=list)
     replans: list[Replan] = field(default_factory=list)
     final_state: list[str] = field(default_factory=list)
-    status: str = "executed"  # executed | infeasible | no_plan | gave_up
+    status: str = "executed"  # executed | infeasible | no_plan | gave_up | cancelled
     reason: str = ""
     goal_met: bool = False
     judged_s: float = 0.0  # wall time of judging the goal by planning from the final state
+    events: list[Event] = field(default_factory=list)  # steps, divergences, replans, in order
+    on_event: Callable[[Event], object] | None = None  # told of each event as it happens
+
+    def add(self, event: Event) -> None:
+        """Record a step, divergence or replan, and tell `on_event`."""
+        self.events.append(event)
+        if isinstance(event, StepReport):
+            self.steps.append(event)
+        elif isinstance(event, Divergence):
+            self.divergences.append(event)
+        else:
+            self.replans.append(event)
+        if self.on_event is not None:
+            self.on_event(event)
 
 
 def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | None = None,
             max_replans: int = 3, max_steps: int = 30,
-            after_step: Callable[[int, str], object] | None = None) -> Monitored:
+            after_step: Callable[[int, str], object] | None = None,
+            on_event: Callable[[Event], object] | None = None,
+            cancel: threading.Event | None = None) -> Monitored:
     """Execute `plan` in `scene`, replanning from what is observed at each divergence.
 
     `after_step` is called with each executed step's number and action once it has been
-    observed (a snapshot), outside the step's timing.
+    observed (a snapshot), outside the step's timing; `on_event` with each step,
+    divergence and replan as it happens. A set `cancel` stops the run before the next
+    step (status ``cancelled``; the goal is not judged).
     """
     faults = faults or Faults()
     faults.arm(scene)
-    run = Monitored()
+    run = Monitored(on_event=on_event)
     learned: list[str] = []
+    requests: tuple[str, ...] = ()  # the new requests that have arrived
     current: Plan | None = plan
     believed: tuple[str, ...] = plan.initial_state
     seen = observe(scene)
@@ -104,26 +128,30 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
     number = 0  # executed steps, over every plan
     first = _initial(scene, plan, seen)
     if first is not None:
-        run.divergences.append(first)
+        run.add(first)
     divergence: Divergence | None = first
     while current is not None:
         divergence = first
         first = None
         for step in current.steps if divergence is None else ():
+            if cancel is not None and cancel.is_set():
+                break
             applied = faults.before_step(scene, number + 1)
             if applied:  # the world was touched between steps: look before acting
                 seen = observe(scene)
                 expected = comparable(scene, believed) | carried
-                if seen != expected:
+                asked = tuple(faults.requests()[len(requests):])
+                if seen != expected or asked:  # a new request: replanned with the rest
+                    requests += asked
                     divergence = Divergence(number + 1, step.action, True,
                                             sorted(expected - seen), sorted(seen - expected),
-                                            faults=tuple(applied))
+                                            faults=tuple(applied), requests=asked)
                     break
             number += 1
             carried = _untouched(carried, step.action)
             report = _execute(scene, step, number, carried)
             seen = report.observed
-            run.steps.append(report)
+            run.add(report)
             if after_step is not None:
                 after_step(number, step.action)
             believed = step.state
@@ -134,17 +162,24 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
                                         tuple(met))
                 learned += _learned(scene, report, learned)
                 break
+        if cancel is not None and cancel.is_set():
+            run.status, run.reason = "cancelled", f"cancelled after {number} steps"
+            run.final_state = sorted(seen)
+            return run
         if divergence is None:
             break
         if divergence not in run.divergences:
-            run.divergences.append(divergence)
+            run.add(divergence)
         if len(run.replans) >= max_replans:
             run.status, run.reason = "gave_up", f"still diverging after {max_replans} replans"
             break
         started = time.perf_counter()
         outcome = replanner(sorted(seen), believed, learned, max_steps)
-        run.replans.append(Replan(number, tuple(learned), outcome,
-                                  time.perf_counter() - started))
+        if cancel is not None and cancel.is_set():  # the replan's worker was stopped
+            run.status, run.reason = "cancelled", f"cancelled after {number} steps"
+            run.final_state = sorted(seen)
+            return run
+        run.add(Replan(number, tuple(learned), outcome, time.perf_counter() - started))
         if isinstance(outcome, Plan):
             current, believed = outcome, outcome.initial_state
             carried = _unmodelled(scene, outcome, seen)

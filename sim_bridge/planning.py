@@ -26,6 +26,7 @@ from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import EmittedRule, Transformer, Translation
 from kejia.transform.ruleset import RuleSet, load_rules
 from kejia.transform.terms import Fn, Lit, Num, Rule
+from kejia.workbench.dialogue.joint_request import conjoined
 from kejia.workbench.dialogue.outcomes import RequestOutcome
 from kejia.workbench.dialogue.request import Understood, plan_request, understand
 from kejia.workbench.world_words import rules_for
@@ -103,7 +104,9 @@ def _was(planner: IncrementalPlanner) -> list[str]:
 def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
            observed: Sequence[str], believed: Sequence[str], learned: Sequence[str],
            observable: Sequence[str], max_steps: int, limits: Limits,
-           first: Plan | None = None) -> RequestOutcome:
+           first: Plan | None = None, requests: Sequence[str] = (),
+           knowledge: Sequence[Translation] = (), answer: str | None = None
+           ) -> RequestOutcome:
     """`task` planned again from the observed state, with what execution taught (`learned`).
 
     As request.plan_request after its understanding (feasibility first, so a task the
@@ -116,9 +119,14 @@ def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
     task's first plan) made of the goal's fluents: when one of them is now out of reach
     (the kitchen's cans behind a door that will not open), the task is infeasible, with
     that reason.
+
+    `requests` are tasks that arrived during execution: each is understood in the
+    observed world and planned together with what is left of `task`, their goals
+    conjoined (joint_request.conjoined). `knowledge` are sentences already translated (a
+    KB's) and `answer` the task's answer to its question back, as plan_request takes them.
     """
     transformer = Transformer(rules_for(rules, world))
-    understood = understand(transformer, world, task, [*teach, *learned])
+    understood = understand(transformer, world, task, [*teach, *learned], answer, knowledge)
     if not isinstance(understood, Understood):
         return understood
     now = observed_world(understood.world, observed, believed, observable)
@@ -133,13 +141,24 @@ def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
         translations = [replace(t, rules=tuple(_meant(r) for r in t.rules))
                         for t in translations]
         understood = replace(understood, translations=translations)
+    parts = [(task, translations)]  # each task's own translations, for the reason
+    for request in requests:  # understood in the world as observed, then one goal
+        later = understand(transformer, now, request, (), None, taught)
+        if not isinstance(later, Understood):
+            return later
+        now = later.world
+        parts.append((request, later.translations))
+    if requests:
+        translations = conjoined([t for _, own in parts for t in own])
+        understood = replace(understood, translations=translations)
     relaxed = feasibility.relaxed_rules(taught, translations, substrate)
     planner = IncrementalPlanner(now, understood.parts(substrate), max_steps,
                                  limits.seconds, substrate, limits,
                                  relaxed.rules if relaxed is not None else ())
     impossible = feasibility.check_planned(planner, now, taught, translations, relaxed, limits)
     if impossible is not None:
-        return impossible
+        return _whose(impossible, parts, now, taught, substrate, limits) if requests \
+            else impossible
     found = planner.plan()
     if isinstance(found, Plan):
         return replace(found, lower_bound=len(found.steps))
@@ -148,6 +167,22 @@ def replan(world: World, rules: RuleSet, task: str, teach: Sequence[str],
         if impossible is not None:
             return impossible
     return found
+
+
+def _whose(impossible: Infeasible, parts: list[tuple[str, list[Translation]]], now: World,
+           taught: list[Translation], substrate: Substrate, limits: Limits) -> Infeasible:
+    """The joint task's impossibility told as the task's that is impossible on its own.
+
+    With a new request, the joint goal's reason would speak of the first task; the first
+    task or request that is impossible alone is named instead (both, when only together).
+    """
+    for n, (said, own) in enumerate(parts):
+        alone = feasibility.check(now, taught, own, substrate, limits)
+        if alone is not None:
+            which = "what is left of the task" if n == 0 else f"the new request {said!r}"
+            return replace(alone, reason=f"{which}: {alone.reason}")
+    tasks = " and ".join(repr(said) for said, _ in parts)
+    return replace(impossible, reason=f"{tasks} together: {impossible.reason}")
 
 
 def _out_of_reach(now: World, taught: list[Translation], translations: list[Translation],

@@ -26,6 +26,7 @@ if TYPE_CHECKING:
     from kejia.kb.world import World
     from kejia.planner.outcomes import Plan
     from kejia.sim_bridge.monitor import Monitored
+    from kejia.transform.ruleset import RuleSet
     from kejia.workbench.dialogue.outcomes import RequestOutcome
 
 
@@ -49,7 +50,9 @@ def add_parser(verbs: Any) -> None:
                      help="replans after divergences before giving up (3)")
     sim.add_argument("--fault", action="append", default=[], metavar="F",
                      help="a fault to inject (repeatable): slip:pick_up(THING), "
-                     "move:THING:PLACE@STEP, stuck:DOOR, ignore:BUTTON")
+                     "move:THING:PLACE@STEP, stuck:DOOR, ignore:BUTTON, "
+                     "request:\"TASK\"@STEP (a new request before that step, planned "
+                     "with what is left of the task)")
     sim.add_argument("--snapshots", type=Path, metavar="DIR",
                      help="write a PNG of the scene at the start and after each step into "
                      "DIR (00-start.png, 01-pick_up-red_can.png, ...)")
@@ -80,12 +83,15 @@ def run_sim(arguments: argparse.Namespace) -> int:
     dims = load_dimensions(arguments.dimensions)  # a bad file is reported before planning
     world = load_world(arguments.world)
     faults = parse_faults(arguments.fault, world, dims)
+    rules = load_rules(arguments.rules)
+    for fault in faults.faults:
+        if fault.kind == "request":
+            _check_request(fault.text, fault.thing, rules, world)
     snapshots = None
     if arguments.snapshots is not None:
         from kejia.sim_bridge.snapshots import Snapshots
 
         snapshots = Snapshots(arguments.snapshots)
-    rules = load_rules(arguments.rules)
 
     def request() -> RequestOutcome:
         transformer = Transformer(rules_for(rules, world))
@@ -103,38 +109,22 @@ def run_sim(arguments: argparse.Namespace) -> int:
             _print_outcome(outcome)
         return EXIT_BAD_INPUT if isinstance(outcome, RequestError) else EXIT_NEGATIVE
 
-    from kejia.sim_bridge.monitor import monitor
     from kejia.sim_bridge.planning import replan
-    from kejia.sim_bridge.scene import build_scene
+    from kejia.sim_bridge.run import carry_out
 
     def replanner(observed: Sequence[str], believed: Sequence[str], learned: Sequence[str],
                   max_steps: int) -> RequestOutcome:
         bound = Limits.within(arguments.time_limit)  # each replan has the request's time
+        requests = faults.requests()  # arrived during execution: planned with the rest
         return within(lambda: replan(world, rules, arguments.task, arguments.teach, observed,
                                      believed, learned, dims.get("observe", "observed"),
-                                     max_steps, bound, outcome),
+                                     max_steps, bound, outcome, requests),
                       bound, arguments.memory_limit)
 
-    cpu = time.process_time()
-    scene = build_scene(_as_said(world, outcome, dims.get("observe", "observed")), dims)
-    built = time.process_time()
-    try:
-        after_step = None
-        if snapshots is not None:
-            shots = snapshots
-            shots.take(scene, 0)
-            after_step = lambda number, action: shots.take(scene, number, action)  # noqa: E731
-        run = monitor(scene, outcome, replanner, faults, arguments.max_replans,
-                      arguments.max_steps, after_step)
-    finally:
-        scene.close()
-    done = time.process_time()
-    timings = {"plan_wall_s": round(planned - started, 3),
-               "build_cpu_s": round(built - cpu, 4),
-               "execute_cpu_s": round(sum(r.cpu_s for r in run.steps), 4),
-               "replan_wall_s": round(sum(r.wall_s for r in run.replans), 3),
-               "goal_check_wall_s": round(run.judged_s, 3),
-               "monitor_cpu_s": round(done - built, 4),
+    carried = carry_out(world, outcome, replanner, dims, faults, arguments.max_replans,
+                        arguments.max_steps, snapshots)
+    run = carried.run
+    timings = {"plan_wall_s": round(planned - started, 3), **carried.timings,
                "wall_s": round(time.perf_counter() - started, 3)}
     if arguments.json:
         print(json.dumps({
@@ -146,6 +136,7 @@ def run_sim(arguments: argparse.Namespace) -> int:
             "replans": [r.to_json() for r in run.replans],
             "faults": {"happened": [{"step": s, "fault": f} for s, f in faults.happened],
                        "never_happened": faults.pending()},
+            "requests": faults.requests(),
             "final_state": run.final_state,
             "snapshots": [str(p) for p in snapshots.written] if snapshots else [],
             "timings": timings}))
@@ -157,83 +148,39 @@ def run_sim(arguments: argparse.Namespace) -> int:
 
 
 def _as_said(world: World, plan: Plan, observable: Sequence[str]) -> World:
-    """The world the scene shows: the file's, with what the command said of where things are.
+    """sim_bridge.run.as_said (kept here for kejia bench sim)."""
+    from kejia.sim_bridge.run import as_said
 
-    "Bring me the sponge from the desk": the world file's places are defaults, and the
-    plan takes the command's word over them (``Plan.assumed``); so does the scene. People
-    the command placed who are not in the file (someone at the exit) stay out of it.
-    """
-    if not plan.assumed:
-        return world
-    from kejia.sim_bridge.planning import observed_world
+    return as_said(world, plan, observable)
 
-    known = {*world.things, "agent"}
-    said = [a for a in plan.initial_state
-            if a[len("holds("):].split("(", 1)[1].split(",", 1)[0].rstrip(")") in known]
-    return observed_world(world, said, (), observable)
+
+def _check_request(text: str, task: str, rules: RuleSet, world: World) -> None:
+    """A request fault's task must be a task of the LSNL: else bad input, said before planning."""
+    from kejia.grammar.errors import KejiaError
+    from kejia.sim_bridge.faults import FaultError
+    from kejia.transform.engine import Transformer
+    from kejia.workbench.world_words import rules_for
+
+    try:
+        structures = Transformer(rules_for(rules, world)).drs(task)
+    except KejiaError as error:
+        raise FaultError(f"--fault {text!r}: {task!r} is no sentence: {error}") from None
+    if not any(drs.mood == "command" for drs in structures):
+        raise FaultError(f"--fault {text!r}: {task!r} is not a task; a request is a command "
+                         "such as \"Bring me the book.\"")
 
 
 def _print_report(task: str, plan: Plan, run: Monitored, pending: list[str],
                   timings: dict[str, float]) -> None:
-    from kejia.planner.outcomes import Plan
+    from kejia.sim_bridge.report import closing_lines, event_lines
 
     print(f"{task}  (a plan of {len(plan.steps)} steps; {len(run.steps)} steps executed in "
           "pybullet)")
-    replans = iter(run.replans)
-    divergences = {(d.step, d.before_step): d for d in run.divergences}
-    shown: set[tuple[int, bool]] = set()
-
-    def diverged(key: tuple[int, bool]) -> None:
-        divergence = divergences[key]
-        shown.add(key)
-        where = "at the start" if divergence.step == 0 else \
-            f"before step {divergence.step}" if divergence.before_step else \
-            f"at step {divergence.step}"
-        faults = f" (fault {', '.join(divergence.faults)})" if divergence.faults else ""
-        print(f"      divergence {where}{faults}:")
-        _print_lists(divergence.missing, divergence.unexpected)
-        replanned = next(replans, None)
-        if replanned is not None:
-            for sentence in replanned.learned:
-                print(f"      learned: {sentence}")
-            new = replanned.outcome
-            if isinstance(new, Plan):
-                actions = " ".join(s.action for s in new.steps) or "(nothing left to do)"
-                print(f"      replanned from the observed state: {actions}")
-            else:
-                print("      replanned from the observed state: "
-                      f"{new.status.value.replace('unknown', 'no plan')} (below)")
-
-    if (0, True) in divergences:
-        diverged((0, True))
-    for report in run.steps:
-        if (report.t, True) in divergences:
-            diverged((report.t, True))
-        mark = "ok" if report.ok else "FAILED"
-        print(f"  {report.t:>2}. {report.action}: {mark} ({report.detail})")
-        if (report.t, False) in divergences:
-            diverged((report.t, False))
-    for key in sorted(set(divergences) - shown):
-        diverged(key)
-    for fault in pending:
-        print(f"  fault {fault} never happened")
-    if run.status in ("infeasible", "no_plan", "gave_up"):
-        print(f"{run.status.replace('_', ' ')}: {run.reason}")
-    verdict = "goal met in the observed state" if run.goal_met else \
-        "goal NOT met in the observed state"
-    course = "as planned" if not run.divergences else \
-        f"not as planned: {_count(len(run.divergences), 'divergence')}, " \
-        f"{_count(len(run.replans), 'replan')}"
-    print(f"{verdict}, {course}; scene "
-          f"built in {timings['build_cpu_s'] * 1000:.0f} ms, steps executed in "
-          f"{timings['execute_cpu_s'] * 1000:.0f} ms of CPU")
-
-
-def _print_lists(missing: list[str], unexpected: list[str]) -> None:
-    if missing:
-        print("      predicted, not observed: " + " ".join(missing))
-    if unexpected:
-        print("      observed, not predicted: " + " ".join(unexpected))
+    for event in run.events:
+        for line in event_lines(event):
+            print(line)
+    for line in closing_lines(run, pending, timings):
+        print(line)
 
 
 def _count(number: int, noun: str) -> str:
