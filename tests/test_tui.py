@@ -269,6 +269,76 @@ def test_escape_cancels_a_running_solve(sessions, monkeypatch):
     run(app, body)
 
 
+# --- "Do it.": the last plan carried out in the simulation ----------------------------------------
+def _steps_shown(app: KejiaApp) -> list[str]:
+    """The executed steps' actions, as the dialogue shows them while they are carried out."""
+    turns = app.query_one("#dialogue").turns  # type: ignore[attr-defined]
+    return [text.split(". ", 1)[1].split(":", 1)[0] for who, text in turns
+            if who == "progress" and re.match(r"\s*\d+\. ", text)]
+
+
+def test_f7_carries_out_the_last_plan_showing_each_step(sessions):
+    pytest.importorskip("pybullet", reason="the simulation tests need the [sim] extra: "
+                        "pip install -e '.[sim]'")
+    session = sessions()
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        reply = await say(pilot, "Do it.")
+        assert reply.kind == "nothing" and "ask me a task first" in reply.text
+        await say(pilot, FALL)
+        await say(pilot, NORM)
+        await say(pilot, TASK)
+        done = app.finished
+        await pilot.press("f7")
+        await until(pilot, lambda: app.finished > done)
+        assert kinds(app)[-1] == "executed"
+        assert _steps_shown(app) == PAPER_PLAN
+        assert "goal met in the observed state, as planned" in app.replies[-1].text
+        said = [text for who, text in app.query_one("#dialogue").turns  # type: ignore[attr-defined]
+                if who == "you"]
+        assert said[-1] == "Do it."
+
+    run(app, body)
+
+
+def test_escape_cancels_a_plan_being_carried_out_within_a_second(sessions, monkeypatch):
+    pytest.importorskip("pybullet", reason="the simulation tests need the [sim] extra: "
+                        "pip install -e '.[sim]'")
+    from kejia.sim_bridge import monitor
+
+    run_action = monitor.run_action
+
+    def slow(scene, action):  # noqa: ANN001, ANN202: each step takes 0.25 s
+        time.sleep(0.25)
+        return run_action(scene, action)
+
+    monkeypatch.setattr(monitor, "run_action", slow)
+    session = sessions()
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        await say(pilot, FALL)
+        await say(pilot, NORM)
+        await say(pilot, TASK)
+        done = app.finished
+        await type_in(pilot, "Do it.")
+        await pilot.press("enter")
+        await until(pilot, lambda: len(_steps_shown(app)) >= 1)
+        assert app.busy == "carrying out the plan"
+        pressed = time.monotonic()
+        await pilot.press("escape")
+        await until(pilot, lambda: app.finished > done)
+        assert time.monotonic() - pressed < 1.0
+        reply = app.replies[-1]
+        assert reply.kind == "cancelled" and reply.execution is not None
+        assert reply.execution["status"] == "cancelled"
+        assert len(reply.execution["steps"]) < len(PAPER_PLAN)
+        assert _steps_shown(app) == PAPER_PLAN[:len(reply.execution["steps"])]
+
+    run(app, body)
+
+
 def test_a_failure_inside_a_turn_is_shown_not_raised(sessions, monkeypatch):
     session = sessions()
 

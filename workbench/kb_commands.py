@@ -34,6 +34,8 @@ def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
         raise KejiaError("say what to teach: kejia teach \"Nothing may fall.\" (or --file F)")
     session = _session(arguments)
     code = EXIT_OK
+    if not arguments.json:  # "Do it.": each step printed as it is carried out
+        session.progress = lambda line: print(line, flush=True)
     try:
         for text, origin in texts:
             reply = session.say(text, knowledge_only)

@@ -1,8 +1,9 @@
 """Turns of the dialogue that speak about the dialogue itself, not about the world.
 
 "Why?", "Forget the last sentence." and "Forget that the book is on the table." are
-about what was said, so the session handles them before the LSNL grammar sees the
-text; everything else is a sentence of the LSNL.
+about what was said, and "Do it." asks for the last plan to be carried out, so the
+session handles them before the LSNL grammar sees the text; everything else is a
+sentence of the LSNL.
 """
 
 from __future__ import annotations
@@ -15,12 +16,14 @@ from kejia.grammar.drs import DRS, Task
 _UNDO = {"undo", "undo that", "take that back", "scratch that"}
 _FORGET_LAST = {"forget the last sentence", "forget the last thing", "forget that", "forget it"}
 _WHY = {"why", "why not", "why so", "why is that", "why that", "explain", "explain that"}
+_DO = {"do it", "do that", "go ahead", "carry it out", "carry out the plan",
+       "execute the plan", "execute it"}
 _FORGET = "forget that "
 
 
 @dataclass(frozen=True)
 class Act:
-    """What a turn asks for: say (an LSNL text), undo, why, forget_last, or forget (words)."""
+    """What a turn asks for: say (an LSNL text), undo, why, do, forget_last, or forget."""
 
     kind: str
     text: str
@@ -36,6 +39,8 @@ def read_act(text: str) -> Act:
         return Act("forget_last", "")
     if key in _WHY:
         return Act("why", "")
+    if key in _DO:
+        return Act("do", "")
     if key.startswith(_FORGET):
         sentence = plain[len(_FORGET):].strip()
         return Act("forget", sentence[:1].upper() + sentence[1:])

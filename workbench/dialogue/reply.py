@@ -16,8 +16,9 @@ from kejia.workbench.dialogue.outcomes import RequestOutcome
 
 # A turn's kind; the CLI's exit code follows from it.
 POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",
-            "switched")
-NEGATIVE = ("refused", "clarify", "infeasible", "unknown", "unknown_referent", "nothing")
+            "switched", "executed")
+NEGATIVE = ("refused", "clarify", "infeasible", "unknown", "unknown_referent", "nothing",
+            "not_met", "cancelled")
 
 @dataclass
 class Reply:
@@ -34,6 +35,7 @@ class Reply:
     error: dict[str, Any] | None = None
     time_s: float = 0.0
     negative: bool = False  # an answer that is "no" or "I do not know"
+    execution: dict[str, Any] | None = None  # "Do it.": the run in physics (kejia sim's JSON)
 
     @property
     def exit_code(self) -> int:
@@ -50,6 +52,7 @@ class Reply:
                 "outcome": self.outcome.to_json() if self.outcome else None,
                 "answers": self.answers, "negative": self.negative,
                 "conflicts": self.conflicts, "error": self.error,
+                "execution": self.execution,
                 "time_s": round(self.time_s, 4)}
 
 

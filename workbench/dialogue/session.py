@@ -26,13 +26,13 @@ from kejia.kb.predicates import Answer, instances
 from kejia.kb.store import Entry, KnowledgeBase, default_folder, open_kb
 from kejia.kb.world import WORLDS, World
 from kejia.planner.compose import compose
-from kejia.planner.outcomes import NoPlanWithin
+from kejia.planner.outcomes import NoPlanWithin, Plan
 from kejia.planner.solving import Limits
 from kejia.planner.substrate import Substrate, load_substrate
 from kejia.planner.worker import Spare, default_memory_limit, in_worker
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import load_rules
-from kejia.workbench.dialogue import anaphora, answers, explain, snapshot, teaching
+from kejia.workbench.dialogue import anaphora, answers, do_it, explain, snapshot, teaching
 from kejia.workbench.dialogue.bounded import within, within_spare
 from kejia.workbench.dialogue.dialogue_acts import is_knowledge, read_act
 from kejia.workbench.dialogue.outcomes import Clarification, RequestOutcome
@@ -85,6 +85,8 @@ class Session:
         self._spare: Spare | None = None  # a worker forked ahead of time (`prepare`)
         self._turn = threading.RLock()  # a turn and `prepare` never run at once
         self._closed = False
+        self.progress: Callable[[str], object] | None = None  # told "Do it."'s lines live
+        self._planned: do_it.Planned | None = None  # the last plan made, for "Do it."
         self.items()  # a damaged knowledge.yaml is reported now, not mid-dialogue
 
     # --- what the KB knows -------------------------------------------------------------
@@ -242,6 +244,15 @@ class Session:
         self._cancelled.set()
 
     @property
+    def cancelling(self) -> threading.Event:
+        """Set by `cancel` until the next turn (a plan carried out stops at its next step)."""
+        return self._cancelled
+
+    def key(self) -> tuple[int, ...]:
+        """What the session's knowledge is now (it changes with the KB and its limits)."""
+        return self._key()
+
+    @property
     def limits(self) -> Limits:
         """The running turn's limits; outside a turn, `time_limit` seconds from now."""
         return self._limits or Limits.within(self.time_limit)
@@ -397,7 +408,13 @@ class Session:
             kind = TurnKind.CANCELLED if outcome.cancelled else TurnKind.UNKNOWN
             because = outcome.reason
         self.remember(LastTurn(kind, task, answer, because), pending)
+        if isinstance(outcome, Plan) and self.hidden is None:
+            self._planned = do_it.Planned(task, answer, outcome, self._key())
         return explain.outcome_reply(self, outcome)
+
+    def do_it(self) -> Reply:
+        """Carry out the last plan in the pybullet bridge ("Do it."; do_it.carry_out)."""
+        return do_it.carry_out(self, self._planned, self.progress)
 
     def plan(self, task: str, answer: str | None = None,
              without: int | None = None) -> RequestOutcome:
@@ -498,6 +515,7 @@ def _planned(session: Session, task: str, answer: str | None, without: int | Non
 _ACTS = {"undo": lambda session, _text: teaching.undo(session),
          "forget_last": lambda session, _text: teaching.forget_last(session),
          "why": lambda session, _text: explain.why(session),
+         "do": lambda session, _text: session.do_it(),
          "forget": teaching.forget_sentence}
 
 

@@ -28,6 +28,7 @@ from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import Entry
 from kejia.kb.world import World
+from kejia.workbench.dialogue.dialogue_acts import read_act
 from kejia.workbench.dialogue.session import Reply, Session
 from kejia.workbench.dialogue.state import DialogueState, TurnKind
 from kejia.workbench.render import asp_syntax
@@ -81,6 +82,7 @@ class KejiaApp(App[None]):
         Binding("f4", "pane('asp')", "ASP"),
         Binding("f5", "pane('drs')", "DRS"),
         Binding("f6", "focus_prompt", "Type"),
+        Binding("f7", "do_it", "Do it"),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
 
@@ -94,6 +96,7 @@ class KejiaApp(App[None]):
         self.replies: list[Reply] = []
         self.finished = 0  # turns finished so far (tests wait on it)
         self._check_timer: Timer | None = None
+        session.progress = self._progress  # "Do it.": each step shown as it is carried out
 
     # --- layout --------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -201,8 +204,18 @@ class KejiaApp(App[None]):
         prompt = self.query_one("#prompt", PromptInput)
         prompt.remember(text)
         prompt.value = ""
+        self._say(text)
+
+    def _say(self, text: str) -> None:
         self.query_one("#dialogue", DialogueLog).add_said(text)
         self._run(_label(text), lambda: self.session.say(text), text)
+
+    def _progress(self, line: str) -> None:
+        """A line of a plan being carried out, from the turn's thread: shown as it comes."""
+        try:
+            self.call_from_thread(self.query_one("#dialogue", DialogueLog).add_progress, line)
+        except RuntimeError:
+            return  # the app closed while the plan ran
 
     # --- turns in a worker -----------------------------------------------------------------
     def _run(self, label: str, call: Callable[[], Reply], said: str = "") -> None:
@@ -347,6 +360,11 @@ class KejiaApp(App[None]):
             self.query_one("#panes", TabbedContent).active = name
             self.query_one(PANES[name]).focus()
 
+    def action_do_it(self) -> None:
+        """Carry out the last plan in the simulation (as saying "Do it.")."""
+        if not self._refuse_busy():
+            self._say("Do it.")
+
     def action_focus_prompt(self) -> None:
         """Put the cursor back in the prompt."""
         self.query_one("#prompt", PromptInput).focus()
@@ -364,6 +382,7 @@ _PALETTE = {
     "pane('asp')": ("Show the ASP", "the whole program, or the node chosen in the KB (F4)"),
     "pane('drs')": ("Show the DRS", "the last sentence's discourse structure (F5)"),
     "focus_prompt": ("Go to the prompt", "put the cursor back where you type (F6)"),
+    "do_it": ("Do it", "carry out the last plan in the simulation, step by step (F7)"),
     "undo": ("Undo", "take back the last change to the KB (ctrl+z)"),
     "cancel": ("Cancel", "stop the request that is running (Esc)"),
     "help": ("Keys", "every key of the workbench (F1)"),
@@ -386,6 +405,8 @@ def _last_task(state: DialogueState) -> str:
 
 
 def _label(text: str) -> str:
+    if read_act(text).kind == "do":
+        return "carrying out the plan"
     short = " ".join(text.split())
     return f"working on “{short[:40]}{'…' if len(short) > 40 else ''}”"
 

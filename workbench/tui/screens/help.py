@@ -15,11 +15,12 @@ KEYS: tuple[tuple[str, str, str], ...] = (
     ("Enter", "prompt", "say it: teach, ask, give a task, answer"),
     ("↑ / ↓", "prompt", "earlier / later lines said"),
     ("Tab or →", "prompt", "take the suggested word"),
-    ("Esc", "anywhere", "cancel the running plan (here: close)"),
+    ("Esc", "anywhere", "cancel a running plan or Do it (here: close)"),
     ("ctrl+z", "anywhere", "undo the last change to the KB"),
     ("F1", "anywhere", "this list of keys"),
     ("F2 F3 F4 F5", "anywhere", "go to the KB, Plan, ASP or DRS pane"),
     ("F6", "anywhere", "back to the prompt"),
+    ("F7", "anywhere", "do it: carry out the last plan in the simulation"),
     ("Tab / shift+Tab", "anywhere", "next / previous pane"),
     ("ctrl+q", "anywhere", "quit (all taught is saved already)"),
     ("↑ ↓ ← → space", "KB tree", "move; open or close a node"),
@@ -30,8 +31,9 @@ KEYS: tuple[tuple[str, str, str], ...] = (
     ("↑ ↓", "Plan steps", "a step: the state after it, below"),
 )
 
-_WORDS = ("Say \"Why?\" to hear why; \"Forget that …\" or \"Undo.\" take knowledge "
-          "back; answer a question back by saying the answer.")
+_WORDS = ("Say \"Why?\" to hear why; \"Do it.\" to carry out the last plan in the "
+          "simulation; \"Forget that …\" or \"Undo.\" take knowledge back; answer a "
+          "question back by saying the answer.")
 
 
 class HelpScreen(ModalScreen[None]):

@@ -23,6 +23,7 @@ KIND_STYLES = {
     "learned": "black on green", "known": "black on green", "switched": "black on green",
     "forgotten": "black on green", "undone": "black on green",
     "plan": "black on cyan", "answer": "black on cyan", "explanation": "black on cyan",
+    "executed": "black on green", "not_met": "white on red", "cancelled": "black on yellow",
     "clarify": "black on yellow", "nothing": "black on yellow",
     "refused": "white on red", "infeasible": "white on red", "unknown": "white on red",
     "unknown_referent": "white on red", "error": "white on red",
@@ -38,7 +39,7 @@ def shortened(text: str, limit: int = SHOWN) -> str:
 
 # A reply's kind in words for people (the kinds are the JSON's statuses).
 BADGE_WORDS = {"unknown": "no plan", "unknown_referent": "not found", "clarify": "question",
-               "infeasible": "impossible"}
+               "infeasible": "impossible", "executed": "done", "not_met": "not done"}
 
 
 def badge(kind: str, text: str = "") -> Text:
@@ -80,6 +81,11 @@ class DialogueLog(VerticalScroll):
     def on_resize(self) -> None:
         """Keep the newest turn in view when the pane changes size (a resize, the error box)."""
         self.call_after_refresh(self.scroll_end, animate=False)
+
+    def add_progress(self, line: str) -> None:
+        """A line of a plan being carried out (a step, a divergence, a replan), as it comes."""
+        self.turns.append(("progress", line))
+        self._add(plain(line[2:] if line.startswith("  ") else line), "progress")  # narrow
 
     def add_note(self, text: str) -> None:
         """A line from the workbench itself (not the robot's)."""
