@@ -309,7 +309,7 @@ def test_escape_cancels_a_plan_being_carried_out_within_a_second(sessions, monke
 
     run_action = monitor.run_action
 
-    def slow(scene, action):  # noqa: ANN001, ANN202: each step takes 0.25 s
+    def slow(scene, action):  # each step takes 0.25 s
         time.sleep(0.25)
         return run_action(scene, action)
 
