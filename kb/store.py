@@ -479,6 +479,8 @@ def _dialogue_state(data: Any) -> dict[str, Any]:
         state["pending"] = pending
     if isinstance(data.get("context"), str):
         state["context"] = data["context"]
+    if isinstance(data.get("planned"), dict):  # the last task planned ("Do it."), checked there
+        state["planned"] = data["planned"]
     said = data.get("said")
     if isinstance(said, list):
         state["said"] = [s for s in said if isinstance(s, str)]

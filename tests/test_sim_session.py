@@ -98,3 +98,18 @@ def test_without_the_rule_do_it_shows_the_fall_and_the_replan(
     assert "divergence at step 1:" in out and "holds(fallen(red_can))" in out
     assert "replanned from the observed state:" in out
     assert "goal met in the observed state, not as planned" in out
+
+
+def test_do_it_after_teaching_carries_out_the_plan_that_follows_from_it(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    pytest.importorskip("pybullet", reason="the simulation tests need the [sim] extra: "
+                        "pip install -e '.[sim]'")
+    kb = str(tmp_path / "kb")
+    code, out, _ = _cli(capsys, "ask", "--kb", kb, "--world", str(EXAMPLES / "balance"), TASK)
+    assert code == 0 and "Plan of 2 steps" in out
+    assert _cli(capsys, "teach", "--kb", kb, FALL, NORM)[0] == 0
+    code, out, _ = _cli(capsys, "ask", "--kb", kb, "--json", "Where is the red can?", "Do it.")
+    reply = json.loads(out.splitlines()[-1])
+    assert code == 0 and reply["kind"] == "executed"
+    # the task planned again with the rule and the norm: both cans kept up
+    assert [s["action"] for s in reply["execution"]["steps"]] == PAPER_PLAN

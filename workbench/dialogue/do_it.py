@@ -20,11 +20,12 @@ from kejia.grammar.errors import KejiaError
 from kejia.planner.outcomes import Plan
 from kejia.planner.solving import Limits
 from kejia.workbench.dialogue.reply import Reply
-from kejia.workbench.dialogue.state import TurnKind
 
 if TYPE_CHECKING:
+    import threading
+
+    from kejia.workbench.dialogue.conversation import Conversation
     from kejia.workbench.dialogue.outcomes import RequestOutcome
-    from kejia.workbench.dialogue.session import Session
 
 NO_PLAN = "There is no plan to carry out yet: ask me a task first."
 NEEDS_SIM = ("carrying out a plan needs the simulation (pybullet, the [sim] extra): "
@@ -41,21 +42,24 @@ class Planned:
     key: tuple[int, ...]  # the session's key when it was made (a change of the KB: replan)
 
 
-def carry_out(session: Session, planned: Planned | None,
+def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ...],
+              time_limit: float, cancel: threading.Event,
               progress: Callable[[str], object] | None) -> Reply:
     """The last plan executed in physics; the reply says how it went.
 
-    With `progress`, each line is told as it happens and the reply holds only the end;
+    `key` is the session's now (a plan made under another is made again), `time_limit`
+    each replan's seconds, and a set `cancel` stops the run before its next step. With
+    `progress`, each line is told as it happens and the reply holds only the end;
     without, the reply holds every line.
     """
     if importlib.util.find_spec("pybullet") is None:
         raise KejiaError(NEEDS_SIM)
     if planned is None:
-        planned = _from_dialogue(session)
+        planned = _from_dialogue(session, key)
         if planned is None:
             return Reply("nothing", NO_PLAN)
     plan: RequestOutcome = planned.plan
-    if planned.key != session.key():  # the KB changed since: the task planned again now
+    if planned.key != key:  # the KB changed since: the task planned again now
         plan = session.plan(planned.task, planned.answer)
     if not isinstance(plan, Plan):
         return Reply("nothing", f"There is no plan to carry out: {planned.task!r} has none "
@@ -74,7 +78,7 @@ def carry_out(session: Session, planned: Planned | None,
 
     def replanner(observed: Sequence[str], believed: Sequence[str], learned: Sequence[str],
                   max_steps: int) -> RequestOutcome:
-        bound = Limits.within(session.time_limit)  # each replan has a turn's time
+        bound = Limits.within(time_limit)  # each replan has a turn's time
         return session.bounded(lambda: replan(
             world, session.transformer.rules, planned.task, (), observed, believed, learned,
             observable, max_steps, bound, first, (), knowledge, planned.answer), bound)
@@ -91,7 +95,7 @@ def carry_out(session: Session, planned: Planned | None,
     if progress is not None:
         progress(lines[0])
     done = execute(world, plan, replanner, dims, Faults(), 3, session.max_steps,
-                   on_event=told, cancel=session.cancelling)
+                   on_event=told, cancel=cancel)
     run = done.run
     end = closing_lines(run, [], done.timings)
     if run.status == "cancelled":
@@ -104,15 +108,18 @@ def carry_out(session: Session, planned: Planned | None,
     return Reply(kind, text, outcome=plan, execution=_json(run, done.timings))
 
 
-def _from_dialogue(session: Session) -> Planned | None:
-    """The last turn's task when it was one (a new ``kejia ask`` after the task's), planned."""
-    last = session.state.last
-    if last is None or last.kind is not TurnKind.TASK:
+def _from_dialogue(session: Conversation, key: tuple[int, ...]) -> Planned | None:
+    """The dialogue's last task that had a plan (saved by an earlier ``kejia ask``), planned.
+
+    Planned now, with what the KB knows now (taught since: the plan that follows from it).
+    """
+    last = session.state.planned
+    if last is None:
         return None
     found = session.plan(last.text, last.answer)
     if not isinstance(found, Plan):
         return None
-    return Planned(last.text, last.answer, found, session.key())
+    return Planned(last.text, last.answer, found, key)
 
 
 def _json(run: Any, timings: dict[str, float]) -> dict[str, Any]:

@@ -243,14 +243,6 @@ class Session:
         """Stop a running request (from another thread, e.g. the TUI's Esc): kill its worker."""
         self._cancelled.set()
 
-    @property
-    def cancelling(self) -> threading.Event:
-        """Set by `cancel` until the next turn (a plan carried out stops at its next step)."""
-        return self._cancelled
-
-    def key(self) -> tuple[int, ...]:
-        """What the session's knowledge is now (it changes with the KB and its limits)."""
-        return self._key()
 
     @property
     def limits(self) -> Limits:
@@ -410,11 +402,14 @@ class Session:
         self.remember(LastTurn(kind, task, answer, because), pending)
         if isinstance(outcome, Plan) and self.hidden is None:
             self._planned = do_it.Planned(task, answer, outcome, self._key())
+            self.state.planned = LastTurn(TurnKind.TASK, task, answer)  # for a later process
+            self._unsaved = True
         return explain.outcome_reply(self, outcome)
 
     def do_it(self) -> Reply:
         """Carry out the last plan in the pybullet bridge ("Do it."; do_it.carry_out)."""
-        return do_it.carry_out(self, self._planned, self.progress)
+        return do_it.carry_out(self, self._planned, self._key(), self.time_limit,
+                               self._cancelled, self.progress)
 
     def plan(self, task: str, answer: str | None = None,
              without: int | None = None) -> RequestOutcome:

@@ -83,6 +83,7 @@ class DialogueState:
     pending: Pending | None = None
     said: list[str] = field(default_factory=list)  # the input history, oldest first
     context: str | None = None  # the last understood sentences, for the next 'it'
+    planned: LastTurn | None = None  # the last task that had a plan ("Do it."; doit, flagged)
 
     @classmethod
     def load(cls, data: object) -> DialogueState:
@@ -93,13 +94,16 @@ class DialogueState:
         context = data.get("context")
         return cls(LastTurn.load(data.get("last")), Pending.load(data.get("pending")),
                    [s for s in said if isinstance(s, str)] if isinstance(said, list) else [],
-                   context if isinstance(context, str) else None)
+                   context if isinstance(context, str) else None,
+                   LastTurn.load(data.get("planned")))
 
     def dump(self) -> dict[str, Any]:
-        """The state as dialogue.yaml keeps it (``last``, ``pending``, ``said``, ``context``)."""
+        """The state as dialogue.yaml keeps it (``last``, ``pending``, ``said``, ``planned``…)."""
         data: dict[str, Any] = {}
         if self.last is not None:
             data["last"] = self.last.dump()
         if self.pending is not None:
             data["pending"] = self.pending.dump()
+        if self.planned is not None:
+            data["planned"] = self.planned.dump()
         return {**data, "said": list(self.said), "context": self.context}
