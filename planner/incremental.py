@@ -299,3 +299,103 @@ def with_fluents(plan: Plan, fluents: Sequence[str]) -> Plan:
     steps = tuple(replace(s, state=tuple(sorted({*s.state, *fluents}))) for s in plan.steps)
     return replace(plan, steps=steps,
                    initial_state=tuple(sorted({*plan.initial_state, *fluents})))
+
+
+def needed_world(world: World, programs: Sequence[str], substrate: Substrate
+                 ) -> tuple[World, tuple[str, ...]]:
+    """The world without the objects no plan of these programs can act on or read.
+
+    Before any Control (unlike `lean_world`, which asks a grounded one): an object is
+    left out when the programs name neither it nor a sort of it; when nothing the
+    substrate reads tells it apart from every other object (the substrate's own sorts
+    of it, a container, a tray, a button, are ones it reads); when each fact of it is
+    where it is, of the substrate's `unmoved` fluents, on or in a piece of furniture
+    or at a room (not on another object nor a board's end, not in a hand); and when no
+    fact kept names it. The substrate then finds each such object fixed and grounds
+    nothing of it but its place, so no plan changes; the fluents returned are where the
+    objects left out stay in every state (with_fluents). When the programs can read
+    what the substrate says of fixed things (a look sees them) or offer `everything`,
+    or the substrate declares no unmoved things, the world is as it was.
+    """
+    unmoved = substrate.unmoved
+    objects = [name for name, kind in world.things.items() if kind == "object"]
+    if unmoved is None or not objects:
+        return world, ()
+    named = set().union(*(_NAME.findall(text) for text in programs))
+    if named & _reading_fixed(substrate):
+        return world, ()
+    sorts: dict[str, set[str]] = {name: set() for name in objects}
+    for predicate, thing in world.unary:
+        if thing in sorts:
+            sorts[thing].add(predicate)
+    common = set.intersection(*sorts.values())  # what every object is: tells none apart
+    read = substrate.names() - common
+    candidates = {name for name, own in sorts.items() if not own & named and not own & read}
+    if not candidates:
+        return world, ()
+    lines = world.asp().splitlines()
+    about = [_first_thing(line) for line in lines]
+    facts_of: dict[str, set[str]] = {}  # the predicates of each object's other facts
+    for line, thing in zip(lines, about, strict=True):
+        if thing in sorts and "," in line:
+            facts_of.setdefault(thing, set()).add(line[:line.find("(")])
+    every = set.intersection(*(facts_of.get(name, set()) for name in objects))
+    places = {name for name, kind in world.things.items() if kind in ("furniture", "room")}
+    for line, thing in zip(lines, about, strict=True):
+        if thing not in candidates or "," not in line:
+            continue
+        predicate = line[:line.find("(")]
+        if predicate == "holds":
+            fluent, _, rest = line[6:].partition("(")
+            place = rest.split(",", 1)[1].split(")", 1)[0] if "," in rest else ""
+            if fluent in unmoved.fluents and place in places and line.endswith("),0)."):
+                continue
+        elif predicate in every and predicate not in named:
+            continue
+        candidates.discard(thing)
+    left = set(candidates)
+    while True:  # a thing that a kept fact names stays (what lies on it is kept)
+        kept_names = set().union(*(_NAME.findall(line) for line, thing
+                                   in zip(lines, about, strict=True) if thing not in left))
+        if not left & kept_names:
+            break
+        left -= kept_names
+    if not left:
+        return world, ()
+    kept = tuple(line for line, thing in zip(lines, about, strict=True) if thing not in left)
+    stay = tuple(f"holds({line[6:line.rfind(',')]})" for line, thing
+                 in zip(lines, about, strict=True) if thing in left and line.startswith("holds("))
+    # without them in `things` too: the planner grounds as for a world of the others
+    things = {name: kind for name, kind in world.things.items() if name not in left}
+    return replace(world, facts=FactBase(), unary=set(), things=things, extra=kept, _asp="",
+                   _blocks=()), stay
+
+
+_reading: dict[int, tuple[Substrate, frozenset[str]]] = {}
+
+
+def _reading_fixed(substrate: Substrate) -> frozenset[str]:
+    """The names of what a program must not name for `needed_world` to leave things out.
+
+    The substrate's rules that derive a fluent of an unmoved thing (a look sees the
+    fixed things where it looks) name actions; what those actions derive, and every
+    name of a rule or constraint that reads those fluents, is a program that can see
+    an object left out. The `otherwise` offers of its goals (everything) too.
+    """
+    kept = _reading.get(id(substrate))
+    if kept is not None and kept[0] is substrate:
+        return kept[1]
+    unmoved = substrate.unmoved
+    texts = [str(s) for s in substrate.statements()]
+    positive = re.compile(rf"(?<!not )\b{unmoved.things}\(" if unmoved else r"(?!)")
+    actions = {a for text in texts if text.startswith("holds(") and positive.search(text)
+               for a in re.findall(r"occurs\((\w+)\(", text)}
+    fluents = {f for text in texts if text.startswith("holds(")
+               and any(f"occurs({a}(" in text for a in actions)
+               for f in re.findall(r"^holds\((\w+)", text)}
+    reading = {name for text in texts for name in _NAME.findall(text)
+               if any(f"holds({f}(" in text.partition(":-")[2] for f in fluents)}
+    found = frozenset((actions | fluents | reading) - {"holds", "occurs", "not", "t"}
+                      | {n.otherwise for n in substrate.goals if n.otherwise})
+    _reading[id(substrate)] = (substrate, found)
+    return found

@@ -15,7 +15,12 @@ from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
 from kejia.kb.world import World
 from kejia.planner import feasibility, hierarchical
 from kejia.planner.compose import Parts, compose
-from kejia.planner.incremental import IncrementalPlanner, lean_world, with_fluents
+from kejia.planner.incremental import (
+    IncrementalPlanner,
+    lean_world,
+    needed_world,
+    with_fluents,
+)
 from kejia.planner.lower_bound import lower_bound
 from kejia.planner.macros import Macros
 from kejia.planner.outcomes import Plan
@@ -99,28 +104,36 @@ def plan_request(transformer: Transformer, world: World, task: str,
     world, taught, translations = understood.world, understood.taught, understood.translations
     # One program checks feasibility (the relaxed model) and plans: one grounding of now.
     relaxed = feasibility.relaxed_rules(taught, translations, substrate or default_substrate())
-    planner = IncrementalPlanner(world, understood.parts(substrate), max_steps,
-                                 time_limit, substrate, limits,
-                                 relaxed.rules if relaxed is not None else ())
+    parts = understood.parts(substrate)
+    relaxed_rules = relaxed.rules if relaxed is not None else []
+    # The Controls see only the things a plan can need; the others stay where they are,
+    # in every state of the plan (needed_world).
+    needed, staying = needed_world(world, [*parts.base, *parts.state, *parts.step,
+                                           *parts.check, *relaxed_rules],
+                                   substrate or default_substrate())
+    planner = IncrementalPlanner(needed, parts, max_steps, time_limit, substrate, limits,
+                                 relaxed_rules)
     impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
     if impossible is not None:
         return impossible
-    found = _hierarchical(strategy, world, understood.parts(substrate), translations,
+    found = _hierarchical(strategy, world, needed, parts, translations,
                           substrate or default_substrate(),
                           limits or Limits.within(time_limit), max_steps, macros, planner)
     if found is not None:
-        return replace(found, assumed=understood.assumed)
+        return replace(with_fluents(found, staying), assumed=understood.assumed)
     if on_planner is not None:
         on_planner(planner)
     flat = planner.plan()  # shortest: every shorter horizon was proven impossible
     if isinstance(flat, Plan):
-        return replace(flat, assumed=understood.assumed, lower_bound=len(flat.steps))
+        return replace(with_fluents(flat, staying), assumed=understood.assumed,
+                       lower_bound=len(flat.steps))
     return replace(flat, assumed=understood.assumed)
 
 
-def _hierarchical(strategy: str, world: World, parts: Parts, translations: list[Translation],
-                  substrate: Substrate, limits: Limits, max_steps: int,
-                  macros: Macros | None, planner: IncrementalPlanner) -> Plan | None:
+def _hierarchical(strategy: str, world: World, needed: World, parts: Parts,
+                  translations: list[Translation], substrate: Substrate, limits: Limits,
+                  max_steps: int, macros: Macros | None, planner: IncrementalPlanner
+                  ) -> Plan | None:
     """A hierarchical plan (hierarchical.plan_with) with h+ as its lower bound, or None.
 
     Its Controls (the macro level, the check, the bound) read the world without the
@@ -132,7 +145,7 @@ def _hierarchical(strategy: str, world: World, parts: Parts, translations: list[
 
     def lean() -> World:  # made once, and only when a hierarchical plan is tried
         if not made:
-            made.append(lean_world(world, planner.solver, substrate))
+            made.append(lean_world(needed, planner.solver, substrate))
         return made[0][0]
 
     found = hierarchical.plan_with(strategy, world, parts, translations, substrate, limits,
