@@ -256,6 +256,8 @@ def _kept_fluent(text: str, things: frozenset[str], fluents: tuple[str, ...]) ->
 
 
 _NAME = re.compile(r"[a-z][A-Za-z0-9_]*")
+# What _first_thing finds, in one match: ``size(thing5,small).``, ``holds(on(thing5,t1),0).``
+_FIRST = re.compile(r"holds\([a-z]\w*\(([^,()]*)|[a-z]\w*\(([^,()]*)")
 
 
 def _first_thing(line: str) -> str:
@@ -333,42 +335,55 @@ def needed_world(world: World, programs: Sequence[str], substrate: Substrate
     candidates = {name for name, own in sorts.items() if not own & named and not own & read}
     if not candidates:
         return world, ()
-    lines = world.asp().splitlines()
-    about = [_first_thing(line) for line in lines]
-    facts_of: dict[str, set[str]] = {}  # the predicates of each object's other facts
-    for line, thing in zip(lines, about, strict=True):
-        if thing in sorts and "," in line:
-            facts_of.setdefault(thing, set()).add(line[:line.find("(")])
-    every = set.intersection(*(facts_of.get(name, set()) for name in objects))
+    others: list[str] = []  # the lines of everything else
+    mine: dict[str, list[str]] = {name: [] for name in objects}  # each object's other facts
+    for line in world.asp().splitlines():
+        found = _FIRST.match(line)
+        thing = (found.group(1) or found.group(2)) if found else ""
+        if thing in mine:
+            if "," in line:  # its sorts are in `sorts`
+                mine[thing].append(line)
+        else:
+            others.append(line)
+    every = set.intersection(*({line[:line.find("(")] for line in facts}
+                               for facts in mine.values()))
     places = {name for name, kind in world.things.items() if kind in ("furniture", "room")}
-    for line, thing in zip(lines, about, strict=True):
-        if thing not in candidates or "," not in line:
-            continue
-        predicate = line[:line.find("(")]
-        if predicate == "holds":
-            fluent, _, rest = line[6:].partition("(")
-            place = rest.split(",", 1)[1].split(")", 1)[0] if "," in rest else ""
-            if fluent in unmoved.fluents and place in places and line.endswith("),0)."):
-                continue
-        elif predicate in every and predicate not in named:
-            continue
-        candidates.discard(thing)
-    left = set(candidates)
-    while True:  # a thing that a kept fact names stays (what lies on it is kept)
-        kept_names = set().union(*(_NAME.findall(line) for line, thing
-                                   in zip(lines, about, strict=True) if thing not in left))
-        if not left & kept_names:
-            break
-        left -= kept_names
+    left = {name for name in candidates if all(_idle(line, every, named, places, unmoved.fluents)
+                                                for line in mine[name])}
+    kept_names = set().union(*map(_NAME.findall, others),
+                             *(_NAME.findall(line) for name, facts in mine.items()
+                               if name not in left for line in facts))
+    while left & kept_names:  # a thing that a kept fact names stays (what lies on it)
+        stays = left & kept_names
+        left -= stays
+        kept_names |= set().union(*(_NAME.findall(line) for name in stays
+                                    for line in mine[name]))
     if not left:
         return world, ()
-    kept = tuple(line for line, thing in zip(lines, about, strict=True) if thing not in left)
-    stay = tuple(f"holds({line[6:line.rfind(',')]})" for line, thing
-                 in zip(lines, about, strict=True) if thing in left and line.startswith("holds("))
+    kept = tuple(line for line in world.asp().splitlines()
+                 if ((found := _FIRST.match(line)) is None
+                     or (found.group(1) or found.group(2)) not in left))
+    stay = tuple(f"holds({line[6:line.rfind(',')]})" for name in sorted(left)
+                 for line in mine[name] if line.startswith("holds("))
     # without them in `things` too: the planner grounds as for a world of the others
     things = {name: kind for name, kind in world.things.items() if name not in left}
     return replace(world, facts=FactBase(), unary=set(), things=things, extra=kept, _asp="",
                    _blocks=()), stay
+
+
+def _idle(line: str, every: set[str], named: set[str], places: set[str],
+          fluents: tuple[str, ...]) -> bool:
+    """Whether an object's fact is one of an object nobody needs (needed_world).
+
+    Where it is, of an unmoved fluent, on or in furniture or at a room; or a fact every
+    object has (its size) of a predicate the programs do not name.
+    """
+    predicate = line[:line.find("(")]
+    if predicate == "holds":
+        fluent, _, rest = line[6:].partition("(")
+        place = rest.split(",", 1)[1].split(")", 1)[0] if "," in rest else ""
+        return fluent in fluents and place in places and line.endswith("),0).")
+    return predicate in every and predicate not in named
 
 
 _reading: dict[int, tuple[Substrate, frozenset[str]]] = {}

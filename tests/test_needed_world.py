@@ -76,3 +76,24 @@ def test_a_cluttered_plan_is_the_plan_of_the_home_without_them_with_them_in_its_
     assert [s.action for s in plain.steps] == [s.action for s in cluttered_plan.steps]
     for state in (cluttered_plan.initial_state, *(s.state for s in cluttered_plan.steps)):
         assert sum(f.startswith("holds(on(thing") for f in state) == 250
+
+
+def test_the_referents_control_of_a_large_world_reads_only_what_a_description_can_fit(
+        tmp_path, monkeypatch):
+    import kejia.workbench.dialogue.referents as referents
+
+    seen = []
+    real = referents.initial_model
+    monkeypatch.setattr(referents, "initial_model",
+                        lambda world, *rest, **named: seen.append(world.asp())
+                        or real(world, *rest, **named))
+    instance = cluttered(600)  # more than a kept time 0 takes: a Control of its own
+    world = load_world(instance.write(tmp_path))
+    transformer = Transformer(rules_for(load_rules([]), world))
+    found = plan_request(transformer, world, "Bring me a cup.", max_steps=12, strategy="flat")
+    cups = sorted(t for p, t in world.unary if p == "cup")
+    assert isinstance(found, Plan) and seen
+    # "a cup" fits every cup: all kept; the books, cans and bottles are not read
+    assert all(f"cup({cup})" in seen[0] for cup in cups)
+    books = [t for p, t in world.unary if p == "book" and t.startswith("thing")]
+    assert books and not any(f"({book})" in seen[0] for book in books)

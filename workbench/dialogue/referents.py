@@ -16,6 +16,7 @@ from kejia.grammar.lexicon import Lexicon
 from kejia.kb.predicates import Candidate, Portable, instances
 from kejia.kb.world import World
 from kejia.planner.compose import goal_topics, only_needed
+from kejia.planner.incremental import needed_world
 from kejia.planner.solving import initial_model, now_of
 from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.interpret import Interpretation, Unit
@@ -243,7 +244,10 @@ def claimed_places(rules: RuleSet, drs: DRS, world: World,
 
 def _solve(world: World, rules: list[str], substrate: Substrate | None = None
            ) -> dict[str, set[str]]:
-    atoms = initial_model(world, rules, substrate=substrate,
+    # Only the things the queries can name or the substrate reads of them: of a thousand
+    # things that no description fits, the Control grounds nothing (needed_world)
+    needed, _ = needed_world(world, rules, substrate or default_substrate())
+    atoms = initial_model(needed, rules, substrate=substrate,
                           show=[f"{Candidate.meta.name}/2"]) or set()
     found: dict[str, set[str]] = {}
     for candidate in instances(Candidate, atoms):
