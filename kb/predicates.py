@@ -9,10 +9,11 @@ from __future__ import annotations
 import functools
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import TypeVar
+from typing import Any, TypeVar, cast
 
 import clingo
 from clorm import (
+    BaseField,
     ConstantField,
     ConstantStr,
     IntegerField,
@@ -23,10 +24,34 @@ from clorm import (
 )
 
 
+@functools.lru_cache(maxsize=65536)
+def _constant(name: str) -> clingo.Symbol:
+    # A symbol costs a call into clingo; a world names each thing and place many times.
+    return clingo.Function(name)
+
+
+class Constant(BaseField):  # type: ignore[misc]
+    """clorm's ConstantField, with each constant's symbol made once.
+
+    A world of a thousand things makes some 3,000 facts, each naming a thing and a place
+    or a sort: their constants repeat, and a symbol costs a call into clingo.
+    """
+
+    @staticmethod
+    def pytocl(v: Any) -> clingo.Symbol:  # noqa: D102 (clorm's converter, as ConstantField's)
+        if isinstance(v, str) and not v.startswith("-"):
+            return _constant(v)
+        return cast(clingo.Symbol, ConstantField.pytocl(v))  # its errors, its negation
+
+    @staticmethod
+    def cltopy(symbol: clingo.Symbol) -> Any:  # noqa: D102
+        return ConstantField.cltopy(cast(Any, symbol))
+
+
 class Room(Predicate):
     """``room(R)``: a room of the home."""
 
-    name = ConstantField
+    name = Constant
 
     class Meta:
         name = "room"
@@ -35,7 +60,7 @@ class Room(Predicate):
 class Door(Predicate):
     """``door(D)``: a door; whether it is open is the fluent ``open(D)``."""
 
-    name = ConstantField
+    name = Constant
 
     class Meta:
         name = "door"
@@ -44,9 +69,9 @@ class Door(Predicate):
 class Connects(Predicate):
     """``connects(D,A,B)``: door D leads from room A to room B (both directions are facts)."""
 
-    door = ConstantField
-    source = ConstantField
-    target = ConstantField
+    door = Constant
+    source = Constant
+    target = Constant
 
     class Meta:
         name = "connects"
@@ -55,8 +80,8 @@ class Connects(Predicate):
 class Located(Predicate):
     """``located(X,R)``: a thing that never moves (furniture, a board's ends) stands in R."""
 
-    thing = ConstantField
-    room = ConstantField
+    thing = Constant
+    room = Constant
 
     class Meta:
         name = "located"
@@ -65,8 +90,8 @@ class Located(Predicate):
 class Beside(Predicate):
     """``beside(F,G)``: furniture F is reached from G's place (a board lying on the table)."""
 
-    thing = ConstantField
-    other = ConstantField
+    thing = Constant
+    other = Constant
 
     class Meta:
         name = "beside"
@@ -75,7 +100,7 @@ class Beside(Predicate):
 class Surface(Predicate):
     """``surface(S)``: objects can be put on S."""
 
-    name = ConstantField
+    name = Constant
 
     class Meta:
         name = "surface"
@@ -84,7 +109,7 @@ class Surface(Predicate):
 class Container(Predicate):
     """``container(C)``: objects can be put in C."""
 
-    name = ConstantField
+    name = Constant
 
     class Meta:
         name = "container"
@@ -93,7 +118,7 @@ class Container(Predicate):
 class Portable(Predicate):
     """``object(O)``: a thing the robot may move."""
 
-    name = ConstantField
+    name = Constant
 
     class Meta:
         name = "object"
@@ -102,7 +127,7 @@ class Portable(Predicate):
 class Person(Predicate):
     """``person(P)``: someone things can be handed to (the user is one)."""
 
-    name = ConstantField
+    name = Constant
 
     class Meta:
         name = "person"
@@ -114,8 +139,8 @@ class Stated(Predicate):
     What it does not state is unknown, and a description by it fits (open world).
     """
 
-    person = ConstantField
-    key = ConstantField
+    person = Constant
+    key = Constant
 
     class Meta:
         name = "stated"
@@ -124,7 +149,7 @@ class Stated(Predicate):
 class Speaker(Predicate):
     """``speaker(user)``: the person who speaks ("me"); no "person" of a description."""
 
-    name = ConstantField
+    name = Constant
 
     class Meta:
         name = "speaker"
@@ -133,8 +158,8 @@ class Speaker(Predicate):
 class Size(Predicate):
     """``size(O,S)``: small things can be picked up (the paper's size(A, small))."""
 
-    thing = ConstantField
-    size = ConstantField
+    thing = Constant
+    size = Constant
 
     class Meta:
         name = "size"
@@ -148,8 +173,8 @@ class Measure(Predicate):
     what the superlatives rank by ("the heaviest", "the left most").
     """
 
-    thing = ConstantField
-    attribute = ConstantField
+    thing = Constant
+    attribute = Constant
     value = IntegerField
 
     class Meta:
@@ -159,8 +184,8 @@ class Measure(Predicate):
 class EndOf(Predicate):
     """``endof(E,B)``: E is an end of board B (the substrate's built-in identifier)."""
 
-    end = ConstantField
-    board = ConstantField
+    end = Constant
+    board = Constant
 
     class Meta:
         name = "endof"
@@ -169,8 +194,8 @@ class EndOf(Predicate):
 class Belongs(Predicate):
     """``belongs(O,F)``: object O's place is the furniture F ("put each thing where it belongs")."""
 
-    thing = ConstantField
-    place = ConstantField
+    thing = Constant
+    place = Constant
 
     class Meta:
         name = "belongs"
@@ -273,12 +298,6 @@ def sort(name: str, thing: str) -> Sort:
 def fluent(name: str, *args: str) -> clingo.Symbol:
     """A fluent term such as ``on(can1,table1)``."""
     return clingo.Function(name, [_constant(a) for a in args])
-
-
-@functools.lru_cache(maxsize=65536)
-def _constant(name: str) -> clingo.Symbol:
-    # A symbol costs a call into clingo; a world names each thing and place many times.
-    return clingo.Function(name)
 
 
 P = TypeVar("P", bound=Predicate)
