@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 import time
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import clingo
 from clorm import FactBase
@@ -320,70 +320,99 @@ def needed_world(world: World, programs: Sequence[str], substrate: Substrate
     or the substrate declares no unmoved things, the world is as it was.
     """
     unmoved = substrate.unmoved
-    objects = [name for name, kind in world.things.items() if kind == "object"]
-    if unmoved is None or not objects:
+    if unmoved is None or not any(kind == "object" for kind in world.things.values()):
         return world, ()
     named = set().union(*(_NAME.findall(text) for text in programs))
     if named & _reading_fixed(substrate):
         return world, ()
-    sorts: dict[str, set[str]] = {name: set() for name in objects}
-    for predicate, thing in world.unary:
-        if thing in sorts:
-            sorts[thing].add(predicate)
-    common = set.intersection(*sorts.values())  # what every object is: tells none apart
-    read = substrate.names() - common
-    candidates = {name for name, own in sorts.items() if not own & named and not own & read}
-    if not candidates:
-        return world, ()
-    others: list[str] = []  # the lines of everything else
-    mine: dict[str, list[str]] = {name: [] for name in objects}  # each object's other facts
-    for line in world.asp().splitlines():
-        found = _FIRST.match(line)
-        thing = (found.group(1) or found.group(2)) if found else ""
-        if thing in mine:
-            if "," in line:  # its sorts are in `sorts`
-                mine[thing].append(line)
-        else:
-            others.append(line)
-    every = set.intersection(*({line[:line.find("(")] for line in facts}
-                               for facts in mine.values()))
-    places = {name for name, kind in world.things.items() if kind in ("furniture", "room")}
-    left = {name for name in candidates if all(_idle(line, every, named, places, unmoved.fluents)
-                                                for line in mine[name])}
-    kept_names = set().union(*map(_NAME.findall, others),
-                             *(_NAME.findall(line) for name, facts in mine.items()
-                               if name not in left for line in facts))
+    objects = _objects_of(world, unmoved.fluents)
+    read = substrate.names() - objects.common
+    left = {name for name, (sorts, idle, predicates, _) in objects.of.items()
+            if idle and not sorts & named and not sorts & read and not predicates & named}
+    kept_names = objects.names.union(*(objects.of[name][3] for name in objects.of
+                                       if name not in left))
     while left & kept_names:  # a thing that a kept fact names stays (what lies on it)
         stays = left & kept_names
         left -= stays
-        kept_names |= set().union(*(_NAME.findall(line) for name in stays
-                                    for line in mine[name]))
+        kept_names = kept_names.union(*(objects.of[name][3] for name in stays))
     if not left:
         return world, ()
-    kept = tuple(line for line in world.asp().splitlines()
-                 if ((found := _FIRST.match(line)) is None
-                     or (found.group(1) or found.group(2)) not in left))
+    kept = tuple(line for line, thing in zip(objects.lines, objects.about, strict=True)
+                 if thing not in left)
     stay = tuple(f"holds({line[6:line.rfind(',')]})" for name in sorted(left)
-                 for line in mine[name] if line.startswith("holds("))
+                 for line in objects.places[name])
     # without them in `things` too: the planner grounds as for a world of the others
     things = {name: kind for name, kind in world.things.items() if name not in left}
     return replace(world, facts=FactBase(), unary=set(), things=things, extra=kept, _asp="",
                    _blocks=()), stay
 
 
-def _idle(line: str, every: set[str], named: set[str], places: set[str],
-          fluents: tuple[str, ...]) -> bool:
+@dataclass(frozen=True)
+class _Objects:
+    """What needed_world reads of a world's objects, whatever the programs.
+
+    `of`: each object's sorts, whether each of its other facts is idle (where it is on
+    furniture or at a room, or a fact every object has), the predicates of those facts
+    other than holds, and the names of all its facts.
+    """
+
+    lines: list[str]
+    about: list[str]  # the thing each line is about
+    of: dict[str, tuple[set[str], bool, set[str], set[str]]]
+    places: dict[str, list[str]]  # each object's holds lines
+    common: set[str]  # the sorts every object has
+    names: set[str]  # the names of every line of no object
+
+
+_objects_kept: dict[int, tuple[str, tuple[str, ...], _Objects]] = {}
+
+
+def _objects_of(world: World, fluents: tuple[str, ...]) -> _Objects:
+    """_Objects of a world, kept for its text: a request asks it of one world twice."""
+    text = world.asp()
+    kept = _objects_kept.get(id(text))
+    if kept is not None and kept[0] is text and kept[1] == fluents:
+        return kept[2]
+    objects = [name for name, kind in world.things.items() if kind == "object"]
+    sorts: dict[str, set[str]] = {name: set() for name in objects}
+    for predicate, thing in world.unary:
+        if thing in sorts:
+            sorts[thing].add(predicate)
+    lines = text.splitlines()
+    about = [(m.group(1) or m.group(2)) if (m := _FIRST.match(line)) else "" for line in lines]
+    mine: dict[str, list[str]] = {name: [] for name in objects}
+    others: list[str] = []
+    for line, thing in zip(lines, about, strict=True):
+        (mine[thing] if thing in mine else others).append(line)
+    facts = {name: [line for line in own if "," in line] for name, own in mine.items()}
+    every = set.intersection(*({line[:line.find("(")] for line in own}
+                               for own in facts.values()))
+    places = {name for name, kind in world.things.items() if kind in ("furniture", "room")}
+    of = {name: (sorts[name], all(_idle(line, every, places, fluents) for line in facts[name]),
+                 {line[:line.find("(")] for line in facts[name]} - {"holds"},
+                 set().union(*map(_NAME.findall, mine[name])))
+          for name in objects}
+    found = _Objects(lines, about, of,
+                     {name: [line for line in facts[name] if line.startswith("holds(")]
+                      for name in objects},
+                     set.intersection(*sorts.values()), set().union(*map(_NAME.findall, others)))
+    _objects_kept.clear()  # the last world's only: a request asks of one world at a time
+    _objects_kept[id(text)] = (text, fluents, found)
+    return found
+
+
+def _idle(line: str, every: set[str], places: set[str], fluents: tuple[str, ...]) -> bool:
     """Whether an object's fact is one of an object nobody needs (needed_world).
 
     Where it is, of an unmoved fluent, on or in furniture or at a room; or a fact every
-    object has (its size) of a predicate the programs do not name.
+    object has (its size), unless the programs name its predicate (needed_world).
     """
     predicate = line[:line.find("(")]
     if predicate == "holds":
         fluent, _, rest = line[6:].partition("(")
         place = rest.split(",", 1)[1].split(")", 1)[0] if "," in rest else ""
         return fluent in fluents and place in places and line.endswith("),0).")
-    return predicate in every and predicate not in named
+    return predicate in every
 
 
 _reading: dict[int, tuple[Substrate, frozenset[str]]] = {}
