@@ -271,6 +271,32 @@ class World:
                        unary={(p, t) for p, t in self.unary if t not in names},
                        unplaced=self.unplaced - names, _asp="", _blocks=())
 
+    def leaving_out(self, about: Sequence[str], names: AbstractSet[str]) -> World:
+        """This world without the lines of asp() about one of `names`, as a world still.
+
+        `about` is the thing each line of asp() is about (its first argument; of holds/2,
+        its fluent's). No kept line may name a thing left out (planner/incremental.py's
+        needed_world sees to that): then this is `without_things(names)`, made from the
+        lines without a scan of each for every name. The sorts kept are still left out
+        where no program names them (asp_for).
+        """
+        self.asp()  # its blocks, and `about` is of their lines
+        blocks, at = [], 0
+        for block in self._blocks:
+            keep = [i for i in range(len(block.lines)) if about[at + i] not in names]
+            at += len(block.lines)
+            blocks.append(block if len(keep) == len(block.lines) else
+                          _Block(block.kind, [block.facts[i] for i in keep],
+                                 [block.lines[i] for i in keep]))
+        extra = tuple(fact for fact, thing in zip(self.extra, about[at:], strict=True)
+                      if thing not in names)
+        facts = FactBase([f for block in blocks for f in block.facts if f is not None])
+        return replace(self, facts=facts,
+                       things={k: v for k, v in self.things.items() if k not in names},
+                       unary={(p, t) for p, t in self.unary if t not in names},
+                       unplaced=self.unplaced - names, extra=extra, _asp="",
+                       _blocks=tuple(blocks))
+
     def without(self, fact: Predicate) -> World:
         """This world without one of its facts (to find the facts a contradiction needs)."""
         return replace(self, facts=FactBase([f for f in self.facts if f != fact]), _asp="",

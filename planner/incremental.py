@@ -337,14 +337,10 @@ def needed_world(world: World, programs: Sequence[str], substrate: Substrate
         kept_names = kept_names.union(*(objects.of[name][3] for name in stays))
     if not left:
         return world, ()
-    kept = tuple(line for line, thing in zip(objects.lines, objects.about, strict=True)
-                 if thing not in left)
     stay = tuple(f"holds({line[6:line.rfind(',')]})" for name in sorted(left)
                  for line in objects.places[name])
     # without them in `things` too: the planner grounds as for a world of the others
-    things = {name: kind for name, kind in world.things.items() if name not in left}
-    return replace(world, facts=FactBase(), unary=set(), things=things, extra=kept, _asp="",
-                   _blocks=()), stay
+    return world.leaving_out(objects.about, left), stay
 
 
 @dataclass(frozen=True)

@@ -97,3 +97,15 @@ def test_the_referents_control_of_a_large_world_reads_only_what_a_description_ca
     assert all(f"cup({cup})" in seen[0] for cup in cups)
     books = [t for p, t in world.unary if p == "book" and t.startswith("thing")]
     assert books and not any(f"({book})" in seen[0] for book in books)
+
+
+def test_the_needed_world_is_the_world_without_those_things_and_reads_only_named_sorts(
+        tmp_path):
+    world = _world(tmp_path)
+    needed, _ = needed_world(world, GOAL, default_substrate())
+    left = {f"thing{i}" for i in range(1, 13)}
+    assert needed.asp() == world.without_things(left).asp()
+    assert needed.has("cup", "cup1") and not needed.has("cup", "thing4")
+    # a sort no program names is not read: the things' ids but the goal's are left out
+    text = needed.asp_for({"cup1", "book2"})
+    assert "cup1(cup1)." in text and "table1(table1)." not in text
