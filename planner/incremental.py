@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 import time
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import clingo
 from clorm import FactBase
@@ -256,6 +256,8 @@ def _kept_fluent(text: str, things: frozenset[str], fluents: tuple[str, ...]) ->
 
 
 _NAME = re.compile(r"[a-z][A-Za-z0-9_]*")
+# What _first_thing finds, in one match: ``size(thing5,small).``, ``holds(on(thing5,t1),0).``
+_FIRST = re.compile(r"holds\([a-z]\w*\(([^,()]*)|[a-z]\w*\(([^,()]*)")
 
 
 def _first_thing(line: str) -> str:
@@ -299,3 +301,141 @@ def with_fluents(plan: Plan, fluents: Sequence[str]) -> Plan:
     steps = tuple(replace(s, state=tuple(sorted({*s.state, *fluents}))) for s in plan.steps)
     return replace(plan, steps=steps,
                    initial_state=tuple(sorted({*plan.initial_state, *fluents})))
+
+
+def needed_world(world: World, programs: Sequence[str], substrate: Substrate
+                 ) -> tuple[World, tuple[str, ...]]:
+    """The world without the objects no plan of these programs can act on or read.
+
+    Before any Control (unlike `lean_world`, which asks a grounded one): an object is
+    left out when the programs name neither it nor a sort of it; when nothing the
+    substrate reads tells it apart from every other object (the substrate's own sorts
+    of it, a container, a tray, a button, are ones it reads); when each fact of it is
+    where it is, of the substrate's `unmoved` fluents, on or in a piece of furniture
+    or at a room (not on another object nor a board's end, not in a hand); and when no
+    fact kept names it. The substrate then finds each such object fixed and grounds
+    nothing of it but its place, so no plan changes; the fluents returned are where the
+    objects left out stay in every state (with_fluents). When the programs can read
+    what the substrate says of fixed things (a look sees them) or offer `everything`,
+    or the substrate declares no unmoved things, the world is as it was.
+    """
+    unmoved = substrate.unmoved
+    if unmoved is None or not any(kind == "object" for kind in world.things.values()):
+        return world, ()
+    named = set().union(*(_NAME.findall(text) for text in programs))
+    if named & _reading_fixed(substrate):
+        return world, ()
+    objects = _objects_of(world, unmoved.fluents)
+    read = substrate.names() - objects.common
+    left = {name for name, (sorts, idle, predicates, _) in objects.of.items()
+            if idle and not sorts & named and not sorts & read and not predicates & named}
+    kept_names = objects.names.union(*(objects.of[name][3] for name in objects.of
+                                       if name not in left))
+    while left & kept_names:  # a thing that a kept fact names stays (what lies on it)
+        stays = left & kept_names
+        left -= stays
+        kept_names = kept_names.union(*(objects.of[name][3] for name in stays))
+    if not left:
+        return world, ()
+    stay = tuple(f"holds({line[6:line.rfind(',')]})" for name in sorted(left)
+                 for line in objects.places[name])
+    # without them in `things` too: the planner grounds as for a world of the others
+    return world.leaving_out(objects.about, left), stay
+
+
+@dataclass(frozen=True)
+class _Objects:
+    """What needed_world reads of a world's objects, whatever the programs.
+
+    `of`: each object's sorts, whether each of its other facts is idle (where it is on
+    furniture or at a room, or a fact every object has), the predicates of those facts
+    other than holds, and the names of all its facts.
+    """
+
+    lines: list[str]
+    about: list[str]  # the thing each line is about
+    of: dict[str, tuple[set[str], bool, set[str], set[str]]]
+    places: dict[str, list[str]]  # each object's holds lines
+    common: set[str]  # the sorts every object has
+    names: set[str]  # the names of every line of no object
+
+
+_objects_kept: dict[int, tuple[str, tuple[str, ...], _Objects]] = {}
+
+
+def _objects_of(world: World, fluents: tuple[str, ...]) -> _Objects:
+    """_Objects of a world, kept for its text: a request asks it of one world twice."""
+    text = world.asp()
+    kept = _objects_kept.get(id(text))
+    if kept is not None and kept[0] is text and kept[1] == fluents:
+        return kept[2]
+    objects = [name for name, kind in world.things.items() if kind == "object"]
+    sorts: dict[str, set[str]] = {name: set() for name in objects}
+    for predicate, thing in world.unary:
+        if thing in sorts:
+            sorts[thing].add(predicate)
+    lines = text.splitlines()
+    about = [(m.group(1) or m.group(2)) if (m := _FIRST.match(line)) else "" for line in lines]
+    mine: dict[str, list[str]] = {name: [] for name in objects}
+    others: list[str] = []
+    for line, thing in zip(lines, about, strict=True):
+        (mine[thing] if thing in mine else others).append(line)
+    facts = {name: [line for line in own if "," in line] for name, own in mine.items()}
+    every = set.intersection(*({line[:line.find("(")] for line in own}
+                               for own in facts.values()))
+    places = {name for name, kind in world.things.items() if kind in ("furniture", "room")}
+    of = {name: (sorts[name], all(_idle(line, every, places, fluents) for line in facts[name]),
+                 {line[:line.find("(")] for line in facts[name]} - {"holds"},
+                 set().union(*map(_NAME.findall, mine[name])))
+          for name in objects}
+    found = _Objects(lines, about, of,
+                     {name: [line for line in facts[name] if line.startswith("holds(")]
+                      for name in objects},
+                     set.intersection(*sorts.values()), set().union(*map(_NAME.findall, others)))
+    _objects_kept.clear()  # the last world's only: a request asks of one world at a time
+    _objects_kept[id(text)] = (text, fluents, found)
+    return found
+
+
+def _idle(line: str, every: set[str], places: set[str], fluents: tuple[str, ...]) -> bool:
+    """Whether an object's fact is one of an object nobody needs (needed_world).
+
+    Where it is, of an unmoved fluent, on or in furniture or at a room; or a fact every
+    object has (its size), unless the programs name its predicate (needed_world).
+    """
+    predicate = line[:line.find("(")]
+    if predicate == "holds":
+        fluent, _, rest = line[6:].partition("(")
+        place = rest.split(",", 1)[1].split(")", 1)[0] if "," in rest else ""
+        return fluent in fluents and place in places and line.endswith("),0).")
+    return predicate in every
+
+
+_reading: dict[int, tuple[Substrate, frozenset[str]]] = {}
+
+
+def _reading_fixed(substrate: Substrate) -> frozenset[str]:
+    """The names of what a program must not name for `needed_world` to leave things out.
+
+    The substrate's rules that derive a fluent of an unmoved thing (a look sees the
+    fixed things where it looks) name actions; what those actions derive, and every
+    name of a rule or constraint that reads those fluents, is a program that can see
+    an object left out. The `otherwise` offers of its goals (everything) too.
+    """
+    kept = _reading.get(id(substrate))
+    if kept is not None and kept[0] is substrate:
+        return kept[1]
+    unmoved = substrate.unmoved
+    texts = [str(s) for s in substrate.statements()]
+    positive = re.compile(rf"(?<!not )\b{unmoved.things}\(" if unmoved else r"(?!)")
+    actions = {a for text in texts if text.startswith("holds(") and positive.search(text)
+               for a in re.findall(r"occurs\((\w+)\(", text)}
+    fluents = {f for text in texts if text.startswith("holds(")
+               and any(f"occurs({a}(" in text for a in actions)
+               for f in re.findall(r"^holds\((\w+)", text)}
+    reading = {name for text in texts for name in _NAME.findall(text)
+               if any(f"holds({f}(" in text.partition(":-")[2] for f in fluents)}
+    found = frozenset((actions | fluents | reading) - {"holds", "occurs", "not", "t"}
+                      | {n.otherwise for n in substrate.goals if n.otherwise})
+    _reading[id(substrate)] = (substrate, found)
+    return found
