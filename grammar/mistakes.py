@@ -39,11 +39,11 @@ MISTAKES: dict[str, list[str]] = {
     "'then' needs an 'if' before it": [
         "Then open the door.",
     ],
-    # issue 12: a manual's procedure, a new verb defined by its steps (not understood yet)
-    "a procedure ('To heat food, …') is not understood yet: say what each action does ('If "
-    "you press the start button, the microwave will heat.') or give the steps as tasks": [
-        "To heat food, open the door and press the start button.",
-        "To heat the milk, put it in the microwave.",
+    # issue 12: a procedure says its steps after a comma (rules/transform/procedures.yaml)
+    "a procedure ('To heat food, …') gives its steps after a comma: 'To heat food, open the "
+    "door of the microwave, … and press the start button.'": [
+        "To heat food.",
+        "To heat the milk.",
     ],
     "two noun phrases in a row: is a verb, 'is' or 'and' missing?": [
         "The book the table.",

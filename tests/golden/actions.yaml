@@ -141,5 +141,8 @@ cases:
   - sentence: To heat food, do not open the door of the microwave.
     error: "step 1 of the procedure forbids or waits"
 
+  - sentence: To heat food.
+    error: "a procedure ('To heat food, …') gives its steps after a comma"
+
   - sentence: In heat food, press the start button.
     error: "a procedure begins with 'To'"
