@@ -195,3 +195,12 @@ def test_a_task_or_question_given_as_knowledge_is_refused(transformer, taught):
     # can nobody asked for, with exit 0.
     with pytest.raises(KejiaError, match="not knowledge: --teach takes information"):
         request(transformer, "Give Jim the green can.", teach=[taught])
+
+
+def test_two_task_sentences_are_both_done(transformer):
+    """Side by side, two sentences' goal rules would be met by either: both are asked for."""
+    found = request(transformer, "Bring me the sponge. Put the apple on the desk.",
+                    world=EXAMPLES / "gpsr_arena")
+    assert isinstance(found, Plan), found
+    final = set(found.final_state)
+    assert "holds(with(sponge,user))" in final and "holds(on(apple,desk))" in final, final

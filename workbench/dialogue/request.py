@@ -30,6 +30,7 @@ from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
 from kejia.workbench.dialogue import categories, relations
 from kejia.workbench.dialogue.dialogue_acts import is_knowledge
+from kejia.workbench.dialogue.joint_request import conjoined
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
     RequestError,
@@ -197,7 +198,8 @@ def understand(transformer: Transformer, world: World, task: str,
             if outcome is not None:
                 return outcome
         translations.append(transformer.compile(drs, bindings))
-    return Understood(world, taught, translations, tuple(assumed))
+    # two task sentences ask for both: side by side their goal rules would be met by either
+    return Understood(world, taught, conjoined(translations), tuple(assumed))
 
 
 def _knowledge(transformer: Transformer, teach: Sequence[str]) -> list[Translation]:
