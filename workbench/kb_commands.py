@@ -38,6 +38,8 @@ def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
         raise KejiaError("say what to teach: kejia teach \"Nothing may fall.\" (or --file F)")
     session = _session(arguments)
     code = EXIT_OK
+    if not arguments.json:  # "Do it.": each step printed as it is carried out
+        session.progress = lambda line: print(line, flush=True)
     try:
         for text, origin in texts:
             reply = session.say(text, knowledge_only)
@@ -103,7 +105,8 @@ def _show(session: Any, arguments: argparse.Namespace) -> int:
         for rule in entry.rules:
             _print(f"      {rule.asp}")
         sources = sorted({r.source for r in entry.rules})
-        _print(f"      % {entry.taught} · {', '.join(sources)}")
+        read = f" · read from {entry.origin}" if entry.origin else ""
+        _print(f"      % {entry.taught} · {', '.join(sources)}{read}")
         for placement in entry.placements:
             new = f"new object ({', '.join(placement.sorts)}) " if placement.sorts else ""
             _print(f"      % {placement.thing}: {new}{placement.relation} {placement.place} "
