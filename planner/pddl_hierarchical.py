@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 import tempfile
+import time
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -63,8 +64,21 @@ class PddlView:
                                                    for p in a.parameters), a.name)
                   for a in problem.actions))
         # the facts as the file's own (extra): kept whatever names a program reads
-        self.world = World(f"{home.name}.pddl", FactBase(), extra=tuple(facts))
+        self.world = World(f"{home.name}.pddl", FactBase(), extra=(*facts, *_closed(facts)))
         self.parts = Parts(base=_wanted(problem, self.names), check=parts["check"])
+
+
+def _closed(facts: list[str]) -> list[str]:
+    """``door(D).`` for each door closed at the start (a `door` type, a `door-open` fluent).
+
+    The macro level counts the closed doors as steps beyond one a thing (opening one is
+    a step of its own, and maybe a move to it), from the substrate's `door/1`: the
+    household export's doors are objects of the type `door`, open when `door-open` holds.
+    """
+    opened = {f[len("holds(door_open("):-len("),0).")] for f in facts
+              if f.startswith("holds(door_open(") and f.endswith("),0).")}
+    return [f"door({f[len('type_door('):-2]})." for f in facts
+            if f.startswith("type_door(") and f[len("type_door("):-2] not in opened]
 
 
 def _wanted(problem: Any, names: Names) -> list[str]:
@@ -97,13 +111,16 @@ def plan_pddl(problem: Any, domain: Path, macro_files: Sequence[Path], max_steps
         # balls: 3.4 s of search for no plan, before 1 s for the optimum with them).
         tries = [macros] if macros.primitives is None else [macros, replace(macros,
                                                                             primitives=None)]
+        # at most half the time: the flat planner plans with the rest when no macro plan
+        # is found (the household export's learned fetch grounds slowly on a larger home)
+        half = Limits.within(max(limits.deadline - time.monotonic(), 0.0) / 2)
         for trying in tries:
             found = HierarchicalPlanner(view.world, view.parts, [], trying, view.substrate,
-                                        limits, max(max_steps, 120),
+                                        half, max(max_steps, 120),
                                         alone=macros.primitives is None).plan()
             if isinstance(found, Plan):
                 return found, view.names
-            if limits.expired():
+            if half.expired():
                 break
     flat = PddlPlanner(problem, max_steps, limits.seconds, limits)
     return flat.plan(), flat.names
