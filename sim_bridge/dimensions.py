@@ -45,6 +45,8 @@ _SCHEMA: dict[str, dict[str, str]] = {
                   "beacons": "words", "*": "sized"},
     "things": {"container_wall": "num", "friction": "num", "spacing": "num", "*": "sized"},
     "colors": {"*": "rgba"},
+    "appliance": {"door_thickness": "num", "door_gap": "num", "display_size": "nums",
+                  "display_color": "rgba", "panel_height": "num"},
     "button": {"sorts": "words", "size": "nums", "travel": "num", "color": "rgba"},
     "camera": {"width": "int", "height": "int", "fov": "num", "near": "num", "far": "num",
                "look_ahead": "num", "look_height": "num", "distance": "num", "yaw": "signed",

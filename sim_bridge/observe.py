@@ -29,7 +29,30 @@ def observe(scene: Scene) -> frozenset[str]:
             atoms |= _thing(scene, name, name in held)
         elif kind == "button":
             atoms |= _button(scene, name)
+        elif kind in ("lid", "part"):
+            atoms |= _part(scene, name)
     return frozenset(atoms)
+
+
+def _part(scene: Scene, name: str) -> set[str]:
+    """A part fixed to an appliance (its door, a display): ``on`` it while touching it;
+    its door ``open`` while the ray down through the appliance's middle misses it."""
+    appliance = scene.parts[name]
+    margin = scene.dims.num("observe", "contact_margin")
+    found = {f"holds(on({name},{appliance}))"} if scene.client.getClosestPoints(
+        scene.bodies[name], scene.bodies[appliance], margin) else set()
+    if scene.kinds[name] == "lid" and lid_open(scene, name):
+        found.add(f"holds(open({name}))")
+    return found
+
+
+def lid_open(scene: Scene, door: str) -> bool:
+    """Whether an appliance's top is clear of its door: a ray down through its middle."""
+    p = scene.client
+    (lx, ly, _), (hx, hy, hz) = p.getAABB(scene.bodies[scene.parts[door]])
+    x, y = (lx + hx) / 2, (ly + hy) / 2
+    hit = p.rayTest((x, y, hz + 0.5), (x, y, hz - 0.01))[0]
+    return bool(hit[0] != scene.bodies[door])
 
 
 def button_pressed(scene: Scene, button: str) -> bool:
@@ -45,6 +68,8 @@ def _button(scene: Scene, name: str) -> set[str]:
     body = scene.bodies[name]
     low = scene.buttons[name] - 2 * scene.half[name][2]  # the cap's bottom at rest
     found = {f"holds(pushed({name}))"} if button_pressed(scene, name) else set()
+    if name in scene.parts:  # a control against an appliance's front: on it by touch
+        return found | _part(scene, name)
     under = [n for n, b in scene.bodies.items() if b != body and scene.kinds[n] != "door"
              and p.getAABB(b)[1][2] <= low + margin and p.getClosestPoints(body, b, margin)]
     if under:
@@ -118,7 +143,8 @@ def _thing(scene: Scene, name: str, held: bool) -> set[str]:
     margin = dims.num("observe", "contact_margin")
     names = scene.names
     below = sorted({int(c[2]) for c in p.getContactPoints(bodyA=scene.bodies[name])
-                    if c[5][2] <= low + margin and int(c[2]) != scene.bodies[name]})
+                    if c[5][2] <= low + margin and int(c[2]) != scene.bodies[name]
+                    and c[7][2] > 0})  # pushed up by it: not what stands in it
     supports = [names[b] for b in below if b in names]
     if supports:
         support = max(supports, key=lambda s: p.getAABB(scene.bodies[s])[1][2])

@@ -13,8 +13,15 @@ from dataclasses import dataclass
 
 import clingo
 
-from kejia.sim_bridge.observe import button_pressed, door_open, hand_point, observe, place_of
-from kejia.sim_bridge.scene import Scene, facing, swing
+from kejia.sim_bridge.observe import (
+    button_pressed,
+    door_open,
+    hand_point,
+    lid_open,
+    observe,
+    place_of,
+)
+from kejia.sim_bridge.scene import Scene, facing, swing, swing_lid
 
 Point = tuple[float, float, float]
 
@@ -294,6 +301,8 @@ def hand_over(scene: Scene, thing: str, person: str) -> Outcome:
 
 def _door_routine(opened: bool):  # type: ignore[no-untyped-def]
     def routine(scene: Scene, door: str) -> Outcome:
+        if scene.kinds.get(door) == "lid":
+            return _lid(scene, door, opened)
         if scene.kinds.get(door) != "door":
             return Outcome(False, f"{door} is not a door of the scene")
         room = scene.layout.room_at(*scene.position("agent")[:2])
@@ -305,6 +314,18 @@ def _door_routine(opened: bool):  # type: ignore[no-untyped-def]
         seen = door_open(scene, door)
         return Outcome(seen == opened, f"{door} is {'open' if seen else 'closed'}")
     return routine
+
+
+def _lid(scene: Scene, door: str, opened: bool) -> Outcome:
+    """Swing an appliance's door about its hinge, within reach of it."""
+    if not _reachable(scene, scene.position(door)):
+        return Outcome(False, f"{door} is out of reach")
+    _face(scene, scene.position(scene.parts[door])[:2])
+    if not (opened and door in scene.stuck):  # a stuck door (a fault) does not move
+        swing_lid(scene, door, opened)
+    scene.settle()
+    seen = lid_open(scene, door)
+    return Outcome(seen == opened, f"{door} is {'open' if seen else 'closed'}")
 
 
 def push(scene: Scene, button: str) -> Outcome:

@@ -22,6 +22,20 @@ from kejia.sim_bridge.dimensions import Dimensions, SimError, Sized, load_dimens
 from kejia.sim_bridge.layout import Layout, Vec2, initial_places, lay_out
 
 
+Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
+
+
+def appliance_facts(world: World, predicate: str) -> dict[str, str]:
+    """The world's own facts `predicate(Part,Appliance)` (door_of/2, control_of/2)."""
+    found: dict[str, str] = {}
+    for text in world.extra:
+        term = clingo.parse_term(text.strip().rstrip("."))
+        if term.type == clingo.SymbolType.Function and term.name == predicate \
+                and len(term.arguments) == 2:
+            found[str(term.arguments[0])] = str(term.arguments[1])
+    return found
+
+
 @dataclass
 class Scene:
     """The pybullet client and which body is what."""
@@ -53,6 +67,11 @@ class Scene:
     stuck: set[str] = field(default_factory=set)
     ignoring: set[str] = field(default_factory=set)  # buttons whose next press does not take
     ignored: set[str] = field(default_factory=set)
+    # an appliance (a container with a door of its own, door_of/2 in the world's facts):
+    # its door, a hinged lid across its open top, by its poses closed and open; its parts
+    # (the door, controls, displays) fixed against it, each → the appliance
+    lids: dict[str, tuple[Pose, Pose]] = field(default_factory=dict)
+    parts: dict[str, str] = field(default_factory=dict)
 
     @property
     def names(self) -> dict[int, str]:
@@ -234,6 +253,10 @@ class _Builder:
         order = sorted(specs, key=lambda n: _depth(n, places))
         filled: dict[str, int] = {}
         button_sorts = set(d.get("button", "sorts"))
+        doors = appliance_facts(world, "door_of")
+        controls = appliance_facts(world, "control_of")
+        appliances = set(doors.values())
+        panel: dict[str, list[str]] = {}  # appliance → its controls and displays, in order
         # things on a piece of furniture stand in one row along it, centred, each as wide
         # as it is (a row of mixed sizes does not overlap)
         spacing = d.num("things", "spacing")
@@ -245,6 +268,13 @@ class _Builder:
         self.rows = {target: -width / 2 for target, width in widths.items()}
         for name in order:
             spec = specs[name]
+            how, target = places[name]
+            if target in appliances and name in doors:
+                self.lid(name, target)
+                continue
+            if target in appliances and how == "on":
+                panel.setdefault(target, []).append(name)
+                continue
             if str(spec.get("sort")) in button_sorts:
                 self.button(name, places[name], filled, tops)
                 continue
@@ -261,6 +291,78 @@ class _Builder:
             tops[name] = base + 2 * half[2]
             if how == "at" and target in self.scene.layout.rooms:
                 self.scene.put_down.add(name)  # on the floor by the world's word: not fallen
+        for appliance, names in panel.items():
+            self.panel(appliance, names, controls)
+
+    def front(self, appliance: str) -> tuple[float, float]:
+        """The side of an appliance the robot stands at: towards its furniture's stand."""
+        places = initial_places(self.scene.world)
+        seen = appliance
+        while seen in places and seen not in self.scene.layout.pieces:
+            seen = places[seen][1]
+        x, y, _ = self.scene.position(appliance)
+        sx, sy = self.scene.layout.stands.get(seen, (x, y - 1.0))
+        dx, dy = sx - x, sy - y
+        return (math.copysign(1.0, dx), 0.0) if abs(dx) > abs(dy) \
+            else (0.0, math.copysign(1.0, dy) if dy else -1.0)
+
+    def lid(self, door: str, appliance: str) -> None:
+        """An appliance's door: a slab across its open top, hinged at the back edge.
+
+        Closed, it lies on the top (what is put in lands on it); open, it stands upright
+        behind the back wall. Fixed (mass 0): only open and close move it.
+        """
+        d, p = self.dims, self.p
+        thick = d.num("appliance", "door_thickness")
+        (lx, ly, _), (hx, hy, hz) = p.getAABB(self.scene.bodies[appliance])
+        cx, cy = (lx + hx) / 2, (ly + hy) / 2
+        fx, fy = self.front(appliance)
+        half = ((hx - lx) / 2, (hy - ly) / 2, thick / 2)
+        closed: Pose = ((cx, cy, hz + thick / 2), (0.0, 0.0, 0.0, 1.0))
+        # upright: turned about the hinge's axis, behind the back wall, its foot at the top
+        depth = half[1] if fy else half[0]
+        back = depth + thick / 2 + d.num("appliance", "door_gap")
+        turn = (math.pi / 2, 0.0, 0.0) if fy else (0.0, math.pi / 2, 0.0)
+        opened: Pose = ((cx - fx * back, cy - fy * back, hz + depth),
+                        tuple(p.getQuaternionFromEuler(turn)))  # type: ignore[assignment]
+        body = self.box(half, closed[0], 0.0, d.color("door"))
+        self.add(door, "lid", body, half)
+        self.scene.lids[door] = (closed, opened)
+        self.scene.parts[door] = appliance
+        if door in {str(cast(clingo.Symbol, f.fluent).arguments[0])
+                    for f in self.scene.world.facts if isinstance(f, Holds) and f.time == 0
+                    and cast(clingo.Symbol, f.fluent).name == "open"}:
+            swing_lid(self.scene, door, True)
+
+    def panel(self, appliance: str, names: list[str], controls: dict[str, str]) -> None:
+        """Controls (buttons) and displays in a row against the appliance's front, fixed."""
+        d, p = self.dims, self.p
+        (lx, ly, lz), (hx, hy, hz) = p.getAABB(self.scene.bodies[appliance])
+        cx, cy = (lx + hx) / 2, (ly + hy) / 2
+        fx, fy = self.front(appliance)
+        tx, ty = -fy, fx  # along the front
+        spacing = d.num("things", "spacing")
+        sizes = [d.get("button", "size") if name in controls else d.get("appliance",
+                 "display_size") for name in names]
+        width = sum(s[0] for s in sizes) + spacing * (len(sizes) - 1)
+        along = -width / 2
+        face = (hx - lx) / 2 if fx else (hy - ly) / 2
+        z = lz + (hz - lz) * d.num("appliance", "panel_height")
+        for name, (w, depth, height) in zip(names, sizes, strict=True):
+            along += w / 2
+            out = face + depth / 2 + d.num("appliance", "door_gap")
+            half = (w / 2, depth / 2, height / 2) if fy else (depth / 2, w / 2, height / 2)
+            x, y = cx + fx * out + tx * along, cy + fy * out + ty * along
+            if name in controls:
+                body = self.box(half, (x, y, z + d.num("button", "travel")), 0.0,
+                                d.get("button", "color"))
+                self.add(name, "button", body, half)
+                self.scene.buttons[name] = z + d.num("button", "travel") + half[2]
+            else:
+                body = self.box(half, (x, y, z), 0.0, d.get("appliance", "display_color"))
+                self.add(name, "part", body, half)
+            self.scene.parts[name] = appliance
+            along += w / 2 + spacing
 
     def sized_of(self, name: str, spec: dict[str, Any]) -> Sized:
         """A thing's box and mass by its size (a small container: an open box)."""
@@ -384,3 +486,9 @@ def swing(scene: Scene, door: str, opened: bool) -> None:
         cy += math.sin(yaw) * 2 * half - normal[1] * inward
     scene.client.resetBasePositionAndOrientation(
         body, (cx, cy, height), scene.client.getQuaternionFromEuler((0, 0, yaw)))
+
+
+def swing_lid(scene: Scene, door: str, opened: bool) -> None:
+    """Put an appliance's door across its top (closed), or upright behind it (open)."""
+    position, orientation = scene.lids[door][1 if opened else 0]
+    scene.client.resetBasePositionAndOrientation(scene.bodies[door], position, orientation)

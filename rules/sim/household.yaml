@@ -123,6 +123,15 @@ button:                   # objects of these sorts are buttons: fixed caps that 
                           # and it stays down (pushed)
   color: [0.85, 0.1, 0.1, 1]
 
+appliance:                # a container with a door of its own (door_of(D,M) in the world's facts)
+  door_thickness: 0.01    # its door: a slab across the open top, hinged at the back edge;
+                          # open, it stands upright behind the back wall
+  door_gap: 0.001         # between the appliance and its door or a part against its front
+  display_size: [0.08, 0.01, 0.05]  # a display (a part neither door nor control), [width, depth, height]
+  display_color: [0.1, 0.1, 0.1, 1]
+  panel_height: 0.5       # controls and displays stand in a row against the front (the robot's
+                          # side), at this fraction of its height
+
 camera:                   # kejia sim --snapshots DIR: a PNG after each step (TinyRenderer)
   width: 480              # pixels
   height: 360
