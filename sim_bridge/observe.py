@@ -35,8 +35,10 @@ def observe(scene: Scene) -> frozenset[str]:
 
 
 def _part(scene: Scene, name: str) -> set[str]:
-    """A part fixed to an appliance (its door, a display): ``on`` it while touching it;
-    its door ``open`` while the ray down through the appliance's middle misses it."""
+    """A part fixed to an appliance (its door, a display, a control): ``on`` it by touch.
+
+    Its door is ``open`` while the ray down through the appliance's middle misses it.
+    """
     appliance = scene.parts[name]
     margin = scene.dims.num("observe", "contact_margin")
     found = {f"holds(on({name},{appliance}))"} if scene.client.getClosestPoints(

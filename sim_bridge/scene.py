@@ -21,7 +21,6 @@ from kejia.sim_bridge._pybullet import bullet_client
 from kejia.sim_bridge.dimensions import Dimensions, SimError, Sized, load_dimensions
 from kejia.sim_bridge.layout import Layout, Vec2, initial_places, lay_out
 
-
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
 
 
