@@ -3,7 +3,7 @@
 - ``slip:pick_up(THING)``: the first grasp of THING slips (its constraint is not made);
 - ``move:THING:PLACE@STEP``: someone else puts THING on or in PLACE (furniture, a board's
   end, a container, a room's floor) before the STEP-th executed step;
-- ``stuck:DOOR``: the door will not open;
+- ``stuck:DOOR``: the door (a room's, or an appliance's: door_of/2) will not open;
 - ``ignore:BUTTON``: the first press of BUTTON does not take (its cap springs back);
 - ``request:"TASK"@STEP``: a new request arrives before the STEP-th executed step (the
   monitor stops there, and what is left of the task is planned together with it).
@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 from kejia.kb.world import World
 from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
-from kejia.sim_bridge.scene import Scene
+from kejia.sim_bridge.scene import Scene, appliance_facts
 
 FORMS = ("slip:pick_up(THING)", "move:THING:PLACE@STEP (STEP from 1)", "stuck:DOOR",
          "ignore:BUTTON", 'request:"TASK"@STEP')
@@ -141,7 +141,7 @@ def parse_fault(text: str, world: World, dims: Dimensions | None = None) -> Faul
         return Fault(text, "move", thing, place, step)
     if match := _STUCK.match(text):
         door = match[1]
-        if world.things.get(door) != "door":
+        if world.things.get(door) != "door" and door not in appliance_facts(world, "door_of"):
             raise FaultError(f"--fault {text!r}: {door!r} is no door of {world.source}; "
                              f"{forms}")
         return Fault(text, "stuck", door)

@@ -4,7 +4,9 @@
 a thing on the floor: the nearest place), ``on`` / ``in`` (what a thing rests on, from
 its contacts: a board's end is the stretch of the plank under it), ``holding`` (a thing
 at a hand's carry point), ``with`` (at a person's hand), ``open`` (a ray through the
-passage meets no door), ``fallen`` (on the floor, and not put there).
+passage meets no door; an appliance's door: a ray down through its top misses it),
+``fallen`` (on the floor, and not put there). An appliance's parts (its door, controls
+and displays, fixed against it) are ``on`` it while they touch it.
 """
 
 from __future__ import annotations

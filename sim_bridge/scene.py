@@ -2,7 +2,9 @@
 
 Built from kb/world.py's World and sim_bridge/layout.py's Layout with the dimensions of
 rules/sim/household.yaml. Static bodies (mass 0): the floor, walls, doors, furniture and
-people; the robot's base is moved kinematically; things and boards are dynamic, so
+people, an appliance's door and parts (door_of/2, control_of/2 in the world's facts: a
+lid across its open top, controls and displays against its front); the robot's base is
+moved kinematically; things and boards are dynamic, so
 physics decides whether something falls. Fixed time step and solver iterations: the same
 world gives the same run.
 """
@@ -28,9 +30,12 @@ def appliance_facts(world: World, predicate: str) -> dict[str, str]:
     """The world's own facts `predicate(Part,Appliance)` (door_of/2, control_of/2)."""
     found: dict[str, str] = {}
     for text in world.extra:
-        term = clingo.parse_term(text.strip().rstrip("."))
-        if term.type == clingo.SymbolType.Function and term.name == predicate \
-                and len(term.arguments) == 2:
+        try:
+            term = clingo.parse_term(text.strip().rstrip("."))
+        except RuntimeError:  # not a plain atom (a pool, an interval): no part named
+            continue
+        if term.type == clingo.SymbolType.Function and term.positive \
+                and term.name == predicate and len(term.arguments) == 2:
             found[str(term.arguments[0])] = str(term.arguments[1])
     return found
 

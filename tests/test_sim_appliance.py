@@ -3,6 +3,7 @@ facts), its controls and display fixed against it (examples/microwave/breakfast.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
 from typing import cast
 
@@ -23,9 +24,9 @@ BREAKFAST = Path(__file__).resolve().parent.parent / "examples" / "microwave" / 
 
 
 @pytest.fixture
-def scene() -> Scene:
+def scene() -> Iterator[Scene]:
     built = build_scene(load_world(BREAKFAST))
-    yield built  # type: ignore[misc]
+    yield built
     built.close()
 
 
@@ -94,3 +95,14 @@ def test_kejia_sim_puts_the_milk_in_the_microwave_as_planned(
     assert "open(microwave_door): ok" in out
     assert "put_in(milk1,microwave1): ok" in out
     assert out.rstrip().splitlines()[-1].startswith("goal met in the observed state, as planned")
+
+
+def test_a_stuck_fault_names_an_appliance_door(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exited:
+        main(["sim", "--world", str(BREAKFAST), "--fault", "stuck:microwave_door",
+              "Put the milk in the microwave."])
+    out, err = capsys.readouterr()
+    assert "open(microwave_door): FAILED (microwave_door is closed)" in out, out + err
+    assert "learned: Do not open the microwave door." in out
+    assert "goal NOT met" in out.splitlines()[-1]
+    del exited
