@@ -15,14 +15,9 @@ import pytest
 
 from kejia.workbench.cli import main
 from kejia.workbench.dialogue.dialogue_acts import read_act
+from tests.balance_case import FALL, NORM, PAPER_PLAN, TASK
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
-FALL = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
-        "on the other end of the board.")
-NORM = "Nothing may fall."
-TASK = "Put the green can on the table."
-PAPER_PLAN = ["pick_up(red_can)", "put_on(red_can,table1)", "pick_up(green_can)",
-              "put_on(green_can,table1)"]
 
 
 def _cli(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:

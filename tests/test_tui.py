@@ -27,6 +27,7 @@ from kejia.workbench.tui.widgets.drs_view import DrsView
 from kejia.workbench.tui.widgets.kb_tree import KbTree
 from kejia.workbench.tui.widgets.plan_view import PlanView
 from kejia.workbench.tui.widgets.prompt import ErrorLine, PromptInput, complete
+from tests.balance_case import FALL, NORM, PAPER_PLAN, TASK
 
 # Every pilot test lays out whole screens (about a second each): opt-in with -m slow; CI
 # runs them.
@@ -34,12 +35,6 @@ pytestmark = pytest.mark.slow
 
 SIZE = (100, 30)
 SNAPSHOTS = Path(__file__).parent / "snapshots"
-FALL = ("An object will fall if it is on the sticking-out end of a board and there is nothing "
-        "on the other end of the board.")
-NORM = "Nothing may fall."
-TASK = "Put the green can on the table."
-PAPER_PLAN = ["pick_up(red_can)", "put_on(red_can,table1)", "pick_up(green_can)",
-              "put_on(green_can,table1)"]
 
 
 @pytest.fixture()
