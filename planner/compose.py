@@ -171,6 +171,28 @@ def _taught_fluent(rule: Rule) -> dict[str, int]:
     return {fluent.name: len(fluent.args)} if isinstance(fluent, Fn) else {}
 
 
+# Said when a taught rule makes a state start a step after its conditions: the substrate
+# may then offer a step that does nothing (the household's wait, appliances.lp).
+DELAYED = "delayed."
+
+
+def _delayed(rule: Rule) -> bool:
+    """Whether a causal rule starts its fluent a step after other fluents, no action read.
+
+    "Food in the microwave becomes hot while the microwave is heating.":
+    ``holds(hot(X),T) :- holds(in(X,Y),T-1), holds(heating(Y),T-1), …`` (hot one step
+    after heating starts). A frame axiom reads its own fluent at T-1, and an action's
+    effect reads ``occurs``: neither is delayed.
+    """
+    fluent = _taught_fluent(rule)
+    if not fluent or _mentions(rule, "occurs"):
+        return False
+    return any(isinstance(item, Lit) and not item.negated and item.atom.name == "holds"
+               and len(item.atom.args) == 2 and str(item.atom.args[1]) == "T-1"
+               and isinstance(item.atom.args[0], Fn) and item.atom.args[0].name not in fluent
+               for item in rule.body)
+
+
 def compose(translations: list[Translation], substrate: Substrate | None = None) -> Parts:
     """Place every rule of the translations into its program part.
 
@@ -219,6 +241,8 @@ def _compose_one(translation: Translation, substrate: Substrate) -> Parts:
             timed = substitute(rule, {"T": STEP})
             (parts.step if _mentions(rule, "occurs") else parts.state).append(str(timed))
             parts.fluents.update(_taught_fluent(rule))
+            if _delayed(rule) and DELAYED not in parts.base:
+                parts.base.append(DELAYED)
         else:
             parts.base.append(str(rule))
     return parts

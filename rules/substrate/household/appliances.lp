@@ -21,3 +21,15 @@ landmark(D)     :- fixed(D), door_of(D,_).
 :- occurs(push(B),t),  control_of(B,_), not holds(samelocation(agent,B),t-1).
 :- occurs(put_in(O,M),t), door_of(D,M), not holds(open(D),t-1).
 :- occurs(pick_up(O),t),  holds(in(O,M),t-1), door_of(D,M), not holds(open(D),t-1).
+
+% Waiting (issue 12): a taught state that starts a step after its conditions ("Food in the
+% microwave becomes hot while the microwave is heating": hot one step after heating
+% starts) may need a step in which the robot does nothing. The planner says `delayed.`
+% when a taught rule is of that kind (planner/compose.py); only then is waiting offered,
+% and among plans of the same length one that waits is preferred to one that fills the
+% step with another action (a walk somewhere, a button pressed for nothing).
+#program base.
+action(wait) :- delayed.
+
+#program step(t).
+#minimize { 1@-2,A,t : occurs(A,t), A != wait, delayed }.

@@ -69,6 +69,7 @@ actions:
   accompany: {parameters: [person, place], doing: leading them there}
   follow: {parameters: [person], doing: following them}
   pour: {parameters: [object, object], doing: pouring it}
+  wait: {parameters: [], doing: waiting}   # a step for a taught state to start (appliances.lp)
 
 goals:
   told: {needs: topic, about: 2}           # tell(P,C) for every C a goal wants told
