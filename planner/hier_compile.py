@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import functools
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from clingo import ast
@@ -332,28 +333,32 @@ def compile_macros(macros: Macros, substrate: Substrate, latest: int = 120) -> C
     return Compiled(text, "\n".join(step), "reach(" in text)
 
 
-def wanted_rules(translations: list[Translation], substrate: Substrate) -> list[str]:
+def wanted_rules(translations: list[Translation], substrate: Substrate,
+                 taught: Mapping[str, int] | None = None) -> list[str]:
     """``wanted(F)``: the fluents the task's goal names, and what makes them hold.
 
     What a goal names is found as its needs are (compose.goal_topics), with one need per
-    fluent of the substrate; a derived fluent the goal wants (delivered(O,P)) wants the
-    fluents its substrate rules read at the same time (on(O,P), in(O,P)).
+    fluent of the substrate and per fluent taught sentences introduce (`taught`, name →
+    arity: hot(X), which a taught procedure achieves); a derived fluent the goal wants
+    (delivered(O,P)) wants the fluents its substrate rules read at the same time (on(O,P),
+    in(O,P)).
     """
-    needs = tuple(GoalNeed(f.name, f.arity, f"kejia_wanted_{f.name}",
-                           tuple(range(1, f.arity + 1)), negated=True)
-                  for f in substrate.fluents if f.arity)
+    own = {f.name for f in substrate.fluents}
+    fluents = [*((f.name, f.arity) for f in substrate.fluents),
+               *sorted((n, a) for n, a in (taught or {}).items() if n not in own)]
+    needs = tuple(GoalNeed(name, arity, f"kejia_wanted_{name}", tuple(range(1, arity + 1)),
+                           negated=True) for name, arity in fluents if arity)
     wanting = replace(substrate, goals=needs)
     rules: list[str] = []
     for translation in translations:
         for emitted in translation.rules:
             rules += [r for r in goal_topics(emitted.rule, wanting, derived_now=True)
                       if r not in rules]
-    for fluent in substrate.fluents:
-        if fluent.arity:
-            args = ",".join(f"X{i}" for i in range(1, fluent.arity + 1))
-            rules.append(f"wanted({fluent.name}({args})) :- kejia_wanted_{fluent.name}({args}).")
-            rules.append(f"kejia_goal_wanted({fluent.name}({args})) :- "
-                         f"kejia_wanted_{fluent.name}({args}).")
+    for name, arity in fluents:
+        if arity:
+            args = ",".join(f"X{i}" for i in range(1, arity + 1))
+            rules.append(f"wanted({name}({args})) :- kejia_wanted_{name}({args}).")
+            rules.append(f"kejia_goal_wanted({name}({args})) :- kejia_wanted_{name}({args}).")
     return rules + list(_regressed(substrate))
 
 

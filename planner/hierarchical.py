@@ -47,8 +47,8 @@ from kejia.planner.hier_compile import (
 from kejia.planner.hier_order import Home, Item, improve
 from kejia.planner.hier_routes import Route, route_facts, routes_between
 from kejia.planner.incremental import IncrementalPlanner, unmoved_things
-from kejia.planner.macros import Macros, Method, default_macros
-from kejia.planner.outcomes import NoPlanWithin, Plan
+from kejia.planner.macros import TAUGHT, Macros, Method, default_macros
+from kejia.planner.outcomes import NoPlanWithin, Plan, ProcedureUse
 from kejia.planner.solving import Limits, OutOfTime, Solver
 from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Translation
@@ -61,6 +61,7 @@ __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 # `_` in a macro's offer, 300 left the 16-room two-hand home at 68 steps, 400 at 65.)
 BUDGETS = (400, 3200, 25600)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
+GAP = 12  # primitive steps a sub-problem may add after the plan so far
 
 
 @dataclass(frozen=True)
@@ -77,7 +78,7 @@ def goal_things(world: World, parts: Parts, translations: list[Translation],
                 substrate: Substrate) -> int:
     """How many things the goal wants elsewhere than they are now (for `auto`)."""
     solver = flat_model(world, parts, substrate, Limits.none(),
-                        wanted_rules(translations, substrate), reads=[])
+                        wanted_rules(translations, substrate, parts.fluents), reads=[])
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
     return _unmet(solver.control)
 
@@ -132,6 +133,9 @@ class HierarchicalPlanner:
             self.levels.append(compile_macros(planned, substrate, max_steps))
         self.methods = [m for task in planned.tasks for m in task.methods]
         self.tasks = {task.name: task for task in macros.tasks}
+        # a taught procedure's steps leave out what they need (a goto, a pick-up): its
+        # plans are refined through it, the gaps filled by the flat planner (through)
+        self.taught = any(task.origin == TAUGHT for task in macros.tasks)
 
     def plan(self) -> Plan | NoPlanWithin | None:
         """A checked plan; None when the macro level finds none (then plan flat)."""
@@ -140,6 +144,10 @@ class HierarchicalPlanner:
             steps = self.macro_plan()
             if steps is None:
                 return None
+            if any(self._taught(step) for step in steps):
+                plan = self.through(steps)
+                return None if plan is None else replace(
+                    plan, time_s=time.perf_counter() - start, method="hierarchical")
             actions = self.substitute(steps)
             plan = None
             shorter = self.reorder(steps)
@@ -170,7 +178,8 @@ class HierarchicalPlanner:
     def _macro_plan(self, compiled: Compiled, last: bool = True) -> list[MacroStep] | None:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
-                            [*wanted_rules(self.translations, substrate), compiled.base],
+                            [*wanted_rules(self.translations, substrate, self.parts.fluents),
+                             compiled.base],
                             preferences=False, given=True, reads=[compiled.step])
         if compiled.relaxed:
             solver.add_statements(substrate.relaxed_statements())
@@ -195,7 +204,9 @@ class HierarchicalPlanner:
         # one step at a time).
         grounded = 0
         horizons = sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
-                           min(self.max_steps, things + doors + SPARE)})
+                           min(self.max_steps, things + doors + SPARE),
+                           *([min(self.max_steps, self._primitive_horizon(things, doors))]
+                             if self.taught else [])})
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
@@ -205,6 +216,82 @@ class HierarchicalPlanner:
             if steps is not None:
                 return steps
         return None
+
+    def _primitive_horizon(self, things: int, doors: int) -> int:
+        """Macro steps for a goal a taught procedure achieves only part of.
+
+        "Heat the milk and bring it to me.": heat(milk1) is one macro step, and the milk
+        is brought with primitives (no written macro hands a thing over): per thing the
+        procedure's step and as many primitive steps as the longest written method has
+        subtasks (a fetch: goto, pick up, goto, put), then the doors and the spare.
+        """
+        longest = max([len(m.subtasks) for task in self.tasks.values()
+                       if task.origin != TAUGHT for m in task.methods] or [1])
+        return things * (1 + longest) + doors + SPARE
+
+    def _taught(self, step: MacroStep) -> bool:
+        task = self.tasks.get(_head(step.action)) if step.method is not None else None
+        return task is not None and task.origin == TAUGHT
+
+    def through(self, steps: Sequence[MacroStep]) -> Plan | None:
+        """The macro plan refined in order, a taught procedure step by step.
+
+        Each action (a primitive of the macro level, a written macro's subtasks, a taught
+        procedure's steps bound to the world's things) is added as it is when it can be
+        done next; else the flat planner reaches it from where the plan is, with
+        everything taught (a gap: the goto and the pick-up a manual's procedure leaves
+        out, the pause pressed before the door may open). A goto to where the robot
+        stands is dropped. What the goal still wants at the end is planned flat from there.
+        """
+        actions: list[str] = []
+        uses: list[ProcedureUse] = []
+        start = steps[0].at if steps else ""
+        for step in steps:
+            taught = self._taught(step)
+            if step.method is None or step.values is None:
+                items = [step.action]
+            elif taught:
+                items = [_bind(s, step.values) for s in step.method.subtasks]
+            else:
+                items = self._subtasks(step, self._position(actions, start), actions)
+            placed: list[tuple[str, int]] = []
+            for action in items:
+                target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
+                if target is not None and self._position(actions, start) == target.group(1):
+                    continue
+                reached = self._reach(actions, action)
+                if reached is None:
+                    return None
+                actions = reached
+                placed.append((action, len(actions)))
+            if taught:
+                task = self.tasks[_head(step.action)]
+                uses.append(ProcedureUse(step.action, task.description, tuple(placed)))
+        plan = check(self.world, self.parts, self.substrate, actions, self.limits)
+        if plan is None:
+            rest = self._planned(actions, [*self.parts.check,
+                                           f":- query(t), t < {len(actions)}."])
+            if rest is None:
+                return None
+            plan = check(self.world, self.parts, self.substrate, rest, self.limits)
+        return None if plan is None else replace(plan, procedures=tuple(uses))
+
+    def _reach(self, actions: list[str], action: str) -> list[str] | None:
+        """`actions`, then `action`: at once if it can be done next, else after a gap."""
+        if check(self.world, replace(self.parts, check=[]), self.substrate,
+                 [*actions, action], self.limits) is not None:
+            return [*actions, action]
+        return self._planned(actions, [f"goal(t) :- occurs({action},t), t > {len(actions)}.",
+                                       ":- query(t), not goal(t)."])
+
+    def _planned(self, prefix: list[str], goal: list[str]) -> list[str] | None:
+        """The prefix, then the shortest way to `goal` (check rules) with primitive actions."""
+        facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
+        parts = replace(self.parts, base=[*self.parts.base, *facts], check=goal)
+        planner = IncrementalPlanner(self.world, parts, min(self.max_steps, len(prefix) + GAP),
+                                     substrate=self.substrate, limits=self.limits)
+        found = planner.plan()
+        return [s.action for s in found.steps] if isinstance(found, Plan) else None
 
     def _home_of(self, solver: Solver, found: dict[tuple[str, str], Route]) -> Home | None:
         """What re-ordering the macro steps needs (hier_order), from time 0."""
@@ -400,10 +487,29 @@ class HierarchicalPlanner:
         facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
         parts = replace(self.parts, base=[*self.parts.base, *facts],
                         check=self._effects_goal(step, len(prefix)))
-        planner = IncrementalPlanner(self.world, parts, min(self.max_steps, len(prefix) + 12),
+        planner = IncrementalPlanner(self.world, parts, min(self.max_steps, len(prefix) + GAP),
                                      substrate=self.substrate, limits=self.limits)
         found = planner.plan()
         return [s.action for s in found.steps] if isinstance(found, Plan) else None
+
+
+def achieves(macros: Macros, translations: Sequence[Translation]) -> bool:
+    """Whether a taught procedure of `macros` achieves a fluent the task's goal names."""
+    made = {_head(effect) for task in macros.tasks if task.origin == TAUGHT
+            for method in task.methods for effect in method.effects}
+    if not made:
+        return False
+    for translation in translations:
+        for emitted in translation.rules:
+            head = emitted.rule.head
+            if head is None or head.atom.name != "goal":
+                continue
+            for item in emitted.rule.body:
+                atom = getattr(item, "atom", None)
+                if getattr(atom, "name", "") == "holds" and atom.args \
+                        and getattr(atom.args[0], "name", "") in made:
+                    return True
+    return False
 
 
 def _bind(term: str, values: dict[str, str]) -> str:
@@ -436,7 +542,9 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
     if planner == "flat":
         return None
-    if planner == "auto":  # counted before the macros are read: a short task pays nothing
+    # a goal a taught procedure achieves is planned through it, however small
+    through = macros is not None and achieves(macros, translations)
+    if planner == "auto" and not through:  # counted before the macros are read
         if sum(kind == "object" for kind in world.things.values()) < AUTO_THINGS:
             return None
         wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")

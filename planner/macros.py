@@ -30,10 +30,11 @@ from kejia.grammar._yaml import (
 from kejia.grammar.errors import RuleModuleError
 from kejia.planner.substrate import Substrate, rules_folder
 
-__all__ = ["MacroError", "Macros", "Method", "Routes", "Task", "default_macros", "load_macros",
-           "taught_macros"]
+__all__ = ["TAUGHT", "MacroError", "Macros", "Method", "Routes", "Task", "default_macros",
+           "load_macros", "taught_macros"]
 
-ORIGINS = ("written", "learned")
+TAUGHT = "taught"  # the origin of a procedure said in a sentence (taught_macros)
+ORIGINS = ("written", "learned", TAUGHT)
 _TASK_KEYS = ("task", "parameters", "description", "origin", "methods")
 _METHOD_KEYS = ("method", "where", "pre", "subtasks", "effects", "deletes", "stats")
 _VARIABLE = re.compile(r"\b[A-Z][A-Za-z0-9_']*")
@@ -159,7 +160,7 @@ def taught_macros(translations: Iterable[Any], substrate: Substrate,
             spec = specs.setdefault(getattr(task, "name", str(task)), {
                 "task": getattr(task, "name", str(task)),
                 "parameters": [str(a) for a in getattr(task, "args", ())],
-                "description": translation.drs.text, "origin": "learned", "methods": []})
+                "description": translation.drs.text, "origin": TAUGHT, "methods": []})
             spec["methods"].append({
                 "method": f"taught_{len(spec['methods']) + 1}",
                 "where": [*(f"wanted({g})" for g in goals), *(str(b) for b in emitted.rule.body)],

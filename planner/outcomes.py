@@ -68,11 +68,37 @@ class Step:
 
 
 @dataclass(frozen=True)
+class ProcedureUse:
+    """A taught procedure a hierarchical plan went through: the task, and where its steps are.
+
+    ``heat(milk1)`` by "To heat food, open the door of the microwave, …": each taught
+    step bound to the world's things, with the plan step (t) it is; the steps between
+    them are what the planner added (a goto, a pick-up the procedure leaves out).
+    """
+
+    task: str
+    sentence: str
+    steps: tuple[tuple[str, int], ...]
+
+    def to_json(self) -> dict[str, Any]:
+        """As in the plan JSON's "procedures" list."""
+        return {"task": self.task, "sentence": self.sentence,
+                "steps": [{"action": a, "t": t} for a, t in self.steps]}
+
+    def said(self, source: str = "") -> str:
+        """In words: "heat(milk1) by the procedure 'To heat food, …' (manual.txt:44): …"."""
+        where = f" ({source})" if source else ""
+        return (f"{self.task} by the procedure '{self.sentence.rstrip('.')}'{where}: steps "
+                + ", ".join(str(t) for _, t in self.steps))
+
+
+@dataclass(frozen=True)
 class Plan(Outcome):
     """A shortest plan: its steps from the initial state, and what was taken as said."""
 
     status: ClassVar[Status] = Status.PLAN
-    json_keys: ClassVar[tuple[str, ...]] = (*PLANNED_KEYS, "method", "lower_bound")
+    json_keys: ClassVar[tuple[str, ...]] = (*PLANNED_KEYS, "method", "lower_bound",
+                                            "procedures")
 
     steps: tuple[Step, ...]
     initial_state: tuple[str, ...]
@@ -83,6 +109,8 @@ class Plan(Outcome):
     # proven impossible), h+ of the delete relaxation for a hierarchical one
     # (planner/lower_bound.py); None when not known.
     lower_bound: int | None = None
+    # the taught procedures a hierarchical plan went through (planner/hierarchical.py)
+    procedures: tuple[ProcedureUse, ...] = ()
 
     @property
     def final_state(self) -> tuple[str, ...]:
@@ -94,7 +122,8 @@ class Plan(Outcome):
         return {"steps": [{"t": s.t, "action": s.action} for s in self.steps],
                 "length": len(self.steps), "final_state": list(self.final_state),
                 "time_s": round(self.time_s, 4), "assumed": list(self.assumed),
-                "method": self.method, "lower_bound": self.lower_bound}
+                "method": self.method, "lower_bound": self.lower_bound,
+                "procedures": [p.to_json() for p in self.procedures]}
 
 
 @dataclass(frozen=True)

@@ -22,7 +22,7 @@ from kejia.planner.incremental import (
     with_fluents,
 )
 from kejia.planner.lower_bound import lower_bound
-from kejia.planner.macros import Macros
+from kejia.planner.macros import Macros, taught_macros
 from kejia.planner.outcomes import Plan
 from kejia.planner.solving import Limits, OutOfTime
 from kejia.planner.substrate import Substrate, default_substrate
@@ -117,6 +117,9 @@ def plan_request(transformer: Transformer, world: World, task: str,
     impossible = feasibility.check_planned(planner, world, taught, translations, relaxed, limits)
     if impossible is not None:
         return impossible
+    # a procedure taught in a sentence ("To heat food, …") is a macro task beside the
+    # substrate's (or the --macros file's) own: a goal it achieves is planned through it
+    macros = taught_macros(taught, substrate or default_substrate(), macros)
     found = _hierarchical(strategy, world, needed, parts, translations,
                           substrate or default_substrate(),
                           limits or Limits.within(time_limit), max_steps, macros, planner)
