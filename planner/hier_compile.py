@@ -47,6 +47,7 @@ class Compiled:
     base: str
     step: str
     relaxed: bool  # an offer reads the relaxed model (reach/1)
+    primitives: bool = True  # primitive actions beside the macros
 
 
 @functools.cache
@@ -330,7 +331,7 @@ def compile_macros(macros: Macros, substrate: Substrate, latest: int = 120) -> C
     step.append("#minimize { " + " ; ".join(costs) + " }.")
     step += _heuristics(macros, latest)
     text = "\n".join(base)
-    return Compiled(text, "\n".join(step), "reach(" in text)
+    return Compiled(text, "\n".join(step), "reach(" in text, macros.primitives != ())
 
 
 def wanted_rules(translations: list[Translation], substrate: Substrate,

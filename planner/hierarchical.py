@@ -62,6 +62,10 @@ __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 BUDGETS = (400, 3200, 25600)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
 GAP = 12  # primitive steps a sub-problem may add after the plan so far
+# Landmarks one flat solve refines together (planner/hierarchical.py, through): the flat
+# planner finds plans of a dozen steps in a fraction of a second, and each solve of its
+# own grounds the world and the plan so far again.
+SEGMENT_MARKS = 8
 
 
 @dataclass(frozen=True)
@@ -203,10 +207,11 @@ class HierarchicalPlanner:
         # a trip per thing if not (each horizon is solved once, never proven too short
         # one step at a time).
         grounded = 0
-        horizons = sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
-                           min(self.max_steps, things + doors + SPARE),
-                           *([min(self.max_steps, self._primitive_horizon(things, doors))]
-                             if self.taught else [])})
+        own = {min(self.max_steps, -(-things // hands) + doors + SPARE),
+               min(self.max_steps, things + doors + SPARE)}
+        # a taught procedure's goal may want primitives beside it (at their level only)
+        horizons = sorted({*own, *([min(self.max_steps, self._primitive_horizon(things, doors))]
+                                   if self.taught and compiled.primitives else [])})
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
@@ -234,64 +239,65 @@ class HierarchicalPlanner:
         return task is not None and task.origin == TAUGHT
 
     def through(self, steps: Sequence[MacroStep]) -> Plan | None:
-        """The macro plan refined in order, a taught procedure step by step.
+        """The macro plan refined in order, a taught procedure by its steps.
 
-        Each action (a primitive of the macro level, a written macro's subtasks, a taught
-        procedure's steps bound to the world's things) is added as it is when it can be
-        done next; else the flat planner reaches it from where the plan is, with
-        everything taught (a gap: the goto and the pick-up a manual's procedure leaves
-        out, the pause pressed before the door may open). A goto to where the robot
-        stands is dropped. What the goal still wants at the end is planned flat from there.
+        The macro plan is cut into segments: each macro step one (a taught procedure's
+        steps bound to the world's things, a written macro's subtasks), the primitive
+        steps between them one. A segment's actions, but its gotos (a means of getting
+        there, never an end), are landmarks: the flat planner, with everything taught,
+        extends the plan so far by the shortest way that does them in their order, with
+        what they need between them (the goto and the pick-up a manual's procedure leaves
+        out, the pause pressed before the door may open). The last segment reaches the
+        task's goal too.
         """
+        # each segment: its marks, and where a taught procedure's marks are among them
+        segments: list[tuple[list[str], list[tuple[MacroStep, int, int]]]] = []
+        for step in steps:
+            items = [step.action] if step.method is None or step.values is None else \
+                [_bind(s, step.values) for s in step.method.subtasks]
+            marks = [a for a in items if _head(a) != MOVE]
+            if not segments or len(segments[-1][0]) + len(marks) > SEGMENT_MARKS:
+                segments.append(([], []))
+            if self._taught(step):
+                segments[-1][1].append((step, len(segments[-1][0]), len(marks)))
+            segments[-1][0].extend(marks)
         actions: list[str] = []
         uses: list[ProcedureUse] = []
-        start = steps[0].at if steps else ""
-        for step in steps:
-            taught = self._taught(step)
-            if step.method is None or step.values is None:
-                items = [step.action]
-            elif taught:
-                items = [_bind(s, step.values) for s in step.method.subtasks]
-            else:
-                items = self._subtasks(step, self._position(actions, start), actions)
-            placed: list[tuple[str, int]] = []
-            for action in items:
-                target = re.fullmatch(rf"{MOVE}\((.*)\)", action)
-                if target is not None and self._position(actions, start) == target.group(1):
-                    continue
-                reached = self._reach(actions, action)
-                if reached is None:
-                    return None
-                actions = reached
-                placed.append((action, len(actions)))
-            if taught:
-                task = self.tasks[_head(step.action)]
-                uses.append(ProcedureUse(step.action, task.description, tuple(placed)))
-        plan = check(self.world, self.parts, self.substrate, actions, self.limits)
-        if plan is None:
-            rest = self._planned(actions, [*self.parts.check,
-                                           f":- query(t), t < {len(actions)}."])
-            if rest is None:
+        plan: Plan | None = None
+        for number, (marks, taught) in enumerate(segments, 1):
+            before = len(actions)
+            plan = self._segment(actions, marks, number == len(segments))
+            if plan is None:
                 return None
-            plan = check(self.world, self.parts, self.substrate, rest, self.limits)
+            actions = [s.action for s in plan.steps]
+            placed = _placed(marks, actions, before)
+            for step, first, count in taught:
+                task = self.tasks[_head(step.action)]
+                uses.append(ProcedureUse(step.action, task.description,
+                                         placed[first:first + count]))
+        # the last segment's plan reaches the goal, with everything taught
         return None if plan is None else replace(plan, procedures=tuple(uses))
 
-    def _reach(self, actions: list[str], action: str) -> list[str] | None:
-        """`actions`, then `action`: at once if it can be done next, else after a gap."""
-        if check(self.world, replace(self.parts, check=[]), self.substrate,
-                 [*actions, action], self.limits) is not None:
-            return [*actions, action]
-        return self._planned(actions, [f"goal(t) :- occurs({action},t), t > {len(actions)}.",
-                                       ":- query(t), not goal(t)."])
+    def _segment(self, prefix: list[str], marks: list[str], last: bool) -> Plan | None:
+        """The prefix, then the shortest way that does `marks` in order (and the goal, last).
 
-    def _planned(self, prefix: list[str], goal: list[str]) -> list[str] | None:
-        """The prefix, then the shortest way to `goal` (check rules) with primitive actions."""
+        ``kejia_done(K,t)``: the first K marks were done, in order, after the prefix.
+        """
+        n, k = len(prefix), len(marks)
         facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
-        parts = replace(self.parts, base=[*self.parts.base, *facts], check=goal)
-        planner = IncrementalPlanner(self.world, parts, min(self.max_steps, len(prefix) + GAP),
+        facts += [f"kejia_mark({i},{a})." for i, a in enumerate(marks, 1)]
+        facts.append(f"kejia_done(0,{n}).")
+        step = [f"kejia_done(K,t) :- kejia_done(K,t-1), t > {n}.",
+                f"kejia_done(K,t) :- kejia_done(K-1,t-1), kejia_mark(K,A), occurs(A,t), t > {n}."]
+        goal = [*self.parts.check, f":- query(t), not kejia_done({k},t)."] if last else \
+            [f"goal(t) :- kejia_done({k},t).", ":- query(t), not goal(t)."]
+        parts = replace(self.parts, base=[*self.parts.base, *facts],
+                        step=[*self.parts.step, *step], check=goal)
+        planner = IncrementalPlanner(self.world, parts,
+                                     min(self.max_steps, n + GAP * max(1, k)),
                                      substrate=self.substrate, limits=self.limits)
         found = planner.plan()
-        return [s.action for s in found.steps] if isinstance(found, Plan) else None
+        return found if isinstance(found, Plan) else None
 
     def _home_of(self, solver: Solver, found: dict[tuple[str, str], Route]) -> Home | None:
         """What re-ordering the macro steps needs (hier_order), from time 0."""
@@ -510,6 +516,16 @@ def achieves(macros: Macros, translations: Sequence[Translation]) -> bool:
                         and getattr(atom.args[0], "name", "") in made:
                     return True
     return False
+
+
+def _placed(marks: Sequence[str], actions: Sequence[str], after: int
+            ) -> tuple[tuple[str, int], ...]:
+    """Each mark with the plan step (t) that does it: in order, after the first `after`."""
+    found, t = [], after
+    for mark in marks:
+        t = next(i for i in range(t + 1, len(actions) + 1) if actions[i - 1] == mark)
+        found.append((mark, t))
+    return tuple(found)
 
 
 def _bind(term: str, values: dict[str, str]) -> str:
