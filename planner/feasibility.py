@@ -22,7 +22,7 @@ from kejia.planner.outcomes import Culprit, Infeasible
 from kejia.planner.solving import Limits, OutOfTime, Solver, world_text
 from kejia.planner.substrate import Substrate, TooLarge, Unreachable, default_substrate
 from kejia.transform.engine import Translation
-from kejia.transform.terms import Cmp, Fn, Lit, Rule, variables
+from kejia.transform.terms import Cmp, Fn, Lit, Rule, Term, variables
 
 _GOAL = "kejia_goal_reachable"
 
@@ -177,10 +177,12 @@ class Relaxed:
             return None
         prohibitions = {str(a.action): self.sentences[int(a.sentence[1:])]
                         for a in instances(Forbids, atoms)}
-        goal_fluents = [str(item.atom.args[0]) for t in task for r in t.rules
+        goal_fluents = {str(item.atom.args[0]): _in_words(item.atom.args[0], r.rule, world,
+                                                          self.substrate)
+                        for t in task for r in t.rules
                         if r.rule.head is not None and r.rule.head.atom.name == "goal"
                         for item in r.rule.body if isinstance(item, Lit)
-                        and item.atom.name == "holds" and not item.negated]
+                        and item.atom.name == "holds" and not item.negated}
         return _Explanation(world, self.substrate, task, atoms, prohibitions
                             ).infeasibility(goal_fluents)
 
@@ -222,7 +224,7 @@ class _Explanation:
     reasons: list[str] = field(default_factory=list)
     culprits: list[Culprit] = field(default_factory=list)
 
-    def infeasibility(self, goal_fluents: list[str]) -> Infeasible:
+    def infeasibility(self, goal_fluents: dict[str, str]) -> Infeasible:
         """The whole explanation: "I cannot …: reason; reason."."""
         reached = {str(r.fluent) for r in instances(Reach, self.atoms)}
         if self.substrate.too_large is not None:
@@ -231,10 +233,9 @@ class _Explanation:
             self._unreachable(self.substrate.unreachable, reached)
         reasons = self.reasons
         if not reasons:  # a goal fluent that no action ever makes true
-            wanted = {str(f) for f in goal_fluents}
-            unreached = sorted(w for w in wanted if w.split("(")[0] not in
+            unreached = sorted(w for w in goal_fluents if w.split("(")[0] not in
                                {r.split("(")[0] for r in reached})
-            reasons = [f"no action of mine makes {u} true" for u in unreached[:2]]
+            reasons = [f"no action of mine makes {goal_fluents[u]}" for u in unreached[:2]]
         reason = "; ".join(dict.fromkeys(reasons)) or ("the goal cannot be reached even if "
                                                         "no effect were ever undone")
         return Infeasible(f"I cannot {_doing(self.task)}: {reason}.", tuple(self.culprits))
@@ -275,6 +276,33 @@ class _Explanation:
             if blocked and opener is not None:
                 self.reasons[-1] += (" and '" + self.prohibitions[f"{words.opener}({blocked[0]})"]
                                      + f"' forbids {opener.doing}")
+
+
+def _in_words(fluent: Term, rule: Rule, world: World, substrate: Substrate) -> str:
+    """What a goal fluent says, for "no action of mine makes …": "the milk hot".
+
+    A fluent of one thing is its state (the fluent's name, read as an adjective) of the
+    thing: a constant by its own sort in the world, a variable by the sort the goal gives
+    it (``milk(X)``); else the fluent as a term, "hot(X) true".
+    """
+    args = getattr(fluent, "args", ())
+    if len(args) != 1:
+        return f"{fluent} true"
+    thing = str(args[0])
+    generic = substrate.too_large.generic if substrate.too_large is not None else ()
+    if thing in world.things:
+        noun = _noun(world, thing, generic)
+    else:
+        sorts = [item.atom.name for item in rule.body if isinstance(item, Lit)
+                 and not item.negated and item.atom.name != "holds"
+                 and [str(a) for a in item.atom.args] == [thing]
+                 and item.atom.name not in generic]
+        if not sorts:
+            return f"{fluent} true"
+        # a world's id said as a word ("the bread1") is a sort of its own: its sort then
+        noun = _noun(world, sorts[0], generic) if sorts[0] in world.things \
+            else sorts[0].replace("_", " ")
+    return f"the {noun} {getattr(fluent, 'name', str(fluent)).replace('_', ' ')}"
 
 
 def _doing(task: list[Translation]) -> str:

@@ -110,10 +110,15 @@ class HierarchicalPlanner:
 
     def __init__(self, world: World, parts: Parts, translations: list[Translation],
                  macros: Macros, substrate: Substrate, limits: Limits,
-                 max_steps: int = 120, alone: bool = True) -> None:
+                 max_steps: int = 120, alone: bool = True, plan_steps: int | None = None
+                 ) -> None:
         self.world, self.parts, self.translations = world, parts, translations
         self.macros, self.substrate, self.limits = macros, substrate, limits
         self.max_steps = max_steps
+        # the longest plan the request asked for (--max-steps): a refinement through a
+        # taught procedure searches no further (a segment may add GAP steps to a longer
+        # plan so far)
+        self.plan_steps = plan_steps if plan_steps is not None else max_steps
         # The macro level plans with the macros alone first (a much smaller program: no
         # primitive's preconditions and effects at every step), and with the listed
         # primitives beside them only when that finds no plan (without `alone`: with the
@@ -293,8 +298,8 @@ class HierarchicalPlanner:
             [f"goal(t) :- kejia_done({k},t).", ":- query(t), not goal(t)."]
         parts = replace(self.parts, base=[*self.parts.base, *facts],
                         step=[*self.parts.step, *step], check=goal)
-        planner = IncrementalPlanner(self.world, parts,
-                                     min(self.max_steps, n + GAP * max(1, k)),
+        longest = min(self.max_steps, n + GAP * max(1, k), max(self.plan_steps, n + GAP))
+        planner = IncrementalPlanner(self.world, parts, longest,
                                      substrate=self.substrate, limits=self.limits)
         found = planner.plan()
         return found if isinstance(found, Plan) else None
@@ -578,5 +583,5 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
     if callable(lean):
         lean = lean()
     found = HierarchicalPlanner(lean or world, parts, translations, macros, substrate, limits,
-                                max(max_steps, 120)).plan()
+                                max(max_steps, 120), plan_steps=max_steps).plan()
     return found if isinstance(found, Plan) else None

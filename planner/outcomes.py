@@ -85,11 +85,22 @@ class ProcedureUse:
         return {"task": self.task, "sentence": self.sentence,
                 "steps": [{"action": a, "t": t} for a, t in self.steps]}
 
+    @property
+    def name(self) -> str:
+        """The procedure by its heading: "To heat food" (the sentence up to its comma)."""
+        return self.sentence.partition(",")[0].rstrip(".")
+
+    def listed(self) -> str:
+        """Where its steps are in the plan: "steps 2, 4, 5 and 6"."""
+        numbers = [str(t) for _, t in self.steps]
+        joined = ", ".join(numbers[:-1]) + " and " + numbers[-1] if len(numbers) > 1 \
+            else "".join(numbers)
+        return f"step{'s' * (len(numbers) != 1)} {joined}"
+
     def said(self, source: str = "") -> str:
-        """In words: "heat(milk1) by the procedure 'To heat food, …' (manual.txt:44): …"."""
+        """In words: "by the procedure 'To heat food' (manual.txt:44) for heat(milk1): …"."""
         where = f" ({source})" if source else ""
-        return (f"{self.task} by the procedure '{self.sentence.rstrip('.')}'{where}: steps "
-                + ", ".join(str(t) for _, t in self.steps))
+        return f"by the procedure '{self.name}'{where} for {self.task}: {self.listed()}"
 
 
 @dataclass(frozen=True)

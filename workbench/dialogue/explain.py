@@ -45,6 +45,7 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
             lines.append(f"Plan of {len(steps)} step{'s' * (len(steps) != 1)}:" if steps else
                          "Nothing to do: that holds already.")
             lines += [f"  {s.t}. {s.action}" for s in steps]
+            lines += why_task.through(session.kb.active, outcome)  # a taught procedure's
             return Reply("plan", "\n".join(lines), outcome=outcome)
         case Clarification(question=question, candidates=candidates):
             text = question or "What do you mean?"
@@ -230,8 +231,9 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
     items = session.items()
     instead = dict(instead or {})
     actions = [s.action for s in plan.steps]
+    followed = why_task.followed(items, plan)  # a procedure planned through: cited as such
     for entry in _until_deadline(limits, [(e, k.translation) for e, k in items
-                                          if e.id in again]):
+                                          if e.id in again and e.id not in followed]):
         other = session.plan(task, answer, without=entry.id)
         if isinstance(other, NoPlanWithin) and limits.expired():
             break  # stopped by the deadline: not a changed result
@@ -239,9 +241,10 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
         others = [s.action for s in other.steps] if isinstance(other, Plan) else []
         if not isinstance(other, Plan) or others != actions:
             instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else _said(other)
-    reasons = [f"  [{e.id}] {e.cited}\n      without it: {instead[e.id] or 'nothing'}"
-               for e, _ in items if e.id in instead]
-    return reasons, done, len(items)
+    reasons = [f"  [{e.id}] {e.cited}\n      " + (followed[e.id] if e.id in followed else
+                                                    f"without it: {instead[e.id] or 'nothing'}")
+               for e, _ in items if e.id in instead or e.id in followed]
+    return reasons, done + len(followed), len(items)
 
 
 def _why_question(session: Conversation, question: str) -> Reply:

@@ -25,7 +25,7 @@ as before, so their "without it" is the whole outcome.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 
 import clingo
@@ -293,3 +293,23 @@ def _actions(symbols: list[clingo.Symbol]) -> list[str]:
     steps = sorted((s.arguments[1].number, str(s.arguments[0])) for s in symbols
                    if s.name == "occurs" and len(s.arguments) == 2)
     return [action for _, action in steps]
+
+
+def origin_of(entries: Iterable[Entry], sentence: str) -> str:
+    """Where a taught sentence was read ("manual.txt:44"); "" when said, or not in the KB."""
+    return next((e.origin for e in entries if e.text == sentence), "")
+
+
+def through(entries: Iterable[Entry], plan: Plan) -> list[str]:
+    """The procedures a plan went through, a line each, with where each was read."""
+    return [f"Planned {use.said(origin_of(entries, use.sentence))}." for use in plan.procedures]
+
+
+def followed(items: Sequence[tuple[Entry, Knowledge]], plan: Plan) -> dict[int, str]:
+    """The KB ids of the procedures the plan went through: what of the plan each gave."""
+    found: dict[int, str] = {}
+    for use in plan.procedures:
+        for entry, _ in items:
+            if entry.text == use.sentence:
+                found[entry.id] = f"the plan follows it for {use.task}: its {use.listed()}"
+    return found
