@@ -292,8 +292,12 @@ class HierarchicalPlanner:
         facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
         facts += [f"kejia_mark({i},{a})." for i, a in enumerate(marks, 1)]
         facts.append(f"kejia_done(0,{n}).")
+        # among the shortest, the marks as early as they can be (the lowest priority): a
+        # step the next mark needs comes just before it ("open the door, put the food in":
+        # the food picked up between them, not before the door is opened)
         step = [f"kejia_done(K,t) :- kejia_done(K,t-1), t > {n}.",
-                f"kejia_done(K,t) :- kejia_done(K-1,t-1), kejia_mark(K,A), occurs(A,t), t > {n}."]
+                f"kejia_done(K,t) :- kejia_done(K-1,t-1), kejia_mark(K,A), occurs(A,t), t > {n}.",
+                f"#minimize {{ 1@-3,K,t : kejia_mark(K,_), not kejia_done(K,t), t > {n} }}."]
         goal = [*self.parts.check, f":- query(t), not kejia_done({k},t)."] if last else \
             [f"goal(t) :- kejia_done({k},t).", ":- query(t), not goal(t)."]
         parts = replace(self.parts, base=[*self.parts.base, *facts],

@@ -42,7 +42,7 @@ def actions(result: dict) -> list[str]:
 def test_before_the_manual_heating_the_milk_is_impossible_and_says_why(capsys):
     code, result = plan(capsys, "Heat the milk and bring it to me.")
     assert code == 1 and result["status"] == "infeasible"
-    assert "no action of mine makes hot(X) true" in result["reason"]
+    assert "no action of mine makes the milk hot" in result["reason"]
 
 
 def test_after_the_manual_the_plan_is_the_papers(capsys):

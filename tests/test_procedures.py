@@ -66,9 +66,15 @@ def test_after_the_manual_and_the_procedure_the_breakfast_is_the_papers_order(ca
                        "Heat the milk and bring it to me.")
     result = json.loads(out)
     assert code == 0 and [s["action"] for s in result["steps"]] == PAPER
-    # the JSON says how it was found: flat, from the action descriptions; the procedure's
-    # steps are not yet given to the hierarchical planner as a method (README: Procedures)
-    assert result["method"] == "flat"
+    # the JSON says how it was found: through the procedure, by the hierarchical planner;
+    # its four steps are steps 2, 4, 5 and 6 of the plan, the rest the planner's
+    assert result["method"] == "hierarchical"
+    (used,) = result["procedures"]
+    assert used["task"] == "heat(milk1)" and used["sentence"] == PROCEDURE
+    assert used["steps"] == [{"action": "open(microwave_door)", "t": 2},
+                             {"action": "put_in(milk1,microwave1)", "t": 4},
+                             {"action": "close(microwave_door)", "t": 5},
+                             {"action": "push(start_reheat_button)", "t": 6}]
 
 
 def _translation(text: str):  # noqa: ANN202 - a Translation of one procedure fact
@@ -96,7 +102,7 @@ def test_a_taught_procedure_is_a_macro_task_for_the_planner():
     macros = taught_macros(taught, substrate)
     assert macros is not None and macros.task("fetch") is not None  # the written ones too
     heat = macros.task("heat")
-    assert heat is not None and heat.parameters == ("X",) and heat.origin == "learned"
+    assert heat is not None and heat.parameters == ("X",) and heat.origin == "taught"
     (method,) = heat.methods
     assert method.subtasks == ("open(Y)", "put_in(X,Z)", "close(Y)", "push(U)")
     assert method.effects == ("hot(X)",)

@@ -292,6 +292,8 @@ def _print_outcome(outcome: RequestOutcome) -> None:
             print(f"plan of {_length(outcome)} ({outcome.time_s * 1000:.0f} ms):")
             for step in outcome.steps:
                 print(f"  {step.t:>2}. {step.action}")
+            for use in outcome.procedures:  # the taught procedures it went through
+                print(f"planned {use.said()}")
             before, after = set(outcome.initial_state), set(outcome.final_state)
             print("changes: " + " ".join([*(f"+{f}" for f in sorted(after - before)),
                                           *(f"-{f}" for f in sorted(before - after))]))

@@ -8,7 +8,7 @@
 world: breakfast.yaml
 turns:
   - say: Heat the milk and bring it to me.
-    expect: {kind: infeasible, text: "no action of mine makes hot(X) true"}
+    expect: {kind: infeasible, text: "no action of mine makes the milk hot"}
   - read: manual.txt
     expect: {kind: learned, text: "manual.txt: learned 6 sentences, 29 lines for review"}
   - say: Heat the milk and bring it to me.
@@ -18,12 +18,24 @@ turns:
                 "put_in(milk1,microwave1)", close(microwave_door), push(start_reheat_button),
                 push(pause_cancel_button), open(microwave_door), pick_up(milk1),
                 goto(living_room), "hand_over(milk1,user)"]
+      # planned through the manual's heating procedure (its heading is line 44): its
+      # four steps are steps 2, 4, 5 and 6 of the plan; the goto and the pick-up it
+      # leaves out, and the pause before the door may open again, are the planner's
+      text: "Planned by the procedure 'To heat food' (manual.txt:44) for heat(milk1): steps 2, 4, 5 and 6."
   - say: Why?
     # the button's function is line 34 of the manual (its table of buttons)
     expect: {kind: explanation, text: "the microwave will heat.  (manual.txt:34)"}
-  # the rule is taught for food; bread is food (the world's category)
+  - say: Why?
+    expect: {kind: explanation, text: "(manual.txt:44)\n      the plan follows it for heat(milk1): its steps 2, 4, 5 and 6"}
+  # the procedure and the rules are taught for food; bread is food (the world's
+  # category). Heating alone: the bread is hot a step after the heating starts, and the
+  # robot waits that step (no walk elsewhere to fill it)
   - say: Heat the bread.
-    expect: {kind: plan, text: "push(start_reheat_button)"}
+    expect:
+      kind: plan
+      actions: [goto(counter1), open(microwave_door), pick_up(bread1),
+                "put_in(bread1,microwave1)", close(microwave_door), push(start_reheat_button),
+                wait]
   - say: Forget that if you press the start button when the door of the microwave is closed, the microwave will heat.
     expect: {kind: forgotten}
   - say: Heat the milk and bring it to me.
