@@ -108,8 +108,7 @@ class Plan(Outcome):
     """A shortest plan: its steps from the initial state, and what was taken as said."""
 
     status: ClassVar[Status] = Status.PLAN
-    json_keys: ClassVar[tuple[str, ...]] = (*PLANNED_KEYS, "method", "lower_bound",
-                                            "procedures")
+    json_keys: ClassVar[tuple[str, ...]] = (*PLANNED_KEYS, "method", "lower_bound")
 
     steps: tuple[Step, ...]
     initial_state: tuple[str, ...]
@@ -133,8 +132,14 @@ class Plan(Outcome):
         return {"steps": [{"t": s.t, "action": s.action} for s in self.steps],
                 "length": len(self.steps), "final_state": list(self.final_state),
                 "time_s": round(self.time_s, 4), "assumed": list(self.assumed),
-                "method": self.method, "lower_bound": self.lower_bound,
-                "procedures": [p.to_json() for p in self.procedures]}
+                "method": self.method, "lower_bound": self.lower_bound}
+
+    def to_json(self) -> dict[str, Any]:
+        """Schema 1; a plan through taught procedures has their "procedures" last."""
+        found = super().to_json()
+        if self.procedures:  # an addition to schema 1: other plans' JSON is as it was
+            found["procedures"] = [p.to_json() for p in self.procedures]
+        return found
 
 
 @dataclass(frozen=True)
