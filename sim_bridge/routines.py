@@ -357,7 +357,7 @@ def push(scene: Scene, button: str) -> Outcome:
 
 
 def _no_geometry(scene: Scene, *arguments: str) -> Outcome:
-    """Looking, telling, answering: nothing in the scene moves."""
+    """Looking, telling, answering, waiting: nothing in the scene moves."""
     del scene, arguments
     return Outcome(True, "nothing to simulate")
 
@@ -417,5 +417,5 @@ _ROUTINES = {
     "goto": goto, "pick_up": pick_up, "put_on": put_on, "put_in": put_in,
     "put_down": put_down, "hand_over": hand_over, "open": _door_routine(True),
     "close": _door_routine(False), "push": push, "look": _no_geometry,
-    "tell": _no_geometry, "answer": _no_geometry,
+    "tell": _no_geometry, "answer": _no_geometry, "wait": _no_geometry,
 }

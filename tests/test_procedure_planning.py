@@ -174,3 +174,10 @@ def test_the_text_and_why_cite_the_procedure_and_its_manual_line(capsys, tmp_pat
                     *(a for s in MANUAL for a in ("--teach", s)), "Heat the milk.")
     assert code == 0 and "hierarchical" in out
     assert "planned by the procedure 'To heat food' for heat(milk1): steps 2, 4, 5 and 6" in out
+
+
+def test_in_physics_the_wait_is_a_step_that_moves_nothing(capsys):
+    pytest.importorskip("pybullet")
+    teach = [a for s in (EFFECT, HOT, PROCEDURE) for a in ("--teach", s)]
+    code, out = run(capsys, "sim", "--world", str(WORLD), *teach, "Heat the milk.")
+    assert code == 0 and "7. wait: ok" in out and "goal met in the observed state" in out
