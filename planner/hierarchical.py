@@ -214,9 +214,10 @@ class HierarchicalPlanner:
         grounded = 0
         own = {min(self.max_steps, -(-things // hands) + doors + SPARE),
                min(self.max_steps, things + doors + SPARE)}
-        # a taught procedure's goal may want primitives beside it (at their level only)
-        horizons = sorted({*own, *([min(self.max_steps, self._primitive_horizon(things, doors))]
-                                   if self.taught and compiled.primitives else [])})
+        # a taught procedure's goal may want primitives beside it: at their level, one
+        # horizon long enough (no-ops end a shorter plan)
+        horizons = [min(self.max_steps, self._primitive_horizon(things, doors))] \
+            if self.taught and compiled.primitives else sorted(own)
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
@@ -551,6 +552,23 @@ PLANNERS = ("flat", "hierarchical", "auto")
 AUTO_THINGS = 5
 
 
+def small(world: World, parts: Parts, translations: list[Translation],
+          substrate: Substrate) -> bool:
+    """Whether the goal is the flat planner's (fewer than AUTO_THINGS things to move).
+
+    Counted before any macro is read: a short task pays nothing.
+    """
+    if sum(kind == "object" for kind in world.things.values()) < AUTO_THINGS:
+        return True
+    wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")
+              and not r.startswith("kejia_goal_wanted")]
+    facts = [r for r in wanted if ":-" not in r]
+    # a few named things are flat's; a quantified goal is counted in the world
+    if len(facts) == len(wanted):
+        return len(facts) < AUTO_THINGS
+    return goal_things(world, parts, translations, substrate) < AUTO_THINGS
+
+
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
               substrate: Substrate, limits: Limits, max_steps: int = 120,
               macros: Macros | None = None, lean: World | Callable[[], World] | None = None
@@ -569,18 +587,8 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
         return None
     # a goal a taught procedure achieves is planned through it, however small
     through = macros is not None and achieves(macros, translations)
-    if planner == "auto" and not through:  # counted before the macros are read
-        if sum(kind == "object" for kind in world.things.values()) < AUTO_THINGS:
-            return None
-        wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")
-                  and not r.startswith("kejia_goal_wanted")]
-        facts = [r for r in wanted if ":-" not in r]
-        # a few named things are flat's; a quantified goal is counted in the world
-        if len(facts) == len(wanted) and len(facts) < AUTO_THINGS:
-            return None
-        if len(facts) < len(wanted) and goal_things(world, parts, translations,
-                                                    substrate) < AUTO_THINGS:
-            return None
+    if planner == "auto" and not through and small(world, parts, translations, substrate):
+        return None
     macros = macros or default_macros(substrate)
     if macros is None:
         return None

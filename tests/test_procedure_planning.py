@@ -86,13 +86,26 @@ def test_without_the_taught_macros_hook_the_procedure_changes_nothing(monkeypatc
 
 def test_a_plan_through_the_procedure_does_its_steps_even_one_flat_would_leave_out():
     taught = (EFFECT, HOT, ODD)
-    through = _actions(_plan("Heat the milk.", *taught))
+    through = _actions(_plan("Heat the milk.", *taught, strategy="hierarchical"))
     flat = _actions(_plan("Heat the milk.", *taught, strategy="flat"))
     assert "push(pause_cancel_button)" in through and "push(pause_cancel_button)" not in flat
     marks = ["push(pause_cancel_button)", "open(microwave_door)", "put_in(milk1,microwave1)",
              "close(microwave_door)", "push(start_reheat_button)"]
     assert [a for a in through if a in marks] == marks  # in the procedure's order
     assert len(flat) < len(through)  # the flat planner does what is shortest instead
+    # auto, for a small goal: the procedure is one way, the shorter plan is kept
+    assert _actions(_plan("Heat the milk.", *taught)) == flat
+
+
+def test_two_foods_are_heated_together_when_that_is_shorter_than_the_procedure_twice():
+    together = _plan("Heat the milk and the bread.", *MANUAL)
+    assert isinstance(together, Plan) and together.method == "flat"
+    assert len(together.steps) == 9 and together.procedures == ()
+    assert _actions(together).count("push(start_reheat_button)") == 1  # both in at once
+    each = _plan("Heat the milk and the bread.", *MANUAL, strategy="hierarchical")
+    assert isinstance(each, Plan) and sorted(u.task for u in each.procedures) == [
+        "heat(bread1)", "heat(milk1)"]
+    assert len(each.steps) > 9
 
 
 def test_a_procedure_taught_for_food_heats_the_bread_and_the_papers_breakfast():
@@ -178,6 +191,6 @@ def test_the_text_and_why_cite_the_procedure_and_its_manual_line(capsys, tmp_pat
 
 def test_in_physics_the_wait_is_a_step_that_moves_nothing(capsys):
     pytest.importorskip("pybullet")
-    teach = [a for s in (EFFECT, HOT, PROCEDURE) for a in ("--teach", s)]
+    teach = [a for s in MANUAL for a in ("--teach", s)]
     code, out = run(capsys, "sim", "--world", str(WORLD), *teach, "Heat the milk.")
     assert code == 0 and "7. wait: ok" in out and "goal met in the observed state" in out

@@ -123,6 +123,20 @@ def plan_request(transformer: Transformer, world: World, task: str,
     found = _hierarchical(strategy, world, needed, parts, translations,
                           substrate or default_substrate(),
                           limits or Limits.within(time_limit), max_steps, macros, planner)
+    if found is not None and found.procedures and strategy == "auto" and hierarchical.small(
+            world, parts, translations, substrate or default_substrate()):
+        # A small goal through a taught procedure: the procedure is one way of doing it,
+        # kept when no plan is shorter ("Heat the milk and bring it to me."), not when the
+        # flat planner does it in fewer steps ("Heat the milk and the bread.": both in at
+        # once, not each heated on its own as the procedure says for one food).
+        if on_planner is not None:
+            on_planner(planner)
+        shortest = planner.plan()
+        if isinstance(shortest, Plan) and len(shortest.steps) < len(found.steps):
+            return replace(with_fluents(shortest, staying), assumed=understood.assumed,
+                           lower_bound=len(shortest.steps))
+        if isinstance(shortest, Plan):  # as short as any: a bound known
+            found = replace(found, lower_bound=len(shortest.steps))
     if found is not None:
         return replace(with_fluents(found, staying), assumed=understood.assumed)
     if on_planner is not None:
@@ -158,7 +172,9 @@ def _hierarchical(strategy: str, world: World, needed: World, parts: Parts,
         return None
     leaner, staying = lean(), made[0][1]
     try:  # within what is left of the request's time
-        bound = lower_bound(leaner, parts, substrate, limits)
+        # (h+ of the substrate's relaxation knows no taught effect: none through a
+        # procedure, whose goal only taught sentences reach)
+        bound = None if found.procedures else lower_bound(leaner, parts, substrate, limits)
     except OutOfTime:
         bound = None
     return replace(with_fluents(found, staying), lower_bound=bound)
