@@ -66,6 +66,10 @@ GAP = 12  # primitive steps a sub-problem may add after the plan so far
 # planner finds plans of a dozen steps in a fraction of a second, and each solve of its
 # own grounds the world and the plan so far again.
 SEGMENT_MARKS = 8
+# Among the shortest refinements, the marks as early as they can be (the lowest
+# priority): a step the next mark needs comes just before it ("open the door, put the food
+# in": the food picked up between them, not before the door is opened).
+EARLY = "#minimize {{ 1@-3,K,t : kejia_mark(K,_), not kejia_done(K,t), t > {n} }}."
 
 
 @dataclass(frozen=True)
@@ -110,8 +114,9 @@ class HierarchicalPlanner:
 
     def __init__(self, world: World, parts: Parts, translations: list[Translation],
                  macros: Macros, substrate: Substrate, limits: Limits,
-                 max_steps: int = 120, alone: bool = True, plan_steps: int | None = None
-                 ) -> None:
+                 max_steps: int = 120, alone: bool = True, plan_steps: int | None = None,
+                 exactly: int | None = None,
+                 refine: Callable[[list[str]], Plan | None] | None = None) -> None:
         self.world, self.parts, self.translations = world, parts, translations
         self.macros, self.substrate, self.limits = macros, substrate, limits
         self.max_steps = max_steps
@@ -119,6 +124,12 @@ class HierarchicalPlanner:
         # taught procedure searches no further (a segment may add GAP steps to a longer
         # plan so far)
         self.plan_steps = plan_steps if plan_steps is not None else max_steps
+        # a plan through a taught procedure of this many steps, or none (the length of
+        # the flat planner's shortest: the procedure's plan is kept only as short)
+        self.exactly = exactly
+        # the whole refinement through a taught procedure in one call: its marks (the
+        # flat planner's own program, at the length of its plan: IncrementalPlanner.in_order)
+        self.refine = refine
         # The macro level plans with the macros alone first (a much smaller program: no
         # primitive's preconditions and effects at every step), and with the listed
         # primitives beside them only when that finds no plan (without `alone`: with the
@@ -262,7 +273,8 @@ class HierarchicalPlanner:
             items = [step.action] if step.method is None or step.values is None else \
                 [_bind(s, step.values) for s in step.method.subtasks]
             marks = [a for a in items if _head(a) != MOVE]
-            if not segments or len(segments[-1][0]) + len(marks) > SEGMENT_MARKS:
+            if not segments or len(segments[-1][0]) + len(marks) > SEGMENT_MARKS \
+                    and self.refine is None:
                 segments.append(([], []))
             if self._taught(step):
                 segments[-1][1].append((step, len(segments[-1][0]), len(marks)))
@@ -272,7 +284,8 @@ class HierarchicalPlanner:
         plan: Plan | None = None
         for number, (marks, taught) in enumerate(segments, 1):
             before = len(actions)
-            plan = self._segment(actions, marks, number == len(segments))
+            plan = self.refine(marks) if self.refine is not None else \
+                self._segment(actions, marks, number == len(segments))
             if plan is None:
                 return None
             actions = [s.action for s in plan.steps]
@@ -293,17 +306,17 @@ class HierarchicalPlanner:
         facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
         facts += [f"kejia_mark({i},{a})." for i, a in enumerate(marks, 1)]
         facts.append(f"kejia_done(0,{n}).")
-        # among the shortest, the marks as early as they can be (the lowest priority): a
-        # step the next mark needs comes just before it ("open the door, put the food in":
-        # the food picked up between them, not before the door is opened)
         step = [f"kejia_done(K,t) :- kejia_done(K,t-1), t > {n}.",
                 f"kejia_done(K,t) :- kejia_done(K-1,t-1), kejia_mark(K,A), occurs(A,t), t > {n}.",
-                f"#minimize {{ 1@-3,K,t : kejia_mark(K,_), not kejia_done(K,t), t > {n} }}."]
+                *EARLY.format(n=n).splitlines()]
         goal = [*self.parts.check, f":- query(t), not kejia_done({k},t)."] if last else \
             [f"goal(t) :- kejia_done({k},t).", ":- query(t), not goal(t)."]
+        if self.exactly is not None:  # as long as the flat planner's shortest, no longer
+            goal.append(f":- query(t), t < {self.exactly}.")
         parts = replace(self.parts, base=[*self.parts.base, *facts],
                         step=[*self.parts.step, *step], check=goal)
-        longest = min(self.max_steps, n + GAP * max(1, k), max(self.plan_steps, n + GAP))
+        longest = min(self.max_steps, n + GAP * max(1, k), max(self.plan_steps, n + GAP),
+                      self.exactly if self.exactly is not None else self.max_steps)
         planner = IncrementalPlanner(self.world, parts, longest,
                                      substrate=self.substrate, limits=self.limits)
         found = planner.plan()
@@ -382,7 +395,9 @@ class HierarchicalPlanner:
                 break
         solver.control.release_external(query)
         # every model found is a start for re-ordering (reorder); the last is the best
-        self.candidates = [self._steps(symbols, horizon) for symbols in best]
+        # (a plan through a taught procedure is not re-ordered: its best only)
+        self.candidates = [self._steps(symbols, horizon)
+                           for symbols in (best[-1:] if self.taught else best)]
         return self.candidates[-1] if best else None
 
     def _steps(self, symbols: list[clingo.Symbol], horizon: int) -> list[MacroStep]:
@@ -571,15 +586,18 @@ def small(world: World, parts: Parts, translations: list[Translation],
 
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
               substrate: Substrate, limits: Limits, max_steps: int = 120,
-              macros: Macros | None = None, lean: World | Callable[[], World] | None = None
-              ) -> Plan | None:
+              macros: Macros | None = None, lean: World | Callable[[], World] | None = None,
+              exactly: int | None = None,
+              refine: Callable[[list[str]], Plan | None] | None = None) -> Plan | None:
     """A hierarchical plan when `planner` asks for one (auto: a large goal); else None.
 
     `macros`: a macro file of the user's (``kejia plan --macros``) instead of the
     substrate's; `lean`: the world the planner's Controls read (without things no plan
     moves, incremental.lean_world) or a function making it (called only when a hierarchical
     plan is tried), `world` by default. None means: plan flat (the flat planner, the goal
-    small, no macros, or no hierarchical plan found).
+    small, no macros, or no hierarchical plan found). `exactly`: a plan through a taught
+    procedure only of this many steps (the flat planner's shortest); `refine`: how a plan
+    through one is refined, given its marks in order (HierarchicalPlanner.refine).
     """
     if planner not in PLANNERS:
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
@@ -595,5 +613,6 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
     if callable(lean):
         lean = lean()
     found = HierarchicalPlanner(lean or world, parts, translations, macros, substrate, limits,
-                                max(max_steps, 120), plan_steps=max_steps).plan()
+                                max(max_steps, 120), plan_steps=max_steps,
+                                exactly=exactly, refine=refine).plan()
     return found if isinstance(found, Plan) else None

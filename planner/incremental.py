@@ -136,6 +136,33 @@ class IncrementalPlanner:
                f"({horizon} steps tried)")
         return NoPlanWithin(why, horizon, self.time_limit, elapsed, self.solver.cancelled)
 
+    def in_order(self, marks: Sequence[str], horizon: int) -> Plan | None:
+        """After `plan` found its shortest of `horizon` steps: one as short doing `marks`.
+
+        The marks (a taught procedure's steps, planner/hierarchical.py) in their order,
+        anything between them; among such plans, the marks as early as they can be. One
+        solve of the program grounded already (a part of its own over the grounded
+        steps, switched on by an external); None when no plan of that length does them.
+        """
+        self._orders = getattr(self, "_orders", 0) + 1
+        part, on = f"kejia_order_{self._orders}", f"kejia_in_order_{self._orders}"
+        k = len(marks)
+        rules = [f"#external {on}.", f"kejia_step(1..{horizon}).",
+                 f"kejia_done({self._orders},0,0).",
+                 *(f"kejia_mark({self._orders},{i},{a})." for i, a in enumerate(marks, 1)),
+                 f"kejia_done(O,K,T) :- kejia_done(O,K,T-1), kejia_step(T), O = {self._orders}.",
+                 f"kejia_done(O,K,T) :- kejia_done(O,K-1,T-1), kejia_mark(O,K,A), occurs(A,T), "
+                 f"kejia_step(T), O = {self._orders}.",
+                 f":- {on}, not kejia_done({self._orders},{k},{horizon}).",
+                 f"#minimize {{ 1@-3,K,T : kejia_mark({self._orders},K,_), "
+                 f"not kejia_done({self._orders},K,T), kejia_step(T), {on} }}."]
+        self.solver.add(part, [], "\n".join(rules))
+        self.solver.ground([(part, [])])
+        self.solver.control.assign_external(clingo.Function(on), True)
+        symbols = self._solve()
+        self.solver.control.assign_external(clingo.Function(on), False)
+        return None if symbols is None else _result(symbols, horizon, 0.0, self._kept())
+
     def _ground_start(self) -> None:
         """Ground time 0 and the first steps, once.
 

@@ -119,24 +119,30 @@ def plan_request(transformer: Transformer, world: World, task: str,
         return impossible
     # a procedure taught in a sentence ("To heat food, …") is a macro task beside the
     # substrate's (or the --macros file's) own: a goal it achieves is planned through it
-    macros = taught_macros(taught, substrate or default_substrate(), macros)
-    found = _hierarchical(strategy, world, needed, parts, translations,
-                          substrate or default_substrate(),
-                          limits or Limits.within(time_limit), max_steps, macros, planner)
-    if found is not None and found.procedures and strategy == "auto" and hierarchical.small(
-            world, parts, translations, substrate or default_substrate()):
-        # A small goal through a taught procedure: the procedure is one way of doing it,
-        # kept when no plan is shorter ("Heat the milk and bring it to me."), not when the
-        # flat planner does it in fewer steps ("Heat the milk and the bread.": both in at
-        # once, not each heated on its own as the procedure says for one food).
+    substrate = substrate or default_substrate()
+    macros = taught_macros(taught, substrate, macros)
+    limits = limits or Limits.within(time_limit)
+    if strategy == "auto" and macros is not None and hierarchical.achieves(
+            macros, translations) and hierarchical.small(world, parts, translations, substrate):
+        # A small goal a taught procedure achieves: planned flat (shortest, and fast), then
+        # through the procedure at that length. The procedure is one way of doing it, kept
+        # when it is as short ("Heat the milk and bring it to me."), not when the flat
+        # planner does it in fewer steps ("Heat the milk and the bread.": both in at once,
+        # not each heated on its own as the procedure says for one food).
         if on_planner is not None:
             on_planner(planner)
         shortest = planner.plan()
-        if isinstance(shortest, Plan) and len(shortest.steps) < len(found.steps):
-            return replace(with_fluents(shortest, staying), assumed=understood.assumed,
-                           lower_bound=len(shortest.steps))
-        if isinstance(shortest, Plan):  # as short as any: a bound known
-            found = replace(found, lower_bound=len(shortest.steps))
+        if not isinstance(shortest, Plan):
+            return replace(shortest, assumed=understood.assumed)
+        length = len(shortest.steps)
+        through = _hierarchical("hierarchical", world, needed, parts, translations, substrate,
+                                limits, max_steps, macros, planner, length,
+                                lambda marks: planner.in_order(marks, length))
+        chosen = through if through is not None else shortest
+        return replace(with_fluents(chosen, staying), assumed=understood.assumed,
+                       lower_bound=len(shortest.steps))
+    found = _hierarchical(strategy, world, needed, parts, translations, substrate, limits,
+                          max_steps, macros, planner)
     if found is not None:
         return replace(with_fluents(found, staying), assumed=understood.assumed)
     if on_planner is not None:
@@ -150,8 +156,9 @@ def plan_request(transformer: Transformer, world: World, task: str,
 
 def _hierarchical(strategy: str, world: World, needed: World, parts: Parts,
                   translations: list[Translation], substrate: Substrate, limits: Limits,
-                  max_steps: int, macros: Macros | None, planner: IncrementalPlanner
-                  ) -> Plan | None:
+                  max_steps: int, macros: Macros | None, planner: IncrementalPlanner,
+                  exactly: int | None = None,
+                  refine: Callable[[list[str]], Plan | None] | None = None) -> Plan | None:
     """A hierarchical plan (hierarchical.plan_with) with h+ as its lower bound, or None.
 
     Its Controls (the macro level, the check, the bound) read the world without the
@@ -167,7 +174,8 @@ def _hierarchical(strategy: str, world: World, needed: World, parts: Parts,
         return made[0][0]
 
     found = hierarchical.plan_with(strategy, world, parts, translations, substrate, limits,
-                                   max_steps, macros, lean=lean)
+                                   max_steps, macros, lean=lean, exactly=exactly,
+                                   refine=refine)
     if found is None:
         return None
     leaner, staying = lean(), made[0][1]
