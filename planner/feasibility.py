@@ -285,10 +285,9 @@ def _in_words(fluent: Term, rule: Rule, world: World, substrate: Substrate) -> s
     thing: a constant by its own sort in the world, a variable by the sort the goal gives
     it (``milk(X)``); else the fluent as a term, "hot(X) true".
     """
-    args = getattr(fluent, "args", ())
-    if len(args) != 1:
+    if not isinstance(fluent, Fn) or len(fluent.args) != 1:
         return f"{fluent} true"
-    thing = str(args[0])
+    thing = str(fluent.args[0])
     generic = substrate.too_large.generic if substrate.too_large is not None else ()
     if thing in world.things:
         noun = _noun(world, thing, generic)
@@ -302,7 +301,7 @@ def _in_words(fluent: Term, rule: Rule, world: World, substrate: Substrate) -> s
         # a world's id said as a word ("the bread1") is a sort of its own: its sort then
         noun = _noun(world, sorts[0], generic) if sorts[0] in world.things \
             else sorts[0].replace("_", " ")
-    return f"the {noun} {getattr(fluent, 'name', str(fluent)).replace('_', ' ')}"
+    return f"the {noun} {fluent.name.replace('_', ' ')}"
 
 
 def _doing(task: list[Translation]) -> str:

@@ -52,6 +52,7 @@ from kejia.planner.outcomes import NoPlanWithin, Plan, ProcedureUse
 from kejia.planner.solving import Limits, OutOfTime, Solver
 from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Translation
+from kejia.transform.terms import Lit
 
 __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
@@ -129,7 +130,7 @@ class HierarchicalPlanner:
         self.exactly = exactly
         # the whole refinement through a taught procedure in one call: its marks (the
         # flat planner's own program, at the length of its plan: IncrementalPlanner.in_order)
-        self.refine = refine
+        self.refiner = refine
         # The macro level plans with the macros alone first (a much smaller program: no
         # primitive's preconditions and effects at every step), and with the listed
         # primitives beside them only when that finds no plan (without `alone`: with the
@@ -274,7 +275,7 @@ class HierarchicalPlanner:
                 [_bind(s, step.values) for s in step.method.subtasks]
             marks = [a for a in items if _head(a) != MOVE]
             if not segments or len(segments[-1][0]) + len(marks) > SEGMENT_MARKS \
-                    and self.refine is None:
+                    and self.refiner is None:
                 segments.append(([], []))
             if self._taught(step):
                 segments[-1][1].append((step, len(segments[-1][0]), len(marks)))
@@ -284,7 +285,7 @@ class HierarchicalPlanner:
         plan: Plan | None = None
         for number, (marks, taught) in enumerate(segments, 1):
             before = len(actions)
-            plan = self.refine(marks) if self.refine is not None else \
+            plan = self.refiner(marks) if self.refiner is not None else \
                 self._segment(actions, marks, number == len(segments))
             if plan is None:
                 return None
@@ -536,9 +537,8 @@ def achieves(macros: Macros, translations: Sequence[Translation]) -> bool:
             if head is None or head.atom.name != "goal":
                 continue
             for item in emitted.rule.body:
-                atom = getattr(item, "atom", None)
-                if getattr(atom, "name", "") == "holds" and atom.args \
-                        and getattr(atom.args[0], "name", "") in made:
+                if isinstance(item, Lit) and item.atom.name == "holds" and item.atom.args \
+                        and getattr(item.atom.args[0], "name", "") in made:
                     return True
     return False
 
@@ -597,7 +597,7 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
     plan is tried), `world` by default. None means: plan flat (the flat planner, the goal
     small, no macros, or no hierarchical plan found). `exactly`: a plan through a taught
     procedure only of this many steps (the flat planner's shortest); `refine`: how a plan
-    through one is refined, given its marks in order (HierarchicalPlanner.refine).
+    through one is refined, given its marks in order (HierarchicalPlanner.refiner).
     """
     if planner not in PLANNERS:
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
