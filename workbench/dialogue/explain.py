@@ -244,7 +244,7 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
     reasons = [f"  [{e.id}] {e.cited}\n      " + (followed[e.id] if e.id in followed else
                                                     f"without it: {instead[e.id] or 'nothing'}")
                for e, _ in items if e.id in instead or e.id in followed]
-    return reasons, done + len(followed), len(items)
+    return reasons, done + len(set(followed) & set(again)), len(items)
 
 
 def _why_question(session: Conversation, question: str) -> Reply:
