@@ -612,7 +612,10 @@ def plan_with(planner: str, world: World, parts: Parts, translations: list[Trans
         return None
     if callable(lean):
         lean = lean()
+    # With `exactly` (a small goal through a taught procedure) the macro level plans with the
+    # primitives at once: such a goal mostly wants them too (the milk brought), and one
+    # macro-level program costs less than two (the macros alone first).
     found = HierarchicalPlanner(lean or world, parts, translations, macros, substrate, limits,
                                 max(max_steps, 120), plan_steps=max_steps,
-                                exactly=exactly, refine=refine).plan()
+                                exactly=exactly, refine=refine, alone=exactly is None).plan()
     return found if isinstance(found, Plan) else None
