@@ -167,6 +167,9 @@ class Lexicon:
     quantifiers: dict[str, Quantifier] = field(default_factory=dict)
     verbs: dict[str, Verb] = field(default_factory=dict)
     plurals: dict[str, str] = field(default_factory=dict)
+    # Lexicon files of another language (``language: zh``), as read: (document, source).
+    # Their words name entries of this lexicon; kejia.grammar.zh_lexicon compiles them.
+    languages: dict[str, list[tuple[LineDict, str]]] = field(default_factory=dict)
 
     def noun(self, form: str) -> Noun | None:
         """The noun with this surface form (singular or plural)."""
@@ -282,7 +285,13 @@ def check_lexicon(lexicon: Lexicon) -> None:
 def read_lexicon(document: LineDict, source: str, into: Lexicon) -> None:
     """Add the entries of one lexicon document to `into`; later documents override."""
     reader = _Reader(document, source)
-    reader.check.keys(document, "a lexicon file", SECTIONS, noun="section")
+    if "language" in document:  # a second language's words (rules/lexicon/zh/)
+        language = reader.check.choice(document["language"], document.line_of("language"),
+                                       "'language'", ("en", "zh"))
+        if language != "en":
+            into.languages.setdefault(language, []).append((document, source))
+            return
+    reader.check.keys(document, "a lexicon file", (*SECTIONS, "language"), noun="section")
     _read_nouns(reader, into)
     _read_simple(reader, into)
     _read_verbs(reader, into)

@@ -13,6 +13,7 @@ import re
 from collections.abc import Iterable, Iterator
 from functools import cached_property
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
@@ -25,7 +26,11 @@ from kejia.grammar.errors import (
     UnknownWordError,
     caret,
 )
+from kejia.grammar.language import language_of
 from kejia.grammar.lexicon import Lexicon
+
+if TYPE_CHECKING:
+    from kejia.grammar.zh_parser import ZhParser
 
 MAX_TEXT = 10_000
 MAX_WORDS = 120
@@ -242,6 +247,13 @@ class LsnlParser:
                     propagate_positions=True, maybe_placeholders=False,
                     cache=_cache_file(grammar))
 
+    @cached_property
+    def zh(self) -> ZhParser:
+        """The Chinese LSNL over the same lexicon (rules/lexicon/zh/), built on first use."""
+        from kejia.grammar.zh_parser import ZhParser
+
+        return ZhParser(self.lexicon)
+
     def parse(self, text: str) -> Tree:
         """Parse a text of one or more sentences; raise LsnlSyntaxError with a caret."""
         if len(text) > MAX_TEXT:
@@ -250,6 +262,8 @@ class LsnlParser:
         if not text.strip():
             raise LsnlSyntaxError("the text is empty: type a sentence such as "
                                   "'The book is on the table.'")
+        if language_of(text) == "zh":  # the Chinese LSNL, onto the same trees and DRS
+            return self.zh.parse(text)
         try:
             return self.lark.parse(text)
         except UnknownWordError as error:
@@ -263,6 +277,8 @@ class LsnlParser:
         For completion as the user types: after "Nothing may" a verb ("fall"), not "for".
         Words of several parts ("pick up") give their first part.
         """
+        if language_of(text) == "zh":
+            return self.zh.next_words(text)
         try:
             interactive = self.lark.parse_interactive(text)
             interactive.exhaust_lexer()

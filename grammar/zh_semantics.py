@@ -1,0 +1,405 @@
+"""The Chinese LSNL's meaning: each Chinese parse tree as the tree of its English sentence.
+
+The English semantics (``grammar/semantics.py`` and ``_semantics_*``) builds the DRS from
+the trees of ``lsnl.lark``. Here each rule of ``lsnl_zh.lark`` is turned into the tree the
+English grammar gives the same sentence — 书在桌子上 into the tree of "The book is on the
+table." — with the English lexicon words the Chinese words name and the Chinese words'
+positions. So a Chinese sentence gets the same DRS (its referents' phrases and the
+sentence's text are the Chinese words), the same ASP, plans and knowledge, and its errors
+point at the Chinese characters.
+
+Chinese says with word order and particles what English says with determiners and
+prepositions: a bare noun is definite (书 the book), 一个 is 'a', 两罐 'two', 另一 'other'
+('another' without an owner); 在 X 上 is 'on X', 在 X 里 'in X'; 把 X V puts the object
+before the verb; 给 X Y is 'give X Y'; 从 X V Y 给 Z is 'V Z Y from X'.
+"""
+
+from __future__ import annotations
+
+from lark import Token, Tree
+from lark.tree import Meta
+
+from kejia.grammar.errors import SemanticError, caret
+from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
+
+Node = Tree | Token
+
+
+class ToEnglish:
+    """Turns the trees of one Chinese text into the trees of lsnl.lark."""
+
+    def __init__(self, zh: ZhLexicon, text: str) -> None:
+        self.zh = zh
+        self.text = text
+
+    # --- sentences ----------------------------------------------------------------------
+    def start(self, node: Tree) -> Tree:
+        """The text: each sentence as the English grammar's."""
+        return _tree("start", [self.sentence(_t(child)) for child in node.children], node)
+
+    def sentence(self, node: Tree) -> Tree:
+        """One sentence, by the rule that parsed it."""
+        if node.data == "statement":
+            return _tree("statement", [self.clause(_t(node.children[0]))], node)
+        handler = getattr(self, node.data, None)
+        if handler is None:
+            raise self.fail(node, "this sentence has no English counterpart yet")
+        result: Tree = handler(node)
+        return result
+
+    def rule_before(self, node: Tree) -> Tree:
+        """如果 A 并且 B，那么 C → If A and B, then C."""
+        *conditions, consequent = (_t(child) for child in node.children)
+        clauses = [self.clause(condition) for condition in conditions]
+        return _tree("rule_before", [_tree("condition", clauses, _span(conditions)),
+                                     self.clause(consequent)], node)
+
+    # --- clauses ------------------------------------------------------------------------
+    def clause(self, node: Tree) -> Tree:
+        """A clause of information, a norm or a happening."""
+        handler = getattr(self, "c_" + node.data)
+        result: Tree = handler(node, list(node.children))
+        return result
+
+    def c_located(self, node: Tree, children: list[Node]) -> Tree:
+        """书在桌子上 → The book is on the table. (书不在桌子上: is not)"""
+        subject, *rest = children
+        negation = [self.negation(c) for c in rest if isinstance(c, Tree)
+                    and c.data == "negation"]
+        landmark, loc = _np_and_loc([c for c in rest if not (isinstance(c, Tree)
+                                                             and c.data == "negation")])
+        pp = self.pp(landmark, loc, "在")
+        return _tree("copular", [self.np(_t(subject)), *negation,
+                                 _tree("pred_pp", [pp], pp)], node)
+
+    def c_exists(self, node: Tree, children: list[Node]) -> Tree:
+        """桌子上有一个红色的罐子 → There is a red can on the table."""
+        place, loc, thing = children
+        return _tree("existential", [self.np(_t(thing)), self.pp(_t(place), _k(loc), "在")],
+                     node)
+
+    def c_exists_none(self, node: Tree, children: list[Node]) -> Tree:
+        """另一端上什么都没有 → there is nothing on the other end."""
+        place, loc, what = children
+        return _tree("existential", [self.nothing(_k(what)), self.pp(_t(place), _k(loc), "在")],
+                     node)
+
+    def c_is_np(self, node: Tree, children: list[Node]) -> Tree:
+        """吉姆是一个人 → Jim is a person."""
+        subject, predicate = (_t(child) for child in children)
+        english = self.np(predicate, definite=False)
+        if english.data not in ("np",):
+            raise self.fail(predicate, "after 是 say what kind of thing it is: 一个人, 一本书")
+        return _tree("copular", [self.np(subject), _tree("pred_np", english.children,
+                                                         predicate)], node)
+
+    def c_is_adj(self, node: Tree, children: list[Node], negated: bool = False) -> Tree:
+        """瓶子是红色的 → The bottle is red. 门开着 → The door is open."""
+        subject, *rest = children
+        adjective = _k(next(c for c in rest if isinstance(c, Token)))
+        negation = [_tree("negation", [], adjective)] if negated else []
+        return _tree("copular", [self.np(_t(subject)), *negation,
+                                 _tree("pred_adj", [self.word(adjective)], adjective)], node)
+
+    def c_is_not_adj(self, node: Tree, children: list[Node]) -> Tree:
+        """门不是开着的 → The door is not open."""
+        return self.c_is_adj(node, children, negated=True)
+
+    c_is_state = c_is_adj
+    c_is_not_state = c_is_not_adj
+
+    def c_happening(self, node: Tree, children: list[Node], negated: bool = False) -> Tree:
+        """它会掉下来 → it will fall."""
+        subject, verb = children
+        negation = [_tree("negation", [], node)] if negated else []
+        return _tree("happening", [self.np(_t(subject)), *negation, self.verb(_k(verb))], node)
+
+    def c_happening_not(self, node: Tree, children: list[Node]) -> Tree:
+        """它不会掉下来 → it will not fall."""
+        return self.c_happening(node, children, negated=True)
+
+    def c_norm_not(self, node: Tree, children: list[Node]) -> Tree:
+        """红色的罐子不能掉下来 → The red can may not fall."""
+        subject, verb = children
+        return _tree("norm", [self.np(_t(subject)), _tree("negation", [], _k(verb)),
+                              self.verb(_k(verb))], node)
+
+    def c_norm_none(self, node: Tree, children: list[Node]) -> Tree:
+        """什么都不能掉下来 → Nothing may fall."""
+        what, verb = (_k(child) for child in children)
+        return _tree("norm", [self.nothing(what), self.verb(verb)], node)
+
+    def negation(self, node: Tree) -> Tree:
+        """不 → not."""
+        return _tree("negation", [], node)
+
+    # --- tasks --------------------------------------------------------------------------
+    def commands(self, node: Tree) -> Tree:
+        """Tasks joined by ，, 然后, 再, 和."""
+        return _tree("commands", [self.command(_t(child)) for child in node.children], node)
+
+    def command(self, node: Tree) -> Tree:
+        """请 (please), 不要/别 (do not), and the task."""
+        parts: list[Node] = []
+        for child in node.children:
+            child = _t(child)
+            if child.data == "polite":
+                parts.append(_tree("polite", [], child))
+            elif child.data == "prohibition":
+                parts.append(_tree("prohibition", [], child))
+            else:
+                parts.extend(getattr(self, "t_" + child.data)(child))
+        return _tree("command", parts, node)
+
+    def t_ba_task(self, node: Tree) -> list[Node]:
+        """把绿色的罐子放在桌子上 → put the green can on the table."""
+        thing, verb, *place = node.children
+        return [self.verb(_k(verb)), self.np(_t(thing)), *(self.place(_t(p)) for p in place)]
+
+    def t_ba_give(self, node: Tree) -> list[Node]:
+        """把红色的瓶子给吉姆 → give the red bottle to Jim."""
+        thing, recipient = (_t(child) for child in node.children)
+        to = self.preposition("to", recipient)
+        give = self.grammar_verb("给", node)
+        return [give, self.np(thing), _tree("pp", [to, self.np(recipient)], recipient)]
+
+    def t_give_task(self, node: Tree) -> list[Node]:
+        """给吉姆一个红瓶子 → give Jim a red bottle."""
+        recipient, thing = (_t(child) for child in node.children)
+        return [self.grammar_verb("给", node), self.np(recipient), self.np(thing)]
+
+    def t_from_task(self, node: Tree) -> list[Node]:
+        """从餐厅拿两罐啤酒给我 → fetch me two beers from the dining room."""
+        place, verb, thing, *recipient = node.children
+        source = self.pp(_t(place), None, "从")
+        return [self.verb(_k(verb)), *(self.np(_t(r)) for r in recipient), self.np(_t(thing)),
+                source]
+
+    def t_verb_task(self, node: Tree) -> list[Node]:
+        """打开门 → open the door; 去厨房 → go to the kitchen; 拿书给我 → fetch me the book."""
+        verb_token, *rest = node.children
+        verb = _k(verb_token)
+        entry = self.entry(verb)
+        thing = next((_t(c) for c in rest if isinstance(c, Tree) and c.data not in
+                      ("place_at", "place_to")), None)
+        places = [self.place(_t(c)) for c in rest if isinstance(c, Tree)
+                  and c.data in ("place_at", "place_to")]
+        recipients = [self.np(_t(c)) for c in rest if isinstance(c, Tree)
+                      and c.data not in ("place_at", "place_to") and c is not thing]
+        parts: list[Node] = [self.verb(verb), *recipients]
+        if thing is not None and entry.object_prep is not None:  # 去厨房: go to the kitchen
+            to = self.preposition(entry.object_prep, thing)
+            parts.append(_tree("pp", [to, self.np(thing)], thing))
+        elif thing is not None:
+            parts.append(self.np(thing))
+        return [*parts, *places]
+
+    def place(self, node: Tree) -> Tree:
+        """在桌子上 → on the table; 到厨房 → to the kitchen."""
+        landmark, loc = _np_and_loc(list(node.children))
+        return self.pp(landmark, loc, "在" if node.data == "place_at" else "到")
+
+    # --- questions ----------------------------------------------------------------------
+    def where_q(self, node: Tree) -> Tree:
+        """书在哪里 → Where is the book?"""
+        return _tree("where_q", [self.np(_t(node.children[0]))], node)
+
+    def what_q(self, node: Tree) -> Tree:
+        """桌子上有什么 → What is on the table?  (有谁: who)"""
+        place, loc, what = node.children
+        word = Token.new_borrow_pos("WHO" if _k(what).type == "SHEI" else "WHAT",
+                                    "who" if _k(what).type == "SHEI" else "what", _k(what))
+        return _tree("what_q", [word, self.pp(_t(place), _k(loc), "在")], node)
+
+    who_q = what_q
+
+    def who_in_q(self, node: Tree) -> Tree:
+        """谁在厨房里 → Who is in the kitchen?"""
+        who, *rest = node.children
+        landmark, loc = _np_and_loc(rest)
+        return _tree("what_q", [Token.new_borrow_pos("WHO", "who", _k(who)),
+                                self.pp(landmark, loc, "在")], node)
+
+    def yesno_q(self, node: Tree) -> Tree:
+        """书在桌子上吗 → Is the book on the table?  门开着吗 → Is the door open?"""
+        clause = self.clause(_t(node.children[0]))
+        subject, *rest = clause.children
+        if clause.data == "copular" and rest and _t(rest[-1]).data == "pred_pp":
+            return _tree("yesno_q", [subject, *rest[:-1], _t(rest[-1]).children[0]], node)
+        if clause.data == "copular" and rest and _t(rest[-1]).data == "pred_adj":
+            adjective = _k(_t(rest[-1]).children[0])
+            if len(rest) > 1:  # 门不是开着的吗 → Is the door not open?
+                return _tree("yesno_q", [subject, rest[0], adjective], node)
+            described = _t(subject)
+            return _tree("yesno_q", [_tree(described.data, [*described.children, adjective],
+                                           described)], node)
+        raise self.fail(node, "a question with 吗 asks where a thing is or how it is",
+                        "ask e.g. 书在桌子上吗？ or 门开着吗？")
+
+    # --- noun phrases -------------------------------------------------------------------
+    def np(self, node: Tree, definite: bool = True) -> Tree:
+        """A noun phrase as the English grammar's np, counted, other, bare or pronoun."""
+        if node.data in ("pronoun", "recipient"):
+            token = _k(node.children[0])
+            if token.type == "NAME":
+                return _tree("bare", [self.word(token)], node)
+            return _tree("pronoun", [self.word(token, "PRONOUN")], node)
+        children = list(node.children)
+        owner: Tree | None = None
+        if node.data == "np_of_adj":  # 木板伸出的一端: the owner is the first noun
+            first = _k(children.pop(0))
+            owner = _tree("owner", [first], first)
+        quantity: Tree | None = None
+        adjectives: list[Token] = []
+        head: Token | None = None
+        for child in children:
+            if isinstance(child, Tree) and child.data == "owner":
+                owner = child
+            elif isinstance(child, Tree) and child.data in ("number", "other"):
+                quantity = child
+            elif isinstance(child, Tree) and child.data == "modifier":
+                adjectives.append(_k(child.children[0]))
+            elif isinstance(child, Token) and child.type in ("ADJ", "STATE"):
+                adjectives.append(child)  # 木板伸出的一端: the owner's adjective
+            elif isinstance(child, Token):
+                head = child
+        assert head is not None
+        words: list[Node] = [*(self.word(a) for a in adjectives), self.word(head)]
+        of = [_tree("of", [self.np(_owner_np(owner))], owner)] if owner is not None else []
+        if quantity is not None and quantity.data == "other":
+            marker = _k(quantity.children[0]) if quantity.children else head
+            if owner is not None:  # 木板的另一端 → the other end of the board
+                return _tree("other", [self.determiner("the", marker),
+                                       Token.new_borrow_pos("OTHER", "other", marker),
+                                       *words, *of], node)
+            return _tree("other", [Token.new_borrow_pos("ANOTHER", "another", marker), *words],
+                         node)
+        if quantity is not None:
+            number = _k(quantity.children[0])
+            count = int(number.value) if number.value.isdigit() else self.zh.numbers[number.value]
+            if count != 1:
+                return _tree("counted", [Token.new_borrow_pos("INT", str(count), number),
+                                         *words, *of], node)
+            return _tree("np", [self.determiner("a", number), *words, *of], node)
+        if head.type == "NAME" and not adjectives and owner is None:
+            return _tree("bare", [self.word(head)], node)
+        return _tree("np", [self.determiner("the" if definite else "a", head), *words, *of],
+                     node)
+
+    def nothing(self, token: Token) -> Tree:
+        """什么 (都没有, 都不能) → nothing."""
+        return _tree("nothing", [Token.new_borrow_pos("NOTHING", "nothing", token)], token)
+
+    def determiner(self, word: str, at: Token) -> Tree:
+        """An English determiner at a Chinese word's position."""
+        kind = word.upper()
+        return _tree("determiner", [Token.new_borrow_pos(kind, word, at)], at)
+
+    def pp(self, landmark: Tree, loc: Token | None, marker: str) -> Tree:
+        """A place: 在 X 上 → on X; 在 X → the lexicon's preposition for a bare 在 X."""
+        if loc is not None:
+            prep = self.word(loc, "PREP")
+        else:
+            english = "from" if marker == "从" else self.zh.place.get(marker)
+            if english is None:
+                raise self.fail(landmark, f"'{marker} …' needs a word for where: 上 or 里")
+            prep = self.preposition(english, landmark)
+        return _tree("pp", [prep, self.np(landmark)], landmark)
+
+    def preposition(self, english: str, at: Node) -> Token:
+        """An English preposition token at the position of a Chinese node."""
+        return _borrow("PREP", english, at)
+
+    # --- words --------------------------------------------------------------------------
+    def entry(self, token: Token) -> ZhWord:
+        """The lexicon entry of a Chinese word."""
+        return self.zh.words[str(token.value)]
+
+    def word(self, token: Token, kind: str = "WORD") -> Token:
+        """The English word a Chinese word means, at the Chinese word's position."""
+        return Token.new_borrow_pos(kind, self.entry(token).english, token)
+
+    def verb(self, token: Token) -> Token:
+        """A Chinese verb as the English verb it means."""
+        return self.word(token, "VERB")
+
+    def grammar_verb(self, surface: str, at: Node) -> Token:
+        """The verb a word of the grammar means (给: give), from the lexicon."""
+        entry = self.zh.words.get(surface)
+        if entry is None or entry.category != "V":
+            raise self.fail(at, f"'{surface}' as a verb needs an entry under verbs: in a "
+                            "Chinese lexicon file")
+        return _borrow("VERB", entry.english, at)
+
+    def fail(self, node: Node, message: str, hint: str = "") -> SemanticError:
+        """An error at a Chinese node, with a caret under its characters."""
+        line, column, width = _position(node)
+        return SemanticError(message, line=line, column=column, hint=hint, width=width,
+                             context=caret(self.text, line, column, width))
+
+
+# --- trees ------------------------------------------------------------------------------
+
+def _t(node: Node) -> Tree:
+    assert isinstance(node, Tree), node
+    return node
+
+
+def _k(node: Node) -> Token:
+    assert isinstance(node, Token), node
+    return node
+
+
+def _np_and_loc(children: list[Node]) -> tuple[Tree, Token | None]:
+    """The landmark of a place and its locative word (上, 里), if any."""
+    landmark = _t(children[0])
+    loc = _k(children[1]) if len(children) > 1 else None
+    return landmark, loc
+
+
+def _owner_np(owner: Tree) -> Tree:
+    """The owner of 木板的另一端 as a noun phrase of its own."""
+    return Tree("np", list(owner.children), owner.meta)
+
+
+def _meta(node: Node | Meta) -> Meta:
+    if isinstance(node, Meta):
+        return node
+    meta = Meta()
+    if isinstance(node, Token):
+        meta.line, meta.column = node.line or 0, node.column or 0
+        meta.end_line, meta.end_column = node.end_line or 0, node.end_column or 0
+        meta.start_pos, meta.end_pos = node.start_pos or 0, node.end_pos or 0
+        meta.empty = False
+        return meta
+    return node.meta
+
+
+def _span(nodes: list[Tree]) -> Meta:
+    """The meta of several nodes in a row, from the first's start to the last's end."""
+    first, last = nodes[0].meta, nodes[-1].meta
+    meta = Meta()
+    meta.line, meta.column, meta.start_pos = first.line, first.column, first.start_pos
+    meta.end_line, meta.end_column, meta.end_pos = last.end_line, last.end_column, last.end_pos
+    meta.empty = False
+    return meta
+
+
+def _tree(data: str, children: list[Node], at: Node | Meta) -> Tree:
+    return Tree(data, children, _meta(at))
+
+
+def _borrow(kind: str, value: str, at: Node) -> Token:
+    meta = _meta(at)
+    if getattr(meta, "empty", True):
+        return Token(kind, value)
+    return Token(kind, value, meta.start_pos, meta.line, meta.column, meta.end_line,
+                 meta.end_column, meta.end_pos)
+
+
+def _position(node: Node) -> tuple[int, int, int]:
+    meta = _meta(node)
+    if getattr(meta, "empty", True):
+        return 0, 0, 0
+    width = meta.end_column - meta.column if meta.end_line == meta.line else 1
+    return meta.line, meta.column, width
