@@ -59,12 +59,25 @@ class LsnlSyntaxError(KejiaError, ValueError):
 
 
 def caret(text: str, line: int, column: int, width: int = 1) -> str:
-    """The input line `line` with a caret under columns `column` … `column + width - 1`."""
+    """The input line `line` with carets under its characters `column` … `column + width - 1`.
+
+    Columns count characters; a terminal shows a wide (CJK) character in two cells, so the
+    carets stand under the cells the characters take: 书 gets ``^^``.
+    """
     if not line:
         return ""
     lines = text.splitlines() or [""]
     shown = lines[min(line, len(lines)) - 1]
-    return f"  {shown}\n  {' ' * (column - 1)}{'^' * max(1, width)}"
+    before = cells(shown[:max(column - 1, 0)]) + max(column - 1 - len(shown), 0)
+    under = cells(shown[column - 1:column - 1 + max(1, width)])
+    return f"  {shown}\n  {' ' * before}{'^' * max(1, under)}"
+
+
+def cells(text: str) -> int:
+    """How many terminal cells `text` takes: two for a wide or full-width character."""
+    import unicodedata
+
+    return sum(2 if unicodedata.east_asian_width(char) in ("W", "F") else 1 for char in text)
 
 
 class UnknownWordError(LsnlSyntaxError):

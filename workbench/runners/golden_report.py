@@ -11,6 +11,7 @@ from rich.text import Text
 from kejia.grammar.errors import RuleModuleError
 from kejia.kb.atomic import write_atomic
 from kejia.transform.golden import GoldenRunner, Outcome, golden_files, load_suite, updated_text
+from kejia.workbench.runners.zh_golden import Pair, failure_lines, load_pairs, run_pairs
 
 
 def _line(console: Console, *parts: tuple[str, str] | str) -> None:
@@ -43,6 +44,22 @@ def _show_failure(console: Console, outcome: Outcome) -> None:
         _line(console, f"    {line}")
 
 
+def _run_pairs(console: Console, runner: GoldenRunner, pairs: list[Pair],
+               quiet: bool) -> tuple[int, int]:
+    """Run golden pairs (tests/golden/zh/); how many passed and failed."""
+    passed = failed = 0
+    for outcome in run_pairs(pairs, runner.transformer(())):
+        if outcome.passed:
+            passed += 1
+            if not quiet:
+                _line(console, ("ok   ", "green"), f"{outcome.pair.id}  ", outcome.pair.sentence)
+            continue
+        failed += 1
+        for style, text in failure_lines(outcome):
+            _line(console, (text, style))
+    return passed, failed
+
+
 def run_golden(paths: Sequence[Path], rules: Sequence[Path], *, update: bool,
                quiet: bool) -> int:
     """Run every suite under `paths`; 0 when all pass, 1 otherwise."""
@@ -52,6 +69,10 @@ def run_golden(paths: Sequence[Path], rules: Sequence[Path], *, update: bool,
     for path in golden_files(paths):
         suite = load_suite(path)
         if suite is None:
+            pairs = load_pairs(path)  # Chinese and English sentences of the same meaning
+            if pairs is not None:
+                good, bad = _run_pairs(console, runner, pairs, quiet)
+                passed, failed = passed + good, failed + bad
             continue
         outcomes = runner.run_suite(suite)
         for outcome in outcomes:
