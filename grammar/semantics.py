@@ -118,7 +118,7 @@ def _sentence_text(text: str, node: Tree) -> str:
         return text.strip()
     end = meta.end_pos
     rest = text[end:].lstrip()
-    tail = rest[0] if rest[:1] in (".", "?", "!") else ""
+    tail = rest[0] if rest[:1] in (".", "?", "!", "。", "？", "！") else ""  # [zh] 。？！ too
     return " ".join(text[meta.start_pos:end].split()) + tail
 
 

@@ -34,7 +34,8 @@ SECTIONS: dict[str, tuple[str, str]] = {
     "verbs": ("V", "verbs"),
     "locatives": ("LOC", "prepositions"),
 }
-_KEYS = ("lexicon", "language", *SECTIONS, "numbers", "classifiers", "place")
+# acts: the dialogue's own turns (为什么, 撤销), read by kejia.grammar.zh_acts
+_KEYS = ("lexicon", "language", *SECTIONS, "numbers", "classifiers", "place", "acts")
 MAX_TOKENS = 480  # as the English postlexer: a text of at most 120 words and their signs
 
 

@@ -322,11 +322,12 @@ def run_world(arguments: argparse.Namespace) -> int:
 
 def run_run(arguments: argparse.Namespace) -> int:
     """Run an example's scenario and dialogue: each outcome, and whether it is as expected."""
-    from kejia.workbench.runners.dialogues import DIALOGUE
+    from kejia.workbench.runners.dialogues import DIALOGUE, dialogue_files
 
     folder = arguments.folder
     has_scenario = (folder / "scenario.yaml").is_file()
-    has_dialogue = (folder / DIALOGUE).is_file()
+    dialogues = dialogue_files(folder)  # dialogue.yaml, then dialogue.zh.yaml
+    has_dialogue = bool(dialogues)
     if not has_scenario and not has_dialogue:
         raise KejiaError(f"{folder}: no scenario.yaml or {DIALOGUE} there (an example folder "
                          "such as examples/balance)")
@@ -338,8 +339,8 @@ def run_run(arguments: argparse.Namespace) -> int:
     passed = failed = 0
     if has_scenario:
         passed, failed = _run_scenario(transformer, folder, substrate)
-    if has_dialogue:
-        ok, bad = _run_dialogue(transformer, folder)
+    for dialogue in dialogues:
+        ok, bad = _run_dialogue(transformer, folder, dialogue.name)
         passed, failed = passed + ok, failed + bad
     print(f"{passed} passed, {failed} failed")
     return EXIT_OK if not failed else EXIT_NEGATIVE
@@ -368,11 +369,11 @@ def _run_scenario(transformer: Transformer, folder: Path, substrate: Substrate |
     return len(cases) - failed, failed
 
 
-def _run_dialogue(transformer: Transformer, folder: Path) -> tuple[int, int]:
+def _run_dialogue(transformer: Transformer, folder: Path, name: str) -> tuple[int, int]:
     from kejia.workbench.runners.dialogues import differences, load_dialogue, run_dialogue
 
-    world_file, turns = load_dialogue(folder)
-    print(f"dialogue ({folder / 'dialogue.yaml'}):")
+    world_file, turns = load_dialogue(folder, name)
+    print(f"dialogue ({folder / name}):")
     failed = 0
     for turn, reply in run_dialogue(transformer, world_file, turns):
         if reply is None:

@@ -12,6 +12,7 @@ import functools
 from dataclasses import dataclass
 
 from kejia.grammar.drs import DRS, Task
+from kejia.grammar.language import detect_language
 
 _UNDO = {"undo", "undo that", "take that back", "scratch that"}
 _FORGET_LAST = {"forget the last sentence", "forget the last thing", "forget that", "forget it"}
@@ -32,6 +33,11 @@ class Act:
 def read_act(text: str) -> Act:
     """The act of one turn of the dialogue."""
     plain = " ".join(text.split())
+    if detect_language(plain) == "zh":  # 为什么？ 撤销。 忘记 …: rules/lexicon/zh/acts.yaml
+        from kejia.grammar.zh_acts import zh_act
+
+        found = zh_act(plain)
+        return Act(*found) if found is not None else Act("say", text)
     key = plain.lower().rstrip(".!?").strip()
     if key in _UNDO:
         return Act("undo", "")

@@ -12,7 +12,9 @@
                  conflicts: [1, 2]}        # ids of the taught sentences named
 
 `kejia run examples/NAME` runs an example's dialogue.yaml after its scenario.yaml, in a
-temporary KB folder; tests/test_examples.py runs every one in CI.
+temporary KB folder, and then each dialogue of another language beside it
+(``dialogue.zh.yaml``: the same turns said in Chinese); tests/test_examples.py and
+tests/test_zh_dialogues.py run them in CI.
 """
 
 from __future__ import annotations
@@ -43,9 +45,15 @@ class Turn:
     read: Path | None = None  # a manual to read (kejia read) instead of a sentence
 
 
-def load_dialogue(folder: Path) -> tuple[Path, list[Turn]]:
-    """The world file and the turns of an example folder's dialogue.yaml."""
-    path = folder / DIALOGUE
+def dialogue_files(folder: Path) -> list[Path]:
+    """An example folder's dialogues: dialogue.yaml first, then dialogue.LANG.yaml."""
+    main = [folder / DIALOGUE] if (folder / DIALOGUE).is_file() else []
+    return main + sorted(p for p in folder.glob("dialogue.*.yaml") if p.is_file())
+
+
+def load_dialogue(folder: Path, name: str = DIALOGUE) -> tuple[Path, list[Turn]]:
+    """The world file and the turns of an example folder's dialogue (dialogue.yaml)."""
+    path = folder / name
     check = Checker(str(path), KejiaError)
     document = check.mapping(load_yaml_file(path), 1, "a dialogue", ("world", "turns"),
                              ("turns",), example="{world: world.yaml, turns: [...]}")
