@@ -24,6 +24,12 @@ def _add_rules_option(parser: argparse.ArgumentParser) -> None:
                              "defaults (repeatable)")
 
 
+def _add_lang_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--lang", choices=["en", "zh"], default=None,
+                        help="the language of the sentences (default: Chinese when a sentence "
+                        "holds CJK characters, English otherwise)")
+
+
 def _add_substrate_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--substrate", metavar="DIR", type=Path,
                         help="a substrate folder (its substrate.yaml and programs); "
@@ -61,6 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
                        "('-' for standard input)")
     parse.add_argument("--json", action="store_true", help="print JSON (one line per sentence)")
     _add_rules_option(parse)
+    _add_lang_option(parse)
 
     transform = verbs.add_parser("transform", help="turn sentences into ASP with provenance")
     transform.add_argument("text", nargs="?", help="one or more sentences")
@@ -69,6 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
     transform.add_argument("--json", action="store_true",
                            help="print one JSON line per sentence (its ASP or its error)")
     _add_rules_option(transform)
+    _add_lang_option(transform)
 
     test = verbs.add_parser("test", help="run golden suites (sentence → expected ASP)")
     test.add_argument("paths", nargs="*", type=Path, help="golden files or folders "
@@ -100,6 +108,7 @@ def build_parser() -> argparse.ArgumentParser:
                            "learn`) instead of rules/macros/<substrate>.yaml")
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
     _add_rules_option(plan)
+    _add_lang_option(plan)
     _add_substrate_option(plan)
 
     _add_dialogue_verbs(verbs)
@@ -124,6 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
                         help="the folder for domain.pddl and problem.pddl")
     _add_rules_option(export)
+    _add_lang_option(export)
 
     from kejia.workbench.macros_command import add_parser as add_macros_parser
 
@@ -161,6 +171,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="planning: draw time and plan length against size (needs [bench])")
     bench.add_argument("--time-limit", type=float, default=60.0, metavar="SECONDS",
                        help="planning: seconds each planner may take per instance (60)")
+    bench.add_argument("--lang", choices=["en", "zh"], default=None,
+                       help="transform: one language's corpus only (default: English, then "
+                       "the golden pairs in English and in Chinese, compared in the same run)")
     _add_rules_option(bench)
     return parser
 
@@ -174,6 +187,7 @@ def _add_kb_options(parser: argparse.ArgumentParser, world: bool = True) -> None
                             "default); a KB keeps the world it was started with")
         _add_substrate_option(parser)  # kept by the KB, like its world and rules
     _add_rules_option(parser)
+    _add_lang_option(parser)
 
 
 def _add_dialogue_verbs(verbs: Any) -> None:
@@ -302,6 +316,10 @@ def main(argv: Sequence[str] | None = None) -> NoReturn:
 
 
 def _dispatch(arguments: argparse.Namespace) -> int:
+    if getattr(arguments, "lang", None) and arguments.verb != "bench":
+        from kejia.grammar.language import force_language
+
+        force_language(arguments.lang)  # --lang: every sentence in that language
     if arguments.verb == "macros":
         from kejia.workbench.macros_command import run_macros
 

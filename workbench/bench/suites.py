@@ -35,6 +35,7 @@ GPSR_SEEDS = (1, 2, 3, 4, 5)
 GPSR_PER_SEED = 100
 GPSR_CATEGORIES = ("category1", "category2", "category3")
 GPSR_TARGETS = {"category1": 0.95, "category2": 0.95, "category3": 0.85}
+ZH_RATIO = 2.0  # issue 13: Chinese throughput within 2x of English
 TARGETS = {"transform": 2000.0, "gpsr": 0.95, "cli": 0.5, "plan": 0.05}
 # Issue 9: incomplete commands asked back, incongruent ones refused naming the mismatch.
 DIALOGUE_TARGETS = {"incomplete": 0.98, "incongruent": 1.0}
@@ -262,9 +263,78 @@ def run(arguments: argparse.Namespace) -> int:
                    for g in grammars}
         text, ok = gpsr_report(results)
         return _report(arguments, {"categories": results}, text, ok)
-    sentences = golden_sentences()
-    if folder is not None:
-        sentences += gpsr_commands(folder)
+    if arguments.lang is not None or not _pairs_corpus():
+        return _transform_one(arguments, transformer, folder)
+    return _transform_languages(arguments, transformer, folder)
+
+
+def _pairs_corpus(root: Path = Path("tests/golden/zh")) -> list[tuple[str, str]]:
+    """The golden pairs' (English, Chinese) sentences: one meaning in both languages."""
+    from kejia.workbench.runners.zh_golden import load_pairs
+
+    if not root.is_dir():
+        return []
+    pairs = []
+    for path in sorted(root.glob("*.yaml")):
+        pairs += [(p.english, p.sentence) for p in load_pairs(path) or [] if p.english]
+    return pairs
+
+
+def bench_languages(transformer: Transformer, pairs: list[tuple[str, str]], runs: int
+                    ) -> dict[str, Any]:
+    """English against Chinese over the same meanings, rounds alternating, in CPU time.
+
+    Each round translates every English sentence, then every Chinese one (the order
+    swapped each round), so both languages see the same state of the machine.
+    """
+    english = [e for e, _ in pairs]
+    chinese = [c for _, c in pairs]
+    for sentence in english + chinese:  # warm up: both grammars' tables, clingo, caches
+        transformer.translate(sentence)
+    rates: dict[str, list[float]] = {"en": [], "zh": []}
+    for round_ in range(runs):
+        order = (("en", english), ("zh", chinese))
+        for language, sentences in order if round_ % 2 == 0 else order[::-1]:
+            start = time.process_time()
+            for sentence in sentences:
+                transformer.translate(sentence)
+            rates[language].append(len(sentences) / max(time.process_time() - start, 1e-9))
+    medians = {lang: statistics.median(r) for lang, r in rates.items()}
+    return {"pairs": len(pairs), "runs": runs, "en_median_per_s": medians["en"],
+            "zh_median_per_s": medians["zh"], "ratio": medians["en"] / medians["zh"],
+            "en_per_s": rates["en"], "zh_per_s": rates["zh"]}
+
+
+def _transform_languages(arguments: argparse.Namespace, transformer: Transformer,
+                         folder: Path | None) -> int:
+    """The English corpus as always, then the golden pairs in both languages (issue 13)."""
+    text, ok, figures = _transform_figures(arguments, transformer, folder)
+    result = bench_languages(transformer, _pairs_corpus(), arguments.runs)
+    within = result["ratio"] <= ZH_RATIO
+    text += (f"\nthe golden pairs (tests/golden/zh), {result['pairs']} meanings in both "
+             f"languages, CPU time, rounds alternating: English {result['en_median_per_s']:,.0f} "
+             f"sentences/s, Chinese {result['zh_median_per_s']:,.0f} sentences/s (medians of "
+             f"{result['runs']}): English/Chinese {result['ratio']:.2f}; target Chinese within "
+             f"{ZH_RATIO:.0f}x of English")
+    return _report(arguments, {**figures, "languages": result}, text, ok and within)
+
+
+def _transform_one(arguments: argparse.Namespace, transformer: Transformer,
+                   folder: Path | None) -> int:
+    """``bench transform`` over one language's corpus (--lang), reported."""
+    text, ok, result = _transform_figures(arguments, transformer, folder)
+    return _report(arguments, result, text, ok)
+
+
+def _transform_figures(arguments: argparse.Namespace, transformer: Transformer,
+                       folder: Path | None) -> tuple[str, bool, dict[str, Any]]:
+    """Sentences per second over the golden corpus (and GPSR commands) of one language."""
+    if arguments.lang == "zh":
+        sentences = [c for _, c in _pairs_corpus()]
+    else:
+        sentences = golden_sentences()
+        if folder is not None:
+            sentences += gpsr_commands(folder)
     if not sentences:
         raise KejiaError("no sentences to measure: run from the project folder (tests/golden) "
                          "or pass --gpsr DIR")
@@ -272,8 +342,9 @@ def run(arguments: argparse.Namespace) -> int:
     ok = result["median_per_s"] >= TARGETS["transform"]
     text = (f"transform: {result['median_per_s']:,.0f} sentences/s (median of {result['runs']} "
             f"runs over {result['sentences']} sentences, warm; min {result['min_per_s']:,.0f}, "
-            f"max {result['max_per_s']:,.0f}); target {TARGETS['transform']:,.0f}/s")
-    return _report(arguments, result, text, ok)
+            f"max {result['max_per_s']:,.0f}); target {TARGETS['transform']:,.0f}/s"
+            + (" (the Chinese golden pairs)" if arguments.lang == "zh" else ""))
+    return text, ok, result
 
 
 def _costs(arguments: argparse.Namespace) -> int:
