@@ -196,8 +196,11 @@ def has_child(children: list, rule: str) -> bool:
 
 def position(node: Tree | Token) -> tuple[int, int, int]:
     """Line, column and width of a node in the text (zeros when it covers nothing)."""
-    if isinstance(node, Token):
-        return node.line or 0, node.column or 0, len(str(node.value))
+    if isinstance(node, Token):  # the characters it spans (a Chinese word's, for zh)
+        start, end = node.column, node.end_column
+        spans = start is not None and end is not None and node.end_line == node.line
+        width = end - start if spans and end and start else len(str(node.value))
+        return node.line or 0, node.column or 0, width
     meta = node.meta
     if getattr(meta, "empty", True):
         return 0, 0, 0

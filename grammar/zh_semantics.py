@@ -16,6 +16,8 @@ before the verb; 给 X Y is 'give X Y'; 从 X V Y 给 Z is 'V Z Y from X'.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from lark import Token, Tree
 from lark.tree import Meta
 
@@ -50,7 +52,7 @@ class ToEnglish:
     def rule_before(self, node: Tree) -> Tree:
         """如果 A 并且 B，那么 C → If A and B, then C."""
         *conditions, consequent = (_t(child) for child in node.children)
-        clauses = [self.clause(condition) for condition in conditions]
+        clauses: list[Node] = [self.clause(condition) for condition in conditions]
         return _tree("rule_before", [_tree("condition", clauses, _span(conditions)),
                                      self.clause(consequent)], node)
 
@@ -62,7 +64,7 @@ class ToEnglish:
         return result
 
     def c_located(self, node: Tree, children: list[Node]) -> Tree:
-        """书在桌子上 → The book is on the table. (书不在桌子上: is not)"""
+        """书在桌子上 → The book is on the table. (书不在桌子上: is not)."""
         subject, *rest = children
         negation = [self.negation(c) for c in rest if isinstance(c, Tree)
                     and c.data == "negation"]
@@ -205,7 +207,7 @@ class ToEnglish:
         return _tree("where_q", [self.np(_t(node.children[0]))], node)
 
     def what_q(self, node: Tree) -> Tree:
-        """桌子上有什么 → What is on the table?  (有谁: who)"""
+        """桌子上有什么 → What is on the table?  (有谁: who)."""
         place, loc, what = node.children
         word = Token.new_borrow_pos("WHO" if _k(what).type == "SHEI" else "WHAT",
                                     "who" if _k(what).type == "SHEI" else "what", _k(what))
@@ -385,8 +387,8 @@ def _span(nodes: list[Tree]) -> Meta:
     return meta
 
 
-def _tree(data: str, children: list[Node], at: Node | Meta) -> Tree:
-    return Tree(data, children, _meta(at))
+def _tree(data: str, children: Sequence[Node], at: Node | Meta) -> Tree:
+    return Tree(data, list(children), _meta(at))
 
 
 def _borrow(kind: str, value: str, at: Node) -> Token:

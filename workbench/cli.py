@@ -320,6 +320,14 @@ def _dispatch(arguments: argparse.Namespace) -> int:
         from kejia.grammar.language import force_language
 
         force_language(arguments.lang)  # --lang: every sentence in that language
+        try:
+            return _dispatch_verb(arguments)
+        finally:
+            force_language(None)  # main() may be called again in the same process (tests)
+    return _dispatch_verb(arguments)
+
+
+def _dispatch_verb(arguments: argparse.Namespace) -> int:
     if arguments.verb == "macros":
         from kejia.workbench.macros_command import run_macros
 

@@ -7,7 +7,7 @@ pairs:
   - sentence: 给我一罐啤酒。
     english: Give me a beer.
   - sentence: 从餐厅拿两罐啤酒给我。
-    english: Bring me two beers from the dining room.
+    english: Fetch me two beers from the dining room.
   - sentence: 从餐厅拿两罐啤酒。
     english: Fetch two beers from the dining room.
   - sentence: 从餐厅拿2罐啤酒。
