@@ -131,6 +131,11 @@ class ToEnglish:
         what, verb = (_k(child) for child in children)
         return _tree("norm", [self.nothing(what), self.verb(verb)], node)
 
+    def c_doing(self, node: Tree, children: list[Node]) -> Tree:
+        """你按开始键 → you press the start button (an action in an if-clause)."""
+        verb, thing = children
+        return _tree("doing", [self.verb(_k(verb)), self.np(_t(thing))], node)
+
     def negation(self, node: Tree) -> Tree:
         """不 → not."""
         return _tree("negation", [], node)

@@ -326,3 +326,21 @@ def test_chinese_throughput_is_within_twice_the_english(transformer):
     result = bench_languages(transformer, pairs, runs=3)
     assert result["pairs"] == len(pairs) and len(result["zh_per_s"]) == 3
     assert result["ratio"] <= ZH_RATIO, result
+
+
+def test_read_learns_chinese_sentences_line_by_line(cli, tmp_path):
+    manual = tmp_path / "manual.txt"
+    manual.write_text("# 平衡木板\n\n如果一个物体在木板伸出的一端上，并且木板的另一端上什么都没有，"
+                      "那么它会掉下来。\n什么都不能掉下来。书在桌子上。\n这是一个说明。\n",
+                      encoding="utf-8")
+    world = Path(__file__).parent.parent / "examples" / "balance"
+    result = cli("read", str(manual), "--kb", "kb", "--world", str(world))
+    assert result.returncode == 0, result.stderr
+    assert "learned 3 sentences, 2 lines for review" in result.stdout
+    assert "manual.txt:4  [3] 书在桌子上。" in result.stdout  # two sentences on one line
+    assert "unknown word '这' (column 1)" in result.stdout
+
+
+def test_an_action_description_in_chinese(asp):
+    rules = asp("如果微波炉的门关着，你按开始键，微波炉就会加热。")
+    assert "occurs(push(Y),T)" in rules and "holds(closed(Z),T-1)" in rules

@@ -45,8 +45,8 @@ _TABLE_RULE = re.compile(r"^\s*\|?[\s:|-]*-[\s:|-]*\|?\s*$")
 _NOTE = re.compile(r"^(?P<label>note|notes|tip|warning|caution|danger|important|attention)"
                    r"\s*[:!-]\s*(?P<text>.*)$", re.I)
 _PROCEDURE = re.compile(r"^(to|how to)\s+\w+", re.I)
-_SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"'(])")
-_ENDS = (".", "!", "?", ":")
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"'(])|(?<=[。！？])\s*(?=\S)")  # [zh] 。
+_ENDS = (".", "!", "?", ":", "。", "！", "？", "：")
 _WHERE = re.compile(r"^\d+:(?P<column>\d+): (?P<what>.*)$")
 
 
