@@ -9,10 +9,11 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
+import kejia.rules
 from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
 
 ACTS = ("undo", "forget_last", "why", "do", "forget")
-_FILE = Path(__file__).resolve().parent.parent / "rules" / "lexicon" / "zh" / "acts.yaml"
+_FILE = Path(kejia.rules.__file__).parent / "lexicon" / "zh" / "acts.yaml"  # the default
 _SIGNS = "。？！.?! "
 
 
