@@ -47,11 +47,12 @@ from kejia.planner.hier_compile import (
 from kejia.planner.hier_order import Home, Item, improve
 from kejia.planner.hier_routes import Route, route_facts, routes_between
 from kejia.planner.incremental import IncrementalPlanner, unmoved_things
-from kejia.planner.macros import Macros, Method, default_macros
-from kejia.planner.outcomes import NoPlanWithin, Plan
+from kejia.planner.macros import TAUGHT, Macros, Method, default_macros
+from kejia.planner.outcomes import NoPlanWithin, Plan, ProcedureUse
 from kejia.planner.solving import Limits, OutOfTime, Solver
 from kejia.planner.substrate import Substrate
 from kejia.transform.engine import Translation
+from kejia.transform.terms import Lit
 
 __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 
@@ -61,6 +62,15 @@ __all__ = ["PLANNERS", "HierarchicalPlanner", "goal_things", "plan_with"]
 # `_` in a macro's offer, 300 left the 16-room two-hand home at 68 steps, 400 at 65.)
 BUDGETS = (400, 3200, 25600)
 SPARE = 1  # macro steps beyond the estimate (a door nobody counted, a thing in the way)
+GAP = 12  # primitive steps a sub-problem may add after the plan so far
+# Landmarks one flat solve refines together (planner/hierarchical.py, through): the flat
+# planner finds plans of a dozen steps in a fraction of a second, and each solve of its
+# own grounds the world and the plan so far again.
+SEGMENT_MARKS = 8
+# Among the shortest refinements, the marks as early as they can be (the lowest
+# priority): a step the next mark needs comes just before it ("open the door, put the food
+# in": the food picked up between them, not before the door is opened).
+EARLY = "#minimize {{ 1@-3,K,t : kejia_mark(K,_), not kejia_done(K,t), t > {n} }}."
 
 
 @dataclass(frozen=True)
@@ -77,7 +87,7 @@ def goal_things(world: World, parts: Parts, translations: list[Translation],
                 substrate: Substrate) -> int:
     """How many things the goal wants elsewhere than they are now (for `auto`)."""
     solver = flat_model(world, parts, substrate, Limits.none(),
-                        wanted_rules(translations, substrate), reads=[])
+                        wanted_rules(translations, substrate, parts.fluents), reads=[])
     solver.ground([("base", []), ("state", [clingo.Number(0)])])
     return _unmet(solver.control)
 
@@ -105,10 +115,22 @@ class HierarchicalPlanner:
 
     def __init__(self, world: World, parts: Parts, translations: list[Translation],
                  macros: Macros, substrate: Substrate, limits: Limits,
-                 max_steps: int = 120, alone: bool = True) -> None:
+                 max_steps: int = 120, alone: bool = True, plan_steps: int | None = None,
+                 exactly: int | None = None,
+                 refine: Callable[[list[str]], Plan | None] | None = None) -> None:
         self.world, self.parts, self.translations = world, parts, translations
         self.macros, self.substrate, self.limits = macros, substrate, limits
         self.max_steps = max_steps
+        # the longest plan the request asked for (--max-steps): a refinement through a
+        # taught procedure searches no further (a segment may add GAP steps to a longer
+        # plan so far)
+        self.plan_steps = plan_steps if plan_steps is not None else max_steps
+        # a plan through a taught procedure of this many steps, or none (the length of
+        # the flat planner's shortest: the procedure's plan is kept only as short)
+        self.exactly = exactly
+        # the whole refinement through a taught procedure in one call: its marks (the
+        # flat planner's own program, at the length of its plan: IncrementalPlanner.in_order)
+        self.refiner = refine
         # The macro level plans with the macros alone first (a much smaller program: no
         # primitive's preconditions and effects at every step), and with the listed
         # primitives beside them only when that finds no plan (without `alone`: with the
@@ -132,6 +154,9 @@ class HierarchicalPlanner:
             self.levels.append(compile_macros(planned, substrate, max_steps))
         self.methods = [m for task in planned.tasks for m in task.methods]
         self.tasks = {task.name: task for task in macros.tasks}
+        # a taught procedure's steps leave out what they need (a goto, a pick-up): its
+        # plans are refined through it, the gaps filled by the flat planner (through)
+        self.taught = any(task.origin == TAUGHT for task in macros.tasks)
 
     def plan(self) -> Plan | NoPlanWithin | None:
         """A checked plan; None when the macro level finds none (then plan flat)."""
@@ -140,6 +165,10 @@ class HierarchicalPlanner:
             steps = self.macro_plan()
             if steps is None:
                 return None
+            if any(self._taught(step) for step in steps):
+                plan = self.through(steps)
+                return None if plan is None else replace(
+                    plan, time_s=time.perf_counter() - start, method="hierarchical")
             actions = self.substitute(steps)
             plan = None
             shorter = self.reorder(steps)
@@ -170,7 +199,8 @@ class HierarchicalPlanner:
     def _macro_plan(self, compiled: Compiled, last: bool = True) -> list[MacroStep] | None:
         substrate = self.substrate
         solver = flat_model(self.world, self.parts, substrate, self.limits,
-                            [*wanted_rules(self.translations, substrate), compiled.base],
+                            [*wanted_rules(self.translations, substrate, self.parts.fluents),
+                             compiled.base],
                             preferences=False, given=True, reads=[compiled.step])
         if compiled.relaxed:
             solver.add_statements(substrate.relaxed_statements())
@@ -194,8 +224,12 @@ class HierarchicalPlanner:
         # a trip per thing if not (each horizon is solved once, never proven too short
         # one step at a time).
         grounded = 0
-        horizons = sorted({min(self.max_steps, -(-things // hands) + doors + SPARE),
-                           min(self.max_steps, things + doors + SPARE)})
+        own = {min(self.max_steps, -(-things // hands) + doors + SPARE),
+               min(self.max_steps, things + doors + SPARE)}
+        # a taught procedure's goal may want primitives beside it: at their level, one
+        # horizon long enough (no-ops end a shorter plan)
+        horizons = [min(self.max_steps, self._primitive_horizon(things, doors))] \
+            if self.taught and compiled.primitives else sorted(own)
         for horizon in horizons:
             # The last horizon may take more conflicts for a first plan (each budget
             # eight times the one before), the shorter one only the first budget.
@@ -205,6 +239,89 @@ class HierarchicalPlanner:
             if steps is not None:
                 return steps
         return None
+
+    def _primitive_horizon(self, things: int, doors: int) -> int:
+        """Macro steps for a goal a taught procedure achieves only part of.
+
+        "Heat the milk and bring it to me.": heat(milk1) is one macro step, and the milk
+        is brought with primitives (no written macro hands a thing over): per thing the
+        procedure's step and as many primitive steps as the longest written method has
+        subtasks (a fetch: goto, pick up, goto, put), then the doors and the spare.
+        """
+        longest = max([len(m.subtasks) for task in self.tasks.values()
+                       if task.origin != TAUGHT for m in task.methods] or [1])
+        return things * (1 + longest) + doors + SPARE
+
+    def _taught(self, step: MacroStep) -> bool:
+        task = self.tasks.get(_head(step.action)) if step.method is not None else None
+        return task is not None and task.origin == TAUGHT
+
+    def through(self, steps: Sequence[MacroStep]) -> Plan | None:
+        """The macro plan refined in order, a taught procedure by its steps.
+
+        The macro plan is cut into segments: each macro step one (a taught procedure's
+        steps bound to the world's things, a written macro's subtasks), the primitive
+        steps between them one. A segment's actions, but its gotos (a means of getting
+        there, never an end), are landmarks: the flat planner, with everything taught,
+        extends the plan so far by the shortest way that does them in their order, with
+        what they need between them (the goto and the pick-up a manual's procedure leaves
+        out, the pause pressed before the door may open). The last segment reaches the
+        task's goal too.
+        """
+        # each segment: its marks, and where a taught procedure's marks are among them
+        segments: list[tuple[list[str], list[tuple[MacroStep, int, int]]]] = []
+        for step in steps:
+            items = [step.action] if step.method is None or step.values is None else \
+                [_bind(s, step.values) for s in step.method.subtasks]
+            marks = [a for a in items if _head(a) != MOVE]
+            if not segments or len(segments[-1][0]) + len(marks) > SEGMENT_MARKS \
+                    and self.refiner is None:
+                segments.append(([], []))
+            if self._taught(step):
+                segments[-1][1].append((step, len(segments[-1][0]), len(marks)))
+            segments[-1][0].extend(marks)
+        actions: list[str] = []
+        uses: list[ProcedureUse] = []
+        plan: Plan | None = None
+        for number, (marks, taught) in enumerate(segments, 1):
+            before = len(actions)
+            plan = self.refiner(marks) if self.refiner is not None else \
+                self._segment(actions, marks, number == len(segments))
+            if plan is None:
+                return None
+            actions = [s.action for s in plan.steps]
+            placed = _placed(marks, actions, before)
+            for step, first, count in taught:
+                task = self.tasks[_head(step.action)]
+                uses.append(ProcedureUse(step.action, task.description,
+                                         placed[first:first + count]))
+        # the last segment's plan reaches the goal, with everything taught
+        return None if plan is None else replace(plan, procedures=tuple(uses))
+
+    def _segment(self, prefix: list[str], marks: list[str], last: bool) -> Plan | None:
+        """The prefix, then the shortest way that does `marks` in order (and the goal, last).
+
+        ``kejia_done(K,t)``: the first K marks were done, in order, after the prefix.
+        """
+        n, k = len(prefix), len(marks)
+        facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
+        facts += [f"kejia_mark({i},{a})." for i, a in enumerate(marks, 1)]
+        facts.append(f"kejia_done(0,{n}).")
+        step = [f"kejia_done(K,t) :- kejia_done(K,t-1), t > {n}.",
+                f"kejia_done(K,t) :- kejia_done(K-1,t-1), kejia_mark(K,A), occurs(A,t), t > {n}.",
+                *EARLY.format(n=n).splitlines()]
+        goal = [*self.parts.check, f":- query(t), not kejia_done({k},t)."] if last else \
+            [f"goal(t) :- kejia_done({k},t).", ":- query(t), not goal(t)."]
+        if self.exactly is not None:  # as long as the flat planner's shortest, no longer
+            goal.append(f":- query(t), t < {self.exactly}.")
+        parts = replace(self.parts, base=[*self.parts.base, *facts],
+                        step=[*self.parts.step, *step], check=goal)
+        longest = min(self.max_steps, n + GAP * max(1, k), max(self.plan_steps, n + GAP),
+                      self.exactly if self.exactly is not None else self.max_steps)
+        planner = IncrementalPlanner(self.world, parts, longest,
+                                     substrate=self.substrate, limits=self.limits)
+        found = planner.plan()
+        return found if isinstance(found, Plan) else None
 
     def _home_of(self, solver: Solver, found: dict[tuple[str, str], Route]) -> Home | None:
         """What re-ordering the macro steps needs (hier_order), from time 0."""
@@ -279,7 +396,9 @@ class HierarchicalPlanner:
                 break
         solver.control.release_external(query)
         # every model found is a start for re-ordering (reorder); the last is the best
-        self.candidates = [self._steps(symbols, horizon) for symbols in best]
+        # (a plan through a taught procedure is not re-ordered: its best only)
+        self.candidates = [self._steps(symbols, horizon)
+                           for symbols in (best[-1:] if self.taught else best)]
         return self.candidates[-1] if best else None
 
     def _steps(self, symbols: list[clingo.Symbol], horizon: int) -> list[MacroStep]:
@@ -400,10 +519,38 @@ class HierarchicalPlanner:
         facts = [f"occurs({a},{t})." for t, a in enumerate(prefix, 1)]
         parts = replace(self.parts, base=[*self.parts.base, *facts],
                         check=self._effects_goal(step, len(prefix)))
-        planner = IncrementalPlanner(self.world, parts, min(self.max_steps, len(prefix) + 12),
+        planner = IncrementalPlanner(self.world, parts, min(self.max_steps, len(prefix) + GAP),
                                      substrate=self.substrate, limits=self.limits)
         found = planner.plan()
         return [s.action for s in found.steps] if isinstance(found, Plan) else None
+
+
+def achieves(macros: Macros, translations: Sequence[Translation]) -> bool:
+    """Whether a taught procedure of `macros` achieves a fluent the task's goal names."""
+    made = {_head(effect) for task in macros.tasks if task.origin == TAUGHT
+            for method in task.methods for effect in method.effects}
+    if not made:
+        return False
+    for translation in translations:
+        for emitted in translation.rules:
+            head = emitted.rule.head
+            if head is None or head.atom.name != "goal":
+                continue
+            for item in emitted.rule.body:
+                if isinstance(item, Lit) and item.atom.name == "holds" and item.atom.args \
+                        and getattr(item.atom.args[0], "name", "") in made:
+                    return True
+    return False
+
+
+def _placed(marks: Sequence[str], actions: Sequence[str], after: int
+            ) -> tuple[tuple[str, int], ...]:
+    """Each mark with the plan step (t) that does it: in order, after the first `after`."""
+    found, t = [], after
+    for mark in marks:
+        t = next(i for i in range(t + 1, len(actions) + 1) if actions[i - 1] == mark)
+        found.append((mark, t))
+    return tuple(found)
 
 
 def _bind(term: str, values: dict[str, str]) -> str:
@@ -420,39 +567,55 @@ PLANNERS = ("flat", "hierarchical", "auto")
 AUTO_THINGS = 5
 
 
+def small(world: World, parts: Parts, translations: list[Translation],
+          substrate: Substrate) -> bool:
+    """Whether the goal is the flat planner's (fewer than AUTO_THINGS things to move).
+
+    Counted before any macro is read: a short task pays nothing.
+    """
+    if sum(kind == "object" for kind in world.things.values()) < AUTO_THINGS:
+        return True
+    wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")
+              and not r.startswith("kejia_goal_wanted")]
+    facts = [r for r in wanted if ":-" not in r]
+    # a few named things are flat's; a quantified goal is counted in the world
+    if len(facts) == len(wanted):
+        return len(facts) < AUTO_THINGS
+    return goal_things(world, parts, translations, substrate) < AUTO_THINGS
+
+
 def plan_with(planner: str, world: World, parts: Parts, translations: list[Translation],
               substrate: Substrate, limits: Limits, max_steps: int = 120,
-              macros: Macros | None = None, lean: World | Callable[[], World] | None = None
-              ) -> Plan | None:
+              macros: Macros | None = None, lean: World | Callable[[], World] | None = None,
+              exactly: int | None = None,
+              refine: Callable[[list[str]], Plan | None] | None = None) -> Plan | None:
     """A hierarchical plan when `planner` asks for one (auto: a large goal); else None.
 
     `macros`: a macro file of the user's (``kejia plan --macros``) instead of the
     substrate's; `lean`: the world the planner's Controls read (without things no plan
     moves, incremental.lean_world) or a function making it (called only when a hierarchical
     plan is tried), `world` by default. None means: plan flat (the flat planner, the goal
-    small, no macros, or no hierarchical plan found).
+    small, no macros, or no hierarchical plan found). `exactly`: a plan through a taught
+    procedure only of this many steps (the flat planner's shortest); `refine`: how a plan
+    through one is refined, given its marks in order (HierarchicalPlanner.refiner).
     """
     if planner not in PLANNERS:
         raise KejiaError(f"unknown planner {planner!r}: one of {', '.join(PLANNERS)}")
     if planner == "flat":
         return None
-    if planner == "auto":  # counted before the macros are read: a short task pays nothing
-        if sum(kind == "object" for kind in world.things.values()) < AUTO_THINGS:
-            return None
-        wanted = [r for r in wanted_rules(translations, substrate) if r.startswith("kejia_")
-                  and not r.startswith("kejia_goal_wanted")]
-        facts = [r for r in wanted if ":-" not in r]
-        # a few named things are flat's; a quantified goal is counted in the world
-        if len(facts) == len(wanted) and len(facts) < AUTO_THINGS:
-            return None
-        if len(facts) < len(wanted) and goal_things(world, parts, translations,
-                                                    substrate) < AUTO_THINGS:
-            return None
+    # a goal a taught procedure achieves is planned through it, however small
+    through = macros is not None and achieves(macros, translations)
+    if planner == "auto" and not through and small(world, parts, translations, substrate):
+        return None
     macros = macros or default_macros(substrate)
     if macros is None:
         return None
     if callable(lean):
         lean = lean()
+    # With `exactly` (a small goal through a taught procedure) the macro level plans with the
+    # primitives at once: such a goal mostly wants them too (the milk brought), and one
+    # macro-level program costs less than two (the macros alone first).
     found = HierarchicalPlanner(lean or world, parts, translations, macros, substrate, limits,
-                                max(max_steps, 120)).plan()
+                                max(max_steps, 120), plan_steps=max_steps,
+                                exactly=exactly, refine=refine, alone=exactly is None).plan()
     return found if isinstance(found, Plan) else None
