@@ -25,7 +25,7 @@ from kejia.grammar._semantics_boxes import Scope, Sentence, as_token, has_child,
 from kejia.grammar._semantics_clauses import Clauses
 from kejia.grammar._semantics_nouns import NP_RULES
 from kejia.grammar._semantics_tasks import Tasks
-from kejia.grammar.drs import Atom, Box, Happening, Implication, Task
+from kejia.grammar.drs import Atom, Box, Happening, Implication, Negation, Task
 from kejia.grammar.lexicon import Sense, Verb
 
 
@@ -33,6 +33,7 @@ class Actions(Clauses, Tasks):
     """Builds the sentences that describe actions (an appliance's manual)."""
 
     stopped_at: Tree | None = None  # the "… will stop heating" clause of the sentence
+    started_at: Tree | None = None  # the "… starts heating" clause of the sentence
 
     # --- clauses ------------------------------------------------------------------------
     def doing(self, node: Tree, claim: bool) -> None:
@@ -62,6 +63,15 @@ class Actions(Clauses, Tasks):
             for name in mention.names:
                 self.add(Happening(verb.lemma, index, name, sense.source))
 
+    def starting(self, node: Tree, claim: bool) -> None:
+        """``the microwave starts heating`` (when you press …): the state begins."""
+        subject, word = node.children
+        self.started_at = node  # rule_kind checks that the if-clause names an action
+        verb, index, sense = self.state_of_gerund(as_token(word), "starts")
+        mention = self.noun_phrase(subject, core=True)
+        for name in mention.names:
+            self.add(Happening(verb.lemma, index, name, sense.source))
+
     # --- sentences ----------------------------------------------------------------------
     def stops(self, node: Tree) -> Sentence:
         """``Pressing the pause button stops the heating.``: an action ends a state."""
@@ -89,16 +99,33 @@ class Actions(Clauses, Tasks):
         Read as its contrapositive: the action is forbidden when the if-clause fails, so
         the if-clause is built with its 'not' taken away (or added).
         """
-        modal, verb, phrase, clause = node.children
+        modal, verb, phrase, *clauses = node.children
         if as_token(modal).value.lower() != "can":
             raise self.fail(modal, f"'you {modal} … only if': say 'you can … only if'")
+        parts: list[int] = []  # where each state's conditions begin
         with self.sub_box(negated=False) as condition:
             self.clause_start = len(self.order)
             self.action(as_token(verb), [phrase])
-            self.clause(_flipped(self, clause), claim=False)
+            for clause in clauses:
+                parts.append(len(condition.conditions))
+                self.clause(_flipped(self, clause), claim=False)
         with self.sub_box(negated=False) as main:
             pass
-        self.implication(condition, main)
+        if len(clauses) == 1:
+            self.implication(condition, main)
+            return "conditional", "precondition", None
+        # "only if A and B": forbidden when A fails, and when B fails; one rule each, with
+        # the action and what names the things (the door, the microwave) in every one
+        conditions = condition.conditions
+        common = conditions[:parts[0]]
+        spans = list(zip(parts, [*parts[1:], len(conditions)], strict=True))
+        naming = [c for c in conditions[parts[0]:] if _static(c)]
+        for start, end in spans:
+            own = [c for c in conditions[start:end] if not _static(c)]
+            used = {a for c in common + own for a in _arguments(c)}
+            kept = [c for c in naming if set(_arguments(c)) <= used]
+            self.add(Implication(Box(tuple(condition.referents), tuple(common + kept + own)),
+                                 Box((), ())))
         return "conditional", "precondition", None
 
     def commands(self, node: Tree) -> Sentence:
@@ -111,7 +138,56 @@ class Actions(Clauses, Tasks):
                             "while it is heating.'")
         if timed:
             return self.prohibition_while(timed[0])
+        purposed = [c for c in commands if _purpose(c) is not None]
+        if purposed and len(node.children) > 1:
+            raise self.fail(purposed[0], "'… to start/stop …' says what one action is for",
+                            "say it as a sentence of its own: 'Press the pause button to "
+                            "stop heating.'")
+        if purposed:
+            return self.purpose(purposed[0])
         return super().commands(node)
+
+    def purpose(self, node: Tree) -> Sentence:
+        """``Press the start button to start heating.``: what an action starts or stops.
+
+        "to stop heating" ends the heating of whatever heats, as "Pressing the pause
+        button stops the heating." does; "to start heating" starts the heating of the
+        thing the button is a part of (the noun's ``of:`` in the lexicon: a start button
+        is a control of its appliance, control_of(Button,Appliance)).
+        """
+        which, word = _purpose(node) or ("", node)
+        word = as_token(word)
+        if has_child(node.children, "prohibition"):
+            raise self.fail(node, "'Do not … to …': say what the action does instead",
+                            "say 'Press the pause button to stop heating.'")
+        verb = next(c for c in tokens_of(node.children, strict=False) if c.type == "VERB")
+        phrases = [c for c in node.children[:-1] if isinstance(c, Tree) and c.data in NP_RULES]
+        if len(phrases) != 1 or len(node.children) != len(phrases) + 2:
+            raise self.fail(node, "'… to start/stop …' follows one action on one thing",
+                            "say 'Press the start button to start heating.'")
+        with self.sub_box(negated=False) as condition:
+            self.clause_start = len(self.order)
+            self.action(verb, phrases)
+        state, index, sense = self.state_of_gerund(word, f"{which}s")
+        task = next(c for c in condition.conditions if isinstance(c, Task))
+        button = task.role("theme")[0] if task.role("theme") else ""
+        with self.sub_box(negated=False) as main:
+            if which == "stop":  # whatever is heating stops (as "… stops the heating")
+                subject = self.new_referent(f"the {word.value}", None)
+                with self.negation(True):
+                    self.add(Happening(state.lemma, index, subject, sense.source))
+            else:
+                noun = self.lexicon.noun(self.infos[button].head or "") if button else None
+                if noun is None or not noun.of:
+                    raise self.fail(word, f"'to start {word.value}': what starts "
+                                    f"{word.value} is not said",
+                                    "name it: 'If you press the start button, the microwave "
+                                    "will heat.' (or give the noun an 'of:' in the lexicon)")
+                subject = self.new_referent(f"what the {noun.word} is of", None)
+                self.add(Atom("of", noun.word, (button, subject), noun.source))
+                self.add(Happening(state.lemma, index, subject, sense.source))
+        self.implication(condition, main)
+        return "conditional", "action", None
 
     def prohibition_while(self, node: Tree) -> Sentence:
         """``Do not open the microwave while it is heating.``: forbidden in that state."""
@@ -202,6 +278,55 @@ class Actions(Clauses, Tasks):
         self.implication(condition, main)
         return "conditional", "procedure", None
 
+    def command(self, node: Tree, coordinated: list[Tree]) -> None:
+        """A task; ``Make the milk hot.`` is the task whose goal is that state (below)."""
+        verb_token = next(c for c in tokens_of(node.children, strict=False) if c.type == "VERB")
+        senses = self.lexicon.verbs[verb_token.value].senses
+        if any(s.result for s in senses):
+            node = self.made(node, verb_token, coordinated)
+        super().command(node, coordinated)
+
+    def made(self, node: Tree, verb: Token, coordinated: list[Tree]) -> Tree:
+        """``Make the milk hot.`` → the command ``heat the milk`` (heat: goal hot(Theme)).
+
+        The adjective after the thing names the state wanted; the task is the verb of the
+        lexicon whose one goal is that state of its theme, so what was taught for it (a
+        procedure, the rules that make things hot) applies.
+        """
+        phrases = [c for c in node.children if isinstance(c, Tree) and c.data in NP_RULES]
+        others = [c for c in node.children if isinstance(c, Tree)
+                  and c.data not in NP_RULES and c.data not in ("polite", "prohibition")]
+        example = "say 'Make the milk hot.'"
+        if coordinated or len(phrases) != 1 or others:
+            raise self.fail(verb, f"'{verb.value}' takes one thing and the state it is to be "
+                            "in", example)
+        phrase = phrases[0]
+        words = [c for c in phrase.children if isinstance(c, Token)]
+        last = words[-1] if words else None
+        adjective = self.lexicon.adjectives.get(last.value.lower()) if last is not None else None
+        if last is None or adjective is None or len(words) < 2 \
+                or self.lexicon.noun(last.value.lower()) is not None:
+            raise self.fail(phrase, f"'{verb.value} …' needs the state after the thing",
+                            example)
+        if not adjective.fluent:
+            raise self.fail(last, f"'{last.value}' is no state a task can bring about",
+                            "say a state such as 'hot' or 'open'")
+        wanted = (f"{adjective.predicate}(Theme)",)
+        found = next(((lemma, index) for lemma, other in self.lexicon.verbs.items()
+                      for index, sense in enumerate(other.senses)
+                      if sense.goals == wanted and [s.role for s in sense.frame] == ["theme"]),
+                     None)
+        if found is None:
+            raise self.fail(last, f"no task I know makes a thing {last.value}",
+                            f"add a verb whose goal is {wanted[0]} to the lexicon (as heat: "
+                            "hot(Theme))")
+        lemma, _ = found
+        kept = [c for c in phrase.children if c is not last]
+        children = [Token.new_borrow_pos("VERB", lemma, verb) if c is verb else
+                    Tree(phrase.data, kept, phrase.meta) if c is phrase else c
+                    for c in node.children]
+        return Tree(node.data, children, node.meta)
+
     # --- parts --------------------------------------------------------------------------
     def rule_kind(self) -> str:
         """As a conditional's, and only an action ends a state ("… will stop heating")."""
@@ -210,9 +335,13 @@ class Actions(Clauses, Tasks):
             raise self.fail(self.stopped_at, "what stops a state is an action",
                             "say which: 'If you press the pause button, the microwave will "
                             "stop heating.'")
+        if self.started_at is not None and kind != "action":
+            raise self.fail(self.started_at, "what starts a state is an action",
+                            "say which: 'The microwave starts heating when you press the "
+                            "start button.'")
         return kind
 
-    def state_of_gerund(self, word: Token) -> tuple[Verb, int, Sense]:
+    def state_of_gerund(self, word: Token, what: str = "stops") -> tuple[Verb, int, Sense]:
         """``heating`` → the verb heat and its state sense (heating(Subject))."""
         text = word.value.lower()
         stem = text[:-3] if text.endswith("ing") else ""
@@ -222,7 +351,7 @@ class Actions(Clauses, Tasks):
                 for index, sense in enumerate(verb.senses):
                     if sense.state:
                         return verb, index, sense
-        raise self.fail(word, f"'{word.value}' is no state the lexicon knows that stops",
+        raise self.fail(word, f"'{word.value}' is no state the lexicon knows that {what}",
                         "say a happening the lexicon defines with a state, as 'heating' "
                         "(heat: state heating(Subject))")
 
@@ -233,6 +362,45 @@ class Actions(Clauses, Tasks):
         concluded = [c for c in main.conditions if not (isinstance(c, Atom) and not c.claim)]
         antecedent = Box(tuple(referents), tuple(restrictions + condition.conditions))
         self.add(Implication(antecedent, Box((), tuple(concluded))))
+
+
+def _purpose(command: Tree) -> tuple[str, Token] | None:
+    """("stop", heating) for "… to stop heating", ("start", heating) for "… to start heating".
+
+    'stop' is a keyword (the grammar's ``purpose``); 'start' is a noun's word too ("the
+    start button"), so "to start heating" parses as a place, read here.
+    """
+    last = command.children[-1] if command.children else None
+    if isinstance(last, Tree) and last.data == "purpose":
+        return "stop", as_token(last.children[-1])
+    if not (isinstance(last, Tree) and last.data == "pp"):
+        return None
+    prep, phrase = last.children
+    words = list(tokens_of(phrase.children, strict=False)) if isinstance(phrase, Tree) else []
+    if as_token(prep).value.lower() == "to" and isinstance(phrase, Tree) \
+            and phrase.data == "bare" and len(words) == 2 \
+            and words[0].value.lower() == "start" and words[1].value.lower().endswith("ing"):
+        return "start", words[1]
+    return None
+
+
+def _static(condition: object) -> bool:
+    """Whether a condition names what a thing is (a sort, a part), not a state at a time."""
+    return isinstance(condition, Atom) and not condition.claim and condition.kind != "relation" \
+        and not (condition.kind == "adjective" and condition.extra == "fluent")
+
+
+def _arguments(condition: object) -> tuple[str, ...]:
+    """The referents a condition is about."""
+    if isinstance(condition, Atom):
+        return condition.args
+    if isinstance(condition, Happening):
+        return (condition.subject,)
+    if isinstance(condition, Task):
+        return tuple(r for _, refs in condition.roles for r in refs)
+    if isinstance(condition, Negation):
+        return tuple(a for c in condition.box.conditions for a in _arguments(c))
+    return ()
 
 
 def _flipped(builder: Actions, clause: Tree) -> Tree:

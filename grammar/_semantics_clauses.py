@@ -31,6 +31,10 @@ class Clauses(NounPhrases):
             raise self.fail(clause, "what stops a state is an action",
                             "say which: 'If you press the pause button, the microwave will "
                             "stop heating.'")
+        if clause.data == "starting":
+            raise self.fail(clause, "what starts a state is an action",
+                            "say which: 'The microwave starts heating when you press the "
+                            "start button.'")
         self.clause(clause, claim=True)
         return "assertion", "existence" if clause.data == "existential" else "state", None
 

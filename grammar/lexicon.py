@@ -138,6 +138,9 @@ class Sense:
     state: str | None = None
     kinds: tuple[tuple[str, tuple[str, ...]], ...] = ()  # role → kinds of world things
     sent: tuple[str, ...] = ()  # roles found where an earlier task sent the robot
+    # "Make the milk hot.": the task whose goal is the state an adjective after the theme
+    # names (the sense of another verb with that goal, as heat: hot(Theme))
+    result: bool = False
 
     def kinds_of(self, role: str) -> tuple[str, ...]:
         """The kinds of world things that may fill `role` (empty: any)."""
@@ -205,7 +208,8 @@ _ENTRY_KEYS: dict[str, tuple[str, ...]] = {
     "prepositions": ("fluent", "locative"),
     "pronouns": ("term", "anaphor", "gender"),
 }
-_SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state", "kinds", "sent")
+_SENSE_KEYS = ("frame", "goal", "time", "action", "defaults", "state", "kinds", "sent",
+               "result")
 SECTIONS = ("lexicon", "nouns", "adjectives", "names", "prepositions", "pronouns", "numbers",
             "ordinals", "quantifiers", "verbs")
 
@@ -427,8 +431,14 @@ def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
              for goal, goal_line in reader.check.items(
                  sense.get("goal"), sense.line_of("goal"), "'goal'",
                  example='["holding(Theme)"]')]
-    if not goals and not sense.get("state"):
-        raise reader.fail(line, "a sense needs a 'goal' (a task) or a 'state' (a happening)")
+    result = reader.check.choice(sense.get("result", False), sense.line_of("result"),
+                                 "'result'", (True, False))
+    if result and (goals or sense.get("state") or sense.get("action")):
+        raise reader.fail(line, "a 'result' sense takes its goal from the adjective said: "
+                          "give it no 'goal', 'state' or 'action'")
+    if not goals and not sense.get("state") and not result:
+        raise reader.fail(line, "a sense needs a 'goal' (a task), a 'state' (a happening) or "
+                          "'result: true' (make … hot)")
     time = reader.check.choice(sense.get("time", "last"), sense.line_of("time"), "'time'",
                                ("last", "any"))
     defaults = sense.get("defaults") or {}
@@ -452,7 +462,7 @@ def _read_sense(reader: _Reader, sense: Any, line: int) -> Sense:
                        for role, word in defaults.items()),
                  reader.text(sense.get("state"), line, "'state'"),
                  _read_kinds(reader, sense.get("kinds"), sense.line_of("kinds")),
-                 sent=tuple(sent))
+                 sent=tuple(sent), result=bool(result))
 
 
 def _read_slot(reader: _Reader, slot: Any, line: int) -> Slot:

@@ -160,7 +160,11 @@ def units(drs: DRS) -> list[Unit]:
         result.extend(Unit(drs.shape, "negative", (t,), _component(drs, (t,)))
                       for t in tasks if t.negated)
         return result
-    return [Unit(drs.shape, _polarity(drs), anchored=_anchored(drs))]
+    # [minimal edit, flagged: manual] "only if A and B": a precondition per state
+    count = sum(isinstance(c, Implication) for c in drs.box.conditions)
+    shown = range(count) if drs.shape == "conditional/precondition" else range(1)
+    return [Unit(drs.shape, _polarity(drs), anchored=_anchored(drs), implication=index)
+            for index in shown]
 
 
 def _polarity(drs: DRS) -> str:

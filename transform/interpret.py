@@ -28,6 +28,9 @@ class Unit:
     tasks: tuple[Task, ...] = ()
     referents: frozenset[str] | None = None  # None: all of the sentence's
     anchored: bool = True  # the if-clause names a positive state, which binds its time
+    # [minimal edit, flagged: manual] which implication of the sentence: "You can open the
+    # door only if A and B" is one rule per state (grammar/_semantics_actions.py)
+    implication: int = 0
 
 
 @dataclass
@@ -202,7 +205,8 @@ class Interpretation:
         for condition in box.conditions:
             if isinstance(condition, Atom) and not condition.claim:
                 yield condition
-            elif isinstance(condition, Implication):
+            elif isinstance(condition, Implication) and \
+                    condition is _implication(self.drs, self.unit.implication):
                 yield from (c for c in condition.antecedent.conditions
                             if isinstance(c, Atom) and self.is_static(c))
             elif isinstance(condition, Negation) and self.unit.polarity == "negative" \
@@ -232,7 +236,7 @@ class Interpretation:
 
     def conditions(self, time: Term) -> list[BodyItem]:
         """The if-clause: fluents at `time`, negation as failure for 'not'/'nothing'."""
-        antecedent = _implication(self.drs).antecedent
+        antecedent = _implication(self.drs, self.unit.implication).antecedent
         result: list[BodyItem] = []
         for condition in antecedent.conditions:
             if isinstance(condition, Atom) and not self.is_static(condition):
@@ -245,7 +249,7 @@ class Interpretation:
 
     def effects(self, time: Term) -> list[BodyItem]:
         """What a conditional concludes (for a negative one, what must not hold)."""
-        conditions = self._denied_or_claimed(_implication(self.drs).consequent.conditions)
+        conditions = self._denied_or_claimed(_implication(self.drs, self.unit.implication).consequent.conditions)
         result: list[BodyItem] = []
         for condition in conditions:
             if isinstance(condition, Happening):
@@ -258,7 +262,7 @@ class Interpretation:
     def occurs(self, time: Term) -> list[BodyItem]:
         """The actions an if-clause names ("if you press the button"), as occurs/2."""
         result: list[BodyItem] = []
-        for task in _implication(self.drs).antecedent.conditions:
+        for task in _implication(self.drs, self.unit.implication).antecedent.conditions:
             if not isinstance(task, Task):
                 continue
             action = self.compiled.action(task)
@@ -277,7 +281,7 @@ class Interpretation:
         the step verbs, in the order said, with their roles filled; what it achieves the
         task verb's goal (rules/transform/procedures.yaml; planner/macros.py reads it).
         """
-        implication = _implication(self.drs)
+        implication = _implication(self.drs, self.unit.implication)
         heading = next(c for c in implication.antecedent.conditions if isinstance(c, Task))
         self.words[heading.verb] = heading.source
         frame = self.lexicon.verbs[heading.verb].senses[heading.sense].frame
@@ -447,10 +451,10 @@ def _negate(literal: BodyItem) -> Lit:
     return Lit(literal.atom, True)
 
 
-def _implication(drs: DRS) -> Implication:
-    for condition in drs.box.conditions:
-        if isinstance(condition, Implication):
-            return condition
+def _implication(drs: DRS, index: int = 0) -> Implication:
+    found = [c for c in drs.box.conditions if isinstance(c, Implication)]
+    if len(found) > index:
+        return found[index]
     raise CompileError(f"{drs.text}: this sentence has no 'if'")
 
 

@@ -11,13 +11,14 @@ nouns:
   oven: {sort: microwave}
   milk: {plural: milk}
   bread: {plural: bread}
-  start button: {}
-  pause button: {}
+  start button: {of: control_of}   # "the start button of the microwave": control_of(B,M)
+  pause button: {of: control_of}
   display: {}
 
 adjectives:
   heating: {fluent: heating}    # holds(heating(M),T): the state "the microwave will heat" starts
   hot: {fluent: hot}
+  locked: {fluent: locked}      # "only if the door is not locked"
 
 verbs:
   heat:

@@ -18,6 +18,9 @@
 #             order, and "previous" is the theme of the task before ("find Mary and
 #             tell the time": to Mary).
 #   state:    for verbs of happening ("will fall"): the fluent of the subject.
+#   result:   true: "Make the milk hot." — the adjective after the theme names the goal,
+#             and the task is the verb whose one goal that is over the theme (heat:
+#             hot(Theme)); no goal, state or action of its own.
 #   sent:     roles whose referent is where an earlier task of the sentence sent the
 #             robot, unless a phrase says where it is ("Go to the bookcase, locate the
 #             drink": the drink is taken to be at the bookcase, and the reply says so).
@@ -30,6 +33,9 @@
 lexicon: 1
 
 verbs:
+  make:
+    senses:
+      - {frame: [theme], result: true}
   give:
     kinds: {theme: object, recipient: [person, place]}
     senses:
