@@ -45,6 +45,12 @@ MISTAKES: dict[str, list[str]] = {
         "To heat food.",
         "To heat the milk.",
     ],
+    # issue 12: a manual's "When you press …, the microwave will …"
+    "after 'When …' a comma comes before what happens: 'When you press the pause button, the "
+    "microwave will stop heating.'": [
+        "When you press the start button the microwave will heat.",
+        "When the door is closed the microwave will heat.",
+    ],
     "two noun phrases in a row: is a verb, 'is' or 'and' missing?": [
         "The book the table.",
         "The book a can.",

@@ -57,6 +57,56 @@ cases:
   - sentence: The microwave will stop heating.
     error: "what stops a state is an action"
 
+  # the other wordings of a manual: 'when' before or after, 'stops/starts heating',
+  # 'Press … to start/stop heating' (the heating of what the button is a control of)
+  - sentence: The microwave stops heating when you press the pause button.
+    asp: |
+      ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), microwave(X), pause_button(Y).
+
+  - sentence: When you press the pause button, the microwave will stop heating.
+    asp: |
+      ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), microwave(X), pause_button(Y).
+
+  - sentence: The microwave starts heating when you press the start button.
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), microwave(X), start_button(Y).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
+  - sentence: When you press the start button when the door is closed, the microwave will heat.
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), holds(closed(Z),T-1), microwave(X), start_button(Y), door(Z).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
+  - sentence: Press the start button to start heating.
+    note: what heats is the appliance the button is a control of (start button, of control_of)
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), control_of(Y,X), start_button(Y).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
+  - sentence: Press the pause button to stop heating.
+    note: whatever is heating stops, as 'Pressing the pause button stops the heating.'
+    asp: |
+      ends(heating(X),T) :- occurs(push(Y),T), holds(heating(X),T-1), pause_button(Y).
+
+  - sentence: The microwave starts heating.
+    error: "what starts a state is an action"
+
+  - sentence: The microwave stops heating if the door is open.
+    error: "what stops a state is an action"
+
+  - sentence: The microwave starts pushing when you press the start button.
+    error: "'pushing' is no state the lexicon knows that starts"
+
+  - sentence: Press the button to start heating.
+    note: a plain button is a control of nothing the lexicon says
+    error: "'to start heating': what starts heating is not said"
+
+  - sentence: Press the start button and open the door to stop heating.
+    error: "'… to start/stop …' says what one action is for"
+
+  - sentence: Do not press the start button to start heating.
+    error: "'Do not … to …': say what the action does instead"
+
   - sentence: The microwave will stop heating if the door is open.
     note: a state does not end of itself; only an action in the if-clause ends it
     error: "what stops a state is an action"
@@ -94,8 +144,56 @@ cases:
   - sentence: Do not open the microwave while it is heating and close the door.
     error: "'… while …' forbids one action alone"
 
+  - sentence: You can open the door of the microwave only if the microwave is not heating and the door is not locked.
+    note: >-
+      'only if A and B': the action is forbidden when A fails and when B fails, one
+      constraint each; 'the door' is the door of the microwave named before
+    asp: |
+      :- occurs(open(X),T), holds(heating(Y),T-1), microwave(Y), door(X), door_of(X,Y).
+      :- occurs(open(X),T), holds(locked(X),T-1), microwave(Y), door(X), door_of(X,Y).
+
   - sentence: You can open the door only if the microwave is not heating and the door is closed.
-    error: "unexpected 'and'"
+    note: a constraint names only the things of its own state (no microwave in the second)
+    asp: |
+      :- occurs(open(X),T), holds(heating(Y),T-1), door(X), microwave(Y).
+      :- occurs(open(X),T), door(X), not holds(closed(X),T-1).
+
+  - sentence: You can open the door only if you press the start button and the door is closed.
+    error: "after 'only if' say one state"
+
+  - sentence: You can open the door of the microwave only if the microwave is not heating or the door is not locked.
+    note: no 'or' in the LSNL; a manual's 'or' is said as two sentences
+    error: "unknown word 'or'"
+
+  # --- make + adjective: a task whose goal is that state ----------------------------------
+  - sentence: Make the milk hot.
+    note: the task of the verb whose goal is hot(Theme) (heat), so what is taught for heating applies
+    asp: |
+      goal :- holds(hot(X),lasttime), milk(X).
+      :- not goal.
+
+  - sentence: Make the milk hot and bring it to me.
+    asp: |
+      goal :- holds(hot(X),lasttime), holds(delivered(X,user),lasttime), milk(X).
+      :- not goal.
+
+  - sentence: Make the door closed.
+    asp: |
+      goal :- holds(closed(X),lasttime), door(X).
+      :- not goal.
+
+  - sentence: Make the milk red.
+    error: "'red' is no state a task can bring about"
+
+  - sentence: Make the milk locked.
+    note: no verb of the lexicon has the goal locked(Theme)
+    error: "no task I know makes a thing locked"
+
+  - sentence: Make the hot milk.
+    error: "'make …' needs the state after the thing"
+
+  - sentence: Make the milk hot on the table.
+    error: "'make' takes one thing and the state it is to be in"
 
   # --- states that come about over time ------------------------------------------------
   - sentence: Food in the microwave becomes hot while the microwave is heating.

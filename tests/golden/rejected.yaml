@@ -75,3 +75,16 @@ cases:
     error: "unknown word 'bo'"
   - sentence: "Open the door\u0007."
     error: "unexpected character '\\x07'"
+  # issue 12: the near misses of a manual's sentences (tests/golden/actions.yaml has more)
+  - sentence: When you press the start button the microwave will heat.
+    error: "after 'When …' a comma comes before what happens"
+  - sentence: You can open the door only if the microwave is not heating or the door is closed.
+    error: "unknown word 'or'"
+  - sentence: Make the milk.
+    error: "'make …' needs the state after the thing"
+  - sentence: Make the milk red.
+    error: "'red' is no state a task can bring about"
+  - sentence: The microwave starts heating if the door is closed.
+    error: "what starts a state is an action"
+  - sentence: Press the button to start heating.
+    error: "what starts heating is not said"
