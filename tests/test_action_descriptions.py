@@ -104,3 +104,61 @@ def test_the_kb_shows_the_frame_axiom_and_forgetting_removes_it(capsys, tmp_path
     run(capsys, "kb", "forget", "--kb", kb, "1")
     _, exported = run(capsys, "kb", "export", "--kb", kb)
     assert frame not in exported and "heating" not in exported
+
+
+# --- the other wordings of a manual (issue 12, the manual side) ---------------------------
+PAPER = ["goto(counter1)", "open(microwave_door)", "pick_up(milk1)",
+         "put_in(milk1,microwave1)", "close(microwave_door)", "push(start_reheat_button)",
+         "push(pause_cancel_button)", "open(microwave_door)", "pick_up(milk1)",
+         "goto(living_room)", "hand_over(milk1,user)"]
+
+
+def test_make_the_milk_hot_is_the_heating_task(capsys):
+    # before the manual, as impossible as "Heat the milk." and for the same reason
+    code, result = plan(capsys, "Make the milk hot and bring it to me.")
+    assert code == 1 and "no action of mine makes hot(X) true" in result["reason"]
+    code, result = plan(capsys, "Make the milk hot and bring it to me.", *MANUAL)
+    assert code == 0 and actions(result) == PAPER
+
+
+@pytest.mark.parametrize("wording", [
+    # the start button: 'when' first; the purpose; the button's appliance (control_of)
+    ("When you press the start button when the door of the microwave is closed, the "
+     "microwave will heat.", PAUSE),
+    ("The microwave starts heating when you press the start button when the door of the "
+     "microwave is closed.",
+     "The microwave stops heating when you press the pause button."),
+    (START, "Press the pause button to stop heating."),
+])
+def test_a_manuals_other_wordings_give_the_papers_plan(capsys, wording):
+    code, result = plan(capsys, "Heat the milk and bring it to me.", *wording, ONLY_IF, HOT)
+    assert code == 0 and actions(result) == PAPER
+
+
+def test_only_if_and_forbids_opening_while_either_state_fails(capsys):
+    # "only if A and B": the door stays shut while the microwave heats (A fails), and the
+    # robot cannot open it at all while it is locked (B fails; nothing unlocks it here)
+    both = ("You can open the door of the microwave only if the microwave is not heating "
+            "and the door is not locked.")
+    code, result = plan(capsys, "Heat the milk and bring it to me.", START, PAUSE, both, HOT)
+    assert code == 0 and actions(result) == PAPER
+    closed = ("You can open the door of the microwave only if the microwave is not heating "
+              "and the door is closed.")  # it is closed before it is opened: as ONLY_IF
+    code, result = plan(capsys, "Heat the milk and bring it to me.", START, PAUSE, closed, HOT)
+    assert code == 0 and actions(result) == PAPER
+    never = ("You can open the door of the microwave only if the microwave is not heating "
+             "and the door is open.")  # opening needs it open first: never possible
+    teach = [a for sentence in (START, PAUSE, never, HOT) for a in ("--teach", sentence)]
+    code, out = run(capsys, "plan", "--json", "--max-steps", "10", "--world", WORLD, *teach,
+                    "Heat the milk.")
+    assert code == 1 and json.loads(out)["status"] in ("infeasible", "unknown")
+
+def test_press_the_start_button_to_start_heating_heats_the_buttons_appliance(capsys):
+    # what heats is what the button is a control of (control_of in the world); the
+    # sentence sets no condition on the door, so the robot leaves it open
+    code, result = plan(capsys, "Heat the milk and bring it to me.",
+                        "Press the start button to start heating.",
+                        "Press the pause button to stop heating.", ONLY_IF, HOT)
+    assert code == 0 and "close(microwave_door)" not in actions(result)
+    assert actions(result)[4] == "push(start_reheat_button)"
+    assert "holds(heating(microwave1))" in result["final_state"]

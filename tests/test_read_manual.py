@@ -209,3 +209,73 @@ def test_numbered_tasks_under_a_heading_are_a_procedure_numbered_parts_are_not(
     assert reading["review"][0]["text"] == ("Heating, open the door of the microwave and "
                                            "close the door.")
     assert [x["line"] for x in reading["learned"]] == [10]
+
+
+def _knowledge(capsys: pytest.CaptureFixture[str], kb: str) -> set[str]:
+    """Every rule the KB holds, each once (frame axioms come with several sentences)."""
+    _, out, _ = run(capsys, "kb", "show", "--json", "--kb", kb)
+    return {rule["asp"] for s in json.loads(out)["sentences"] for rule in s["rules"]}
+
+
+def test_a_manual_written_differently_reads_to_the_same_knowledge_and_plan(capsys, tmp_path):
+    # manual_b.md: Markdown headings, the sections in another order, bold labels in a
+    # bulleted list of buttons, a block quote, "How to heat food" with "Step 1:", other
+    # wordings ("the oven", "Press the pause button to stop heating.", "Do not open the
+    # door of the oven while …", "Never open …"), and more lines about other things
+    from kejia.transform.canonical import same_program
+
+    other = EXAMPLE / "manual_b.md"
+    assert len(other.read_text(encoding="utf-8").splitlines()) > len(
+        MANUAL.read_text(encoding="utf-8").splitlines())
+    knowledge, plans, counts = [], [], []
+    for manual in (MANUAL, other):
+        kb = str(tmp_path / manual.stem)
+        code, reading = read(capsys, Path(kb), manual)
+        assert code == 0
+        counts.append(reading["counts"])
+        knowledge.append(_knowledge(capsys, kb))
+        code, out, _ = run(capsys, "ask", "--json", "--kb", kb,
+                           "Heat the milk and bring it to me.")
+        assert code == 0
+        plans.append([step["action"] for step in json.loads(out)["outcome"]["steps"]])
+    assert same_program("\n".join(sorted(knowledge[0])), "\n".join(sorted(knowledge[1])))
+    assert plans[0] == plans[1] and "push(pause_cancel_button)" in plans[0]
+    assert counts[1]["learned"] == 6 and counts[1]["review"] > counts[0]["review"]
+
+
+def test_markdown_bold_labels_and_block_quotes(capsys, tmp_path):
+    manual = tmp_path / "manual.md"
+    manual.write_text("* **Pause/Cancel.** Pressing the pause button stops the heating.\n"
+                      "> Note: Nothing may fall.\n"
+                      "**The oven does not start.** Check the plug.\n", encoding="utf-8")
+    code, reading = read(capsys, tmp_path / "kb", manual)
+    assert code == 0
+    # a short label names the button, as a table's name cell; a label that is a sentence
+    # is read (and listed) as one
+    assert [(x["line"], x["text"]) for x in reading["learned"]] == [
+        (1, "Pressing the pause button stops the heating."), (2, "Nothing may fall.")]
+    assert [(x["line"], x["text"]) for x in reading["review"]] == [
+        (3, "The oven does not start."), (3, "Check the plug.")]
+
+
+def test_read_starts_a_new_kb_on_the_world_given(capsys, tmp_path):
+    kb = str(tmp_path / "kb")
+    code, reading = read(capsys, Path(kb), MANUAL)  # --world breakfast.yaml
+    assert code == 0 and reading["world"].endswith("breakfast.yaml")
+    # the KB is the breakfast's: asking with its world again is no conflict
+    code, out, err = run(capsys, "ask", "--json", "--kb", kb, "--world", WORLD,
+                         "Heat the milk and bring it to me.")
+    assert code == 0 and json.loads(out)["kind"] == "plan" and not err
+
+
+def test_read_without_a_world_says_the_new_kb_is_on_the_default_one(capsys, tmp_path):
+    kb = str(tmp_path / "kb")
+    code, out, err = run(capsys, "read", "--kb", kb, str(MANUAL))
+    assert code == 0 and "learned 6 sentences" in out
+    assert "started on the default world (balance.yaml)" in err and "--world WORLD" in err
+    # read again (the KB exists now): no note; with another world: what to do instead
+    code, _, err = run(capsys, "read", "--kb", kb, str(MANUAL))
+    assert code == 0 and "default world" not in err
+    code, out, err = run(capsys, "read", "--kb", kb, "--world", WORLD, str(MANUAL))
+    assert code == 2 and not out and "Traceback" not in err
+    assert "keeps its world" in err and f"kejia read --kb NEW_DIR --world {WORLD}" in err

@@ -26,6 +26,7 @@ import argparse
 import json
 import re
 import shutil
+import sys
 import tempfile
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -48,6 +49,9 @@ _PROCEDURE = re.compile(r"^(to|how to)\s+\w+", re.I)
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"'(])")
 _ENDS = (".", "!", "?", ":")
 _WHERE = re.compile(r"^\d+:(?P<column>\d+): (?P<what>.*)$")
+_QUOTE = re.compile(r"^\s{0,3}>\s?")
+_LABEL = re.compile(r"^(\*\*|__)(?P<label>[^*_]+?)\1\s*(?P<rest>.*)$")
+_EMPHASIS = re.compile(r"(\*\*|__|`)(?P<text>[^*_`]+?)\1")
 
 
 @dataclass
@@ -143,6 +147,7 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
     paragraph: _Piece | None = None
     while index < len(lines):
         number, raw = lines[index]
+        raw = _QUOTE.sub("", raw)  # a Markdown block quote ("> IMPORTANT: …")
         text = " ".join(raw.split())
         following = lines[index + 1][1] if index + 1 < len(lines) else ""
         index += 1
@@ -187,22 +192,39 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
             if item is not None:
                 if paragraph is not None:
                     yield paragraph
-                paragraph = _Piece(number, " ".join(item.group("text").split()), kind)
+                paragraph = _Piece(number, _plain(" ".join(item.group("text").split())),
+                                   kind)
                 break
         else:
             note = _NOTE.match(text)
             if note is not None:
                 if paragraph is not None:
                     yield paragraph
-                paragraph = _Piece(number, note.group("text"), "note")
+                paragraph = _Piece(number, _plain(note.group("text")), "note")
             elif paragraph is not None and not paragraph.text.endswith(_ENDS):
-                paragraph.text += " " + text  # a wrapped line goes on with the sentence
+                paragraph.text = _plain(paragraph.text + " " + text)  # a wrapped line
             else:
                 if paragraph is not None:
                     yield paragraph
-                paragraph = _Piece(number, text, "sentence")
+                paragraph = _Piece(number, _plain(text), "sentence")
     if paragraph is not None:
         yield paragraph
+
+
+def _plain(text: str) -> str:
+    """Markdown's inline marks taken away: ``**bold**``, ``__bold__``, ```code```.
+
+    A short bold label before a sentence ("**Start/Re-heat.** If you press …", as a
+    table's name cell) names what the sentence is about and is left out; a label that
+    is a sentence itself ("**The oven does not start.** Check …") is read as one.
+    """
+    label = _LABEL.match(text)
+    if label is not None and label.group("rest"):
+        words = label.group("label").strip()
+        said = words.endswith((".", "!", "?")) and len(words.split()) > 2
+        rest = label.group("rest")
+        text = f"{words} {rest}" if said else rest
+    return _EMPHASIS.sub(lambda m: m.group("text"), text)
 
 
 def sentences(text: str) -> list[str]:
@@ -341,19 +363,48 @@ def run_read(arguments: argparse.Namespace) -> int:
         what = "no such file" if not path.exists() else "not a file"
         raise KejiaError(f"{path}: {what}; kejia read takes a manual (plain text or Markdown)")
     list(pieces(path))  # a bad file is refused before the KB is opened
+    from kejia.kb.store import KNOWLEDGE, default_folder
+
+    folder = arguments.kb or default_folder()
+    new = not (folder / KNOWLEDGE).exists()
     with tempfile.TemporaryDirectory(prefix="kejia-read-") as scratch:
         opened = _dry_copy(arguments, Path(scratch)) if arguments.dry_run else arguments
-        session = _session(opened)
+        try:
+            session = _session(opened)
+        except KejiaError as error:
+            if new or getattr(arguments, "world", None) is None \
+                    or "keeps its world" not in str(error):
+                raise
+            raise KejiaError(f"{error}; to read {path.name} for that world, read it into a "
+                             f"new KB: kejia read --kb NEW_DIR --world {arguments.world} "
+                             f"{path}") from None
         try:
             reading = read_manual(session, path, arguments.dry_run)
+            world = session.kb.origin
         finally:
             session.close()
     if arguments.json:
-        print(json.dumps(reading.to_json(), ensure_ascii=False))
+        data = reading.to_json()
+        data["world"] = world
+        print(json.dumps(data, ensure_ascii=False))
     else:
         from kejia.workbench.kb_commands import visible
 
         for line in reading.text().splitlines():
             print(visible(line))
+    if new and getattr(arguments, "world", None) is None:
+        print(default_world_note(folder, path, world), file=sys.stderr)
     return EXIT_NEGATIVE if reading.refused else EXIT_OK
+
+
+def default_world_note(folder: Path, path: Path, world: str) -> str:
+    """What to do when a new KB was started on the default world by reading a manual.
+
+    A KB keeps the world it was started with, so a manual for an appliance read into a
+    new KB without --world cannot later be asked about in the appliance's world.
+    """
+    return (f"kejia read: the new KB {folder} was started on the default world "
+            f"({Path(world).name}), and a KB keeps its world: to plan with this manual in "
+            f"another world, read it into a new KB with that world: kejia read --kb NEW_DIR "
+            f"--world WORLD {path}")
 
