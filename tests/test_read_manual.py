@@ -279,3 +279,32 @@ def test_read_without_a_world_says_the_new_kb_is_on_the_default_one(capsys, tmp_
     code, out, err = run(capsys, "read", "--kb", kb, "--world", WORLD, str(MANUAL))
     assert code == 2 and not out and "Traceback" not in err
     assert "keeps its world" in err and f"kejia read --kb NEW_DIR --world {WORLD}" in err
+
+
+KETTLE = EXAMPLE.parent / "kettle"
+
+
+def test_a_second_appliance_is_learned_with_its_words_alone(capsys, tmp_path):
+    # the kettle's words are a lexicon file and nothing else (no rules, no templates)
+    import yaml
+
+    words = yaml.safe_load((EXAMPLE.parent.parent / "rules" / "lexicon" / "kettle.yaml")
+                           .read_text(encoding="utf-8"))
+    assert set(words) == {"lexicon", "nouns", "adjectives", "verbs"}
+    kb = str(tmp_path / "kb")
+    task = "Boil the water and bring it to me."
+    code, out, _ = run(capsys, "ask", "--json", "--kb", kb, "--world",
+                       str(KETTLE / "world.yaml"), task)
+    assert code == 1 and json.loads(out)["kind"] == "infeasible"
+    code, out, _ = run(capsys, "read", "--json", "--kb", kb, str(KETTLE / "manual.txt"))
+    reading = json.loads(out)
+    assert code == 0 and reading["counts"]["learned"] == 6
+    assert [x["kind"] for x in reading["learned"]].count("procedure") == 1
+    code, out, _ = run(capsys, "ask", "--json", "--kb", kb, task)
+    assert code == 0
+    steps = [step["action"] for step in json.loads(out)["outcome"]["steps"]]
+    # the switch pressed to boil, and again to stop before the lid may be opened
+    assert steps == ["goto(counter1)", "open(kettle_lid)", "pick_up(water1)",
+                     "put_in(water1,kettle1)", "close(kettle_lid)", "push(kettle_switch)",
+                     "push(kettle_switch)", "open(kettle_lid)", "pick_up(water1)",
+                     "goto(living_room)", "hand_over(water1,user)"]
