@@ -587,3 +587,149 @@ def test_the_input_history_survives_a_restart(sessions):
         assert prompt.value == NORM
 
     run(app, body)
+
+
+# --- reading a manual (issue 12) -----------------------------------------------------------
+MICROWAVE = Path(__file__).resolve().parent.parent / "examples" / "microwave"
+
+
+@pytest.fixture()
+def breakfast(tmp_path: Path) -> Iterator[Session]:
+    """A session on a new KB for the microwave's breakfast world."""
+    session = open_session(tmp_path / "oven", MICROWAVE / "breakfast.yaml")
+    yield session
+    session.close()
+
+
+def _labels(app: KejiaApp) -> list[str]:
+    tree = app.query_one("#kb-tree", KbTree)
+    taught = tree.root.children[0]
+    return [str(node.label) for node in taught.children]
+
+
+def test_read_a_manual_its_lines_and_a_line_rephrased(breakfast):
+    from kejia.workbench.tui.widgets.manual_view import ManualView
+
+    app = app_on(breakfast)
+    manual = MICROWAVE / "manual.txt"
+    lines = manual.read_text(encoding="utf-8").splitlines()
+
+    async def body(pilot: Pilot) -> None:
+        reply = await say(pilot, f":read {manual}")
+        assert reply.kind == "learned"
+        assert "manual.txt: learned 6 sentences, 29 lines for review" in reply.text
+        assert app.query_one("#panes", TabbedContent).active == "manual"
+        view = app.query_one("#manual-view", ManualView)
+        marks = [(m.line.line, m.learned) for m in view.lines]
+        assert sum(learned for _, learned in marks) == 6 and len(marks) == 35
+        assert [n for n, _ in marks] == sorted(n for n, _ in marks)  # the manual's order
+        # every reason is shown under its line; a learned line has its KB id
+        options = app.query_one("#manual-lines", OptionList)
+        operate = next(n for n, text in enumerate(lines, 1) if "operate" in text)
+        index = next(i for i, m in enumerate(view.lines) if m.line.line == operate)
+        shown = str(options.get_option_at_index(index).prompt)
+        assert "✗" in shown and "unknown word 'operate'" in shown
+        start = next(n for n, text in enumerate(lines, 1) if "start button when" in text)
+        learned = next(i for i, m in enumerate(view.lines) if m.line.line == start)
+        assert "✓" in str(options.get_option_at_index(learned).prompt)
+        # the learned sentences are in the KB tree with the line they were read from
+        assert any(f"manual.txt:{start} If you press the start button" in label
+                   for label in _labels(app))
+        assert len(app.query_one("#kb-tree", KbTree).sentences) == 6
+        # Enter on a line not understood puts it in the prompt …
+        options.focus()
+        options.highlighted = index
+        await pilot.pause()
+        await pilot.press("enter")
+        await pilot.pause()
+        prompt = app.query_one("#prompt", PromptInput)
+        assert prompt.value == "Do not operate the oven when it is empty." and prompt.has_focus
+        # … said otherwise, it is taught as any sentence (and not as read from the manual)
+        reply = await say(pilot, "Do not push the start button while the microwave is "
+                                 "heating.")
+        assert reply.kind == "learned"
+        assert len(app.query_one("#kb-tree", KbTree).sentences) == 7
+        assert "manual.txt" not in _labels(app)[-1]
+
+    run(app, body)
+
+
+def test_f8_asks_for_a_manual_and_a_learned_line_is_shown_in_the_kb(breakfast):
+    from kejia.workbench.tui.widgets.manual_view import ManualView
+
+    app = app_on(breakfast)
+    assert any(b.key == "f8" and b.show for b in KejiaApp.BINDINGS)  # in the footer
+
+    async def body(pilot: Pilot) -> None:
+        prompt = app.query_one("#prompt", PromptInput)
+        await pilot.press("f8")
+        await pilot.pause()
+        assert prompt.value == ":read " and prompt.has_focus
+        assert app.query_one("#panes", TabbedContent).active == "manual"
+        # typing the command is not checked as a sentence
+        await type_in(pilot, f":read {MICROWAVE / 'quick_start.md'}")
+        assert "-incomplete" in app.query_one("#error", ErrorLine).classes
+        done = app.finished
+        await pilot.press("enter")
+        await until(pilot, lambda: app.finished > done)
+        assert app.replies[-1].kind == "learned"
+        view = app.query_one("#manual-view", ManualView)
+        first = next(i for i, m in enumerate(view.lines) if m.learned)
+        ident = view.lines[first].line.entry
+        await pilot.press("f8")  # read: F8 goes to the lines
+        await pilot.pause()
+        options = app.query_one("#manual-lines", OptionList)
+        assert options.has_focus
+        options.highlighted = first
+        await pilot.pause()
+        await pilot.press("enter")
+        await pilot.pause(0.1)
+        tree = app.query_one("#kb-tree", KbTree)
+        assert app.query_one("#panes", TabbedContent).active == "kb" and tree.has_focus
+        assert tree.cursor_node is not None and tree.cursor_node.data is not None
+        assert tree.cursor_node.data.ident == ident
+
+    run(app, body)
+
+
+@pytest.mark.parametrize(("said", "says"), [
+    (":read", "say which manual"),
+    (":read no/such/manual.txt", "no/such/manual.txt: no such file"),
+])
+def test_read_without_a_file_is_a_reply_never_a_crash(breakfast, said, says):
+    app = app_on(breakfast)
+
+    async def body(pilot: Pilot) -> None:
+        await type_in(pilot, said)
+        await pilot.press("enter")
+        await pilot.pause()
+        log = app.query_one("#dialogue").turns  # type: ignore[attr-defined]
+        assert log[-1][0] == "error" and says in log[-1][1]
+        assert not app.busy and len(breakfast.kb.active) == 0
+
+    run(app, body)
+
+
+def test_read_a_file_that_is_not_text_is_an_error_reply(breakfast, tmp_path):
+    app = app_on(breakfast)
+    binary = tmp_path / "manual.bin"
+    binary.write_bytes(b"Nothing may fall.\n\x00\x01binary\n")
+
+    async def body(pilot: Pilot) -> None:
+        reply = await say(pilot, f":read {binary}")
+        assert reply.kind == "error" and "manual.bin:2: not text" in reply.text
+        assert len(breakfast.kb.active) == 0  # refused before a sentence is said
+
+    run(app, body)
+
+
+def test_snapshot_the_manual_pane(breakfast, tmp_path, monkeypatch):
+    monkeypatch.chdir(MICROWAVE.parent.parent)  # the path typed is the same on every checkout
+    app = app_on(breakfast)
+
+    async def body(pilot: Pilot) -> None:
+        await say(pilot, ":read examples/microwave/manual.txt")
+        await type_in(pilot, "")
+        snapshot(app, "manual", tmp_path)
+
+    run(app, body)

@@ -249,7 +249,8 @@ class Interpretation:
 
     def effects(self, time: Term) -> list[BodyItem]:
         """What a conditional concludes (for a negative one, what must not hold)."""
-        conditions = self._denied_or_claimed(_implication(self.drs, self.unit.implication).consequent.conditions)
+        implication = _implication(self.drs, self.unit.implication)
+        conditions = self._denied_or_claimed(implication.consequent.conditions)
         result: list[BodyItem] = []
         for condition in conditions:
             if isinstance(condition, Happening):

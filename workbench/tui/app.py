@@ -14,6 +14,7 @@ import threading
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from functools import partial
+from pathlib import Path
 from typing import Any
 
 from textual import work
@@ -31,6 +32,7 @@ from kejia.kb.world import World
 from kejia.workbench.dialogue.dialogue_acts import read_act
 from kejia.workbench.dialogue.session import Reply, Session
 from kejia.workbench.dialogue.state import DialogueState, TurnKind
+from kejia.workbench.read_command import Reading, read_manual
 from kejia.workbench.render import asp_syntax
 from kejia.workbench.tui.screens.help import HelpScreen
 from kejia.workbench.tui.widgets._text import plain, printable
@@ -38,6 +40,7 @@ from kejia.workbench.tui.widgets.asp_view import AspView
 from kejia.workbench.tui.widgets.dialogue import BusyLine, DialogueLog
 from kejia.workbench.tui.widgets.drs_view import DrsView
 from kejia.workbench.tui.widgets.kb_tree import Item, KbTree
+from kejia.workbench.tui.widgets.manual_view import ManualView
 from kejia.workbench.tui.widgets.plan_view import PlanView
 from kejia.workbench.tui.widgets.prompt import (
     ErrorLine,
@@ -48,7 +51,9 @@ from kejia.workbench.tui.widgets.prompt import (
 )
 
 # Each pane on the right → the widget that takes the focus when it is shown.
-PANES = {"kb": "#kb-tree", "plan": "#plan-steps", "asp": "#asp-body", "drs": "#drs-box"}
+PANES = {"kb": "#kb-tree", "plan": "#plan-steps", "asp": "#asp-body", "drs": "#drs-box",
+         "manual": "#manual-lines"}
+READ = ":read"  # ":read FILE" in the prompt reads a manual (kejia read), not said to the robot
 
 
 @dataclass
@@ -62,6 +67,7 @@ class _Done:
     world: World | None = None
     entries: list[Entry] | None = None
     program: str = ""
+    reading: Reading | None = None  # ":read FILE": the manual's lines, for the manual pane
 
 
 _CHANGES_KB = ("learned", "forgotten", "undone", "switched")
@@ -75,14 +81,17 @@ class KejiaApp(App[None]):
     TITLE = "KeJia Workbench"
     BINDINGS = [
         Binding("f1", "help", "Keys"),
-        Binding("escape", "cancel", "Stop"),
+        # Esc is named on the busy line while there is something to stop, F6 by F1: the
+        # footer keeps room for the keys a newcomer looks for (80 columns)
+        Binding("escape", "cancel", "Stop", show=False),
         Binding("ctrl+z", "undo", "Undo"),
         Binding("f2", "pane('kb')", "KB"),
         Binding("f3", "pane('plan')", "Plan"),
         Binding("f4", "pane('asp')", "ASP"),
         Binding("f5", "pane('drs')", "DRS"),
-        Binding("f6", "focus_prompt", "Type"),
+        Binding("f6", "focus_prompt", "Type", show=False),
         Binding("f7", "do_it", "Do it"),
+        Binding("f8", "manual", "Read"),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
 
@@ -96,6 +105,7 @@ class KejiaApp(App[None]):
         self.replies: list[Reply] = []
         self.finished = 0  # turns finished so far (tests wait on it)
         self._check_timer: Timer | None = None
+        self._manual: Reading | None = None  # set by a reading in the worker, shown after
         session.progress = self._progress  # "Do it.": each step shown as it is carried out
 
     # --- layout --------------------------------------------------------------------------
@@ -123,6 +133,8 @@ class KejiaApp(App[None]):
                     yield AspView(id="asp-view")
                 with TabPane("DRS", id="drs"), VerticalScroll(id="drs-box"):
                     yield DrsView(id="drs-view")
+                with TabPane("Manual", id="manual"):
+                    yield ManualView(id="manual-view")
         yield Footer(compact=True)  # every key fits on 80 columns
 
     def on_mount(self) -> None:
@@ -171,6 +183,9 @@ class KejiaApp(App[None]):
         if self.busy or not text.strip():  # the session is busy: checked when it is done
             error_line.show("")
             return
+        if text.strip().lower().startswith(READ) or READ.startswith(text.strip().lower()):
+            error_line.show(":read FILE reads a manual (Enter)", incomplete=True)
+            return
         try:
             problem = self.session.check(text)
         except Exception as error:  # a bug in check must not end the app
@@ -204,7 +219,38 @@ class KejiaApp(App[None]):
         prompt = self.query_one("#prompt", PromptInput)
         prompt.remember(text)
         prompt.value = ""
+        if text.strip().lower().startswith(READ):
+            self._read(text.strip()[len(READ):].strip(), text)
+            return
         self._say(text)
+
+    def _read(self, name: str, said: str) -> None:
+        """``:read FILE``: read a manual into the KB (as kejia read), in the worker."""
+        log = self.query_one("#dialogue", DialogueLog)
+        log.add_key(said)
+        if not name:
+            log.add_reply("error", "say which manual: :read examples/microwave/manual.txt")
+            return
+        path = Path(name).expanduser()
+        if not path.is_file():
+            what = "no such file" if not path.exists() else "not a file"
+            log.add_reply("error", f"{name}: {what}; :read takes a manual (plain text or "
+                                   "Markdown), its path from where the workbench started")
+            return
+        self._run(f"reading {printable(path.name)}", lambda: self._reading(path), said)
+
+    def _reading(self, path: Path) -> Reply:
+        """The reading of `path` as one turn's reply (in the worker thread)."""
+        try:
+            reading = read_manual(self.session, path)
+        except KejiaError as error:  # not text, a line too long: said, as kejia read says
+            return Reply("error", str(error))
+        self._manual = reading
+        entries = [self.session.kb.entry(x.entry) for x in reading.learned
+                   if x.entry is not None]
+        text = (f"{reading.summary()}. The Manual pane (F8) shows each line; Enter on a "
+                "line not understood puts it in the prompt to say it otherwise.")
+        return Reply("refused" if reading.refused else "learned", text, entries=entries)
 
     def _say(self, text: str) -> None:
         self.query_one("#dialogue", DialogueLog).add_said(text)
@@ -230,7 +276,9 @@ class KejiaApp(App[None]):
         done = _Done(said)
         try:
             try:
+                self._manual = None
                 done.reply = call()
+                done.reading = self._manual
                 done.task = _last_task(self.session.state)
                 done.world, done.entries = self.session.world(), list(self.session.kb.shown)
                 done.program = self.session.program()
@@ -257,6 +305,9 @@ class KejiaApp(App[None]):
             self._internal(done.failure)
         if done.world is not None and done.entries is not None:
             self._show_kb(done.world, done.entries, done.program)
+        if done.reading is not None:
+            self.query_one("#manual-view", ManualView).show(done.reading)
+            self.query_one("#panes", TabbedContent).active = "manual"
         self.finished += 1
 
     def _show_reply(self, reply: Reply, task: str) -> None:
@@ -299,6 +350,24 @@ class KejiaApp(App[None]):
         if self.busy:
             self.notify(f"Still {self.busy}; Esc cancels it.", severity="warning")
         return bool(self.busy)
+
+    # --- the manual pane -------------------------------------------------------------------
+    def on_manual_view_rephrase(self, event: ManualView.Rephrase) -> None:
+        """A line not understood, into the prompt: said otherwise, it is taught as any."""
+        prompt = self.query_one("#prompt", PromptInput)
+        prompt.value = event.text
+        prompt.cursor_position = len(event.text)
+        prompt.focus()
+        self.query_one("#dialogue", DialogueLog).add_note(
+            f"Line {event.where} of the manual is in the prompt: say it in words the "
+            "workbench knows and press Enter to teach it.")
+
+    def on_manual_view_learned(self, event: ManualView.Learned) -> None:
+        """A learned line: its sentence in the KB tree."""
+        self.query_one("#panes", TabbedContent).active = "kb"
+        tree = self.query_one("#kb-tree", KbTree)
+        tree.focus()
+        tree.show_sentence(event.ident)
 
     # --- the KB tree -----------------------------------------------------------------------
     def on_kb_tree_toggled(self, event: KbTree.Toggled) -> None:
@@ -360,6 +429,18 @@ class KejiaApp(App[None]):
             self.query_one("#panes", TabbedContent).active = name
             self.query_one(PANES[name]).focus()
 
+    def action_manual(self) -> None:
+        """The manual pane; before any manual is read, ':read ' in the prompt to name one."""
+        if self.query_one("#manual-view", ManualView).reading is not None:
+            self.action_pane("manual")
+            return
+        self.query_one("#panes", TabbedContent).active = "manual"
+        prompt = self.query_one("#prompt", PromptInput)
+        if not prompt.value.strip():
+            prompt.value = f"{READ} "
+            prompt.cursor_position = len(prompt.value)
+        prompt.focus()
+
     def action_do_it(self) -> None:
         """Carry out the last plan in the simulation (as saying "Do it.")."""
         if not self._refuse_busy():
@@ -383,6 +464,7 @@ _PALETTE = {
     "pane('drs')": ("Show the DRS", "the last sentence's discourse structure (F5)"),
     "focus_prompt": ("Go to the prompt", "put the cursor back where you type (F6)"),
     "do_it": ("Do it", "carry out the last plan in the simulation, step by step (F7)"),
+    "manual": ("Read a manual", ":read FILE in the prompt; its lines, learned or not (F8)"),
     "undo": ("Undo", "take back the last change to the KB (ctrl+z)"),
     "cancel": ("Cancel", "stop the request that is running (Esc)"),
     "help": ("Keys", "every key of the workbench (F1)"),

@@ -21,6 +21,8 @@ KEYS: tuple[tuple[str, str, str], ...] = (
     ("F2 F3 F4 F5", "anywhere", "go to the KB, Plan, ASP or DRS pane"),
     ("F6", "anywhere", "back to the prompt"),
     ("F7", "anywhere", "do it: carry out the last plan in the simulation"),
+    ("F8", "anywhere", "the Manual pane; before a manual is read, :read in the prompt"),
+    (":read FILE", "prompt", "read a manual (kejia read): each line learned or not"),
     ("Tab / shift+Tab", "anywhere", "next / previous pane"),
     ("ctrl+q", "anywhere", "quit (all taught is saved already)"),
     ("↑ ↓ ← → space", "KB tree", "move; open or close a node"),
@@ -29,6 +31,7 @@ KEYS: tuple[tuple[str, str, str], ...] = (
     ("Delete", "KB tree", "forget the sentence (ctrl+z: back)"),
     ("w", "KB tree, ASP", "the whole composed program"),
     ("↑ ↓", "Plan steps", "a step: the state after it, below"),
+    ("Enter", "Manual", "✗ line: into the prompt, to say otherwise; ✓ line: in the KB"),
 )
 
 _WORDS = ("Say \"Why?\" to hear why; \"Do it.\" to carry out the last plan in the "

@@ -114,6 +114,17 @@ class KbTree(Tree[Item]):
             self.call_after_refresh(self.move_cursor, target)
             self.post_message(self.Shown(target.data))  # its ASP may have changed
 
+    def show_sentence(self, ident: int) -> None:
+        """Move the cursor to the taught sentence `ident` (from the manual pane)."""
+        node = next((n for n in self._walk() if n.data and n.data.kind == "sentence"
+                     and n.data.ident == ident), None)
+        if node is None:
+            self.notify(f"[{ident}] is not in force any more.", severity="warning")
+            return
+        if node.parent is not None:
+            node.parent.expand()
+        self.call_after_refresh(self.move_cursor, node)
+
     def _walk(self) -> Iterator[TreeNode[Item]]:
         stack = list(self.root.children)
         while stack:
@@ -247,11 +258,16 @@ def _rule_asp(rule: TaughtRule) -> str:
 
 def _add_sentence(parent: TreeNode[Item], entry: Entry) -> None:
     on = entry.status == "active"
-    asp = "\n".join([f"% [{entry.id}] {_comment(entry.text)}"
+    read = f"  (read from {_comment(entry.origin)})" if entry.origin else ""
+    asp = "\n".join([f"% [{entry.id}] {_comment(entry.text)}{read}"
                      + ("" if on else "  (switched off)"),
                      *(_rule_asp(r) for r in entry.rules)])
     label = Text.assemble(("● " if on else "○ ", "green" if on else "dim"),
-                          (f"[{entry.id}] ", "bold"), plain(entry.text, "" if on else "dim"),
+                          (f"[{entry.id}] ", "bold"),
+                          # where a manual said it (kejia read, :read): its file and line,
+                          # before the sentence (a long one is cut at the pane's edge)
+                          (f"{printable(entry.origin)} " if entry.origin else "", "magenta"),
+                          plain(entry.text, "" if on else "dim"),
                           ("" if on else "  off", "italic dim"))
     node = parent.add(label, data=Item("sentence", f"sentence:{entry.id}",
                                        f"[{entry.id}] {printable(entry.text)}", asp,
