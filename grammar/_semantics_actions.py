@@ -1,12 +1,16 @@
 """Action descriptions: what an action does, what ends a state, when an action may be done.
 
 The sentences of an appliance manual (issue 12), one method per rule alias of
-``lsnl.lark``: the clause ``doing`` ("you press the start button", in an if-clause)
-and ``stopping`` ("the microwave will stop heating"); the sentences ``stops``
-("Pressing the pause button stops the heating."), ``precondition`` ("You can open the
-door of the microwave only if the microwave is not heating.") and ``becomes`` ("Food in
+``lsnl.lark``: the clause ``doing`` ("you press the start button", in an if-clause),
+``stopping`` ("the microwave will stop heating", "… stops heating when you press …") and
+``starting`` ("the microwave starts heating when you press …"); the sentences ``stops``
+("Pressing the pause button stops the heating."), ``starts`` ("Pressing the start button
+starts the heating."), ``precondition`` ("You can open the door of the microwave only if
+the microwave is not heating [and the door is not locked].") and ``becomes`` ("Food in
 the microwave becomes hot while the microwave is heating."); a prohibition with
-``while`` ("Do not open the microwave while it is heating.") is a precondition too.
+``while`` ("Do not open the microwave while it is heating.") is a precondition too, and
+a command with a purpose ("Press the pause button to stop heating.") an effect or an
+end; ``Make the milk hot.`` is the task whose goal is that state (``made``).
 
 An action in an if-clause is a task condition (the DRS's Task) in the antecedent; the
 sentence's kind says which transformation rules of ``rules/transform/actions.yaml``
@@ -177,15 +181,43 @@ class Actions(Clauses, Tasks):
                 with self.negation(True):
                     self.add(Happening(state.lemma, index, subject, sense.source))
             else:
-                noun = self.lexicon.noun(self.infos[button].head or "") if button else None
-                if noun is None or not noun.of:
-                    raise self.fail(word, f"'to start {word.value}': what starts "
-                                    f"{word.value} is not said",
-                                    "name it: 'If you press the start button, the microwave "
-                                    "will heat.' (or give the noun an 'of:' in the lexicon)")
-                subject = self.new_referent(f"what the {noun.word} is of", None)
-                self.add(Atom("of", noun.word, (button, subject), noun.source))
+                subject = self.started_by(button, word, f"to start {word.value}")
                 self.add(Happening(state.lemma, index, subject, sense.source))
+        self.implication(condition, main)
+        return "conditional", "action", None
+
+    def started_by(self, button: str, word: Token, said: str) -> str:
+        """A referent for what `button` is a part of: what starts heating when it is pressed.
+
+        The noun's ``of:`` in the lexicon names the relation (start button: control_of):
+        "Press the start button to start heating" heats the appliance the button is on.
+        """
+        noun = self.lexicon.noun(self.infos[button].head or "") if button else None
+        if noun is None or not noun.of:
+            raise self.fail(word, f"'{said}': what starts {word.value} is not said",
+                            "name it: 'If you press the start button, the microwave will "
+                            "heat.' (or give the noun an 'of:' in the lexicon)")
+        subject = self.new_referent(f"what the {noun.word} is of", None)
+        self.add(Atom("of", noun.word, (button, subject), noun.source))
+        return subject
+
+    def starts(self, node: Tree) -> Sentence:
+        """``Pressing the start button starts the heating.``: the button's appliance heats."""
+        gerund, phrase, *rest = node.children
+        gerund = as_token(gerund)
+        if not gerund.value.lower().endswith("ing"):
+            raise self.fail(gerund, f"'{gerund.value} … starts': say the action as '-ing'",
+                            "say 'Pressing the start button starts the heating.'")
+        word = as_token(rest[-1])
+        with self.sub_box(negated=False) as condition:
+            self.clause_start = len(self.order)
+            self.action(gerund, [phrase])
+        state, index, sense = self.state_of_gerund(word, "starts")
+        task = next(c for c in condition.conditions if isinstance(c, Task))
+        button = task.role("theme")[0] if task.role("theme") else ""
+        with self.sub_box(negated=False) as main:
+            subject = self.started_by(button, word, f"… starts the {word.value}")
+            self.add(Happening(state.lemma, index, subject, sense.source))
         self.implication(condition, main)
         return "conditional", "action", None
 

@@ -83,6 +83,18 @@ cases:
       holds(heating(X),T) :- occurs(push(Y),T), control_of(Y,X), start_button(Y).
       holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
 
+  - sentence: Pressing the start button starts the heating.
+    note: as 'Press the start button to start heating.'
+    asp: |
+      holds(heating(X),T) :- occurs(push(Y),T), control_of(Y,X), start_button(Y).
+      holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T).
+
+  - sentence: Pressing the button starts the heating.
+    error: "'… starts the heating': what starts heating is not said"
+
+  - sentence: Press the start button starts the heating.
+    error: "'press … starts': say the action as '-ing'"
+
   - sentence: Press the pause button to stop heating.
     note: whatever is heating stops, as 'Pressing the pause button stops the heating.'
     asp: |
