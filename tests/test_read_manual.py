@@ -209,3 +209,102 @@ def test_numbered_tasks_under_a_heading_are_a_procedure_numbered_parts_are_not(
     assert reading["review"][0]["text"] == ("Heating, open the door of the microwave and "
                                            "close the door.")
     assert [x["line"] for x in reading["learned"]] == [10]
+
+
+def _knowledge(capsys: pytest.CaptureFixture[str], kb: str) -> set[str]:
+    """Every rule the KB holds, each once (frame axioms come with several sentences)."""
+    _, out, _ = run(capsys, "kb", "show", "--json", "--kb", kb)
+    return {rule["asp"] for s in json.loads(out)["sentences"] for rule in s["rules"]}
+
+
+def test_a_manual_written_differently_reads_to_the_same_knowledge_and_plan(capsys, tmp_path):
+    # manual_b.md: Markdown headings, the sections in another order, bold labels in a
+    # bulleted list of buttons, a block quote, "How to heat food" with "Step 1:", other
+    # wordings ("the oven", "Press the pause button to stop heating.", "Do not open the
+    # door of the oven while …", "Never open …"), and more lines about other things
+    from kejia.transform.canonical import same_program
+
+    other = EXAMPLE / "manual_b.md"
+    assert len(other.read_text(encoding="utf-8").splitlines()) > len(
+        MANUAL.read_text(encoding="utf-8").splitlines())
+    knowledge, plans, counts = [], [], []
+    for manual in (MANUAL, other):
+        kb = str(tmp_path / manual.stem)
+        code, reading = read(capsys, Path(kb), manual)
+        assert code == 0
+        counts.append(reading["counts"])
+        knowledge.append(_knowledge(capsys, kb))
+        code, out, _ = run(capsys, "ask", "--json", "--kb", kb,
+                           "Heat the milk and bring it to me.")
+        assert code == 0
+        plans.append([step["action"] for step in json.loads(out)["outcome"]["steps"]])
+    assert same_program("\n".join(sorted(knowledge[0])), "\n".join(sorted(knowledge[1])))
+    assert plans[0] == plans[1] and "push(pause_cancel_button)" in plans[0]
+    assert counts[1]["learned"] == 6 and counts[1]["review"] > counts[0]["review"]
+
+
+def test_markdown_bold_labels_and_block_quotes(capsys, tmp_path):
+    manual = tmp_path / "manual.md"
+    manual.write_text("* **Pause/Cancel.** Pressing the pause button stops the heating.\n"
+                      "> Note: Nothing may fall.\n"
+                      "**The oven does not start.** Check the plug.\n", encoding="utf-8")
+    code, reading = read(capsys, tmp_path / "kb", manual)
+    assert code == 0
+    # a short label names the button, as a table's name cell; a label that is a sentence
+    # is read (and listed) as one
+    assert [(x["line"], x["text"]) for x in reading["learned"]] == [
+        (1, "Pressing the pause button stops the heating."), (2, "Nothing may fall.")]
+    assert [(x["line"], x["text"]) for x in reading["review"]] == [
+        (3, "The oven does not start."), (3, "Check the plug.")]
+
+
+def test_read_starts_a_new_kb_on_the_world_given(capsys, tmp_path):
+    kb = str(tmp_path / "kb")
+    code, reading = read(capsys, Path(kb), MANUAL)  # --world breakfast.yaml
+    assert code == 0 and reading["world"].endswith("breakfast.yaml")
+    # the KB is the breakfast's: asking with its world again is no conflict
+    code, out, err = run(capsys, "ask", "--json", "--kb", kb, "--world", WORLD,
+                         "Heat the milk and bring it to me.")
+    assert code == 0 and json.loads(out)["kind"] == "plan" and not err
+
+
+def test_read_without_a_world_says_the_new_kb_is_on_the_default_one(capsys, tmp_path):
+    kb = str(tmp_path / "kb")
+    code, out, err = run(capsys, "read", "--kb", kb, str(MANUAL))
+    assert code == 0 and "learned 6 sentences" in out
+    assert "started on the default world (balance.yaml)" in err and "--world WORLD" in err
+    # read again (the KB exists now): no note; with another world: what to do instead
+    code, _, err = run(capsys, "read", "--kb", kb, str(MANUAL))
+    assert code == 0 and "default world" not in err
+    code, out, err = run(capsys, "read", "--kb", kb, "--world", WORLD, str(MANUAL))
+    assert code == 2 and not out and "Traceback" not in err
+    assert "keeps its world" in err and f"kejia read --kb NEW_DIR --world {WORLD}" in err
+
+
+KETTLE = EXAMPLE.parent / "kettle"
+
+
+def test_a_second_appliance_is_learned_with_its_words_alone(capsys, tmp_path):
+    # the kettle's words are a lexicon file and nothing else (no rules, no templates)
+    import yaml
+
+    words = yaml.safe_load((EXAMPLE.parent.parent / "rules" / "lexicon" / "kettle.yaml")
+                           .read_text(encoding="utf-8"))
+    assert set(words) == {"lexicon", "nouns", "adjectives", "verbs"}
+    kb = str(tmp_path / "kb")
+    task = "Boil the water and bring it to me."
+    code, out, _ = run(capsys, "ask", "--json", "--kb", kb, "--world",
+                       str(KETTLE / "world.yaml"), task)
+    assert code == 1 and json.loads(out)["kind"] == "infeasible"
+    code, out, _ = run(capsys, "read", "--json", "--kb", kb, str(KETTLE / "manual.txt"))
+    reading = json.loads(out)
+    assert code == 0 and reading["counts"]["learned"] == 6
+    assert [x["kind"] for x in reading["learned"]].count("procedure") == 1
+    code, out, _ = run(capsys, "ask", "--json", "--kb", kb, task)
+    assert code == 0
+    steps = [step["action"] for step in json.loads(out)["outcome"]["steps"]]
+    # the switch pressed to boil, and again to stop before the lid may be opened
+    assert steps == ["goto(counter1)", "open(kettle_lid)", "pick_up(water1)",
+                     "put_in(water1,kettle1)", "close(kettle_lid)", "push(kettle_switch)",
+                     "push(kettle_switch)", "open(kettle_lid)", "pick_up(water1)",
+                     "goto(living_room)", "hand_over(water1,user)"]
