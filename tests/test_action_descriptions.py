@@ -116,7 +116,7 @@ PAPER = ["goto(counter1)", "open(microwave_door)", "pick_up(milk1)",
 def test_make_the_milk_hot_is_the_heating_task(capsys):
     # before the manual, as impossible as "Heat the milk." and for the same reason
     code, result = plan(capsys, "Make the milk hot and bring it to me.")
-    assert code == 1 and "no action of mine makes hot(X) true" in result["reason"]
+    assert code == 1 and "no action of mine makes the milk hot" in result["reason"]
     code, result = plan(capsys, "Make the milk hot and bring it to me.", *MANUAL)
     assert code == 0 and actions(result) == PAPER
 

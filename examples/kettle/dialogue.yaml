@@ -8,7 +8,7 @@
 world: world.yaml
 turns:
   - say: Boil the water and bring it to me.
-    expect: {kind: infeasible, text: "no action of mine makes hot(X) true"}
+    expect: {kind: infeasible, text: "no action of mine makes the water hot"}
   - read: manual.txt
     expect: {kind: learned, text: "manual.txt: learned 6 sentences, 22 lines for review"}
   - say: Boil the water and bring it to me.

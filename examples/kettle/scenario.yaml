@@ -12,4 +12,4 @@ cases:
     note: no action is known to make water hot before the manual is read
     expect:
       status: infeasible
-      reason: "no action of mine makes hot(X) true"
+      reason: "no action of mine makes the water hot"
