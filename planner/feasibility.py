@@ -83,16 +83,17 @@ def _forbidden(rule: Rule) -> Rule | None:
 
 
 def check(world: World, taught: list[Translation], task: list[Translation],
-          substrate: Substrate | None = None, limits: Limits | None = None
-          ) -> Infeasible | None:
+          substrate: Substrate | None = None, limits: Limits | None = None,
+          culprits: bool = True) -> Infeasible | None:
     """An Infeasible outcome when the task's goal is out of reach even in the relaxation.
 
     The taught sentences responsible are a minimal core, found by deletion: each is one
-    without which the task would no longer be provably impossible.
+    without which the task would no longer be provably impossible (not looked for
+    without `culprits`: "Why?" says only the reason of a task without a sentence).
     """
     model = _Relaxed(world, substrate or default_substrate(), limits or Limits.none())
     found = model.check(taught, task)
-    if found is None or not taught:
+    if found is None or not taught or not culprits:
         return found
     needed = list(taught)
     for sentence in list(needed):

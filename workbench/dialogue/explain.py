@@ -208,7 +208,7 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
     """
     limits = session.limits
     items = session.items()
-    if getattr(plan, "method", "flat") != "flat":  # not a shortest plan: plan again, each
+    if not why_task.shortest(plan):  # the macro level's, not shortest: plan again, each
         return _replanned(session, task, answer, plan, [e.id for e, _ in items], 0)
     understood = understand(session.transformer, session.world(), task, answer=answer,
                             knowledge=[k.translation for _, k in items],
@@ -219,6 +219,7 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
                                 session.transformer.drs(task), plan, session.transformer.rules,
                                 session.substrate, session.max_steps, limits)
     instead: dict[int, str] = {i: ", ".join(a) for i, a in found.shorter.items()}
+    instead.update(found.instead)  # what the task comes to without a sentence relied on
     done = len(items) - len(found.again) if found.complete else 0
     return _replanned(session, task, answer, plan, found.again, done, instead)
 

@@ -8,7 +8,12 @@ solver is asked for a plan with one sentence off: each answer names a sentence w
 absence gives a shorter plan (and that plan), which is then excluded and the solver
 asked again. At the plan's own length, the plan is pinned and the sentences whose rules
 concluded something in it are turned off, in groups halved until each culprit is alone
-(``kejia_group``): if the plan then fails, the plan relied on it.
+(``kejia_group``): if the plan then fails, the plan relied on it. What the task comes to
+without a sentence it relied on is found in the same program too: the relaxed model
+without it first (a goal out of reach is said as the planner says it), then the
+horizons from the plan's length on with one of those sentences off, each found
+excluded, up to the planner's last (every shorter horizon has no plan without it
+already: the search for a shorter plan proved it).
 
 A sentence *matters* to the user when without it
 
@@ -18,8 +23,11 @@ A sentence *matters* to the user when without it
 
 A sentence whose absence only lets the solver pick another plan of the same length
 does not matter: which of two equally short plans is found is the solver's choice, not
-a reason. The last two cases (few sentences) are planned again without the sentence,
-as before, so their "without it" is the whole outcome.
+a reason. A sentence that moved a thing, or made one the task names, is planned again
+without it, as before, so its "without it" is the whole outcome.
+
+The plan explained must be a shortest one: the flat planner's, or one through a taught
+procedure that is as short as the flat planner's (`shortest`).
 """
 
 from __future__ import annotations
@@ -33,6 +41,7 @@ import clingo
 from kejia.grammar.drs import DRS
 from kejia.kb.store import Entry
 from kejia.kb.world import World
+from kejia.planner import feasibility
 from kejia.planner.compose import Parts, compose, goal_topics
 from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.outcomes import Plan
@@ -54,6 +63,9 @@ _CHOICE = f"""
 #external kejia_group(I) : kejia_taught(I).
 #external kejia_excluded(I) : kejia_taught(I).
 :- {OFF}(I), kejia_excluded(I).
+#external kejia_one_off.
+kejia_some_off :- {OFF}(_).
+:- kejia_one_off, not kejia_some_off.
 #show {OFF}/1.
 #show {USED}/2.
 """
@@ -66,8 +78,19 @@ class Dependence:
     """What "Why?" found of each taught sentence (by KB id)."""
 
     shorter: dict[int, list[str]] = field(default_factory=dict)  # id → the shorter plan
+    # id → what the task comes to without a sentence the plan relied on, in words
+    instead: dict[int, str] = field(default_factory=dict)
     again: list[int] = field(default_factory=list)  # to plan again without it
     complete: bool = True  # False: stopped at the deadline before every sentence was checked
+
+
+def shortest(plan: Plan) -> bool:
+    """Whether `plan` is a shortest one, as `dependence` needs.
+
+    The flat planner's is; so is one through a taught procedure found at the flat
+    planner's shortest length (its lower bound), not the macro level's for a large goal.
+    """
+    return plan.method == "flat" or plan.lower_bound == len(plan.steps)
 
 
 def dependence(items: Sequence[tuple[Entry, Knowledge]], base: World, world: World,
@@ -95,13 +118,44 @@ def dependence(items: Sequence[tuple[Entry, Knowledge]], base: World, world: Wor
     if not guarded:
         return found
     program_world, parts = _program(understood, guarded, plan, substrate)
-    planner = _Explorer(program_world, parts, max_steps, substrate, limits)
-    if not planner.explore(len(plan.steps), found.shorter, found.again):
+    planner = _Explorer(program_world, parts, max_steps, substrate, limits,
+                        [ident for ident, _, _ in guarded])
+    relied = planner.explore(len(plan.steps), found.shorter)
+    if relied is not None:
+        unreached = _out_of_reach(understood, guarded, relied, substrate, limits)
+        found.instead.update(unreached)
+        pending = [ident for ident in relied if ident not in unreached]
+        if not planner.without(pending, len(plan.steps), found.instead):
+            found.again += [ident for ident in pending if ident not in found.instead]
+            relied = None
+    if relied is None:
         if limits.expired() or planner.solver.cancelled:
             found.complete = False
         else:  # the program did not behave as the planner's: plan again without each
             found.shorter.clear()
+            found.instead.clear()
             found.again = sorted({*found.again, *(ident for ident, _, _ in guarded)})
+    return found
+
+
+def _out_of_reach(understood: Understood, guarded: list[tuple[int, Translation, set[str]]],
+                  relied: list[int], substrate: Substrate | None, limits: Limits
+                  ) -> dict[int, str]:
+    """Of `relied`, those without which the task is out of reach even in the relaxed model.
+
+    With the planner's reason (feasibility.check, as planning again would say it first):
+    the world without the sentence's new things, the other sentences and the task.
+    """
+    found: dict[int, str] = {}
+    for ident, translation, fresh in guarded:
+        if ident not in relied or limits.expired():
+            continue
+        taught = [t for t in understood.taught if t is not translation]
+        impossible = feasibility.check(understood.world.without_things(fresh), taught,
+                                       understood.translations, substrate, limits,
+                                       culprits=False)
+        if impossible is not None:
+            found[ident] = impossible.reason
     return found
 
 
@@ -147,6 +201,7 @@ def _program(understood: Understood, guarded: list[tuple[int, Translation, set[s
         parts.state += [_guarded(line, ident) for line in mine.state]
         parts.state += [u for line in mine.state for u in _used(line, ident, "t")]
         parts.step += [_guarded(line, ident) for line in mine.step]
+        parts.step += [u for line in mine.step for u in _used(line, ident, "t")]
         parts.check += [_guarded(line, ident) for line in mine.check]
         parts.fluents.update(mine.fluents)
     # the plan found, pinned while kejia_pin is on
@@ -194,19 +249,40 @@ class _Explorer(IncrementalPlanner):
     """The planner's program and horizons, solved with one taught sentence off at a time."""
 
     def __init__(self, world: World, parts: Parts, max_steps: int,
-                 substrate: Substrate | None, limits: Limits) -> None:
+                 substrate: Substrate | None, limits: Limits, taught: Sequence[int]) -> None:
         super().__init__(world, parts, max_steps, limits.seconds, substrate, limits)
+        self._taught = list(taught)  # the KB ids of the guarded sentences
+        self._values: dict[tuple[str, int], bool] = {}  # the horizon's externals as set
 
     def _external(self, name: str, value: bool, *arguments: int) -> None:
         symbol = clingo.Function(name, [clingo.Number(a) for a in arguments])
         self.solver.control.assign_external(symbol, value)
 
-    def _horizon(self, t: int, grounded: int) -> None:
-        """Steps 1..t on and the later ones off; only query(t) asked."""
-        for step in range(1, grounded + 1):
-            self._external(ACTIVE, step <= t, step)
-        for step in range(grounded + 1):
-            self._external("query", step == t, step)
+    def _horizon(self, t: int) -> None:
+        """Steps 1..t on (grounded first) and the later ones off; only query(t) asked."""
+        self._ground_to(t)
+        for step in range(1, self._grounded + 1):
+            self._set(ACTIVE, step <= t, step)
+        for step in range(self._grounded + 1):
+            self._set("query", step == t, step)
+
+    def _ground_to(self, last: int) -> None:
+        """Ground the steps up to `last` not grounded yet, in one call.
+
+        A call costs much more than a step, and here the horizons to try are known.
+        """
+        last = min(last, self.max_steps)
+        if last > self._grounded:
+            self.solver.ground([(name, [clingo.Number(t)])
+                                for t in range(self._grounded + 1, last + 1)
+                                for name in ("step", "state", "check")])
+            self._grounded = last
+
+    def _set(self, name: str, value: bool, step: int) -> None:
+        """`_external`, only when the value changes (a horizon changes few of them)."""
+        if self._values.get((name, step)) is not value:
+            self._values[name, step] = value
+            self._external(name, value, step)
 
     def _models(self) -> list[clingo.Symbol] | None:
         """The shown atoms of the best model at the current settings, or None if none.
@@ -224,40 +300,73 @@ class _Explorer(IncrementalPlanner):
     def _stopped(self) -> bool:
         return self.solver.cancelled or self.solver.limits.expired()
 
-    def explore(self, length: int, shorter: dict[int, list[str]], again: list[int]) -> bool:
-        """Fill `shorter` and `again` (see the module); False when stopped at the deadline."""
+    def explore(self, length: int, shorter: dict[int, list[str]]) -> list[int] | None:
+        """Fill `shorter`; the sentences the plan relies on (see the module).
+
+        None when stopped at the deadline, or when the program is not the planner's.
+        """
         self._ground_start()
-        grounded = self._grounded
+        self._ground_to(length)  # the horizons up to the plan's, in one call
         self._external("kejia_explore", True)
         for t in range(length):
-            if t > grounded:
-                grounded = self._ground_steps(grounded)
-            self._horizon(t, grounded)
+            self._horizon(t)
             if self._goal_needed and self._absent(clingo.Function("goal", [clingo.Number(t)])):
                 continue
             while (symbols := self._models()) is not None:
                 off = [s.arguments[0].number for s in symbols if s.name == OFF]
                 if not off:  # a shorter plan with every sentence: not the planner's program
-                    return False
+                    return None
                 shorter[off[0]] = _actions(symbols)
                 self._external("kejia_excluded", True, off[0])
             if self._stopped():
-                return False
-        if length > grounded:
-            grounded = self._ground_steps(grounded)
-        self._horizon(length, grounded)
+                return None
+        self._horizon(length)
         # the plan itself, every sentence on: which sentences' rules concluded something
         self._external("kejia_explore", False)
         self._external("kejia_pin", True)
         symbols = self._models()
         if symbols is None:
-            return False  # stopped, or the program is not the planner's: not decided
+            return None  # stopped, or the program is not the planner's: not decided
         used = sorted({s.arguments[0].number for s in symbols if s.name == USED}
                       - set(shorter))
-        relied = self._relied_on(used)
-        if relied is None:
-            return False
-        again += relied  # the plan fails without it: plan again to say how
+        return self._relied_on(used)  # the plan fails without each of these
+
+    def without(self, relied: list[int], length: int, instead: dict[int, str]) -> bool:
+        """What the task comes to without each of `relied`, into `instead`.
+
+        After `explore`: no horizon shorter than the plan has a plan without one of them
+        (they were never excluded there). From the plan's length on, unpinned, the
+        solver is asked for a plan with one of them off (the others excluded); each
+        answer is that sentence's plan, and it is excluded in turn. Those still without
+        a plan at the planner's last horizon have none within its steps, as the planner
+        says. False when stopped at the deadline.
+        """
+        if not relied:
+            return True
+        self._external("kejia_pin", False)
+        self._external("kejia_explore", True)
+        self._external("kejia_one_off", True)
+        for ident in self._taught:
+            self._external("kejia_excluded", ident not in relied, ident)
+        pending = set(relied)
+        t = length
+        for t in range(length, self.max_steps + 1):
+            if t > self._grounded:  # as many steps again as grounded: few calls, and no
+                self._ground_to(2 * self._grounded)  # more than twice the steps needed
+            self._horizon(t)
+            if self._goal_needed and self._absent(clingo.Function("goal", [clingo.Number(t)])):
+                continue
+            while pending and (symbols := self._models()) is not None:
+                off = next(s.arguments[0].number for s in symbols if s.name == OFF)
+                instead[off] = ", ".join(_actions(symbols))
+                pending.discard(off)
+                self._external("kejia_excluded", True, off)
+            if self._stopped():
+                return False
+            if not pending:
+                return True
+        for ident in pending:  # as IncrementalPlanner.plan says it
+            instead[ident] = f"no plan within {t} steps"
         return True
 
     def _relied_on(self, used: list[int]) -> list[int] | None:
