@@ -415,8 +415,13 @@ class Session:
              without: int | None = None) -> RequestOutcome:
         """Plan a task with the KB (optionally leaving out one taught sentence).
 
-        The request runs in a worker within the turn's limits (`bounded`).
+        The request runs in a worker within the turn's limits (`bounded`). Within a
+        request ("Why?"), the last plan this process made for the KB as it is is that one.
         """
+        last = self._planned
+        if without is None and last is not None and in_worker() and \
+                (last.task, last.answer, last.key) == (task, answer, self._key()):
+            return last.plan
         limits = self.limits
         return self.request(_planned, task, answer, without, limits, limits=limits)
 
