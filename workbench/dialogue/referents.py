@@ -60,16 +60,31 @@ def _task_referents(drs: DRS) -> list[str]:
     return list(dict.fromkeys(names))
 
 
-def _description(drs: DRS, referent: str, places_too: bool = True) -> list[Atom]:
-    """The atoms that describe one referent (and the places it is said to be at)."""
+def _description(drs: DRS, referent: str, places_too: bool = True, of_too: bool = True
+                 ) -> list[Atom]:
+    """The atoms that describe one referent (and the places it is said to be at).
+
+    With `of_too`, what it is "of" too: "the door of the microwave" is a door that is
+    the microwave's (``door_of(X,Y)``, the lexicon's relation) and the microwave itself.
+    """
     atoms = [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind in _DESCRIBING
              and not c.claim]
     own = [a for a in atoms if a.args == (referent,)]
+    if of_too:
+        owned = _owned_by(drs, referent)
+        owners = {(a.args[1],) for a in owned}
+        own += owned + [a for a in atoms if a.args in owners]
     if not places_too:
         return own
     places = [a for a in atoms if a.kind == "relation" and a.args[0] == referent]
     landmarks = {a.args[1] for a in places}
     return own + places + [a for a in atoms if len(a.args) == 1 and a.args[0] in landmarks]
+
+
+def _owned_by(drs: DRS, referent: str) -> list[Atom]:
+    """The "of" atoms of a referent ("the door of the microwave": of:door(x2,x1))."""
+    return [c for c in drs.box.conditions if isinstance(c, Atom) and c.kind == "of"
+            and not c.claim and len(c.args) == 2 and c.args[0] == referent]
 
 
 def said_places(drs: DRS, referent: str) -> list[tuple[str, str]]:
@@ -134,6 +149,7 @@ def _candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
     interpretation = Interpretation(drs, Unit(drs.shape, "positive"), rules.lexicon,
                                     rules.compiled)
     queries: dict[tuple[bool, str], Rule] = {}
+    plain: dict[tuple[bool, str], Rule] = {}  # without what it is "of", asked beside
     for mode in modes:
         for name in names:
             # the second mode's answers are told apart by the referent's key
@@ -141,15 +157,30 @@ def _candidates(rules: RuleSet, drs: DRS, world: World, names: list[str],
             query = _query(rules, drs, interpretation, name, key, mode)
             if query is not None:
                 queries[mode, name] = query
+                if _owned_by(drs, name):
+                    without = _query(rules, drs, interpretation, name, f"{_PLAIN}{key}", mode,
+                                     of_too=False)
+                    if without is not None:
+                        plain[mode, name] = without
     if not queries:
         return {mode: {} for mode in modes}
-    found = _asked_of_now(world, list(queries.values()), interpretation.aux_rules, substrate)
+    asked = [*queries.values(), *plain.values()]
+    found = _asked_of_now(world, asked, interpretation.aux_rules, substrate)
     if found is None:
         # with the superlatives' ranks (auxiliary rules), and only the pairs they name
-        found = _solve(world, only_needed([*queries.values(), *interpretation.aux_rules],
-                                          substrate), substrate)
-    return {mode: {name: found.get(name if mode == modes[0] else f"{_OTHER}{name}", set())
-                   for m, name in queries if m == mode} for mode in modes}
+        found = _solve(world, only_needed([*asked, *interpretation.aux_rules], substrate),
+                       substrate)
+
+    def fits(mode: bool, name: str) -> set[str]:
+        key = name if mode == modes[0] else f"{_OTHER}{name}"
+        # what it is "of" narrows the noun's things when the world says it of one of them
+        # (door_of(microwave_door,microwave1)); a world that says it of none (a room's
+        # door, no door_of) leaves them as the noun says
+        return found.get(key) or (found.get(f"{_PLAIN}{key}", set()) if (mode, name) in plain
+                                  else set())
+
+    return {mode: {name: fits(mode, name) for m, name in queries if m == mode}
+            for mode in modes}
 
 
 # The fluent a description of now reads of two things; the world's kept time 0 has it for
@@ -191,13 +222,14 @@ def _asked_of_now(world: World, queries: list[Rule], aux: list[Rule],
 
 
 _OTHER = "kejia_other_"  # the key prefix of a second mode's referents
+_PLAIN = "kejia_plain_"  # the key prefix of a referent asked without what it is "of"
 
 
 def _query(rules: RuleSet, drs: DRS, interpretation: Interpretation, name: str, key: str,
-           places_too: bool) -> Rule | None:
+           places_too: bool, of_too: bool = True) -> Rule | None:
     """``kejia_candidate(key,X) :- …`` for a described referent; None if not described."""
     term = interpretation.term(name)
-    atoms = _description(drs, name, places_too)
+    atoms = _description(drs, name, places_too, of_too)
     if not isinstance(term, Var) or not any(a.kind in ("noun", "name") for a in atoms):
         return None
     body = [lit for a in atoms for lit in interpretation.literals(a, Num(0), "locative")]
