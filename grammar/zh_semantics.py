@@ -22,12 +22,13 @@ from lark import Token, Tree
 from lark.tree import Meta
 
 from kejia.grammar.errors import SemanticError, caret
+from kejia.grammar.zh_actions import ZhActions
 from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
 
 Node = Tree | Token
 
 
-class ToEnglish:
+class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_actions.py
     """Turns the trees of one Chinese text into the trees of lsnl.lark."""
 
     def __init__(self, zh: ZhLexicon, text: str) -> None:
@@ -187,6 +188,8 @@ class ToEnglish:
         verb_token, *rest = node.children
         verb = _k(verb_token)
         entry = self.entry(verb)
+        if self.given_back(verb, rest):  # [zhmanual] 拿给我: the thing before, to me
+            return self.t_given_back(verb, _t(rest[0]))
         thing = next((_t(c) for c in rest if isinstance(c, Tree) and c.data not in
                       ("place_at", "place_to")), None)
         places = [self.place(_t(c)) for c in rest if isinstance(c, Tree)

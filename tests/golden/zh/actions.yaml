@@ -1,8 +1,129 @@
-# Action descriptions in Chinese (issue 12's manual sentences): what pressing a button
-# does when the microwave is in a state. Only effects of actions so far; README says
-# what is not covered yet.
+# Action descriptions in Chinese (issue 12's manual sentences, tests/golden/actions.yaml):
+# what an action does or ends under conditions, when it may be done, what comes about
+# over time, procedures, and tasks of a state. grammar/lsnl_zh.lark's section "actions and
+# manuals", turned into the English trees by grammar/zh_actions.py.
 pairs:
+  # --- effects of actions under conditions ---------------------------------------------
   - sentence: 如果微波炉的门关着，你按开始键，微波炉就会加热。
     english: If you press the start button when the door of the microwave is closed, the microwave will heat.
   - sentence: 如果你按开始键，并且微波炉的门关着，那么微波炉会加热。
     english: If the door of the microwave is closed and you press the start button, the microwave will heat.
+  - sentence: 如果你按开始键，微波炉就会加热。
+    english: If you press the start button, the microwave will heat.
+  - sentence: 如果你按开始键，微波炉就会开始加热。
+    english: The microwave starts heating when you press the start button.
+  - sentence: 按开始键会开始加热。
+    english: Pressing the start button starts the heating.
+  - sentence: 按开始键开始加热。
+    note: the manual's table says it so (Press the start button to start heating.)
+    english: Press the start button to start heating.
+  - sentence: 你按开始键。
+    error: what you do is said in an if-clause
+  - sentence: 按按钮会开始加热。
+    note: a plain button is a control of nothing the lexicon says
+    error: "what starts heating is not said"
+
+  # --- actions that end a state -----------------------------------------------------------
+  - sentence: 按暂停键会停止加热。
+    english: Pressing the pause button stops the heating.
+  - sentence: 按暂停键停止加热。
+    english: Press the pause button to stop heating.
+  - sentence: 如果你按暂停键，微波炉就会停止加热。
+    english: If you press the pause button, the microwave will stop heating.
+  - sentence: 如果你打开微波炉的门，微波炉就会停止加热。
+    english: If you open the door of the microwave, the microwave will stop heating.
+  - sentence: 如果你按暂停键，微波炉不会加热。
+    english: If you press the pause button, the microwave will not heat.
+  - sentence: 微波炉会停止加热。
+    error: what stops a state is an action
+  - sentence: 如果微波炉的门开着，微波炉就会停止加热。
+    note: a state does not end of itself; only an action in the if-clause ends it
+    error: what stops a state is an action
+  - sentence: 按暂停键会停止打开。
+    note: 打开 (open) is an action, not a state the lexicon gives a verb
+    error: "'打开' names no state a thing can be in"
+  - sentence: 打开门会停止加热。
+    note: the English lexicon has 'pressing' and 'pushing', no 'opening'
+    error: "'打开' (open) has no '-ing' form in the lexicon"
+
+  # --- preconditions -----------------------------------------------------------------------
+  - sentence: 只有微波炉不在加热的时候，你才能打开微波炉的门。
+    english: You can open the door of the microwave only if the microwave is not heating.
+  - sentence: 只有在微波炉没有在加热的时候，你才能打开微波炉的门。
+    english: You can open the door of the microwave only if the microwave is not heating.
+  - sentence: 只有微波炉在加热的时候，你才能打开微波炉的门。
+    english: You can open the door of the microwave only if the microwave is heating.
+  - sentence: 只有微波炉不在加热并且门没有锁着的时候，你才能打开微波炉的门。
+    english: You can open the door of the microwave only if the microwave is not heating and the door is not locked.
+  - sentence: 只有微波炉不在加热，并且门关着，你才能打开门。
+    english: You can open the door only if the microwave is not heating and the door is closed.
+  - sentence: 只有你按开始键的时候，你才能打开门。
+    error: "after 'only if' say one state"
+  - sentence: 只有微波炉不在加热的时候，你打开微波炉的门。
+    note: 只有 … 才能 go together
+    error: "unexpected '打开'"
+
+  # --- prohibitions ------------------------------------------------------------------------
+  - sentence: 微波炉加热的时候不要打开它。
+    note: 它 names the microwave of the while-clause, as 'it' does in English the other way round
+    english: Do not open the microwave while it is heating.
+  - sentence: 微波炉在加热的时候，不要打开微波炉的门。
+    english: Do not open the door of the microwave while the microwave is heating.
+  - sentence: 不要打开门。
+    english: Do not open the door.
+
+  # --- states that come about over time ------------------------------------------------------
+  - sentence: 微波炉加热的时候，微波炉里的食物会变热。
+    english: Food in the microwave becomes hot while the microwave is heating.
+  - sentence: 微波炉在加热的时候，微波炉里的牛奶会变热。
+    english: Milk in the microwave becomes hot while the microwave is heating.
+  - sentence: 微波炉加热的时候，微波炉里的食物会变红色。
+    note: the message names the English word the Chinese one means; the caret is under 红色
+    error: "'red' is no state a thing can come to be in"
+  - sentence: 微波炉加热的时候，微波炉里的食物会变。
+    error: "unexpected '。'"
+
+  # --- procedures ----------------------------------------------------------------------------
+  - sentence: 要加热食物，打开微波炉的门，把食物放进微波炉，关上门，然后按开始键。
+    english: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
+  - sentence: 为了加热牛奶，打开微波炉的门，然后按开始键。
+    english: To heat the milk, open the door of the microwave and press the start button.
+  - sentence: 要加热食物，打开微波炉的门，寻找食物，然后按开始键。
+    error: "step 2 of the procedure, 'find', is no action the robot knows"
+  - sentence: 要加热食物，打开微波炉的门，然后加热食物。
+    error: "step 2 of the procedure, 'heat', is no action the robot knows"
+  - sentence: 要打开门，按开始键。
+    error: "'open' is an action the robot already does"
+  - sentence: 要加热食物，不要打开微波炉的门。
+    error: step 1 of the procedure forbids or waits
+  - sentence: 要加热食物。
+    note: a procedure gives its steps after a comma
+    error: "expected '，'"
+  - sentence: 要加热食物，打开微波炉的门，跳舞，然后按开始键。
+    error: unknown word '跳舞'
+
+  # --- tasks of a state ----------------------------------------------------------------------
+  - sentence: 把牛奶加热。
+    english: Heat the milk.
+  - sentence: 热一下牛奶。
+    english: Heat the milk.
+  - sentence: 使牛奶变热。
+    english: Make the milk hot.
+  - sentence: 让牛奶变热，然后拿给我。
+    note: 拿给我 without a thing takes the thing of the task before (it)
+    english: Make the milk hot and bring it to me.
+  - sentence: 把牛奶加热，然后拿给我。
+    english: Heat the milk and bring it to me.
+  - sentence: 使门变关着。
+    english: Make the door closed.
+  - sentence: 使牛奶变红色。
+    error: "'red' is no state a task can bring about"
+  - sentence: 使牛奶变锁着。
+    error: no task I know makes a thing locked
+  - sentence: 把食物放进微波炉。
+    english: Put the food in the microwave.
+  - sentence: 把食物拿微波炉。
+    error: "where it goes is not said"
+  - sentence: 拿给我。
+    note: nothing named before for the thing left out
+    error: "'it' has nothing to refer to before it in this sentence"

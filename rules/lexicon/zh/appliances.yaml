@@ -1,0 +1,28 @@
+# The microwave oven's words in Chinese (issue 12's manual, examples/microwave/
+# manual.zh.txt): each names an entry of the English lexicon (rules/lexicon/
+# appliances.yaml, verbs.yaml), so a sentence of the Chinese manual means what the
+# English manual's sentence does. The sentence forms are lsnl_zh.lark's section
+# "actions and manuals"; the words of the forms themselves (停止, 开始, 只有, 才, 能,
+# 的时候, 变, 要, 为了, 使, 让) are the grammar's.
+lexicon: 1
+language: zh
+
+nouns:
+  食物: food
+  炉门: door
+  按键: button
+
+states:
+  锁着: locked
+  锁上了: locked
+
+verbs:
+  # 把食物放进微波炉: put the food in the microwave (the object is the landmark of 'in')
+  放进: {verb: put, object: in}
+  放入: {verb: put, object: in}
+  热一下: heat
+  按下: push
+  关好: close
+  # 使牛奶变热 / 让牛奶变热: Make the milk hot (使, 让 are the grammar's words, as 给 is)
+  使: make
+  让: make
