@@ -40,12 +40,19 @@ from kejia.workbench.input_lines import read_lines
 _HEADING = re.compile(r"^\s{0,3}#{1,6}\s+(?P<text>.*?)\s*#*\s*$")
 _UNDERLINE = re.compile(r"^\s*(=+|-{3,})\s*$")
 _NUMBERED = re.compile(r"^\s*(?:step\s+)?(?P<number>\d{1,3})[.):]\s+(?P<text>.+)$", re.I)
+# [zh] １． 1、 一、 第一步 （1）: a Chinese manual's numbered steps (no space needed after)
+_NUMBERED_ZH = re.compile(r"^\s*(?:第(?P<nth>[一二三四五六七八九十]{1,3}|\d{1,3})步[：:，,、]?"
+                          r"|[（(](?P<paren>[0-9０-９]{1,3})[)）]"
+                          r"|(?P<number>[0-9０-９]{1,3}|[一二三四五六七八九十]{1,3})[.．、:：)）])"
+                          r"\s*(?P<text>\S.*)$")
+_HEADING_ZH = re.compile(r"^\s*【(?P<text>[^】]+)】\s*$")  # [zh] 【安全注意事项】
 _BULLET = re.compile(r"^\s*[-*+\u2022]\s+(?P<text>.+)$")
 _TABLE = re.compile(r"^\s*\|.*\|\s*$")
 _TABLE_RULE = re.compile(r"^\s*\|?[\s:|-]*-[\s:|-]*\|?\s*$")
-_NOTE = re.compile(r"^(?P<label>note|notes|tip|warning|caution|danger|important|attention)"
-                   r"\s*[:!-]\s*(?P<text>.*)$", re.I)
-_PROCEDURE = re.compile(r"^(to|how to)\s+\w+", re.I)
+_NOTE = re.compile(r"^(?P<label>note|notes|tip|warning|caution|danger|important|attention"
+                   r"|注意|警告|提示|小心|危险|重要)"  # [zh]
+                   r"\s*[:!\-：！]\s*(?P<text>.*)$", re.I)
+_PROCEDURE = re.compile(r"^(to|how to)\s+\w+|^(要|为了|如何|怎样)\S", re.I)  # [zh] 要加热食物
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"'(])|(?<=[。！？])\s*(?=\S)")  # [zh] 。
 _ENDS = (".", "!", "?", ":", "。", "！", "？", "：")
 _WHERE = re.compile(r"^\d+:(?P<column>\d+): (?P<what>.*)$")
@@ -156,12 +163,12 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
                 yield paragraph
                 paragraph = None
             continue
-        heading = _HEADING.match(raw)
+        heading = _HEADING.match(raw) or _HEADING_ZH.match(raw)
         if heading is None and _UNDERLINE.match(following) and following.strip():
             heading = re.match(r"(?P<text>.*)", text)
             index += 1  # the underline
-        if heading is not None or (text.endswith(":") and not _BULLET.match(raw)
-                                   and not _NUMBERED.match(raw) and not _TABLE.match(raw)):
+        if heading is not None or (text.endswith((":", "：")) and not _BULLET.match(raw)
+                                   and not _step(raw) and not _TABLE.match(raw)):
             if paragraph is not None:
                 yield paragraph
                 paragraph = None
@@ -170,12 +177,12 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
             after = index
             while after < len(lines) and not lines[after][1].strip():
                 after += 1
-            while after < len(lines) and (step := _NUMBERED.match(lines[after][1])):
+            while after < len(lines) and (step := _step(lines[after][1])):
                 steps.append((lines[after][0], " ".join(step.group("text").split())))
                 after += 1
                 index = after
             if steps:
-                marked = title.endswith(":") or bool(_PROCEDURE.match(title))
+                marked = title.endswith((":", "：")) or bool(_PROCEDURE.match(title))
                 yield _Piece(number, title, "procedure" if marked else "steps", steps)
             else:
                 yield _Piece(number, title, "heading")
@@ -187,8 +194,8 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
             cells = [" ".join(c.split()) for c in raw.strip().strip("|").split("|")]
             yield _Piece(number, " | ".join(cells), "table")
             continue
-        for pattern, kind in ((_NUMBERED, "step"), (_BULLET, "bullet")):
-            item = pattern.match(raw)
+        for pattern, kind in ((_step, "step"), (_BULLET.match, "bullet")):
+            item = pattern(raw)
             if item is not None:
                 if paragraph is not None:
                     yield paragraph
@@ -209,6 +216,16 @@ def pieces(path: Path | str) -> Iterator[_Piece]:
                 paragraph = _Piece(number, _plain(text), "sentence")
     if paragraph is not None:
         yield paragraph
+
+
+def _step(line: str) -> re.Match[str] | None:
+    """A numbered step: "1. Open …", or in a line of Chinese "１．打开…", "一、…", "第一步…"."""
+    from kejia.grammar.language import detect_language
+
+    found = _NUMBERED.match(line)
+    if found is None and detect_language(line) == "zh":  # [zh] not "10.5 kg" in English
+        found = _NUMBERED_ZH.match(line)
+    return found
 
 
 def _plain(text: str) -> str:
@@ -272,6 +289,16 @@ def procedure_sentence(piece: _Piece) -> str:
     the start button." (the grammar's procedure). A heading without 'To' ("Heating") is
     kept as it is and the sentence refused with the parser's message.
     """
+    from kejia.grammar.language import detect_language
+
+    if detect_language(piece.text) == "zh":  # [zh] 要加热食物，打开…，…，然后按开始键。
+        title = piece.text.rstrip(":：").strip()
+        title = re.sub(r"^(如何|怎样)", "要", title)
+        title = title if title.startswith(("要", "为了")) else "要" + title
+        said = [s.strip().rstrip("。！.!").strip() for _, s in piece.steps]
+        said = [s for s in said if s]
+        tail = said[-1] if len(said) == 1 else "，".join(said[:-1]) + "，然后" + said[-1]
+        return f"{title}，{tail}。"
     heading = piece.text.rstrip(":").strip()
     heading = re.sub(r"^how\s+to\b", "To", heading, flags=re.I)
     steps = [s.strip().rstrip(".!").strip() for _, s in piece.steps]
@@ -293,7 +320,8 @@ def _tasks(session: Any, step: str) -> bool:
 
 def _table_row(session: Any, reading: Reading, piece: _Piece, read_act: Any) -> None:
     cells = [c for c in piece.text.split(" | ") if c]
-    said = [c for c in cells if c.endswith((".", "!", "?")) and len(c.split()) > 2]
+    said = [c for c in cells if c.endswith((".", "!", "?")) and len(c.split()) > 2
+            or c.endswith(("。", "！", "？")) and len(c) > 3]  # [zh] a sentence has no spaces
     if not said:
         reading.review.append(Line(piece.line, piece.text, "table",
                                    "a table row without a sentence (a specification, a "
