@@ -19,6 +19,7 @@ from textual.suggester import Suggester
 from textual.widget import Widget
 from textual.widgets import Input
 
+from kejia.grammar.errors import cells
 from kejia.grammar.lexicon import Lexicon
 from kejia.kb.world import World
 from kejia.workbench.tui.widgets._text import plain, printable
@@ -218,9 +219,46 @@ def with_caret(message: str, width: int, style: str) -> RenderableType:
 
 
 def _window(context: str, marks: str, width: int) -> tuple[str, str]:
-    """The context line and its caret line cut alike to `width` columns around the caret."""
-    if len(context) <= width and len(marks) <= width:
+    """The context line and its caret line cut alike to `width` cells around the caret.
+
+    The caret line counts terminal cells (a wide character such as 书 takes two, as
+    ``grammar.errors.caret`` draws them); the context line is cut by the same cells, a
+    wide character cut in two by an edge shown as a space, so the caret stays under it.
+    """
+    if cells(context) <= width and len(marks) <= width:
         return context, marks
+    column = marks.index("^")
+    start = max(0, min(column - width // 3, cells(context) - width + 1))
+    shown, marks = _cut(context, start, width), marks[start:start + width]
+    if start:
+        shown = _replace_cells(shown, 0, "…")
+    if cells(context) > start + width:
+        shown = _replace_cells(shown, cells(shown) - 1, "…")
+    return shown, marks
+
+
+def _cut(text: str, start: int, width: int) -> str:
+    """The characters of `text` in its cells start … start + width - 1 (half a wide one: ' ')."""
+    out, at = [], 0
+    for char in text:
+        size = cells(char)
+        if at + size > start and at < start + width:
+            inside = at >= start and at + size <= start + width
+            out.append(char if inside else " " * (min(at + size, start + width)
+                                                 - max(at, start)))
+        at += size
+    return "".join(out)
+
+
+def _replace_cells(text: str, cell: int, sign: str) -> str:
+    """`text` with the character at `cell` replaced by `sign`, padded to the same cells."""
+    at = 0
+    for index, char in enumerate(text):
+        size = cells(char)
+        if at <= cell < at + size:
+            return text[:index] + sign + " " * (size - cells(sign)) + text[index + 1:]
+        at += size
+    return text
     column = marks.index("^")
     start = max(0, min(column - width // 3, len(context) - width + 1))
     context, marks = context[start:start + width], marks[start:start + width]
