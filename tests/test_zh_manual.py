@@ -80,7 +80,8 @@ def test_the_chinese_procedure_is_one_sentence_of_its_numbered_steps(capsys, tmp
     heading = lines.index("加热食物：") + 1
     procedure = next(x for x in zh["learned"] if x["kind"] == "procedure")
     assert procedure["line"] == heading
-    assert procedure["text"] == "要加热食物，打开微波炉的门，把食物放进微波炉，关上门，然后按开始键。"
+    assert procedure["text"] == ("要加热食物，打开微波炉的门，把食物放进微波炉，关上门，"
+                                 "然后按开始键。")
     assert procedure["lines"] == [heading + 2, heading + 3, heading + 4, heading + 5]
 
 

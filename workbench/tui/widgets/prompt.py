@@ -259,11 +259,3 @@ def _replace_cells(text: str, cell: int, sign: str) -> str:
             return text[:index] + sign + " " * (size - cells(sign)) + text[index + 1:]
         at += size
     return text
-    column = marks.index("^")
-    start = max(0, min(column - width // 3, len(context) - width + 1))
-    context, marks = context[start:start + width], marks[start:start + width]
-    if start:
-        context = "…" + context[1:]
-    if len(context) == width:
-        context = context[:-1] + "…"
-    return context, marks
