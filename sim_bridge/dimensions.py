@@ -21,7 +21,8 @@ class SimError(KejiaError):
 
 # section → key → kind: num (a number), nums (a list of numbers), pairs (a list of two-number
 # lists), rgba (four numbers 0..1), int, signed (a number, below 0 too), bool, words (a
-# list of identifiers), map (section-specific)
+# list of identifiers), map (section-specific), controls (sort → what a press does),
+# colors (word → rgba)
 _SCHEMA: dict[str, dict[str, str]] = {
     "physics": {"time_step": "num", "solver_iterations": "int", "gravity": "num",
                 "rest_speed": "num", "rest_steps": "int", "settle_max_steps": "int"},
@@ -46,7 +47,8 @@ _SCHEMA: dict[str, dict[str, str]] = {
     "things": {"container_wall": "num", "friction": "num", "spacing": "num", "*": "sized"},
     "colors": {"*": "rgba"},
     "appliance": {"door_thickness": "num", "door_gap": "num", "display_size": "nums",
-                  "display_color": "rgba", "panel_height": "num"},
+                  "display_color": "rgba", "panel_height": "num", "controls": "controls",
+                  "door_stops": "words", "display_colors": "colors"},
     "button": {"sorts": "words", "size": "nums", "travel": "num", "color": "rgba"},
     "camera": {"width": "int", "height": "int", "fov": "num", "near": "num", "far": "num",
                "look_ahead": "num", "look_height": "num", "distance": "num", "yaw": "signed",
@@ -61,6 +63,15 @@ class Sized:
 
     size: tuple[float, float, float]
     mass: float = 0.0
+
+
+@dataclass(frozen=True)
+class Press:
+    """What a press of an appliance's control does (``appliance.controls``, by its sort)."""
+
+    state: str  # the appliance's state it changes (heating: the fluent heating(M))
+    starts: bool  # starts it, else stops it
+    when_closed: bool = False  # only while the appliance's door is closed
 
 
 @dataclass(frozen=True)
@@ -179,6 +190,37 @@ def _value(check: Checker, spec: LineDict, section: str, key: str, kind: str | N
             if not isinstance(value, dict):
                 raise check.wrong(value, line, what, "a mapping")
             return dict(plain(value))
+        case "colors":
+            entries = check.mapping(value, line, what, example="{heating: [0.15, 0.9, 0.3, 1]}")
+            colors = {}
+            for word, rgba in entries.items():
+                found = numbers(rgba, 4)
+                if not all(0 <= x <= 1 for x in found):
+                    raise check.wrong(rgba, entries.line_of(word), f"{what}.{word}",
+                                      "four numbers from 0 to 1")
+                colors[str(word)] = tuple(found)
+            return colors
+        case "controls":
+            entries = check.mapping(value, line, what,
+                                    example="{start_button: {starts: heating}}")
+            presses = {}
+            for sort, press in entries.items():
+                where = f"{what}.{sort}"
+                spec = check.mapping(press, entries.line_of(sort), where,
+                                     ("starts", "stops", "when_closed"),
+                                     example="{starts: heating, when_closed: true}")
+                if ("starts" in spec) == ("stops" in spec):
+                    raise check.fail(spec.line, f"{where} needs one of 'starts' and 'stops' "
+                                     "(the state a press of that control starts or stops)")
+                state = spec.get("starts", spec.get("stops"))
+                if not isinstance(state, str) or not state.isidentifier():
+                    raise check.wrong(state, spec.line, where, "the name of a state")
+                closed = spec.get("when_closed", False)
+                if not isinstance(closed, bool):
+                    raise check.wrong(closed, spec.line_of("when_closed"), where,
+                                      "true or false")
+                presses[str(sort)] = Press(state, "starts" in spec, closed)
+            return presses
         case "sized":
             entry = check.mapping(value, line, what, ("size", "mass"), ("size",),
                                   example="{size: [0.8, 0.6, 0.75]}")

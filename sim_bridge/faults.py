@@ -4,7 +4,10 @@
 - ``move:THING:PLACE@STEP``: someone else puts THING on or in PLACE (furniture, a board's
   end, a container, a room's floor) before the STEP-th executed step;
 - ``stuck:DOOR``: the door (a room's, or an appliance's: door_of/2) will not open;
-- ``ignore:BUTTON``: the first press of BUTTON does not take (its cap springs back);
+- ``ignore:BUTTON``: the first press of BUTTON does not take (its cap springs back; an
+  appliance's control goes down, but its appliance does not take the press: only its
+  display shows it); ``ignore:BUTTON:N``, the first N presses; ``ignore:BUTTON:all``, every
+  press;
 - ``request:"TASK"@STEP``: a new request arrives before the STEP-th executed step (the
   monitor stops there, and what is left of the task is planned together with it).
 
@@ -14,6 +17,7 @@ a fault only changes the world, never the observation.
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 
@@ -22,11 +26,11 @@ from kejia.sim_bridge.dimensions import Dimensions, SimError, load_dimensions
 from kejia.sim_bridge.scene import Scene, appliance_facts
 
 FORMS = ("slip:pick_up(THING)", "move:THING:PLACE@STEP (STEP from 1)", "stuck:DOOR",
-         "ignore:BUTTON", 'request:"TASK"@STEP')
+         "ignore:BUTTON[:N|:all]", 'request:"TASK"@STEP')
 _SLIP = re.compile(r"slip:pick_up\((\w+)\)\Z")
 _MOVE = re.compile(r"move:(\w+):(\w+)@(\d+)\Z")
 _STUCK = re.compile(r"stuck:(\w+)\Z")
-_IGNORE = re.compile(r"ignore:(\w+)\Z")
+_IGNORE = re.compile(r"ignore:(\w+?)(?::(\d+|all))?\Z")
 _REQUEST = re.compile(r"request:(.*)@(\d+)\Z", re.DOTALL)
 
 
@@ -46,6 +50,7 @@ class Fault:
     thing: str
     place: str = ""
     before: int = 0  # move, request: before this executed step (1-based)
+    count: int = 1  # ignore: how many presses do not take (0: every press)
 
 
 @dataclass
@@ -54,6 +59,7 @@ class Faults:
 
     faults: tuple[Fault, ...] = ()
     happened: list[tuple[int, str]] = field(default_factory=list)  # (step, fault)
+    noted: dict[str, int] = field(default_factory=dict)  # button → its ignored presses noted
 
     def arm(self, scene: Scene) -> None:
         """Slips and stuck doors wait in the scene for the routine that meets them."""
@@ -63,7 +69,8 @@ class Faults:
             elif fault.kind == "stuck":
                 scene.stuck.add(fault.thing)
             elif fault.kind == "ignore":
-                scene.ignoring.add(fault.thing)
+                scene.ignoring[fault.thing] = scene.ignoring.get(fault.thing, 0) + (
+                    math.inf if fault.count == 0 else fault.count)
 
     def before_step(self, scene: Scene, step: int) -> list[str]:
         """Apply the moves and the requests due before `step`; the faults applied."""
@@ -91,10 +98,14 @@ class Faults:
     def note(self, scene: Scene, step: int, action: str) -> list[str]:
         """The slips, stuck doors and ignored presses a step's routine met (in the scene)."""
         before = {t for _, t in self.happened}
-        met = [f.text for f in self.faults
-               if (f.kind == "slip" and f.thing in scene.slipped and f.text not in before)
-               or (f.kind == "ignore" and f.thing in scene.ignored and f.text not in before)
-               or (f.kind == "stuck" and action == f"open({f.thing})")]
+        met = []
+        for f in self.faults:
+            if f.kind == "ignore" and scene.ignored.get(f.thing, 0) > self.noted.get(f.thing, 0):
+                self.noted[f.thing] = scene.ignored[f.thing]  # each press that did not take
+                met.append(f.text)
+            elif (f.kind == "slip" and f.thing in scene.slipped and f.text not in before) \
+                    or (f.kind == "stuck" and action == f"open({f.thing})"):
+                met.append(f.text)
         self.happened += [(step, t) for t in met]
         return met
 
@@ -147,12 +158,15 @@ def parse_fault(text: str, world: World, dims: Dimensions | None = None) -> Faul
         return Fault(text, "stuck", door)
     if match := _IGNORE.match(text):
         button = match[1]
-        known = buttons(world, dims)
+        known = [*buttons(world, dims), *sorted(appliance_facts(world, "control_of"))]
         if button not in known:
             listed = ", ".join(known) if known else "none"
             raise FaultError(f"--fault {text!r}: {button!r} is no button of {world.source} "
                              f"(its buttons: {listed}); {forms}")
-        return Fault(text, "ignore", button)
+        count = 0 if match[2] == "all" else int(match[2] or 1)
+        if match[2] is not None and match[2] != "all" and count < 1:
+            raise FaultError(f"--fault {text!r}: presses count from 1 (or say all); {forms}")
+        return Fault(text, "ignore", button, count=count)
     if match := _REQUEST.match(text):
         task, step = match[1].strip(), int(match[2])
         if len(task) >= 2 and task[0] == task[-1] and task[0] in "\"'":
@@ -164,7 +178,7 @@ def parse_fault(text: str, world: World, dims: Dimensions | None = None) -> Faul
             raise FaultError(f"--fault {text!r}: steps count from 1; {forms}")
         return Fault(text, "request", task, before=step)
     raise FaultError(f"--fault {text!r} is not a fault; {forms}, e.g. slip:pick_up(can1), "
-                     "move:can2:table1@3, stuck:kitchen_door, ignore:start_button, "
+                     "move:can2:table1@3, stuck:kitchen_door, ignore:start_button:2, "
                      "request:\"Bring me the book.\"@4")
 
 

@@ -6,13 +6,15 @@ its contacts: a board's end is the stretch of the plank under it), ``holding`` (
 at a hand's carry point), ``with`` (at a person's hand), ``open`` (a ray through the
 passage meets no door; an appliance's door: a ray down through its top misses it),
 ``fallen`` (on the floor, and not put there). An appliance's parts (its door, controls
-and displays, fixed against it) are ``on`` it while they touch it.
+and displays, fixed against it) are ``on`` it while they touch it; what a display shows
+(``displays(D,S)``) is read from its colour.
 """
 
 from __future__ import annotations
 
 import math
 
+from kejia.sim_bridge.appliance import readings
 from kejia.sim_bridge.scene import Scene, person_spot
 
 
@@ -39,7 +41,8 @@ def observe(scene: Scene) -> frozenset[str]:
 def _part(scene: Scene, name: str) -> set[str]:
     """A part fixed to an appliance (its door, a display, a control): ``on`` it by touch.
 
-    Its door is ``open`` while the ray down through the appliance's middle misses it.
+    Its door is ``open`` while the ray down through the appliance's middle misses it; a
+    display ``displays`` what the colour of its body is read as (appliance.readings).
     """
     appliance = scene.parts[name]
     margin = scene.dims.num("observe", "contact_margin")
@@ -47,6 +50,8 @@ def _part(scene: Scene, name: str) -> set[str]:
         scene.bodies[name], scene.bodies[appliance], margin) else set()
     if scene.kinds[name] == "lid" and lid_open(scene, name):
         found.add(f"holds(open({name}))")
+    if any(display == name for display, _, _ in scene.shows):
+        found |= {f"holds(displays({name},{reading}))" for reading in readings(scene, name)}
     return found
 
 

@@ -23,6 +23,7 @@ from kejia.planner.incremental import IncrementalPlanner
 from kejia.planner.outcomes import Infeasible, Plan
 from kejia.planner.solving import Limits
 from kejia.planner.substrate import Substrate, default_substrate
+from kejia.sim_bridge.appliance import display_facts
 from kejia.transform.engine import EmittedRule, Transformer, Translation
 from kejia.transform.ruleset import RuleSet, load_rules
 from kejia.transform.terms import Fn, Lit, Num, Rule
@@ -48,7 +49,9 @@ def observed_world(world: World, observed: Iterable[str], believed: Iterable[str
     ``holds(…)`` atoms of observe.observe; a fluent the substrate does not have, such as
     ``fallen``, is dropped: the planner derives its own); the inertial fluents it does not
     observe (``looked``, ``seen``) from `believed`, the plan's predicted state, else from
-    the world as it was.
+    the world as it was. A state an appliance's display shows (the world's facts
+    ``shows(D,S,F)``, such as heating(M)) holds at time 0 exactly when the display is
+    observed showing it (``displays(D,S)``): the display is how the robot sees it.
     """
     inertial = {f.name for f in default_substrate().fluents if f.inertial}
     seen_names = set(observable) & inertial
@@ -65,6 +68,15 @@ def observed_world(world: World, observed: Iterable[str], believed: Iterable[str
 
     facts = [f for f in world.facts if stays(f)]
     facts += [Holds(fluent=s, time=0) for s in sorted({*seen, *kept_belief})]
+    shows = display_facts(world) if "displays" in set(observable) else []
+    if shows:
+        read = {(str(s.arguments[0]), str(s.arguments[1])) for s in map(_fluent, observed)
+                if s.name == "displays" and len(s.arguments) == 2}
+        states = {fluent for _, _, fluent in shows}
+        facts = [f for f in facts if not (isinstance(f, Holds) and f.time == 0
+                                          and str(f.fluent) in states)]
+        facts += [Holds(fluent=clingo.parse_term(fluent), time=0)
+                  for fluent in sorted({f for d, r, f in shows if (d, r) in read})]
     return replace(world, facts=FactBase(facts), _asp="", _blocks=())
 
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import clingo
 
+from kejia.sim_bridge.appliance import door_opened, press, readings
 from kejia.sim_bridge.observe import (
     button_pressed,
     door_open,
@@ -325,6 +326,8 @@ def _lid(scene: Scene, door: str, opened: bool) -> Outcome:
         swing_lid(scene, door, opened)
     scene.settle()
     seen = lid_open(scene, door)
+    if seen:
+        door_opened(scene, door)  # the appliance's own interlock: opening stops it
     return Outcome(seen == opened, f"{door} is {'open' if seen else 'closed'}")
 
 
@@ -332,7 +335,10 @@ def push(scene: Scene, button: str) -> Outcome:
     """Press a button: the hand pushes its cap down by its travel, where it stays.
 
     Judged by looking: the cap observed down (observe.button_pressed). A press that does
-    not take (a fault, sim_bridge/faults.py) springs back up.
+    not take (a fault, sim_bridge/faults.py) springs back up. An appliance's control
+    (control_of/2) is pressed each time, down or not, and its appliance takes the press
+    (sim_bridge/appliance.py); one that does not take leaves the appliance as it was,
+    which only its display shows: the routine says what the display shows after it.
     """
     if scene.kinds.get(button) != "button":
         return Outcome(False, f"{button} is not a button of the scene")
@@ -343,17 +349,37 @@ def push(scene: Scene, button: str) -> Outcome:
     if not _reachable(scene, (x, y, top)):
         return Outcome(False, f"{button} is out of reach")
     _face(scene, (x, y))
-    if not button_pressed(scene, button):
+    control = button in scene.controls
+    if control or not button_pressed(scene, button):
         travel = scene.dims.num("button", "travel")
-        p.resetBasePositionAndOrientation(body, (x, y, z - travel), (0, 0, 0, 1))
+        if not button_pressed(scene, button):
+            p.resetBasePositionAndOrientation(body, (x, y, z - travel), (0, 0, 0, 1))
         scene.step()
-        if button in scene.ignoring:  # the press does not take: the cap springs back
-            scene.ignoring.discard(button)
-            scene.ignored.add(button)
-            p.resetBasePositionAndOrientation(body, (x, y, z), (0, 0, 0, 1))
+        if scene.ignoring.get(button, 0) > 0:  # the press does not take
+            scene.ignoring[button] -= 1
+            scene.ignored[button] = scene.ignored.get(button, 0) + 1
+            if not control:  # a plain button's cap springs back
+                p.resetBasePositionAndOrientation(body, (x, y, z), (0, 0, 0, 1))
+        elif control:
+            press(scene, button)
     scene.settle()
     seen = button_pressed(scene, button)
-    return Outcome(seen, f"{button} {'pressed' if seen else 'did not stay down'}")
+    detail = f"{button} {'pressed' if seen else 'did not stay down'}"
+    if control:
+        detail += "".join(f"; {d} {_shows(scene, d)}" for d in _displays(scene, button))
+    return Outcome(seen, detail)
+
+
+def _displays(scene: Scene, control: str) -> list[str]:
+    """The displays of a control's appliance (those the world's shows/3 facts name)."""
+    appliance = scene.controls[control]
+    return sorted({d for d, _, _ in scene.shows if scene.parts.get(d) == appliance})
+
+
+def _shows(scene: Scene, display: str) -> str:
+    """What a display is seen to show, in words: ``shows heating``, ``shows nothing``."""
+    seen = readings(scene, display)
+    return "shows " + (" and ".join(seen) if seen else "nothing")
 
 
 def _no_geometry(scene: Scene, *arguments: str) -> Outcome:

@@ -3,7 +3,8 @@
 Built from kb/world.py's World and sim_bridge/layout.py's Layout with the dimensions of
 rules/sim/household.yaml. Static bodies (mass 0): the floor, walls, doors, furniture and
 people, an appliance's door and parts (door_of/2, control_of/2 in the world's facts: a
-lid across its open top, controls and displays against its front); the robot's base is
+lid across its open top, controls and displays against its front; its state machine and
+what its displays show: sim_bridge/appliance.py); the robot's base is
 moved kinematically; things and boards are dynamic, so
 physics decides whether something falls. Fixed time step and solver iterations: the same
 world gives the same run.
@@ -19,6 +20,7 @@ import clingo
 
 from kejia.kb.predicates import Container, Hands, Holds, Person, Speaker
 from kejia.kb.world import World
+from kejia.sim_bridge.appliance import display_facts, initial_state, show
 from kejia.sim_bridge._pybullet import bullet_client
 from kejia.sim_bridge.dimensions import Dimensions, SimError, Sized, load_dimensions
 from kejia.sim_bridge.layout import Layout, Vec2, initial_places, lay_out
@@ -69,13 +71,23 @@ class Scene:
     slipping: set[str] = field(default_factory=set)
     slipped: set[str] = field(default_factory=set)
     stuck: set[str] = field(default_factory=set)
-    ignoring: set[str] = field(default_factory=set)  # buttons whose next press does not take
-    ignored: set[str] = field(default_factory=set)
+    # buttons whose next presses do not take, by how many more (inf: every press), and
+    # how many presses of each did not take
+    ignoring: dict[str, float] = field(default_factory=dict)
+    ignored: dict[str, int] = field(default_factory=dict)
     # an appliance (a container with a door of its own, door_of/2 in the world's facts):
     # its door, a hinged lid across its open top, by its poses closed and open; its parts
     # (the door, controls, displays) fixed against it, each → the appliance
     lids: dict[str, tuple[Pose, Pose]] = field(default_factory=dict)
     parts: dict[str, str] = field(default_factory=dict)
+    # the appliances' own state machine (sim_bridge/appliance.py): control → appliance,
+    # door → appliance, a thing's sort, the states that hold (heating(microwave1)), and
+    # what each display shows: (display, reading, state)
+    controls: dict[str, str] = field(default_factory=dict)
+    doors_of: dict[str, str] = field(default_factory=dict)
+    sorts: dict[str, str] = field(default_factory=dict)
+    states: set[str] = field(default_factory=set)
+    shows: list[tuple[str, str, str]] = field(default_factory=list)
 
     @property
     def names(self) -> dict[int, str]:
@@ -129,7 +141,13 @@ def build_scene(world: World, dims: Dimensions | None = None) -> Scene:
     scene = Scene(world, dims, layout, client)
     scene.hands = next((cast(int, f.count) for f in world.facts if isinstance(f, Hands)), 1)
     scene.containers = {str(f.name) for f in world.facts if isinstance(f, Container)}
+    scene.controls = appliance_facts(world, "control_of")
+    scene.doors_of = appliance_facts(world, "door_of")
+    scene.sorts = {str(s["id"]): str(s.get("sort")) for s in world.data.get("objects") or []}
+    scene.shows = display_facts(world)
+    scene.states = initial_state(world)
     _Builder(scene).build()
+    show(scene)  # each display lit as the appliance's state at time 0 says
     scene.settle()
     return scene
 

@@ -13,19 +13,23 @@ up), 2 for bad input (a bad --fault and pybullet missing included).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import sys
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from kejia.grammar.errors import KejiaError
 from kejia.workbench.exits import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
 
 if TYPE_CHECKING:
-    from collections.abc import Sequence
+    from collections.abc import Iterator, Sequence
 
     from kejia.kb.world import World
     from kejia.planner.outcomes import Plan
     from kejia.sim_bridge.monitor import Monitored
+    from kejia.transform.engine import Translation
     from kejia.transform.ruleset import RuleSet
     from kejia.workbench.dialogue.outcomes import RequestOutcome
 
@@ -35,8 +39,12 @@ def add_parser(verbs: Any) -> None:
     sim = verbs.add_parser("sim", help="plan a task and execute it in physics (pybullet, "
                            "the [sim] extra): predicted against observed, step by step")
     sim.add_argument("task", help="the task, e.g. \"Put the green can on the table.\"")
-    sim.add_argument("--world", type=Path, required=True,
-                     help="a world file, or an example folder holding world.yaml")
+    sim.add_argument("--world", type=Path,
+                     help="a world file, or an example folder holding world.yaml (with --kb: "
+                     "the KB's own, which it may name)")
+    sim.add_argument("--kb", metavar="DIR", type=Path,
+                     help="plan with what this knowledge base knows (taught, read from a "
+                     "manual) in its world; it is read, not changed")
     sim.add_argument("--teach", action="append", default=[], metavar="SENTENCE",
                      help="knowledge to plan with (repeatable)")
     sim.add_argument("--max-steps", type=int, default=30, help="longest plan tried (30)")
@@ -50,7 +58,8 @@ def add_parser(verbs: Any) -> None:
                      help="replans after divergences before giving up (3)")
     sim.add_argument("--fault", action="append", default=[], metavar="F",
                      help="a fault to inject (repeatable): slip:pick_up(THING), "
-                     "move:THING:PLACE@STEP, stuck:DOOR, ignore:BUTTON, "
+                     "move:THING:PLACE@STEP, stuck:DOOR, ignore:BUTTON[:N|:all] (the "
+                     "first N presses, or every one, do not take), "
                      "request:\"TASK\"@STEP (a new request before that step, planned "
                      "with what is left of the task)")
     sim.add_argument("--snapshots", type=Path, metavar="DIR",
@@ -80,10 +89,20 @@ def run_sim(arguments: argparse.Namespace) -> int:
     check_limits(arguments)
     if arguments.max_replans < 0:
         raise FaultError(f"--max-replans {arguments.max_replans}: give 0 or more")
+    if arguments.kb is None and arguments.world is None:
+        raise KejiaError("kejia sim needs --world W (a world file or an example folder), or "
+                         "--kb DIR (a knowledge base, planned in its own world)")
     dims = load_dimensions(arguments.dimensions)  # a bad file is reported before planning
-    world = load_world(arguments.world)
+    knowledge: list[Translation] = []
+    if arguments.kb is not None:
+        with _kb_session(arguments) as session:
+            world = session.world()
+            rules = session.transformer.rules
+            knowledge = [k.translation for _, k in session.items()]
+    else:
+        world = load_world(arguments.world)
+        rules = load_rules(arguments.rules)
     faults = parse_faults(arguments.fault, world, dims)
-    rules = load_rules(arguments.rules)
     for fault in faults.faults:
         if fault.kind == "request":
             _check_request(fault.text, fault.thing, rules, world)
@@ -96,7 +115,8 @@ def run_sim(arguments: argparse.Namespace) -> int:
     def request() -> RequestOutcome:
         transformer = Transformer(rules_for(rules, world))
         return plan_request(transformer, world, arguments.task, arguments.teach, None,
-                            arguments.max_steps, arguments.time_limit, limits=limits)
+                            arguments.max_steps, arguments.time_limit, limits=limits,
+                            knowledge=knowledge)
 
     limits = Limits.within(arguments.time_limit)
     outcome = within(request, limits, arguments.memory_limit)
@@ -118,7 +138,7 @@ def run_sim(arguments: argparse.Namespace) -> int:
         requests = faults.requests()  # arrived during execution: planned with the rest
         return within(lambda: replan(world, rules, arguments.task, arguments.teach, observed,
                                      believed, learned, dims.get("observe", "observed"),
-                                     max_steps, bound, outcome, requests),
+                                     max_steps, bound, outcome, requests, knowledge),
                       bound, arguments.memory_limit)
 
     carried = carry_out(world, outcome, replanner, dims, faults, arguments.max_replans,
@@ -145,6 +165,29 @@ def run_sim(arguments: argparse.Namespace) -> int:
         if snapshots is not None:
             print(f"{_count(len(snapshots.written), 'snapshot')} in {arguments.snapshots}")
     return EXIT_OK if run.goal_met else EXIT_NEGATIVE
+
+
+@contextlib.contextmanager
+def _kb_session(arguments: argparse.Namespace) -> Iterator[Any]:
+    """The session of an existing KB (--kb), closed after its knowledge is read.
+
+    ``kejia sim`` starts no KB: a folder without one is bad input, saying how to start it.
+    """
+    from kejia.kb.folder import KNOWLEDGE
+    from kejia.workbench.dialogue.session import open_session
+
+    folder = arguments.kb
+    if not (folder / KNOWLEDGE).exists():
+        raise KejiaError(f"{folder}: no knowledge base there; start one with kejia ask, "
+                         f"teach or read --kb {folder} --world W (kejia sim only reads it)")
+    session = open_session(folder, arguments.world, arguments.rules, arguments.max_steps,
+                           arguments.time_limit, arguments.memory_limit)
+    try:
+        if session.kb.dialogue_problem:
+            print(f"kejia: {session.kb.dialogue_problem}", file=sys.stderr)
+        yield session
+    finally:
+        session.kb.close()
 
 
 def _as_said(world: World, plan: Plan, observable: Sequence[str]) -> World:

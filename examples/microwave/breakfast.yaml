@@ -27,3 +27,4 @@ facts: |
   door_of(microwave_door,microwave1).
   control_of(start_reheat_button,microwave1).
   control_of(pause_cancel_button,microwave1).
+  shows(display1,heating,heating(microwave1)).

@@ -55,7 +55,7 @@ observe:                  # reading the symbolic state back from geometry
   floor_near: 1.2         # a thing on the floor this near a stand point is at that place
   floor_height: 0.02      # a thing whose bottom is this low is on the floor
   contact_margin: 0.01    # a thing touching a body from above rests on it
-  observed: [at, on, in, holding, with, open, pushed, fallen]   # the fluents compared
+  observed: [at, on, in, holding, with, open, pushed, fallen, displays]   # the fluents compared
   predicted_as: {falling: fallen}   # a taught fluent the observation calls by its name
 
 board:                    # a furniture with ends: a plank lying on the furniture it is at
@@ -128,7 +128,19 @@ appliance:                # a container with a door of its own (door_of(D,M) in 
                           # open, it stands upright behind the back wall
   door_gap: 0.001         # between the appliance and its door or a part against its front
   display_size: [0.08, 0.01, 0.05]  # a display (a part neither door nor control), [width, depth, height]
-  display_color: [0.1, 0.1, 0.1, 1]
+  display_color: [0.1, 0.1, 0.1, 1]  # dark: it shows nothing
+  # The simulated appliance's own state machine. Its state is a set of fluents of it
+  # (heating(M)); a press of one of its controls changes it, by the control's sort (the
+  # world's `sort:`): `starts` or `stops` a state, `when_closed`: only while its door is
+  # closed. Opening its door ends the states of `door_stops`. What a display shows comes
+  # from the world's facts shows(D,S,F): display D shows S while the state F holds, lit in
+  # the colour of S below; the observation reads that colour back as displays(D,S).
+  controls:
+    start_button: {starts: heating, when_closed: true}
+    pause_button: {stops: heating}
+  door_stops: [heating]
+  display_colors:
+    heating: [0.15, 0.9, 0.3, 1]
   panel_height: 0.5       # controls and displays stand in a row against the front (the robot's
                           # side), at this fraction of its height
 

@@ -9,6 +9,10 @@
 % The door of an appliance is opened and closed where the appliance is, not between
 % rooms (household.lp's room doors); what is in it goes in and comes out only while
 % its door is open.
+%
+% A display shows what its appliance is doing (issue 12): shows(D,S,F) in the world's
+% facts, the display D shows S while the fluent F holds (F a state taught sentences
+% introduce, heating(M)); displays(D,S) is how the robot observes that state.
 
 #program base.
 action(push(B)) :- control_of(B,_), not button(B).
@@ -21,3 +25,6 @@ landmark(D)     :- fixed(D), door_of(D,_).
 :- occurs(push(B),t),  control_of(B,_), not holds(samelocation(agent,B),t-1).
 :- occurs(put_in(O,M),t), door_of(D,M), not holds(open(D),t-1).
 :- occurs(pick_up(O),t),  holds(in(O,M),t-1), door_of(D,M), not holds(open(D),t-1).
+
+#program state(t).
+holds(displays(D,S),t) :- shows(D,S,F), holds(F,t).

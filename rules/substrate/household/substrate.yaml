@@ -46,6 +46,7 @@ fluents:
   samelocation: {arity: 2, kind: derived}
   handempty: {arity: 0, kind: derived}
   closed: {arity: 1, kind: derived}
+  displays: {arity: 2, kind: derived, shown: true}   # shows(D,S,F): appliances.lp
   delivered: {arity: 2, kind: derived}
   left_of: {arity: 2, kind: derived, shown: false}    # from positions, at time 0 only
   right_of: {arity: 2, kind: derived, shown: false}
