@@ -49,13 +49,22 @@ class Divergence:
     failed: str = ""  # the routine's own failure, if it failed
     faults: tuple[str, ...] = ()  # the injected faults met there
     requests: tuple[str, ...] = ()  # the new requests that arrived there (their tasks)
+    # the displays seen showing other than predicted: (display, predicted, observed)
+    displays: tuple[tuple[str, tuple[str, ...], tuple[str, ...]], ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         """Schema-1 JSON."""
         return {"step": self.step, "action": self.action, "before_step": self.before_step,
                 "predicted_not_observed": self.missing,
                 "observed_not_predicted": self.unexpected, "failed": self.failed or None,
-                "faults": list(self.faults), "requests": list(self.requests)}
+                "faults": list(self.faults), "requests": list(self.requests),
+                "displays": [{"display": d, "predicted": list(p), "observed": list(o)}
+                             for d, p, o in self.displays]}
+
+    def seen(self) -> list[str]:
+        """What the displays were seen showing, in words (one line each)."""
+        return [f"{display} showed {_readings(observed)}, where {_readings(predicted)} was "
+                "predicted" for display, predicted, observed in self.displays]
 
 
 @dataclass(frozen=True)
@@ -66,11 +75,13 @@ class Replan:
     learned: tuple[str, ...]
     outcome: RequestOutcome
     wall_s: float  # in a forked worker: wall time, its CPU is not this process's
+    repeats: tuple[str, ...] = ()  # the step that diverged, done again by the new plan
 
     def to_json(self) -> dict[str, Any]:
         """Schema-1 JSON: the new plan (or why there is none)."""
         return {"after_step": self.after_step, "learned": list(self.learned),
-                "outcome": self.outcome.to_json(), "wall_s": round(self.wall_s, 3)}
+                "outcome": self.outcome.to_json(), "repeats": list(self.repeats),
+                "wall_s": round(self.wall_s, 3)}
 
 
 Event = StepReport | Divergence | Replan
@@ -145,7 +156,8 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
                     requests += asked
                     divergence = Divergence(number + 1, step.action, True,
                                             sorted(expected - seen), sorted(seen - expected),
-                                            faults=tuple(applied), requests=asked)
+                                            faults=tuple(applied), requests=asked,
+                                            displays=_displays(expected, seen))
                     break
             number += 1
             carried = _untouched(carried, step.action)
@@ -159,7 +171,8 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
             if not report.ok or report.diverged:
                 divergence = Divergence(number, step.action, False, report.missing,
                                         report.unexpected, "" if report.ok else report.detail,
-                                        tuple(met))
+                                        tuple(met),
+                                        displays=_displays(report.predicted, report.observed))
                 learned += _learned(scene, report, learned)
                 break
         if cancel is not None and cancel.is_set():
@@ -172,6 +185,9 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
             run.add(divergence)
         if len(run.replans) >= max_replans:
             run.status, run.reason = "gave_up", f"still diverging after {max_replans} replans"
+            if divergence.displays and not divergence.before_step:
+                run.reason += f"; at the last, step {divergence.step} " \
+                    f"{divergence.action}: " + "; ".join(divergence.seen())
             break
         started = time.perf_counter()
         outcome = replanner(sorted(seen), believed, learned, max_steps)
@@ -179,7 +195,10 @@ def monitor(scene: Scene, plan: Plan, replanner: Replanner, faults: Faults | Non
             run.status, run.reason = "cancelled", f"cancelled after {number} steps"
             run.final_state = sorted(seen)
             return run
-        run.add(Replan(number, tuple(learned), outcome, time.perf_counter() - started))
+        again = isinstance(outcome, Plan) and not divergence.before_step \
+            and divergence.action in {s.action for s in outcome.steps}
+        run.add(Replan(number, tuple(learned), outcome, time.perf_counter() - started,
+                       (divergence.action,) if again else ()))
         if isinstance(outcome, Plan):
             current, believed = outcome, outcome.initial_state
             carried = _unmodelled(scene, outcome, seen)
@@ -206,7 +225,28 @@ def _initial(scene: Scene, plan: Plan, seen: frozenset[str]) -> Divergence | Non
     predicted = comparable(scene, plan.initial_state)
     if predicted == seen:
         return None
-    return Divergence(0, "", True, sorted(predicted - seen), sorted(seen - predicted))
+    return Divergence(0, "", True, sorted(predicted - seen), sorted(seen - predicted),
+                      displays=_displays(predicted, seen))
+
+
+def _displays(predicted: frozenset[str], observed: frozenset[str]
+              ) -> tuple[tuple[str, tuple[str, ...], tuple[str, ...]], ...]:
+    """The displays showing other than predicted: (display, predicted, observed readings)."""
+    def shown(atoms: frozenset[str]) -> dict[str, set[str]]:
+        found: dict[str, set[str]] = {}
+        for atom in atoms:
+            if _name(atom) == "displays":
+                display, reading = (str(a) for a in clingo.parse_term(atom).arguments[0]
+                                    .arguments)
+                found.setdefault(display, set()).add(reading)
+        return found
+    said, seen = shown(predicted), shown(observed)
+    return tuple((d, tuple(sorted(said.get(d, ()))), tuple(sorted(seen.get(d, ()))))
+                 for d in sorted({*said, *seen}) if said.get(d) != seen.get(d))
+
+
+def _readings(readings: tuple[str, ...]) -> str:
+    return " and ".join(readings) if readings else "nothing"
 
 
 def _execute(scene: Scene, step: Step, number: int, carried: frozenset[str]) -> StepReport:

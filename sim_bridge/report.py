@@ -34,6 +34,7 @@ def _divergence_lines(divergence: Divergence) -> list[str]:
         lines.append("      predicted, not observed: " + " ".join(divergence.missing))
     if divergence.unexpected:
         lines.append("      observed, not predicted: " + " ".join(divergence.unexpected))
+    lines += [f"      seen: {seen}" for seen in divergence.seen()]
     return lines
 
 
@@ -46,6 +47,10 @@ def _replan_lines(replanned: Replan) -> list[str]:
     else:
         lines.append("      replanned from the observed state: "
                      f"{new.status.value.replace('unknown', 'no plan')} (below)")
+    for action in replanned.repeats:
+        why = "the press did not take" if action.startswith("push(") else \
+            "it did not turn out as predicted"
+        lines.append(f"      repeated: {action} ({why})")
     return lines
 
 

@@ -103,4 +103,5 @@ def test_the_kb_shows_the_frame_axiom_and_forgetting_removes_it(capsys, tmp_path
     assert frame in exported
     run(capsys, "kb", "forget", "--kb", kb, "1")
     _, exported = run(capsys, "kb", "export", "--kb", kb)
-    assert frame not in exported and "heating" not in exported
+    # no rule of heating is left (the world's shows/3 fact still names it as a display's state)
+    assert frame not in exported and "holds(heating(" not in exported

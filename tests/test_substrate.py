@@ -96,7 +96,8 @@ def test_a_goal_need_must_name_a_declared_fluent(tmp_path):
 def test_the_household_declares_what_plans_show_and_what_goals_need():
     household = default_substrate()
     assert [f.name for f in household.shown] == ["at", "on", "in", "holding", "with", "open",
-                                                 "pushed", "looked", "seen", "poured"]
+                                                 "pushed", "looked", "seen", "poured",
+                                                 "displays"]
     assert {(g.fluent, g.needs) for g in household.goals} == {
         ("told", "topic"), ("with", "recipient"), ("delivered", "recipient"),
         ("samelocation", "paired"), ("seen", "sought"), ("looked", "looking"),

@@ -5,7 +5,8 @@ stops and the task is planned again from the observed state (sim_bridge/monitor.
 to ``--max-replans``), with ``--fault`` injecting faults (sim_bridge/faults.py).
 
 The plans come from the workbench's own planner, each in a worker bounded like ``kejia
-plan``; the scene, the routines and the observation are sim_bridge's. Exit 0 when the
+plan``, with what ``--kb DIR`` knows (taught, read from a manual) in the KB's world; the
+scene, the routines and the observation are sim_bridge's. Exit 0 when the
 goal holds in the observed final state, 1 when it does not (no plan, infeasible, given
 up), 2 for bad input (a bad --fault and pybullet missing included).
 """

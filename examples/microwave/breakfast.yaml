@@ -4,7 +4,9 @@
 # beside it. The user waits in the living room.
 # What the buttons do is not in this file: it is taught in sentences (dialogue.yaml).
 # The parts are named in `facts:` (rules/substrate/household/appliances.lp): door_of(D,M),
-# the door of M; control_of(B,M), a control of M pressed as a button is.
+# the door of M; control_of(B,M), a control of M pressed as a button is; shows(D,S,F), the
+# display D shows S while F holds (the planner predicts displays(D,S) from F; in kejia sim
+# the display is lit from the simulated oven's own state and read back by its colour).
 schema: 1
 rooms: [living_room, kitchen]
 doors:
