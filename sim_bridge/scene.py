@@ -20,8 +20,8 @@ import clingo
 
 from kejia.kb.predicates import Container, Hands, Holds, Person, Speaker
 from kejia.kb.world import World
-from kejia.sim_bridge.appliance import display_facts, initial_state, show
 from kejia.sim_bridge._pybullet import bullet_client
+from kejia.sim_bridge.appliance import display_facts, initial_state, show
 from kejia.sim_bridge.dimensions import Dimensions, SimError, Sized, load_dimensions
 from kejia.sim_bridge.layout import Layout, Vec2, initial_places, lay_out
 
