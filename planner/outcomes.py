@@ -68,6 +68,42 @@ class Step:
 
 
 @dataclass(frozen=True)
+class ProcedureUse:
+    """A taught procedure a hierarchical plan went through: the task, and where its steps are.
+
+    ``heat(milk1)`` by "To heat food, open the door of the microwave, …": each taught
+    step bound to the world's things, with the plan step (t) it is; the steps between
+    them are what the planner added (a goto, a pick-up the procedure leaves out).
+    """
+
+    task: str
+    sentence: str
+    steps: tuple[tuple[str, int], ...]
+
+    def to_json(self) -> dict[str, Any]:
+        """As in the plan JSON's "procedures" list."""
+        return {"task": self.task, "sentence": self.sentence,
+                "steps": [{"action": a, "t": t} for a, t in self.steps]}
+
+    @property
+    def name(self) -> str:
+        """The procedure by its heading: "To heat food" (the sentence up to its comma)."""
+        return self.sentence.partition(",")[0].rstrip(".")
+
+    def listed(self) -> str:
+        """Where its steps are in the plan: "steps 2, 4, 5 and 6"."""
+        numbers = [str(t) for _, t in self.steps]
+        joined = ", ".join(numbers[:-1]) + " and " + numbers[-1] if len(numbers) > 1 \
+            else "".join(numbers)
+        return f"step{'s' * (len(numbers) != 1)} {joined}"
+
+    def said(self, source: str = "") -> str:
+        """In words: "by the procedure 'To heat food' (manual.txt:44) for heat(milk1): …"."""
+        where = f" ({source})" if source else ""
+        return f"by the procedure '{self.name}'{where} for {self.task}: {self.listed()}"
+
+
+@dataclass(frozen=True)
 class Plan(Outcome):
     """A shortest plan: its steps from the initial state, and what was taken as said."""
 
@@ -83,6 +119,8 @@ class Plan(Outcome):
     # proven impossible), h+ of the delete relaxation for a hierarchical one
     # (planner/lower_bound.py); None when not known.
     lower_bound: int | None = None
+    # the taught procedures a hierarchical plan went through (planner/hierarchical.py)
+    procedures: tuple[ProcedureUse, ...] = ()
 
     @property
     def final_state(self) -> tuple[str, ...]:
@@ -95,6 +133,13 @@ class Plan(Outcome):
                 "length": len(self.steps), "final_state": list(self.final_state),
                 "time_s": round(self.time_s, 4), "assumed": list(self.assumed),
                 "method": self.method, "lower_bound": self.lower_bound}
+
+    def to_json(self) -> dict[str, Any]:
+        """Schema 1; a plan through taught procedures has their "procedures" last."""
+        found = super().to_json()
+        if self.procedures:  # an addition to schema 1: other plans' JSON is as it was
+            found["procedures"] = [p.to_json() for p in self.procedures]
+        return found
 
 
 @dataclass(frozen=True)
