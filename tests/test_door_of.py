@@ -77,3 +77,9 @@ def test_kejia_ask_plans_the_door_of_the_microwave_without_asking_back(cli) -> N
     assert done.returncode == 0, done.stdout + done.stderr
     assert done.stdout.splitlines() == ["Plan of 2 steps:", "  1. goto(counter1)",
                                         "  2. open(microwave_door)"]
+
+
+def test_in_chinese_the_door_of_the_microwave_is_the_one_door_too(cli) -> None:  # type: ignore[no-untyped-def]
+    done = cli("ask", "--kb", "kb", "--world", str(MICROWAVE), "打开微波炉的门。")
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "open(microwave_door)" in done.stdout and "Which one" not in done.stdout
