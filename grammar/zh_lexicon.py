@@ -227,8 +227,10 @@ def _unknown(text: str, index: int, line: int, column: int,
 def nearest(run: str, table: dict[str, str]) -> list[str]:
     """Known words close to `run`: sharing its characters, or close as strings; at most 3."""
     words = [w for w in table if table[w] in SECTIONS_CATEGORIES]
+    # Among words as close, the lexicon's order (the core words first, then those of
+    # larger vocabularies such as GPSR's): sorted() keeps it.
     sharing = sorted((w for w in words if set(w) & set(run)),
-                     key=lambda w: (-len(set(w) & set(run)), abs(len(w) - len(run)), w))
+                     key=lambda w: (-len(set(w) & set(run)), abs(len(w) - len(run))))
     close = difflib.get_close_matches(run, sorted(words), n=3, cutoff=0.3)
     return list(dict.fromkeys([*sharing, *close]))[:3]
 

@@ -240,12 +240,144 @@ class ToEnglish:
             described = _t(subject)
             return _tree("yesno_q", [_tree(described.data, [*described.children, adjective],
                                            described)], node)
+        if clause.data == "existential" and _t(node.children[0]).data == "exists":
+            return self.exists_q(node)  # 桌子上有罐子吗 (questions, issue 13)
         raise self.fail(node, "a question with 吗 asks where a thing is or how it is",
                         "ask e.g. 书在桌子上吗？ or 门开着吗？")
+
+    # --- quantifiers, places before 的, questions of a task ------------------------------
+    def every(self, node: Tree, kind: str = "") -> Tree:
+        """每个杯子 → every cup; 所有的罐子 → all the cans (the English quantifiers);
+        with kind 'no' (都不): no cup."""
+        adjectives = [_k(c.children[0]) for c in node.children
+                      if isinstance(c, Tree) and c.data == "modifier"]
+        head = _k(node.children[-1])
+        if kind == "no":
+            determiner = _tree("determiner", [_borrow("NO", "no", node)], node)
+        elif node.data == "np_every":
+            determiner = _tree("determiner", [_borrow("EVERY", "every", node)], node)
+        else:
+            determiner = _tree("determiner", [_borrow("ALL", "all", node),
+                                              _borrow("THE", "the", node)], node)
+        return _tree("np", [determiner, *(self.word(a) for a in adjectives), self.word(head)],
+                     node)
+
+    def c_none_located(self, node: Tree, children: list[Node]) -> Tree:
+        """每个杯子都不在桌子上 → No cup is on the table. (都不: not one of them)."""
+        subject, _negation, *rest = children
+        landmark, loc = _np_and_loc(rest)
+        pp = self.pp(landmark, loc, "在")
+        return _tree("copular", [self.every(_t(subject), "no"), _tree("pred_pp", [pp], pp)],
+                     node)
+
+    def c_none_adj(self, node: Tree, children: list[Node]) -> Tree:
+        """每个杯子都不是红色的 → No cup is red."""
+        subject, adjective = _t(children[0]), _k(children[1])
+        return _tree("copular", [self.every(subject, "no"),
+                                 _tree("pred_adj", [self.word(adjective)], adjective)], node)
+
+    def placed(self, node: Tree) -> tuple[Tree, Tree]:
+        """桌子上的罐子 → the can, and its place: on the table (the thing's place now)."""
+        landmark, loc, thing = node.children
+        return _t(thing), self.pp(_t(landmark), _k(loc), "在")
+
+    def _with_place(self, node: Tree, convert: str) -> list[Node]:
+        """A task whose object is 桌子上的罐子: the task of the bare object, then 'which is on
+        the table' after it (English: "Put the can which is on the table on the shelf.")."""
+        children = list(node.children)
+        index = next(i for i, c in enumerate(children)
+                     if isinstance(c, Tree) and c.data == "np_placed")
+        thing, pp = self.placed(_t(children[index]))
+        children[index] = thing
+        parts: list[Node] = getattr(self, "t_" + convert)(_tree(convert, children, node))
+        after = next(i for i, part in enumerate(parts)
+                     if isinstance(part, Tree) and part.meta is thing.meta) + 1
+        return [*parts[:after], _tree("relative", [pp], pp), *parts[after:]]
+
+    def t_ba_placed(self, node: Tree) -> list[Node]:
+        """把桌子上的罐子放在架子上 → put the can which is on the table on the shelf."""
+        return self._with_place(node, "ba_task")
+
+    def t_ba_placed_give(self, node: Tree) -> list[Node]:
+        """把桌子上的罐子给吉姆 → give the can which is on the table to Jim."""
+        return self._with_place(node, "ba_give")
+
+    def t_verb_placed(self, node: Tree) -> list[Node]:
+        """拿桌子上的罐子给我 → fetch me the can which is on the table."""
+        return self._with_place(node, "verb_task")
+
+    def t_ba_give_placed(self, node: Tree) -> list[Node]:
+        """把水果给在卧室里的弗朗西斯 → give the fruits to Francis which is in the bedroom."""
+        thing, recipient = (_t(child) for child in node.children)
+        inner, pp = self.placed(recipient)
+        to = self.preposition("to", inner)
+        return [self.grammar_verb("给", node), self.np(thing),
+                _tree("pp", [to, self.np(inner)], inner), _tree("relative", [pp], pp)]
+
+    def t_place_first(self, node: Tree) -> list[Node]:
+        """在厨房里找到一个人 → find a person in the kitchen (the place said before the verb)."""
+        place, verb, thing = node.children
+        return [self.verb(_k(verb)), self.np(_t(thing)), self.place(_t(place))]
+
+    def exists_q(self, node: Tree) -> Tree:
+        """桌子上有罐子吗 → Is a can on the table?  (a thing there, not the one named before)."""
+        place, loc, thing = _t(node.children[0]).children
+        return _tree("yesno_q", [self.np(_t(thing), definite=False),
+                                 self.pp(_t(place), _k(loc), "在")], node)
+
+    def t_ba_to(self, node: Tree) -> list[Node]:
+        """把它拿给我 → fetch it to me; 把桌子上的书带给吉姆 → bring the book … to Jim."""
+        thing, verb, recipient = node.children
+        relative: list[Node] = []
+        if _t(thing).data == "np_placed":
+            inner, pp = self.placed(_t(thing))
+            thing, relative = inner, [_tree("relative", [pp], pp)]
+        to = self.preposition("to", recipient)
+        return [self.verb(_k(verb)), self.np(_t(thing)), *relative,
+                _tree("pp", [to, self.np(_t(recipient))], recipient)]
+
+    def t_from_on_task(self, node: Tree) -> list[Node]:
+        """从边桌上拿可乐给我 → fetch me the coke from the side table (上 said with 从)."""
+        children = [c for c in node.children if not (isinstance(c, Token) and c.type == "LOC")]
+        return self.t_from_task(_tree("from_task", children, node))
+
+    def t_tell_how_many(self, node: Tree) -> list[Node]:
+        """告诉我桌子上有几个罐子 → tell me how many cans there are on the table;
+        告诉我厨房里有几个人坐着 → … how many people in the kitchen are sitting."""
+        verb, recipient, place, loc, counted = node.children
+        tokens = [_k(c.children[0]) if isinstance(c, Tree) else _k(c)
+                  for c in _t(counted).children]
+        tokens = [t for t in tokens if t.type != "CL"]
+        state = [tokens.pop()] if tokens[-1].type == "STATE" else []
+        pp = self.pp(_t(place), _k(loc), "在")
+        words = [self.word(t) for t in tokens]
+        if state:
+            question = _tree("how_many_are", [*words, pp, self.word(state[0])], counted)
+        else:
+            question = _tree("how_many", [*words, pp], counted)
+        return [self.verb(_k(verb)), self.np(_t(recipient)), question]
+
+    def t_tell_what(self, node: Tree) -> list[Node]:
+        """告诉我客厅里最重的东西是什么 → tell me what's the heaviest thing in the living room."""
+        verb, recipient, target, _what = node.children
+        place: list[Node] = []
+        if _t(target).data == "np_placed":
+            target, pp = self.placed(_t(target))
+            place = [pp]
+        which = _tree("which_np", [self.np(_t(target))], target)
+        return [self.verb(_k(verb)), self.np(_t(recipient)), which, *place]
+
+    def how_many_q(self, node: Tree) -> Tree:
+        """桌子上有几个罐子？ has no English question: say it as a task."""
+        raise self.fail(node, "a how-many question is said as a task",
+                        "say 告诉我" + self.text[_meta(node).start_pos:_meta(node).end_pos]
+                        + "。 (Tell me how many … there are …)")
 
     # --- noun phrases -------------------------------------------------------------------
     def np(self, node: Tree, definite: bool = True) -> Tree:
         """A noun phrase as the English grammar's np, counted, other, bare or pronoun."""
+        if node.data in ("np_every", "np_all"):  # 每个杯子, 所有的罐子 (quantifiers)
+            return self.every(node)
         if node.data in ("pronoun", "recipient"):
             token = _k(node.children[0])
             if token.type == "NAME":
