@@ -247,8 +247,7 @@ class ToEnglish:
 
     # --- quantifiers, places before 的, questions of a task ------------------------------
     def every(self, node: Tree, kind: str = "") -> Tree:
-        """每个杯子 → every cup; 所有的罐子 → all the cans (the English quantifiers);
-        with kind 'no' (都不): no cup."""
+        """每个杯子 → every cup; 所有的罐子 → all the cans; with kind 'no' (都不): no cup."""
         adjectives = [_k(c.children[0]) for c in node.children
                       if isinstance(c, Tree) and c.data == "modifier"]
         head = _k(node.children[-1])
@@ -282,8 +281,10 @@ class ToEnglish:
         return _t(thing), self.pp(_t(landmark), _k(loc), "在")
 
     def _with_place(self, node: Tree, convert: str) -> list[Node]:
-        """A task whose object is 桌子上的罐子: the task of the bare object, then 'which is on
-        the table' after it (English: "Put the can which is on the table on the shelf.")."""
+        """A task whose object is 桌子上的罐子: the bare object's task, 'which is on …' after it.
+
+        English: "Put the can which is on the table on the shelf."
+        """
         children = list(node.children)
         index = next(i for i, c in enumerate(children)
                      if isinstance(c, Tree) and c.data == "np_placed")
@@ -319,6 +320,14 @@ class ToEnglish:
         place, verb, thing = node.children
         return [self.verb(_k(verb)), self.np(_t(thing)), self.place(_t(place))]
 
+    def t_verb_back(self, node: Tree) -> list[Node]:
+        """带领他回去 → guide him back (to where he was met); 把书放回去 → put the book back."""
+        verb, thing = (node.children[0], node.children[1]) if isinstance(
+            node.children[0], Token) else (node.children[1], node.children[0])
+        return [self.verb(_k(verb)), self.np(_t(thing)), _tree("back", [], node)]
+
+    t_ba_back = t_verb_back
+
     def exists_q(self, node: Tree) -> Tree:
         """桌子上有罐子吗 → Is a can on the table?  (a thing there, not the one named before)."""
         place, loc, thing = _t(node.children[0]).children
@@ -332,9 +341,13 @@ class ToEnglish:
         if _t(thing).data == "np_placed":
             inner, pp = self.placed(_t(thing))
             thing, relative = inner, [_tree("relative", [pp], pp)]
+        after: list[Node] = []
+        if _t(recipient).data == "np_placed":  # …带给在卧室里的弗朗西斯: Francis which is in …
+            inner, pp = self.placed(_t(recipient))
+            recipient, after = inner, [_tree("relative", [pp], pp)]
         to = self.preposition("to", recipient)
         return [self.verb(_k(verb)), self.np(_t(thing)), *relative,
-                _tree("pp", [to, self.np(_t(recipient))], recipient)]
+                _tree("pp", [to, self.np(_t(recipient))], recipient), *after]
 
     def t_from_on_task(self, node: Tree) -> list[Node]:
         """从边桌上拿可乐给我 → fetch me the coke from the side table (上 said with 从)."""
@@ -342,8 +355,10 @@ class ToEnglish:
         return self.t_from_task(_tree("from_task", children, node))
 
     def t_tell_how_many(self, node: Tree) -> list[Node]:
-        """告诉我桌子上有几个罐子 → tell me how many cans there are on the table;
-        告诉我厨房里有几个人坐着 → … how many people in the kitchen are sitting."""
+        """告诉我桌子上有几个罐子 → tell me how many cans there are on the table.
+
+        告诉我厨房里有几个人坐着 → tell me how many people in the kitchen are sitting.
+        """
         verb, recipient, place, loc, counted = node.children
         tokens = [_k(c.children[0]) if isinstance(c, Tree) else _k(c)
                   for c in _t(counted).children]

@@ -174,7 +174,7 @@ def test_golden_pair(transformer, pair):
 def test_pairs_cover_every_construction_and_the_papers_sentences():
     files = {p.stem for p in GOLDEN_ZH.glob("*.yaml")}
     assert {"information", "tasks", "negation", "conditionals", "questions", "paper",
-            "rejected"} <= files
+            "rejected", "quantifiers", "relative", "gpsr"} <= files
     paper = [p.english for p in load_pairs(GOLDEN_ZH / "paper.yaml") or []]
     english = (Path(__file__).parent.parent / "examples" / "paper" / "sentences.txt")
     for line in english.read_text("utf-8").splitlines():
@@ -285,6 +285,24 @@ def test_an_unknown_chinese_word_exits_2_with_a_caret(cli):
     assert "1:3: unknown word '卓子'" in result.stderr
     assert "      ^^^^" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_a_how_many_question_exits_2_with_the_task_to_say(cli):
+    result = cli("transform", "桌子上有几个罐子？")
+    assert result.returncode == 2
+    assert "1:1: a how-many question is said as a task" in result.stderr
+    assert "say 告诉我桌子上有几个罐子。" in result.stderr
+    assert "Traceback" not in result.stderr
+    task = cli("transform", "告诉我桌子上有几个罐子。")
+    assert task.returncode == 0 and "how_many(can,on,X)" in task.stdout
+
+
+def test_nearest_words_keep_the_lexicons_order_among_equals(rules):
+    from kejia.grammar.zh_lexicon import _table, nearest, read_zh_lexicon
+
+    zh = read_zh_lexicon(rules.lexicon)
+    # 卓子 shares 子 with many nouns (勺子, 叉子 of the GPSR words too): the core's 桌子 first
+    assert nearest("卓子", _table(zh))[0] == "桌子"
 
 
 def test_lang_forces_the_grammar(cli):

@@ -82,7 +82,7 @@ adjectives:
 states:
   坐着: sitting
   站着: standing
-  躺着: lying
+  躺着: lying down
 
 verbs:
   告诉: tell

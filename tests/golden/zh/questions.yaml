@@ -16,3 +16,17 @@ pairs:
     english: Is the door open?
   - sentence: 书在桌子上吗？
     english: Is the book on the table?
+  # is there (有…吗): a thing there, not the one named before
+  - sentence: 桌子上有罐子吗？
+    english: Is a can on the table?
+  - sentence: 桌子上有一个红色的罐子吗？
+    english: Is a red can on the table?
+  - sentence: 桌子上有东西吗？
+    english: Is anything on the table?
+  # near misses: what the English does not ask either
+  - sentence: 桌子上有几个罐子？
+    error: "a how-many question is said as a task"
+  - sentence: 桌子上有几个罐子？
+    error: "say 告诉我桌子上有几个罐子。"
+  - sentence: 书不在桌子上吗？
+    error: "no transformation rule handles a negative question"

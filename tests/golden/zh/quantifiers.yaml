@@ -1,0 +1,54 @@
+# every, each, all in Chinese (the English: tests/golden/quantifiers.yaml): 每个 (every), 所有的
+# (all the) with 都 before the verb; 都不 is none of them (no cup). A task is one goal over all
+# the things named, information a claim about each; where the English has no reading, the
+# same refusal at the Chinese words.
+pairs:
+  # --- tasks: a goal over all of them ------------------------------------------------
+  - sentence: 把每个杯子都放在洗碗机里。
+    english: Put every cup in the dishwasher.
+  - sentence: 把所有的罐子都带到厨房。
+    english: Bring all the cans to the kitchen.
+  - sentence: 把每个红色的罐子都拿给我。
+    english: Bring every red can to me.
+    note: 拿给我 is 'to me' (delivered), as 把书给我 is 'give the book to me'
+  - sentence: 拿所有的罐子给我。
+    english: Bring me all the cans.
+  - sentence: 打开所有的门。
+    english: Open every door.
+  - sentence: 把所有的东西都放在桌子上。
+    english: Put everything on the table.
+    note: 所有的东西 is every thing that may be moved, as 'everything'
+  - sentence: 把所有的东西都放回去。
+    english: Put everything back.
+  - sentence: 把所有的杯子都放在洗碗机里，然后把书给我。
+    english: Put all the cups in the dishwasher and give the book to me.
+  # --- information: a claim about each -----------------------------------------------
+  - sentence: 每个杯子都在桌子上。
+    english: Every cup is on the table.
+  - sentence: 所有的书都在架子上。
+    english: All the books are on the shelf.
+  - sentence: 每个杯子都是红色的。
+    english: Every cup is red.
+  - sentence: 每个杯子都不能掉下来。
+    english: Every cup may not fall.
+  - sentence: 每个杯子都会掉下来。
+    english: Every cup will fall.
+  - sentence: 每个杯子都不在桌子上。
+    english: No cup is on the table.
+    note: 都不 is none of them (the English 'Every cup is not on the table.' is refused)
+  - sentence: 所有的杯子都不是红色的。
+    english: No cup is red.
+  # --- near misses: the English refusals, at the Chinese words -----------------------
+  - sentence: 把每个杯子都放在一张桌子上。
+    error: "'一张桌子' with '每个杯子': one for all of them, or one each?"
+  - sentence: 每个杯子都在桌子上吗？
+    error: "'every' in a question"
+  - sentence: 不要把每扇门都打开。
+    error: "'do not … every …': none of them, or not all?"
+  - sentence: 把每个杯子都抓。
+    error: "each one at some time is no goal to plan"
+  - sentence: 每个杯子在桌子上。
+    error: "1:5: unexpected '在'\n  每个杯子在桌子上。\n          ^^\nexpected '都'"
+    note: a claim about each says 都 before the verb
+  - sentence: 把每两个杯子都放在桌子上。
+    error: "1:3: unexpected '两'"
