@@ -57,6 +57,8 @@ class ZhLexicon:
     words: dict[str, ZhWord] = field(default_factory=dict)
     numbers: dict[str, int] = field(default_factory=dict)
     place: dict[str, str] = field(default_factory=dict)  # 在 X / 到 X with no locative word
+    ordinals: dict[int, str] = field(default_factory=dict)  # 2 → second (第二个架子)
+    nouns: frozenset[str] = frozenset()  # the English nouns (a world's "second shelf" too)
 
     def vocabulary(self) -> set[str]:
         """Every word the segmenter knows (the grammar's own included)."""
@@ -65,7 +67,8 @@ class ZhLexicon:
 
 def read_zh_lexicon(lexicon: Lexicon) -> ZhLexicon:
     """The Chinese lexicon from the documents `lexicon` holds; each word checked against it."""
-    zh = ZhLexicon()
+    zh = ZhLexicon(ordinals={n: word for word, n in lexicon.ordinals.items()},
+                   nouns=frozenset(lexicon.nouns))
     for document, source in lexicon.languages.get("zh", []):
         _read(document, source, lexicon, zh)
     return zh

@@ -275,6 +275,27 @@ class ToEnglish:
         return _tree("copular", [self.every(subject, "no"),
                                  _tree("pred_adj", [self.word(adjective)], adjective)], node)
 
+    def ordinal(self, node: Tree, quantity: Tree, head: Token, described: bool) -> Tree:
+        """第二个架子 → the second shelf: a world's id shelf2, the noun "second shelf"."""
+        number = _k(quantity.children[0])
+        count = int(number.value) if number.value.isdigit() else self.zh.numbers[number.value]
+        english = self.zh.ordinals.get(count)
+        if english is None:
+            raise self.fail(quantity, f"'第{number.value}' has no ordinal in the English lexicon",
+                            "add it under ordinals: in rules/lexicon/core.yaml")
+        noun = f"{english} {self.entry(head).english}"
+        if described or noun not in self.zh.nouns:
+            raise self.fail(node, f"'{self.text[_meta(node).start_pos:_meta(node).end_pos]}' "
+                            f"is no thing of the world ('the {noun}' names a numbered id such "
+                            f"as {self.entry(head).english.replace(' ', '_')}{count})",
+                            f"say it of a world with a numbered {self.entry(head).english} "
+                            f"(kejia plan --world W), or say {head.value}")
+        return _tree("np", [self.determiner("the", number), self.word_as(noun, head)], node)
+
+    def word_as(self, english: str, at: Token) -> Token:
+        """An English word at a Chinese word's position."""
+        return Token.new_borrow_pos("WORD", english, at)
+
     def placed(self, node: Tree) -> tuple[Tree, Tree]:
         """桌子上的罐子 → the can, and its place: on the table (the thing's place now)."""
         landmark, loc, thing = node.children
@@ -409,7 +430,7 @@ class ToEnglish:
         for child in children:
             if isinstance(child, Tree) and child.data == "owner":
                 owner = child
-            elif isinstance(child, Tree) and child.data in ("number", "other"):
+            elif isinstance(child, Tree) and child.data in ("number", "other", "ordinal"):
                 quantity = child
             elif isinstance(child, Tree) and child.data == "modifier":
                 adjectives.append(_k(child.children[0]))
@@ -420,6 +441,8 @@ class ToEnglish:
         assert head is not None
         words: list[Node] = [*(self.word(a) for a in adjectives), self.word(head)]
         of = [_tree("of", [self.np(_owner_np(owner))], owner)] if owner is not None else []
+        if quantity is not None and quantity.data == "ordinal":  # 第二个架子 → the second shelf
+            return self.ordinal(node, quantity, head, bool(adjectives or of))
         if quantity is not None and quantity.data == "other":
             marker = _k(quantity.children[0]) if quantity.children else head
             if owner is not None:  # 木板的另一端 → the other end of the board

@@ -305,6 +305,27 @@ def test_nearest_words_keep_the_lexicons_order_among_equals(rules):
     assert nearest("卓子", _table(zh))[0] == "桌子"
 
 
+@pytest.mark.parametrize(("chinese", "english"), [
+    ("把书放在第二个架子上。", "Put the book on the second shelf."),
+    ("第一个架子在厨房里。", "The first shelf is in the kitchen."),
+    ("把第一个架子上的书给我。", "Give the book which is on the first shelf to me."),
+])
+def test_an_ordinal_names_a_worlds_numbered_id(rules, chinese, english):
+    from kejia.transform.canonical import difference
+    from kejia.transform.engine import Transformer
+    from kejia.transform.ruleset import with_world_words
+
+    world = with_world_words(rules, {"shelf1": "thing", "shelf2": "thing"}, "world.yaml")
+    transformer = Transformer(world)
+
+    def asp(text):
+        return "\n".join(r.text for t in transformer.translate(text) for r in t.rules)
+
+    chinese_asp = asp(chinese)
+    assert "shelf1(" in chinese_asp or "shelf2(" in chinese_asp
+    assert difference(asp(english), chinese_asp, "world") == ([], [])
+
+
 def test_lang_forces_the_grammar(cli):
     english = cli("transform", "--lang", "en", "书在桌子上。")
     assert english.returncode == 2 and "unexpected character '书'" in english.stderr

@@ -23,3 +23,6 @@ pairs:
     note: as in English, 'the other end' needs an end named before it in the sentence
   - sentence: 把另一个罐子给吉姆。
     error: "'other can': no can was named before it in this sentence"
+  - sentence: 把书放在第二个架子上。
+    error: "'第二个架子' is no thing of the world ('the second shelf' names a numbered id such as shelf2)"
+    note: an ordinal names a world's numbered id (tests/test_zh.py checks it with one); none here
