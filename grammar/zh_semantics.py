@@ -33,6 +33,7 @@ class ToEnglish:
     def __init__(self, zh: ZhLexicon, text: str) -> None:
         self.zh = zh
         self.text = text
+        self.coordinated: list[Tree] = []  # 把书和杯子…: the things after the first
 
     # --- sentences ----------------------------------------------------------------------
     def start(self, node: Tree) -> Tree:
@@ -142,8 +143,13 @@ class ToEnglish:
 
     # --- tasks --------------------------------------------------------------------------
     def commands(self, node: Tree) -> Tree:
-        """Tasks joined by ，, 然后, 再, 和."""
-        return _tree("commands", [self.command(_t(child)) for child in node.children], node)
+        """Tasks joined by ，, 然后, 再, 和, each with the things coordinated to it (把书和杯子)."""
+        children: list[Node] = []
+        for child in node.children:
+            children.append(self.command(_t(child)))
+            children.extend(self.coordinated)
+            self.coordinated.clear()
+        return _tree("commands", children, node)
 
     def command(self, node: Tree) -> Tree:
         """请 (please), 不要/别 (do not), and the task."""
@@ -340,6 +346,43 @@ class ToEnglish:
         """在厨房里找到一个人 → find a person in the kitchen (the place said before the verb)."""
         place, verb, thing = node.children
         return [self.verb(_k(verb)), self.np(_t(thing)), self.place(_t(place))]
+
+    def t_ba_both(self, node: Tree) -> list[Node]:
+        """把书和杯子都放在桌子上 → put the book on the table, and the cup (coordinated).
+
+        The English coordinates objects after the command ("Bring me the book and the
+        cup."): the first thing is the command's, the others follow it (see commands).
+        """
+        return self._both(node, "ba_task")
+
+    def t_ba_both_give(self, node: Tree) -> list[Node]:
+        """把书和杯子给我 → give the book to me, and the cup."""
+        return self._both(node, "ba_give")
+
+    def t_ba_both_to(self, node: Tree) -> list[Node]:
+        """把书和杯子拿给我 → fetch the book to me, and the cup."""
+        return self._both(node, "ba_to")
+
+    def commands_addressed(self, node: Tree) -> Tree:
+        """机器人，请把可乐拿给我 → Robot please bring the coke to me."""
+        robot, *commands = node.children
+        tree = self.commands(_tree("commands", commands, node))
+        first = _t(tree.children[0])
+        polite = _tree("polite", [self.word(_k(robot))], robot)
+        first.children.insert(0, polite)
+        return tree
+
+    def _both(self, node: Tree, convert: str) -> list[Node]:
+        things: list[Tree] = []  # the noun phrases before the verb (or before 给 whom)
+        for child in node.children:
+            if not isinstance(child, Tree) or child.data in ("place_at", "place_to"):
+                break
+            things.append(child)
+        others = things[1:-1] if convert == "ba_give" else things[1:]  # ba_give: …给 whom
+        children = [c for c in node.children if not any(c is o for o in others)]
+        self.coordinated.extend(self.np(o) for o in others)
+        parts: list[Node] = getattr(self, "t_" + convert)(_tree(convert, children, node))
+        return parts
 
     def t_verb_back(self, node: Tree) -> list[Node]:
         """带领他回去 → guide him back (to where he was met); 把书放回去 → put the book back."""

@@ -174,7 +174,7 @@ def test_golden_pair(transformer, pair):
 def test_pairs_cover_every_construction_and_the_papers_sentences():
     files = {p.stem for p in GOLDEN_ZH.glob("*.yaml")}
     assert {"information", "tasks", "negation", "conditionals", "questions", "paper",
-            "rejected", "quantifiers", "relative", "gpsr"} <= files
+            "rejected", "quantifiers", "relative", "gpsr", "coordination"} <= files
     paper = [p.english for p in load_pairs(GOLDEN_ZH / "paper.yaml") or []]
     english = (Path(__file__).parent.parent / "examples" / "paper" / "sentences.txt")
     for line in english.read_text("utf-8").splitlines():
