@@ -9,6 +9,10 @@
 % The door of an appliance is opened and closed where the appliance is, not between
 % rooms (household.lp's room doors); what is in it goes in and comes out only while
 % its door is open.
+%
+% A display shows what its appliance is doing (issue 12): shows(D,S,F) in the world's
+% facts, the display D shows S while the fluent F holds (F a state taught sentences
+% introduce, heating(M)); displays(D,S) is how the robot observes that state.
 
 #program base.
 action(push(B)) :- control_of(B,_), not button(B).
@@ -33,3 +37,6 @@ action(wait) :- delayed.
 
 #program step(t).
 #minimize { 1@-2,A,t : occurs(A,t), A != wait, delayed }.
+
+#program state(t).
+holds(displays(D,S),t) :- shows(D,S,F), holds(F,t).
