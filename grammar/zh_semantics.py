@@ -22,12 +22,13 @@ from lark import Token, Tree
 from lark.tree import Meta
 
 from kejia.grammar.errors import SemanticError, caret
+from kejia.grammar.zh_actions import ZhActions
 from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
 
 Node = Tree | Token
 
 
-class ToEnglish:
+class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_actions.py
     """Turns the trees of one Chinese text into the trees of lsnl.lark."""
 
     def __init__(self, zh: ZhLexicon, text: str) -> None:
@@ -193,6 +194,8 @@ class ToEnglish:
         verb_token, *rest = node.children
         verb = _k(verb_token)
         entry = self.entry(verb)
+        if self.given_back(verb, rest):  # [zhmanual] 拿给我: the thing before, to me
+            return self.t_given_back(verb, _t(rest[0]))
         thing = next((_t(c) for c in rest if isinstance(c, Tree) and c.data not in
                       ("place_at", "place_to")), None)
         places = [self.place(_t(c)) for c in rest if isinstance(c, Tree)
@@ -285,12 +288,12 @@ class ToEnglish:
         """第二个架子 → the second shelf: a world's id shelf2, the noun "second shelf"."""
         number = _k(quantity.children[0])
         count = int(number.value) if number.value.isdigit() else self.zh.numbers[number.value]
-        english = self.zh.ordinals.get(count)
+        english = {n: w for w, n in self.zh.lexicon.ordinals.items()}.get(count)
         if english is None:
             raise self.fail(quantity, f"'第{number.value}' has no ordinal in the English lexicon",
                             "add it under ordinals: in rules/lexicon/core.yaml")
         noun = f"{english} {self.entry(head).english}"
-        if described or noun not in self.zh.nouns:
+        if described or noun not in self.zh.lexicon.nouns:
             raise self.fail(node, f"'{self.text[_meta(node).start_pos:_meta(node).end_pos]}' "
                             f"is no thing of the world ('the {noun}' names a numbered id such "
                             f"as {self.entry(head).english.replace(' ', '_')}{count})",
