@@ -34,6 +34,7 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
     def __init__(self, zh: ZhLexicon, text: str) -> None:
         self.zh = zh
         self.text = text
+        self.coordinated: list[Tree] = []  # 把书和杯子…: the things after the first
 
     # --- sentences ----------------------------------------------------------------------
     def start(self, node: Tree) -> Tree:
@@ -143,8 +144,13 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
 
     # --- tasks --------------------------------------------------------------------------
     def commands(self, node: Tree) -> Tree:
-        """Tasks joined by ，, 然后, 再, 和."""
-        return _tree("commands", [self.command(_t(child)) for child in node.children], node)
+        """Tasks joined by ，, 然后, 再, 和, each with the things coordinated to it (把书和杯子)."""
+        children: list[Node] = []
+        for child in node.children:
+            children.append(self.command(_t(child)))
+            children.extend(self.coordinated)
+            self.coordinated.clear()
+        return _tree("commands", children, node)
 
     def command(self, node: Tree) -> Tree:
         """请 (please), 不要/别 (do not), and the task."""
@@ -243,12 +249,217 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
             described = _t(subject)
             return _tree("yesno_q", [_tree(described.data, [*described.children, adjective],
                                            described)], node)
+        if clause.data == "existential" and _t(node.children[0]).data == "exists":
+            return self.exists_q(node)  # 桌子上有罐子吗 (questions, issue 13)
         raise self.fail(node, "a question with 吗 asks where a thing is or how it is",
                         "ask e.g. 书在桌子上吗？ or 门开着吗？")
+
+    # --- quantifiers, places before 的, questions of a task ------------------------------
+    def every(self, node: Tree, kind: str = "") -> Tree:
+        """每个杯子 → every cup; 所有的罐子 → all the cans; with kind 'no' (都不): no cup."""
+        adjectives = [_k(c.children[0]) for c in node.children
+                      if isinstance(c, Tree) and c.data == "modifier"]
+        head = _k(node.children[-1])
+        if kind == "no":
+            determiner = _tree("determiner", [_borrow("NO", "no", node)], node)
+        elif node.data == "np_every":
+            determiner = _tree("determiner", [_borrow("EVERY", "every", node)], node)
+        else:
+            determiner = _tree("determiner", [_borrow("ALL", "all", node),
+                                              _borrow("THE", "the", node)], node)
+        return _tree("np", [determiner, *(self.word(a) for a in adjectives), self.word(head)],
+                     node)
+
+    def c_none_located(self, node: Tree, children: list[Node]) -> Tree:
+        """每个杯子都不在桌子上 → No cup is on the table. (都不: not one of them)."""
+        subject, _negation, *rest = children
+        landmark, loc = _np_and_loc(rest)
+        pp = self.pp(landmark, loc, "在")
+        return _tree("copular", [self.every(_t(subject), "no"), _tree("pred_pp", [pp], pp)],
+                     node)
+
+    def c_none_adj(self, node: Tree, children: list[Node]) -> Tree:
+        """每个杯子都不是红色的 → No cup is red."""
+        subject, adjective = _t(children[0]), _k(children[1])
+        return _tree("copular", [self.every(subject, "no"),
+                                 _tree("pred_adj", [self.word(adjective)], adjective)], node)
+
+    def ordinal(self, node: Tree, quantity: Tree, head: Token, described: bool) -> Tree:
+        """第二个架子 → the second shelf: a world's id shelf2, the noun "second shelf"."""
+        number = _k(quantity.children[0])
+        count = int(number.value) if number.value.isdigit() else self.zh.numbers[number.value]
+        english = {n: w for w, n in self.zh.lexicon.ordinals.items()}.get(count)
+        if english is None:
+            raise self.fail(quantity, f"'第{number.value}' has no ordinal in the English lexicon",
+                            "add it under ordinals: in rules/lexicon/core.yaml")
+        noun = f"{english} {self.entry(head).english}"
+        if described or noun not in self.zh.lexicon.nouns:
+            raise self.fail(node, f"'{self.text[_meta(node).start_pos:_meta(node).end_pos]}' "
+                            f"is no thing of the world ('the {noun}' names a numbered id such "
+                            f"as {self.entry(head).english.replace(' ', '_')}{count})",
+                            f"say it of a world with a numbered {self.entry(head).english} "
+                            f"(kejia plan --world W), or say {head.value}")
+        return _tree("np", [self.determiner("the", number), self.word_as(noun, head)], node)
+
+    def word_as(self, english: str, at: Token) -> Token:
+        """An English word at a Chinese word's position."""
+        return Token.new_borrow_pos("WORD", english, at)
+
+    def placed(self, node: Tree) -> tuple[Tree, Tree]:
+        """桌子上的罐子 → the can, and its place: on the table (the thing's place now)."""
+        landmark, loc, thing = node.children
+        return _t(thing), self.pp(_t(landmark), _k(loc), "在")
+
+    def _with_place(self, node: Tree, convert: str) -> list[Node]:
+        """A task whose object is 桌子上的罐子: the bare object's task, 'which is on …' after it.
+
+        English: "Put the can which is on the table on the shelf."
+        """
+        children = list(node.children)
+        index = next(i for i, c in enumerate(children)
+                     if isinstance(c, Tree) and c.data == "np_placed")
+        thing, pp = self.placed(_t(children[index]))
+        children[index] = thing
+        parts: list[Node] = getattr(self, "t_" + convert)(_tree(convert, children, node))
+        after = next(i for i, part in enumerate(parts)
+                     if isinstance(part, Tree) and part.meta is thing.meta) + 1
+        return [*parts[:after], _tree("relative", [pp], pp), *parts[after:]]
+
+    def t_ba_placed(self, node: Tree) -> list[Node]:
+        """把桌子上的罐子放在架子上 → put the can which is on the table on the shelf."""
+        return self._with_place(node, "ba_task")
+
+    def t_ba_placed_give(self, node: Tree) -> list[Node]:
+        """把桌子上的罐子给吉姆 → give the can which is on the table to Jim."""
+        return self._with_place(node, "ba_give")
+
+    def t_verb_placed(self, node: Tree) -> list[Node]:
+        """拿桌子上的罐子给我 → fetch me the can which is on the table."""
+        return self._with_place(node, "verb_task")
+
+    def t_ba_give_placed(self, node: Tree) -> list[Node]:
+        """把水果给在卧室里的弗朗西斯 → give the fruits to Francis which is in the bedroom."""
+        thing, recipient = (_t(child) for child in node.children)
+        inner, pp = self.placed(recipient)
+        to = self.preposition("to", inner)
+        return [self.grammar_verb("给", node), self.np(thing),
+                _tree("pp", [to, self.np(inner)], inner), _tree("relative", [pp], pp)]
+
+    def t_place_first(self, node: Tree) -> list[Node]:
+        """在厨房里找到一个人 → find a person in the kitchen (the place said before the verb)."""
+        place, verb, thing = node.children
+        return [self.verb(_k(verb)), self.np(_t(thing)), self.place(_t(place))]
+
+    def t_ba_both(self, node: Tree) -> list[Node]:
+        """把书和杯子都放在桌子上 → put the book on the table, and the cup (coordinated).
+
+        The English coordinates objects after the command ("Bring me the book and the
+        cup."): the first thing is the command's, the others follow it (see commands).
+        """
+        return self._both(node, "ba_task")
+
+    def t_ba_both_give(self, node: Tree) -> list[Node]:
+        """把书和杯子给我 → give the book to me, and the cup."""
+        return self._both(node, "ba_give")
+
+    def t_ba_both_to(self, node: Tree) -> list[Node]:
+        """把书和杯子拿给我 → fetch the book to me, and the cup."""
+        return self._both(node, "ba_to")
+
+    def commands_addressed(self, node: Tree) -> Tree:
+        """机器人，请把可乐拿给我 → Robot please bring the coke to me."""
+        robot, *commands = node.children
+        tree = self.commands(_tree("commands", commands, node))
+        first = _t(tree.children[0])
+        polite = _tree("polite", [self.word(_k(robot))], robot)
+        first.children.insert(0, polite)
+        return tree
+
+    def _both(self, node: Tree, convert: str) -> list[Node]:
+        things: list[Tree] = []  # the noun phrases before the verb (or before 给 whom)
+        for child in node.children:
+            if not isinstance(child, Tree) or child.data in ("place_at", "place_to"):
+                break
+            things.append(child)
+        others = things[1:-1] if convert == "ba_give" else things[1:]  # ba_give: …给 whom
+        children = [c for c in node.children if not any(c is o for o in others)]
+        self.coordinated.extend(self.np(o) for o in others)
+        parts: list[Node] = getattr(self, "t_" + convert)(_tree(convert, children, node))
+        return parts
+
+    def t_verb_back(self, node: Tree) -> list[Node]:
+        """带领他回去 → guide him back (to where he was met); 把书放回去 → put the book back."""
+        verb, thing = (node.children[0], node.children[1]) if isinstance(
+            node.children[0], Token) else (node.children[1], node.children[0])
+        return [self.verb(_k(verb)), self.np(_t(thing)), _tree("back", [], node)]
+
+    t_ba_back = t_verb_back
+
+    def exists_q(self, node: Tree) -> Tree:
+        """桌子上有罐子吗 → Is a can on the table?  (a thing there, not the one named before)."""
+        place, loc, thing = _t(node.children[0]).children
+        return _tree("yesno_q", [self.np(_t(thing), definite=False),
+                                 self.pp(_t(place), _k(loc), "在")], node)
+
+    def t_ba_to(self, node: Tree) -> list[Node]:
+        """把它拿给我 → fetch it to me; 把桌子上的书带给吉姆 → bring the book … to Jim."""
+        thing, verb, recipient = node.children
+        relative: list[Node] = []
+        if _t(thing).data == "np_placed":
+            inner, pp = self.placed(_t(thing))
+            thing, relative = inner, [_tree("relative", [pp], pp)]
+        after: list[Node] = []
+        if _t(recipient).data == "np_placed":  # …带给在卧室里的弗朗西斯: Francis which is in …
+            inner, pp = self.placed(_t(recipient))
+            recipient, after = inner, [_tree("relative", [pp], pp)]
+        to = self.preposition("to", recipient)
+        return [self.verb(_k(verb)), self.np(_t(thing)), *relative,
+                _tree("pp", [to, self.np(_t(recipient))], recipient), *after]
+
+    def t_from_on_task(self, node: Tree) -> list[Node]:
+        """从边桌上拿可乐给我 → fetch me the coke from the side table (上 said with 从)."""
+        children = [c for c in node.children if not (isinstance(c, Token) and c.type == "LOC")]
+        return self.t_from_task(_tree("from_task", children, node))
+
+    def t_tell_how_many(self, node: Tree) -> list[Node]:
+        """告诉我桌子上有几个罐子 → tell me how many cans there are on the table.
+
+        告诉我厨房里有几个人坐着 → tell me how many people in the kitchen are sitting.
+        """
+        verb, recipient, place, loc, counted = node.children
+        tokens = [_k(c.children[0]) if isinstance(c, Tree) else _k(c)
+                  for c in _t(counted).children]
+        tokens = [t for t in tokens if t.type != "CL"]
+        state = [tokens.pop()] if tokens[-1].type == "STATE" else []
+        pp = self.pp(_t(place), _k(loc), "在")
+        words = [self.word(t) for t in tokens]
+        if state:
+            question = _tree("how_many_are", [*words, pp, self.word(state[0])], counted)
+        else:
+            question = _tree("how_many", [*words, pp], counted)
+        return [self.verb(_k(verb)), self.np(_t(recipient)), question]
+
+    def t_tell_what(self, node: Tree) -> list[Node]:
+        """告诉我客厅里最重的东西是什么 → tell me what's the heaviest thing in the living room."""
+        verb, recipient, target, _what = node.children
+        place: list[Node] = []
+        if _t(target).data == "np_placed":
+            target, pp = self.placed(_t(target))
+            place = [pp]
+        which = _tree("which_np", [self.np(_t(target))], target)
+        return [self.verb(_k(verb)), self.np(_t(recipient)), which, *place]
+
+    def how_many_q(self, node: Tree) -> Tree:
+        """桌子上有几个罐子？ has no English question: say it as a task."""
+        raise self.fail(node, "a how-many question is said as a task",
+                        "say 告诉我" + self.text[_meta(node).start_pos:_meta(node).end_pos]
+                        + "。 (Tell me how many … there are …)")
 
     # --- noun phrases -------------------------------------------------------------------
     def np(self, node: Tree, definite: bool = True) -> Tree:
         """A noun phrase as the English grammar's np, counted, other, bare or pronoun."""
+        if node.data in ("np_every", "np_all"):  # 每个杯子, 所有的罐子 (quantifiers)
+            return self.every(node)
         if node.data in ("pronoun", "recipient"):
             token = _k(node.children[0])
             if token.type == "NAME":
@@ -265,7 +476,7 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
         for child in children:
             if isinstance(child, Tree) and child.data == "owner":
                 owner = child
-            elif isinstance(child, Tree) and child.data in ("number", "other"):
+            elif isinstance(child, Tree) and child.data in ("number", "other", "ordinal"):
                 quantity = child
             elif isinstance(child, Tree) and child.data == "modifier":
                 adjectives.append(_k(child.children[0]))
@@ -276,6 +487,8 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
         assert head is not None
         words: list[Node] = [*(self.word(a) for a in adjectives), self.word(head)]
         of = [_tree("of", [self.np(_owner_np(owner))], owner)] if owner is not None else []
+        if quantity is not None and quantity.data == "ordinal":  # 第二个架子 → the second shelf
+            return self.ordinal(node, quantity, head, bool(adjectives or of))
         if quantity is not None and quantity.data == "other":
             marker = _k(quantity.children[0]) if quantity.children else head
             if owner is not None:  # 木板的另一端 → the other end of the board
