@@ -34,6 +34,7 @@ from kejia.transform.modules import Module, read_module
 
 DEFAULT_RULES = Path(kejia.rules.__file__).parent
 _WORLDS = "worlds"  # a rules folder's worlds/*.yaml are world files, not rules
+_REPLIES = "replies"  # rules/replies/*.yaml: the robot's words (workbench/dialogue/templates.py)
 
 
 def display_path(path: Path) -> str:
@@ -71,7 +72,7 @@ def load_rules(extra: Sequence[Path | str] = ()) -> RuleSet:
         if not folder.is_dir():
             raise RuleModuleError(f"{folder}: no such rules folder")
         files = sorted(p for p in folder.rglob("*.yaml") if p.is_file()
-                       and _WORLDS not in p.relative_to(folder).parts)
+                       and not {_WORLDS, _REPLIES} & set(p.relative_to(folder).parts))
         if folder != DEFAULT_RULES and not files:
             raise RuleModuleError(f"{folder}: holds no .yaml rule files")
         layer: dict[str, Module] = {}

@@ -34,6 +34,7 @@ class Conversation(Protocol):
     verified: set[frozenset[int]]  # sets of sentences in force checked consistent
     substrate: Substrate | None  # the KB's own (--substrate), None: the household one
     max_steps: int  # the longest plan tried
+    lang: str  # the language replies are in: the last sentence's, or the one forced
 
     def items(self) -> list[tuple[Entry, Knowledge]]:
         """The sentences in force, each with its rules and moves."""

@@ -20,6 +20,7 @@ from kejia.grammar.errors import KejiaError
 from kejia.planner.outcomes import Plan
 from kejia.planner.solving import Limits
 from kejia.workbench.dialogue.reply import Reply
+from kejia.workbench.dialogue.templates import replies
 
 if TYPE_CHECKING:
     import threading
@@ -27,7 +28,6 @@ if TYPE_CHECKING:
     from kejia.workbench.dialogue.conversation import Conversation
     from kejia.workbench.dialogue.outcomes import RequestOutcome
 
-NO_PLAN = "There is no plan to carry out yet: ask me a task first."
 NEEDS_SIM = ("carrying out a plan needs the simulation (pybullet, the [sim] extra): "
              "pip install -e '.[sim]' (Linux x86-64 wheels exist up to Python 3.11)")
 
@@ -54,16 +54,17 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
     """
     if importlib.util.find_spec("pybullet") is None:
         raise KejiaError(NEEDS_SIM)
+    say = replies(session.lang)
     if planned is None:
         planned = _from_dialogue(session, key)
         if planned is None:
-            return Reply("nothing", NO_PLAN)
+            return Reply("nothing", say("no_plan_yet"))
     plan: RequestOutcome = planned.plan
     if planned.key != key:  # the KB changed since: the task planned again now
         plan = session.plan(planned.task, planned.answer)
     if not isinstance(plan, Plan):
-        return Reply("nothing", f"There is no plan to carry out: {planned.task!r} has none "
-                     f"now ({plan.said})", outcome=plan)
+        return Reply("nothing", say("no_plan_now", task=repr(planned.task), reason=plan.said),
+                     outcome=plan)
     from kejia.sim_bridge.dimensions import load_dimensions
     from kejia.sim_bridge.faults import Faults
     from kejia.sim_bridge.planning import replan
@@ -83,8 +84,7 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
             world, session.transformer.rules, planned.task, (), observed, believed, learned,
             observable, max_steps, bound, first, (), knowledge, planned.answer), bound)
 
-    lines = [f"Carrying out the plan for {planned.task!r} in pybullet ({len(plan.steps)} "
-             f"step{'' if len(plan.steps) == 1 else 's'}):"]
+    lines = [say("carrying_out", count=len(plan.steps), task=repr(planned.task))]
 
     def told(event: Any) -> None:
         for line in event_lines(event):
@@ -99,8 +99,7 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
     run = done.run
     end = closing_lines(run, [], done.timings)
     if run.status == "cancelled":
-        end = [f"Cancelled after {len(run.steps)} step{'' if len(run.steps) == 1 else 's'}"
-               " carried out: the simulation stopped there (what the KB knows is unchanged)."]
+        end = [say("cancelled_after", count=len(run.steps))]
     lines += end
     kind = "executed" if run.goal_met else "cancelled" if run.status == "cancelled" else \
         "not_met"

@@ -35,33 +35,41 @@ from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.request import Understood, understand
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
+from kejia.workbench.dialogue.templates import replies
+from kejia.workbench.dialogue.verbalise import plan_words
 
 
 def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
-    """A task's outcome as a turn of the dialogue."""
+    """A task's outcome as a turn of the dialogue, in the session's language.
+
+    A plan is said in words too (``Reply.words``: verbalise.py).
+    """
+    say = replies(session.lang)
     match outcome:
         case Plan(steps=steps, assumed=assumed):
-            lines = [a[:1].upper() + a[1:] + "." for a in assumed]
-            lines.append(f"Plan of {len(steps)} step{'s' * (len(steps) != 1)}:" if steps else
-                         "Nothing to do: that holds already.")
-            lines += [f"  {s.t}. {s.action}" for s in steps]
-            return Reply("plan", "\n".join(lines), outcome=outcome)
+            lines = [say("assumed", assumption=a[:1].upper() + a[1:]) for a in assumed]
+            lines.append(say("plan_heading", count=len(steps)) if steps else
+                         say("plan_nothing"))
+            lines += [say("plan_step", t=s.t, action=s.action) for s in steps]
+            return Reply("plan", "\n".join(lines), outcome=outcome,
+                         words=plan_words(outcome, session.world(), session.lang))
         case Clarification(question=question, candidates=candidates):
-            text = question or "What do you mean?"
+            text = question or say("clarify_default")
             if candidates:
-                text += "\n(answer with words such as \"the red one\", or an id: " \
-                        + ", ".join(candidates) + ")"
+                text += say("clarify_candidates",
+                            candidates=say("list_separator").join(candidates))
             return Reply("clarify", text, outcome=outcome)
         case Infeasible(reason=reason, culprits=culprits):
             named = tuple(_culprit(session, c) for c in culprits)
-            text = reason + "".join(f"\n  because of {c.sentence or c.fact}  ({c.source})"
-                                    for c in named)
+            text = reason + "".join(say("because_of", what=c.sentence or c.fact,
+                                        source=c.source) for c in named)
             return Reply("infeasible", text, outcome=replace(outcome, culprits=named),
                          conflicts=[c.to_json() for c in named])
         case UnknownReferent(reason=reason) | NoPlanWithin(reason=reason) \
                 | RequestError(reason=reason):
             text = reason[:1].upper() + reason[1:]
-            return Reply(outcome.status.value, text + ("" if text.endswith((".", "?")) else "."),
+            ended = text.endswith((".", "?", say("full_stop")))
+            return Reply(outcome.status.value, text + ("" if ended else say("full_stop")),
                          outcome=outcome)
     assert_never(outcome)
 
@@ -106,11 +114,14 @@ def refusal(session: Conversation, new: list[Translation], conflict: Contradicti
     conflicts += [{"id": None, "sentence": None, "source": shown(source), "fact": fact}
                   for fact, source in conflict.facts]
     said = " ".join(t.drs.text for t in new)
-    lines = ["I cannot accept that: it contradicts what I know. Nothing was changed."]
-    lines += [f"  [{c['id']}] {c['sentence']}" for c in conflicts if c["sentence"]]
-    lines += [f"  {c['fact']}  ({c['source']})" for c in conflicts if c["fact"]]
+    say = replies(session.lang)
+    lines = [say("refused")]
+    lines += [say("refused_sentence", id=c["id"], sentence=c["sentence"]) for c in conflicts
+              if c["sentence"]]
+    lines += [say("refused_fact", fact=c["fact"], source=c["source"]) for c in conflicts
+              if c["fact"]]
     if not conflicts:
-        lines.append("  (it contradicts itself)")
+        lines.append(say("refused_itself"))
     session.remember(LastTurn(TurnKind.REFUSED, said or "that", because="\n".join(lines[1:])))
     return Reply("refused", "\n".join(lines), translations=new, conflicts=conflicts)
 
@@ -118,28 +129,24 @@ def refusal(session: Conversation, new: list[Translation], conflict: Contradicti
 def why(session: Conversation) -> Reply:
     """Explain the last result of the dialogue."""
     last = session.state.last
+    say = replies(session.lang)
     if last is None:
-        return Reply("nothing", "There is nothing to explain yet: give me a task or ask a "
-                     "question, then ask \"Why?\".")
+        return Reply("nothing", say("nothing_to_explain"))
     match last.kind:
         case TurnKind.TASK:
             return _bounded(session, _why_task, last.text, last.answer)
         case TurnKind.QUESTION:
             return _bounded(session, _why_question, last.text)
         case TurnKind.REFUSED:
-            return Reply("explanation", f"I refused '{last.text}' because it contradicts:\n"
-                         + last.because)
+            return Reply("explanation", say("why_refused", text=last.text, because=last.because))
         case TurnKind.LEARNED:
-            return Reply("explanation", "Because you told me so: " + last.text)
+            return Reply("explanation", say("why_learned", text=last.text))
         case TurnKind.UNKNOWN:
-            return Reply("explanation", f"I found no plan for '{last.text}' within my limits "
-                         f"({last.because}). That does not prove there is none: give it more "
-                         "time (--time-limit) or more steps (--max-steps), or a smaller task.")
+            return Reply("explanation", say("why_unknown", text=last.text, because=last.because))
         case TurnKind.CANCELLED:
-            return Reply("explanation", f"You cancelled '{last.text}' before I found a plan; "
-                         "give the task again to plan it.")
+            return Reply("explanation", say("why_cancelled", text=last.text))
         case TurnKind.CHANGED:
-            return Reply("explanation", "Because you asked me to: " + last.text)
+            return Reply("explanation", say("why_changed", text=last.text))
     assert_never(last.kind)
 
 
@@ -150,7 +157,8 @@ def _bounded(session: Conversation, explained: Callable[..., Reply], *arguments:
     if isinstance(reply, Reply):
         return reply
     stopped = outcome_reply(session, reply)
-    stopped.text = "I could not explain it: " + stopped.text[:1].lower() + stopped.text[1:]
+    stopped.text = replies(session.lang)("why_stopped",
+                                         text=stopped.text[:1].lower() + stopped.text[1:])
     return stopped
 
 
@@ -167,17 +175,17 @@ def _checked(session: Conversation, done: int, total: int) -> str:
     """What a "Why?" stopped at the deadline could check (empty when it checked all)."""
     if done == total:
         return ""
-    return (f"\n(I checked {done} of the {total} sentences you taught me within the time "
-            f"limit of {session.limits.seconds:g} s; the others may matter too.)")
+    return replies(session.lang)("why_checked", done=done, total=total,
+                                 seconds=f"{session.limits.seconds:g}")
 
 
 def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
     outcome = session.plan(task, answer)
+    say = replies(session.lang)
     if not isinstance(outcome, Plan):
         reply = outcome_reply(session, outcome)
         if isinstance(outcome, Clarification):
-            reply.text = ("I asked because I could not tell what you meant:\n"
-                          + reply.text)
+            reply.text = say("why_asked", text=reply.text)
         reply.kind = "explanation"
         return reply
     actions = [s.action for s in outcome.steps]
@@ -185,14 +193,15 @@ def _why_task(session: Conversation, task: str, answer: str | None) -> Reply:
     world = session.world()
     mentioned = sorted({t for a in actions for t in _arguments(a) if t in world.things})
     moved = {p.thing: e for e in session.kb.active for p in e.placements}
-    facts = [f"  {line}" for line in _placements(world, mentioned, moved)]
-    text = f"The plan for '{task}' ({', '.join(actions) or 'nothing to do'})"
+    facts = [f"  {line}" for line in _placements(session, world, mentioned, moved)]
+    text = say("why_plan", task=task,
+               actions=", ".join(actions) or say("why_plan_empty"))
     if reasons:
-        text += " follows from what you taught me:\n" + "\n".join(reasons)
+        text += say("why_plan_taught", reasons="\n".join(reasons))
     else:
-        text += " needs none of the sentences you taught me."
+        text += say("why_plan_untaught")
     if facts:
-        text += "\nand from the world:\n" + "\n".join(facts)
+        text += say("why_plan_world", facts="\n".join(facts))
     return Reply("explanation", text + _checked(session, done, total), outcome=outcome)
 
 
@@ -239,7 +248,9 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
         others = [s.action for s in other.steps] if isinstance(other, Plan) else []
         if not isinstance(other, Plan) or others != actions:
             instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else _said(other)
-    reasons = [f"  [{e.id}] {e.cited}\n      without it: {instead[e.id] or 'nothing'}"
+    say = replies(session.lang)
+    reasons = [say("why_plan_reason", id=e.id, sentence=e.cited,
+                   instead=instead[e.id] or say("why_nothing"))
                for e, _ in items if e.id in instead]
     return reasons, done, len(items)
 
@@ -264,11 +275,13 @@ def _why_question(session: Conversation, question: str) -> Reply:
         done += 1
         if other.text != first.text:
             instead[entry.id] = other.text
-    reasons = [f"  [{e.id}] {e.cited}  (without it: {instead[e.id]})" for e, _ in taught
-               if e.id in instead]
-    text = f"{first.text} "
-    text += ("I know it from what you taught me:\n" + "\n".join(reasons) if reasons else
-             f"I know it from the world ({shown(session.kb.base_world.source)}).")
+    say = replies(session.lang)
+    reasons = [say("why_answer_reason", id=e.id, sentence=e.cited, instead=instead[e.id])
+               for e, _ in taught if e.id in instead]
+    text = (say("why_answer_taught", answer=first.text, reasons="\n".join(reasons))
+            if reasons else
+            say("why_answer_world", answer=first.text,
+                source=shown(session.kb.base_world.source)))
     return Reply("explanation", text + _checked(session, done, len(taught)),
                  answers=first.answers)
 
@@ -324,8 +337,10 @@ def _said(outcome: RequestOutcome) -> str:
     return outcome.reason or outcome.status.value
 
 
-def _placements(world: World, things: list[str], moved: dict[str, Entry]) -> list[str]:
+def _placements(session: Conversation, world: World, things: list[str],
+                moved: dict[str, Entry]) -> list[str]:
     """Where the things a plan handles are: by the world file (file:line) or a sentence."""
+    say = replies(session.lang)
     lines = []
     for fact in world.facts:
         fluent = getattr(fact, "fluent", None)
@@ -333,7 +348,8 @@ def _placements(world: World, things: list[str], moved: dict[str, Entry]) -> lis
                 and fluent.name in ("on", "in") and str(fluent.arguments[0]) in things:
             thing = str(fluent.arguments[0])
             entry = moved.get(thing)
-            source = (f"you told me: [{entry.id}] {entry.text}" if entry is not None else
+            source = (say("why_told", id=entry.id, text=entry.text) if entry is not None else
                       shown(f"{world.source}:{world.lines.get(thing, 1)}"))
-            lines.append(f"{thing} is {fluent.name} {fluent.arguments[1]}  ({source})")
+            lines.append(say(f"why_placed_{fluent.name}", thing=thing,
+                             place=fluent.arguments[1], source=source))
     return sorted(lines)

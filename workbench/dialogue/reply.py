@@ -36,6 +36,7 @@ class Reply:
     time_s: float = 0.0
     negative: bool = False  # an answer that is "no" or "I do not know"
     execution: dict[str, Any] | None = None  # "Do it.": the run in physics (kejia sim's JSON)
+    words: str = ""  # a plan said in words ("I will go to the dining room, …"; verbalise.py)
 
     @property
     def exit_code(self) -> int:
@@ -47,6 +48,7 @@ class Reply:
     def to_json(self) -> dict[str, Any]:
         """The turn as JSON (schema 1); a plan's fields as in ``kejia plan --json``."""
         return {"schema": 1, "kind": self.kind, "text": self.text, "said": self.said,
+                "words": self.words,
                 "entries": [e.to_json() for e in self.entries],
                 "translations": [t.to_json() for t in self.translations],
                 "outcome": self.outcome.to_json() if self.outcome else None,

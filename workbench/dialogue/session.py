@@ -20,6 +20,7 @@ from typing import Any, TypeVar
 
 from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
+from kejia.grammar.language import LANGUAGES, detect_language
 from kejia.kb import taught as kb_taught
 from kejia.kb.folder import KNOWLEDGE
 from kejia.kb.predicates import Answer, instances
@@ -40,6 +41,7 @@ from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply, error_reply
 from kejia.workbench.dialogue.request import plan_request
 from kejia.workbench.dialogue.state import DialogueState, LastTurn, Pending, TurnKind
+from kejia.workbench.dialogue.templates import check_all
 from kejia.workbench.world_words import rules_for
 
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
@@ -56,7 +58,12 @@ class Session:
 
     def __init__(self, kb: KnowledgeBase, transformer: Transformer, max_steps: int = 30,
                  time_limit: float = 10.0, memory_limit: int | None = None,
-                 substrate: Substrate | None = None) -> None:
+                 substrate: Substrate | None = None, lang: str | None = None) -> None:
+        if lang is not None and lang not in LANGUAGES:
+            raise KejiaError(f"no language {lang!r}; the languages are: {', '.join(LANGUAGES)}")
+        check_all()  # a damaged reply template is reported now (file:line), not mid-dialogue
+        self.forced_lang = lang  # --lang: replies in it, whatever the user's sentences are in
+        self.lang = lang or "en"  # replies follow the language of the last sentence said
         self.kb = kb
         self.transformer = transformer
         self.substrate = substrate  # the KB's --substrate; None: the household one
@@ -214,6 +221,8 @@ class Session:
             self._cancelled.clear()
             self._knowledge_only = knowledge_only
             self._limits = Limits.within(self.time_limit)
+            if self.forced_lang is None and text.strip():
+                self.lang = detect_language(text)
             try:
                 reply = self._one_turn(text)
             except KejiaError as error:
@@ -277,7 +286,7 @@ class Session:
             spare = None
         if spare is None:
             return self.bounded(lambda: function(self, *arguments), limits)
-        turn = _TurnState(self.state, limits, self._knowledge_only, self.hidden)
+        turn = _TurnState(self.state, limits, self._knowledge_only, self.hidden, self.lang)
         self.busy.set()
         try:
             return within_spare(spare, _in_turn, (turn, function, arguments), limits,
@@ -473,6 +482,7 @@ class _TurnState:
     limits: Limits
     knowledge_only: bool
     hidden: int | None
+    lang: str
 
 
 def _in_turn(session: Session, turn: _TurnState, function: Callable[..., T],
@@ -480,6 +490,7 @@ def _in_turn(session: Session, turn: _TurnState, function: Callable[..., T],
     """In a spare worker: the session as the turn has it, then ``function(session, …)``."""
     session.state, session._limits = turn.state, turn.limits
     session._knowledge_only, session.hidden = turn.knowledge_only, turn.hidden
+    session.lang = turn.lang
     return function(session, *arguments)
 
 
@@ -526,7 +537,8 @@ def _joined(replies: list[Reply]) -> Reply:
     return Reply(last.kind, "\n".join(r.text for r in replies),
                  entries=[e for r in replies for e in r.entries],
                  translations=[t for r in replies for t in r.translations],
-                 outcome=last.outcome, answers=last.answers, conflicts=last.conflicts)
+                 outcome=last.outcome, answers=last.answers, conflicts=last.conflicts,
+                 words=" ".join(r.words for r in replies if r.words))
 
 
 
@@ -550,10 +562,12 @@ def world_argument(value: Path | None) -> Path | None:
 def open_session(folder: Path | None = None, world: Path | None = None,
                  rules: Sequence[Path] = (), max_steps: int = 30,
                  time_limit: float = 10.0, memory_limit: int | None = None,
-                 substrate: Path | None = None) -> Session:
+                 substrate: Path | None = None, lang: str | None = None) -> Session:
     """A session on the KB in `folder` (default ./.kejia/kb), created with `world` if new.
 
-    A KB keeps the rule folders and the substrate folder it was started with.
+    A KB keeps the rule folders and the substrate folder it was started with. `lang`
+    (--lang en|zh) makes every reply be in that language; without it, replies follow
+    the language of the last sentence said.
     """
     if substrate is not None:
         load_substrate(substrate)  # a bad folder is reported before a KB keeps it
@@ -568,7 +582,8 @@ def open_session(folder: Path | None = None, world: Path | None = None,
         rule_set = rules_for(given if given is not None else
                              load_rules([Path(r) for r in kb.rules]), kb.base_world)
         own = load_substrate(Path(kb.substrate)) if kb.substrate else None
-        return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit, own)
+        return Session(kb, Transformer(rule_set), max_steps, time_limit, memory_limit, own,
+                       lang)
     except BaseException:
         kb.close()
         raise

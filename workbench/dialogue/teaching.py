@@ -27,6 +27,7 @@ from kejia.workbench.dialogue.dialogue_acts import same_sentence, words
 from kejia.workbench.dialogue.referents import candidates, claimed_places
 from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
+from kejia.workbench.dialogue.templates import replies
 
 
 def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
@@ -43,9 +44,10 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
                     and e.status == "off"]
     if len(switched_off) == len(fresh) == 1:  # said again: switch it back on
         return switch(session, switched_off[0][1].id, True)
+    say = replies(session.lang)
     if not fresh:
-        return Reply("known", "I know that already: " + "; ".join(
-            dict.fromkeys(f"[{e.id}] {e.text}" for e in known)), entries=known)
+        return Reply("known", say("known", entries=say("entries_separator").join(
+            dict.fromkeys(say("entry", id=e.id, text=e.text) for e in known))), entries=known)
     checked = _checked(session, _translate, (fresh,))
     if isinstance(checked, Reply):
         return checked
@@ -59,12 +61,13 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
                for item in items]
     session.changed()
     _verified(session, before | {e.id for e in entries})
-    session.remember(LastTurn(TurnKind.LEARNED, "; ".join(f"[{e.id}] {e.text}"
-                                                          for e in entries)))
-    lines = [f"Learned [{e.id}] {e.text}"
-             + "".join(f"\n    {r.asp}" for r in e.rules if not r.auxiliary)
-             + "".join(f"\n  {p.thing} {'is new, ' if p.sorts else 'is now '}{p.relation} "
-                       f"{p.place}" for p in e.placements) for e in entries]
+    session.remember(LastTurn(TurnKind.LEARNED, say("entries_separator").join(
+        say("entry", id=e.id, text=e.text) for e in entries)))
+    lines = [say("learned", id=e.id, text=e.text)
+             + "".join(say("learned_rule", asp=r.asp) for r in e.rules if not r.auxiliary)
+             + "".join(say("placed_new" if p.sorts else "placed_now", thing=p.thing,
+                           relation=p.relation, place=p.place) for p in e.placements)
+             for e in entries]
     return Reply("learned", "\n".join(lines + notes), entries=entries,
                   translations=[i.translation for i in items])
 
@@ -92,8 +95,7 @@ def _checked(session: Conversation, new: Callable[..., Made], arguments: tuple[A
     done = session.request(_check, new, arguments, rest, known)
     if isinstance(done, NoPlanWithin):
         reply = explain.outcome_reply(session, done)
-        reply.text = ("I could not check that against what I know: " + done.reason
-                      + ". Nothing was changed.")
+        reply.text = replies(session.lang)("not_checked", reason=done.reason)
         return reply
     made, found, base = done
     if base:
@@ -409,23 +411,25 @@ def _unmatched(session: Conversation, drs: DRS, world: World,
         found = candidates(session.transformer.rules, drs, world, names, False,
                            session.substrate)
     found = {n: things for n, things in found.items() if n in names}
-    return [f"  (note: nothing in this world is {drs.referents[n].phrase.lower()}, so this "
-            "says nothing about it yet)" for n, things in found.items() if not things]
+    say = replies(session.lang)
+    return [say("note_fits_nothing", phrase=drs.referents[n].phrase.lower())
+            for n, things in found.items() if not things]
 
 
 def forget(session: Conversation, ident: int) -> Reply:
     """Forget a taught sentence (undo gives it back), if the rest still stands without it."""
     entry = session.kb.entry(ident)
+    say = replies(session.lang)
     if entry.status == "forgotten":
-        return Reply("nothing", f"I have already forgotten [{ident}] {entry.text} "
-                      "(\"Undo.\" brings back the last change).", entries=[entry])
-    refused = _without(session, entry, "forget")
+        return Reply("nothing", say("already_forgotten", id=ident, text=entry.text),
+                     entries=[entry])
+    refused = _without(session, entry, "cannot_forget")
     if refused is not None:
         return refused
     entry = session.kb.set_status(ident, "forgotten", "forget")
     _verified(session)
-    return _changed(session, Reply("forgotten", f"Forgot [{entry.id}] {entry.text}",
-                                    entries=[entry]))
+    return _changed(session, Reply("forgotten", say("forgot", id=entry.id, text=entry.text),
+                                   entries=[entry]))
 
 
 def switch(session: Conversation, ident: int, on: bool) -> Reply:
@@ -439,18 +443,21 @@ def switch(session: Conversation, ident: int, on: bool) -> Reply:
             return explain.refusal(session, [k.translation for k in checked[0][0]],
                                    checked[1])
     elif not on and entry.active:
-        refused = _without(session, entry, "switch off")
+        refused = _without(session, entry, "cannot_switch_off")
         if refused is not None:
             return refused
     entry = session.kb.set_status(ident, "active" if on else "off", "on" if on else "off")
     _verified(session)
-    return _changed(session, Reply("switched", f"[{entry.id}] {entry.text} is now "
-                                    + ("in force." if on else "switched off."),
-                                    entries=[entry]))
+    said = replies(session.lang)("switched_on" if on else "switched_off", id=entry.id,
+                                 text=entry.text)
+    return _changed(session, Reply("switched", said, entries=[entry]))
 
 
-def _without(session: Conversation, entry: Entry, doing: str) -> Reply | None:
-    """A refusal when the knowledge left without `entry` would contradict itself."""
+def _without(session: Conversation, entry: Entry, cannot: str) -> Reply | None:
+    """A refusal when the knowledge left without `entry` would contradict itself.
+
+    `cannot` is the reply that says what cannot be done ("cannot_forget").
+    """
     checked = _checked(session, _nothing, rest=entry.id)
     if isinstance(checked, Reply):
         return checked
@@ -458,8 +465,7 @@ def _without(session: Conversation, entry: Entry, doing: str) -> Reply | None:
     if conflict is None:
         return None
     reply = explain.refusal(session, [], conflict)
-    reply.text = (f"I cannot {doing} [{entry.id}] {entry.text}: without it, what I know "
-                  "contradicts itself. Nothing was changed.\n"
+    reply.text = (replies(session.lang)(cannot, id=entry.id, text=entry.text) + "\n"
                   + reply.text.split("\n", 1)[1])
     return reply
 
@@ -471,9 +477,12 @@ def forget_sentence(session: Conversation, sentence: str) -> Reply:
         gone = _with_words(session.kb, sentence)
         if gone:
             return forget(session, gone[-1].id)
-        taught = "; ".join(f"[{e.id}] {e.text}" for e in session.kb.shown) or "nothing yet"
-        return Reply("nothing", f"I was not told that {sentence[:1].lower()}"
-                      f"{sentence[1:].rstrip('.')}. Taught: {taught}")
+        say = replies(session.lang)
+        taught = say("entries_separator").join(say("entry", id=e.id, text=e.text)
+                                               for e in session.kb.shown)
+        return Reply("nothing", say("not_told",
+                                    sentence=sentence[:1].lower() + sentence[1:].rstrip(".。"),
+                                    taught=taught or say("nothing_taught")))
     return forget(session, match.id)
 
 
@@ -481,23 +490,21 @@ def forget_last(session: Conversation) -> Reply:
     """Forget the sentence taught last that is still in force."""
     active = session.kb.active
     if not active:
-        return Reply("nothing", "There is nothing to forget: nothing taught is in force.")
+        return Reply("nothing", replies(session.lang)("nothing_to_forget"))
     return forget(session, max(active, key=lambda e: e.id).id)
 
 
 def undo(session: Conversation) -> Reply:
     """Take back the last change to the KB (it gives back a state the KB had before)."""
     undone = session.kb.undo()
+    say = replies(session.lang)
     if undone is None:
-        return Reply("nothing", "There is nothing to undo.")
+        return Reply("nothing", say("nothing_to_undo"))
     change, entry = undone
-    if change.before == "new":
-        text = f"Took back [{entry.id}] {entry.text}"
-    elif entry.status == "active":
-        text = f"[{entry.id}] {entry.text} is in force again."
-    else:
-        text = f"[{entry.id}] {entry.text} is {entry.status} again."
-    return _changed(session, Reply("undone", text, entries=[entry]))
+    key = ("took_back" if change.before == "new" else
+           "in_force_again" if entry.status == "active" else f"{entry.status}_again")
+    return _changed(session, Reply("undone", say(key, id=entry.id, text=entry.text),
+                                   entries=[entry]))
 
 
 def _changed(session: Conversation, reply: Reply) -> Reply:

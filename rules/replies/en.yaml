@@ -1,0 +1,121 @@
+# The robot's words in English (workbench/dialogue/templates.py reads and checks them).
+# Each key is one reply; {name} fields are filled in by the dialogue, and a template must
+# use every field its key has (templates.REPLIES lists them). A mapping of one/two/other
+# forms is chosen by {count}. zh.yaml has the same keys in Chinese.
+schema: 1
+language: en
+
+replies:
+  # a task's outcome
+  assumed: "{assumption}."
+  plan_heading: {one: "Plan of {count} step:", other: "Plan of {count} steps:"}
+  plan_nothing: "Nothing to do: that holds already."
+  plan_step: "  {t}. {action}"
+  clarify_default: "What do you mean?"
+  clarify_candidates: "\n(answer with words such as \"the red one\", or an id: {candidates})"
+  because_of: "\n  because of {what}  ({source})"
+  full_stop: "."
+  # teaching, refusals, forgetting, undo
+  refused: "I cannot accept that: it contradicts what I know. Nothing was changed."
+  refused_sentence: "  [{id}] {sentence}"
+  refused_fact: "  {fact}  ({source})"
+  refused_itself: "  (it contradicts itself)"
+  known: "I know that already: {entries}"
+  entry: "[{id}] {text}"
+  entries_separator: "; "
+  list_separator: ", "
+  not_checked: "I could not check that against what I know: {reason}. Nothing was changed."
+  learned: "Learned [{id}] {text}"
+  learned_rule: "\n    {asp}"
+  placed_new: "\n  {thing} is new, {relation} {place}"
+  placed_now: "\n  {thing} is now {relation} {place}"
+  note_fits_nothing: "  (note: nothing in this world is {phrase}, so this says nothing about it yet)"
+  already_forgotten: "I have already forgotten [{id}] {text} (\"Undo.\" brings back the last change)."
+  forgot: "Forgot [{id}] {text}"
+  switched_on: "[{id}] {text} is now in force."
+  switched_off: "[{id}] {text} is now switched off."
+  cannot_forget: "I cannot forget [{id}] {text}: without it, what I know contradicts itself. Nothing was changed."
+  cannot_switch_off: "I cannot switch off [{id}] {text}: without it, what I know contradicts itself. Nothing was changed."
+  not_told: "I was not told that {sentence}. Taught: {taught}"
+  nothing_taught: "nothing yet"
+  nothing_to_forget: "There is nothing to forget: nothing taught is in force."
+  nothing_to_undo: "There is nothing to undo."
+  took_back: "Took back [{id}] {text}"
+  in_force_again: "[{id}] {text} is in force again."
+  off_again: "[{id}] {text} is off again."
+  forgotten_again: "[{id}] {text} is forgotten again."
+  # "Why?"
+  nothing_to_explain: "There is nothing to explain yet: give me a task or ask a question, then ask \"Why?\"."
+  why_refused: "I refused '{text}' because it contradicts:\n{because}"
+  why_learned: "Because you told me so: {text}"
+  why_unknown: "I found no plan for '{text}' within my limits ({because}). That does not prove there is none: give it more time (--time-limit) or more steps (--max-steps), or a smaller task."
+  why_cancelled: "You cancelled '{text}' before I found a plan; give the task again to plan it."
+  why_changed: "Because you asked me to: {text}"
+  why_stopped: "I could not explain it: {text}"
+  why_checked: "\n(I checked {done} of the {total} sentences you taught me within the time limit of {seconds} s; the others may matter too.)"
+  why_asked: "I asked because I could not tell what you meant:\n{text}"
+  why_plan: "The plan for '{task}' ({actions})"
+  why_plan_empty: "nothing to do"
+  why_plan_taught: " follows from what you taught me:\n{reasons}"
+  why_plan_untaught: " needs none of the sentences you taught me."
+  why_plan_world: "\nand from the world:\n{facts}"
+  why_plan_reason: "  [{id}] {sentence}\n      without it: {instead}"
+  why_nothing: "nothing"
+  why_answer_reason: "  [{id}] {sentence}  (without it: {instead})"
+  why_answer_taught: "{answer} I know it from what you taught me:\n{reasons}"
+  why_answer_world: "{answer} I know it from the world ({source})."
+  why_placed_on: "{thing} is on {place}  ({source})"
+  why_placed_in: "{thing} is in {place}  ({source})"
+  why_told: "you told me: [{id}] {text}"
+  # "Do it."
+  no_plan_yet: "There is no plan to carry out yet: ask me a task first."
+  no_plan_now: "There is no plan to carry out: {task} has none now ({reason})"
+  carrying_out: {one: "Carrying out the plan for {task} in pybullet ({count} step):",
+                 other: "Carrying out the plan for {task} in pybullet ({count} steps):"}
+  cancelled_after:
+    one: "Cancelled after {count} step carried out: the simulation stopped there (what the KB knows is unchanged)."
+    other: "Cancelled after {count} steps carried out: the simulation stopped there (what the KB knows is unchanged)."
+
+# A plan said in words (kejia plan --say, kejia ask --say, the TUI's plan pane).
+plan:
+  say: "I will {steps}."
+  nothing: "I need not do anything: that holds already."
+  separator: ", "
+  last_separator: " and "
+  thing: "the {noun}"
+  described: "{colour} {noun}"
+  things: {two: "both {plural}", other: "the {number} {plural}"}
+  plural: "{noun}s"
+  person: "{name}"
+  you: "you"
+  it: "it"
+  them: "them"
+  come_back: "come back"
+  other: "do {action}"
+
+# Each action of the household substrate in words; its fields are its parameters' sorts
+# (rules/substrate/household/substrate.yaml), a repeated sort numbered: {object2}.
+actions:
+  goto: "go to {place}"
+  pick_up: "take {object}"
+  put_down: "put {object} down"
+  put_on: "put {object} on {surface}"
+  put_in: "put {object} in {container}"
+  hand_over: "give {object} to {addressee}"
+  open: "open {door}"
+  close: "close {door}"
+  push: "push {button}"
+  look: "look at {place}"
+  tell: "tell {addressee} {topic}"
+  answer: "answer {addressee}"
+  accompany: "take {person} to {place}"
+  follow: "follow {person}"
+  pour: "pour {object} into {object2}"
+
+# Plurals that are not the noun with an s.
+plurals:
+  glass: glasses
+  box: boxes
+  knife: knives
+  dish: dishes
+  person: people

@@ -1,0 +1,323 @@
+"""The robot's words: templates in data (``rules/replies/LANG.yaml``), one file per language.
+
+Each reply the dialogue gives (a plan's heading, a question back, a refusal, "Why?", …)
+is a template under ``replies:`` with ``{placeholder}`` fields the code fills in; the
+words of a plan said aloud (verbalise.py) are under ``plan:`` and ``actions:``. A
+template is text, never code: only plain ``{name}`` fields (no attributes, indexes,
+conversions or format specs), and each key has the fields the code gives it, all of
+them used (the one-form of a count may leave out ``{count}``; a field listed with ``?``
+is offered, not needed). A template that counts
+may be a mapping of forms chosen by ``count``: ``one``, ``two`` and ``other`` (which
+every counted template needs). A file with a missing key, an unknown key or a wrong
+field is refused with ``file:line`` when a session starts.
+"""
+
+from __future__ import annotations
+
+import string
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
+from kejia.grammar.errors import RuleModuleError
+from kejia.grammar.language import LANGUAGES
+
+FORMS = ("one", "two", "other")
+
+# Each reply's fields, as the code fills them in.
+REPLIES: dict[str, tuple[str, ...]] = {
+    # plans and other outcomes of a task (explain.outcome_reply)
+    "assumed": ("assumption",),
+    "plan_heading": ("count",),
+    "plan_nothing": (),
+    "plan_step": ("t", "action"),
+    "clarify_default": (),
+    "clarify_candidates": ("candidates",),
+    "because_of": ("what", "source"),
+    "full_stop": (),
+    # refusals (explain.refusal) and what teaching says (teaching.py)
+    "refused": (),
+    "refused_sentence": ("id", "sentence"),
+    "refused_fact": ("fact", "source"),
+    "refused_itself": (),
+    "known": ("entries",),
+    "entry": ("id", "text"),
+    "entries_separator": (),
+    "list_separator": (),
+    "not_checked": ("reason",),
+    "learned": ("id", "text"),
+    "learned_rule": ("asp",),
+    "placed_new": ("thing", "relation", "place"),
+    "placed_now": ("thing", "relation", "place"),
+    "note_fits_nothing": ("phrase",),
+    "already_forgotten": ("id", "text"),
+    "forgot": ("id", "text"),
+    "switched_on": ("id", "text"),
+    "switched_off": ("id", "text"),
+    "cannot_forget": ("id", "text"),
+    "cannot_switch_off": ("id", "text"),
+    "not_told": ("sentence", "taught"),
+    "nothing_taught": (),
+    "nothing_to_forget": (),
+    "nothing_to_undo": (),
+    "took_back": ("id", "text"),
+    "in_force_again": ("id", "text"),
+    "off_again": ("id", "text"),
+    "forgotten_again": ("id", "text"),
+    # "Why?" (explain.why)
+    "nothing_to_explain": (),
+    "why_refused": ("text", "because"),
+    "why_learned": ("text",),
+    "why_unknown": ("text", "because"),
+    "why_cancelled": ("text",),
+    "why_changed": ("text",),
+    "why_stopped": ("text",),
+    "why_checked": ("done", "total", "seconds"),
+    "why_asked": ("text",),
+    "why_plan": ("task", "actions"),
+    "why_plan_empty": (),
+    "why_plan_taught": ("reasons",),
+    "why_plan_untaught": (),
+    "why_plan_world": ("facts",),
+    "why_plan_reason": ("id", "sentence", "instead"),
+    "why_nothing": (),
+    "why_answer_reason": ("id", "sentence", "instead"),
+    "why_answer_taught": ("answer", "reasons"),
+    "why_answer_world": ("answer", "source"),
+    "why_placed_on": ("thing", "place", "source"),
+    "why_placed_in": ("thing", "place", "source"),
+    "why_told": ("id", "text"),
+    # "Do it." (do_it.py)
+    "no_plan_yet": (),
+    "no_plan_now": ("task", "reason"),
+    "carrying_out": ("task", "count"),
+    "cancelled_after": ("count",),
+}
+
+# A plan said in words (verbalise.py): how its phrases join and how things are named.
+PLAN: dict[str, tuple[str, ...]] = {
+    "say": ("steps",),
+    "nothing": (),
+    "separator": (),
+    "last_separator": (),
+    "thing": ("noun",),  # one thing named by its words: "the beer"
+    "described": ("colour", "noun"),  # a sort with its colour: "red can"
+    # several of one sort: "both beers", "两罐啤酒" (a field with ? may be left out)
+    "things": ("count?", "noun?", "plural?", "number?", "classifier?"),
+    "plural": ("noun",),
+    "person": ("name",),
+    "you": (),
+    "it": (),
+    "them": (),
+    "come_back": (),
+    "other": ("action",),  # an action without a template of its own
+}
+
+
+@dataclass(frozen=True)
+class Template:
+    """One template: its forms by count (just ``other`` when it does not count), its line."""
+
+    forms: dict[str, str]
+    line: int
+
+    def text(self, count: int | None) -> str:
+        """The form for `count` (``other`` unless one fits it)."""
+        if count == 1 and "one" in self.forms:
+            return self.forms["one"]
+        if count == 2 and "two" in self.forms:
+            return self.forms["two"]
+        return self.forms["other"]
+
+
+@dataclass(frozen=True)
+class Templates:
+    """The robot's words in one language, checked."""
+
+    lang: str
+    source: str
+    replies: dict[str, Template]
+    plan: dict[str, Template]
+    actions: dict[str, Template]
+    words: dict[str, str]  # a world's ids, sorts and colours in words (zh_words.yaml)
+    plurals: dict[str, str]  # irregular plurals ("glass": "glasses")
+    classifiers: dict[str, str]  # a noun's measure word ("beer": "罐"; "default")
+    numbers: dict[str, str]  # counts in words ("2": "两")
+
+    def __call__(self, key: str, count: int | None = None, **values: Any) -> str:
+        """The reply `key` with its fields filled in (`count` chooses a form and is one)."""
+        return _filled(self.replies[key], count, values)
+
+    def said(self, key: str, count: int | None = None, **values: Any) -> str:
+        """A piece of a plan said in words (the ``plan:`` section)."""
+        return _filled(self.plan[key], count, values)
+
+    def action(self, name: str, **values: Any) -> str | None:
+        """An action said in words, or None when the file has no template for it."""
+        template = self.actions.get(name)
+        return _filled(template, None, values) if template is not None else None
+
+
+def _filled(template: Template, count: int | None, values: dict[str, Any]) -> str:
+    if count is not None:
+        values = {"count": count, **values}
+    return template.text(count).format_map({k: str(v) for k, v in values.items()})
+
+
+_loaded: dict[str, Templates] = {}
+
+
+def folder() -> Path:
+    """``rules/replies/``: the templates shipped with the workbench."""
+    from kejia.planner.substrate import rules_folder
+
+    return rules_folder() / "replies"
+
+
+def replies(lang: str = "en") -> Templates:
+    """The templates of `lang` (read and checked once per process)."""
+    found = _loaded.get(lang)
+    if found is None:
+        if lang not in LANGUAGES:
+            raise RuleModuleError(f"no replies in language {lang!r}; the languages are: "
+                                  + ", ".join(LANGUAGES))
+        found = _loaded[lang] = load(folder() / f"{lang}.yaml", lang)
+    return found
+
+
+def check_all() -> None:
+    """Read and check every language's templates (a session does it when it starts)."""
+    for lang in LANGUAGES:
+        replies(lang)
+
+
+def load(path: Path, lang: str, actions: tuple[tuple[str, tuple[str, ...]], ...] | None = None
+         ) -> Templates:
+    """The templates of one file, checked (`actions`: names and fields; the substrate's)."""
+    if actions is None:
+        actions = _substrate_actions()
+    document = load_yaml_file(path)
+    check = Checker(str(path))
+    top = check.mapping(document, 1, "a replies file",
+                        ("schema", "language", "replies", "plan", "actions", *_WORDS,
+                         "plurals"), ("schema", "language", "replies", "plan", "actions"))
+    check.choice(top["schema"], top.line_of("schema"), "'schema'", (1,))
+    check.choice(top["language"], top.line_of("language"), "'language'", (lang,))
+    section = check.mapping(top["replies"], top.line_of("replies"), "'replies'")
+    replies_ = _section(check, section, "replies", REPLIES)
+    plan = _section(check, check.mapping(top["plan"], top.line_of("plan"), "'plan'"),
+                    "plan", PLAN)
+    fields = dict(actions)
+    acts = check.mapping(top["actions"], top.line_of("actions"), "'actions'")
+    for name in acts:
+        if name not in fields:
+            raise check.fail(acts.line_of(name), f"unknown action {name!r}; the substrate's "
+                             f"actions are: {', '.join(fields)}")
+    said = {name: _template(check, acts, name, fields[name]) for name in acts}
+    words = {key: _strings(check, top, key) for key in _WORDS}
+    beside = path.with_name(f"{lang}_words.yaml")
+    if beside.is_file():  # the words of things, kept apart from the replies
+        more = Checker(str(beside))
+        document = more.mapping(load_yaml_file(beside), 1, "a words file",
+                                ("schema", *_WORDS), ("schema",))
+        more.choice(document["schema"], document.line_of("schema"), "'schema'", (1,))
+        for key in _WORDS:
+            words[key] = {**words[key], **_strings(more, document, key)}
+    return Templates(lang, str(path), replies_, plan, said, words["words"],
+                     _strings(check, top, "plurals"), words["classifiers"], words["numbers"])
+
+
+_WORDS = ("words", "classifiers", "numbers")
+
+
+def _strings(check: Checker, top: LineDict, key: str) -> dict[str, str]:
+    if key not in top:
+        return {}
+    found = check.mapping(top[key], top.line_of(key), repr(key))
+    return {name: check.text(value, found.line_of(name), f"{key} {name!r}", nonempty=True)
+            for name, value in found.items()}
+
+
+def _section(check: Checker, section: LineDict, what: str,
+             known: dict[str, tuple[str, ...]]) -> dict[str, Template]:
+    for key in section:
+        if key not in known:
+            raise check.fail(section.line_of(key), f"unknown key {key!r} in {what!r}; the "
+                             "keys are those of rules/replies/en.yaml")
+    missing = [key for key in known if key not in section]
+    if missing:
+        raise check.fail(section.line, f"{what!r} needs " + ", ".join(map(repr, missing)))
+    return {key: _template(check, section, key, known[key]) for key in known}
+
+
+def _template(check: Checker, section: LineDict, key: str, fields: tuple[str, ...]
+              ) -> Template:
+    """One template: text, or forms by count; every field known and used."""
+    value, line = section[key], section.line_of(key)
+    if isinstance(value, LineDict):
+        if not {"count", "count?"} & set(fields):
+            raise check.fail(line, f"{key!r} does not count: write it as one text")
+        forms = {form: check.text(text, value.line_of(form), f"{key!r} {form}")
+                 for form, text in check.keys(value, repr(key), FORMS, ("other",),
+                                              noun="form").items()}
+    else:
+        forms = {"other": check.text(value, line, repr(key), example='"Plan of {count} steps:"')}
+    for form, text in forms.items():
+        at = value.line_of(form) if isinstance(value, LineDict) else line
+        used = _fields(check, text, at, key)
+        names = [f.rstrip("?") for f in fields]
+        listed = ", ".join("{" + f + "}" for f in names) or "none"
+        unknown = sorted(used - set(names))
+        if unknown:
+            raise check.fail(at, f"unknown placeholder {{{unknown[0]}}} in {key!r}; its "
+                             f"placeholders are: {listed}")
+        needed = [f for f in fields if f not in used and not f.endswith("?")
+                  and not (f == "count" and form != "other")]
+        if needed:
+            raise check.fail(at, f"{key!r} lacks the placeholder {{{needed[0]}}}: its text "
+                             f"must say it ({listed})")
+    return Template(forms, line)
+
+
+def _fields(check: Checker, text: str, line: int, key: str) -> set[str]:
+    """The plain ``{name}`` fields of `text`; anything else in braces is refused."""
+    used: set[str] = set()
+    try:
+        parsed = list(string.Formatter().parse(text))
+    except ValueError as error:
+        raise check.fail(line, f"{key!r}: {error} (write a brace itself as {{{{ or }}}})"
+                         ) from None
+    for _, name, spec, conversion in parsed:
+        if name is None:
+            continue
+        if not name.isidentifier() or spec or conversion:
+            shown = name + (f"!{conversion}" if conversion else "") + (f":{spec}" if spec
+                                                                       else "")
+            raise check.fail(line, f"{key!r}: {{{shown}}} is not a plain placeholder; a "
+                             "template fills in {name} fields only")
+        used.add(name)
+    return used
+
+
+def _substrate_actions() -> tuple[tuple[str, tuple[str, ...]], ...]:
+    """The household substrate's actions, each with its fields: its parameters' sorts.
+
+    A sort named twice (pour(object, object)) gives ``object`` and ``object2``.
+    """
+    from kejia.planner.substrate import default_substrate
+
+    return tuple((action.name, field_names(action.parameters))
+                 for action in default_substrate().actions)
+
+
+def field_names(parameters: tuple[str, ...]) -> tuple[str, ...]:
+    """The fields of an action's template: its parameters' sorts, numbered when repeated."""
+    names: list[str] = []
+    for sort in parameters:
+        name, n = sort, 1
+        while name in names:
+            n += 1
+            name = f"{sort}{n}"
+        names.append(name)
+    return tuple(names)

@@ -1,0 +1,174 @@
+"""A plan said in words, in the language of the dialogue.
+
+"I will go to the dining room, take both beers, come back and give them to you." Each step
+is said by its action's template (``actions:`` in ``rules/replies/LANG.yaml``), its
+arguments named by the world's words: a thing by its sort and colour ("the red can", "the
+beer"), a room or door by its id ("the dining room"), the user as "you"; in Chinese
+through ``rules/replies/zh_words.yaml``. Steps in a row that do the same to several
+things are said once ("take both beers"); things just named are "it" or "them"; going
+back to the room the robot started in is "come back"; going to a piece of furniture in
+another room is going to that room.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from kejia.kb.world import World
+from kejia.planner.outcomes import Plan
+from kejia.planner.substrate import Substrate, default_substrate
+from kejia.workbench.dialogue.templates import Templates, field_names, replies
+
+
+@dataclass(frozen=True)
+class _Step:
+    """One step, or steps in a row doing the same to several things (`things`)."""
+
+    name: str
+    things: tuple[str, ...]  # the first argument of each step
+    rest: tuple[str, ...]  # the other arguments, the same in each
+
+
+def plan_words(plan: Plan, world: World, lang: str = "en",
+               substrate: Substrate | None = None) -> str:
+    """The plan said in words, in `lang` ("I will take the red can, put it on …")."""
+    say = replies(lang)
+    if not plan.steps:
+        return say.said("nothing")
+    namer = _Namer(world, say)
+    actions = {a.name: field_names(a.parameters)
+               for a in (substrate or default_substrate()).actions}
+    start = world.whereabouts("agent")
+    home = world.room_of(start[1]) if start is not None else None
+    here = home
+    last: tuple[str, ...] = ()  # the things named last: "it", "them"
+    phrases = []
+    for step in _grouped([_parsed(s.action) for s in plan.steps], world):
+        fields = actions.get(step.name)
+        if step.name == "goto" and step.things:
+            place = step.things[0]
+            room = world.room_of(place) or place
+            if room == home and here != home:
+                phrases.append(say.said("come_back"))
+            else:
+                shown = room if room != here or place in world.rooms else place
+                phrases.append(_action(say, step.name, fields, [namer.one(shown)], step))
+            here = room
+            continue
+        if fields is None or len(fields) != 1 + len(step.rest):
+            phrases.append(say.said("other", action=", ".join(
+                f"{step.name}({', '.join((t, *step.rest))})" for t in step.things)))
+            continue
+        first = (say.said("it" if len(step.things) == 1 else "them")
+                 if set(step.things) == set(last) else namer.many(step.things))
+        if all(world.things.get(t) == "object" for t in step.things):
+            last = step.things
+        phrases.append(_action(say, step.name, fields,
+                               [first, *(namer.one(a) for a in step.rest)], step))
+    return say.said("say", steps=_joined(say, phrases))
+
+
+def _action(say: Templates, name: str, fields: tuple[str, ...] | None, named: list[str],
+            step: _Step) -> str:
+    said = say.action(name, **dict(zip(fields or (), named, strict=False)))
+    if said is None or fields is None or len(fields) != len(named):
+        return say.said("other", action=f"{name}({', '.join((*step.things, *step.rest))})")
+    return said
+
+
+def _joined(say: Templates, phrases: Sequence[str]) -> str:
+    if len(phrases) == 1:
+        return phrases[0]
+    return say.said("separator").join(phrases[:-1]) + say.said("last_separator") + phrases[-1]
+
+
+def _parsed(action: str) -> tuple[str, tuple[str, ...]]:
+    """``hand_over(beer1,user)`` → ("hand_over", ("beer1", "user"))."""
+    name, _, inside = action.partition("(")
+    return name, tuple(a.strip() for a in inside.rstrip(")").split(",") if a.strip())
+
+
+def _grouped(steps: list[tuple[str, tuple[str, ...]]], world: World) -> list[_Step]:
+    """Steps in a row with the same action and the same other arguments, on objects, as one."""
+    found: list[_Step] = []
+    for name, arguments in steps:
+        thing, rest = (arguments[0], arguments[1:]) if arguments else ("", ())
+        previous = found[-1] if found else None
+        if previous is not None and previous.name == name and previous.rest == rest \
+                and thing and world.things.get(thing) == "object" \
+                and thing not in previous.things \
+                and all(world.things.get(t) == "object" for t in previous.things):
+            found[-1] = _Step(name, (*previous.things, thing), rest)
+        else:
+            found.append(_Step(name, (thing,) if thing else (), rest))
+    return found
+
+
+class _Namer:
+    """A world's things in words: "the red can", "the dining room", "you", "Jim"."""
+
+    def __init__(self, world: World, say: Templates) -> None:
+        self.world = world
+        self.say = say
+        self.entries: dict[str, dict[str, Any]] = {}
+        for section in ("objects", "furniture", "people", "doors"):
+            listed = world.data.get(section) or []
+            for entry in listed if isinstance(listed, list) else []:
+                if isinstance(entry, dict) and isinstance(entry.get("id"), str):
+                    self.entries[entry["id"]] = entry
+
+    def word(self, ident: str) -> str:
+        """An id or sort in words: the language's word for it, else its own letters."""
+        return self.say.words.get(ident) or ident.replace("_", " ")
+
+    def described(self, thing: str) -> tuple[str | None, str | None]:
+        """(sort, colour) when the thing is named by its sort ("beer1": a beer), else Nones."""
+        entry = self.entries.get(thing, {})
+        sort, colour = entry.get("sort"), entry.get("color")
+        if not isinstance(sort, str):
+            return None, None
+        colour = colour if isinstance(colour, str) else None
+        if re.fullmatch(re.escape(sort) + r"_?\d*", thing) or \
+                colour is not None and thing == f"{colour}_{sort}":
+            return sort, colour
+        return None, None
+
+    def noun(self, thing: str) -> str:
+        sort, colour = self.described(thing)
+        if sort is None:
+            return self.word(thing)
+        if colour is None:
+            return self.word(sort)
+        return self.say.said("described", colour=self.word(colour), noun=self.word(sort))
+
+    def one(self, thing: str) -> str:
+        if thing == "user":
+            return self.say.said("you")
+        if self.world.things.get(thing) == "person":
+            name = self.say.words.get(thing) or " ".join(
+                w[:1].upper() + w[1:] for w in thing.split("_"))
+            return self.say.said("person", name=name)
+        return self.say.said("thing", noun=self.noun(thing))
+
+    def many(self, things: tuple[str, ...]) -> str:
+        """Several things: "both beers" when they are of one sort and look alike, else a list."""
+        if len(things) == 1:
+            return self.one(things[0])
+        kinds = {self.described(t) for t in things}
+        sort, colour = next(iter(kinds))
+        if len(kinds) == 1 and sort is not None:
+            noun = self.noun(things[0])
+            word = self.word(sort)
+            plural = self.say.plurals.get(word) or self.say.said("plural", noun=word)
+            if colour is not None:
+                plural = self.say.said("described", colour=self.word(colour), noun=plural)
+            classifier = self.say.classifiers.get(sort, self.say.classifiers.get("default", ""))
+            return self.say.said("things", count=len(things), noun=noun,
+                                 plural=plural,
+                                 number=self.say.numbers.get(str(len(things)),
+                                                             str(len(things))),
+                                 classifier=classifier)
+        return _joined(self.say, [self.one(t) for t in things])
