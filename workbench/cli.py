@@ -99,6 +99,7 @@ def build_parser() -> argparse.ArgumentParser:
                       help="plan with this macro file (repeatable; e.g. one of `kejia macros "
                            "learn`) instead of rules/macros/<substrate>.yaml")
     plan.add_argument("--json", action="store_true", help="print the plan as JSON (schema 1)")
+    plan.add_argument("--say", action="store_true", help="say the plan in words too")  # replies
     _add_rules_option(plan)
     _add_substrate_option(plan)
 
@@ -190,6 +191,7 @@ def _add_dialogue_verbs(verbs: Any) -> None:
     ask.add_argument("text", nargs="+", help="e.g. \"Where is the red can?\" or \"Put the "
                      "green can on the table.\"; each argument is one turn")
     ask.add_argument("--json", action="store_true", help="print one JSON line per turn")
+    ask.add_argument("--say", action="store_true", help="say a plan in words too")  # replies
     _add_limit_options(ask)
     _add_kb_options(ask)
 

@@ -214,13 +214,25 @@ def run_plan(arguments: argparse.Namespace) -> int:
                             strategy=getattr(arguments, "planner", "auto"), macros=macros)
 
     outcome = within(request, limits, arguments.memory_limit)
+    words = said(outcome, arguments) if getattr(arguments, "say", False) else None  # --say
     if arguments.json:
-        print(json.dumps(outcome.to_json()))
+        print(json.dumps({**outcome.to_json(), **({} if words is None else {"words": words})}))
     else:
         _print_outcome(outcome)
+        if words:
+            print(words)
     if isinstance(outcome, RequestError):
         return EXIT_BAD_INPUT
     return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE
+
+
+def said(outcome: RequestOutcome, arguments: argparse.Namespace) -> str:
+    """``--say``: the plan in words, in the task's language (or --lang's); "" for no plan."""
+    from kejia.kb.world import load_world
+    from kejia.workbench.dialogue.verbalise import outcome_words
+
+    return outcome_words(outcome, load_world(arguments.world), arguments.task,
+                         getattr(arguments, "lang", None), _substrate(arguments))
 
 
 def macro_files(paths: Sequence[Path], substrate: Substrate | None) -> Macros | None:

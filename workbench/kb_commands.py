@@ -50,6 +50,8 @@ def _turns(arguments: argparse.Namespace, knowledge_only: bool) -> int:
             else:
                 stream = sys.stderr if reply.kind == "error" else sys.stdout
                 print(reply.text, file=stream)
+                if getattr(arguments, "say", False) and reply.words:  # --say: the plan in words
+                    print(reply.words)
             code = max(code, reply.exit_code)
     finally:
         session.close()

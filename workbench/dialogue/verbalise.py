@@ -17,6 +17,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from kejia.grammar.language import detect_language
 from kejia.kb.world import World
 from kejia.planner.outcomes import Plan
 from kejia.planner.substrate import Substrate, default_substrate
@@ -69,6 +70,14 @@ def plan_words(plan: Plan, world: World, lang: str = "en",
         phrases.append(_action(say, step.name, fields,
                                [first, *(namer.one(a) for a in step.rest)], step))
     return say.said("say", steps=_joined(say, phrases))
+
+
+def outcome_words(outcome: object, world: World, task: str, lang: str | None = None,
+                  substrate: Substrate | None = None) -> str:
+    """A task's plan in words, in `lang` or else the task's language; "" for no plan."""
+    if not isinstance(outcome, Plan):
+        return ""
+    return plan_words(outcome, world, lang or detect_language(task), substrate)
 
 
 def _action(say: Templates, name: str, fields: tuple[str, ...] | None, named: list[str],

@@ -1,8 +1,9 @@
 """The plan pane: the last task's steps, and the state of the world at the selected step.
 
 Step 0 is the initial state. At each step the state lists what the step changed first
-(made true +, ended −), then the fluents that still hold. When the KB changes after a
-plan, the pane says the plan may be out of date.
+(made true +, ended −), then the fluents that still hold. Above the steps, the plan is
+said in words, in the language of the dialogue ("I will take the red can, put it on the
+table, …"). When the KB changes after a plan, the pane says the plan may be out of date.
 """
 
 from __future__ import annotations
@@ -47,6 +48,7 @@ class PlanView(Vertical):
         super().__init__(**options)  # type: ignore[arg-type]
         self.outcome: RequestOutcome | None = None
         self.states: list[tuple[str, ...]] = []
+        self.words = ""  # the plan shown, said in words
         self._title = Text()
 
     def compose(self) -> ComposeResult:
@@ -63,9 +65,18 @@ class PlanView(Vertical):
         plan = self.outcome
         return [step.action for step in plan.steps] if isinstance(plan, Plan) else []
 
-    def show(self, task: str, outcome: RequestOutcome | None) -> None:
-        """Show the outcome of planning `task` (its steps if there is a plan)."""
+    def show(self, task: str, outcome: RequestOutcome | None, words: str | None = None
+             ) -> None:
+        """Show the outcome of planning `task` (its steps if there is a plan).
+
+        `words`: the plan said in words; by default those of the app's reply that holds
+        `outcome` (``Reply.words``).
+        """
         self.outcome = outcome
+        if words is None:
+            words = next((r.words for r in reversed(getattr(self.app, "replies", []))
+                          if getattr(r, "outcome", None) is outcome), "")
+        self.words = words
         steps = self.query_one("#plan-steps", OptionList)
         steps.clear_options()
         self.states = []
@@ -81,6 +92,8 @@ class PlanView(Vertical):
             return
         self._title = Text.assemble((f"Plan of {len(plan.steps)} steps", "bold"), "  ",
                                     plain(task, "italic"))
+        if words:
+            self._title.append_text(Text.assemble("\n", plain(words, "green")))
         title.update(self._title)
         self.states = [plan.initial_state, *(step.state for step in plan.steps)]
         options = [Option(Text.assemble(("  0  ", "dim"), ("initial state", "italic")))]
