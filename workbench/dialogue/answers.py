@@ -3,7 +3,8 @@
 The question's ASP (``answer(X) :- holds(samelocation(Y,X),0), book(Y).``) reads places
 the paper's way, as "in the same place", so it answers with everything in the book's
 room. The user asked where the book is: the answer names the places the book stands
-on, in or at, and falls back to the room when the knowledge says no more.
+on, in or at, and falls back to the room when the knowledge says no more. The words are
+templates of the dialogue's language (``answer_*`` and ``place_*`` in rules/replies/).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import clingo
 from kejia.grammar.drs import DRS, Atom
 from kejia.kb.predicates import EndOf, instances
 from kejia.kb.world import World
+from kejia.workbench.dialogue.templates import Templates, replies
 
 _PLACING = ("on", "in", "at", "with")
 
@@ -43,29 +45,30 @@ class Answer:
 
 
 def answer(drs: DRS, answers: list[str], atoms: set[clingo.Symbol] | None,
-           world: World, described: dict[str, set[str]]) -> Answer:
+           world: World, described: dict[str, set[str]], lang: str = "en") -> Answer:
     """What the robot answers; `described` maps the question's referents to world things."""
-    return answer_of(drs, answers, placings(atoms or ()), ends(atoms or ()), world, described)
+    return answer_of(drs, answers, placings(atoms or ()), ends(atoms or ()), world, described,
+                     lang)
 
 
 def answer_of(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
-              parts: set[tuple[str, str]], world: World, described: dict[str, set[str]]
-              ) -> Answer:
-    """`answer` from the atoms already read (`placings`, `ends`).
+              parts: set[tuple[str, str]], world: World, described: dict[str, set[str]],
+              lang: str = "en") -> Answer:
+    """`answer` from the atoms already read (`placings`, `ends`), in `lang`.
 
     "Why?" reads one model, then says the answers of many that differ from it in a few atoms.
     """
-    text, things = _in_words(drs, answers, placed, parts, world, described)
+    text, things = _in_words(drs, answers, placed, parts, world, described, replies(lang))
     return Answer(text, things, bool(things))
 
 
 def _in_words(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
-              parts: set[tuple[str, str]], world: World, described: dict[str, set[str]]
-              ) -> tuple[str, list[str]]:
+              parts: set[tuple[str, str]], world: World, described: dict[str, set[str]],
+              say: Templates) -> tuple[str, list[str]]:
     if drs.kind == "yesno":
         exactly = _placed_exactly(drs, placed, parts, described)
         yes = "yes" in answers if exactly is None else exactly
-        return ("Yes.", ["yes"]) if yes else ("Not as far as I know.", [])
+        return (say("answer_yes"), ["yes"]) if yes else (say("answer_no"), [])
     asked = drs.questioned or ""
     others = [n for n in described if n != asked]
     if drs.kind == "where":
@@ -74,12 +77,13 @@ def _in_words(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
         exact = sorted({(r, p) for r, t, p in placed if t in described.get(subject, ())
                         and p in answers})
         if exact:
-            return (f"{phrase} is " + " and ".join(_at(world, r, p) for r, p in exact) + ".",
-                    [p for _, p in exact])
+            return (say("answer_where", thing=phrase, places=say("and").join(
+                _at(world, r, p, say) for r, p in exact)), [p for _, p in exact])
         rooms = [a for a in answers if a in world.rooms]
         if rooms:
-            return f"{phrase} is " + " or ".join(_at(world, "at", r) for r in rooms) + ".", rooms
-        return f"I do not know where {phrase[:1].lower() + phrase[1:]} is.", []
+            return say("answer_where", thing=phrase, places=say("or").join(
+                _at(world, "at", r, say) for r in rooms)), rooms
+        return say("answer_where_unknown", thing=phrase[:1].lower() + phrase[1:]), []
     landmarks = {p for n in others for p in described.get(n, ())}
     landmarks |= {part for part, whole in parts if whole in landmarks}  # a board's ends
     relation = next((c.word for c in drs.box.conditions if isinstance(c, Atom)
@@ -92,12 +96,14 @@ def _in_words(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
     # world file, so only samelocation places them.
     said = sorted(a for a in answers if a not in world.things and a not in world.rooms
                   and a not in ("agent", "user") and landmarks)
-    place = _phrase(drs, others[0]).lower() if others else "there"
+    place = _phrase(drs, others[0]).lower() if others else say("there")
+    where = _placed(say, relation, place)
     if not there and not said:
-        return f"Nothing that I know of is {relation} {place}.", []
-    listed = [*(_name(t) for t in there),
-              *(f"{_name(t)} (in the same place, as you told me)" for t in said)]
-    return f"{relation.capitalize()} {place}: " + _listing(listed) + ".", there + said
+        return say("answer_nothing", where=where), []
+    listed = [*(_name(t, say) for t in there),
+              *(say("answer_told", name=_name(t, say)) for t in said)]
+    return (say("answer_there", where=where[:1].upper() + where[1:],
+                things=_listing(listed, say)), there + said)
 
 
 def ends(atoms: Iterable[clingo.Symbol]) -> set[tuple[str, str]]:
@@ -139,22 +145,36 @@ _GENERIC = {"object", "person", "surface", "container", "door", "end", "small", 
             "large", "furniture", "room"}
 
 
-def _at(world: World, relation: str, place: str) -> str:
+def _at(world: World, relation: str, place: str, say: Templates) -> str:
     """"in the living room", "on the table (table1)": a place in words, with its id."""
     if place in world.rooms:
-        return f"in the {_name(place)}"
+        return say("place_in", place=say("answer_the", name=_name(place, say)))
     board = next((str(f.board) for f in world.facts if isinstance(f, EndOf)
                   and str(f.end) == place), None)
     if board is not None:  # "on end1, the sticking-out end of board1"
-        kind = "the sticking-out end" if world.has("sticking_out", place) else "an end"
-        return f"{relation} {place}, {kind} of {board}"
+        kind = "answer_end_out" if world.has("sticking_out", place) else "answer_end"
+        return _placed(say, relation, say(kind, end=place, board=board))
     sorts = sorted(p for p, t in world.unary if t == place and p not in _GENERIC | {place})
-    return f"{relation} the {_name(sorts[0])} ({place})" if sorts else f"{relation} {place}"
+    if not sorts:
+        return _placed(say, relation, place)
+    return _placed(say, relation, say("answer_sorted", id=place, name=say(
+        "answer_the", name=_name(sorts[0], say))))
 
 
-def _name(thing: str) -> str:
-    return thing.replace("_", " ")
+def _placed(say: Templates, relation: str, place: str) -> str:
+    """"on the table": a place after its preposition (``place_on``, … in the templates)."""
+    key = f"place_{relation}"
+    if key in say.replies:
+        return say(key, place=place)
+    return say("place_other", relation=relation, place=place)
 
 
-def _listing(names: list[str]) -> str:
-    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+def _name(thing: str, say: Templates) -> str:
+    """An id in words: the language's word for it, else its letters ("red can")."""
+    return say.words.get(thing) or thing.replace("_", " ")
+
+
+def _listing(names: list[str], say: Templates) -> str:
+    if len(names) == 1:
+        return names[0]
+    return say("list_separator").join(names[:-1]) + say("and") + names[-1]

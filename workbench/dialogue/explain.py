@@ -301,26 +301,27 @@ def _answered_without(session: Conversation, drs: DRS, first: str
                                     session.transformer.compile(drs), named, session.substrate,
                                     session.limits)
     read = why_question.Read.of(found.first or ())
-    if _in_words(drs, read, world, described) != first:
+    if _in_words(drs, read, world, described, session.lang) != first:
         return None
     instead: dict[int, str] = {}
     for ident, change in found.without.items():
         without = world.without_things(found.introduced[ident])  # as if never said
-        said = _in_words(drs, read.changed(change) if change else None, without, described)
+        said = _in_words(drs, read.changed(change) if change else None, without, described,
+                         session.lang)
         if said != first:
             instead[ident] = said
     return instead, found.again, found.checked
 
 
 def _in_words(drs: DRS, read: why_question.Read | None, world: World,
-              described: dict[str, set[str]]) -> str:
+              described: dict[str, set[str]], lang: str) -> str:
     """The answer's text, from what it reads of time 0 (as Session.ask says it).
 
     None: the knowledge has no answer set (asked, it answers from no atoms).
     """
     read = read or why_question.Read()
     return answers.answer_of(drs, sorted(read.answers), set(read.placed), set(read.parts),
-                             world, described).text
+                             world, described, lang).text
 
 
 def _arguments(action: str) -> list[str]:

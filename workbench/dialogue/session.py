@@ -502,7 +502,7 @@ def _answer(session: Session, drs: DRS, question: Translation) -> Reply:
     found = sorted(str(a.value) for a in instances(Answer, atoms or ()))
     described = candidates(session.transformer.rules, drs, world, list(drs.referents),
                            False, session.substrate)
-    said = answers.answer(drs, found, atoms, world, described)
+    said = answers.answer(drs, found, atoms, world, described, session.lang)
     return Reply("answer", said.text, translations=[question], answers=said.things,
                  negative=not said.known)
 
