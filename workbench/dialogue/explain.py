@@ -52,7 +52,8 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
                          say("plan_nothing"))
             lines += [say("plan_step", t=s.t, action=s.action) for s in steps]
             return Reply("plan", "\n".join(lines), outcome=outcome,
-                         words=plan_words(outcome, session.world(), session.lang))
+                         words=plan_words(outcome, session.world(), session.lang,
+                                          session.substrate))
         case Clarification(question=question, candidates=candidates):
             text = question or say("clarify_default")
             if candidates:
