@@ -23,3 +23,19 @@ def is_cjk(char: str) -> bool:
 def detect_language(text: str) -> str:
     """``'zh'`` when `text` holds a CJK character, else ``'en'``."""
     return "zh" if any(is_cjk(char) for char in text if ord(char) >= 0x3000) else "en"
+
+
+_forced: list[str] = []  # set by --lang: the language of every text, whatever its characters
+
+
+def force_language(language: str | None) -> None:
+    """Read every text as `language` ('en' or 'zh'); None: detect it from the text again."""
+    if language is not None and language not in LANGUAGES:
+        raise ValueError(f"unknown language {language!r}; the languages are "
+                         + ", ".join(LANGUAGES))
+    _forced[:] = [language] if language else []
+
+
+def language_of(text: str) -> str:
+    """The language `text` is read in: the forced one (--lang), else the detected one."""
+    return _forced[0] if _forced else detect_language(text)

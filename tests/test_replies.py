@@ -182,7 +182,7 @@ def test_a_reply_made_in_the_spare_worker_is_in_the_turns_language(start, monkey
     session = start(TWO_BEERS)
     assert session.say(FETCH).kind == "plan"
     session.prepare()  # forked while the language was English
-    monkeypatch.setattr(session_module, "detect_language", lambda text: "zh")
+    monkeypatch.setattr(session_module, "language_of", lambda text: "zh")
     why = session.say("Why?")
     assert why.kind == "explanation"
     assert why.text.startswith(f"“{FETCH}”的计划（goto(table1), ")
@@ -235,3 +235,15 @@ def test_answers_are_said_in_the_sessions_language(start):
     assert chinese.say("Is the green can on the table?").text == "是的。"
     assert chinese.say("Where is the green can?").text == "The green can在桌子（table1）上。"
     assert chinese.say("What is on the table?").text == "在the table上：green can。"
+
+
+def test_a_language_forced_for_every_text_is_the_replies_language(start):
+    from kejia.grammar.language import force_language
+
+    session = start(TWO_BEERS)
+    force_language("zh")  # what --lang zh does
+    try:
+        assert session.say("Undo.").text == "没有可以撤销的。"
+    finally:
+        force_language(None)
+    assert session.say("Undo.").text == "There is nothing to undo."

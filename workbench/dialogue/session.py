@@ -20,7 +20,7 @@ from typing import Any, TypeVar
 
 from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
-from kejia.grammar.language import LANGUAGES, detect_language
+from kejia.grammar.language import LANGUAGES, language_of
 from kejia.kb import taught as kb_taught
 from kejia.kb.folder import KNOWLEDGE
 from kejia.kb.predicates import Answer, instances
@@ -222,7 +222,7 @@ class Session:
             self._knowledge_only = knowledge_only
             self._limits = Limits.within(self.time_limit)
             if self.forced_lang is None and text.strip():
-                self.lang = detect_language(text)
+                self.lang = language_of(text)  # --lang (force_language) or detected
             try:
                 reply = self._one_turn(text)
             except KejiaError as error:

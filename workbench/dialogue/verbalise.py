@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from kejia.grammar.language import detect_language
+from kejia.grammar.language import language_of
 from kejia.kb.world import World
 from kejia.planner.outcomes import Plan
 from kejia.planner.substrate import Substrate, default_substrate
@@ -77,7 +77,7 @@ def outcome_words(outcome: object, world: World, task: str, lang: str | None = N
     """A task's plan in words, in `lang` or else the task's language; "" for no plan."""
     if not isinstance(outcome, Plan):
         return ""
-    return plan_words(outcome, world, lang or detect_language(task), substrate)
+    return plan_words(outcome, world, lang or language_of(task), substrate)
 
 
 def _action(say: Templates, name: str, fields: tuple[str, ...] | None, named: list[str],
