@@ -69,6 +69,8 @@ def test_the_same_room_is_gone_to_by_its_furniture(rules):
 def test_an_action_without_words_is_said_as_it_is(rules, tmp_path):
     world = load_world(EXAMPLES / "two_beers" / "world.yaml")
     assert plan_words(steps("dance(jim)"), world, "en") == "I will do dance(jim)."
+    assert plan_words(steps("pick_up(beer1)", "wait"), world, "en") == (
+        "I will take the beer and do wait.")
 
 
 @pytest.mark.parametrize("lang, said", [("en", "I need not do anything: that holds already."),

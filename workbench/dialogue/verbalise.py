@@ -59,6 +59,9 @@ def plan_words(plan: Plan, world: World, lang: str = "en",
                 phrases.append(_action(say, step.name, fields, [namer.one(shown)], step))
             here = room
             continue
+        if not step.things:  # an action without arguments ("wait")
+            phrases.append(_action(say, step.name, fields, [], step))
+            continue
         if fields is None or len(fields) != 1 + len(step.rest):
             phrases.append(say.said("other", action=", ".join(
                 f"{step.name}({', '.join((t, *step.rest))})" for t in step.things)))
@@ -84,7 +87,8 @@ def _action(say: Templates, name: str, fields: tuple[str, ...] | None, named: li
             step: _Step) -> str:
     said = say.action(name, **dict(zip(fields or (), named, strict=False)))
     if said is None or fields is None or len(fields) != len(named):
-        return say.said("other", action=f"{name}({', '.join((*step.things, *step.rest))})")
+        arguments = ", ".join((*step.things, *step.rest))
+        return say.said("other", action=f"{name}({arguments})" if arguments else name)
     return said
 
 
