@@ -160,10 +160,11 @@ def test_a_refusal_to_forget_is_said_in_chinese(start):
 def test_the_language_follows_the_last_sentence(start):
     session = start(TWO_BEERS)
     assert session.lang == "en"
-    session.say("书在桌子上。")  # no Chinese grammar in this branch: an error, but Chinese
+    assert session.say("厨房门开着。").text.startswith("学会了 [1] 厨房门开着。")
     assert session.lang == "zh"
-    assert session.say("Undo.").text == "There is nothing to undo."
+    assert session.say("Undo.").text == "Took back [1] 厨房门开着。"
     assert session.lang == "en"
+    assert session.say("撤销。").text == "没有可以撤销的。"
 
 
 def test_a_forced_language_stays(start):
@@ -247,3 +248,34 @@ def test_a_language_forced_for_every_text_is_the_replies_language(start):
     finally:
         force_language(None)
     assert session.say("Undo.").text == "There is nothing to undo."
+
+
+# --- a dialogue in Chinese (the Chinese LSNL): the replies follow it ---------------------------
+ZH_FALL = "如果一个物体在木板伸出的一端上，并且木板的另一端上什么都没有，那么它会掉下来。"
+ZH_NORM = "什么都不能掉下来。"
+ZH_TASK = "把绿色的罐子放在桌子上。"
+
+
+def test_the_two_beers_said_in_chinese_are_answered_in_chinese(start):
+    session = start(TWO_BEERS)
+    learned = session.say("不要打开厨房门。")
+    assert learned.text.startswith("学会了 [1] 不要打开厨房门。")
+    assert session.say("忘记不要打开厨房门。").text == "忘记了 [1] 不要打开厨房门。"
+    plan = session.say("从餐厅拿两罐啤酒。")
+    assert plan.text.split("\n")[0] == "计划共6步："
+    assert plan.words == "我会去餐厅，拿两罐啤酒，回来，把它们给你。"
+    assert session.say("为什么？").text.startswith("“从餐厅拿两罐啤酒。”的计划（goto(table1), ")
+    assert session.say("吉姆在哪里？").text == "吉姆在客厅里。"
+    assert session.say("Where is Jim?").text == "Jim is in the living room."
+
+
+def test_the_balance_board_taught_in_chinese(start):
+    session = start()
+    assert session.say(ZH_FALL).kind == "learned"
+    assert session.say(ZH_NORM).kind == "learned"
+    plan = session.say(ZH_TASK)
+    assert plan.text.split("\n")[0] == "计划共4步："
+    assert plan.words == "我会拿红色的罐子，把它放在桌子上，拿绿色的罐子，把它放在桌子上。"
+    refused = session.say("绿色的罐子在桌子上。")
+    assert refused.text.split("\n")[:3] == ["我不能接受：这与我所知道的相矛盾。什么都没有改变。",
+                                            f"  [1] {ZH_FALL}", f"  [2] {ZH_NORM}"]
