@@ -70,7 +70,8 @@ def test_an_action_without_words_is_said_as_it_is(rules, tmp_path):
     world = load_world(EXAMPLES / "two_beers" / "world.yaml")
     assert plan_words(steps("dance(jim)"), world, "en") == "I will do dance(jim)."
     assert plan_words(steps("pick_up(beer1)", "wait"), world, "en") == (
-        "I will take the beer and do wait.")
+        "I will take the beer and wait.")
+    assert plan_words(steps("pick_up(beer1)", "wait"), world, "zh") == "我会拿啤酒，等一下。"
 
 
 @pytest.mark.parametrize("lang, said", [("en", "I need not do anything: that holds already."),

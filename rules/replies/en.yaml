@@ -60,6 +60,7 @@ replies:
   why_plan_untaught: " needs none of the sentences you taught me."
   why_plan_world: "\nand from the world:\n{facts}"
   why_plan_reason: "  [{id}] {sentence}\n      without it: {instead}"
+  why_plan_followed: "  [{id}] {sentence}\n      {how}"
   why_nothing: "nothing"
   why_answer_reason: "  [{id}] {sentence}  (without it: {instead})"
   why_answer_taught: "{answer} I know it from what you taught me:\n{reasons}"
@@ -131,6 +132,7 @@ actions:
   accompany: "take {person} to {place}"
   follow: "follow {person}"
   pour: "pour {object} into {object2}"
+  wait: "wait"
 
 # Plurals that are not the noun with an s.
 plurals:

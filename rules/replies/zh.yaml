@@ -59,6 +59,7 @@ replies:
   why_plan_untaught: "不需要你教我的任何句子。"
   why_plan_world: "\n以及来自这个世界：\n{facts}"
   why_plan_reason: "  [{id}] {sentence}\n      没有它：{instead}"
+  why_plan_followed: "  [{id}] {sentence}\n      {how}"
   why_nothing: "什么都不做"
   why_answer_reason: "  [{id}] {sentence}  （没有它：{instead}）"
   why_answer_taught: "{answer} 我是从你教我的知道的：\n{reasons}"
@@ -125,3 +126,4 @@ actions:
   accompany: "带{person}去{place}"
   follow: "跟着{person}"
   pour: "把{object}倒进{object2}"
+  wait: "等一下"

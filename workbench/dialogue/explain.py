@@ -51,6 +51,7 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
             lines.append(say("plan_heading", count=len(steps)) if steps else
                          say("plan_nothing"))
             lines += [say("plan_step", t=s.t, action=s.action) for s in steps]
+            lines += why_task.through(session.kb.active, outcome)  # a taught procedure's
             return Reply("plan", "\n".join(lines), outcome=outcome,
                          words=plan_words(outcome, session.world(), session.lang,
                                           session.substrate))
@@ -240,8 +241,9 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
     items = session.items()
     instead = dict(instead or {})
     actions = [s.action for s in plan.steps]
+    followed = why_task.followed(items, plan)  # a procedure planned through: cited as such
     for entry in _until_deadline(limits, [(e, k.translation) for e, k in items
-                                          if e.id in again]):
+                                          if e.id in again and e.id not in followed]):
         other = session.plan(task, answer, without=entry.id)
         if isinstance(other, NoPlanWithin) and limits.expired():
             break  # stopped by the deadline: not a changed result
@@ -250,10 +252,12 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
         if not isinstance(other, Plan) or others != actions:
             instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else _said(other)
     say = replies(session.lang)
-    reasons = [say("why_plan_reason", id=e.id, sentence=e.cited,
+    reasons = [say("why_plan_followed", id=e.id, sentence=e.cited, how=followed[e.id])
+               if e.id in followed else
+               say("why_plan_reason", id=e.id, sentence=e.cited,
                    instead=instead[e.id] or say("why_nothing"))
-               for e, _ in items if e.id in instead]
-    return reasons, done, len(items)
+               for e, _ in items if e.id in instead or e.id in followed]
+    return reasons, done + len(set(followed) & set(again)), len(items)
 
 
 def _why_question(session: Conversation, question: str) -> Reply:

@@ -81,6 +81,7 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "why_plan_untaught": (),
     "why_plan_world": ("facts",),
     "why_plan_reason": ("id", "sentence", "instead"),
+    "why_plan_followed": ("id", "sentence", "how"),  # a procedure the plan went through
     "why_nothing": (),
     "why_answer_reason": ("id", "sentence", "instead"),
     "why_answer_taught": ("answer", "reasons"),
