@@ -86,3 +86,16 @@ def test_the_language_of_the_task_chooses_the_words(rules):
     assert outcome_words(plan, world, "去厨房。") == "我会去餐厅，打开厨房门，去厨房。"
     assert outcome_words(plan, world, "去厨房。", "en").startswith("I will go")
     assert outcome_words(None, world, "Go.") == ""
+
+
+def test_the_oven_plan_in_words_names_its_parts_and_presses_each_button():
+    """Two presses one after the other are two steps, not "push A and B"; the oven's door
+    and buttons have Chinese words (rules/replies/zh_words.yaml), not their ids."""
+    world = load_world(EXAMPLES / "microwave" / "breakfast.yaml")
+    plan = steps("goto(counter1)", "close(microwave_door)", "push(start_reheat_button)",
+                 "push(pause_cancel_button)", "open(microwave_door)")
+    assert plan_words(plan, world, "en") == (
+        "I will go to the kitchen, close the microwave door, push the start reheat button, "
+        "push the pause cancel button and open the microwave door.")
+    assert plan_words(plan, world, "zh") == ("我会去厨房，关上微波炉的门，按开始键，按暂停键，"
+                                             "打开微波炉的门。")

@@ -31,6 +31,17 @@ words:
   sink: 水槽
   fridge: 冰箱
   microwave: 微波炉
+  kettle: 水壶
+  # an appliance's parts and controls (examples/microwave, examples/kettle)
+  microwave_door: 微波炉的门
+  start_reheat_button: 开始键
+  pause_cancel_button: 暂停键
+  start_button: 开始键
+  pause_button: 暂停键
+  display: 显示屏
+  kettle_lid: 水壶盖
+  kettle_switch: 水壶开关
+  switch: 开关
   board: 木板
   stand: 架子
   # things
@@ -48,6 +59,7 @@ words:
   orange: 橙子
   banana: 香蕉
   milk: 牛奶
+  bread: 面包
   water: 水
   juice: 果汁
   coke: 可乐

@@ -105,7 +105,11 @@ def _parsed(action: str) -> tuple[str, tuple[str, ...]]:
 
 
 def _grouped(steps: list[tuple[str, tuple[str, ...]]], world: World) -> list[_Step]:
-    """Steps in a row with the same action and the same other arguments, on objects, as one."""
+    """Steps in a row with the same action and the same other arguments, on objects of one
+    sort, as one ("take both beers"; two buttons pressed one after the other stay two)."""
+    listed = world.data.get("objects") or []
+    sorts = {e["id"]: e.get("sort") for e in listed if isinstance(e, dict) and "id" in e} \
+        if isinstance(listed, list) else {}
     found: list[_Step] = []
     for name, arguments in steps:
         thing, rest = (arguments[0], arguments[1:]) if arguments else ("", ())
@@ -113,6 +117,7 @@ def _grouped(steps: list[tuple[str, tuple[str, ...]]], world: World) -> list[_St
         if previous is not None and previous.name == name and previous.rest == rest \
                 and thing and world.things.get(thing) == "object" \
                 and thing not in previous.things \
+                and sorts.get(thing) == sorts.get(previous.things[0]) \
                 and all(world.things.get(t) == "object" for t in previous.things):
             found[-1] = _Step(name, (*previous.things, thing), rest)
         else:
