@@ -105,8 +105,10 @@ def _parsed(action: str) -> tuple[str, tuple[str, ...]]:
 
 
 def _grouped(steps: list[tuple[str, tuple[str, ...]]], world: World) -> list[_Step]:
-    """Steps in a row with the same action and the same other arguments, on objects of one
-    sort, as one ("take both beers"; two buttons pressed one after the other stay two)."""
+    """Steps in a row with the same action and other arguments, on things of one sort, as one.
+
+    "take both beers"; two buttons pressed one after the other stay two presses.
+    """
     listed = world.data.get("objects") or []
     sorts = {e["id"]: e.get("sort") for e in listed if isinstance(e, dict) and "id" in e} \
         if isinstance(listed, list) else {}
