@@ -225,21 +225,25 @@ class _Explanation:
     reasons: list[str] = field(default_factory=list)
     culprits: list[Culprit] = field(default_factory=list)
 
-    def infeasibility(self, goal_fluents: dict[str, str]) -> Infeasible:
+    def infeasibility(self, goal_fluents: dict[str, tuple[str, str]]) -> Infeasible:
         """The whole explanation: "I cannot …: reason; reason."."""
         reached = {str(r.fluent) for r in instances(Reach, self.atoms)}
         if self.substrate.too_large is not None:
             self._too_large(self.substrate.too_large, reached)
         if self.substrate.unreachable is not None:
             self._unreachable(self.substrate.unreachable, reached)
-        reasons = self.reasons
+        reasons = list(dict.fromkeys(self.reasons))
+        unmade: tuple[tuple[str, str], ...] = ()
         if not reasons:  # a goal fluent that no action ever makes true
             unreached = sorted(w for w in goal_fluents if w.split("(")[0] not in
                                {r.split("(")[0] for r in reached})
-            reasons = [f"no action of mine makes {goal_fluents[u]}" for u in unreached[:2]]
-        reason = "; ".join(dict.fromkeys(reasons)) or ("the goal cannot be reached even if "
-                                                        "no effect were ever undone")
-        return Infeasible(f"I cannot {_doing(self.task)}: {reason}.", tuple(self.culprits))
+            unmade = tuple(dict.fromkeys(goal_fluents[u] for u in unreached[:2]))
+            reasons = [_unmade_said(pair) for pair in unmade]
+        reason = "; ".join(reasons) or ("the goal cannot be reached even if "
+                                        "no effect were ever undone")
+        doing = _doing(self.task)
+        return Infeasible(f"I cannot {doing}: {reason}.", tuple(self.culprits), doing=doing,
+                          unmade=unmade, substrate_reasons=tuple(dict.fromkeys(self.reasons)))
 
     def _line(self, thing: str) -> str:
         return f"{self.world.source}:{self.world.lines.get(thing, 1)}"
@@ -279,15 +283,26 @@ class _Explanation:
                                      + f"' forbids {opener.doing}")
 
 
-def _in_words(fluent: Term, rule: Rule, world: World, substrate: Substrate) -> str:
-    """What a goal fluent says, for "no action of mine makes …": "the milk hot".
+def _unmade_said(pair: tuple[str, str]) -> str:
+    """The English reason of the plan JSON: "no action of mine makes the milk hot".
+
+    The dialogue says it from its templates (``infeasible_unmade``), in its language.
+    """
+    thing, state = pair
+    made = f"the {thing} {state}" if thing else f"{state} true"
+    return f"no action of mine makes {made}"
+
+
+def _in_words(fluent: Term, rule: Rule, world: World, substrate: Substrate
+              ) -> tuple[str, str]:
+    """What a goal fluent says, for "no action of mine makes …": ("milk", "hot").
 
     A fluent of one thing is its state (the fluent's name, read as an adjective) of the
     thing: a constant by its own sort in the world, a variable by the sort the goal gives
-    it (``milk(X)``); else the fluent as a term, "hot(X) true".
+    it (``milk(X)``); else the fluent as a term with no thing, ("", "hot(X)").
     """
     if not isinstance(fluent, Fn) or len(fluent.args) != 1:
-        return f"{fluent} true"
+        return "", str(fluent)
     thing = str(fluent.args[0])
     generic = substrate.too_large.generic if substrate.too_large is not None else ()
     if thing in world.things:
@@ -298,11 +313,11 @@ def _in_words(fluent: Term, rule: Rule, world: World, substrate: Substrate) -> s
                  and [str(a) for a in item.atom.args] == [thing]
                  and item.atom.name not in generic]
         if not sorts:
-            return f"{fluent} true"
+            return "", str(fluent)
         # a world's id said as a word ("the bread1") is a sort of its own: its sort then
         noun = _noun(world, sorts[0], generic) if sorts[0] in world.things \
             else sorts[0].replace("_", " ")
-    return f"the {noun} {fluent.name.replace('_', ' ')}"
+    return noun, fluent.name.replace("_", " ")
 
 
 def _doing(task: list[Translation]) -> str:

@@ -189,8 +189,15 @@ class Infeasible(Outcome):
 
     status: ClassVar[Status] = Status.INFEASIBLE
 
-    reason: str
+    reason: str  # in English, as the plan JSON gives it
     culprits: tuple[Culprit, ...] = ()
+    # The reason as data, for the dialogue to say in its language (explain.py): the task
+    # as the robot says it ("bring you the milk"), the goal fluents no action makes true
+    # as (thing, state) pairs (("milk", "hot"); a fluent not of one thing is ("", "hot(X)")),
+    # and the reasons in the substrate's own words (substrate.yaml: too_large, unreachable).
+    doing: str = ""
+    unmade: tuple[tuple[str, str], ...] = ()
+    substrate_reasons: tuple[str, ...] = ()
 
     @property
     def said(self) -> str:

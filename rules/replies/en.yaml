@@ -15,6 +15,21 @@ replies:
   clarify_candidates: "\n(answer with words such as \"the red one\", or an id: {candidates})"
   because_of: "\n  because of {what}  ({source})"
   full_stop: "."
+  # why a task is impossible, or has no plan
+  infeasible: "I cannot {doing}: {reasons}."
+  infeasible_unmade: "no action of mine makes the {thing} {state}"
+  infeasible_unmade_term: "no action of mine makes {fluent} true"
+  infeasible_anyway: "the goal cannot be reached even if no effect were ever undone"
+  reasons_separator: "; "
+  no_plan_within: "no plan within {count} steps"
+  no_plan_in_time: "no plan found within the time limit of {seconds} s ({count} steps tried)"
+  # a taught procedure a plan went through
+  planned_by: "Planned by the procedure '{procedure}' for {task}: {steps}."
+  planned_by_from: "Planned by the procedure '{procedure}' ({source}) for {task}: {steps}."
+  plan_follows: "the plan follows it for {task}: its {steps}"
+  steps_listed:
+    one: "step {numbers}"
+    other: "steps {numbers}"
   # teaching, refusals, forgetting, undo
   refused: "I cannot accept that: it contradicts what I know. Nothing was changed."
   refused_sentence: "  [{id}] {sentence}"

@@ -14,6 +14,19 @@ replies:
   clarify_candidates: "\n（请用“红色的那个”这样的词回答，或给出一个编号：{candidates}）"
   because_of: "\n  原因：{what}  （{source}）"
   full_stop: "。"
+  # why a task is impossible, or has no plan
+  infeasible: "我做不到：{reasons}。"
+  infeasible_unmade: "我没有任何动作能让{thing}变{state}"
+  infeasible_unmade_term: "我没有任何动作能让 {fluent} 成立"
+  infeasible_anyway: "即使任何效果都不会被撤销，目标也无法达到"
+  reasons_separator: "；"
+  no_plan_within: "在 {count} 步之内没有计划"
+  no_plan_in_time: "在 {seconds} 秒的时间限制内没有找到计划（试到了 {count} 步）"
+  # a taught procedure a plan went through
+  planned_by: "按照步骤“{procedure}”为 {task} 做的计划：{steps}。"
+  planned_by_from: "按照步骤“{procedure}”（{source}）为 {task} 做的计划：{steps}。"
+  plan_follows: "计划为 {task} 按照它做：{steps}"
+  steps_listed: "第 {numbers} 步"
   # teaching, refusals, forgetting, undo
   refused: "我不能接受：这与我所知道的相矛盾。什么都没有改变。"
   refused_sentence: "  [{id}] {sentence}"

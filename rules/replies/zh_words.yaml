@@ -74,6 +74,14 @@ words:
   black: 黑色的
   # people
   jim: 吉姆
+  # states, as "no action of mine makes the milk hot" says them (让牛奶变热)
+  hot: 热
+  cold: 冷
+  warm: 温
+  clean: 干净
+  dirty: 脏
+  full: 满
+  empty: 空
 classifiers:
   beer: 罐
   can: 个

@@ -35,7 +35,7 @@ from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.request import Understood, understand
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
-from kejia.workbench.dialogue.templates import replies
+from kejia.workbench.dialogue.templates import reason_said, replies
 from kejia.workbench.dialogue.verbalise import plan_words
 
 
@@ -51,7 +51,7 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
             lines.append(say("plan_heading", count=len(steps)) if steps else
                          say("plan_nothing"))
             lines += [say("plan_step", t=s.t, action=s.action) for s in steps]
-            lines += why_task.through(session.kb.active, outcome)  # a taught procedure's
+            lines += why_task.through(session.kb.active, outcome, say)  # a taught procedure's
             return Reply("plan", "\n".join(lines), outcome=outcome,
                          words=plan_words(outcome, session.world(), session.lang,
                                           session.substrate))
@@ -61,14 +61,16 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
                 text += say("clarify_candidates",
                             candidates=say("list_separator").join(candidates))
             return Reply("clarify", text, outcome=outcome)
-        case Infeasible(reason=reason, culprits=culprits):
+        case Infeasible(culprits=culprits):
             named = tuple(_culprit(session, c) for c in culprits)
-            text = reason + "".join(say("because_of", what=c.sentence or c.fact,
+            text = reason_said(say, outcome) + "".join(say("because_of", what=c.sentence or c.fact,
                                         source=c.source) for c in named)
             return Reply("infeasible", text, outcome=replace(outcome, culprits=named),
                          conflicts=[c.to_json() for c in named])
         case UnknownReferent(reason=reason) | NoPlanWithin(reason=reason) \
                 | RequestError(reason=reason):
+            if isinstance(outcome, NoPlanWithin):
+                reason = reason_said(say, outcome)
             text = reason[:1].upper() + reason[1:]
             ended = text.endswith((".", "?", say("full_stop")))
             return Reply(outcome.status.value, text + ("" if ended else say("full_stop")),
@@ -228,8 +230,11 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
     found = why_task.dependence(items, session.kb.base_world, session.world(), understood,
                                 session.transformer.drs(task), plan, session.transformer.rules,
                                 session.substrate, session.max_steps, limits)
+    say = replies(session.lang)
     instead: dict[int, str] = {i: ", ".join(a) for i, a in found.shorter.items()}
-    instead.update(found.instead)  # what the task comes to without a sentence relied on
+    # what the task comes to without a sentence relied on
+    instead.update({i: o if isinstance(o, str) else reason_said(say, o)
+                    for i, o in found.instead.items()})
     done = len(items) - len(found.again) if found.complete else 0
     return _replanned(session, task, answer, plan, found.again, done, instead)
 
@@ -242,7 +247,8 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
     items = session.items()
     instead = dict(instead or {})
     actions = [s.action for s in plan.steps]
-    followed = why_task.followed(items, plan)  # a procedure planned through: cited as such
+    say = replies(session.lang)
+    followed = why_task.followed(items, plan, say)  # a procedure planned through: cited so
     for entry in _until_deadline(limits, [(e, k.translation) for e, k in items
                                           if e.id in again and e.id not in followed]):
         other = session.plan(task, answer, without=entry.id)
@@ -251,8 +257,8 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
         done += 1
         others = [s.action for s in other.steps] if isinstance(other, Plan) else []
         if not isinstance(other, Plan) or others != actions:
-            instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else _said(other)
-    say = replies(session.lang)
+            instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else \
+                _said(other, session.lang)
     reasons = [say("why_plan_followed", id=e.id, sentence=e.cited, how=followed[e.id])
                if e.id in followed else
                say("why_plan_reason", id=e.id, sentence=e.cited,
@@ -335,8 +341,10 @@ def _arguments(action: str) -> list[str]:
     return [a.strip() for a in inside.split(",") if a.strip()]
 
 
-def _said(outcome: RequestOutcome) -> str:
+def _said(outcome: RequestOutcome, lang: str = "en") -> str:
     """What an outcome other than a plan says: its question back, or why there is none."""
+    if isinstance(outcome, Infeasible | NoPlanWithin):
+        return reason_said(replies(lang), outcome) or outcome.status.value
     if isinstance(outcome, Clarification):
         return outcome.reason or outcome.question or outcome.status.value
     if isinstance(outcome, Plan):

@@ -22,6 +22,7 @@ from typing import Any
 from kejia.grammar._yaml import Checker, LineDict, load_yaml_file
 from kejia.grammar.errors import RuleModuleError
 from kejia.grammar.language import LANGUAGES
+from kejia.planner.outcomes import Infeasible, NoPlanWithin
 
 FORMS = ("one", "two", "other")
 
@@ -35,6 +36,19 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "clarify_default": (),
     "clarify_candidates": ("candidates",),
     "because_of": ("what", "source"),
+    # why a task is impossible (the planner's Infeasible, as data) or has no plan
+    "infeasible": ("doing?", "reasons"),
+    "infeasible_unmade": ("thing", "state"),
+    "infeasible_unmade_term": ("fluent",),
+    "infeasible_anyway": (),
+    "reasons_separator": (),
+    "no_plan_within": ("count",),
+    "no_plan_in_time": ("seconds", "count"),
+    # a taught procedure a plan went through (why_task.through, why_task.followed)
+    "planned_by": ("procedure", "task", "steps"),
+    "planned_by_from": ("procedure", "source", "task", "steps"),
+    "plan_follows": ("task", "steps"),
+    "steps_listed": ("count?", "numbers"),
     "full_stop": (),
     # refusals (explain.refusal) and what teaching says (teaching.py)
     "refused": (),
@@ -342,3 +356,45 @@ def field_names(parameters: tuple[str, ...]) -> tuple[str, ...]:
             name = f"{sort}{n}"
         names.append(name)
     return tuple(names)
+
+
+def reason_said(say: Templates, outcome: Infeasible | NoPlanWithin) -> str:
+    """Why a task is impossible, or has no plan, in `say`'s language (from the outcome's data).
+
+    The planner gives the reason as data beside its English text (the plan JSON's
+    ``reason``); the text is said in another language only when the English templates
+    give it back exactly, so a reason a caller reworded ("the first task: …") is kept.
+    """
+    english = replies("en")
+    if _reason(english, outcome) != outcome.reason:
+        return outcome.reason
+    return _reason(say, outcome)
+
+
+def _reason(say: Templates, outcome: Infeasible | NoPlanWithin) -> str:
+    if isinstance(outcome, NoPlanWithin):
+        if outcome.cancelled:
+            return outcome.reason
+        seconds = f"{outcome.time_limit:g}"
+        within = say("no_plan_within", count=outcome.horizon)
+        if outcome.reason == replies("en")("no_plan_within", count=outcome.horizon):
+            return within
+        return say("no_plan_in_time", seconds=seconds, count=outcome.horizon)
+    reasons = list(outcome.substrate_reasons) or [
+        say("infeasible_unmade", thing=word(say, thing), state=word(say, state)) if thing
+        else say("infeasible_unmade_term", fluent=state) for thing, state in outcome.unmade]
+    return say("infeasible", doing=outcome.doing,
+               reasons=say("reasons_separator").join(reasons) or say("infeasible_anyway"))
+
+
+def word(say: Templates, words: str) -> str:
+    """An id, sort or state in `say`'s language: its word (zh_words.yaml), else itself."""
+    return say.words.get(words.replace(" ", "_"), words)
+
+
+def steps_listed(say: Templates, numbers: list[int]) -> str:
+    """Where a procedure's steps are in a plan: "steps 2, 4, 5 and 6"."""
+    texts = [str(n) for n in numbers]
+    joined = say("list_separator").join(texts[:-1]) + say("and") + texts[-1] \
+        if len(texts) > 1 else "".join(texts)
+    return say("steps_listed", count=len(texts), numbers=joined)

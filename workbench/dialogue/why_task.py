@@ -44,7 +44,7 @@ from kejia.kb.world import World
 from kejia.planner import feasibility
 from kejia.planner.compose import Parts, compose, goal_topics
 from kejia.planner.incremental import IncrementalPlanner
-from kejia.planner.outcomes import Plan
+from kejia.planner.outcomes import Infeasible, NoPlanWithin, Plan
 from kejia.planner.solving import Limits
 from kejia.planner.substrate import ACTIVE, Substrate
 from kejia.transform.engine import Translation
@@ -53,6 +53,7 @@ from kejia.transform.terms import variables
 from kejia.workbench.dialogue.referents import find_references_by_mode
 from kejia.workbench.dialogue.request import Understood
 from kejia.workbench.dialogue.snapshot import Knowledge
+from kejia.workbench.dialogue.templates import Templates, replies, steps_listed
 
 ON, OFF, USED = "kejia_on", "kejia_off", "kejia_used"
 _CHOICE = f"""
@@ -73,13 +74,18 @@ kejia_some_off :- {OFF}(_).
 _ATOM = re.compile(r"^-?[a-z_][A-Za-z0-9_]*(\(.*\))?$")
 
 
+# What the task comes to without a sentence: its plan's actions, or why it has none
+Instead = str | Infeasible | NoPlanWithin
+
+
 @dataclass
 class Dependence:
     """What "Why?" found of each taught sentence (by KB id)."""
 
     shorter: dict[int, list[str]] = field(default_factory=dict)  # id → the shorter plan
-    # id → what the task comes to without a sentence the plan relied on, in words
-    instead: dict[int, str] = field(default_factory=dict)
+    # id → what the task comes to without a sentence the plan relied on (said in words
+    # by explain.py, in the dialogue's language)
+    instead: dict[int, Instead] = field(default_factory=dict)
     again: list[int] = field(default_factory=list)  # to plan again without it
     complete: bool = True  # False: stopped at the deadline before every sentence was checked
 
@@ -140,13 +146,13 @@ def dependence(items: Sequence[tuple[Entry, Knowledge]], base: World, world: Wor
 
 def _out_of_reach(understood: Understood, guarded: list[tuple[int, Translation, set[str]]],
                   relied: list[int], substrate: Substrate | None, limits: Limits
-                  ) -> dict[int, str]:
+                  ) -> dict[int, Infeasible]:
     """Of `relied`, those without which the task is out of reach even in the relaxed model.
 
     With the planner's reason (feasibility.check, as planning again would say it first):
     the world without the sentence's new things, the other sentences and the task.
     """
-    found: dict[int, str] = {}
+    found: dict[int, Infeasible] = {}
     for ident, translation, fresh in guarded:
         if ident not in relied or limits.expired():
             continue
@@ -155,7 +161,7 @@ def _out_of_reach(understood: Understood, guarded: list[tuple[int, Translation, 
                                        understood.translations, substrate, limits,
                                        culprits=False)
         if impossible is not None:
-            found[ident] = impossible.reason
+            found[ident] = impossible
     return found
 
 
@@ -331,7 +337,7 @@ class _Explorer(IncrementalPlanner):
                       - set(shorter))
         return self._relied_on(used)  # the plan fails without each of these
 
-    def without(self, relied: list[int], length: int, instead: dict[int, str]) -> bool:
+    def without(self, relied: list[int], length: int, instead: dict[int, Instead]) -> bool:
         """What the task comes to without each of `relied`, into `instead`.
 
         After `explore`: no horizon shorter than the plan has a plan without one of them
@@ -366,7 +372,7 @@ class _Explorer(IncrementalPlanner):
             if not pending:
                 return True
         for ident in pending:  # as IncrementalPlanner.plan says it
-            instead[ident] = f"no plan within {t} steps"
+            instead[ident] = NoPlanWithin(f"no plan within {t} steps", t, 0.0, 0.0)
         return True
 
     def _relied_on(self, used: list[int]) -> list[int] | None:
@@ -409,16 +415,27 @@ def origin_of(entries: Iterable[Entry], sentence: str) -> str:
     return next((e.origin for e in entries if e.text == sentence), "")
 
 
-def through(entries: Iterable[Entry], plan: Plan) -> list[str]:
+def through(entries: Iterable[Entry], plan: Plan, say: Templates | None = None) -> list[str]:
     """The procedures a plan went through, a line each, with where each was read."""
-    return [f"Planned {use.said(origin_of(entries, use.sentence))}." for use in plan.procedures]
+    say = say or replies("en")
+    lines = []
+    for use in plan.procedures:
+        source = origin_of(entries, use.sentence)
+        fields = {"procedure": use.name, "task": use.task,
+                  "steps": steps_listed(say, [t for _, t in use.steps])}
+        lines.append(say("planned_by_from", source=source, **fields) if source
+                     else say("planned_by", **fields))
+    return lines
 
 
-def followed(items: Sequence[tuple[Entry, Knowledge]], plan: Plan) -> dict[int, str]:
+def followed(items: Sequence[tuple[Entry, Knowledge]], plan: Plan,
+             say: Templates | None = None) -> dict[int, str]:
     """The KB ids of the procedures the plan went through: what of the plan each gave."""
+    say = say or replies("en")
     found: dict[int, str] = {}
     for use in plan.procedures:
         for entry, _ in items:
             if entry.text == use.sentence:
-                found[entry.id] = f"the plan follows it for {use.task}: its {use.listed()}"
+                found[entry.id] = say("plan_follows", task=use.task, steps=steps_listed(
+                    say, [t for _, t in use.steps]))
     return found
