@@ -4,12 +4,12 @@
 # (manual.zh.txt: the same knowledge as manual.txt, most of its lines listed for
 # review), and plans the paper's course of actions; forgetting what the start button
 # does takes the plan away, and saying it gives it back. The replies' words come from
-# the reply templates, so only their kinds and plans are expected here
-# (tests/test_zh_manual.py checks them turn by turn against dialogue.yaml).
+# the reply templates (rules/replies/zh.yaml); mostly their kinds and plans are expected
+# here (tests/test_zh_manual.py checks them turn by turn against dialogue.yaml).
 world: breakfast.yaml
 turns:
   - say: 把牛奶加热，然后拿给我。
-    expect: {kind: infeasible}
+    expect: {kind: infeasible, text: 我做不到：我没有任何动作能让牛奶变热。}
   - read: manual.zh.txt
     expect: {kind: learned}
   - say: 把牛奶加热，然后拿给我。
@@ -33,7 +33,7 @@ turns:
   - say: 忘记如果微波炉的门关着，你按开始键，微波炉就会加热。
     expect: {kind: forgotten}
   - say: 把牛奶加热，然后拿给我。
-    expect: {kind: infeasible}
+    expect: {kind: infeasible, text: 我做不到：我没有任何动作能让牛奶变热。}
   # said instead of read: the same rule, and its frame axiom, without a line of the manual
   - say: 如果微波炉的门关着，你按开始键，微波炉就会加热。
     expect: {kind: learned, text: "holds(heating(X),T) :- holds(heating(X),T-1), not ends(heating(X),T)."}

@@ -14,6 +14,10 @@ replies:
   clarify_default: "What do you mean?"
   clarify_candidates: "\n(answer with words such as \"the red one\", or an id: {candidates})"
   because_of: "\n  because of {what}  ({source})"
+  clarify_which: "Which one do you mean by '{phrase}': {options}?"
+  clarify_option: "{thing} ({telling})"
+  clarify_means_none: "{question} ('{answer}' means none of them)"
+  clarify_means_still: "{question} ('{answer}' means still {chosen})"
   full_stop: "."
   # why a task is impossible, or has no plan
   infeasible: "I cannot {doing}: {reasons}."

@@ -13,6 +13,10 @@ replies:
   clarify_default: "你指的是什么？"
   clarify_candidates: "\n（请用“红色的那个”这样的词回答，或给出一个编号：{candidates}）"
   because_of: "\n  原因：{what}  （{source}）"
+  clarify_which: "你说的“{phrase}”是指哪一个：{options}？"
+  clarify_option: "{thing}（{telling}）"
+  clarify_means_none: "{question}（“{answer}”哪个都不是）"
+  clarify_means_still: "{question}（“{answer}”仍然可以是{chosen}）"
   full_stop: "。"
   # why a task is impossible, or has no plan
   infeasible: "我做不到：{reasons}。"

@@ -32,10 +32,10 @@ from kejia.workbench.dialogue.outcomes import (
 )
 from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply
-from kejia.workbench.dialogue.request import Understood, understand
+from kejia.workbench.dialogue.request import Understood, WhichOne, understand
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
-from kejia.workbench.dialogue.templates import reason_said, replies
+from kejia.workbench.dialogue.templates import Templates, reason_said, replies, word
 from kejia.workbench.dialogue.verbalise import plan_words
 
 
@@ -56,7 +56,7 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
                          words=plan_words(outcome, session.world(), session.lang,
                                           session.substrate))
         case Clarification(question=question, candidates=candidates):
-            text = question or say("clarify_default")
+            text = which_one(say, outcome) or question or say("clarify_default")
             if candidates:
                 text += say("clarify_candidates",
                             candidates=say("list_separator").join(candidates))
@@ -76,6 +76,34 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
             return Reply(outcome.status.value, text + ("" if ended else say("full_stop")),
                          outcome=outcome)
     assert_never(outcome)
+
+
+def which_one(say: Templates, outcome: Clarification) -> str:
+    """"Which one do you mean by …?" in `say`'s language; "" for another question back.
+
+    Said from the question's data only when the English templates give back its English
+    exactly (a question worded elsewhere is kept as it is).
+    """
+    if not isinstance(outcome, WhichOne) or outcome.asked is None:
+        return ""
+    if _which(replies("en"), outcome) != outcome.question:
+        return outcome.question
+    return _which(say, outcome)
+
+
+def _which(say: Templates, outcome: WhichOne) -> str:
+    asked = outcome.asked
+    assert asked is not None
+    options = [say("clarify_option", thing=thing, telling=say("list_separator").join(
+        word(say, t) for t in telling)) if telling else thing for thing, telling in asked.options]
+    text = say("clarify_which", phrase=asked.phrase, options=say("list_separator").join(
+        options[:-1]) + say("or") + options[-1])
+    if not outcome.answer:
+        return text
+    if not outcome.chosen:
+        return say("clarify_means_none", question=text, answer=outcome.answer)
+    return say("clarify_means_still", question=text, answer=outcome.answer,
+               chosen=say("or").join(outcome.chosen))
 
 
 def _culprit(session: Conversation, culprit: Culprit) -> Culprit:

@@ -40,8 +40,12 @@ class Question:
     """Which of several things a definite description means."""
 
     referent: str
-    text: str
+    text: str  # in English, as the plan JSON's "question" gives it
     candidates: tuple[str, ...]
+    # as data, for the dialogue to say in its language: the phrase asked about, and each
+    # candidate with the sorts that tell it apart (("can1", ("red",)), …)
+    phrase: str = ""
+    options: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
 
 def _task_referents(drs: DRS) -> list[str]:
@@ -289,11 +293,16 @@ def _solve(world: World, rules: list[str], substrate: Substrate | None = None
 
 def describe(world: World, thing: str, others: tuple[str, ...]) -> str:
     """A thing by its id and what tells it apart from the others: ``can1 (red)``."""
+    telling = telling_apart(world, thing, others)
+    return f"{thing} ({', '.join(telling)})" if telling else thing
+
+
+def telling_apart(world: World, thing: str, others: tuple[str, ...]) -> tuple[str, ...]:
+    """The sorts that tell a thing apart from the others: ("red",)."""
     own = {p for p, t in world.unary if t == thing and p != thing}
     shared = set.intersection(*({p for p, t in world.unary if t == other and p != other}
                                 for other in others)) if others else set()
-    telling = sorted(own - shared - {"small", "large"}) or sorted(own - {"small"})[:1]
-    return f"{thing} ({', '.join(telling)})" if telling else thing
+    return tuple(sorted(own - shared - {"small", "large"}) or sorted(own - {"small"})[:1])
 
 
 def question(world: World, reference: Reference) -> Question:
@@ -302,7 +311,9 @@ def question(world: World, reference: Reference) -> Question:
     options = [describe(world, c, tuple(o for o in names if o != c)) for c in names]
     text = (f"Which one do you mean by '{reference.referent.phrase}': "
             + ", ".join(options[:-1]) + f" or {options[-1]}?")
-    return Question(reference.referent.name, text, names)
+    return Question(reference.referent.name, text, names, reference.referent.phrase,
+                    tuple((c, telling_apart(world, c, tuple(o for o in names if o != c)))
+                          for c in names))
 
 
 def answer_matches(answer: str, candidates: tuple[str, ...], world: World,

@@ -38,6 +38,7 @@ from kejia.workbench.dialogue.outcomes import (
     UnknownReferent,
 )
 from kejia.workbench.dialogue.referents import (
+    Question,
     Reference,
     answer_matches,
     anyone_there,
@@ -46,6 +47,20 @@ from kejia.workbench.dialogue.referents import (
     said_places,
     sent_to,
 )
+
+
+@dataclass(frozen=True)
+class WhichOne(Clarification):
+    """Which of several things a description means, with the question as data.
+
+    The dialogue says it in its language from `asked` (explain.py); ``question`` is the
+    English of the plan JSON. After an answer that fits none or several of them, the
+    answer and the candidates it still fits.
+    """
+
+    asked: Question | None = None
+    answer: str = ""
+    chosen: tuple[str, ...] = ()
 
 
 class _References:
@@ -451,11 +466,12 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
                 and not categories.any_member(transformer.rules, drs, world, reference):
             asked = question(world, reference)
             if answer is None:
-                return Clarification(asked.text, tuple(asked.candidates))
+                return WhichOne(asked.text, tuple(asked.candidates), asked=asked)
             chosen = answer_matches(answer, asked.candidates, world, transformer.rules.lexicon)
             if len(chosen) != 1:
                 why = "none of them" if not chosen else "still " + " or ".join(chosen)
-                return Clarification(f"{asked.text} ('{answer}' means {why})",
-                                     tuple(chosen or asked.candidates))
+                return WhichOne(f"{asked.text} ('{answer}' means {why})",
+                                tuple(chosen or asked.candidates), asked=asked,
+                                answer=answer, chosen=tuple(chosen))
             bindings[reference.referent.name] = chosen[0]
     return None

@@ -35,6 +35,10 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "plan_step": ("t", "action"),
     "clarify_default": (),
     "clarify_candidates": ("candidates",),
+    "clarify_which": ("phrase", "options"),
+    "clarify_option": ("thing", "telling"),
+    "clarify_means_none": ("question", "answer"),
+    "clarify_means_still": ("question", "answer", "chosen"),
     "because_of": ("what", "source"),
     # why a task is impossible (the planner's Infeasible, as data) or has no plan
     "infeasible": ("doing?", "reasons"),
