@@ -99,7 +99,8 @@ def test_which_one_is_asked_in_chinese_and_in_english_as_before(start):
     session = start(EXAMPLES / "balance" / "world.yaml")
     zh = session.say("把罐子给我。")
     assert zh.kind == "clarify"
-    assert zh.text.split("\n")[0] == "你说的“罐子”是指哪一个：green_can（绿色的）或red_can（红色的）？"
+    assert zh.text.split("\n")[0] == (
+        "你说的“罐子”是指哪一个：green_can（绿色的）或red_can（红色的）？")
     en = session.say("Give me the can.")
     assert en.text.split("\n")[0] == (
         "Which one do you mean by 'the can': green_can (green) or red_can (red)?")

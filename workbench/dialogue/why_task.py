@@ -35,6 +35,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import clingo
 
@@ -421,8 +422,8 @@ def through(entries: Iterable[Entry], plan: Plan, say: Templates | None = None) 
     lines = []
     for use in plan.procedures:
         source = origin_of(entries, use.sentence)
-        fields = {"procedure": use.name, "task": use.task,
-                  "steps": steps_listed(say, [t for _, t in use.steps])}
+        fields: dict[str, Any] = {"procedure": use.name, "task": use.task,
+                                  "steps": steps_listed(say, [t for _, t in use.steps])}
         lines.append(say("planned_by_from", source=source, **fields) if source
                      else say("planned_by", **fields))
     return lines
