@@ -104,3 +104,13 @@ def test_which_one_is_asked_in_chinese_and_in_english_as_before(start):
     en = session.say("Give me the can.")
     assert en.text.split("\n")[0] == (
         "Which one do you mean by 'the can': green_can (green) or red_can (red)?")
+
+
+def test_no_plan_within_the_steps_is_said_in_chinese_and_why_says_it_too(start):
+    session = start(EXAMPLES / "gpsr_arena" / "world.yaml")
+    session.max_steps = 2  # the chips need four steps
+    none = session.say("把薯片拿给我。")
+    assert none.kind == "unknown" and none.text == "在 2 步之内没有计划。"
+    why = session.say("为什么？").text
+    assert "（在 2 步之内没有计划）" in why and "no plan" not in why
+    assert session.say("Bring me the potato chips.").text == "No plan within 2 steps."

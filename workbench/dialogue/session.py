@@ -41,7 +41,7 @@ from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply, error_reply
 from kejia.workbench.dialogue.request import plan_request
 from kejia.workbench.dialogue.state import DialogueState, LastTurn, Pending, TurnKind
-from kejia.workbench.dialogue.templates import check_all
+from kejia.workbench.dialogue.templates import check_all, reason_said, replies
 from kejia.workbench.world_words import rules_for
 
 MAX_TEXT = 4000  # characters in one turn; the LSNL's sentences are short
@@ -407,7 +407,7 @@ class Session:
         if isinstance(outcome, NoPlanWithin):
             # "Why?" after no plan within the limits says so, not plan to the limit again
             kind = TurnKind.CANCELLED if outcome.cancelled else TurnKind.UNKNOWN
-            because = outcome.reason
+            because = reason_said(replies(self.lang), outcome)  # in the turn's language
         self.remember(LastTurn(kind, task, answer, because), pending)
         if isinstance(outcome, Plan) and self.hidden is None:
             self._planned = do_it.Planned(task, answer, outcome, self._key())
