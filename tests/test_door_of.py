@@ -83,3 +83,25 @@ def test_in_chinese_the_door_of_the_microwave_is_the_one_door_too(cli) -> None: 
     done = cli("ask", "--kb", "kb", "--world", str(MICROWAVE), "打开微波炉的门。")
     assert done.returncode == 0, done.stdout + done.stderr
     assert "open(microwave_door)" in done.stdout and "Which one" not in done.stdout
+
+
+def test_where_is_the_door_of_the_microwave_answers_about_the_door(tmp_path: Path,
+                                                                   transformer) -> None:
+    """The thing asked about is the door, not the microwave its "of" names; the door is
+    placed elsewhere in the world here, so an answer about the microwave would be wrong."""
+    from kejia.kb.store import open_kb
+    from kejia.workbench.dialogue.session import Session, builtin_world
+
+    text = MICROWAVE.read_text(encoding="utf-8").replace(
+        "{id: microwave_door, sort: door, size: large, on: microwave1}",
+        "{id: microwave_door, sort: door, size: large, on: table1}")
+    assert "on: table1}" in text
+    world = tmp_path / "world.yaml"
+    world.write_text(text, encoding="utf-8")
+    session = Session(open_kb(tmp_path / "kb", world, builtin_world()), transformer)
+    try:
+        reply = session.say("Where is the door of the microwave?")
+        assert reply.kind == "answer" and reply.answers == ["table1"], reply.text
+        assert reply.text.startswith("The door of the microwave is on the table"), reply.text
+    finally:
+        session.close()

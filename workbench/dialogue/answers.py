@@ -72,7 +72,11 @@ def _in_words(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
     asked = drs.questioned or ""
     others = [n for n in described if n != asked]
     if drs.kind == "where":
-        subject = others[0] if others else ""
+        # The thing asked about is where the question's place is ("Where is the door of the
+        # microwave?": at(x2,x3) — the door, not the microwave it is of).
+        subject = next((c.args[0] for c in drs.box.conditions if isinstance(c, Atom)
+                        and len(c.args) == 2 and c.args[1] == asked and c.args[0] in others),
+                       others[0] if others else "")
         phrase = _phrase(drs, subject)
         exact = sorted({(r, p) for r, t, p in placed if t in described.get(subject, ())
                         and p in answers})
