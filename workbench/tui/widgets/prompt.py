@@ -20,6 +20,7 @@ from textual.widget import Widget
 from textual.widgets import Input
 
 from kejia.grammar.errors import cells
+from kejia.grammar.language import language_of
 from kejia.grammar.lexicon import Lexicon
 from kejia.kb.world import World
 from kejia.workbench.tui.widgets._text import plain, printable
@@ -69,6 +70,26 @@ def complete(value: str, words: Iterable[str]) -> str | None:
     return None
 
 
+def complete_chinese(value: str, next_words: Callable[[str], set[str] | None]) -> str | None:
+    """`value` with the Chinese word being typed completed ("从餐厅拿两罐啤" → "…啤酒").
+
+    Chinese has no spaces, so the word being typed is the longest tail of `value` that a
+    word the grammar allows after the rest begins (a Chinese word is a few characters).
+    """
+    for start in range(max(0, len(value) - _LONGEST_CHINESE_WORD), len(value)):
+        tail, allowed = value[start:], next_words(value[:start])
+        if not allowed or tail in allowed:
+            continue
+        longer = sorted((w for w in allowed if len(w) > len(tail) and w.startswith(tail)),
+                        key=lambda w: (len(w), w))
+        if longer:
+            return value[:start] + longer[0]
+    return None
+
+
+_LONGEST_CHINESE_WORD = 8
+
+
 def world_words(lexicon: Lexicon, world: World) -> set[str]:
     """The words of `lexicon` that name the sorts, attributes and things of `world`.
 
@@ -106,6 +127,8 @@ class WordSuggester(Suggester):
 
     async def get_suggestion(self, value: str) -> str | None:
         """The value with its last word completed, by a word the grammar allows there."""
+        if self.next_words is not None and language_of(value) == "zh":
+            return complete_chinese(value, self.next_words)
         match = _LAST_WORD.search(value)
         allowed = (self.next_words(value[:match.start()])
                    if match is not None and self.next_words is not None else None)
