@@ -19,6 +19,8 @@ class LsnlSyntaxError(KejiaError, ValueError):
         column: 1-based column.
         context: the input line with a caret under the offending token.
         expected: human words for what could come next (may be empty).
+        expected_as: how the line of `expected` is said, ``{words}`` the words joined by
+            `expected_and` (the Chinese parser says it in Chinese: zh_errors.py).
     """
 
     def __init__(
@@ -31,6 +33,8 @@ class LsnlSyntaxError(KejiaError, ValueError):
         expected: tuple[str, ...] = (),
         hint: str = "",
         width: int = 1,
+        expected_as: str = "expected {words}",
+        expected_and: str = ", ",
     ) -> None:
         self.line = line
         self.column = column
@@ -38,6 +42,8 @@ class LsnlSyntaxError(KejiaError, ValueError):
         self.expected = expected
         self.hint = hint
         self.width = width
+        self.expected_as = expected_as
+        self.expected_and = expected_and
         self.reason = message
         super().__init__(self._render())
 
@@ -45,14 +51,15 @@ class LsnlSyntaxError(KejiaError, ValueError):
         """The same error with the caret context drawn from the whole input `text`."""
         return type(self)(self.reason, line=self.line, column=self.column,
                           context=caret(text, self.line, self.column, self.width),
-                          expected=self.expected, hint=self.hint, width=self.width)
+                          expected=self.expected, hint=self.hint, width=self.width,
+                          expected_as=self.expected_as, expected_and=self.expected_and)
 
     def _render(self) -> str:
         parts = [f"{self.line}:{self.column}: {self.reason}" if self.line else self.reason]
         if self.context:
             parts.append(self.context.rstrip("\n"))
         if self.expected:
-            parts.append("expected " + ", ".join(self.expected))
+            parts.append(self.expected_as.format(words=self.expected_and.join(self.expected)))
         if self.hint:
             parts.append(self.hint)
         return "\n".join(parts)

@@ -5,7 +5,7 @@ each Chinese word names an entry of the English lexicon, so it means exactly wha
 entry means. The segmenter takes, at each position, the longest word of the lexicon or
 of the grammar (``lsnl_zh.lark``'s own words: 在, 把, 如果, …); a run of characters that
 starts no word is an error at its column (counted in characters), with the nearest words,
-as an unknown English word is.
+as an unknown English word is, said in Chinese (``rules/replies/errors.zh.yaml``).
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from lark import Token
 from kejia.grammar._yaml import Checker, LineDict
 from kejia.grammar.errors import RuleModuleError, UnknownWordError
 from kejia.grammar.lexicon import Lexicon
+from kejia.grammar.zh_errors import zh_errors
 
 # Section → (token category, the English table its words name).
 SECTIONS: dict[str, tuple[str, str]] = {
@@ -180,8 +181,7 @@ def segment(text: str, zh: ZhLexicon) -> Iterator[Token]:
             continue
         count += 1
         if count > MAX_TOKENS:
-            raise UnknownWordError(f"the text has more than {MAX_TOKENS} words and signs: "
-                                   "split it into shorter sentences")
+            raise UnknownWordError(zh_errors().say("too_many_words", count=MAX_TOKENS))
         column = index - line_start + 1
         if char.isascii() and char.isdigit():  # 2 罐啤酒
             end = index
@@ -220,10 +220,10 @@ def _unknown(text: str, index: int, line: int, column: int,
         end += 1
     run = text[index:end]
     suggestions = nearest(run, table)
-    hint = ("did you mean " + " or ".join(f"'{s}'" for s in suggestions) + "?" if suggestions
-            else "add it to a Chinese lexicon file (rules/lexicon/zh/, language: zh)")
-    return UnknownWordError(f"unknown word '{run}'", line=line, column=column, hint=hint,
-                            width=len(run))
+    said = zh_errors()
+    hint = said.did_you_mean(suggestions) if suggestions else said.say("add_the_word")
+    return UnknownWordError(said.say("unknown_word", word=run), line=line, column=column,
+                            hint=hint, width=len(run))
 
 
 def nearest(run: str, table: dict[str, str]) -> list[str]:

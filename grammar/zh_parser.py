@@ -14,17 +14,9 @@ from lark.exceptions import UnexpectedInput, UnexpectedToken
 
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError, UnknownWordError, caret
 from kejia.grammar.lexicon import Lexicon
+from kejia.grammar.zh_errors import zh_errors
 from kejia.grammar.zh_lexicon import ZhLexicon, grammar_path, keywords, read_zh_lexicon, segment
 from kejia.grammar.zh_semantics import ToEnglish
-
-# What the user sees instead of terminal names.
-_TERMINAL_WORDS = {
-    "N": "a noun (书, 桌子, …)", "NAME": "a name (吉姆, …)", "ADJ": "an adjective (红色, …)",
-    "STATE": "a state (开着, 关着)", "PRON": "a pronoun (我, 它, …)", "V": "a verb (给, 拿, 放, …)",
-    "NUM": "a number (一, 两, …)", "CL": "a classifier (个, 罐, 瓶, …)",
-    "LOC": "a word of place (上, 里)", "$END": "the end of the sentence",
-}
-
 
 @lru_cache(maxsize=1)
 def _lark() -> Lark:
@@ -96,23 +88,30 @@ class ZhParser:
 
     def _explain(self, text: str, error: UnexpectedToken, tokens: list[Token]) -> LsnlSyntaxError:
         token = error.token
+        said = zh_errors()
+        said_as, said_and = said.messages["expected"], said.say("expected_and")
         expected = tuple(dict.fromkeys(_describe(name) for name in sorted(error.accepts
                                                                         or error.expected)))
         if token.type == "$END" or not token.value:
             last = tokens[-1] if tokens else None
             line = last.end_line if last is not None and last.end_line else 1
             column = last.end_column if last is not None and last.end_column else 1
-            return LsnlSyntaxError("the sentence ends too soon", line=line, column=column,
-                                   context=caret(text, line, column, 1), expected=expected)
+            return LsnlSyntaxError(said.say("ends_too_soon"), line=line, column=column,
+                                   context=caret(text, line, column, 1), expected=expected,
+                                   expected_as=said_as, expected_and=said_and)
         line, column = token.line or 1, token.column or 1
         width = len(str(token.value))
-        return LsnlSyntaxError(f"unexpected '{token.value}'", line=line, column=column,
-                               context=caret(text, line, column, width), expected=expected,
-                               width=width)
+        return LsnlSyntaxError(said.say("unexpected", word=token.value), line=line,
+                               column=column, context=caret(text, line, column, width),
+                               expected=expected, width=width, expected_as=said_as,
+                               expected_and=said_and)
 
 
 def _describe(name: str) -> str:
-    if name in _TERMINAL_WORDS:
-        return _TERMINAL_WORDS[name]
+    """What the list of what may come calls a terminal: its words (rules/replies/errors.zh.yaml)."""
+    said = zh_errors()
+    described = said.terminal(name)
+    if described is not None:
+        return described
     words = [w for w, t in keywords().items() if t == name]
-    return " or ".join(f"'{w}'" for w in words[:2]) if words else name
+    return said.keywords(words[:2]) if words else name
