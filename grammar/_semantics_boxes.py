@@ -9,6 +9,7 @@ the words name them.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
@@ -17,6 +18,7 @@ from lark import Token, Tree
 
 from kejia.grammar.drs import Atom, Box, Condition, Negation, Referent
 from kejia.grammar.errors import SemanticError, caret
+from kejia.grammar.language import is_cjk
 from kejia.grammar.lexicon import Lexicon
 
 MAX_REFERENTS = 60  # and a sentence must not make thousands of them by coordination
@@ -157,8 +159,37 @@ class BoxBuilder:
     def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError:
         """A semantic error at the node, with its source line and a caret under its words."""
         line, column, width = position(node)
-        return SemanticError(message, line=line, column=column, hint=hint, width=width,
+        return SemanticError(self.in_their_words(node, message), line=line, column=column,
+                             hint=self.in_their_words(node, hint), width=width,
                              context=caret(self.text, line, column, width))
+
+    def in_their_words(self, node: Tree | Token, message: str) -> str:
+        """`message` quoting the words of `node` as the user wrote them.
+
+        A Chinese sentence comes as the English grammar's tree whose tokens are English
+        lexicon words at the Chinese words' positions (grammar/zh_semantics.py): a message
+        that quotes such a word ('fetch', 'it') quotes 拿, 它 instead (only a word quoted
+        alone: a hint's English phrase, 'red can' to add to the lexicon, stays English).
+        """
+        if isinstance(node, Token):
+            start, end, english = node.start_pos, node.end_pos, str(node.value)
+        elif not getattr(node.meta, "empty", True):
+            start, end = node.meta.start_pos, node.meta.end_pos
+            english = " ".join(str(t.value) for t in node.scan_values(
+                lambda v: isinstance(v, Token)))
+        else:
+            return message
+        if start is None or end is None or not english:
+            return message
+        surface = "".join(self.text[start:end].split())
+        if surface == english or not any(is_cjk(char) for char in surface):
+            return message
+        if isinstance(node, Token) and any(  # 拿给我: 'it' is left out, at 拿; not its word
+                other.start_pos == start and other.end_pos == end and other.value != english
+                for other in self.tree.scan_values(lambda v: isinstance(v, Token))):
+            return message
+        quoted = re.compile(rf"'{re.escape(english)}'")
+        return quoted.sub(lambda _: f"'{surface}'", message)
 
     def words_of(self, node: Tree | Token) -> str:
         """The words of the sentence a node covers, with spacing normalised."""

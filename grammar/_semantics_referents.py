@@ -47,9 +47,9 @@ class Referents(BoxBuilder):
             things.sort(key=lambda info: not info.core)  # objects before places
             if things and person:  # "find a can and follow her": a can is no person
                 line, column, width = position(token)
-                raise KindMismatchError(
-                    f"'{token.value}' needs a person, but "
-                    f"'{self.referent_index[things[0].name].phrase}' is a thing",
+                raise KindMismatchError(self.in_their_words(
+                    token, f"'{token.value}' needs a person, but "
+                    f"'{self.referent_index[things[0].name].phrase}' is a thing"),
                     line=line, column=column, width=width,
                     context=caret(self.text, line, column, width))
             raise self.fail(token, f"'{token.value}' has nothing to refer to before it in "

@@ -294,11 +294,12 @@ class Tasks(NounPhrases, Universals):
 
     def missing_error(self, verb: Verb, token: Token, missing: tuple[str, str]
                       ) -> MissingRoleError:
-        """The question back for a missing part, at the verb."""
+        """The question back for a missing part, at the verb (its characters: 拿, not 'fetch')."""
+        line, column, width = position(token)
         error = MissingRoleError(
-            f"'{verb.lemma}' needs {missing[0]}: {missing[1]}", line=token.line or 0,
-            column=token.column or 0, width=len(token.value),
-            context=caret(self.text, token.line or 0, token.column or 0, len(token.value)),
+            self.in_their_words(token, f"'{verb.lemma}' needs {missing[0]}: {missing[1]}"),
+            line=line, column=column, width=width,
+            context=caret(self.text, line, column, width),
             hint="say it in the sentence, or answer the question")
         error.question = missing[1]
         return error

@@ -61,7 +61,7 @@ pairs:
     error: "after 'only if' say one state"
   - sentence: 只有微波炉不在加热的时候，你打开微波炉的门。
     note: 只有 … 才能 go together
-    error: "unexpected '打开'"
+    error: "这里不能用“打开”"
 
   # --- prohibitions ------------------------------------------------------------------------
   - sentence: 微波炉加热的时候不要打开它。
@@ -79,9 +79,9 @@ pairs:
     english: Milk in the microwave becomes hot while the microwave is heating.
   - sentence: 微波炉加热的时候，微波炉里的食物会变红色。
     note: the message names the English word the Chinese one means; the caret is under 红色
-    error: "'red' is no state a thing can come to be in"
+    error: "'红色' is no state a thing can come to be in"
   - sentence: 微波炉加热的时候，微波炉里的食物会变。
-    error: "unexpected '。'"
+    error: "这里不能用“。”"
 
   # --- procedures ----------------------------------------------------------------------------
   - sentence: 要加热食物，打开微波炉的门，把食物放进微波炉，关上门，然后按开始键。
@@ -89,18 +89,18 @@ pairs:
   - sentence: 为了加热牛奶，打开微波炉的门，然后按开始键。
     english: To heat the milk, open the door of the microwave and press the start button.
   - sentence: 要加热食物，打开微波炉的门，寻找食物，然后按开始键。
-    error: "step 2 of the procedure, 'find', is no action the robot knows"
+    error: "step 2 of the procedure, '寻找', is no action the robot knows"
   - sentence: 要加热食物，打开微波炉的门，然后加热食物。
-    error: "step 2 of the procedure, 'heat', is no action the robot knows"
+    error: "step 2 of the procedure, '加热', is no action the robot knows"
   - sentence: 要打开门，按开始键。
-    error: "'open' is an action the robot already does"
+    error: "'打开' is an action the robot already does"
   - sentence: 要加热食物，不要打开微波炉的门。
     error: step 1 of the procedure forbids or waits
   - sentence: 要加热食物。
     note: a procedure gives its steps after a comma
-    error: "expected '，'"
+    error: "这里可以接：“，”"
   - sentence: 要加热食物，打开微波炉的门，跳舞，然后按开始键。
-    error: unknown word '跳舞'
+    error: "不认识的词“跳舞”"
 
   # --- tasks of a state ----------------------------------------------------------------------
   - sentence: 把牛奶加热。
@@ -117,7 +117,7 @@ pairs:
   - sentence: 使门变关着。
     english: Make the door closed.
   - sentence: 使牛奶变红色。
-    error: "'red' is no state a task can bring about"
+    error: "'红色' is no state a task can bring about"
   - sentence: 使牛奶变锁着。
     error: no task I know makes a thing locked
   - sentence: 把食物放进微波炉。

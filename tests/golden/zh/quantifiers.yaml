@@ -48,7 +48,7 @@ pairs:
   - sentence: 把每个杯子都抓。
     error: "each one at some time is no goal to plan"
   - sentence: 每个杯子在桌子上。
-    error: "1:5: unexpected '在'\n  每个杯子在桌子上。\n          ^^\nexpected '都'"
+    error: "1:5: 这里不能用“在”\n  每个杯子在桌子上。\n          ^^\n这里可以接：“都”"
     note: a claim about each says 都 before the verb
   - sentence: 把每两个杯子都放在桌子上。
-    error: "1:3: unexpected '两'"
+    error: "1:3: 这里不能用“两”"

@@ -16,8 +16,8 @@ pairs:
     english: Bring the book which is on the table to me.
   # near misses
   - sentence: 桌子上的罐子是红色的。
-    error: "unexpected '的'"
+    error: "这里不能用“的”"
     note: a place before 的 is said in a task only (the English has no relative clause in information)
   - sentence: 把在桌子的书拿给我。
-    error: "expected a word of place (上, 里)"
+    error: "这里可以接：方位词（上、里）"
     note: 在 X 的 would read X as an owner; say 在桌子上的书
