@@ -60,14 +60,14 @@ def test_unknown_characters_are_an_error_at_their_column_with_the_nearest_words(
         rules.parser.parse("书在卓子上。")
     error = raised.value
     assert (error.line, error.column) == (1, 3)
-    assert "unknown word '卓子'" in str(error)
-    assert "'桌子'" in error.hint
+    assert "不认识的词“卓子”" in str(error)
+    assert "“桌子”" in error.hint
     # the caret stands under 卓子, two cells per character
     assert error.context.splitlines()[1] == "  " + " " * 4 + "^" * 4
 
 
 def test_an_unknown_latin_word_in_chinese_text_is_named(rules):
-    with pytest.raises(UnknownWordError, match=r"1:5: unknown word 'x'"):
+    with pytest.raises(UnknownWordError, match=r"1:5: 不认识的词“x”"):
         rules.parser.parse("书在桌子x上。")
 
 
@@ -83,15 +83,15 @@ def test_caret_counts_two_cells_for_a_wide_character():
 def test_syntax_error_points_under_the_chinese_word(rules):
     with pytest.raises(LsnlSyntaxError) as raised:
         rules.parser.parse("给桌子一个红瓶子。")
-    assert "unexpected '桌子'" in str(raised.value)
+    assert "这里不能用“桌子”" in str(raised.value)
     assert raised.value.context.splitlines()[1] == "    ^^^^"
 
 
 def test_a_sentence_that_ends_too_soon_says_what_may_follow(rules):
     with pytest.raises(LsnlSyntaxError) as raised:
         rules.parser.parse("书在")
-    assert "ends too soon" in str(raised.value)
-    assert any("noun" in e for e in raised.value.expected)
+    assert "句子到这里就结束了" in str(raised.value)
+    assert any("名词" in e for e in raised.value.expected)
 
 
 # --- the same DRS ---------------------------------------------------------------------
@@ -152,7 +152,7 @@ def test_referent_phrases_are_the_chinese_words(transformer):
 def test_semantic_errors_of_the_english_semantics_point_at_chinese_characters(transformer):
     with pytest.raises(LsnlSyntaxError) as raised:
         transformer.drs("把它放在桌子上。")
-    assert "'it' has nothing to refer to" in str(raised.value)
+    assert "'它' has nothing to refer to" in str(raised.value)
     assert (raised.value.line, raised.value.column) == (1, 2)
     assert raised.value.context.splitlines()[1] == "    ^^"
 
@@ -282,7 +282,7 @@ def test_transform_takes_chinese(cli):
 def test_an_unknown_chinese_word_exits_2_with_a_caret(cli):
     result = cli("transform", "书在卓子上。")
     assert result.returncode == 2
-    assert "1:3: unknown word '卓子'" in result.stderr
+    assert "1:3: 不认识的词“卓子”" in result.stderr
     assert "      ^^^^" in result.stderr
     assert "Traceback" not in result.stderr
 
@@ -330,7 +330,7 @@ def test_lang_forces_the_grammar(cli):
     english = cli("transform", "--lang", "en", "书在桌子上。")
     assert english.returncode == 2 and "unexpected character '书'" in english.stderr
     chinese = cli("transform", "--lang", "zh", "book")
-    assert chinese.returncode == 2 and "unknown word 'book'" in chinese.stderr
+    assert chinese.returncode == 2 and "不认识的词“book”" in chinese.stderr
     after = cli("transform", "The book is on the table.")  # --lang lasts one command only
     assert after.returncode == 0
 
@@ -377,7 +377,7 @@ def test_read_learns_chinese_sentences_line_by_line(cli, tmp_path):
     assert result.returncode == 0, result.stderr
     assert "learned 3 sentences, 2 lines for review" in result.stdout
     assert "manual.txt:4  [3] 书在桌子上。" in result.stdout  # two sentences on one line
-    assert "unknown word '这' (column 1)" in result.stdout
+    assert "不认识的词“这” (column 1)" in result.stdout
 
 
 def test_an_action_description_in_chinese(asp):

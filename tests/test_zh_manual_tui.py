@@ -74,7 +74,7 @@ def test_the_prompt_shows_the_caret_under_a_long_chinese_line_at_80_columns(tmp_
                 if line.has_class("-shown"):
                     break
                 await pilot.pause(0.05)
-            assert f"unknown word '{UNKNOWN}'" in line.message
+            assert f"不认识的词“{UNKNOWN}”" in line.message
             width = line.content_size.width
             assert cells(LONG) > width  # the line must be cut to be shown
             console = Console(width=width, file=io.StringIO(), record=True, color_system=None)
