@@ -48,7 +48,7 @@ class ZhErrors:
         return self.terminals.get(name)
 
     def did_you_mean(self, words: list[str]) -> str:
-        """你是不是想说“桌子”、“瓶子”或“罐子”？ (the last two joined by 或, the others by 、)"""
+        """The hint of an unknown word, e.g. 你是不是想说“桌子”、“瓶子”或“罐子”？ with 、 and 或."""
         quoted = [self.say("keyword", word=word) for word in words]
         last = self.say("did_you_mean_or").join(quoted[-2:])
         return self.say("did_you_mean", words=self.say("expected_and").join([*quoted[:-2], last]))

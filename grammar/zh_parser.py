@@ -18,6 +18,7 @@ from kejia.grammar.zh_errors import zh_errors
 from kejia.grammar.zh_lexicon import ZhLexicon, grammar_path, keywords, read_zh_lexicon, segment
 from kejia.grammar.zh_semantics import ToEnglish
 
+
 @lru_cache(maxsize=1)
 def _lark() -> Lark:
     """The LALR parser of the Chinese grammar; fed tokens by the segmenter."""
