@@ -132,3 +132,9 @@ def test_a_missing_template_is_refused(tmp_path):
                              if not row.lstrip().startswith("ends_too_soon:")), "utf-8")
     with pytest.raises(RuleModuleError, match="'messages' needs 'ends_too_soon'"):
         load(bad)
+
+
+def test_a_text_too_long_is_refused_in_chinese(rules):
+    with pytest.raises(UnknownWordError) as raised:
+        rules.parser.parse("书" * 481)
+    assert str(raised.value) == "这段文字超过480个词和符号：请分成几个短一些的句子"
