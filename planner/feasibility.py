@@ -223,6 +223,7 @@ class _Explanation:
     atoms: set[clingo.Symbol]
     prohibitions: dict[str, str]
     reasons: list[str] = field(default_factory=list)
+    parts: list[tuple[tuple[str, tuple[str, ...]], ...]] = field(default_factory=list)
     culprits: list[Culprit] = field(default_factory=list)
 
     def infeasibility(self, goal_fluents: dict[str, tuple[str, str]]) -> Infeasible:
@@ -232,7 +233,8 @@ class _Explanation:
             self._too_large(self.substrate.too_large, reached)
         if self.substrate.unreachable is not None:
             self._unreachable(self.substrate.unreachable, reached)
-        reasons = list(dict.fromkeys(self.reasons))
+        said = dict.fromkeys(zip(self.reasons, self.parts))  # each reason and its data
+        reasons, parts = [r for r, _ in said], tuple(p for _, p in said)
         unmade: tuple[tuple[str, str], ...] = ()
         if not reasons:  # a goal fluent that no action ever makes true
             unreached = sorted(w for w in goal_fluents if w.split("(")[0] not in
@@ -243,7 +245,8 @@ class _Explanation:
                                         "no effect were ever undone")
         doing = _doing(self.task)
         return Infeasible(f"I cannot {doing}: {reason}.", tuple(self.culprits), doing=doing,
-                          unmade=unmade, substrate_reasons=tuple(dict.fromkeys(self.reasons)))
+                          unmade=unmade, substrate_reasons=tuple(reasons),
+                          substrate_parts=parts)
 
     def _line(self, thing: str) -> str:
         return f"{self.world.source}:{self.world.lines.get(thing, 1)}"
@@ -255,8 +258,9 @@ class _Explanation:
                     and not world.has(words.allowed, thing) and _named(self.task, thing, world):
                 size = next((p for p, t in world.unary if t == thing and p in words.sizes),
                             words.otherwise)
-                self.reasons.append(words.says.format(thing=_noun(world, thing, words.generic),
-                                                      size=size))
+                noun = _noun(world, thing, words.generic)
+                self.reasons.append(words.says.format(thing=noun, size=size))
+                self.parts.append((("too_large", (noun, size)),))
                 self.culprits.append(Culprit(self._line(thing), fact=f"size({thing},{size})"))
 
     def _unreachable(self, words: Unreachable, reached: set[str]) -> None:
@@ -275,12 +279,16 @@ class _Explanation:
             closed = " and ".join(f"the {d.replace('_', ' ')}" for d in doors)
             self.reasons.append(words.says.format(room=room.replace("_", " "))
                                 + (words.closed.format(doors=closed) if doors else ""))
+            parts = [("unreachable", (room,))] + ([("closed", tuple(doors))] if doors else [])
             self.culprits += [Culprit(self._line(d), fact=f"closed({d})") for d in doors]
             self.culprits += [Culprit("--teach", sentence=self.prohibitions[
                 f"{words.opener}({d})"]) for d in blocked]
             if blocked and opener is not None:
                 self.reasons[-1] += (" and '" + self.prohibitions[f"{words.opener}({blocked[0]})"]
                                      + f"' forbids {opener.doing}")
+                parts.append(("forbids", (self.prohibitions[f"{words.opener}({blocked[0]})"],
+                                          opener.doing)))
+            self.parts.append(tuple(parts))
 
 
 def _unmade_said(pair: tuple[str, str]) -> str:

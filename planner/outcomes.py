@@ -198,6 +198,9 @@ class Infeasible(Outcome):
     doing: str = ""
     unmade: tuple[tuple[str, str], ...] = ()
     substrate_reasons: tuple[str, ...] = ()
+    # the same reasons as data, each as its parts (a template key of rules/replies/ and its
+    # words, ids as the world has them): ("unreachable", ("kitchen",)), ("closed", doors), …
+    substrate_parts: tuple[tuple[tuple[str, tuple[str, ...]], ...], ...] = ()
 
     @property
     def said(self) -> str:

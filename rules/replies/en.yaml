@@ -11,6 +11,10 @@ replies:
   plan_heading: {one: "Plan of {count} step:", other: "Plan of {count} steps:"}
   plan_nothing: "Nothing to do: that holds already."
   plan_step: "  {t}. {action}"
+  plan_title: {one: "Plan of {count} step", other: "Plan of {count} steps"}
+  ask_where: "Where is {thing}?"
+  ask_where_look: "Where should I look for {phrase}?"
+  ask_where_put: "Where in {place} should I put it: on the {options} or the {last}?"
   clarify_default: "What do you mean?"
   clarify_candidates: "\n(answer with words such as \"the red one\", or an id: {candidates})"
   because_of: "\n  because of {what}  ({source})"
@@ -25,6 +29,12 @@ replies:
   infeasible_unmade_term: "no action of mine makes {fluent} true"
   infeasible_anyway: "the goal cannot be reached even if no effect were ever undone"
   reasons_separator: "; "
+  # the substrate's reasons: the English of rules/substrate/household/substrate.yaml
+  # (explanations), said again from Infeasible's data only where these give it back exactly
+  reason_too_large: "only small objects can be picked up, and the {thing} is {size}"
+  reason_unreachable: "the {room} cannot be reached"
+  reason_closed: ": {doors} is closed"
+  reason_forbids: " and '{sentence}' forbids {doing}"
   no_plan_within: "no plan within {count} steps"
   no_plan_in_time: "no plan found within the time limit of {seconds} s ({count} steps tried)"
   # a taught procedure a plan went through

@@ -10,6 +10,10 @@ replies:
   plan_heading: "计划共{count}步："
   plan_nothing: "无需做任何事：那已经成立了。"
   plan_step: "  {t}. {action}"
+  plan_title: "计划共{count}步"
+  ask_where: "{thing}在哪里？"
+  ask_where_look: "我应该去哪里找{phrase}？"
+  ask_where_put: "我应该把它放在{place}的哪里：{options}还是{last}？"
   clarify_default: "你指的是什么？"
   clarify_candidates: "\n（请用“红色的那个”这样的词回答，或给出一个编号：{candidates}）"
   because_of: "\n  原因：{what}  （{source}）"
@@ -24,6 +28,11 @@ replies:
   infeasible_unmade_term: "我没有任何动作能让 {fluent} 成立"
   infeasible_anyway: "即使任何效果都不会被撤销，目标也无法达到"
   reasons_separator: "；"
+  # the substrate's reasons (substrate.yaml's explanations, by id)
+  reason_too_large: "只有小物体才能拿起来，而{thing}是{size}"
+  reason_unreachable: "到不了{room}"
+  reason_closed: "：{doors}关着"
+  reason_forbids: "，而且“{sentence}”不允许这样做"
   no_plan_within: "在 {count} 步之内没有计划"
   no_plan_in_time: "在 {seconds} 秒的时间限制内没有找到计划（试到了 {count} 步）"
   # a taught procedure a plan went through

@@ -72,6 +72,10 @@ words:
   yellow: 黄色的
   white: 白色的
   black: 黑色的
+  # sizes (substrate.yaml's too_large: "not small" is not_small)
+  large: 大的
+  medium: 中等大小的
+  not_small: 不小的
   # people
   jim: 吉姆
   # states, as "no action of mine makes the milk hot" says them (让牛奶变热)

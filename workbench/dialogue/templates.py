@@ -33,6 +33,10 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "plan_heading": ("count",),
     "plan_nothing": (),
     "plan_step": ("t", "action"),
+    "plan_title": ("count",),  # the heading of the TUI's plan pane
+    "ask_where": ("thing",),  # a person the task names, nowhere known (request.py)
+    "ask_where_look": ("phrase",),  # … someone, nowhere known
+    "ask_where_put": ("place", "options", "last"),  # a room with several surfaces
     "clarify_default": (),
     "clarify_candidates": ("candidates",),
     "clarify_which": ("phrase", "options"),
@@ -46,6 +50,11 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "infeasible_unmade_term": ("fluent",),
     "infeasible_anyway": (),
     "reasons_separator": (),
+    # the substrate's reasons (substrate.yaml's explanations, by id: Infeasible's data)
+    "reason_too_large": ("thing", "size"),
+    "reason_unreachable": ("room",),
+    "reason_closed": ("doors",),
+    "reason_forbids": ("sentence", "doing?"),
     "no_plan_within": ("count",),
     "no_plan_in_time": ("seconds", "count"),
     # a taught procedure a plan went through (why_task.through, why_task.followed)
@@ -384,11 +393,33 @@ def _reason(say: Templates, outcome: Infeasible | NoPlanWithin) -> str:
         if outcome.reason == replies("en")("no_plan_within", count=outcome.horizon):
             return within
         return say("no_plan_in_time", seconds=seconds, count=outcome.horizon)
-    reasons = list(outcome.substrate_reasons) or [
+    reasons = [_substrate_reason(say, parts) for parts in outcome.substrate_parts] \
+        if len(outcome.substrate_parts) == len(outcome.substrate_reasons) \
+        else list(outcome.substrate_reasons)
+    reasons = reasons or [
         say("infeasible_unmade", thing=word(say, thing), state=word(say, state)) if thing
         else say("infeasible_unmade_term", fluent=state) for thing, state in outcome.unmade]
     return say("infeasible", doing=outcome.doing,
                reasons=say("reasons_separator").join(reasons) or say("infeasible_anyway"))
+
+
+def _substrate_reason(say: Templates, parts: tuple[tuple[str, tuple[str, ...]], ...]) -> str:
+    """One of the substrate's reasons from its data: its parts' templates, ids as words."""
+    text = ""
+    for key, values in parts:
+        match key, values:
+            case "too_large", (thing, size):
+                text += say("reason_too_large", thing=word(say, thing), size=word(say, size))
+            case "unreachable", (room,):
+                text += say("reason_unreachable", room=word(say, room.replace("_", " ")))
+            case "closed", doors:
+                named = [say.said("thing", noun=word(say, d.replace("_", " "))) for d in doors]
+                text += say("reason_closed", doors=say("and").join(named))
+            case "forbids", (sentence, doing):
+                text += say("reason_forbids", sentence=sentence, doing=doing)
+            case _:
+                raise ValueError(f"a substrate reason with unknown parts: {parts!r}")
+    return text
 
 
 def word(say: Templates, words: str) -> str:
