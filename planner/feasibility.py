@@ -233,7 +233,7 @@ class _Explanation:
             self._too_large(self.substrate.too_large, reached)
         if self.substrate.unreachable is not None:
             self._unreachable(self.substrate.unreachable, reached)
-        said = dict.fromkeys(zip(self.reasons, self.parts))  # each reason and its data
+        said = dict.fromkeys(zip(self.reasons, self.parts, strict=True))  # a reason, its data
         reasons, parts = [r for r, _ in said], tuple(p for _, p in said)
         unmade: tuple[tuple[str, str], ...] = ()
         if not reasons:  # a goal fluent that no action ever makes true

@@ -21,6 +21,8 @@ words:
   desk: 书桌
   shelf: 架子
   bookshelf: 书架
+  bookcase: 书架
+  end_table: 茶几
   bed: 床
   sofa: 沙发
   couch: 沙发

@@ -32,7 +32,7 @@ from kejia.workbench.dialogue.outcomes import (
 )
 from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply
-from kejia.workbench.dialogue.request import Understood, WhichOne, understand
+from kejia.workbench.dialogue.request import Understood, WhichOne, understand, where_said
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
 from kejia.workbench.dialogue.templates import Templates, reason_said, replies, word
@@ -56,7 +56,8 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
                          words=plan_words(outcome, session.world(), session.lang,
                                           session.substrate))
         case Clarification(question=question, candidates=candidates):
-            text = which_one(say, outcome) or question or say("clarify_default")
+            text = which_one(say, outcome) or where_said(say, outcome) or question \
+                or say("clarify_default")
             if candidates:
                 text += say("clarify_candidates",
                             candidates=say("list_separator").join(candidates))

@@ -47,6 +47,7 @@ from kejia.workbench.dialogue.referents import (
     said_places,
     sent_to,
 )
+from kejia.workbench.dialogue.templates import Templates, replies, word
 
 
 @dataclass(frozen=True)
@@ -61,6 +62,51 @@ class WhichOne(Clarification):
     asked: Question | None = None
     answer: str = ""
     chosen: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class AskedWhere(Clarification):
+    """Where someone is, or where in a room to put a thing, with the question as data.
+
+    ``key`` is its template in rules/replies/ (``ask_where``, ``ask_where_look``,
+    ``ask_where_put``); ``phrase`` the words of the task that name whom or where (as the
+    user said them); ``spots`` the ids to choose from. ``question`` is the English of the
+    plan JSON; the dialogue says it in its language (`where_said`).
+    """
+
+    key: str = ""
+    phrase: str = ""
+    spots: tuple[str, ...] = ()
+
+
+def where_said(say: Templates, outcome: Clarification) -> str:
+    """An `AskedWhere` in `say`'s language; "" for another question back.
+
+    Said from its data only when the English templates give back its English exactly.
+    """
+    if not isinstance(outcome, AskedWhere) or not outcome.key:
+        return ""
+    if _where(replies("en"), outcome) != outcome.question:
+        return outcome.question
+    return _where(say, outcome)
+
+
+def _where(say: Templates, asked: AskedWhere) -> str:
+    if asked.key == "ask_where_look":
+        return say("ask_where_look", phrase=asked.phrase)
+    if asked.key == "ask_where":
+        return say("ask_where", thing=_said_named(say, asked.phrase))
+    spots = [word(say, s.replace("_", " ")) for s in asked.spots]
+    return say("ask_where_put", place=_said_named(say, asked.phrase),
+               options=say("list_separator").join(spots[:-1]), last=spots[-1])
+
+
+def _said_named(say: Templates, phrase: str) -> str:
+    """A referent's phrase in `say`'s words: "the sprite", "Mary" (see `_named`)."""
+    words = phrase.split()
+    bare = " ".join(w for w in words if w.lower() not in _ARTICLES)
+    named = word(say, bare)
+    return say.said("thing", noun=named) if len(bare.split()) < len(words) else named
 
 
 class _References:
@@ -347,7 +393,8 @@ def _place_people(references: _References, world: World, drs: DRS, assumed: list
             whom = _named(reference)
             question = (f"Where is {whom}?" if reference.referent.definite else
                         f"Where should I look for {reference.referent.phrase}?")
-            return world, Clarification(question)
+            return world, AskedWhere(question, key="ask_where" if reference.referent.definite
+                                     else "ask_where_look", phrase=reference.referent.phrase)
     return world, None
 
 
@@ -374,10 +421,11 @@ def _sent_to(drs: DRS, plain: list[Reference], referent: str
 def _named(reference: Reference) -> str:
     """A referent in words: "the sprite", "Mary" (names take no article)."""
     words = reference.referent.phrase.split()
-    bare = [w for w in words if w.lower() not in ("the", "a", "an", "my", "your", "some")]
+    bare = [w for w in words if w.lower() not in _ARTICLES]
     return ("the " if len(bare) < len(words) else "") + " ".join(bare)
 
 
+_ARTICLES = ("the", "a", "an", "my", "your", "some")
 _KIND_OF = {"object": "object", "person": "person", "furniture": "place", "end": "place",
             "room": "place"}
 _WORDS = {"object": "a thing", "person": "a person", "place": "a place"}
@@ -425,9 +473,11 @@ def _which_spot(world: World, drs: DRS, found: dict[str, Reference]
                                if r == room and world.has("surface", f))
                 if len(spots) > 1:
                     options = ", ".join(s.replace("_", " ") for s in spots[:-1])
-                    return Clarification(
+                    return AskedWhere(
                         f"Where in {_named(target)} should I put it: on the {options} or "
-                        f"the {spots[-1].replace('_', ' ')}?", tuple(spots))
+                        f"the {spots[-1].replace('_', ' ')}?", tuple(spots),
+                        key="ask_where_put", phrase=target.referent.phrase,
+                        spots=tuple(spots))
     return None
 
 

@@ -18,6 +18,7 @@ from textual.widgets.option_list import Option
 
 from kejia.planner.outcomes import Plan
 from kejia.workbench.dialogue.outcomes import RequestOutcome
+from kejia.workbench.dialogue.templates import replies
 from kejia.workbench.tui.widgets._text import plain, printable
 
 
@@ -90,7 +91,8 @@ class PlanView(Vertical):
             title.update(self._title)
             self.query_one("#plan-state", Static).update("")
             return
-        self._title = Text.assemble((f"Plan of {len(plan.steps)} steps", "bold"), "  ",
+        say = replies(getattr(getattr(self.app, "session", None), "lang", "en"))
+        self._title = Text.assemble((say("plan_title", count=len(plan.steps)), "bold"), "  ",
                                     plain(task, "italic"))
         if words:
             self._title.append_text(Text.assemble("\n", plain(words, "green")))
