@@ -235,6 +235,7 @@ class _Explanation:
             self._unreachable(self.substrate.unreachable, reached)
         said = dict.fromkeys(zip(self.reasons, self.parts, strict=True))  # a reason, its data
         reasons, parts = [r for r, _ in said], tuple(p for _, p in said)
+        substrate_reasons = tuple(reasons)
         unmade: tuple[tuple[str, str], ...] = ()
         if not reasons:  # a goal fluent that no action ever makes true
             unreached = sorted(w for w in goal_fluents if w.split("(")[0] not in
@@ -245,7 +246,7 @@ class _Explanation:
                                         "no effect were ever undone")
         doing = _doing(self.task)
         return Infeasible(f"I cannot {doing}: {reason}.", tuple(self.culprits), doing=doing,
-                          unmade=unmade, substrate_reasons=tuple(reasons),
+                          unmade=unmade, substrate_reasons=substrate_reasons,
                           substrate_parts=parts)
 
     def _line(self, thing: str) -> str:
