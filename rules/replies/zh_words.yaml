@@ -21,6 +21,8 @@ words:
   desk: 书桌
   shelf: 架子
   bookshelf: 书架
+  bookcase: 书架
+  end_table: 茶几
   bed: 床
   sofa: 沙发
   couch: 沙发
@@ -72,6 +74,10 @@ words:
   yellow: 黄色的
   white: 白色的
   black: 黑色的
+  # sizes (substrate.yaml's too_large: "not small" is not_small)
+  large: 大的
+  medium: 中等大小的
+  not_small: 不小的
   # people
   jim: 吉姆
   # states, as "no action of mine makes the milk hot" says them (让牛奶变热)
