@@ -29,15 +29,8 @@ from kejia.workbench.cli import main
 from kejia.workbench.dialogue import request
 from kejia.workbench.dialogue.request import plan_request
 from kejia.workbench.world_words import rules_for
+from tests.microwave_case import EFFECT, HOT, ONLY_IF, PAUSE, PROCEDURE, WORLD
 
-WORLD = Path(__file__).resolve().parent.parent / "examples" / "microwave" / "breakfast.yaml"
-EFFECT = ("If you press the start button when the door of the microwave is closed, the "
-          "microwave will heat.")
-PAUSE = "Pressing the pause button stops the heating."
-ONLY_IF = "You can open the door of the microwave only if the microwave is not heating."
-HOT = "Food in the microwave becomes hot while the microwave is heating."
-PROCEDURE = ("To heat food, open the door of the microwave, put the food in the microwave, "
-             "close the door and press the start button.")
 # the same procedure with a step nobody needs first: a plan through it presses pause
 ODD = ("To heat food, press the pause button, open the door of the microwave, put the food "
        "in the microwave, close the door and press the start button.")

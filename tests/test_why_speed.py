@@ -18,17 +18,9 @@ import pytest
 
 from kejia.planner.outcomes import Plan
 from kejia.workbench.dialogue.session import Session, open_session
+from tests.microwave_case import EFFECT, HOT, ONLY_IF, PAUSE, PROCEDURE, WORLD
 
-EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "microwave"
-WORLD = EXAMPLE / "breakfast.yaml"
 OPEN_WHILE = "Do not open the microwave while it is heating."
-EFFECT = ("If you press the start button when the door of the microwave is closed, the "
-          "microwave will heat.")
-PAUSE = "Pressing the pause button stops the heating."
-ONLY_IF = "You can open the door of the microwave only if the microwave is not heating."
-HOT = "Food in the microwave becomes hot while the microwave is heating."
-PROCEDURE = ("To heat food, open the door of the microwave, put the food in the microwave, "
-             "close the door and press the start button.")
 BREAKFAST = "Heat the milk and bring it to me."
 
 
