@@ -46,3 +46,22 @@ def cli(tmp_path):
                                            out.getvalue(), err.getvalue())
 
     return run
+
+
+@pytest.fixture()
+def fresh_session(tmp_path, transformer: Transformer):
+    """Open a session on a fresh KB folder with a world, in a language (None: each sentence's);
+    every session opened is closed after the test."""
+    from kejia.kb.store import open_kb
+    from kejia.workbench.dialogue.session import Session, builtin_world
+
+    opened: list[Session] = []
+
+    def open_session(world=None, lang: str | None = None) -> Session:
+        kb = open_kb(tmp_path / f"kb{len(opened)}", world, builtin_world())
+        opened.append(Session(kb, transformer, lang=lang))
+        return opened[-1]
+
+    yield open_session
+    for session in opened:
+        session.close()

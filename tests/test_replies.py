@@ -9,31 +9,14 @@ import pytest
 
 from kejia.grammar.errors import KejiaError
 from kejia.grammar.language import detect_language
-from kejia.kb.store import open_kb
 from kejia.workbench.dialogue import session as session_module
 from kejia.workbench.dialogue import templates
-from kejia.workbench.dialogue.session import Session, builtin_world
 from tests.balance_case import FALL, NORM
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 TWO_BEERS = EXAMPLES / "two_beers" / "world.yaml"
 FETCH = "Fetch two beers from the dining room."
 EN = (Path(__file__).resolve().parent.parent / "rules" / "replies" / "en.yaml").read_text("utf-8")
-
-
-@pytest.fixture()
-def start(tmp_path: Path, transformer):
-    """Open a session on a fresh KB folder with a world, in a language (None: detected)."""
-    opened: list[Session] = []
-
-    def open_session(world: Path | None = None, lang: str | None = None) -> Session:
-        kb = open_kb(tmp_path / f"kb{len(opened)}", world, builtin_world())
-        opened.append(Session(kb, transformer, lang=lang))
-        return opened[-1]
-
-    yield open_session
-    for session in opened:
-        session.close()
 
 
 # --- the templates are checked when read: file:line, what is wrong ----------------------------
@@ -107,8 +90,8 @@ def test_every_language_has_every_reply():
 
 
 # --- English as before -------------------------------------------------------------------------
-def test_english_replies_are_the_words_they_were(start):
-    session = start(TWO_BEERS)
+def test_english_replies_are_the_words_they_were(fresh_session):
+    session = fresh_session(TWO_BEERS)
     assert session.say("Why?").text == ("There is nothing to explain yet: give me a task or ask "
                                         "a question, then ask \"Why?\".")
     assert session.say("Undo.").text == "There is nothing to undo."
@@ -126,8 +109,8 @@ def test_english_replies_are_the_words_they_were(start):
 
 
 # --- Chinese ----------------------------------------------------------------------------------
-def test_a_chinese_session_replies_in_chinese(start):
-    session = start(TWO_BEERS, lang="zh")
+def test_a_chinese_session_replies_in_chinese(fresh_session):
+    session = fresh_session(TWO_BEERS, lang="zh")
     assert session.say("Why?").text == ("还没有什么可以解释的：先给我一个任务或问一个问题，"
                                         "再问“为什么？”。")
     assert session.say("Undo.").text == "没有可以撤销的。"
@@ -147,8 +130,8 @@ def test_a_chinese_session_replies_in_chinese(start):
     assert plan.to_json()["words"] == plan.words
 
 
-def test_a_refusal_to_forget_is_said_in_chinese(start):
-    session = start(lang="zh")
+def test_a_refusal_to_forget_is_said_in_chinese(fresh_session):
+    session = fresh_session(lang="zh")
     session.say(FALL)
     session.say(NORM)
     session.say("The green can is on the table.")
@@ -157,8 +140,8 @@ def test_a_refusal_to_forget_is_said_in_chinese(start):
     assert off.text == f"忘记了 [2] {NORM}"
 
 
-def test_the_language_follows_the_last_sentence(start):
-    session = start(TWO_BEERS)
+def test_the_language_follows_the_last_sentence(fresh_session):
+    session = fresh_session(TWO_BEERS)
     assert session.lang == "en"
     assert session.say("厨房门开着。").text.startswith("学会了 [1] 厨房门开着。")
     assert session.lang == "zh"
@@ -167,20 +150,20 @@ def test_the_language_follows_the_last_sentence(start):
     assert session.say("撤销。").text == "没有可以撤销的。"
 
 
-def test_a_forced_language_stays(start):
-    session = start(TWO_BEERS, lang="zh")
+def test_a_forced_language_stays(fresh_session):
+    session = fresh_session(TWO_BEERS, lang="zh")
     assert session.say("Undo.").text == "没有可以撤销的。"
     assert session.lang == "zh"
 
 
-def test_an_unknown_language_is_refused(start):
+def test_an_unknown_language_is_refused(fresh_session):
     with pytest.raises(KejiaError, match="no language 'fr'; the languages are: en, zh"):
-        start(TWO_BEERS, lang="fr")
+        fresh_session(TWO_BEERS, lang="fr")
 
 
-def test_a_reply_made_in_the_spare_worker_is_in_the_turns_language(start, monkeypatch):
+def test_a_reply_made_in_the_spare_worker_is_in_the_turns_language(fresh_session, monkeypatch):
     """"Why?" is explained in a worker forked before the turn: it gets the turn's language."""
-    session = start(TWO_BEERS)
+    session = fresh_session(TWO_BEERS)
     assert session.say(FETCH).kind == "plan"
     session.prepare()  # forked while the language was English
     monkeypatch.setattr(session_module, "language_of", lambda text: "zh")
@@ -224,8 +207,8 @@ def test_kejia_ask_says_the_plan(cli, tmp_path):
     assert not re.search("I will", quiet.stdout)
 
 
-def test_answers_are_said_in_the_sessions_language(start):
-    english, chinese = start(), start(lang="zh")
+def test_answers_are_said_in_the_sessions_language(fresh_session):
+    english, chinese = fresh_session(), fresh_session(lang="zh")
     assert english.say("Where is the red can?").text == (
         "The red can is on end1, the sticking-out end of board1.")
     # the phrase is the user's own words (here English); the rest is Chinese
@@ -238,10 +221,10 @@ def test_answers_are_said_in_the_sessions_language(start):
     assert chinese.say("What is on the table?").text == "在the table上：green can。"
 
 
-def test_a_language_forced_for_every_text_is_the_replies_language(start):
+def test_a_language_forced_for_every_text_is_the_replies_language(fresh_session):
     from kejia.grammar.language import force_language
 
-    session = start(TWO_BEERS)
+    session = fresh_session(TWO_BEERS)
     force_language("zh")  # what --lang zh does
     try:
         assert session.say("Undo.").text == "没有可以撤销的。"
@@ -256,8 +239,8 @@ ZH_NORM = "什么都不能掉下来。"
 ZH_TASK = "把绿色的罐子放在桌子上。"
 
 
-def test_the_two_beers_said_in_chinese_are_answered_in_chinese(start):
-    session = start(TWO_BEERS)
+def test_the_two_beers_said_in_chinese_are_answered_in_chinese(fresh_session):
+    session = fresh_session(TWO_BEERS)
     learned = session.say("不要打开厨房门。")
     assert learned.text.startswith("学会了 [1] 不要打开厨房门。")
     assert session.say("忘记不要打开厨房门。").text == "忘记了 [1] 不要打开厨房门。"
@@ -269,8 +252,8 @@ def test_the_two_beers_said_in_chinese_are_answered_in_chinese(start):
     assert session.say("Where is Jim?").text == "Jim is in the living room."
 
 
-def test_the_balance_board_taught_in_chinese(start):
-    session = start()
+def test_the_balance_board_taught_in_chinese(fresh_session):
+    session = fresh_session()
     assert session.say(ZH_FALL).kind == "learned"
     assert session.say(ZH_NORM).kind == "learned"
     plan = session.say(ZH_TASK)

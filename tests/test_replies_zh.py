@@ -7,11 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
-from kejia.kb.store import open_kb
 from kejia.planner.outcomes import Infeasible, NoPlanWithin
-from kejia.workbench.dialogue.session import Session, builtin_world
 from kejia.workbench.dialogue.templates import reason_said, replies
 from kejia.workbench.read_command import read_manual
 
@@ -21,23 +17,8 @@ BREAKFAST = MICROWAVE / "breakfast.yaml"
 HEAT_ZH, HEAT_EN = "把牛奶加热，然后拿给我。", "Heat the milk and bring it to me."
 
 
-@pytest.fixture()
-def start(tmp_path: Path, transformer):
-    """Open a session on a fresh KB folder with a world."""
-    opened: list[Session] = []
-
-    def open_session(world: Path | None = None, lang: str | None = None) -> Session:
-        kb = open_kb(tmp_path / f"kb{len(opened)}", world, builtin_world())
-        opened.append(Session(kb, transformer, lang=lang))
-        return opened[-1]
-
-    yield open_session
-    for session in opened:
-        session.close()
-
-
-def test_an_impossible_task_is_said_in_chinese_and_in_english_as_before(start):
-    session = start(BREAKFAST)
+def test_an_impossible_task_is_said_in_chinese_and_in_english_as_before(fresh_session):
+    session = fresh_session(BREAKFAST)
     zh = session.say(HEAT_ZH)
     assert zh.kind == "infeasible"
     assert zh.text == "我做不到：我没有任何动作能让牛奶变热。"
@@ -68,8 +49,8 @@ def test_a_reason_worded_by_its_caller_is_kept_as_it_is():
     assert reason_said(zh, timed) == "在 2.5 秒的时间限制内没有找到计划（试到了 9 步）"
 
 
-def test_the_procedure_a_plan_follows_is_said_in_chinese(start):
-    session = start(BREAKFAST)
+def test_the_procedure_a_plan_follows_is_said_in_chinese(fresh_session):
+    session = fresh_session(BREAKFAST)
     assert not read_manual(session, MICROWAVE / "manual.zh.txt").refused
     plan = session.say(HEAT_ZH)
     assert plan.kind == "plan"
@@ -83,8 +64,8 @@ def test_the_procedure_a_plan_follows_is_said_in_chinese(start):
     assert not any(w in why for w in ("I cannot", "no plan within", "the plan follows"))
 
 
-def test_the_procedure_a_plan_follows_is_said_in_english_as_before(start):
-    session = start(BREAKFAST)
+def test_the_procedure_a_plan_follows_is_said_in_english_as_before(fresh_session):
+    session = fresh_session(BREAKFAST)
     assert not read_manual(session, MICROWAVE / "manual.txt").refused
     plan = session.say(HEAT_EN)
     assert plan.text.split("\n")[-1] == (
@@ -95,8 +76,8 @@ def test_the_procedure_a_plan_follows_is_said_in_english_as_before(start):
     assert "without it: no plan within 30 steps" in why
 
 
-def test_which_one_is_asked_in_chinese_and_in_english_as_before(start):
-    session = start(EXAMPLES / "balance" / "world.yaml")
+def test_which_one_is_asked_in_chinese_and_in_english_as_before(fresh_session):
+    session = fresh_session(EXAMPLES / "balance" / "world.yaml")
     zh = session.say("把罐子给我。")
     assert zh.kind == "clarify"
     assert zh.text.split("\n")[0] == (
@@ -106,8 +87,8 @@ def test_which_one_is_asked_in_chinese_and_in_english_as_before(start):
         "Which one do you mean by 'the can': green_can (green) or red_can (red)?")
 
 
-def test_no_plan_within_the_steps_is_said_in_chinese_and_why_says_it_too(start):
-    session = start(EXAMPLES / "gpsr_arena" / "world.yaml")
+def test_no_plan_within_the_steps_is_said_in_chinese_and_why_says_it_too(fresh_session):
+    session = fresh_session(EXAMPLES / "gpsr_arena" / "world.yaml")
     session.max_steps = 2  # the chips need four steps
     none = session.say("把薯片拿给我。")
     assert none.kind == "unknown" and none.text == "在 2 步之内没有计划。"

@@ -8,49 +8,30 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
-from kejia.kb.store import open_kb
 from kejia.planner.outcomes import Infeasible
 from kejia.workbench.dialogue.request import AskedWhere
-from kejia.workbench.dialogue.session import Session, builtin_world
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 ARENA = EXAMPLES / "gpsr_arena" / "world.yaml"
 
 
-@pytest.fixture()
-def start(tmp_path: Path, transformer):
-    """Open a session on a fresh KB folder with a world."""
-    opened: list[Session] = []
-
-    def open_session(world: Path) -> Session:
-        kb = open_kb(tmp_path / f"kb{len(opened)}", world, builtin_world())
-        opened.append(Session(kb, transformer))
-        return opened[-1]
-
-    yield open_session
-    for session in opened:
-        session.close()
-
-
-def test_where_someone_is_is_asked_in_chinese_and_in_english_as_before(start):
-    session = start(ARENA)
+def test_where_someone_is_is_asked_in_chinese_and_in_english_as_before(fresh_session):
+    session = fresh_session(ARENA)
     zh = session.say("找玛丽。")
     assert zh.kind == "clarify" and zh.text == "玛丽在哪里？"
     assert isinstance(zh.outcome, AskedWhere) and zh.outcome.question == "Where is 玛丽?"
     assert session.say("Find Mary").text == "Where is Mary?"
 
 
-def test_where_to_look_is_asked_in_chinese_and_in_english_as_before(start):
-    session = start(ARENA)
+def test_where_to_look_is_asked_in_chinese_and_in_english_as_before(fresh_session):
+    session = fresh_session(ARENA)
     assert session.say("找一个人。").text == "我应该去哪里找一个人？"
     assert session.say("Find a person and answer a question").text == (
         "Where should I look for a person?")
 
 
-def test_where_in_a_room_is_asked_in_chinese_and_in_english_as_before(start):
-    session = start(ARENA)
+def test_where_in_a_room_is_asked_in_chinese_and_in_english_as_before(fresh_session):
+    session = fresh_session(ARENA)
     zh = session.say("从餐桌拿橙子，然后把它拿到客厅。")
     assert zh.text.split("\n")[0] == "我应该把它放在客厅的哪里：书架还是茶几？"
     assert zh.outcome.candidates == ("bookcase", "end_table")
@@ -59,8 +40,8 @@ def test_where_in_a_room_is_asked_in_chinese_and_in_english_as_before(start):
                                       "bookcase or the end table?")
 
 
-def test_a_thing_too_large_is_said_in_chinese_and_in_english_as_before(start):
-    session = start(EXAMPLES / "general_service" / "world.yaml")
+def test_a_thing_too_large_is_said_in_chinese_and_in_english_as_before(fresh_session):
+    session = fresh_session(EXAMPLES / "general_service" / "world.yaml")
     zh = session.say("把冰箱给吉姆。")
     assert zh.kind == "infeasible"
     assert zh.text.split("\n")[0] == "我做不到：只有小物体才能拿起来，而冰箱是大的。"
@@ -73,8 +54,8 @@ def test_a_thing_too_large_is_said_in_chinese_and_in_english_as_before(start):
         "is large.")
 
 
-def test_a_room_behind_a_closed_door_is_said_in_chinese_and_in_english_as_before(start):
-    session = start(EXAMPLES / "two_beers" / "world.yaml")
+def test_a_room_behind_a_closed_door_is_said_in_chinese_and_in_english_as_before(fresh_session):
+    session = fresh_session(EXAMPLES / "two_beers" / "world.yaml")
     session.say("Do not open the kitchen door.")
     zh = session.say("去厨房。")
     assert zh.text.split("\n")[0] == (
