@@ -23,12 +23,13 @@ from lark.tree import Meta
 
 from kejia.grammar.errors import SemanticError, caret
 from kejia.grammar.zh_actions import ZhActions
+from kejia.grammar.zh_gpsr import GPSR_NPS, ZhGpsr
 from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
 
 Node = Tree | Token
 
 
-class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_actions.py
+class ToEnglish(ZhActions, ZhGpsr):  # [zhmanual] grammar/zh_actions.py; GPSR: zh_gpsr.py
     """Turns the trees of one Chinese text into the trees of lsnl.lark."""
 
     def __init__(self, zh: ZhLexicon, text: str) -> None:
@@ -460,6 +461,8 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
         """A noun phrase as the English grammar's np, counted, other, bare or pronoun."""
         if node.data in ("np_every", "np_all"):  # 每个杯子, 所有的罐子 (quantifiers)
             return self.every(node)
+        if node.data in GPSR_NPS:  # 你的名字, 每两个杯子 (grammar/zh_gpsr.py)
+            return self.gpsr_np(node)
         if node.data in ("pronoun", "recipient"):
             token = _k(node.children[0])
             if token.type == "NAME":

@@ -98,6 +98,8 @@ pronouns:
   他: him
   她: her
   它们: them
+  他们: them
+  她们: them
 
 verbs:
   给: give

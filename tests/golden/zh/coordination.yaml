@@ -1,5 +1,7 @@
 # Things coordinated with 和 or 、 after 把 (the English "Bring me the book and the cup."):
 # each is the object of the same task, 它们 (them) names them together; 机器人，请… (Robot please).
+# After a plain verb too (拿起书和杯子: Pick up the book and the cup.), where 和 joins tasks as
+# well (拿起书和打开门); 什么都 in a task is everything (or, under 不要, anything).
 pairs:
   - sentence: 把书和杯子给我。
     english: Give the book to me and give the cup to me.
@@ -20,6 +22,33 @@ pairs:
   # near misses
   - sentence: 把书和它给我。
     error: "'它' has nothing to refer to before it in this sentence"
+  # after a plain verb
   - sentence: 拿起书和杯子。
-    error: "1:5: 这里不能用“杯子”"
-    note: after a verb 和 joins tasks (拿起书和打开门); things coordinated are said with 把
+    english: Pick up the book and the cup.
+  - sentence: 拿起书和杯子，然后把它们放在桌子上。
+    english: Pick up the book and the cup and put them on the table.
+  - sentence: 打开厨房门和冰箱。
+    english: Open the kitchen door and the fridge.
+  - sentence: 找到吉姆和露西，然后跟着他们。
+    english: Find Jim and Lucy and follow them.
+  - sentence: 去厨房，拿起可乐和雪碧，然后把它们放在餐桌上。
+    english: Go to the kitchen, pick up the coke and the sprite, and put them on the dining table.
+  - sentence: 拿起书和打开门。
+    english: Pick up the book and open the door.
+  - sentence: 拿起书和它。
+    error: "1:5: '它' has nothing to refer to before it in this sentence"
+  - sentence: 拿书和杯子给我。
+    error: "1:6: 这里不能用“给”"
+    note: 给 whom after things joined after a verb; say 把书和杯子拿给我
+  # everything, anything
+  - sentence: 什么都不要打开。
+    english: Do not open anything.
+  - sentence: 什么都拿给我。
+    english: Bring everything to me.
+  - sentence: 什么都放回去。
+    english: Put everything back.
+  - sentence: 什么都不能打开。
+    error: "1:6: '打开' is a task, not something that happens"
+    note: 不能 says what may not happen (什么都不能掉下来); forbid a task with 不要
+  - sentence: 把每两个杯子放在桌子上。
+    error: "1:2: 'every' with a number or 'other' has no reading"

@@ -1,7 +1,11 @@
 # RoboCup@home GPSR commands in Chinese (the English: tests/golden/gpsr*.yaml), with the
 # arena's words in rules/lexicon/zh/gpsr.yaml: counting (告诉我…有几个…), superlatives
 # (最重的, 最大的: ranked over the phrase's own things), what is (…是什么), the place said before
-# the verb (在厨房里找到…), people by pose (坐着的人), meet, follow, guide (back).
+# the verb (在厨房里找到…), people by pose (坐着的人), meet, follow, guide (back); what one
+# tells (说时间, 告诉我现在几点, 告诉我出口的人的名字), people by gesture and gender (挥手的人,
+# 男性的人), pour (倒进), where someone is (…，你可以在出口找到他), whom to with where they are
+# (给在餐桌的斯凯勒…), relations decided by positions (薯片左边的) and those kept as said
+# (后面, 下面, 上方), 从…到…, and the generator's forms (../shared/gpsr: Category I-III).
 pairs:
   - sentence: 从边桌上拿雪碧给我。
     english: Bring me the sprite from the side table
@@ -57,3 +61,174 @@ pairs:
   - sentence: 告诉我桌子上有几个。
     error: "1:10: 这里不能用“。”"
     note: how many of what? The noun comes after 几个
+
+  # --- what one tells (terms: the time, a joke, a name, the day) ---------------------
+  - sentence: 说时间。
+    english: Say the time
+  - sentence: 告诉我时间。
+    english: Tell me the time.
+  - sentence: 告诉我现在几点。
+    english: Tell me what time is it
+  - sentence: 说现在几点了。
+    english: Say what time is it
+  - sentence: 告诉吉姆现在几点。
+    english: Tell Jim what time is it
+  - sentence: 告诉我出口的人的名字。
+    english: Tell me the name of the person at the exit
+  - sentence: 告诉我卧室里的人的名字。
+    english: Tell me the name of the person in the bedroom
+  - sentence: 告诉我客厅里的人的性别。
+    english: Tell me the gender of the person in the living room
+  - sentence: 告诉我在客厅里的人的性别。
+    english: Tell me the gender of the person in the living room
+  - sentence: 告诉我出口的人的姿势。
+    english: Tell me the pose of the person at the exit
+  - sentence: 讲一个笑话。
+    english: Tell a joke
+  - sentence: 给吉姆讲一个笑话。
+    english: Say a joke to Jim.
+  - sentence: 告诉吉姆笑话。
+    english: Tell Jim a joke
+  - sentence: 说明天是星期几。
+    english: Say what day is tomorrow
+  - sentence: 告诉我今天是星期几。
+    english: Tell me what day is today
+  - sentence: 说今天星期几。
+    english: Say what day is today
+  - sentence: 说今天是几号。
+    english: Say what day is today
+  - sentence: 说星期几。
+    english: Tell the day of the week
+  - sentence: 说几号。
+    english: Tell the day of the month
+  - sentence: 说一些关于你自己的事。
+    english: Tell something about yourself
+  - sentence: 介绍一下你自己。
+    english: Tell something about yourself
+  - sentence: 给吉姆介绍一下你自己。
+    english: Tell Jim something about yourself
+  - sentence: 找一个人，然后说出你的名字。
+    english: Look for a person and say your name
+  - sentence: 在厨房里找到一个人，然后说出你的队伍的国家。
+    english: Locate a person in the kitchen and tell your team's country
+  - sentence: 说出你的队伍的名字。
+    english: Say your team's name
+  - sentence: 说出你的队伍的机构。
+    english: Say your team's affiliation
+  - sentence: 在卧室里找一个人，然后说时间。
+    english: Look for a person in the bedroom and say the time
+  - sentence: 去厨房，找到一个人，然后讲一个笑话。
+    english: Go to the kitchen, find a person, and tell a joke
+  - sentence: 去过道，找到罗宾，然后回答一个问题。
+    english: Navigate to the corridor, locate Robin, and answer a question
+  - sentence: 对厨房里指向右边的人说时间。
+    english: Say the time to the person pointing to the right in the kitchen
+  - sentence: 对在床的玛丽说时间。
+    english: Tell the time to Mary at the bed
+  - sentence: 对在餐桌的约翰回答一个问题。
+    english: Answer a question to John at the dining table.
+  # near misses
+  - sentence: 说书是星期几。
+    error: "1:2: '书' is no day: '…是星期几' and '…是几号' ask what day a day is"
+  - sentence: 介绍一下书。
+    error: "1:5: 这里不能用“书”"
+    note: 介绍一下 whom? Something about a person said by a pronoun (你自己)
+  - sentence: 告诉我出口的人。
+    error: "'person of …': the lexicon gives 'person' no 'of' relation"
+    note: a person to tell is no term; 出口的人 is said before 的名字 (the name of the person at the exit)
+  - sentence: 对在餐桌的约翰。
+    error: "1:8: 这里不能用“。”"
+    note: what to say to him? A verb and what is said come after
+  # --- people by gesture, pose and gender ---------------------------------------------
+  - sentence: 找到一个挥手的人。
+    english: Find a person waving
+  - sentence: 在厨房里找到挥手的人。
+    english: Find the waving person in the kitchen
+  - sentence: 找到一个坐着的人。
+    english: Locate a person sitting
+  - sentence: 找到一个女人。
+    english: Find a woman
+  - sentence: 找到一个男性的人。
+    english: Find a male person
+  - sentence: 在厨房里找到一个举起左臂的人。
+    english: Find a person raising their left arm in the kitchen.
+  - sentence: 在餐厅里找到一个女孩，然后回答一个问题。
+    english: Locate a girl in the dining room and answer a question
+  - sentence: 告诉我过道里有几个女人。
+    english: Tell me how many people in the corridor are women
+  # near misses: a gesture names no one
+  - sentence: 找到一个挥手的。
+    error: "1:1: '一个挥手的' is a gesture, but 'find' needs a thing or a person as its theme"
+  - sentence: 去过道，然后找到指向左边的。
+    error: "1:9: 'pointing to the left' says how someone is, not who"
+  # --- pour ---------------------------------------------------------------------------
+  - sentence: 把牛奶倒进碗里。
+    english: Pour the milk into the bowl
+  - sentence: 把可乐倒进杯子里。
+    english: Pour the coke into the cup
+  - sentence: 把麦片倒入碗。
+    english: Pour some cereals into the bowl
+  - sentence: 把牛奶倒进碗里，然后把它拿给我。
+    english: Pour the milk into the bowl and bring it to me.
+  - sentence: 把牛奶倒进。
+    error: "1:4: '倒进' needs a place: Where should I pour it?"
+    note: pour into what? asked back, as in English
+  # --- where someone is, whom to with where they are ---------------------------------
+  - sentence: 护送亚历克斯到出口，你可以在书桌找到她。
+    english: Escort Alex to the exit, you can find her at the desk
+  - sentence: 领着约翰到沙发，你会在床旁边找到他。
+    english: Lead John to the couch, you will find him at the bed
+  - sentence: 给在餐桌的斯凯勒边桌上的饼干。
+    english: Give to Skyler at the dining table the crackers from the side table
+  - sentence: 给在餐桌旁边的斯凯勒饼干。
+    english: Give to Skyler at the dining table the crackers
+  - sentence: 从边桌上拿饼干给在餐桌的斯凯勒。
+    english: Give to Skyler at the dining table the crackers from the side table
+  - sentence: 从边桌上拿饼干给餐桌旁边的斯凯勒。
+    english: Give to Skyler at the dining table the crackers from the side table
+  - sentence: 从餐桌上抓麦片，然后把它送给在床的玛丽。
+    english: Grasp the cereal from the dining table and deliver it to Mary at the bed
+  - sentence: 从餐桌上抓麦片，然后把它送给在床旁边的玛丽。
+    english: Grasp the cereal from the dining table and deliver it to Mary at the bed
+  - sentence: 给我拿可乐。
+    english: Fetch me the coke
+  # near misses
+  - sentence: 去厨房，你可以在出口找到他。
+    error: "1:13: '他' needs a person, but '厨房' is a thing"
+  - sentence: 给在餐桌的桌子饼干。
+    error: "1:8: 这里不能用“饼干”"
+    note: the one given to, after 在…的, is a name or a pronoun
+  # --- from … to … -------------------------------------------------------------------
+  - sentence: 跟着斯凯勒从床到厨房。
+    english: Follow Skyler from the bed to the kitchen
+  - sentence: 带领玛丽从餐桌到沙发。
+    english: Take Mary from the dining table to the couch.
+  - sentence: 把可乐从厨房带到餐桌上。
+    english: Bring the coke from the kitchen to the dining table
+  - sentence: 去出口，见弗朗西斯，然后带领他到厨房。
+    english: Go to the exit, meet Francis, and guide him to the kitchen
+  - sentence: 在书架旁边见罗宾，跟着他，然后去厨房。
+    english: Meet Robin at the bookcase, follow him, and go to the kitchen
+  - sentence: 带领迈克尔从出口到出口。
+    error: "'带领' needs a place other than where it is: Where should I guide him?"
+  # --- relations decided by positions, and those the world cannot tell ---------------
+  - sentence: 从书架上拿薯片左边的物体给我。
+    english: Bring me the object at the left of the potato chips from the bookcase
+  - sentence: 把书右边的杯子拿给我。
+    english: Bring the cup at the right of the book to me
+  - sentence: 从餐桌上拿最左边的物体给我。
+    english: Bring me the left most object from the dining table
+  - sentence: 从边桌上拿最右边的物体给我。
+    english: Give me the right most object from the side table
+  # kept as said (behind, under, above, on top of): the planner names them as what the
+  # world cannot tell (tests/test_zh_gpsr.py)
+  - sentence: 从储物桌上拿盘子后面的物体给我。
+    english: Bring me the object behind the dish from the storage table
+  - sentence: 从书架上拿碗下面的东西给我。
+    english: Bring me the thing under the bowl from the bookcase
+  - sentence: 从书架上拿碗上方的物体给我。
+    english: Bring me the object above the bowl from the bookcase
+  - sentence: 从储物桌上拿盘子顶上的物体给我。
+    english: Bring me the object on top of the dish from the storage table
+  - sentence: 在客厅里找到三个清洁用品。
+    english: Locate three cleaning stuff in the living room

@@ -51,4 +51,4 @@ pairs:
     error: "1:5: 这里不能用“在”\n  每个杯子在桌子上。\n          ^^\n这里可以接：“都”"
     note: a claim about each says 都 before the verb
   - sentence: 把每两个杯子都放在桌子上。
-    error: "1:3: 这里不能用“两”"
+    error: "1:2: 'every' with a number or 'other' has no reading"
