@@ -220,11 +220,14 @@ class ZhGpsr:
         return self.pp(landmark, None, "到")
 
     def t_from_to_placed(self, node: Tree) -> list[Node]:
-        """从边桌上拿饼干给在餐桌的斯凯勒 → V to Skyler at the dining table the crackers from
-        the side table (the English GPSR order: whom, where they are, what, where from)."""
+        """从边桌上拿饼干给在餐桌的斯凯勒 → V to Skyler at the dining table the crackers ….
+
+        The English GPSR order: whom, where they are, what, where it comes from.
+        """
         source, *rest = node.children
         verb_index = next(i for i, c in enumerate(rest) if isinstance(c, Token) and c.type == "V")
         verb, thing, *recipient = rest[verb_index:]
+        to: list[Node]
         if len(recipient) == 1:  # 在餐桌旁边的斯凯勒, 餐桌旁边的斯凯勒
             whom, place = self.placed(zs._t(recipient[0]))
             to = [zs._tree("pp", [self.preposition("to", whom), self.np(whom)], whom), place]
@@ -269,8 +272,10 @@ class ZhGpsr:
                 zs._tree("np", [self.determiner(determiner, at), self.word(at)], phrase)]
 
     def t_from_placed(self, node: Tree) -> list[Node]:
-        """从书架上拿薯片左边的东西给我 → fetch me the object at the left of the pringles from
-        the bookcase (the place after the thing, where it comes from after that)."""
+        """从书架上拿薯片左边的东西给我 → fetch me the object at the left of the pringles ….
+
+        The place said before 的 after the thing, where it comes from (from the bookcase) last.
+        """
         source, _loc, verb, thing, *recipients = node.children
         return [self.verb(zs._k(verb)), *(self.np(zs._t(r)) for r in recipients),
                 *self.objects([thing]), self.pp(zs._t(source), None, "从")]

@@ -46,7 +46,7 @@ def test_an_unexpected_word_says_in_chinese_what_could_stand_there(rules):
         "1:2: 这里不能用“桌子”\n"
         "  给桌子一个红瓶子。\n"
         "    ^^^^\n"
-        "这里可以接：名字（吉姆……）、代词（我、它……）")
+        "这里可以接：名字（吉姆……）、代词（我、它……）、“在”")  # 给在餐桌的斯凯勒… (GPSR)
 
 
 def test_a_sentence_that_ends_too_soon_says_so_in_chinese(rules):
@@ -54,7 +54,7 @@ def test_a_sentence_that_ends_too_soon_says_so_in_chinese(rules):
         "1:7: 句子到这里就结束了，还缺少后面的部分\n"
         "  把红色的瓶子\n"
         "              ^\n"
-        "这里可以接：方位词（上、里）、动词（给、拿、放……）、“，”或“,”、“都”、“给”、“和”")
+        "这里可以接：方位词（上、里）、动词（给、拿、放……）、“，”或“,”、“从”、“都”、“给”、“和”")
 
 
 def test_english_syntax_errors_stay_english(rules):
