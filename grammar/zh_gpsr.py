@@ -78,6 +78,14 @@ class ZhGpsr:
                 children.append(self.np(child))
         return zs._tree("commands", children, node)
 
+    def commands_could(self, node: Tree) -> Tree:
+        """你能把可乐拿给我吗 → Could you bring the coke to me (a request, not a question)."""
+        tree = self.commands_gpsr(zs._tree("commands", node.children, node))
+        first = zs._t(tree.children[0])
+        if not any(isinstance(c, Tree) and c.data == "polite" for c in first.children):
+            first.children.insert(0, zs._tree("polite", [], node))
+        return tree
+
     def whereabouts(self, node: Tree) -> Tree:
         """你可以在出口找到他 → you will find him at the exit (where someone is now)."""
         landmark, *loc, verb, found = node.children

@@ -232,3 +232,22 @@ pairs:
     english: Bring me the object on top of the dish from the storage table
   - sentence: 在客厅里找到三个清洁用品。
     english: Locate three cleaning stuff in the living room
+  # --- the generator's other forms ----------------------------------------------------
+  - sentence: 你能把可乐拿给我吗？
+    english: Could you bring the coke to me
+  - sentence: 你可以请打开门吗？
+    english: Could you please open the door
+  - sentence: 你能打开门和冰箱吗？
+    english: Could you open the door and the fridge
+  - sentence: 对厨房里挥手的人回答一个问题。
+    english: Answer a question to the person waving in the kitchen
+  - sentence: 在书桌旁边见亚历克斯，然后带领她到出口。
+    english: Meet Alex at the desk and guide her to the exit
+  - sentence: 在书架旁边见罗宾，跟着他，然后带领他回去。
+    english: Meet Robin at the bookcase, follow him, and guide him back
+  - sentence: 去橱柜，找到面条，然后把它放在餐桌上。
+    english: Go to the cupboard, find the noodles, and put it on the dining table
+  - sentence: 告诉我厨房里有几个男人。
+    english: Tell me how many people in the kitchen are men
+  - sentence: 你能吗？
+    error: "1:3: 这里不能用“吗”"
