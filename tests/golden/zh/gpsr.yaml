@@ -154,6 +154,8 @@ pairs:
     english: Find a person raising their left arm in the kitchen.
   - sentence: 在餐厅里找到一个女孩，然后回答一个问题。
     english: Locate a girl in the dining room and answer a question
+  - sentence: 吉姆挥手。
+    english: Jim is waving.
   - sentence: 告诉我过道里有几个女人。
     english: Tell me how many people in the corridor are women
   # near misses: a gesture names no one
@@ -216,6 +218,12 @@ pairs:
     english: Bring me the object at the left of the potato chips from the bookcase
   - sentence: 把书右边的杯子拿给我。
     english: Bring the cup at the right of the book to me
+  - sentence: 从书架上拿在薯片左边的物体给我。
+    english: Bring me the object at the left of the potato chips from the bookcase
+  - sentence: 书在杯子左边。
+    english: The book is at the left of the cup.
+  - sentence: 杯子右边有一本书。
+    english: There is a book at the right of the cup.
   - sentence: 从餐桌上拿最左边的物体给我。
     english: Bring me the left most object from the dining table
   - sentence: 从边桌上拿最右边的物体给我。
