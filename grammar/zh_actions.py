@@ -131,6 +131,61 @@ class ZhActions:
         return zs._tree("procedure", [zs._borrow("PREP", "to", node), self.verb(verb), task,
                                       self.commands(zs._t(steps))], node)
 
+    def zh_steps(self, node: Tree) -> Tree:
+        """加热（食物的）步骤：打开…，…，然后按开始键 → To heat food, open …, … and press ….
+
+        A heading that names the steps of a task (步骤, 方法) says the verb and, when it
+        has one, the thing; without one (加热步骤：) the thing is the one the steps put
+        somewhere (把食物放进微波炉: the food), what the task is done to.
+        """
+        verb, *thing, steps = node.children
+        if not thing:
+            thing = [self.steps_thing(zs._k(verb), zs._t(steps))]
+        return self.zh_procedure(zs._tree(node.data, [verb, *thing, steps], node))
+
+    def steps_thing(self, verb: Token, steps: Tree) -> Tree:
+        """The thing a procedure's steps put somewhere (把食物放进微波炉 → 食物)."""
+        for command in steps.children:
+            for task in zs._t(command).children:
+                task = zs._t(task)
+                if task.data in ("ba_into", "ba_task") and len(task.children) > 2:
+                    thing: Tree = zs._t(task.children[0])
+                    return thing
+        raise self.fail(verb, f"'{verb.value}步骤' names no thing, and no step puts one "
+                        "somewhere", f"say what it is done to: {verb.value}食物的步骤：…")
+
+    def zh_effect(self, node: Tree) -> Tree:
+        """按开始键，微波炉就会加热 → If you press the start button, the microwave will heat.
+
+        一按…，…就… (as soon as you press …) says the same rule.
+        """
+        *soon, command, consequent = node.children
+        if soon and zs._k(soon[0]).value != "一":
+            raise self.fail(soon[0], f"'{zs._k(soon[0]).value}' before what you do",
+                            "say 一按…，…就… (as soon as) or 按…，…就…")
+        return self.effect(node, [], zs._t(command), zs._t(consequent))
+
+    def zh_effect_when(self, node: Tree) -> Tree:
+        """门关着的时候按开始键，微波炉就会加热 → If you press … when the door is closed, …."""
+        state, command, consequent = (zs._t(c) for c in node.children)
+        return self.effect(node, [state], command, consequent)
+
+    def effect(self, node: Tree, states: list[Tree], command: Tree, consequent: Tree) -> Tree:
+        """The rule of an action said as a command (按开始键) and what then comes about."""
+        task = zs._t(command.children[-1])
+        if len(command.children) != 1 or task.data != "verb_task" or len(task.children) != 2 \
+                or zs._t(task.children[1]).data in ("place_at", "place_to"):
+            raise self.fail(command, "before '，…就会' say one action on one thing",
+                            "say 按开始键，微波炉就会加热。")
+        if consequent.data not in ("happening", "happening_not", "stopping", "starting"):
+            raise self.fail(consequent, "after the action say what comes of it",
+                            "say …，微波炉就会加热 (or 就会停止加热)")
+        verb, thing = task.children
+        doing = zs._tree("doing", [self.verb(zs._k(verb)), self.np(zs._t(thing))], command)
+        condition = [*(self.clause(s) for s in states), doing]
+        return zs._tree("rule_before", [zs._tree("condition", condition, zs._span(
+            [*states, command])), self.clause(consequent)], node)
+
     # --- tasks --------------------------------------------------------------------------
     def t_ba_into(self, node: Tree) -> list[Node]:
         """把食物放进微波炉 → put the food in the microwave (放进: put, object 'in')."""

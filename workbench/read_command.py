@@ -46,6 +46,7 @@ _NUMBERED_ZH = re.compile(r"^\s*(?:第(?P<nth>[一二三四五六七八九十]{1
                           r"|(?P<number>[0-9０-９]{1,3}|[一二三四五六七八九十]{1,3})[.．、:：)）])"
                           r"\s*(?P<text>\S.*)$")
 _HEADING_ZH = re.compile(r"^\s*【(?P<text>[^】]+)】\s*$")  # [zh] 【安全注意事项】
+_STEPS_ZH = re.compile(r"(步骤|方法)$")  # [zh] 加热步骤： names the steps of a task
 _BULLET = re.compile(r"^\s*[-*+\u2022]\s+(?P<text>.+)$")
 _TABLE = re.compile(r"^\s*\|.*\|\s*$")
 _TABLE_RULE = re.compile(r"^\s*\|?[\s:|-]*-[\s:|-]*\|?\s*$")
@@ -293,11 +294,13 @@ def procedure_sentence(piece: _Piece) -> str:
 
     if detect_language(piece.text) == "zh":  # [zh] 要加热食物，打开…，…，然后按开始键。
         title = piece.text.rstrip(":：").strip()
-        title = re.sub(r"^(如何|怎样)", "要", title)
-        title = title if title.startswith(("要", "为了")) else "要" + title
         said = [s.strip().rstrip("。！.!").strip() for _, s in piece.steps]
         said = [s for s in said if s]
         tail = said[-1] if len(said) == 1 else "，".join(said[:-1]) + "，然后" + said[-1]
+        if _STEPS_ZH.search(title):  # 加热步骤：, 加热食物的步骤： (the grammar's heading)
+            return f"{title}：{tail}。"
+        title = re.sub(r"^(如何|怎样)", "要", title)
+        title = title if title.startswith(("要", "为了")) else "要" + title
         return f"{title}，{tail}。"
     heading = piece.text.rstrip(":").strip()
     heading = re.sub(r"^how\s+to\b", "To", heading, flags=re.I)

@@ -3,7 +3,7 @@
 # appliances.yaml, verbs.yaml), so a sentence of the Chinese manual means what the
 # English manual's sentence does. The sentence forms are lsnl_zh.lark's section
 # "actions and manuals"; the words of the forms themselves (停止, 开始, 只有, 才, 能,
-# 的时候, 变, 要, 为了, 使, 让) are the grammar's.
+# 的时候, 时, 当, 即可, 变, 要, 为了, 步骤, 请勿, 使, 让) are the grammar's.
 lexicon: 1
 language: zh
 
@@ -11,6 +11,12 @@ nouns:
   食物: food
   炉门: door
   按键: button
+  # a manual names a button by its label in quotes (按“开始”键, 按下“暂停/取消”键)
+  “开始”键: start button
+  “开始/再加热”键: start button
+  “开始/加热”键: start button
+  “暂停”键: pause button
+  “暂停/取消”键: pause button
 
 states:
   锁着: locked
