@@ -22,6 +22,40 @@ pairs:
   - sentence: 按按钮会开始加热。
     note: a plain button is a control of nothing the lexicon says
     error: "what starts heating is not said"
+  # without 如果: the action said as a command, then what comes of it (…，…就会…)
+  - sentence: 按开始键，微波炉就会加热。
+    english: If you press the start button, the microwave will heat.
+  - sentence: 一按开始键，微波炉就开始加热。
+    note: 一…就… (as soon as) says the rule of 如果…就…
+    english: The microwave starts heating when you press the start button.
+  - sentence: 一按开始键，微波炉就加热。
+    english: If you press the start button, the microwave will heat.
+  - sentence: 如果你按开始键，微波炉就加热。
+    english: If you press the start button, the microwave will heat.
+  - sentence: 门关着的时候按开始键，微波炉就会加热。
+    english: If you press the start button when the door is closed, the microwave will heat.
+  - sentence: 微波炉的门关着时，按“开始”键，微波炉就会加热。
+    note: 时 for 的时候; a button named by its label in quotes (rules/lexicon/zh/appliances.yaml)
+    english: If you press the start button when the door of the microwave is closed, the microwave will heat.
+  - sentence: 当微波炉的门关着时按“开始/再加热”键，微波炉就会加热。
+    english: If you press the start button when the door of the microwave is closed, the microwave will heat.
+  - sentence: 按“开始”键即可开始加热。
+    note: "即可 (and so): Press the start button to start heating."
+    english: Press the start button to start heating.
+  - sentence: 两按开始键，微波炉就会加热。
+    note: only 一 says 'as soon as'
+    error: "'两' before what you do"
+  - sentence: 按开始键，门关着。
+    note: what comes of an action is a happening, not a state said as it is
+    error: after the action say what comes of it
+  - sentence: 不要按开始键，微波炉就会加热。
+    error: "before '，…就会' say one action on one thing"
+  - sentence: 把食物放进微波炉，微波炉就会加热。
+    note: the English if-clause has no action with a place (If you put … in …)
+    error: "before '，…就会' say one action on one thing"
+  - sentence: 微波炉的门关着的时候按开始键。
+    note: the condition and the action, but nothing that comes of them
+    error: "这里可以接：“，”"
 
   # --- actions that end a state -----------------------------------------------------------
   - sentence: 按暂停键会停止加热。
@@ -34,6 +68,18 @@ pairs:
     english: If you open the door of the microwave, the microwave will stop heating.
   - sentence: 如果你按暂停键，微波炉不会加热。
     english: If you press the pause button, the microwave will not heat.
+  - sentence: 按下暂停键，微波炉就会停止加热。
+    english: If you press the pause button, the microwave will stop heating.
+  - sentence: 按下“暂停/取消”键，微波炉就会停止加热。
+    english: If you press the pause button, the microwave will stop heating.
+  - sentence: 打开门，微波炉就会停止加热。
+    english: If you open the door, the microwave will stop heating.
+  - sentence: 按暂停键，微波炉不会加热。
+    english: If you press the pause button, the microwave will not heat.
+  - sentence: 按暂停键即可停止加热。
+    english: Press the pause button to stop heating.
+  - sentence: 按开始键，微波炉就会停止打开。
+    error: "'打开' names no state a thing can be in"
   - sentence: 微波炉会停止加热。
     error: what stops a state is an action
   - sentence: 如果微波炉的门开着，微波炉就会停止加热。
@@ -57,6 +103,10 @@ pairs:
     english: You can open the door of the microwave only if the microwave is not heating and the door is not locked.
   - sentence: 只有微波炉不在加热，并且门关着，你才能打开门。
     english: You can open the door only if the microwave is not heating and the door is closed.
+  - sentence: 只有微波炉不在加热时，你才能打开门。
+    english: You can open the door only if the microwave is not heating.
+  - sentence: 只有微波炉不在加热并且门没有锁着时，你才能打开微波炉的门。
+    english: You can open the door of the microwave only if the microwave is not heating and the door is not locked.
   - sentence: 只有你按开始键的时候，你才能打开门。
     error: "after 'only if' say one state"
   - sentence: 只有微波炉不在加热的时候，你打开微波炉的门。
@@ -71,11 +121,28 @@ pairs:
     english: Do not open the door of the microwave while the microwave is heating.
   - sentence: 不要打开门。
     english: Do not open the door.
+  - sentence: 微波炉加热时不要打开门。
+    english: Do not open the door while the microwave is heating.
+  - sentence: 当微波炉在加热时，不要打开微波炉的门。
+    english: Do not open the door of the microwave while the microwave is heating.
+  - sentence: 微波炉加热时请勿打开它。
+    note: 请勿 (please do not), as manuals say it
+    english: Do not open the microwave while it is heating.
+  - sentence: 请勿打开炉门。
+    english: Do not open the door.
+  - sentence: 切勿打开门。
+    english: Never open the door.
+  - sentence: 微波炉加热时请勿。
+    error: "这里不能用“。”"
 
   # --- states that come about over time ------------------------------------------------------
   - sentence: 微波炉加热的时候，微波炉里的食物会变热。
     english: Food in the microwave becomes hot while the microwave is heating.
   - sentence: 微波炉在加热的时候，微波炉里的牛奶会变热。
+    english: Milk in the microwave becomes hot while the microwave is heating.
+  - sentence: 微波炉加热时，微波炉里的食物会变热。
+    english: Food in the microwave becomes hot while the microwave is heating.
+  - sentence: 当微波炉加热时，微波炉里的牛奶会变热。
     english: Milk in the microwave becomes hot while the microwave is heating.
   - sentence: 微波炉加热的时候，微波炉里的食物会变红色。
     note: the message names the English word the Chinese one means; the caret is under 红色
@@ -88,6 +155,29 @@ pairs:
     english: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
   - sentence: 为了加热牛奶，打开微波炉的门，然后按开始键。
     english: To heat the milk, open the door of the microwave and press the start button.
+  # a heading that names the steps (加热步骤：, 加热食物的步骤：, 如何加热食物：), said with
+  # its steps on one line as kejia read says a heading over numbered steps
+  - sentence: 加热食物的步骤：打开微波炉的门，把食物放进微波炉，关上门，然后按开始键。
+    english: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
+  - sentence: 加热步骤：打开微波炉的门，把食物放进微波炉，关上门，然后按开始键。
+    note: no thing in the heading; the thing is the one the steps put somewhere (the food)
+    english: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
+  - sentence: 加热方法：打开微波炉的门，把牛奶放入微波炉，关好门，然后按“开始”键。
+    english: To heat the milk, open the door of the microwave, put the milk in the microwave, close the door and press the start button.
+  - sentence: 如何加热食物：打开微波炉的门，然后按开始键。
+    english: To heat food, open the door of the microwave and press the start button.
+  - sentence: 加热牛奶的步骤：打开微波炉的门，然后按开始键。
+    english: To heat the milk, open the door of the microwave and press the start button.
+  - sentence: 加热步骤：打开微波炉的门，然后按开始键。
+    note: nothing in the heading, and no step puts a thing somewhere
+    error: "'加热步骤' names no thing, and no step puts one somewhere"
+  - sentence: 加热：打开微波炉的门，把食物放进微波炉，然后按开始键。
+    note: a heading that names the task only (as 'Heating:' in English) is no procedure
+    error: "这里不能用“：”"
+  - sentence: 加热食物的步骤：打开微波炉的门，不要打开门。
+    error: step 2 of the procedure forbids or waits
+  - sentence: 打开门的步骤：按开始键。
+    error: "'打开' is an action the robot already does"
   - sentence: 要加热食物，打开微波炉的门，寻找食物，然后按开始键。
     error: "step 2 of the procedure, '寻找', is no action the robot knows"
   - sentence: 要加热食物，打开微波炉的门，然后加热食物。
