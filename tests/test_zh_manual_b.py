@@ -3,7 +3,7 @@
 examples/microwave/manual_b.zh.txt puts the heating procedure first under a heading that
 names the steps (加热步骤：, the thing taken from the steps), says the buttons in a bulleted
 list with their labels in quotes (按“开始/再加热”键), uses 时 and 当…时 for 的时候, an effect
-without 如果 (…时，按…键，微波炉就会加热), 即可 and 请勿, and has more lines about other
+without 如果 (…时，按…键，微波炉就会加热), 即可, 请勿 and 将 (as 把), and has more lines about other
 things (safety, specifications, troubleshooting, warranty). It reads to the rules of
 manual.zh.txt (as sets, up to variable names) and to the same breakfast plan.
 """
@@ -52,7 +52,7 @@ def test_a_heading_that_names_the_steps_takes_its_thing_from_them(capsys, tmp_pa
     heading = lines.index("加热步骤：") + 1
     procedure = next(x for x in other["learned"] if x["kind"] == "procedure")
     assert procedure["line"] == heading
-    assert procedure["text"] == ("加热步骤：打开微波炉的门，把食物放入微波炉，关好门，"
+    assert procedure["text"] == ("加热步骤：打开微波炉的门，将食物放入微波炉，关闭炉门，"
                                  "然后按“开始/再加热”键。")
     assert procedure["lines"] == [heading + 2, heading + 3, heading + 4, heading + 5]
     assert any("food(X)" in rule for rule in procedure["rules"])

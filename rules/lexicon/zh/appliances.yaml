@@ -3,7 +3,8 @@
 # appliances.yaml, verbs.yaml), so a sentence of the Chinese manual means what the
 # English manual's sentence does. The sentence forms are lsnl_zh.lark's section
 # "actions and manuals"; the words of the forms themselves (停止, 开始, 只有, 才, 能,
-# 的时候, 时, 当, 即可, 变, 要, 为了, 步骤, 请勿, 使, 让) are the grammar's.
+# 的时候, 时, 当, 过程中, 即可, 后, 将, 变, 要, 为了, 步骤, 请勿, 使, 让) are the
+# grammar's.
 lexicon: 1
 language: zh
 
@@ -29,6 +30,7 @@ verbs:
   热一下: heat
   按下: push
   关好: close
+  关闭: close
   # 使牛奶变热 / 让牛奶变热: Make the milk hot (使, 让 are the grammar's words, as 给 is)
   使: make
   让: make

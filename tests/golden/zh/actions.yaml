@@ -30,6 +30,9 @@ pairs:
     english: The microwave starts heating when you press the start button.
   - sentence: 一按开始键，微波炉就加热。
     english: If you press the start button, the microwave will heat.
+  - sentence: 按下开始键后，微波炉开始加热。
+    note: 后 (after) says the same rule
+    english: The microwave starts heating when you press the start button.
   - sentence: 如果你按开始键，微波炉就加热。
     english: If you press the start button, the microwave will heat.
   - sentence: 门关着的时候按开始键，微波炉就会加热。
@@ -69,6 +72,8 @@ pairs:
   - sentence: 如果你按暂停键，微波炉不会加热。
     english: If you press the pause button, the microwave will not heat.
   - sentence: 按下暂停键，微波炉就会停止加热。
+    english: If you press the pause button, the microwave will stop heating.
+  - sentence: 按下暂停键以后，微波炉就会停止加热。
     english: If you press the pause button, the microwave will stop heating.
   - sentence: 按下“暂停/取消”键，微波炉就会停止加热。
     english: If you press the pause button, the microwave will stop heating.
@@ -128,6 +133,9 @@ pairs:
   - sentence: 微波炉加热时请勿打开它。
     note: 请勿 (please do not), as manuals say it
     english: Do not open the microwave while it is heating.
+  - sentence: 微波炉加热过程中请勿打开它。
+    note: 过程中 (in the course of) as 的时候
+    english: Do not open the microwave while it is heating.
   - sentence: 请勿打开炉门。
     english: Do not open the door.
   - sentence: 切勿打开门。
@@ -144,6 +152,8 @@ pairs:
     english: Food in the microwave becomes hot while the microwave is heating.
   - sentence: 当微波炉加热时，微波炉里的牛奶会变热。
     english: Milk in the microwave becomes hot while the microwave is heating.
+  - sentence: 微波炉在加热的过程中，微波炉里的食物会变热。
+    english: Food in the microwave becomes hot while the microwave is heating.
   - sentence: 微波炉加热的时候，微波炉里的食物会变红色。
     note: the message names the English word the Chinese one means; the caret is under 红色
     error: "'红色' is no state a thing can come to be in"
@@ -168,6 +178,8 @@ pairs:
     english: To heat food, open the door of the microwave and press the start button.
   - sentence: 加热牛奶的步骤：打开微波炉的门，然后按开始键。
     english: To heat the milk, open the door of the microwave and press the start button.
+  - sentence: 加热食物的步骤：打开微波炉的门，将食物放入微波炉，关闭炉门，然后按开始键。
+    english: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
   - sentence: 加热步骤：打开微波炉的门，然后按开始键。
     note: nothing in the heading, and no step puts a thing somewhere
     error: "'加热步骤' names no thing, and no step puts one somewhere"
@@ -212,6 +224,13 @@ pairs:
     error: no task I know makes a thing locked
   - sentence: 把食物放进微波炉。
     english: Put the food in the microwave.
+  - sentence: 将食物放入微波炉。
+    note: 将 as 把, as a manual's steps say it
+    english: Put the food in the microwave.
+  - sentence: 将门关闭。
+    english: Close the door.
+  - sentence: 将食物拿微波炉。
+    error: "where it goes is not said"
   - sentence: 把食物拿微波炉。
     error: "where it goes is not said"
   - sentence: 拿给我。
