@@ -12,7 +12,11 @@ DRS and ``rules/transform/actions.yaml`` / ``procedures.yaml`` give the same ASP
 - 只有 A（并且 B）的时候，你才能 V X。 → You can V X only if A (and B).
 - A 的时候不要 V 它。 → Do not V X while it is …  (X, the subject of A, is what 它 names);
 - A 的时候，X 里的 Y 会变 ADJ。 → Y in X becomes ADJ while A.
-- 要/为了 V X，步骤，…，然后 步骤。 → To V X, step, … and step.
+- 要/为了 V X，步骤，…，然后 步骤。 → To V X, step, … and step. (V X 的步骤：…, V 步骤：… with
+  the thing the steps put somewhere, 如何 V X：… the same);
+- 按开始键，微波炉就会加热 → If you press the start button, the microwave will heat. (一按…就…,
+  …后; A 的时候按…，… → If you press … when A, …);
+- 时, 过程中 say 的时候 (当 may open the clause); 请勿, 切勿 say 不要; 将 says 把.
 - 把食物放进微波炉 → put the food in the microwave; 使牛奶变热 → Make the milk hot.
 """
 

@@ -288,7 +288,10 @@ def procedure_sentence(piece: _Piece) -> str:
     "To heat food:" and the steps "Open the door of the microwave.", …, "Press the start
     button." say "To heat food, open the door of the microwave, …, close the door and press
     the start button." (the grammar's procedure). A heading without 'To' ("Heating") is
-    kept as it is and the sentence refused with the parser's message.
+    kept as it is and the sentence refused with the parser's message. [zh] 加热食物： and
+    如何加热食物： say 要加热食物，…; a heading that names the steps (加热步骤：, 加热食物的步骤：)
+    stays before a colon (加热步骤：打开…，…，然后按开始键。); 加热： says 要加热，…, refused
+    as "Heating" is.
     """
     from kejia.grammar.language import detect_language
 
