@@ -308,3 +308,19 @@ def test_a_second_appliance_is_learned_with_its_words_alone(capsys, tmp_path):
                      "put_in(water1,kettle1)", "close(kettle_lid)", "push(kettle_switch)",
                      "push(kettle_switch)", "open(kettle_lid)", "pick_up(water1)",
                      "goto(living_room)", "hand_over(water1,user)"]
+
+
+@pytest.mark.parametrize("heading", ["Steps to heat food:", "## Steps to heat food",
+                                     "How to heat food:"])
+def test_a_heading_naming_the_steps_of_a_task_is_a_procedure(capsys, tmp_path, heading):
+    # as 加热食物的步骤： in a Chinese manual; "Heating" stays for review (the test above)
+    manual = tmp_path / "manual.md"
+    manual.write_text(f"{heading}\n\n1. Open the door of the microwave.\n"
+                      "2. Put the food in the microwave.\n3. Close the door.\n",
+                      encoding="utf-8")
+    code, reading = read(capsys, tmp_path / "kb", manual)
+    assert code == 0
+    assert [(x["line"], x["text"]) for x in reading["learned"]] == [
+        (1, "To heat food, open the door of the microwave, put the food in the microwave "
+            "and close the door.")]
+    assert reading["review"] == []

@@ -53,7 +53,8 @@ _TABLE_RULE = re.compile(r"^\s*\|?[\s:|-]*-[\s:|-]*\|?\s*$")
 _NOTE = re.compile(r"^(?P<label>note|notes|tip|warning|caution|danger|important|attention"
                    r"|注意|警告|提示|小心|危险|重要)"  # [zh]
                    r"\s*[:!\-：！]\s*(?P<text>.*)$", re.I)
-_PROCEDURE = re.compile(r"^(to|how to)\s+\w+|^(要|为了|如何|怎样)\S", re.I)  # [zh] 要加热食物
+# [zh] 要加热食物
+_PROCEDURE = re.compile(r"^(to|how to|steps? to)\s+\w+|^(要|为了|如何|怎样)\S", re.I)
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=[A-Z\"'(])|(?<=[。！？])\s*(?=\S)")  # [zh] 。
 _ENDS = (".", "!", "?", ":", "。", "！", "？", "：")
 _WHERE = re.compile(r"^\d+:(?P<column>\d+): (?P<what>.*)$")
@@ -287,7 +288,8 @@ def procedure_sentence(piece: _Piece) -> str:
 
     "To heat food:" and the steps "Open the door of the microwave.", …, "Press the start
     button." say "To heat food, open the door of the microwave, …, close the door and press
-    the start button." (the grammar's procedure). A heading without 'To' ("Heating") is
+    the start button." (the grammar's procedure); "How to heat food" and "Steps to heat
+    food" say "To heat food". A heading without 'To' ("Heating") is
     kept as it is and the sentence refused with the parser's message. [zh] 加热食物： and
     如何加热食物： say 要加热食物，…; a heading that names the steps (加热步骤：, 加热食物的步骤：)
     stays before a colon (加热步骤：打开…，…，然后按开始键。); 加热： says 要加热，…, refused
@@ -306,7 +308,8 @@ def procedure_sentence(piece: _Piece) -> str:
         title = title if title.startswith(("要", "为了")) else "要" + title
         return f"{title}，{tail}。"
     heading = piece.text.rstrip(":").strip()
-    heading = re.sub(r"^how\s+to\b", "To", heading, flags=re.I)
+    # "How to heat food", "Steps to heat food" (加热食物的步骤) say "To heat food"
+    heading = re.sub(r"^(how|steps?)\s+to\b", "To", heading, flags=re.I)
     steps = [s.strip().rstrip(".!").strip() for _, s in piece.steps]
     steps = [s[:1].lower() + s[1:] for s in steps if s]
     joined = steps[0] if len(steps) == 1 else ", ".join(steps[:-1]) + " and " + steps[-1]
