@@ -19,8 +19,10 @@ semantics builds the same DRS and the same ASP:
   the bookcase (左边: the lexicon's locative 'at the left of');
 - 拿起书和杯子 → Pick up the book and the cup (things after a verb joined by 和);
   …，你可以在出口找到他 → …, you will find him at the exit;
-- 什么都不要打开 → Do not open anything; 什么都拿给我 → Bring me everything;
-  什么都放回去 → Put everything back; 每两个杯子 → every two cups (refused as in English).
+- 什么都不要打开 → Do not open anything; 什么都拿给我 → Bring everything to me;
+  什么都放回去 → Put everything back (first, or after a comma or 然后: the grammar's
+  ``everything``); 每两个杯子 → every two cups (refused as in English);
+- 你能把可乐拿给我吗 → Could you bring the coke to me.
 """
 
 from __future__ import annotations
@@ -74,6 +76,9 @@ class ZhGpsr:
                 self.coordinated.clear()
             elif child.data == "whereabouts":
                 children.append(self.whereabouts(child))
+            elif child.data in ("nothing_task", "everything_to", "everything_back"):
+                # 去厨房，什么都拿给我: a task after a comma (lsnl_zh.lark: after_comma)
+                children.append(self.command(zs._tree("command", [child], child)))
             else:  # a thing after 和: the object of the task before it
                 children.append(self.np(child))
         return zs._tree("commands", children, node)

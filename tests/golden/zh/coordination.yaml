@@ -47,6 +47,12 @@ pairs:
     english: Bring everything to me.
   - sentence: 什么都放回去。
     english: Put everything back.
+  - sentence: 去厨房，什么都拿给我，然后打开门。
+    english: Go to the kitchen, bring everything to me and open the door.
+  - sentence: 什么都不要打开，然后去厨房。
+    english: Do not open anything and go to the kitchen.
+  - sentence: 去厨房，然后什么都放回去。
+    english: Go to the kitchen and put everything back.
   - sentence: 什么都不能打开。
     error: "1:6: '打开' is a task, not something that happens"
     note: 不能 says what may not happen (什么都不能掉下来); forbid a task with 不要
