@@ -43,9 +43,7 @@ class Actions(Clauses, Tasks):
     def doing(self, node: Tree, claim: bool) -> None:
         """``you press the start button``: an action, in an if-clause only."""
         if claim:
-            raise self.fail(node, "what you do is said in an if-clause",
-                            "say what it does: 'If you press the start button, the "
-                            "microwave will heat.'")
+            raise self.fail(node, "action_claimed")
         verb = as_token(node.children[0])
         self.action(verb, list(node.children[1:]))
 
@@ -53,8 +51,7 @@ class Actions(Clauses, Tasks):
         """A task condition for the action `verb` with its noun phrases."""
         sense = self.lexicon.verbs[verb.value].senses
         if not any(s.action for s in sense):
-            raise self.fail(verb, f"'{verb.value}' names no action the robot can do",
-                            "say an action: press, open, close, put")
+            raise self.fail(verb, "no_action", verb=verb.value)
         self.command(Tree("command", [verb, *phrases]), [])
 
     def stopping(self, node: Tree, claim: bool) -> None:
@@ -82,8 +79,7 @@ class Actions(Clauses, Tasks):
         gerund, phrase, *rest = node.children
         gerund = as_token(gerund)
         if not gerund.value.lower().endswith("ing"):
-            raise self.fail(gerund, f"'{gerund.value} … stops': say the action as '-ing'",
-                            "say 'Pressing the pause button stops the heating.'")
+            raise self.fail(gerund, "stops_not_gerund", word=gerund.value)
         word = as_token(rest[-1])
         with self.sub_box(negated=False) as condition:
             self.clause_start = len(self.order)
@@ -105,7 +101,7 @@ class Actions(Clauses, Tasks):
         """
         modal, verb, phrase, *clauses = node.children
         if as_token(modal).value.lower() != "can":
-            raise self.fail(modal, f"'you {modal} … only if': say 'you can … only if'")
+            raise self.fail(modal, "only_if_modal", modal=str(modal))
         parts: list[int] = []  # where each state's conditions begin
         with self.sub_box(negated=False) as condition:
             self.clause_start = len(self.order)
@@ -137,16 +133,12 @@ class Actions(Clauses, Tasks):
         commands = [c for c in node.children if c.data == "command"]
         timed = [c for c in commands if has_child(c.children, "while")]
         if timed and len(node.children) > 1:
-            raise self.fail(timed[0], "'… while …' forbids one action alone",
-                            "say it as a sentence of its own: 'Do not open the microwave "
-                            "while it is heating.'")
+            raise self.fail(timed[0], "while_alone")
         if timed:
             return self.prohibition_while(timed[0])
         purposed = [c for c in commands if _purpose(c) is not None]
         if purposed and len(node.children) > 1:
-            raise self.fail(purposed[0], "'… to start/stop …' says what one action is for",
-                            "say it as a sentence of its own: 'Press the pause button to "
-                            "stop heating.'")
+            raise self.fail(purposed[0], "purpose_alone")
         if purposed:
             return self.purpose(purposed[0])
         return super().commands(node)
@@ -162,13 +154,11 @@ class Actions(Clauses, Tasks):
         which, word = _purpose(node) or ("", node)
         word = as_token(word)
         if has_child(node.children, "prohibition"):
-            raise self.fail(node, "'Do not … to …': say what the action does instead",
-                            "say 'Press the pause button to stop heating.'")
+            raise self.fail(node, "purpose_prohibited")
         verb = next(c for c in tokens_of(node.children, strict=False) if c.type == "VERB")
         phrases = [c for c in node.children[:-1] if isinstance(c, Tree) and c.data in NP_RULES]
         if len(phrases) != 1 or len(node.children) != len(phrases) + 2:
-            raise self.fail(node, "'… to start/stop …' follows one action on one thing",
-                            "say 'Press the start button to start heating.'")
+            raise self.fail(node, "purpose_one_action")
         with self.sub_box(negated=False) as condition:
             self.clause_start = len(self.order)
             self.action(verb, phrases)
@@ -181,22 +171,21 @@ class Actions(Clauses, Tasks):
                 with self.negation(True):
                     self.add(Happening(state.lemma, index, subject, sense.source))
             else:
-                subject = self.started_by(button, word, f"to start {word.value}")
+                subject = self.started_by(button, word, "starter_unsaid_purpose")
                 self.add(Happening(state.lemma, index, subject, sense.source))
         self.implication(condition, main)
         return "conditional", "action", None
 
-    def started_by(self, button: str, word: Token, said: str) -> str:
+    def started_by(self, button: str, word: Token, unsaid: str) -> str:
         """A referent for what `button` is a part of: what starts heating when it is pressed.
 
         The noun's ``of:`` in the lexicon names the relation (start button: control_of):
         "Press the start button to start heating" heats the appliance the button is on.
+        `unsaid`: the message's key when the noun has none (how the sentence said it).
         """
         noun = self.lexicon.noun(self.infos[button].head or "") if button else None
         if noun is None or not noun.of:
-            raise self.fail(word, f"'{said}': what starts {word.value} is not said",
-                            "name it: 'If you press the start button, the microwave will "
-                            "heat.' (or give the noun an 'of:' in the lexicon)")
+            raise self.fail(word, unsaid, word=word.value)
         subject = self.new_referent(f"what the {noun.word} is of", None)
         self.add(Atom("of", noun.word, (button, subject), noun.source))
         return subject
@@ -206,8 +195,7 @@ class Actions(Clauses, Tasks):
         gerund, phrase, *rest = node.children
         gerund = as_token(gerund)
         if not gerund.value.lower().endswith("ing"):
-            raise self.fail(gerund, f"'{gerund.value} … starts': say the action as '-ing'",
-                            "say 'Pressing the start button starts the heating.'")
+            raise self.fail(gerund, "starts_not_gerund", word=gerund.value)
         word = as_token(rest[-1])
         with self.sub_box(negated=False) as condition:
             self.clause_start = len(self.order)
@@ -216,7 +204,7 @@ class Actions(Clauses, Tasks):
         task = next(c for c in condition.conditions if isinstance(c, Task))
         button = task.role("theme")[0] if task.role("theme") else ""
         with self.sub_box(negated=False) as main:
-            subject = self.started_by(button, word, f"… starts the {word.value}")
+            subject = self.started_by(button, word, "starter_unsaid_starts")
             self.add(Happening(state.lemma, index, subject, sense.source))
         self.implication(condition, main)
         return "conditional", "action", None
@@ -225,8 +213,7 @@ class Actions(Clauses, Tasks):
         """``Do not open the microwave while it is heating.``: forbidden in that state."""
         while_ = next(c for c in node.children if isinstance(c, Tree) and c.data == "while")
         if not has_child(node.children, "prohibition"):
-            raise self.fail(while_, "'while' is understood after 'Do not …' only",
-                            "say 'Do not open the microwave while it is heating.'")
+            raise self.fail(while_, "while_without_prohibition")
         verb = next(c for c in tokens_of(node.children, strict=False) if c.type == "VERB")
         phrases = [c for c in node.children if isinstance(c, Tree) and c.data in NP_RULES]
         with self.sub_box(negated=False) as condition:
@@ -259,8 +246,7 @@ class Actions(Clauses, Tasks):
             for token in adjectives:
                 adjective = self.lexicon.adjectives.get(token.value.lower())
                 if adjective is None or not adjective.fluent:
-                    raise self.fail(token, f"'{token.value}' is no state a thing can come to "
-                                    "be in", "say a state such as 'hot' or 'open'")
+                    raise self.fail(token, "not_a_fluent", word=token.value)
                 self.adjective_claim(token, mention.names, True)
         self.implication(condition, main)
         return "conditional", "change", None
@@ -275,38 +261,29 @@ class Actions(Clauses, Tasks):
         """
         to, verb, phrase, steps = node.children
         if as_token(to).value.lower() != "to":
-            raise self.fail(to, f"'{to} {verb} …,': a procedure begins with 'To'",
-                            "say 'To heat food, open the door of the microwave, … .'")
+            raise self.fail(to, "procedure_not_to", to=str(to), verb=str(verb))
         verb = as_token(verb)
         with self.sub_box(negated=False) as condition:
             self.clause_start = len(self.order)
             self.command(Tree("command", [verb, phrase]), [])
         task = next(c for c in condition.conditions if isinstance(c, Task))
         if self.lexicon.verbs[task.verb].senses[task.sense].action:
-            raise self.fail(verb, f"'{verb.value}' is an action the robot already does",
-                            "teach a procedure for a task that is not an action, as 'To "
-                            "heat food, …'")
+            raise self.fail(verb, "procedure_of_action", verb=verb.value)
         with self.sub_box(negated=False) as main:
             for number, step in enumerate(steps.children, 1):
                 if not isinstance(step, Tree) or step.data != "command":
-                    raise self.fail(step, f"step {number} of the procedure is no action",
-                                    "say each step as a task: 'open the door', 'press the "
-                                    "start button'")
+                    raise self.fail(step, "step_not_action", number=number)
                 first = next(c for c in tokens_of(step.children, strict=False)
                              if c.type == "VERB")
                 if has_child(step.children, "prohibition") or has_child(step.children,
                                                                         "while"):
-                    raise self.fail(first, f"step {number} of the procedure forbids or "
-                                    "waits", "say what to do at each step: 'close the door'")
+                    raise self.fail(first, "step_forbids", number=number)
                 before = len(self.scope.conditions)
                 self.command(step, [])
                 done = [c for c in self.scope.conditions[before:] if isinstance(c, Task)]
                 sense = self.lexicon.verbs[done[-1].verb].senses[done[-1].sense]
                 if not sense.action:
-                    raise self.fail(first, f"step {number} of the procedure, "
-                                    f"'{first.value}', is no action the robot knows",
-                                    "say an action of the robot: open, close, put … in, "
-                                    "press")
+                    raise self.fail(first, "step_not_known", number=number, verb=first.value)
         self.implication(condition, main)
         return "conditional", "procedure", None
 
@@ -328,30 +305,24 @@ class Actions(Clauses, Tasks):
         phrases = [c for c in node.children if isinstance(c, Tree) and c.data in NP_RULES]
         others = [c for c in node.children if isinstance(c, Tree)
                   and c.data not in NP_RULES and c.data not in ("polite", "prohibition")]
-        example = "say 'Make the milk hot.'"
         if coordinated or len(phrases) != 1 or others:
-            raise self.fail(verb, f"'{verb.value}' takes one thing and the state it is to be "
-                            "in", example)
+            raise self.fail(verb, "make_one_thing", verb=verb.value)
         phrase = phrases[0]
         words = [c for c in phrase.children if isinstance(c, Token)]
         last = words[-1] if words else None
         adjective = self.lexicon.adjectives.get(last.value.lower()) if last is not None else None
         if last is None or adjective is None or len(words) < 2 \
                 or self.lexicon.noun(last.value.lower()) is not None:
-            raise self.fail(phrase, f"'{verb.value} …' needs the state after the thing",
-                            example)
+            raise self.fail(phrase, "make_needs_state", verb=verb.value)
         if not adjective.fluent:
-            raise self.fail(last, f"'{last.value}' is no state a task can bring about",
-                            "say a state such as 'hot' or 'open'")
+            raise self.fail(last, "make_not_fluent", word=last.value)
         wanted = (f"{adjective.predicate}(Theme)",)
         found = next(((lemma, index) for lemma, other in self.lexicon.verbs.items()
                       for index, sense in enumerate(other.senses)
                       if sense.goals == wanted and [s.role for s in sense.frame] == ["theme"]),
                      None)
         if found is None:
-            raise self.fail(last, f"no task I know makes a thing {last.value}",
-                            f"add a verb whose goal is {wanted[0]} to the lexicon (as heat: "
-                            "hot(Theme))")
+            raise self.fail(last, "make_no_task", word=last.value, goal=wanted[0])
         lemma, _ = found
         kept = [c for c in phrase.children if c is not last]
         children = [Token.new_borrow_pos("VERB", lemma, verb) if c is verb else
@@ -364,13 +335,9 @@ class Actions(Clauses, Tasks):
         """As a conditional's, and only an action ends a state ("… will stop heating")."""
         kind = super().rule_kind()
         if self.stopped_at is not None and kind != "action":
-            raise self.fail(self.stopped_at, "what stops a state is an action",
-                            "say which: 'If you press the pause button, the microwave will "
-                            "stop heating.'")
+            raise self.fail(self.stopped_at, "stopped_by_action")
         if self.started_at is not None and kind != "action":
-            raise self.fail(self.started_at, "what starts a state is an action",
-                            "say which: 'The microwave starts heating when you press the "
-                            "start button.'")
+            raise self.fail(self.started_at, "started_by_action")
         return kind
 
     def state_of_gerund(self, word: Token, what: str = "stops") -> tuple[Verb, int, Sense]:
@@ -383,9 +350,7 @@ class Actions(Clauses, Tasks):
                 for index, sense in enumerate(verb.senses):
                     if sense.state:
                         return verb, index, sense
-        raise self.fail(word, f"'{word.value}' is no state the lexicon knows that {what}",
-                        "say a happening the lexicon defines with a state, as 'heating' "
-                        "(heat: state heating(Subject))")
+        raise self.fail(word, f"gerund_no_state_{what}", word=word.value)
 
     def implication(self, condition: Scope, main: Scope) -> None:
         """The rule: referents and restrictions in the antecedent (as conditionals do)."""
@@ -438,8 +403,7 @@ def _arguments(condition: object) -> tuple[str, ...]:
 def _flipped(builder: Actions, clause: Tree) -> Tree:
     """The clause with its 'not' taken away, or given one: "only if X is not heating"."""
     if clause.data not in ("copular", "happening"):
-        raise builder.fail(clause, "after 'only if' say one state: 'only if the microwave is "
-                           "not heating'")
+        raise builder.fail(clause, "only_if_one_state")
     children = list(clause.children)
     if has_child(children, "negation"):
         return Tree(clause.data, [c for c in children

@@ -9,18 +9,20 @@ the words name them.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
+from typing import TypeVar
 
 from lark import Token, Tree
 
 from kejia.grammar.drs import Atom, Box, Condition, Negation, Referent
-from kejia.grammar.errors import SemanticError, caret
-from kejia.grammar.language import is_cjk
+from kejia.grammar.errors import KindMismatchError, SemanticError, caret
+from kejia.grammar.language import is_cjk, language_of
 from kejia.grammar.lexicon import Lexicon
+from kejia.grammar.messages import messages
 
+_E = TypeVar("_E", bound=SemanticError)
 MAX_REFERENTS = 60  # and a sentence must not make thousands of them by coordination
 # What a sentence method returns: the mood, the kind and the referent asked for (questions).
 Sentence = tuple[str, str, str | None]
@@ -132,8 +134,7 @@ class BoxBuilder:
                      **info: object) -> str:
         """Introduce a fresh referent ``xN`` in the current box; return its name."""
         if len(self.order) >= MAX_REFERENTS:
-            raise self.fail(self.tree, f"this sentence names more than {MAX_REFERENTS} things",
-                            "split it into several sentences")
+            raise self.fail(self.tree, "too_many_referents", count=MAX_REFERENTS)
         name = f"x{len(self.order) + 1}"
         referent = Referent(name, phrase, definite)
         self.scope.referents.append(referent)
@@ -156,40 +157,95 @@ class BoxBuilder:
         self.universals[name] = node
 
     # --- errors and words -------------------------------------------------------------
-    def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError:
-        """A semantic error at the node, with its source line and a caret under its words."""
-        line, column, width = position(node)
-        return SemanticError(self.in_their_words(node, message), line=line, column=column,
-                             hint=self.in_their_words(node, hint), width=width,
-                             context=caret(self.text, line, column, width))
+    def fail(self, node: Tree | Token, key: str, **fields: object) -> SemanticError:
+        """The refusal `key` (rules/replies/semantics.*.yaml) at the node, with a caret.
 
-    def in_their_words(self, node: Tree | Token, message: str) -> str:
-        """`message` quoting the words of `node` as the user wrote them.
+        The message is in the sentence's language, its fields in the user's words.
+        """
+        return self.error(SemanticError, node, key, **fields)
+
+    def mismatch(self, node: Tree | Token, key: str, **fields: object) -> KindMismatchError:
+        """As `fail`, for a role filled by the wrong kind of thing ("find the waving")."""
+        return self.error(KindMismatchError, node, key, **fields)
+
+    def error(self, kind: type[_E], node: Tree | Token, key: str, **fields: object) -> _E:
+        """The error `kind` with the message `key` at the node."""
+        message, hint = self.say(node, key, **fields)
+        line, column, width = position(node)
+        error = kind(message, line=line, column=column, hint=hint, width=width,
+                     context=caret(self.text, line, column, width))
+        error.key = key
+        return error
+
+    def language(self) -> str:
+        """The language of the sentence: the messages it gets are in it."""
+        return language_of(self.text)
+
+    def say(self, node: Tree | Token, key: str, **fields: object) -> tuple[str, str]:
+        """The message `key` and its hint in the sentence's language, quoting its words."""
+        language = self.language()
+        if language == "zh":
+            fields = {name: self.in_their_words(node, value) for name, value in fields.items()}
+        return messages(language).say(key, **fields)
+
+    def word(self, key: str, **fields: object) -> str:
+        """A fixed word of the messages (``named_it``: it / 它) in the sentence's language."""
+        return messages(self.language()).word(key, **fields)
+
+    def in_their_words(self, node: Tree | Token, value: object) -> object:
+        """A message's field `value` as the user said it (a Chinese sentence: in Chinese).
 
         A Chinese sentence comes as the English grammar's tree whose tokens are English
-        lexicon words at the Chinese words' positions (grammar/zh_semantics.py): a message
-        that quotes such a word ('fetch', 'it') quotes 拿, 它 instead (only a word quoted
-        alone: a hint's English phrase, 'red can' to add to the lexicon, stays English).
+        lexicon words at the Chinese words' positions (grammar/zh_semantics.py): a field
+        that is such a word ('fetch', 'red can') is said by the Chinese words of the
+        sentence at that place (拿, 红罐子), else by the Chinese lexicon's word for it;
+        'the', 'a' are left out. A value with no Chinese for one of its words stays as
+        it is (English), as does one with Chinese in it already.
         """
+        if not isinstance(value, str) or not value or any(is_cjk(char) for char in value):
+            return value
+        said = self._chinese_words(node)
+        whole = said.get(value.lower())
+        if whole is not None:
+            return whole
+        words = [w for w in value.lower().split() if w not in _LEFT_OUT]
+        chinese = [said.get(w) for w in words]
+        if not words or any(c is None for c in chinese):
+            return value
+        return "".join(c for c in chinese if c is not None)
+
+    def left_out_at(self, token: Token) -> Token | None:
+        """The word a word left out of a Chinese sentence stands at (拿给我: 'it' at 拿)."""
+        if token.start_pos is None:
+            return None
+        return next((other for other in self.tree.scan_values(lambda v: isinstance(v, Token))
+                     if other.start_pos == token.start_pos and other.end_pos == token.end_pos
+                     and other.value != token.value
+                     and str(other.value).lower() not in _LEFT_OUT), None)
+
+    def _chinese_words(self, node: Tree | Token) -> dict[str, str]:
+        """English lexicon word → its Chinese: the sentence's own first (`node`'s before all)."""
+        table = dict(_zh_table(self.lexicon))
+        tokens = list(self.tree.scan_values(lambda v: isinstance(v, Token)))
         if isinstance(node, Token):
-            start, end, english = node.start_pos, node.end_pos, str(node.value)
-        elif not getattr(node.meta, "empty", True):
-            start, end = node.meta.start_pos, node.meta.end_pos
-            english = " ".join(str(t.value) for t in node.scan_values(
-                lambda v: isinstance(v, Token)))
-        else:
-            return message
-        if start is None or end is None or not english:
-            return message
-        surface = "".join(self.text[start:end].split())
-        if surface == english or not any(is_cjk(char) for char in surface):
-            return message
-        if isinstance(node, Token) and any(  # 拿给我: 'it' is left out, at 拿; not its word
-                other.start_pos == start and other.end_pos == end and other.value != english
-                for other in self.tree.scan_values(lambda v: isinstance(v, Token))):
-            return message
-        quoted = re.compile(rf"'{re.escape(english)}'")
-        return quoted.sub(lambda _: f"'{surface}'", message)
+            tokens.append(node)  # the node's own words win
+        elif isinstance(node, Tree):
+            tokens.extend(node.scan_values(lambda v: isinstance(v, Token)))
+        spans: dict[tuple[int, int], set[str]] = {}
+        for token in tokens:
+            if token.start_pos is not None and token.end_pos is not None \
+                    and str(token.value).lower() not in _LEFT_OUT:  # 按钮: 'the button'
+                spans.setdefault((token.start_pos, token.end_pos), set()).add(
+                    str(token.value).lower())
+        for token in tokens:
+            start, end = token.start_pos, token.end_pos
+            if start is None or end is None or len(spans.get((start, end), ())) > 1:
+                continue  # 拿给我: 'it' is left out, at 拿; 拿 is not its word
+            surface = "".join(self.text[start:end].split())
+            english = str(token.value).lower()
+            if surface and surface != english and any(is_cjk(char) for char in surface):
+                table[english] = surface
+        return table
 
     def words_of(self, node: Tree | Token) -> str:
         """The words of the sentence a node covers, with spacing normalised."""
@@ -199,6 +255,24 @@ class BoxBuilder:
         if getattr(meta, "empty", True):
             return ""
         return " ".join(self.text[meta.start_pos:meta.end_pos].split())
+
+
+_LEFT_OUT = frozenset({"the", "a", "an"})  # English words a Chinese phrase has no word for
+_ZH_TABLES: dict[int, tuple[Lexicon, dict[str, str]]] = {}
+
+
+def _zh_table(lexicon: Lexicon) -> dict[str, str]:
+    """English lexicon word → the first Chinese word for it (rules/lexicon/zh/), per lexicon."""
+    kept = _ZH_TABLES.get(id(lexicon))
+    if kept is None or kept[0] is not lexicon:
+        from kejia.grammar.zh_lexicon import read_zh_lexicon
+
+        table: dict[str, str] = {}
+        for surface, word in read_zh_lexicon(lexicon).words.items():
+            table.setdefault(word.english.lower(), surface)
+        _ZH_TABLES.clear()
+        kept = _ZH_TABLES[id(lexicon)] = (lexicon, table)
+    return kept[1]
 
 
 def as_token(node: Tree | Token) -> Token:

@@ -28,13 +28,9 @@ class Clauses(NounPhrases):
             self.norm(clause)
             return "conditional", "rule", None
         if clause.data == "stopping":
-            raise self.fail(clause, "what stops a state is an action",
-                            "say which: 'If you press the pause button, the microwave will "
-                            "stop heating.'")
+            raise self.fail(clause, "stopped_by_action")
         if clause.data == "starting":
-            raise self.fail(clause, "what starts a state is an action",
-                            "say which: 'The microwave starts heating when you press the "
-                            "start button.'")
+            raise self.fail(clause, "started_by_action")
         self.clause(clause, claim=True)
         return "assertion", "existence" if clause.data == "existential" else "state", None
 
@@ -92,12 +88,10 @@ class Clauses(NounPhrases):
         verb = self.lexicon.verbs[verb_token.value]
         index, sense = _state_sense(verb)
         if sense is None:
-            raise self.fail(verb_token, f"'{verb.lemma}' is a task, not something that happens",
-                            "say 'Do not …' to forbid a task")
+            raise self.fail(verb_token, "task_not_happening", verb=verb.lemma)
         negative = self.negative_np(subject, negated)
         if negative == negated:
-            raise self.fail(node, "'may' is understood in 'may not' and 'nothing may' only",
-                            "say what must never happen: 'Nothing may fall.'")
+            raise self.fail(node, "may_only_negative")
         self.clause_start = len(self.order)
         with self.sub_box(negated=False) as scope:
             mention = self.noun_phrase(subject, core=True)
@@ -113,8 +107,7 @@ class Clauses(NounPhrases):
         `claim`: what the clause says is asserted (not just a restriction, as in an if-part).
         """
         if node.data == "norm":  # "X if nothing may fall": a norm is not for every time then
-            raise self.fail(node, "'may' says what must never happen; it takes no 'if'",
-                            "say it alone ('Nothing may fall.'), or 'X will not fall if …'")
+            raise self.fail(node, "norm_with_if")
         self.clause_start = len(self.order)
         getattr(self, node.data)(node, claim)
 
@@ -154,8 +147,7 @@ class Clauses(NounPhrases):
         *adjectives, head = words
         noun = self.lexicon.noun(head.value.lower())
         if noun is None or noun.sort is None:
-            raise self.fail(head, f"'{head.value}' is not a sort of thing",
-                            "say what it is: 'Jim is a person'")
+            raise self.fail(head, "not_a_sort", word=head.value)
         for subject in subjects:
             self.add(Atom("noun", noun.word, (subject,), noun.source, claim))
         for token in adjectives:
@@ -166,9 +158,9 @@ class Clauses(NounPhrases):
         word = token.value.lower()
         adjective = self.lexicon.adjectives.get(word)
         if adjective is None:
-            kind = "a noun" if self.lexicon.noun(word) else "not an adjective"
-            raise self.fail(token, f"'{token.value}' is {kind} here",
-                            f"say 'is a {word}'" if kind == "a noun" else "")
+            if self.lexicon.noun(word):
+                raise self.fail(token, "noun_as_adjective", word=token.value, noun=word)
+            raise self.fail(token, "not_adjective_here", word=token.value)
         for subject in subjects:
             self.add(Atom("adjective", word, (subject,), adjective.source, claim,
                           "fluent" if adjective.fluent else ""))
@@ -180,7 +172,7 @@ class Clauses(NounPhrases):
         noun_phrase = next(c for c in rest if isinstance(c, Tree) and c.data in NP_RULES)
         pps = [c for c in rest if isinstance(c, Tree) and c.data == "pp"]
         if not pps:
-            raise self.fail(node, "'there is …' needs a place", "say 'there is a can on the table'")
+            raise self.fail(node, "there_is_no_place")
         # Landmarks belong outside the negation: "nothing on the other end OF THE BOARD".
         landmarks = [self.pp(pp) for pp in pps]
         negative = self.negative_np(noun_phrase, negated)  # may refuse "not … nothing"
@@ -197,14 +189,12 @@ class Clauses(NounPhrases):
         negated = has_child(rest, "negation") if negated is None else negated
         verb_token = as_token(rest[-1])
         if self.negative_np(subject, negated):
-            raise self.fail(subject, "'no …' or 'nothing' cannot be the subject of what happens",
-                            "say it of any one: 'A can will not fall if …'")
+            raise self.fail(subject, "nothing_happens")
         mention = self.noun_phrase(subject, core=True)
         verb = self.lexicon.verbs[verb_token.value]
         index, sense = _state_sense(verb)
         if sense is None:
-            raise self.fail(verb_token, f"'{verb.lemma}' is a task, not something that happens",
-                            "a rule's main clause says what happens: 'an object will fall'")
+            raise self.fail(verb_token, "task_not_happening_rule", verb=verb.lemma)
         with self.negation(negated):
             for name in mention.names:
                 self.add(Happening(verb.lemma, index, name, sense.source))

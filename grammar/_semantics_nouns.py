@@ -11,10 +11,9 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
-from kejia.grammar._semantics_boxes import Mention, as_token, as_tree, position, tokens_of
+from kejia.grammar._semantics_boxes import Mention, as_token, as_tree, tokens_of
 from kejia.grammar._semantics_referents import Referents
 from kejia.grammar.drs import Atom, AtomKind
-from kejia.grammar.errors import KindMismatchError, caret
 from kejia.grammar.lexicon import Lexicon, Name, Noun
 
 MAX_COUNT = 20  # "two cans" makes a referent per can; a sentence must not make millions
@@ -43,7 +42,7 @@ class NounPhrases(Referents):
         prep_token, noun_phrase = as_token(node.children[0]), node.children[1]
         mention = self.noun_phrase(noun_phrase, core=False)
         if mention.negative:
-            raise self.fail(noun_phrase, "'nothing' cannot follow a preposition here")
+            raise self.fail(noun_phrase, "nothing_after_prep")
         return str(prep_token.value), mention.names
 
     # --- quantifier words ---------------------------------------------------------------
@@ -73,12 +72,9 @@ class NounPhrases(Referents):
         table" or "every two cans" has no reading the planner could be given.
         """
         if not core:
-            raise self.fail(node, f"'{word}' here: only what a task acts on or a sentence "
-                            "is about can be every one", f"say e.g. 'Put {word} cup on the "
-                            "table.' or 'Every cup is on the table.'")
+            raise self.fail(node, "universal_not_core", word=word)
         if len(names) != 1:
-            raise self.fail(node, f"'{word}' with a number or 'other' has no reading",
-                            f"say '{word} cup' for all the cups")
+            raise self.fail(node, "universal_counted", word=word)
         for name in names:
             self.make_universal(name, node)
 
@@ -96,11 +92,9 @@ class NounPhrases(Referents):
             token = as_token(node.children[0])
             kind = self.lexicon.quantifiers[token.value.lower()].kind
             if kind == "any" and not negated and not question:
-                raise self.fail(token, f"'{token.value}' needs 'not' before it",
-                                f"say 'there is not {token.value} …' or 'there is something …'")
+                raise self.fail(token, "any_needs_not", word=token.value)
             if kind == "none" and negated:
-                raise self.fail(token, f"'not' with '{token.value}' is a double negation",
-                                "say it without 'not'")
+                raise self.fail(token, "double_negation", word=token.value)
             return kind == "none" or negated
         return any(isinstance(c, Tree) and c.data == "determiner"
                    and as_token(c.children[0]).value.lower() == "no" for c in node.children)
@@ -133,7 +127,7 @@ class NounPhrases(Referents):
         words = " ".join(t.value.lower() for t in word_tokens)
         noun = self.lexicon.noun(words)
         if noun is None or noun.sort is None:
-            raise self.fail(word_tokens[0], f"'how many {words}': '{words}' is not a sort of thing")
+            raise self.fail(word_tokens[0], "how_many_not_sort", words=words)
         prep, landmark = self.pp(pp)
         name = self.new_referent(self.words_of(node), "count", term=True, core=core)
         for place in landmark:
@@ -155,11 +149,9 @@ class NounPhrases(Referents):
         noun = self.lexicon.noun(words)
         among_words = " ".join(t.value.lower() for t in among)
         if self.lexicon.noun(among_words) is None:
-            raise self.fail(among[0], f"'how many {among_words}': '{among_words}' is not a sort "
-                            "of thing")
+            raise self.fail(among[0], "how_many_not_sort", words=among_words)
         if noun is None or noun.sort is None:
-            raise self.fail(counted[0], f"'… are {words}': '{words}' is not a sort to count",
-                            "say e.g. 'how many people in the kitchen are women'")
+            raise self.fail(counted[0], "count_not_sort", words=words)
         prep, landmark = self.pp(as_tree(node.children[pp_index]))
         name = self.new_referent(self.words_of(node), "count", term=True, core=core)
         for place in landmark:
@@ -177,7 +169,7 @@ class NounPhrases(Referents):
         """Introduce a referent for a one-word noun, maybe of another; return its name."""
         noun = self.lexicon.noun(token.value.lower())
         if noun is None:
-            raise self.fail(token, f"'{token.value}' is not a noun")
+            raise self.fail(token, "not_a_noun", word=token.value)
         name = self.new_referent(token.value.lower(), noun.word, term=noun.term is not None,
                                  core=core, of=of)
         self.add(Atom("noun", noun.word, (name,), noun.source))
@@ -205,8 +197,8 @@ class NounPhrases(Referents):
             elif child.type in ("NUMBER", "INT"):
                 count = _number(self.lexicon, child)
                 if not 1 <= count <= MAX_COUNT:
-                    raise self.fail(child, f"'{child.value}': a number of things must be from 1 "
-                                    f"to {MAX_COUNT}", "name fewer things at a time")
+                    raise self.fail(child, "count_out_of_range", number=child.value,
+                                    most=MAX_COUNT)
             elif child.type in ("OTHER", "ANOTHER"):
                 other = True
                 determiner = determiner or "a"
@@ -260,7 +252,7 @@ class NounPhrases(Referents):
         """
         words = self.merge_adjectives([w for w in words if not w.value.lower().endswith("'s")])
         if not words:
-            raise self.fail(node, "a noun is missing here")
+            raise self.fail(node, "noun_missing")
         fallback = None
         for end in range(len(words), 0, -1):
             for start in range(max(0, end - 4), end):
@@ -277,17 +269,12 @@ class NounPhrases(Referents):
             return fallback  # the adjective check names the word that is not one
         described = self.lexicon.adjectives.get(" ".join(w.value.lower() for w in words))
         if described is not None and described.after:  # "find the pointing to the left"
-            line, column, width = position(words[0])
             phrase = " ".join(w.value for w in words)
-            raise KindMismatchError(
-                f"'{phrase}' says how someone is, not who: a task needs a person or a thing "
-                f"there; say 'the person {phrase}'", line=line, column=column,
-                width=width, context=caret(self.text, line, column, width))
+            raise self.mismatch(words[0], "manner_not_who", phrase=phrase)
         last = words[-1]
-        kind = ("an adjective" if last.value.lower() in self.lexicon.adjectives else
-                "a verb" if last.value.lower() in self.lexicon.verbs else "not a noun")
-        raise self.fail(last, f"'{last.value}' is {kind}; a noun phrase ends with a noun",
-                        "e.g. 'the red can', 'Jim', 'the living room'")
+        kind = ("adjective" if last.value.lower() in self.lexicon.adjectives else
+                "verb" if last.value.lower() in self.lexicon.verbs else "not_noun")
+        raise self.fail(last, f"phrase_ends_{kind}", word=last.value)
 
     def may_follow(self, token: Token, trailing: bool) -> bool:
         """Whether a word may come after the head noun of a phrase."""
@@ -320,7 +307,7 @@ class NounPhrases(Referents):
         adjective_words = [self.attributive(token, phrase_text) for token in adjectives]
         assert isinstance(entry, Noun | Name)
         if of is not None and not isinstance(entry, Noun):
-            raise self.fail(node, f"'{phrase_text} of …': a name takes no 'of'")
+            raise self.fail(node, "name_of", phrase=phrase_text)
         definite = determiner in _DEFINITE and count == 1 and not other
         if definite:
             existing = self.antecedent(entry.word, adjective_words, of)
@@ -330,8 +317,8 @@ class NounPhrases(Referents):
         if other:
             antecedent = self.antecedent(entry.word, [], None, any_of=True)
             if antecedent is None:
-                raise self.fail(node, f"'other {phrase_text}': no {phrase_text} was named "
-                                "before it in this sentence")
+                raise self.fail(node, "other_unnamed", phrase=phrase_text,
+                                said=self.words_of(node))
         phrase = self.words_of(node)
         names = [self.described_referent(phrase, entry, definite, core, adjective_words, of,
                                          antecedent) for _ in range(count)]
@@ -345,10 +332,9 @@ class NounPhrases(Referents):
         """The adjective before a head noun; an error if the word is no adjective."""
         word = token.value.lower()
         if word not in self.lexicon.adjectives:
-            what = "a noun" if self.lexicon.noun(word) else "not an adjective"
-            raise self.fail(token, f"'{token.value}' is {what}; it cannot describe "
-                            f"'{phrase_text}'", f"add '{word} {phrase_text}' as a noun, or "
-                            f"say 'the {phrase_text} in the {word}'")
+            what = "noun" if self.lexicon.noun(word) else "not_adjective"
+            raise self.fail(token, f"attributive_{what}", word=token.value, lemma=word,
+                            phrase=phrase_text)
         return word
 
     def described_referent(self, phrase: str, entry: Noun | Name, definite: bool, core: bool,

@@ -9,9 +9,8 @@ from __future__ import annotations
 
 from lark import Tree
 
-from kejia.grammar._semantics_boxes import BoxBuilder, Mention, as_token, position
+from kejia.grammar._semantics_boxes import BoxBuilder, Mention, as_token
 from kejia.grammar.drs import Atom
-from kejia.grammar.errors import KindMismatchError, caret
 
 
 class Referents(BoxBuilder):
@@ -33,8 +32,7 @@ class Referents(BoxBuilder):
             for group in reversed(self.groups):
                 if all(n in earlier and self.infos[n].accessible for n in group):
                     return Mention(list(group))
-            raise self.fail(token, f"'{token.value}' needs several things named before it",
-                            "name them, e.g. 'two cans' or 'the book and the cup'")
+            raise self.fail(token, "plural_unresolved", word=token.value)
         person = pronoun.person
         candidates = [self.infos[n] for n in reversed(earlier)
                       if not self.infos[n].term and self.infos[n].person == person
@@ -46,15 +44,14 @@ class Referents(BoxBuilder):
                       and self.infos[n].accessible and self.infos[n].person != person]
             things.sort(key=lambda info: not info.core)  # objects before places
             if things and person:  # "find a can and follow her": a can is no person
-                line, column, width = position(token)
-                raise KindMismatchError(self.in_their_words(
-                    token, f"'{token.value}' needs a person, but "
-                    f"'{self.referent_index[things[0].name].phrase}' is a thing"),
-                    line=line, column=column, width=width,
-                    context=caret(self.text, line, column, width))
-            raise self.fail(token, f"'{token.value}' has nothing to refer to before it in "
-                            "this sentence", "name the " + (
-                                "person, e.g. 'Jim'" if person else "thing, e.g. 'the book'"))
+                raise self.mismatch(token, "pronoun_not_person", word=token.value,
+                                    thing=self.referent_index[things[0].name].phrase)
+            verb = self.left_out_at(token)
+            if verb is not None:  # 拿给我: 'it' is not said, 拿 stands for it
+                raise self.fail(token, "no_antecedent_left_out", word=token.value,
+                                verb=verb.value)
+            raise self.fail(token, "no_antecedent_person" if person else "no_antecedent_thing",
+                            word=token.value)
         return Mention([candidates[0].name])
 
     def fixed_referent(self, word: str) -> str:

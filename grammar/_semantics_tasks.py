@@ -15,19 +15,21 @@ from kejia.grammar._semantics_boxes import (
     Sentence,
     as_tree,
     has_child,
-    position,
     tokens_of,
 )
 from kejia.grammar._semantics_nouns import NP_RULES, NounPhrases
 from kejia.grammar._semantics_universal import Universals
 from kejia.grammar.drs import Atom
 from kejia.grammar.drs import Task as TaskCondition
-from kejia.grammar.errors import KindMismatchError, MissingRoleError, caret
+from kejia.grammar.errors import MissingRoleError
 from kejia.grammar.lexicon import Sense, Verb
+from kejia.grammar.messages import WORDS
 
 # A prepositional phrase built: (preposition, its landmark referents), and its tree.
 Phrase = tuple[tuple[str, list[str]], Tree]
 Roles = tuple[tuple[str, tuple[str, ...]], ...]
+# A part a task leaves out: its role, what it needs, the question back, what it names.
+Missing = tuple[str, str, str, str]
 
 
 class Tasks(NounPhrases, Universals):
@@ -53,8 +55,7 @@ class Tasks(NounPhrases, Universals):
         modal = next((t for t in tokens_of(node.children, strict=False) if t.type == "WORD"),
                      None)
         if modal is not None and modal.value.lower() != "can":
-            raise self.fail(modal, f"'you {modal.value} find …': say 'you can', 'you may' or "
-                            "'you will find …'")
+            raise self.fail(modal, "whereabouts_modal", modal=modal.value)
         *_, found, phrase = node.children
         self.clause_start = len(self.order)
         names = self.noun_phrase(as_tree(found), core=False).names
@@ -120,7 +121,7 @@ class Tasks(NounPhrases, Universals):
         before, self.last_wanted = self.last_wanted, wanted
         if before != wanted or not wanted[1]:
             return
-        missing = self.missing_role(verb, mentions, phrases)
+        missing = self.missing_role(verb, token, mentions, phrases)
         if missing is not None:
             raise self.missing_error(verb, token, missing)
 
@@ -140,14 +141,16 @@ class Tasks(NounPhrases, Universals):
             said = [c.args[1] for c in self.scope.conditions if isinstance(c, Atom)
                     and c.kind == "relation" and c.args[0] == target and c.args[1] in places]
             if said:
-                it = self.object_pronoun([name])
-                subject = {"it": "it is", "him": "he is", "her": "she is",
-                           "them": "they are"}.get(it, f"{it} is")
+                it, named = self.named([name])
+                pronoun = named if named in ("it", "him", "her", "them") else ""
+                subject = self.word(f"subject_{pronoun}") if pronoun else \
+                    self.word("subject_name", name=it)
                 place = self.referent_index[said[0]].phrase
-                question = (f"Where should I {verb.lemma} {it}? "
-                            f"{place[:1].upper()}{place[1:]} is where {subject} already.")
-                raise self.missing_error(verb, token, ("a place other than where it is",
-                                                       question))
+                question = self.say(token, "ask_elsewhere", verb=verb.lemma, it=it,
+                                    place=f"{place[:1].upper()}{place[1:]}",
+                                    subject=subject)[0]
+                raise self.missing_error(verb, token, ("place", self.word("needs_elsewhere"),
+                                                       question, named))
 
     def found_where_sent(self, sense: Sense, roles: Roles) -> None:
         """"Go to the bookcase, locate the drink": the drink is looked for at the bookcase.
@@ -178,23 +181,23 @@ class Tasks(NounPhrases, Universals):
         places = [c.args[1] for c in self.scope.conditions if isinstance(c, Atom)
                   and c.kind == "relation" and c.args[0] in person]
         if not places:
-            raise self.fail(node, "'back' to where? No place was said for "
-                            + (f"'{self.referent_index[person[0]].phrase}'" if person else
-                               "the one to take back"),
-                            "say where they are: 'meet Mary at the desk, …, and guide her back'")
+            if person:
+                raise self.fail(node, "back_no_place",
+                                phrase=self.referent_index[person[0]].phrase)
+            raise self.fail(node, "back_no_one")
         return places[-1:]
 
     def relative(self, node: Tree, described: list[str]) -> None:
         """``… which is in the bedroom``: where the thing just named is."""
         if not described:
-            raise self.fail(node, "'which is …' needs a noun phrase before it")
+            raise self.fail(node, "relative_no_np")
         prep, landmark = self.pp(as_tree(node.children[-1]))
         self.describe(described, prep, landmark)
 
     def coordinate(self, verb: Verb, mentions: list[Mention], coordinated: list[Tree]) -> None:
         """Add the noun phrases after ``and`` to the last object: "the can and the cup"."""
         if not mentions:
-            raise self.fail(coordinated[0], f"'{verb.lemma}' has no object to add this to")
+            raise self.fail(coordinated[0], "coordinate_no_object", verb=verb.lemma)
         self.siblings = set(mentions[-1].names)  # "the red can and the can": two cans
         for extra in coordinated:
             names = self.noun_phrase(extra, core=True).names
@@ -240,7 +243,7 @@ class Tasks(NounPhrases, Universals):
             # "Meet Linda and take her": no sense for a person fits as said, but one
             # lacks just where to; ask that rather than call her the wrong kind. Only for
             # "her"/"him": "Take Alex from the sink and deliver it to me" takes a thing.
-            missing = self.missing_role(verb, mentions, phrases, fitting=True) \
+            missing = self.missing_role(verb, token, mentions, phrases, fitting=True) \
                 if misfit and said_person else None
             if missing is not None:
                 raise self.missing_error(verb, token, missing)
@@ -262,15 +265,18 @@ class Tasks(NounPhrases, Universals):
     def misfit(self, verb: Verb, token: Token, mentions: list[Mention],
                phrases: list[Phrase]) -> Exception:
         """The error for a command no sense fits: a question back when one part is missing."""
-        missing = self.missing_role(verb, mentions, phrases)
+        missing = self.missing_role(verb, token, mentions, phrases)
         if missing is not None:
             return self.missing_error(verb, token, missing)
-        frames = "; ".join(
+        frames = self.word("frames_and").join(
             " ".join([verb.lemma, *(str(slot) for slot in s.frame)]) for s in verb.senses
-            if s.goals) or "none (it is not a task)"
-        return self.fail(token, f"'{verb.lemma}' does not fit here: {len(mentions)} object(s)"
-                         + (f" and {', '.join(p[0][0] for p in phrases)}" if phrases else ""),
-                         f"the lexicon gives: {frames}")
+            if s.goals) or self.word("frames_none")
+        if phrases:
+            return self.fail(token, "no_frame_phrases", verb=verb.lemma, count=len(mentions),
+                             preps=self.word("preps_and").join(p[0][0] for p in phrases),
+                             frames=frames)
+        return self.fail(token, "no_frame", verb=verb.lemma, count=len(mentions),
+                         frames=frames)
 
     def check_kinds(self, verb: Verb, sense: Sense, roles: Roles, node: Tree) -> None:
         """Refuse a term where a role needs a thing in the world, naming the mismatch.
@@ -284,30 +290,27 @@ class Tasks(NounPhrases, Universals):
                 if kinds and info.term and info.head not in self.lexicon.pronouns:
                     noun = self.lexicon.nouns.get(info.head or "")
                     what = (noun.term or "").split("(")[0] if noun else "a word"
-                    need = " or ".join({"object": "a thing", "person": "a person",
-                                        "place": "a place"}[k] for k in kinds)
-                    line, column, width = position(node)
-                    raise KindMismatchError(
-                        f"'{self.referent_index[name].phrase}' is a {what}, but "
-                        f"'{verb.lemma}' needs {need} as its {role}", line=line, column=column,
-                        width=width, context=caret(self.text, line, column, width))
+                    need = self.word("need_or").join(self.word(f"need_{k}") for k in kinds)
+                    said = self.word(f"role_{role}") if f"role_{role}" in WORDS else role
+                    raise self.mismatch(node, "kind_mismatch",
+                                        phrase=self.referent_index[name].phrase, what=what,
+                                        verb=verb.lemma, need=need, role=said)
 
-    def missing_error(self, verb: Verb, token: Token, missing: tuple[str, str]
-                      ) -> MissingRoleError:
+    def missing_error(self, verb: Verb, token: Token, missing: Missing) -> MissingRoleError:
         """The question back for a missing part, at the verb (its characters: 拿, not 'fetch')."""
-        line, column, width = position(token)
-        error = MissingRoleError(
-            self.in_their_words(token, f"'{verb.lemma}' needs {missing[0]}: {missing[1]}"),
-            line=line, column=column, width=width,
-            context=caret(self.text, line, column, width),
-            hint="say it in the sentence, or answer the question")
-        error.question = missing[1]
+        role, needs, question, named = missing
+        error = self.error(MissingRoleError, token, "missing_role", verb=verb.lemma,
+                           needs=needs, question=question)
+        error.question = question
+        error.role, error.verb, error.named = role, verb.lemma, named
         return error
 
-    def missing_role(self, verb: Verb, mentions: list[Mention], phrases: list[Phrase],
-                     fitting: bool = False) -> tuple[str, str] | None:
-        """(what is missing, the question to ask) when a sense would fit with one more part.
+    def missing_role(self, verb: Verb, token: Token, mentions: list[Mention],
+                     phrases: list[Phrase],
+                     fitting: bool = False) -> Missing | None:
+        """What is missing when a sense would fit with one more part (`Missing`).
 
+        The role, what it needs, the question to ask and how it names what was said;
         `fitting`: only senses whose theme kind fits the theme (a person, a thing).
         """
         given = {p[0][0] for p in phrases}
@@ -325,16 +328,22 @@ class Tasks(NounPhrases, Universals):
             lacking = objects[len(mentions):] + [s for s in preps if s.prep not in given]
             if len(lacking) == 1:
                 slot = lacking[0]
-                it = f" {self.object_pronoun(mentions[0].names)}" if mentions else ""
+                it, named = self.named(mentions[0].names) if mentions else ("", "")
                 to_places = "place" in sense.kinds_of("recipient")
-                ask = {"place": f"Where should I {verb.lemma}{it}?",
-                       "recipient": f"Where should I {verb.lemma} it, or to whom?" if to_places
-                       else f"Who should I {verb.lemma} it to?",
-                       "theme": f"What should I {verb.lemma}?"}.get(slot.role, "")
-                needed = {"place": "a place", "recipient": "a place or someone to take it to"
-                          if to_places else "someone to give it to",
-                          "theme": "a thing"}.get(slot.role, slot.role)
-                return needed, ask or f"What is the {slot.role}?"
+                role = slot.role
+                if role == "recipient" and to_places:
+                    key = "recipient_place"
+                elif role == "place" and it:
+                    key = "place_it"
+                else:
+                    key = role if role in ("place", "recipient", "theme") else "role"
+                fields = {"verb": verb.lemma} if key != "role" else {"role": role}
+                if key == "place_it":
+                    fields["it"] = it
+                question = self.say(token, f"ask_{key}", **fields)[0]
+                needs = self.word(f"needs_{key.removesuffix('_it')}", **(
+                    {"role": role} if key == "role" else {}))
+                return role, needs, question, named
         return None
 
     def object_pronoun(self, names: list[str]) -> str:
@@ -346,6 +355,16 @@ class Tasks(NounPhrases, Universals):
             return "him" if info.gender == "male" else "her"
         phrase = self.referent_index[info.name].phrase
         return phrase if phrase[:1].isupper() else "them"
+
+    def named(self, names: list[str]) -> tuple[str, str]:
+        """How a question back names what was said: in the sentence's language, in English.
+
+        English: it, him, her, them, or the person's name (a name is said as it is).
+        """
+        named = self.object_pronoun(names)
+        if named in ("it", "him", "her", "them"):
+            return self.word(f"named_{named}"), named
+        return named, named
 
     def describe(self, described: list[str], prep: str, landmark: list[str]) -> None:
         """A phrase the frame does not name says where the NP before it is, at time 0."""

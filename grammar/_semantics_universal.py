@@ -26,11 +26,10 @@ class Universals(BoxBuilder):
     def belongs_place(self, node: Tree | Token, things: list[str]) -> list[str]:
         """``where it belongs`` (or ``back`` for a thing): the place the world gives it."""
         if len(things) != 1:
-            raise self.fail(node, "'where it belongs' needs one thing before it",
-                            "say 'Put each thing where it belongs.' or 'Put the cup back.'")
+            raise self.fail(node, "belongs_one_thing")
         pronouns = [c for c in getattr(node, "children", ()) if isinstance(c, Token)]
         if pronouns and pronouns[0].value.lower() not in ("it",):
-            raise self.fail(pronouns[0], f"'where {pronouns[0].value} belongs': say 'it'")
+            raise self.fail(pronouns[0], "belongs_pronoun", word=pronouns[0].value)
         place = self.new_referent("where it belongs", None)
         self.add(Atom("belongs", _BELONGS, (things[0], place)))
         return [place]
@@ -42,13 +41,11 @@ class Universals(BoxBuilder):
         name, node = next(iter(self.universals.items()))
         word = self._word(node)
         if mood == "question":
-            raise self.fail(node, f"'{word}' in a question: I answer about one thing",
-                            "ask 'Is the cup on the table?' or 'What is on the table?'")
+            raise self.fail(node, "universal_question", word=word)
         clause = self.tree.children[0] if self.tree.children else self.tree
         norm = isinstance(clause, Tree) and clause.data == "norm"  # "Every cup may not fall."
         if mood == "conditional" and not norm:
-            raise self.fail(node, f"'{word}' in an if-rule: a rule is about every one already",
-                            "say 'A cup will fall if …'")
+            raise self.fail(node, "universal_rule", word=word)
         if norm:
             self._check_companions(name, node, claims=True)
             return
@@ -56,12 +53,11 @@ class Universals(BoxBuilder):
             self._check_tasks()
             return
         if isinstance(clause, Tree) and clause.data == "existential":
-            raise self.fail(node, f"'there is {word} …' has no reading",
-                            f"say '{word.capitalize()} cup is on the table.'")
+            raise self.fail(node, "universal_there_is", word=word,
+                            capitalised=word.capitalize())
         if isinstance(clause, Tree) and clause.data == "copular" \
                 and has_child(clause.children, "negation"):
-            raise self.fail(node, f"'{word} … is not …': none of them, or not all of them?",
-                            "say 'No cup is on the table.' or name the ones that are not")
+            raise self.fail(node, "universal_not", word=word)
         self._check_companions(name, node, claims=True)
 
     def _check_tasks(self) -> None:
@@ -70,14 +66,11 @@ class Universals(BoxBuilder):
             word = self._word(node)
             mine = [t for t in tasks if name in {r for _, refs in t.roles for r in refs}]
             if any(t.negated for t in mine):
-                raise self.fail(node, f"'do not … {word} …': none of them, or not all?",
-                                "say it of one thing: 'Do not open the kitchen door.'")
+                raise self.fail(node, "universal_prohibition", word=word)
             for task in mine:
                 sense = self.lexicon.verbs[task.verb].senses[task.sense]
                 if sense.time == "any":
-                    raise self.fail(node, f"'{task.verb} {word} …': each one at some time is "
-                                    "no goal to plan", f"say where they should end: 'Put "
-                                    f"{word} cup on the table.'")
+                    raise self.fail(node, "universal_any_time", verb=task.verb, word=word)
             self._check_companions(name, node, claims=False)
 
     def _check_companions(self, name: str, node: Tree | Token, claims: bool) -> None:
@@ -99,13 +92,11 @@ class Universals(BoxBuilder):
         for other in sorted(reached - {name} - fixed):
             referent = self.referent_index[other]
             if other in self.universals:
-                raise self.fail(node, f"two of '{word}' in one sentence: which goes with which?",
-                                "say one of them with 'the': 'Put every cup in the box.'")
+                raise self.fail(node, "universal_two", word=word)
             if not referent.definite and not self.infos[other].term:
                 phrase = self.words_of(node)
-                raise self.fail(node, f"'{referent.phrase}' with '{phrase}': one for all of "
-                                "them, or one each?",
-                                f"say which: '… the {referent.phrase.split()[-1]}'")
+                raise self.fail(node, "universal_companion", phrase=referent.phrase,
+                                said=phrase, noun=referent.phrase.split()[-1])
 
     def _word(self, node: Tree | Token) -> str:
         """The quantifier word of a universal phrase: every, each, all, everything."""

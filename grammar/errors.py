@@ -92,15 +92,31 @@ class UnknownWordError(LsnlSyntaxError):
 
 
 class SemanticError(LsnlSyntaxError):
-    """A well-formed sentence that cannot be given a meaning (e.g. 'it' with no antecedent)."""
+    """A well-formed sentence that cannot be given a meaning (e.g. 'it' with no antecedent).
+
+    Attributes:
+        key: the message's key in rules/replies/semantics.*.yaml (grammar/messages.py),
+            the same in every language ("no_antecedent_thing"); "" for a plain message.
+    """
+
+    key = ""
 
 
 class MissingRoleError(SemanticError):
     """A task that leaves out a part its verb needs ("Go and find the can.": go where?).
 
     Attributes:
-        question: what to ask back, e.g. "Where should I go?".
+        question: what to ask back in the sentence's language, e.g. "Where should I go?",
+            我应该去哪里？ (the templates ``ask_*`` of rules/replies/semantics.*.yaml).
+        role: the role left out ("place", "recipient", "theme").
+        verb: the verb's lemma ("go").
+        named: how the question names what was said: "it", "him", "her", "them", a name,
+            or "" when nothing was.
     """
+
+    role = ""
+    verb = ""
+    named = ""
 
     question = ""
 

@@ -63,7 +63,7 @@ class SentenceBuilder(Actions):
         """``Where is X?``: asks for the place X is at."""
         subject = self.question_subject(node)
         if "at" not in self.lexicon.prepositions:
-            raise self.fail(node, "'where' needs the preposition 'at' in the lexicon")
+            raise self.fail(node, "where_needs_at")
         place = self.new_referent("where", None)
         self.relate("at", subject.names, [place], True)
         return "question", "where", place
@@ -98,8 +98,7 @@ class SentenceBuilder(Actions):
                 for token in subject.trailing:
                     self.adjective_claim(token, subject.names, True)
             else:
-                raise self.fail(children[0], "a yes/no question needs what to check",
-                                "ask 'Is the door open?' or 'Is the book on the table?'")
+                raise self.fail(children[0], "yesno_needs_what")
         return "question", "yesno", None
 
     def question_subject(self, node: Tree, trailing_adjectives: bool = False) -> Mention:
@@ -107,8 +106,7 @@ class SentenceBuilder(Actions):
         self.clause_start = 0  # a question is one clause: "What is on it?" has no antecedent
         subject = node.children[0]
         if self.negative_np(subject, False, question=True):
-            raise self.fail(subject, "a question cannot ask about 'nothing' or 'no …'",
-                            "ask 'What is on the table?' or 'Is anything on the table?'")
+            raise self.fail(subject, "question_nothing")
         return self.noun_phrase(subject, core=True, trailing_adjectives=trailing_adjectives)
 
 

@@ -19,7 +19,9 @@ from kejia.grammar.drs import DRS, Atom, Task
 from kejia.grammar.errors import KejiaError, SemanticError
 from kejia.grammar.lexicon import Lexicon, Pronoun
 
-_UNRESOLVED = "has nothing to refer to before it"
+# The refusals of a pronoun with nothing before it (rules/replies/semantics.*.yaml), in
+# every language: the key, not the English words.
+_UNRESOLVED = ("no_antecedent_thing", "no_antecedent_person")
 # Words outside the lexicon that begin a phrase naming no one thing ("some cans").
 _NOT_ONE = {"some", "all", "everything"}
 
@@ -29,7 +31,7 @@ def unresolved_pronoun(text: str, error: KejiaError, lexicon: Lexicon) -> tuple[
 
     Only a pronoun of the lexicon that refers to one thing or person qualifies.
     """
-    if not isinstance(error, SemanticError) or _UNRESOLVED not in error.reason:
+    if not isinstance(error, SemanticError) or error.key not in _UNRESOLVED:
         return None
     lines = text.splitlines() or [""]
     if not 1 <= error.line <= len(lines):

@@ -18,10 +18,10 @@ pairs:
     note: the manual's table says it so (Press the start button to start heating.)
     english: Press the start button to start heating.
   - sentence: 你按开始键。
-    error: what you do is said in an if-clause
+    error: "你做的动作要放在“如果”分句里说"
   - sentence: 按按钮会开始加热。
     note: a plain button is a control of nothing the lexicon says
-    error: "what starts heating is not said"
+    error: "没有说是什么在加热"
 
   # --- actions that end a state -----------------------------------------------------------
   - sentence: 按暂停键会停止加热。
@@ -35,10 +35,10 @@ pairs:
   - sentence: 如果你按暂停键，微波炉不会加热。
     english: If you press the pause button, the microwave will not heat.
   - sentence: 微波炉会停止加热。
-    error: what stops a state is an action
+    error: "让一个状态停止的必须是一个动作"
   - sentence: 如果微波炉的门开着，微波炉就会停止加热。
     note: a state does not end of itself; only an action in the if-clause ends it
-    error: what stops a state is an action
+    error: "让一个状态停止的必须是一个动作"
   - sentence: 按暂停键会停止打开。
     note: 打开 (open) is an action, not a state the lexicon gives a verb
     error: "'打开' names no state a thing can be in"
@@ -58,7 +58,7 @@ pairs:
   - sentence: 只有微波炉不在加热，并且门关着，你才能打开门。
     english: You can open the door only if the microwave is not heating and the door is closed.
   - sentence: 只有你按开始键的时候，你才能打开门。
-    error: "after 'only if' say one state"
+    error: "“只有……的时候”后面请说一个状态"
   - sentence: 只有微波炉不在加热的时候，你打开微波炉的门。
     note: 只有 … 才能 go together
     error: "这里不能用“打开”"
@@ -79,7 +79,7 @@ pairs:
     english: Milk in the microwave becomes hot while the microwave is heating.
   - sentence: 微波炉加热的时候，微波炉里的食物会变红色。
     note: the message names the English word the Chinese one means; the caret is under 红色
-    error: "'红色' is no state a thing can come to be in"
+    error: "“红色”不是一个东西能变成的状态"
   - sentence: 微波炉加热的时候，微波炉里的食物会变。
     error: "这里不能用“。”"
 
@@ -89,13 +89,13 @@ pairs:
   - sentence: 为了加热牛奶，打开微波炉的门，然后按开始键。
     english: To heat the milk, open the door of the microwave and press the start button.
   - sentence: 要加热食物，打开微波炉的门，寻找食物，然后按开始键。
-    error: "step 2 of the procedure, '寻找', is no action the robot knows"
+    error: "步骤的第2步“寻找”不是机器人会做的动作"
   - sentence: 要加热食物，打开微波炉的门，然后加热食物。
-    error: "step 2 of the procedure, '加热', is no action the robot knows"
+    error: "步骤的第2步“加热”不是机器人会做的动作"
   - sentence: 要打开门，按开始键。
-    error: "'打开' is an action the robot already does"
+    error: "“打开”是机器人本来就会做的动作"
   - sentence: 要加热食物，不要打开微波炉的门。
-    error: step 1 of the procedure forbids or waits
+    error: "步骤的第1步是在禁止或者等待"
   - sentence: 要加热食物。
     note: a procedure gives its steps after a comma
     error: "这里可以接：“，”"
@@ -117,13 +117,13 @@ pairs:
   - sentence: 使门变关着。
     english: Make the door closed.
   - sentence: 使牛奶变红色。
-    error: "'红色' is no state a task can bring about"
+    error: "“红色”不是一个任务能带来的状态"
   - sentence: 使牛奶变锁着。
-    error: no task I know makes a thing locked
+    error: "我不知道有哪个任务能让东西变成“锁着”"
   - sentence: 把食物放进微波炉。
     english: Put the food in the microwave.
   - sentence: 把食物拿微波炉。
     error: "where it goes is not said"
   - sentence: 拿给我。
     note: nothing named before for the thing left out
-    error: "'it' has nothing to refer to before it in this sentence"
+    error: "“拿”没有说拿什么，这句话前面也没有可以指的东西"

@@ -19,7 +19,7 @@ pairs:
     english: Robot please open the door.
   # near misses
   - sentence: 把书和它给我。
-    error: "'它' has nothing to refer to before it in this sentence"
+    error: "这句话里“它”前面没有可以指的东西"
   - sentence: 拿起书和杯子。
     error: "1:5: 这里不能用“杯子”"
     note: after a verb 和 joins tasks (拿起书和打开门); things coordinated are said with 把

@@ -51,9 +51,9 @@ pairs:
     english: Bring me the heaviest fruit from the bookcase.
   # near misses: the English questions back and refusals
   - sentence: 在书桌旁边见玛丽，然后带领她。
-    error: "'带领' needs a place"
+    error: "“带领”需要一个地方：我应该把她带领到哪里？"
   - sentence: 跟着亚历克斯，然后带领他回去。
-    error: "'back' to where? No place was said for '亚历克斯'"
+    error: "带回到哪里？没有说过亚历克斯在哪里"
   - sentence: 告诉我桌子上有几个。
     error: "1:10: 这里不能用“。”"
     note: how many of what? The noun comes after 几个

@@ -40,13 +40,13 @@ pairs:
     english: No cup is red.
   # --- near misses: the English refusals, at the Chinese words -----------------------
   - sentence: 把每个杯子都放在一张桌子上。
-    error: "'一张桌子' with '每个杯子': one for all of them, or one each?"
+    error: "“一张桌子”和“每个杯子”：是所有的共用一个，还是每个各一个？"
   - sentence: 每个杯子都在桌子上吗？
-    error: "'every' in a question"
+    error: "问题里的“每个杯子”：我只回答关于一个东西的问题"
   - sentence: 不要把每扇门都打开。
-    error: "'do not … every …': none of them, or not all?"
+    error: "“不要……每扇门……”：是一个都不要，还是不要全部？"
   - sentence: 把每个杯子都抓。
-    error: "each one at some time is no goal to plan"
+    error: "“每个都在某个时候抓一下”不是一个能计划的目标"
   - sentence: 每个杯子在桌子上。
     error: "1:5: 这里不能用“在”\n  每个杯子在桌子上。\n          ^^\n这里可以接：“都”"
     note: a claim about each says 都 before the verb

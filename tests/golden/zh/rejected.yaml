@@ -15,14 +15,14 @@ pairs:
   - sentence: 如果一个物体在桌子上。
     error: "这里不能用“。”"
   - sentence: 把它放在桌子上。
-    error: "'它' has nothing to refer to"
+    error: "这句话里“它”前面没有可以指的东西"
   - sentence: 什么都会掉下来。
     error: "这里不能用“会”"
   - sentence: 红罐子在木板的另一端上。
-    error: "'other end': no end was named before it in this sentence"
+    error: "“木板的另一端”：这句话前面还没有提到过端"
     note: as in English, 'the other end' needs an end named before it in the sentence
   - sentence: 把另一个罐子给吉姆。
-    error: "'other can': no can was named before it in this sentence"
+    error: "“另一个罐子”：这句话前面还没有提到过罐子"
   - sentence: 把书放在第二个架子上。
     error: "'第二个架子' is no thing of the world ('the second shelf' names a numbered id such as shelf2)"
     note: an ordinal names a world's numbered id (tests/test_zh.py checks it with one); none here
