@@ -152,7 +152,7 @@ def test_referent_phrases_are_the_chinese_words(transformer):
 def test_semantic_errors_of_the_english_semantics_point_at_chinese_characters(transformer):
     with pytest.raises(LsnlSyntaxError) as raised:
         transformer.drs("把它放在桌子上。")
-    assert "'它' has nothing to refer to" in str(raised.value)
+    assert "“它”前面没有可以指的东西" in str(raised.value)
     assert (raised.value.line, raised.value.column) == (1, 2)
     assert raised.value.context.splitlines()[1] == "    ^^"
 

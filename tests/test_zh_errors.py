@@ -76,27 +76,28 @@ def test_the_cli_says_it_in_chinese_and_exits_2_without_a_traceback(cli):
 
 def test_a_pronoun_with_nothing_before_it_is_named_as_written(transformer):
     error = _semantic_refusal(transformer, "把它放在桌子上。")
-    assert str(error) == ("1:2: '它' has nothing to refer to before it in this sentence\n"
+    assert str(error) == ("1:2: 这句话里“它”前面没有可以指的东西\n"
                           "  把它放在桌子上。\n"
                           "    ^^\n"
-                          "name the thing, e.g. 'the book'")
+                          "请说出是什么东西，比如“书”")
 
 
 def test_a_state_no_task_brings_about_is_named_as_written(transformer):
     error = _semantic_refusal(transformer, "使牛奶变红色。")
-    assert error.reason == "'红色' is no state a task can bring about"
+    assert error.reason == "“红色”不是一个任务能带来的状态"
 
 
 def test_a_verb_missing_its_object_is_named_as_written_with_the_caret_under_it(transformer):
     error = _semantic_refusal(transformer, "拿。")
-    assert error.reason == "'拿' needs a thing: What should I fetch?"
+    assert error.reason == "“拿”需要一个东西：我应该拿什么？"
     assert error.context == "  拿。\n  ^^"
 
 
 def test_a_word_chinese_leaves_out_is_not_given_the_neighbours_characters(transformer):
-    # 拿给我: the thing is left out; English says 'it', at 拿's position — not 拿 itself
+    # 拿给我: the thing is left out; English says 'it', at 拿's position — not 拿 itself,
+    # and not 它, which the user did not say
     error = _semantic_refusal(transformer, "拿给我。")
-    assert error.reason.startswith("'it' has nothing to refer to")
+    assert error.reason == "“拿”没有说拿什么，这句话前面也没有可以指的东西"
 
 
 def test_english_refusals_keep_the_english_word(transformer):
