@@ -183,6 +183,19 @@ class Messages:
         return self.words[key].format(**fields)
 
 
+def said_in(text: str, key: str, **fields: object) -> tuple[str, str]:
+    """The message `key` and its hint in the language of the sentence `text`.
+
+    For code that builds its own error (the Chinese converter's ``fail(node, message,
+    hint)``): ``raise self.fail(node, *said_in(self.text, "not_a_noun", word="红色"))``;
+    its fields are filled in as given (in the user's words already). A new key goes in
+    `FIELDS` and in both files.
+    """
+    from kejia.grammar.language import language_of
+
+    return messages(language_of(text)).say(key, **fields)
+
+
 def _check_call(table: dict[str, tuple[str, ...]], key: str, fields: dict[str, object]
                 ) -> None:
     """The code passes a known key exactly its fields (a slip here is the code's bug)."""

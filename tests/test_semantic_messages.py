@@ -11,7 +11,7 @@ import pytest
 from kejia.grammar import messages as messages_module
 from kejia.grammar.errors import KejiaError, MissingRoleError, RuleModuleError, SemanticError
 from kejia.grammar.language import force_language
-from kejia.grammar.messages import FIELDS, WORDS, load, messages, messages_path
+from kejia.grammar.messages import FIELDS, WORDS, load, messages, messages_path, said_in
 
 
 def _refusal(transformer, text: str) -> SemanticError:
@@ -46,6 +46,11 @@ def test_a_key_uses_the_same_fields_in_both_languages_but_the_optional_ones():
         assert used["en"] | optional >= {name.rstrip("?") for name in fields}, key
     for key in WORDS:
         assert _fields(english.words[key]) == _fields(chinese.words[key]), key
+
+
+def test_code_with_its_own_errors_says_a_message_in_the_language_of_its_sentence():
+    assert said_in("书是红色的桌子。", "not_a_noun", word="红色") == ("“红色”不是名词", "")
+    assert said_in("The book is red.", "not_a_noun", word="red") == ("'red' is not a noun", "")
 
 
 def test_the_code_passes_each_message_exactly_its_fields():

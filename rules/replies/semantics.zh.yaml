@@ -188,9 +188,9 @@ messages:
   coordinate_no_object: "“{verb}”没有可以加上这个的宾语"
   no_frame:
     message: "“{verb}”不能这样用：有{count}个宾语"
-    hint: "词典里的用法是：{frames}"
+    hint: "词典里的用法是：{frames}"  # the frames as rules/lexicon/verbs.yaml writes them
   no_frame_phrases:
-    message: "“{verb}”不能这样用：有{count}个宾语和 {preps}"
+    message: "“{verb}”不能这样用：有{count}个宾语，还有 {preps} 短语"
     hint: "词典里的用法是：{frames}"
   kind_mismatch: "“{phrase}”是{what}，但“{verb}”的{role}要{need}"
   # 任务少说了一部分：它需要什么，以及反问
