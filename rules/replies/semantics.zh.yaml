@@ -16,10 +16,10 @@ messages:
     message: "“{verb}”不是机器人能做的动作"
     hint: "请说一个动作：按、打开、关上、放"
   stops_not_gerund:
-    message: "“{word}……停止”：请把动作说成一个动作"
+    message: "“{word}……会停止……”：前面要说一个动作"
     hint: "请说：“按暂停键会停止加热。”"
   starts_not_gerund:
-    message: "“{word}……开始”：请把动作说成一个动作"
+    message: "“{word}……会开始……”：前面要说一个动作"
     hint: "请说：“按开始键会开始加热。”"
   only_if_modal: "“你{modal}……只有……”：请说“只有……的时候，你才能……”"
   while_alone:
@@ -47,7 +47,7 @@ messages:
     message: "“{word}”不是一个东西能变成的状态"
     hint: "请说一个状态，比如“热”或“开着”"
   procedure_not_to:
-    message: "“{to}{verb}……，”：教一个步骤要用“要……”开头"
+    message: "“{to}{verb}……，”：教一套步骤要用“要……”开头"
     hint: "请说：“要加热食物，打开微波炉的门，……，然后按开始键。”"
   procedure_of_action:
     message: "“{verb}”是机器人本来就会做的动作"
@@ -62,7 +62,7 @@ messages:
     message: "步骤的第{number}步“{verb}”不是机器人会做的动作"
     hint: "请说一个机器人会做的动作：打开、关上、把……放进……、按"
   make_one_thing:
-    message: "“{verb}”要跟一个东西和它要变成的状态"
+    message: "“{verb}”后面要说一个东西和它要变成的状态"
     hint: "请说：“使牛奶变热。”"
   make_needs_state:
     message: "“{verb}……”后面要说这个东西要变成什么状态"
@@ -116,7 +116,7 @@ messages:
     message: "“有……”要说在哪里"
     hint: "请说“桌子上有一个罐子”"
   nothing_happens:
-    message: "“没有……”或“什么都……”不能做会发生的事的主语"
+    message: "“没有……”或“什么都……”不能当作会发生什么的主语"
     hint: "请说任意一个：“如果……，一个罐子不会掉下来”"
 
   # --- 名词短语 (grammar/_semantics_nouns.py) ------------------------------------------
@@ -184,8 +184,8 @@ messages:
   back_no_one:
     message: "带回到哪里？没有说过要带回去的人在哪里"
     hint: "请说他们在哪里：“在书桌旁边见玛丽，……，然后带领她回去。”"
-  relative_no_np: "“……在……的”前面要有一个名词短语"
-  coordinate_no_object: "“{verb}”没有可以加上这个的宾语"
+  relative_no_np: "“在……的”要修饰一个名词短语"
+  coordinate_no_object: "“{verb}”没有宾语可以和这个并列"
   no_frame:
     message: "“{verb}”不能这样用：有{count}个宾语"
     hint: "词典里的用法是：{frames}"  # the frames as rules/lexicon/verbs.yaml writes them
