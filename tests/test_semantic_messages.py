@@ -120,6 +120,14 @@ def test_a_person_is_asked_about_as_him_or_her(transformer):
     assert error.question == "我应该把她带领到哪里？" and error.named == "her"
 
 
+def test_a_task_to_where_one_is_already_asks_where_else_in_both_languages(transformer):
+    assert _refusal(transformer, "Meet Michael at the exit and lead him to the exit.").reason \
+        == ("'lead' needs a place other than where it is: Where should I lead him? The exit is "
+            "where he is already.")
+    assert _refusal(transformer, "在出口见迈克尔，然后带领他到出口。").reason == (
+        "“带领”需要另一个地方：我应该把他带领到哪里？他已经在出口了。")
+
+
 def test_forced_chinese_says_the_refusal_in_chinese(transformer):
     force_language("zh")
     try:

@@ -251,7 +251,7 @@ words:
   needs_recipient: "要交给的人"
   needs_theme: "一个东西"
   needs_role: "{role}"
-  needs_elsewhere: "一个它现在不在的地方"
+  needs_elsewhere: "另一个地方"
   need_object: "一个东西"
   need_person: "一个人"
   need_place: "一个地方"
