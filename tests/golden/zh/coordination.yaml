@@ -21,7 +21,7 @@ pairs:
     english: Robot please open the door.
   # near misses
   - sentence: 把书和它给我。
-    error: "'它' has nothing to refer to before it in this sentence"
+    error: "这句话里“它”前面没有可以指的东西"
   # after a plain verb
   - sentence: 拿起书和杯子。
     english: Pick up the book and the cup.
@@ -36,7 +36,7 @@ pairs:
   - sentence: 拿起书和打开门。
     english: Pick up the book and open the door.
   - sentence: 拿起书和它。
-    error: "1:5: '它' has nothing to refer to before it in this sentence"
+    error: "1:5: 这句话里“它”前面没有可以指的东西"
   - sentence: 拿书和杯子给我。
     error: "1:6: 这里不能用“给”"
     note: 给 whom after things joined after a verb; say 把书和杯子拿给我
@@ -54,7 +54,7 @@ pairs:
   - sentence: 去厨房，然后什么都放回去。
     english: Go to the kitchen and put everything back.
   - sentence: 什么都不能打开。
-    error: "1:6: '打开' is a task, not something that happens"
+    error: "1:6: “打开”是一个任务，不是会自己发生的事"
     note: 不能 says what may not happen (什么都不能掉下来); forbid a task with 不要
   - sentence: 把每两个杯子放在桌子上。
-    error: "1:2: 'every' with a number or 'other' has no reading"
+    error: "1:2: “每两个杯子”和数量或“另一个”一起用没有意思"

@@ -55,9 +55,9 @@ pairs:
     english: Bring me the heaviest fruit from the bookcase.
   # near misses: the English questions back and refusals
   - sentence: 在书桌旁边见玛丽，然后带领她。
-    error: "'带领' needs a place"
+    error: "“带领”需要一个地方：我应该把她带领到哪里？"
   - sentence: 跟着亚历克斯，然后带领他回去。
-    error: "'back' to where? No place was said for '亚历克斯'"
+    error: "带回到哪里？没有说过亚历克斯在哪里"
   - sentence: 告诉我桌子上有几个。
     error: "1:10: 这里不能用“。”"
     note: how many of what? The noun comes after 几个
@@ -160,9 +160,9 @@ pairs:
     english: Tell me how many people in the corridor are women
   # near misses: a gesture names no one
   - sentence: 找到一个挥手的。
-    error: "1:1: '一个挥手的' is a gesture, but 'find' needs a thing or a person as its theme"
+    error: "1:1: “一个挥手的”是gesture，但“找到”的对象要一个东西或一个人"
   - sentence: 去过道，然后找到指向左边的。
-    error: "1:9: 'pointing to the left' says how someone is, not who"
+    error: "1:9: “指向左边”说的是一个人的样子，不是哪个人"
   # --- pour ---------------------------------------------------------------------------
   - sentence: 把牛奶倒进碗里。
     english: Pour the milk into the bowl
@@ -173,7 +173,7 @@ pairs:
   - sentence: 把牛奶倒进碗里，然后把它拿给我。
     english: Pour the milk into the bowl and bring it to me.
   - sentence: 把牛奶倒进。
-    error: "1:4: '倒进' needs a place: Where should I pour it?"
+    error: "1:4: “倒进”需要一个地方：我应该把它倒进到哪里？"
     note: pour into what? asked back, as in English
   # --- where someone is, whom to with where they are ---------------------------------
   - sentence: 护送亚历克斯到出口，你可以在书桌找到她。
@@ -196,7 +196,7 @@ pairs:
     english: Fetch me the coke
   # near misses
   - sentence: 去厨房，你可以在出口找到他。
-    error: "1:13: '他' needs a person, but '厨房' is a thing"
+    error: "1:13: “他”指的是一个人，但“厨房”是一个东西"
   - sentence: 给在餐桌的桌子饼干。
     error: "1:8: 这里不能用“饼干”"
     note: the one given to, after 在…的, is a name or a pronoun
@@ -212,7 +212,7 @@ pairs:
   - sentence: 在书架旁边见罗宾，跟着他，然后去厨房。
     english: Meet Robin at the bookcase, follow him, and go to the kitchen
   - sentence: 带领迈克尔从出口到出口。
-    error: "'带领' needs a place other than where it is: Where should I guide him?"
+    error: "1:1: “带领”需要另一个地方：我应该把他带领到哪里？他已经在出口了。"
   # --- relations decided by positions, and those the world cannot tell ---------------
   - sentence: 从书架上拿薯片左边的物体给我。
     english: Bring me the object at the left of the potato chips from the bookcase
