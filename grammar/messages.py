@@ -119,6 +119,14 @@ FIELDS: dict[str, tuple[str, ...]] = {
     "where_needs_at": (),
     "yesno_needs_what": (),
     "question_nothing": (),
+    # the Chinese manual's own forms (grammar/zh_actions.py): said of Chinese text only
+    "zh_steps_no_thing": ("verb",),
+    "zh_before_action": ("word",),
+    "zh_effect_one_action": (),
+    "zh_effect_what_comes": (),
+    "zh_ba_where_unsaid": ("verb",),
+    "zh_verb_no_state": ("verb",),
+    "zh_verb_no_gerund": ("verb", "english"),
 }
 
 # The fixed words messages are built from; some take fields too.

@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING
 from lark import Token, Tree
 
 import kejia.grammar.zh_semantics as zs
+from kejia.grammar.messages import said_in
 
 if TYPE_CHECKING:
     from kejia.grammar.errors import SemanticError
@@ -155,8 +156,7 @@ class ZhActions:
                 if task.data in ("ba_into", "ba_task") and len(task.children) > 2:
                     thing: Tree = zs._t(task.children[0])
                     return thing
-        raise self.fail(verb, f"'{verb.value}步骤' names no thing, and no step puts one "
-                        "somewhere", f"say what it is done to: {verb.value}食物的步骤：…")
+        raise self.fail(verb, *said_in(self.text, "zh_steps_no_thing", verb=verb.value))
 
     def zh_effect(self, node: Tree) -> Tree:
         """按开始键，微波炉就会加热 → If you press the start button, the microwave will heat.
@@ -165,8 +165,8 @@ class ZhActions:
         """
         *soon, command, consequent = node.children
         if soon and zs._k(soon[0]).value != "一":
-            raise self.fail(soon[0], f"'{zs._k(soon[0]).value}' before what you do",
-                            "say 一按…，…就… (as soon as) or 按…，…就…")
+            raise self.fail(soon[0], *said_in(self.text, "zh_before_action",
+                                              word=zs._k(soon[0]).value))
         return self.effect(node, [], zs._t(command), zs._t(consequent))
 
     def zh_effect_when(self, node: Tree) -> Tree:
@@ -179,11 +179,9 @@ class ZhActions:
         task = zs._t(command.children[-1])
         if len(command.children) != 1 or task.data != "verb_task" or len(task.children) != 2 \
                 or zs._t(task.children[1]).data in ("place_at", "place_to"):
-            raise self.fail(command, "before '，…就会' say one action on one thing",
-                            "say 按开始键，微波炉就会加热。")
+            raise self.fail(command, *said_in(self.text, "zh_effect_one_action"))
         if consequent.data not in ("happening", "happening_not", "stopping", "starting"):
-            raise self.fail(consequent, "after the action say what comes of it",
-                            "say …，微波炉就会加热 (or 就会停止加热)")
+            raise self.fail(consequent, *said_in(self.text, "zh_effect_what_comes"))
         verb, thing = task.children
         doing = zs._tree("doing", [self.verb(zs._k(verb)), self.np(zs._t(thing))], command)
         condition = [*(self.clause(s) for s in states), doing]
@@ -201,8 +199,7 @@ class ZhActions:
         elif prep is not None:
             prep_token = zs._borrow("PREP", prep, zs._t(landmark))
         else:
-            raise self.fail(verb, f"'把…{verb.value}…': where it goes is not said",
-                            f"say 把…{verb.value}在 X 上 (or a verb of where, as 放进)")
+            raise self.fail(verb, *said_in(self.text, "zh_ba_where_unsaid", verb=verb.value))
         return [self.verb(verb), self.np(zs._t(thing)),
                 zs._tree("pp", [prep_token, self.np(zs._t(landmark))], zs._t(landmark))]
 
@@ -237,9 +234,7 @@ class ZhActions:
         """加热 → 'heating': the English word of the state the verb's lexicon entry names."""
         state = self.states().get(self.entry(verb).english)
         if state is None:
-            raise self.fail(verb, f"'{verb.value}' names no state a thing can be in",
-                            "say a verb the lexicon gives a state, as 加热 (heat: "
-                            "heating(Subject))")
+            raise self.fail(verb, *said_in(self.text, "zh_verb_no_state", verb=verb.value))
         return zs._borrow("WORD", state, verb)
 
     def gerund(self, verb: Token) -> Token:
@@ -248,9 +243,8 @@ class ZhActions:
         for form in (english + "ing", english[:-1] + "ing"):
             if form in self.verb_words():
                 return zs._borrow("VERB", form, verb)
-        raise self.fail(verb, f"'{verb.value}' ({english}) has no '-ing' form in the lexicon",
-                        f"add '{english}ing: {{same_as: {english}}}' to rules/lexicon/"
-                        "verbs.yaml, as pressing")
+        raise self.fail(verb, *said_in(self.text, "zh_verb_no_gerund", verb=verb.value,
+                                        english=english))
 
     def states(self) -> dict[str, str]:
         """Each English verb with a state sense → the word of that state (heat → heating)."""

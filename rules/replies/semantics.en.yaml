@@ -244,6 +244,30 @@ messages:
     message: "a question cannot ask about 'nothing' or 'no …'"
     hint: "ask 'What is on the table?' or 'Is anything on the table?'"
 
+
+  # --- the Chinese manual's own forms (grammar/zh_actions.py) -------------------------
+  zh_steps_no_thing:
+    message: "'{verb}步骤' names no thing, and no step puts one somewhere"
+    hint: "say what it is done to: {verb}食物的步骤：…"
+  zh_before_action:
+    message: "'{word}' before what you do"
+    hint: "say 一按…，…就… (as soon as) or 按…，…就…"
+  zh_effect_one_action:
+    message: "before '，…就会' say one action on one thing"
+    hint: "say 按开始键，微波炉就会加热。"
+  zh_effect_what_comes:
+    message: "after the action say what comes of it"
+    hint: "say …，微波炉就会加热 (or 就会停止加热)"
+  zh_ba_where_unsaid:
+    message: "'把…{verb}…': where it goes is not said"
+    hint: "say 把…{verb}在 X 上 (or a verb of where, as 放进)"
+  zh_verb_no_state:
+    message: "'{verb}' names no state a thing can be in"
+    hint: "say a verb the lexicon gives a state, as 加热 (heat: heating(Subject))"
+  zh_verb_no_gerund:
+    message: "'{verb}' ({english}) has no '-ing' form in the lexicon"
+    hint: "add '{english}ing: {{same_as: {english}}}' to rules/lexicon/verbs.yaml, as pressing"
+
 # The words the code builds messages from.
 words:
   # what a task that leaves out a part needs ('take' needs a place: …)

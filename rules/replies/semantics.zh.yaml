@@ -244,6 +244,30 @@ messages:
     message: "问题不能问“什么都没有”或“没有……”"
     hint: "请问“桌子上有什么？”或“桌子上有东西吗？”"
 
+
+  # --- 说明书的中文句式 (grammar/zh_actions.py) --------------------------------------
+  zh_steps_no_thing:
+    message: "“{verb}步骤”没有说对什么做，步骤里也没有把什么东西放到哪里"
+    hint: "请说出对什么做：{verb}食物的步骤：……"
+  zh_before_action:
+    message: "“{word}”不能放在动作前面"
+    hint: "请说“一按……，……就……”或“按……，……就……”"
+  zh_effect_one_action:
+    message: "“，……就会”前面要说一个动作和它作用的一个东西"
+    hint: "请说“按开始键，微波炉就会加热。”"
+  zh_effect_what_comes:
+    message: "动作后面要说会发生什么"
+    hint: "请说“……，微波炉就会加热”（或“就会停止加热”）"
+  zh_ba_where_unsaid:
+    message: "“把……{verb}……”没有说放到哪里"
+    hint: "请说“把……{verb}在X上”，或者用说出去向的动词，比如“放进”"
+  zh_verb_no_state:
+    message: "“{verb}”不是东西可以处于的状态"
+    hint: "请用词典里有状态的动词，比如“加热”（heat：heating(Subject)）"
+  zh_verb_no_gerund:
+    message: "“{verb}”（{english}）在词典里没有 -ing 形式"
+    hint: "请在 rules/lexicon/verbs.yaml 里加上“{english}ing: {{same_as: {english}}}”，像 pressing 那样"
+
 # 组成消息的固定词语
 words:
   needs_place: "一个地方"

@@ -47,15 +47,15 @@ pairs:
     english: Press the start button to start heating.
   - sentence: 两按开始键，微波炉就会加热。
     note: only 一 says 'as soon as'
-    error: "'两' before what you do"
+    error: "“两”不能放在动作前面"
   - sentence: 按开始键，门关着。
     note: what comes of an action is a happening, not a state said as it is
-    error: after the action say what comes of it
+    error: 动作后面要说会发生什么
   - sentence: 不要按开始键，微波炉就会加热。
-    error: "before '，…就会' say one action on one thing"
+    error: "“，……就会”前面要说一个动作和它作用的一个东西"
   - sentence: 把食物放进微波炉，微波炉就会加热。
     note: the English if-clause has no action with a place (If you put … in …)
-    error: "before '，…就会' say one action on one thing"
+    error: "“，……就会”前面要说一个动作和它作用的一个东西"
   - sentence: 微波炉的门关着的时候按开始键。
     note: the condition and the action, but nothing that comes of them
     error: "这里可以接：“，”"
@@ -84,7 +84,7 @@ pairs:
   - sentence: 按暂停键即可停止加热。
     english: Press the pause button to stop heating.
   - sentence: 按开始键，微波炉就会停止打开。
-    error: "'打开' names no state a thing can be in"
+    error: "“打开”不是东西可以处于的状态"
   - sentence: 微波炉会停止加热。
     error: "让一个状态停止的必须是一个动作"
   - sentence: 如果微波炉的门开着，微波炉就会停止加热。
@@ -92,10 +92,10 @@ pairs:
     error: "让一个状态停止的必须是一个动作"
   - sentence: 按暂停键会停止打开。
     note: 打开 (open) is an action, not a state the lexicon gives a verb
-    error: "'打开' names no state a thing can be in"
+    error: "“打开”不是东西可以处于的状态"
   - sentence: 打开门会停止加热。
     note: the English lexicon has 'pressing' and 'pushing', no 'opening'
-    error: "'打开' (open) has no '-ing' form in the lexicon"
+    error: "“打开”（open）在词典里没有 -ing 形式"
 
   # --- preconditions -----------------------------------------------------------------------
   - sentence: 只有微波炉不在加热的时候，你才能打开微波炉的门。
@@ -182,7 +182,7 @@ pairs:
     english: To heat food, open the door of the microwave, put the food in the microwave, close the door and press the start button.
   - sentence: 加热步骤：打开微波炉的门，然后按开始键。
     note: nothing in the heading, and no step puts a thing somewhere
-    error: "'加热步骤' names no thing, and no step puts one somewhere"
+    error: "“加热步骤”没有说对什么做"
   - sentence: 加热：打开微波炉的门，把食物放进微波炉，然后按开始键。
     note: a heading that names the task only (as 'Heating:' in English) is no procedure
     error: "这里不能用“：”"
@@ -230,9 +230,9 @@ pairs:
   - sentence: 将门关闭。
     english: Close the door.
   - sentence: 将食物拿微波炉。
-    error: "where it goes is not said"
+    error: "没有说放到哪里"
   - sentence: 把食物拿微波炉。
-    error: "where it goes is not said"
+    error: "没有说放到哪里"
   - sentence: 拿给我。
     note: nothing named before for the thing left out
     error: "“拿”没有说拿什么，这句话前面也没有可以指的东西"
