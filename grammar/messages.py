@@ -127,6 +127,9 @@ FIELDS: dict[str, tuple[str, ...]] = {
     "zh_ba_where_unsaid": ("verb",),
     "zh_verb_no_state": ("verb",),
     "zh_verb_no_gerund": ("verb", "english"),
+    # the Chinese GPSR forms (grammar/zh_gpsr.py)
+    "zh_no_day": ("word",),
+    "zh_word_unlisted": ("word",),
 }
 
 # The fixed words messages are built from; some take fields too.

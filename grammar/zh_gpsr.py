@@ -33,6 +33,7 @@ from lark import Token, Tree
 from lark.tree import Meta
 
 import kejia.grammar.zh_semantics as zs
+from kejia.grammar.messages import said_in
 
 if TYPE_CHECKING:
     from kejia.grammar.errors import SemanticError
@@ -113,9 +114,8 @@ class ZhGpsr:
         head = zs._k(zs._t(day).children[-1])
         noun = self.zh.lexicon.nouns.get(self.entry(head).english) if head.type == "N" else None
         if len(zs._t(day).children) != 1 or noun is None or noun.term is None:
-            raise self.fail(day, f"'{self.text[zs._meta(day).start_pos:zs._meta(day).end_pos]}"
-                            "' is no day: '…是星期几' and '…是几号' ask what day a day is",
-                            "say 今天 or 明天 before 是 (what day is today, tomorrow)")
+            said = self.text[zs._meta(day).start_pos:zs._meta(day).end_pos]
+            raise self.fail(day, *said_in(self.text, "zh_no_day", word=said))
         what = zs._tree("what_is", [zs._borrow("WHAT", "what", day), self.lexical("天", day),
                                     self.word(head)], day)
         return [self.verb(zs._k(verb)), *(self.np(zs._t(r)) for r in recipients), what]
@@ -342,6 +342,5 @@ class ZhGpsr:
         """The English word of a Chinese lexicon word the grammar's words stand for (几点: 时间)."""
         entry = self.zh.words.get(surface)
         if entry is None:
-            raise self.fail(at, f"'{surface}' needs an entry in a Chinese lexicon file (the "
-                            "grammar's words stand for it)", "add it to rules/lexicon/zh/gpsr.yaml")
+            raise self.fail(at, *said_in(self.text, "zh_word_unlisted", word=surface))
         return zs._borrow("WORD", entry.english, at)

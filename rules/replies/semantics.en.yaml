@@ -268,6 +268,14 @@ messages:
     message: "'{verb}' ({english}) has no '-ing' form in the lexicon"
     hint: "add '{english}ing: {{same_as: {english}}}' to rules/lexicon/verbs.yaml, as pressing"
 
+  # --- the Chinese GPSR forms (grammar/zh_gpsr.py) ----------------------------------
+  zh_no_day:
+    message: "'{word}' is no day: '…是星期几' and '…是几号' ask what day a day is"
+    hint: "say 今天 or 明天 before 是 (what day is today, tomorrow)"
+  zh_word_unlisted:
+    message: "'{word}' needs an entry in a Chinese lexicon file (the grammar's words stand for it)"
+    hint: "add it to rules/lexicon/zh/gpsr.yaml"
+
 # The words the code builds messages from.
 words:
   # what a task that leaves out a part needs ('take' needs a place: …)

@@ -268,6 +268,14 @@ messages:
     message: "“{verb}”（{english}）在词典里没有 -ing 形式"
     hint: "请在 rules/lexicon/verbs.yaml 里加上“{english}ing: {{same_as: {english}}}”，像 pressing 那样"
 
+  # --- GPSR 的中文句式 (grammar/zh_gpsr.py) -----------------------------------------
+  zh_no_day:
+    message: "“{word}”不是一天：“……是星期几”和“……是几号”问的是某一天是哪天"
+    hint: "请在“是”前面说“今天”或“明天”"
+  zh_word_unlisted:
+    message: "“{word}”需要中文词典文件里的一个词条（语法里的词代表它）"
+    hint: "请把它加到 rules/lexicon/zh/gpsr.yaml 里"
+
 # 组成消息的固定词语
 words:
   needs_place: "一个地方"

@@ -129,7 +129,7 @@ pairs:
     english: Answer a question to John at the dining table.
   # near misses
   - sentence: 说书是星期几。
-    error: "1:2: '书' is no day: '…是星期几' and '…是几号' ask what day a day is"
+    error: "1:2: “书”不是一天"
   - sentence: 介绍一下书。
     error: "1:5: 这里不能用“书”"
     note: 介绍一下 whom? Something about a person said by a pronoun (你自己)
