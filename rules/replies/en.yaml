@@ -20,6 +20,7 @@ replies:
   because_of: "\n  because of {what}  ({source})"
   clarify_which: "Which one do you mean by '{phrase}': {options}?"
   clarify_option: "{thing} ({telling})"
+  which_or: " or "
   clarify_means_none: "{question} ('{answer}' means none of them)"
   clarify_means_still: "{question} ('{answer}' means still {chosen})"
   full_stop: "."
@@ -37,10 +38,10 @@ replies:
   reason_forbids: " and '{sentence}' forbids {doing}"
   no_plan_within: "no plan within {count} steps"
   no_plan_in_time: "no plan found within the time limit of {seconds} s ({count} steps tried)"
-  # a taught procedure a plan went through
-  planned_by: "Planned by the procedure '{procedure}' for {task}: {steps}."
-  planned_by_from: "Planned by the procedure '{procedure}' ({source}) for {task}: {steps}."
-  plan_follows: "the plan follows it for {task}: its {steps}"
+  # a taught procedure a plan went through; {task} in words (plan: task): "heat the milk"
+  planned_by: "Planned by the procedure '{procedure}' to {task}: {steps}."
+  planned_by_from: "Planned by the procedure '{procedure}' ({source}) to {task}: {steps}."
+  plan_follows: "the plan follows it to {task}: its {steps}"
   steps_listed:
     one: "step {numbers}"
     other: "steps {numbers}"
@@ -89,6 +90,7 @@ replies:
   why_plan_untaught: " needs none of the sentences you taught me."
   why_plan_world: "\nand from the world:\n{facts}"
   why_plan_reason: "  [{id}] {sentence}\n      without it: {instead}"
+  why_plan_impossible: "  [{id}] {sentence}\n      without it, {reason}"
   why_plan_followed: "  [{id}] {sentence}\n      {how}"
   why_nothing: "nothing"
   why_answer_reason: "  [{id}] {sentence}  (without it: {instead})"
@@ -142,6 +144,7 @@ plan:
   them: "them"
   come_back: "come back"
   other: "do {action}"
+  task: "{verb} {things}"
 
 # Each action of the household substrate in words; its fields are its parameters' sorts
 # (rules/substrate/household/substrate.yaml), a repeated sort numbered: {object2}.

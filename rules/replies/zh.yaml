@@ -19,6 +19,7 @@ replies:
   because_of: "\n  原因：{what}  （{source}）"
   clarify_which: "你说的“{phrase}”是指哪一个：{options}？"
   clarify_option: "{thing}（{telling}）"
+  which_or: "还是"
   clarify_means_none: "{question}（“{answer}”哪个都不是）"
   clarify_means_still: "{question}（“{answer}”仍然可以是{chosen}）"
   full_stop: "。"
@@ -36,10 +37,10 @@ replies:
   no_plan_within: "在 {count} 步之内没有计划"
   no_plan_in_time: "在 {seconds} 秒的时间限制内没有找到计划（试到了 {count} 步）"
   # a taught procedure a plan went through
-  planned_by: "按照步骤“{procedure}”为 {task} 做的计划：{steps}。"
-  planned_by_from: "按照步骤“{procedure}”（{source}）为 {task} 做的计划：{steps}。"
-  plan_follows: "计划为 {task} 按照它做：{steps}"
-  steps_listed: "第 {numbers} 步"
+  planned_by: "按照步骤“{procedure}”为{task}做的计划：{steps}。"
+  planned_by_from: "按照步骤“{procedure}”（{source}）为{task}做的计划：{steps}。"
+  plan_follows: "计划按照它来{task}：{steps}"
+  steps_listed: "第{numbers}步"
   # teaching, refusals, forgetting, undo
   refused: "我不能接受：这与我所知道的相矛盾。什么都没有改变。"
   refused_sentence: "  [{id}] {sentence}"
@@ -85,6 +86,7 @@ replies:
   why_plan_untaught: "不需要你教我的任何句子。"
   why_plan_world: "\n以及来自这个世界：\n{facts}"
   why_plan_reason: "  [{id}] {sentence}\n      没有它：{instead}"
+  why_plan_impossible: "  [{id}] {sentence}\n      没有它，{reason}"
   why_plan_followed: "  [{id}] {sentence}\n      {how}"
   why_nothing: "什么都不做"
   why_answer_reason: "  [{id}] {sentence}  （没有它：{instead}）"
@@ -135,6 +137,7 @@ plan:
   them: "它们"
   come_back: "回来"
   other: "做 {action}"
+  task: "{verb}{things}"
 
 actions:
   goto: "去{place}"

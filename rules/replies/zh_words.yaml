@@ -80,6 +80,10 @@ words:
   not_small: 不小的
   # people
   jim: 吉姆
+  # verbs of a taught procedure's task (heat(milk1): 为加热牛奶做的计划)
+  heat: 加热
+  wash: 洗
+  clean_up: 收拾
   # states, as "no action of mine makes the milk hot" says them (让牛奶变热)
   hot: 热
   cold: 冷

@@ -35,8 +35,8 @@ from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.request import Understood, WhichOne, understand, where_said
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
-from kejia.workbench.dialogue.templates import Templates, reason_said, replies, word
-from kejia.workbench.dialogue.verbalise import plan_words
+from kejia.workbench.dialogue.templates import Templates, reason_said, replies
+from kejia.workbench.dialogue.verbalise import plan_words, which_question
 
 
 def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
@@ -51,13 +51,13 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
             lines.append(say("plan_heading", count=len(steps)) if steps else
                          say("plan_nothing"))
             lines += [say("plan_step", t=s.t, action=s.action) for s in steps]
-            lines += why_task.through(session.kb.active, outcome, say)  # a taught procedure's
+            lines += why_task.through(session.kb.active, outcome, session.world(), say)
             return Reply("plan", "\n".join(lines), outcome=outcome,
                          words=plan_words(outcome, session.world(), session.lang,
                                           session.substrate))
         case Clarification(question=question, candidates=candidates):
-            text = which_one(say, outcome) or where_said(say, outcome) or question \
-                or say("clarify_default")
+            text = which_one(say, outcome, session.world()) or where_said(say, outcome) \
+                or question or say("clarify_default")
             if candidates:
                 text += say("clarify_candidates",
                             candidates=say("list_separator").join(candidates))
@@ -79,7 +79,7 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     assert_never(outcome)
 
 
-def which_one(say: Templates, outcome: Clarification) -> str:
+def which_one(say: Templates, outcome: Clarification, world: World) -> str:
     """"Which one do you mean by …?" in `say`'s language; "" for another question back.
 
     Said from the question's data only when the English templates give back its English
@@ -87,24 +87,10 @@ def which_one(say: Templates, outcome: Clarification) -> str:
     """
     if not isinstance(outcome, WhichOne) or outcome.asked is None:
         return ""
-    if _which(replies("en"), outcome) != outcome.question:
-        return outcome.question
-    return _which(say, outcome)
-
-
-def _which(say: Templates, outcome: WhichOne) -> str:
     asked = outcome.asked
-    assert asked is not None
-    options = [say("clarify_option", thing=thing, telling=say("list_separator").join(
-        word(say, t) for t in telling)) if telling else thing for thing, telling in asked.options]
-    text = say("clarify_which", phrase=asked.phrase, options=say("list_separator").join(
-        options[:-1]) + say("or") + options[-1])
-    if not outcome.answer:
-        return text
-    if not outcome.chosen:
-        return say("clarify_means_none", question=text, answer=outcome.answer)
-    return say("clarify_means_still", question=text, answer=outcome.answer,
-               chosen=say("or").join(outcome.chosen))
+    said = [which_question(s, world, asked.phrase, asked.options, outcome.answer,
+                           outcome.chosen) for s in (replies("en"), say)]
+    return outcome.question if said[0] != outcome.question else said[1]
 
 
 def _culprit(session: Conversation, culprit: Culprit) -> Culprit:
@@ -264,20 +250,26 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
     # what the task comes to without a sentence relied on
     instead.update({i: o if isinstance(o, str) else reason_said(say, o)
                     for i, o in found.instead.items()})
+    impossible = {i for i, o in found.instead.items() if isinstance(o, Infeasible)}
     done = len(items) - len(found.again) if found.complete else 0
-    return _replanned(session, task, answer, plan, found.again, done, instead)
+    return _replanned(session, task, answer, plan, found.again, done, instead, impossible)
 
 
 def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
-               again: list[int], done: int, instead: dict[int, str] | None = None
-               ) -> tuple[list[str], int, int]:
-    """The reasons, with the sentences `again` each left out and the task planned again."""
+               again: list[int], done: int, instead: dict[int, str] | None = None,
+               impossible: set[int] | None = None) -> tuple[list[str], int, int]:
+    """The reasons, with the sentences `again` each left out and the task planned again.
+
+    `impossible`: the ids without which the task is impossible; their reason is said
+    after "without it," (``why_plan_impossible``), its own colon the only one.
+    """
     limits = session.limits
     items = session.items()
     instead = dict(instead or {})
+    impossible = set(impossible or ())
     actions = [s.action for s in plan.steps]
     say = replies(session.lang)
-    followed = why_task.followed(items, plan, say)  # a procedure planned through: cited so
+    followed = why_task.followed(items, plan, session.world(), say)  # cited so
     for entry in _until_deadline(limits, [(e, k.translation) for e, k in items
                                           if e.id in again and e.id not in followed]):
         other = session.plan(task, answer, without=entry.id)
@@ -288,8 +280,12 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
         if not isinstance(other, Plan) or others != actions:
             instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else \
                 _said(other, session.lang)
+            if isinstance(other, Infeasible):
+                impossible.add(entry.id)
     reasons = [say("why_plan_followed", id=e.id, sentence=e.cited, how=followed[e.id])
                if e.id in followed else
+               say("why_plan_impossible", id=e.id, sentence=e.cited, reason=instead[e.id])
+               if e.id in impossible else
                say("why_plan_reason", id=e.id, sentence=e.cited,
                    instead=instead[e.id] or say("why_nothing"))
                for e, _ in items if e.id in instead or e.id in followed]

@@ -12,7 +12,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from kejia.grammar.drs import DRS, Atom, Referent, Task
+from kejia.grammar.language import detect_language
 from kejia.grammar.lexicon import Lexicon
+from kejia.grammar.zh_lexicon import read_zh_lexicon
 from kejia.kb.predicates import Candidate, Portable, instances
 from kejia.kb.world import World
 from kejia.planner.compose import goal_topics, only_needed
@@ -22,6 +24,8 @@ from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.interpret import Interpretation, Unit
 from kejia.transform.ruleset import RuleSet
 from kejia.transform.terms import Fn, Lit, Num, Rule, Var
+from kejia.workbench.dialogue.templates import replies
+from kejia.workbench.dialogue.verbalise import which_question
 
 _DESCRIBING = ("noun", "name", "adjective", "relation")
 
@@ -291,12 +295,6 @@ def _solve(world: World, rules: list[str], substrate: Substrate | None = None
     return found
 
 
-def describe(world: World, thing: str, others: tuple[str, ...]) -> str:
-    """A thing by its id and what tells it apart from the others: ``can1 (red)``."""
-    telling = telling_apart(world, thing, others)
-    return f"{thing} ({', '.join(telling)})" if telling else thing
-
-
 def telling_apart(world: World, thing: str, others: tuple[str, ...]) -> tuple[str, ...]:
     """The sorts that tell a thing apart from the others: ("red",)."""
     own = {p for p, t in world.unary if t == thing and p != thing}
@@ -308,18 +306,18 @@ def telling_apart(world: World, thing: str, others: tuple[str, ...]) -> tuple[st
 def question(world: World, reference: Reference) -> Question:
     """The question that names the candidates of an ambiguous description."""
     names = reference.candidates
-    options = [describe(world, c, tuple(o for o in names if o != c)) for c in names]
-    text = (f"Which one do you mean by '{reference.referent.phrase}': "
-            + ", ".join(options[:-1]) + f" or {options[-1]}?")
-    return Question(reference.referent.name, text, names, reference.referent.phrase,
-                    tuple((c, telling_apart(world, c, tuple(o for o in names if o != c)))
-                          for c in names))
+    options = tuple((c, telling_apart(world, c, tuple(o for o in names if o != c)))
+                    for c in names)
+    text = which_question(replies("en"), world, reference.referent.phrase, options)
+    return Question(reference.referent.name, text, names, reference.referent.phrase, options)
 
 
 def answer_matches(answer: str, candidates: tuple[str, ...], world: World,
                    lexicon: Lexicon) -> list[str]:
-    """The candidates an answer picks: an id ("can1"), or words ("the red one")."""
+    """The candidates an answer picks: an id ("can1"), or words ("the red one", "红色的那个")."""
     words = answer.lower().replace(",", " ").replace(".", " ").split()
+    if detect_language(answer) == "zh":  # the English words its Chinese words name
+        words = [*words, *_chinese_words(answer, lexicon)]
     exact = [c for c in candidates if c in words or c == "_".join(words)]
     if exact:
         return exact
@@ -332,3 +330,20 @@ def answer_matches(answer: str, candidates: tuple[str, ...], world: World,
         elif noun is not None and noun.sort:
             chosen = [c for c in chosen if world.has(noun.sort, c)]
     return chosen
+
+
+def _chinese_words(text: str, lexicon: Lexicon) -> list[str]:
+    """The English lexicon words of the Chinese words in `text` (rules/lexicon/zh/).
+
+    The longest word at each position; characters that start no word (的, 那个) are passed over.
+    """
+    known = {surface: word.english for surface, word in read_zh_lexicon(lexicon).words.items()}
+    longest = max(map(len, known), default=1)
+    found, index = [], 0
+    while index < len(text):
+        size = next((n for n in range(min(longest, len(text) - index), 0, -1)
+                     if text[index:index + n] in known), 0)
+        if size:
+            found.append(known[text[index:index + size]])
+        index += size or 1
+    return found

@@ -48,6 +48,7 @@ from kejia.workbench.dialogue.referents import (
     sent_to,
 )
 from kejia.workbench.dialogue.templates import Templates, replies, word
+from kejia.workbench.dialogue.verbalise import which_question
 
 
 @dataclass(frozen=True)
@@ -519,8 +520,8 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
                 return WhichOne(asked.text, tuple(asked.candidates), asked=asked)
             chosen = answer_matches(answer, asked.candidates, world, transformer.rules.lexicon)
             if len(chosen) != 1:
-                why = "none of them" if not chosen else "still " + " or ".join(chosen)
-                return WhichOne(f"{asked.text} ('{answer}' means {why})",
+                return WhichOne(which_question(replies("en"), world, asked.phrase,
+                                               asked.options, answer, chosen),
                                 tuple(chosen or asked.candidates), asked=asked,
                                 answer=answer, chosen=tuple(chosen))
             bindings[reference.referent.name] = chosen[0]

@@ -40,6 +40,7 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "clarify_default": (),
     "clarify_candidates": ("candidates",),
     "clarify_which": ("phrase", "options"),
+    "which_or": (),  # between the last two things asked about ("… or the red can?")
     "clarify_option": ("thing", "telling"),
     "clarify_means_none": ("question", "answer"),
     "clarify_means_still": ("question", "answer", "chosen"),
@@ -108,6 +109,7 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "why_plan_untaught": (),
     "why_plan_world": ("facts",),
     "why_plan_reason": ("id", "sentence", "instead"),
+    "why_plan_impossible": ("id", "sentence", "reason"),  # without it, the task is impossible
     "why_plan_followed": ("id", "sentence", "how"),  # a procedure the plan went through
     "why_nothing": (),
     "why_answer_reason": ("id", "sentence", "instead"),
@@ -160,6 +162,7 @@ PLAN: dict[str, tuple[str, ...]] = {
     "them": (),
     "come_back": (),
     "other": ("action",),  # an action without a template of its own
+    "task": ("verb", "things"),  # a procedure's task: "heat the milk", "加热牛奶"
 }
 
 

@@ -21,7 +21,7 @@ from kejia.grammar.language import language_of
 from kejia.kb.world import World
 from kejia.planner.outcomes import Plan
 from kejia.planner.substrate import Substrate, default_substrate
-from kejia.workbench.dialogue.templates import Templates, field_names, replies
+from kejia.workbench.dialogue.templates import Templates, field_names, replies, word
 
 
 @dataclass(frozen=True)
@@ -73,6 +73,57 @@ def plan_words(plan: Plan, world: World, lang: str = "en",
         phrases.append(_action(say, step.name, fields,
                                [first, *(namer.one(a) for a in step.rest)], step))
     return say.said("say", steps=_joined(say, phrases))
+
+
+def name(world: World, say: Templates, thing: str) -> str | None:
+    """A world's thing in `say`'s words ("the red can", "红色的罐子"); None if it has none.
+
+    A thing has words when it is named by its sort (and colour), is a person, a room or
+    the user, or the language's words (zh_words.yaml) list its id; else only its id names it.
+    """
+    namer = _Namer(world, say)
+    return namer.one(thing) if namer.has_words(thing) else None
+
+
+def task_words(world: World, say: Templates, task: str) -> str:
+    """A task term in words: ``heat(milk1)`` → "heat the milk", "加热牛奶".
+
+    The verb by its word (zh_words.yaml, else its letters), its things by `name`; a task
+    whose things have no words is said as the term it is.
+    """
+    verb, things = _parsed(task)
+    said = [name(world, say, t) for t in things]
+    if any(s is None for s in said):
+        return task
+    verb_said = say.words.get(verb) or verb.replace("_", " ")
+    if not said:
+        return verb_said
+    return say.said("task", verb=verb_said, things=_joined(say, [s for s in said if s]))
+
+
+def which_question(say: Templates, world: World, phrase: str,
+                   options: Sequence[tuple[str, tuple[str, ...]]], answer: str = "",
+                   chosen: Sequence[str] = ()) -> str:
+    """"Which one do you mean by 'the can': the green can or the red can?" in `say`'s words.
+
+    Each candidate by its words when every candidate has words and no two are said
+    alike; else by its id and the sorts that tell it apart ("can1 (red)"). After an
+    answer that fits none or several of them, the answer and what it still fits.
+    """
+    named = [name(world, say, thing) for thing, _ in options]
+    if all(named) and len(set(named)) == len(named):
+        said = [n for n in named if n]
+    else:
+        said = [say("clarify_option", thing=thing, telling=say("list_separator").join(
+            word(say, t) for t in telling)) if telling else thing for thing, telling in options]
+    text = say("clarify_which", phrase=phrase,
+               options=say("list_separator").join(said[:-1]) + say("which_or") + said[-1])
+    if not answer:
+        return text
+    if not chosen:
+        return say("clarify_means_none", question=text, answer=answer)
+    return say("clarify_means_still", question=text, answer=answer,
+               chosen=say("or").join(name(world, say, c) or c for c in chosen))
 
 
 def outcome_words(outcome: object, world: World, task: str, lang: str | None = None,
@@ -140,19 +191,41 @@ class _Namer:
                 if isinstance(entry, dict) and isinstance(entry.get("id"), str):
                     self.entries[entry["id"]] = entry
 
+    def has_words(self, thing: str) -> bool:
+        """Whether words name the thing, not only its id (see `name`)."""
+        return thing == "user" or thing in self.say.words \
+            or self.world.things.get(thing) == "person" or thing in self.world.rooms \
+            or self.described(thing)[0] is not None
+
     def word(self, ident: str) -> str:
         """An id or sort in words: the language's word for it, else its own letters."""
         return self.say.words.get(ident) or ident.replace("_", " ")
 
     def described(self, thing: str) -> tuple[str | None, str | None]:
         """(sort, colour) when the thing is named by its sort ("beer1": a beer), else Nones."""
-        entry = self.entries.get(thing, {})
+        entry = self.entries.get(thing)
+        if entry is None:  # a thing taught ("There is a blue can on the table.": blue_can_1)
+            return self._taught(thing)
         sort, colour = entry.get("sort"), entry.get("color")
         if not isinstance(sort, str):
             return None, None
         colour = colour if isinstance(colour, str) else None
         if re.fullmatch(re.escape(sort) + r"_?\d*", thing) or \
                 colour is not None and thing == f"{colour}_{sort}":
+            return sort, colour
+        return None, None
+
+    def _taught(self, thing: str) -> tuple[str | None, str | None]:
+        """(sort, colour) of a thing not in the world file, from its id and its sorts.
+
+        A taught thing's id is its words and a number (``blue_can_1``, ``cup_1``).
+        """
+        stem = re.sub(r"_\d+$", "", thing)
+        own = {p for p, t in self.world.unary if t == thing}
+        if stem in own:
+            return stem, None
+        colour, _, sort = stem.partition("_")
+        if sort in own and colour in own:
             return sort, colour
         return None, None
 

@@ -55,6 +55,7 @@ from kejia.workbench.dialogue.referents import find_references_by_mode
 from kejia.workbench.dialogue.request import Understood
 from kejia.workbench.dialogue.snapshot import Knowledge
 from kejia.workbench.dialogue.templates import Templates, replies, steps_listed
+from kejia.workbench.dialogue.verbalise import task_words
 
 ON, OFF, USED = "kejia_on", "kejia_off", "kejia_used"
 _CHOICE = f"""
@@ -416,20 +417,25 @@ def origin_of(entries: Iterable[Entry], sentence: str) -> str:
     return next((e.origin for e in entries if e.text == sentence), "")
 
 
-def through(entries: Iterable[Entry], plan: Plan, say: Templates | None = None) -> list[str]:
-    """The procedures a plan went through, a line each, with where each was read."""
+def through(entries: Iterable[Entry], plan: Plan, world: World,
+            say: Templates | None = None) -> list[str]:
+    """The procedures a plan went through, a line each, with where each was read.
+
+    The task in words ("to heat the milk", "为加热牛奶": verbalise.task_words).
+    """
     say = say or replies("en")
     lines = []
     for use in plan.procedures:
         source = origin_of(entries, use.sentence)
-        fields: dict[str, Any] = {"procedure": use.name, "task": use.task,
+        fields: dict[str, Any] = {"procedure": use.name,
+                                  "task": task_words(world, say, use.task),
                                   "steps": steps_listed(say, [t for _, t in use.steps])}
         lines.append(say("planned_by_from", source=source, **fields) if source
                      else say("planned_by", **fields))
     return lines
 
 
-def followed(items: Sequence[tuple[Entry, Knowledge]], plan: Plan,
+def followed(items: Sequence[tuple[Entry, Knowledge]], plan: Plan, world: World,
              say: Templates | None = None) -> dict[int, str]:
     """The KB ids of the procedures the plan went through: what of the plan each gave."""
     say = say or replies("en")
@@ -437,6 +443,6 @@ def followed(items: Sequence[tuple[Entry, Knowledge]], plan: Plan,
     for use in plan.procedures:
         for entry, _ in items:
             if entry.text == use.sentence:
-                found[entry.id] = say("plan_follows", task=use.task, steps=steps_listed(
-                    say, [t for _, t in use.steps]))
+                found[entry.id] = say("plan_follows", task=task_words(world, say, use.task),
+                                      steps=steps_listed(say, [t for _, t in use.steps]))
     return found
