@@ -23,6 +23,8 @@ replies:
   which_or: " or "
   clarify_means_none: "{question} ('{answer}' means none of them)"
   clarify_means_still: "{question} ('{answer}' means still {chosen})"
+  no_such: "there is no {thing} here"
+  too_few: "'{phrase}' asks for {needed}, but there are only {count}: {things}"
   full_stop: "."
   # why a task is impossible, or has no plan
   infeasible: "I cannot {doing}: {reasons}."

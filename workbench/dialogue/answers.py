@@ -18,6 +18,7 @@ from kejia.grammar.drs import DRS, Atom
 from kejia.kb.predicates import EndOf, instances
 from kejia.kb.world import World
 from kejia.workbench.dialogue.templates import Templates, replies
+from kejia.workbench.dialogue.verbalise import noun
 
 _PLACING = ("on", "in", "at", "with")
 
@@ -101,11 +102,12 @@ def _in_words(drs: DRS, answers: list[str], placed: set[tuple[str, str, str]],
     said = sorted(a for a in answers if a not in world.things and a not in world.rooms
                   and a not in ("agent", "user") and landmarks)
     place = _phrase(drs, others[0]).lower() if others else say("there")
-    where = _placed(say, relation, place)
+    where = place_said(say, relation, place)
     if not there and not said:
         return say("answer_nothing", where=where), []
-    listed = [*(_name(t, say) for t in there),
-              *(say("answer_told", name=_name(t, say)) for t in said)]
+    names = _nouns(world, [*there, *said], say)
+    listed = [*(names[t] for t in there),
+              *(say("answer_told", name=names[t]) for t in said)]
     return (say("answer_there", where=where[:1].upper() + where[1:],
                 things=_listing(listed, say)), there + said)
 
@@ -149,6 +151,16 @@ _GENERIC = {"object", "person", "surface", "container", "door", "end", "small", 
             "large", "furniture", "room"}
 
 
+def spot_words(world: World, place: str, say: Templates) -> str:
+    """A place in words, without a preposition: "桌子", "木板伸出的一端" (an end by its board)."""
+    board = next((str(f.board) for f in world.facts if isinstance(f, EndOf)
+                  and str(f.end) == place), None)
+    if board is None:
+        return noun(world, say, place)
+    kind = "answer_end_out" if world.has("sticking_out", place) else "answer_end"
+    return say(kind, end=place, board=board, whole=noun(world, say, board))
+
+
 def _at(world: World, relation: str, place: str, say: Templates) -> str:
     """"in the living room", "on the table (table1)": a place in words, with its id."""
     if place in world.rooms:
@@ -157,15 +169,16 @@ def _at(world: World, relation: str, place: str, say: Templates) -> str:
                   and str(f.end) == place), None)
     if board is not None:  # "on end1, the sticking-out end of board1"
         kind = "answer_end_out" if world.has("sticking_out", place) else "answer_end"
-        return _placed(say, relation, say(kind, end=place, board=board))
+        return place_said(say, relation, say(kind, end=place, board=board,
+                                          whole=noun(world, say, board)))
     sorts = sorted(p for p, t in world.unary if t == place and p not in _GENERIC | {place})
     if not sorts:
-        return _placed(say, relation, place)
-    return _placed(say, relation, say("answer_sorted", id=place, name=say(
+        return place_said(say, relation, place)
+    return place_said(say, relation, say("answer_sorted", id=place, name=say(
         "answer_the", name=_name(sorts[0], say))))
 
 
-def _placed(say: Templates, relation: str, place: str) -> str:
+def place_said(say: Templates, relation: str, place: str) -> str:
     """"on the table": a place after its preposition (``place_on``, … in the templates)."""
     key = f"place_{relation}"
     if key in say.replies:
@@ -176,6 +189,13 @@ def _placed(say: Templates, relation: str, place: str) -> str:
 def _name(thing: str, say: Templates) -> str:
     """An id in words: the language's word for it, else its letters ("red can")."""
     return say.words.get(thing) or thing.replace("_", " ")
+
+
+def _nouns(world: World, things: list[str], say: Templates) -> dict[str, str]:
+    """Each thing by its noun ("blue can", "蓝色的罐子"); things said alike by their letters."""
+    said = {t: noun(world, say, t) for t in things}
+    alike = {n for n in said.values() if list(said.values()).count(n) > 1}
+    return {t: _name(t, say) if n in alike else n for t, n in said.items()}
 
 
 def _listing(names: list[str], say: Templates) -> str:

@@ -32,11 +32,17 @@ from kejia.workbench.dialogue.outcomes import (
 )
 from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply
-from kejia.workbench.dialogue.request import Understood, WhichOne, understand, where_said
+from kejia.workbench.dialogue.request import (
+    Understood,
+    WhichOne,
+    understand,
+    unknown_said,
+    where_said,
+)
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
 from kejia.workbench.dialogue.templates import Templates, reason_said, replies
-from kejia.workbench.dialogue.verbalise import plan_words, which_question
+from kejia.workbench.dialogue.verbalise import noun, plan_words, which_question
 
 
 def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
@@ -72,6 +78,8 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
                 | RequestError(reason=reason):
             if isinstance(outcome, NoPlanWithin):
                 reason = reason_said(say, outcome)
+            elif isinstance(outcome, UnknownReferent):
+                reason = unknown_said(say, outcome)
             text = reason[:1].upper() + reason[1:]
             ended = text.endswith((".", "?", say("full_stop")))
             return Reply(outcome.status.value, text + ("" if ended else say("full_stop")),
@@ -390,6 +398,9 @@ def _placements(session: Conversation, world: World, things: list[str],
             entry = moved.get(thing)
             source = (say("why_told", id=entry.id, text=entry.text) if entry is not None else
                       shown(f"{world.source}:{world.lines.get(thing, 1)}"))
-            lines.append(say(f"why_placed_{fluent.name}", thing=thing,
-                             place=fluent.arguments[1], source=source))
+            place = str(fluent.arguments[1])
+            lines.append(say(f"why_placed_{fluent.name}", thing=thing, place=place,
+                             named=noun(world, say, thing),
+                             spot=answers.spot_words(world, place, say),
+                             source=source))
     return sorted(lines)

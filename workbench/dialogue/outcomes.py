@@ -52,6 +52,10 @@ class UnknownReferent(Outcome):
 
     reason: str
     candidates: tuple[str, ...] = ()  # the too few that fit
+    # the reason as data, for the dialogue to say in its language: the phrase (as the
+    # user said it; the thing without its article when nothing fits) and how many it asks for
+    phrase: str = ""
+    needed: int = 0
 
     @property
     def said(self) -> str:

@@ -102,6 +102,22 @@ def _where(say: Templates, asked: AskedWhere) -> str:
                options=say("list_separator").join(spots[:-1]), last=spots[-1])
 
 
+def too_few(say: Templates, unknown: UnknownReferent) -> str:
+    """Why nothing (or too few things) fits, from its data: "there is no blue can here"."""
+    if not unknown.candidates:
+        return say("no_such", thing=unknown.phrase)
+    return say("too_few", phrase=unknown.phrase, needed=unknown.needed,
+               count=len(unknown.candidates),
+               things=say("list_separator").join(unknown.candidates))
+
+
+def unknown_said(say: Templates, unknown: UnknownReferent) -> str:
+    """An `UnknownReferent` in `say`'s language, when the English gives back its reason."""
+    if not unknown.phrase or too_few(replies("en"), unknown) != unknown.reason:
+        return unknown.reason
+    return too_few(say, unknown)
+
+
 def _said_named(say: Templates, phrase: str) -> str:
     """A referent's phrase in `say`'s words: "the sprite", "Mary" (see `_named`)."""
     words = phrase.split()
@@ -508,10 +524,9 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
         bare = _named(reference).removeprefix("the ")
         if len(reference.candidates) < reference.needed:
             count = len(reference.candidates)
-            reason = (f"there is no {bare} here" if not count else
-                      f"'{phrase}' asks for {reference.needed}, but there are only {count}: "
-                      + ", ".join(reference.candidates))
-            return UnknownReferent(reason, tuple(reference.candidates))
+            unknown = UnknownReferent("", tuple(reference.candidates),
+                                      bare if not count else phrase, reference.needed)
+            return replace(unknown, reason=too_few(replies("en"), unknown))
         if reference.referent.definite and len(reference.candidates) > 1 \
                 and not anyone_there(world, drs, reference) \
                 and not categories.any_member(transformer.rules, drs, world, reference):

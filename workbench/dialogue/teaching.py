@@ -22,12 +22,14 @@ from kejia.planner.outcomes import NoPlanWithin
 from kejia.planner.solving import now_of
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import explain, reach, snapshot
+from kejia.workbench.dialogue.answers import place_said
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.dialogue_acts import same_sentence, words
 from kejia.workbench.dialogue.referents import candidates, claimed_places
 from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
 from kejia.workbench.dialogue.templates import replies
+from kejia.workbench.dialogue.verbalise import noun
 
 
 def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
@@ -61,12 +63,15 @@ def teach(session: Conversation, structures: Sequence[DRS]) -> Reply:
                for item in items]
     session.changed()
     _verified(session, before | {e.id for e in entries})
+    world = session.world()  # with the new things: they are named by their words
     session.remember(LastTurn(TurnKind.LEARNED, say("entries_separator").join(
         say("entry", id=e.id, text=e.text) for e in entries)))
     lines = [say("learned", id=e.id, text=e.text)
              + "".join(say("learned_rule", asp=r.asp) for r in e.rules if not r.auxiliary)
              + "".join(say("placed_new" if p.sorts else "placed_now", thing=p.thing,
-                           relation=p.relation, place=p.place) for p in e.placements)
+                           relation=p.relation, place=p.place, named=noun(world, say, p.thing),
+                           where=place_said(say, p.relation, noun(world, say, p.place)))
+                       for p in e.placements)
              for e in entries]
     return Reply("learned", "\n".join(lines + notes), entries=entries,
                   translations=[i.translation for i in items])

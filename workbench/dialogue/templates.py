@@ -45,6 +45,9 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "clarify_means_none": ("question", "answer"),
     "clarify_means_still": ("question", "answer", "chosen"),
     "because_of": ("what", "source"),
+    # a description that nothing, or too few things, fit (request.py: UnknownReferent)
+    "no_such": ("thing",),
+    "too_few": ("phrase", "needed", "count", "things"),
     # why a task is impossible (the planner's Infeasible, as data) or has no plan
     "infeasible": ("doing?", "reasons"),
     "infeasible_unmade": ("thing", "state"),
@@ -76,8 +79,10 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "not_checked": ("reason",),
     "learned": ("id", "text"),
     "learned_rule": ("asp",),
-    "placed_new": ("thing", "relation", "place"),
-    "placed_now": ("thing", "relation", "place"),
+    # a taught sentence's thing placed: by id (thing, relation, place) or in words
+    # (named, and where: the place after its preposition, place_on …)
+    "placed_new": ("thing", "relation?", "place?", "named?", "where?"),
+    "placed_now": ("thing?", "relation?", "place?", "named?", "where?"),
     "note_fits_nothing": ("phrase",),
     "already_forgotten": ("id", "text"),
     "forgot": ("id", "text"),
@@ -115,8 +120,9 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "why_answer_reason": ("id", "sentence", "instead"),
     "why_answer_taught": ("answer", "reasons"),
     "why_answer_world": ("answer", "source"),
-    "why_placed_on": ("thing", "place", "source"),
-    "why_placed_in": ("thing", "place", "source"),
+    # where a thing the plan handles is: by ids (thing, place) or in words (named, spot)
+    "why_placed_on": ("thing?", "place?", "named?", "spot?", "source"),
+    "why_placed_in": ("thing?", "place?", "named?", "spot?", "source"),
     "why_told": ("id", "text"),
     # answers to questions (answers.py); place_on … say a place after its preposition
     "answer_yes": (),
@@ -128,8 +134,9 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "answer_told": ("name",),
     "answer_the": ("name",),
     "answer_sorted": ("name", "id"),
-    "answer_end": ("end", "board"),
-    "answer_end_out": ("end", "board"),
+    # an end of a board: the end's and the board's ids, or the board in words (whole)
+    "answer_end": ("end?", "board?", "whole?"),
+    "answer_end_out": ("end?", "board?", "whole?"),
     "there": (),
     "and": (),
     "or": (),

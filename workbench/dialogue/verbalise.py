@@ -85,6 +85,14 @@ def name(world: World, say: Templates, thing: str) -> str | None:
     return namer.one(thing) if namer.has_words(thing) else None
 
 
+def noun(world: World, say: Templates, thing: str) -> str:
+    """A world's thing by its noun, without an article: "red can", "红色的罐子", "kitchen".
+
+    Its sort (and colour) when named by them, else its word or its letters.
+    """
+    return _Namer(world, say).noun(thing)
+
+
 def task_words(world: World, say: Templates, task: str) -> str:
     """A task term in words: ``heat(milk1)`` → "heat the milk", "加热牛奶".
 
