@@ -212,13 +212,13 @@ def test_answers_are_said_in_the_sessions_language(fresh_session):
     assert english.say("Where is the red can?").text == (
         "The red can is on end1, the sticking-out end of board1.")
     # the phrase is the user's own words (here English); the rest is Chinese
-    assert chinese.say("Where is the red can?").text == "The red can在end1（board1伸出的一端）上。"
+    assert chinese.say("Where is the red can?").text == "The red can在木板伸出的一端上。"
     assert english.say("Is the red can on the table?").text == "Not as far as I know."
     assert chinese.say("Is the red can on the table?").text == "据我所知不是。"
     assert chinese.say("The green can is on the table.").kind == "learned"
     assert chinese.say("Is the green can on the table?").text == "是的。"
     assert chinese.say("Where is the green can?").text == "The green can在桌子（table1）上。"
-    assert chinese.say("What is on the table?").text == "在the table上：green can。"
+    assert chinese.say("What is on the table?").text == "在the table上：绿色的罐子。"
 
 
 def test_a_language_forced_for_every_text_is_the_replies_language(fresh_session):

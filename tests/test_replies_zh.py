@@ -56,10 +56,10 @@ def test_the_procedure_a_plan_follows_is_said_in_chinese(fresh_session):
     assert plan.kind == "plan"
     assert plan.text.split("\n")[-1] == (
         "按照步骤“要加热食物，打开微波炉的门，把食物放进微波炉，关上门，然后按开始键。”"
-        "（manual.zh.txt:44）为 heat(milk1) 做的计划：第 2、4、5和6 步。")
+        "（manual.zh.txt:44）为加热牛奶做的计划：第2、4、5和6步。")
     why = session.say("为什么？").text
-    assert "计划为 heat(milk1) 按照它做：第 2、4、5和6 步" in why
-    assert "没有它：我做不到：我没有任何动作能让牛奶变热。" in why
+    assert "计划按照它来加热牛奶：第2、4、5和6步" in why
+    assert "没有它，我做不到：我没有任何动作能让牛奶变热。" in why  # one colon
     assert "没有它：在 30 步之内没有计划" in why
     assert not any(w in why for w in ("I cannot", "no plan within", "the plan follows"))
 
@@ -74,6 +74,9 @@ def test_the_procedure_a_plan_follows_is_said_in_english_as_before(fresh_session
     why = session.say("Why?").text
     assert "the plan follows it for heat(milk1): its steps 2, 4, 5 and 6" in why
     assert "without it: no plan within 30 steps" in why
+    # without the effect rule the task is impossible: its reason after "without it," (one colon)
+    assert ("\n      without it, I cannot heat the milk and bring it to you: no action of "
+            "mine makes the milk hot.\n") in why
 
 
 def test_which_one_is_asked_in_chinese_and_in_english_as_before(fresh_session):
@@ -81,7 +84,7 @@ def test_which_one_is_asked_in_chinese_and_in_english_as_before(fresh_session):
     zh = session.say("把罐子给我。")
     assert zh.kind == "clarify"
     assert zh.text.split("\n")[0] == (
-        "你说的“罐子”是指哪一个：green_can（绿色的）或red_can（红色的）？")
+        "你说的“罐子”是指哪一个：绿色的罐子还是红色的罐子？")
     en = session.say("Give me the can.")
     assert en.text.split("\n")[0] == (
         "Which one do you mean by 'the can': green_can (green) or red_can (red)?")

@@ -34,7 +34,7 @@ def _taught(folder: Path, *sentences: str) -> Session:
 def _cited(text: str) -> dict[int, str]:
     """The sentences a Why? cites, each with its "without it" (or how the plan follows it)."""
     return {int(ident): said for ident, said in
-            re.findall(r"^  \[(\d+)\] .*\n      (?:without it: )?(.*)$", text, re.M)}
+            re.findall(r"^  \[(\d+)\] .*\n      (?:without it[:,] )?(.*)$", text, re.M)}
 
 
 def _planned_again(session: Session, task: str, plan: Plan) -> dict[int, object]:

@@ -19,7 +19,11 @@ replies:
   clarify_candidates: "\n(answer with words such as \"the red one\", or an id: {candidates})"
   because_of: "\n  because of {what}  ({source})"
   clarify_which: "Which one do you mean by '{phrase}': {options}?"
+  # a candidate: {thing} is its id, {telling} what tells it apart, {named} its words
+  # ("the red can"); English names it by id, the one an answer may give
   clarify_option: "{thing} ({telling})"
+  clarify_option_bare: "{thing}"
+  clarify_option_id: "{thing} ({telling})"
   which_or: " or "
   clarify_means_none: "{question} ('{answer}' means none of them)"
   clarify_means_still: "{question} ('{answer}' means still {chosen})"
@@ -40,10 +44,11 @@ replies:
   reason_forbids: " and '{sentence}' forbids {doing}"
   no_plan_within: "no plan within {count} steps"
   no_plan_in_time: "no plan found within the time limit of {seconds} s ({count} steps tried)"
-  # a taught procedure a plan went through; {task} in words (plan: task): "heat the milk"
-  planned_by: "Planned by the procedure '{procedure}' to {task}: {steps}."
-  planned_by_from: "Planned by the procedure '{procedure}' ({source}) to {task}: {steps}."
-  plan_follows: "the plan follows it to {task}: its {steps}"
+  # a taught procedure a plan went through: {task} is its term (heat(milk1)), {doing}
+  # the same in words ("heat the milk"; kejia plan's text says the term too)
+  planned_by: "Planned by the procedure '{procedure}' for {task}: {steps}."
+  planned_by_from: "Planned by the procedure '{procedure}' ({source}) for {task}: {steps}."
+  plan_follows: "the plan follows it for {task}: its {steps}"
   steps_listed:
     one: "step {numbers}"
     other: "steps {numbers}"

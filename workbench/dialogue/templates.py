@@ -41,9 +41,12 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "clarify_candidates": ("candidates",),
     "clarify_which": ("phrase", "options"),
     "which_or": (),  # between the last two things asked about ("… or the red can?")
-    "clarify_option": ("thing", "telling"),
+    # a candidate when each has words (named: "绿色的罐子"), or by its id only
+    "clarify_option": ("thing?", "telling?", "named?"),
+    "clarify_option_bare": ("thing?", "named?"),  # … when no sort tells it apart
+    "clarify_option_id": ("thing", "telling"),
     "clarify_means_none": ("question", "answer"),
-    "clarify_means_still": ("question", "answer", "chosen"),
+    "clarify_means_still": ("question", "answer", "chosen?", "chosen_named?"),
     "because_of": ("what", "source"),
     # a description that nothing, or too few things, fit (request.py: UnknownReferent)
     "no_such": ("thing",),
@@ -62,9 +65,10 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "no_plan_within": ("count",),
     "no_plan_in_time": ("seconds", "count"),
     # a taught procedure a plan went through (why_task.through, why_task.followed)
-    "planned_by": ("procedure", "task", "steps"),
-    "planned_by_from": ("procedure", "source", "task", "steps"),
-    "plan_follows": ("task", "steps"),
+    # the task as its term (heat(milk1)) or in words (doing: "加热牛奶", verbalise.task_words)
+    "planned_by": ("procedure", "task?", "doing?", "steps"),
+    "planned_by_from": ("procedure", "source", "task?", "doing?", "steps"),
+    "plan_follows": ("task?", "doing?", "steps"),
     "steps_listed": ("count?", "numbers"),
     "full_stop": (),
     # refusals (explain.refusal) and what teaching says (teaching.py)

@@ -112,18 +112,25 @@ def task_words(world: World, say: Templates, task: str) -> str:
 def which_question(say: Templates, world: World, phrase: str,
                    options: Sequence[tuple[str, tuple[str, ...]]], answer: str = "",
                    chosen: Sequence[str] = ()) -> str:
-    """"Which one do you mean by 'the can': the green can or the red can?" in `say`'s words.
+    """"Which one do you mean by 'the can': can1 (red) or can2 (green)?" in `say`'s words.
 
-    Each candidate by its words when every candidate has words and no two are said
-    alike; else by its id and the sorts that tell it apart ("can1 (red)"). After an
-    answer that fits none or several of them, the answer and what it still fits.
+    Each candidate by ``clarify_option`` (``…_bare`` when no sort tells it apart) when
+    every candidate has words and no two are said alike (its id, the telling sorts and
+    its words: the template chooses; Chinese says 绿色的罐子), else by ``clarify_option_id``
+    (its id and the sorts that tell it apart) or its id alone. After an answer that fits
+    none or several of them, the answer and what it still fits.
     """
     named = [name(world, say, thing) for thing, _ in options]
-    if all(named) and len(set(named)) == len(named):
-        said = [n for n in named if n]
-    else:
-        said = [say("clarify_option", thing=thing, telling=say("list_separator").join(
-            word(say, t) for t in telling)) if telling else thing for thing, telling in options]
+    by_words = all(named) and len(set(named)) == len(named)
+    said: list[str] = []
+    for (thing, telling), words in zip(options, named, strict=True):
+        told = say("list_separator").join(word(say, t) for t in telling)
+        if by_words:
+            key = "clarify_option" if telling else "clarify_option_bare"
+            said.append(say(key, thing=thing, telling=told, named=words))
+        else:
+            said.append(say("clarify_option_id", thing=thing, telling=told) if telling
+                        else thing)
     text = say("clarify_which", phrase=phrase,
                options=say("list_separator").join(said[:-1]) + say("which_or") + said[-1])
     if not answer:
@@ -131,7 +138,8 @@ def which_question(say: Templates, world: World, phrase: str,
     if not chosen:
         return say("clarify_means_none", question=text, answer=answer)
     return say("clarify_means_still", question=text, answer=answer,
-               chosen=say("or").join(name(world, say, c) or c for c in chosen))
+               chosen=say("or").join(chosen),
+               chosen_named=say("or").join(name(world, say, c) or c for c in chosen))
 
 
 def outcome_words(outcome: object, world: World, task: str, lang: str | None = None,

@@ -421,14 +421,14 @@ def through(entries: Iterable[Entry], plan: Plan, world: World,
             say: Templates | None = None) -> list[str]:
     """The procedures a plan went through, a line each, with where each was read.
 
-    The task in words ("to heat the milk", "为加热牛奶": verbalise.task_words).
+    The task as its term and in words (``doing``: "为加热牛奶", verbalise.task_words).
     """
     say = say or replies("en")
     lines = []
     for use in plan.procedures:
         source = origin_of(entries, use.sentence)
-        fields: dict[str, Any] = {"procedure": use.name,
-                                  "task": task_words(world, say, use.task),
+        fields: dict[str, Any] = {"procedure": use.name, "task": use.task,
+                                  "doing": task_words(world, say, use.task),
                                   "steps": steps_listed(say, [t for _, t in use.steps])}
         lines.append(say("planned_by_from", source=source, **fields) if source
                      else say("planned_by", **fields))
@@ -443,6 +443,7 @@ def followed(items: Sequence[tuple[Entry, Knowledge]], plan: Plan, world: World,
     for use in plan.procedures:
         for entry, _ in items:
             if entry.text == use.sentence:
-                found[entry.id] = say("plan_follows", task=task_words(world, say, use.task),
+                found[entry.id] = say("plan_follows", task=use.task,
+                                      doing=task_words(world, say, use.task),
                                       steps=steps_listed(say, [t for _, t in use.steps]))
     return found
