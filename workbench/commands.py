@@ -216,7 +216,8 @@ def run_plan(arguments: argparse.Namespace) -> int:
     outcome = within(request, limits, arguments.memory_limit)
     words = said(outcome, arguments) if getattr(arguments, "say", False) else None  # --say
     if arguments.json:
-        print(json.dumps({**outcome.to_json(), **({} if words is None else {"words": words})}))
+        print(json.dumps({**said_json(outcome, arguments),
+                          **({} if words is None else {"words": words})}, ensure_ascii=False))
     else:
         _print_outcome(outcome)
         if words:
@@ -224,6 +225,16 @@ def run_plan(arguments: argparse.Namespace) -> int:
     if isinstance(outcome, RequestError):
         return EXIT_BAD_INPUT
     return EXIT_OK if isinstance(outcome, Plan) else EXIT_NEGATIVE
+
+
+def said_json(outcome: RequestOutcome, arguments: argparse.Namespace) -> dict[str, Any]:
+    """``--json``: schema 1 with ``lang`` and ``said``, in the task's language (or --lang's)."""
+    from kejia.grammar.language import language_of
+    from kejia.kb.world import load_world
+    from kejia.workbench.dialogue.explain import outcome_json
+
+    return outcome_json(outcome, load_world(arguments.world),
+                        getattr(arguments, "lang", None) or language_of(arguments.task))
 
 
 def said(outcome: RequestOutcome, arguments: argparse.Namespace) -> str:

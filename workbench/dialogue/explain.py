@@ -29,6 +29,7 @@ from kejia.workbench.dialogue.outcomes import (
     RequestError,
     RequestOutcome,
     UnknownReferent,
+    said_json,
 )
 from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply
@@ -48,8 +49,16 @@ from kejia.workbench.dialogue.verbalise import noun, plan_words, which_question
 def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     """A task's outcome as a turn of the dialogue, in the session's language.
 
-    A plan is said in words too (``Reply.words``: verbalise.py).
+    A plan is said in words too (``Reply.words``: verbalise.py); the JSON has the
+    question back or the reason as said (``Reply.outcome_said``).
     """
+    reply = _outcome_reply(session, outcome)
+    reply.lang = session.lang
+    reply.outcome_said = outcome_said(outcome, session.world(), session.lang)
+    return reply
+
+
+def _outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     say = replies(session.lang)
     match outcome:
         case Plan(steps=steps, assumed=assumed):
@@ -63,7 +72,7 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
                                           session.substrate))
         case Clarification(question=question, candidates=candidates):
             text = which_one(say, outcome, session.world()) or where_said(say, outcome) \
-                or question or say("clarify_default")
+                or question or say("clarify_default")  # as outcome_said, with its default
             if candidates:
                 text += say("clarify_candidates",
                             candidates=say("list_separator").join(candidates))
@@ -85,6 +94,33 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
             return Reply(outcome.status.value, text + ("" if ended else say("full_stop")),
                          outcome=outcome)
     assert_never(outcome)
+
+
+def outcome_said(outcome: RequestOutcome, world: World, lang: str) -> str:
+    """What the robot says instead of a plan, in `lang`: the question back, or why not.
+
+    As the reply says it, without the culprits and the candidates' line; "" for a plan
+    (its words are verbalise.plan_words').
+    """
+    say = replies(lang)
+    match outcome:
+        case Plan():
+            return ""
+        case Clarification():
+            return which_one(say, outcome, world) or where_said(say, outcome) \
+                or outcome.question or outcome.reason
+        case Infeasible() | NoPlanWithin():
+            return reason_said(say, outcome)
+        case UnknownReferent():
+            return unknown_said(say, outcome)
+        case RequestError():
+            return outcome.reason
+    assert_never(outcome)
+
+
+def outcome_json(outcome: RequestOutcome, world: World, lang: str) -> dict[str, Any]:
+    """The outcome's schema-1 JSON with what the reply says in `lang` (outcomes.said_json)."""
+    return said_json(outcome, lang, outcome_said(outcome, world, lang))
 
 
 def which_one(say: Templates, outcome: Clarification, world: World) -> str:

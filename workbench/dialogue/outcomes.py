@@ -87,3 +87,28 @@ class RequestError(Outcome):
 
 
 RequestOutcome = Plan | NoPlanWithin | Infeasible | Clarification | UnknownReferent | RequestError
+
+
+def said_json(outcome: RequestOutcome, lang: str, said: str) -> dict[str, Any]:
+    """The outcome's schema-1 JSON with what the reply says (README, *--json*).
+
+    ``reason`` and ``question`` stay the planner's English, for the consumers of schema 1;
+    ``lang`` is the reply's language and ``said`` its question back or reason in it (null
+    for a plan); an impossible task's reason as data, in no language, is ``reason_parts``.
+    """
+    found = {**outcome.to_json(), "lang": lang, "said": said or None}
+    if isinstance(outcome, Infeasible):
+        found["reason_parts"] = reason_parts(outcome)
+    return found
+
+
+def reason_parts(outcome: Infeasible) -> dict[str, Any]:
+    """Why a task is impossible as data (the templates' fields, not their words).
+
+    ``doing``: the task as the robot says it (or as the user said it); ``unmade``: the
+    goal's (thing, state) pairs no action makes true; ``substrate``: each of the
+    substrate's reasons as its parts, a template key of rules/replies/ and its ids.
+    """
+    return {"doing": outcome.doing, "unmade": [list(pair) for pair in outcome.unmade],
+            "substrate": [[{"key": key, "values": list(values)} for key, values in parts]
+                          for parts in outcome.substrate_parts]}

@@ -12,7 +12,7 @@ from typing import Any
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError
 from kejia.kb.store import Entry
 from kejia.transform.engine import Translation
-from kejia.workbench.dialogue.outcomes import RequestOutcome
+from kejia.workbench.dialogue.outcomes import RequestOutcome, said_json
 
 # A turn's kind; the CLI's exit code follows from it.
 POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",
@@ -37,6 +37,8 @@ class Reply:
     negative: bool = False  # an answer that is "no" or "I do not know"
     execution: dict[str, Any] | None = None  # "Do it.": the run in physics (kejia sim's JSON)
     words: str = ""  # a plan said in words ("I will go to the dining room, …"; verbalise.py)
+    lang: str = "en"  # the language of the reply (the session's, as it answered)
+    outcome_said: str = ""  # the outcome's question back or reason, as `text` says it
 
     @property
     def exit_code(self) -> int:
@@ -47,11 +49,12 @@ class Reply:
 
     def to_json(self) -> dict[str, Any]:
         """The turn as JSON (schema 1); a plan's fields as in ``kejia plan --json``."""
-        return {"schema": 1, "kind": self.kind, "text": self.text, "said": self.said,
-                "words": self.words,
+        return {"schema": 1, "kind": self.kind, "lang": self.lang, "text": self.text,
+                "said": self.said, "words": self.words,
                 "entries": [e.to_json() for e in self.entries],
                 "translations": [t.to_json() for t in self.translations],
-                "outcome": self.outcome.to_json() if self.outcome else None,
+                "outcome": said_json(self.outcome, self.lang, self.outcome_said)
+                if self.outcome else None,
                 "answers": self.answers, "negative": self.negative,
                 "conflicts": self.conflicts, "error": self.error,
                 "execution": self.execution,

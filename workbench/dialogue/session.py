@@ -231,6 +231,7 @@ class Session:
                 self._limits = None
             self._said(text)
         reply.said = text
+        reply.lang = self.lang
         reply.time_s = time.perf_counter() - start
         return reply
 
