@@ -73,6 +73,7 @@ def add_parser(verbs: Any) -> None:
 
 def run_sim(arguments: argparse.Namespace) -> int:
     """Plan, build the scene, execute with monitoring and replanning; print the report."""
+    from kejia.grammar.language import language_of
     from kejia.kb.world import load_world
     from kejia.planner.outcomes import Plan
     from kejia.planner.solving import Limits
@@ -82,8 +83,10 @@ def run_sim(arguments: argparse.Namespace) -> int:
     from kejia.transform.ruleset import load_rules
     from kejia.workbench.commands import _print_outcome, check_limits
     from kejia.workbench.dialogue.bounded import within
+    from kejia.workbench.dialogue.explain import outcome_json, outcome_said
     from kejia.workbench.dialogue.outcomes import RequestError
     from kejia.workbench.dialogue.request import plan_request
+    from kejia.workbench.dialogue.templates import replies, sim_replies
     from kejia.workbench.world_words import rules_for
 
     started = time.perf_counter()
@@ -122,10 +125,17 @@ def run_sim(arguments: argparse.Namespace) -> int:
     limits = Limits.within(arguments.time_limit)
     outcome = within(request, limits, arguments.memory_limit)
     planned = time.perf_counter()
+    lang = language_of(arguments.task)  # the run is said in the task's language
     if not isinstance(outcome, Plan):
         if arguments.json:
-            print(json.dumps({"schema": 1, "status": "not_planned", "plan": outcome.to_json(),
-                              "goal_met": False}))
+            print(json.dumps({"schema": 1, "status": "not_planned", "lang": lang,
+                              "plan": outcome_json(outcome, world, lang), "goal_met": False},
+                             ensure_ascii=False))
+        elif lang != "en":  # the question back or the reason, as the dialogue says it
+            say = replies(lang)
+            print(outcome_said(outcome, world, lang) + "".join(
+                say("because_of", what=c.sentence or c.fact, source=c.source)
+                for c in getattr(outcome, "culprits", ())))
         else:
             _print_outcome(outcome)
         return EXIT_BAD_INPUT if isinstance(outcome, RequestError) else EXIT_NEGATIVE
@@ -149,9 +159,9 @@ def run_sim(arguments: argparse.Namespace) -> int:
                "wall_s": round(time.perf_counter() - started, 3)}
     if arguments.json:
         print(json.dumps({
-            "schema": 1, "status": run.status, "reason": run.reason or None,
+            "schema": 1, "status": run.status, "reason": run.reason or None, "lang": lang,
             "goal_met": run.goal_met, "as_planned": not run.divergences,
-            "plan": outcome.to_json(),
+            "plan": outcome_json(outcome, world, lang),
             "steps": [r.to_json() for r in run.steps],
             "divergences": [d.to_json() for d in run.divergences],
             "replans": [r.to_json() for r in run.replans],
@@ -160,11 +170,12 @@ def run_sim(arguments: argparse.Namespace) -> int:
             "requests": faults.requests(),
             "final_state": run.final_state,
             "snapshots": [str(p) for p in snapshots.written] if snapshots else [],
-            "timings": timings}))
+            "timings": timings}, ensure_ascii=False))
     else:
-        _print_report(arguments.task, outcome, run, faults.pending(), timings)
+        _print_report(arguments.task, outcome, run, faults.pending(), timings, lang, world)
         if snapshots is not None:
-            print(f"{_count(len(snapshots.written), 'snapshot')} in {arguments.snapshots}")
+            print(sim_replies(lang)("snapshots", count=len(snapshots.written),
+                                    folder=arguments.snapshots))
     return EXIT_OK if run.goal_met else EXIT_NEGATIVE
 
 
@@ -215,17 +226,14 @@ def _check_request(text: str, task: str, rules: RuleSet, world: World) -> None:
 
 
 def _print_report(task: str, plan: Plan, run: Monitored, pending: list[str],
-                  timings: dict[str, float]) -> None:
+                  timings: dict[str, float], lang: str, world: World) -> None:
     from kejia.sim_bridge.report import closing_lines, event_lines
+    from kejia.workbench.dialogue.templates import sim_replies
 
-    print(f"{task}  (a plan of {len(plan.steps)} steps; {len(run.steps)} steps executed in "
-          "pybullet)")
+    print(sim_replies(lang)("heading", task=task, count=len(plan.steps),
+                            executed=len(run.steps)))
     for event in run.events:
-        for line in event_lines(event):
+        for line in event_lines(event, lang, world):
             print(line)
-    for line in closing_lines(run, pending, timings):
+    for line in closing_lines(run, pending, timings, lang, world):
         print(line)
-
-
-def _count(number: int, noun: str) -> str:
-    return f"{number} {noun}" + ("" if number == 1 else "s")

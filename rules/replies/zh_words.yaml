@@ -84,6 +84,8 @@ words:
   heat: 加热
   wash: 洗
   clean_up: 收拾
+  # what a display shows (shows(D,S,F) in a world: display1 显示加热)
+  heating: 加热
   # states, as "no action of mine makes the milk hot" says them (让牛奶变热)
   hot: 热
   cold: 冷

@@ -87,7 +87,7 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
     lines = [say("carrying_out", count=len(plan.steps), task=repr(planned.task))]
 
     def told(event: Any) -> None:
-        for line in event_lines(event):
+        for line in event_lines(event, session.lang, world):
             lines.append(line)
             if progress is not None:
                 progress(line)
@@ -97,7 +97,7 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
     done = execute(world, plan, replanner, dims, Faults(), 3, session.max_steps,
                    on_event=told, cancel=cancel)
     run = done.run
-    end = closing_lines(run, [], done.timings)
+    end = closing_lines(run, [], done.timings, session.lang, world)
     if run.status == "cancelled":
         end = [say("cancelled_after", count=len(run.steps))]
     lines += end

@@ -14,7 +14,9 @@ field is refused with ``file:line`` when a session starts.
 
 from __future__ import annotations
 
+import re
 import string
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -252,6 +254,7 @@ def check_all() -> None:
     """Read and check every language's templates (a session does it when it starts)."""
     for lang in LANGUAGES:
         replies(lang)
+        sim_replies(lang)
 
 
 def load(path: Path, lang: str, actions: tuple[tuple[str, tuple[str, ...]], ...] | None = None
@@ -302,11 +305,12 @@ def _strings(check: Checker, top: LineDict, key: str) -> dict[str, str]:
 
 
 def _section(check: Checker, section: LineDict, what: str,
-             known: dict[str, tuple[str, ...]]) -> dict[str, Template]:
+             known: dict[str, tuple[str, ...]], english: str = "rules/replies/en.yaml"
+             ) -> dict[str, Template]:
     for key in section:
         if key not in known:
             raise check.fail(section.line_of(key), f"unknown key {key!r} in {what!r}; the "
-                             "keys are those of rules/replies/en.yaml")
+                             f"keys are those of {english}")
     missing = [key for key in known if key not in section]
     if missing:
         raise check.fail(section.line, f"{what!r} needs " + ", ".join(map(repr, missing)))
@@ -447,3 +451,148 @@ def steps_listed(say: Templates, numbers: list[int]) -> str:
     joined = say("list_separator").join(texts[:-1]) + say("and") + texts[-1] \
         if len(texts) > 1 else "".join(texts)
     return say("steps_listed", count=len(texts), numbers=joined)
+
+
+# What kejia sim says of a run (sim_bridge/report.py): rules/replies/sim.LANG.yaml.
+SIM_LINES: dict[str, tuple[str, ...]] = {
+    "heading": ("task", "count", "executed"),
+    "step": ("t", "action", "mark", "detail"),
+    "ok": (),
+    "failed": (),
+    "at_start": (),
+    "before_step": ("step",),
+    "at_step": ("step",),
+    "new_request": ("where", "task"),
+    "divergence": ("where", "faults"),
+    "faults": ("faults",),
+    "missing": ("atoms",),
+    "unexpected": ("atoms",),
+    "seen": ("what",),
+    "display_seen": ("display", "observed", "predicted"),
+    "readings_and": (),
+    "nothing": (),
+    "learned": ("sentence",),
+    "replanned": ("actions",),
+    "nothing_left": (),
+    "replanned_none": ("status",),
+    "repeated_press": ("action",),
+    "repeated": ("action",),
+    "never_happened": ("fault",),
+    "stopped": ("status", "reason"),
+    "gave_up": ("count",),  # why a run gave up (sim_bridge/monitor.py's reason, as data)
+    "gave_up_seen": ("step", "action", "seen"),
+    "seen_separator": (),
+    **{f"status_{s}": () for s in ("infeasible", "no_plan", "unknown", "clarify",
+                                   "unknown_referent", "error", "gave_up", "cancelled")},
+    "goal": (),
+    "goals_both": (),
+    "goals_all": ("count",),
+    "met": ("goal", "course", "build", "execute"),
+    "not_met": ("goal", "course", "build", "execute"),
+    "as_planned": (),
+    "not_as_planned": ("divergences", "replans"),
+    "divergences": ("count",),
+    "replans": ("count",),
+    "snapshots": ("count", "folder"),
+    "detail_separator": (),
+}
+# What a routine says of its step (sim_bridge/routines.py, in English), in the order its
+# English is matched: the English texts are read back field by field.
+SIM_DETAILS: dict[str, tuple[str, ...]] = {
+    "at": ("place",),
+    "observed": (),
+    "not_observed": ("atom",),
+    "pressed": ("button",),
+    "not_down": ("button",),
+    "shows_nothing": ("display",),
+    "shows": ("display", "readings"),
+    "open": ("door",),
+    "closed": ("door",),
+    "no_way": ("here", "there"),
+    "blocked": ("thing",),
+    "out_of_reach": ("thing",),
+    "too_big": ("thing",),
+    "no_free_hand": (),
+    "not_holding": ("thing",),
+    "no_room": ("thing",),
+    "not_simulated": ("action",),
+    "nothing_to_simulate": (),
+}
+_AS_THEY_ARE = ("atom", "action", "readings")  # a detail's fields not named by words
+
+
+@dataclass(frozen=True)
+class SimTemplates:
+    """What kejia sim says of a run, in one language, checked."""
+
+    lang: str
+    source: str
+    lines: dict[str, Template]
+    details: dict[str, Template]
+
+    def __call__(self, key: str, count: int | None = None, **values: Any) -> str:
+        """The line `key` with its fields filled in (`count` chooses a form and is one)."""
+        return _filled(self.lines[key], count, values)
+
+    def detail(self, english: str, named: Callable[[str], str]) -> str:
+        """A routine's English detail said in this language; a part it cannot read is kept.
+
+        `named` says a thing's id in words; readings ("heating") are said by their word.
+        """
+        if self.lang == "en":
+            return english
+        source = sim_replies("en")
+        parts = english.split(source("detail_separator"))
+        return self("detail_separator").join(self._part(source, p, named) for p in parts)
+
+    def _part(self, source: SimTemplates, english: str, named: Callable[[str], str]) -> str:
+        for key, template in source.details.items():
+            found = _read_back(template.text(None), english)
+            if found is None:
+                continue
+            values = {f: v if f in _AS_THEY_ARE else named(v) for f, v in found.items()}
+            if "readings" in values:
+                say = replies(self.lang)
+                values["readings"] = self("readings_and").join(
+                    word(say, r) for r in values["readings"].split(source("readings_and")))
+            return _filled(self.details[key], None, values)
+        return english
+
+
+def _read_back(template: str, text: str) -> dict[str, str] | None:
+    """The fields of `text` as `template` wrote them (None when it did not)."""
+    pattern = "".join(re.escape(literal) + (f"(?P<{field}>.+?)" if field else "")
+                      for literal, field, _, _ in string.Formatter().parse(template))
+    found = re.fullmatch(pattern, text)
+    return found.groupdict() if found is not None else None
+
+
+_sim_loaded: dict[str, SimTemplates] = {}
+_SIM_ENGLISH = "rules/replies/sim.en.yaml"
+
+
+def sim_replies(lang: str = "en") -> SimTemplates:
+    """The run's lines in `lang` (rules/replies/sim.LANG.yaml, read and checked once)."""
+    found = _sim_loaded.get(lang)
+    if found is None:
+        if lang not in LANGUAGES:
+            raise RuleModuleError(f"no replies in language {lang!r}; the languages are: "
+                                  + ", ".join(LANGUAGES))
+        found = _sim_loaded[lang] = load_sim(folder() / f"sim.{lang}.yaml", lang)
+    return found
+
+
+def load_sim(path: Path, lang: str) -> SimTemplates:
+    """The lines of one sim file, checked as the replies are (file:line on a wrong one)."""
+    document = load_yaml_file(path)
+    check = Checker(str(path))
+    top = check.mapping(document, 1, "a sim replies file",
+                        ("schema", "language", "lines", "details"),
+                        ("schema", "language", "lines", "details"))
+    check.choice(top["schema"], top.line_of("schema"), "'schema'", (1,))
+    check.choice(top["language"], top.line_of("language"), "'language'", (lang,))
+    lines = _section(check, check.mapping(top["lines"], top.line_of("lines"), "'lines'"),
+                     "lines", SIM_LINES, _SIM_ENGLISH)
+    details = _section(check, check.mapping(top["details"], top.line_of("details"),
+                                            "'details'"), "details", SIM_DETAILS, _SIM_ENGLISH)
+    return SimTemplates(lang, str(path), lines, details)
