@@ -59,7 +59,7 @@ def test_a_room_behind_a_closed_door_is_said_in_chinese_and_in_english_as_before
     session.say("Do not open the kitchen door.")
     zh = session.say("去厨房。")
     assert zh.text.split("\n")[0] == (
-        "我做不到：到不了厨房：厨房门关着，而且“Do not open the kitchen door.”不允许这样做。")
+        "我做不到：到不了厨房，因为厨房门关着，而且“Do not open the kitchen door.”不允许这样做。")
     assert session.say("Go to the kitchen.").text.split("\n")[0] == (
         "I cannot go to the kitchen: the kitchen cannot be reached: the kitchen door is closed "
         "and 'Do not open the kitchen door.' forbids opening it.")

@@ -36,7 +36,7 @@ replies:
   # the substrate's reasons (substrate.yaml's explanations, by id)
   reason_too_large: "只有小物体才能拿起来，而{thing}是{size}"
   reason_unreachable: "到不了{room}"
-  reason_closed: "：{doors}关着"
+  reason_closed: "，因为{doors}关着"
   reason_forbids: "，而且“{sentence}”不允许这样做"
   no_plan_within: "在 {count} 步之内没有计划"
   no_plan_in_time: "在 {seconds} 秒的时间限制内没有找到计划（试到了 {count} 步）"
