@@ -25,7 +25,7 @@ replies:
   clarify_means_none: "{question}（“{answer}”哪个都不是）"
   clarify_means_still: "{question}（“{answer}”仍然可以是{chosen_named}）"
   no_such: "这里没有{thing}"
-  too_few: "“{phrase}”要{needed}个，但这里只有{count}个：{things}"
+  too_few: "“{phrase}”要{needed}个，但这里只有{count}个：{named}"
   full_stop: "。"
   # why a task is impossible, or has no plan
   infeasible: "我做不到：{reasons}。"

@@ -88,7 +88,7 @@ def _outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
             if isinstance(outcome, NoPlanWithin):
                 reason = reason_said(say, outcome)
             elif isinstance(outcome, UnknownReferent):
-                reason = unknown_said(say, outcome)
+                reason = unknown_said(say, outcome, session.world())
             text = reason[:1].upper() + reason[1:]
             ended = text.endswith((".", "?", say("full_stop")))
             return Reply(outcome.status.value, text + ("" if ended else say("full_stop")),
@@ -112,7 +112,7 @@ def outcome_said(outcome: RequestOutcome, world: World, lang: str) -> str:
         case Infeasible() | NoPlanWithin():
             return reason_said(say, outcome)
         case UnknownReferent():
-            return unknown_said(say, outcome)
+            return unknown_said(say, outcome, world)
         case RequestError():
             return outcome.reason
     assert_never(outcome)

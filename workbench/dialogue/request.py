@@ -28,7 +28,7 @@ from kejia.planner.solving import Limits, OutOfTime
 from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
-from kejia.workbench.dialogue import categories, relations
+from kejia.workbench.dialogue import categories, relations, verbalise
 from kejia.workbench.dialogue.dialogue_acts import is_knowledge
 from kejia.workbench.dialogue.joint_request import conjoined
 from kejia.workbench.dialogue.outcomes import (
@@ -102,20 +102,25 @@ def _where(say: Templates, asked: AskedWhere) -> str:
                options=say("list_separator").join(spots[:-1]), last=spots[-1])
 
 
-def too_few(say: Templates, unknown: UnknownReferent) -> str:
-    """Why nothing (or too few things) fits, from its data: "there is no blue can here"."""
+def too_few(say: Templates, unknown: UnknownReferent, world: World) -> str:
+    """Why nothing (or too few things) fits, from its data: "there is no blue can here".
+
+    The things that fit by their ids (``things``) or their words (``named``).
+    """
     if not unknown.candidates:
         return say("no_such", thing=unknown.phrase)
     return say("too_few", phrase=unknown.phrase, needed=unknown.needed,
                count=len(unknown.candidates),
-               things=say("list_separator").join(unknown.candidates))
+               things=say("list_separator").join(unknown.candidates),
+               named=say("list_separator").join(verbalise.name(world, say, c) or c
+                                                for c in unknown.candidates))
 
 
-def unknown_said(say: Templates, unknown: UnknownReferent) -> str:
+def unknown_said(say: Templates, unknown: UnknownReferent, world: World) -> str:
     """An `UnknownReferent` in `say`'s language, when the English gives back its reason."""
-    if not unknown.phrase or too_few(replies("en"), unknown) != unknown.reason:
+    if not unknown.phrase or too_few(replies("en"), unknown, world) != unknown.reason:
         return unknown.reason
-    return too_few(say, unknown)
+    return too_few(say, unknown, world)
 
 
 def _said_named(say: Templates, phrase: str) -> str:
@@ -526,7 +531,7 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
             count = len(reference.candidates)
             unknown = UnknownReferent("", tuple(reference.candidates),
                                       bare if not count else phrase, reference.needed)
-            return replace(unknown, reason=too_few(replies("en"), unknown))
+            return replace(unknown, reason=too_few(replies("en"), unknown, world))
         if reference.referent.definite and len(reference.candidates) > 1 \
                 and not anyone_there(world, drs, reference) \
                 and not categories.any_member(transformer.rules, drs, world, reference):

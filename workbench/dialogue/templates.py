@@ -52,7 +52,7 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "because_of": ("what", "source"),
     # a description that nothing, or too few things, fit (request.py: UnknownReferent)
     "no_such": ("thing",),
-    "too_few": ("phrase", "needed", "count", "things"),
+    "too_few": ("phrase", "needed", "count", "things?", "named?"),
     # why a task is impossible (the planner's Infeasible, as data) or has no plan
     "infeasible": ("doing?", "reasons"),
     "infeasible_unmade": ("thing", "state"),
