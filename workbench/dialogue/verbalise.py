@@ -122,6 +122,8 @@ def which_question(say: Templates, world: World, phrase: str,
     """
     named = [name(world, say, thing) for thing, _ in options]
     by_words = all(named) and len(set(named)) == len(named)
+    if len({telling for _, telling in options}) == 1:  # nothing told apart: "beer1 (beer)"
+        options = [(thing, ()) for thing, _ in options]
     said: list[str] = []
     for (thing, telling), words in zip(options, named, strict=True):
         told = say("list_separator").join(word(say, t) for t in telling)
@@ -137,9 +139,12 @@ def which_question(say: Templates, world: World, phrase: str,
         return text
     if not chosen:
         return say("clarify_means_none", question=text, answer=answer)
+    chosen_named = [name(world, say, c) for c in chosen]
+    if not all(chosen_named) or len(set(chosen_named)) < len(chosen_named):
+        chosen_named = list(chosen)  # said alike: by their ids
     return say("clarify_means_still", question=text, answer=answer,
                chosen=say("or").join(chosen),
-               chosen_named=say("or").join(name(world, say, c) or c for c in chosen))
+               chosen_named=say("or").join(n or "" for n in chosen_named))
 
 
 def outcome_words(outcome: object, world: World, task: str, lang: str | None = None,
