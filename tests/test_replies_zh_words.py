@@ -38,7 +38,8 @@ def test_which_one_names_the_candidates_by_their_words_in_chinese(fresh_session)
 def test_which_one_of_things_alike_is_asked_by_their_ids_alone(fresh_session):
     """Two beers: no words tell them apart, and "(beer)" after each would say nothing."""
     session = fresh_session(EXAMPLES / "two_beers" / "world.yaml")
-    assert session.say("把啤酒给我。").text.split("\n")[0] == "你说的“啤酒”是指哪一个：beer1还是beer2？"
+    asked = session.say("把啤酒给我。")
+    assert asked.text.split("\n")[0] == "你说的“啤酒”是指哪一个：beer1还是beer2？"
     assert session.say("第一个").text.split("\n")[0] == (
         "你说的“啤酒”是指哪一个：beer1还是beer2？（“第一个”仍然可以是beer1或beer2）")
     assert session.say("Give me the beer.").text.split("\n")[0] == (
