@@ -91,15 +91,19 @@ def test_ask_json_has_the_replys_language_and_words(fresh_session):
     session = fresh_session(BALANCE)
     data = session.say("把罐子给我。").to_json()
     assert data["lang"] == "zh"
-    outcome = data["outcome"]
-    assert outcome["lang"] == "zh"
-    assert outcome["said"] == "你说的“罐子”是指哪一个：绿色的罐子还是红色的罐子？"
-    # the schema's fields as they were, for their consumers
-    assert outcome["question"] == (
+    assert data["reply"] == "你说的“罐子”是指哪一个：绿色的罐子还是红色的罐子？"
+    # the outcome is schema 1's as it was, for its consumers
+    assert data["outcome"]["question"] == (
         "Which one do you mean by '罐子': green_can (green) or red_can (red)?")
-    assert outcome["candidates"] == ["green_can", "red_can"]
+    assert "lang" not in data["outcome"] and data["outcome"]["candidates"] == [
+        "green_can", "red_can"]
     english = session.say("Give me the fridge.").to_json()
-    assert english["lang"] == "en" and english["outcome"]["said"] == "there is no fridge here"
+    assert english["lang"] == "en" and english["reply"] == "there is no fridge here"
+    impossible = fresh_session(BREAKFAST).say("把牛奶加热，然后拿给我。").to_json()
+    assert impossible["reply"] == "我做不到：我没有任何动作能让牛奶变热。"
+    assert impossible["reason_parts"] == {"doing": "把牛奶加热，然后拿给我。",
+                                          "unmade": [["milk", "hot"]], "substrate": []}
+    assert session.say("桌子上有什么？").to_json()["reply"] is None  # no outcome
 
 
 def test_plan_json_says_why_in_chinese_beside_the_english_reason_and_its_parts(cli):
@@ -107,20 +111,20 @@ def test_plan_json_says_why_in_chinese_beside_the_english_reason_and_its_parts(c
     assert ran.returncode == 1
     data = json.loads(ran.stdout)
     assert data["lang"] == "zh"
-    assert data["said"] == "我做不到：只有小物体才能拿起来，而冰箱是大的。"
+    assert data["reply"] == "我做不到：只有小物体才能拿起来，而冰箱是大的。"
     assert data["reason"] == ("I cannot 把冰箱给吉姆: only small objects can be picked up, and "
                               "the fridge is large.")
     assert data["reason_parts"] == {"doing": "把冰箱给吉姆", "unmade": [], "substrate": [
         [{"key": "too_large", "values": ["fridge", "large"]}]]}
     english = json.loads(cli("plan", "--json", "--world", str(EXAMPLES / "general_service"),
                              "Give Jim the fridge.").stdout)
-    assert english["lang"] == "en" and english["said"] == english["reason"]
+    assert english["lang"] == "en" and english["reply"] == english["reason"]
 
 
 def test_the_json_of_a_plan_says_its_language_and_no_reason(cli):
     data = json.loads(cli("plan", "--json", "--world", str(EXAMPLES / "two_beers"),
                           "从餐厅拿两罐啤酒给我。").stdout)
-    assert data["status"] == "plan" and data["lang"] == "zh" and data["said"] is None
+    assert data["status"] == "plan" and data["lang"] == "zh" and data["reply"] is None
     assert data["reason"] is None and "reason_parts" not in data
 
 

@@ -93,10 +93,15 @@ def said_json(outcome: RequestOutcome, lang: str, said: str) -> dict[str, Any]:
     """The outcome's schema-1 JSON with what the reply says (README, *--json*).
 
     ``reason`` and ``question`` stay the planner's English, for the consumers of schema 1;
-    ``lang`` is the reply's language and ``said`` its question back or reason in it (null
+    ``lang`` is the reply's language and ``reply`` its question back or reason in it (null
     for a plan); an impossible task's reason as data, in no language, is ``reason_parts``.
     """
-    found = {**outcome.to_json(), "lang": lang, "said": said or None}
+    return {**outcome.to_json(), **said_fields(outcome, lang, said)}
+
+
+def said_fields(outcome: RequestOutcome | None, lang: str, said: str) -> dict[str, Any]:
+    """``lang``, ``reply`` and (an impossible task's) ``reason_parts``, to add to a JSON."""
+    found: dict[str, Any] = {"lang": lang, "reply": said or None}
     if isinstance(outcome, Infeasible):
         found["reason_parts"] = reason_parts(outcome)
     return found

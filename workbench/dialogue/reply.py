@@ -12,7 +12,7 @@ from typing import Any
 from kejia.grammar.errors import KejiaError, LsnlSyntaxError
 from kejia.kb.store import Entry
 from kejia.transform.engine import Translation
-from kejia.workbench.dialogue.outcomes import RequestOutcome, said_json
+from kejia.workbench.dialogue.outcomes import RequestOutcome, said_fields
 
 # A turn's kind; the CLI's exit code follows from it.
 POSITIVE = ("learned", "known", "plan", "answer", "explanation", "forgotten", "undone",
@@ -49,12 +49,14 @@ class Reply:
 
     def to_json(self) -> dict[str, Any]:
         """The turn as JSON (schema 1); a plan's fields as in ``kejia plan --json``."""
-        return {"schema": 1, "kind": self.kind, "lang": self.lang, "text": self.text,
-                "said": self.said, "words": self.words,
+        return {"schema": 1, "kind": self.kind, "text": self.text, "said": self.said,
+                "words": self.words,
+                # the reply's language, its question back or reason as said, and an
+                # impossible task's reason as data (the outcome is schema 1's, in English)
+                **said_fields(self.outcome, self.lang, self.outcome_said),
                 "entries": [e.to_json() for e in self.entries],
                 "translations": [t.to_json() for t in self.translations],
-                "outcome": said_json(self.outcome, self.lang, self.outcome_said)
-                if self.outcome else None,
+                "outcome": self.outcome.to_json() if self.outcome else None,
                 "answers": self.answers, "negative": self.negative,
                 "conflicts": self.conflicts, "error": self.error,
                 "execution": self.execution,
