@@ -212,3 +212,20 @@ def test_a_wrong_sim_template_is_refused_with_its_line(tmp_path):
         templates.load_sim(path, "zh")
     assert str(refused.value).startswith(f"{path}:{line}: ")
     assert "unknown placeholder {display} in 'seen'" in str(refused.value)
+
+
+def test_do_it_in_chinese_says_the_run_in_chinese(fresh_session):
+    pytest.importorskip("pybullet")
+    session = fresh_session(EXAMPLES / "two_beers" / "world.yaml")
+    assert session.say("从餐厅拿两罐啤酒给我。").kind == "plan"
+    done = session.say("做吧。")
+    assert done.kind == "executed"
+    lines = done.text.split("\n")
+    assert lines[0] == "在 pybullet 中执行“从餐厅拿两罐啤酒给我。”的计划（6步）："
+    assert lines[1] == "   1. goto(table1)：成功（到了桌子）"
+    assert lines[-1].startswith("在观察到的状态中目标达到了，与计划一致；场景用了")
+    session.say("Fetch two beers from the dining room.")
+    english = session.say("Do it.").text.split("\n")
+    assert english[0] == ("Carrying out the plan for 'Fetch two beers from the dining room.' "
+                          "in pybullet (6 steps):")
+    assert english[1] == "   1. goto(table1): ok (at table1)"

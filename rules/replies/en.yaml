@@ -128,9 +128,9 @@ replies:
   place_other: "{relation} {place}"
   # "Do it."
   no_plan_yet: "There is no plan to carry out yet: ask me a task first."
-  no_plan_now: "There is no plan to carry out: {task} has none now ({reason})"
-  carrying_out: {one: "Carrying out the plan for {task} in pybullet ({count} step):",
-                 other: "Carrying out the plan for {task} in pybullet ({count} steps):"}
+  no_plan_now: "There is no plan to carry out: '{task}' has none now ({reason})"
+  carrying_out: {one: "Carrying out the plan for '{task}' in pybullet ({count} step):",
+                 other: "Carrying out the plan for '{task}' in pybullet ({count} steps):"}
   cancelled_after:
     one: "Cancelled after {count} step carried out: the simulation stopped there (what the KB knows is unchanged)."
     other: "Cancelled after {count} steps carried out: the simulation stopped there (what the KB knows is unchanged)."

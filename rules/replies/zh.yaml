@@ -121,9 +121,9 @@ replies:
   place_other: "{relation} {place}"
   # "Do it."
   no_plan_yet: "还没有可以执行的计划：先给我一个任务。"
-  no_plan_now: "没有可以执行的计划：{task} 现在没有计划（{reason}）"
-  carrying_out: "在 pybullet 中执行 {task} 的计划（{count} 步）："
-  cancelled_after: "执行了 {count} 步之后取消了：模拟停在那里（我所知道的没有改变）。"
+  no_plan_now: "没有可以执行的计划：“{task}”现在没有计划（{reason}）"
+  carrying_out: "在 pybullet 中执行“{task}”的计划（{count}步）："
+  cancelled_after: "执行了{count}步之后取消了：模拟停在那里（我所知道的没有改变）。"
 
 # A plan said in words.
 plan:

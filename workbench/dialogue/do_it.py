@@ -63,8 +63,11 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
     if planned.key != key:  # the KB changed since: the task planned again now
         plan = session.plan(planned.task, planned.answer)
     if not isinstance(plan, Plan):
-        return Reply("nothing", say("no_plan_now", task=repr(planned.task), reason=plan.said),
-                     outcome=plan)
+        from kejia.workbench.dialogue.explain import outcome_said
+
+        return Reply("nothing", say("no_plan_now", task=planned.task,
+                                    reason=outcome_said(plan, session.world(), session.lang)
+                                    or plan.said), outcome=plan)
     from kejia.sim_bridge.dimensions import load_dimensions
     from kejia.sim_bridge.faults import Faults
     from kejia.sim_bridge.planning import replan
@@ -84,7 +87,7 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
             world, session.transformer.rules, planned.task, (), observed, believed, learned,
             observable, max_steps, bound, first, (), knowledge, planned.answer), bound)
 
-    lines = [say("carrying_out", count=len(plan.steps), task=repr(planned.task))]
+    lines = [say("carrying_out", count=len(plan.steps), task=planned.task)]
 
     def told(event: Any) -> None:
         for line in event_lines(event, session.lang, world):
