@@ -60,6 +60,8 @@ def test_the_procedure_a_plan_follows_is_said_in_chinese(fresh_session):
     why = session.say("为什么？").text
     assert "计划按照它来加热牛奶：第2、4、5和6步" in why
     assert "没有它，我做不到：我没有任何动作能让牛奶变热。" in why  # one colon
+    # without the door's precondition, another plan: said in words, not as its terms
+    assert "\n      没有它：我会去厨房，拿牛奶，按开始键，打开微波炉的门，" in why
     assert "没有它：在 30 步之内没有计划" in why
     assert not any(w in why for w in ("I cannot", "no plan within", "the plan follows"))
 

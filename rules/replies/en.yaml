@@ -98,6 +98,7 @@ replies:
   why_plan_world: "\nand from the world:\n{facts}"
   why_plan_reason: "  [{id}] {sentence}\n      without it: {instead}"
   why_plan_impossible: "  [{id}] {sentence}\n      without it, {reason}"
+  why_plan_other: "  [{id}] {sentence}\n      without it: {actions}"
   why_plan_followed: "  [{id}] {sentence}\n      {how}"
   why_nothing: "nothing"
   why_answer_reason: "  [{id}] {sentence}  (without it: {instead})"

@@ -91,6 +91,7 @@ replies:
   why_plan_world: "\n以及来自这个世界：\n{facts}"
   why_plan_reason: "  [{id}] {sentence}\n      没有它：{instead}"
   why_plan_impossible: "  [{id}] {sentence}\n      没有它，{reason}"
+  why_plan_other: "  [{id}] {sentence}\n      没有它：{words}"
   why_plan_followed: "  [{id}] {sentence}\n      {how}"
   why_nothing: "什么都不做"
   why_answer_reason: "  [{id}] {sentence}  （没有它：{instead}）"

@@ -10,6 +10,7 @@ time limit; at the deadline the answer says how many sentences it could check.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -19,7 +20,7 @@ from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import Entry
 from kejia.kb.world import World
-from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
+from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import answers, why_question, why_task
@@ -299,6 +300,14 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
     return _replanned(session, task, answer, plan, found.again, done, instead, impossible)
 
 
+def _other_plan(session: Conversation, say: Templates, ident: int, sentence: str,
+                actions: str) -> str:
+    """A sentence without which the plan is another one: its actions, and them in words."""
+    steps = tuple(Step(t, a, ()) for t, a in enumerate(actions.split(", "), 1))
+    words = plan_words(Plan(steps, (), 0.0), session.world(), session.lang, session.substrate)
+    return say("why_plan_other", id=ident, sentence=sentence, actions=actions, words=words)
+
+
 def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
                again: list[int], done: int, instead: dict[int, str] | None = None,
                impossible: set[int] | None = None) -> tuple[list[str], int, int]:
@@ -311,6 +320,8 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
     items = session.items()
     instead = dict(instead or {})
     impossible = set(impossible or ())
+    said = set(impossible)  # without these, no plan: `instead` says why, not a plan
+    said |= {i for i, text in instead.items() if not _is_plan(text)}
     actions = [s.action for s in plan.steps]
     say = replies(session.lang)
     followed = why_task.followed(items, plan, session.world(), say)  # cited so
@@ -326,14 +337,26 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
                 _said(other, session.lang)
             if isinstance(other, Infeasible):
                 impossible.add(entry.id)
+            if not isinstance(other, Plan):
+                said.add(entry.id)
     reasons = [say("why_plan_followed", id=e.id, sentence=e.cited, how=followed[e.id])
                if e.id in followed else
                say("why_plan_impossible", id=e.id, sentence=e.cited, reason=instead[e.id])
                if e.id in impossible else
+               _other_plan(session, say, e.id, e.cited, instead[e.id])
+               if instead[e.id] and e.id not in said else
                say("why_plan_reason", id=e.id, sentence=e.cited,
                    instead=instead[e.id] or say("why_nothing"))
                for e, _ in items if e.id in instead or e.id in followed]
     return reasons, done + len(set(followed) & set(again)), len(items)
+
+
+def _is_plan(text: str) -> bool:
+    """Whether what the task comes to without a sentence is a plan: its actions' terms."""
+    return bool(text) and all(_ACTION.fullmatch(a) for a in text.split(", "))
+
+
+_ACTION = re.compile(r"[a-z_][A-Za-z0-9_]*(\([^()]*\))?")
 
 
 def _why_question(session: Conversation, question: str) -> Reply:

@@ -121,6 +121,8 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "why_plan_world": ("facts",),
     "why_plan_reason": ("id", "sentence", "instead"),
     "why_plan_impossible": ("id", "sentence", "reason"),  # without it, the task is impossible
+    # without it, another plan: its actions' terms, or them in words (verbalise.plan_words)
+    "why_plan_other": ("id", "sentence", "actions?", "words?"),
     "why_plan_followed": ("id", "sentence", "how"),  # a procedure the plan went through
     "why_nothing": (),
     "why_answer_reason": ("id", "sentence", "instead"),
