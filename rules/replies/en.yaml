@@ -8,6 +8,12 @@ language: en
 replies:
   # a task's outcome
   assumed: "{assumption}."
+  assumed_someone_said: "taking it, as you said, that someone is {relation} {place}"
+  assumed_someone_sent: "taking it that someone is {relation} {place}, where you sent me"
+  assumed_said: "taking it, as you said, that {thing} is {relation} {place}"
+  assumed_sent: "taking it that {thing} is {relation} {place}, where you sent me"
+  assumed_found: "taking it, as you said, that {things} ({category}) can be found {relation} the {place}"
+  assumed_unknown: "taking it that there are things on the {place} to look at (I know of none): what I tell is what I find there"
   plan_heading: {one: "Plan of {count} step:", other: "Plan of {count} steps:"}
   plan_nothing: "Nothing to do: that holds already."
   plan_step: "  {t}. {action}"

@@ -7,6 +7,12 @@ language: zh
 replies:
   # a task's outcome
   assumed: "{assumption}。"
+  assumed_someone_said: "按你说的，我认为有人{where}"
+  assumed_someone_sent: "我认为有人{where}，那是你让我去的地方"
+  assumed_said: "按你说的，我认为{thing}{where}"
+  assumed_sent: "我认为{thing}{where}，那是你让我去的地方"
+  assumed_found: "按你说的，我认为{things}（{category}）可以{where}找到"
+  assumed_unknown: "我认为{place}上有我还不知道的东西要看：我说的是我在那里找到的"
   plan_heading: "计划共{count}步："
   plan_nothing: "无需做任何事：那已经成立了。"
   plan_step: "  {t}. {action}"

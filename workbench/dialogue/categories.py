@@ -21,6 +21,7 @@ from kejia.kb.predicates import Holds
 from kejia.kb.world import World
 from kejia.transform.ruleset import RuleSet
 from kejia.workbench.dialogue.referents import Reference, said_places
+from kejia.workbench.dialogue.templates import replies
 
 References = Callable[..., list[Reference]]
 
@@ -102,9 +103,9 @@ def take_categories_as_said(rules: RuleSet, references: References, world: World
             world = world.relocated(thing, target)
         done.add(category)
         relation = "in" if target in world.rooms else world.placement(things[0], target)[0]
-        assumed.append(f"taking it, as you said, that {', '.join(things)} "
-                       f"({category.replace('_', ' ')}) can be found {relation} the "
-                       f"{target.replace('_', ' ')}")
+        assumed.append(replies("en")("assumed_found", things=", ".join(things),
+                                     category=category.replace("_", " "), relation=relation,
+                                     place=target.replace("_", " ")))
     return world
 
 
@@ -140,7 +141,6 @@ def take_unknown_things_as_there(rules: RuleSet, references: References, world: 
         for _ in range(reference.needed):
             count = sum(t.startswith("something_") for t in world.things) + 1
             world = world.with_object(f"something_{count}", (), target)
-        assumed.append(f"taking it that there are things on the {target.replace('_', ' ')} to "
-                       "look at (I know of none): what I tell is what I find there")
+        assumed.append(replies("en")("assumed_unknown", place=target.replace("_", " ")))
         break  # "the three biggest objects": one group, placed once
     return world

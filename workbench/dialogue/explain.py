@@ -24,6 +24,7 @@ from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import answers, why_question, why_task
+from kejia.workbench.dialogue.answers import place_said
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
@@ -37,13 +38,14 @@ from kejia.workbench.dialogue.reply import Reply
 from kejia.workbench.dialogue.request import (
     Understood,
     WhichOne,
+    said_named,
     understand,
     unknown_said,
     where_said,
 )
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
-from kejia.workbench.dialogue.templates import Templates, reason_said, replies
+from kejia.workbench.dialogue.templates import Templates, read_back, reason_said, replies, word
 from kejia.workbench.dialogue.verbalise import noun, plan_words, which_question
 
 
@@ -63,7 +65,8 @@ def _outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     say = replies(session.lang)
     match outcome:
         case Plan(steps=steps, assumed=assumed):
-            lines = [say("assumed", assumption=a[:1].upper() + a[1:]) for a in assumed]
+            lines = [say("assumed", assumption=_capital(assumption_said(say, a)))
+                     for a in assumed]
             lines.append(say("plan_heading", count=len(steps)) if steps else
                          say("plan_nothing"))
             lines += [say("plan_step", t=s.t, action=s.action) for s in steps]
@@ -122,6 +125,37 @@ def outcome_said(outcome: RequestOutcome, world: World, lang: str) -> str:
 def outcome_json(outcome: RequestOutcome, world: World, lang: str) -> dict[str, Any]:
     """The outcome's schema-1 JSON with what the reply says in `lang` (outcomes.said_json)."""
     return said_json(outcome, lang, outcome_said(outcome, world, lang))
+
+
+_ASSUMED = ("assumed_someone_said", "assumed_someone_sent", "assumed_said", "assumed_sent",
+            "assumed_found", "assumed_unknown")  # in the order their English is read back
+
+
+def assumption_said(say: Templates, english: str) -> str:
+    """What a task was taken to say, in `say`'s language (its English read back).
+
+    The English is built from the ``assumed_*`` templates (request.py, categories.py);
+    one that none of them gives back is kept as it is.
+    """
+    if say.lang == "en":
+        return english
+    source = replies("en")
+    for key in _ASSUMED:
+        found = read_back(source.replies[key].text(None), english)
+        if found is None:
+            continue
+        values: dict[str, str] = {k: said_named(say, v) if k in ("thing", "place") else v
+                                  for k, v in found.items()}
+        if "category" in values:
+            values["category"] = word(say, values["category"])
+        if "relation" in values:
+            values["where"] = place_said(say, values["relation"], values["place"])
+        return say(key, **values)
+    return english
+
+
+def _capital(text: str) -> str:
+    return text[:1].upper() + text[1:]
 
 
 def which_one(say: Templates, outcome: Clarification, world: World) -> str:

@@ -96,9 +96,9 @@ def _where(say: Templates, asked: AskedWhere) -> str:
     if asked.key == "ask_where_look":
         return say("ask_where_look", phrase=asked.phrase)
     if asked.key == "ask_where":
-        return say("ask_where", thing=_said_named(say, asked.phrase))
+        return say("ask_where", thing=said_named(say, asked.phrase))
     spots = [word(say, s.replace("_", " ")) for s in asked.spots]
-    return say("ask_where_put", place=_said_named(say, asked.phrase),
+    return say("ask_where_put", place=said_named(say, asked.phrase),
                options=say("list_separator").join(spots[:-1]), last=spots[-1])
 
 
@@ -123,7 +123,7 @@ def unknown_said(say: Templates, unknown: UnknownReferent, world: World) -> str:
     return too_few(say, unknown, world)
 
 
-def _said_named(say: Templates, phrase: str) -> str:
+def said_named(say: Templates, phrase: str) -> str:
     """A referent's phrase in `say`'s words: "the sprite", "Mary" (see `_named`)."""
     words = phrase.split()
     bare = " ".join(w for w in words if w.lower() not in _ARTICLES)
@@ -349,10 +349,9 @@ def _take_as_said(references: _References, world: World, drs: DRS,
             if sent and _already_at(world, thing, where):
                 continue
             world = world.relocated(thing, where)
-            assumed.append(f"taking it that {_named(reference)} is {relation} {_named(spots)}, "
-                           "where you sent me" if sent else
-                           f"taking it, as you said, that {_named(reference)} is {relation} "
-                           f"{_named(spots)}")
+            assumed.append(replies("en")("assumed_sent" if sent else "assumed_said",
+                                         thing=_named(reference), relation=relation,
+                                         place=_named(spots)))
     return world
 
 
@@ -394,23 +393,24 @@ def _place_people(references: _References, world: World, drs: DRS, assumed: list
             world = world.with_someone(someone, spots.candidates[0])
             bindings[name] = someone
             preposition = places[0][0]
-            assumed.append(f"taking it that someone is {_in_or_at(world, spots)} "
-                           f"{_named(spots)}, where you sent me"
-                           if places[0][1] == sent_to(drs, name) else
-                           f"taking it, as you said, that someone is {preposition} "
-                           f"{_named(spots)}")
+            sent = places[0][1] == sent_to(drs, name)
+            assumed.append(replies("en")(
+                "assumed_someone_sent" if sent else "assumed_someone_said",
+                relation=_in_or_at(world, spots) if sent else preposition,
+                place=_named(spots)))
         elif not places and not located and (sent := _sent_to(drs, plain, name)) is not None:
             # "Navigate to the corridor, locate Robin": Robin is where I am sent.
             room, spots = sent
             if len(people) == 1:
                 world = world.relocated(people[0], room)
-                assumed.append(f"taking it that {_named(reference)} is in {_named(spots)}, "
-                               "where you sent me")
+                assumed.append(replies("en")("assumed_sent", thing=_named(reference),
+                                             relation="in", place=_named(spots)))
             else:
                 someone = _someone(world)
                 world = world.with_someone(someone, room)
                 bindings[name] = someone
-                assumed.append(f"taking it that someone is in {_named(spots)}, where you sent me")
+                assumed.append(replies("en")("assumed_someone_sent", relation="in",
+                                             place=_named(spots)))
         elif not places and not located:
             whom = _named(reference)
             question = (f"Where is {whom}?" if reference.referent.definite else

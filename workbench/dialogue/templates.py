@@ -32,6 +32,14 @@ FORMS = ("one", "two", "other")
 REPLIES: dict[str, tuple[str, ...]] = {
     # plans and other outcomes of a task (explain.outcome_reply)
     "assumed": ("assumption",),
+    # what a task was taken to say (request.py, categories.py build the English from these;
+    # another language reads the English back: {where} is the place after its preposition)
+    "assumed_someone_said": ("relation?", "place?", "where?"),
+    "assumed_someone_sent": ("relation?", "place?", "where?"),
+    "assumed_said": ("thing", "relation?", "place?", "where?"),
+    "assumed_sent": ("thing", "relation?", "place?", "where?"),
+    "assumed_found": ("things", "category", "relation?", "place?", "where?"),
+    "assumed_unknown": ("place",),
     "plan_heading": ("count",),
     "plan_nothing": (),
     "plan_step": ("t", "action"),
@@ -549,7 +557,7 @@ class SimTemplates:
 
     def _part(self, source: SimTemplates, english: str, named: Callable[[str], str]) -> str:
         for key, template in source.details.items():
-            found = _read_back(template.text(None), english)
+            found = read_back(template.text(None), english)
             if found is None:
                 continue
             values = {f: v if f in _AS_THEY_ARE else named(v) for f, v in found.items()}
@@ -561,7 +569,7 @@ class SimTemplates:
         return english
 
 
-def _read_back(template: str, text: str) -> dict[str, str] | None:
+def read_back(template: str, text: str) -> dict[str, str] | None:
     """The fields of `text` as `template` wrote them (None when it did not)."""
     pattern = "".join(re.escape(literal) + (f"(?P<{field}>.+?)" if field else "")
                       for literal, field, _, _ in string.Formatter().parse(template))
