@@ -234,6 +234,7 @@ def test_do_it_in_chinese_says_the_run_in_chinese(fresh_session):
 def test_what_a_task_was_taken_to_say_is_said_in_chinese(fresh_session):
     session = fresh_session(EXAMPLES / "gpsr_arena" / "world.yaml")
     assert session.say("从边桌拿雪碧给我。").text.split("\n")[0] == "按你说的，我认为雪碧在边桌上。"
-    assert session.say("在厨房里找到一个人。").text.split("\n")[0] == "按你说的，我认为有人在厨房里。"
+    found = session.say("在厨房里找到一个人。")
+    assert found.text.split("\n")[0] == "按你说的，我认为有人在厨房里。"
     assert session.say("Bring me the sprite from the side table.").text.split("\n")[0] == (
         "Taking it, as you said, that the sprite is on the side table.")
