@@ -144,7 +144,7 @@ def assumption_said(say: Templates, english: str) -> str:
         found = read_back(source.replies[key].text(None), english)
         if found is None:
             continue
-        values: dict[str, str] = {k: said_named(say, v) if k in ("thing", "place") else v
+        values: dict[str, Any] = {k: said_named(say, v) if k in ("thing", "place") else v
                                   for k, v in found.items()}
         if "category" in values:
             values["category"] = word(say, values["category"])

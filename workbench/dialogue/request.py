@@ -393,10 +393,10 @@ def _place_people(references: _References, world: World, drs: DRS, assumed: list
             world = world.with_someone(someone, spots.candidates[0])
             bindings[name] = someone
             preposition = places[0][0]
-            sent = places[0][1] == sent_to(drs, name)
+            sent_there = places[0][1] == sent_to(drs, name)
             assumed.append(replies("en")(
-                "assumed_someone_sent" if sent else "assumed_someone_said",
-                relation=_in_or_at(world, spots) if sent else preposition,
+                "assumed_someone_sent" if sent_there else "assumed_someone_said",
+                relation=_in_or_at(world, spots) if sent_there else preposition,
                 place=_named(spots)))
         elif not places and not located and (sent := _sent_to(drs, plain, name)) is not None:
             # "Navigate to the corridor, locate Robin": Robin is where I am sent.
