@@ -238,3 +238,12 @@ def test_what_a_task_was_taken_to_say_is_said_in_chinese(fresh_session):
     assert found.text.split("\n")[0] == "按你说的，我认为有人在厨房里。"
     assert session.say("Bring me the sprite from the side table.").text.split("\n")[0] == (
         "Taking it, as you said, that the sprite is on the side table.")
+
+
+def test_a_role_filled_by_the_wrong_kind_of_thing_is_refused_in_chinese(fresh_session):
+    session = fresh_session(EXAMPLES / "two_beers" / "world.yaml")
+    refused = session.say("拿起厨房。")
+    assert refused.kind == "error"
+    assert refused.text == "“厨房”是一个地方，但“拿起”的对象要一个东西。"
+    assert session.say("Grasp the kitchen.").text == (
+        "'the kitchen' is a place, but 'grasp' needs a thing as its theme.")

@@ -12,6 +12,8 @@ from dataclasses import dataclass, replace
 
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
+from kejia.grammar.language import language_of
+from kejia.grammar.zh_lexicon import read_zh_lexicon
 from kejia.kb.world import World
 from kejia.planner import feasibility, hierarchical
 from kejia.planner.compose import Parts, compose
@@ -467,12 +469,34 @@ def _incongruent(transformer: Transformer, world: World, drs: DRS,
                 kinds = {_KIND_OF.get(world.things.get(c, ""), "thing")
                          for c in reference.candidates}
                 if not kinds & set(allowed):
-                    kind = _WORDS.get(sorted(kinds)[0], sorted(kinds)[0])
+                    phrase, first = reference.referent.phrase, sorted(kinds)[0]
+                    if language_of(drs.text) != "en":  # the grammar's template, in words
+                        return RequestError(_mismatch_said(
+                            transformer, language_of(drs.text), task, phrase, first, allowed,
+                            role), tuple(reference.candidates))
+                    kind = _WORDS.get(first, first)
                     need = " or ".join(_WORDS[k] for k in allowed)
                     return RequestError(
-                        f"'{reference.referent.phrase}' is {kind}, but '{task.verb}' needs "
+                        f"'{phrase}' is {kind}, but '{task.verb}' needs "
                         f"{need} as its {role}", tuple(reference.candidates))
     return None
+
+
+def _mismatch_said(transformer: Transformer, lang: str, task: Task, phrase: str, kind: str,
+                   allowed: Sequence[str], role: str) -> str:
+    """A role filled by the wrong kind of thing, by semantics.LANG.yaml's ``kind_mismatch``.
+
+    The verb as the user said it: the longest of its words in the task's phrase.
+    """
+    from kejia.grammar.messages import WORDS, messages
+
+    said = messages(lang)
+    verbs = [w.surface for w in read_zh_lexicon(transformer.rules.lexicon).words.values()
+             if w.english == task.verb and w.surface in task.phrase]
+    return said.say("kind_mismatch", phrase=phrase, what=said.word(f"need_{kind}"),
+                    verb=max(verbs, key=len) if verbs else task.verb,
+                    need=said.word("need_or").join(said.word(f"need_{k}") for k in allowed),
+                    role=said.word(f"role_{role}") if f"role_{role}" in WORDS else role)[0]
 
 
 def _which_spot(world: World, drs: DRS, found: dict[str, Reference]
