@@ -8,6 +8,12 @@ language: en
 replies:
   # a task's outcome
   assumed: "{assumption}."
+  assumed_someone_said: "taking it, as you said, that someone is {relation} {place}"
+  assumed_someone_sent: "taking it that someone is {relation} {place}, where you sent me"
+  assumed_said: "taking it, as you said, that {thing} is {relation} {place}"
+  assumed_sent: "taking it that {thing} is {relation} {place}, where you sent me"
+  assumed_found: "taking it, as you said, that {things} ({category}) can be found {relation} the {place}"
+  assumed_unknown: "taking it that there are things on the {place} to look at (I know of none): what I tell is what I find there"
   plan_heading: {one: "Plan of {count} step:", other: "Plan of {count} steps:"}
   plan_nothing: "Nothing to do: that holds already."
   plan_step: "  {t}. {action}"
@@ -19,9 +25,16 @@ replies:
   clarify_candidates: "\n(answer with words such as \"the red one\", or an id: {candidates})"
   because_of: "\n  because of {what}  ({source})"
   clarify_which: "Which one do you mean by '{phrase}': {options}?"
+  # a candidate: {thing} is its id, {telling} what tells it apart, {named} its words
+  # ("the red can"); English names it by id, the one an answer may give
   clarify_option: "{thing} ({telling})"
+  clarify_option_bare: "{thing}"
+  clarify_option_id: "{thing} ({telling})"
+  which_or: " or "
   clarify_means_none: "{question} ('{answer}' means none of them)"
   clarify_means_still: "{question} ('{answer}' means still {chosen})"
+  no_such: "there is no {thing} here"
+  too_few: "'{phrase}' asks for {needed}, but there are only {count}: {things}"
   full_stop: "."
   # why a task is impossible, or has no plan
   infeasible: "I cannot {doing}: {reasons}."
@@ -37,7 +50,8 @@ replies:
   reason_forbids: " and '{sentence}' forbids {doing}"
   no_plan_within: "no plan within {count} steps"
   no_plan_in_time: "no plan found within the time limit of {seconds} s ({count} steps tried)"
-  # a taught procedure a plan went through
+  # a taught procedure a plan went through: {task} is its term (heat(milk1)), {doing}
+  # the same in words ("heat the milk"; kejia plan's text says the term too)
   planned_by: "Planned by the procedure '{procedure}' for {task}: {steps}."
   planned_by_from: "Planned by the procedure '{procedure}' ({source}) for {task}: {steps}."
   plan_follows: "the plan follows it for {task}: its {steps}"
@@ -89,6 +103,8 @@ replies:
   why_plan_untaught: " needs none of the sentences you taught me."
   why_plan_world: "\nand from the world:\n{facts}"
   why_plan_reason: "  [{id}] {sentence}\n      without it: {instead}"
+  why_plan_impossible: "  [{id}] {sentence}\n      without it, {reason}"
+  why_plan_other: "  [{id}] {sentence}\n      without it: {actions}"
   why_plan_followed: "  [{id}] {sentence}\n      {how}"
   why_nothing: "nothing"
   why_answer_reason: "  [{id}] {sentence}  (without it: {instead})"
@@ -119,9 +135,9 @@ replies:
   place_other: "{relation} {place}"
   # "Do it."
   no_plan_yet: "There is no plan to carry out yet: ask me a task first."
-  no_plan_now: "There is no plan to carry out: {task} has none now ({reason})"
-  carrying_out: {one: "Carrying out the plan for {task} in pybullet ({count} step):",
-                 other: "Carrying out the plan for {task} in pybullet ({count} steps):"}
+  no_plan_now: "There is no plan to carry out: '{task}' has none now ({reason})"
+  carrying_out: {one: "Carrying out the plan for '{task}' in pybullet ({count} step):",
+                 other: "Carrying out the plan for '{task}' in pybullet ({count} steps):"}
   cancelled_after:
     one: "Cancelled after {count} step carried out: the simulation stopped there (what the KB knows is unchanged)."
     other: "Cancelled after {count} steps carried out: the simulation stopped there (what the KB knows is unchanged)."
@@ -142,6 +158,7 @@ plan:
   them: "them"
   come_back: "come back"
   other: "do {action}"
+  task: "{verb} {things}"
 
 # Each action of the household substrate in words; its fields are its parameters' sorts
 # (rules/substrate/household/substrate.yaml), a repeated sort numbered: {object2}.

@@ -63,8 +63,11 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
     if planned.key != key:  # the KB changed since: the task planned again now
         plan = session.plan(planned.task, planned.answer)
     if not isinstance(plan, Plan):
-        return Reply("nothing", say("no_plan_now", task=repr(planned.task), reason=plan.said),
-                     outcome=plan)
+        from kejia.workbench.dialogue.explain import outcome_said
+
+        return Reply("nothing", say("no_plan_now", task=planned.task,
+                                    reason=outcome_said(plan, session.world(), session.lang)
+                                    or plan.said), outcome=plan)
     from kejia.sim_bridge.dimensions import load_dimensions
     from kejia.sim_bridge.faults import Faults
     from kejia.sim_bridge.planning import replan
@@ -84,10 +87,10 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
             world, session.transformer.rules, planned.task, (), observed, believed, learned,
             observable, max_steps, bound, first, (), knowledge, planned.answer), bound)
 
-    lines = [say("carrying_out", count=len(plan.steps), task=repr(planned.task))]
+    lines = [say("carrying_out", count=len(plan.steps), task=planned.task)]
 
     def told(event: Any) -> None:
-        for line in event_lines(event):
+        for line in event_lines(event, session.lang, world):
             lines.append(line)
             if progress is not None:
                 progress(line)
@@ -97,7 +100,7 @@ def carry_out(session: Conversation, planned: Planned | None, key: tuple[int, ..
     done = execute(world, plan, replanner, dims, Faults(), 3, session.max_steps,
                    on_event=told, cancel=cancel)
     run = done.run
-    end = closing_lines(run, [], done.timings)
+    end = closing_lines(run, [], done.timings, session.lang, world)
     if run.status == "cancelled":
         end = [say("cancelled_after", count=len(run.steps))]
     lines += end

@@ -10,6 +10,7 @@ time limit; at the deadline the answer says how many sentences it could check.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -19,45 +20,63 @@ from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
 from kejia.kb.store import Entry
 from kejia.kb.world import World
-from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan
+from kejia.planner.outcomes import Culprit, Infeasible, NoPlanWithin, Plan, Step
 from kejia.planner.solving import Limits
 from kejia.transform.engine import Translation
 from kejia.workbench.dialogue import answers, why_question, why_task
+from kejia.workbench.dialogue.answers import place_said
 from kejia.workbench.dialogue.conversation import Conversation
 from kejia.workbench.dialogue.outcomes import (
     Clarification,
     RequestError,
     RequestOutcome,
     UnknownReferent,
+    said_json,
 )
 from kejia.workbench.dialogue.referents import candidates
 from kejia.workbench.dialogue.reply import Reply
-from kejia.workbench.dialogue.request import Understood, WhichOne, understand, where_said
+from kejia.workbench.dialogue.request import (
+    Understood,
+    WhichOne,
+    said_named,
+    understand,
+    unknown_said,
+    where_said,
+)
 from kejia.workbench.dialogue.snapshot import Contradiction
 from kejia.workbench.dialogue.state import LastTurn, TurnKind
-from kejia.workbench.dialogue.templates import Templates, reason_said, replies, word
-from kejia.workbench.dialogue.verbalise import plan_words
+from kejia.workbench.dialogue.templates import Templates, read_back, reason_said, replies, word
+from kejia.workbench.dialogue.verbalise import noun, plan_words, which_question
 
 
 def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     """A task's outcome as a turn of the dialogue, in the session's language.
 
-    A plan is said in words too (``Reply.words``: verbalise.py).
+    A plan is said in words too (``Reply.words``: verbalise.py); the JSON has the
+    question back or the reason as said (``Reply.outcome_said``).
     """
+    reply = _outcome_reply(session, outcome)
+    reply.lang = session.lang
+    reply.outcome_said = outcome_said(outcome, session.world(), session.lang)
+    return reply
+
+
+def _outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     say = replies(session.lang)
     match outcome:
         case Plan(steps=steps, assumed=assumed):
-            lines = [say("assumed", assumption=a[:1].upper() + a[1:]) for a in assumed]
+            lines = [say("assumed", assumption=_capital(assumption_said(say, a)))
+                     for a in assumed]
             lines.append(say("plan_heading", count=len(steps)) if steps else
                          say("plan_nothing"))
             lines += [say("plan_step", t=s.t, action=s.action) for s in steps]
-            lines += why_task.through(session.kb.active, outcome, say)  # a taught procedure's
+            lines += why_task.through(session.kb.active, outcome, session.world(), say)
             return Reply("plan", "\n".join(lines), outcome=outcome,
                          words=plan_words(outcome, session.world(), session.lang,
                                           session.substrate))
         case Clarification(question=question, candidates=candidates):
-            text = which_one(say, outcome) or where_said(say, outcome) or question \
-                or say("clarify_default")
+            text = which_one(say, outcome, session.world()) or where_said(say, outcome) \
+                or question or say("clarify_default")  # as outcome_said, with its default
             if candidates:
                 text += say("clarify_candidates",
                             candidates=say("list_separator").join(candidates))
@@ -72,6 +91,8 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
                 | RequestError(reason=reason):
             if isinstance(outcome, NoPlanWithin):
                 reason = reason_said(say, outcome)
+            elif isinstance(outcome, UnknownReferent):
+                reason = unknown_said(say, outcome, session.world())
             text = reason[:1].upper() + reason[1:]
             ended = text.endswith((".", "?", say("full_stop")))
             return Reply(outcome.status.value, text + ("" if ended else say("full_stop")),
@@ -79,7 +100,65 @@ def outcome_reply(session: Conversation, outcome: RequestOutcome) -> Reply:
     assert_never(outcome)
 
 
-def which_one(say: Templates, outcome: Clarification) -> str:
+def outcome_said(outcome: RequestOutcome, world: World, lang: str) -> str:
+    """What the robot says instead of a plan, in `lang`: the question back, or why not.
+
+    As the reply says it, without the culprits and the candidates' line; "" for a plan
+    (its words are verbalise.plan_words').
+    """
+    say = replies(lang)
+    match outcome:
+        case Plan():
+            return ""
+        case Clarification():
+            return which_one(say, outcome, world) or where_said(say, outcome) \
+                or outcome.question or outcome.reason
+        case Infeasible() | NoPlanWithin():
+            return reason_said(say, outcome)
+        case UnknownReferent():
+            return unknown_said(say, outcome, world)
+        case RequestError():
+            return outcome.reason
+    assert_never(outcome)
+
+
+def outcome_json(outcome: RequestOutcome, world: World, lang: str) -> dict[str, Any]:
+    """The outcome's schema-1 JSON with what the reply says in `lang` (outcomes.said_json)."""
+    return said_json(outcome, lang, outcome_said(outcome, world, lang))
+
+
+_ASSUMED = ("assumed_someone_said", "assumed_someone_sent", "assumed_said", "assumed_sent",
+            "assumed_found", "assumed_unknown")  # in the order their English is read back
+
+
+def assumption_said(say: Templates, english: str) -> str:
+    """What a task was taken to say, in `say`'s language (its English read back).
+
+    The English is built from the ``assumed_*`` templates (request.py, categories.py);
+    one that none of them gives back is kept as it is.
+    """
+    if say.lang == "en":
+        return english
+    source = replies("en")
+    for key in _ASSUMED:
+        found = read_back(source.replies[key].text(None), english)
+        if found is None:
+            continue
+        values: dict[str, Any] = {k: said_named(say, v) if k in ("thing", "place") else v
+                                  for k, v in found.items()}
+        if "category" in values:
+            values["category"] = word(say, values["category"])
+        if "relation" in values:
+            values["where"] = place_said(say, values["relation"], values["place"])
+        return say(key, **values)
+    return english
+
+
+def _capital(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
+def which_one(say: Templates, outcome: Clarification, world: World) -> str:
     """"Which one do you mean by …?" in `say`'s language; "" for another question back.
 
     Said from the question's data only when the English templates give back its English
@@ -87,24 +166,10 @@ def which_one(say: Templates, outcome: Clarification) -> str:
     """
     if not isinstance(outcome, WhichOne) or outcome.asked is None:
         return ""
-    if _which(replies("en"), outcome) != outcome.question:
-        return outcome.question
-    return _which(say, outcome)
-
-
-def _which(say: Templates, outcome: WhichOne) -> str:
     asked = outcome.asked
-    assert asked is not None
-    options = [say("clarify_option", thing=thing, telling=say("list_separator").join(
-        word(say, t) for t in telling)) if telling else thing for thing, telling in asked.options]
-    text = say("clarify_which", phrase=asked.phrase, options=say("list_separator").join(
-        options[:-1]) + say("or") + options[-1])
-    if not outcome.answer:
-        return text
-    if not outcome.chosen:
-        return say("clarify_means_none", question=text, answer=outcome.answer)
-    return say("clarify_means_still", question=text, answer=outcome.answer,
-               chosen=say("or").join(outcome.chosen))
+    said = [which_question(s, world, asked.phrase, asked.options, outcome.answer,
+                           outcome.chosen) for s in (replies("en"), say)]
+    return outcome.question if said[0] != outcome.question else said[1]
 
 
 def _culprit(session: Conversation, culprit: Culprit) -> Culprit:
@@ -264,20 +329,36 @@ def _task_reasons(session: Conversation, task: str, answer: str | None, plan: Pl
     # what the task comes to without a sentence relied on
     instead.update({i: o if isinstance(o, str) else reason_said(say, o)
                     for i, o in found.instead.items()})
+    impossible = {i for i, o in found.instead.items() if isinstance(o, Infeasible)}
     done = len(items) - len(found.again) if found.complete else 0
-    return _replanned(session, task, answer, plan, found.again, done, instead)
+    return _replanned(session, task, answer, plan, found.again, done, instead, impossible)
+
+
+def _other_plan(session: Conversation, say: Templates, ident: int, sentence: str,
+                actions: str) -> str:
+    """A sentence without which the plan is another one: its actions, and them in words."""
+    steps = tuple(Step(t, a, ()) for t, a in enumerate(actions.split(", "), 1))
+    words = plan_words(Plan(steps, (), 0.0), session.world(), session.lang, session.substrate)
+    return say("why_plan_other", id=ident, sentence=sentence, actions=actions, words=words)
 
 
 def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
-               again: list[int], done: int, instead: dict[int, str] | None = None
-               ) -> tuple[list[str], int, int]:
-    """The reasons, with the sentences `again` each left out and the task planned again."""
+               again: list[int], done: int, instead: dict[int, str] | None = None,
+               impossible: set[int] | None = None) -> tuple[list[str], int, int]:
+    """The reasons, with the sentences `again` each left out and the task planned again.
+
+    `impossible`: the ids without which the task is impossible; their reason is said
+    after "without it," (``why_plan_impossible``), its own colon the only one.
+    """
     limits = session.limits
     items = session.items()
     instead = dict(instead or {})
+    impossible = set(impossible or ())
+    said = set(impossible)  # without these, no plan: `instead` says why, not a plan
+    said |= {i for i, text in instead.items() if not _is_plan(text)}
     actions = [s.action for s in plan.steps]
     say = replies(session.lang)
-    followed = why_task.followed(items, plan, say)  # a procedure planned through: cited so
+    followed = why_task.followed(items, plan, session.world(), say)  # cited so
     for entry in _until_deadline(limits, [(e, k.translation) for e, k in items
                                           if e.id in again and e.id not in followed]):
         other = session.plan(task, answer, without=entry.id)
@@ -288,12 +369,28 @@ def _replanned(session: Conversation, task: str, answer: str | None, plan: Plan,
         if not isinstance(other, Plan) or others != actions:
             instead[entry.id] = ", ".join(others) if isinstance(other, Plan) else \
                 _said(other, session.lang)
+            if isinstance(other, Infeasible):
+                impossible.add(entry.id)
+            if not isinstance(other, Plan):
+                said.add(entry.id)
     reasons = [say("why_plan_followed", id=e.id, sentence=e.cited, how=followed[e.id])
                if e.id in followed else
+               say("why_plan_impossible", id=e.id, sentence=e.cited, reason=instead[e.id])
+               if e.id in impossible else
+               _other_plan(session, say, e.id, e.cited, instead[e.id])
+               if instead[e.id] and e.id not in said else
                say("why_plan_reason", id=e.id, sentence=e.cited,
                    instead=instead[e.id] or say("why_nothing"))
                for e, _ in items if e.id in instead or e.id in followed]
     return reasons, done + len(set(followed) & set(again)), len(items)
+
+
+def _is_plan(text: str) -> bool:
+    """Whether what the task comes to without a sentence is a plan: its actions' terms."""
+    return bool(text) and all(_ACTION.fullmatch(a) for a in text.split(", "))
+
+
+_ACTION = re.compile(r"[a-z_][A-Za-z0-9_]*(\([^()]*\))?")
 
 
 def _why_question(session: Conversation, question: str) -> Reply:
@@ -394,6 +491,9 @@ def _placements(session: Conversation, world: World, things: list[str],
             entry = moved.get(thing)
             source = (say("why_told", id=entry.id, text=entry.text) if entry is not None else
                       shown(f"{world.source}:{world.lines.get(thing, 1)}"))
-            lines.append(say(f"why_placed_{fluent.name}", thing=thing,
-                             place=fluent.arguments[1], source=source))
+            place = str(fluent.arguments[1])
+            lines.append(say(f"why_placed_{fluent.name}", thing=thing, place=place,
+                             named=noun(world, say, thing),
+                             spot=answers.spot_words(world, place, say),
+                             source=source))
     return sorted(lines)

@@ -12,6 +12,8 @@ from dataclasses import dataclass, replace
 
 from kejia.grammar.drs import DRS, Task
 from kejia.grammar.errors import KejiaError, KindMismatchError, MissingRoleError
+from kejia.grammar.language import language_of
+from kejia.grammar.zh_lexicon import read_zh_lexicon
 from kejia.kb.world import World
 from kejia.planner import feasibility, hierarchical
 from kejia.planner.compose import Parts, compose
@@ -28,7 +30,7 @@ from kejia.planner.solving import Limits, OutOfTime
 from kejia.planner.substrate import Substrate, default_substrate
 from kejia.transform.engine import Transformer, Translation
 from kejia.transform.ruleset import RuleSet
-from kejia.workbench.dialogue import categories, relations
+from kejia.workbench.dialogue import categories, relations, verbalise
 from kejia.workbench.dialogue.dialogue_acts import is_knowledge
 from kejia.workbench.dialogue.joint_request import conjoined
 from kejia.workbench.dialogue.outcomes import (
@@ -48,6 +50,7 @@ from kejia.workbench.dialogue.referents import (
     sent_to,
 )
 from kejia.workbench.dialogue.templates import Templates, replies, word
+from kejia.workbench.dialogue.verbalise import which_question
 
 
 @dataclass(frozen=True)
@@ -95,13 +98,34 @@ def _where(say: Templates, asked: AskedWhere) -> str:
     if asked.key == "ask_where_look":
         return say("ask_where_look", phrase=asked.phrase)
     if asked.key == "ask_where":
-        return say("ask_where", thing=_said_named(say, asked.phrase))
+        return say("ask_where", thing=said_named(say, asked.phrase))
     spots = [word(say, s.replace("_", " ")) for s in asked.spots]
-    return say("ask_where_put", place=_said_named(say, asked.phrase),
+    return say("ask_where_put", place=said_named(say, asked.phrase),
                options=say("list_separator").join(spots[:-1]), last=spots[-1])
 
 
-def _said_named(say: Templates, phrase: str) -> str:
+def too_few(say: Templates, unknown: UnknownReferent, world: World) -> str:
+    """Why nothing (or too few things) fits, from its data: "there is no blue can here".
+
+    The things that fit by their ids (``things``) or their words (``named``).
+    """
+    if not unknown.candidates:
+        return say("no_such", thing=unknown.phrase)
+    return say("too_few", phrase=unknown.phrase, needed=unknown.needed,
+               count=len(unknown.candidates),
+               things=say("list_separator").join(unknown.candidates),
+               named=say("list_separator").join(verbalise.name(world, say, c) or c
+                                                for c in unknown.candidates))
+
+
+def unknown_said(say: Templates, unknown: UnknownReferent, world: World) -> str:
+    """An `UnknownReferent` in `say`'s language, when the English gives back its reason."""
+    if not unknown.phrase or too_few(replies("en"), unknown, world) != unknown.reason:
+        return unknown.reason
+    return too_few(say, unknown, world)
+
+
+def said_named(say: Templates, phrase: str) -> str:
     """A referent's phrase in `say`'s words: "the sprite", "Mary" (see `_named`)."""
     words = phrase.split()
     bare = " ".join(w for w in words if w.lower() not in _ARTICLES)
@@ -327,10 +351,9 @@ def _take_as_said(references: _References, world: World, drs: DRS,
             if sent and _already_at(world, thing, where):
                 continue
             world = world.relocated(thing, where)
-            assumed.append(f"taking it that {_named(reference)} is {relation} {_named(spots)}, "
-                           "where you sent me" if sent else
-                           f"taking it, as you said, that {_named(reference)} is {relation} "
-                           f"{_named(spots)}")
+            assumed.append(replies("en")("assumed_sent" if sent else "assumed_said",
+                                         thing=_named(reference), relation=relation,
+                                         place=_named(spots)))
     return world
 
 
@@ -372,23 +395,24 @@ def _place_people(references: _References, world: World, drs: DRS, assumed: list
             world = world.with_someone(someone, spots.candidates[0])
             bindings[name] = someone
             preposition = places[0][0]
-            assumed.append(f"taking it that someone is {_in_or_at(world, spots)} "
-                           f"{_named(spots)}, where you sent me"
-                           if places[0][1] == sent_to(drs, name) else
-                           f"taking it, as you said, that someone is {preposition} "
-                           f"{_named(spots)}")
+            sent_there = places[0][1] == sent_to(drs, name)
+            assumed.append(replies("en")(
+                "assumed_someone_sent" if sent_there else "assumed_someone_said",
+                relation=_in_or_at(world, spots) if sent_there else preposition,
+                place=_named(spots)))
         elif not places and not located and (sent := _sent_to(drs, plain, name)) is not None:
             # "Navigate to the corridor, locate Robin": Robin is where I am sent.
             room, spots = sent
             if len(people) == 1:
                 world = world.relocated(people[0], room)
-                assumed.append(f"taking it that {_named(reference)} is in {_named(spots)}, "
-                               "where you sent me")
+                assumed.append(replies("en")("assumed_sent", thing=_named(reference),
+                                             relation="in", place=_named(spots)))
             else:
                 someone = _someone(world)
                 world = world.with_someone(someone, room)
                 bindings[name] = someone
-                assumed.append(f"taking it that someone is in {_named(spots)}, where you sent me")
+                assumed.append(replies("en")("assumed_someone_sent", relation="in",
+                                             place=_named(spots)))
         elif not places and not located:
             whom = _named(reference)
             question = (f"Where is {whom}?" if reference.referent.definite else
@@ -445,12 +469,34 @@ def _incongruent(transformer: Transformer, world: World, drs: DRS,
                 kinds = {_KIND_OF.get(world.things.get(c, ""), "thing")
                          for c in reference.candidates}
                 if not kinds & set(allowed):
-                    kind = _WORDS.get(sorted(kinds)[0], sorted(kinds)[0])
+                    phrase, first = reference.referent.phrase, sorted(kinds)[0]
+                    if language_of(drs.text) != "en":  # the grammar's template, in words
+                        return RequestError(_mismatch_said(
+                            transformer, language_of(drs.text), task, phrase, first, allowed,
+                            role), tuple(reference.candidates))
+                    kind = _WORDS.get(first, first)
                     need = " or ".join(_WORDS[k] for k in allowed)
                     return RequestError(
-                        f"'{reference.referent.phrase}' is {kind}, but '{task.verb}' needs "
+                        f"'{phrase}' is {kind}, but '{task.verb}' needs "
                         f"{need} as its {role}", tuple(reference.candidates))
     return None
+
+
+def _mismatch_said(transformer: Transformer, lang: str, task: Task, phrase: str, kind: str,
+                   allowed: Sequence[str], role: str) -> str:
+    """A role filled by the wrong kind of thing, by semantics.LANG.yaml's ``kind_mismatch``.
+
+    The verb as the user said it: the longest of its words in the task's phrase.
+    """
+    from kejia.grammar.messages import WORDS, messages
+
+    said = messages(lang)
+    verbs = [w.surface for w in read_zh_lexicon(transformer.rules.lexicon).words.values()
+             if w.english == task.verb and w.surface in task.phrase]
+    return said.say("kind_mismatch", phrase=phrase, what=said.word(f"need_{kind}"),
+                    verb=max(verbs, key=len) if verbs else task.verb,
+                    need=said.word("need_or").join(said.word(f"need_{k}") for k in allowed),
+                    role=said.word(f"role_{role}") if f"role_{role}" in WORDS else role)[0]
 
 
 def _which_spot(world: World, drs: DRS, found: dict[str, Reference]
@@ -507,10 +553,9 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
         bare = _named(reference).removeprefix("the ")
         if len(reference.candidates) < reference.needed:
             count = len(reference.candidates)
-            reason = (f"there is no {bare} here" if not count else
-                      f"'{phrase}' asks for {reference.needed}, but there are only {count}: "
-                      + ", ".join(reference.candidates))
-            return UnknownReferent(reason, tuple(reference.candidates))
+            unknown = UnknownReferent("", tuple(reference.candidates),
+                                      bare if not count else phrase, reference.needed)
+            return replace(unknown, reason=too_few(replies("en"), unknown, world))
         if reference.referent.definite and len(reference.candidates) > 1 \
                 and not anyone_there(world, drs, reference) \
                 and not categories.any_member(transformer.rules, drs, world, reference):
@@ -519,8 +564,8 @@ def _resolve(transformer: Transformer, references: _References, world: World, dr
                 return WhichOne(asked.text, tuple(asked.candidates), asked=asked)
             chosen = answer_matches(answer, asked.candidates, world, transformer.rules.lexicon)
             if len(chosen) != 1:
-                why = "none of them" if not chosen else "still " + " or ".join(chosen)
-                return WhichOne(f"{asked.text} ('{answer}' means {why})",
+                return WhichOne(which_question(replies("en"), world, asked.phrase,
+                                               asked.options, answer, chosen),
                                 tuple(chosen or asked.candidates), asked=asked,
                                 answer=answer, chosen=tuple(chosen))
             bindings[reference.referent.name] = chosen[0]
