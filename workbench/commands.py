@@ -17,10 +17,12 @@ from kejia.workbench.input_lines import read_lines
 if TYPE_CHECKING:  # the planner and rich are imported by the verbs that need them, when they run
     from rich.console import Console
 
+    from kejia.kb.world import World
     from kejia.planner.macros import Macros
     from kejia.planner.outcomes import Plan
     from kejia.planner.substrate import Substrate
     from kejia.workbench.dialogue.outcomes import RequestOutcome
+    from kejia.workbench.dialogue.templates import Templates
 
 # The sentences of the paper's section 3 (and its case studies), for `kejia demo`.
 PAPER_SENTENCES = (
@@ -219,7 +221,7 @@ def run_plan(arguments: argparse.Namespace) -> int:
         print(json.dumps({**said_json(outcome, arguments),
                           **({} if words is None else {"words": words})}, ensure_ascii=False))
     else:
-        _print_outcome(outcome)
+        _print_outcome(outcome, _language(arguments), load_world(arguments.world))
         if words:
             print(words)
     if isinstance(outcome, RequestError):
@@ -229,12 +231,17 @@ def run_plan(arguments: argparse.Namespace) -> int:
 
 def said_json(outcome: RequestOutcome, arguments: argparse.Namespace) -> dict[str, Any]:
     """``--json``: schema 1 with ``lang`` and ``said``, in the task's language (or --lang's)."""
-    from kejia.grammar.language import language_of
     from kejia.kb.world import load_world
     from kejia.workbench.dialogue.explain import outcome_json
 
-    return outcome_json(outcome, load_world(arguments.world),
-                        getattr(arguments, "lang", None) or language_of(arguments.task))
+    return outcome_json(outcome, load_world(arguments.world), _language(arguments))
+
+
+def _language(arguments: argparse.Namespace) -> str:
+    """The language kejia plan answers in: --lang's, or the task's."""
+    from kejia.grammar.language import language_of
+
+    return getattr(arguments, "lang", None) or language_of(arguments.task or "")
 
 
 def said(outcome: RequestOutcome, arguments: argparse.Namespace) -> str:
@@ -293,42 +300,64 @@ def check_limits(arguments: argparse.Namespace) -> None:
         raise KejiaError("--memory-limit is a number of megabytes from 64 to 1048576")
 
 
-def _length(plan: Plan) -> str:
+def _length(plan: Plan, say: Templates) -> str:
     """"4 steps"; a hierarchical plan says how close: "32 steps; at least 18, hierarchical"."""
-    steps = f"{len(plan.steps)} steps"
     if plan.method == "flat":
-        return steps  # shortest
-    bound = "no lower bound known" if plan.lower_bound is None \
-        else f"at least {plan.lower_bound}"
-    return f"{steps}; {bound}, {plan.method}"
+        return say("cli_length", count=len(plan.steps))  # shortest
+    if plan.lower_bound is None:
+        return say("cli_length_unbounded", count=len(plan.steps), method=plan.method)
+    return say("cli_length_bound", count=len(plan.steps), bound=plan.lower_bound,
+               method=plan.method)
 
 
-def _print_outcome(outcome: RequestOutcome) -> None:
-    """A task's outcome for a reader: the plan and what it changes, or the words instead."""
+def _print_outcome(outcome: RequestOutcome, lang: str = "en", world: World | None = None
+                   ) -> None:
+    """A task's outcome for a reader: the plan and what it changes, or the words instead.
+
+    In `lang` (the task's), from the reply templates (``cli_*``); the question back and
+    the reason as the dialogue says them in it (about `world`'s things), the planner's
+    English in English.
+    """
     from kejia.planner.outcomes import Infeasible, Plan
+    from kejia.workbench.dialogue.explain import assumption_said, outcome_said
     from kejia.workbench.dialogue.outcomes import Clarification
+    from kejia.workbench.dialogue.templates import replies, steps_listed
+    from kejia.workbench.dialogue.verbalise import task_words
 
+    say = replies(lang)
+    said = outcome_said(outcome, world, lang) if world is not None else outcome.said
     match outcome:
         case Plan():
             for assumption in outcome.assumed:
-                print(assumption[:1].upper() + assumption[1:] + ".")
-            print(f"plan of {_length(outcome)} ({outcome.time_s * 1000:.0f} ms):")
+                taken = assumption_said(say, assumption)
+                print(say("assumed", assumption=taken[:1].upper() + taken[1:]))
+            print(say("cli_plan", length=_length(outcome, say),
+                      ms=f"{outcome.time_s * 1000:.0f}"))
             for step in outcome.steps:
                 print(f"  {step.t:>2}. {step.action}")
             for use in outcome.procedures:  # the taught procedures it went through
-                print(f"planned {use.said()}")
+                doing = task_words(world, say, use.task) if world is not None else use.task
+                print(say("cli_planned", procedure=use.name, task=use.task, doing=doing,
+                          steps=steps_listed(say, [t for _, t in use.steps])))
             before, after = set(outcome.initial_state), set(outcome.final_state)
-            print("changes: " + " ".join([*(f"+{f}" for f in sorted(after - before)),
-                                          *(f"-{f}" for f in sorted(before - after))]))
+            print(say("cli_changes", changes=" ".join([
+                *(f"+{f}" for f in sorted(after - before)),
+                *(f"-{f}" for f in sorted(before - after))])))
         case Clarification():
-            print(outcome.question)
+            print(say("cli_question", english=outcome.question, said=said))
             if outcome.candidates:
-                print("answer with --answer \"the red one\" or an id: "
-                      + ", ".join(outcome.candidates))
+                print(say("cli_answer_with",
+                          candidates=say("list_separator").join(outcome.candidates)))
         case _:
-            print(f"{outcome.status.value.replace('_', ' ')}: {outcome.said}")
+            ended = said.endswith((".", "?", say("full_stop")))
+            status = outcome.status.value
+            text = say("cli_no_plan", status=status.replace("_", " "),
+                       label=say(f"label_{status}"), english=outcome.said, said=said,
+                       sentence=said + ("" if ended else say("full_stop")))
             for culprit in outcome.culprits if isinstance(outcome, Infeasible) else ():
-                print(f"  because of {culprit.sentence or culprit.fact}  ({culprit.source})")
+                text += say("because_of", what=culprit.sentence or culprit.fact,
+                            source=culprit.source)
+            print(text)
 
 
 def run_world(arguments: argparse.Namespace) -> int:

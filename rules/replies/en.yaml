@@ -142,6 +142,38 @@ replies:
     one: "Cancelled after {count} step carried out: the simulation stopped there (what the KB knows is unchanged)."
     other: "Cancelled after {count} steps carried out: the simulation stopped there (what the KB knows is unchanged)."
 
+  # the TUI (workbench/tui): the badge of each kind of reply in the dialogue pane (only
+  # a mark when the reply starts with it), the user's turn, the plan pane's no-plan line
+  label_learned: "learned"
+  label_known: "known"
+  label_switched: "switched"
+  label_forgotten: "forgotten"
+  label_undone: "undone"
+  label_plan: "plan"
+  label_answer: "answer"
+  label_explanation: "explanation"
+  label_executed: "done"
+  label_not_met: "not done"
+  label_cancelled: "cancelled"
+  label_clarify: "question"
+  label_nothing: "nothing"
+  label_refused: "refused"
+  label_infeasible: "impossible"
+  label_unknown: "no plan"
+  label_unknown_referent: "not found"
+  label_error: "error"
+  label_you: "you"
+  pane_no_plan: "{status}: "
+  # kejia plan's text; {english} is the planner's own words, {said} the reply's
+  cli_plan: "plan of {length} ({ms} ms):"
+  cli_length: "{count} steps"
+  cli_length_bound: "{count} steps; at least {bound}, {method}"
+  cli_length_unbounded: "{count} steps; no lower bound known, {method}"
+  cli_planned: "planned by the procedure '{procedure}' for {task}: {steps}"
+  cli_changes: "changes: {changes}"
+  cli_question: "{english}"
+  cli_answer_with: "answer with --answer \"the red one\" or an id: {candidates}"
+  cli_no_plan: "{status}: {english}"
 # A plan said in words (kejia plan --say, kejia ask --say, the TUI's plan pane).
 plan:
   say: "I will {steps}."

@@ -132,6 +132,38 @@ replies:
   carrying_out: "在 pybullet 中执行“{task}”的计划（{count}步）："
   cancelled_after: "执行了{count}步之后取消了：模拟停在那里（我所知道的没有改变）。"
 
+  # the TUI (workbench/tui): the badge of each kind of reply in the dialogue pane (only
+  # a mark when the reply starts with it), the user's turn, the plan pane's no-plan line
+  label_learned: "学会了"
+  label_known: "已知"
+  label_switched: "切换了"
+  label_forgotten: "忘记了"
+  label_undone: "撤销了"
+  label_plan: "计划"
+  label_answer: "回答"
+  label_explanation: "解释"
+  label_executed: "完成了"
+  label_not_met: "没完成"
+  label_cancelled: "取消了"
+  label_clarify: "问题"
+  label_nothing: "没有"
+  label_refused: "拒绝"
+  label_infeasible: "不可能"
+  label_unknown: "没有计划"
+  label_unknown_referent: "找不到"
+  label_error: "错误"
+  label_you: "你"
+  pane_no_plan: "{label}："
+  # kejia plan's text
+  cli_plan: "计划共{length}（{ms} 毫秒）："
+  cli_length: "{count}步"
+  cli_length_bound: "{count}步；至少{bound}步，分层"
+  cli_length_unbounded: "{count}步；下界未知，分层"
+  cli_planned: "按照步骤“{procedure}”为{doing}做的计划：{steps}。"
+  cli_changes: "变化：{changes}"
+  cli_question: "{said}"
+  cli_answer_with: "用 --answer \"红色的那个\" 或一个编号回答：{candidates}"
+  cli_no_plan: "{sentence}"
 # A plan said in words.
 plan:
   say: "我会{steps}。"

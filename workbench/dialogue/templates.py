@@ -166,6 +166,27 @@ REPLIES: dict[str, tuple[str, ...]] = {
     "no_plan_now": ("task", "reason"),
     "carrying_out": ("task", "count"),
     "cancelled_after": ("count",),
+    # the TUI's labels (workbench/tui): each kind of reply's badge in the dialogue pane
+    # (only a mark when the reply starts with it), the user's turn ("you ›"), and the plan
+    # pane's line when there is no plan: the outcome's status (JSON) or its label
+    **{f"label_{kind}": () for kind in (
+        "learned", "known", "switched", "forgotten", "undone", "plan", "answer",
+        "explanation", "executed", "not_met", "cancelled", "clarify", "nothing", "refused",
+        "infeasible", "unknown", "unknown_referent", "error")},
+    "label_you": (),
+    "pane_no_plan": ("status?", "label?"),
+    # kejia plan's text (commands.py): the heading, its length, the procedures, the
+    # changes; instead of a plan, the planner's English (english) or the reply's words in
+    # this language (said; sentence: with its full stop), the outcome's status or label
+    "cli_plan": ("length", "ms"),
+    "cli_length": ("count",),
+    "cli_length_bound": ("count", "bound", "method?"),
+    "cli_length_unbounded": ("count", "method?"),
+    "cli_planned": ("procedure", "task?", "doing?", "steps"),
+    "cli_changes": ("changes",),
+    "cli_question": ("english?", "said?"),
+    "cli_answer_with": ("candidates",),
+    "cli_no_plan": ("status?", "label?", "english?", "said?", "sentence?"),
 }
 
 # A plan said in words (verbalise.py): how its phrases join and how things are named.
