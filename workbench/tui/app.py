@@ -27,6 +27,7 @@ from textual.widgets import Footer, Header, Input, Static, TabbedContent, TabPan
 
 from kejia.grammar.drs import DRS
 from kejia.grammar.errors import KejiaError
+from kejia.grammar.language import language_of
 from kejia.kb.store import Entry
 from kejia.kb.world import World
 from kejia.workbench.dialogue.dialogue_acts import read_act
@@ -253,7 +254,8 @@ class KejiaApp(App[None]):
         return Reply("refused" if reading.refused else "learned", text, entries=entries)
 
     def _say(self, text: str) -> None:
-        self.query_one("#dialogue", DialogueLog).add_said(text)
+        lang = self.session.forced_lang or language_of(text)
+        self.query_one("#dialogue", DialogueLog).add_said(text, lang)
         self._run(_label(text), lambda: self.session.say(text), text)
 
     def _progress(self, line: str) -> None:
@@ -312,7 +314,7 @@ class KejiaApp(App[None]):
 
     def _show_reply(self, reply: Reply, task: str) -> None:
         self.replies.append(reply)
-        self.query_one("#dialogue", DialogueLog).add_reply(reply.kind, reply.text)
+        self.query_one("#dialogue", DialogueLog).add_reply(reply.kind, reply.text, reply.lang)
         if reply.kind in _CHANGES_KB:
             self.query_one("#plan-view", PlanView).mark_stale()
         if reply.outcome is not None:

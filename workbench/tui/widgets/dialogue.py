@@ -15,7 +15,8 @@ from textual.containers import VerticalScroll
 from textual.timer import Timer
 from textual.widgets import Static
 
-from kejia.workbench.tui.widgets._text import plain, printable
+from kejia.workbench.dialogue.templates import replies
+from kejia.workbench.tui.widgets._text import plain, printable, wrapped
 from kejia.workbench.tui.widgets.prompt import with_caret
 
 # The badge colour of each kind of reply: green went through, yellow asks, red did not.
@@ -37,17 +38,22 @@ def shortened(text: str, limit: int = SHOWN) -> str:
     return text if len(text) <= limit else f"{text[:limit]}… ({len(text)} characters)"
 
 
-# A reply's kind in words for people (the kinds are the JSON's statuses).
-BADGE_WORDS = {"unknown": "no plan", "unknown_referent": "not found", "clarify": "question",
-               "infeasible": "impossible", "executed": "done", "not_met": "not done"}
+def badge(kind: str, text: str = "", lang: str = "en") -> Text:
+    """A reply's kind as a coloured label; only a mark when the text says it already.
 
-
-def badge(kind: str, text: str = "") -> Text:
-    """A reply's kind as a coloured label; only a mark when the text says it already."""
-    word = BADGE_WORDS.get(kind, kind)
+    The label is the kind in words in `lang` (``label_KIND`` in rules/replies/LANG.yaml:
+    "question" for clarify, 问题 in Chinese).
+    """
+    word = _label(kind, lang)
     said = text.split(maxsplit=1)[0].lower() if text.strip() else ""
-    label = "●" if said[:4] == word[:4] else word.replace("_", " ")
+    label = "●" if said.startswith(word[:4].lower()) else word.replace("_", " ")
     return Text(f" {label} ", style=KIND_STYLES.get(kind, "reverse"))
+
+
+def _label(kind: str, lang: str) -> str:
+    say = replies(lang)
+    key = f"label_{kind}"
+    return say(key) if key in say.replies else kind
 
 
 class DialogueLog(VerticalScroll):
@@ -57,26 +63,28 @@ class DialogueLog(VerticalScroll):
         super().__init__(**options)  # type: ignore[arg-type]
         self.turns: list[tuple[str, str]] = []  # (who or kind, text), as shown
 
-    def add_said(self, text: str) -> None:
-        """What the user said."""
+    def add_said(self, text: str, lang: str = "en") -> None:
+        """What the user said (`lang`: the language it is in, for "you ›")."""
         self.turns.append(("you", text))
-        self._add(Text.assemble(("you › ", "bold"), plain(shortened(text), "bold")), "said")
+        self._add(Text.assemble((_you(lang), "bold"), plain(shortened(text), "bold")), "said")
 
-    def add_key(self, text: str) -> None:
+    def add_key(self, text: str, lang: str = "en") -> None:
         """What the user did with a key (undo, switching a sentence off)."""
         self.turns.append(("key", text))
-        self._add(Text.assemble(("you › ", "bold"), plain(text, "italic")), "said")
+        self._add(Text.assemble((_you(lang), "bold"), plain(text, "italic")), "said")
 
-    def add_reply(self, kind: str, text: str) -> None:
-        """What the robot answered, after a badge with the kind of the reply."""
+    def add_reply(self, kind: str, text: str, lang: str = "en") -> None:
+        """What the robot answered, after a badge with the kind of the reply (in `lang`)."""
         self.turns.append((kind, text))
         text = shortened(text, 20 * SHOWN)
         if kind == "error":  # the caret must stay under its word: cut, not wrapped
             width = max(self.content_size.width - 2, 20)
-            self._add(Group(badge(kind), with_caret(printable(text), width, "bold red")),
+            self._add(Group(badge(kind, "", lang),
+                            with_caret(printable(text), width, "bold red")),
                       "reply", f"-{kind}")
             return
-        self._add(Text.assemble(badge(kind, text), " ", plain(text)), "reply", f"-{kind}")
+        self._add(Text.assemble(badge(kind, text, lang), " ", plain(text)), "reply",
+                  f"-{kind}")
 
     def on_resize(self) -> None:
         """Keep the newest turn in view when the pane changes size (a resize, the error box)."""
@@ -93,8 +101,15 @@ class DialogueLog(VerticalScroll):
         self._add(plain(text, "dim italic"), "note")
 
     def _add(self, content: RenderableType, *classes: str) -> None:
+        if isinstance(content, Text):  # Chinese: no line starts with ，or 。
+            content = wrapped(content)
         self.mount(Static(content, classes=" ".join(classes)))
         self.call_after_refresh(self.scroll_end, animate=False)
+
+
+def _you(lang: str) -> str:
+    """The user's turn: "you › " (``label_you``)."""
+    return f"{replies(lang)('label_you')} › "
 
 
 class BusyLine(Static):

@@ -19,7 +19,7 @@ from textual.widgets.option_list import Option
 from kejia.planner.outcomes import Plan
 from kejia.workbench.dialogue.outcomes import RequestOutcome
 from kejia.workbench.dialogue.templates import replies
-from kejia.workbench.tui.widgets._text import plain, printable
+from kejia.workbench.tui.widgets._text import plain, printable, wrapped
 
 
 def state_text(state: Sequence[str], before: Sequence[str] | None) -> Text:
@@ -71,32 +71,39 @@ class PlanView(Vertical):
         """Show the outcome of planning `task` (its steps if there is a plan).
 
         `words`: the plan said in words; by default those of the app's reply that holds
-        `outcome` (``Reply.words``).
+        `outcome` (``Reply.words``). In that reply's language: the heading, and for no
+        plan the question back or the reason as the reply says it (``Reply.outcome_said``).
         """
         self.outcome = outcome
+        reply = next((r for r in reversed(getattr(self.app, "replies", []))
+                      if getattr(r, "outcome", None) is outcome), None)
         if words is None:
-            words = next((r.words for r in reversed(getattr(self.app, "replies", []))
-                          if getattr(r, "outcome", None) is outcome), "")
+            words = getattr(reply, "words", "")
         self.words = words
+        lang = getattr(reply, "lang", None) \
+            or getattr(getattr(self.app, "session", None), "lang", "en")
+        say = replies(lang)
         steps = self.query_one("#plan-steps", OptionList)
         steps.clear_options()
         self.states = []
         plan = outcome
         title = self.query_one("#plan-title", Static)
         if not isinstance(plan, Plan):
-            why = plan.said if plan is not None else ""
+            why = (getattr(reply, "outcome_said", "") or plan.said) if plan is not None else ""
             status = plan.status.value if plan is not None else "no plan"
-            self._title = Text.assemble((f"{status}: ", "bold yellow"), plain(task, "italic"),
-                                        "\n", plain(why))
-            title.update(self._title)
+            label = say(f"label_{plan.status.value}") if plan is not None \
+                else say("label_unknown")
+            self._title = Text.assemble(
+                (say("pane_no_plan", status=status, label=label), "bold yellow"),
+                plain(task, "italic"), "\n", plain(why))
+            title.update(wrapped(self._title))
             self.query_one("#plan-state", Static).update("")
             return
-        say = replies(getattr(getattr(self.app, "session", None), "lang", "en"))
         self._title = Text.assemble((say("plan_title", count=len(plan.steps)), "bold"), "  ",
                                     plain(task, "italic"))
         if words:
             self._title.append_text(Text.assemble("\n", plain(words, "green")))
-        title.update(self._title)
+        title.update(wrapped(self._title))
         self.states = [plan.initial_state, *(step.state for step in plan.steps)]
         options = [Option(Text.assemble(("  0  ", "dim"), ("initial state", "italic")))]
         options += [Option(Text.assemble((f"{step.t:>3}  ", "dim"), plain(step.action, "bold")))
@@ -109,9 +116,9 @@ class PlanView(Vertical):
         """Say that the KB changed since this plan was made (give the task again)."""
         if self.outcome is None:
             return
-        self.query_one("#plan-title", Static).update(Text.assemble(
+        self.query_one("#plan-title", Static).update(wrapped(Text.assemble(
             self._title, ("\n(the knowledge changed since: give the task again for a new "
-                          "plan)", "italic yellow")))
+                          "plan)", "italic yellow"))))
 
     def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
         """Show the state at the highlighted step."""
