@@ -33,6 +33,9 @@ def test_an_opening_sign_stays_with_the_character_after_it():
 def test_english_words_and_ids_are_not_split_inside_chinese():
     assert _lines("编号：green_can、red_can", 12) == ["编号：", "green_can、", "red_can"]
     assert _lines("a green can", 7) == ["a green", "can"]
+    # an action's term is one word, its brackets included
+    assert _lines("计划（pick_up(red_can), put_on(red_can,table1)）", 24) == [
+        "计划（pick_up(red_can),", "put_on(red_can,table1)）"]
 
 
 def test_text_without_wide_characters_is_left_to_textual():

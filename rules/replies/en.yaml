@@ -164,6 +164,13 @@ replies:
   label_error: "error"
   label_you: "you"
   pane_no_plan: "{status}: "
+  pane_no_task: "No task yet: give one, such as \"Put the green can on the table.\""
+  pane_initial: "initial state"
+  pane_state_initial: "Initial state"
+  pane_state_after: "State after step {t}"
+  pane_nothing_holds: "(nothing holds)"
+  pane_stale: "(the knowledge changed since: give the task again for a new plan)"
+  pane_answer: "{task}  ({answer})"
   # kejia plan's text; {english} is the planner's own words, {said} the reply's
   cli_plan: "plan of {length} ({ms} ms):"
   cli_length: "{count} steps"

@@ -154,6 +154,13 @@ replies:
   label_error: "错误"
   label_you: "你"
   pane_no_plan: "{label}："
+  pane_no_task: "还没有任务：给我一个，比如“把绿色的罐子放在桌子上。”"
+  pane_initial: "初始状态"
+  pane_state_initial: "初始状态"
+  pane_state_after: "第{t}步之后的状态"
+  pane_nothing_holds: "（什么都不成立）"
+  pane_stale: "（此后我所知道的改变了：再给一次这个任务，就有新的计划）"
+  pane_answer: "{task}（{answer}）"
   # kejia plan's text
   cli_plan: "计划共{length}（{ms} 毫秒）："
   cli_length: "{count}步"

@@ -175,6 +175,14 @@ REPLIES: dict[str, tuple[str, ...]] = {
         "infeasible", "unknown", "unknown_referent", "error")},
     "label_you": (),
     "pane_no_plan": ("status?", "label?"),
+    # the plan pane's own lines: before any task, the steps' states, a plan out of date
+    "pane_no_task": (),
+    "pane_initial": (),
+    "pane_state_initial": (),
+    "pane_state_after": ("t",),
+    "pane_nothing_holds": (),
+    "pane_stale": (),
+    "pane_answer": ("task", "answer"),  # a task with the answer to its question back
     # kejia plan's text (commands.py): the heading, its length, the procedures, the
     # changes; instead of a plan, the planner's English (english) or the reply's words in
     # this language (said; sentence: with its full stop), the outcome's status or label

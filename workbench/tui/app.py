@@ -33,6 +33,7 @@ from kejia.kb.world import World
 from kejia.workbench.dialogue.dialogue_acts import read_act
 from kejia.workbench.dialogue.session import Reply, Session
 from kejia.workbench.dialogue.state import DialogueState, TurnKind
+from kejia.workbench.dialogue.templates import replies
 from kejia.workbench.read_command import Reading, read_manual
 from kejia.workbench.render import asp_syntax
 from kejia.workbench.tui.screens.help import HelpScreen
@@ -281,7 +282,7 @@ class KejiaApp(App[None]):
                 self._manual = None
                 done.reply = call()
                 done.reading = self._manual
-                done.task = _last_task(self.session.state)
+                done.task = _last_task(self.session.state, self.session.lang)
                 done.world, done.entries = self.session.world(), list(self.session.kb.shown)
                 done.program = self.session.program()
             except Exception as error:  # shown by _finish, never a traceback
@@ -479,13 +480,14 @@ def _file_name(path: str) -> str:
     return printable("/".join(parts[-2:]) if parts[-1] == "world.yaml" else parts[-1])
 
 
-def _last_task(state: DialogueState) -> str:
-    """The task the last turn planned, with the answer given to its question back."""
+def _last_task(state: DialogueState, lang: str) -> str:
+    """The task the last turn planned, with the answer given to its question back (in `lang`)."""
     last = state.last
     if last is None or last.kind is not TurnKind.TASK:
         return ""
-    answer = f"  ({last.answer})" if last.answer else ""
-    return f"{last.text}{answer}"
+    if not last.answer:
+        return last.text
+    return replies(lang)("pane_answer", task=last.text, answer=last.answer)
 
 
 def _label(text: str) -> str:

@@ -56,8 +56,7 @@ def _units(line: str) -> list[tuple[int, int, bool]]:
         last = units[-1] if units else None
         if last is not None and not blank and not last[2] and (
                 last[3] or char in NO_LINE_START
-                or (char not in NO_LINE_END and get_character_cell_size(char) < 2
-                    and _narrow(line[last[1] - 1]))):
+                or (_narrow(char) and _narrow(line[last[1] - 1]))):
             last[1], last[3] = end, int(char in NO_LINE_END)  # one unit with the one before
         else:
             units.append([start, end, int(blank), int(char in NO_LINE_END)])
@@ -65,8 +64,7 @@ def _units(line: str) -> list[tuple[int, int, bool]]:
 
 
 def _narrow(char: str) -> bool:
-    return get_character_cell_size(char) < 2 and char not in NO_LINE_START \
-        and char not in NO_LINE_END
+    return get_character_cell_size(char) < 2
 
 
 def breaks(line: str, width: int) -> list[int]:

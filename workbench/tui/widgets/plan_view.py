@@ -22,7 +22,8 @@ from kejia.workbench.dialogue.templates import replies
 from kejia.workbench.tui.widgets._text import plain, printable, wrapped
 
 
-def state_text(state: Sequence[str], before: Sequence[str] | None) -> Text:
+def state_text(state: Sequence[str], before: Sequence[str] | None, lang: str = "en"
+               ) -> Text:
     """The fluents of `state`: first the changes (new + and ended −), then the rest.
 
     In a big world the step's few changes would be lost among dozens of unchanged facts.
@@ -39,7 +40,7 @@ def state_text(state: Sequence[str], before: Sequence[str] | None) -> Text:
         if fluent in previous:
             text.append("  " + printable(fluent) + "\n")
     text.rstrip()
-    return text or Text("(nothing holds)", style="dim")
+    return text or Text(replies(lang)("pane_nothing_holds"), style="dim")
 
 
 class PlanView(Vertical):
@@ -50,12 +51,14 @@ class PlanView(Vertical):
         self.outcome: RequestOutcome | None = None
         self.states: list[tuple[str, ...]] = []
         self.words = ""  # the plan shown, said in words
+        self.lang = "en"  # the language of the reply that gave the plan shown
         self._title = Text()
 
     def compose(self) -> ComposeResult:
         """A title line, the steps, the state."""
-        yield Static(Text("No task yet: give one, such as \"Put the green can on the table.\"",
-                          style="dim italic"), id="plan-title")
+        lang = getattr(getattr(self.app, "session", None), "forced_lang", None) or "en"
+        yield Static(wrapped(plain(replies(lang)("pane_no_task"), "dim italic")),
+                     id="plan-title")
         yield OptionList(id="plan-steps")
         with VerticalScroll(id="plan-state-box"):
             yield Static("", id="plan-state")
@@ -83,6 +86,7 @@ class PlanView(Vertical):
         lang = getattr(reply, "lang", None) \
             or getattr(getattr(self.app, "session", None), "lang", "en")
         say = replies(lang)
+        self.lang = lang
         steps = self.query_one("#plan-steps", OptionList)
         steps.clear_options()
         self.states = []
@@ -105,7 +109,7 @@ class PlanView(Vertical):
             self._title.append_text(Text.assemble("\n", plain(words, "green")))
         title.update(wrapped(self._title))
         self.states = [plan.initial_state, *(step.state for step in plan.steps)]
-        options = [Option(Text.assemble(("  0  ", "dim"), ("initial state", "italic")))]
+        options = [Option(Text.assemble(("  0  ", "dim"), (say("pane_initial"), "italic")))]
         options += [Option(Text.assemble((f"{step.t:>3}  ", "dim"), plain(step.action, "bold")))
                     for step in plan.steps]
         steps.add_options(options)
@@ -116,9 +120,9 @@ class PlanView(Vertical):
         """Say that the KB changed since this plan was made (give the task again)."""
         if self.outcome is None:
             return
+        stale = replies(self.lang)("pane_stale")
         self.query_one("#plan-title", Static).update(wrapped(Text.assemble(
-            self._title, ("\n(the knowledge changed since: give the task again for a new "
-                          "plan)", "italic yellow"))))
+            self._title, ("\n" + stale, "italic yellow"))))
 
     def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
         """Show the state at the highlighted step."""
@@ -129,6 +133,7 @@ class PlanView(Vertical):
         if not 0 <= index < len(self.states):
             return
         before = self.states[index - 1] if index else None
-        label = "Initial state" if index == 0 else f"State after step {index}"
-        self.query_one("#plan-state", Static).update(
-            Text.assemble((f"{label}\n", "bold"), state_text(self.states[index], before)))
+        say = replies(self.lang)
+        label = say("pane_state_initial") if index == 0 else say("pane_state_after", t=index)
+        self.query_one("#plan-state", Static).update(wrapped(Text.assemble(
+            (f"{label}\n", "bold"), state_text(self.states[index], before, self.lang))))
