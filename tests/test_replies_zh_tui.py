@@ -143,3 +143,40 @@ def test_the_plan_pane_says_why_not_as_the_reply_does(tmp_path, lang, task, badg
         _run_at(app, body, (120, 40))
     finally:
         session.close()
+
+
+@pytest.mark.parametrize("lang, sentences, heading, state, initial, stale", [
+    ("zh", ("什么都不能掉下来。",
+            "如果一个物体在木板伸出的一端上，并且木板的另一端上什么都没有，那么它会掉下来。",
+            "把罐子放在桌子上。", "绿色的那个", "撤销。"),
+     "计划共4步  把罐子放在桌子上。（绿色的那个）",
+     "第4步之后的状态\n+ holds(on(green_can,table1))",
+     "  0  初始状态", "（此后我所知道的改变了：再给一次这个任务，就有新的计划）"),
+    ("en", (NORM, FALL, "Put the can on the table.", "the green one", "Undo."),
+     "Plan of 4 steps  Put the can on the table.  (the green one)",
+     "State after step 4\n+ holds(on(green_can,table1))", "  0  initial state",
+     "(the knowledge changed since: give the task again for a new plan)"),
+])
+def test_the_plan_pane_s_own_lines_are_in_the_plan_s_language(tmp_path, lang, sentences,
+                                                              heading, state, initial, stale):
+    from textual.widgets import OptionList
+
+    session = open_session(tmp_path / "kb")
+    app = app_on(session)
+
+    async def body(pilot: Pilot) -> None:
+        for sentence in sentences[:3]:
+            await say(pilot, sentence)
+        reply = await say(pilot, sentences[3])
+        assert reply.kind == "plan" and len(reply.outcome.steps) == 4
+        assert str(app.query_one("#plan-title").render()).startswith(heading + "\n")
+        assert str(app.query_one("#plan-state").render()).startswith(state)
+        steps = app.query_one("#plan-steps", OptionList)
+        assert str(steps.get_option_at_index(0).prompt) == initial
+        await say(pilot, sentences[4])
+        assert str(app.query_one("#plan-title").render()).endswith("\n" + stale)
+
+    try:
+        run(app, body)
+    finally:
+        session.close()

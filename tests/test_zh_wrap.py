@@ -15,7 +15,7 @@ QUESTION = "你说的“罐子”是指哪一个：绿色的罐子还是红色�
 
 def _lines(text: str, width: int) -> list[str]:
     cuts = [0, *breaks(text, width), len(text)]
-    return [text[a:b].rstrip() for a, b in zip(cuts, cuts[1:])]
+    return [text[a:b].rstrip() for a, b in zip(cuts, cuts[1:], strict=False)]
 
 
 def test_a_closing_sign_stays_with_the_character_before_it():
