@@ -24,6 +24,7 @@ from kejia.grammar._yaml import Checker, LineDict
 from kejia.grammar.errors import RuleModuleError, UnknownWordError
 from kejia.grammar.lexicon import Lexicon
 from kejia.grammar.zh_errors import zh_errors
+from kejia.grammar.zh_names import LATIN, latin_key, latin_words
 
 # Section → (token category, the English table its words name).
 SECTIONS: dict[str, tuple[str, str]] = {
@@ -60,6 +61,8 @@ class ZhLexicon:
     place: dict[str, str] = field(default_factory=dict)  # 在 X / 到 X with no locative word
     # the English lexicon the words name (zh_actions: a verb's state, its -ing form)
     lexicon: Lexicon = field(default_factory=Lexicon)
+    # a world's ids in Latin letters (不要打开study_door): kejia.grammar.zh_names
+    latin: dict[str, ZhWord] = field(default_factory=dict)
 
     def vocabulary(self) -> set[str]:
         """Every word the segmenter knows (the grammar's own included)."""
@@ -71,6 +74,7 @@ def read_zh_lexicon(lexicon: Lexicon) -> ZhLexicon:
     zh = ZhLexicon(lexicon=lexicon)
     for document, source in lexicon.languages.get("zh", []):
         _read(document, source, lexicon, zh)
+    zh.latin = latin_words(lexicon)
     return zh
 
 
@@ -190,6 +194,15 @@ def segment(text: str, zh: ZhLexicon) -> Iterator[Token]:
             yield _token("NUM", text[index:end], index, end, line, column)
             index = end
             continue
+        if char.isascii() and char.isalpha():  # a world's id: study_door, ball1, ball 1
+            run = LATIN.match(text, index)
+            assert run is not None
+            word = zh.latin.get(latin_key(run[0]))
+            if word is None:
+                raise _unknown_latin(run[0], line, column, zh)
+            yield _token(word.category, run[0], index, run.end(), line, column)
+            index = run.end()
+            continue
         for size in range(min(longest, len(text) - index), 0, -1):
             word = text[index:index + size]
             if word in table:
@@ -222,6 +235,17 @@ def _unknown(text: str, index: int, line: int, column: int,
     suggestions = nearest(run, table)
     said = zh_errors()
     hint = said.did_you_mean(suggestions) if suggestions else said.say("add_the_word")
+    return UnknownWordError(said.say("unknown_word", word=run), line=line, column=column,
+                            hint=hint, width=len(run))
+
+
+def _unknown_latin(run: str, line: int, column: int, zh: ZhLexicon) -> UnknownWordError:
+    """A Latin word that is no id of the world: the ids close to it, or how to name one."""
+    said = zh_errors()
+    close = difflib.get_close_matches(latin_key(run), sorted(zh.latin), n=3, cutoff=0.5)
+    hint = said.did_you_mean(close) if close else (
+        "拉丁字母的词是世界文件里的名字（study_door、ball1）：用 kejia plan --world W 说到那个世界，"
+        "或者用中文词" if not zh.latin else "这个世界的名字有：" + "、".join(sorted(zh.latin)[:6]))
     return UnknownWordError(said.say("unknown_word", word=run), line=line, column=column,
                             hint=hint, width=len(run))
 

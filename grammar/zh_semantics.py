@@ -24,11 +24,12 @@ from lark.tree import Meta
 from kejia.grammar.errors import SemanticError, caret
 from kejia.grammar.zh_actions import ZhActions
 from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
+from kejia.grammar.zh_names import ZhNames, latin_key
 
 Node = Tree | Token
 
 
-class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_actions.py
+class ToEnglish(ZhActions, ZhNames):  # [zhmanual] the manual's sentences: grammar/zh_actions.py
     """Turns the trees of one Chinese text into the trees of lsnl.lark."""
 
     def __init__(self, zh: ZhLexicon, text: str) -> None:
@@ -466,6 +467,8 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
                 return _tree("bare", [self.word(token)], node)
             return _tree("pronoun", [self.word(token, "PRONOUN")], node)
         children = list(node.children)
+        if node.data == "np_numbered":  # 杯子2 → cup2 (zh_names)
+            return self.numbered(node, _k(children[1]), _k(children[0]), False)
         owner: Tree | None = None
         if node.data == "np_of_adj":  # 木板伸出的一端: the owner is the first noun
             first = _k(children.pop(0))
@@ -476,7 +479,8 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
         for child in children:
             if isinstance(child, Tree) and child.data == "owner":
                 owner = child
-            elif isinstance(child, Tree) and child.data in ("number", "other", "ordinal"):
+            elif isinstance(child, Tree) and child.data in ("number", "other", "ordinal",
+                                                            "numbered"):
                 quantity = child
             elif isinstance(child, Tree) and child.data == "modifier":
                 adjectives.append(_k(child.children[0]))
@@ -489,6 +493,8 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
         of = [_tree("of", [self.np(_owner_np(owner))], owner)] if owner is not None else []
         if quantity is not None and quantity.data == "ordinal":  # 第二个架子 → the second shelf
             return self.ordinal(node, quantity, head, bool(adjectives or of))
+        if quantity is not None and quantity.data == "numbered":  # 2号杯子 → cup2 (zh_names)
+            return self.numbered(node, _k(quantity.children[0]), head, bool(adjectives or of))
         if quantity is not None and quantity.data == "other":
             marker = _k(quantity.children[0]) if quantity.children else head
             if owner is not None:  # 木板的另一端 → the other end of the board
@@ -535,8 +541,9 @@ class ToEnglish(ZhActions):  # [zhmanual] the manual's sentences: grammar/zh_act
 
     # --- words --------------------------------------------------------------------------
     def entry(self, token: Token) -> ZhWord:
-        """The lexicon entry of a Chinese word."""
-        return self.zh.words[str(token.value)]
+        """The lexicon entry of a Chinese word (a world's id in Latin letters: zh_names)."""
+        word = self.zh.words.get(str(token.value))
+        return word if word is not None else self.zh.latin[latin_key(str(token.value))]
 
     def word(self, token: Token, kind: str = "WORD") -> Token:
         """The English word a Chinese word means, at the Chinese word's position."""

@@ -1,0 +1,107 @@
+"""A world's own names in Chinese sentences, and the refusals of the noun phrases English lacks.
+
+In English a world's ids are words of the sentences about that world
+(``workbench/world_words.py``: "Do not open the study door." with a door ``study_door``,
+"ball 1" or "ball1" for ``ball1``). A Chinese sentence names them two ways:
+
+- in Latin letters, as the world file spells them (``不要打开study_door。``, ``把ball1给我。``,
+  ``把ball 1给我。``): the segmenter takes a run of Latin letters, digits and underscores as
+  one word when it is a world's id (``latin_words``);
+- a numbered id by its number: ``2号杯子`` and ``杯子2`` are ``cup2`` (``第二个杯子``, the
+  ordinal, is ``grammar/zh_semantics.py``'s, as in English "the second cup").
+
+A world's words are those ``transform.ruleset.with_world_words`` adds to the English
+lexicon: their source says which id of the world they name, ``world.yaml (thing ball1)``.
+The Chinese word then means that English word, so it has its sort and kind.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import TYPE_CHECKING
+
+from lark import Token, Tree
+
+if TYPE_CHECKING:
+    from kejia.grammar.errors import SemanticError
+    from kejia.grammar.lexicon import Lexicon
+    from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
+
+# The source with_world_words gives a world's word: "FILE (KIND ID)".
+_WORLD_SOURCE = re.compile(r"\((?:place|person|thing) ([a-z][a-z0-9_]*)\)\Z")
+# A run of Latin letters in a Chinese sentence: an id, maybe its number after a space (ball 1).
+LATIN = re.compile(r"[A-Za-z][A-Za-z0-9_]*(?: +[0-9]+(?![0-9A-Za-z_]))?")
+
+
+def latin_words(lexicon: Lexicon) -> dict[str, ZhWord]:
+    """The world's ids the English lexicon holds, each as the Chinese word of its Latin spelling.
+
+    ``study_door`` → the noun "study door" (N), ``zoe`` → the name "zoe" (NAME).
+    """
+    from kejia.grammar.zh_lexicon import ZhWord
+
+    words: dict[str, ZhWord] = {}
+    for table, category in ((lexicon.nouns, "N"), (lexicon.names, "NAME")):
+        for english, entry in table.items():
+            match = _WORLD_SOURCE.search(entry.source)
+            if match is None or match[1] != english.replace(" ", "_"):
+                continue  # the lexicon's own word, or "the second shelf" for shelf2
+            words[match[1]] = ZhWord(match[1], category, english, entry.source)
+    return words
+
+
+def latin_key(run: str) -> str:
+    """The id a Latin run spells: lower case, ``ball 1`` as ``ball1``."""
+    return re.sub(r" +", "", run).lower()
+
+
+def numbered_word(lexicon: Lexicon, noun: str, number: int) -> str | None:
+    """The English word of the world's id numbered `number` of sort `noun` (cup, 2 → "cup2")."""
+    for word in (f"{noun}{number}", f"{noun} {number}"):
+        entry = lexicon.nouns.get(word)
+        if entry is not None:
+            return word
+    return None
+
+
+class ZhNames:
+    """The conversions of ``ToEnglish`` for the world's names and the refused noun phrases.
+
+    Mixed into ``grammar.zh_semantics.ToEnglish``, which gives ``zh``, ``text``, ``np``,
+    ``word``, ``entry``, ``determiner`` and ``fail``.
+    """
+
+    zh: ZhLexicon
+    text: str
+
+    if TYPE_CHECKING:
+        def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError: ...
+
+        def determiner(self, word: str, at: Token) -> Tree: ...
+
+        def entry(self, token: Token) -> ZhWord: ...
+
+        def np(self, node: Tree, definite: bool = True) -> Tree: ...
+
+    def numbered(self, node: Tree, number: Token, head: Token, described: bool) -> Tree:
+        """2号杯子, 杯子2 → cup2: the world's id of that sort and number ("the cup2")."""
+        count = int(number.value) if number.value.isdigit() else self.zh.numbers[number.value]
+        noun = self.entry(head).english
+        said = self.said(node)
+        word = numbered_word(self.zh.lexicon, noun, count)
+        if word is None or described:
+            ident = f"{noun.replace(' ', '_')}{count}"
+            raise self.fail(node, f"'{said}' is no thing of the world ('{said}' names a "
+                            f"numbered id such as {ident})",
+                            f"say it of a world with {ident} (kejia plan --world W), or say "
+                            f"{head.value}" if word is None else
+                            f"a numbered id names one thing: say {head.value}{count}, "
+                            "without other words")
+        return Tree("np", [self.determiner("the", number),
+                           Token.new_borrow_pos("WORD", word, head)], node.meta)
+
+    def said(self, node: Tree | Token) -> str:
+        """The Chinese characters a node spans."""
+        if isinstance(node, Token):
+            return str(node.value)
+        return self.text[node.meta.start_pos:node.meta.end_pos]
