@@ -83,6 +83,8 @@ class ZhNames:
 
         def np(self, node: Tree, definite: bool = True) -> Tree: ...
 
+        def grammar_verb(self, surface: str, at: Tree | Token) -> Token: ...
+
     def numbered(self, node: Tree, number: Token, head: Token, described: bool) -> Tree:
         """2号杯子, 杯子2 → cup2: the world's id of that sort and number ("the cup2")."""
         count = int(number.value) if number.value.isdigit() else self.zh.numbers[number.value]
@@ -105,3 +107,62 @@ class ZhNames:
         if isinstance(node, Token):
             return str(node.value)
         return self.text[node.meta.start_pos:node.meta.end_pos]
+
+    # --- noun phrases English has no counterpart of ------------------------------------
+    def c_relative_claim(self, node: Tree, children: list[Tree | Token]) -> Tree:
+        """桌子上的罐子是红色的, 在厨房里的人是吉姆, 我给你的书在桌子上: refused.
+
+        The English LSNL refuses "The can which is on the table is red.": a relative clause
+        is said in a task only ("Put the can which is on the table on the shelf.").
+        """
+        subject = children[0]
+        assert isinstance(subject, Tree)
+        if subject.data == "np_done":
+            raise self.done(subject)
+        thing = subject.children[-1]
+        assert isinstance(thing, Tree)
+        place = self.said(subject)[:-len(self.said(thing))].rstrip("的")
+        place = place[1:] if place.startswith("在") else place
+        raise self.fail(subject, f"'{self.said(subject)}' names the {self.noun_of(thing)} "
+                        f"by its place, as 'the {self.noun_of(thing)} which is …' does: the "
+                        "LSNL says a thing's place before 的 in a task only "
+                        f"(把{self.said(subject)}放在…), not in information",
+                        f"say where it is in a sentence of its own: {self.said(thing)}在{place}。")
+
+    def done(self, node: Tree) -> SemanticError:
+        """我给你的书 (the book I gave you): a thing named by what was done with it."""
+        thing = self.said(node).rsplit("的", 1)[-1]
+        return self.fail(node, f"'{self.said(node)}' names a thing by what was done with it "
+                         "(a relative clause of a verb, 'the … I gave you'): the LSNL, English "
+                         "too, has none",
+                         f"name it by what it is or where it is: 红色的{thing}, 桌子上的{thing}")
+
+    def t_relative_task(self, node: Tree) -> list[Tree | Token]:
+        """把我给你的书放在桌子上, 拿我给你的书: refused (see done)."""
+        done = next(c for c in node.children if isinstance(c, Tree) and c.data == "np_done")
+        raise self.done(done)
+
+    def noun_of(self, node: Tree) -> str:
+        """The English noun of a Chinese noun phrase's head (for messages)."""
+        head = node.children[-1]
+        if isinstance(head, Token) and head.type in ("N", "NAME"):
+            return self.entry(head).english
+        return "thing"
+
+    def t_give_noun(self, node: Tree) -> list[Tree | Token]:
+        """给女人一个瓶子 → give the woman a bottle; 给桌子一个瓶子: refused, say 把…放在桌子上."""
+        noun, thing = node.children
+        assert isinstance(noun, Token) and isinstance(thing, Tree)
+        entry = self.zh.lexicon.noun(self.entry(noun).english)
+        if entry is not None and entry.person:
+            from kejia.grammar.zh_semantics import _tree
+
+            return [self.grammar_verb("给", node), self.np(_tree("np", [noun], noun)),
+                    self.np(thing)]
+        from kejia.grammar.zh_errors import zh_errors
+
+        raise self.fail(noun, zh_errors().say("unexpected", word=noun.value)
+                        + f": 给{noun.value}{self.said(thing)} gives {self.said(thing)} to "
+                        f"{noun.value} as to a person ('give the {self.entry(noun).english} …'), "
+                        f"and {noun.value} is no person",
+                        f"to put it there say 把{self.said(thing)}放在{noun.value}上。")
