@@ -251,14 +251,45 @@ def _unknown_latin(run: str, line: int, column: int, zh: ZhLexicon) -> UnknownWo
 
 
 def nearest(run: str, table: dict[str, str]) -> list[str]:
-    """Known words close to `run`: sharing its characters, or close as strings; at most 3."""
+    """Known words close to `run`, the closest first; at most 3.
+
+    A typo of a Chinese word is mostly one character for another (卓子 for 桌子), one left
+    out or one too many: the words sharing a character with `run` come first, ranked by
+    their edit distance in characters, then by how many characters they share, then by the
+    characters in the same place (counted from the start or from the end), then by
+    where the first shared one is (卧房: 卧室 before 厨房), then in the lexicon's order (the
+    core words first, then those of larger vocabularies such as GPSR's). Words close as
+    strings follow (difflib). Which characters look or sound alike is not known here.
+    """
     words = [w for w in table if table[w] in SECTIONS_CATEGORIES]
-    # Among words as close, the lexicon's order (the core words first, then those of
-    # larger vocabularies such as GPSR's): sorted() keeps it.
-    sharing = sorted((w for w in words if set(w) & set(run)),
-                     key=lambda w: (-len(set(w) & set(run)), abs(len(w) - len(run))))
+    chars = set(run)
+    sharing = sorted((w for w in words if chars & set(w)),
+                     key=lambda w: (_distance(run, w), -len(chars & set(w)),
+                                    -_in_place(run, w),
+                                    min(i for i, c in enumerate(w) if c in chars)))
     close = difflib.get_close_matches(run, sorted(words), n=3, cutoff=0.3)
     return list(dict.fromkeys([*sharing, *close]))[:3]
+
+
+def _in_place(run: str, word: str) -> int:
+    """How many characters of `word` stand where they stand in `run`, from either end."""
+    return max(sum(a == b for a, b in zip(run, word)),
+               sum(a == b for a, b in zip(reversed(run), reversed(word))))
+
+
+def _distance(first: str, second: str) -> int:
+    """The edit distance in characters: insertions, deletions, substitutions and two
+    neighbours swapped (子桌 for 桌子), each one edit."""
+    rows = [list(range(len(second) + 1))]
+    for i, a in enumerate(first, 1):
+        row = [i]
+        for j, b in enumerate(second, 1):
+            best = min(rows[-1][j] + 1, row[j - 1] + 1, rows[-1][j - 1] + (a != b))
+            if i > 1 and j > 1 and a == second[j - 2] and first[i - 2] == b:
+                best = min(best, rows[-2][j - 2] + 1)
+            row.append(best)
+        rows.append(row)
+    return rows[-1][-1]
 
 
 SECTIONS_CATEGORIES = frozenset({category for category, _ in SECTIONS.values()})
