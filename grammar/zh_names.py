@@ -21,6 +21,7 @@ import re
 from typing import TYPE_CHECKING
 
 from lark import Token, Tree
+from lark.tree import Meta
 
 if TYPE_CHECKING:
     from kejia.grammar.errors import SemanticError
@@ -84,6 +85,12 @@ class ZhNames:
         def np(self, node: Tree, definite: bool = True) -> Tree: ...
 
         def grammar_verb(self, surface: str, at: Tree | Token) -> Token: ...
+
+        def word(self, token: Token, kind: str = "WORD") -> Token: ...
+
+        def pp(self, landmark: Tree, loc: Token | None, marker: str) -> Tree: ...
+
+        def commands(self, node: Tree) -> Tree: ...
 
     def numbered(self, node: Tree, number: Token, head: Token, described: bool) -> Tree:
         """2号杯子, 杯子2 → cup2: the world's id of that sort and number ("the cup2")."""
@@ -166,3 +173,73 @@ class ZhNames:
                         f"{noun.value} as to a person ('give the {self.entry(noun).english} …'), "
                         f"and {noun.value} is no person",
                         f"to put it there say 把{self.said(thing)}放在{noun.value}上。")
+
+    # --- none of a kind, could you ------------------------------------------------------
+    def no_np(self, node: Tree) -> Tree:
+        """罐子 after 没有 → no can; 人 → no person (nobody): only a noun, bare."""
+        english = self.np(node, definite=False)
+        if english.data != "np" or node.data != "np" or any(
+                isinstance(c, Tree) and c.data in ("number", "ordinal", "numbered", "other")
+                for c in node.children):
+            raise self.fail(node, f"'没有{self.said(node)}' says there is none of a kind: after "
+                            "没有 name the kind alone",
+                            "e.g. 桌子上没有罐子。 or 没有人在厨房里。")
+        determiner = english.children[0]
+        assert isinstance(determiner, Tree)
+        at = determiner.children[0]
+        assert isinstance(at, Token)
+        return Tree("np", [self.determiner("no", at), *english.children[1:]], english.meta)
+
+    def c_exists_no(self, node: Tree, children: list[Tree | Token]) -> Tree:
+        """桌子上没有罐子 → There is no can on the table. 厨房里没有人: nobody."""
+        place, loc, thing = children
+        assert isinstance(place, Tree) and isinstance(loc, Token) and isinstance(thing, Tree)
+        return Tree("existential", [self.no_np(thing), self.pp(place, loc, "在")], node.meta)
+
+    def c_none_is(self, node: Tree, children: list[Tree | Token]) -> Tree:
+        """没有人在厨房里 → Nobody is in the kitchen. 没有罐子是红色的 → No can is red."""
+        thing, *rest = children
+        assert isinstance(thing, Tree)
+        if len(rest) == 1 and isinstance(rest[0], Token):  # 是…的
+            adjective = rest[0]
+            predicate = Tree("pred_adj", [self.word(adjective)], _meta_of(adjective))
+        else:
+            landmark = rest[0]
+            assert isinstance(landmark, Tree)
+            loc = rest[1] if len(rest) > 1 else None
+            pp = self.pp(landmark, loc if isinstance(loc, Token) else None, "在")
+            predicate = Tree("pred_pp", [pp], pp.meta)
+        return Tree("copular", [self.no_np(thing), predicate], node.meta)
+
+    def c_none_may(self, node: Tree, children: list[Tree | Token]) -> Tree:
+        """没有罐子能掉下来 → No can may fall."""
+        thing, verb = children
+        assert isinstance(thing, Tree) and isinstance(verb, Token)
+        return Tree("norm", [self.no_np(thing), self.word(verb, "VERB")], node.meta)
+
+    def c_none_will(self, node: Tree, children: list[Tree | Token]) -> Tree:
+        """没有罐子会掉下来 → No can will fall."""
+        thing, verb = children
+        assert isinstance(thing, Tree) and isinstance(verb, Token)
+        return Tree("happening", [self.no_np(thing), self.word(verb, "VERB")], node.meta)
+
+    def could_you(self, node: Tree) -> Tree:
+        """你能打开门吗？ → Could you open the door?  (你可以…吗 too)."""
+        commands = node.children[-1]
+        assert isinstance(commands, Tree)
+        tree = self.commands(commands)
+        first = tree.children[0]
+        assert isinstance(first, Tree)
+        if not any(isinstance(c, Tree) and c.data == "polite" for c in first.children):
+            first.children.insert(0, Tree("polite", [], node.meta))
+        return tree
+
+
+def _meta_of(token: Token) -> Meta:
+    """A tree's meta spanning one token (its line, column and position)."""
+    meta = Meta()
+    meta.line, meta.column = token.line or 0, token.column or 0
+    meta.end_line, meta.end_column = token.end_line or 0, token.end_column or 0
+    meta.start_pos, meta.end_pos = token.start_pos or 0, token.end_pos or 0
+    meta.empty = False
+    return meta
