@@ -21,6 +21,7 @@ language: zh
 
 nouns:
   书: book
+  问题: question
   桌子: table
   桌: table
   瓶子: bottle
@@ -126,6 +127,14 @@ verbs:
   倒下: fall
   摔坏: break
   加热: heat
+  # more verbs of the English list (README "The language (LSNL)": tasks)
+  摆: place
+  摆放: place
+  拿走: take
+  带走: take
+  抓住: grasp
+  前往: {verb: navigate, object: to}
+  回答: answer
 
 numbers:
   一: 1

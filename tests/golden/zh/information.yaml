@@ -30,3 +30,34 @@ pairs:
     english: The book is not on the table.
   - sentence: 绿色的罐子在桌子上。
     english: The green can is on the table.
+  # none of a kind (没有 + a noun), as English "no can", "nobody"
+  - sentence: 桌子上没有罐子。
+    english: There is no can on the table.
+  - sentence: 厨房里没有人。
+    english: There is nobody in the kitchen.
+  - sentence: 没有人在厨房里。
+    english: Nobody is in the kitchen.
+  - sentence: 没有罐子在桌子上。
+    english: No can is on the table.
+  - sentence: 没有罐子是红色的。
+    english: No can is red.
+  - sentence: 桌子上没有红色的罐子。
+    english: There is no red can on the table.
+  - sentence: 桌子上什么都没有。
+    english: There is nothing on the table.
+  # owners before an adjective without 的 (木板伸出的一端): a noun, an indefinite one, a described one
+  - sentence: 红色的罐子在一个木板伸出的一端上。
+    english: The red can is on the sticking-out end of a board.
+  - sentence: 红色的罐子在红色的木板伸出的一端上。
+    english: The red can is on the sticking-out end of the red board.
+  - sentence: 红色的罐子在红木板伸出的一端上。
+    english: The red can is on the sticking-out end of the red board.
+  # near misses
+  - sentence: 桌子上没有两个罐子。
+    error: "'没有两个罐子' says there is none of a kind: after 没有 name the kind alone"
+  - sentence: 没有吉姆在厨房里。
+    error: "e.g. 桌子上没有罐子。 or 没有人在厨房里。"
+    note: a name is one person, not a kind (English has no 'no Jim' either)
+  - sentence: 没有罐子会掉下来。
+    error: "'no …' or 'nothing' cannot be the subject of what happens"
+    note: the English refusal of "No can will fall." at the Chinese words

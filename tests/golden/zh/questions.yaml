@@ -30,3 +30,18 @@ pairs:
     error: "say 告诉我桌子上有几个罐子。"
   - sentence: 书不在桌子上吗？
     error: "no transformation rule handles a negative question"
+    note: the English refuses "Is the book not on the table?" with this message too
+  - sentence: 门不是开着的吗？
+    error: "no transformation rule handles a negative question/yesno sentence"
+    note: English "Is the door not open?" is refused the same
+  - sentence: 门没有开着吗？
+    error: "no transformation rule handles a negative question/yesno sentence"
+  - sentence: 吉姆不在厨房里吗？
+    error: "no transformation rule handles a negative question/yesno sentence"
+  # could you (a task asked, as English "Could you …?")
+  - sentence: 你能打开门吗？
+    english: Could you open the door?
+  - sentence: 你可以把书给我吗？
+    english: Could you give the book to me?
+  - sentence: 你能去厨房，然后把书拿给我吗？
+    english: Could you go to the kitchen and bring the book to me?

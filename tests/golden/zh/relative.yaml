@@ -1,5 +1,7 @@
 # A place before 的 (桌子上的罐子, 在卧室里的弗朗西斯) in a task: the thing and where it is now,
 # the English relative clause "… which is on the table" (or "the can on the table").
+# In information the English has none ("The can which is on the table is red." is refused),
+# nor a relative clause of a verb ("the book I gave you"): the near misses below.
 pairs:
   - sentence: 把桌子上的罐子放在架子上。
     english: Put the can which is on the table on the shelf.
@@ -16,8 +18,26 @@ pairs:
     english: Bring the book which is on the table to me.
   # near misses
   - sentence: 桌子上的罐子是红色的。
-    error: "这里不能用“的”"
-    note: a place before 的 is said in a task only (the English has no relative clause in information)
+    error: "1:1: '桌子上的罐子' names the can by its place, as 'the can which is …' does"
+    note: >-
+      the English refuses "The can which is on the table is red." (no relative clause in
+      information): the Chinese too, at the Chinese words, with the sentence to say instead
+  - sentence: 桌子上的罐子是红色的。
+    error: "say where it is in a sentence of its own: 罐子在桌子上。"
+  - sentence: 在厨房里的人是吉姆。
+    error: "1:1: '在厨房里的人' names the person by its place"
+    note: English "The person who is in the kitchen is Jim." is refused the same
+  - sentence: 桌子上的书在厨房里。
+    error: "a thing's place before 的 in a task only"
+  - sentence: 如果桌子上的罐子是红色的，那么它会掉下来。
+    error: "'桌子上的罐子' names the can by its place"
+  - sentence: 我给你的书在桌子上。
+    error: "1:1: '我给你的书' names a thing by what was done with it"
+    note: English has no relative clause of a verb ("the book I gave you") either
+  - sentence: 把我给你的书放在桌子上。
+    error: "1:2: '我给你的书' names a thing by what was done with it"
+  - sentence: 拿吉姆给我的书。
+    error: "name it by what it is or where it is: 红色的书, 桌子上的书"
   - sentence: 把在桌子的书拿给我。
     error: "这里可以接：方位词（上、里）"
     note: 在 X 的 would read X as an owner; say 在桌子上的书

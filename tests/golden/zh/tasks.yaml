@@ -28,3 +28,61 @@ pairs:
     english: Pick up the book and then put it on the table.
   - sentence: 拿书给我。
     english: Fetch me the book.
+  # the verbs of the English list (README "The language (LSNL)": tasks) not paired above
+  - sentence: 把书送到厨房。
+    english: Deliver the book to the kitchen.
+  - sentence: 把书带到厨房。
+    english: Take the book to the kitchen.
+    note: bring, take and deliver to a place all mean delivered there
+  - sentence: 拿走书。
+    english: Take the book.
+  - sentence: 把书拿走。
+    english: Take the book.
+  - sentence: 抓住杯子。
+    english: Grasp the cup.
+  - sentence: 抓杯子。
+    english: Grasp the cup.
+  - sentence: 拿起杯子。
+    english: Pick up the cup.
+  - sentence: 把书摆在桌子上。
+    english: Place the book on the table.
+  - sentence: 放下书。
+    english: Put down the book.
+  - sentence: 把书放下。
+    english: Put down the book.
+  - sentence: 把书移动到厨房。
+    english: Move the book to the kitchen.
+  - sentence: 前往厨房。
+    english: Navigate to the kitchen.
+  - sentence: 进入厨房。
+    english: Enter the kitchen.
+  - sentence: 关上门。
+    english: Close the door.
+  - sentence: 按开始键。
+    english: Press the start button.
+  - sentence: 找书。
+    english: Find the book.
+  - sentence: 寻找书。
+    english: Look for the book.
+  - sentence: 回答问题。
+    english: Answer a question.
+  - sentence: 把书放回去。
+    english: Put the book back.
+  - sentence: 找到玛丽，然后把书给她。
+    english: Find Mary and then give the book to her.
+    note: 她 (her) is the woman named before, as 'her' in English
+  - sentence: 给女人一个瓶子。
+    english: Give the woman a bottle.
+    note: 给 with a noun before the thing, when the noun is a person's
+  - sentence: 永远不要打开厨房门，然后去厨房。
+    english: Never open the kitchen door and then go to the kitchen.
+  # near misses: 给 a thing to furniture
+  - sentence: 给桌子一个瓶子。
+    error: "1:2: 这里不能用“桌子”: 给桌子一个瓶子 gives 一个瓶子 to 桌子 as to a person"
+    note: English "Give the table a bottle." is accepted (with(X,Y) for a table); in Chinese 给 gives to someone
+  - sentence: 给桌子一个瓶子。
+    error: "to put it there say 把一个瓶子放在桌子上。"
+  - sentence: 给架子红瓶子。
+    error: "to put it there say 把红瓶子放在架子上。"
+  - sentence: 把她给我。
+    error: "'她' has nothing to refer to"
