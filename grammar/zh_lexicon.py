@@ -197,10 +197,10 @@ def segment(text: str, zh: ZhLexicon) -> Iterator[Token]:
         if char.isascii() and char.isalpha():  # a world's id: study_door, ball1, ball 1
             run = LATIN.match(text, index)
             assert run is not None
-            word = zh.latin.get(latin_key(run[0]))
-            if word is None:
+            named = zh.latin.get(latin_key(run[0]))
+            if named is None:
                 raise _unknown_latin(run[0], line, column, zh)
-            yield _token(word.category, run[0], index, run.end(), line, column)
+            yield _token(named.category, run[0], index, run.end(), line, column)
             index = run.end()
             continue
         for size in range(min(longest, len(text) - index), 0, -1):
@@ -244,8 +244,9 @@ def _unknown_latin(run: str, line: int, column: int, zh: ZhLexicon) -> UnknownWo
     said = zh_errors()
     close = difflib.get_close_matches(latin_key(run), sorted(zh.latin), n=3, cutoff=0.5)
     hint = said.did_you_mean(close) if close else (
-        "拉丁字母的词是世界文件里的名字（study_door、ball1）：用 kejia plan --world W 说到那个世界，"
-        "或者用中文词" if not zh.latin else "这个世界的名字有：" + "、".join(sorted(zh.latin)[:6]))
+        "用拉丁字母写的词是世界文件里的名字（如 study_door、ball1）：请用 kejia plan --world W "
+        "指定那个世界，或者用中文词" if not zh.latin
+        else "这个世界的名字有：" + "、".join(sorted(zh.latin)[:6]))
     return UnknownWordError(said.say("unknown_word", word=run), line=line, column=column,
                             hint=hint, width=len(run))
 
@@ -273,13 +274,12 @@ def nearest(run: str, table: dict[str, str]) -> list[str]:
 
 def _in_place(run: str, word: str) -> int:
     """How many characters of `word` stand where they stand in `run`, from either end."""
-    return max(sum(a == b for a, b in zip(run, word)),
-               sum(a == b for a, b in zip(reversed(run), reversed(word))))
+    return max(sum(a == b for a, b in zip(run, word, strict=False)),
+               sum(a == b for a, b in zip(reversed(run), reversed(word), strict=False)))
 
 
 def _distance(first: str, second: str) -> int:
-    """The edit distance in characters: insertions, deletions, substitutions and two
-    neighbours swapped (子桌 for 桌子), each one edit."""
+    """The edit distance in characters; two neighbours swapped (子桌 for 桌子) is one edit."""
     rows = [list(range(len(second) + 1))]
     for i, a in enumerate(first, 1):
         row = [i]

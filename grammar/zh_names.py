@@ -28,6 +28,8 @@ if TYPE_CHECKING:
     from kejia.grammar.lexicon import Lexicon
     from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
 
+Node = Tree | Token
+
 # The source with_world_words gives a world's word: "FILE (KIND ID)".
 _WORLD_SOURCE = re.compile(r"\((?:place|person|thing) ([a-z][a-z0-9_]*)\)\Z")
 # A run of Latin letters in a Chinese sentence: an id, maybe its number after a space (ball 1).
@@ -75,22 +77,15 @@ class ZhNames:
     zh: ZhLexicon
     text: str
 
-    if TYPE_CHECKING:
-        def fail(self, node: Tree | Token, message: str, hint: str = "") -> SemanticError: ...
-
-        def determiner(self, word: str, at: Token) -> Tree: ...
-
-        def entry(self, token: Token) -> ZhWord: ...
-
-        def np(self, node: Tree, definite: bool = True) -> Tree: ...
-
-        def grammar_verb(self, surface: str, at: Tree | Token) -> Token: ...
-
-        def word(self, token: Token, kind: str = "WORD") -> Token: ...
-
-        def pp(self, landmark: Tree, loc: Token | None, marker: str) -> Tree: ...
-
-        def commands(self, node: Tree) -> Tree: ...
+    if TYPE_CHECKING:  # provided by ToEnglish
+        def fail(self, node: Node, message: str, hint: str = "") -> SemanticError: ...  # noqa: D102
+        def determiner(self, word: str, at: Token) -> Tree: ...  # noqa: D102
+        def entry(self, token: Token) -> ZhWord: ...  # noqa: D102
+        def np(self, node: Tree, definite: bool = True) -> Tree: ...  # noqa: D102
+        def grammar_verb(self, surface: str, at: Node) -> Token: ...  # noqa: D102
+        def word(self, token: Token, kind: str = "WORD") -> Token: ...  # noqa: D102
+        def pp(self, landmark: Tree, loc: Token | None, marker: str) -> Tree: ...  # noqa: D102
+        def commands(self, node: Tree) -> Tree: ...  # noqa: D102
 
     def numbered(self, node: Tree, number: Token, head: Token, described: bool) -> Tree:
         """2号杯子, 杯子2 → cup2: the world's id of that sort and number ("the cup2")."""
@@ -109,14 +104,14 @@ class ZhNames:
         return Tree("np", [self.determiner("the", number),
                            Token.new_borrow_pos("WORD", word, head)], node.meta)
 
-    def said(self, node: Tree | Token) -> str:
+    def said(self, node: Node) -> str:
         """The Chinese characters a node spans."""
         if isinstance(node, Token):
             return str(node.value)
         return self.text[node.meta.start_pos:node.meta.end_pos]
 
     # --- noun phrases English has no counterpart of ------------------------------------
-    def c_relative_claim(self, node: Tree, children: list[Tree | Token]) -> Tree:
+    def c_relative_claim(self, node: Tree, children: list[Node]) -> Tree:
         """桌子上的罐子是红色的, 在厨房里的人是吉姆, 我给你的书在桌子上: refused.
 
         The English LSNL refuses "The can which is on the table is red.": a relative clause
@@ -144,7 +139,7 @@ class ZhNames:
                          "too, has none",
                          f"name it by what it is or where it is: 红色的{thing}, 桌子上的{thing}")
 
-    def t_relative_task(self, node: Tree) -> list[Tree | Token]:
+    def t_relative_task(self, node: Tree) -> list[Node]:
         """把我给你的书放在桌子上, 拿我给你的书: refused (see done)."""
         done = next(c for c in node.children if isinstance(c, Tree) and c.data == "np_done")
         raise self.done(done)
@@ -156,7 +151,7 @@ class ZhNames:
             return self.entry(head).english
         return "thing"
 
-    def t_give_noun(self, node: Tree) -> list[Tree | Token]:
+    def t_give_noun(self, node: Tree) -> list[Node]:
         """给女人一个瓶子 → give the woman a bottle; 给桌子一个瓶子: refused, say 把…放在桌子上."""
         noun, thing = node.children
         assert isinstance(noun, Token) and isinstance(thing, Tree)
@@ -190,13 +185,13 @@ class ZhNames:
         assert isinstance(at, Token)
         return Tree("np", [self.determiner("no", at), *english.children[1:]], english.meta)
 
-    def c_exists_no(self, node: Tree, children: list[Tree | Token]) -> Tree:
+    def c_exists_no(self, node: Tree, children: list[Node]) -> Tree:
         """桌子上没有罐子 → There is no can on the table. 厨房里没有人: nobody."""
         place, loc, thing = children
         assert isinstance(place, Tree) and isinstance(loc, Token) and isinstance(thing, Tree)
         return Tree("existential", [self.no_np(thing), self.pp(place, loc, "在")], node.meta)
 
-    def c_none_is(self, node: Tree, children: list[Tree | Token]) -> Tree:
+    def c_none_is(self, node: Tree, children: list[Node]) -> Tree:
         """没有人在厨房里 → Nobody is in the kitchen. 没有罐子是红色的 → No can is red."""
         thing, *rest = children
         assert isinstance(thing, Tree)
@@ -211,13 +206,13 @@ class ZhNames:
             predicate = Tree("pred_pp", [pp], pp.meta)
         return Tree("copular", [self.no_np(thing), predicate], node.meta)
 
-    def c_none_may(self, node: Tree, children: list[Tree | Token]) -> Tree:
+    def c_none_may(self, node: Tree, children: list[Node]) -> Tree:
         """没有罐子能掉下来 → No can may fall."""
         thing, verb = children
         assert isinstance(thing, Tree) and isinstance(verb, Token)
         return Tree("norm", [self.no_np(thing), self.word(verb, "VERB")], node.meta)
 
-    def c_none_will(self, node: Tree, children: list[Tree | Token]) -> Tree:
+    def c_none_will(self, node: Tree, children: list[Node]) -> Tree:
         """没有罐子会掉下来 → No can will fall."""
         thing, verb = children
         assert isinstance(thing, Tree) and isinstance(verb, Token)
