@@ -229,6 +229,16 @@ class ZhNames:
             first.children.insert(0, Tree("polite", [], node.meta))
         return tree
 
+    def c_nothing_is(self, node: Tree, children: list[Node]) -> Tree:
+        """什么都不在桌子上 → Nothing is on the table."""
+        what, _negation, landmark, *loc = children
+        assert isinstance(what, Token) and isinstance(landmark, Tree)
+        place = loc[0] if loc and isinstance(loc[0], Token) else None
+        pp = self.pp(landmark, place, "在")
+        nothing = Tree("nothing", [Token.new_borrow_pos("NOTHING", "nothing", what)],
+                       _meta_of(what))
+        return Tree("copular", [nothing, Tree("pred_pp", [pp], pp.meta)], node.meta)
+
 
 def _meta_of(token: Token) -> Meta:
     """A tree's meta spanning one token (its line, column and position)."""

@@ -30,3 +30,10 @@ pairs:
   # near misses
   - sentence: 永远不要每个杯子。
     error: "这里不能用“每”"
+  # nothing, not … anything
+  - sentence: 桌子上什么都没有。
+    english: There is not anything on the table.
+  - sentence: 什么都不在桌子上。
+    english: Nothing is on the table.
+  - sentence: 什么都不在厨房里。
+    english: Nothing is in the kitchen.

@@ -52,3 +52,16 @@ pairs:
     note: a claim about each says 都 before the verb
   - sentence: 把每两个杯子都放在桌子上。
     error: "1:3: 这里不能用“两”"
+  - sentence: 如果每个杯子都在桌子上，那么它会掉下来。
+    error: "1:3: 'every' in an if-rule: a rule is about every one already"
+  - sentence: 每个杯子都在每张桌子上。
+    error: "1:7: 这里不能用“每”"
+    note: English refuses a second every too ("Every cup is on every table.")
+  # --- each: the same as every (README "Every, each, all") ----------------------------
+  - sentence: 把每个杯子都放在洗碗机里。
+    english: Put each cup in the dishwasher.
+  - sentence: 把每个东西都放回去。
+    english: Put each thing where it belongs.
+    note: back is where each belongs (a world file's belongs:)
+  - sentence: 把每个东西都放回去。
+    english: Put each thing back.

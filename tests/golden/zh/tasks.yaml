@@ -86,3 +86,13 @@ pairs:
     error: "to put it there say 把红瓶子放在架子上。"
   - sentence: 把她给我。
     error: "'她' has nothing to refer to"
+  - sentence: 带可乐。
+    error: "'带' needs a place or someone to take it to: Where should I bring it, or to whom?"
+    note: as English "Bring the coke.", asked back
+  - sentence: 送书。
+    error: "Where should I deliver it, or to whom?"
+  - sentence: 把书放在它上。
+    error: "1:5: '它' has nothing to refer to before it in this sentence"
+    note: a pronoun never points into its own clause ("Put the book on it.")
+  - sentence: 从餐厅拿21罐啤酒。
+    error: "1:5: '21': a number of things must be from 1 to 20"
