@@ -194,12 +194,9 @@ def segment(text: str, zh: ZhLexicon) -> Iterator[Token]:
             yield _token("NUM", text[index:end], index, end, line, column)
             index = end
             continue
-        if char.isascii() and char.isalpha():  # a world's id: study_door, ball1, ball 1
-            run = LATIN.match(text, index)
-            assert run is not None
-            named = zh.latin.get(latin_key(run[0]))
-            if named is None:
-                raise _unknown_latin(run[0], line, column, zh)
+        run = LATIN.match(text, index) if char.isascii() and char.isalpha() else None
+        named = zh.latin.get(latin_key(run[0])) if run and run[0] not in table else None
+        if run and named is not None:  # a world's id: study_door, ball1, ball 1
             yield _token(named.category, run[0], index, run.end(), line, column)
             index = run.end()
             continue
@@ -210,6 +207,8 @@ def segment(text: str, zh: ZhLexicon) -> Iterator[Token]:
                 index += size
                 break
         else:
+            if run:  # Latin letters that are no word: the world's ids close to them
+                raise _unknown_latin(run[0], line, column, zh)
             raise _unknown(text, index, line, column, table)
 
 

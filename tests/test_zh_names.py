@@ -163,3 +163,14 @@ def test_an_unknown_word_suggests_the_closest_first(rules, typo, first):
 def test_the_suggestion_is_in_the_message(transformer):
     with pytest.raises(UnknownWordError, match="你是不是想说“卧室”"):
         transformer.translate("吉姆在卧房里。")
+
+
+def test_a_chinese_word_in_latin_letters_stays_the_lexicons(tmp_path):
+    from kejia.transform.ruleset import load_rules
+
+    folder = tmp_path / "rules"
+    folder.mkdir()
+    (folder / "zh.yaml").write_text("lexicon: 1\nlanguage: zh\nnouns:\n  TV: box\n",
+                                    encoding="utf-8")
+    world = rules_for(load_rules([folder]), load_world(STUDY))
+    assert asp(Transformer(world), "把TV给我。") == asp(Transformer(world), "Give the box to me.")
