@@ -239,13 +239,22 @@ def _unknown(text: str, index: int, line: int, column: int,
 
 
 def _unknown_latin(run: str, line: int, column: int, zh: ZhLexicon) -> UnknownWordError:
-    """A Latin word that is no id of the world: the ids close to it, or how to name one."""
+    """Latin letters that are no word: the world's ids close to them, or how to name one.
+
+    Without a world, a run that looks like an id (study_door, ball1) is told to name its
+    world; any other (x, book) to be added to the lexicon, as any unknown word.
+    """
     said = zh_errors()
     close = difflib.get_close_matches(latin_key(run), sorted(zh.latin), n=3, cutoff=0.5)
-    hint = said.did_you_mean(close) if close else (
-        "用拉丁字母写的词是世界文件里的名字（如 study_door、ball1）：请用 kejia plan --world W "
-        "指定那个世界，或者用中文词" if not zh.latin
-        else "这个世界的名字有：" + "、".join(sorted(zh.latin)[:6]))
+    if close:
+        hint = said.did_you_mean(close)
+    elif zh.latin:
+        hint = "这个世界的名字有：" + "、".join(sorted(zh.latin)[:6])
+    elif re.search(r"[_0-9]", run):
+        hint = ("用拉丁字母写的词是世界文件里的名字（如 study_door、ball1）：请用 kejia plan "
+                "--world W 指定那个世界，或者用中文词")
+    else:
+        hint = said.say("add_the_word")
     return UnknownWordError(said.say("unknown_word", word=run), line=line, column=column,
                             hint=hint, width=len(run))
 

@@ -42,11 +42,11 @@ def test_an_unknown_word_close_to_none_says_where_to_add_it(rules):
 
 
 def test_an_unexpected_word_says_in_chinese_what_could_stand_there(rules):
-    assert _refusal(rules, "给桌子一个红瓶子。") == (
-        "1:2: 这里不能用“桌子”\n"
-        "  给桌子一个红瓶子。\n"
+    assert _refusal(rules, "给红色一个瓶子。") == (  # 给桌子…: tests/test_zh_names.py
+        "1:2: 这里不能用“红色”\n"
+        "  给红色一个瓶子。\n"
         "    ^^^^\n"
-        "这里可以接：名字（吉姆……）、代词（我、它……）")
+        "这里可以接：名词（书、桌子……）、名字（吉姆……）、代词（我、它……）")
 
 
 def test_a_sentence_that_ends_too_soon_says_so_in_chinese(rules):

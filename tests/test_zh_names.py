@@ -174,3 +174,16 @@ def test_a_chinese_word_in_latin_letters_stays_the_lexicons(tmp_path):
                                     encoding="utf-8")
     world = rules_for(load_rules([folder]), load_world(STUDY))
     assert asp(Transformer(world), "把TV给我。") == asp(Transformer(world), "Give the box to me.")
+
+
+def test_latin_letters_unlike_an_id_are_a_word_to_add(transformer):
+    with pytest.raises(UnknownWordError, match="请把它加到中文词典文件里"):
+        transformer.translate("把book给我。")
+
+
+def test_gei_with_furniture_says_to_put_it_there(rules):
+    with pytest.raises(KejiaError) as error:
+        rules.parser.parse("给桌子一个红瓶子。")
+    message = str(error.value)
+    assert message.startswith("1:2: 这里不能用“桌子”: 给桌子一个红瓶子 gives 一个红瓶子 to 桌子")
+    assert message.endswith("    ^^^^\nto put it there say 把一个红瓶子放在桌子上。")
