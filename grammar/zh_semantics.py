@@ -493,8 +493,6 @@ class ToEnglish(ZhActions, ZhNames):  # [zhmanual] the manual's sentences: gramm
         assert head is not None
         words: list[Node] = [*(self.word(a) for a in adjectives), self.word(head)]
         of = [_tree("of", [self.np(_owner_np(owner))], owner)] if owner is not None else []
-        if owner is not None and _k_or_none(owner.children[0], "PRON"):  # 它伸出的一端: of it
-            of = [_tree("of", [self.np(_tree("pronoun", owner.children, owner))], owner)]
         if quantity is not None and quantity.data == "ordinal":  # 第二个架子 → the second shelf
             return self.ordinal(node, quantity, head, bool(adjectives or of))
         if quantity is not None and quantity.data == "numbered":  # 2号杯子 → cup2 (zh_names)
@@ -589,11 +587,6 @@ def _np_and_loc(children: list[Node]) -> tuple[Tree, Token | None]:
     landmark = _t(children[0])
     loc = _k(children[1]) if len(children) > 1 else None
     return landmark, loc
-
-
-def _k_or_none(node: Node, kind: str) -> bool:
-    """Whether `node` is a token of `kind` (zh_names: the owner 它 of 它伸出的一端)."""
-    return isinstance(node, Token) and node.type == kind
 
 
 def _span_nodes(nodes: list[Node]) -> Meta:
