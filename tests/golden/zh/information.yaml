@@ -59,5 +59,5 @@ pairs:
     error: "e.g. 桌子上没有罐子。 or 没有人在厨房里。"
     note: a name is one person, not a kind (English has no 'no Jim' either)
   - sentence: 没有罐子会掉下来。
-    error: "'no …' or 'nothing' cannot be the subject of what happens"
+    error: "1:3: “没有……”或“什么都……”不能当作会发生什么的主语"
     note: the English refusal of "No can will fall." at the Chinese words

@@ -53,7 +53,7 @@ pairs:
   - sentence: 把每两个杯子都放在桌子上。
     error: "1:3: 这里不能用“两”"
   - sentence: 如果每个杯子都在桌子上，那么它会掉下来。
-    error: "1:3: 'every' in an if-rule: a rule is about every one already"
+    error: "1:3: 规则里的“每个杯子”：规则本来就是说每一个的"
   - sentence: 每个杯子都在每张桌子上。
     error: "1:7: 这里不能用“每”"
     note: English refuses a second every too ("Every cup is on every table.")

@@ -85,14 +85,14 @@ pairs:
   - sentence: 给架子红瓶子。
     error: "to put it there say 把红瓶子放在架子上。"
   - sentence: 把她给我。
-    error: "'她' has nothing to refer to"
+    error: "1:2: 这句话里“她”前面没有可以指的人"
   - sentence: 带可乐。
-    error: "'带' needs a place or someone to take it to: Where should I bring it, or to whom?"
+    error: "1:1: “带”需要一个地方或者要交给的人：我应该把它带到哪里，或者带给谁？"
     note: as English "Bring the coke.", asked back
   - sentence: 送书。
-    error: "Where should I deliver it, or to whom?"
+    error: "我应该把它送到哪里，或者送给谁？"
   - sentence: 把书放在它上。
-    error: "1:5: '它' has nothing to refer to before it in this sentence"
+    error: "1:5: 这句话里“它”前面没有可以指的东西"
     note: a pronoun never points into its own clause ("Put the book on it.")
   - sentence: 从餐厅拿21罐啤酒。
-    error: "1:5: '21': a number of things must be from 1 to 20"
+    error: "1:5: “21”：东西的数量必须在1到20之间"
