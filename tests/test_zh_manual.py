@@ -50,6 +50,16 @@ def plan(capsys: pytest.CaptureFixture[str], kb: Path, task: str) -> list[str]:
     return [step["action"] for step in json.loads(out)["outcome"]["steps"]]
 
 
+def assert_every_line_with_words_accounted(reading: dict, lines: list[str]) -> None:
+    """Every line of a manual with words is learned or listed for review with its reason."""
+    accounted = {x["line"] for x in reading["learned"] + reading["review"]}
+    accounted |= {n for x in reading["learned"] + reading["review"] for n in x.get("lines", [])}
+    worded = {n for n, line in enumerate(lines, 1)
+              if any(c.isalnum() for c in line) and not set(line.strip()) <= set("|-: =")}
+    assert worded <= accounted
+    assert all(x["reason"] for x in reading["review"])
+
+
 def test_the_chinese_manual_reads_to_the_knowledge_of_the_english_one(capsys, tmp_path):
     readings = {m.name: read(capsys, tmp_path / m.stem, m) for m in (ENGLISH, CHINESE)}
     english = knowledge(capsys, tmp_path / ENGLISH.stem)
@@ -60,14 +70,8 @@ def test_the_chinese_manual_reads_to_the_knowledge_of_the_english_one(capsys, tm
     zh = readings[CHINESE.name]
     assert zh["counts"]["learned"] == readings[ENGLISH.name]["counts"]["learned"] == 6
     assert zh["counts"]["refused"] == 0
-    # every line of the Chinese manual with words is learned or listed with a reason
     lines = CHINESE.read_text(encoding="utf-8").splitlines()
-    accounted = {x["line"] for x in zh["learned"] + zh["review"]}
-    accounted |= {n for x in zh["learned"] + zh["review"] for n in x.get("lines", [])}
-    worded = {n for n, line in enumerate(lines, 1)
-              if any(c.isalnum() for c in line) and not set(line.strip()) <= set("|-: =")}
-    assert worded <= accounted
-    assert all(x["reason"] for x in zh["review"])
+    assert_every_line_with_words_accounted(zh, lines)
     # the lines about the task are the ones learned, found by their words
     about = {n for n, line in enumerate(lines, 1) if any(w in line for w in (
         "你按开始键", "按暂停键", "只有微波炉", "会变热", "不要打开它", "加热食物："))}

@@ -17,7 +17,15 @@ import pytest
 
 from kejia.transform.canonical import difference
 from kejia.workbench.read_command import pieces, procedure_sentence
-from tests.test_zh_manual import CHINESE, TASKS, knowledge, plan, read, run
+from tests.test_zh_manual import (
+    CHINESE,
+    TASKS,
+    assert_every_line_with_words_accounted,
+    knowledge,
+    plan,
+    read,
+    run,
+)
 
 OTHER = CHINESE.with_name("manual_b.zh.txt")
 
@@ -32,13 +40,7 @@ def test_the_other_chinese_manual_reads_to_the_knowledge_of_the_first(capsys, tm
     assert first["counts"]["learned"] == 6
     lines = OTHER.read_text(encoding="utf-8").splitlines()
     assert len(lines) > len(CHINESE.read_text(encoding="utf-8").splitlines())
-    # every line with words is learned or listed for review, each with its reason
-    accounted = {x["line"] for x in other["learned"] + other["review"]}
-    accounted |= {n for x in other["learned"] + other["review"] for n in x.get("lines", [])}
-    worded = {n for n, line in enumerate(lines, 1)
-              if any(c.isalnum() for c in line) and not set(line.strip()) <= set("|-: =")}
-    assert worded <= accounted
-    assert all(x["reason"] for x in other["review"])
+    assert_every_line_with_words_accounted(other, lines)
     # the lines learned are the ones in the new wordings, found by their words
     about = {n for n, line in enumerate(lines, 1) if any(w in line for w in (
         "加热步骤：", "当微波炉加热时", "只有微波炉不在加热时", "门关着时，按",
