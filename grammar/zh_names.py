@@ -85,7 +85,6 @@ class ZhNames:
         def grammar_verb(self, surface: str, at: Node) -> Token: ...  # noqa: D102
         def word(self, token: Token, kind: str = "WORD") -> Token: ...  # noqa: D102
         def pp(self, landmark: Tree, loc: Token | None, marker: str) -> Tree: ...  # noqa: D102
-        def commands(self, node: Tree) -> Tree: ...  # noqa: D102
 
     def numbered(self, node: Tree, number: Token, head: Token, described: bool) -> Tree:
         """2号杯子, 杯子2 → cup2: the world's id of that sort and number ("the cup2")."""
@@ -131,6 +130,10 @@ class ZhNames:
                         f"(把{self.said(subject)}放在…), not in information",
                         f"say where it is in a sentence of its own: {self.said(thing)}在{place}。")
 
+    def relative_claim(self, node: Tree) -> Tree:
+        """在厨房里的人是吉姆 said as a sentence of its own: refused as c_relative_claim."""
+        return self.c_relative_claim(node, list(node.children))
+
     def done(self, node: Tree) -> SemanticError:
         """我给你的书 (the book I gave you): a thing named by what was done with it."""
         thing = self.said(node).rsplit("的", 1)[-1]
@@ -169,7 +172,7 @@ class ZhNames:
                         f"and {noun.value} is no person",
                         f"to put it there say 把{self.said(thing)}放在{noun.value}上。")
 
-    # --- none of a kind, could you ------------------------------------------------------
+    # --- none of a kind ----------------------------------------------------------------
     def no_np(self, node: Tree) -> Tree:
         """罐子 after 没有 → no can; 人 → no person (nobody): only a noun, bare."""
         english = self.np(node, definite=False)
@@ -217,17 +220,6 @@ class ZhNames:
         thing, verb = children
         assert isinstance(thing, Tree) and isinstance(verb, Token)
         return Tree("happening", [self.no_np(thing), self.word(verb, "VERB")], node.meta)
-
-    def could_you(self, node: Tree) -> Tree:
-        """你能打开门吗？ → Could you open the door?  (你可以…吗 too)."""
-        commands = node.children[-1]
-        assert isinstance(commands, Tree)
-        tree = self.commands(commands)
-        first = tree.children[0]
-        assert isinstance(first, Tree)
-        if not any(isinstance(c, Tree) and c.data == "polite" for c in first.children):
-            first.children.insert(0, Tree("polite", [], node.meta))
-        return tree
 
     def c_nothing_is(self, node: Tree, children: list[Node]) -> Tree:
         """什么都不在桌子上 → Nothing is on the table."""

@@ -74,7 +74,7 @@ def test_a_latin_id_keeps_its_kind_for_the_mismatch(capsys):
     with pytest.raises(SystemExit) as exited:
         main(["plan", "--world", str(STUDY), "抓study。"])
     assert int(exited.value.code) != 0
-    assert "'study' is a place, but 'grasp' needs a thing" in capsys.readouterr().out
+    assert "“study”是一个地方，但“抓”的对象要一个东西" in capsys.readouterr().out
 
 
 def test_a_latin_id_does_not_swallow_a_longer_run(study):
@@ -187,3 +187,9 @@ def test_gei_with_furniture_says_to_put_it_there(rules):
     message = str(error.value)
     assert message.startswith("1:2: 这里不能用“桌子”: 给桌子一个红瓶子 gives 一个红瓶子 to 桌子")
     assert message.endswith("    ^^^^\nto put it there say 把一个红瓶子放在桌子上。")
+
+
+def test_a_place_before_a_verb_after_a_comma_stays_a_task(transformer):
+    # 在…的 as a sentence's subject is refused (relative.yaml); after a comma 在 is a place
+    assert difference(asp(transformer, "Go to the kitchen and find a person in the kitchen."),
+                      asp(transformer, "去厨房，在厨房里找到一个人。"), "") == ([], [])

@@ -51,7 +51,7 @@ pairs:
     error: "1:5: 这里不能用“在”\n  每个杯子在桌子上。\n          ^^\n这里可以接：“都”"
     note: a claim about each says 都 before the verb
   - sentence: 把每两个杯子都放在桌子上。
-    error: "1:3: 这里不能用“两”"
+    error: "1:2: “每两个杯子”和数量或“另一个”一起用没有意思"
   - sentence: 如果每个杯子都在桌子上，那么它会掉下来。
     error: "1:3: 规则里的“每个杯子”：规则本来就是说每一个的"
   - sentence: 每个杯子都在每张桌子上。
