@@ -130,6 +130,21 @@ FIELDS: dict[str, tuple[str, ...]] = {
     # the Chinese GPSR forms (grammar/zh_gpsr.py)
     "zh_no_day": ("word",),
     "zh_word_unlisted": ("word",),
+    # the Chinese converter's own (grammar/zh_semantics.py, zh_names.py)
+    "zh_no_counterpart": (),
+    "zh_is_what_kind": (),
+    "zh_ma_question": (),
+    "zh_no_ordinal": ("number",),
+    "zh_ordinal_unknown": ("said", "noun?", "ident", "sort?", "head"),
+    "zh_how_many_task": ("said",),
+    "zh_place_needs_loc": ("marker",),
+    "zh_verb_unlisted": ("word",),
+    "zh_numbered_unknown": ("said", "ident", "head", "count?"),
+    "zh_numbered_described": ("said", "ident", "head", "count"),
+    "zh_relative_claim": ("said", "noun?", "thing", "place"),
+    "zh_relative_done": ("said", "thing"),
+    "zh_give_noun": ("noun", "thing", "english?"),
+    "zh_none_of_kind": ("said",),
 }
 
 # The fixed words messages are built from; some take fields too.

@@ -23,6 +23,8 @@ from typing import TYPE_CHECKING
 from lark import Token, Tree
 from lark.tree import Meta
 
+from kejia.grammar.messages import said_in
+
 if TYPE_CHECKING:
     from kejia.grammar.errors import SemanticError
     from kejia.grammar.lexicon import Lexicon
@@ -94,12 +96,9 @@ class ZhNames:
         word = numbered_word(self.zh.lexicon, noun, count)
         if word is None or described:
             ident = f"{noun.replace(' ', '_')}{count}"
-            raise self.fail(node, f"'{said}' is no thing of the world ('{said}' names a "
-                            f"numbered id such as {ident})",
-                            f"say it of a world with {ident} (kejia plan --world W), or say "
-                            f"{head.value}" if word is None else
-                            f"a numbered id names one thing: say {head.value}{count}, "
-                            "without other words")
+            key = "zh_numbered_unknown" if word is None else "zh_numbered_described"
+            raise self.fail(node, *said_in(self.text, key, said=said, ident=ident,
+                                           head=head.value, count=count))
         return Tree("np", [self.determiner("the", number),
                            Token.new_borrow_pos("WORD", word, head)], node.meta)
 
@@ -124,11 +123,9 @@ class ZhNames:
         assert isinstance(thing, Tree)
         place = self.said(subject)[:-len(self.said(thing))].rstrip("的")
         place = place[1:] if place.startswith("在") else place
-        raise self.fail(subject, f"'{self.said(subject)}' names the {self.noun_of(thing)} "
-                        f"by its place, as 'the {self.noun_of(thing)} which is …' does: the "
-                        "LSNL says a thing's place before 的 in a task only "
-                        f"(把{self.said(subject)}放在…), not in information",
-                        f"say where it is in a sentence of its own: {self.said(thing)}在{place}。")
+        raise self.fail(subject, *said_in(self.text, "zh_relative_claim",
+                                          said=self.said(subject), noun=self.noun_of(thing),
+                                          thing=self.said(thing), place=place))
 
     def relative_claim(self, node: Tree) -> Tree:
         """在厨房里的人是吉姆 said as a sentence of its own: refused as c_relative_claim."""
@@ -137,10 +134,8 @@ class ZhNames:
     def done(self, node: Tree) -> SemanticError:
         """我给你的书 (the book I gave you): a thing named by what was done with it."""
         thing = self.said(node).rsplit("的", 1)[-1]
-        return self.fail(node, f"'{self.said(node)}' names a thing by what was done with it "
-                         "(a relative clause of a verb, 'the … I gave you'): the LSNL, English "
-                         "too, has none",
-                         f"name it by what it is or where it is: 红色的{thing}, 桌子上的{thing}")
+        return self.fail(node, *said_in(self.text, "zh_relative_done", said=self.said(node),
+                                        thing=thing))
 
     def t_relative_task(self, node: Tree) -> list[Node]:
         """把我给你的书放在桌子上, 拿我给你的书: refused (see done)."""
@@ -164,13 +159,8 @@ class ZhNames:
 
             return [self.grammar_verb("给", node), self.np(_tree("np", [noun], noun)),
                     self.np(thing)]
-        from kejia.grammar.zh_errors import zh_errors
-
-        raise self.fail(noun, zh_errors().say("unexpected", word=noun.value)
-                        + f": 给{noun.value}{self.said(thing)} gives {self.said(thing)} to "
-                        f"{noun.value} as to a person ('give the {self.entry(noun).english} …'), "
-                        f"and {noun.value} is no person",
-                        f"to put it there say 把{self.said(thing)}放在{noun.value}上。")
+        raise self.fail(noun, *said_in(self.text, "zh_give_noun", noun=noun.value,
+                                       thing=self.said(thing), english=self.entry(noun).english))
 
     # --- none of a kind ----------------------------------------------------------------
     def no_np(self, node: Tree) -> Tree:
@@ -179,9 +169,7 @@ class ZhNames:
         if english.data != "np" or node.data != "np" or any(
                 isinstance(c, Tree) and c.data in ("number", "ordinal", "numbered", "other")
                 for c in node.children):
-            raise self.fail(node, f"'没有{self.said(node)}' says there is none of a kind: after "
-                            "没有 name the kind alone",
-                            "e.g. 桌子上没有罐子。 or 没有人在厨房里。")
+            raise self.fail(node, *said_in(self.text, "zh_none_of_kind", said=self.said(node)))
         determiner = english.children[0]
         assert isinstance(determiner, Tree)
         at = determiner.children[0]

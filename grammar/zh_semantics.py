@@ -22,6 +22,7 @@ from lark import Token, Tree
 from lark.tree import Meta
 
 from kejia.grammar.errors import SemanticError, caret
+from kejia.grammar.messages import said_in
 from kejia.grammar.zh_actions import ZhActions
 from kejia.grammar.zh_gpsr import GPSR_NPS, ZhGpsr
 from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
@@ -49,7 +50,7 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
             return _tree("statement", [self.clause(_t(node.children[0]))], node)
         handler = getattr(self, node.data, None)
         if handler is None:
-            raise self.fail(node, "this sentence has no English counterpart yet")
+            raise self.fail(node, *said_in(self.text, "zh_no_counterpart"))
         result: Tree = handler(node)
         return result
 
@@ -95,7 +96,7 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
         subject, predicate = (_t(child) for child in children)
         english = self.np(predicate, definite=False)
         if english.data not in ("np",):
-            raise self.fail(predicate, "after 是 say what kind of thing it is: 一个人, 一本书")
+            raise self.fail(predicate, *said_in(self.text, "zh_is_what_kind"))
         return _tree("copular", [self.np(subject), _tree("pred_np", english.children,
                                                          predicate)], node)
 
@@ -253,8 +254,7 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
                                            described)], node)
         if clause.data == "existential" and _t(node.children[0]).data == "exists":
             return self.exists_q(node)  # 桌子上有罐子吗 (questions, issue 13)
-        raise self.fail(node, "a question with 吗 asks where a thing is or how it is",
-                        "ask e.g. 书在桌子上吗？ or 门开着吗？")
+        raise self.fail(node, *said_in(self.text, "zh_ma_question"))
 
     # --- quantifiers, places before 的, questions of a task ------------------------------
     def every(self, node: Tree, kind: str = "") -> Tree:
@@ -292,15 +292,14 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
         count = int(number.value) if number.value.isdigit() else self.zh.numbers[number.value]
         english = {n: w for w, n in self.zh.lexicon.ordinals.items()}.get(count)
         if english is None:
-            raise self.fail(quantity, f"'第{number.value}' has no ordinal in the English lexicon",
-                            "add it under ordinals: in rules/lexicon/core.yaml")
+            raise self.fail(quantity, *said_in(self.text, "zh_no_ordinal", number=number.value))
         noun = f"{english} {self.entry(head).english}"
         if described or noun not in self.zh.lexicon.nouns:
-            raise self.fail(node, f"'{self.text[_meta(node).start_pos:_meta(node).end_pos]}' "
-                            f"is no thing of the world ('the {noun}' names a numbered id such "
-                            f"as {self.entry(head).english.replace(' ', '_')}{count})",
-                            f"say it of a world with a numbered {self.entry(head).english} "
-                            f"(kejia plan --world W), or say {head.value}")
+            raise self.fail(node, *said_in(
+                self.text, "zh_ordinal_unknown", head=head.value, noun=noun,
+                said=self.text[_meta(node).start_pos:_meta(node).end_pos],
+                ident=f"{self.entry(head).english.replace(' ', '_')}{count}",
+                sort=self.entry(head).english))
         return _tree("np", [self.determiner("the", number), self.word_as(noun, head)], node)
 
     def word_as(self, english: str, at: Token) -> Token:
@@ -453,9 +452,8 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
 
     def how_many_q(self, node: Tree) -> Tree:
         """桌子上有几个罐子？ has no English question: say it as a task."""
-        raise self.fail(node, "a how-many question is said as a task",
-                        "say 告诉我" + self.text[_meta(node).start_pos:_meta(node).end_pos]
-                        + "。 (Tell me how many … there are …)")
+        raise self.fail(node, *said_in(self.text, "zh_how_many_task",
+                                        said=self.text[_meta(node).start_pos:_meta(node).end_pos]))
 
     # --- noun phrases -------------------------------------------------------------------
     def np(self, node: Tree, definite: bool = True) -> Tree:
@@ -536,7 +534,7 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
         else:
             english = "from" if marker == "从" else self.zh.place.get(marker)
             if english is None:
-                raise self.fail(landmark, f"'{marker} …' needs a word for where: 上 or 里")
+                raise self.fail(landmark, *said_in(self.text, "zh_place_needs_loc", marker=marker))
             prep = self.preposition(english, landmark)
         return _tree("pp", [prep, self.np(landmark)], landmark)
 
@@ -562,8 +560,7 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
         """The verb a word of the grammar means (给: give), from the lexicon."""
         entry = self.zh.words.get(surface)
         if entry is None or entry.category != "V":
-            raise self.fail(at, f"'{surface}' as a verb needs an entry under verbs: in a "
-                            "Chinese lexicon file")
+            raise self.fail(at, *said_in(self.text, "zh_verb_unlisted", word=surface))
         return _borrow("VERB", entry.english, at)
 
     def fail(self, node: Node, message: str, hint: str = "") -> SemanticError:

@@ -290,8 +290,8 @@ def test_an_unknown_chinese_word_exits_2_with_a_caret(cli):
 def test_a_how_many_question_exits_2_with_the_task_to_say(cli):
     result = cli("transform", "桌子上有几个罐子？")
     assert result.returncode == 2
-    assert "1:1: a how-many question is said as a task" in result.stderr
-    assert "say 告诉我桌子上有几个罐子。" in result.stderr
+    assert "1:1: 问有几个要说成一个任务" in result.stderr
+    assert "请说“告诉我桌子上有几个罐子。”" in result.stderr
     assert "Traceback" not in result.stderr
     task = cli("transform", "告诉我桌子上有几个罐子。")
     assert task.returncode == 0 and "how_many(can,on,X)" in task.stdout

@@ -102,11 +102,11 @@ def test_a_number_the_world_has_no_id_for_is_refused_at_its_words(home):
     with pytest.raises(KejiaError) as error:
         home.translate("把3号杯子给我。")
     message = str(error.value)
-    assert "1:2: '3号杯子' is no thing of the world" in message and "cup3" in message
+    assert "1:2: “3号杯子”不是这个世界里的东西" in message and "cup3" in message
 
 
 def test_a_numbered_id_is_one_thing_without_other_words(home):
-    with pytest.raises(KejiaError, match="a numbered id names one thing"):
+    with pytest.raises(KejiaError, match="带编号的东西只有一个"):
         home.translate("把2号红杯子给我。")
 
 
@@ -185,8 +185,9 @@ def test_gei_with_furniture_says_to_put_it_there(rules):
     with pytest.raises(KejiaError) as error:
         rules.parser.parse("给桌子一个红瓶子。")
     message = str(error.value)
-    assert message.startswith("1:2: 这里不能用“桌子”: 给桌子一个红瓶子 gives 一个红瓶子 to 桌子")
-    assert message.endswith("    ^^^^\nto put it there say 把一个红瓶子放在桌子上。")
+    assert message.startswith(
+        "1:2: 这里不能用“桌子”：“给桌子一个红瓶子”是把一个红瓶子交给一个人，而桌子不是人")
+    assert message.endswith("    ^^^^\n要把它放在那里，请说“把一个红瓶子放在桌子上。”")
 
 
 def test_a_place_before_a_verb_after_a_comma_stays_a_task(transformer):

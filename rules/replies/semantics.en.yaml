@@ -276,6 +276,42 @@ messages:
     message: "'{word}' needs an entry in a Chinese lexicon file (the grammar's words stand for it)"
     hint: "add it to rules/lexicon/zh/gpsr.yaml"
 
+  # --- the Chinese converter's own (grammar/zh_semantics.py, zh_names.py) -----------
+  zh_no_counterpart: "this sentence has no English counterpart yet"
+  zh_is_what_kind: "after 是 say what kind of thing it is: 一个人, 一本书"
+  zh_ma_question:
+    message: "a question with 吗 asks where a thing is or how it is"
+    hint: "ask e.g. 书在桌子上吗？ or 门开着吗？"
+  zh_no_ordinal:
+    message: "'第{number}' has no ordinal in the English lexicon"
+    hint: "add it under ordinals: in rules/lexicon/core.yaml"
+  zh_ordinal_unknown:
+    message: "'{said}' is no thing of the world ('the {noun}' names a numbered id such as {ident})"
+    hint: "say it of a world with a numbered {sort} (kejia plan --world W), or say {head}"
+  zh_how_many_task:
+    message: "a how-many question is said as a task"
+    hint: "say 告诉我{said}。 (Tell me how many … there are …)"
+  zh_place_needs_loc: "'{marker} …' needs a word for where: 上 or 里"
+  zh_verb_unlisted: "'{word}' as a verb needs an entry under verbs: in a Chinese lexicon file"
+  zh_numbered_unknown:
+    message: "'{said}' is no thing of the world ('{said}' names a numbered id such as {ident})"
+    hint: "say it of a world with {ident} (kejia plan --world W), or say {head}"
+  zh_numbered_described:
+    message: "'{said}' is no thing of the world ('{said}' names a numbered id such as {ident})"
+    hint: "a numbered id names one thing: say {head}{count}, without other words"
+  zh_relative_claim:
+    message: "'{said}' names the {noun} by its place, as 'the {noun} which is …' does: the LSNL says a thing's place before 的 in a task only (把{said}放在…), not in information"
+    hint: "say where it is in a sentence of its own: {thing}在{place}。"
+  zh_relative_done:
+    message: "'{said}' names a thing by what was done with it (a relative clause of a verb, 'the … I gave you'): the LSNL, English too, has none"
+    hint: "name it by what it is or where it is: 红色的{thing}, 桌子上的{thing}"
+  zh_give_noun:
+    message: "'{noun}' cannot stand here: 给{noun}{thing} gives {thing} to {noun} as to a person ('give the {english} …'), and {noun} is no person"
+    hint: "to put it there say 把{thing}放在{noun}上。"
+  zh_none_of_kind:
+    message: "'没有{said}' says there is none of a kind: after 没有 name the kind alone"
+    hint: "e.g. 桌子上没有罐子。 or 没有人在厨房里。"
+
 # The words the code builds messages from.
 words:
   # what a task that leaves out a part needs ('take' needs a place: …)

@@ -276,6 +276,42 @@ messages:
     message: "“{word}”需要中文词典文件里的一个词条（语法里的词代表它）"
     hint: "请把它加到 rules/lexicon/zh/gpsr.yaml 里"
 
+  # --- 中文转换的消息 (grammar/zh_semantics.py, zh_names.py) -------------------------
+  zh_no_counterpart: "这种句子还没有对应的英文句子，不能理解"
+  zh_is_what_kind: "“是”后面请说是哪一类东西：一个人、一本书"
+  zh_ma_question:
+    message: "带“吗”的问题问的是东西在哪里或者是什么状态"
+    hint: "比如问“书在桌子上吗？”或“门开着吗？”"
+  zh_no_ordinal:
+    message: "英文词典里没有“第{number}”这个序数词"
+    hint: "请把它加到 rules/lexicon/core.yaml 的 ordinals: 下面"
+  zh_ordinal_unknown:
+    message: "“{said}”不是这个世界里的东西（“{said}”指的是像{ident}这样带编号的东西）"
+    hint: "请对有带编号的{head}的世界说（kejia plan --world W），或者只说“{head}”"
+  zh_how_many_task:
+    message: "问有几个要说成一个任务"
+    hint: "请说“告诉我{said}。”"
+  zh_place_needs_loc: "“{marker}……”需要一个表示位置的词：“上”或“里”"
+  zh_verb_unlisted: "“{word}”作动词需要中文词典文件里 verbs: 下的一个词条"
+  zh_numbered_unknown:
+    message: "“{said}”不是这个世界里的东西（“{said}”指的是像{ident}这样带编号的东西）"
+    hint: "请对有{ident}的世界说（kejia plan --world W），或者只说“{head}”"
+  zh_numbered_described:
+    message: "“{said}”不是这个世界里的东西（“{said}”指的是像{ident}这样带编号的东西）"
+    hint: "带编号的东西只有一个：请只说“{head}{count}”，不要加别的词"
+  zh_relative_claim:
+    message: "“{said}”用地方来指{thing}：把地方放在“的”前面只能在任务里说，陈述句里不能这样说"
+    hint: "请用单独的句子说它在哪里：{thing}在{place}。"
+  zh_relative_done:
+    message: "“{said}”用对它做过的事来指一个东西：这种说法（英文里也一样）还不能理解"
+    hint: "请说它是什么或者在哪里：红色的{thing}、桌子上的{thing}"
+  zh_give_noun:
+    message: "这里不能用“{noun}”：“给{noun}{thing}”是把{thing}交给一个人，而{noun}不是人"
+    hint: "要把它放在那里，请说“把{thing}放在{noun}上。”"
+  zh_none_of_kind:
+    message: "“没有{said}”说的是某一类东西一个都没有：“没有”后面只说这一类东西"
+    hint: "比如“桌子上没有罐子。”或“没有人在厨房里。”"
+
 # 组成消息的固定词语
 words:
   needs_place: "一个地方"

@@ -54,9 +54,9 @@ pairs:
     english: The red can is on the sticking-out end of the red board.
   # near misses
   - sentence: 桌子上没有两个罐子。
-    error: "'没有两个罐子' says there is none of a kind: after 没有 name the kind alone"
+    error: "“没有两个罐子”说的是某一类东西一个都没有"
   - sentence: 没有吉姆在厨房里。
-    error: "e.g. 桌子上没有罐子。 or 没有人在厨房里。"
+    error: "比如“桌子上没有罐子。”或“没有人在厨房里。”"
     note: a name is one person, not a kind (English has no 'no Jim' either)
   - sentence: 没有罐子会掉下来。
     error: "1:3: “没有……”或“什么都……”不能当作会发生什么的主语"

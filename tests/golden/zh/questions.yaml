@@ -25,9 +25,9 @@ pairs:
     english: Is anything on the table?
   # near misses: what the English does not ask either
   - sentence: 桌子上有几个罐子？
-    error: "a how-many question is said as a task"
+    error: "问有几个要说成一个任务"
   - sentence: 桌子上有几个罐子？
-    error: "say 告诉我桌子上有几个罐子。"
+    error: "请说“告诉我桌子上有几个罐子。”"
   - sentence: 书不在桌子上吗？
     error: "no transformation rule handles a negative question"
     note: the English refuses "Is the book not on the table?" with this message too

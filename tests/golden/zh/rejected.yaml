@@ -24,5 +24,5 @@ pairs:
   - sentence: 把另一个罐子给吉姆。
     error: "“另一个罐子”：这句话前面还没有提到过罐子"
   - sentence: 把书放在第二个架子上。
-    error: "'第二个架子' is no thing of the world ('the second shelf' names a numbered id such as shelf2)"
+    error: "“第二个架子”不是这个世界里的东西（“第二个架子”指的是像shelf2这样带编号的东西）"
     note: an ordinal names a world's numbered id (tests/test_zh.py checks it with one); none here

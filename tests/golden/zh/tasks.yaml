@@ -78,12 +78,12 @@ pairs:
     english: Never open the kitchen door and then go to the kitchen.
   # near misses: 给 a thing to furniture
   - sentence: 给桌子一个瓶子。
-    error: "1:2: 这里不能用“桌子”: 给桌子一个瓶子 gives 一个瓶子 to 桌子 as to a person"
+    error: "1:2: 这里不能用“桌子”：“给桌子一个瓶子”是把一个瓶子交给一个人，而桌子不是人"
     note: English "Give the table a bottle." is accepted (with(X,Y) for a table); in Chinese 给 gives to someone
   - sentence: 给桌子一个瓶子。
-    error: "to put it there say 把一个瓶子放在桌子上。"
+    error: "要把它放在那里，请说“把一个瓶子放在桌子上。”"
   - sentence: 给架子红瓶子。
-    error: "to put it there say 把红瓶子放在架子上。"
+    error: "要把它放在那里，请说“把红瓶子放在架子上。”"
   - sentence: 把她给我。
     error: "1:2: 这句话里“她”前面没有可以指的人"
   - sentence: 带可乐。
