@@ -24,6 +24,7 @@ from kejia.grammar._yaml import Checker, LineDict
 from kejia.grammar.errors import RuleModuleError, UnknownWordError
 from kejia.grammar.lexicon import Lexicon
 from kejia.grammar.zh_errors import zh_errors
+from kejia.grammar.zh_names import LATIN, latin_key, latin_words
 
 # Section → (token category, the English table its words name).
 SECTIONS: dict[str, tuple[str, str]] = {
@@ -60,6 +61,8 @@ class ZhLexicon:
     place: dict[str, str] = field(default_factory=dict)  # 在 X / 到 X with no locative word
     # the English lexicon the words name (zh_actions: a verb's state, its -ing form)
     lexicon: Lexicon = field(default_factory=Lexicon)
+    # a world's ids in Latin letters (不要打开study_door): kejia.grammar.zh_names
+    latin: dict[str, ZhWord] = field(default_factory=dict)
 
     def vocabulary(self) -> set[str]:
         """Every word the segmenter knows (the grammar's own included)."""
@@ -71,6 +74,7 @@ def read_zh_lexicon(lexicon: Lexicon) -> ZhLexicon:
     zh = ZhLexicon(lexicon=lexicon)
     for document, source in lexicon.languages.get("zh", []):
         _read(document, source, lexicon, zh)
+    zh.latin = latin_words(lexicon)
     return zh
 
 
@@ -190,6 +194,12 @@ def segment(text: str, zh: ZhLexicon) -> Iterator[Token]:
             yield _token("NUM", text[index:end], index, end, line, column)
             index = end
             continue
+        run = LATIN.match(text, index) if char.isascii() and char.isalpha() else None
+        named = zh.latin.get(latin_key(run[0])) if run and run[0] not in table else None
+        if run and named is not None:  # a world's id: study_door, ball1, ball 1
+            yield _token(named.category, run[0], index, run.end(), line, column)
+            index = run.end()
+            continue
         for size in range(min(longest, len(text) - index), 0, -1):
             word = text[index:index + size]
             if word in table:
@@ -197,6 +207,8 @@ def segment(text: str, zh: ZhLexicon) -> Iterator[Token]:
                 index += size
                 break
         else:
+            if run:  # Latin letters that are no word: the world's ids close to them
+                raise _unknown_latin(run[0], line, column, zh)
             raise _unknown(text, index, line, column, table)
 
 
@@ -226,15 +238,66 @@ def _unknown(text: str, index: int, line: int, column: int,
                             hint=hint, width=len(run))
 
 
+def _unknown_latin(run: str, line: int, column: int, zh: ZhLexicon) -> UnknownWordError:
+    """Latin letters that are no word: the world's ids close to them, or how to name one.
+
+    Without a world, a run that looks like an id (study_door, ball1) is told to name its
+    world; any other (x, book) to be added to the lexicon, as any unknown word.
+    """
+    said = zh_errors()
+    close = difflib.get_close_matches(latin_key(run), sorted(zh.latin), n=3, cutoff=0.5)
+    if close:
+        hint = said.did_you_mean(close)
+    elif zh.latin:
+        hint = "这个世界的名字有：" + "、".join(sorted(zh.latin)[:6])
+    elif re.search(r"[_0-9]", run):
+        hint = ("用拉丁字母写的词是世界文件里的名字（如 study_door、ball1）：请用 kejia plan "
+                "--world W 指定那个世界，或者用中文词")
+    else:
+        hint = said.say("add_the_word")
+    return UnknownWordError(said.say("unknown_word", word=run), line=line, column=column,
+                            hint=hint, width=len(run))
+
+
 def nearest(run: str, table: dict[str, str]) -> list[str]:
-    """Known words close to `run`: sharing its characters, or close as strings; at most 3."""
+    """Known words close to `run`, the closest first; at most 3.
+
+    A typo of a Chinese word is mostly one character for another (卓子 for 桌子), one left
+    out or one too many: the words sharing a character with `run` come first, ranked by
+    their edit distance in characters, then by how many characters they share, then by the
+    characters in the same place (counted from the start or from the end), then by
+    where the first shared one is (卧房: 卧室 before 厨房), then in the lexicon's order (the
+    core words first, then those of larger vocabularies such as GPSR's). Words close as
+    strings follow (difflib). Which characters look or sound alike is not known here.
+    """
     words = [w for w in table if table[w] in SECTIONS_CATEGORIES]
-    # Among words as close, the lexicon's order (the core words first, then those of
-    # larger vocabularies such as GPSR's): sorted() keeps it.
-    sharing = sorted((w for w in words if set(w) & set(run)),
-                     key=lambda w: (-len(set(w) & set(run)), abs(len(w) - len(run))))
+    chars = set(run)
+    sharing = sorted((w for w in words if chars & set(w)),
+                     key=lambda w: (_distance(run, w), -len(chars & set(w)),
+                                    -_in_place(run, w),
+                                    min(i for i, c in enumerate(w) if c in chars)))
     close = difflib.get_close_matches(run, sorted(words), n=3, cutoff=0.3)
     return list(dict.fromkeys([*sharing, *close]))[:3]
+
+
+def _in_place(run: str, word: str) -> int:
+    """How many characters of `word` stand where they stand in `run`, from either end."""
+    return max(sum(a == b for a, b in zip(run, word, strict=False)),
+               sum(a == b for a, b in zip(reversed(run), reversed(word), strict=False)))
+
+
+def _distance(first: str, second: str) -> int:
+    """The edit distance in characters; two neighbours swapped (子桌 for 桌子) is one edit."""
+    rows = [list(range(len(second) + 1))]
+    for i, a in enumerate(first, 1):
+        row = [i]
+        for j, b in enumerate(second, 1):
+            best = min(rows[-1][j] + 1, row[j - 1] + 1, rows[-1][j - 1] + (a != b))
+            if i > 1 and j > 1 and a == second[j - 2] and first[i - 2] == b:
+                best = min(best, rows[-2][j - 2] + 1)
+            row.append(best)
+        rows.append(row)
+    return rows[-1][-1]
 
 
 SECTIONS_CATEGORIES = frozenset({category for category, _ in SECTIONS.values()})

@@ -52,3 +52,16 @@ pairs:
     note: a claim about each says 都 before the verb
   - sentence: 把每两个杯子都放在桌子上。
     error: "1:2: “每两个杯子”和数量或“另一个”一起用没有意思"
+  - sentence: 如果每个杯子都在桌子上，那么它会掉下来。
+    error: "1:3: 规则里的“每个杯子”：规则本来就是说每一个的"
+  - sentence: 每个杯子都在每张桌子上。
+    error: "1:7: 这里不能用“每”"
+    note: English refuses a second every too ("Every cup is on every table.")
+  # --- each: the same as every (README "Every, each, all") ----------------------------
+  - sentence: 把每个杯子都放在洗碗机里。
+    english: Put each cup in the dishwasher.
+  - sentence: 把每个东西都放回去。
+    english: Put each thing where it belongs.
+    note: back is where each belongs (a world file's belongs:)
+  - sentence: 把每个东西都放回去。
+    english: Put each thing back.
