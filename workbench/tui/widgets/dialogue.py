@@ -101,9 +101,8 @@ class DialogueLog(VerticalScroll):
         self._add(plain(text, "dim italic"), "note")
 
     def _add(self, content: RenderableType, *classes: str) -> None:
-        if isinstance(content, Text):  # Chinese: no line starts with ，or 。
-            content = wrapped(content)
-        self.mount(Static(content, classes=" ".join(classes)))
+        shown = wrapped(content) if isinstance(content, Text) else content  # no ， at a start
+        self.mount(Static(shown, classes=" ".join(classes)))
         self.call_after_refresh(self.scroll_end, animate=False)
 
 

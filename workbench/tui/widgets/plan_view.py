@@ -83,8 +83,8 @@ class PlanView(Vertical):
         if words is None:
             words = getattr(reply, "words", "")
         self.words = words
-        lang = getattr(reply, "lang", None) \
-            or getattr(getattr(self.app, "session", None), "lang", "en")
+        lang: str = getattr(reply, "lang", None) \
+            or getattr(getattr(self.app, "session", None), "lang", None) or "en"
         say = replies(lang)
         self.lang = lang
         steps = self.query_one("#plan-steps", OptionList)
