@@ -3,7 +3,6 @@ by their number, and the suggestions for an unknown Chinese word."""
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import pytest
@@ -114,8 +113,8 @@ def test_kejia_plan_gives_the_english_commands_plan(capsys):
     def plan(task: str) -> tuple[int, str]:
         with pytest.raises(SystemExit) as exited:
             main(["plan", "--world", str(HOME), task])
-        out = capsys.readouterr().out
-        return int(exited.value.code), re.sub(r"\(\d+ ms\)", "", out)  # not the time taken
+        out = capsys.readouterr().out  # the steps: the heading is in the task's language
+        return int(exited.value.code), "\n".join(s for s in out.splitlines() if s[:2] == "  ")
 
     english = plan("Put cup 2 on the table.")
     assert english[0] == 0 and "put_on(cup2,table1)" in english[1]
@@ -128,7 +127,7 @@ def test_kejia_plan_in_the_study_keeps_the_door_closed(capsys):
     with pytest.raises(SystemExit) as exited:
         main(["plan", "--world", str(STUDY), "--teach", "不要打开study_door。", "把ball1给我。"])
     assert int(exited.value.code) == 1
-    assert "the study door is closed" in capsys.readouterr().out
+    assert "closed(study_door)" in capsys.readouterr().out  # the text is in the task's language
 
 
 def test_the_session_on_a_world_understands_its_ids_in_chinese(tmp_path):
