@@ -32,7 +32,7 @@ def test_the_plan_pane_says_the_plan(tmp_path, lang, words):
         assert words in title.replace("\n", " ") or words in title
         await say(pilot, "Undo.")  # the knowledge changed: still said, marked stale
         title = str(app.query_one("#plan-title").render())
-        assert "the knowledge changed since" in title
+        assert ("the knowledge changed since" if lang == "en" else "此后我所知道的改变了") in title
 
     try:
         run(app, body)
