@@ -174,11 +174,19 @@ class ZhGpsr:
                 where = zs._t(owner.children[0])
                 inner = zs._tree("owner", owner.children[1:], owner)
                 thing = zs._tree("np_of", [inner, *child.children[1:]], child)
-                place = self.pp(zs._tree("np", where.children, where), None, "在")
-                parts.extend([self.np(thing), place])
+                parts.extend([self.np(thing), self.at(where)])
             else:
                 parts.append(self.np(child))
         return parts
+
+    def at(self, owner: Tree) -> Tree:
+        """出口的人, 在出口的人: the place a person or thing is at (the English GPSR's 'at').
+
+        A place said as an owner, or after a bare 在 before 的, has no locative word to say
+        on or in: it is where the thing is, 'at the exit' as the English command says it.
+        """
+        return zs._tree("pp", [self.preposition("at", owner),
+                               self.np(zs._tree("np", owner.children, owner))], owner)
 
     # --- whom to, before the verb ------------------------------------------------------
     def t_give_before_verb(self, node: Tree) -> list[Node]:

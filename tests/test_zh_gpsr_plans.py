@@ -1,0 +1,83 @@
+"""Each Chinese GPSR command of the golden pairs plans as its English one (issue 13).
+
+tests/golden/zh/gpsr.yaml pairs each Chinese command with its English sentence and
+compares their ASP; here both are planned in examples/gpsr_arena, as ``kejia plan --world
+examples/gpsr_arena`` plans them, and what comes out must be the same beyond the words
+quoted: the same steps, the same assumptions (each read back from its English template:
+the same template and the same relation, `in` or `at`), the same question back (its key,
+the spots it offers, the ids an answer may name), the same refusal's data.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from kejia.kb.world import load_world
+from kejia.planner.outcomes import Infeasible, NoPlanWithin, Plan
+from kejia.workbench.dialogue.explain import _ASSUMED
+from kejia.workbench.dialogue.outcomes import Clarification, RequestError, UnknownReferent
+from kejia.workbench.dialogue.request import plan_request
+from kejia.workbench.dialogue.templates import read_back, replies
+
+ROOT = Path(__file__).resolve().parent.parent
+PAIRS = [(p["sentence"], p["english"]) for p in yaml.safe_load(
+    (ROOT / "tests" / "golden" / "zh" / "gpsr.yaml").read_text(encoding="utf-8"))["pairs"]
+    if "english" in p]
+
+pytestmark = pytest.mark.slow  # ~100 pairs planned twice: half a minute on a loaded machine
+
+
+@pytest.fixture(scope="module")
+def arena():
+    return load_world(ROOT / "examples" / "gpsr_arena")
+
+
+def assumption(english: str) -> tuple[str, str | None]:
+    """An assumption's template and relation, read back from the English templates."""
+    say = replies("en")
+    for key in _ASSUMED:
+        found = read_back(say.replies[key].text(None), english)
+        if found is not None:
+            return key, found.get("relation")
+    return english, None  # said by no template: compared as it is
+
+
+def shape(transformer, world, sentence: str) -> tuple[Any, ...]:
+    """What planning `sentence` gives, without the words it quotes."""
+    try:
+        outcome = plan_request(transformer, world, sentence, max_steps=30)
+    except Exception as error:  # noqa: BLE001 - the pair must fail alike
+        return ("raised", type(error).__name__)
+    match outcome:
+        case Plan():
+            return ("plan", [s.action for s in outcome.steps],
+                    [assumption(a) for a in outcome.assumed])
+        case Infeasible():
+            return ("infeasible", outcome.unmade, outcome.substrate_parts,
+                    [c.source for c in outcome.culprits])
+        case NoPlanWithin():
+            return ("no plan", outcome.horizon)
+        case Clarification():
+            return ("clarify", type(outcome).__name__, outcome.candidates,
+                    getattr(outcome, "key", None), getattr(outcome, "spots", None))
+        case UnknownReferent():
+            # a reason said from data (no such thing, too few) has its data; another its text
+            return ("unknown", outcome.candidates, outcome.needed,
+                    outcome.reason if not outcome.phrase else None)
+        case RequestError():
+            return ("error", outcome.candidates, getattr(outcome, "key", None))
+    raise AssertionError(outcome)
+
+
+def test_the_golden_file_has_pairs_to_plan():
+    assert len(PAIRS) >= 100
+
+
+@pytest.mark.parametrize(("chinese", "english"), PAIRS, ids=[p[0] for p in PAIRS])
+def test_a_chinese_gpsr_command_plans_as_its_english_sentence(transformer, arena, chinese,
+                                                              english):
+    assert shape(transformer, arena, chinese) == shape(transformer, arena, english)
