@@ -290,6 +290,7 @@ class Tasks(NounPhrases, Universals):
                 if kinds and info.term and info.head not in self.lexicon.pronouns:
                     noun = self.lexicon.nouns.get(info.head or "")
                     what = (noun.term or "").split("(")[0] if noun else "a word"
+                    what = self.word(f"kind_{what}") if f"kind_{what}" in WORDS else what
                     need = self.word("need_or").join(self.word(f"need_{k}") for k in kinds)
                     said = self.word(f"role_{role}") if f"role_{role}" in WORDS else role
                     raise self.mismatch(node, "kind_mismatch",

@@ -160,6 +160,27 @@ WORDS: dict[str, tuple[str, ...]] = {
     "frames_none": (),
     "frames_and": (),
     "preps_and": (),
+    # the kind of a noun that names a term, not a thing (its lexicon entry's term: the
+    # gesture of gesture(waving)), as kind_mismatch says it: "'the waving' is a gesture"
+    "kind_affiliation": (),
+    "kind_agent": (),
+    "kind_country": (),
+    "kind_date": (),
+    "kind_day": (),
+    "kind_gender": (),
+    "kind_gesture": (),
+    "kind_joke": (),
+    "kind_left": (),
+    "kind_month": (),
+    "kind_name": (),
+    "kind_pose": (),
+    "kind_question": (),
+    "kind_right": (),
+    "kind_team": (),
+    "kind_time": (),
+    "kind_today": (),
+    "kind_tomorrow": (),
+    "kind_week": (),
 }
 
 LANGUAGES = ("en", "zh")

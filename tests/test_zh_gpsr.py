@@ -2,7 +2,8 @@
 
 The golden pairs (tests/golden/zh/gpsr.yaml, coordination.yaml) compare the ASP; here the
 whole request runs in examples/gpsr_arena: the same steps, the same question back, and the
-same refusal of a relation the world cannot decide (behind, under, above).
+same refusal of a relation the world cannot decide (behind, under, above; a Chinese
+sentence is refused in Chinese, with its words: 盘子后面).
 """
 
 from __future__ import annotations
@@ -57,17 +58,30 @@ def test_a_person_by_pose_is_asked_for_where_to_look_as_in_english(transformer, 
     assert said.question == meant.question.replace("a person standing", "一个站着的人")
 
 
-@pytest.mark.parametrize(("chinese", "english", "relation"), [
+@pytest.mark.parametrize(("chinese", "english", "relation", "landmark", "word"), [
     ("从储物桌上拿盘子后面的物体给我。",
-     "Bring me the object behind the dish from the storage table", "behind"),
+     "Bring me the object behind the dish from the storage table", "behind", "盘子", "后面"),
     ("从书架上拿碗下面的东西给我。", "Bring me the thing under the bowl from the bookcase",
-     "under"),
+     "under", "碗", "下面"),
+    ("从书架上拿碗下方的东西给我。", "Bring me the thing under the bowl from the bookcase",
+     "under", "碗", "下方"),
     ("从书架上拿碗上方的物体给我。", "Bring me the object above the bowl from the bookcase",
-     "above"),
+     "above", "碗", "上方"),
 ])
-def test_a_relation_the_world_cannot_tell_is_refused_as_in_english(
-        transformer, arena, chinese, english, relation):
+def test_a_relation_the_world_cannot_tell_is_refused_as_in_english_in_the_users_words(
+        transformer, arena, chinese, english, relation, landmark, word):
     said, meant = request(transformer, arena, chinese), request(transformer, arena, english)
     assert isinstance(said, UnknownReferent) and isinstance(meant, UnknownReferent)
-    assert said.reason == meant.reason
-    assert f"I cannot tell what is {relation} the " in said.reason
+    assert meant.reason.startswith(f"I cannot tell what is {relation} the ")
+    assert said.reason.startswith(f"我看不出“{landmark}{word}”的是什么：")
+    assert said.reason.endswith(f"不记录什么在什么{word}")
+
+
+def test_the_english_refusal_of_a_relation_is_said_as_before(transformer, arena):
+    meant = request(transformer, arena,
+                    "Bring me the object behind the dish from the storage table")
+    assert isinstance(meant, UnknownReferent)
+    assert meant.reason == (
+        "I cannot tell what is behind the dish: the world records where things are (on, in, "
+        "at a place, and left or right of each other where it gives positions), not what is "
+        "behind what")

@@ -35,6 +35,8 @@ replies:
   clarify_means_still: "{question} ('{answer}' means still {chosen})"
   no_such: "there is no {thing} here"
   too_few: "'{phrase}' asks for {needed}, but there are only {count}: {things}"
+  # a thing placed by a relation the world does not record (workbench/dialogue/relations.py)
+  undecided_relation: "I cannot tell what is {relation} the {landmark}: the world records where things are (on, in, at a place, and left or right of each other where it gives positions), not what is {relation} what"
   full_stop: "."
   # why a task is impossible, or has no plan
   infeasible: "I cannot {doing}: {reasons}."

@@ -32,6 +32,8 @@ replies:
   clarify_means_still: "{question}（“{answer}”仍然可以是{chosen_named}）"
   no_such: "这里没有{thing}"
   too_few: "“{phrase}”要{needed}个，但这里只有{count}个：{named}"
+  # a thing placed by a relation the world does not record (workbench/dialogue/relations.py)
+  undecided_relation: "我看不出“{landmark}{relation}”的是什么：这个世界记录的是东西在哪里（在什么上、在什么里、在什么地方，以及给出位置时谁在谁的左边或右边），不记录什么在什么{relation}"
   full_stop: "。"
   # why a task is impossible, or has no plan
   infeasible: "我做不到：{reasons}。"

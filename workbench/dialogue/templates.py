@@ -61,6 +61,8 @@ REPLIES: dict[str, tuple[str, ...]] = {
     # a description that nothing, or too few things, fit (request.py: UnknownReferent)
     "no_such": ("thing",),
     "too_few": ("phrase", "needed", "count", "things?", "named?"),
+    # a thing placed by a relation no fluent of the world decides (relations.py: behind)
+    "undecided_relation": ("relation", "landmark"),
     # why a task is impossible (the planner's Infeasible, as data) or has no plan
     "infeasible": ("doing?", "reasons"),
     "infeasible_unmade": ("thing", "state"),

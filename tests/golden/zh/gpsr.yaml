@@ -160,7 +160,7 @@ pairs:
     english: Tell me how many people in the corridor are women
   # near misses: a gesture names no one
   - sentence: 找到一个挥手的。
-    error: "1:1: “一个挥手的”是gesture，但“找到”的对象要一个东西或一个人"
+    error: "1:1: “一个挥手的”是手势，但“找到”的对象要一个东西或一个人"
   - sentence: 去过道，然后找到指向左边的。
     error: "1:9: “指向左边”说的是一个人的样子，不是哪个人"
   # --- pour ---------------------------------------------------------------------------
