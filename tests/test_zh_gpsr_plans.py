@@ -16,6 +16,7 @@ from typing import Any
 import pytest
 import yaml
 
+from kejia.grammar.zh_lexicon import read_zh_lexicon
 from kejia.kb.world import load_world
 from kejia.planner.outcomes import Infeasible, NoPlanWithin, Plan
 from kejia.workbench.dialogue.explain import _ASSUMED
@@ -46,6 +47,22 @@ def assumption(english: str) -> tuple[str, str | None]:
     return english, None  # said by no template: compared as it is
 
 
+def reason(transformer, text: str) -> tuple[str, str] | str:
+    """A refusal's template and relation (a Chinese one's word as its English), else the text.
+
+    "I cannot tell what is behind the dish" and 我看不出“盘子后面”的是什么 are the same
+    refusal (relations.py); the relation said in Chinese is the lexicon's word for it.
+    """
+    for lang in ("en", "zh"):
+        found = read_back(replies(lang).replies["undecided_relation"].text(None), text)
+        if found is not None:
+            said = found["relation"]
+            if lang == "zh":
+                said = read_zh_lexicon(transformer.rules.lexicon).words[said].english
+            return "undecided_relation", said
+    return text
+
+
 def shape(transformer, world, sentence: str) -> tuple[Any, ...]:
     """What planning `sentence` gives, without the words it quotes."""
     try:
@@ -67,7 +84,7 @@ def shape(transformer, world, sentence: str) -> tuple[Any, ...]:
         case UnknownReferent():
             # a reason said from data (no such thing, too few) has its data; another its text
             return ("unknown", outcome.candidates, outcome.needed,
-                    outcome.reason if not outcome.phrase else None)
+                    reason(transformer, outcome.reason) if not outcome.phrase else None)
         case RequestError():
             return ("error", outcome.candidates, getattr(outcome, "key", None))
     raise AssertionError(outcome)
