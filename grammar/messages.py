@@ -130,6 +130,7 @@ FIELDS: dict[str, tuple[str, ...]] = {
     # the Chinese GPSR forms (grammar/zh_gpsr.py)
     "zh_no_day": ("word",),
     "zh_word_unlisted": ("word",),
+    "zh_given_to_alone": (),
 }
 
 # The fixed words messages are built from; some take fields too.

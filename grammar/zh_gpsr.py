@@ -77,12 +77,26 @@ class ZhGpsr:
                 self.coordinated.clear()
             elif child.data == "whereabouts":
                 children.append(self.whereabouts(child))
+            elif child.data == "given_to":
+                self.given_to(children, zs._t(child))
             elif child.data in ("nothing_task", "everything_to", "everything_back"):
                 # 去厨房，什么都拿给我: a task after a comma (lsnl_zh.lark: after_comma)
                 children.append(self.command(zs._tree("command", [child], child)))
             else:  # a thing after 和: the object of the task before it
                 children.append(self.np(child))
         return zs._tree("commands", children, node)
+
+    def given_to(self, children: list[Node], node: Tree) -> None:
+        """拿书和杯子给我 → fetch me the book and the cup: whom to, of the task before the things.
+
+        The English says whom to after the verb (fetch me …), as 拿书给我 is said.
+        """
+        if not children or not isinstance(children[-1], Tree) or children[-1].data != "np":
+            raise self.fail(node, *said_in(self.text, "zh_given_to_alone"))
+        task = next(c for c in reversed(children) if isinstance(c, Tree) and c.data == "command")
+        verb = next(i for i, c in enumerate(task.children)
+                    if isinstance(c, Token) and c.type == "VERB")
+        task.children.insert(verb + 1, self.np(zs._t(node.children[0])))
 
     def commands_could(self, node: Tree) -> Tree:
         """你能把可乐拿给我吗 → Could you bring the coke to me (a request, not a question)."""

@@ -275,6 +275,9 @@ messages:
   zh_word_unlisted:
     message: "'{word}' needs an entry in a Chinese lexicon file (the grammar's words stand for it)"
     hint: "add it to rules/lexicon/zh/gpsr.yaml"
+  zh_given_to_alone:
+    message: "'给 …' here needs things joined by 和 before it"
+    hint: "say 拿书和杯子给我。 (Fetch me the book and the cup.) or 把它拿给我。"
 
 # The words the code builds messages from.
 words:

@@ -275,6 +275,9 @@ messages:
   zh_word_unlisted:
     message: "“{word}”需要中文词典文件里的一个词条（语法里的词代表它）"
     hint: "请把它加到 rules/lexicon/zh/gpsr.yaml 里"
+  zh_given_to_alone:
+    message: "这里的“给……”前面要有用“和”并列的东西"
+    hint: "请说“拿书和杯子给我。”或“把它拿给我。”"
 
 # 组成消息的固定词语
 words:

@@ -37,9 +37,6 @@ pairs:
     english: Pick up the book and open the door.
   - sentence: 拿起书和它。
     error: "1:5: 这句话里“它”前面没有可以指的东西"
-  - sentence: 拿书和杯子给我。
-    error: "1:6: 这里不能用“给”"
-    note: 给 whom after things joined after a verb; say 把书和杯子拿给我
   # everything, anything
   - sentence: 什么都不要打开。
     english: Do not open anything.

@@ -257,5 +257,29 @@ pairs:
     english: Go to the cupboard, find the noodles, and put it on the dining table
   - sentence: 告诉我厨房里有几个男人。
     english: Tell me how many people in the kitchen are men
+  # 能不能…, 可不可以… (a request, as 你能…吗; 你 may be left out)
+  - sentence: 能不能把可乐拿给我？
+    english: Could you bring the coke to me
+  - sentence: 你能不能打开门？
+    english: Could you open the door
+  - sentence: 可不可以请打开门？
+    english: Could you please open the door
+  - sentence: 你可不可以把可乐拿给我？
+    english: Could you bring the coke to me
+  - sentence: 能不能打开门和冰箱？
+    english: Could you open the door and the fridge
+  - sentence: 你能不能把可乐拿给我吗？
+    error: "1:11: 这里不能用“吗”"
+  # 给 whom after things joined after a verb; 什么都 after 和
+  - sentence: 拿书和杯子给我。
+    english: Fetch me the book and the cup.
+  - sentence: 拿可乐和雪碧给吉姆。
+    english: Fetch Jim the coke and the sprite.
+  - sentence: 打开门和什么都放回去。
+    english: Open the door and put everything back.
+  - sentence: 去厨房和什么都拿给我。
+    english: Go to the kitchen and bring everything to me.
+  - sentence: 打开门和什么都放回去给我。
+    error: "1:11: 这里的“给……”前面要有用“和”并列的东西"
   - sentence: 你能吗？
     error: "1:3: 这里不能用“吗”"
