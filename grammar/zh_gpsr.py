@@ -202,6 +202,71 @@ class ZhGpsr:
         return zs._tree("pp", [self.preposition("at", owner),
                                self.np(zs._tree("np", owner.children, owner))], owner)
 
+    # --- people at a place said as their owner ------------------------------------------
+    def owners_as_places(self, parts: list[Node]) -> list[Node]:
+        """找到出口的人 → find the person at the exit; 找到在出口的人 (a bare 在 X before 的).
+
+        A person owned by a place is the person at it ("the person of the exit" means
+        nothing): the owner becomes 'at the exit' after the phrase, as the English command
+        says it. An owner stays an owner where the head has an 'of' (木板的一端 *the end of
+        the board*, 厨房的门) or is a term (吉姆的名字), or where the owner is a person or
+        a name. 在出口的人 after a verb parses as a place (在 X, X = 出口的人): a bare 在 whose
+        X is such a person is the thing of the task, not where it is done.
+        """
+        result: list[Node] = []
+        for part in parts:
+            if not isinstance(part, Tree) or part.data not in ("np", "pp"):
+                result.append(part)
+                continue
+            phrase = part if part.data == "np" else part.children[-1]
+            found = self.person_at(phrase) if isinstance(phrase, Tree) else None
+            if found is None:
+                result.append(part)
+                continue
+            person, place = found
+            if part.data == "np":
+                result.append(person)
+            elif self.bare_zai(part):  # 找到在出口的人: the person is the object
+                result.append(person)
+            else:  # 把可乐给出口的人: to the person
+                result.append(zs._tree("pp", [part.children[0], person], part))
+            result.append(zs._tree("pp", [self.preposition("at", place), place], place))
+        return result
+
+    def person_at(self, phrase: Tree) -> tuple[Tree, Tree] | None:
+        """(the phrase without its place, the place) when a person in it is owned by a place."""
+        if phrase.data != "np" or not phrase.children:
+            return None
+        of = phrase.children[-1]
+        if not isinstance(of, Tree) or of.data != "of" or not of.children:
+            return None
+        owner = of.children[0]
+        if not isinstance(owner, Tree):
+            return None
+        if self.is_noun(phrase, person=True) and self.is_noun(owner, person=False):
+            return zs._tree("np", phrase.children[:-1], phrase), owner
+        inner = self.person_at(owner)  # 出口的人的名字: the name of the person at the exit
+        if inner is None:
+            return None
+        return zs._tree("np", [*phrase.children[:-1], zs._tree("of", [inner[0]], of)],
+                        phrase), inner[1]
+
+    def is_noun(self, phrase: Tree, person: bool) -> bool:
+        """Whether `phrase` is a plain np whose noun is (not) a person: no 'of', no term."""
+        if phrase.data != "np":
+            return False
+        words = [c for c in phrase.children if isinstance(c, Token) and c.type == "WORD"]
+        noun = self.zh.lexicon.nouns.get(str(words[-1].value)) if words else None
+        return (noun is not None and noun.person == person and noun.of is None
+                and noun.term is None)
+
+    def bare_zai(self, pp: Tree) -> bool:
+        """Whether a pp is a bare 在 X (its preposition stands where X does: no 上 or 里)."""
+        prep, landmark = pp.children[0], pp.children[-1]
+        return isinstance(prep, Token) and isinstance(landmark, Tree) \
+            and prep.start_pos is not None and prep.start_pos == zs._meta(landmark).start_pos \
+            and self.text[:prep.start_pos].endswith("在")
+
     # --- whom to, before the verb ------------------------------------------------------
     def t_give_before_verb(self, node: Tree) -> list[Node]:
         """给吉姆讲一个笑话 → tell Jim a joke; 给我拿可乐 → fetch me the coke."""

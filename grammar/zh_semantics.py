@@ -164,7 +164,7 @@ class ToEnglish(ZhActions, ZhGpsr):  # [zhmanual] grammar/zh_actions.py; GPSR: z
                 parts.append(_tree("prohibition", [], child))
             else:
                 parts.extend(getattr(self, "t_" + child.data)(child))
-        return _tree("command", parts, node)
+        return _tree("command", self.owners_as_places(parts), node)  # [zhgaps] zh_gpsr.py
 
     def t_ba_task(self, node: Tree) -> list[Node]:
         """把绿色的罐子放在桌子上 → put the green can on the table."""

@@ -134,8 +134,8 @@ pairs:
     error: "1:5: 这里不能用“书”"
     note: 介绍一下 whom? Something about a person said by a pronoun (你自己)
   - sentence: 告诉我出口的人。
-    error: "'person of …': the lexicon gives 'person' no 'of' relation"
-    note: a person to tell is no term; 出口的人 is said before 的名字 (the name of the person at the exit)
+    english: Tell me the person at the exit
+    note: the person at the exit, as the English reads it (出口的人 is at the exit)
   - sentence: 对在餐桌的约翰。
     error: "1:8: 这里不能用“。”"
     note: what to say to him? A verb and what is said come after
@@ -281,5 +281,25 @@ pairs:
     english: Go to the kitchen and bring everything to me.
   - sentence: 打开门和什么都放回去给我。
     error: "1:11: 这里的“给……”前面要有用“和”并列的东西"
+  # a person owned by a place is at it (出口的人, 在出口的人: the person at the exit); parts
+  # and terms keep their owner (厨房的门 the door of the kitchen, 吉姆的名字)
+  - sentence: 找到出口的人。
+    english: Find the person at the exit
+  - sentence: 找到在出口的人。
+    english: Find the person at the exit
+  - sentence: 告诉我在出口的人的名字。
+    english: Tell me the name of the person at the exit
+  - sentence: 告诉我在出口的人的姿势。
+    english: Tell me the pose of the person at the exit
+  - sentence: 把可乐给出口的人。
+    english: Give the coke to the person at the exit
+  - sentence: 把可乐拿给书桌的人。
+    english: Bring the coke to the person at the desk
+  - sentence: 找到书桌的人，然后跟着他。
+    english: Find the person at the desk and follow him
+  - sentence: 打开厨房的门。
+    english: Open the door of the kitchen.
+  - sentence: 告诉我吉姆的名字。
+    english: Tell me the name of Jim
   - sentence: 你能吗？
     error: "1:3: 这里不能用“吗”"
