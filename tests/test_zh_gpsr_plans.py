@@ -10,6 +10,8 @@ the spots it offers, the ids an answer may name), the same refusal's data.
 
 from __future__ import annotations
 
+import re
+import string
 from pathlib import Path
 from typing import Any
 
@@ -47,6 +49,19 @@ def assumption(english: str) -> tuple[str, str | None]:
     return english, None  # said by no template: compared as it is
 
 
+def _read_back_repeated(template: str, text: str) -> dict[str, str] | None:
+    """As templates.read_back, for a template that says a field twice (the same words)."""
+    seen: set[str] = set()
+    pattern = ""
+    for literal, field, _, _ in string.Formatter().parse(template):
+        pattern += re.escape(literal)
+        if field:
+            pattern += f"(?P={field})" if field in seen else f"(?P<{field}>.+?)"
+            seen.add(field)
+    found = re.fullmatch(pattern, text)
+    return found.groupdict() if found is not None else None
+
+
 def reason(transformer, text: str) -> tuple[str, str] | str:
     """A refusal's template and relation (a Chinese one's word as its English), else the text.
 
@@ -54,7 +69,7 @@ def reason(transformer, text: str) -> tuple[str, str] | str:
     refusal (relations.py); the relation said in Chinese is the lexicon's word for it.
     """
     for lang in ("en", "zh"):
-        found = read_back(replies(lang).replies["undecided_relation"].text(None), text)
+        found = _read_back_repeated(replies(lang).replies["undecided_relation"].text(None), text)
         if found is not None:
             said = found["relation"]
             if lang == "zh":
@@ -77,7 +92,7 @@ def shape(transformer, world, sentence: str) -> tuple[Any, ...]:
             return ("infeasible", outcome.unmade, outcome.substrate_parts,
                     [c.source for c in outcome.culprits])
         case NoPlanWithin():
-            return ("no plan", outcome.horizon)
+            return ("no plan",)  # how far it got depends on the machine's speed
         case Clarification():
             return ("clarify", type(outcome).__name__, outcome.candidates,
                     getattr(outcome, "key", None), getattr(outcome, "spots", None))

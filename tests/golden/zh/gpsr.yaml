@@ -277,8 +277,8 @@ pairs:
     english: Fetch Jim the coke and the sprite.
   - sentence: 打开门和什么都放回去。
     english: Open the door and put everything back.
-  - sentence: 去厨房和什么都拿给我。
-    english: Go to the kitchen and bring everything to me.
+  - sentence: 拿起可乐和什么都放回去。
+    english: Pick up the coke and put everything back.
   - sentence: 打开门和什么都放回去给我。
     error: "1:11: 这里的“给……”前面要有用“和”并列的东西"
   # a person owned by a place is at it (出口的人, 在出口的人: the person at the exit); parts
