@@ -22,7 +22,10 @@ semantics builds the same DRS and the same ASP:
 - 什么都不要打开 → Do not open anything; 什么都拿给我 → Bring everything to me;
   什么都放回去 → Put everything back (first, or after a comma or 然后: the grammar's
   ``everything``); 每两个杯子 → every two cups (refused as in English);
-- 你能把可乐拿给我吗 → Could you bring the coke to me.
+- 你能把可乐拿给我吗 → Could you bring the coke to me; 能不能…, 可不可以… (a request too);
+- 拿书和杯子给我 → Fetch me the book and the cup (给 whom after the things joined);
+- 找到出口的人, 找到在出口的人, 对在出口的人说时间 → … the person at the exit (a person owned
+  by a place is at it: ``owners_as_places``; 木板的一端, 厨房的门, 吉姆的名字 keep their owner).
 """
 
 from __future__ import annotations
@@ -355,6 +358,24 @@ class ZhGpsr:
         owner, recipient, verb, thing = node.children
         return [self.verb(zs._k(verb)), self.np(zs._t(thing)),
                 *self.recipient_at([owner], zs._t(recipient))]
+
+    def person_there(self, node: Tree) -> list[Node]:
+        """在出口的人 (after 对, 给) → to the person, at the exit (where they are now)."""
+        owner, *words = node.children
+        person = self.np(zs._tree("np", words, node))
+        return [zs._tree("pp", [self.preposition("to", person), person], node),
+                self.at(zs._t(owner))]
+
+    def t_say_to_person_at(self, node: Tree) -> list[Node]:
+        """对在出口的人说时间 → say the time to the person at the exit."""
+        person, verb, thing = node.children
+        return [self.verb(zs._k(verb)), self.np(zs._t(thing)), *self.person_there(zs._t(person))]
+
+    def t_ba_to_person_at(self, node: Tree) -> list[Node]:
+        """把可乐拿给在书桌的人 → bring the coke to the person at the desk."""
+        thing, verb, person = node.children
+        return [self.verb(zs._k(verb)), *self.objects([thing]),
+                *self.person_there(zs._t(person))]
 
     def t_verb_headless(self, node: Tree) -> list[Node]:
         """找到一个挥手的 → find a waving (the English refuses it: a gesture is no one)."""

@@ -297,6 +297,12 @@ pairs:
     english: Bring the coke to the person at the desk
   - sentence: 找到书桌的人，然后跟着他。
     english: Find the person at the desk and follow him
+  - sentence: 对在出口的人说时间。
+    english: Say the time to the person at the exit
+  - sentence: 对在出口的挥手的人说时间。
+    english: Say the time to the waving person at the exit
+  - sentence: 把可乐拿给在书桌的人。
+    english: Bring the coke to the person at the desk
   - sentence: 打开厨房的门。
     english: Open the door of the kitchen.
   - sentence: 告诉我吉姆的名字。
