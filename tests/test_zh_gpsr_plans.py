@@ -21,10 +21,9 @@ import yaml
 from kejia.grammar.zh_lexicon import read_zh_lexicon
 from kejia.kb.world import load_world
 from kejia.planner.outcomes import Infeasible, NoPlanWithin, Plan
-from kejia.workbench.dialogue.explain import _ASSUMED
 from kejia.workbench.dialogue.outcomes import Clarification, RequestError, UnknownReferent
 from kejia.workbench.dialogue.request import plan_request
-from kejia.workbench.dialogue.templates import read_back, replies
+from kejia.workbench.dialogue.templates import REPLIES, read_back, replies
 
 ROOT = Path(__file__).resolve().parent.parent
 PAIRS = [(p["sentence"], p["english"]) for p in yaml.safe_load(
@@ -42,7 +41,7 @@ def arena():
 def assumption(english: str) -> tuple[str, str | None]:
     """An assumption's template and relation, read back from the English templates."""
     say = replies("en")
-    for key in _ASSUMED:
+    for key in (k for k in REPLIES if k.startswith("assumed_")):  # as explain.py reads them
         found = read_back(say.replies[key].text(None), english)
         if found is not None:
             return key, found.get("relation")
