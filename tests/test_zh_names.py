@@ -3,6 +3,7 @@ by their number, and the suggestions for an unknown Chinese word."""
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -194,3 +195,27 @@ def test_a_place_before_a_verb_after_a_comma_stays_a_task(transformer):
     # 在…的 as a sentence's subject is refused (relative.yaml); after a comma 在 is a place
     assert difference(asp(transformer, "Go to the kitchen and find a person in the kitchen."),
                       asp(transformer, "去厨房，在厨房里找到一个人。"), "") == ([], [])
+
+
+def test_a_chinese_name_for_a_worlds_id_is_a_lexicon_entry_in_a_rules_folder(tmp_path, capsys):
+    # the world's ids are English words of the lexicon once the world is loaded; a Chinese
+    # word naming one is data in the user's own folder, no code and no world-file key
+    folder = tmp_path / "my_rules"
+    folder.mkdir()
+    (folder / "study.zh.yaml").write_text(
+        "lexicon: 1\nlanguage: zh\nnouns:\n  书房门: study door\n  书房: study\n"
+        "  锤子: hammer\n  工作台: workbench\n", encoding="utf-8")
+    plans = []
+    for task in ("把锤子放在工作台上，然后去书房。",
+                 "Put the hammer on the workbench and then go to the study."):
+        with pytest.raises(SystemExit) as exited:
+            main(["plan", "--json", "--world", str(STUDY), "--rules", str(folder), task])
+        out = capsys.readouterr().out
+        assert int(exited.value.code) == 0, out
+        plans.append([step["action"] for step in json.loads(out)["steps"]])
+    assert plans[0] == plans[1] and "open(study_door)" in plans[0]
+    # without the folder the Chinese word is unknown, with the world's ids as the way out
+    with pytest.raises(SystemExit) as exited:
+        main(["plan", "--world", str(STUDY), "把锤子放在工作台上。"])
+    assert int(exited.value.code) == 2
+    assert "不认识的词“锤子”" in capsys.readouterr().err
