@@ -50,6 +50,7 @@ class ZhWord:
     english: str
     source: str
     object_prep: str | None = None  # 去厨房: the object is the landmark of 'to'
+    owner: str | None = None  # 炉门: {noun: door, of: microwave}, the door of the microwave
 
 
 @dataclass
@@ -89,7 +90,7 @@ def _read(document: LineDict, source: str, lexicon: Lexicon, zh: ZhLexicon) -> N
         for surface, value in entries.items():
             line = entries.line_of(surface)
             where = f"{source}:{line}"
-            word, prep = _target(check, value, line, section)
+            word, prep, owner = _target(check, value, line, section)
             surface = str(surface).strip()
             if not surface or any(char.isspace() for char in surface):
                 raise RuleModuleError(f"{where}: {surface!r} is not a Chinese word")
@@ -100,6 +101,9 @@ def _read(document: LineDict, source: str, lexicon: Lexicon, zh: ZhLexicon) -> N
                     f"{where}: {surface} means {word!r}, which the English lexicon has no "
                     f"{table[:-1] if table != 'prepositions' else 'preposition'} for (a "
                     "Chinese word names an entry of rules/lexicon/*.yaml)")
+            if owner is not None and lexicon.noun(owner.lower()) is None:
+                raise RuleModuleError(f"{where}: 'of: {owner}' is no noun of the English "
+                                      "lexicon (the owner a Chinese noun says with it)")
             if prep is not None and prep not in lexicon.prepositions:
                 raise RuleModuleError(f"{where}: 'object: {prep}' is no preposition of the "
                                       "English lexicon")
@@ -108,7 +112,8 @@ def _read(document: LineDict, source: str, lexicon: Lexicon, zh: ZhLexicon) -> N
                 raise RuleModuleError(f"{where}: {surface} is already a word of another section "
                                       f"({earlier.source}); a word has one category")
             english = word.lower() if category != "NAME" else word.strip().lower()
-            zh.words[surface] = ZhWord(surface, category, english, where, prep)
+            zh.words[surface] = ZhWord(surface, category, english, where, prep,
+                                       owner.lower() if owner else None)
     if "numbers" in document:
         numbers = check.mapping(document["numbers"], document.line_of("numbers"), "'numbers'",
                                 example="{两: 2}")
@@ -131,16 +136,27 @@ def _read(document: LineDict, source: str, lexicon: Lexicon, zh: ZhLexicon) -> N
             zh.place[str(key)] = str(prep)
 
 
-def _target(check: Checker, value: Any, line: int, section: str) -> tuple[str, str | None]:
-    """The English word an entry names, and for a verb the preposition of its object."""
+def _target(check: Checker, value: Any, line: int, section: str
+            ) -> tuple[str, str | None, str | None]:
+    """The English word an entry names, and what comes with it.
+
+    For a verb the preposition of its object, for a noun the owner it says with it
+    (炉门: {noun: door, of: microwave}).
+    """
     if isinstance(value, str):
-        return value, None
+        return value, None, None
     if section == "verbs":
         spec = check.mapping(value, line, "a verb", ("verb", "object"),
                              example="{verb: go, object: to}")
         verb = check.text(spec.get("verb"), line, "'verb'", example="go")
         prep = spec.get("object")
-        return verb, (check.text(prep, line, "'object'", example="to") if prep else None)
+        return verb, (check.text(prep, line, "'object'", example="to") if prep else None), None
+    if section == "nouns":
+        spec = check.mapping(value, line, "a noun", ("noun", "of"),
+                             example="{noun: door, of: microwave}")
+        noun = check.text(spec.get("noun"), line, "'noun'", example="door")
+        owner = check.text(spec.get("of"), line, "'of'", example="microwave")
+        return noun, None, owner
     raise check.wrong(value, line, f"a word of '{section}'", "the English word it means",
                       "book")
 

@@ -494,6 +494,11 @@ class ToEnglish(ZhActions, ZhGpsr, ZhNames):  # manuals, GPSR, world names: zh_*
         assert head is not None
         words: list[Node] = [*(self.word(a) for a in adjectives), self.word(head)]
         of = [_tree("of", [self.np(_owner_np(owner))], owner)] if owner is not None else []
+        said_with = self.zh.words.get(str(head.value))
+        if not of and said_with is not None and said_with.owner:  # 炉门: of the microwave
+            of = [_tree("of", [_tree("np", [self.determiner("the", head),
+                                            _borrow("WORD", said_with.owner, head)], head)],
+                        head)]
         if quantity is not None and quantity.data == "ordinal":  # 第二个架子 → the second shelf
             return self.ordinal(node, quantity, head, bool(adjectives or of))
         if quantity is not None and quantity.data == "numbered":  # 2号杯子 → cup2 (zh_names)

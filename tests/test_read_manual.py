@@ -324,3 +324,13 @@ def test_a_heading_naming_the_steps_of_a_task_is_a_procedure(capsys, tmp_path, h
         (1, "To heat food, open the door of the microwave, put the food in the microwave "
             "and close the door.")]
     assert reading["review"] == []
+
+
+def test_a_dry_run_for_another_world_names_the_users_kb_not_its_copy(capsys, tmp_path):
+    kb = tmp_path / "kb"
+    code, _ = read(capsys, kb, MANUAL)  # a KB on the breakfast world
+    assert code == 0
+    code, _, err = run(capsys, "read", "--dry-run", "--kb", str(kb), "--world",
+                       "examples/two_beers", str(MANUAL))
+    assert code == 2
+    assert f"{kb} was started with the world" in err and "kejia-read-" not in err

@@ -12,6 +12,7 @@ from kejia.grammar.errors import LsnlSyntaxError, RuleModuleError, UnknownWordEr
 from kejia.grammar.language import detect_language, force_language, language_of
 from kejia.grammar.zh_acts import zh_act
 from kejia.grammar.zh_lexicon import segment
+from kejia.transform.canonical import difference
 from kejia.transform.engine import Transformer
 from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue.dialogue_acts import read_act
@@ -235,6 +236,20 @@ def test_a_chinese_word_must_name_an_english_entry(tmp_path):
                        r"English lexicon has no noun for"):
         rules.parser.parse("茶壶在桌子上。")
 
+
+def test_a_noun_may_say_its_owner_and_the_owner_must_be_a_noun(transformer, tmp_path):
+    # 炉门 is the door of the microwave (rules/lexicon/zh/appliances.yaml): as the English
+    chinese = "\n".join(r.text for t in transformer.translate("打开炉门。") for r in t.rules)
+    english = "\n".join(r.text for t in transformer.translate("Open the door of the microwave.")
+                        for r in t.rules)
+    assert difference(english, chinese, "") == ([], []) and "door_of(X,Y)" in chinese
+    folder = tmp_path / "my_rules"
+    folder.mkdir()
+    (folder / "zh.yaml").write_text("lexicon: 1\nlanguage: zh\nnouns:\n"
+                                    "  壶盖: {noun: lid, of: teapot}\n", encoding="utf-8")
+    with pytest.raises(RuleModuleError, match=r"zh.yaml:4: 'of: teapot' is no noun of the "
+                       r"English lexicon"):
+        load_rules([folder]).parser.parse("打开壶盖。")
 
 def test_a_word_has_one_category(tmp_path):
     folder = tmp_path / "my_rules"

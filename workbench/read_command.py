@@ -412,7 +412,8 @@ def run_read(arguments: argparse.Namespace) -> int:
             if new or getattr(arguments, "world", None) is None \
                     or "keeps its world" not in str(error):
                 raise
-            raise KejiaError(f"{error}; to read {path.name} for that world, read it into a "
+            said = str(error).replace(str(opened.kb), str(folder))  # the user's KB, not the copy
+            raise KejiaError(f"{said}; to read {path.name} for that world, read it into a "
                              f"new KB: kejia read --kb NEW_DIR --world {arguments.world} "
                              f"{path}") from None
         try:

@@ -10,7 +10,8 @@ language: zh
 
 nouns:
   食物: food
-  炉门: door
+  # a noun that says its owner: 炉门 is the door of the microwave
+  炉门: {noun: door, of: microwave}
   按键: button
   # a manual names a button by its label in quotes (按“开始”键, 按下“暂停/取消”键)
   “开始”键: start button

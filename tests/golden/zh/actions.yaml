@@ -137,7 +137,12 @@ pairs:
     note: 过程中 (in the course of) as 的时候
     english: Do not open the microwave while it is heating.
   - sentence: 请勿打开炉门。
-    english: Do not open the door.
+    note: "炉门 says its owner (rules/lexicon/zh/appliances.yaml: {noun: door, of: microwave})"
+    english: Do not open the door of the microwave.
+  - sentence: 微波炉加热时请勿打开炉门。
+    english: Do not open the door of the microwave while the microwave is heating.
+  - sentence: 关上炉门。
+    english: Close the door of the microwave.
   - sentence: 切勿打开门。
     english: Never open the door.
   - sentence: 微波炉加热时请勿。
