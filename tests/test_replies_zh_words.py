@@ -166,7 +166,7 @@ def test_a_run_in_physics_is_said_in_chinese():
         "      看到：显示屏显示空白，而预测的是加热",
         "      根据观察到的状态重新计划：push(start_reheat_button)",
         "      重做：push(start_reheat_button)（按键没有生效）",
-        "在观察到的状态中目标达到了，与计划不一致：1处不符，重新计划1次；场景用了200毫秒建成，"
+        "在观察到的状态中达到了目标，没有完全按计划进行：与预测不符1处，重新计划1次；场景用了200毫秒建成，"
         "执行步骤用了50毫秒 CPU 时间"]
 
 
@@ -223,7 +223,7 @@ def test_do_it_in_chinese_says_the_run_in_chinese(fresh_session):
     lines = done.text.split("\n")
     assert lines[0] == "在 pybullet 中执行“从餐厅拿两罐啤酒给我。”的计划（6步）："
     assert lines[1] == "   1. goto(table1)：成功（到了桌子）"
-    assert lines[-1].startswith("在观察到的状态中目标达到了，与计划一致；场景用了")
+    assert lines[-1].startswith("在观察到的状态中达到了目标，一切按计划进行；场景用了")
     session.say("Fetch two beers from the dining room.")
     english = session.say("Do it.").text.split("\n")
     assert english[0] == ("Carrying out the plan for 'Fetch two beers from the dining room.' "
