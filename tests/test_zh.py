@@ -12,6 +12,7 @@ from kejia.grammar.errors import LsnlSyntaxError, RuleModuleError, UnknownWordEr
 from kejia.grammar.language import detect_language, force_language, language_of
 from kejia.grammar.zh_acts import zh_act
 from kejia.grammar.zh_lexicon import segment
+from kejia.transform.canonical import difference
 from kejia.transform.engine import Transformer
 from kejia.transform.ruleset import load_rules
 from kejia.workbench.dialogue.dialogue_acts import read_act
@@ -236,6 +237,20 @@ def test_a_chinese_word_must_name_an_english_entry(tmp_path):
         rules.parser.parse("茶壶在桌子上。")
 
 
+def test_a_noun_may_say_its_owner_and_the_owner_must_be_a_noun(transformer, tmp_path):
+    # 炉门 is the door of the microwave (rules/lexicon/zh/appliances.yaml): as the English
+    chinese = "\n".join(r.text for t in transformer.translate("打开炉门。") for r in t.rules)
+    english = "\n".join(r.text for t in transformer.translate("Open the door of the microwave.")
+                        for r in t.rules)
+    assert difference(english, chinese, "") == ([], []) and "door_of(X,Y)" in chinese
+    folder = tmp_path / "my_rules"
+    folder.mkdir()
+    (folder / "zh.yaml").write_text("lexicon: 1\nlanguage: zh\nnouns:\n"
+                                    "  壶盖: {noun: lid, of: teapot}\n", encoding="utf-8")
+    with pytest.raises(RuleModuleError, match=r"zh.yaml:4: 'of: teapot' is no noun of the "
+                       r"English lexicon"):
+        load_rules([folder]).parser.parse("打开壶盖。")
+
 def test_a_word_has_one_category(tmp_path):
     folder = tmp_path / "my_rules"
     folder.mkdir()
@@ -290,8 +305,8 @@ def test_an_unknown_chinese_word_exits_2_with_a_caret(cli):
 def test_a_how_many_question_exits_2_with_the_task_to_say(cli):
     result = cli("transform", "桌子上有几个罐子？")
     assert result.returncode == 2
-    assert "1:1: a how-many question is said as a task" in result.stderr
-    assert "say 告诉我桌子上有几个罐子。" in result.stderr
+    assert "1:1: 问有几个要说成一个任务" in result.stderr
+    assert "请说“告诉我桌子上有几个罐子。”" in result.stderr
     assert "Traceback" not in result.stderr
     task = cli("transform", "告诉我桌子上有几个罐子。")
     assert task.returncode == 0 and "how_many(can,on,X)" in task.stdout
