@@ -130,6 +130,7 @@ FIELDS: dict[str, tuple[str, ...]] = {
     # the Chinese GPSR forms (grammar/zh_gpsr.py)
     "zh_no_day": ("word",),
     "zh_word_unlisted": ("word",),
+    "zh_given_to_alone": (),
     # the Chinese converter's own (grammar/zh_semantics.py, zh_names.py)
     "zh_no_counterpart": (),
     "zh_is_what_kind": (),
@@ -175,6 +176,27 @@ WORDS: dict[str, tuple[str, ...]] = {
     "frames_none": (),
     "frames_and": (),
     "preps_and": (),
+    # the kind of a noun that names a term, not a thing (its lexicon entry's term: the
+    # gesture of gesture(waving)), as kind_mismatch says it: "'the waving' is a gesture"
+    "kind_affiliation": (),
+    "kind_agent": (),
+    "kind_country": (),
+    "kind_date": (),
+    "kind_day": (),
+    "kind_gender": (),
+    "kind_gesture": (),
+    "kind_joke": (),
+    "kind_left": (),
+    "kind_month": (),
+    "kind_name": (),
+    "kind_pose": (),
+    "kind_question": (),
+    "kind_right": (),
+    "kind_team": (),
+    "kind_time": (),
+    "kind_today": (),
+    "kind_tomorrow": (),
+    "kind_week": (),
 }
 
 LANGUAGES = ("en", "zh")

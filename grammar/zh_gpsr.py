@@ -22,7 +22,10 @@ semantics builds the same DRS and the same ASP:
 - 什么都不要打开 → Do not open anything; 什么都拿给我 → Bring everything to me;
   什么都放回去 → Put everything back (first, or after a comma or 然后: the grammar's
   ``everything``); 每两个杯子 → every two cups (refused as in English);
-- 你能把可乐拿给我吗 → Could you bring the coke to me.
+- 你能把可乐拿给我吗 → Could you bring the coke to me; 能不能…, 可不可以… (a request too);
+- 拿书和杯子给我 → Fetch me the book and the cup (给 whom after the things joined);
+- 找到出口的人, 找到在出口的人, 对在出口的人说时间 → … the person at the exit (a person owned
+  by a place is at it: ``owners_as_places``; 木板的一端, 厨房的门, 吉姆的名字 keep their owner).
 """
 
 from __future__ import annotations
@@ -77,12 +80,26 @@ class ZhGpsr:
                 self.coordinated.clear()
             elif child.data == "whereabouts":
                 children.append(self.whereabouts(child))
+            elif child.data == "given_to":
+                self.given_to(children, zs._t(child))
             elif child.data in ("nothing_task", "everything_to", "everything_back"):
                 # 去厨房，什么都拿给我: a task after a comma (lsnl_zh.lark: after_comma)
                 children.append(self.command(zs._tree("command", [child], child)))
             else:  # a thing after 和: the object of the task before it
                 children.append(self.np(child))
         return zs._tree("commands", children, node)
+
+    def given_to(self, children: list[Node], node: Tree) -> None:
+        """拿书和杯子给我 → fetch me the book and the cup: whom to, of the task before the things.
+
+        The English says whom to after the verb (fetch me …), as 拿书给我 is said.
+        """
+        if not children or not isinstance(children[-1], Tree) or children[-1].data != "np":
+            raise self.fail(node, *said_in(self.text, "zh_given_to_alone"))
+        task = next(c for c in reversed(children) if isinstance(c, Tree) and c.data == "command")
+        verb = next(i for i, c in enumerate(task.children)
+                    if isinstance(c, Token) and c.type == "VERB")
+        task.children.insert(verb + 1, self.np(zs._t(node.children[0])))
 
     def commands_could(self, node: Tree) -> Tree:
         """你能把可乐拿给我吗 → Could you bring the coke to me (a request, not a question)."""
@@ -174,11 +191,84 @@ class ZhGpsr:
                 where = zs._t(owner.children[0])
                 inner = zs._tree("owner", owner.children[1:], owner)
                 thing = zs._tree("np_of", [inner, *child.children[1:]], child)
-                place = self.pp(zs._tree("np", where.children, where), None, "在")
-                parts.extend([self.np(thing), place])
+                parts.extend([self.np(thing), self.at(where)])
             else:
                 parts.append(self.np(child))
         return parts
+
+    def at(self, owner: Tree) -> Tree:
+        """出口的人, 在出口的人: the place a person or thing is at (the English GPSR's 'at').
+
+        A place said as an owner, or after a bare 在 before 的, has no locative word to say
+        on or in: it is where the thing is, 'at the exit' as the English command says it.
+        """
+        return zs._tree("pp", [self.preposition("at", owner),
+                               self.np(zs._tree("np", owner.children, owner))], owner)
+
+    # --- people at a place said as their owner ------------------------------------------
+    def owners_as_places(self, parts: list[Node]) -> list[Node]:
+        """找到出口的人 → find the person at the exit; 找到在出口的人 (a bare 在 X before 的).
+
+        A person owned by a place is the person at it ("the person of the exit" means
+        nothing): the owner becomes 'at the exit' after the phrase, as the English command
+        says it. An owner stays an owner where the head has an 'of' (木板的一端 *the end of
+        the board*, 厨房的门) or is a term (吉姆的名字), or where the owner is a person or
+        a name. 在出口的人 after a verb parses as a place (在 X, X = 出口的人): a bare 在 whose
+        X is such a person is the thing of the task, not where it is done.
+        """
+        result: list[Node] = []
+        for part in parts:
+            if not isinstance(part, Tree) or part.data not in ("np", "pp"):
+                result.append(part)
+                continue
+            phrase = part if part.data == "np" else part.children[-1]
+            found = self.person_at(phrase) if isinstance(phrase, Tree) else None
+            if found is None:
+                result.append(part)
+                continue
+            person, place = found
+            if part.data == "np":
+                result.append(person)
+            elif self.bare_zai(part):  # 找到在出口的人: the person is the object
+                result.append(person)
+            else:  # 把可乐给出口的人: to the person
+                result.append(zs._tree("pp", [part.children[0], person], part))
+            result.append(zs._tree("pp", [self.preposition("at", place), place], place))
+        return result
+
+    def person_at(self, phrase: Tree) -> tuple[Tree, Tree] | None:
+        """(the phrase without its place, the place) when a person in it is owned by a place."""
+        if phrase.data != "np" or not phrase.children:
+            return None
+        of = phrase.children[-1]
+        if not isinstance(of, Tree) or of.data != "of" or not of.children:
+            return None
+        owner = of.children[0]
+        if not isinstance(owner, Tree):
+            return None
+        if self.is_noun(phrase, person=True) and self.is_noun(owner, person=False):
+            return zs._tree("np", phrase.children[:-1], phrase), owner
+        inner = self.person_at(owner)  # 出口的人的名字: the name of the person at the exit
+        if inner is None:
+            return None
+        return zs._tree("np", [*phrase.children[:-1], zs._tree("of", [inner[0]], of)],
+                        phrase), inner[1]
+
+    def is_noun(self, phrase: Tree, person: bool) -> bool:
+        """Whether `phrase` is a plain np whose noun is (not) a person: no 'of', no term."""
+        if phrase.data != "np":
+            return False
+        words = [c for c in phrase.children if isinstance(c, Token) and c.type == "WORD"]
+        noun = self.zh.lexicon.nouns.get(str(words[-1].value)) if words else None
+        return (noun is not None and noun.person == person and noun.of is None
+                and noun.term is None)
+
+    def bare_zai(self, pp: Tree) -> bool:
+        """Whether a pp is a bare 在 X (its preposition stands where X does: no 上 or 里)."""
+        prep, landmark = pp.children[0], pp.children[-1]
+        return isinstance(prep, Token) and isinstance(landmark, Tree) \
+            and prep.start_pos is not None and prep.start_pos == zs._meta(landmark).start_pos \
+            and self.text[:prep.start_pos].endswith("在")
 
     # --- whom to, before the verb ------------------------------------------------------
     def t_give_before_verb(self, node: Tree) -> list[Node]:
@@ -268,6 +358,24 @@ class ZhGpsr:
         owner, recipient, verb, thing = node.children
         return [self.verb(zs._k(verb)), self.np(zs._t(thing)),
                 *self.recipient_at([owner], zs._t(recipient))]
+
+    def person_there(self, node: Tree) -> list[Node]:
+        """在出口的人 (after 对, 给) → to the person, at the exit (where they are now)."""
+        owner, *words = node.children
+        person = self.np(zs._tree("np", words, node))
+        return [zs._tree("pp", [self.preposition("to", person), person], node),
+                self.at(zs._t(owner))]
+
+    def t_say_to_person_at(self, node: Tree) -> list[Node]:
+        """对在出口的人说时间 → say the time to the person at the exit."""
+        person, verb, thing = node.children
+        return [self.verb(zs._k(verb)), self.np(zs._t(thing)), *self.person_there(zs._t(person))]
+
+    def t_ba_to_person_at(self, node: Tree) -> list[Node]:
+        """把可乐拿给在书桌的人 → bring the coke to the person at the desk."""
+        thing, verb, person = node.children
+        return [self.verb(zs._k(verb)), *self.objects([thing]),
+                *self.person_there(zs._t(person))]
 
     def t_verb_headless(self, node: Tree) -> list[Node]:
         """找到一个挥手的 → find a waving (the English refuses it: a gesture is no one)."""

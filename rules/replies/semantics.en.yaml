@@ -275,6 +275,9 @@ messages:
   zh_word_unlisted:
     message: "'{word}' needs an entry in a Chinese lexicon file (the grammar's words stand for it)"
     hint: "add it to rules/lexicon/zh/gpsr.yaml"
+  zh_given_to_alone:
+    message: "'给 …' here needs things joined by 和 before it"
+    hint: "say 拿书和杯子给我。 (Fetch me the book and the cup.) or 把它拿给我。"
 
   # --- the Chinese converter's own (grammar/zh_semantics.py, zh_names.py) -----------
   zh_no_counterpart: "this sentence has no English counterpart yet"
@@ -344,3 +347,23 @@ words:
   frames_none: "none (it is not a task)"
   frames_and: "; "
   preps_and: ", "
+  # the kind of a term a noun names (kind_mismatch's {what}: a gesture is no thing)
+  kind_affiliation: "affiliation"
+  kind_agent: "agent"
+  kind_country: "country"
+  kind_date: "date"
+  kind_day: "day"
+  kind_gender: "gender"
+  kind_gesture: "gesture"
+  kind_joke: "joke"
+  kind_left: "left"
+  kind_month: "month"
+  kind_name: "name"
+  kind_pose: "pose"
+  kind_question: "question"
+  kind_right: "right"
+  kind_team: "team"
+  kind_time: "time"
+  kind_today: "today"
+  kind_tomorrow: "tomorrow"
+  kind_week: "week"

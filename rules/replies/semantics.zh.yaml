@@ -275,6 +275,9 @@ messages:
   zh_word_unlisted:
     message: "“{word}”需要中文词典文件里的一个词条（语法里的词代表它）"
     hint: "请把它加到 rules/lexicon/zh/gpsr.yaml 里"
+  zh_given_to_alone:
+    message: "这里的“给……”前面要有用“和”并列的东西"
+    hint: "请说“拿书和杯子给我。”或“把它拿给我。”"
 
   # --- 中文转换的消息 (grammar/zh_semantics.py, zh_names.py) -------------------------
   zh_no_counterpart: "这种句子还没有对应的英文句子，不能理解"
@@ -340,3 +343,23 @@ words:
   frames_none: "没有（它不是一个任务）"
   frames_and: "；"
   preps_and: "、"
+  # 名词所指的项的种类（kind_mismatch 的 {what}：手势不是一个东西）
+  kind_affiliation: "所属单位"
+  kind_agent: "机器人"
+  kind_country: "国家"
+  kind_date: "日期"
+  kind_day: "日子"
+  kind_gender: "性别"
+  kind_gesture: "手势"
+  kind_joke: "笑话"
+  kind_left: "左边"
+  kind_month: "月份"
+  kind_name: "名字"
+  kind_pose: "姿势"
+  kind_question: "问题"
+  kind_right: "右边"
+  kind_team: "队伍"
+  kind_time: "时间"
+  kind_today: "今天"
+  kind_tomorrow: "明天"
+  kind_week: "星期"

@@ -134,8 +134,8 @@ pairs:
     error: "1:5: 这里不能用“书”"
     note: 介绍一下 whom? Something about a person said by a pronoun (你自己)
   - sentence: 告诉我出口的人。
-    error: "'person of …': the lexicon gives 'person' no 'of' relation"
-    note: a person to tell is no term; 出口的人 is said before 的名字 (the name of the person at the exit)
+    english: Tell me the person at the exit
+    note: the person at the exit, as the English reads it (出口的人 is at the exit)
   - sentence: 对在餐桌的约翰。
     error: "1:8: 这里不能用“。”"
     note: what to say to him? A verb and what is said come after
@@ -160,7 +160,7 @@ pairs:
     english: Tell me how many people in the corridor are women
   # near misses: a gesture names no one
   - sentence: 找到一个挥手的。
-    error: "1:1: “一个挥手的”是gesture，但“找到”的对象要一个东西或一个人"
+    error: "1:1: “一个挥手的”是手势，但“找到”的对象要一个东西或一个人"
   - sentence: 去过道，然后找到指向左边的。
     error: "1:9: “指向左边”说的是一个人的样子，不是哪个人"
   # --- pour ---------------------------------------------------------------------------
@@ -257,5 +257,55 @@ pairs:
     english: Go to the cupboard, find the noodles, and put it on the dining table
   - sentence: 告诉我厨房里有几个男人。
     english: Tell me how many people in the kitchen are men
+  # 能不能…, 可不可以… (a request, as 你能…吗; 你 may be left out)
+  - sentence: 能不能把可乐拿给我？
+    english: Could you bring the coke to me
+  - sentence: 你能不能打开门？
+    english: Could you open the door
+  - sentence: 可不可以请打开门？
+    english: Could you please open the door
+  - sentence: 你可不可以把可乐拿给我？
+    english: Could you bring the coke to me
+  - sentence: 能不能打开门和冰箱？
+    english: Could you open the door and the fridge
+  - sentence: 你能不能把可乐拿给我吗？
+    error: "1:11: 这里不能用“吗”"
+  # 给 whom after things joined after a verb; 什么都 after 和
+  - sentence: 拿书和杯子给我。
+    english: Fetch me the book and the cup.
+  - sentence: 拿可乐和雪碧给吉姆。
+    english: Fetch Jim the coke and the sprite.
+  - sentence: 打开门和什么都放回去。
+    english: Open the door and put everything back.
+  - sentence: 拿起可乐和什么都放回去。
+    english: Pick up the coke and put everything back.
+  - sentence: 打开门和什么都放回去给我。
+    error: "1:11: 这里的“给……”前面要有用“和”并列的东西"
+  # a person owned by a place is at it (出口的人, 在出口的人: the person at the exit); parts
+  # and terms keep their owner (厨房的门 the door of the kitchen, 吉姆的名字)
+  - sentence: 找到出口的人。
+    english: Find the person at the exit
+  - sentence: 找到在出口的人。
+    english: Find the person at the exit
+  - sentence: 告诉我在出口的人的名字。
+    english: Tell me the name of the person at the exit
+  - sentence: 告诉我在出口的人的姿势。
+    english: Tell me the pose of the person at the exit
+  - sentence: 把可乐给出口的人。
+    english: Give the coke to the person at the exit
+  - sentence: 把可乐拿给书桌的人。
+    english: Bring the coke to the person at the desk
+  - sentence: 找到书桌的人，然后跟着他。
+    english: Find the person at the desk and follow him
+  - sentence: 对在出口的人说时间。
+    english: Say the time to the person at the exit
+  - sentence: 对在出口的挥手的人说时间。
+    english: Say the time to the waving person at the exit
+  - sentence: 把可乐拿给在书桌的人。
+    english: Bring the coke to the person at the desk
+  - sentence: 打开厨房的门。
+    english: Open the door of the kitchen.
+  - sentence: 告诉我吉姆的名字。
+    english: Tell me the name of Jim
   - sentence: 你能吗？
     error: "1:3: 这里不能用“吗”"
