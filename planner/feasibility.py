@@ -70,7 +70,12 @@ def _relaxed_effect(rule: Rule) -> Rule | None:
 
 
 def _forbidden(rule: Rule) -> Rule | None:
-    """``:- occurs(A,T), door(X).`` (no state in it) → ``forbidden(A) :- door(X).``."""
+    """``:- occurs(A,T), door(X).`` (no state in it) → ``forbidden(A) :- door(X).``.
+
+    A thing the sentence does not restrict ("Do not open anything.": ``:- occurs(open(X),T).``)
+    ranges over the actions the substrate offers (``forbidden(open(X)) :- action(open(X)).``),
+    so that the rule is safe.
+    """
     if rule.head is not None:
         return None
     actions = [i for i in rule.body if isinstance(i, Lit) and i.atom.name == "occurs"
@@ -79,7 +84,11 @@ def _forbidden(rule: Rule) -> Rule | None:
     if len(actions) != 1 or states:
         return None
     rest = tuple(i for i in rule.body if i is not actions[0])
-    return Rule(Lit(Fn("forbidden", (actions[0].atom.args[0],))), rest)
+    action = actions[0].atom.args[0]
+    bound = {name for item in rest if isinstance(item, Lit) and not item.negated
+             for name in variables(item)}
+    offered = (Lit(Fn("action", (action,))),) if set(variables(action)) - bound else ()
+    return Rule(Lit(Fn("forbidden", (action,))), (*rest, *offered))
 
 
 def check(world: World, taught: list[Translation], task: list[Translation],

@@ -71,6 +71,18 @@ def test_a_prohibition_that_blocks_the_way_is_named(transformer):
     assert Culprit("--teach", sentence="Do not open the kitchen door.") in outcome.culprits
 
 
+@pytest.mark.parametrize("forbidding", ["Do not open anything.", "Never open anything."])
+def test_a_prohibition_of_anything_blocks_the_way_too(transformer, forbidding):
+    # ':- occurs(open(X),T).' restricts nothing: the feasibility check once failed to ground
+    # it (unsafe variable) and planning stopped with an error
+    outcome = request(transformer, "Go to the kitchen.", teach=(forbidding,),
+                      world=EXAMPLES / "two_beers")
+    assert isinstance(outcome, Infeasible) and "kitchen door is closed" in outcome.reason
+    assert Culprit("--teach", sentence=forbidding) in outcome.culprits
+    opened = request(transformer, "Go to the kitchen.", teach=("Do not open the fridge.",),
+                     world=EXAMPLES / "two_beers")
+    assert isinstance(opened, Plan) and "open(kitchen_door)" in [s.action for s in opened.steps]
+
 def test_no_plan_within_the_horizon_is_not_called_impossible(transformer):
     outcome = plan_request(transformer, load_world(EXAMPLES / "two_beers"),
                            "Fetch two beers from the dining room.", max_steps=3)
