@@ -88,3 +88,12 @@ def test_a_plan_through_a_chinese_procedure_says_so_in_chinese(cli):
     assert lines[8] == (f"按照步骤“{MANUAL_ZH[-1]}”为加热牛奶做的计划：第2、4、5和6步。")
     assert lines[9].startswith("变化：+holds(at(agent,counter1)) ")
     assert not any(w in ran.stdout for w in ("plan of", "changes:", "planned by"))
+
+
+def test_a_plan_of_one_step_says_one_step_in_both_languages(cli):
+    ran = cli("plan", "--world", str(EXAMPLES / "gpsr_arena"), "Go to the kitchen.")
+    assert ran.returncode == 0
+    assert _timeless(ran.stdout).splitlines()[:2] == ["plan of 1 step (N ms):",
+                                                      "   1. goto(kitchen)"]
+    ran = cli("plan", "--world", str(EXAMPLES / "gpsr_arena"), "去厨房。")
+    assert _timeless(ran.stdout).splitlines()[0] == "计划共1步（N 毫秒）："

@@ -175,9 +175,9 @@ replies:
   pane_answer: "{task}  ({answer})"
   # kejia plan's text; {english} is the planner's own words, {said} the reply's
   cli_plan: "plan of {length} ({ms} ms):"
-  cli_length: "{count} steps"
-  cli_length_bound: "{count} steps; at least {bound}, {method}"
-  cli_length_unbounded: "{count} steps; no lower bound known, {method}"
+  cli_length: {one: "{count} step", other: "{count} steps"}
+  cli_length_bound: {one: "{count} step; at least {bound}, {method}", other: "{count} steps; at least {bound}, {method}"}
+  cli_length_unbounded: {one: "{count} step; no lower bound known, {method}", other: "{count} steps; no lower bound known, {method}"}
   cli_planned: "planned by the procedure '{procedure}' for {task}: {steps}"
   cli_changes: "changes: {changes}"
   cli_question: "{english}"
