@@ -280,14 +280,19 @@ def folder() -> Path:
     return rules_folder() / "replies"
 
 
+def _known_language(lang: str) -> str:
+    """`lang` when there are replies in it, else the error that lists the languages."""
+    if lang not in LANGUAGES:
+        raise RuleModuleError(f"no replies in language {lang!r}; the languages are: "
+                              + ", ".join(LANGUAGES))
+    return lang
+
+
 def replies(lang: str = "en") -> Templates:
     """The templates of `lang` (read and checked once per process)."""
     found = _loaded.get(lang)
     if found is None:
-        if lang not in LANGUAGES:
-            raise RuleModuleError(f"no replies in language {lang!r}; the languages are: "
-                                  + ", ".join(LANGUAGES))
-        found = _loaded[lang] = load(folder() / f"{lang}.yaml", lang)
+        found = _loaded[lang] = load(folder() / f"{_known_language(lang)}.yaml", lang)
     return found
 
 
@@ -616,10 +621,8 @@ def sim_replies(lang: str = "en") -> SimTemplates:
     """The run's lines in `lang` (rules/replies/sim.LANG.yaml, read and checked once)."""
     found = _sim_loaded.get(lang)
     if found is None:
-        if lang not in LANGUAGES:
-            raise RuleModuleError(f"no replies in language {lang!r}; the languages are: "
-                                  + ", ".join(LANGUAGES))
-        found = _sim_loaded[lang] = load_sim(folder() / f"sim.{lang}.yaml", lang)
+        found = _sim_loaded[lang] = load_sim(folder() / f"sim.{_known_language(lang)}.yaml",
+                                             lang)
     return found
 
 
