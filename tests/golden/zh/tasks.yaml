@@ -76,6 +76,20 @@ pairs:
     note: 给 with a noun before the thing, when the noun is a person's
   - sentence: 永远不要打开厨房门，然后去厨房。
     english: Never open the kitchen door and then go to the kitchen.
+  # English verbs whose meaning another verb has: the Chinese verb of that meaning
+  - sentence: 拿起书。
+    english: Get the book.
+    note: get a thing is picking it up (holding), as grasp and pick up
+  - sentence: 给我拿书。
+    english: Get me the book.
+  - sentence: 找到书。
+    english: Locate the book.
+  - sentence: 把书送到厨房。
+    english: Carry the book to the kitchen.
+  - sentence: 告诉吉姆时间。
+    english: Tell Jim the time.
+  - sentence: 对吉姆说时间。
+    english: Say the time to Jim.
   # near misses: 给 a thing to furniture
   - sentence: 给桌子一个瓶子。
     error: "1:2: 这里不能用“桌子”：“给桌子一个瓶子”是把一个瓶子交给一个人，而桌子不是人"
