@@ -28,29 +28,15 @@ from lark import Token, Tree
 
 import kejia.grammar.zh_semantics as zs
 from kejia.grammar.messages import said_in
+from kejia.grammar.zh_converter import ZhConverter
 
 if TYPE_CHECKING:
-    from kejia.grammar.errors import SemanticError
-    from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
 
     Node = Tree | Token
 
 
-class ZhActions:
+class ZhActions(ZhConverter):
     """The conversions of the section "actions and manuals" (mixed into ToEnglish)."""
-
-    if TYPE_CHECKING:  # provided by ToEnglish
-        def np(self, node: Tree, definite: bool = True) -> Tree: ...  # noqa: D102
-        def clause(self, node: Tree) -> Tree: ...  # noqa: D102
-        def commands(self, node: Tree) -> Tree: ...  # noqa: D102
-        def negation(self, node: Tree) -> Tree: ...  # noqa: D102
-        def entry(self, token: Token) -> ZhWord: ...  # noqa: D102
-        def word(self, token: Token, kind: str = "WORD") -> Token: ...  # noqa: D102
-        def verb(self, token: Token) -> Token: ...  # noqa: D102
-        def grammar_verb(self, surface: str, at: Node) -> Token: ...  # noqa: D102
-        def fail(self, node: Node, message: str, hint: str = "") -> SemanticError: ...  # noqa: D102
-        zh: ZhLexicon
-        text: str
 
     # --- clauses ------------------------------------------------------------------------
     def c_progressive(self, node: Tree, children: list[Node], negated: bool = False) -> Tree:

@@ -37,10 +37,9 @@ from lark.tree import Meta
 
 import kejia.grammar.zh_semantics as zs
 from kejia.grammar.messages import said_in
+from kejia.grammar.zh_converter import ZhConverter
 
 if TYPE_CHECKING:
-    from kejia.grammar.errors import SemanticError
-    from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
 
     Node = Tree | Token
 
@@ -48,25 +47,10 @@ if TYPE_CHECKING:
 GPSR_NPS = ("np_your", "np_your_of", "np_every_number")
 
 
-class ZhGpsr:
+class ZhGpsr(ZhConverter):
     """The conversions of the section "GPSR" (mixed into ToEnglish)."""
 
-    if TYPE_CHECKING:  # provided by ToEnglish
-        def np(self, node: Tree, definite: bool = True) -> Tree: ...  # noqa: D102
-        def command(self, node: Tree) -> Tree: ...  # noqa: D102
-        def place(self, node: Tree) -> Tree: ...  # noqa: D102
-        def placed(self, node: Tree) -> tuple[Tree, Tree]: ...  # noqa: D102
-        def pp(self, landmark: Tree, loc: Token | None, marker: str) -> Tree: ...  # noqa: D102
-        def preposition(self, english: str, at: Node) -> Token: ...  # noqa: D102
-        def determiner(self, word: str, at: Token) -> Tree: ...  # noqa: D102
-        def entry(self, token: Token) -> ZhWord: ...  # noqa: D102
-        def word(self, token: Token, kind: str = "WORD") -> Token: ...  # noqa: D102
-        def verb(self, token: Token) -> Token: ...  # noqa: D102
-        def grammar_verb(self, surface: str, at: Node) -> Token: ...  # noqa: D102
-        def fail(self, node: Node, message: str, hint: str = "") -> SemanticError: ...  # noqa: D102
-        zh: ZhLexicon
-        text: str
-        coordinated: list[Tree]
+    coordinated: list[Tree]
 
     # --- sentences ----------------------------------------------------------------------
     def commands_gpsr(self, node: Tree) -> Tree:

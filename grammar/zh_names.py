@@ -24,11 +24,12 @@ from lark import Token, Tree
 from lark.tree import Meta
 
 from kejia.grammar.messages import said_in
+from kejia.grammar.zh_converter import ZhConverter
 
 if TYPE_CHECKING:
     from kejia.grammar.errors import SemanticError
     from kejia.grammar.lexicon import Lexicon
-    from kejia.grammar.zh_lexicon import ZhLexicon, ZhWord
+    from kejia.grammar.zh_lexicon import ZhWord
 
 Node = Tree | Token
 
@@ -69,24 +70,12 @@ def numbered_word(lexicon: Lexicon, noun: str, number: int) -> str | None:
     return None
 
 
-class ZhNames:
+class ZhNames(ZhConverter):
     """The conversions of ``ToEnglish`` for the world's names and the refused noun phrases.
 
     Mixed into ``grammar.zh_semantics.ToEnglish``, which gives ``zh``, ``text``, ``np``,
     ``word``, ``entry``, ``determiner`` and ``fail``.
     """
-
-    zh: ZhLexicon
-    text: str
-
-    if TYPE_CHECKING:  # provided by ToEnglish
-        def fail(self, node: Node, message: str, hint: str = "") -> SemanticError: ...  # noqa: D102
-        def determiner(self, word: str, at: Token) -> Tree: ...  # noqa: D102
-        def entry(self, token: Token) -> ZhWord: ...  # noqa: D102
-        def np(self, node: Tree, definite: bool = True) -> Tree: ...  # noqa: D102
-        def grammar_verb(self, surface: str, at: Node) -> Token: ...  # noqa: D102
-        def word(self, token: Token, kind: str = "WORD") -> Token: ...  # noqa: D102
-        def pp(self, landmark: Tree, loc: Token | None, marker: str) -> Tree: ...  # noqa: D102
 
     def numbered(self, node: Tree, number: Token, head: Token, described: bool) -> Tree:
         """2号杯子, 杯子2 → cup2: the world's id of that sort and number ("the cup2")."""
